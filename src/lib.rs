@@ -1,0 +1,6 @@
+//! hotmesh: HOT-type energies of meshes for Discrete Exterior Calculus, in every precision.
+//!
+//! Data flows one way: `scalar → geometry → mesh → energy → gradient → optimize → study / CLI`.
+
+pub mod mesh;
+pub mod scalar;

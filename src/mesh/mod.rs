@@ -1,0 +1,214 @@
+//! Labeled abstract triangulations: a [`Topology`] plus [`Labels`] (positions and weights).
+//!
+//! The connectivity is data, not derived from positions: once a vertex moves, triangles may be
+//! inverted or overlap, and every energy is still defined (SPEC §1).
+
+mod ids;
+mod orientation;
+mod patch;
+mod topology;
+
+pub use ids::{EdgeId, TriangleId, VertexId};
+pub use orientation::OrientationReport;
+pub use patch::Patch;
+pub use topology::{edge_endpoints, EdgeSide, Topology};
+
+use std::sync::Arc;
+
+/// Why a mesh is not a valid labeled abstract triangulation.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum MeshError {
+    #[error("triangle {triangle}: vertex index {index} (slot {slot}) is out of range; the mesh has {n_vertices} vertices")]
+    IndexOutOfRange { triangle: usize, slot: usize, index: usize, n_vertices: usize },
+    #[error("triangle {triangle} repeats a vertex: {vertices:?}")]
+    RepeatedVertex { triangle: usize, vertices: [usize; 3] },
+    #[error("edge {edge:?} is shared by more than two triangles (at least {triangles:?})")]
+    NonManifoldEdge { edge: [usize; 2], triangles: [usize; 3] },
+    #[error("{what} has {got} entries, expected {expected} (one per vertex)")]
+    LabelCount { what: &'static str, got: usize, expected: usize },
+    #[error("vertex {vertex}: {what} is not finite ({value})")]
+    NotFinite { vertex: usize, what: &'static str, value: f64 },
+    #[error("triangle {triangle} has zero area")]
+    ZeroArea { triangle: usize },
+    #[error("the triangles cannot be oriented consistently (a Möbius-like strip around triangle {triangle})")]
+    NonOrientable { triangle: usize },
+}
+
+/// Positions and weights, one per vertex.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Labels {
+    pub points: Vec<[f64; 2]>,
+    pub weights: Vec<f64>,
+}
+
+impl Labels {
+    /// Validates that the two lists have the same length and hold finite numbers.
+    pub fn new(points: Vec<[f64; 2]>, weights: Vec<f64>) -> Result<Self, MeshError> {
+        if weights.len() != points.len() {
+            return Err(MeshError::LabelCount {
+                what: "weights",
+                got: weights.len(),
+                expected: points.len(),
+            });
+        }
+        for (v, p) in points.iter().enumerate() {
+            for &value in p {
+                if !value.is_finite() {
+                    return Err(MeshError::NotFinite { vertex: v, what: "a coordinate", value });
+                }
+            }
+        }
+        for (v, &value) in weights.iter().enumerate() {
+            if !value.is_finite() {
+                return Err(MeshError::NotFinite { vertex: v, what: "the weight", value });
+            }
+        }
+        Ok(Labels { points, weights })
+    }
+    /// All weights zero (the Delaunay case).
+    pub fn unweighted(points: Vec<[f64; 2]>) -> Self {
+        let n = points.len();
+        Labels { points, weights: vec![0.0; n] }
+    }
+    pub fn len(&self) -> usize {
+        self.points.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.points.is_empty()
+    }
+}
+
+/// A labeled abstract triangulation `M = (points, weights, triangles)`.
+///
+/// The topology sits behind an `Arc`: moving vertices or changing weights (what sweeps and the
+/// optimizer do) clones only the labels.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LabeledMesh {
+    pub topology: Arc<Topology>,
+    pub labels: Labels,
+}
+
+impl LabeledMesh {
+    pub fn new(topology: Topology, labels: Labels) -> Result<Self, MeshError> {
+        Self::with_shared_topology(Arc::new(topology), labels)
+    }
+
+    pub fn with_shared_topology(topology: Arc<Topology>, labels: Labels) -> Result<Self, MeshError> {
+        if labels.len() != topology.n_vertices() {
+            return Err(MeshError::LabelCount {
+                what: "points",
+                got: labels.len(),
+                expected: topology.n_vertices(),
+            });
+        }
+        Ok(LabeledMesh { topology, labels })
+    }
+
+    /// From bare arrays, as tests and examples write meshes.
+    pub fn from_arrays(
+        points: &[[f64; 2]],
+        weights: Option<&[f64]>,
+        triangles: &[[usize; 3]],
+    ) -> Result<Self, MeshError> {
+        let weights = weights.map_or_else(|| vec![0.0; points.len()], <[f64]>::to_vec);
+        let labels = Labels::new(points.to_vec(), weights)?;
+        let topology = Topology::from_indices(points.len(), triangles)?;
+        Self::new(topology, labels)
+    }
+
+    pub fn n_vertices(&self) -> usize {
+        self.topology.n_vertices()
+    }
+    pub fn n_triangles(&self) -> usize {
+        self.topology.n_triangles()
+    }
+    pub fn point(&self, v: VertexId) -> [f64; 2] {
+        self.labels.points[v.index()]
+    }
+    pub fn weight(&self, v: VertexId) -> f64 {
+        self.labels.weights[v.index()]
+    }
+    /// Twice the signed area of triangle `t` (positive when counter-clockwise), in f64.
+    pub fn doubled_signed_area(&self, t: TriangleId) -> f64 {
+        let [a, b, c] = self.topology.triangle(t).map(|v| self.point(v));
+        (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+    }
+    /// Triangles whose area is exactly zero (exact orientation test).
+    pub fn zero_area_triangles(&self) -> Vec<TriangleId> {
+        self.topology
+            .triangle_ids()
+            .filter(|&t| orientation::exact_orientation(self, t) == std::cmp::Ordering::Equal)
+            .collect()
+    }
+    /// Fails with [`MeshError::ZeroArea`] on the first zero-area triangle.
+    pub fn require_nondegenerate(&self) -> Result<(), MeshError> {
+        match self.zero_area_triangles().first() {
+            Some(t) => Err(MeshError::ZeroArea { triangle: t.index() }),
+            None => Ok(()),
+        }
+    }
+    /// The same mesh with vertex `v` moved to `p`, sharing the topology.
+    pub fn with_vertex_moved(&self, v: VertexId, p: [f64; 2]) -> Self {
+        let mut m = self.clone();
+        m.labels.points[v.index()] = p;
+        m
+    }
+    /// Reorients the triangles consistently (adjacent triangles traverse their common edge in
+    /// opposite directions), then per connected component so that most of the signed area is
+    /// counter-clockwise. Reports which triangles were flipped and which remain inverted.
+    pub fn normalize_orientation(&mut self) -> Result<OrientationReport, MeshError> {
+        orientation::normalize(self)
+    }
+    /// The star of vertex `v`: its triangles and its link, in order.
+    pub fn patch(&self, v: VertexId) -> Patch {
+        Patch::of(self, v)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn validation_names_the_fault() {
+        let p = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0]];
+        assert!(matches!(
+            LabeledMesh::from_arrays(&p, None, &[[0, 1, 7]]),
+            Err(MeshError::IndexOutOfRange { index: 7, .. })
+        ));
+        assert!(matches!(
+            LabeledMesh::from_arrays(&p, None, &[[0, 1, 1]]),
+            Err(MeshError::RepeatedVertex { triangle: 0, .. })
+        ));
+        assert!(matches!(
+            LabeledMesh::from_arrays(&p, None, &[[0, 1, 2], [0, 1, 3], [1, 0, 2]]),
+            Err(MeshError::NonManifoldEdge { edge: [0, 1], .. })
+        ));
+        assert!(matches!(
+            LabeledMesh::from_arrays(&p, Some(&[0.0]), &[[0, 1, 2]]),
+            Err(MeshError::LabelCount { .. })
+        ));
+        let bad = [[0.0, f64::NAN], [1.0, 0.0], [0.0, 1.0]];
+        assert!(matches!(
+            LabeledMesh::from_arrays(&bad, None, &[[0, 1, 2]]),
+            Err(MeshError::NotFinite { vertex: 0, .. })
+        ));
+        let flat = [[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]];
+        let m = LabeledMesh::from_arrays(&flat, None, &[[0, 1, 2]]).unwrap();
+        assert_eq!(m.require_nondegenerate(), Err(MeshError::ZeroArea { triangle: 0 }));
+    }
+
+    #[test]
+    fn edges_and_boundary_of_a_square() {
+        let p = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+        let m = LabeledMesh::from_arrays(&p, None, &[[0, 1, 2], [0, 2, 3]]).unwrap();
+        assert_eq!(m.topology.n_edges(), 5);
+        assert_eq!(m.topology.boundary_edges().count(), 4);
+        assert_eq!(m.topology.euler_characteristic(), 1);
+        let t0 = TriangleId(0);
+        // Edge 1 of [0,1,2] is (2,0), shared with triangle 1.
+        let twin = m.topology.twin(t0, 1).unwrap();
+        assert_eq!(twin.triangle, TriangleId(1));
+        assert!(m.topology.twin(t0, 0).is_none());
+    }
+}

@@ -1,0 +1,127 @@
+//! Orientation: exact signs of triangles and consistent reorientation.
+
+use super::{LabeledMesh, MeshError, TriangleId};
+use crate::scalar::{Exact, Scalar};
+use std::cmp::Ordering;
+use std::collections::VecDeque;
+
+/// What [`LabeledMesh::normalize_orientation`] changed.
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
+pub struct OrientationReport {
+    /// Triangles whose vertex order was reversed.
+    pub flipped: Vec<TriangleId>,
+    /// Triangles that are clockwise after normalization: inverted relative to their component.
+    pub inverted: Vec<TriangleId>,
+    /// Triangles of zero area (their orientation is undefined; left as they were).
+    pub degenerate: Vec<TriangleId>,
+    pub components: usize,
+}
+
+/// The sign of twice the signed area, decided exactly: an f64 filter with an error bound, and
+/// rational arithmetic when the filter cannot decide.
+pub(crate) fn exact_orientation(mesh: &LabeledMesh, t: TriangleId) -> Ordering {
+    let [a, b, c] = mesh.topology.triangle(t).map(|v| mesh.point(v));
+    let l = (b[0] - a[0]) * (c[1] - a[1]);
+    let r = (b[1] - a[1]) * (c[0] - a[0]);
+    let det = l - r;
+    // Shewchuk's bound for orient2d's first stage, widened to cover the rounding of the
+    // coordinate differences themselves.
+    let bound = 4.0 * f64::EPSILON * (l.abs() + r.abs());
+    if det.abs() > bound && det.is_finite() {
+        return det.partial_cmp(&0.0).unwrap_or(Ordering::Equal);
+    }
+    let e = |x: f64| Exact::from_f64(x);
+    let det = (e(b[0]) - e(a[0])) * (e(c[1]) - e(a[1])) - (e(b[1]) - e(a[1])) * (e(c[0]) - e(a[0]));
+    det.sign()
+}
+
+pub(super) fn normalize(mesh: &mut LabeledMesh) -> Result<OrientationReport, MeshError> {
+    let topo = mesh.topology.clone();
+    let n = topo.n_triangles();
+    // flip[t]: whether triangle t must be reversed to agree with its component's seed.
+    let mut flip: Vec<Option<bool>> = vec![None; n];
+    let mut components = Vec::new();
+    for seed in 0..n {
+        if flip[seed].is_some() {
+            continue;
+        }
+        flip[seed] = Some(false);
+        let mut members = vec![seed];
+        let mut queue = VecDeque::from([seed]);
+        while let Some(t) = queue.pop_front() {
+            let tid = TriangleId::new(t);
+            let tri = topo.triangle(tid);
+            for k in 0..3 {
+                let Some(side) = topo.twin(tid, k) else { continue };
+                let u = side.triangle.index();
+                // Consistent orientation: the shared edge runs in opposite directions in the
+                // two triangles. `same` is true when it runs the same way.
+                let (i, j) = super::edge_endpoints(k);
+                let (a, b) = (tri[i], tri[j]);
+                let other = topo.triangle(side.triangle);
+                let (oi, oj) = super::edge_endpoints(side.opposite as usize);
+                let same = other[oi] == a && other[oj] == b;
+                let want = flip[t].unwrap_or(false) ^ same;
+                match flip[u] {
+                    None => {
+                        flip[u] = Some(want);
+                        members.push(u);
+                        queue.push_back(u);
+                    }
+                    Some(f) if f != want => return Err(MeshError::NonOrientable { triangle: u }),
+                    Some(_) => {}
+                }
+            }
+        }
+        components.push(members);
+    }
+    let mut flip: Vec<bool> = flip.into_iter().map(|f| f.unwrap_or(false)).collect();
+    // Per component, choose the global sense that makes the signed area mostly positive.
+    for members in &components {
+        let signed: f64 = members
+            .iter()
+            .map(|&t| {
+                let a = mesh.doubled_signed_area(TriangleId::new(t));
+                if flip[t] { -a } else { a }
+            })
+            .sum();
+        if signed < 0.0 {
+            for &t in members {
+                flip[t] = !flip[t];
+            }
+        }
+    }
+    let flipped: Vec<TriangleId> =
+        (0..n).filter(|&t| flip[t]).map(TriangleId::new).collect();
+    if !flipped.is_empty() {
+        mesh.topology = std::sync::Arc::new(topo.with_flipped(&flip));
+    }
+    let mut report = OrientationReport { flipped, components: components.len(), ..Default::default() };
+    for t in mesh.topology.triangle_ids() {
+        match exact_orientation(mesh, t) {
+            Ordering::Less => report.inverted.push(t),
+            Ordering::Equal => report.degenerate.push(t),
+            Ordering::Greater => {}
+        }
+    }
+    Ok(report)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::LabeledMesh;
+
+    #[test]
+    fn clockwise_mesh_is_flipped_and_an_inverted_triangle_is_reported() {
+        let p = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+        // Both clockwise.
+        let mut m = LabeledMesh::from_arrays(&p, None, &[[0, 2, 1], [0, 3, 2]]).unwrap();
+        let r = m.normalize_orientation().unwrap();
+        assert_eq!(r.flipped.len(), 2);
+        assert!(r.inverted.is_empty());
+        // A fold: move vertex 3 across the diagonal so its triangle turns over.
+        let mut folded = m.with_vertex_moved(super::super::VertexId(3), [1.0, 0.2]);
+        let r = folded.normalize_orientation().unwrap();
+        assert_eq!(r.inverted.len(), 1);
+    }
+}

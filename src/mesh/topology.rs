@@ -1,0 +1,182 @@
+//! Connectivity with no geometry: triangles, edges, and which triangles share each edge.
+
+use super::ids::{EdgeId, TriangleId, VertexId};
+use super::MeshError;
+use std::collections::HashMap;
+
+/// One side of an edge: the triangle and the local index (0, 1, 2) of the vertex opposite the
+/// edge in it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct EdgeSide {
+    pub triangle: TriangleId,
+    pub opposite: u8,
+}
+
+/// The topology of a triangulation. Built once, validated, and shared by every labeling.
+///
+/// Local convention: edge `k` of a triangle `[a, b, c]` is the one opposite its `k`-th vertex,
+/// i.e. edge 0 = (b, c), edge 1 = (c, a), edge 2 = (a, b).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Topology {
+    n_vertices: usize,
+    triangles: Vec<[VertexId; 3]>,
+    /// `edges[e] = [i, j]` with `i < j`.
+    edges: Vec<[VertexId; 2]>,
+    /// `triangle_edges[t][k]`: the edge opposite local vertex `k`.
+    triangle_edges: Vec<[EdgeId; 3]>,
+    /// The one or two sides of each edge; the second is `None` on the boundary.
+    edge_sides: Vec<[Option<EdgeSide>; 2]>,
+}
+
+/// The local vertex pair `(i, j)` of the edge opposite local vertex `k`, in the triangle's
+/// cyclic order.
+#[inline(always)]
+pub const fn edge_endpoints(k: usize) -> (usize, usize) {
+    ((k + 1) % 3, (k + 2) % 3)
+}
+
+impl Topology {
+    /// Builds and validates: every index is below `n_vertices`, no triangle repeats a vertex, and
+    /// no edge has more than two triangles.
+    pub fn new(n_vertices: usize, triangles: Vec<[VertexId; 3]>) -> Result<Self, MeshError> {
+        let mut edges = Vec::new();
+        let mut edge_sides: Vec<[Option<EdgeSide>; 2]> = Vec::new();
+        let mut triangle_edges = Vec::with_capacity(triangles.len());
+        let mut index: HashMap<(VertexId, VertexId), EdgeId> =
+            HashMap::with_capacity(triangles.len() * 2);
+        for (t, tri) in triangles.iter().enumerate() {
+            for (slot, v) in tri.iter().enumerate() {
+                if v.index() >= n_vertices {
+                    return Err(MeshError::IndexOutOfRange {
+                        triangle: t,
+                        slot,
+                        index: v.index(),
+                        n_vertices,
+                    });
+                }
+            }
+            if tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2] {
+                return Err(MeshError::RepeatedVertex { triangle: t, vertices: tri.map(|v| v.index()) });
+            }
+            let mut te = [EdgeId(0); 3];
+            for (k, slot) in te.iter_mut().enumerate() {
+                let (i, j) = edge_endpoints(k);
+                let key = (tri[i].min(tri[j]), tri[i].max(tri[j]));
+                let side = EdgeSide { triangle: TriangleId::new(t), opposite: k as u8 };
+                let e = *index.entry(key).or_insert_with(|| {
+                    edges.push([key.0, key.1]);
+                    edge_sides.push([None, None]);
+                    EdgeId::new(edges.len() - 1)
+                });
+                let sides = &mut edge_sides[e.index()];
+                if sides[0].is_none() {
+                    sides[0] = Some(side);
+                } else if sides[1].is_none() {
+                    sides[1] = Some(side);
+                } else {
+                    return Err(MeshError::NonManifoldEdge {
+                        edge: [key.0.index(), key.1.index()],
+                        triangles: [
+                            sides[0].map_or(0, |s| s.triangle.index()),
+                            sides[1].map_or(0, |s| s.triangle.index()),
+                            t,
+                        ],
+                    });
+                }
+                *slot = e;
+            }
+            triangle_edges.push(te);
+        }
+        Ok(Topology { n_vertices, triangles, edges, triangle_edges, edge_sides })
+    }
+
+    /// Convenience constructor from bare 0-based indices.
+    pub fn from_indices(n_vertices: usize, triangles: &[[usize; 3]]) -> Result<Self, MeshError> {
+        Self::new(n_vertices, triangles.iter().map(|t| t.map(VertexId::new)).collect())
+    }
+
+    pub fn n_vertices(&self) -> usize {
+        self.n_vertices
+    }
+    pub fn n_triangles(&self) -> usize {
+        self.triangles.len()
+    }
+    pub fn n_edges(&self) -> usize {
+        self.edges.len()
+    }
+    pub fn triangles(&self) -> &[[VertexId; 3]] {
+        &self.triangles
+    }
+    pub fn triangle(&self, t: TriangleId) -> [VertexId; 3] {
+        self.triangles[t.index()]
+    }
+    pub fn edges(&self) -> &[[VertexId; 2]] {
+        &self.edges
+    }
+    pub fn edge(&self, e: EdgeId) -> [VertexId; 2] {
+        self.edges[e.index()]
+    }
+    pub fn triangle_edges(&self, t: TriangleId) -> [EdgeId; 3] {
+        self.triangle_edges[t.index()]
+    }
+    pub fn edge_sides(&self, e: EdgeId) -> [Option<EdgeSide>; 2] {
+        self.edge_sides[e.index()]
+    }
+    pub fn is_boundary_edge(&self, e: EdgeId) -> bool {
+        self.edge_sides[e.index()][1].is_none()
+    }
+    /// The other side of edge `k` of triangle `t`, if the edge is interior.
+    pub fn twin(&self, t: TriangleId, k: usize) -> Option<EdgeSide> {
+        let e = self.triangle_edges[t.index()][k];
+        let [a, b] = self.edge_sides[e.index()];
+        let a = a?;
+        if a.triangle == t && a.opposite as usize == k {
+            b
+        } else {
+            Some(a)
+        }
+    }
+    pub fn triangle_ids(&self) -> impl Iterator<Item = TriangleId> + '_ {
+        (0..self.triangles.len()).map(TriangleId::new)
+    }
+    pub fn edge_ids(&self) -> impl Iterator<Item = EdgeId> + '_ {
+        (0..self.edges.len()).map(EdgeId::new)
+    }
+    pub fn boundary_edges(&self) -> impl Iterator<Item = EdgeId> + '_ {
+        self.edge_ids().filter(|&e| self.is_boundary_edge(e))
+    }
+    /// Vertices that no triangle uses.
+    pub fn unreferenced_vertices(&self) -> Vec<VertexId> {
+        let mut used = vec![false; self.n_vertices];
+        for t in &self.triangles {
+            for v in t {
+                used[v.index()] = true;
+            }
+        }
+        (0..self.n_vertices).filter(|&v| !used[v]).map(VertexId::new).collect()
+    }
+    /// `V - E + F` over the referenced vertices.
+    pub fn euler_characteristic(&self) -> i64 {
+        let v = (self.n_vertices - self.unreferenced_vertices().len()) as i64;
+        v - self.edges.len() as i64 + self.triangles.len() as i64
+    }
+    /// The triangles incident to `v`, with `v`'s local index in each.
+    pub fn vertex_triangles(&self, v: VertexId) -> Vec<(TriangleId, usize)> {
+        self.triangles
+            .iter()
+            .enumerate()
+            .filter_map(|(t, tri)| tri.iter().position(|&x| x == v).map(|k| (TriangleId::new(t), k)))
+            .collect()
+    }
+    /// Reverses the orientation of triangle `t` (swaps its last two vertices) and rebuilds the
+    /// local edge tables, which depend on the vertex order.
+    pub(crate) fn with_flipped(&self, flip: &[bool]) -> Self {
+        let tris = self
+            .triangles
+            .iter()
+            .zip(flip)
+            .map(|(t, &f)| if f { [t[0], t[2], t[1]] } else { *t })
+            .collect();
+        Topology::new(self.n_vertices, tris).expect("flipping preserves validity")
+    }
+}

@@ -1,0 +1,111 @@
+//! A forward-mode dual number over any [`Scalar`].
+//!
+//! num-dual's types need an inner type implementing `num_traits::Float`, which MPFR and exact
+//! rationals cannot. This type needs only the ring operations, so the same generic energy code
+//! yields gradients in MPFR or exact arithmetic: the reference that f64 gradients are measured
+//! against on ill-conditioned triangles.
+
+use super::{Real, Scalar};
+use std::cmp::Ordering;
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Fwd<S, const N: usize> {
+    pub re: S,
+    pub eps: [S; N],
+}
+
+impl<S: Scalar, const N: usize> Fwd<S, N> {
+    pub fn constant(re: S) -> Self {
+        Fwd { re, eps: std::array::from_fn(|_| S::zero()) }
+    }
+    /// The `index`-th independent variable with value `re`.
+    pub fn variable(re: S, index: usize) -> Self {
+        let mut v = Self::constant(re);
+        v.eps[index] = S::one();
+        v
+    }
+    fn map_eps(&self, f: impl Fn(&S) -> S) -> [S; N] {
+        std::array::from_fn(|i| f(&self.eps[i]))
+    }
+}
+
+impl<S: Scalar, const N: usize> Add for Fwd<S, N> {
+    type Output = Self;
+    fn add(self, r: Self) -> Self {
+        let eps = std::array::from_fn(|i| self.eps[i].clone() + r.eps[i].clone());
+        Fwd { re: self.re + r.re, eps }
+    }
+}
+impl<S: Scalar, const N: usize> Sub for Fwd<S, N> {
+    type Output = Self;
+    fn sub(self, r: Self) -> Self {
+        let eps = std::array::from_fn(|i| self.eps[i].clone() - r.eps[i].clone());
+        Fwd { re: self.re - r.re, eps }
+    }
+}
+impl<S: Scalar, const N: usize> Mul for Fwd<S, N> {
+    type Output = Self;
+    fn mul(self, r: Self) -> Self {
+        // (a + a'ε)(b + b'ε) = ab + (a'b + ab')ε
+        let eps = std::array::from_fn(|i| {
+            self.eps[i].clone() * r.re.clone() + self.re.clone() * r.eps[i].clone()
+        });
+        Fwd { re: self.re * r.re, eps }
+    }
+}
+impl<S: Scalar, const N: usize> Div for Fwd<S, N> {
+    type Output = Self;
+    fn div(self, r: Self) -> Self {
+        // (a/b)' = (a' b - a b') / b²
+        let b2 = r.re.square();
+        let eps = std::array::from_fn(|i| {
+            (self.eps[i].clone() * r.re.clone() - self.re.clone() * r.eps[i].clone()) / b2.clone()
+        });
+        Fwd { re: self.re / r.re, eps }
+    }
+}
+impl<S: Scalar, const N: usize> Neg for Fwd<S, N> {
+    type Output = Self;
+    fn neg(self) -> Self {
+        Fwd { eps: self.map_eps(|e| -e.clone()), re: -self.re }
+    }
+}
+
+impl<S: Scalar, const N: usize> Scalar for Fwd<S, N> {
+    fn from_f64(x: f64) -> Self {
+        Self::constant(S::from_f64(x))
+    }
+    fn to_f64(&self) -> f64 {
+        self.re.to_f64()
+    }
+    fn sign(&self) -> Ordering {
+        self.re.sign()
+    }
+    fn precision_name() -> String {
+        format!("fwd<{}>", S::precision_name())
+    }
+}
+
+impl<S: Real, const N: usize> Real for Fwd<S, N> {
+    fn sqrt_real(&self) -> Self {
+        let r = self.re.sqrt_real();
+        let two_r = r.clone() + r.clone();
+        Fwd { eps: self.map_eps(|e| e.clone() / two_r.clone()), re: r }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scalar::Exact;
+
+    #[test]
+    fn derivative_of_a_rational_function_is_exact() {
+        // f(x) = x³ / (1 + x), f'(x) = (3x² (1+x) - x³) / (1+x)²; at x = 2: (36 - 8)/9 = 28/9.
+        let x = Fwd::<Exact, 1>::variable(Exact::from_i64(2), 0);
+        let f = x.cube() / (Fwd::one() + x);
+        assert_eq!(f.eps[0], Exact::ratio(28, 9));
+        assert_eq!(f.re, Exact::ratio(8, 3));
+    }
+}
