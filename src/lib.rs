@@ -2,5 +2,8 @@
 //!
 //! Data flows one way: `scalar → geometry → mesh → energy → gradient → optimize → study / CLI`.
 
+pub mod energy;
+pub mod geometry;
 pub mod mesh;
 pub mod scalar;
+pub mod testmeshes;

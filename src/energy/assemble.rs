@@ -1,0 +1,268 @@
+//! Assembly: how the local terms of every triangle become an energy.
+//!
+//! This is the single evaluation path. It visits every (triangle, edge) pair once, asks
+//! [`edge_factor`] whether the term counts with sign +1, −1 or not at all, and hands the signed
+//! term to a sink. Totals, per-triangle and per-edge breakdowns, and several energies at once are
+//! different sinks over the same visit.
+//!
+//! Determinism: triangles are cut into chunks of [`CHUNK`] triangles; each chunk is summed in
+//! triangle order, and the chunk sums are added in chunk order. The parallel path computes the
+//! same chunk sums on several threads, so 1 thread and N threads give the same bits.
+
+use super::spec::{BoundaryPolicy, EnergySpec, Family};
+use super::terms::LocalTerms;
+use crate::mesh::{Labels, LabeledMesh, Topology, TriangleId, VertexId};
+use crate::scalar::Scalar;
+use rayon::prelude::*;
+use std::cmp::Ordering;
+use std::ops::Range;
+
+/// Triangles per chunk of the deterministic reduction.
+pub const CHUNK: usize = 4096;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum EnergyError {
+    #[error("triangle {triangle} has zero area: its energy is undefined")]
+    ZeroArea { triangle: usize },
+}
+
+/// Where the positions and weights come from, in the scalar of the evaluation. The mesh's own
+/// f64 labels are one source; a sweep that moves one vertex in MPFR is another.
+pub trait VertexLabels<S>: Sync {
+    fn point(&self, v: VertexId) -> [S; 2];
+    fn weight(&self, v: VertexId) -> S;
+}
+
+impl<S: Scalar> VertexLabels<S> for Labels {
+    #[inline(always)]
+    fn point(&self, v: VertexId) -> [S; 2] {
+        self.points[v.index()].map(S::from_f64)
+    }
+    #[inline(always)]
+    fn weight(&self, v: VertexId) -> S {
+        S::from_f64(self.weights[v.index()])
+    }
+}
+
+/// The mesh's labels with one vertex replaced, in any scalar (e.g. an MPFR position on an
+/// approach sequence that f64 cannot represent).
+pub struct MovedVertex<'a, S> {
+    pub base: &'a Labels,
+    pub vertex: VertexId,
+    pub point: [S; 2],
+    pub weight: S,
+}
+
+impl<S: Scalar> VertexLabels<S> for MovedVertex<'_, S> {
+    fn point(&self, v: VertexId) -> [S; 2] {
+        if v == self.vertex {
+            self.point.clone()
+        } else {
+            self.base.point(v)
+        }
+    }
+    fn weight(&self, v: VertexId) -> S {
+        if v == self.vertex {
+            self.weight.clone()
+        } else {
+            self.base.weight(v)
+        }
+    }
+}
+
+/// The 9 inputs of triangle `t`.
+#[inline(always)]
+pub fn triangle_inputs<S: Scalar, L: VertexLabels<S>>(
+    topo: &Topology,
+    labels: &L,
+    t: TriangleId,
+) -> ([[S; 2]; 3], [S; 3]) {
+    let tri = topo.triangle(t);
+    (tri.map(|v| labels.point(v)), tri.map(|v| labels.weight(v)))
+}
+
+#[inline(always)]
+fn local_terms<S: Scalar, L: VertexLabels<S>>(
+    topo: &Topology,
+    labels: &L,
+    t: TriangleId,
+) -> Result<LocalTerms<S>, EnergyError> {
+    let (x, w) = triangle_inputs(topo, labels, t);
+    LocalTerms::new(&x, &w).map_err(|_| EnergyError::ZeroArea { triangle: t.index() })
+}
+
+/// Whether an edge term counts with +1, −1 or 0. `own_h` is this triangle's `H` for the edge,
+/// `twin_h` the other triangle's (`None` on the boundary). This function *is* the definition of
+/// the families and boundary policies (SPEC §3):
+///
+/// - interior edge, formula family: +1;
+/// - interior edge, theory family: `sgn(H_k + H_l)` (both share `L`, so this is `sgn(h_k + h_l)`);
+/// - boundary edge: +1 (`signed`), `sgn(H)` (`theory`), or `[H > 0]` (`positive-only`).
+#[inline(always)]
+pub fn edge_factor<S: Scalar>(spec: &EnergySpec, own_h: &S, twin_h: Option<&S>) -> i8 {
+    let sign = |o: Ordering| match o {
+        Ordering::Less => -1,
+        Ordering::Equal => 0,
+        Ordering::Greater => 1,
+    };
+    match twin_h {
+        Some(other) => match spec.family {
+            Family::Formula => 1,
+            Family::Theory => sign((own_h.clone() + other.clone()).sign()),
+        },
+        None => match spec.boundary {
+            BoundaryPolicy::Signed => 1,
+            BoundaryPolicy::Theory => sign(own_h.sign()),
+            BoundaryPolicy::PositiveOnly => i8::from(own_h.sign() == Ordering::Greater),
+        },
+    }
+}
+
+/// The signed contribution of edge `k` of triangle `t` to energy `spec`, or `None` when it does
+/// not count.
+#[inline(always)]
+fn apply<S: Scalar>(factor: i8, value: S) -> Option<S> {
+    match factor {
+        1 => Some(value),
+        -1 => Some(-value),
+        _ => None,
+    }
+}
+
+/// The `H` of every half-edge, for the families that need the neighbor's sign.
+pub struct HeightCache<S> {
+    h: Vec<[S; 3]>,
+}
+
+impl<S: Scalar> HeightCache<S> {
+    pub fn build<L: VertexLabels<S>>(topo: &Topology, labels: &L, parallel: bool) -> Result<Self, EnergyError> {
+        let compute = |range: Range<usize>| -> Result<Vec<[S; 3]>, EnergyError> {
+            range
+                .map(|t| {
+                    let lt = local_terms(topo, labels, TriangleId::new(t))?;
+                    Ok(std::array::from_fn(|k| lt.h_num(k).clone()))
+                })
+                .collect()
+        };
+        let chunks = chunk_ranges(topo.n_triangles());
+        let parts: Vec<Result<Vec<[S; 3]>, EnergyError>> = if parallel {
+            chunks.into_par_iter().map(compute).collect()
+        } else {
+            chunks.into_iter().map(compute).collect()
+        };
+        let mut h = Vec::with_capacity(topo.n_triangles());
+        for p in parts {
+            h.extend(p?);
+        }
+        Ok(HeightCache { h })
+    }
+    pub fn get(&self, t: TriangleId, k: usize) -> &S {
+        &self.h[t.index()][k]
+    }
+}
+
+/// What a visit reports for each counted term.
+pub struct Term<'a, S> {
+    pub triangle: TriangleId,
+    /// The local edge (opposite local vertex `edge`).
+    pub edge: usize,
+    /// Which of the energies being evaluated.
+    pub spec: usize,
+    pub value: S,
+    pub local: &'a LocalTerms<S>,
+}
+
+/// Visits triangles `range`, calling `sink` with every counted term of every spec.
+pub fn visit<S, L, F>(
+    topo: &Topology,
+    labels: &L,
+    specs: &[EnergySpec],
+    heights: Option<&HeightCache<S>>,
+    range: Range<usize>,
+    mut sink: F,
+) -> Result<(), EnergyError>
+where
+    S: Scalar,
+    L: VertexLabels<S>,
+    F: FnMut(Term<'_, S>),
+{
+    for t in range {
+        let tid = TriangleId::new(t);
+        let local = local_terms(topo, labels, tid)?;
+        for (s, spec) in specs.iter().enumerate() {
+            let normalizer = local.normalizer(spec.normalization);
+            for k in 0..3 {
+                let twin = topo.twin(tid, k);
+                let twin_h = match (twin, spec.needs_neighbors()) {
+                    (None, _) => None,
+                    (Some(side), true) => match heights {
+                        Some(cache) => Some(cache.get(side.triangle, side.opposite as usize).clone()),
+                        // Without a cache, recompute the neighbor (slower, same value).
+                        None => Some(local_terms(topo, labels, side.triangle)?.h_num(side.opposite as usize).clone()),
+                    },
+                    // The formula family ignores the neighbor's value: any stand-in will do.
+                    (Some(_), false) => Some(local.h_num(k).clone()),
+                };
+                let factor = edge_factor(spec, local.h_num(k), twin_h.as_ref());
+                if let Some(value) = apply(factor, local.edge_value(k, spec, normalizer.as_ref())) {
+                    sink(Term { triangle: tid, edge: k, spec: s, value, local: &local });
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+pub(crate) fn chunk_ranges(n: usize) -> Vec<Range<usize>> {
+    (0..n.div_ceil(CHUNK)).map(|c| c * CHUNK..((c + 1) * CHUNK).min(n)).collect()
+}
+
+/// Totals of several energies in one pass over the mesh, summed deterministically.
+pub fn totals_with<S: Scalar, L: VertexLabels<S>>(
+    topo: &Topology,
+    labels: &L,
+    specs: &[EnergySpec],
+    parallel: bool,
+) -> Result<Vec<S>, EnergyError> {
+    let heights = if specs.iter().any(EnergySpec::needs_neighbors) {
+        Some(HeightCache::build(topo, labels, parallel)?)
+    } else {
+        None
+    };
+    let chunk_sum = |range: Range<usize>| -> Result<Vec<S>, EnergyError> {
+        let mut acc = vec![S::zero(); specs.len()];
+        visit(topo, labels, specs, heights.as_ref(), range, |term| {
+            let slot = &mut acc[term.spec];
+            *slot = std::mem::replace(slot, S::zero()) + term.value;
+        })?;
+        Ok(acc)
+    };
+    let chunks = chunk_ranges(topo.n_triangles());
+    let parts: Vec<Result<Vec<S>, EnergyError>> = if parallel {
+        chunks.into_par_iter().map(chunk_sum).collect()
+    } else {
+        chunks.into_iter().map(chunk_sum).collect()
+    };
+    let mut total = vec![S::zero(); specs.len()];
+    for part in parts {
+        for (t, p) in total.iter_mut().zip(part?) {
+            *t = std::mem::replace(t, S::zero()) + p;
+        }
+    }
+    Ok(total)
+}
+
+/// One energy of a mesh, in scalar `S`, single-threaded.
+pub fn energy<S: Scalar>(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<S, EnergyError> {
+    Ok(totals_with(&mesh.topology, &mesh.labels, std::slice::from_ref(spec), false)?.remove(0))
+}
+
+/// The same value as [`energy`], bit for bit, computed on rayon's thread pool.
+pub fn energy_par<S: Scalar>(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<S, EnergyError> {
+    Ok(totals_with(&mesh.topology, &mesh.labels, std::slice::from_ref(spec), true)?.remove(0))
+}
+
+/// Several energies in one pass (the geometry of each triangle is computed once).
+pub fn energies<S: Scalar>(mesh: &LabeledMesh, specs: &[EnergySpec], parallel: bool) -> Result<Vec<S>, EnergyError> {
+    totals_with(&mesh.topology, &mesh.labels, specs, parallel)
+}

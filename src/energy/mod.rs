@@ -1,0 +1,19 @@
+//! HOT-type energies: one generic evaluation path for every star, family, boundary policy and
+//! normalization (SPEC §3).
+
+mod assemble;
+mod breakdown;
+mod condition;
+mod sb;
+mod spec;
+mod terms;
+
+pub use assemble::{
+    edge_factor, energies, energy, energy_par, totals_with, triangle_inputs, visit, EnergyError,
+    HeightCache, MovedVertex, Term, VertexLabels, CHUNK,
+};
+pub use breakdown::{breakdown, breakdown_with, Breakdown};
+pub use condition::term_error_bounds;
+pub use sb::sb_energy;
+pub use spec::{BoundaryPolicy, EnergySpec, Family, Normalization, SbSpec, Star};
+pub use terms::{EdgeMoments, LocalTerms};

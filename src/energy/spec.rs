@@ -1,0 +1,142 @@
+//! What an energy is: a star, an extrapolation family, a boundary policy and a normalization.
+
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// The Hodge star whose error the energy bounds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+pub enum Star {
+    #[serde(rename = "0")]
+    #[value(name = "0")]
+    Star0,
+    #[serde(rename = "1")]
+    #[value(name = "1")]
+    Star1,
+    #[serde(rename = "2")]
+    #[value(name = "2")]
+    Star2,
+}
+
+impl Star {
+    pub const ALL: [Star; 3] = [Star::Star0, Star::Star1, Star::Star2];
+
+    /// The half-edge term is `(c_p d³h + c_q d h³) / 12` (SPEC §3):
+    /// ★0 = d³h/4 + dh³/12, ★1 = (d³h + dh³)/3, ★2 = d³h/12 + dh³/4.
+    /// Kept as integers over 12 so the exact backend stays exact.
+    pub const fn twelfths(self) -> (i64, i64) {
+        match self {
+            Star::Star0 => (3, 1),
+            Star::Star1 => (4, 4),
+            Star::Star2 => (1, 3),
+        }
+    }
+    pub const fn index(self) -> usize {
+        match self {
+            Star::Star0 => 0,
+            Star::Star1 => 1,
+            Star::Star2 => 2,
+        }
+    }
+}
+
+/// How HOT is extrapolated from regular meshes to labeled abstract triangulations.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum Family {
+    /// `f_{p,2}`: the [H] appendix formulas summed as they stand.
+    Formula,
+    /// `t_{p,2}`: each edge's terms times `sgn(Σ_{Δ∋σ} h_Δ(σ))` ([M] (3.1)/(3.2)). For stars 0 and
+    /// 2 this is an extension by definition (proofs/theory_family.md).
+    Theory,
+}
+
+/// How a boundary edge (one incident triangle) counts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum BoundaryPolicy {
+    /// As the formula gives it ([H]; the default for `f`).
+    Signed,
+    /// Times `sgn(h)` (the default for `t`).
+    Theory,
+    /// Only when `h > 0` (the reference program's per-edge evaluation).
+    PositiveOnly,
+}
+
+/// What each triangle's contribution is divided by.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum Normalization {
+    None,
+    /// `a(Δ)`.
+    Area,
+    /// `a(Δ)²`: HOT-bar of [M] §7, dimensionless and scale invariant.
+    Area2,
+}
+
+/// One HOT-type energy.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub struct EnergySpec {
+    pub star: Star,
+    pub family: Family,
+    pub boundary: BoundaryPolicy,
+    pub normalization: Normalization,
+}
+
+impl EnergySpec {
+    /// `f_{p,2}` with the signed boundary: [H]'s HOT_{2,2}.
+    pub const fn formula(star: Star) -> Self {
+        EnergySpec {
+            star,
+            family: Family::Formula,
+            boundary: BoundaryPolicy::Signed,
+            normalization: Normalization::None,
+        }
+    }
+    /// `t_{p,2}` with the theory boundary policy.
+    pub const fn theory(star: Star) -> Self {
+        EnergySpec {
+            star,
+            family: Family::Theory,
+            boundary: BoundaryPolicy::Theory,
+            normalization: Normalization::None,
+        }
+    }
+    pub const fn normalized(self, normalization: Normalization) -> Self {
+        EnergySpec { normalization, ..self }
+    }
+    pub const fn with_boundary(self, boundary: BoundaryPolicy) -> Self {
+        EnergySpec { boundary, ..self }
+    }
+    /// Whether an edge's sign needs the other incident triangle.
+    pub const fn needs_neighbors(&self) -> bool {
+        matches!(self.family, Family::Theory)
+    }
+}
+
+impl fmt::Display for EnergySpec {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let fam = match self.family {
+            Family::Formula => "f",
+            Family::Theory => "t",
+        };
+        let norm = match self.normalization {
+            Normalization::None => "",
+            Normalization::Area => "/a",
+            Normalization::Area2 => "/a²",
+        };
+        let b = match self.boundary {
+            BoundaryPolicy::Signed => "signed",
+            BoundaryPolicy::Theory => "theory",
+            BoundaryPolicy::PositiveOnly => "positive-only",
+        };
+        write!(f, "{fam}_{{{},2}}{norm} [boundary {b}]", self.star.index())
+    }
+}
+
+/// The "Sb" energy of the reference program: `Σ_Δ a(Δ)^area_power · |c - centroid|^dist_power`.
+/// `dist_power` must be even so that the energy stays rational (exact backend).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub struct SbSpec {
+    pub area_power: i32,
+    pub dist_power: u32,
+}

@@ -1,0 +1,79 @@
+//! The local kernel: one triangle's per-edge energy terms, from its 9 inputs.
+//!
+//! Everything an energy family needs from a triangle is, per edge `k`: the sum over both
+//! directions of `d³h` and of `d h³` (from which all three stars are linear combinations), the
+//! height numerator `H_k` (whose sign the theory family and the boundary policies read), and
+//! the triangle's area (for the normalization).
+
+use super::spec::{EnergySpec, Normalization, Star};
+use crate::geometry::{triangle_geometry, TriangleGeometry, ZeroArea};
+use crate::scalar::Scalar;
+
+/// `Σ d³h` and `Σ d h³` over the two half-edges of one edge of one triangle:
+/// `Σ d³h = H (D_ij³ + D_ji³) / (8 L⁴)` and `Σ d h³ = H³ / L²` (SPEC §2, rational form).
+#[derive(Clone, Debug, PartialEq)]
+pub struct EdgeMoments<S> {
+    pub d3h: S,
+    pub dh3: S,
+}
+
+impl<S: Scalar> EdgeMoments<S> {
+    /// The star-`p` energy of this edge in this triangle, `E_p(σ, Δ)`.
+    #[inline(always)]
+    pub fn star_term(&self, star: Star) -> S {
+        let (cp, cq) = star.twelfths();
+        (S::from_i64(cp) * self.d3h.clone() + S::from_i64(cq) * self.dh3.clone()) / S::from_i64(12)
+    }
+}
+
+/// The per-edge data of one triangle that every family is assembled from.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LocalTerms<S> {
+    pub geometry: TriangleGeometry<S>,
+    pub moments: [EdgeMoments<S>; 3],
+}
+
+impl<S: Scalar> LocalTerms<S> {
+    #[inline(always)]
+    pub fn new(x: &[[S; 2]; 3], w: &[S; 3]) -> Result<Self, ZeroArea> {
+        let geometry = triangle_geometry(x, w)?;
+        let moments = std::array::from_fn(|k| {
+            let e = &geometry.edges[k];
+            let l4 = e.len2.square();
+            let d3 = e.d_num[0].cube() + e.d_num[1].cube();
+            EdgeMoments {
+                d3h: e.h_num.clone() * d3 / (S::from_f64(8.0) * l4),
+                dh3: e.h_num.cube() / e.len2.clone(),
+            }
+        });
+        Ok(LocalTerms { geometry, moments })
+    }
+
+    /// `H_k` of edge `k`: its sign is the sign of `h_k`.
+    #[inline(always)]
+    pub fn h_num(&self, k: usize) -> &S {
+        &self.geometry.edges[k].h_num
+    }
+
+    /// The factor every contribution of this triangle is multiplied by: 1, `1/a` or `1/a²`.
+    #[inline(always)]
+    pub fn normalizer(&self, normalization: Normalization) -> Option<S> {
+        // a = |A|/2, so 1/a = 2/|A| and 1/a² = 4/A².
+        let a2 = &self.geometry.doubled_signed_area;
+        match normalization {
+            Normalization::None => None,
+            Normalization::Area => Some(S::from_f64(2.0) / a2.abs_value()),
+            Normalization::Area2 => Some(S::from_f64(4.0) / a2.square()),
+        }
+    }
+
+    /// `E_p(σ_k, Δ)`, normalized as `spec` says, before any sign is applied.
+    #[inline(always)]
+    pub fn edge_value(&self, k: usize, spec: &EnergySpec, normalizer: Option<&S>) -> S {
+        let v = self.moments[k].star_term(spec.star);
+        match normalizer {
+            Some(n) => v * n.clone(),
+            None => v,
+        }
+    }
+}

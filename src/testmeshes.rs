@@ -1,0 +1,137 @@
+//! Meshes every test, benchmark and study shares: the paper's examples, SPEC's reference
+//! triangles, and seeded random generators (Delaunay, weighted, inverted, slivers).
+//!
+//! Random meshes take an explicit seed and use ChaCha8, whose stream is fixed across platforms
+//! and versions, so a seed names the same mesh everywhere.
+
+use crate::mesh::{LabeledMesh, VertexId};
+use rand::rngs::ChaCha8Rng;
+use rand::{RngExt, SeedableRng};
+use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation};
+
+/// The [M] Figure 5.1 mesh: points `(0,-1), (0,1), (4,0), (8,0), (6,0)`, vertex 4 = (6,0) free.
+pub fn fig51() -> LabeledMesh {
+    let points = [[0.0, -1.0], [0.0, 1.0], [4.0, 0.0], [8.0, 0.0], [6.0, 0.0]];
+    let triangles = [[0, 1, 2], [1, 2, 4], [0, 2, 4], [1, 4, 3], [0, 4, 3]];
+    let mut m = LabeledMesh::from_arrays(&points, None, &triangles).expect("valid");
+    m.normalize_orientation().expect("orientable");
+    m
+}
+
+/// The free vertex (6,0) of [`fig51`].
+pub const FIG51_FREE: VertexId = VertexId(4);
+
+/// The unit right triangle `(0,0), (1,0), (0,1)`.
+pub fn unit_right_triangle() -> LabeledMesh {
+    LabeledMesh::from_arrays(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], None, &[[0, 1, 2]]).expect("valid")
+}
+
+/// The equilateral triangle of side 1 (its apex is irrational, so only f64-close).
+pub fn equilateral_triangle() -> LabeledMesh {
+    let h = 3f64.sqrt() / 2.0;
+    LabeledMesh::from_arrays(&[[0.0, 0.0], [1.0, 0.0], [0.5, h]], None, &[[0, 1, 2]]).expect("valid")
+}
+
+#[derive(Clone, Copy)]
+struct Indexed {
+    p: Point2<f64>,
+    index: usize,
+}
+
+impl HasPosition for Indexed {
+    type Scalar = f64;
+    fn position(&self) -> Point2<f64> {
+        self.p
+    }
+}
+
+/// The Delaunay triangulation of `points` (spade's `bulk_load`), in input numbering, with
+/// counter-clockwise triangles. Returns `None` when spade rejects the input or it is degenerate.
+pub fn delaunay(points: &[[f64; 2]], weights: Option<&[f64]>) -> Option<LabeledMesh> {
+    let verts: Vec<Indexed> =
+        points.iter().enumerate().map(|(index, p)| Indexed { p: Point2::new(p[0], p[1]), index }).collect();
+    let dt = DelaunayTriangulation::<Indexed>::bulk_load(verts).ok()?;
+    if dt.num_vertices() != points.len() {
+        return None; // duplicates were merged
+    }
+    let tris: Vec<[usize; 3]> = dt.inner_faces().map(|f| f.vertices().map(|v| v.data().index)).collect();
+    if tris.is_empty() {
+        return None;
+    }
+    let mut m = LabeledMesh::from_arrays(points, weights, &tris).ok()?;
+    m.normalize_orientation().ok()?;
+    Some(m)
+}
+
+/// `n` uniform points in the unit square (at least 3, in general position with probability 1).
+pub fn random_points(rng: &mut ChaCha8Rng, n: usize) -> Vec<[f64; 2]> {
+    (0..n).map(|_| [rng.random_range(0.0..1.0), rng.random_range(0.0..1.0)]).collect()
+}
+
+/// A seeded random Delaunay mesh of `n` points with weights uniform in `[0, weight_scale)`.
+pub fn random_delaunay(seed: u64, n: usize, weight_scale: f64) -> LabeledMesh {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    loop {
+        let pts = random_points(&mut rng, n.max(3));
+        let w: Vec<f64> = (0..pts.len()).map(|_| rng.random_range(0.0..1.0) * weight_scale).collect();
+        if let Some(m) = delaunay(&pts, Some(&w)) {
+            return m;
+        }
+    }
+}
+
+/// A labeled abstract triangulation: a random Delaunay mesh whose vertices are then displaced by
+/// up to `jitter` (relative to the unit square), so some triangles invert or overlap, with
+/// weights of either sign up to `weight_scale`. Zero-area triangles are re-drawn.
+pub fn random_abstract(seed: u64, n: usize, jitter: f64, weight_scale: f64) -> LabeledMesh {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x9E37_79B9_7F4A_7C15);
+    let base = random_delaunay(seed, n, 0.0);
+    loop {
+        let mut m = base.clone();
+        for p in m.labels.points.iter_mut() {
+            p[0] += rng.random_range(-jitter..jitter);
+            p[1] += rng.random_range(-jitter..jitter);
+        }
+        for w in m.labels.weights.iter_mut() {
+            *w = rng.random_range(-weight_scale..weight_scale);
+        }
+        if m.zero_area_triangles().is_empty() {
+            return m;
+        }
+    }
+}
+
+/// A regular grid of `nx × ny` squares on `[0, nx] × [0, ny]`, each split along a diagonal,
+/// scaled by `scale`. Meshes of any size for benchmarks; every triangle has the same shape.
+pub fn grid(nx: usize, ny: usize, scale: f64) -> LabeledMesh {
+    let id = |i: usize, j: usize| j * (nx + 1) + i;
+    let mut points = Vec::with_capacity((nx + 1) * (ny + 1));
+    for j in 0..=ny {
+        for i in 0..=nx {
+            points.push([i as f64 * scale, j as f64 * scale]);
+        }
+    }
+    let mut tris = Vec::with_capacity(2 * nx * ny);
+    for j in 0..ny {
+        for i in 0..nx {
+            tris.push([id(i, j), id(i + 1, j), id(i + 1, j + 1)]);
+            tris.push([id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
+        }
+    }
+    LabeledMesh::from_arrays(&points, None, &tris).expect("valid grid")
+}
+
+/// A grid with every vertex displaced by up to `jitter` spacings and weights in
+/// `[0, weight_scale)`: a cheap, large, realistic mesh for benchmarks.
+pub fn jittered_grid(seed: u64, nx: usize, ny: usize, jitter: f64, weight_scale: f64) -> LabeledMesh {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut m = grid(nx, ny, 1.0);
+    for p in m.labels.points.iter_mut() {
+        p[0] += rng.random_range(-jitter..jitter);
+        p[1] += rng.random_range(-jitter..jitter);
+    }
+    for w in m.labels.weights.iter_mut() {
+        *w = rng.random_range(0.0..1.0) * weight_scale;
+    }
+    m
+}
