@@ -63,6 +63,11 @@ pub fn delaunay(points: &[[f64; 2]], weights: Option<&[f64]>) -> Option<LabeledM
     Some(m)
 }
 
+/// Uniform in `[-r, r]`, and 0 when `r` is 0 (an empty range would panic).
+fn symmetric(rng: &mut ChaCha8Rng, r: f64) -> f64 {
+    if r > 0.0 { rng.random_range(-r..r) } else { 0.0 }
+}
+
 /// `n` uniform points in the unit square (at least 3, in general position with probability 1).
 pub fn random_points(rng: &mut ChaCha8Rng, n: usize) -> Vec<[f64; 2]> {
     (0..n).map(|_| [rng.random_range(0.0..1.0), rng.random_range(0.0..1.0)]).collect()
@@ -89,11 +94,11 @@ pub fn random_abstract(seed: u64, n: usize, jitter: f64, weight_scale: f64) -> L
     loop {
         let mut m = base.clone();
         for p in m.labels.points.iter_mut() {
-            p[0] += rng.random_range(-jitter..jitter);
-            p[1] += rng.random_range(-jitter..jitter);
+            p[0] += symmetric(&mut rng, jitter);
+            p[1] += symmetric(&mut rng, jitter);
         }
         for w in m.labels.weights.iter_mut() {
-            *w = rng.random_range(-weight_scale..weight_scale);
+            *w = symmetric(&mut rng, weight_scale);
         }
         if m.zero_area_triangles().is_empty() {
             return m;
@@ -127,8 +132,8 @@ pub fn jittered_grid(seed: u64, nx: usize, ny: usize, jitter: f64, weight_scale:
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut m = grid(nx, ny, 1.0);
     for p in m.labels.points.iter_mut() {
-        p[0] += rng.random_range(-jitter..jitter);
-        p[1] += rng.random_range(-jitter..jitter);
+        p[0] += symmetric(&mut rng, jitter);
+        p[1] += symmetric(&mut rng, jitter);
     }
     for w in m.labels.weights.iter_mut() {
         *w = rng.random_range(0.0..1.0) * weight_scale;
