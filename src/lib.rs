@@ -4,6 +4,7 @@
 
 pub mod energy;
 pub mod geometry;
+pub mod grad;
 pub mod mesh;
 pub mod scalar;
 pub mod testmeshes;

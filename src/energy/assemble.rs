@@ -159,6 +159,14 @@ impl<S: Scalar> HeightCache<S> {
     pub fn get(&self, t: TriangleId, k: usize) -> &S {
         &self.h[t.index()][k]
     }
+
+    /// The sign factors of triangle `t`'s three edges under `spec` (see [`edge_factor`]).
+    pub fn factors(&self, topo: &Topology, spec: &EnergySpec, t: TriangleId) -> [i8; 3] {
+        std::array::from_fn(|k| {
+            let twin = topo.twin(t, k).map(|side| self.get(side.triangle, side.opposite as usize));
+            edge_factor(spec, self.get(t, k), twin)
+        })
+    }
 }
 
 /// What a visit reports for each counted term.
