@@ -140,8 +140,8 @@ mod tests {
 
     #[test]
     fn heights_do_not_depend_on_orientation() {
-        let x = [[0.0, 0.0], [3.0, 0.5], [1.0, 2.0]];
-        let w = [0.25, -1.0, 0.5];
+        let x: [[f64; 2]; 3] = [[0.0, 0.0], [3.0, 0.5], [1.0, 2.0]];
+        let w: [f64; 3] = [0.25, -1.0, 0.5];
         let ccw = triangle_geometry(&x, &w).unwrap();
         let cw = triangle_geometry(&[x[0], x[2], x[1]], &[w[0], w[2], w[1]]).unwrap();
         // Edge 0 of the first (x1→x2) is edge 0 of the second reversed (x2→x1).
@@ -151,7 +151,7 @@ mod tests {
 
     #[test]
     fn zero_area_is_an_error() {
-        let x = [[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]];
+        let x: [[f64; 2]; 3] = [[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]];
         assert_eq!(triangle_geometry(&x, &[0.0; 3]), Err(ZeroArea));
     }
 }
