@@ -8,3 +8,4 @@ pub mod grad;
 pub mod mesh;
 pub mod scalar;
 pub mod testmeshes;
+pub mod io;

@@ -1,0 +1,397 @@
+//! Gmsh `.msh`, ASCII, versions 2.2 and 4.1. Triangles (element type 2) are read; other
+//! elements are ignored with a notice. Node tags may be arbitrary; vertices are numbered in the
+//! order the nodes appear. A `$NodeData` view named `"weight"` (one component) gives the
+//! weights; the writer emits one.
+
+use super::text::{At, Line, Lines};
+use super::{fmt_f64, read_file, write_file, Field, FieldLocation, Indices, IoError, Loc, ParseErrorKind, RawMesh};
+use crate::mesh::LabeledMesh;
+use std::collections::{BTreeMap, HashMap};
+use std::path::Path;
+
+#[derive(Clone, Copy, PartialEq)]
+enum Version {
+    V2,
+    V41,
+}
+
+struct Reader<'a> {
+    lines: Lines<'a>,
+    path: &'a Path,
+}
+
+impl<'a> Reader<'a> {
+    fn at(&self, l: &Line) -> At<'a> {
+        At { path: self.path, line: l.no }
+    }
+    fn next(&mut self, expected: &str) -> Result<Line<'a>, IoError> {
+        self.lines.next_or(expected)
+    }
+    /// The next line must be `$End<name>`; anything else means a count was wrong.
+    fn end(&mut self, name: &str, what: &str, expected: usize) -> Result<(), IoError> {
+        let l = self.next(&format!("$End{name}"))?;
+        if l.tokens[0] != format!("$End{name}") {
+            let at = self.at(&l);
+            if l.tokens[0].starts_with('$') {
+                return Err(at.malformed(format!("$End{name}"), l.tokens[0]));
+            }
+            return Err(at.err(ParseErrorKind::CountMismatch {
+                what: format!("{what} in ${name}"),
+                expected,
+                got: expected + 1,
+            }));
+        }
+        Ok(())
+    }
+    /// A data line inside a section: a `$` line here means the section ended early.
+    fn data(&mut self, section: &str, expected: &str, what: &str, count: usize, got: usize) -> Result<Line<'a>, IoError> {
+        let l = self.next(expected)?;
+        if l.tokens[0].starts_with('$') {
+            return Err(self.at(&l).err(ParseErrorKind::CountMismatch {
+                what: format!("{what} in ${section}"),
+                expected: count,
+                got,
+            }));
+        }
+        Ok(l)
+    }
+}
+
+fn element_name(t: i64) -> &'static str {
+    match t {
+        1 => "line",
+        2 => "triangle",
+        3 => "quadrangle",
+        4 => "tetrahedron",
+        5 => "hexahedron",
+        6 => "prism",
+        7 => "pyramid",
+        8 => "3-node line",
+        9 => "6-node triangle",
+        15 => "point",
+        _ => "element",
+    }
+}
+
+pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
+    let text = read_file(path)?;
+    let mut r = Reader { lines: Lines::new(path, &text, None), path };
+    let mut raw = RawMesh::new(vec![path.to_path_buf()], Indices::Resolved);
+    let first = r.next("$MeshFormat")?;
+    if first.tokens[0] != "$MeshFormat" {
+        return Err(r.at(&first).malformed("$MeshFormat on the first line (a Gmsh .msh file)", first.tokens[0]));
+    }
+    let l = r.next("the format line \"version file-type data-size\"")?;
+    let at = r.at(&l);
+    let version = match l.tokens[0] {
+        "2.2" | "2.1" | "2" | "2.0" => Version::V2,
+        "4.1" => Version::V41,
+        v => {
+            return Err(at.err(ParseErrorKind::Unsupported(format!(
+                "msh version {v} is not supported (only 2.2 and 4.1)"
+            ))))
+        }
+    };
+    let ft = at.int(l.tokens.get(1).copied(), "the file type (0 for ASCII)")?;
+    if ft != 0 {
+        return Err(at.err(ParseErrorKind::Unsupported("binary .msh is not supported (file type 1); save as ASCII".into())));
+    }
+    r.end("MeshFormat", "lines", 1)?;
+    raw.source = format!("Gmsh {}: {}", if version == Version::V2 { "2.2" } else { "4.1" }, path.display());
+
+    let mut tag_index: HashMap<i64, usize> = HashMap::new();
+    let mut seen_nodes = false;
+    let mut seen_elements = false;
+    let mut ignored: BTreeMap<i64, (usize, usize)> = BTreeMap::new(); // type -> (count, first line)
+    let mut weight_data: Option<(usize, Vec<(i64, f64, Loc)>)> = None;
+
+    while let Some(l) = r.lines.next() {
+        let at = r.at(&l);
+        match l.tokens[0] {
+            "$Nodes" => {
+                if seen_nodes {
+                    return Err(at.malformed("one $Nodes section", "a second $Nodes"));
+                }
+                seen_nodes = true;
+                let h = r.next("the $Nodes header")?;
+                let hat = r.at(&h);
+                let mut add = |raw: &mut RawMesh, tag: i64, p: [f64; 2], line: usize, at: At| {
+                    if tag_index.insert(tag, raw.points.len()).is_some() {
+                        return Err(at.malformed("a new node tag", format!("tag {tag} again")));
+                    }
+                    raw.points.push(p);
+                    raw.point_locs.push(Loc { file: 0, line });
+                    Ok(())
+                };
+                match version {
+                    Version::V2 => {
+                        let n = hat.count(h.tokens.first().copied(), "the number of nodes")?;
+                        for i in 0..n {
+                            let l = r.data("Nodes", "a node line \"tag x y z\"", "nodes", n, i)?;
+                            let at = r.at(&l);
+                            let tag = at.int(l.tokens.first().copied(), "the node tag")?;
+                            let x = at.f64(l.tokens.get(1).copied(), "the x coordinate")?;
+                            let y = at.f64(l.tokens.get(2).copied(), "the y coordinate")?;
+                            at.f64(l.tokens.get(3).copied(), "the z coordinate")?;
+                            at.no_more(&l.tokens, 4, "\"tag x y z\"")?;
+                            add(&mut raw, tag, [x, y], l.no, at)?;
+                        }
+                        r.end("Nodes", "nodes", n)?;
+                    }
+                    Version::V41 => {
+                        let blocks = hat.count(h.tokens.first().copied(), "the number of entity blocks")?;
+                        let n = hat.count(h.tokens.get(1).copied(), "the number of nodes")?;
+                        let mut total = 0;
+                        for _ in 0..blocks {
+                            let b = r.data("Nodes", "an entity block header", "nodes", n, total)?;
+                            let bat = r.at(&b);
+                            let dim = bat.count(b.tokens.first().copied(), "the entity dimension")?;
+                            bat.int(b.tokens.get(1).copied(), "the entity tag")?;
+                            let parametric = bat.count(b.tokens.get(2).copied(), "the parametric flag")?;
+                            let k = bat.count(b.tokens.get(3).copied(), "the number of nodes in the block")?;
+                            let mut tags = Vec::with_capacity(k);
+                            for i in 0..k {
+                                let l = r.data("Nodes", "a node tag", "nodes", n, total + i)?;
+                                let at = r.at(&l);
+                                tags.push((at.int(l.tokens.first().copied(), "the node tag")?, at));
+                                at.no_more(&l.tokens, 1, "one node tag per line")?;
+                            }
+                            let extra = if parametric == 1 { dim } else { 0 };
+                            for (i, (tag, _)) in tags.into_iter().enumerate() {
+                                let l = r.data("Nodes", "a coordinate line \"x y z\"", "nodes", n, total + i)?;
+                                let at = r.at(&l);
+                                let x = at.f64(l.tokens.first().copied(), "the x coordinate")?;
+                                let y = at.f64(l.tokens.get(1).copied(), "the y coordinate")?;
+                                at.f64(l.tokens.get(2).copied(), "the z coordinate")?;
+                                at.no_more(&l.tokens, 3 + extra, "\"x y z\" (and the parametric coordinates)")?;
+                                add(&mut raw, tag, [x, y], l.no, at)?;
+                            }
+                            total += k;
+                        }
+                        if total != n {
+                            return Err(hat.err(ParseErrorKind::CountMismatch { what: "nodes".into(), expected: n, got: total }));
+                        }
+                        r.end("Nodes", "entity blocks", blocks)?;
+                    }
+                }
+            }
+            "$Elements" => {
+                if !seen_nodes {
+                    return Err(at.malformed("$Nodes before $Elements", "$Elements"));
+                }
+                seen_elements = true;
+                let h = r.next("the $Elements header")?;
+                let hat = r.at(&h);
+                let mut element = |raw: &mut RawMesh, ty: i64, nodes: &[&str], at: At, line: usize| -> Result<(), IoError> {
+                    if ty != 2 {
+                        let e = ignored.entry(ty).or_insert((0, line));
+                        e.0 += 1;
+                        return Ok(());
+                    }
+                    if nodes.len() != 3 {
+                        return Err(at.malformed("three node tags for a triangle", nodes.join(" ")));
+                    }
+                    let mut written = [0i64; 3];
+                    let mut res = [0i64; 3];
+                    for k in 0..3 {
+                        written[k] = at.int(Some(nodes[k]), "a node tag")?;
+                        res[k] = match tag_index.get(&written[k]) {
+                            Some(&i) => i as i64,
+                            None => {
+                                return Err(at.err(ParseErrorKind::IndexOutOfRange {
+                                    index: written[k],
+                                    base: super::IndexBase::One,
+                                    n_vertices: raw.points.len(),
+                                    hint: "; no node has this tag in $Nodes".into(),
+                                }))
+                            }
+                        };
+                    }
+                    raw.push_triangle(res, written, Loc { file: 0, line });
+                    Ok(())
+                };
+                match version {
+                    Version::V2 => {
+                        let m = hat.count(h.tokens.first().copied(), "the number of elements")?;
+                        for i in 0..m {
+                            let l = r.data("Elements", "an element line", "elements", m, i)?;
+                            let at = r.at(&l);
+                            at.int(l.tokens.first().copied(), "the element tag")?;
+                            let ty = at.int(l.tokens.get(1).copied(), "the element type")?;
+                            let nt = at.count(l.tokens.get(2).copied(), "the number of tags")?;
+                            if l.tokens.len() < 3 + nt {
+                                return Err(at.malformed(format!("{nt} tags"), l.tokens[3..].join(" ")));
+                            }
+                            element(&mut raw, ty, &l.tokens[3 + nt..], at, l.no)?;
+                        }
+                        r.end("Elements", "elements", m)?;
+                    }
+                    Version::V41 => {
+                        let blocks = hat.count(h.tokens.first().copied(), "the number of entity blocks")?;
+                        let m = hat.count(h.tokens.get(1).copied(), "the number of elements")?;
+                        let mut total = 0;
+                        for _ in 0..blocks {
+                            let b = r.data("Elements", "an entity block header", "elements", m, total)?;
+                            let bat = r.at(&b);
+                            bat.count(b.tokens.first().copied(), "the entity dimension")?;
+                            bat.int(b.tokens.get(1).copied(), "the entity tag")?;
+                            let ty = bat.int(b.tokens.get(2).copied(), "the element type")?;
+                            let k = bat.count(b.tokens.get(3).copied(), "the number of elements in the block")?;
+                            for i in 0..k {
+                                let l = r.data("Elements", "an element line", "elements", m, total + i)?;
+                                let at = r.at(&l);
+                                at.int(l.tokens.first().copied(), "the element tag")?;
+                                element(&mut raw, ty, &l.tokens[1..], at, l.no)?;
+                            }
+                            total += k;
+                        }
+                        if total != m {
+                            return Err(hat.err(ParseErrorKind::CountMismatch { what: "elements".into(), expected: m, got: total }));
+                        }
+                        r.end("Elements", "entity blocks", blocks)?;
+                    }
+                }
+            }
+            "$NodeData" => {
+                let start = l.no;
+                let ns = r.next("the number of string tags")?;
+                let nat = r.at(&ns);
+                let n_str = nat.count(ns.tokens.first().copied(), "the number of string tags")?;
+                let mut name = String::new();
+                for i in 0..n_str {
+                    let s = r.data("NodeData", "a string tag", "string tags", n_str, i)?;
+                    if i == 0 {
+                        name = s.tokens.join(" ").trim_matches('"').to_string();
+                    }
+                }
+                let nr = r.next("the number of real tags")?;
+                let n_real = r.at(&nr).count(nr.tokens.first().copied(), "the number of real tags")?;
+                for i in 0..n_real {
+                    r.data("NodeData", "a real tag", "real tags", n_real, i)?;
+                }
+                let ni = r.next("the number of integer tags")?;
+                let n_int = r.at(&ni).count(ni.tokens.first().copied(), "the number of integer tags")?;
+                let mut ints = Vec::new();
+                for i in 0..n_int {
+                    let l = r.data("NodeData", "an integer tag", "integer tags", n_int, i)?;
+                    ints.push(r.at(&l).int(l.tokens.first().copied(), "an integer tag")?);
+                }
+                let comps = ints.get(1).copied().unwrap_or(1);
+                let count = ints.get(2).copied().unwrap_or(0).max(0) as usize;
+                let mut values = Vec::new();
+                for i in 0..count {
+                    let l = r.data("NodeData", "\"node-tag value...\"", "values", count, i)?;
+                    if name == "weight" && comps == 1 {
+                        let at = r.at(&l);
+                        let tag = at.int(l.tokens.first().copied(), "the node tag")?;
+                        let w = at.f64(l.tokens.get(1).copied(), "the weight")?;
+                        at.no_more(&l.tokens, 2, "\"node-tag weight\"")?;
+                        values.push((tag, w, Loc { file: 0, line: l.no }));
+                    }
+                }
+                r.end("NodeData", "values", count)?;
+                if name == "weight" && comps == 1 {
+                    weight_data = Some((start, values));
+                } else {
+                    raw.warnings.push(format!("{}:{start}: $NodeData {name:?} ignored", path.display()));
+                }
+            }
+            s if s.starts_with("$End") => {
+                return Err(at.malformed("a section start", s));
+            }
+            s if s.starts_with('$') => {
+                let name = &s[1..];
+                let end = format!("$End{name}");
+                loop {
+                    let l = r.next(&end)?;
+                    if l.tokens[0] == end {
+                        break;
+                    }
+                }
+            }
+            s => return Err(at.malformed("a section start such as $Nodes", s)),
+        }
+    }
+    if !seen_nodes {
+        return Err(r.lines.eof("a $Nodes section"));
+    }
+    if !seen_elements {
+        return Err(r.lines.eof("an $Elements section"));
+    }
+    for (ty, (count, line)) in ignored {
+        raw.warnings.push(format!(
+            "{}:{line}: ignored {count} element(s) of type {ty} ({}); only triangles (type 2) are read",
+            path.display(),
+            element_name(ty)
+        ));
+    }
+    if let Some((start, values)) = weight_data {
+        let mut w = vec![0.0; raw.points.len()];
+        let mut set = vec![false; raw.points.len()];
+        for (tag, value, loc) in values {
+            match tag_index.get(&tag) {
+                Some(&i) => {
+                    w[i] = value;
+                    set[i] = true;
+                }
+                None => {
+                    return Err(raw.err(loc, ParseErrorKind::Malformed {
+                        expected: "the tag of a node in $Nodes".into(),
+                        found: tag.to_string(),
+                    }))
+                }
+            }
+        }
+        let missing = set.iter().filter(|&&s| !s).count();
+        if missing > 0 {
+            return Err(raw.err(Loc { file: 0, line: start }, ParseErrorKind::WeightCount {
+                got: raw.points.len() - missing,
+                expected: raw.points.len(),
+                points_file: "$Nodes".into(),
+            }));
+        }
+        raw.weights = Some(w);
+    }
+    Ok(raw)
+}
+
+fn data_block(s: &mut String, kind: &str, name: &str, values: &[f64]) {
+    s.push_str(&format!("${kind}\n1\n\"{}\"\n1\n0.0\n3\n0\n1\n{}\n", name.replace('"', "'"), values.len()));
+    for (i, v) in values.iter().enumerate() {
+        s.push_str(&format!("{} {}\n", i + 1, fmt_f64(*v)));
+    }
+    s.push_str(&format!("$End{kind}\n"));
+}
+
+/// Writes Gmsh 4.1 ASCII: one surface entity with every node (tags 1..n) and every triangle,
+/// the weights as `$NodeData "weight"`, point fields as `$NodeData`, cell fields as
+/// `$ElementData`.
+pub fn write_msh41(path: &Path, mesh: &LabeledMesh, fields: &[Field]) -> Result<(), IoError> {
+    super::check_fields(path, mesh, fields)?;
+    let n = mesh.n_vertices();
+    let m = mesh.n_triangles();
+    let mut s = String::from("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
+    s += &format!("$Nodes\n1 {n} 1 {n}\n2 1 0 {n}\n");
+    for i in 1..=n {
+        s += &format!("{i}\n");
+    }
+    for p in &mesh.labels.points {
+        s += &format!("{} {} 0\n", fmt_f64(p[0]), fmt_f64(p[1]));
+    }
+    s += "$EndNodes\n";
+    s += &format!("$Elements\n1 {m} 1 {m}\n2 1 2 {m}\n");
+    for (t, tri) in mesh.topology.triangles().iter().enumerate() {
+        s += &format!("{} {} {} {}\n", t + 1, tri[0].index() + 1, tri[1].index() + 1, tri[2].index() + 1);
+    }
+    s += "$EndElements\n";
+    data_block(&mut s, "NodeData", "weight", &mesh.labels.weights);
+    for f in fields {
+        match f.location {
+            // The weights are already there; a second "weight" view would shadow them.
+            FieldLocation::Point if f.name == "weight" => {}
+            FieldLocation::Point => data_block(&mut s, "NodeData", f.name, f.values),
+            FieldLocation::Cell => data_block(&mut s, "ElementData", f.name, f.values),
+        }
+    }
+    write_file(path, &s)
+}
