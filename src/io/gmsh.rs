@@ -32,14 +32,10 @@ impl<'a> Reader<'a> {
         let l = self.next(&format!("$End{name}"))?;
         if l.tokens[0] != format!("$End{name}") {
             let at = self.at(&l);
-            if l.tokens[0].starts_with('$') {
-                return Err(at.malformed(format!("$End{name}"), l.tokens[0]));
-            }
-            return Err(at.err(ParseErrorKind::CountMismatch {
-                what: format!("{what} in ${name}"),
-                expected,
-                got: expected + 1,
-            }));
+            return Err(at.malformed(
+                format!("$End{name} after {expected} {what} (the header's count)"),
+                l.tokens.join(" "),
+            ));
         }
         Ok(())
     }
@@ -151,14 +147,14 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                             let k = bat.count(b.tokens.get(3).copied(), "the number of nodes in the block")?;
                             let mut tags = Vec::with_capacity(k);
                             for i in 0..k {
-                                let l = r.data("Nodes", "a node tag", "nodes", n, total + i)?;
+                                let l = r.data("Nodes", "a node tag", "nodes of this entity block", k, i)?;
                                 let at = r.at(&l);
                                 tags.push((at.int(l.tokens.first().copied(), "the node tag")?, at));
                                 at.no_more(&l.tokens, 1, "one node tag per line")?;
                             }
                             let extra = if parametric == 1 { dim } else { 0 };
                             for (i, (tag, _)) in tags.into_iter().enumerate() {
-                                let l = r.data("Nodes", "a coordinate line \"x y z\"", "nodes", n, total + i)?;
+                                let l = r.data("Nodes", "a coordinate line \"x y z\"", "coordinate lines of this entity block", k, i)?;
                                 let at = r.at(&l);
                                 let x = at.f64(l.tokens.first().copied(), "the x coordinate")?;
                                 let y = at.f64(l.tokens.get(1).copied(), "the y coordinate")?;
@@ -198,12 +194,7 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                         res[k] = match tag_index.get(&written[k]) {
                             Some(&i) => i as i64,
                             None => {
-                                return Err(at.err(ParseErrorKind::IndexOutOfRange {
-                                    index: written[k],
-                                    base: super::IndexBase::One,
-                                    n_vertices: raw.points.len(),
-                                    hint: "; no node has this tag in $Nodes".into(),
-                                }))
+                                return Err(at.err(ParseErrorKind::UnknownNodeTag { tag: written[k] }))
                             }
                         };
                     }
@@ -238,7 +229,7 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                             let ty = bat.int(b.tokens.get(2).copied(), "the element type")?;
                             let k = bat.count(b.tokens.get(3).copied(), "the number of elements in the block")?;
                             for i in 0..k {
-                                let l = r.data("Elements", "an element line", "elements", m, total + i)?;
+                                let l = r.data("Elements", "an element line", "elements of this entity block", k, i)?;
                                 let at = r.at(&l);
                                 at.int(l.tokens.first().copied(), "the element tag")?;
                                 element(&mut raw, ty, &l.tokens[1..], at, l.no)?;
@@ -335,10 +326,7 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                     set[i] = true;
                 }
                 None => {
-                    return Err(raw.err(loc, ParseErrorKind::Malformed {
-                        expected: "the tag of a node in $Nodes".into(),
-                        found: tag.to_string(),
-                    }))
+                    return Err(raw.err(loc, ParseErrorKind::UnknownNodeTag { tag }))
                 }
             }
         }

@@ -117,6 +117,8 @@ pub enum ParseErrorKind {
     Header { what: String, detail: String },
     #[error("vertex index {index} is out of range: the file is {base} and has {n_vertices} vertices{hint}")]
     IndexOutOfRange { index: i64, base: IndexBase, n_vertices: usize, hint: String },
+    #[error("node tag {tag} is not defined in $Nodes")]
+    UnknownNodeTag { tag: i64 },
     #[error("vertex index 0 in a 1-based file{hint}")]
     ZeroIndexInOneBased { hint: String },
     #[error("a triangle repeats a vertex: {vertices:?} (as written in the file)")]

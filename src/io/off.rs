@@ -43,7 +43,7 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
             at.f64(l.tokens.get(2).copied(), "the z coordinate")?;
         }
         if extra_per_vertex == 0 {
-            at.no_more(&l.tokens, 3, "\"x y z\"")?;
+            at.no_more(&l.tokens, 3, &format!("vertex {} of {nv} (the header's count) as \"x y z\"", i + 1))?;
         }
         raw.points.push([x, y]);
         raw.point_locs.push(Loc { file: 0, line: l.no });
