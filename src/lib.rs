@@ -9,3 +9,4 @@ pub mod mesh;
 pub mod scalar;
 pub mod testmeshes;
 pub mod io;
+pub mod plot;
