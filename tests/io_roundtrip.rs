@@ -98,3 +98,97 @@ fn vtu_is_written_with_fields() {
     let err = save(&path, &m, &[Field::cell("e", &[1.0])]).unwrap_err();
     assert!(err.to_string().contains("expected 5"), "{err}");
 }
+
+// ---- Readers of formats without a writer, and the notices they collect. ----
+
+fn load_text(name: &str, text: &str) -> hotmesh::io::Loaded {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join(name);
+    std::fs::write(&path, text).unwrap();
+    load(&path, &LoadOptions::default()).unwrap_or_else(|e| panic!("{e}"))
+}
+
+const SQUARE: [[f64; 2]; 4] = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+
+#[test]
+fn msh22_with_other_elements_and_arbitrary_tags() {
+    let text = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n1\n2 1 \"domain\"\n$EndPhysicalNames\n\
+$Nodes\n4\n10 0 0 0\n20 1 0 0\n30 1 1 0\n40 0 1 0\n$EndNodes\n$Elements\n5\n\
+1 15 2 0 1 10\n2 1 2 0 1 10 20\n3 1 2 0 1 20 30\n4 2 2 1 1 10 20 30\n5 2 2 1 1 10 30 40\n$EndElements\n";
+    let l = load_text("m.msh", text);
+    assert_eq!(l.mesh.labels.points, SQUARE.to_vec());
+    assert_eq!(l.mesh.n_triangles(), 2);
+    assert!(l.warnings.iter().any(|w| w.contains("m.msh:18: ignored 2 element(s) of type 1 (line)")), "{:?}", l.warnings);
+    assert!(l.warnings.iter().any(|w| w.contains("m.msh:17: ignored 1 element(s) of type 15")), "{:?}", l.warnings);
+}
+
+#[test]
+fn msh41_with_entities_and_parametric_nodes() {
+    let text = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Entities\n0 0 1 0\n1 0 0 0 1 1 0 0 0\n$EndEntities\n\
+$Nodes\n2 4 1 4\n2 1 1 3\n1\n2\n3\n0 0 0 0.1 0.2\n1 0 0 0.3 0.4\n1 1 0 0.5 0.6\n2 1 0 1\n4\n0 1 0\n$EndNodes\n\
+$Elements\n2 3 1 3\n1 1 1 1\n9 1 2\n2 1 2 2\n1 1 2 3\n2 1 3 4\n$EndElements\n";
+    let l = load_text("m.msh", text);
+    assert_eq!(l.mesh.labels.points, SQUARE.to_vec());
+    assert_eq!(l.mesh.n_triangles(), 2);
+    assert_eq!(l.warnings.len(), 1, "{:?}", l.warnings);
+}
+
+#[test]
+fn obj_fans_polygons_and_resolves_negative_indices() {
+    let text = "# a square as one quad, then a triangle by negative indices\nmtllib x.mtl\no sq\n\
+v 0 0 5\nv 1 0 5\nv 1 1 5\nv 0 1 5\nvn 0 0 1\nf 1//1 2//1 3//1 4//1\nv 2 0.5 0\nf -4/1/1 -1 -3\n";
+    let l = load_text("m.obj", text);
+    assert_eq!(l.mesh.n_vertices(), 5);
+    assert_eq!(l.mesh.n_triangles(), 3);
+    assert!(l.warnings.iter().any(|w| w.contains("m.obj:9: 1 polygon(s)")), "{:?}", l.warnings);
+    assert!(l.warnings.iter().any(|w| w.contains("\"vn\"")), "{:?}", l.warnings);
+    assert!(l.orientation.inverted.is_empty(), "{:?}", l.warnings);
+}
+
+#[test]
+fn off_fans_polygons_and_ignores_colours() {
+    let l = load_text("m.off", "OFF\n# comment\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3 255 0 0\n");
+    assert_eq!(l.mesh.labels.points, SQUARE.to_vec());
+    assert_eq!(l.mesh.n_triangles(), 2);
+    assert_eq!(l.warnings.len(), 1, "{:?}", l.warnings);
+    let l = load_text("n.off", "OFF 3 1 0\n0 0 0\n0 1 0\n1 0 0\n3 0 1 2");
+    assert_eq!(l.orientation.flipped.len(), 1);
+}
+
+#[test]
+fn zero_area_and_unreferenced_vertices_are_warnings() {
+    let text = "{\"points\": [[0,0],[1,0],[2,0],[0,1],[5,5]],\n \"triangles\": [\n [0,1,3],\n [1,2,3],\n [0,2,1]]}";
+    let l = load_text("m.json", text);
+    assert!(l.warnings.iter().any(|w| w.contains("m.json:5: triangle [0, 2, 1] (as written) has zero area")), "{:?}", l.warnings);
+    assert!(l.warnings.iter().any(|w| w.contains("m.json:1: vertex 4 (0-based) is not used")), "{:?}", l.warnings);
+    assert_eq!(l.orientation.degenerate.len(), 1);
+}
+
+#[test]
+fn triangle_node_attributes_one_based_and_quadratic() {
+    let dir = tempfile::tempdir().unwrap();
+    let node = dir.path().join("q.node");
+    std::fs::write(&node, "4 2 2 1\n1 0 0 7 0.5 1\n2 1 0 7 0.25 1\n3 1 1 7 0 1\n4 0 1 7 -1 1\n").unwrap();
+    std::fs::write(dir.path().join("q.ele"), "2 6 1\n1 1 2 3 1 2 3 9\n2 1 3 4 1 3 4 9\n").unwrap();
+    let l = load(&node, &LoadOptions::default()).unwrap();
+    assert_eq!(l.mesh.labels.weights, vec![0.0; 4]);
+    assert!(l.warnings.iter().any(|w| w.contains("2 node attributes ignored")), "{:?}", l.warnings);
+    assert!(l.warnings.iter().any(|w| w.contains("mid-edge nodes")), "{:?}", l.warnings);
+    let l = load(&node, &LoadOptions { node_weight_attribute: Some(1), ..Default::default() }).unwrap();
+    assert_eq!(l.mesh.labels.weights, vec![0.5, 0.25, 0.0, -1.0]);
+    assert_eq!(l.mesh.topology.triangles()[1].map(|v| v.index()), [0, 2, 3]);
+    let e = load(&node, &LoadOptions { node_weight_attribute: Some(2), ..Default::default() }).unwrap_err();
+    assert!(e.to_string().contains("q.node:1: "), "{e}");
+}
+
+#[test]
+fn forced_format_and_no_normalization() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("mesh.data");
+    std::fs::write(&path, "{\"points\": [[0,0],[0,1],[1,0]], \"triangles\": [[0,1,2]]}").unwrap();
+    let opts = LoadOptions { format: Some(Format::Json), normalize_orientation: false, ..Default::default() };
+    let l = load(&path, &opts).unwrap();
+    assert!(l.orientation.flipped.is_empty());
+    assert!(l.mesh.doubled_signed_area(hotmesh::mesh::TriangleId(0)) < 0.0);
+    assert!(load(&path, &LoadOptions::default()).is_err());
+}
