@@ -103,3 +103,46 @@ fn print_messages() {
         }
     }
 }
+
+/// Every truncation and many one-byte mutations of every corpus file: `load` returns, never
+/// panics.
+#[test]
+fn mutated_corpus_never_panics() {
+    let cases = manifest();
+    let names: Vec<String> = std::fs::read_dir(bad_dir())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
+        .collect();
+    let dir = tempfile::tempdir().unwrap();
+    let mut loads = 0;
+    for c in &cases {
+        let stem = c.load.split('.').next().unwrap();
+        let group: Vec<&String> = names
+            .iter()
+            .filter(|n| n.split('.').next() == Some(stem) || n.strip_prefix(stem).is_some_and(|r| r.starts_with('_')))
+            .collect();
+        for g in &group {
+            std::fs::copy(bad_dir().join(g), dir.path().join(g)).unwrap();
+        }
+        for target in &group {
+            let original = std::fs::read(bad_dir().join(target)).unwrap();
+            let mut variants: Vec<Vec<u8>> = (0..original.len()).map(|k| original[..k].to_vec()).collect();
+            for k in 0..original.len() {
+                for b in [b'9', b'-', b'\n', 0xff] {
+                    let mut v = original.clone();
+                    v[k] = b;
+                    variants.push(v);
+                }
+            }
+            for v in variants {
+                std::fs::write(dir.path().join(target), &v).unwrap();
+                let path = dir.path().join(&c.load);
+                let r = std::panic::catch_unwind(|| load(&path, &LoadOptions::default()).map(|_| ()));
+                assert!(r.is_ok(), "{}: load panicked on {:?}", target, String::from_utf8_lossy(&v));
+                loads += 1;
+            }
+            std::fs::copy(bad_dir().join(target), dir.path().join(target)).unwrap();
+        }
+    }
+    assert!(loads > 1000);
+}

@@ -145,7 +145,7 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                             bat.int(b.tokens.get(1).copied(), "the entity tag")?;
                             let parametric = bat.count(b.tokens.get(2).copied(), "the parametric flag")?;
                             let k = bat.count(b.tokens.get(3).copied(), "the number of nodes in the block")?;
-                            let mut tags = Vec::with_capacity(k);
+                            let mut tags = Vec::with_capacity(k.min(1 << 16));
                             for i in 0..k {
                                 let l = r.data("Nodes", "a node tag", "nodes of this entity block", k, i)?;
                                 let at = r.at(&l);
@@ -210,7 +210,7 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                             at.int(l.tokens.first().copied(), "the element tag")?;
                             let ty = at.int(l.tokens.get(1).copied(), "the element type")?;
                             let nt = at.count(l.tokens.get(2).copied(), "the number of tags")?;
-                            if l.tokens.len() < 3 + nt {
+                            if nt > l.tokens.len() - 3 {
                                 return Err(at.malformed(format!("{nt} tags"), l.tokens[3..].join(" ")));
                             }
                             element(&mut raw, ty, &l.tokens[3 + nt..], at, l.no)?;

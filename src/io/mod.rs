@@ -411,7 +411,7 @@ impl RawMesh {
                             };
                             return Err(self.err(loc, ParseErrorKind::ZeroIndexInOneBased { hint }));
                         }
-                        i - 1
+                        i.saturating_sub(1)
                     }
                     Indices::Base(IndexBase::Zero) | Indices::Resolved => i,
                 };

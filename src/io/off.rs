@@ -56,7 +56,7 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
         if k < 3 {
             return Err(at.malformed("a face with at least 3 vertices", format!("{k}")));
         }
-        let mut idx = Vec::with_capacity(k);
+        let mut idx = Vec::with_capacity(k.min(1 << 16));
         for j in 0..k {
             let tok = l.tokens.get(1 + j).copied();
             if tok.is_none() {

@@ -68,7 +68,7 @@ pub(crate) fn read(path: &Path, options: &LoadOptions) -> Result<RawMesh, IoErro
             header.no
         ));
     }
-    let mut weights = Vec::with_capacity(n);
+    let mut weights = Vec::with_capacity(n.min(1 << 16));
     let mut base = 0i64;
     for i in 0..n {
         let line = nodes.next_or(&format!("vertex {} of {n} (the header says {n})", i + 1))?;
