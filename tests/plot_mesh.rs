@@ -50,3 +50,13 @@ fn write_pictures_for_inspection() {
     let folded = m.with_vertex_moved(VertexId(9), [420.0, 420.0]);
     plot_mesh(dir.join("hot_fig1_folded.png"), &folded, &MeshPlotOptions { width: 500, height: 400, ..Default::default() }).unwrap();
 }
+
+#[test]
+fn extreme_coordinates_give_an_error_not_a_panic() {
+    let p = [[-1e308, 0.0], [1e308, 0.0], [0.0, 1e308]];
+    let m = LabeledMesh::from_arrays(&p, None, &[[0, 1, 2]]).unwrap();
+    assert!(plot_mesh_svg(&m, &MeshPlotOptions::default()).is_err());
+    let p = [[0.0, 0.0], [1e-300, 0.0], [0.0, 1e-300]];
+    let m = LabeledMesh::from_arrays(&p, None, &[[0, 1, 2]]).unwrap();
+    let _ = plot_mesh_svg(&m, &MeshPlotOptions::default());
+}

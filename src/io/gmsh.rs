@@ -99,7 +99,9 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
     let mut seen_nodes = false;
     let mut seen_elements = false;
     let mut ignored: BTreeMap<i64, (usize, usize)> = BTreeMap::new(); // type -> (count, first line)
-    let mut weight_data: Option<(usize, Vec<(i64, f64, Loc)>)> = None;
+    // The `$NodeData "weight"` view: its first line, then (node tag, weight, where).
+    type WeightView = (usize, Vec<(i64, f64, Loc)>);
+    let mut weight_data: Option<WeightView> = None;
 
     while let Some(l) = r.lines.next() {
         let at = r.at(&l);

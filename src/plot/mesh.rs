@@ -178,6 +178,9 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, mesh: &LabeledMesh, o
     root.fill(&WHITE).map_err(e)?;
     let dual = if options.dual { dual_segments(mesh) } else { Vec::new() };
     let [x0, x1, y0, y1] = fit_bounds(mesh, &dual, options);
+    if ![x0, x1, y0, y1].iter().all(|b| b.is_finite()) || !(x1 - x0).is_finite() || !(y1 - y0).is_finite() {
+        return Err("the coordinates are too large to fit a view (their extent overflows f64)".into());
+    }
     let mut chart = ChartBuilder::on(root).margin(0).build_cartesian_2d(x0..x1, y0..y1).map_err(e)?;
     let pt = |p: [f64; 2]| (p[0], p[1]);
     let corners = |t: TriangleId| mesh.topology.triangle(t).map(|v| pt(mesh.point(v)));
@@ -241,7 +244,7 @@ mod tests {
         let d = dual_segments(&m);
         assert_eq!(d.len(), 5);
         // Both circumcenters are the square's centre; boundary segments end at edge midpoints.
-        assert!(d.iter().any(|s| s[1] == [0.5, 0.0] || s[1] == [0.5, 0.0]));
+        assert!(d.iter().any(|s| s[1] == [0.5, 0.0]) && d.iter().any(|s| s[1] == [1.0, 0.5]));
         assert!(d.iter().all(|s| s[0] == [0.5, 0.5]));
     }
 }
