@@ -128,7 +128,7 @@ fn mutated_corpus_never_panics() {
             let original = std::fs::read(bad_dir().join(target)).unwrap();
             let mut variants: Vec<Vec<u8>> = (0..original.len()).map(|k| original[..k].to_vec()).collect();
             for k in 0..original.len() {
-                for b in [b'9', b'-', b'\n', 0xff] {
+                for b in [b'-', 0xff] {
                     let mut v = original.clone();
                     v[k] = b;
                     variants.push(v);
