@@ -8,3 +8,5 @@ pub mod grad;
 pub mod mesh;
 pub mod scalar;
 pub mod testmeshes;
+pub mod io;
+pub mod plot;
