@@ -72,23 +72,10 @@ pub fn plot_mesh_svg(mesh: &LabeledMesh, options: &MeshPlotOptions) -> Result<St
     Ok(s)
 }
 
-/// The weighted circumcenter of a triangle: the point with equal power distance
-/// `|c - x|² - w` to the three vertices. `None` for a zero-area triangle.
-///
-/// TEMPORARY, private to plotting: to be replaced by `geometry::weighted_circumcenter` when the
-/// geometry module provides it.
+/// The weighted circumcenter from the geometry kernel; `None` for a zero-area triangle or one
+/// whose circumcenter overflows.
 fn weighted_circumcenter(p: [[f64; 2]; 3], w: [f64; 3]) -> Option<[f64; 2]> {
-    let a = [p[1][0] - p[0][0], p[1][1] - p[0][1]];
-    let b = [p[2][0] - p[0][0], p[2][1] - p[0][1]];
-    // 2 c'·a = |a|² - w1 + w0 and 2 c'·b = |b|² - w2 + w0, with c' = c - p0.
-    let ra = 0.5 * (a[0] * a[0] + a[1] * a[1] - w[1] + w[0]);
-    let rb = 0.5 * (b[0] * b[0] + b[1] * b[1] - w[2] + w[0]);
-    let det = a[0] * b[1] - a[1] * b[0];
-    if det == 0.0 {
-        return None;
-    }
-    let c = [(ra * b[1] - a[1] * rb) / det, (a[0] * rb - ra * b[0]) / det];
-    let c = [p[0][0] + c[0], p[0][1] + c[1]];
+    let c = crate::geometry::triangle_geometry(&p, &w).ok()?.circumcenter;
     (c[0].is_finite() && c[1].is_finite()).then_some(c)
 }
 

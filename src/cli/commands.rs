@@ -1,0 +1,248 @@
+//! What each subcommand does.
+
+use super::args::{Cli, Command, EnergyArgs};
+use crate::energy::{evaluate, EnergySpec, Evaluated, Family, Precision, Star};
+use crate::grad::{gradient, Method, Wrt};
+use crate::io::{load, save, Field, LoadOptions, Loaded};
+use crate::mesh::LabeledMesh;
+use anyhow::{Context, Result};
+use serde_json::{json, Value};
+use std::io::Write;
+use std::path::Path;
+
+pub fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::Energy { mesh, energy, all, per_triangle, json } => {
+            cmd_energy(&mesh, &energy, all, per_triangle.as_deref(), json)
+        }
+        Command::Grad { mesh, energy, wrt, method, json } => cmd_grad(&mesh, &energy, wrt, method, json),
+        Command::Info { mesh, json } => cmd_info(&mesh, json),
+        Command::Convert { input, output } => cmd_convert(&input, &output),
+        Command::Plot { mesh, output, no_dual, size } => cmd_plot(&mesh, &output, !no_dual, size),
+        Command::Report { json } => cmd_report(json),
+    }
+}
+
+/// Loads a mesh, printing the loader's notices to stderr.
+fn load_mesh(path: &Path) -> Result<Loaded> {
+    let loaded = load(path, &LoadOptions::default())?;
+    for w in &loaded.warnings {
+        eprintln!("warning: {w}");
+    }
+    Ok(loaded)
+}
+
+/// What produced an output: recorded in every JSON object.
+fn provenance(loaded: &Loaded) -> Value {
+    json!({
+        "hotmesh_version": env!("CARGO_PKG_VERSION"),
+        "input": loaded.source,
+        "orientation": {
+            "flipped": loaded.orientation.flipped.len(),
+            "inverted": loaded.orientation.inverted,
+            "degenerate": loaded.orientation.degenerate,
+        },
+    })
+}
+
+fn spec_json(spec: &EnergySpec) -> Value {
+    serde_json::to_value(spec).unwrap_or(Value::Null)
+}
+
+fn evaluate_on(mesh: &LabeledMesh, spec: &EnergySpec, precision: Precision, path: &Path) -> Result<Evaluated> {
+    evaluate(mesh, spec, precision).with_context(|| format!("{}: evaluating {spec}", path.display()))
+}
+
+fn energy_json(loaded: &Loaded, spec: &EnergySpec, e: &Evaluated) -> Value {
+    json!({
+        "value": e.value,
+        "exact": e.exact,
+        "spec": spec_json(spec),
+        "precision": e.precision,
+        "triangles": loaded.mesh.n_triangles(),
+        "condition": if e.condition.is_finite() { json!(e.condition) } else { json!(null) },
+        "relative_error_estimate": e.relative_error_estimate,
+        "provenance": provenance(loaded),
+    })
+}
+
+fn print_energy(spec: &EnergySpec, e: &Evaluated) {
+    let exact = e.exact.as_ref().map(|q| format!(" (= {q})")).unwrap_or_default();
+    println!("{spec}  [{}]: {}{exact}", e.precision, e.value);
+    println!("    condition {:.3e}, estimated relative error {:.1e}", e.condition, e.relative_error_estimate);
+}
+
+/// The energies a report shows: the three formula stars and the theory star 1.
+fn report_specs(base: &EnergyArgs) -> Vec<EnergySpec> {
+    let mut v: Vec<EnergySpec> = Star::ALL
+        .into_iter()
+        .map(|s| EnergySpec::formula(s).normalized(base.normalize))
+        .collect();
+    v.push(EnergySpec::theory(Star::Star1).normalized(base.normalize));
+    v
+}
+
+fn cmd_energy(path: &Path, args: &EnergyArgs, all: bool, per_triangle: Option<&Path>, as_json: bool) -> Result<()> {
+    let loaded = load_mesh(path)?;
+    let specs = if all { report_specs(args) } else { vec![args.spec()] };
+    let mut results = Vec::new();
+    for spec in &specs {
+        results.push((spec, evaluate_on(&loaded.mesh, spec, args.precision, path)?));
+    }
+    if let Some(csv) = per_triangle {
+        write_per_triangle(csv, &results)?;
+    }
+    if as_json {
+        let objs: Vec<Value> = results.iter().map(|(s, e)| energy_json(&loaded, s, e)).collect();
+        let out = if all { json!({ "energies": objs }) } else { objs.into_iter().next().unwrap_or(Value::Null) };
+        println!("{}", serde_json::to_string_pretty(&out)?);
+    } else {
+        println!("{} ({} vertices, {} triangles)", loaded.source, loaded.mesh.n_vertices(), loaded.mesh.n_triangles());
+        for (spec, e) in &results {
+            print_energy(spec, e);
+        }
+    }
+    Ok(())
+}
+
+fn write_per_triangle(path: &Path, results: &[(&EnergySpec, Evaluated)]) -> Result<()> {
+    let mut out = std::fs::File::create(path).with_context(|| format!("{}: cannot create", path.display()))?;
+    let header: Vec<String> = results.iter().map(|(s, _)| format!("\"{s}\"")).collect();
+    writeln!(out, "triangle,{}", header.join(","))?;
+    let n = results.first().map_or(0, |(_, e)| e.per_triangle.len());
+    for t in 0..n {
+        let row: Vec<String> = results.iter().map(|(_, e)| format!("{:e}", e.per_triangle[t])).collect();
+        writeln!(out, "{t},{}", row.join(","))?;
+    }
+    Ok(())
+}
+
+fn cmd_grad(path: &Path, args: &EnergyArgs, wrt: Wrt, method: Method, as_json: bool) -> Result<()> {
+    let loaded = load_mesh(path)?;
+    let spec = args.spec();
+    if args.precision != Precision::F64 {
+        eprintln!("note: gradients are computed in f64 (--precision {} applies to `energy`)", args.precision);
+    }
+    let g = gradient(&loaded.mesh, &spec, method, wrt, None)
+        .with_context(|| format!("{}: differentiating {spec}", path.display()))?;
+    if as_json {
+        let mut obj = json!({
+            "value": g.value,
+            "spec": spec_json(&spec),
+            "method": method,
+            "wrt": wrt,
+            "grad_x": g.grad_x,
+            "provenance": provenance(&loaded),
+        });
+        if wrt.weights() {
+            obj["grad_w"] = json!(g.grad_w);
+        }
+        println!("{}", serde_json::to_string_pretty(&obj)?);
+    } else {
+        println!("{spec}: {} (gradient by {method:?})", g.value);
+        for v in 0..loaded.mesh.n_vertices() {
+            let gx = g.grad_x.get(v).map(|g| format!("  d/dx {:+.6e}  d/dy {:+.6e}", g[0], g[1])).unwrap_or_default();
+            let gw = g.grad_w.get(v).map(|g| format!("  d/dw {g:+.6e}")).unwrap_or_default();
+            println!("vertex {v:>5}{gx}{gw}");
+        }
+    }
+    Ok(())
+}
+
+fn cmd_info(path: &Path, as_json: bool) -> Result<()> {
+    let loaded = load_mesh(path)?;
+    let m = &loaded.mesh;
+    let topo = &m.topology;
+    let boundary = topo.boundary_edges().count();
+    let unreferenced: Vec<usize> = topo.unreferenced_vertices().iter().map(|v| v.index()).collect();
+    let weights = &m.labels.weights;
+    let (wmin, wmax) = weights.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &w| (a.min(w), b.max(w)));
+    let info = json!({
+        "input": loaded.source,
+        "format": format!("{:?}", loaded.format),
+        "vertices": m.n_vertices(),
+        "triangles": m.n_triangles(),
+        "edges": topo.n_edges(),
+        "boundary_edges": boundary,
+        "euler_characteristic": topo.euler_characteristic(),
+        "orientation_components": loaded.orientation.components,
+        "flipped_on_load": loaded.orientation.flipped.len(),
+        "inverted_triangles": loaded.orientation.inverted,
+        "zero_area_triangles": loaded.orientation.degenerate,
+        "unreferenced_vertices": unreferenced,
+        "weights": { "min": wmin, "max": wmax, "all_zero": weights.iter().all(|&w| w == 0.0) },
+    });
+    if as_json {
+        println!("{}", serde_json::to_string_pretty(&info)?);
+    } else {
+        println!("{}", loaded.source);
+        println!("  {} vertices, {} triangles, {} edges ({boundary} on the boundary), Euler characteristic {}",
+            m.n_vertices(), m.n_triangles(), topo.n_edges(), topo.euler_characteristic());
+        println!("  orientation: {} triangle(s) flipped to counter-clockwise on load; {} inverted; {} of zero area",
+            loaded.orientation.flipped.len(), loaded.orientation.inverted.len(), loaded.orientation.degenerate.len());
+        println!("  weights in [{wmin}, {wmax}]; {} unreferenced vertices", unreferenced.len());
+    }
+    Ok(())
+}
+
+fn cmd_convert(input: &Path, output: &Path) -> Result<()> {
+    let loaded = load_mesh(input)?;
+    let m = &loaded.mesh;
+    // Per-triangle energies travel along where the format can hold them; a zero-area triangle
+    // gets NaN rather than failing the conversion.
+    let per_triangle: Vec<Vec<f64>> = Star::ALL
+        .into_iter()
+        .map(|s| {
+            evaluate(m, &EnergySpec::formula(s), Precision::F64)
+                .map(|e| e.per_triangle)
+                .unwrap_or_else(|_| vec![f64::NAN; m.n_triangles()])
+        })
+        .collect();
+    let names = ["energy_star0", "energy_star1", "energy_star2"];
+    let fields: Vec<Field> = names.iter().zip(&per_triangle).map(|(n, v)| Field::cell(n, v)).collect();
+    save(output, m, &fields)?;
+    eprintln!("wrote {} ({} vertices, {} triangles)", output.display(), m.n_vertices(), m.n_triangles());
+    Ok(())
+}
+
+fn cmd_plot(path: &Path, output: &Path, dual: bool, size: u32) -> Result<()> {
+    let loaded = load_mesh(path)?;
+    let options = crate::plot::MeshPlotOptions { width: size, height: size, dual, ..Default::default() };
+    crate::plot::plot_mesh(output, &loaded.mesh, &options)?;
+    eprintln!("wrote {}", output.display());
+    Ok(())
+}
+
+/// The bundled meshes, relative to the crate root (where the README's commands run).
+pub const BUNDLED: [&str; 2] = ["examples/fig51.json", "examples/hot_fig1/HOT_fig1"];
+
+fn cmd_report(as_json: bool) -> Result<()> {
+    let args = EnergyArgs {
+        star: Star::Star1,
+        family: Family::Formula,
+        boundary: None,
+        normalize: crate::energy::Normalization::None,
+        precision: Precision::Exact,
+    };
+    let mut all = Vec::new();
+    for path in BUNDLED {
+        let loaded = load_mesh(Path::new(path))?;
+        let mut specs = report_specs(&args);
+        specs.push(EnergySpec::formula(Star::Star1).normalized(crate::energy::Normalization::Area2));
+        if !as_json {
+            println!("{} ({} vertices, {} triangles)", loaded.source, loaded.mesh.n_vertices(), loaded.mesh.n_triangles());
+        }
+        for spec in &specs {
+            let e = evaluate_on(&loaded.mesh, spec, Precision::Exact, Path::new(path))?;
+            if as_json {
+                all.push(energy_json(&loaded, spec, &e));
+            } else {
+                print_energy(spec, &e);
+            }
+        }
+    }
+    if as_json {
+        println!("{}", serde_json::to_string_pretty(&json!({ "energies": all }))?);
+    }
+    Ok(())
+}
