@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The whole test suite, as CI runs it: set-up, then `cargo test` (unit, integration, property,
-# doc tests). HOTMESH_PROPTEST_CASES scales the property tests for deep runs.
+# The whole test suite, as CI runs it: set-up, then `cargo test` (unit, integration, property
+# and doc tests). HOTMESH_PROPTEST_CASES scales the property tests for deep runs; the fuzz smoke
+# run follows when cargo-fuzz is installed (scripts/fuzz.sh installs it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-cargo test --all-targets
-cargo test --doc
+cargo test
