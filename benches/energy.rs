@@ -22,17 +22,24 @@ fn all_stars_and_t() -> Vec<EnergySpec> {
 
 fn f64_throughput(c: &mut Criterion) {
     let mut g = c.benchmark_group("energy_f64");
-    g.sample_size(10).warm_up_time(std::time::Duration::from_millis(500));
+    g.sample_size(10)
+        .warm_up_time(std::time::Duration::from_millis(500));
     for &side in &[71usize, 224, 708] {
         // 2·side² triangles: 10k, 100k, 1M.
         let mesh = jittered_grid(1, side, side, 0.25, 0.01);
         let n = mesh.n_triangles();
         g.throughput(Throughput::Elements(n as u64));
-        for (name, specs) in [("one_star", one_star()), ("all_stars_plus_t", all_stars_and_t())] {
+        for (name, specs) in [
+            ("one_star", one_star()),
+            ("all_stars_plus_t", all_stars_and_t()),
+        ] {
             for parallel in [false, true] {
                 let id = format!("{name}/{}", if parallel { "parallel" } else { "single" });
                 g.bench_with_input(BenchmarkId::new(id, n), &mesh, |b, m| {
-                    b.iter(|| totals_with::<f64, _>(&m.topology, &m.labels, black_box(&specs), parallel).unwrap())
+                    b.iter(|| {
+                        totals_with::<f64, _>(&m.topology, &m.labels, black_box(&specs), parallel)
+                            .unwrap()
+                    })
                 });
             }
         }
@@ -42,7 +49,8 @@ fn f64_throughput(c: &mut Criterion) {
 
 fn precision_cost(c: &mut Criterion) {
     let mut g = c.benchmark_group("energy_precision");
-    g.sample_size(10).warm_up_time(std::time::Duration::from_millis(300));
+    g.sample_size(10)
+        .warm_up_time(std::time::Duration::from_millis(300));
     let mesh = jittered_grid(2, 20, 20, 0.25, 0.01); // 800 triangles
     let n = mesh.n_triangles();
     let specs = one_star();

@@ -13,7 +13,8 @@ use std::hint::black_box;
 fn methods(c: &mut Criterion) {
     let spec = EnergySpec::formula(Star::Star1);
     let mut g = c.benchmark_group("gradient_methods");
-    g.sample_size(10).warm_up_time(std::time::Duration::from_millis(300));
+    g.sample_size(10)
+        .warm_up_time(std::time::Duration::from_millis(300));
     for &side in &[22usize, 224, 708] {
         // 2·side² triangles: ~1k, 100k, 1M.
         let mesh = jittered_grid(3, side, side, 0.25, 0.01);
@@ -26,9 +27,11 @@ fn methods(c: &mut Criterion) {
             if method == Method::Fd && n > 200_000 {
                 continue;
             }
-            g.bench_with_input(BenchmarkId::new(format!("{method:?}").to_lowercase(), n), &mesh, |b, m| {
-                b.iter(|| gradient(m, black_box(&spec), method, Wrt::All, None).unwrap())
-            });
+            g.bench_with_input(
+                BenchmarkId::new(format!("{method:?}").to_lowercase(), n),
+                &mesh,
+                |b, m| b.iter(|| gradient(m, black_box(&spec), method, Wrt::All, None).unwrap()),
+            );
         }
         if n <= 200_000 {
             g.bench_with_input(BenchmarkId::new("global_fd_baseline", n), &mesh, |b, m| {

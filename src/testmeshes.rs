@@ -23,13 +23,15 @@ pub const FIG51_FREE: VertexId = VertexId(4);
 
 /// The unit right triangle `(0,0), (1,0), (0,1)`.
 pub fn unit_right_triangle() -> LabeledMesh {
-    LabeledMesh::from_arrays(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], None, &[[0, 1, 2]]).expect("valid")
+    LabeledMesh::from_arrays(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], None, &[[0, 1, 2]])
+        .expect("valid")
 }
 
 /// The equilateral triangle of side 1 (its apex is irrational, so only f64-close).
 pub fn equilateral_triangle() -> LabeledMesh {
     let h = 3f64.sqrt() / 2.0;
-    LabeledMesh::from_arrays(&[[0.0, 0.0], [1.0, 0.0], [0.5, h]], None, &[[0, 1, 2]]).expect("valid")
+    LabeledMesh::from_arrays(&[[0.0, 0.0], [1.0, 0.0], [0.5, h]], None, &[[0, 1, 2]])
+        .expect("valid")
 }
 
 #[derive(Clone, Copy)]
@@ -48,13 +50,22 @@ impl HasPosition for Indexed {
 /// The Delaunay triangulation of `points` (spade's `bulk_load`), in input numbering, with
 /// counter-clockwise triangles. Returns `None` when spade rejects the input or it is degenerate.
 pub fn delaunay(points: &[[f64; 2]], weights: Option<&[f64]>) -> Option<LabeledMesh> {
-    let verts: Vec<Indexed> =
-        points.iter().enumerate().map(|(index, p)| Indexed { p: Point2::new(p[0], p[1]), index }).collect();
+    let verts: Vec<Indexed> = points
+        .iter()
+        .enumerate()
+        .map(|(index, p)| Indexed {
+            p: Point2::new(p[0], p[1]),
+            index,
+        })
+        .collect();
     let dt = DelaunayTriangulation::<Indexed>::bulk_load(verts).ok()?;
     if dt.num_vertices() != points.len() {
         return None; // duplicates were merged
     }
-    let tris: Vec<[usize; 3]> = dt.inner_faces().map(|f| f.vertices().map(|v| v.data().index)).collect();
+    let tris: Vec<[usize; 3]> = dt
+        .inner_faces()
+        .map(|f| f.vertices().map(|v| v.data().index))
+        .collect();
     if tris.is_empty() {
         return None;
     }
@@ -65,12 +76,18 @@ pub fn delaunay(points: &[[f64; 2]], weights: Option<&[f64]>) -> Option<LabeledM
 
 /// Uniform in `[-r, r]`, and 0 when `r` is 0 (an empty range would panic).
 fn symmetric(rng: &mut ChaCha8Rng, r: f64) -> f64 {
-    if r > 0.0 { rng.random_range(-r..r) } else { 0.0 }
+    if r > 0.0 {
+        rng.random_range(-r..r)
+    } else {
+        0.0
+    }
 }
 
 /// `n` uniform points in the unit square (at least 3, in general position with probability 1).
 pub fn random_points(rng: &mut ChaCha8Rng, n: usize) -> Vec<[f64; 2]> {
-    (0..n).map(|_| [rng.random_range(0.0..1.0), rng.random_range(0.0..1.0)]).collect()
+    (0..n)
+        .map(|_| [rng.random_range(0.0..1.0), rng.random_range(0.0..1.0)])
+        .collect()
 }
 
 /// A seeded random Delaunay mesh of `n` points with weights uniform in `[0, weight_scale)`.
@@ -78,7 +95,9 @@ pub fn random_delaunay(seed: u64, n: usize, weight_scale: f64) -> LabeledMesh {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     loop {
         let pts = random_points(&mut rng, n.max(3));
-        let w: Vec<f64> = (0..pts.len()).map(|_| rng.random_range(0.0..1.0) * weight_scale).collect();
+        let w: Vec<f64> = (0..pts.len())
+            .map(|_| rng.random_range(0.0..1.0) * weight_scale)
+            .collect();
         if let Some(m) = delaunay(&pts, Some(&w)) {
             return m;
         }
@@ -128,7 +147,13 @@ pub fn grid(nx: usize, ny: usize, scale: f64) -> LabeledMesh {
 
 /// A grid with every vertex displaced by up to `jitter` spacings and weights in
 /// `[0, weight_scale)`: a cheap, large, realistic mesh for benchmarks.
-pub fn jittered_grid(seed: u64, nx: usize, ny: usize, jitter: f64, weight_scale: f64) -> LabeledMesh {
+pub fn jittered_grid(
+    seed: u64,
+    nx: usize,
+    ny: usize,
+    jitter: f64,
+    weight_scale: f64,
+) -> LabeledMesh {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut m = grid(nx, ny, 1.0);
     for p in m.labels.points.iter_mut() {

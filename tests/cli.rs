@@ -12,14 +12,31 @@ fn hotmesh() -> Command {
 
 fn json_of(args: &[&str]) -> Value {
     let out = hotmesh().args(args).output().unwrap();
-    assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
 #[test]
 fn energy_json_has_the_stable_keys() {
-    let v = json_of(&["energy", "examples/fig51.json", "--precision", "exact", "--json"]);
-    for key in ["value", "exact", "spec", "precision", "triangles", "condition"] {
+    let v = json_of(&[
+        "energy",
+        "examples/fig51.json",
+        "--precision",
+        "exact",
+        "--json",
+    ]);
+    for key in [
+        "value",
+        "exact",
+        "spec",
+        "precision",
+        "triangles",
+        "condition",
+    ] {
         assert!(v.get(key).is_some(), "missing key {key}");
     }
     assert_eq!(v["exact"], "8187/8");
@@ -29,17 +46,34 @@ fn energy_json_has_the_stable_keys() {
     assert_eq!(v["spec"]["family"], "formula");
     assert_eq!(v["spec"]["boundary"], "signed");
     assert_eq!(v["spec"]["normalization"], "none");
-    let t = json_of(&["energy", "examples/fig51.json", "--family", "theory", "--precision", "exact", "--json"]);
+    let t = json_of(&[
+        "energy",
+        "examples/fig51.json",
+        "--family",
+        "theory",
+        "--precision",
+        "exact",
+        "--json",
+    ]);
     assert_eq!(t["exact"], "1258787/8");
     assert_eq!(t["spec"]["boundary"], "theory");
-    let bar = json_of(&["energy", "examples/fig51.json", "--normalize", "area2", "--json"]);
+    let bar = json_of(&[
+        "energy",
+        "examples/fig51.json",
+        "--normalize",
+        "area2",
+        "--json",
+    ]);
     assert_eq!(bar["value"], 1012.0859375);
     assert_eq!(bar["precision"], "f64");
 }
 
 #[test]
 fn reference_fixture_loads_and_reports_the_flip() {
-    let out = hotmesh().args(["info", "examples/hot_fig1/HOT_fig1", "--json"]).output().unwrap();
+    let out = hotmesh()
+        .args(["info", "examples/hot_fig1/HOT_fig1", "--json"])
+        .output()
+        .unwrap();
     assert!(out.status.success());
     let v: Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["vertices"], 10);
@@ -50,17 +84,34 @@ fn reference_fixture_loads_and_reports_the_flip() {
 
 #[test]
 fn grad_json_keys_and_methods_agree() {
-    let a = json_of(&["grad", "examples/fig51.json", "--json", "--method", "analytic"]);
+    let a = json_of(&[
+        "grad",
+        "examples/fig51.json",
+        "--json",
+        "--method",
+        "analytic",
+    ]);
     let d = json_of(&["grad", "examples/fig51.json", "--json", "--method", "dual"]);
     assert_eq!(a["grad_x"].as_array().unwrap().len(), 5);
     assert_eq!(a["grad_w"].as_array().unwrap().len(), 5);
     let flat = |v: &Value| -> Vec<f64> {
-        v["grad_x"].as_array().unwrap().iter().flat_map(|p| p.as_array().unwrap().iter().map(|x| x.as_f64().unwrap())).collect()
+        v["grad_x"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .flat_map(|p| p.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()))
+            .collect()
     };
     for (x, y) in flat(&a).iter().zip(flat(&d)) {
         assert!((x - y).abs() <= 1e-9 * (1.0 + y.abs()));
     }
-    let p = json_of(&["grad", "examples/fig51.json", "--json", "--wrt", "positions"]);
+    let p = json_of(&[
+        "grad",
+        "examples/fig51.json",
+        "--json",
+        "--wrt",
+        "positions",
+    ]);
     assert!(p.get("grad_w").is_none());
 }
 
@@ -68,17 +119,29 @@ fn grad_json_keys_and_methods_agree() {
 fn convert_round_trips_and_plot_writes_pictures() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("m.msh");
-    hotmesh().args(["convert", "examples/hot_fig1/HOT_fig1"]).arg(&out).assert().success();
+    hotmesh()
+        .args(["convert", "examples/hot_fig1/HOT_fig1"])
+        .arg(&out)
+        .assert()
+        .success();
     let a = json_of(&["energy", "examples/hot_fig1/HOT_fig1", "--json"]);
     let b = json_of(&["energy", out.to_str().unwrap(), "--json"]);
     assert_eq!(a["value"], b["value"]);
     for ext in ["svg", "png"] {
         let pic = dir.path().join(format!("m.{ext}"));
-        hotmesh().args(["plot", "examples/fig51.json", "-o"]).arg(&pic).assert().success();
+        hotmesh()
+            .args(["plot", "examples/fig51.json", "-o"])
+            .arg(&pic)
+            .assert()
+            .success();
         assert!(std::fs::metadata(&pic).unwrap().len() > 100);
     }
     let vtu = dir.path().join("m.vtu");
-    hotmesh().args(["convert", "examples/fig51.json"]).arg(&vtu).assert().success();
+    hotmesh()
+        .args(["convert", "examples/fig51.json"])
+        .arg(&vtu)
+        .assert()
+        .success();
     let text = std::fs::read_to_string(&vtu).unwrap();
     assert!(text.contains("energy_star1") && text.contains("weight"));
 }
@@ -87,9 +150,19 @@ fn convert_round_trips_and_plot_writes_pictures() {
 fn per_triangle_csv_sums_to_the_total() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("t.csv");
-    let v = json_of(&["energy", "examples/fig51.json", "--json", "--per-triangle", csv.to_str().unwrap()]);
+    let v = json_of(&[
+        "energy",
+        "examples/fig51.json",
+        "--json",
+        "--per-triangle",
+        csv.to_str().unwrap(),
+    ]);
     let text = std::fs::read_to_string(&csv).unwrap();
-    let sum: f64 = text.lines().skip(1).map(|l| l.split(',').nth(1).unwrap().parse::<f64>().unwrap()).sum();
+    let sum: f64 = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(1).unwrap().parse::<f64>().unwrap())
+        .sum();
     assert!((sum - v["value"].as_f64().unwrap()).abs() < 1e-9);
 }
 
@@ -102,13 +175,27 @@ fn bad_dir() -> PathBuf {
 fn bad_corpus_exits_2_naming_file_and_line() {
     let manifest = std::fs::read_to_string(bad_dir().join("MANIFEST.txt")).unwrap();
     let mut n = 0;
-    for line in manifest.lines().filter(|l| !l.starts_with('#') && !l.trim().is_empty()) {
+    for line in manifest
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+    {
         let mut parts = line.split_whitespace();
-        let (target, file, lineno) = (parts.next().unwrap(), parts.next().unwrap(), parts.next().unwrap());
-        let out = hotmesh().arg("info").arg(bad_dir().join(target)).output().unwrap();
+        let (target, file, lineno) = (
+            parts.next().unwrap(),
+            parts.next().unwrap(),
+            parts.next().unwrap(),
+        );
+        let out = hotmesh()
+            .arg("info")
+            .arg(bad_dir().join(target))
+            .output()
+            .unwrap();
         let stderr = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{target}: {stderr}");
-        assert!(stderr.contains(&format!("{file}:{lineno}:")), "{target}: {stderr}");
+        assert!(
+            stderr.contains(&format!("{file}:{lineno}:")),
+            "{target}: {stderr}"
+        );
         assert!(!stderr.contains("panicked"), "{target}: {stderr}");
         n += 1;
     }
@@ -117,8 +204,14 @@ fn bad_corpus_exits_2_naming_file_and_line() {
 
 #[test]
 fn usage_errors_exit_2_and_help_explains() {
-    hotmesh().args(["energy", "examples/fig51.json", "--precision", "double"]).assert().code(2);
-    hotmesh().args(["energy", "no/such/file.json"]).assert().code(2);
+    hotmesh()
+        .args(["energy", "examples/fig51.json", "--precision", "double"])
+        .assert()
+        .code(2);
+    hotmesh()
+        .args(["energy", "no/such/file.json"])
+        .assert()
+        .code(2);
     let help = hotmesh().args(["energy", "--help"]).output().unwrap();
     let text = String::from_utf8_lossy(&help.stdout);
     assert!(text.contains("--precision") && text.contains("mpfr:BITS"));

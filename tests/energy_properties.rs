@@ -17,9 +17,22 @@ fn all_specs() -> Vec<EnergySpec> {
     let mut v = Vec::new();
     for star in Star::ALL {
         for family in [Family::Formula, Family::Theory] {
-            for boundary in [BoundaryPolicy::Signed, BoundaryPolicy::Theory, BoundaryPolicy::PositiveOnly] {
-                for normalization in [Normalization::None, Normalization::Area, Normalization::Area2] {
-                    v.push(EnergySpec { star, family, boundary, normalization });
+            for boundary in [
+                BoundaryPolicy::Signed,
+                BoundaryPolicy::Theory,
+                BoundaryPolicy::PositiveOnly,
+            ] {
+                for normalization in [
+                    Normalization::None,
+                    Normalization::Area,
+                    Normalization::Area2,
+                ] {
+                    v.push(EnergySpec {
+                        star,
+                        family,
+                        boundary,
+                        normalization,
+                    });
                 }
             }
         }
@@ -29,7 +42,11 @@ fn all_specs() -> Vec<EnergySpec> {
 
 fn rel_err(approx: f64, exact: &Exact) -> f64 {
     let e = exact.to_f64();
-    if e == 0.0 { approx.abs() } else { ((approx - e) / e).abs() }
+    if e == 0.0 {
+        approx.abs()
+    } else {
+        ((approx - e) / e).abs()
+    }
 }
 
 /// The ladder on 200 seeded meshes (a quarter with inverted or overlapping triangles), for a
@@ -52,23 +69,38 @@ fn precision_ladder_on_200_meshes() {
         let b = breakdown::<f64>(&mesh, &spec).unwrap();
         let mpfr_err = {
             let d = (mpfr.0.clone() - rug::Float::with_val(256, exact.as_rational())).abs();
-            let scale = rug::Float::with_val(256, exact.as_rational()).abs().max(&rug::Float::with_val(256, 1e-300));
+            let scale = rug::Float::with_val(256, exact.as_rational())
+                .abs()
+                .max(&rug::Float::with_val(256, 1e-300));
             (d / scale).to_f64()
         };
-        assert!(mpfr_err <= 1e-60, "seed {seed} {spec}: MPFR rel err {mpfr_err:e}");
+        assert!(
+            mpfr_err <= 1e-60,
+            "seed {seed} {spec}: MPFR rel err {mpfr_err:e}"
+        );
         let err = rel_err(b.total, &exact);
         let claimed = b.relative_error_estimate();
         // The estimate must cover the actual error (it is a bound, up to its first-order slack).
-        assert!(err <= claimed.max(1e-15), "seed {seed} {spec}: err {err:e} > estimate {claimed:e}");
+        assert!(
+            err <= claimed.max(1e-15),
+            "seed {seed} {spec}: err {err:e} > estimate {claimed:e}"
+        );
         if claimed > 1e-11 {
             ill_conditioned += 1;
         } else {
             assert!(err <= 1e-11, "seed {seed} {spec}: f64 err {err:e}");
         }
-        assert_eq!(b.total, energy::<f64>(&mesh, &spec).unwrap(), "breakdown and total disagree");
+        assert_eq!(
+            b.total,
+            energy::<f64>(&mesh, &spec).unwrap(),
+            "breakdown and total disagree"
+        );
     }
     // Most random meshes are well conditioned; if not, the estimate is too pessimistic to use.
-    assert!(ill_conditioned < 40, "{ill_conditioned} of 200 reported ill-conditioned");
+    assert!(
+        ill_conditioned < 40,
+        "{ill_conditioned} of 200 reported ill-conditioned"
+    );
 }
 
 #[test]
@@ -84,17 +116,30 @@ fn f64_error_on_a_sliver_is_flagged() {
     let exact = energy::<Exact>(&m, &spec).unwrap();
     let b = breakdown::<f64>(&m, &spec).unwrap();
     let err = rel_err(b.total, &exact);
-    assert!(err <= b.relative_error_estimate(), "err {err:e}, estimate {:e}", b.relative_error_estimate());
-    assert!(b.relative_error_estimate() > 1e-11, "a sliver must be reported ill-conditioned");
+    assert!(
+        err <= b.relative_error_estimate(),
+        "err {err:e}, estimate {:e}",
+        b.relative_error_estimate()
+    );
+    assert!(
+        b.relative_error_estimate() > 1e-11,
+        "a sliver must be reported ill-conditioned"
+    );
 }
 
 #[test]
 fn one_thread_and_many_give_the_same_bits() {
     let mesh = hotmesh::testmeshes::jittered_grid(7, 80, 80, 0.3, 0.01); // 12800 triangles > 3 chunks
-    for spec in [EnergySpec::formula(Star::Star1), EnergySpec::theory(Star::Star1).normalized(Normalization::Area2)] {
+    for spec in [
+        EnergySpec::formula(Star::Star1),
+        EnergySpec::theory(Star::Star1).normalized(Normalization::Area2),
+    ] {
         let seq = energy::<f64>(&mesh, &spec).unwrap();
         for threads in [1, 2, 5] {
-            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
             let par = pool.install(|| energy_par::<f64>(&mesh, &spec).unwrap());
             assert_eq!(seq.to_bits(), par.to_bits(), "{threads} threads");
         }
@@ -107,7 +152,11 @@ fn many_specs_in_one_pass_match_one_at_a_time() {
     let specs = all_specs();
     let together = totals_with::<f64, _>(&mesh.topology, &mesh.labels, &specs, false).unwrap();
     for (spec, v) in specs.iter().zip(together) {
-        assert_eq!(v.to_bits(), energy::<f64>(&mesh, spec).unwrap().to_bits(), "{spec}");
+        assert_eq!(
+            v.to_bits(),
+            energy::<f64>(&mesh, spec).unwrap().to_bits(),
+            "{spec}"
+        );
     }
 }
 
@@ -190,7 +239,10 @@ fn c4_fails_for_normalized_theory_energy_witness() {
     let witness = (0..2000u64).find_map(|seed| {
         let mesh = random_abstract(seed, 6 + (seed as usize % 6), 0.3, 0.1);
         let b = breakdown::<Exact>(&mesh, &spec).ok()?;
-        b.per_edge.iter().position(|v| v.sign() == Ordering::Less).map(|e| (seed, e, b.per_edge[e].to_f64()))
+        b.per_edge
+            .iter()
+            .position(|v| v.sign() == Ordering::Less)
+            .map(|e| (seed, e, b.per_edge[e].to_f64()))
     });
     let (seed, edge, value) = witness.expect("no negative normalized-t edge found in 2000 meshes");
     eprintln!("normalized t_1 negative: random_abstract seed {seed}, edge {edge}, value {value:e}");

@@ -30,14 +30,22 @@ fn equilateral_triangle_f64_and_mpfr() {
     for (star, want) in Star::ALL.into_iter().zip(want) {
         assert_rel(energy::<f64>(&m, &f(star)).unwrap(), want, 1e-14);
         // The apex is rounded to f64, so MPFR agrees with the closed form to f64 input rounding.
-        assert_rel(energy::<Mpfr256>(&m, &f(star)).unwrap().to_f64(), want, 1e-14);
+        assert_rel(
+            energy::<Mpfr256>(&m, &f(star)).unwrap().to_f64(),
+            want,
+            1e-14,
+        );
     }
 }
 
 #[test]
 fn figure_5_1_formula_values_exact() {
     let m = fig51();
-    let want = [Exact::ratio(-7547, 16), Exact::ratio(8187, 8), Exact::ratio(23921, 16)];
+    let want = [
+        Exact::ratio(-7547, 16),
+        Exact::ratio(8187, 8),
+        Exact::ratio(23921, 16),
+    ];
     for (star, want) in Star::ALL.into_iter().zip(want) {
         assert_eq!(energy::<Exact>(&m, &f(star)).unwrap(), want, "{star:?}");
         assert_rel(energy::<f64>(&m, &f(star)).unwrap(), want.to_f64(), 1e-14);
@@ -56,16 +64,27 @@ fn figure_5_1_hot_bar_exact() {
     let m = fig51();
     let spec = f(Star::Star1).normalized(Normalization::Area2);
     // 1012.0859375 = 259094 / 256.
-    assert_eq!(energy::<Exact>(&m, &spec).unwrap(), Exact::ratio(259094, 256));
+    assert_eq!(
+        energy::<Exact>(&m, &spec).unwrap(),
+        Exact::ratio(259094, 256)
+    );
     assert_eq!(energy::<f64>(&m, &spec).unwrap(), 1012.0859375);
 }
 
 #[test]
 fn breakdowns_sum_to_the_total() {
     let m = fig51();
-    for spec in [f(Star::Star0), EnergySpec::theory(Star::Star1), f(Star::Star2).normalized(Normalization::Area)] {
+    for spec in [
+        f(Star::Star0),
+        EnergySpec::theory(Star::Star1),
+        f(Star::Star2).normalized(Normalization::Area),
+    ] {
         let b = breakdown::<Exact>(&m, &spec).unwrap();
-        let by_tri = b.per_triangle.iter().cloned().fold(Exact::zero(), |a, x| a + x);
+        let by_tri = b
+            .per_triangle
+            .iter()
+            .cloned()
+            .fold(Exact::zero(), |a, x| a + x);
         let by_edge = b.per_edge.iter().cloned().fold(Exact::zero(), |a, x| a + x);
         assert_eq!(by_tri, b.total);
         assert_eq!(by_edge, b.total);

@@ -3,7 +3,9 @@
 
 mod common;
 
-use hotmesh::energy::{totals_with, BoundaryPolicy, EnergySpec, Family, Normalization, Star, VertexLabels};
+use hotmesh::energy::{
+    totals_with, BoundaryPolicy, EnergySpec, Family, Normalization, Star, VertexLabels,
+};
 use hotmesh::grad::{global_finite_difference, gradient, hessian, local, Method, Wrt};
 use hotmesh::mesh::{Labels, VertexId};
 use hotmesh::scalar::{Exact, Fwd, Mpfr256, Scalar};
@@ -13,14 +15,29 @@ use proptest::prelude::*;
 fn spec_strategy() -> impl Strategy<Value = EnergySpec> {
     (0usize..3, any::<bool>(), 0usize..3, 0usize..3).prop_map(|(s, theory, b, n)| EnergySpec {
         star: Star::ALL[s],
-        family: if theory { Family::Theory } else { Family::Formula },
-        boundary: [BoundaryPolicy::Signed, BoundaryPolicy::Theory, BoundaryPolicy::PositiveOnly][b],
-        normalization: [Normalization::None, Normalization::Area, Normalization::Area2][n],
+        family: if theory {
+            Family::Theory
+        } else {
+            Family::Formula
+        },
+        boundary: [
+            BoundaryPolicy::Signed,
+            BoundaryPolicy::Theory,
+            BoundaryPolicy::PositiveOnly,
+        ][b],
+        normalization: [
+            Normalization::None,
+            Normalization::Area,
+            Normalization::Area2,
+        ][n],
     })
 }
 
 fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
 }
 
 fn norm(a: &[f64]) -> f64 {
@@ -99,7 +116,10 @@ fn fixed_vertices_get_zero_gradient_and_wrt_selects_blocks() {
 #[test]
 fn global_fd_baseline_agrees_with_dual() {
     let mesh = random_abstract(9, 15, 0.1, 0.02);
-    for spec in [EnergySpec::formula(Star::Star0), EnergySpec::theory(Star::Star1).normalized(Normalization::Area2)] {
+    for spec in [
+        EnergySpec::formula(Star::Star0),
+        EnergySpec::theory(Star::Star1).normalized(Normalization::Area2),
+    ] {
         let dual = gradient(&mesh, &spec, Method::Dual, Wrt::All, None).unwrap();
         let gfd = global_finite_difference(&mesh, &spec).unwrap();
         assert!(max_abs_diff(&gfd.flat(), &dual.flat()) <= 1e-6 * norm(&dual.flat()));
@@ -137,13 +157,25 @@ impl VertexLabels<Exact> for WeightLine<'_> {
 fn energy_is_polynomial_in_the_weights_exactly() {
     for seed in 0..24u64 {
         let mesh = random_abstract(seed, 8, 0.1, 0.05);
-        let dir: Vec<Exact> = (0..mesh.n_vertices()).map(|v| Exact::ratio((v as i64 * 7 + seed as i64) % 11 - 5, 13)).collect();
+        let dir: Vec<Exact> = (0..mesh.n_vertices())
+            .map(|v| Exact::ratio((v as i64 * 7 + seed as i64) % 11 - 5, 13))
+            .collect();
         let star = Star::ALL[seed as usize % 3];
-        let spec = EnergySpec::formula(star).normalized(if seed % 2 == 0 { Normalization::None } else { Normalization::Area2 });
+        let spec = EnergySpec::formula(star).normalized(if seed % 2 == 0 {
+            Normalization::None
+        } else {
+            Normalization::Area2
+        });
         let values: Vec<Exact> = (0..6)
             .map(|t| {
-                let labels = WeightLine { base: &mesh.labels, dir: dir.clone(), t: Exact::from_i64(t) };
-                totals_with::<Exact, _>(&mesh.topology, &labels, &[spec], false).unwrap().remove(0)
+                let labels = WeightLine {
+                    base: &mesh.labels,
+                    dir: dir.clone(),
+                    t: Exact::from_i64(t),
+                };
+                totals_with::<Exact, _>(&mesh.topology, &labels, &[spec], false)
+                    .unwrap()
+                    .remove(0)
             })
             .collect();
         let diff = |k: usize| -> Exact {
@@ -151,13 +183,29 @@ fn energy_is_polynomial_in_the_weights_exactly() {
             (0..=k).fold(Exact::zero(), |acc, i| {
                 let c = (1..=i).fold(1i64, |c, m| c * (k - m + 1) as i64 / m as i64);
                 let term = values[i].clone() * Exact::from_i64(c);
-                if (k - i) % 2 == 0 { acc + term } else { acc - term }
+                if (k - i) % 2 == 0 {
+                    acc + term
+                } else {
+                    acc - term
+                }
             })
         };
-        assert!(diff(5).is_zero(), "seed {seed}: fifth difference {:?}", diff(5));
+        assert!(
+            diff(5).is_zero(),
+            "seed {seed}: fifth difference {:?}",
+            diff(5)
+        );
         let degree = if star == Star::Star2 { 2 } else { 3 };
-        assert!(diff(degree + 1).is_zero(), "seed {seed} {star:?}: difference {} is {:?}", degree + 1, diff(degree + 1));
-        assert!(!diff(degree).is_zero(), "seed {seed} {star:?}: degree {degree} not attained");
+        assert!(
+            diff(degree + 1).is_zero(),
+            "seed {seed} {star:?}: difference {} is {:?}",
+            degree + 1,
+            diff(degree + 1)
+        );
+        assert!(
+            !diff(degree).is_zero(),
+            "seed {seed} {star:?}: degree {degree} not attained"
+        );
     }
 }
 
@@ -169,15 +217,20 @@ fn sliver_gradients_against_the_mpfr_reference() {
     for &height in &[1e-3, 1e-6, 1e-9] {
         let v: local::Inputs = [0.0, 0.0, 1.0, 0.0, 0.5 + 1e-3, height, 0.01, 0.0, 0.003];
         let reference = |inputs: &local::Inputs| -> Vec<f64> {
-            let m: [Fwd<Mpfr256, 9>; 9] = std::array::from_fn(|i| Fwd::variable(Mpfr256::from_f64(inputs[i]), i));
-            let e: [Fwd<Exact, 9>; 9] = std::array::from_fn(|i| Fwd::variable(Exact::from_f64(inputs[i]), i));
+            let m: [Fwd<Mpfr256, 9>; 9] =
+                std::array::from_fn(|i| Fwd::variable(Mpfr256::from_f64(inputs[i]), i));
+            let e: [Fwd<Exact, 9>; 9] =
+                std::array::from_fn(|i| Fwd::variable(Exact::from_f64(inputs[i]), i));
             let rm = local::local_value(&m, &spec, [1, 1, 1]).unwrap();
             let re = local::local_value(&e, &spec, [1, 1, 1]).unwrap();
             for i in 0..9 {
                 let exact = rug::Float::with_val(256, re.eps[i].as_rational());
                 let diff = (rm.eps[i].inner().clone() - &exact).abs();
                 // MPFR-256 (~77 digits) loses about 2·log10(1/height) of them on the sliver.
-                assert!(diff <= exact.abs() * 1e-50_f64 + 1e-300_f64, "MPFR gradient off the exact one");
+                assert!(
+                    diff <= exact.abs() * 1e-50_f64 + 1e-300_f64,
+                    "MPFR gradient off the exact one"
+                );
             }
             rm.eps.iter().map(Scalar::to_f64).collect()
         };
@@ -185,7 +238,10 @@ fn sliver_gradients_against_the_mpfr_reference() {
         let scale = norm(&want);
         let (_, an) = local::analytic(&v, &spec, [1, 1, 1]).unwrap();
         let (_, du) = local::dual(&v, &spec, [1, 1, 1]).unwrap();
-        let (e_an, e_du) = (max_abs_diff(&an, &want) / scale, max_abs_diff(&du, &want) / scale);
+        let (e_an, e_du) = (
+            max_abs_diff(&an, &want) / scale,
+            max_abs_diff(&du, &want) / scale,
+        );
         eprintln!("sliver height {height:e}: f64 gradient rel. error analytic {e_an:.2e}, dual {e_du:.2e}");
         // The f64 error grows like ε / height² (the area and H both lose digits), and no faster.
         let bound = 100.0 * f64::EPSILON / (height * height);

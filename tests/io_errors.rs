@@ -23,12 +23,22 @@ fn manifest() -> Vec<Case> {
         .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
         .map(|l| {
             let mut it = l.splitn(4, char::is_whitespace).filter(|s| !s.is_empty());
-            let mut next = || it.next().unwrap_or_else(|| panic!("bad manifest line {l:?}")).trim().to_string();
+            let mut next = || {
+                it.next()
+                    .unwrap_or_else(|| panic!("bad manifest line {l:?}"))
+                    .trim()
+                    .to_string()
+            };
             let load = next();
             let file = next();
             let line = next().parse().unwrap();
             let keyword = next();
-            Case { load, file, line, keyword }
+            Case {
+                load,
+                file,
+                line,
+                keyword,
+            }
         })
         .collect()
 }
@@ -54,9 +64,15 @@ fn every_bad_file_is_an_error_naming_file_and_line() {
                 if !path.ends_with(&c.file) || !msg.contains(&want) || e.line() != Some(c.line) {
                     failures.push(format!("{}: expected {want:?} in {msg:?}", c.load));
                 } else if !msg.to_lowercase().contains(&c.keyword.to_lowercase()) {
-                    failures.push(format!("{}: expected keyword {:?} in {msg:?}", c.load, c.keyword));
+                    failures.push(format!(
+                        "{}: expected keyword {:?} in {msg:?}",
+                        c.load, c.keyword
+                    ));
                 } else if !msg.starts_with(&path) {
-                    failures.push(format!("{}: message does not start with the path: {msg:?}", c.load));
+                    failures.push(format!(
+                        "{}: message does not start with the path: {msg:?}",
+                        c.load
+                    ));
                 }
             }
         }
@@ -75,7 +91,10 @@ fn every_file_in_the_corpus_is_in_the_manifest() {
         let stem = name.split(['.']).next().unwrap();
         let covered = cases.iter().any(|c| {
             let load_stem = c.load.split('.').next().unwrap();
-            stem == load_stem || stem.strip_prefix(load_stem).is_some_and(|r| r.starts_with('_'))
+            stem == load_stem
+                || stem
+                    .strip_prefix(load_stem)
+                    .is_some_and(|r| r.starts_with('_'))
         });
         assert!(covered, "{name} is not exercised by MANIFEST.txt");
     }
@@ -86,7 +105,11 @@ fn missing_file_is_an_error_naming_it() {
     let e = load(bad_dir().join("no_such_file.json"), &LoadOptions::default()).unwrap_err();
     assert!(matches!(e, IoError::Io { .. }));
     assert!(e.to_string().contains("no_such_file.json"), "{e}");
-    let e = load(bad_dir().join("no_such_prefix_points.txt"), &LoadOptions::default()).unwrap_err();
+    let e = load(
+        bad_dir().join("no_such_prefix_points.txt"),
+        &LoadOptions::default(),
+    )
+    .unwrap_err();
     assert!(e.to_string().contains("no_such_prefix_points.txt"), "{e}");
     let e = load(bad_dir().join("what.xyz"), &LoadOptions::default()).unwrap_err();
     assert!(matches!(e, IoError::UnknownFormat { .. }), "{e}");
@@ -119,14 +142,19 @@ fn mutated_corpus_never_panics() {
         let stem = c.load.split('.').next().unwrap();
         let group: Vec<&String> = names
             .iter()
-            .filter(|n| n.split('.').next() == Some(stem) || n.strip_prefix(stem).is_some_and(|r| r.starts_with('_')))
+            .filter(|n| {
+                n.split('.').next() == Some(stem)
+                    || n.strip_prefix(stem).is_some_and(|r| r.starts_with('_'))
+            })
             .collect();
         for g in &group {
             std::fs::copy(bad_dir().join(g), dir.path().join(g)).unwrap();
         }
         for target in &group {
             let original = std::fs::read(bad_dir().join(target)).unwrap();
-            let mut variants: Vec<Vec<u8>> = (0..original.len()).map(|k| original[..k].to_vec()).collect();
+            let mut variants: Vec<Vec<u8>> = (0..original.len())
+                .map(|k| original[..k].to_vec())
+                .collect();
             for k in 0..original.len() {
                 for b in [b'-', 0xff] {
                     let mut v = original.clone();
@@ -137,8 +165,14 @@ fn mutated_corpus_never_panics() {
             for v in variants {
                 std::fs::write(dir.path().join(target), &v).unwrap();
                 let path = dir.path().join(&c.load);
-                let r = std::panic::catch_unwind(|| load(&path, &LoadOptions::default()).map(|_| ()));
-                assert!(r.is_ok(), "{}: load panicked on {:?}", target, String::from_utf8_lossy(&v));
+                let r =
+                    std::panic::catch_unwind(|| load(&path, &LoadOptions::default()).map(|_| ()));
+                assert!(
+                    r.is_ok(),
+                    "{}: load panicked on {:?}",
+                    target,
+                    String::from_utf8_lossy(&v)
+                );
                 loads += 1;
             }
             std::fs::copy(bad_dir().join(target), dir.path().join(target)).unwrap();

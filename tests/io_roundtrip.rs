@@ -5,12 +5,22 @@ use hotmesh::mesh::LabeledMesh;
 use std::path::Path;
 
 fn fixture() -> &'static Path {
-    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/hot_fig1/HOT_fig1"))
+    Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/hot_fig1/HOT_fig1"
+    ))
 }
 
 /// A small mesh with awkward numbers and non-zero weights, counter-clockwise.
 fn sample() -> LabeledMesh {
-    let p = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.1 + 0.2, 1.0 / 3.0], [-2.5e-7, 1e10]];
+    let p = [
+        [0.0, 0.0],
+        [1.0, 0.0],
+        [1.0, 1.0],
+        [0.0, 1.0],
+        [0.1 + 0.2, 1.0 / 3.0],
+        [-2.5e-7, 1e10],
+    ];
     let w = [0.0, 0.25, -1.5, 1.0 / 7.0, 3e-300, 2.0];
     let t = [[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4], [3, 2, 5]];
     LabeledMesh::from_arrays(&p, Some(&w), &t).unwrap()
@@ -33,9 +43,19 @@ fn hot_fig1_fixture_loads_and_is_flipped() {
     assert_eq!(l.format, Format::Reference);
     assert_eq!(l.mesh.n_vertices(), 10);
     assert_eq!(l.mesh.n_triangles(), 11);
-    assert_eq!(l.orientation.flipped.len(), 11, "the fixture is clockwise in y-up coordinates");
+    assert_eq!(
+        l.orientation.flipped.len(),
+        11,
+        "the fixture is clockwise in y-up coordinates"
+    );
     assert!(l.orientation.inverted.is_empty());
-    assert!(l.warnings.iter().any(|w| w.contains("orientation normalized")), "{:?}", l.warnings);
+    assert!(
+        l.warnings
+            .iter()
+            .any(|w| w.contains("orientation normalized")),
+        "{:?}",
+        l.warnings
+    );
     assert_eq!(l.mesh.labels.points[0], [344.0, 170.0]);
     // Naming one of the three files works too.
     let p = fixture().with_file_name("HOT_fig1_triangles.txt");
@@ -48,11 +68,23 @@ fn round_trip(name: &str, options: &LoadOptions) {
     let m = sample();
     let energy: Vec<f64> = (0..m.n_triangles()).map(|t| t as f64 * 0.5 + 0.1).collect();
     let extra: Vec<f64> = (0..m.n_vertices()).map(|v| v as f64).collect();
-    save(&path, &m, &[Field::cell("energy", &energy), Field::point("index", &extra)]).unwrap();
+    save(
+        &path,
+        &m,
+        &[
+            Field::cell("energy", &energy),
+            Field::point("index", &extra),
+        ],
+    )
+    .unwrap();
     let l = load(&path, options).unwrap();
     same(&m, &l.mesh);
     assert!(l.orientation.flipped.is_empty());
-    assert!(l.warnings.iter().all(|w| !w.contains("orientation")), "{:?}", l.warnings);
+    assert!(
+        l.warnings.iter().all(|w| !w.contains("orientation")),
+        "{:?}",
+        l.warnings
+    );
 }
 
 #[test]
@@ -63,7 +95,13 @@ fn json_round_trip() {
 #[test]
 fn node_ele_round_trip() {
     round_trip("m.node", &LoadOptions::default());
-    round_trip("m.ele", &LoadOptions { node_weight_attribute: Some(0), ..Default::default() });
+    round_trip(
+        "m.ele",
+        &LoadOptions {
+            node_weight_attribute: Some(0),
+            ..Default::default()
+        },
+    );
 }
 
 #[test]
@@ -118,8 +156,20 @@ $Nodes\n4\n10 0 0 0\n20 1 0 0\n30 1 1 0\n40 0 1 0\n$EndNodes\n$Elements\n5\n\
     let l = load_text("m.msh", text);
     assert_eq!(l.mesh.labels.points, SQUARE.to_vec());
     assert_eq!(l.mesh.n_triangles(), 2);
-    assert!(l.warnings.iter().any(|w| w.contains("m.msh:18: ignored 2 element(s) of type 1 (line)")), "{:?}", l.warnings);
-    assert!(l.warnings.iter().any(|w| w.contains("m.msh:17: ignored 1 element(s) of type 15")), "{:?}", l.warnings);
+    assert!(
+        l.warnings
+            .iter()
+            .any(|w| w.contains("m.msh:18: ignored 2 element(s) of type 1 (line)")),
+        "{:?}",
+        l.warnings
+    );
+    assert!(
+        l.warnings
+            .iter()
+            .any(|w| w.contains("m.msh:17: ignored 1 element(s) of type 15")),
+        "{:?}",
+        l.warnings
+    );
 }
 
 #[test]
@@ -140,14 +190,27 @@ v 0 0 5\nv 1 0 5\nv 1 1 5\nv 0 1 5\nvn 0 0 1\nf 1//1 2//1 3//1 4//1\nv 2 0.5 0\n
     let l = load_text("m.obj", text);
     assert_eq!(l.mesh.n_vertices(), 5);
     assert_eq!(l.mesh.n_triangles(), 3);
-    assert!(l.warnings.iter().any(|w| w.contains("m.obj:9: 1 polygon(s)")), "{:?}", l.warnings);
-    assert!(l.warnings.iter().any(|w| w.contains("\"vn\"")), "{:?}", l.warnings);
+    assert!(
+        l.warnings
+            .iter()
+            .any(|w| w.contains("m.obj:9: 1 polygon(s)")),
+        "{:?}",
+        l.warnings
+    );
+    assert!(
+        l.warnings.iter().any(|w| w.contains("\"vn\"")),
+        "{:?}",
+        l.warnings
+    );
     assert!(l.orientation.inverted.is_empty(), "{:?}", l.warnings);
 }
 
 #[test]
 fn off_fans_polygons_and_ignores_colours() {
-    let l = load_text("m.off", "OFF\n# comment\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3 255 0 0\n");
+    let l = load_text(
+        "m.off",
+        "OFF\n# comment\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3 255 0 0\n",
+    );
     assert_eq!(l.mesh.labels.points, SQUARE.to_vec());
     assert_eq!(l.mesh.n_triangles(), 2);
     assert_eq!(l.warnings.len(), 1, "{:?}", l.warnings);
@@ -159,8 +222,20 @@ fn off_fans_polygons_and_ignores_colours() {
 fn zero_area_and_unreferenced_vertices_are_warnings() {
     let text = "{\"points\": [[0,0],[1,0],[2,0],[0,1],[5,5]],\n \"triangles\": [\n [0,1,3],\n [1,2,3],\n [0,2,1]]}";
     let l = load_text("m.json", text);
-    assert!(l.warnings.iter().any(|w| w.contains("m.json:5: triangle [0, 2, 1] (as written) has zero area")), "{:?}", l.warnings);
-    assert!(l.warnings.iter().any(|w| w.contains("m.json:1: vertex 4 (0-based) is not used")), "{:?}", l.warnings);
+    assert!(
+        l.warnings
+            .iter()
+            .any(|w| w.contains("m.json:5: triangle [0, 2, 1] (as written) has zero area")),
+        "{:?}",
+        l.warnings
+    );
+    assert!(
+        l.warnings
+            .iter()
+            .any(|w| w.contains("m.json:1: vertex 4 (0-based) is not used")),
+        "{:?}",
+        l.warnings
+    );
     assert_eq!(l.orientation.degenerate.len(), 1);
 }
 
@@ -168,16 +243,48 @@ fn zero_area_and_unreferenced_vertices_are_warnings() {
 fn triangle_node_attributes_one_based_and_quadratic() {
     let dir = tempfile::tempdir().unwrap();
     let node = dir.path().join("q.node");
-    std::fs::write(&node, "4 2 2 1\n1 0 0 7 0.5 1\n2 1 0 7 0.25 1\n3 1 1 7 0 1\n4 0 1 7 -1 1\n").unwrap();
-    std::fs::write(dir.path().join("q.ele"), "2 6 1\n1 1 2 3 1 2 3 9\n2 1 3 4 1 3 4 9\n").unwrap();
+    std::fs::write(
+        &node,
+        "4 2 2 1\n1 0 0 7 0.5 1\n2 1 0 7 0.25 1\n3 1 1 7 0 1\n4 0 1 7 -1 1\n",
+    )
+    .unwrap();
+    std::fs::write(
+        dir.path().join("q.ele"),
+        "2 6 1\n1 1 2 3 1 2 3 9\n2 1 3 4 1 3 4 9\n",
+    )
+    .unwrap();
     let l = load(&node, &LoadOptions::default()).unwrap();
     assert_eq!(l.mesh.labels.weights, vec![0.0; 4]);
-    assert!(l.warnings.iter().any(|w| w.contains("2 node attributes ignored")), "{:?}", l.warnings);
-    assert!(l.warnings.iter().any(|w| w.contains("mid-edge nodes")), "{:?}", l.warnings);
-    let l = load(&node, &LoadOptions { node_weight_attribute: Some(1), ..Default::default() }).unwrap();
+    assert!(
+        l.warnings
+            .iter()
+            .any(|w| w.contains("2 node attributes ignored")),
+        "{:?}",
+        l.warnings
+    );
+    assert!(
+        l.warnings.iter().any(|w| w.contains("mid-edge nodes")),
+        "{:?}",
+        l.warnings
+    );
+    let l = load(
+        &node,
+        &LoadOptions {
+            node_weight_attribute: Some(1),
+            ..Default::default()
+        },
+    )
+    .unwrap();
     assert_eq!(l.mesh.labels.weights, vec![0.5, 0.25, 0.0, -1.0]);
     assert_eq!(l.mesh.topology.triangles()[1].map(|v| v.index()), [0, 2, 3]);
-    let e = load(&node, &LoadOptions { node_weight_attribute: Some(2), ..Default::default() }).unwrap_err();
+    let e = load(
+        &node,
+        &LoadOptions {
+            node_weight_attribute: Some(2),
+            ..Default::default()
+        },
+    )
+    .unwrap_err();
     assert!(e.to_string().contains("q.node:1: "), "{e}");
 }
 
@@ -185,8 +292,16 @@ fn triangle_node_attributes_one_based_and_quadratic() {
 fn forced_format_and_no_normalization() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("mesh.data");
-    std::fs::write(&path, "{\"points\": [[0,0],[0,1],[1,0]], \"triangles\": [[0,1,2]]}").unwrap();
-    let opts = LoadOptions { format: Some(Format::Json), normalize_orientation: false, ..Default::default() };
+    std::fs::write(
+        &path,
+        "{\"points\": [[0,0],[0,1],[1,0]], \"triangles\": [[0,1,2]]}",
+    )
+    .unwrap();
+    let opts = LoadOptions {
+        format: Some(Format::Json),
+        normalize_orientation: false,
+        ..Default::default()
+    };
     let l = load(&path, &opts).unwrap();
     assert!(l.orientation.flipped.is_empty());
     assert!(l.mesh.doubled_signed_area(hotmesh::mesh::TriangleId(0)) < 0.0);

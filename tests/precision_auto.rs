@@ -5,7 +5,12 @@ use hotmesh::mesh::LabeledMesh;
 use hotmesh::scalar::{Exact, Scalar};
 
 fn sliver(height: f64) -> LabeledMesh {
-    LabeledMesh::from_arrays(&[[0.0, 0.0], [1.0, 0.0], [0.5 + 1e-7, height]], Some(&[0.01, 0.0, 0.003]), &[[0, 1, 2]]).unwrap()
+    LabeledMesh::from_arrays(
+        &[[0.0, 0.0], [1.0, 0.0], [0.5 + 1e-7, height]],
+        Some(&[0.01, 0.0, 0.003]),
+        &[[0, 1, 2]],
+    )
+    .unwrap()
 }
 
 fn rel(a: f64, exact: &Exact) -> f64 {
@@ -29,8 +34,16 @@ fn slivers_escalate_and_are_right() {
         let exact = energy::<Exact>(&m, &spec).unwrap();
         let f = evaluate(&m, &spec, Precision::F64).unwrap();
         let auto = evaluate(&m, &spec, Precision::Auto).unwrap();
-        eprintln!("height {h:e}: f64 rel. error {:.1e}, auto used {} with rel. error {:.1e}", rel(f.value, &exact), auto.precision, rel(auto.value, &exact));
-        assert!(rel(auto.value, &exact) <= AUTO_TARGET, "auto is wrong at height {h:e}");
+        eprintln!(
+            "height {h:e}: f64 rel. error {:.1e}, auto used {} with rel. error {:.1e}",
+            rel(f.value, &exact),
+            auto.precision,
+            rel(auto.value, &exact)
+        );
+        assert!(
+            rel(auto.value, &exact) <= AUTO_TARGET,
+            "auto is wrong at height {h:e}"
+        );
         if auto.precision != "f64" {
             escalated += 1;
         }
@@ -45,8 +58,14 @@ fn slivers_escalate_and_are_right() {
 #[test]
 fn precision_names_parse() {
     assert_eq!("f64".parse::<Precision>().unwrap(), Precision::F64);
-    assert_eq!("mpfr:256".parse::<Precision>().unwrap(), Precision::Mpfr(256));
-    assert_eq!("mpfr:100".parse::<Precision>().unwrap(), Precision::Mpfr(128));
+    assert_eq!(
+        "mpfr:256".parse::<Precision>().unwrap(),
+        Precision::Mpfr(256)
+    );
+    assert_eq!(
+        "mpfr:100".parse::<Precision>().unwrap(),
+        Precision::Mpfr(128)
+    );
     assert!("mpfr:99999".parse::<Precision>().is_err());
     assert!("double".parse::<Precision>().is_err());
 }

@@ -12,13 +12,28 @@ use std::path::Path;
 
 pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
-        Command::Energy { mesh, energy, all, per_triangle, json } => {
-            cmd_energy(&mesh, &energy, all, per_triangle.as_deref(), json)
-        }
-        Command::Grad { mesh, energy, wrt, method, json } => cmd_grad(&mesh, &energy, wrt, method, json),
+        Command::Energy {
+            mesh,
+            energy,
+            all,
+            per_triangle,
+            json,
+        } => cmd_energy(&mesh, &energy, all, per_triangle.as_deref(), json),
+        Command::Grad {
+            mesh,
+            energy,
+            wrt,
+            method,
+            json,
+        } => cmd_grad(&mesh, &energy, wrt, method, json),
         Command::Info { mesh, json } => cmd_info(&mesh, json),
         Command::Convert { input, output } => cmd_convert(&input, &output),
-        Command::Plot { mesh, output, no_dual, size } => cmd_plot(&mesh, &output, !no_dual, size),
+        Command::Plot {
+            mesh,
+            output,
+            no_dual,
+            size,
+        } => cmd_plot(&mesh, &output, !no_dual, size),
         Command::Report { json } => cmd_report(json),
     }
 }
@@ -49,8 +64,14 @@ fn spec_json(spec: &EnergySpec) -> Value {
     serde_json::to_value(spec).unwrap_or(Value::Null)
 }
 
-fn evaluate_on(mesh: &LabeledMesh, spec: &EnergySpec, precision: Precision, path: &Path) -> Result<Evaluated> {
-    evaluate(mesh, spec, precision).with_context(|| format!("{}: evaluating {spec}", path.display()))
+fn evaluate_on(
+    mesh: &LabeledMesh,
+    spec: &EnergySpec,
+    precision: Precision,
+    path: &Path,
+) -> Result<Evaluated> {
+    evaluate(mesh, spec, precision)
+        .with_context(|| format!("{}: evaluating {spec}", path.display()))
 }
 
 fn energy_json(loaded: &Loaded, spec: &EnergySpec, e: &Evaluated) -> Value {
@@ -67,9 +88,16 @@ fn energy_json(loaded: &Loaded, spec: &EnergySpec, e: &Evaluated) -> Value {
 }
 
 fn print_energy(spec: &EnergySpec, e: &Evaluated) {
-    let exact = e.exact.as_ref().map(|q| format!(" (= {q})")).unwrap_or_default();
+    let exact = e
+        .exact
+        .as_ref()
+        .map(|q| format!(" (= {q})"))
+        .unwrap_or_default();
     println!("{spec}  [{}]: {}{exact}", e.precision, e.value);
-    println!("    condition {:.3e}, estimated relative error {:.1e}", e.condition, e.relative_error_estimate);
+    println!(
+        "    condition {:.3e}, estimated relative error {:.1e}",
+        e.condition, e.relative_error_estimate
+    );
 }
 
 /// The energies a report shows: the three formula stars and the theory star 1.
@@ -82,9 +110,19 @@ fn report_specs(base: &EnergyArgs) -> Vec<EnergySpec> {
     v
 }
 
-fn cmd_energy(path: &Path, args: &EnergyArgs, all: bool, per_triangle: Option<&Path>, as_json: bool) -> Result<()> {
+fn cmd_energy(
+    path: &Path,
+    args: &EnergyArgs,
+    all: bool,
+    per_triangle: Option<&Path>,
+    as_json: bool,
+) -> Result<()> {
     let loaded = load_mesh(path)?;
-    let specs = if all { report_specs(args) } else { vec![args.spec()] };
+    let specs = if all {
+        report_specs(args)
+    } else {
+        vec![args.spec()]
+    };
     let mut results = Vec::new();
     for spec in &specs {
         results.push((spec, evaluate_on(&loaded.mesh, spec, args.precision, path)?));
@@ -93,11 +131,23 @@ fn cmd_energy(path: &Path, args: &EnergyArgs, all: bool, per_triangle: Option<&P
         write_per_triangle(csv, &results)?;
     }
     if as_json {
-        let objs: Vec<Value> = results.iter().map(|(s, e)| energy_json(&loaded, s, e)).collect();
-        let out = if all { json!({ "energies": objs }) } else { objs.into_iter().next().unwrap_or(Value::Null) };
+        let objs: Vec<Value> = results
+            .iter()
+            .map(|(s, e)| energy_json(&loaded, s, e))
+            .collect();
+        let out = if all {
+            json!({ "energies": objs })
+        } else {
+            objs.into_iter().next().unwrap_or(Value::Null)
+        };
         println!("{}", serde_json::to_string_pretty(&out)?);
     } else {
-        println!("{} ({} vertices, {} triangles)", loaded.source, loaded.mesh.n_vertices(), loaded.mesh.n_triangles());
+        println!(
+            "{} ({} vertices, {} triangles)",
+            loaded.source,
+            loaded.mesh.n_vertices(),
+            loaded.mesh.n_triangles()
+        );
         for (spec, e) in &results {
             print_energy(spec, e);
         }
@@ -106,12 +156,16 @@ fn cmd_energy(path: &Path, args: &EnergyArgs, all: bool, per_triangle: Option<&P
 }
 
 fn write_per_triangle(path: &Path, results: &[(&EnergySpec, Evaluated)]) -> Result<()> {
-    let mut out = std::fs::File::create(path).with_context(|| format!("{}: cannot create", path.display()))?;
+    let mut out = std::fs::File::create(path)
+        .with_context(|| format!("{}: cannot create", path.display()))?;
     let header: Vec<String> = results.iter().map(|(s, _)| format!("\"{s}\"")).collect();
     writeln!(out, "triangle,{}", header.join(","))?;
     let n = results.first().map_or(0, |(_, e)| e.per_triangle.len());
     for t in 0..n {
-        let row: Vec<String> = results.iter().map(|(_, e)| format!("{:e}", e.per_triangle[t])).collect();
+        let row: Vec<String> = results
+            .iter()
+            .map(|(_, e)| format!("{:e}", e.per_triangle[t]))
+            .collect();
         writeln!(out, "{t},{}", row.join(","))?;
     }
     Ok(())
@@ -121,7 +175,10 @@ fn cmd_grad(path: &Path, args: &EnergyArgs, wrt: Wrt, method: Method, as_json: b
     let loaded = load_mesh(path)?;
     let spec = args.spec();
     if args.precision != Precision::F64 {
-        eprintln!("note: gradients are computed in f64 (--precision {} applies to `energy`)", args.precision);
+        eprintln!(
+            "note: gradients are computed in f64 (--precision {} applies to `energy`)",
+            args.precision
+        );
     }
     let g = gradient(&loaded.mesh, &spec, method, wrt, None)
         .with_context(|| format!("{}: differentiating {spec}", path.display()))?;
@@ -141,8 +198,16 @@ fn cmd_grad(path: &Path, args: &EnergyArgs, wrt: Wrt, method: Method, as_json: b
     } else {
         println!("{spec}: {} (gradient by {method:?})", g.value);
         for v in 0..loaded.mesh.n_vertices() {
-            let gx = g.grad_x.get(v).map(|g| format!("  d/dx {:+.6e}  d/dy {:+.6e}", g[0], g[1])).unwrap_or_default();
-            let gw = g.grad_w.get(v).map(|g| format!("  d/dw {g:+.6e}")).unwrap_or_default();
+            let gx = g
+                .grad_x
+                .get(v)
+                .map(|g| format!("  d/dx {:+.6e}  d/dy {:+.6e}", g[0], g[1]))
+                .unwrap_or_default();
+            let gw = g
+                .grad_w
+                .get(v)
+                .map(|g| format!("  d/dw {g:+.6e}"))
+                .unwrap_or_default();
             println!("vertex {v:>5}{gx}{gw}");
         }
     }
@@ -154,9 +219,17 @@ fn cmd_info(path: &Path, as_json: bool) -> Result<()> {
     let m = &loaded.mesh;
     let topo = &m.topology;
     let boundary = topo.boundary_edges().count();
-    let unreferenced: Vec<usize> = topo.unreferenced_vertices().iter().map(|v| v.index()).collect();
+    let unreferenced: Vec<usize> = topo
+        .unreferenced_vertices()
+        .iter()
+        .map(|v| v.index())
+        .collect();
     let weights = &m.labels.weights;
-    let (wmin, wmax) = weights.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &w| (a.min(w), b.max(w)));
+    let (wmin, wmax) = weights
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &w| {
+            (a.min(w), b.max(w))
+        });
     let info = json!({
         "input": loaded.source,
         "format": format!("{:?}", loaded.format),
@@ -180,7 +253,10 @@ fn cmd_info(path: &Path, as_json: bool) -> Result<()> {
             m.n_vertices(), m.n_triangles(), topo.n_edges(), topo.euler_characteristic());
         println!("  orientation: {} triangle(s) flipped to counter-clockwise on load; {} inverted; {} of zero area",
             loaded.orientation.flipped.len(), loaded.orientation.inverted.len(), loaded.orientation.degenerate.len());
-        println!("  weights in [{wmin}, {wmax}]; {} unreferenced vertices", unreferenced.len());
+        println!(
+            "  weights in [{wmin}, {wmax}]; {} unreferenced vertices",
+            unreferenced.len()
+        );
     }
     Ok(())
 }
@@ -199,15 +275,29 @@ fn cmd_convert(input: &Path, output: &Path) -> Result<()> {
         })
         .collect();
     let names = ["energy_star0", "energy_star1", "energy_star2"];
-    let fields: Vec<Field> = names.iter().zip(&per_triangle).map(|(n, v)| Field::cell(n, v)).collect();
+    let fields: Vec<Field> = names
+        .iter()
+        .zip(&per_triangle)
+        .map(|(n, v)| Field::cell(n, v))
+        .collect();
     save(output, m, &fields)?;
-    eprintln!("wrote {} ({} vertices, {} triangles)", output.display(), m.n_vertices(), m.n_triangles());
+    eprintln!(
+        "wrote {} ({} vertices, {} triangles)",
+        output.display(),
+        m.n_vertices(),
+        m.n_triangles()
+    );
     Ok(())
 }
 
 fn cmd_plot(path: &Path, output: &Path, dual: bool, size: u32) -> Result<()> {
     let loaded = load_mesh(path)?;
-    let options = crate::plot::MeshPlotOptions { width: size, height: size, dual, ..Default::default() };
+    let options = crate::plot::MeshPlotOptions {
+        width: size,
+        height: size,
+        dual,
+        ..Default::default()
+    };
     crate::plot::plot_mesh(output, &loaded.mesh, &options)?;
     eprintln!("wrote {}", output.display());
     Ok(())
@@ -228,9 +318,15 @@ fn cmd_report(as_json: bool) -> Result<()> {
     for path in BUNDLED {
         let loaded = load_mesh(Path::new(path))?;
         let mut specs = report_specs(&args);
-        specs.push(EnergySpec::formula(Star::Star1).normalized(crate::energy::Normalization::Area2));
+        specs
+            .push(EnergySpec::formula(Star::Star1).normalized(crate::energy::Normalization::Area2));
         if !as_json {
-            println!("{} ({} vertices, {} triangles)", loaded.source, loaded.mesh.n_vertices(), loaded.mesh.n_triangles());
+            println!(
+                "{} ({} vertices, {} triangles)",
+                loaded.source,
+                loaded.mesh.n_vertices(),
+                loaded.mesh.n_triangles()
+            );
         }
         for spec in &specs {
             let e = evaluate_on(&loaded.mesh, spec, Precision::Exact, Path::new(path))?;
@@ -242,7 +338,10 @@ fn cmd_report(as_json: bool) -> Result<()> {
         }
     }
     if as_json {
-        println!("{}", serde_json::to_string_pretty(&json!({ "energies": all }))?);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&json!({ "energies": all }))?
+        );
     }
     Ok(())
 }

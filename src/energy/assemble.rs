@@ -11,7 +11,7 @@
 
 use super::spec::{BoundaryPolicy, EnergySpec, Family};
 use super::terms::LocalTerms;
-use crate::mesh::{Labels, LabeledMesh, Topology, TriangleId, VertexId};
+use crate::mesh::{LabeledMesh, Labels, Topology, TriangleId, VertexId};
 use crate::scalar::Scalar;
 use rayon::prelude::*;
 use std::cmp::Ordering;
@@ -88,7 +88,9 @@ fn local_terms<S: Scalar, L: VertexLabels<S>>(
     t: TriangleId,
 ) -> Result<LocalTerms<S>, EnergyError> {
     let (x, w) = triangle_inputs(topo, labels, t);
-    LocalTerms::new(&x, &w).map_err(|_| EnergyError::ZeroArea { triangle: t.index() })
+    LocalTerms::new(&x, &w).map_err(|_| EnergyError::ZeroArea {
+        triangle: t.index(),
+    })
 }
 
 /// Whether an edge term counts with +1, −1 or 0. `own_h` is this triangle's `H` for the edge,
@@ -135,7 +137,11 @@ pub struct HeightCache<S> {
 }
 
 impl<S: Scalar> HeightCache<S> {
-    pub fn build<L: VertexLabels<S>>(topo: &Topology, labels: &L, parallel: bool) -> Result<Self, EnergyError> {
+    pub fn build<L: VertexLabels<S>>(
+        topo: &Topology,
+        labels: &L,
+        parallel: bool,
+    ) -> Result<Self, EnergyError> {
         let compute = |range: Range<usize>| -> Result<Vec<[S; 3]>, EnergyError> {
             range
                 .map(|t| {
@@ -163,7 +169,9 @@ impl<S: Scalar> HeightCache<S> {
     /// The sign factors of triangle `t`'s three edges under `spec` (see [`edge_factor`]).
     pub fn factors(&self, topo: &Topology, spec: &EnergySpec, t: TriangleId) -> [i8; 3] {
         std::array::from_fn(|k| {
-            let twin = topo.twin(t, k).map(|side| self.get(side.triangle, side.opposite as usize));
+            let twin = topo
+                .twin(t, k)
+                .map(|side| self.get(side.triangle, side.opposite as usize));
             edge_factor(spec, self.get(t, k), twin)
         })
     }
@@ -204,16 +212,28 @@ where
                 let twin_h = match (twin, spec.needs_neighbors()) {
                     (None, _) => None,
                     (Some(side), true) => match heights {
-                        Some(cache) => Some(cache.get(side.triangle, side.opposite as usize).clone()),
+                        Some(cache) => {
+                            Some(cache.get(side.triangle, side.opposite as usize).clone())
+                        }
                         // Without a cache, recompute the neighbor (slower, same value).
-                        None => Some(local_terms(topo, labels, side.triangle)?.h_num(side.opposite as usize).clone()),
+                        None => Some(
+                            local_terms(topo, labels, side.triangle)?
+                                .h_num(side.opposite as usize)
+                                .clone(),
+                        ),
                     },
                     // The formula family ignores the neighbor's value: any stand-in will do.
                     (Some(_), false) => Some(local.h_num(k).clone()),
                 };
                 let factor = edge_factor(spec, local.h_num(k), twin_h.as_ref());
                 if let Some(value) = apply(factor, local.edge_value(k, spec, normalizer.as_ref())) {
-                    sink(Term { triangle: tid, edge: k, spec: s, value, local: &local });
+                    sink(Term {
+                        triangle: tid,
+                        edge: k,
+                        spec: s,
+                        value,
+                        local: &local,
+                    });
                 }
             }
         }
@@ -222,7 +242,9 @@ where
 }
 
 pub(crate) fn chunk_ranges(n: usize) -> Vec<Range<usize>> {
-    (0..n.div_ceil(CHUNK)).map(|c| c * CHUNK..((c + 1) * CHUNK).min(n)).collect()
+    (0..n.div_ceil(CHUNK))
+        .map(|c| c * CHUNK..((c + 1) * CHUNK).min(n))
+        .collect()
 }
 
 /// Totals of several energies in one pass over the mesh, summed deterministically.
@@ -262,15 +284,31 @@ pub fn totals_with<S: Scalar, L: VertexLabels<S>>(
 
 /// One energy of a mesh, in scalar `S`, single-threaded.
 pub fn energy<S: Scalar>(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<S, EnergyError> {
-    Ok(totals_with(&mesh.topology, &mesh.labels, std::slice::from_ref(spec), false)?.remove(0))
+    Ok(totals_with(
+        &mesh.topology,
+        &mesh.labels,
+        std::slice::from_ref(spec),
+        false,
+    )?
+    .remove(0))
 }
 
 /// The same value as [`energy`], bit for bit, computed on rayon's thread pool.
 pub fn energy_par<S: Scalar>(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<S, EnergyError> {
-    Ok(totals_with(&mesh.topology, &mesh.labels, std::slice::from_ref(spec), true)?.remove(0))
+    Ok(totals_with(
+        &mesh.topology,
+        &mesh.labels,
+        std::slice::from_ref(spec),
+        true,
+    )?
+    .remove(0))
 }
 
 /// Several energies in one pass (the geometry of each triangle is computed once).
-pub fn energies<S: Scalar>(mesh: &LabeledMesh, specs: &[EnergySpec], parallel: bool) -> Result<Vec<S>, EnergyError> {
+pub fn energies<S: Scalar>(
+    mesh: &LabeledMesh,
+    specs: &[EnergySpec],
+    parallel: bool,
+) -> Result<Vec<S>, EnergyError> {
     totals_with(&mesh.topology, &mesh.labels, specs, parallel)
 }

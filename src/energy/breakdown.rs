@@ -33,7 +33,10 @@ impl<S: Scalar> Breakdown<S> {
 }
 
 /// The breakdown of one energy over the mesh's own labels.
-pub fn breakdown<S: Scalar>(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<Breakdown<S>, EnergyError> {
+pub fn breakdown<S: Scalar>(
+    mesh: &LabeledMesh,
+    spec: &EnergySpec,
+) -> Result<Breakdown<S>, EnergyError> {
     breakdown_with(&mesh.topology, &mesh.labels, &mesh.labels, spec)
 }
 
@@ -45,7 +48,11 @@ pub fn breakdown_with<S: Scalar, L: VertexLabels<S>, F: VertexLabels<f64>>(
     f64_labels: &F,
     spec: &EnergySpec,
 ) -> Result<Breakdown<S>, EnergyError> {
-    let heights = if spec.needs_neighbors() { Some(HeightCache::build(topo, labels, false)?) } else { None };
+    let heights = if spec.needs_neighbors() {
+        Some(HeightCache::build(topo, labels, false)?)
+    } else {
+        None
+    };
     let mut per_triangle = vec![S::zero(); topo.n_triangles()];
     let mut per_edge = vec![S::zero(); topo.n_edges()];
     let mut total = S::zero();
@@ -56,27 +63,43 @@ pub fn breakdown_with<S: Scalar, L: VertexLabels<S>, F: VertexLabels<f64>>(
     let mut amplification = [0.0f64; 3];
     for range in chunk_ranges(topo.n_triangles()) {
         let mut chunk = S::zero();
-        visit(topo, labels, std::slice::from_ref(spec), heights.as_ref(), range, |term| {
-            let t = term.triangle.index();
-            if t != current_triangle {
-                current_triangle = t;
-                let (x, w) = super::assemble::triangle_inputs(topo, f64_labels, term.triangle);
-                amplification = term_error_bounds(&x, &w, spec.star, spec.normalization);
-            }
-            let e = topo.triangle_edges(term.triangle)[term.edge].index();
-            let a = term.value.to_f64().abs();
-            abs_sum += a;
-            local_error += amplification[term.edge];
-            n_terms += 1;
-            per_triangle[t] = std::mem::replace(&mut per_triangle[t], S::zero()) + term.value.clone();
-            per_edge[e] = std::mem::replace(&mut per_edge[e], S::zero()) + term.value.clone();
-            chunk = std::mem::replace(&mut chunk, S::zero()) + term.value;
-        })?;
+        visit(
+            topo,
+            labels,
+            std::slice::from_ref(spec),
+            heights.as_ref(),
+            range,
+            |term| {
+                let t = term.triangle.index();
+                if t != current_triangle {
+                    current_triangle = t;
+                    let (x, w) = super::assemble::triangle_inputs(topo, f64_labels, term.triangle);
+                    amplification = term_error_bounds(&x, &w, spec.star, spec.normalization);
+                }
+                let e = topo.triangle_edges(term.triangle)[term.edge].index();
+                let a = term.value.to_f64().abs();
+                abs_sum += a;
+                local_error += amplification[term.edge];
+                n_terms += 1;
+                per_triangle[t] =
+                    std::mem::replace(&mut per_triangle[t], S::zero()) + term.value.clone();
+                per_edge[e] = std::mem::replace(&mut per_edge[e], S::zero()) + term.value.clone();
+                chunk = std::mem::replace(&mut chunk, S::zero()) + term.value;
+            },
+        )?;
         total = total + chunk;
     }
     // Blocked summation: at most CHUNK additions within a chunk (3 terms per triangle) plus one
     // per chunk, each contributing ε |partial sum| ≤ ε Σ|terms|.
-    let depth = (3 * super::assemble::CHUNK).min(n_terms.max(1)) + n_terms.div_ceil(3 * super::assemble::CHUNK);
+    let depth = (3 * super::assemble::CHUNK).min(n_terms.max(1))
+        + n_terms.div_ceil(3 * super::assemble::CHUNK);
     let condition = (local_error + depth as f64 * abs_sum) / total.to_f64().abs();
-    Ok(Breakdown { spec: *spec, total, per_triangle, per_edge, abs_sum, condition })
+    Ok(Breakdown {
+        spec: *spec,
+        total,
+        per_triangle,
+        per_edge,
+        abs_sum,
+        condition,
+    })
 }

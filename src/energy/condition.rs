@@ -15,7 +15,12 @@ fn abs2(a: [f64; 2]) -> f64 {
 
 /// First-order bounds, in units of ε, on the absolute rounding error of each of the three
 /// edge terms `E_p(σ_k, Δ)` (normalized as asked) of an f64 evaluation.
-pub fn term_error_bounds(x: &[[f64; 2]; 3], w: &[f64; 3], star: Star, normalization: Normalization) -> [f64; 3] {
+pub fn term_error_bounds(
+    x: &[[f64; 2]; 3],
+    w: &[f64; 3],
+    star: Star,
+    normalization: Normalization,
+) -> [f64; 3] {
     let e1 = [x[1][0] - x[0][0], x[1][1] - x[0][1]];
     let e2 = [x[2][0] - x[0][0], x[2][1] - x[0][1]];
     let a = e1[0] * e2[1] - e1[1] * e2[0];
@@ -29,7 +34,8 @@ pub fn term_error_bounds(x: &[[f64; 2]; 3], w: &[f64; 3], star: Star, normalizat
     let err_beta = 0.5 * (4.0 * n2 + w[0].abs() + w[2].abs());
     // r = (β e1⊥ - α e2⊥)/A.
     let num = [alpha * e2[1] - beta * e1[1], beta * e1[0] - alpha * e2[0]];
-    let err_num = (err_alpha + 3.0 * alpha.abs()) * abs2(e2) + (err_beta + 3.0 * beta.abs()) * abs2(e1);
+    let err_num =
+        (err_alpha + 3.0 * alpha.abs()) * abs2(e2) + (err_beta + 3.0 * beta.abs()) * abs2(e1);
     let r = [num[0] / a, num[1] / a];
     let err_r = err_num / a.abs() + abs2(r) * (rel_a + 1.0);
     let rel: [[f64; 2]; 3] = [[0.0, 0.0], e1, e2];

@@ -34,10 +34,12 @@ impl FromStr for Precision {
             "exact" => Ok(Precision::Exact),
             "auto" => Ok(Precision::Auto),
             _ => {
-                let bits = s
-                    .strip_prefix("mpfr:")
-                    .ok_or_else(|| format!("unknown precision {s:?}: expected f64, mpfr:BITS, exact or auto"))?;
-                let bits: u32 = bits.parse().map_err(|_| format!("mpfr:{bits}: BITS must be a positive integer"))?;
+                let bits = s.strip_prefix("mpfr:").ok_or_else(|| {
+                    format!("unknown precision {s:?}: expected f64, mpfr:BITS, exact or auto")
+                })?;
+                let bits: u32 = bits
+                    .parse()
+                    .map_err(|_| format!("mpfr:{bits}: BITS must be a positive integer"))?;
                 let max = MPFR_BITS[MPFR_BITS.len() - 1];
                 MPFR_BITS
                     .iter()
@@ -79,7 +81,12 @@ pub struct Evaluated {
     pub per_edge: Vec<f64>,
 }
 
-fn reduce<S: Scalar>(b: Breakdown<S>, precision: String, unit_roundoff: f64, condition: f64) -> Evaluated {
+fn reduce<S: Scalar>(
+    b: Breakdown<S>,
+    precision: String,
+    unit_roundoff: f64,
+    condition: f64,
+) -> Evaluated {
     Evaluated {
         value: b.total.to_f64(),
         exact: None,
@@ -91,12 +98,26 @@ fn reduce<S: Scalar>(b: Breakdown<S>, precision: String, unit_roundoff: f64, con
     }
 }
 
-fn mpfr<const BITS: u32>(mesh: &LabeledMesh, spec: &EnergySpec, condition: f64) -> Result<Evaluated, EnergyError> {
+fn mpfr<const BITS: u32>(
+    mesh: &LabeledMesh,
+    spec: &EnergySpec,
+    condition: f64,
+) -> Result<Evaluated, EnergyError> {
     let b = breakdown::<Mpfr<BITS>>(mesh, spec)?;
-    Ok(reduce(b, format!("mpfr:{BITS}"), 2f64.powi(-(BITS as i32)), condition))
+    Ok(reduce(
+        b,
+        format!("mpfr:{BITS}"),
+        2f64.powi(-(BITS as i32)),
+        condition,
+    ))
 }
 
-fn mpfr_dispatch(bits: u32, mesh: &LabeledMesh, spec: &EnergySpec, condition: f64) -> Result<Evaluated, EnergyError> {
+fn mpfr_dispatch(
+    bits: u32,
+    mesh: &LabeledMesh,
+    spec: &EnergySpec,
+    condition: f64,
+) -> Result<Evaluated, EnergyError> {
     match bits {
         64 => mpfr::<64>(mesh, spec, condition),
         128 => mpfr::<128>(mesh, spec, condition),
@@ -119,7 +140,11 @@ fn exact(mesh: &LabeledMesh, spec: &EnergySpec, condition: f64) -> Result<Evalua
 }
 
 /// Evaluates `spec` on `mesh` at `precision`, with per-triangle and per-edge parts.
-pub fn evaluate(mesh: &LabeledMesh, spec: &EnergySpec, precision: Precision) -> Result<Evaluated, EnergyError> {
+pub fn evaluate(
+    mesh: &LabeledMesh,
+    spec: &EnergySpec,
+    precision: Precision,
+) -> Result<Evaluated, EnergyError> {
     let f64_run = breakdown::<f64>(mesh, spec)?;
     let condition = f64_run.condition;
     match precision {

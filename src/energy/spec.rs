@@ -102,7 +102,10 @@ impl EnergySpec {
         }
     }
     pub const fn normalized(self, normalization: Normalization) -> Self {
-        EnergySpec { normalization, ..self }
+        EnergySpec {
+            normalization,
+            ..self
+        }
     }
     pub const fn with_boundary(self, boundary: BoundaryPolicy) -> Self {
         EnergySpec { boundary, ..self }

@@ -26,13 +26,19 @@ pub fn kernel_polygon<S: Scalar>(mesh: &LabeledMesh, v: VertexId) -> Option<Kern
     for &(a, b) in &patch.link_edges {
         let (pa, pb) = (p(a), p(b));
         let side = orient(&pa, &pb, &p(v));
-        let (pa, pb) = if side == Ordering::Less { (pb, pa) } else { (pa, pb) };
+        let (pa, pb) = if side == Ordering::Less {
+            (pb, pa)
+        } else {
+            (pa, pb)
+        };
         poly = clip(&poly, &pa, &pb);
         if poly.is_empty() {
             break;
         }
     }
-    Some(KernelPolygon { vertices: simplify(poly) })
+    Some(KernelPolygon {
+        vertices: simplify(poly),
+    })
 }
 
 fn orient<S: Scalar>(a: &[S; 2], b: &[S; 2], c: &[S; 2]) -> Ordering {
@@ -46,7 +52,10 @@ fn clip<S: Scalar>(poly: &[[S; 2]], a: &[S; 2], b: &[S; 2]) -> Vec<[S; 2]> {
     let n = poly.len();
     let dir = [b[0].clone() - a[0].clone(), b[1].clone() - a[1].clone()];
     let side = |p: &[S; 2]| {
-        super::cross(&dir, &[p[0].clone() - a[0].clone(), p[1].clone() - a[1].clone()])
+        super::cross(
+            &dir,
+            &[p[0].clone() - a[0].clone(), p[1].clone() - a[1].clone()],
+        )
     };
     let mut out = Vec::with_capacity(n + 1);
     for i in 0..n {

@@ -49,7 +49,10 @@ impl<S: Real> EdgeData<S> {
     /// `(d_ij, d_ji)`.
     pub fn d(&self) -> (S, S) {
         let two_l = self.len2.sqrt_real() * S::from_f64(2.0);
-        (self.d_num[0].clone() / two_l.clone(), self.d_num[1].clone() / two_l)
+        (
+            self.d_num[0].clone() / two_l.clone(),
+            self.d_num[1].clone() / two_l,
+        )
     }
     /// The signed height `h_k` of the weighted circumcenter over the edge.
     pub fn h(&self) -> S {
@@ -84,7 +87,10 @@ impl<S: Scalar> TriangleGeometry<S> {
 /// relative to `x_0` that is `r = (β e1⊥ - α e2⊥) / A` with `e_j = x_j - x_0`,
 /// `α = (|e1|² + w0 - w1)/2`, `β = (|e2|² + w0 - w2)/2` and `p⊥ = (-p.y, p.x)`.
 #[inline(always)]
-pub fn triangle_geometry<S: Scalar>(x: &[[S; 2]; 3], w: &[S; 3]) -> Result<TriangleGeometry<S>, ZeroArea> {
+pub fn triangle_geometry<S: Scalar>(
+    x: &[[S; 2]; 3],
+    w: &[S; 3],
+) -> Result<TriangleGeometry<S>, ZeroArea> {
     let e1 = sub(&x[1], &x[0]);
     let e2 = sub(&x[2], &x[0]);
     let a = cross(&e1, &e2);
@@ -101,7 +107,10 @@ pub fn triangle_geometry<S: Scalar>(x: &[[S; 2]; 3], w: &[S; 3]) -> Result<Trian
         (alpha.clone() * e2[1].clone() - beta.clone() * e1[1].clone()) * inv_a.clone(),
         (beta * e1[0].clone() - alpha * e2[0].clone()) * inv_a,
     ];
-    let circumcenter = [r[0].clone() + x[0][0].clone(), r[1].clone() + x[0][1].clone()];
+    let circumcenter = [
+        r[0].clone() + x[0][0].clone(),
+        r[1].clone() + x[0][1].clone(),
+    ];
     // Positions relative to x_0 keep the edge vectors and `c - x_i` small and well scaled.
     let rel: [[S; 2]; 3] = [[S::zero(), S::zero()], e1, e2];
     let edges = std::array::from_fn(|k| {
@@ -112,9 +121,17 @@ pub fn triangle_geometry<S: Scalar>(x: &[[S; 2]; 3], w: &[S; 3]) -> Result<Trian
         let dw = w[i].clone() - w[j].clone();
         let h = cross(&u, &s);
         let h_num = if orientation == Ordering::Less { -h } else { h };
-        EdgeData { d_num: [len2.clone() + dw.clone(), len2.clone() - dw], len2, h_num }
+        EdgeData {
+            d_num: [len2.clone() + dw.clone(), len2.clone() - dw],
+            len2,
+            h_num,
+        }
     });
-    Ok(TriangleGeometry { doubled_signed_area: a, circumcenter, edges })
+    Ok(TriangleGeometry {
+        doubled_signed_area: a,
+        circumcenter,
+        edges,
+    })
 }
 
 #[cfg(test)]
@@ -131,9 +148,7 @@ mod tests {
         let x = [[q(0.0), q(0.0)], [q(3.0), q(0.5)], [q(1.0), q(2.0)]];
         let w = [q(0.25), q(-1.0), q(0.5)];
         let g = triangle_geometry(&x, &w).unwrap();
-        let power = |v: usize| {
-            norm2(&sub(&g.circumcenter, &x[v])) - w[v].clone()
-        };
+        let power = |v: usize| norm2(&sub(&g.circumcenter, &x[v])) - w[v].clone();
         assert_eq!(power(0), power(1));
         assert_eq!(power(1), power(2));
     }

@@ -15,18 +15,28 @@ pub type Inputs = [f64; 9];
 
 pub fn unpack<S: Scalar>(v: &[S; 9]) -> ([[S; 2]; 3], [S; 3]) {
     (
-        [[v[0].clone(), v[1].clone()], [v[2].clone(), v[3].clone()], [v[4].clone(), v[5].clone()]],
+        [
+            [v[0].clone(), v[1].clone()],
+            [v[2].clone(), v[3].clone()],
+            [v[4].clone(), v[5].clone()],
+        ],
         [v[6].clone(), v[7].clone(), v[8].clone()],
     )
 }
 
 pub fn pack(x: &[[f64; 2]; 3], w: &[f64; 3]) -> Inputs {
-    [x[0][0], x[0][1], x[1][0], x[1][1], x[2][0], x[2][1], w[0], w[1], w[2]]
+    [
+        x[0][0], x[0][1], x[1][0], x[1][1], x[2][0], x[2][1], w[0], w[1], w[2],
+    ]
 }
 
 /// The value of one triangle's contribution, generic: every method below is this function
 /// evaluated in another number type (or differentiated by hand, for `analytic`).
-pub fn local_value<S: Scalar>(v: &[S; 9], spec: &EnergySpec, factors: [i8; 3]) -> Result<S, ZeroArea> {
+pub fn local_value<S: Scalar>(
+    v: &[S; 9],
+    spec: &EnergySpec,
+    factors: [i8; 3],
+) -> Result<S, ZeroArea> {
     let (x, w) = unpack(v);
     let lt = LocalTerms::new(&x, &w)?;
     let n = lt.normalizer(spec.normalization);
@@ -50,7 +60,11 @@ pub fn dual(v: &Inputs, spec: &EnergySpec, factors: [i8; 3]) -> Result<(f64, Inp
 }
 
 /// Value, gradient and 9×9 Hessian through second-order duals.
-pub fn hessian(v: &Inputs, spec: &EnergySpec, factors: [i8; 3]) -> Result<(f64, Inputs, [[f64; 9]; 9]), ZeroArea> {
+pub fn hessian(
+    v: &Inputs,
+    spec: &EnergySpec,
+    factors: [i8; 3],
+) -> Result<(f64, Inputs, [[f64; 9]; 9]), ZeroArea> {
     let (value, grad, hess) = num_dual::hessian(
         |d: nalgebra::SVector<Dual2SVec64<9>, 9>| {
             let arr: [Dual2SVec64<9>; 9] = std::array::from_fn(|i| d[i]);
@@ -62,7 +76,11 @@ pub fn hessian(v: &Inputs, spec: &EnergySpec, factors: [i8; 3]) -> Result<(f64, 
     if !value.is_finite() {
         return Err(ZeroArea);
     }
-    Ok((value, std::array::from_fn(|i| grad[i]), std::array::from_fn(|i| std::array::from_fn(|j| hess[(i, j)]))))
+    Ok((
+        value,
+        std::array::from_fn(|i| grad[i]),
+        std::array::from_fn(|i| std::array::from_fn(|j| hess[(i, j)])),
+    ))
 }
 
 /// The step of a finite difference of order `order` for input `i`, scaled to the triangle:
@@ -73,17 +91,28 @@ pub fn hessian(v: &Inputs, spec: &EnergySpec, factors: [i8; 3]) -> Result<(f64, 
 /// truncation error against the O(ε/h) rounding.
 pub fn fd_step(v: &Inputs, i: usize, order: i32) -> f64 {
     let (x, _) = unpack(v);
-    let len = |a: usize, b: usize| ((x[a][0] - x[b][0]).powi(2) + (x[a][1] - x[b][1]).powi(2)).sqrt();
+    let len =
+        |a: usize, b: usize| ((x[a][0] - x[b][0]).powi(2) + (x[a][1] - x[b][1]).powi(2)).sqrt();
     let ell = len(0, 1).max(len(1, 2)).max(len(2, 0));
-    let twice_area = ((x[1][0] - x[0][0]) * (x[2][1] - x[0][1]) - (x[1][1] - x[0][1]) * (x[2][0] - x[0][0])).abs();
+    let twice_area = ((x[1][0] - x[0][0]) * (x[2][1] - x[0][1])
+        - (x[1][1] - x[0][1]) * (x[2][0] - x[0][0]))
+        .abs();
     let altitude = twice_area / ell;
     let base = f64::EPSILON.powf(1.0 / (order as f64 + 1.0));
-    if i < 6 { base * altitude } else { base * altitude * ell }
+    if i < 6 {
+        base * altitude
+    } else {
+        base * altitude * ell
+    }
 }
 
 /// Central finite differences of [`local_value`] in f64, fourth order:
 /// `f' ≈ (f(x-2h) - 8 f(x-h) + 8 f(x+h) - f(x+2h)) / 12h`.
-pub fn finite_difference(v: &Inputs, spec: &EnergySpec, factors: [i8; 3]) -> Result<(f64, Inputs), ZeroArea> {
+pub fn finite_difference(
+    v: &Inputs,
+    spec: &EnergySpec,
+    factors: [i8; 3],
+) -> Result<(f64, Inputs), ZeroArea> {
     let value = local_value(v, spec, factors)?;
     let mut g = [0.0; 9];
     for (i, gi) in g.iter_mut().enumerate() {
@@ -100,7 +129,11 @@ pub fn finite_difference(v: &Inputs, spec: &EnergySpec, factors: [i8; 3]) -> Res
 
 /// The hand-derived gradient: the forward computation of [`crate::geometry::triangle_geometry`]
 /// and [`LocalTerms::new`], then its adjoint written out step by step (proofs/gradient.md).
-pub fn analytic(v: &Inputs, spec: &EnergySpec, factors: [i8; 3]) -> Result<(f64, Inputs), ZeroArea> {
+pub fn analytic(
+    v: &Inputs,
+    spec: &EnergySpec,
+    factors: [i8; 3],
+) -> Result<(f64, Inputs), ZeroArea> {
     let (x, w) = unpack(v);
     let (cp, cq) = spec.star.twelfths();
     let (cp, cq) = (cp as f64 / 12.0, cq as f64 / 12.0);
@@ -155,7 +188,10 @@ pub fn analytic(v: &Inputs, spec: &EnergySpec, factors: [i8; 3]) -> Result<(f64,
         dw[i] += ddw;
         dw[j] -= ddw;
         let dhs = sa * dh;
-        let du = [s[1] * dhs + 2.0 * u[0] * dl2, -s[0] * dhs + 2.0 * u[1] * dl2];
+        let du = [
+            s[1] * dhs + 2.0 * u[0] * dl2,
+            -s[0] * dhs + 2.0 * u[1] * dl2,
+        ];
         let ds = [-u[1] * dhs, u[0] * dhs];
         dr[0] += ds[0];
         dr[1] += ds[1];

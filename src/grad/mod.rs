@@ -58,15 +58,25 @@ pub struct Gradient {
 impl Gradient {
     /// The gradient as one vector: positions (x, y interleaved) then weights.
     pub fn flat(&self) -> Vec<f64> {
-        self.grad_x.iter().flat_map(|g| g.iter().copied()).chain(self.grad_w.iter().copied()).collect()
+        self.grad_x
+            .iter()
+            .flat_map(|g| g.iter().copied())
+            .chain(self.grad_w.iter().copied())
+            .collect()
     }
 }
 
 /// The sign factors of every triangle (from f64 heights) and the packed inputs.
-pub(crate) fn prepare(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<(Vec<[i8; 3]>, Vec<local::Inputs>), EnergyError> {
+pub(crate) fn prepare(
+    mesh: &LabeledMesh,
+    spec: &EnergySpec,
+) -> Result<(Vec<[i8; 3]>, Vec<local::Inputs>), EnergyError> {
     let topo = &mesh.topology;
     let heights = HeightCache::<f64>::build(topo, &mesh.labels, false)?;
-    let factors = topo.triangle_ids().map(|t| heights.factors(topo, spec, t)).collect();
+    let factors = topo
+        .triangle_ids()
+        .map(|t| heights.factors(topo, spec, t))
+        .collect();
     let inputs = topo
         .triangle_ids()
         .map(|t| {
@@ -104,8 +114,16 @@ pub fn gradient(
     let n = mesh.n_vertices();
     let mut g = Gradient {
         value: 0.0,
-        grad_x: if wrt.positions() { vec![[0.0; 2]; n] } else { Vec::new() },
-        grad_w: if wrt.weights() { vec![0.0; n] } else { Vec::new() },
+        grad_x: if wrt.positions() {
+            vec![[0.0; 2]; n]
+        } else {
+            Vec::new()
+        },
+        grad_w: if wrt.weights() {
+            vec![0.0; n]
+        } else {
+            Vec::new()
+        },
     };
     // The value is summed in fixed chunks of triangles, in order: deterministic on any pool.
     let mut chunk = 0.0;
@@ -136,7 +154,10 @@ pub fn gradient(
 
 /// The global Hessian over all inputs, ordered `[x_0, y_0, …, x_{n-1}, y_{n-1}, w_0, …, w_{n-1}]`,
 /// assembled from the 9×9 local Hessians of second-order duals.
-pub fn hessian(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<(Gradient, CsrMatrix), EnergyError> {
+pub fn hessian(
+    mesh: &LabeledMesh,
+    spec: &EnergySpec,
+) -> Result<(Gradient, CsrMatrix), EnergyError> {
     let (factors, inputs) = prepare(mesh, spec)?;
     let n = mesh.n_vertices();
     let locals: Vec<_> = inputs
@@ -144,13 +165,23 @@ pub fn hessian(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<(Gradient, CsrMa
         .zip(factors.par_iter())
         .enumerate()
         .with_min_len(256)
-        .map(|(t, (v, f))| local::hessian(v, spec, *f).map_err(|_| EnergyError::ZeroArea { triangle: t }))
+        .map(|(t, (v, f))| {
+            local::hessian(v, spec, *f).map_err(|_| EnergyError::ZeroArea { triangle: t })
+        })
         .collect();
     let global_index = |tri: &[crate::mesh::VertexId; 3], i: usize| -> usize {
-        if i < 6 { 2 * tri[i / 2].index() + i % 2 } else { 2 * n + tri[i - 6].index() }
+        if i < 6 {
+            2 * tri[i / 2].index() + i % 2
+        } else {
+            2 * n + tri[i - 6].index()
+        }
     };
     let mut triplets = Vec::with_capacity(81 * mesh.n_triangles());
-    let mut g = Gradient { value: 0.0, grad_x: vec![[0.0; 2]; n], grad_w: vec![0.0; n] };
+    let mut g = Gradient {
+        value: 0.0,
+        grad_x: vec![[0.0; 2]; n],
+        grad_w: vec![0.0; n],
+    };
     for (t, local) in locals.into_iter().enumerate() {
         let (value, grad, hess) = local?;
         g.value += value;
@@ -173,7 +204,10 @@ pub fn hessian(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<(Gradient, CsrMa
 /// The reference program's approach, as a baseline: perturb each input of each vertex and
 /// re-evaluate the triangles incident to it (second-order central differences, step of
 /// [`local::fd_step`] taken from the vertex's first triangle).
-pub fn global_finite_difference(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<Gradient, EnergyError> {
+pub fn global_finite_difference(
+    mesh: &LabeledMesh,
+    spec: &EnergySpec,
+) -> Result<Gradient, EnergyError> {
     let (factors, inputs) = prepare(mesh, spec)?;
     let n = mesh.n_vertices();
     let mut incident: Vec<Vec<(usize, usize)>> = vec![Vec::new(); n];
@@ -183,10 +217,16 @@ pub fn global_finite_difference(mesh: &LabeledMesh, spec: &EnergySpec) -> Result
         }
     }
     let value = crate::energy::energy::<f64>(mesh, spec)?;
-    let mut g = Gradient { value, grad_x: vec![[0.0; 2]; n], grad_w: vec![0.0; n] };
+    let mut g = Gradient {
+        value,
+        grad_x: vec![[0.0; 2]; n],
+        grad_w: vec![0.0; n],
+    };
     let zero_area = |t: usize| EnergyError::ZeroArea { triangle: t };
     for (v, tris) in incident.iter().enumerate() {
-        let Some(&(t0, _)) = tris.first() else { continue };
+        let Some(&(t0, _)) = tris.first() else {
+            continue;
+        };
         for c in 0..3 {
             let h = local::fd_step(&inputs[t0], if c < 2 { 0 } else { 6 }, 2);
             let mut diff = 0.0;
@@ -199,7 +239,11 @@ pub fn global_finite_difference(mesh: &LabeledMesh, spec: &EnergySpec) -> Result
                 let fm = local::local_value(&minus, spec, factors[t]).map_err(|_| zero_area(t))?;
                 diff += (fp - fm) / (2.0 * h);
             }
-            if c < 2 { g.grad_x[v][c] = diff } else { g.grad_w[v] = diff }
+            if c < 2 {
+                g.grad_x[v][c] = diff
+            } else {
+                g.grad_w[v] = diff
+            }
         }
     }
     Ok(g)

@@ -31,15 +31,26 @@ impl CsrMatrix {
         for r in 0..n {
             row_start[r + 1] += row_start[r];
         }
-        CsrMatrix { n, row_start, cols, values }
+        CsrMatrix {
+            n,
+            row_start,
+            cols,
+            values,
+        }
     }
     pub fn get(&self, r: usize, c: usize) -> f64 {
         let row = self.row_start[r]..self.row_start[r + 1];
-        self.cols[row.clone()].binary_search(&c).map_or(0.0, |i| self.values[row.start + i])
+        self.cols[row.clone()]
+            .binary_search(&c)
+            .map_or(0.0, |i| self.values[row.start + i])
     }
     pub fn mul_vec(&self, x: &[f64]) -> Vec<f64> {
         (0..self.n)
-            .map(|r| (self.row_start[r]..self.row_start[r + 1]).map(|i| self.values[i] * x[self.cols[i]]).sum())
+            .map(|r| {
+                (self.row_start[r]..self.row_start[r + 1])
+                    .map(|i| self.values[i] * x[self.cols[i]])
+                    .sum()
+            })
             .collect()
     }
     pub fn nnz(&self) -> usize {

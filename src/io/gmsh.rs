@@ -4,7 +4,10 @@
 //! weights; the writer emits one.
 
 use super::text::{At, Line, Lines};
-use super::{fmt_f64, read_file, write_file, Field, FieldLocation, Indices, IoError, Loc, ParseErrorKind, RawMesh};
+use super::{
+    fmt_f64, read_file, write_file, Field, FieldLocation, Indices, IoError, Loc, ParseErrorKind,
+    RawMesh,
+};
 use crate::mesh::LabeledMesh;
 use std::collections::{BTreeMap, HashMap};
 use std::path::Path;
@@ -22,7 +25,10 @@ struct Reader<'a> {
 
 impl<'a> Reader<'a> {
     fn at(&self, l: &Line) -> At<'a> {
-        At { path: self.path, line: l.no }
+        At {
+            path: self.path,
+            line: l.no,
+        }
     }
     fn next(&mut self, expected: &str) -> Result<Line<'a>, IoError> {
         self.lines.next_or(expected)
@@ -40,7 +46,14 @@ impl<'a> Reader<'a> {
         Ok(())
     }
     /// A data line inside a section: a `$` line here means the section ended early.
-    fn data(&mut self, section: &str, expected: &str, what: &str, count: usize, got: usize) -> Result<Line<'a>, IoError> {
+    fn data(
+        &mut self,
+        section: &str,
+        expected: &str,
+        what: &str,
+        count: usize,
+        got: usize,
+    ) -> Result<Line<'a>, IoError> {
         let l = self.next(expected)?;
         if l.tokens[0].starts_with('$') {
             return Err(self.at(&l).err(ParseErrorKind::CountMismatch {
@@ -71,11 +84,17 @@ fn element_name(t: i64) -> &'static str {
 
 pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
     let text = read_file(path)?;
-    let mut r = Reader { lines: Lines::new(path, &text, None), path };
+    let mut r = Reader {
+        lines: Lines::new(path, &text, None),
+        path,
+    };
     let mut raw = RawMesh::new(vec![path.to_path_buf()], Indices::Resolved);
     let first = r.next("$MeshFormat")?;
     if first.tokens[0] != "$MeshFormat" {
-        return Err(r.at(&first).malformed("$MeshFormat on the first line (a Gmsh .msh file)", first.tokens[0]));
+        return Err(r.at(&first).malformed(
+            "$MeshFormat on the first line (a Gmsh .msh file)",
+            first.tokens[0],
+        ));
     }
     let l = r.next("the format line \"version file-type data-size\"")?;
     let at = r.at(&l);
@@ -90,16 +109,22 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
     };
     let ft = at.int(l.tokens.get(1).copied(), "the file type (0 for ASCII)")?;
     if ft != 0 {
-        return Err(at.err(ParseErrorKind::Unsupported("binary .msh is not supported (file type 1); save as ASCII".into())));
+        return Err(at.err(ParseErrorKind::Unsupported(
+            "binary .msh is not supported (file type 1); save as ASCII".into(),
+        )));
     }
     r.end("MeshFormat", "lines", 1)?;
-    raw.source = format!("Gmsh {}: {}", if version == Version::V2 { "2.2" } else { "4.1" }, path.display());
+    raw.source = format!(
+        "Gmsh {}: {}",
+        if version == Version::V2 { "2.2" } else { "4.1" },
+        path.display()
+    );
 
     let mut tag_index: HashMap<i64, usize> = HashMap::new();
     let mut seen_nodes = false;
     let mut seen_elements = false;
     let mut ignored: BTreeMap<i64, (usize, usize)> = BTreeMap::new(); // type -> (count, first line)
-    // The `$NodeData "weight"` view: its first line, then (node tag, weight, where).
+                                                                      // The `$NodeData "weight"` view: its first line, then (node tag, weight, where).
     type WeightView = (usize, Vec<(i64, f64, Loc)>);
     let mut weight_data: Option<WeightView> = None;
 
@@ -137,37 +162,63 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                         r.end("Nodes", "nodes", n)?;
                     }
                     Version::V41 => {
-                        let blocks = hat.count(h.tokens.first().copied(), "the number of entity blocks")?;
+                        let blocks =
+                            hat.count(h.tokens.first().copied(), "the number of entity blocks")?;
                         let n = hat.count(h.tokens.get(1).copied(), "the number of nodes")?;
                         let mut total = 0;
                         for _ in 0..blocks {
                             let b = r.data("Nodes", "an entity block header", "nodes", n, total)?;
                             let bat = r.at(&b);
-                            let dim = bat.count(b.tokens.first().copied(), "the entity dimension")?;
+                            let dim =
+                                bat.count(b.tokens.first().copied(), "the entity dimension")?;
                             bat.int(b.tokens.get(1).copied(), "the entity tag")?;
-                            let parametric = bat.count(b.tokens.get(2).copied(), "the parametric flag")?;
-                            let k = bat.count(b.tokens.get(3).copied(), "the number of nodes in the block")?;
+                            let parametric =
+                                bat.count(b.tokens.get(2).copied(), "the parametric flag")?;
+                            let k = bat.count(
+                                b.tokens.get(3).copied(),
+                                "the number of nodes in the block",
+                            )?;
                             let mut tags = Vec::with_capacity(k.min(1 << 16));
                             for i in 0..k {
-                                let l = r.data("Nodes", "a node tag", "nodes of this entity block", k, i)?;
+                                let l = r.data(
+                                    "Nodes",
+                                    "a node tag",
+                                    "nodes of this entity block",
+                                    k,
+                                    i,
+                                )?;
                                 let at = r.at(&l);
                                 tags.push((at.int(l.tokens.first().copied(), "the node tag")?, at));
                                 at.no_more(&l.tokens, 1, "one node tag per line")?;
                             }
                             let extra = if parametric == 1 { dim } else { 0 };
                             for (i, (tag, _)) in tags.into_iter().enumerate() {
-                                let l = r.data("Nodes", "a coordinate line \"x y z\"", "coordinate lines of this entity block", k, i)?;
+                                let l = r.data(
+                                    "Nodes",
+                                    "a coordinate line \"x y z\"",
+                                    "coordinate lines of this entity block",
+                                    k,
+                                    i,
+                                )?;
                                 let at = r.at(&l);
                                 let x = at.f64(l.tokens.first().copied(), "the x coordinate")?;
                                 let y = at.f64(l.tokens.get(1).copied(), "the y coordinate")?;
                                 at.f64(l.tokens.get(2).copied(), "the z coordinate")?;
-                                at.no_more(&l.tokens, 3 + extra, "\"x y z\" (and the parametric coordinates)")?;
+                                at.no_more(
+                                    &l.tokens,
+                                    3 + extra,
+                                    "\"x y z\" (and the parametric coordinates)",
+                                )?;
                                 add(&mut raw, tag, [x, y], l.no, at)?;
                             }
                             total += k;
                         }
                         if total != n {
-                            return Err(hat.err(ParseErrorKind::CountMismatch { what: "nodes".into(), expected: n, got: total }));
+                            return Err(hat.err(ParseErrorKind::CountMismatch {
+                                what: "nodes".into(),
+                                expected: n,
+                                got: total,
+                            }));
                         }
                         r.end("Nodes", "entity blocks", blocks)?;
                     }
@@ -180,7 +231,12 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                 seen_elements = true;
                 let h = r.next("the $Elements header")?;
                 let hat = r.at(&h);
-                let mut element = |raw: &mut RawMesh, ty: i64, nodes: &[&str], at: At, line: usize| -> Result<(), IoError> {
+                let mut element = |raw: &mut RawMesh,
+                                   ty: i64,
+                                   nodes: &[&str],
+                                   at: At,
+                                   line: usize|
+                 -> Result<(), IoError> {
                     if ty != 2 {
                         let e = ignored.entry(ty).or_insert((0, line));
                         e.0 += 1;
@@ -196,7 +252,9 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                         res[k] = match tag_index.get(&written[k]) {
                             Some(&i) => i as i64,
                             None => {
-                                return Err(at.err(ParseErrorKind::UnknownNodeTag { tag: written[k] }))
+                                return Err(
+                                    at.err(ParseErrorKind::UnknownNodeTag { tag: written[k] })
+                                )
                             }
                         };
                     }
@@ -213,25 +271,38 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                             let ty = at.int(l.tokens.get(1).copied(), "the element type")?;
                             let nt = at.count(l.tokens.get(2).copied(), "the number of tags")?;
                             if nt > l.tokens.len() - 3 {
-                                return Err(at.malformed(format!("{nt} tags"), l.tokens[3..].join(" ")));
+                                return Err(
+                                    at.malformed(format!("{nt} tags"), l.tokens[3..].join(" "))
+                                );
                             }
                             element(&mut raw, ty, &l.tokens[3 + nt..], at, l.no)?;
                         }
                         r.end("Elements", "elements", m)?;
                     }
                     Version::V41 => {
-                        let blocks = hat.count(h.tokens.first().copied(), "the number of entity blocks")?;
+                        let blocks =
+                            hat.count(h.tokens.first().copied(), "the number of entity blocks")?;
                         let m = hat.count(h.tokens.get(1).copied(), "the number of elements")?;
                         let mut total = 0;
                         for _ in 0..blocks {
-                            let b = r.data("Elements", "an entity block header", "elements", m, total)?;
+                            let b =
+                                r.data("Elements", "an entity block header", "elements", m, total)?;
                             let bat = r.at(&b);
                             bat.count(b.tokens.first().copied(), "the entity dimension")?;
                             bat.int(b.tokens.get(1).copied(), "the entity tag")?;
                             let ty = bat.int(b.tokens.get(2).copied(), "the element type")?;
-                            let k = bat.count(b.tokens.get(3).copied(), "the number of elements in the block")?;
+                            let k = bat.count(
+                                b.tokens.get(3).copied(),
+                                "the number of elements in the block",
+                            )?;
                             for i in 0..k {
-                                let l = r.data("Elements", "an element line", "elements of this entity block", k, i)?;
+                                let l = r.data(
+                                    "Elements",
+                                    "an element line",
+                                    "elements of this entity block",
+                                    k,
+                                    i,
+                                )?;
                                 let at = r.at(&l);
                                 at.int(l.tokens.first().copied(), "the element tag")?;
                                 element(&mut raw, ty, &l.tokens[1..], at, l.no)?;
@@ -239,7 +310,11 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                             total += k;
                         }
                         if total != m {
-                            return Err(hat.err(ParseErrorKind::CountMismatch { what: "elements".into(), expected: m, got: total }));
+                            return Err(hat.err(ParseErrorKind::CountMismatch {
+                                what: "elements".into(),
+                                expected: m,
+                                got: total,
+                            }));
                         }
                         r.end("Elements", "entity blocks", blocks)?;
                     }
@@ -258,12 +333,16 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                     }
                 }
                 let nr = r.next("the number of real tags")?;
-                let n_real = r.at(&nr).count(nr.tokens.first().copied(), "the number of real tags")?;
+                let n_real = r
+                    .at(&nr)
+                    .count(nr.tokens.first().copied(), "the number of real tags")?;
                 for i in 0..n_real {
                     r.data("NodeData", "a real tag", "real tags", n_real, i)?;
                 }
                 let ni = r.next("the number of integer tags")?;
-                let n_int = r.at(&ni).count(ni.tokens.first().copied(), "the number of integer tags")?;
+                let n_int = r
+                    .at(&ni)
+                    .count(ni.tokens.first().copied(), "the number of integer tags")?;
                 let mut ints = Vec::new();
                 for i in 0..n_int {
                     let l = r.data("NodeData", "an integer tag", "integer tags", n_int, i)?;
@@ -279,14 +358,24 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                         let tag = at.int(l.tokens.first().copied(), "the node tag")?;
                         let w = at.f64(l.tokens.get(1).copied(), "the weight")?;
                         at.no_more(&l.tokens, 2, "\"node-tag weight\"")?;
-                        values.push((tag, w, Loc { file: 0, line: l.no }));
+                        values.push((
+                            tag,
+                            w,
+                            Loc {
+                                file: 0,
+                                line: l.no,
+                            },
+                        ));
                     }
                 }
                 r.end("NodeData", "values", count)?;
                 if name == "weight" && comps == 1 {
                     weight_data = Some((start, values));
                 } else {
-                    raw.warnings.push(format!("{}:{start}: $NodeData {name:?} ignored", path.display()));
+                    raw.warnings.push(format!(
+                        "{}:{start}: $NodeData {name:?} ignored",
+                        path.display()
+                    ));
                 }
             }
             s if s.starts_with("$End") => {
@@ -327,18 +416,22 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                     w[i] = value;
                     set[i] = true;
                 }
-                None => {
-                    return Err(raw.err(loc, ParseErrorKind::UnknownNodeTag { tag }))
-                }
+                None => return Err(raw.err(loc, ParseErrorKind::UnknownNodeTag { tag })),
             }
         }
         let missing = set.iter().filter(|&&s| !s).count();
         if missing > 0 {
-            return Err(raw.err(Loc { file: 0, line: start }, ParseErrorKind::WeightCount {
-                got: raw.points.len() - missing,
-                expected: raw.points.len(),
-                points_file: "$Nodes".into(),
-            }));
+            return Err(raw.err(
+                Loc {
+                    file: 0,
+                    line: start,
+                },
+                ParseErrorKind::WeightCount {
+                    got: raw.points.len() - missing,
+                    expected: raw.points.len(),
+                    points_file: "$Nodes".into(),
+                },
+            ));
         }
         raw.weights = Some(w);
     }
@@ -346,7 +439,11 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
 }
 
 fn data_block(s: &mut String, kind: &str, name: &str, values: &[f64]) {
-    s.push_str(&format!("${kind}\n1\n\"{}\"\n1\n0.0\n3\n0\n1\n{}\n", name.replace('"', "'"), values.len()));
+    s.push_str(&format!(
+        "${kind}\n1\n\"{}\"\n1\n0.0\n3\n0\n1\n{}\n",
+        name.replace('"', "'"),
+        values.len()
+    ));
     for (i, v) in values.iter().enumerate() {
         s.push_str(&format!("{} {}\n", i + 1, fmt_f64(*v)));
     }
@@ -371,7 +468,13 @@ pub fn write_msh41(path: &Path, mesh: &LabeledMesh, fields: &[Field]) -> Result<
     s += "$EndNodes\n";
     s += &format!("$Elements\n1 {m} 1 {m}\n2 1 2 {m}\n");
     for (t, tri) in mesh.topology.triangles().iter().enumerate() {
-        s += &format!("{} {} {} {}\n", t + 1, tri[0].index() + 1, tri[1].index() + 1, tri[2].index() + 1);
+        s += &format!(
+            "{} {} {} {}\n",
+            t + 1,
+            tri[0].index() + 1,
+            tri[1].index() + 1,
+            tri[2].index() + 1
+        );
     }
     s += "$EndElements\n";
     data_block(&mut s, "NodeData", "weight", &mesh.labels.weights);

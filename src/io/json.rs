@@ -2,7 +2,10 @@
 //! weights optional (zero when absent). Extra keys are ignored on reading; the writer adds
 //! `"point_fields"` and `"cell_fields"` objects when given fields.
 
-use super::{fmt_f64, read_file, write_file, Field, FieldLocation, IndexBase, Indices, IoError, Loc, ParseErrorKind, RawMesh};
+use super::{
+    fmt_f64, read_file, write_file, Field, FieldLocation, IndexBase, Indices, IoError, Loc,
+    ParseErrorKind, RawMesh,
+};
 use crate::mesh::LabeledMesh;
 use std::path::Path;
 
@@ -18,11 +21,17 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
     let text = read_file(path)?;
     let mut raw = RawMesh::new(vec![path.to_path_buf()], Indices::Base(IndexBase::Zero));
     raw.source = format!("JSON: {}", path.display());
-    let at_line = |line: usize| Loc { file: 0, line: line.max(1) };
+    let at_line = |line: usize| Loc {
+        file: 0,
+        line: line.max(1),
+    };
     let parsed: JsonMesh = serde_json::from_str(&text).map_err(|e| {
         let msg = e.to_string();
         // serde_json appends " at line L column C"; the line goes in front instead.
-        let msg = msg.rsplit_once(" at line ").map_or(msg.as_str(), |(m, _)| m).to_string();
+        let msg = msg
+            .rsplit_once(" at line ")
+            .map_or(msg.as_str(), |(m, _)| m)
+            .to_string();
         raw.err(at_line(e.line()), ParseErrorKind::Json(msg))
     })?;
     let point_lines = element_lines(&text, "points");
@@ -45,7 +54,11 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
     }
     if let Some(w) = parsed.weights {
         if w.len() != raw.points.len() {
-            let line = weight_lines.get(raw.points.len()).or(weight_lines.last()).copied().unwrap_or(1);
+            let line = weight_lines
+                .get(raw.points.len())
+                .or(weight_lines.last())
+                .copied()
+                .unwrap_or(1);
             return Err(raw.err(
                 at_line(line),
                 ParseErrorKind::WeightCount {
@@ -152,7 +165,12 @@ pub fn write_json(path: &Path, mesh: &LabeledMesh, fields: &[Field]) -> Result<(
         .collect();
     s += &pts.join(",\n");
     s += "\n  ],\n  \"weights\": [\n";
-    let ws: Vec<String> = mesh.labels.weights.iter().map(|&w| format!("    {}", fmt_json(w))).collect();
+    let ws: Vec<String> = mesh
+        .labels
+        .weights
+        .iter()
+        .map(|&w| format!("    {}", fmt_json(w)))
+        .collect();
     s += &ws.join(",\n");
     s += "\n  ],\n  \"triangles\": [\n";
     let ts: Vec<String> = mesh
@@ -163,7 +181,10 @@ pub fn write_json(path: &Path, mesh: &LabeledMesh, fields: &[Field]) -> Result<(
         .collect();
     s += &ts.join(",\n");
     s += "\n  ]";
-    for (loc, key) in [(FieldLocation::Point, "point_fields"), (FieldLocation::Cell, "cell_fields")] {
+    for (loc, key) in [
+        (FieldLocation::Point, "point_fields"),
+        (FieldLocation::Cell, "cell_fields"),
+    ] {
         let fs: Vec<String> = fields
             .iter()
             .filter(|f| f.location == loc)
@@ -185,7 +206,11 @@ pub fn write_json(path: &Path, mesh: &LabeledMesh, fields: &[Field]) -> Result<(
 
 /// JSON has no NaN or infinity: those become `null` (only fields can hold them).
 fn fmt_json(x: f64) -> String {
-    if x.is_finite() { fmt_f64(x) } else { "null".into() }
+    if x.is_finite() {
+        fmt_f64(x)
+    } else {
+        "null".into()
+    }
 }
 
 #[cfg(test)]

@@ -36,7 +36,12 @@ pub use vtu::write_vtu;
 pub enum IoError {
     /// The file could not be opened, read or written.
     #[error("{}: {action}: {source}", path.display())]
-    Io { path: PathBuf, action: &'static str, #[source] source: std::io::Error },
+    Io {
+        path: PathBuf,
+        action: &'static str,
+        #[source]
+        source: std::io::Error,
+    },
     /// The content is wrong at a known line.
     #[error(transparent)]
     Parse(#[from] ParseError),
@@ -48,7 +53,13 @@ pub enum IoError {
     Unsupported { path: PathBuf, what: String },
     /// A field passed to a writer does not match the mesh.
     #[error("{}: field {name:?} has {got} values, expected {expected} (one per {per})", path.display())]
-    FieldLength { path: PathBuf, name: String, got: usize, expected: usize, per: &'static str },
+    FieldLength {
+        path: PathBuf,
+        name: String,
+        got: usize,
+        expected: usize,
+        per: &'static str,
+    },
 }
 
 impl IoError {
@@ -70,10 +81,18 @@ impl IoError {
         }
     }
     pub(crate) fn read(path: &Path, source: std::io::Error) -> Self {
-        IoError::Io { path: path.to_path_buf(), action: "cannot read", source }
+        IoError::Io {
+            path: path.to_path_buf(),
+            action: "cannot read",
+            source,
+        }
     }
     pub(crate) fn write(path: &Path, source: std::io::Error) -> Self {
-        IoError::Io { path: path.to_path_buf(), action: "cannot write", source }
+        IoError::Io {
+            path: path.to_path_buf(),
+            action: "cannot write",
+            source,
+        }
     }
 }
 
@@ -107,16 +126,27 @@ impl fmt::Display for IndexBase {
 pub enum ParseErrorKind {
     #[error("expected {expected}, found {found:?}")]
     Malformed { expected: String, found: String },
-    #[error("{what} is not finite ({found:?}); every coordinate and weight must be a finite number")]
+    #[error(
+        "{what} is not finite ({found:?}); every coordinate and weight must be a finite number"
+    )]
     NotFinite { what: &'static str, found: String },
     #[error("expected {expected}, found end of file")]
     UnexpectedEof { expected: String },
     #[error("{what}: the header says {expected}, the file has {got}")]
-    CountMismatch { what: String, expected: usize, got: usize },
+    CountMismatch {
+        what: String,
+        expected: usize,
+        got: usize,
+    },
     #[error("{what}: {detail}")]
     Header { what: String, detail: String },
     #[error("vertex index {index} is out of range: the file is {base} and has {n_vertices} vertices{hint}")]
-    IndexOutOfRange { index: i64, base: IndexBase, n_vertices: usize, hint: String },
+    IndexOutOfRange {
+        index: i64,
+        base: IndexBase,
+        n_vertices: usize,
+        hint: String,
+    },
     #[error("node tag {tag} is not defined in $Nodes")]
     UnknownNodeTag { tag: i64 },
     #[error("vertex index 0 in a 1-based file{hint}")]
@@ -126,8 +156,14 @@ pub enum ParseErrorKind {
     #[error("edge {edge:?} (as written) is shared by more than two triangles; the others are at lines {others:?}")]
     NonManifoldEdge { edge: [i64; 2], others: Vec<usize> },
     #[error("{got} weights for {expected} points (from {points_file}); need one weight per point")]
-    WeightCount { got: usize, expected: usize, points_file: String },
-    #[error("the triangles cannot be oriented consistently (a Möbius-like strip through this triangle)")]
+    WeightCount {
+        got: usize,
+        expected: usize,
+        points_file: String,
+    },
+    #[error(
+        "the triangles cannot be oriented consistently (a Möbius-like strip through this triangle)"
+    )]
     NonOrientable,
     #[error("no triangles in the file")]
     NoTriangles,
@@ -188,7 +224,11 @@ pub struct LoadOptions {
 
 impl Default for LoadOptions {
     fn default() -> Self {
-        LoadOptions { format: None, node_weight_attribute: None, normalize_orientation: true }
+        LoadOptions {
+            format: None,
+            node_weight_attribute: None,
+            normalize_orientation: true,
+        }
     }
 }
 
@@ -210,7 +250,9 @@ pub fn load(path: impl AsRef<Path>, options: &LoadOptions) -> Result<Loaded, IoE
     let path = path.as_ref();
     let format = match options.format {
         Some(f) => f,
-        None => Format::detect(path).ok_or_else(|| IoError::UnknownFormat { path: path.to_path_buf() })?,
+        None => Format::detect(path).ok_or_else(|| IoError::UnknownFormat {
+            path: path.to_path_buf(),
+        })?,
     };
     let raw = match format {
         Format::Json => json::read(path)?,
@@ -247,15 +289,27 @@ pub enum FieldLocation {
 
 impl<'a> Field<'a> {
     pub fn point(name: &'a str, values: &'a [f64]) -> Self {
-        Field { name, location: FieldLocation::Point, values }
+        Field {
+            name,
+            location: FieldLocation::Point,
+            values,
+        }
     }
     pub fn cell(name: &'a str, values: &'a [f64]) -> Self {
-        Field { name, location: FieldLocation::Cell, values }
+        Field {
+            name,
+            location: FieldLocation::Cell,
+            values,
+        }
     }
 }
 
 /// Checks every field's length against the mesh.
-pub(crate) fn check_fields(path: &Path, mesh: &LabeledMesh, fields: &[Field]) -> Result<(), IoError> {
+pub(crate) fn check_fields(
+    path: &Path,
+    mesh: &LabeledMesh,
+    fields: &[Field],
+) -> Result<(), IoError> {
     for f in fields {
         let (expected, per) = match f.location {
             FieldLocation::Point => (mesh.n_vertices(), "vertex"),
@@ -280,7 +334,10 @@ pub(crate) fn check_fields(path: &Path, mesh: &LabeledMesh, fields: &[Field]) ->
 pub fn save(path: impl AsRef<Path>, mesh: &LabeledMesh, fields: &[Field]) -> Result<(), IoError> {
     let path = path.as_ref();
     check_fields(path, mesh, fields)?;
-    let ext = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
     match ext.as_deref() {
         Some("json") => write_json(path, mesh, fields),
         Some("node") | Some("ele") => write_node_ele(path, mesh, fields),
@@ -290,7 +347,9 @@ pub fn save(path: impl AsRef<Path>, mesh: &LabeledMesh, fields: &[Field]) -> Res
             path: path.to_path_buf(),
             what: "this format is read-only here; write .json, .node/.ele, .msh or .vtu".into(),
         }),
-        _ => Err(IoError::UnknownFormat { path: path.to_path_buf() }),
+        _ => Err(IoError::UnknownFormat {
+            path: path.to_path_buf(),
+        }),
     }
 }
 
@@ -299,7 +358,11 @@ pub(crate) fn fmt_f64(x: f64) -> String {
     if x.is_nan() {
         "nan".into()
     } else if x.is_infinite() {
-        if x > 0.0 { "inf".into() } else { "-inf".into() }
+        if x > 0.0 {
+            "inf".into()
+        } else {
+            "-inf".into()
+        }
     } else {
         format!("{x:?}")
     }
@@ -364,11 +427,19 @@ pub(crate) struct RawMesh {
 
 impl RawMesh {
     pub fn new(files: Vec<PathBuf>, indices: Indices) -> Self {
-        RawMesh { files, indices: Some(indices), ..Default::default() }
+        RawMesh {
+            files,
+            indices: Some(indices),
+            ..Default::default()
+        }
     }
 
     pub fn err(&self, loc: Loc, kind: ParseErrorKind) -> IoError {
-        IoError::Parse(ParseError { path: self.files[loc.file].clone(), line: loc.line, kind })
+        IoError::Parse(ParseError {
+            path: self.files[loc.file].clone(),
+            line: loc.line,
+            kind,
+        })
     }
 
     pub fn at(&self, loc: Loc) -> String {
@@ -385,7 +456,10 @@ impl RawMesh {
     pub fn finish(mut self, format: Format, options: &LoadOptions) -> Result<Loaded, IoError> {
         let n = self.points.len();
         if self.triangles.is_empty() {
-            let loc = Loc { file: self.files.len() - 1, line: 1 };
+            let loc = Loc {
+                file: self.files.len() - 1,
+                line: 1,
+            };
             return Err(self.err(loc, ParseErrorKind::NoTriangles));
         }
         let indices = self.indices.unwrap_or(Indices::Resolved);
@@ -428,7 +502,12 @@ impl RawMesh {
                     };
                     return Err(self.err(
                         loc,
-                        ParseErrorKind::IndexOutOfRange { index: i, base, n_vertices: n, hint },
+                        ParseErrorKind::IndexOutOfRange {
+                            index: i,
+                            base,
+                            n_vertices: n,
+                            hint,
+                        },
                     ));
                 }
                 tri[slot] = zero_based as usize;
@@ -451,10 +530,15 @@ impl RawMesh {
                 Some(&l) => self.at(l),
                 None => self.files[0].display().to_string(),
             };
-            warnings.push(format!("{at}: vertex {} (0-based) is not used by any triangle", v.index()));
+            warnings.push(format!(
+                "{at}: vertex {} (0-based) is not used by any triangle",
+                v.index()
+            ));
         }
         let orientation = if options.normalize_orientation {
-            let report = mesh.normalize_orientation().map_err(|e| self.map_mesh_error(e))?;
+            let report = mesh
+                .normalize_orientation()
+                .map_err(|e| self.map_mesh_error(e))?;
             if !report.flipped.is_empty() {
                 warnings.push(format!(
                     "{}: orientation normalized: reversed {} of {} triangles to make them counter-clockwise (y up)",
@@ -464,21 +548,35 @@ impl RawMesh {
                 ));
             }
             if !report.inverted.is_empty() {
-                let lines: Vec<String> =
-                    report.inverted.iter().take(10).map(|t| self.tri_locs[t.index()].line.to_string()).collect();
+                let lines: Vec<String> = report
+                    .inverted
+                    .iter()
+                    .take(10)
+                    .map(|t| self.tri_locs[t.index()].line.to_string())
+                    .collect();
                 warnings.push(format!(
                     "{}: {} triangles remain inverted after normalization (lines {}{})",
                     self.files[self.files.len() - 1].display(),
                     report.inverted.len(),
                     lines.join(", "),
-                    if report.inverted.len() > 10 { ", ..." } else { "" }
+                    if report.inverted.len() > 10 {
+                        ", ..."
+                    } else {
+                        ""
+                    }
                 ));
             }
             report
         } else {
             OrientationReport::default()
         };
-        Ok(Loaded { mesh, orientation, warnings, source: self.source, format })
+        Ok(Loaded {
+            mesh,
+            orientation,
+            warnings,
+            source: self.source,
+            format,
+        })
     }
 
     /// Maps a [`MeshError`], which names triangle indices, back to the file line of that triangle.
@@ -487,7 +585,9 @@ impl RawMesh {
         match e {
             MeshError::RepeatedVertex { triangle, .. } => self.err(
                 tri_loc(triangle),
-                ParseErrorKind::RepeatedVertex { vertices: self.written[triangle] },
+                ParseErrorKind::RepeatedVertex {
+                    vertices: self.written[triangle],
+                },
             ),
             MeshError::NonManifoldEdge { edge, triangles } => {
                 let t = triangles[2];
@@ -495,7 +595,8 @@ impl RawMesh {
                 let tri = &self.triangles[t];
                 // The edge as written: find the written entries whose resolved index matches.
                 let to_written = |v: usize| {
-                    let base_shift = matches!(self.indices, Some(Indices::Base(IndexBase::One))) as i64;
+                    let base_shift =
+                        matches!(self.indices, Some(Indices::Base(IndexBase::One))) as i64;
                     tri.iter()
                         .position(|&r| r - base_shift == v as i64)
                         .map_or(v as i64, |k| w[k])
@@ -515,15 +616,35 @@ impl RawMesh {
                 tri_loc(triangle),
                 ParseErrorKind::Unsupported("zero-area triangle".into()),
             ),
-            MeshError::NotFinite { vertex, what, value } => self.err(
+            MeshError::NotFinite {
+                vertex,
+                what,
+                value,
+            } => self.err(
                 self.point_locs.get(vertex).copied().unwrap_or_default(),
-                ParseErrorKind::NotFinite { what, found: value.to_string() },
+                ParseErrorKind::NotFinite {
+                    what,
+                    found: value.to_string(),
+                },
             ),
-            MeshError::LabelCount { what, got, expected } => self.err(
+            MeshError::LabelCount {
+                what,
+                got,
+                expected,
+            } => self.err(
                 Loc { file: 0, line: 1 },
-                ParseErrorKind::CountMismatch { what: what.to_string(), expected, got },
+                ParseErrorKind::CountMismatch {
+                    what: what.to_string(),
+                    expected,
+                    got,
+                },
             ),
-            MeshError::IndexOutOfRange { triangle, index, n_vertices, .. } => self.err(
+            MeshError::IndexOutOfRange {
+                triangle,
+                index,
+                n_vertices,
+                ..
+            } => self.err(
                 tri_loc(triangle),
                 ParseErrorKind::IndexOutOfRange {
                     index: index as i64,
@@ -551,7 +672,10 @@ mod tests {
     fn detects_formats() {
         assert_eq!(Format::detect(Path::new("a/b.MSH")), Some(Format::Gmsh));
         assert_eq!(Format::detect(Path::new("a/b.ele")), Some(Format::Triangle));
-        assert_eq!(Format::detect(Path::new("a/b_points.txt")), Some(Format::Reference));
+        assert_eq!(
+            Format::detect(Path::new("a/b_points.txt")),
+            Some(Format::Reference)
+        );
         assert_eq!(Format::detect(Path::new("a/b.xyz")), None);
     }
 }

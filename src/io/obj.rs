@@ -15,7 +15,10 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
     let mut first_fan = 0usize;
     let mut ignored: BTreeMap<String, (usize, usize)> = BTreeMap::new();
     for line in Lines::new(path, &text, Some('#')) {
-        let at = At { path, line: line.no };
+        let at = At {
+            path,
+            line: line.no,
+        };
         match line.tokens[0] {
             "v" => {
                 let x = at.f64(line.tokens.get(1).copied(), "the x coordinate")?;
@@ -25,7 +28,10 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                 }
                 at.no_more(&line.tokens, 5, "\"v x y [z [w]]\"")?;
                 raw.points.push([x, y]);
-                raw.point_locs.push(Loc { file: 0, line: line.no });
+                raw.point_locs.push(Loc {
+                    file: 0,
+                    line: line.no,
+                });
             }
             "f" => {
                 let n = raw.points.len() as i64;
@@ -40,7 +46,8 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                         n + i
                     } else {
                         return Err(at.err(ParseErrorKind::ZeroIndexInOneBased {
-                            hint: "; OBJ vertex references start at 1 (or count back from -1)".into(),
+                            hint: "; OBJ vertex references start at 1 (or count back from -1)"
+                                .into(),
                         }));
                     };
                     if r < 0 || r >= n {
@@ -55,7 +62,10 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                     resolved.push(r);
                 }
                 if resolved.len() < 3 {
-                    return Err(at.malformed("a face with at least 3 vertices", line.tokens[1..].join(" ")));
+                    return Err(at.malformed(
+                        "a face with at least 3 vertices",
+                        line.tokens[1..].join(" "),
+                    ));
                 }
                 if resolved.len() > 3 {
                     if fanned == 0 {
@@ -67,7 +77,10 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                     raw.push_triangle(
                         [resolved[0], resolved[k], resolved[k + 1]],
                         [written[0], written[k], written[k + 1]],
-                        Loc { file: 0, line: line.no },
+                        Loc {
+                            file: 0,
+                            line: line.no,
+                        },
                     );
                 }
             }
@@ -84,7 +97,10 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
         ));
     }
     for (kw, (count, line)) in ignored {
-        raw.warnings.push(format!("{}:{line}: ignored {count} {kw:?} statement(s)", path.display()));
+        raw.warnings.push(format!(
+            "{}:{line}: ignored {count} {kw:?} statement(s)",
+            path.display()
+        ));
     }
     Ok(raw)
 }

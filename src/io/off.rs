@@ -12,13 +12,18 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
     let mut raw = RawMesh::new(vec![path.to_path_buf()], Indices::Base(IndexBase::Zero));
     raw.source = format!("OFF: {}", path.display());
     let first = lines.next_or("the OFF header")?;
-    let at = At { path, line: first.no };
+    let at = At {
+        path,
+        line: first.no,
+    };
     let kw = first.tokens[0];
     if !kw.ends_with("OFF") {
         return Err(at.malformed("the keyword OFF on the first line", kw));
     }
     if kw.contains('n') || kw.contains('4') {
-        return Err(at.err(ParseErrorKind::Unsupported(format!("{kw} (n-dimensional or homogeneous OFF) is not supported"))));
+        return Err(at.err(ParseErrorKind::Unsupported(format!(
+            "{kw} (n-dimensional or homogeneous OFF) is not supported"
+        ))));
     }
     let extra_per_vertex = kw.matches(['C', 'N']).count(); // colours/normals follow x y z
     let (counts, cat) = if first.tokens.len() > 1 {
@@ -43,16 +48,26 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
             at.f64(l.tokens.get(2).copied(), "the z coordinate")?;
         }
         if extra_per_vertex == 0 {
-            at.no_more(&l.tokens, 3, &format!("vertex {} of {nv} (the header's count) as \"x y z\"", i + 1))?;
+            at.no_more(
+                &l.tokens,
+                3,
+                &format!("vertex {} of {nv} (the header's count) as \"x y z\"", i + 1),
+            )?;
         }
         raw.points.push([x, y]);
-        raw.point_locs.push(Loc { file: 0, line: l.no });
+        raw.point_locs.push(Loc {
+            file: 0,
+            line: l.no,
+        });
     }
     let mut fanned = (0usize, 0usize);
     for i in 0..nf {
         let l = lines.next_or(&format!("face {} of {nf} (the header says {nf})", i + 1))?;
         let at = At { path, line: l.no };
-        let k = at.count(l.tokens.first().copied(), "the number of vertices of the face")?;
+        let k = at.count(
+            l.tokens.first().copied(),
+            "the number of vertices of the face",
+        )?;
         if k < 3 {
             return Err(at.malformed("a face with at least 3 vertices", format!("{k}")));
         }
@@ -71,7 +86,9 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
         // Anything after the indices is a colour; it must be numbers.
         for tok in &l.tokens[1 + k..] {
             if tok.parse::<f64>().is_err() {
-                return Err(at.malformed("a colour value (a number) after the face's indices", *tok));
+                return Err(
+                    at.malformed("a colour value (a number) after the face's indices", *tok)
+                );
             }
         }
         if k > 3 {
@@ -82,11 +99,21 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
         }
         for j in 1..k - 1 {
             let t = [idx[0], idx[j], idx[j + 1]];
-            raw.push_triangle(t, t, Loc { file: 0, line: l.no });
+            raw.push_triangle(
+                t,
+                t,
+                Loc {
+                    file: 0,
+                    line: l.no,
+                },
+            );
         }
     }
     if let Some(l) = lines.next() {
-        return Err(At { path, line: l.no }.malformed("end of file after the faces (the header's counts)", l.tokens.join(" ")));
+        return Err(At { path, line: l.no }.malformed(
+            "end of file after the faces (the header's counts)",
+            l.tokens.join(" "),
+        ));
     }
     if fanned.0 > 0 {
         raw.warnings.push(format!(

@@ -38,16 +38,25 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
         vec![points_path.clone(), weights_path.clone(), tris_path.clone()],
         Indices::Base(IndexBase::One),
     );
-    raw.source = format!("reference format: {}_{{points,weights,triangles}}.txt", prefix.display());
+    raw.source = format!(
+        "reference format: {}_{{points,weights,triangles}}.txt",
+        prefix.display()
+    );
 
     let text = read_file(&points_path)?;
     for line in Lines::new(&points_path, &text, None) {
-        let at = At { path: &points_path, line: line.no };
+        let at = At {
+            path: &points_path,
+            line: line.no,
+        };
         let x = at.f64(line.tokens.first().copied(), "the x coordinate")?;
         let y = at.f64(line.tokens.get(1).copied(), "the y coordinate")?;
         at.no_more(&line.tokens, 2, "two coordinates \"x y\"")?;
         raw.points.push([x, y]);
-        raw.point_locs.push(Loc { file: 0, line: line.no });
+        raw.point_locs.push(Loc {
+            file: 0,
+            line: line.no,
+        });
     }
 
     if weights_path.exists() {
@@ -57,7 +66,10 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
         let mut weights = Vec::new();
         let mut first_extra = None;
         for line in lines {
-            let at = At { path: &weights_path, line: line.no };
+            let at = At {
+                path: &weights_path,
+                line: line.no,
+            };
             let w = at.f64(line.tokens.first().copied(), "the weight")?;
             at.no_more(&line.tokens, 1, "one weight per line")?;
             if weights.len() == raw.points.len() && first_extra.is_none() {
@@ -67,7 +79,11 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
         }
         if weights.len() != raw.points.len() {
             let line = first_extra.unwrap_or(end);
-            return Err(At { path: &weights_path, line }.err(ParseErrorKind::WeightCount {
+            return Err(At {
+                path: &weights_path,
+                line,
+            }
+            .err(ParseErrorKind::WeightCount {
                 got: weights.len(),
                 expected: raw.points.len(),
                 points_file: points_path.display().to_string(),
@@ -75,18 +91,31 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
         }
         raw.weights = Some(weights);
     } else {
-        raw.warnings.push(format!("{}: not found; all weights are zero", weights_path.display()));
+        raw.warnings.push(format!(
+            "{}: not found; all weights are zero",
+            weights_path.display()
+        ));
     }
 
     let text = read_file(&tris_path)?;
     for line in Lines::new(&tris_path, &text, None) {
-        let at = At { path: &tris_path, line: line.no };
+        let at = At {
+            path: &tris_path,
+            line: line.no,
+        };
         let mut t = [0i64; 3];
         for (k, slot) in t.iter_mut().enumerate() {
             *slot = at.int(line.tokens.get(k).copied(), "a 1-based vertex index")?;
         }
         at.no_more(&line.tokens, 3, "three vertex indices \"i j k\"")?;
-        raw.push_triangle(t, t, Loc { file: 2, line: line.no });
+        raw.push_triangle(
+            t,
+            t,
+            Loc {
+                file: 2,
+                line: line.no,
+            },
+        );
     }
     Ok(raw)
 }

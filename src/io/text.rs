@@ -36,8 +36,17 @@ impl<'a> Lines<'a> {
                 lines.push(Line { no: i + 1, tokens });
             }
         }
-        let end_line = if text.ends_with('\n') || count == 0 { count + 1 } else { count.max(1) };
-        Lines { path: path.to_path_buf(), lines, pos: 0, end_line }
+        let end_line = if text.ends_with('\n') || count == 0 {
+            count + 1
+        } else {
+            count.max(1)
+        };
+        Lines {
+            path: path.to_path_buf(),
+            lines,
+            pos: 0,
+            end_line,
+        }
     }
 
     /// The next non-blank line, or an "unexpected end of file" error naming `expected`.
@@ -49,11 +58,20 @@ impl<'a> Lines<'a> {
     }
 
     pub fn eof(&self, expected: &str) -> IoError {
-        self.error(self.end_line, ParseErrorKind::UnexpectedEof { expected: expected.to_string() })
+        self.error(
+            self.end_line,
+            ParseErrorKind::UnexpectedEof {
+                expected: expected.to_string(),
+            },
+        )
     }
 
     pub fn error(&self, line: usize, kind: ParseErrorKind) -> IoError {
-        IoError::Parse(ParseError { path: self.path.clone(), line, kind })
+        IoError::Parse(ParseError {
+            path: self.path.clone(),
+            line,
+            kind,
+        })
     }
 }
 
@@ -77,11 +95,18 @@ pub(crate) struct At<'p> {
 
 impl At<'_> {
     pub fn err(&self, kind: ParseErrorKind) -> IoError {
-        IoError::Parse(ParseError { path: self.path.to_path_buf(), line: self.line, kind })
+        IoError::Parse(ParseError {
+            path: self.path.to_path_buf(),
+            line: self.line,
+            kind,
+        })
     }
 
     pub fn malformed(&self, expected: impl Into<String>, found: impl Into<String>) -> IoError {
-        self.err(ParseErrorKind::Malformed { expected: expected.into(), found: found.into() })
+        self.err(ParseErrorKind::Malformed {
+            expected: expected.into(),
+            found: found.into(),
+        })
     }
 
     /// A finite f64. `what` names it in messages ("the x coordinate").
@@ -91,7 +116,10 @@ impl At<'_> {
         };
         match t.parse::<f64>() {
             Ok(x) if x.is_finite() => Ok(x),
-            Ok(_) => Err(self.err(ParseErrorKind::NotFinite { what, found: t.to_string() })),
+            Ok(_) => Err(self.err(ParseErrorKind::NotFinite {
+                what,
+                found: t.to_string(),
+            })),
             Err(_) => Err(self.malformed(format!("{what} (a number)"), t)),
         }
     }
@@ -101,7 +129,8 @@ impl At<'_> {
         let Some(t) = token else {
             return Err(self.malformed(format!("{what} (an integer)"), "end of line"));
         };
-        t.parse::<i64>().map_err(|_| self.malformed(format!("{what} (an integer)"), t))
+        t.parse::<i64>()
+            .map_err(|_| self.malformed(format!("{what} (an integer)"), t))
     }
 
     /// A non-negative count.
@@ -109,7 +138,8 @@ impl At<'_> {
         let Some(t) = token else {
             return Err(self.malformed(format!("{what} (a non-negative integer)"), "end of line"));
         };
-        t.parse::<usize>().map_err(|_| self.malformed(format!("{what} (a non-negative integer)"), t))
+        t.parse::<usize>()
+            .map_err(|_| self.malformed(format!("{what} (a non-negative integer)"), t))
     }
 
     /// Fails if tokens remain after position `used`.

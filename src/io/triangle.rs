@@ -7,7 +7,10 @@
 //! says which, or when the file carries this module's `# attributes: weight ...` comment.
 
 use super::text::{At, Lines};
-use super::{fmt_f64, read_file, write_file, Field, FieldLocation, IndexBase, Indices, IoError, LoadOptions, Loc, ParseErrorKind, RawMesh};
+use super::{
+    fmt_f64, read_file, write_file, Field, FieldLocation, IndexBase, Indices, IoError, LoadOptions,
+    Loc, ParseErrorKind, RawMesh,
+};
 use crate::mesh::LabeledMesh;
 use std::path::{Path, PathBuf};
 
@@ -22,11 +25,17 @@ pub(crate) fn read(path: &Path, options: &LoadOptions) -> Result<RawMesh, IoErro
     let ele_text = read_file(&ele_path)?;
     let mut nodes = Lines::new(&node_path, &node_text, Some('#'));
     let header = nodes.next_or("the .node header \"n_vertices 2 n_attributes n_markers\"")?;
-    let at = At { path: &node_path, line: header.no };
+    let at = At {
+        path: &node_path,
+        line: header.no,
+    };
     let n = at.count(header.tokens.first().copied(), "the number of vertices")?;
     let dim = at.count(header.tokens.get(1).copied(), "the dimension")?;
     let n_attr = at.count(header.tokens.get(2).copied(), "the number of attributes")?;
-    let n_mark = at.count(header.tokens.get(3).copied(), "the number of boundary markers (0 or 1)")?;
+    let n_mark = at.count(
+        header.tokens.get(3).copied(),
+        "the number of boundary markers (0 or 1)",
+    )?;
     at.no_more(&header.tokens, 4, "four header numbers")?;
     if dim != 2 {
         return Err(at.err(ParseErrorKind::Header {
@@ -45,9 +54,11 @@ pub(crate) fn read(path: &Path, options: &LoadOptions) -> Result<RawMesh, IoErro
             "a .node with 0 vertices (points given in a .poly file) is not supported".into(),
         )));
     }
-    let declared = node_text
-        .lines()
-        .find_map(|l| l.trim_start().strip_prefix("# attributes:").map(|r| r.split_whitespace().map(String::from).collect::<Vec<_>>()));
+    let declared = node_text.lines().find_map(|l| {
+        l.trim_start()
+            .strip_prefix("# attributes:")
+            .map(|r| r.split_whitespace().map(String::from).collect::<Vec<_>>())
+    });
     let weight_attr = match options.node_weight_attribute {
         Some(k) if k >= n_attr => {
             return Err(at.err(ParseErrorKind::Header {
@@ -59,7 +70,10 @@ pub(crate) fn read(path: &Path, options: &LoadOptions) -> Result<RawMesh, IoErro
         None => declared.as_ref().and_then(|d| d.iter().position(|s| s == "weight")).filter(|&k| k < n_attr),
     };
 
-    let mut raw = RawMesh::new(vec![node_path.clone(), ele_path.clone()], Indices::Base(IndexBase::Zero));
+    let mut raw = RawMesh::new(
+        vec![node_path.clone(), ele_path.clone()],
+        Indices::Base(IndexBase::Zero),
+    );
     raw.source = format!("Triangle: {} + {}", node_path.display(), ele_path.display());
     if n_attr > 0 && weight_attr.is_none() {
         raw.warnings.push(format!(
@@ -72,7 +86,10 @@ pub(crate) fn read(path: &Path, options: &LoadOptions) -> Result<RawMesh, IoErro
     let mut base = 0i64;
     for i in 0..n {
         let line = nodes.next_or(&format!("vertex {} of {n} (the header says {n})", i + 1))?;
-        let at = At { path: &node_path, line: line.no };
+        let at = At {
+            path: &node_path,
+            line: line.no,
+        };
         let idx = at.int(line.tokens.first().copied(), "the vertex number")?;
         if i == 0 {
             if idx != 0 && idx != 1 {
@@ -80,7 +97,10 @@ pub(crate) fn read(path: &Path, options: &LoadOptions) -> Result<RawMesh, IoErro
             }
             base = idx;
         } else if idx != base + i as i64 {
-            return Err(at.malformed(format!("vertex number {}", base + i as i64), idx.to_string()));
+            return Err(at.malformed(
+                format!("vertex number {}", base + i as i64),
+                idx.to_string(),
+            ));
         }
         let x = at.f64(line.tokens.get(1).copied(), "the x coordinate")?;
         let y = at.f64(line.tokens.get(2).copied(), "the y coordinate")?;
@@ -96,13 +116,24 @@ pub(crate) fn read(path: &Path, options: &LoadOptions) -> Result<RawMesh, IoErro
         if n_mark == 1 {
             at.int(line.tokens.get(3 + n_attr).copied(), "the boundary marker")?;
         }
-        at.no_more(&line.tokens, 3 + n_attr + n_mark, &format!("{} numbers (from the header)", 3 + n_attr + n_mark))?;
+        at.no_more(
+            &line.tokens,
+            3 + n_attr + n_mark,
+            &format!("{} numbers (from the header)", 3 + n_attr + n_mark),
+        )?;
         raw.points.push([x, y]);
-        raw.point_locs.push(Loc { file: 0, line: line.no });
+        raw.point_locs.push(Loc {
+            file: 0,
+            line: line.no,
+        });
         weights.push(w);
     }
     if let Some(extra) = nodes.next() {
-        return Err(At { path: &node_path, line: extra.no }.err(ParseErrorKind::CountMismatch {
+        return Err(At {
+            path: &node_path,
+            line: extra.no,
+        }
+        .err(ParseErrorKind::CountMismatch {
             what: "vertices".into(),
             expected: n,
             got: n + 1 + nodes.count(),
@@ -111,14 +142,27 @@ pub(crate) fn read(path: &Path, options: &LoadOptions) -> Result<RawMesh, IoErro
     if weight_attr.is_some() {
         raw.weights = Some(weights);
     }
-    raw.indices = Some(Indices::Base(if base == 1 { IndexBase::One } else { IndexBase::Zero }));
+    raw.indices = Some(Indices::Base(if base == 1 {
+        IndexBase::One
+    } else {
+        IndexBase::Zero
+    }));
 
     let mut eles = Lines::new(&ele_path, &ele_text, Some('#'));
     let header = eles.next_or("the .ele header \"n_triangles nodes_per_triangle n_attributes\"")?;
-    let at = At { path: &ele_path, line: header.no };
+    let at = At {
+        path: &ele_path,
+        line: header.no,
+    };
     let m = at.count(header.tokens.first().copied(), "the number of triangles")?;
-    let npt = at.count(header.tokens.get(1).copied(), "the nodes per triangle (3 or 6)")?;
-    let e_attr = at.count(header.tokens.get(2).copied().or(Some("0")), "the number of attributes")?;
+    let npt = at.count(
+        header.tokens.get(1).copied(),
+        "the nodes per triangle (3 or 6)",
+    )?;
+    let e_attr = at.count(
+        header.tokens.get(2).copied().or(Some("0")),
+        "the number of attributes",
+    )?;
     at.no_more(&header.tokens, 3, "three header numbers")?;
     if npt != 3 && npt != 6 {
         return Err(at.err(ParseErrorKind::Header {
@@ -135,7 +179,10 @@ pub(crate) fn read(path: &Path, options: &LoadOptions) -> Result<RawMesh, IoErro
     }
     for i in 0..m {
         let line = eles.next_or(&format!("triangle {} of {m} (the header says {m})", i + 1))?;
-        let at = At { path: &ele_path, line: line.no };
+        let at = At {
+            path: &ele_path,
+            line: line.no,
+        };
         at.int(line.tokens.first().copied(), "the triangle number")?;
         let mut t = [0i64; 3];
         for (k, slot) in t.iter_mut().enumerate() {
@@ -145,13 +192,32 @@ pub(crate) fn read(path: &Path, options: &LoadOptions) -> Result<RawMesh, IoErro
             at.int(line.tokens.get(1 + k).copied(), "a vertex number")?;
         }
         for k in 0..e_attr {
-            any_number(&at, line.tokens.get(1 + npt + k).copied(), "a triangle attribute")?;
+            any_number(
+                &at,
+                line.tokens.get(1 + npt + k).copied(),
+                "a triangle attribute",
+            )?;
         }
-        at.no_more(&line.tokens, 1 + npt + e_attr, &format!("{} numbers (from the header)", 1 + npt + e_attr))?;
-        raw.push_triangle(t, t, Loc { file: 1, line: line.no });
+        at.no_more(
+            &line.tokens,
+            1 + npt + e_attr,
+            &format!("{} numbers (from the header)", 1 + npt + e_attr),
+        )?;
+        raw.push_triangle(
+            t,
+            t,
+            Loc {
+                file: 1,
+                line: line.no,
+            },
+        );
     }
     if let Some(extra) = eles.next() {
-        return Err(At { path: &ele_path, line: extra.no }.err(ParseErrorKind::CountMismatch {
+        return Err(At {
+            path: &ele_path,
+            line: extra.no,
+        }
+        .err(ParseErrorKind::CountMismatch {
             what: "triangles".into(),
             expected: m,
             got: m + 1 + eles.count(),
@@ -175,8 +241,14 @@ pub fn write_node_ele(path: &Path, mesh: &LabeledMesh, fields: &[Field]) -> Resu
     super::check_fields(path, mesh, fields)?;
     let node_path = sibling(path, "node");
     let ele_path = sibling(path, "ele");
-    let pf: Vec<&Field> = fields.iter().filter(|f| f.location == FieldLocation::Point).collect();
-    let cf: Vec<&Field> = fields.iter().filter(|f| f.location == FieldLocation::Cell).collect();
+    let pf: Vec<&Field> = fields
+        .iter()
+        .filter(|f| f.location == FieldLocation::Point)
+        .collect();
+    let cf: Vec<&Field> = fields
+        .iter()
+        .filter(|f| f.location == FieldLocation::Cell)
+        .collect();
     let clean = |s: &str| s.replace(char::is_whitespace, "_");
     let mut s = String::from("# written by hotmesh\n# attributes: weight");
     for f in &pf {
@@ -185,7 +257,12 @@ pub fn write_node_ele(path: &Path, mesh: &LabeledMesh, fields: &[Field]) -> Resu
     }
     s += &format!("\n{} 2 {} 0\n", mesh.n_vertices(), 1 + pf.len());
     for (v, p) in mesh.labels.points.iter().enumerate() {
-        s += &format!("{v} {} {} {}", fmt_f64(p[0]), fmt_f64(p[1]), fmt_f64(mesh.labels.weights[v]));
+        s += &format!(
+            "{v} {} {} {}",
+            fmt_f64(p[0]),
+            fmt_f64(p[1]),
+            fmt_f64(mesh.labels.weights[v])
+        );
         for f in &pf {
             s += " ";
             s += &fmt_f64(f.values[v]);

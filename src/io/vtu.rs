@@ -8,11 +8,18 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 fn xml_escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 fn data_array(out: &mut String, name: &str, values: impl Iterator<Item = f64>) {
-    let _ = writeln!(out, "        <DataArray type=\"Float64\" Name=\"{}\" format=\"ascii\">", xml_escape(name));
+    let _ = writeln!(
+        out,
+        "        <DataArray type=\"Float64\" Name=\"{}\" format=\"ascii\">",
+        xml_escape(name)
+    );
     out.push_str("         ");
     for (i, v) in values.enumerate() {
         if i > 0 {
@@ -32,10 +39,16 @@ pub fn write_vtu(path: &Path, mesh: &LabeledMesh, fields: &[Field]) -> Result<()
     s += "<?xml version=\"1.0\"?>\n";
     s += "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n";
     s += "  <UnstructuredGrid>\n";
-    let _ = writeln!(s, "    <Piece NumberOfPoints=\"{n}\" NumberOfCells=\"{m}\">");
+    let _ = writeln!(
+        s,
+        "    <Piece NumberOfPoints=\"{n}\" NumberOfCells=\"{m}\">"
+    );
     s += "      <PointData Scalars=\"weight\">\n";
     data_array(&mut s, "weight", mesh.labels.weights.iter().copied());
-    for f in fields.iter().filter(|f| f.location == FieldLocation::Point && f.name != "weight") {
+    for f in fields
+        .iter()
+        .filter(|f| f.location == FieldLocation::Point && f.name != "weight")
+    {
         data_array(&mut s, f.name, f.values.iter().copied());
     }
     s += "      </PointData>\n      <CellData>\n";
@@ -57,6 +70,7 @@ pub fn write_vtu(path: &Path, mesh: &LabeledMesh, fields: &[Field]) -> Result<()
     s += &offsets.join(" ");
     s += "\n        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n         ";
     s += &vec!["5"; m].join(" ");
-    s += "\n        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+    s +=
+        "\n        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
     write_file(path, &s)
 }

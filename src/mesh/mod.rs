@@ -19,15 +19,34 @@ use std::sync::Arc;
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum MeshError {
     #[error("triangle {triangle}: vertex index {index} (slot {slot}) is out of range; the mesh has {n_vertices} vertices")]
-    IndexOutOfRange { triangle: usize, slot: usize, index: usize, n_vertices: usize },
+    IndexOutOfRange {
+        triangle: usize,
+        slot: usize,
+        index: usize,
+        n_vertices: usize,
+    },
     #[error("triangle {triangle} repeats a vertex: {vertices:?}")]
-    RepeatedVertex { triangle: usize, vertices: [usize; 3] },
+    RepeatedVertex {
+        triangle: usize,
+        vertices: [usize; 3],
+    },
     #[error("edge {edge:?} is shared by more than two triangles (at least {triangles:?})")]
-    NonManifoldEdge { edge: [usize; 2], triangles: [usize; 3] },
+    NonManifoldEdge {
+        edge: [usize; 2],
+        triangles: [usize; 3],
+    },
     #[error("{what} has {got} entries, expected {expected} (one per vertex)")]
-    LabelCount { what: &'static str, got: usize, expected: usize },
+    LabelCount {
+        what: &'static str,
+        got: usize,
+        expected: usize,
+    },
     #[error("vertex {vertex}: {what} is not finite ({value})")]
-    NotFinite { vertex: usize, what: &'static str, value: f64 },
+    NotFinite {
+        vertex: usize,
+        what: &'static str,
+        value: f64,
+    },
     #[error("triangle {triangle} has zero area")]
     ZeroArea { triangle: usize },
     #[error("the triangles cannot be oriented consistently (a Möbius-like strip around triangle {triangle})")]
@@ -54,13 +73,21 @@ impl Labels {
         for (v, p) in points.iter().enumerate() {
             for &value in p {
                 if !value.is_finite() {
-                    return Err(MeshError::NotFinite { vertex: v, what: "a coordinate", value });
+                    return Err(MeshError::NotFinite {
+                        vertex: v,
+                        what: "a coordinate",
+                        value,
+                    });
                 }
             }
         }
         for (v, &value) in weights.iter().enumerate() {
             if !value.is_finite() {
-                return Err(MeshError::NotFinite { vertex: v, what: "the weight", value });
+                return Err(MeshError::NotFinite {
+                    vertex: v,
+                    what: "the weight",
+                    value,
+                });
             }
         }
         Ok(Labels { points, weights })
@@ -68,7 +95,10 @@ impl Labels {
     /// All weights zero (the Delaunay case).
     pub fn unweighted(points: Vec<[f64; 2]>) -> Self {
         let n = points.len();
-        Labels { points, weights: vec![0.0; n] }
+        Labels {
+            points,
+            weights: vec![0.0; n],
+        }
     }
     pub fn len(&self) -> usize {
         self.points.len()
@@ -93,7 +123,10 @@ impl LabeledMesh {
         Self::with_shared_topology(Arc::new(topology), labels)
     }
 
-    pub fn with_shared_topology(topology: Arc<Topology>, labels: Labels) -> Result<Self, MeshError> {
+    pub fn with_shared_topology(
+        topology: Arc<Topology>,
+        labels: Labels,
+    ) -> Result<Self, MeshError> {
         if labels.len() != topology.n_vertices() {
             return Err(MeshError::LabelCount {
                 what: "points",
@@ -143,7 +176,9 @@ impl LabeledMesh {
     /// Fails with [`MeshError::ZeroArea`] on the first zero-area triangle.
     pub fn require_nondegenerate(&self) -> Result<(), MeshError> {
         match self.zero_area_triangles().first() {
-            Some(t) => Err(MeshError::ZeroArea { triangle: t.index() }),
+            Some(t) => Err(MeshError::ZeroArea {
+                triangle: t.index(),
+            }),
             None => Ok(()),
         }
     }
@@ -195,7 +230,10 @@ mod tests {
         ));
         let flat = [[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]];
         let m = LabeledMesh::from_arrays(&flat, None, &[[0, 1, 2]]).unwrap();
-        assert_eq!(m.require_nondegenerate(), Err(MeshError::ZeroArea { triangle: 0 }));
+        assert_eq!(
+            m.require_nondegenerate(),
+            Err(MeshError::ZeroArea { triangle: 0 })
+        );
     }
 
     #[test]

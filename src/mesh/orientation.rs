@@ -52,7 +52,9 @@ pub(super) fn normalize(mesh: &mut LabeledMesh) -> Result<OrientationReport, Mes
             let tid = TriangleId::new(t);
             let tri = topo.triangle(tid);
             for k in 0..3 {
-                let Some(side) = topo.twin(tid, k) else { continue };
+                let Some(side) = topo.twin(tid, k) else {
+                    continue;
+                };
                 let u = side.triangle.index();
                 // Consistent orientation: the shared edge runs in opposite directions in the
                 // two triangles. `same` is true when it runs the same way.
@@ -82,7 +84,11 @@ pub(super) fn normalize(mesh: &mut LabeledMesh) -> Result<OrientationReport, Mes
             .iter()
             .map(|&t| {
                 let a = mesh.doubled_signed_area(TriangleId::new(t));
-                if flip[t] { -a } else { a }
+                if flip[t] {
+                    -a
+                } else {
+                    a
+                }
             })
             .sum();
         if signed < 0.0 {
@@ -91,12 +97,15 @@ pub(super) fn normalize(mesh: &mut LabeledMesh) -> Result<OrientationReport, Mes
             }
         }
     }
-    let flipped: Vec<TriangleId> =
-        (0..n).filter(|&t| flip[t]).map(TriangleId::new).collect();
+    let flipped: Vec<TriangleId> = (0..n).filter(|&t| flip[t]).map(TriangleId::new).collect();
     if !flipped.is_empty() {
         mesh.topology = std::sync::Arc::new(topo.with_flipped(&flip));
     }
-    let mut report = OrientationReport { flipped, components: components.len(), ..Default::default() };
+    let mut report = OrientationReport {
+        flipped,
+        components: components.len(),
+        ..Default::default()
+    };
     for t in mesh.topology.triangle_ids() {
         match exact_orientation(mesh, t) {
             Ordering::Less => report.inverted.push(t),

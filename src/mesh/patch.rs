@@ -26,7 +26,13 @@ impl Patch {
             link_edges.push((tri[(k + 1) % 3], tri[(k + 2) % 3]));
         }
         let (link_cycle, interior) = order_link(&link_edges);
-        Patch { center: v, triangles, link_edges, link_cycle, interior }
+        Patch {
+            center: v,
+            triangles,
+            link_edges,
+            link_cycle,
+            interior,
+        }
     }
 }
 
@@ -38,7 +44,11 @@ fn order_link(edges: &[(VertexId, VertexId)]) -> (Option<Vec<VertexId>>, bool) {
     let next = |a: VertexId| edges.iter().find(|e| e.0 == a).map(|e| e.1);
     let has_prev = |a: VertexId| edges.iter().any(|e| e.1 == a);
     // A path starts at a vertex with no predecessor; a cycle may start anywhere.
-    let start = edges.iter().map(|e| e.0).find(|&a| !has_prev(a)).unwrap_or(edges[0].0);
+    let start = edges
+        .iter()
+        .map(|e| e.0)
+        .find(|&a| !has_prev(a))
+        .unwrap_or(edges[0].0);
     let mut cycle = vec![start];
     let mut cur = start;
     while let Some(n) = next(cur) {

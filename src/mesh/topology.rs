@@ -56,13 +56,19 @@ impl Topology {
                 }
             }
             if tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2] {
-                return Err(MeshError::RepeatedVertex { triangle: t, vertices: tri.map(|v| v.index()) });
+                return Err(MeshError::RepeatedVertex {
+                    triangle: t,
+                    vertices: tri.map(|v| v.index()),
+                });
             }
             let mut te = [EdgeId(0); 3];
             for (k, slot) in te.iter_mut().enumerate() {
                 let (i, j) = edge_endpoints(k);
                 let key = (tri[i].min(tri[j]), tri[i].max(tri[j]));
-                let side = EdgeSide { triangle: TriangleId::new(t), opposite: k as u8 };
+                let side = EdgeSide {
+                    triangle: TriangleId::new(t),
+                    opposite: k as u8,
+                };
                 let e = *index.entry(key).or_insert_with(|| {
                     edges.push([key.0, key.1]);
                     edge_sides.push([None, None]);
@@ -87,12 +93,21 @@ impl Topology {
             }
             triangle_edges.push(te);
         }
-        Ok(Topology { n_vertices, triangles, edges, triangle_edges, edge_sides })
+        Ok(Topology {
+            n_vertices,
+            triangles,
+            edges,
+            triangle_edges,
+            edge_sides,
+        })
     }
 
     /// Convenience constructor from bare 0-based indices.
     pub fn from_indices(n_vertices: usize, triangles: &[[usize; 3]]) -> Result<Self, MeshError> {
-        Self::new(n_vertices, triangles.iter().map(|t| t.map(VertexId::new)).collect())
+        Self::new(
+            n_vertices,
+            triangles.iter().map(|t| t.map(VertexId::new)).collect(),
+        )
     }
 
     pub fn n_vertices(&self) -> usize {
@@ -153,7 +168,10 @@ impl Topology {
                 used[v.index()] = true;
             }
         }
-        (0..self.n_vertices).filter(|&v| !used[v]).map(VertexId::new).collect()
+        (0..self.n_vertices)
+            .filter(|&v| !used[v])
+            .map(VertexId::new)
+            .collect()
     }
     /// `V - E + F` over the referenced vertices.
     pub fn euler_characteristic(&self) -> i64 {
@@ -165,7 +183,11 @@ impl Topology {
         self.triangles
             .iter()
             .enumerate()
-            .filter_map(|(t, tri)| tri.iter().position(|&x| x == v).map(|k| (TriangleId::new(t), k)))
+            .filter_map(|(t, tri)| {
+                tri.iter()
+                    .position(|&x| x == v)
+                    .map(|k| (TriangleId::new(t), k))
+            })
             .collect()
     }
     /// Reverses the orientation of triangle `t` (swaps its last two vertices) and rebuilds the

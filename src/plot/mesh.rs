@@ -29,7 +29,13 @@ pub struct MeshPlotOptions {
 
 impl Default for MeshPlotOptions {
     fn default() -> Self {
-        MeshPlotOptions { width: 800, height: 800, margin: 0.05, dual: true, vertices: true }
+        MeshPlotOptions {
+            width: 800,
+            height: 800,
+            margin: 0.05,
+            dual: true,
+            vertices: true,
+        }
     }
 }
 
@@ -40,23 +46,44 @@ const EDGE: RGBColor = RGBColor(40, 40, 40);
 const DUAL: RGBColor = RGBColor(20, 110, 200);
 
 /// Writes the picture; the extension picks SVG (`.svg`) or PNG (`.png`).
-pub fn plot_mesh(path: impl AsRef<Path>, mesh: &LabeledMesh, options: &MeshPlotOptions) -> Result<(), PlotError> {
+pub fn plot_mesh(
+    path: impl AsRef<Path>,
+    mesh: &LabeledMesh,
+    options: &MeshPlotOptions,
+) -> Result<(), PlotError> {
     let path = path.as_ref();
-    let ext = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
     let size = (options.width.max(16), options.height.max(16));
     match ext.as_deref() {
         Some("svg") => {
             let s = plot_mesh_svg(mesh, options)?;
-            std::fs::write(path, s).map_err(|source| PlotError::Io { path: path.to_path_buf(), source })
+            std::fs::write(path, s).map_err(|source| PlotError::Io {
+                path: path.to_path_buf(),
+                source,
+            })
         }
         Some("png") => {
             // Check writability first: plotters reports a failed PNG write only as a string.
-            std::fs::write(path, b"").map_err(|source| PlotError::Io { path: path.to_path_buf(), source })?;
+            std::fs::write(path, b"").map_err(|source| PlotError::Io {
+                path: path.to_path_buf(),
+                source,
+            })?;
             let root = BitMapBackend::new(path, size).into_drawing_area();
-            draw(&root, mesh, options).map_err(|message| PlotError::Draw { path: path.to_path_buf(), message })?;
-            root.present().map_err(|e| PlotError::Draw { path: path.to_path_buf(), message: e.to_string() })
+            draw(&root, mesh, options).map_err(|message| PlotError::Draw {
+                path: path.to_path_buf(),
+                message,
+            })?;
+            root.present().map_err(|e| PlotError::Draw {
+                path: path.to_path_buf(),
+                message: e.to_string(),
+            })
         }
-        _ => Err(PlotError::UnknownFormat { path: path.to_path_buf() }),
+        _ => Err(PlotError::UnknownFormat {
+            path: path.to_path_buf(),
+        }),
     }
 }
 
@@ -66,8 +93,14 @@ pub fn plot_mesh_svg(mesh: &LabeledMesh, options: &MeshPlotOptions) -> Result<St
     {
         let size = (options.width.max(16), options.height.max(16));
         let root = SVGBackend::with_string(&mut s, size).into_drawing_area();
-        draw(&root, mesh, options).map_err(|message| PlotError::Draw { path: "<svg>".into(), message })?;
-        root.present().map_err(|e| PlotError::Draw { path: "<svg>".into(), message: e.to_string() })?;
+        draw(&root, mesh, options).map_err(|message| PlotError::Draw {
+            path: "<svg>".into(),
+            message,
+        })?;
+        root.present().map_err(|e| PlotError::Draw {
+            path: "<svg>".into(),
+            message: e.to_string(),
+        })?;
     }
     Ok(s)
 }
@@ -75,7 +108,9 @@ pub fn plot_mesh_svg(mesh: &LabeledMesh, options: &MeshPlotOptions) -> Result<St
 /// The weighted circumcenter from the geometry kernel; `None` for a zero-area triangle or one
 /// whose circumcenter overflows.
 fn weighted_circumcenter(p: [[f64; 2]; 3], w: [f64; 3]) -> Option<[f64; 2]> {
-    let c = crate::geometry::triangle_geometry(&p, &w).ok()?.circumcenter;
+    let c = crate::geometry::triangle_geometry(&p, &w)
+        .ok()?
+        .circumcenter;
     (c[0].is_finite() && c[1].is_finite()).then_some(c)
 }
 
@@ -94,12 +129,16 @@ fn dual_segments(mesh: &LabeledMesh) -> Vec<[[f64; 2]; 2]> {
     for e in mesh.topology.edge_ids() {
         match mesh.topology.edge_sides(e) {
             [Some(a), Some(b)] => {
-                if let (Some(p), Some(q)) = (centers[a.triangle.index()], centers[b.triangle.index()]) {
+                if let (Some(p), Some(q)) =
+                    (centers[a.triangle.index()], centers[b.triangle.index()])
+                {
                     out.push([p, q]);
                 }
             }
             [Some(a), None] => {
-                let Some(c) = centers[a.triangle.index()] else { continue };
+                let Some(c) = centers[a.triangle.index()] else {
+                    continue;
+                };
                 let [i, j] = mesh.topology.edge(e);
                 let (xi, xj) = (mesh.point(i), mesh.point(j));
                 let d = [xj[0] - xi[0], xj[1] - xi[1]];
@@ -120,7 +159,12 @@ fn dual_segments(mesh: &LabeledMesh) -> Vec<[[f64; 2]; 2]> {
 /// Bounds `[x0, x1, y0, y1]` fitted to the points and to the dual points that stay within the
 /// points' extent, widened by the margin and to the picture's aspect ratio.
 fn fit_bounds(mesh: &LabeledMesh, dual: &[[[f64; 2]; 2]], options: &MeshPlotOptions) -> [f64; 4] {
-    let mut b = [f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY];
+    let mut b = [
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    ];
     let add = |b: &mut [f64; 4], p: [f64; 2]| {
         b[0] = b[0].min(p[0]);
         b[1] = b[1].max(p[0]);
@@ -157,30 +201,53 @@ fn fit_bounds(mesh: &LabeledMesh, dual: &[[[f64; 2]; 2]], options: &MeshPlotOpti
     [cx - dx / 2.0, cx + dx / 2.0, cy - dy / 2.0, cy + dy / 2.0]
 }
 
-fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, mesh: &LabeledMesh, options: &MeshPlotOptions) -> Result<(), String> {
+fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    mesh: &LabeledMesh,
+    options: &MeshPlotOptions,
+) -> Result<(), String> {
     if mesh.n_vertices() == 0 {
         return Err(PlotError::Empty.to_string());
     }
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
     root.fill(&WHITE).map_err(e)?;
-    let dual = if options.dual { dual_segments(mesh) } else { Vec::new() };
+    let dual = if options.dual {
+        dual_segments(mesh)
+    } else {
+        Vec::new()
+    };
     let [x0, x1, y0, y1] = fit_bounds(mesh, &dual, options);
-    if ![x0, x1, y0, y1].iter().all(|b| b.is_finite()) || !(x1 - x0).is_finite() || !(y1 - y0).is_finite() {
-        return Err("the coordinates are too large to fit a view (their extent overflows f64)".into());
+    if ![x0, x1, y0, y1].iter().all(|b| b.is_finite())
+        || !(x1 - x0).is_finite()
+        || !(y1 - y0).is_finite()
+    {
+        return Err(
+            "the coordinates are too large to fit a view (their extent overflows f64)".into(),
+        );
     }
-    let mut chart = ChartBuilder::on(root).margin(0).build_cartesian_2d(x0..x1, y0..y1).map_err(e)?;
+    let mut chart = ChartBuilder::on(root)
+        .margin(0)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(e)?;
     let pt = |p: [f64; 2]| (p[0], p[1]);
     let corners = |t: TriangleId| mesh.topology.triangle(t).map(|v| pt(mesh.point(v)));
-    let degenerate: std::collections::HashSet<TriangleId> = mesh.zero_area_triangles().into_iter().collect();
+    let degenerate: std::collections::HashSet<TriangleId> =
+        mesh.zero_area_triangles().into_iter().collect();
     // Inverted triangles last, so that they show on top of any triangle they overlap.
     for inverted in [false, true] {
         chart
             .draw_series(
                 mesh.topology
                     .triangle_ids()
-                    .filter(|t| !degenerate.contains(t) && (mesh.doubled_signed_area(*t) < 0.0) == inverted)
+                    .filter(|t| {
+                        !degenerate.contains(t) && (mesh.doubled_signed_area(*t) < 0.0) == inverted
+                    })
                     .map(|t| {
-                        let color = if inverted { INVERTED.mix(0.8) } else { FILL.mix(1.0) };
+                        let color = if inverted {
+                            INVERTED.mix(0.8)
+                        } else {
+                            FILL.mix(1.0)
+                        };
                         Polygon::new(corners(t).to_vec(), color.filled())
                     }),
             )
@@ -188,7 +255,10 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, mesh: &LabeledMesh, o
     }
     chart
         .draw_series(mesh.topology.edges().iter().map(|&[a, b]| {
-            PathElement::new(vec![pt(mesh.point(a)), pt(mesh.point(b))], EDGE.stroke_width(1))
+            PathElement::new(
+                vec![pt(mesh.point(a)), pt(mesh.point(b))],
+                EDGE.stroke_width(1),
+            )
         }))
         .map_err(e)?;
     chart
@@ -199,11 +269,19 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, mesh: &LabeledMesh, o
         }))
         .map_err(e)?;
     chart
-        .draw_series(dual.iter().map(|s| PathElement::new(vec![pt(s[0]), pt(s[1])], DUAL.stroke_width(1))))
+        .draw_series(
+            dual.iter()
+                .map(|s| PathElement::new(vec![pt(s[0]), pt(s[1])], DUAL.stroke_width(1))),
+        )
         .map_err(e)?;
     if options.vertices {
         chart
-            .draw_series(mesh.labels.points.iter().map(|&p| Circle::new(pt(p), 3, EDGE.filled())))
+            .draw_series(
+                mesh.labels
+                    .points
+                    .iter()
+                    .map(|&p| Circle::new(pt(p), 3, EDGE.filled())),
+            )
             .map_err(e)?;
     }
     Ok(())
@@ -221,7 +299,10 @@ mod tests {
         let c = weighted_circumcenter(p, w).unwrap();
         let pow = |k: usize| (c[0] - p[k][0]).powi(2) + (c[1] - p[k][1]).powi(2) - w[k];
         assert!((pow(0) - pow(1)).abs() < 1e-12 && (pow(0) - pow(2)).abs() < 1e-12);
-        assert_eq!(weighted_circumcenter([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]], [0.0; 3]), None);
+        assert_eq!(
+            weighted_circumcenter([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]], [0.0; 3]),
+            None
+        );
     }
 
     #[test]

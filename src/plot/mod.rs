@@ -13,9 +13,16 @@ pub enum PlotError {
     #[error("{}: unknown picture format (expected .svg or .png)", path.display())]
     UnknownFormat { path: std::path::PathBuf },
     #[error("{}: cannot draw: {message}", path.display())]
-    Draw { path: std::path::PathBuf, message: String },
+    Draw {
+        path: std::path::PathBuf,
+        message: String,
+    },
     #[error("{}: cannot write: {source}", path.display())]
-    Io { path: std::path::PathBuf, #[source] source: std::io::Error },
+    Io {
+        path: std::path::PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
     #[error("nothing to draw: the mesh has no vertices")]
     Empty,
 }

@@ -17,7 +17,10 @@ pub struct Fwd<S, const N: usize> {
 
 impl<S: Scalar, const N: usize> Fwd<S, N> {
     pub fn constant(re: S) -> Self {
-        Fwd { re, eps: std::array::from_fn(|_| S::zero()) }
+        Fwd {
+            re,
+            eps: std::array::from_fn(|_| S::zero()),
+        }
     }
     /// The `index`-th independent variable with value `re`.
     pub fn variable(re: S, index: usize) -> Self {
@@ -34,14 +37,20 @@ impl<S: Scalar, const N: usize> Add for Fwd<S, N> {
     type Output = Self;
     fn add(self, r: Self) -> Self {
         let eps = std::array::from_fn(|i| self.eps[i].clone() + r.eps[i].clone());
-        Fwd { re: self.re + r.re, eps }
+        Fwd {
+            re: self.re + r.re,
+            eps,
+        }
     }
 }
 impl<S: Scalar, const N: usize> Sub for Fwd<S, N> {
     type Output = Self;
     fn sub(self, r: Self) -> Self {
         let eps = std::array::from_fn(|i| self.eps[i].clone() - r.eps[i].clone());
-        Fwd { re: self.re - r.re, eps }
+        Fwd {
+            re: self.re - r.re,
+            eps,
+        }
     }
 }
 impl<S: Scalar, const N: usize> Mul for Fwd<S, N> {
@@ -51,7 +60,10 @@ impl<S: Scalar, const N: usize> Mul for Fwd<S, N> {
         let eps = std::array::from_fn(|i| {
             self.eps[i].clone() * r.re.clone() + self.re.clone() * r.eps[i].clone()
         });
-        Fwd { re: self.re * r.re, eps }
+        Fwd {
+            re: self.re * r.re,
+            eps,
+        }
     }
 }
 impl<S: Scalar, const N: usize> Div for Fwd<S, N> {
@@ -62,13 +74,19 @@ impl<S: Scalar, const N: usize> Div for Fwd<S, N> {
         let eps = std::array::from_fn(|i| {
             (self.eps[i].clone() * r.re.clone() - self.re.clone() * r.eps[i].clone()) / b2.clone()
         });
-        Fwd { re: self.re / r.re, eps }
+        Fwd {
+            re: self.re / r.re,
+            eps,
+        }
     }
 }
 impl<S: Scalar, const N: usize> Neg for Fwd<S, N> {
     type Output = Self;
     fn neg(self) -> Self {
-        Fwd { eps: self.map_eps(|e| -e.clone()), re: -self.re }
+        Fwd {
+            eps: self.map_eps(|e| -e.clone()),
+            re: -self.re,
+        }
     }
 }
 
@@ -91,7 +109,10 @@ impl<S: Real, const N: usize> Real for Fwd<S, N> {
     fn sqrt_real(&self) -> Self {
         let r = self.re.sqrt_real();
         let two_r = r.clone() + r.clone();
-        Fwd { eps: self.map_eps(|e| e.clone() / two_r.clone()), re: r }
+        Fwd {
+            eps: self.map_eps(|e| e.clone() / two_r.clone()),
+            re: r,
+        }
     }
 }
 

@@ -88,7 +88,11 @@ pub trait Scalar:
     }
     /// Integer power by repeated squaring; negative exponents invert.
     fn powi_scalar(&self, n: i32) -> Self {
-        let mut base = if n < 0 { Self::one() / self.clone() } else { self.clone() };
+        let mut base = if n < 0 {
+            Self::one() / self.clone()
+        } else {
+            self.clone()
+        };
         let mut e = n.unsigned_abs();
         let mut acc = Self::one();
         while e > 0 {
@@ -207,7 +211,10 @@ mod tests {
     #[test]
     fn powi_matches_repeated_multiplication() {
         let x = Exact::from_f64(1.5);
-        assert_eq!(x.powi_scalar(5), x.clone() * x.clone() * x.clone() * x.clone() * x.clone());
+        assert_eq!(
+            x.powi_scalar(5),
+            x.clone() * x.clone() * x.clone() * x.clone() * x.clone()
+        );
         assert_eq!(x.powi_scalar(-2) * x.square(), Exact::one());
         assert_eq!(x.powi_scalar(0), Exact::one());
     }
