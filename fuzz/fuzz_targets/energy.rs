@@ -1,0 +1,24 @@
+//! Energy evaluation on degenerate-prone meshes: no panic; t ≥ 0 exactly; the f64 value within
+//! its own reported error bound of the exact value.
+#![no_main]
+use hotmesh::energy::{breakdown, energy, EnergySpec, Normalization, Star};
+use hotmesh::scalar::{Exact, Scalar};
+use libfuzzer_sys::fuzz_target;
+
+mod common;
+
+fuzz_target!(|data: &[u8]| {
+    let Some(mesh) = common::mesh_from_bytes(data) else { return };
+    let t = energy::<Exact>(&mesh, &EnergySpec::theory(Star::Star1)).expect("nondegenerate");
+    assert!(t.sign() != std::cmp::Ordering::Less, "t < 0: {mesh:?}");
+    for spec in [EnergySpec::formula(Star::Star0), EnergySpec::formula(Star::Star1).normalized(Normalization::Area2)] {
+        let exact = energy::<Exact>(&mesh, &spec).expect("nondegenerate").to_f64();
+        let b = breakdown::<f64>(&mesh, &spec).expect("nondegenerate");
+        if !exact.is_finite() || !b.total.is_finite() {
+            continue; // beyond f64's range: nothing to compare
+        }
+        let err = (b.total - exact).abs();
+        let bound = b.relative_error_estimate() * exact.abs() + 1e-300;
+        assert!(err <= bound || !bound.is_finite(), "f64 {} vs exact {exact}: error {err:e} beyond bound {bound:e}: {mesh:?}", b.total);
+    }
+});

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Fuzz smoke (CI) or deep run: each target for SECONDS (default 30), on stable Rust with
+# `-s none` (no sanitizer). Installs cargo-fuzz if it is missing. Crashes land in
+# fuzz/artifacts/TARGET/; turn each into a named regression test (tests/fuzz_regressions.rs).
+#   bash scripts/fuzz.sh            # 30 s per target
+#   bash scripts/fuzz.sh 600        # a deep run, 10 minutes per target
+set -euo pipefail
+cd "$(dirname "$0")/../fuzz"
+SECONDS_PER_TARGET="${1:-30}"
+command -v cargo-fuzz >/dev/null 2>&1 || cargo install cargo-fuzz --locked
+for target in $(cargo fuzz list); do
+    echo "fuzz: $target for ${SECONDS_PER_TARGET}s"
+    mkdir -p "corpus/$target"
+    cargo fuzz run -s none "$target" "corpus/$target" -- -max_total_time="$SECONDS_PER_TARGET" -print_final_stats=1 2>&1 \
+        | grep -E "^(Done|stat::number_of_executed_units|stat::peak_rss)|panicked|SUMMARY|ERROR" || true
+    if [ -n "$(ls -A "artifacts/$target" 2>/dev/null)" ]; then
+        echo "fuzz: $target found a crash: fuzz/artifacts/$target" >&2
+        exit 1
+    fi
+done
