@@ -39,30 +39,57 @@ _, hgeo, _, _ = geo_d_h((0, 0), (L, 0), (xx, y), w0, w1, w2, orient=1)
 ck.zero("h_k over the axis edge = (p_ij(x) + L y^2)/(2 L y)", hgeo - (p.subs(c, xx) + L * y**2) / (2 * L * y))
 
 # ---- C13 counterexample: hexagon fan, centre weight 0, ring weights 1/2 (a regular mesh)
-r3 = sp.sqrt(3)
-ring = [(sp.cos(sp.pi * k / 3), sp.sin(sp.pi * k / 3)) for k in range(6)]
-Pts = [(sp.Integer(0), sp.Integer(0))] + [(sp.nsimplify(a), sp.nsimplify(b)) for a, b in ring]
-Ws = [0] + [R(1, 2)] * 6
+# evaluated with the (verified) rational form in 60-digit mpmath arithmetic for speed
+import mpmath as mp
+mp.mp.dps = 60
+def tri_E(pts, ws, star, norm):
+    a_, b_ = (float(STAR[star][0]), float(STAR[star][1]))
+    a_, b_ = mp.mpf(STAR[star][0].p) / STAR[star][0].q, mp.mpf(STAR[star][1].p) / STAR[star][1].q
+    tot = 0; hs = {}
+    for (i, j, k) in [(0, 1, 2), (1, 2, 0), (2, 0, 1)]:
+        u, v = sub(pts[j], pts[i]), sub(pts[k], pts[i]); m = dot(u, u)
+        al = (m + ws[i] - ws[j]) / 2; be = (dot(v, v) + ws[i] - ws[k]) / 2
+        Hh = (be * m - al * dot(u, v)) / abs(cross(u, v)); dl = ws[i] - ws[j]
+        tot += a_ * Hh * (m**2 + 3 * dl**2) / (4 * m) + b_ * Hh**3 / m
+        hs[frozenset((i, j))] = Hh / mp.sqrt(m)
+    ar = abs(cross(sub(pts[1], pts[0]), sub(pts[2], pts[0]))) / 2
+    return (tot / ar**2 if norm else tot), hs
+ring = [(mp.cos(mp.pi * k / 3), mp.sin(mp.pi * k / 3)) for k in range(6)]
+Ws = [mp.mpf(0)] + [mp.mpf(1) / 2] * 6
 Tri = [(0, 1 + k, 1 + (k + 1) % 6) for k in range(6)]
-_, _, edges = energies(Pts, Ws, Tri, 1)
-loc = all(sgn_num(sum(h for _, h in lst)) >= 0 for e, lst in edges.items() if len(lst) == 2)
-ck.check("hexagon fan (centre w=0, ring w=1/2) is locally regular at every interior edge "
-         "(h_k+h_l >= 0; convex hull boundary => regular)", loc)
-mid = ((Pts[1][0] + Pts[2][0]) / 2, (Pts[1][1] + Pts[2][1]) / 2)  # midpoint of link edge 1-2
+def mesh(P, star, norm):
+    tot = 0; hsum = {}
+    for t in Tri:
+        E_, hs = tri_E([P[q] for q in t], [Ws[q] for q in t], star, norm)
+        tot += E_
+        for e, hv in hs.items():
+            ge = frozenset(t[q] for q in e)
+            hsum[ge] = hsum.get(ge, 0) + hv
+    return tot, hsum
+P0 = [(mp.mpf(0), mp.mpf(0))] + ring
+_, hsum = mesh(P0, 1, False)
+interior = [e for e in hsum if 0 in e]
+ck.check("hexagon fan (centre w=0, ring w=1/2): every interior edge has h_k+h_l > 0 "
+         "(locally regular, C5 lemma; boundary = hull => regular)", all(hsum[e] > 0 for e in interior))
+mid = ((ring[0][0] + ring[1][0]) / 2, (ring[0][1] + ring[1][1]) / 2)
 vals = []
-for e10 in (1, 2, 3, 4):
-    delta = R(1, 10**e10)
-    lam = 1 - delta / (r3 / 2)   # move centre toward the midpoint; distance to the edge = delta
-    P2 = [(mid[0] * lam, mid[1] * lam)] + Pts[1:]
-    fb, _, _ = energies(P2, Ws, Tri, 1, normalize="a2")
-    fb2, _, _ = energies(P2, Ws, Tri, 2, normalize="a2")
-    vals.append((delta, sp.N(fb), sp.N(fb2)))
-    print(f"INFO delta={delta}: HOT-bar f_1 = {sp.N(fb, 8)}, HOT-bar f_2 = {sp.N(fb2, 8)}")
-import math
-sl1 = math.log(abs(vals[-1][1]) / abs(vals[-2][1])) / math.log(float(vals[-1][0] / vals[-2][0]))
-sl2 = math.log(abs(vals[-1][2]) / abs(vals[-2][2])) / math.log(float(vals[-1][0] / vals[-2][0]))
+for e10 in (2, 3, 4, 5):
+    delta = mp.mpf(10)**(-e10)
+    lam = 1 - delta / (mp.sqrt(3) / 2)
+    P2 = [(mid[0] * lam, mid[1] * lam)] + ring
+    fb1, _ = mesh(P2, 1, True); fb2, _ = mesh(P2, 2, True)
+    vals.append((delta, fb1, fb2))
+    print(f"INFO delta=1e-{e10}: HOT-bar f_1 = {mp.nstr(fb1, 10)}, HOT-bar f_2 = {mp.nstr(fb2, 10)}")
+sl1 = mp.log(abs(vals[-1][1] / vals[-2][1])) / mp.log(vals[-1][0] / vals[-2][0])
+sl2 = mp.log(abs(vals[-1][2] / vals[-2][2])) / mp.log(vals[-1][0] / vals[-2][0])
+# predicted leading coefficient p^3/(3 L^4 q) at c=1/2, L=1: p=1/4, q=-1/4 -> -1/48
 ck.check("C13 counterexample: HOT-bar star1 -> -infinity toward a link-edge midpoint (slope -3)",
-         vals[-1][1] < 0 and abs(sl1 + 3) < 0.05, f"log-log slope {sl1:.4f}")
-ck.check("same approach: HOT-bar star2 -> +infinity (slope -3)", vals[-1][2] > 0 and abs(sl2 + 3) < 0.05,
-         f"log-log slope {sl2:.4f}")
+         vals[-1][1] < 0 and abs(sl1 + 3) < 0.01, f"log-log slope {mp.nstr(sl1, 6)}; delta^3*f = {mp.nstr(vals[-1][1]*vals[-1][0]**3, 8)} (predicted -1/48 = -0.0208333)")
+ck.check("same approach: HOT-bar star2 -> +infinity (slope -3)", vals[-1][2] > 0 and abs(sl2 + 3) < 0.01,
+         f"log-log slope {mp.nstr(sl2, 6)}; delta^3*f = {mp.nstr(vals[-1][2]*vals[-1][0]**3, 8)} (predicted p^2/(2L^3) = 1/32)")
+# C6 witness: single triangle (a regular triangulation), weights (1,1,0), apex near (1/2, 0)
+Et, _ = tri_E([(mp.mpf(0), mp.mpf(0)), (mp.mpf(1), mp.mpf(0)), (mp.mpf(1) / 2, mp.mpf(10)**-3)],
+              [mp.mpf(1), mp.mpf(1), mp.mpf(0)], 1, False)
+ck.check("C6 witness: single weighted triangle (w=1,1,0, apex (1/2,1e-3)) has f_1 < 0", Et < 0,
+         f"f_1 = {mp.nstr(Et, 8)}, predicted p^3/(12 L^2 q y) = {mp.nstr(mp.mpf(27)/64/(12*(-0.25)*1e-3), 8)}")
 sys.exit(ck.done())
