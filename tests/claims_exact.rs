@@ -227,3 +227,17 @@ fn c3_transport_converges_to_the_theory_edge_term() {
         "on folds the theory term should differ from the transport value"
     );
 }
+
+/// ★1 = ★0 + ★2 half-edge by half-edge (proofs/half_edge_integrals.md), so f_1 = f_0 + f_2 on
+/// every labeled abstract triangulation, for every boundary policy and normalization.
+#[test]
+fn f1_is_f0_plus_f2_on_every_mesh() {
+    use hotmesh::energy::{BoundaryPolicy, Normalization};
+    for seed in 0..100u64 {
+        let mesh = random_abstract(seed, 5 + seed as usize % 10, 0.3, 0.1);
+        let boundary = [BoundaryPolicy::Signed, BoundaryPolicy::Theory, BoundaryPolicy::PositiveOnly][seed as usize % 3];
+        let norm = [Normalization::None, Normalization::Area, Normalization::Area2][(seed / 3) as usize % 3];
+        let e = |s: Star| hotmesh::energy::energy::<Exact>(&mesh, &EnergySpec::formula(s).with_boundary(boundary).normalized(norm)).unwrap();
+        assert_eq!(e(Star::Star1), e(Star::Star0) + e(Star::Star2), "seed {seed}");
+    }
+}
