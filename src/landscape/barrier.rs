@@ -1,0 +1,500 @@
+//! Barrier analysis of an interior vertex ([M] §6, Thm 6.2).
+//!
+//! For each link edge `e_ij` (endpoints `a = x_i`, `b = x_j`, length `L`) of the moving vertex
+//! `x_k`, put the edge on an axis with `s_i = 0`, `s_j = L`. [M]'s polynomial is then
+//! `p_ij(u) = L u (u - L) - w_i (u - L) + w_j u - w_k L`, and with `u = τ L`,
+//! `p_ij = L · q(τ)` where
+//!
+//! `q(τ) = L² τ² + (w_j - w_i - L²) τ + (w_i - w_k)`
+//!
+//! has **rational** coefficients (`L²` is rational), so its roots are exact when the
+//! discriminant is a rational square and MPFR-accurate otherwise. Thm 6.2: approaching a point
+//! `c` of the line of `e_ij` (non-tangentially), `t → ∞` iff `p(c) ≠ 0` for some link edge on
+//! that line. With equal weights the roots are `τ = 0, 1`: the edge's endpoints.
+//!
+//! The analysis probes every kernel vertex, every kernel-edge midpoint and every root of a `q`
+//! that lies on the kernel boundary, approaching each along a geometric sequence in MPFR-256
+//! (f64 would cancel: the circumcenter of a collapsing triangle is a difference of O(1)
+//! quantities divided by the vanishing height). The measured verdict (finite limit, ±∞ with the
+//! log-log rate) is reported for every requested energy, next to what Thm 6.2 predicts.
+
+use super::sweep::{approach_sweep, ApproachSpec, ApproachSweep, SweepOptions};
+use super::{kernel, Connectivity, LandscapeError, Provenance};
+use crate::energy::EnergySpec;
+use crate::mesh::{LabeledMesh, VertexId};
+use crate::scalar::{Exact, Mpfr256, Real, Scalar};
+use rayon::prelude::*;
+use rug::{Float, Rational};
+use serde::{Deserialize, Serialize};
+use std::cmp::Ordering;
+
+/// What an approach sequence tends to.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
+pub enum Limit {
+    /// Converges; `value` is the last value, `tail` an estimate of `|value - limit|`.
+    Finite { value: f64, tail: f64 },
+    /// `|E| ~ δ^-rate → ∞` with a fixed sign.
+    PlusInfinity { rate: f64 },
+    MinusInfinity { rate: f64 },
+    /// Neither test was conclusive (e.g. a logarithmic divergence, or too few defined values).
+    Unclear,
+}
+
+impl Limit {
+    pub fn is_finite(&self) -> bool {
+        matches!(self, Limit::Finite { .. })
+    }
+    pub fn is_plus_infinity(&self) -> bool {
+        matches!(self, Limit::PlusInfinity { .. })
+    }
+    pub fn is_minus_infinity(&self) -> bool {
+        matches!(self, Limit::MinusInfinity { .. })
+    }
+    pub fn short(&self) -> String {
+        match self {
+            Limit::Finite { value, tail } => format!("finite → {value:.10e} (±{tail:.1e})"),
+            Limit::PlusInfinity { rate } => format!("+∞, ~δ^-{rate:.3}"),
+            Limit::MinusInfinity { rate } => format!("−∞, ~δ^-{rate:.3}"),
+            Limit::Unclear => "unclear".into(),
+        }
+    }
+}
+
+/// The verdict on one approach sequence, with the measurements it rests on.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ApproachVerdict {
+    pub limit: Limit,
+    /// Least-squares slope of `ln|E|` against `ln δ` over the tail.
+    pub value_slope: f64,
+    /// Least-squares slope of `ln|E_n - E_{n-1}|` against `ln δ_n` over the tail: positive when
+    /// the sequence converges (geometrically in δ).
+    pub difference_slope: f64,
+    /// How many of the last points the slopes use.
+    pub tail_points: usize,
+}
+
+fn lsq_slope(xs: &[f64], ys: &[f64]) -> f64 {
+    let n = xs.len() as f64;
+    if xs.len() < 2 {
+        return f64::NAN;
+    }
+    let mx = xs.iter().sum::<f64>() / n;
+    let my = ys.iter().sum::<f64>() / n;
+    let sxy: f64 = xs.iter().zip(ys).map(|(x, y)| (x - mx) * (y - my)).sum();
+    let sxx: f64 = xs.iter().map(|x| (x - mx) * (x - mx)).sum();
+    sxy / sxx
+}
+
+/// Classifies a sequence `E(δ_n)` with `δ_n → 0` (decreasing). Uses the last 10 defined values:
+///
+/// - `ln|E|` against `ln δ` with slope `< -0.5` and a fixed sign: `±∞`, rate `= -slope`;
+/// - otherwise successive differences with log-log slope `> 0.25` (or all zero): finite;
+/// - otherwise unclear.
+pub fn classify_approach(deltas: &[f64], values: &[Option<f64>]) -> ApproachVerdict {
+    let pts: Vec<(f64, f64)> = deltas.iter().zip(values).filter_map(|(&d, v)| v.map(|v| (d, v))).collect();
+    let k = pts.len().min(10);
+    let tail = &pts[pts.len() - k..];
+    let unclear = |vs, ds| ApproachVerdict { limit: Limit::Unclear, value_slope: vs, difference_slope: ds, tail_points: k };
+    if k < 4 {
+        return unclear(f64::NAN, f64::NAN);
+    }
+    let lx: Vec<f64> = tail.iter().map(|p| p.0.ln()).collect();
+    let nonzero = tail.iter().all(|p| p.1 != 0.0);
+    let value_slope = if nonzero { lsq_slope(&lx, &tail.iter().map(|p| p.1.abs().ln()).collect::<Vec<_>>()) } else { f64::NAN };
+    let diffs: Vec<(f64, f64)> = tail.windows(2).map(|w| (w[1].0.ln(), (w[1].1 - w[0].1).abs())).collect();
+    let all_zero = diffs.iter().all(|d| d.1 == 0.0);
+    let pos: Vec<&(f64, f64)> = diffs.iter().filter(|d| d.1 > 0.0).collect();
+    let difference_slope = if pos.len() >= 2 {
+        lsq_slope(&pos.iter().map(|d| d.0).collect::<Vec<_>>(), &pos.iter().map(|d| d.1.ln()).collect::<Vec<_>>())
+    } else {
+        f64::INFINITY
+    };
+    let same_sign = tail.iter().all(|p| p.1 > 0.0) || tail.iter().all(|p| p.1 < 0.0);
+    let last = tail[k - 1].1;
+    let limit = if value_slope < -0.5 && same_sign {
+        if last > 0.0 {
+            Limit::PlusInfinity { rate: -value_slope }
+        } else {
+            Limit::MinusInfinity { rate: -value_slope }
+        }
+    } else if all_zero || difference_slope > 0.25 {
+        let (dl, ratio) = (diffs.last().map_or(0.0, |d| d.1), tail[k - 1].0 / tail[k - 2].0);
+        let r = ratio.powf(difference_slope.min(50.0));
+        let tail_err = if all_zero { 0.0 } else { dl * r / (1.0 - r) };
+        Limit::Finite { value: last, tail: tail_err }
+    } else {
+        Limit::Unclear
+    };
+    ApproachVerdict { limit, value_slope, difference_slope, tail_points: k }
+}
+
+/// [M]'s `p_ij` for one link edge, as `p_ij = L q(τ)`.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct BarrierPolynomial {
+    /// The link edge `(i, j)` as the patch orients it.
+    pub link_edge: (usize, usize),
+    pub a: [f64; 2],
+    pub b: [f64; 2],
+    /// `w_i, w_j, w_k`.
+    pub weights: [f64; 3],
+    /// `[c0, c1, c2]` of `q(τ) = c2 τ² + c1 τ + c0`, exact fractions.
+    pub q_coefficients: [String; 3],
+    /// Real roots in `τ` (`u = τ L` along the edge from `a`), ascending.
+    pub roots_tau: Vec<f64>,
+    /// The roots as exact fractions when the discriminant is a rational square.
+    pub roots_tau_exact: Option<Vec<String>>,
+    /// The root points `a + τ (b - a)`.
+    pub root_points: Vec<[f64; 2]>,
+}
+
+/// Exact `q` coefficients `[c0, c1, c2]` for link edge `a → b` with weights `w_i, w_j`, center
+/// weight `w_k`.
+fn q_coeffs(a: &[Exact; 2], b: &[Exact; 2], wi: &Exact, wj: &Exact, wk: &Exact) -> [Exact; 3] {
+    let dx = b[0].clone() - a[0].clone();
+    let dy = b[1].clone() - a[1].clone();
+    let l2 = dx.square() + dy.square();
+    [wi.clone() - wk.clone(), wj.clone() - wi.clone() - l2.clone(), l2]
+}
+
+fn eval_q<S: Scalar>(c: &[S; 3], tau: &S) -> S {
+    c[0].clone() + tau.clone() * (c[1].clone() + tau.clone() * c[2].clone())
+}
+
+fn to_mpfr(x: &Exact) -> Mpfr256 {
+    crate::scalar::Mpfr(Float::with_val(256, x.as_rational()))
+}
+
+/// Roots of `c2 τ² + c1 τ + c0` (`c2 = L² > 0`): exact when possible, and in MPFR.
+fn q_roots(c: &[Exact; 3]) -> (Vec<Mpfr256>, Option<Vec<Exact>>) {
+    let disc = c[1].square() - Exact::from_i64(4) * c[0].clone() * c[2].clone();
+    match disc.sign() {
+        Ordering::Less => (vec![], Some(vec![])),
+        Ordering::Equal => {
+            let r = -c[1].clone() / (Exact::from_i64(2) * c[2].clone());
+            (vec![to_mpfr(&r)], Some(vec![r]))
+        }
+        Ordering::Greater => {
+            let two_a = Exact::from_i64(2) * c[2].clone();
+            let (num, den) = disc.as_rational().clone().into_numer_denom();
+            let exact = if num.is_perfect_square() && den.is_perfect_square() {
+                let s = Exact(Rational::from((num.sqrt(), den.sqrt())));
+                Some(vec![(-c[1].clone() - s.clone()) / two_a.clone(), (-c[1].clone() + s) / two_a.clone()])
+            } else {
+                None
+            };
+            let sq = to_mpfr(&disc).sqrt_real();
+            let mb = to_mpfr(&-c[1].clone());
+            let ta = to_mpfr(&two_a);
+            let mut roots = vec![(mb.clone() - sq.clone()) / ta.clone(), (mb + sq) / ta];
+            if let Some(e) = &exact {
+                roots = e.iter().map(to_mpfr).collect();
+            }
+            (roots, exact)
+        }
+    }
+}
+
+/// The barrier polynomial of every link edge of `v`.
+pub fn barrier_polynomial(mesh: &LabeledMesh, v: VertexId) -> Vec<BarrierPolynomial> {
+    let patch = mesh.patch(v);
+    let ex = |u: VertexId| mesh.point(u).map(Exact::from_f64);
+    let wk = Exact::from_f64(mesh.weight(v));
+    patch
+        .link_edges
+        .iter()
+        .map(|&(i, j)| {
+            let (a, b) = (ex(i), ex(j));
+            let c = q_coeffs(&a, &b, &Exact::from_f64(mesh.weight(i)), &Exact::from_f64(mesh.weight(j)), &wk);
+            let (roots, exact) = q_roots(&c);
+            let pa = mesh.point(i);
+            let pb = mesh.point(j);
+            BarrierPolynomial {
+                link_edge: (i.index(), j.index()),
+                a: pa,
+                b: pb,
+                weights: [mesh.weight(i), mesh.weight(j), mesh.weight(v)],
+                q_coefficients: c.clone().map(|x| x.to_fraction_string()),
+                roots_tau: roots.iter().map(Scalar::to_f64).collect(),
+                roots_tau_exact: exact.map(|e| e.iter().map(Exact::to_fraction_string).collect()),
+                root_points: roots
+                    .iter()
+                    .map(|t| {
+                        let t = t.to_f64();
+                        [pa[0] + t * (pb[0] - pa[0]), pa[1] + t * (pb[1] - pa[1])]
+                    })
+                    .collect(),
+            }
+        })
+        .collect()
+}
+
+/// Options of [`barrier_analysis`].
+#[derive(Clone, Debug)]
+pub struct BarrierOptions {
+    /// Steps of each approach sequence (`δ_n = δ_0 2^-n`).
+    pub steps: usize,
+    /// `δ_0` as a fraction of the distance from the target to the kernel's centroid.
+    pub start_fraction: f64,
+    pub parallel: bool,
+    pub input: String,
+}
+
+impl Default for BarrierOptions {
+    fn default() -> Self {
+        BarrierOptions { steps: 36, start_fraction: 0.25, parallel: true, input: "mesh".into() }
+    }
+}
+
+/// One probed point of the kernel boundary.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct BarrierProbe {
+    /// `kernel vertex`, `kernel edge midpoint`, `root of p_ij`.
+    pub kind: String,
+    pub target: [f64; 2],
+    /// Exact coordinates where the target is rational.
+    pub target_exact: Option<[String; 2]>,
+    /// Indices into [`BarrierReport::polynomials`] of the link edges whose line holds the target.
+    pub lines: Vec<usize>,
+    /// `q(τ)` of each of those edges at the target (`p_ij = L q`).
+    pub q_values: Vec<f64>,
+    /// Thm 6.2's prediction for `t`: finite iff every `q` above vanishes.
+    pub theorem_finite: bool,
+    pub approach: ApproachSweep,
+}
+
+/// Everything [`barrier_analysis`] found.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct BarrierReport {
+    pub provenance: Provenance,
+    pub kernel_exact: Vec<[String; 2]>,
+    pub kernel: Vec<[f64; 2]>,
+    pub polynomials: Vec<BarrierPolynomial>,
+    pub probes: Vec<BarrierProbe>,
+}
+
+impl BarrierReport {
+    /// A Markdown summary: the polynomials, then one row per probe with each energy's verdict.
+    pub fn to_markdown(&self) -> String {
+        let mut s = String::new();
+        s += &format!("Kernel of vertex {} (exact): ", self.provenance.vertex);
+        s += &self.kernel_exact.iter().map(|p| format!("({}, {})", p[0], p[1])).collect::<Vec<_>>().join(", ");
+        s += "\n\n| link edge | q(τ) = c2 τ² + c1 τ + c0 | roots τ | root points |\n|---|---|---|---|\n";
+        for p in &self.polynomials {
+            let roots = match &p.roots_tau_exact {
+                Some(e) => e.join(", "),
+                None => p.roots_tau.iter().map(|r| format!("{r:.12}")).collect::<Vec<_>>().join(", "),
+            };
+            let pts = p.root_points.iter().map(|q| format!("({:.6}, {:.6})", q[0], q[1])).collect::<Vec<_>>().join(", ");
+            s += &format!(
+                "| {}–{} | c2={}, c1={}, c0={} | {} | {} |\n",
+                p.link_edge.0, p.link_edge.1, p.q_coefficients[2], p.q_coefficients[1], p.q_coefficients[0], roots, pts
+            );
+        }
+        s += "\n| probe | target | Thm 6.2 (t) |";
+        for sp in &self.provenance.specs {
+            s += &format!(" {sp} |");
+        }
+        s += "\n|---|---|---|";
+        for _ in &self.provenance.specs {
+            s += "---|";
+        }
+        s += "\n";
+        for p in &self.probes {
+            let tgt = match &p.target_exact {
+                Some(e) => format!("({}, {})", e[0], e[1]),
+                None => format!("({:.9}, {:.9})", p.target[0], p.target[1]),
+            };
+            s += &format!("| {} | {} | {} |", p.kind, tgt, if p.theorem_finite { "finite" } else { "∞" });
+            for v in &p.approach.verdicts {
+                s += &format!(" {} |", v.limit.short());
+            }
+            s += "\n";
+        }
+        s
+    }
+}
+
+enum Target {
+    Exact([Exact; 2]),
+    Mpfr([Mpfr256; 2]),
+}
+
+impl Target {
+    fn mpfr(&self) -> [Mpfr256; 2] {
+        match self {
+            Target::Exact(p) => [to_mpfr(&p[0]), to_mpfr(&p[1])],
+            Target::Mpfr(p) => p.clone(),
+        }
+    }
+}
+
+/// Probes the kernel boundary of interior vertex `v` for every energy in `specs`.
+pub fn barrier_analysis(
+    mesh: &LabeledMesh,
+    v: VertexId,
+    specs: &[EnergySpec],
+    opts: &BarrierOptions,
+) -> Result<BarrierReport, LandscapeError> {
+    let patch = mesh.patch(v);
+    if !patch.interior {
+        return Err(LandscapeError::NotInterior(v.index()));
+    }
+    let kern = kernel::<Exact>(mesh, v)?.vertices;
+    if kern.len() < 3 {
+        return Err(LandscapeError::EmptyKernel(v.index()));
+    }
+    let polys = barrier_polynomial(mesh, v);
+    let ex = |u: VertexId| mesh.point(u).map(Exact::from_f64);
+    let wk = Exact::from_f64(mesh.weight(v));
+    // Exact data per link edge: endpoints, q coefficients.
+    let edges: Vec<([Exact; 2], [Exact; 2], [Exact; 3])> = patch
+        .link_edges
+        .iter()
+        .map(|&(i, j)| {
+            let (a, b) = (ex(i), ex(j));
+            let c = q_coeffs(&a, &b, &Exact::from_f64(mesh.weight(i)), &Exact::from_f64(mesh.weight(j)), &wk);
+            (a, b, c)
+        })
+        .collect();
+    let on_line = |e: &([Exact; 2], [Exact; 2], [Exact; 3]), p: &[Exact; 2]| {
+        let d = [e.1[0].clone() - e.0[0].clone(), e.1[1].clone() - e.0[1].clone()];
+        let r = [p[0].clone() - e.0[0].clone(), p[1].clone() - e.0[1].clone()];
+        crate::geometry::cross(&d, &r).is_zero()
+    };
+    let tau_of = |e: &([Exact; 2], [Exact; 2], [Exact; 3]), p: &[Exact; 2]| {
+        let d = [e.1[0].clone() - e.0[0].clone(), e.1[1].clone() - e.0[1].clone()];
+        let r = [p[0].clone() - e.0[0].clone(), p[1].clone() - e.0[1].clone()];
+        (d[0].clone() * r[0].clone() + d[1].clone() * r[1].clone()) / e.2[2].clone()
+    };
+    let n = kern.len();
+    let centroid = {
+        let sx = kern.iter().fold(Exact::zero(), |a, p| a + p[0].clone());
+        let sy = kern.iter().fold(Exact::zero(), |a, p| a + p[1].clone());
+        [sx / Exact::from_i64(n as i64), sy / Exact::from_i64(n as i64)]
+    };
+    let cm = [to_mpfr(&centroid[0]), to_mpfr(&centroid[1])];
+    // (kind, target, lines, q values, theorem-finite, direction)
+    let mut probes: Vec<(String, Target, Vec<usize>, Vec<f64>, bool, [Mpfr256; 2])> = Vec::new();
+    let unit = |d: [Mpfr256; 2]| {
+        let l = (d[0].square() + d[1].square()).sqrt_real();
+        [d[0].clone() / l.clone(), d[1].clone() / l]
+    };
+    for i in 0..n {
+        let (p, q) = (&kern[i], &kern[(i + 1) % n]);
+        // The vertex.
+        let lines: Vec<usize> = (0..edges.len()).filter(|&e| on_line(&edges[e], p)).collect();
+        let qv: Vec<Exact> = lines.iter().map(|&e| eval_q(&edges[e].2, &tau_of(&edges[e], p))).collect();
+        let fin = qv.iter().all(Exact::is_zero);
+        let pm = [to_mpfr(&p[0]), to_mpfr(&p[1])];
+        let dir = unit([cm[0].clone() - pm[0].clone(), cm[1].clone() - pm[1].clone()]);
+        let qf: Vec<f64> = qv.iter().map(Exact::to_f64).collect();
+        probes.push(("kernel vertex".into(), Target::Exact(p.clone()), lines.clone(), qf.clone(), fin, dir));
+        // Two skewed approaches to the corner, 1:3 and 3:1 between its two kernel edges: a limit
+        // at a corner may depend on the direction.
+        let prev = &kern[(i + n - 1) % n];
+        let ua = unit([to_mpfr(&q[0]) - pm[0].clone(), to_mpfr(&q[1]) - pm[1].clone()]);
+        let ub = unit([to_mpfr(&prev[0]) - pm[0].clone(), to_mpfr(&prev[1]) - pm[1].clone()]);
+        let three = Mpfr256::from_f64(3.0);
+        for (wa, wb) in [(three.clone(), Mpfr256::one()), (Mpfr256::one(), three.clone())] {
+            let d = unit([
+                wa.clone() * ua[0].clone() + wb.clone() * ub[0].clone(),
+                wa.clone() * ua[1].clone() + wb.clone() * ub[1].clone(),
+            ]);
+            probes.push(("kernel vertex (skewed)".into(), Target::Exact(p.clone()), lines.clone(), qf.clone(), fin, d));
+        }
+        // The edge's lines and inward normal (the kernel is counter-clockwise: left is inside).
+        let seg_lines: Vec<usize> = (0..edges.len()).filter(|&e| on_line(&edges[e], p) && on_line(&edges[e], q)).collect();
+        let qm = [to_mpfr(&q[0]), to_mpfr(&q[1])];
+        let normal = unit([pm[1].clone() - qm[1].clone(), qm[0].clone() - pm[0].clone()]);
+        let mid = [
+            (p[0].clone() + q[0].clone()) / Exact::from_i64(2),
+            (p[1].clone() + q[1].clone()) / Exact::from_i64(2),
+        ];
+        let qv: Vec<Exact> = seg_lines.iter().map(|&e| eval_q(&edges[e].2, &tau_of(&edges[e], &mid))).collect();
+        let fin = !qv.is_empty() && qv.iter().all(Exact::is_zero);
+        probes.push((
+            "kernel edge midpoint".into(),
+            Target::Exact(mid),
+            seg_lines.clone(),
+            qv.iter().map(Exact::to_f64).collect(),
+            fin,
+            normal.clone(),
+        ));
+        // Roots of q strictly inside this kernel edge.
+        for &e in &seg_lines {
+            let (roots, exact) = q_roots(&edges[e].2);
+            let (ta, tb) = (tau_of(&edges[e], p), tau_of(&edges[e], q));
+            let (lo, hi) = if ta < tb { (ta, tb) } else { (tb, ta) };
+            for (r_i, r) in roots.iter().enumerate() {
+                let (inside, target) = match &exact {
+                    Some(ex_roots) => {
+                        let t = &ex_roots[r_i];
+                        let pt = [
+                            edges[e].0[0].clone() + t.clone() * (edges[e].1[0].clone() - edges[e].0[0].clone()),
+                            edges[e].0[1].clone() + t.clone() * (edges[e].1[1].clone() - edges[e].0[1].clone()),
+                        ];
+                        (*t > lo && *t < hi, Target::Exact(pt))
+                    }
+                    None => {
+                        let a = [to_mpfr(&edges[e].0[0]), to_mpfr(&edges[e].0[1])];
+                        let b = [to_mpfr(&edges[e].1[0]), to_mpfr(&edges[e].1[1])];
+                        let pt = [
+                            a[0].clone() + r.clone() * (b[0].clone() - a[0].clone()),
+                            a[1].clone() + r.clone() * (b[1].clone() - a[1].clone()),
+                        ];
+                        (r.0 > *lo.as_rational() && r.0 < *hi.as_rational(), Target::Mpfr(pt))
+                    }
+                };
+                if !inside {
+                    continue;
+                }
+                // The other edges on this line must vanish too; evaluate in MPFR.
+                let tm = target.mpfr();
+                let qv: Vec<f64> = seg_lines
+                    .iter()
+                    .map(|&e2| {
+                        let a = [to_mpfr(&edges[e2].0[0]), to_mpfr(&edges[e2].0[1])];
+                        let d = [to_mpfr(&edges[e2].1[0]) - a[0].clone(), to_mpfr(&edges[e2].1[1]) - a[1].clone()];
+                        let t = (d[0].clone() * (tm[0].clone() - a[0].clone()) + d[1].clone() * (tm[1].clone() - a[1].clone()))
+                            / to_mpfr(&edges[e2].2[2]);
+                        eval_q(&edges[e2].2.clone().map(|c| to_mpfr(&c)), &t).to_f64()
+                    })
+                    .collect();
+                let fin = qv.iter().all(|x| x.abs() < 1e-60);
+                probes.push(("root of p_ij".into(), target, seg_lines.clone(), qv, fin, normal.clone()));
+            }
+        }
+    }
+    let sweep_opts = SweepOptions { connectivity: Connectivity::Keep, parallel: false, progress: false, input: opts.input.clone() };
+    let run = |(kind, target, lines, q_values, theorem_finite, dir): &(String, Target, Vec<usize>, Vec<f64>, bool, [Mpfr256; 2])| {
+        let tm = target.mpfr();
+        let dist = ((cm[0].clone() - tm[0].clone()).square() + (cm[1].clone() - tm[1].clone()).square()).sqrt_real().to_f64();
+        // A power of two, so δ_n = δ_0 2^-n is exact.
+        let start = 2f64.powi((dist * opts.start_fraction).log2().floor() as i32);
+        let spec = ApproachSpec { target: tm, direction: dir.clone(), start, ratio: 0.5, steps: opts.steps };
+        let approach = approach_sweep::<Mpfr256>(mesh, v, &spec, specs, &sweep_opts)?;
+        Ok(BarrierProbe {
+            kind: kind.clone(),
+            target: approach.target,
+            target_exact: match target {
+                Target::Exact(p) => Some([p[0].to_fraction_string(), p[1].to_fraction_string()]),
+                Target::Mpfr(_) => None,
+            },
+            lines: lines.clone(),
+            q_values: q_values.clone(),
+            theorem_finite: *theorem_finite,
+            approach,
+        })
+    };
+    let probes: Vec<Result<BarrierProbe, LandscapeError>> =
+        if opts.parallel { probes.par_iter().map(run).collect() } else { probes.iter().map(run).collect() };
+    let probes = probes.into_iter().collect::<Result<Vec<_>, _>>()?;
+    Ok(BarrierReport {
+        provenance: Provenance::new::<Mpfr256>(&opts.input, v, specs, Connectivity::Keep),
+        kernel_exact: kern.iter().map(|p| [p[0].to_fraction_string(), p[1].to_fraction_string()]).collect(),
+        kernel: kern.iter().map(|p| [p[0].to_f64(), p[1].to_f64()]).collect(),
+        polynomials: polys,
+        probes,
+    })
+}

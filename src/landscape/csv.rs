@@ -1,0 +1,79 @@
+//! CSV output of sweeps. Each file starts with `# ` lines naming what produced it (the
+//! [`Provenance`](super::Provenance)); an undefined value (zero-area triangle) is written as an
+//! empty field, never as NaN.
+
+use super::sweep::{ApproachSweep, GridSweep, LineSweep};
+use std::fmt::Write as _;
+use std::path::Path;
+
+fn cell(v: Option<f64>) -> String {
+    v.map_or_else(String::new, |x| format!("{x:.17e}"))
+}
+
+fn header(specs: &[String]) -> String {
+    specs.iter().enumerate().map(|(i, _)| format!(",energy_{i}")).collect()
+}
+
+pub fn grid_csv(s: &GridSweep) -> String {
+    let mut out = s.provenance.lines("# ");
+    let _ = writeln!(out, "x,y{}", header(&s.provenance.specs));
+    for (j, &y) in s.ys.iter().enumerate() {
+        for (i, &x) in s.xs.iter().enumerate() {
+            let _ = write!(out, "{x:.17e},{y:.17e}");
+            for sp in 0..s.values.len() {
+                let _ = write!(out, ",{}", cell(s.value(sp, i, j)));
+            }
+            out.push('\n');
+        }
+    }
+    out
+}
+
+pub fn line_csv(s: &LineSweep) -> String {
+    let mut out = s.provenance.lines("# ");
+    let _ = writeln!(out, "# segment: ({}, {}) -> ({}, {})", s.from[0], s.from[1], s.to[0], s.to[1]);
+    let _ = writeln!(out, "t,x,y{}", header(&s.provenance.specs));
+    for (k, (&t, p)) in s.t.iter().zip(&s.points).enumerate() {
+        let _ = write!(out, "{t:.17e},{:.17e},{:.17e}", p[0], p[1]);
+        for vals in &s.values {
+            let _ = write!(out, ",{}", cell(vals[k]));
+        }
+        out.push('\n');
+    }
+    out
+}
+
+pub fn approach_csv(s: &ApproachSweep) -> String {
+    let mut out = s.provenance.lines("# ");
+    let _ = writeln!(
+        out,
+        "# approach: target ({:.17e}, {:.17e}) + delta * ({:.17e}, {:.17e})",
+        s.target[0], s.target[1], s.direction[0], s.direction[1]
+    );
+    for (i, v) in s.verdicts.iter().enumerate() {
+        let _ = writeln!(
+            out,
+            "# verdict energy_{i}: {} (log-log slope of |E|: {:.4}, of |ΔE|: {:.4})",
+            v.limit.short(),
+            v.value_slope,
+            v.difference_slope
+        );
+    }
+    let _ = writeln!(out, "delta{}", header(&s.provenance.specs));
+    for (k, d) in s.deltas.iter().enumerate() {
+        let _ = write!(out, "{d:.17e}");
+        for vals in &s.values {
+            let _ = write!(out, ",{}", cell(vals[k]));
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// Writes `contents` to `path`, creating parent directories.
+pub fn write(path: &Path, contents: &str) -> std::io::Result<()> {
+    if let Some(parent) = path.parent() {
+        std::fs::create_dir_all(parent)?;
+    }
+    std::fs::write(path, contents)
+}

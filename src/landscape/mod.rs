@@ -1,0 +1,181 @@
+//! Energy landscapes of one moving vertex: sweeps (grid, line, approach sequences), the patch
+//! kernel, barrier analysis ([M] Thm 6.2), and a convexity probe ([M] Thm 5.1).
+//!
+//! Every sweep moves one vertex `v` of a labeled mesh to a point `(x, y)` and evaluates any list
+//! of [`EnergySpec`]s there, in any [`Scalar`], either keeping the connectivity (`M(x, y)`) or
+//! re-triangulating (`M_D(x, y)`, see [`Connectivity`]). Results carry a [`Provenance`] that names
+//! what produced them.
+
+pub mod barrier;
+pub mod convexity;
+pub mod csv;
+pub mod plot;
+pub mod sweep;
+
+pub use barrier::{
+    barrier_analysis, barrier_polynomial, classify_approach, ApproachVerdict, BarrierOptions, BarrierPolynomial,
+    BarrierProbe, BarrierReport, Limit,
+};
+pub use convexity::{convexity_probe, exact_second_difference, ConvexityOptions, ConvexityReport, ConvexityWitness, Lines};
+pub use sweep::{
+    approach_sweep, line_sweep, linspace, moved_energies, sweep_grid, ApproachSpec, ApproachSweep, GridSpec, GridSweep,
+    LineSweep, SweepOptions,
+};
+
+use crate::energy::{EnergyError, EnergySpec, MovedVertex, totals_with};
+use crate::geometry::{kernel_polygon, KernelPolygon};
+use crate::mesh::{LabeledMesh, Topology, VertexId};
+use crate::scalar::{Exact, Scalar};
+use serde::{Deserialize, Serialize};
+use std::sync::Arc;
+
+/// How the mesh is connected once the vertex has moved.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum Connectivity {
+    /// `M(x, y)`: the original triangles, whatever the new position (may invert).
+    Keep,
+    /// `M_D(x, y)`: the Delaunay triangulation of the moved points (spade), weights kept as
+    /// labels. With unequal weights this is *not* the regular triangulation; the provenance says
+    /// so.
+    Delaunay,
+}
+
+impl std::fmt::Display for Connectivity {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Connectivity::Keep => "keep (M(x,y))",
+            Connectivity::Delaunay => "delaunay (M_D(x,y))",
+        })
+    }
+}
+
+/// Why a landscape computation failed.
+#[derive(Debug, thiserror::Error)]
+pub enum LandscapeError {
+    #[error("vertex {0} is not in the mesh")]
+    NoSuchVertex(usize),
+    #[error("vertex {0}: its link is not a single cycle or path, so it has no kernel")]
+    NoKernel(usize),
+    #[error("vertex {0} is on the boundary; barrier analysis needs an interior vertex")]
+    NotInterior(usize),
+    #[error("the kernel of vertex {0} is empty or degenerate")]
+    EmptyKernel(usize),
+    #[error("re-triangulation failed at ({x}, {y}) (coincident or collinear points)")]
+    Retriangulation { x: f64, y: f64 },
+    #[error(transparent)]
+    Energy(#[from] EnergyError),
+}
+
+/// What produced an output: recorded in every CSV header, JSON file and picture caption.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Provenance {
+    pub hotmesh_version: String,
+    /// `Display` of each spec, and the spec itself.
+    pub specs: Vec<String>,
+    pub spec_values: Vec<EnergySpec>,
+    /// `f64`, `mpfr:256`, `exact`.
+    pub precision: String,
+    pub connectivity: Connectivity,
+    pub vertex: usize,
+    /// What the mesh was (a file, or the name of a built-in mesh).
+    pub input: String,
+    pub seed: Option<u64>,
+    /// Anything else worth knowing (e.g. "Delaunay ignores the unequal weights").
+    pub notes: Vec<String>,
+}
+
+impl Provenance {
+    pub fn new<S: Scalar>(input: &str, vertex: VertexId, specs: &[EnergySpec], connectivity: Connectivity) -> Self {
+        Provenance {
+            hotmesh_version: env!("CARGO_PKG_VERSION").to_string(),
+            specs: specs.iter().map(ToString::to_string).collect(),
+            spec_values: specs.to_vec(),
+            precision: S::precision_name(),
+            connectivity,
+            vertex: vertex.index(),
+            input: input.to_string(),
+            seed: None,
+            notes: Vec::new(),
+        }
+    }
+    /// One line per field, each prefixed with `prefix` (`# ` for CSV headers).
+    pub fn lines(&self, prefix: &str) -> String {
+        let mut s = String::new();
+        s += &format!("{prefix}hotmesh {}\n", self.hotmesh_version);
+        s += &format!("{prefix}input: {}\n", self.input);
+        s += &format!("{prefix}moving vertex: {}\n", self.vertex);
+        s += &format!("{prefix}connectivity: {}\n", self.connectivity);
+        s += &format!("{prefix}precision: {}\n", self.precision);
+        for (i, sp) in self.specs.iter().enumerate() {
+            s += &format!("{prefix}energy {i}: {sp}\n");
+        }
+        if let Some(seed) = self.seed {
+            s += &format!("{prefix}seed: {seed}\n");
+        }
+        for n in &self.notes {
+            s += &format!("{prefix}note: {n}\n");
+        }
+        s
+    }
+    /// A short one-line caption for pictures.
+    pub fn caption(&self) -> String {
+        format!(
+            "{} | {} | {} | v{} | hotmesh {}",
+            self.specs.join(", "),
+            self.connectivity,
+            self.precision,
+            self.vertex,
+            self.hotmesh_version
+        )
+    }
+}
+
+/// The kernel of `v`'s patch, in scalar `S` (exact for [`Exact`]: the inputs are f64, which
+/// convert exactly).
+pub fn kernel<S: Scalar>(mesh: &LabeledMesh, v: VertexId) -> Result<KernelPolygon<S>, LandscapeError> {
+    if v.index() >= mesh.n_vertices() {
+        return Err(LandscapeError::NoSuchVertex(v.index()));
+    }
+    kernel_polygon::<S>(mesh, v).ok_or(LandscapeError::NoKernel(v.index()))
+}
+
+/// The kernel with exact vertices as fractions (`"16/3"`) and as f64, for reports.
+pub fn kernel_report(mesh: &LabeledMesh, v: VertexId) -> Result<(Vec<[String; 2]>, Vec<[f64; 2]>), LandscapeError> {
+    let k = kernel::<Exact>(mesh, v)?;
+    let exact = k.vertices.iter().map(|p| [p[0].to_fraction_string(), p[1].to_fraction_string()]).collect();
+    let approx = k.vertices.iter().map(|p| [p[0].to_f64(), p[1].to_f64()]).collect();
+    Ok((exact, approx))
+}
+
+/// The topology of `M_D`: the Delaunay triangulation of `mesh`'s points with `v` at `p` (f64),
+/// in the mesh's vertex numbering. `None` when spade cannot triangulate.
+pub fn retriangulated(mesh: &LabeledMesh, v: VertexId, p: [f64; 2]) -> Option<Arc<Topology>> {
+    let mut pts = mesh.labels.points.clone();
+    pts[v.index()] = p;
+    let m = crate::testmeshes::delaunay(&pts, Some(&mesh.labels.weights))?;
+    if m.n_vertices() != mesh.n_vertices() {
+        return None;
+    }
+    Some(m.topology)
+}
+
+/// The energies of `mesh` with `v` moved to `p` (in `S`, never rounded to f64 except to pick the
+/// Delaunay connectivity).
+pub(crate) fn eval_at<S: Scalar>(
+    mesh: &LabeledMesh,
+    v: VertexId,
+    p: &[S; 2],
+    specs: &[EnergySpec],
+    connectivity: Connectivity,
+) -> Result<Vec<S>, LandscapeError> {
+    let labels = MovedVertex { base: &mesh.labels, vertex: v, point: p.clone(), weight: S::from_f64(mesh.weight(v)) };
+    match connectivity {
+        Connectivity::Keep => Ok(totals_with(&mesh.topology, &labels, specs, false)?),
+        Connectivity::Delaunay => {
+            let pf = [p[0].to_f64(), p[1].to_f64()];
+            let topo = retriangulated(mesh, v, pf).ok_or(LandscapeError::Retriangulation { x: pf[0], y: pf[1] })?;
+            Ok(totals_with(&topo, &labels, specs, false)?)
+        }
+    }
+}

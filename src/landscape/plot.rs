@@ -1,0 +1,420 @@
+//! Pictures of landscapes: contour maps of grid sweeps (filled colors plus isolines, with the
+//! mesh, the kernel outline and the moving vertex on top) and curve plots of 1D sweeps.
+//!
+//! PNG or SVG, chosen by the file extension. Text in PNGs uses the embedded DejaVu Sans
+//! (`assets/fonts/`, Bitstream Vera license), registered with plotters once.
+//!
+//! Colors follow the *rank* of each value among the finite values of the map (a quantile
+//! scale): landscapes with barriers span many orders of magnitude, and a linear scale would
+//! show one color. The colorbar labels give the actual values at its quantiles.
+
+use super::sweep::GridSweep;
+use super::Provenance;
+use crate::mesh::{LabeledMesh, VertexId};
+use anyhow::{Context, Result};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use std::path::Path;
+use std::sync::Once;
+
+static FONT: Once = Once::new();
+
+/// Registers the embedded font (idempotent).
+pub fn register_fonts() {
+    FONT.call_once(|| {
+        let bytes: &'static [u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+        for name in ["sans-serif", "serif", "monospace"] {
+            let _ = plotters::style::register_font(name, FontStyle::Normal, bytes);
+        }
+    });
+}
+
+/// What to draw over a contour map.
+#[derive(Clone, Debug, Default)]
+pub struct Overlay {
+    pub edges: Vec<([f64; 2], [f64; 2])>,
+    /// A closed polygon (the kernel), drawn as a dashed-looking thick outline.
+    pub kernel: Vec<[f64; 2]>,
+    /// The moving vertex's original position.
+    pub vertex: Option<[f64; 2]>,
+    /// Further labeled points (e.g. a witness, barrier roots).
+    pub marks: Vec<([f64; 2], String)>,
+}
+
+impl Overlay {
+    /// The mesh edges, the kernel of `v` (if it has one) and `v` itself.
+    pub fn of_mesh(mesh: &LabeledMesh, v: VertexId, with_kernel: bool) -> Self {
+        let topo = &mesh.topology;
+        let edges = (0..topo.n_edges())
+            .map(|e| {
+                let [a, b] = topo.edge(crate::mesh::EdgeId::new(e));
+                (mesh.point(a), mesh.point(b))
+            })
+            .collect();
+        let kernel = if with_kernel {
+            super::kernel::<f64>(mesh, v).map(|k| k.vertices).unwrap_or_default()
+        } else {
+            vec![]
+        };
+        Overlay { edges, kernel, vertex: Some(mesh.point(v)), marks: vec![] }
+    }
+}
+
+/// Options of [`contour_map`].
+#[derive(Clone, Debug)]
+pub struct ContourOptions {
+    pub title: String,
+    /// Number of isolines.
+    pub levels: usize,
+    /// Picture size in pixels.
+    pub size: (u32, u32),
+    /// Values above this quantile share the top color (so a blow-up does not flatten the rest).
+    pub clip_quantile: f64,
+}
+
+impl Default for ContourOptions {
+    fn default() -> Self {
+        ContourOptions { title: String::new(), levels: 14, size: (900, 760), clip_quantile: 1.0 }
+    }
+}
+
+fn viridis(t: f64) -> RGBColor {
+    const C: [(f64, f64, f64); 9] = [
+        (68.0, 1.0, 84.0),
+        (72.0, 40.0, 120.0),
+        (62.0, 74.0, 137.0),
+        (49.0, 104.0, 142.0),
+        (38.0, 130.0, 142.0),
+        (31.0, 158.0, 137.0),
+        (53.0, 183.0, 121.0),
+        (109.0, 205.0, 89.0),
+        (253.0, 231.0, 37.0),
+    ];
+    let t = t.clamp(0.0, 1.0) * (C.len() - 1) as f64;
+    let i = (t.floor() as usize).min(C.len() - 2);
+    let f = t - i as f64;
+    let mix = |a: f64, b: f64| (a + f * (b - a)).round() as u8;
+    RGBColor(mix(C[i].0, C[i + 1].0), mix(C[i].1, C[i + 1].1), mix(C[i].2, C[i + 1].2))
+}
+
+/// A monotone map from values to `[0, 1]` by rank.
+struct QuantileScale {
+    sorted: Vec<f64>,
+    clip: f64,
+}
+
+impl QuantileScale {
+    fn new(values: impl Iterator<Item = f64>, clip: f64) -> Self {
+        let mut sorted: Vec<f64> = values.filter(|x| x.is_finite()).collect();
+        sorted.sort_by(|a, b| a.total_cmp(b));
+        QuantileScale { sorted, clip: clip.clamp(0.05, 1.0) }
+    }
+    fn of(&self, x: f64) -> f64 {
+        let n = self.sorted.len();
+        if n < 2 {
+            return 0.5;
+        }
+        let i = self.sorted.partition_point(|&s| s < x);
+        ((i as f64) / ((n - 1) as f64) / self.clip).min(1.0)
+    }
+    fn value_at(&self, q: f64) -> f64 {
+        let n = self.sorted.len();
+        if n == 0 {
+            return f64::NAN;
+        }
+        let i = ((q * self.clip).clamp(0.0, 1.0) * (n - 1) as f64).round() as usize;
+        self.sorted[i.min(n - 1)]
+    }
+}
+
+/// Marching squares on a `nx × ny` field (row-major, `y` outer): the segments of `{f = level}`.
+fn isolines(xs: &[f64], ys: &[f64], f: &[Option<f64>], level: f64) -> Vec<[(f64, f64); 2]> {
+    let nx = xs.len();
+    let mut segs = Vec::new();
+    for j in 0..ys.len().saturating_sub(1) {
+        for i in 0..nx.saturating_sub(1) {
+            let c = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)];
+            let v: Option<Vec<f64>> = c.iter().map(|&(a, b)| f[b * nx + a]).collect();
+            let Some(v) = v else { continue };
+            let p = |k: usize| (xs[c[k].0], ys[c[k].1]);
+            // Crossing on the side from corner k to k+1.
+            let cross = |k: usize| -> Option<(f64, f64)> {
+                let (a, b) = (v[k], v[(k + 1) % 4]);
+                if (a < level) == (b < level) {
+                    return None;
+                }
+                let t = (level - a) / (b - a);
+                let (pa, pb) = (p(k), p((k + 1) % 4));
+                Some((pa.0 + t * (pb.0 - pa.0), pa.1 + t * (pb.1 - pa.1)))
+            };
+            let pts: Vec<(f64, f64)> = (0..4).filter_map(cross).collect();
+            match pts.len() {
+                2 => segs.push([pts[0], pts[1]]),
+                4 => {
+                    segs.push([pts[0], pts[1]]);
+                    segs.push([pts[2], pts[3]]);
+                }
+                _ => {}
+            }
+        }
+    }
+    segs
+}
+
+fn draw_contour<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    sweep: &GridSweep,
+    spec: usize,
+    overlay: &Overlay,
+    opts: &ContourOptions,
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let (main, bar) = root.split_horizontally(opts.size.0.saturating_sub(130));
+    let (main, foot) = main.split_vertically(opts.size.1.saturating_sub(28));
+    let vals = &sweep.values[spec];
+    let scale = QuantileScale::new(vals.iter().flatten().copied(), opts.clip_quantile);
+    let (x0, x1, y0, y1) = (sweep.grid.x[0], sweep.grid.x[1], sweep.grid.y[0], sweep.grid.y[1]);
+    let mut chart = ChartBuilder::on(&main)
+        .caption(&opts.title, ("sans-serif", 18))
+        .margin(8)
+        .x_label_area_size(30)
+        .y_label_area_size(44)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    chart.configure_mesh().disable_mesh().draw().map_err(|e| anyhow::anyhow!("{e}"))?;
+    let (nx, ny) = (sweep.xs.len(), sweep.ys.len());
+    let hx = if nx > 1 { (x1 - x0) / (nx - 1) as f64 } else { 1.0 };
+    let hy = if ny > 1 { (y1 - y0) / (ny - 1) as f64 } else { 1.0 };
+    chart
+        .draw_series((0..ny).flat_map(|j| (0..nx).map(move |i| (i, j))).map(|(i, j)| {
+            let (x, y) = (sweep.xs[i], sweep.ys[j]);
+            let color = match vals[j * nx + i] {
+                Some(v) if v.is_finite() => viridis(scale.of(v)),
+                _ => RGBColor(190, 190, 190),
+            };
+            Rectangle::new([(x - hx / 2.0, y - hy / 2.0), (x + hx / 2.0, y + hy / 2.0)], color.filled())
+        }))
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    // Isolines at evenly spaced quantiles.
+    for l in 1..=opts.levels {
+        let q = l as f64 / (opts.levels + 1) as f64;
+        let level = scale.value_at(q);
+        if !level.is_finite() {
+            continue;
+        }
+        let segs = isolines(&sweep.xs, &sweep.ys, vals, level);
+        chart
+            .draw_series(segs.into_iter().map(|s| PathElement::new(vec![s[0], s[1]], WHITE.mix(0.85).stroke_width(1))))
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
+    }
+    chart
+        .draw_series(overlay.edges.iter().map(|(a, b)| {
+            PathElement::new(vec![(a[0], a[1]), (b[0], b[1])], BLACK.stroke_width(2))
+        }))
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    if overlay.kernel.len() >= 2 {
+        let mut k: Vec<(f64, f64)> = overlay.kernel.iter().map(|p| (p[0], p[1])).collect();
+        k.push(k[0]);
+        chart.draw_series(std::iter::once(PathElement::new(k, RED.stroke_width(3)))).map_err(|e| anyhow::anyhow!("{e}"))?;
+    }
+    if let Some(p) = overlay.vertex {
+        chart
+            .draw_series(std::iter::once(Circle::new((p[0], p[1]), 6, RGBColor(255, 80, 0).filled())))
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
+    }
+    for (p, label) in &overlay.marks {
+        chart
+            .draw_series(std::iter::once(
+                EmptyElement::at((p[0], p[1]))
+                    + Cross::new((0, 0), 6, MAGENTA.stroke_width(2))
+                    + Text::new(label.clone(), (8, -8), ("sans-serif", 13).into_font().color(&BLACK)),
+            ))
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
+    }
+    foot.draw(&Text::new(sweep.provenance.caption(), (8, 6), ("sans-serif", 11).into_font().color(&BLACK)))
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    // Colorbar.
+    let (bw, bh) = bar.dim_in_pixel();
+    let top = 40i32;
+    let bottom = bh as i32 - 60;
+    let steps = 100;
+    for s in 0..steps {
+        let q0 = s as f64 / steps as f64;
+        let ya = bottom - ((bottom - top) as f64 * q0) as i32;
+        let yb = bottom - ((bottom - top) as f64 * (q0 + 1.0 / steps as f64)) as i32;
+        bar.draw(&Rectangle::new([(10, yb), (34, ya)], viridis(q0).filled())).map_err(|e| anyhow::anyhow!("{e}"))?;
+    }
+    for k in 0..=4 {
+        let q = k as f64 / 4.0;
+        let y = bottom - ((bottom - top) as f64 * q) as i32;
+        let v = scale.value_at(q);
+        bar.draw(&Text::new(format!("{v:.4e}"), (38, y - 6), ("sans-serif", 12).into_font().color(&BLACK)))
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
+    }
+    bar.draw(&Text::new("quantile scale", (4, bottom + 14), ("sans-serif", 12).into_font().color(&BLACK)))
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    let _ = bw;
+    root.present().map_err(|e| anyhow::anyhow!("{e}"))?;
+    Ok(())
+}
+
+fn is_svg(path: &Path) -> bool {
+    path.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg"))
+}
+
+/// A contour map of energy `spec` of `sweep`, to `path` (`.png` or `.svg`).
+pub fn contour_map(path: &Path, sweep: &GridSweep, spec: usize, overlay: &Overlay, opts: &ContourOptions) -> Result<()> {
+    register_fonts();
+    if let Some(parent) = path.parent() {
+        std::fs::create_dir_all(parent)?;
+    }
+    if is_svg(path) {
+        draw_contour(SVGBackend::new(path, opts.size).into_drawing_area(), sweep, spec, overlay, opts)
+    } else {
+        draw_contour(BitMapBackend::new(path, opts.size).into_drawing_area(), sweep, spec, overlay, opts)
+    }
+    .with_context(|| format!("drawing {}", path.display()))
+}
+
+/// One curve of a [`curve_plot`].
+#[derive(Clone, Debug)]
+pub struct Series {
+    pub label: String,
+    pub x: Vec<f64>,
+    pub y: Vec<Option<f64>>,
+}
+
+#[derive(Clone, Debug)]
+pub struct CurveOptions {
+    pub title: String,
+    pub x_label: String,
+    pub y_label: String,
+    pub log_x: bool,
+    /// Plot `log10 |y|` (for blow-up curves).
+    pub log_abs_y: bool,
+    pub size: (u32, u32),
+    /// Points to mark (a witness), with labels.
+    pub marks: Vec<([f64; 2], String)>,
+    pub caption: String,
+}
+
+impl Default for CurveOptions {
+    fn default() -> Self {
+        CurveOptions {
+            title: String::new(),
+            x_label: "x".into(),
+            y_label: "energy".into(),
+            log_x: false,
+            log_abs_y: false,
+            size: (900, 600),
+            marks: vec![],
+            caption: String::new(),
+        }
+    }
+}
+
+const PALETTE: [RGBColor; 6] =
+    [RGBColor(31, 119, 180), RGBColor(214, 39, 40), RGBColor(44, 160, 44), RGBColor(148, 103, 189), RGBColor(255, 127, 14), RGBColor(23, 190, 207)];
+
+fn draw_curves<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, series: &[Series], opts: &CurveOptions) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let (main, foot) = root.split_vertically(opts.size.1.saturating_sub(24));
+    let tx = |x: f64| if opts.log_x { x.log10() } else { x };
+    let ty = |y: f64| if opts.log_abs_y { y.abs().log10() } else { y };
+    let pts: Vec<Vec<(f64, f64)>> = series
+        .iter()
+        .map(|s| {
+            s.x.iter()
+                .zip(&s.y)
+                .filter_map(|(&x, y)| y.map(|y| (tx(x), ty(y))))
+                .filter(|p| p.0.is_finite() && p.1.is_finite())
+                .collect()
+        })
+        .collect();
+    let all: Vec<&(f64, f64)> = pts.iter().flatten().collect();
+    let (mut xmin, mut xmax, mut ymin, mut ymax) = all.iter().fold(
+        (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY),
+        |a, p| (a.0.min(p.0), a.1.max(p.0), a.2.min(p.1), a.3.max(p.1)),
+    );
+    if !xmin.is_finite() {
+        (xmin, xmax, ymin, ymax) = (0.0, 1.0, 0.0, 1.0);
+    }
+    let pad = |lo: f64, hi: f64| {
+        let d = if hi > lo { (hi - lo) * 0.04 } else { 1.0 };
+        (lo - d, hi + d)
+    };
+    let (xmin, xmax) = pad(xmin, xmax);
+    let (ymin, ymax) = pad(ymin, ymax);
+    let xl = if opts.log_x { format!("log10 {}", opts.x_label) } else { opts.x_label.clone() };
+    let yl = if opts.log_abs_y { format!("log10 |{}|", opts.y_label) } else { opts.y_label.clone() };
+    let mut chart = ChartBuilder::on(&main)
+        .caption(&opts.title, ("sans-serif", 18))
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(80)
+        .build_cartesian_2d(xmin..xmax, ymin..ymax)
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    chart
+        .configure_mesh()
+        .x_desc(xl)
+        .y_desc(yl)
+        .label_style(("sans-serif", 13))
+        .draw()
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    for (k, (s, p)) in series.iter().zip(&pts).enumerate() {
+        let c = PALETTE[k % PALETTE.len()];
+        chart
+            .draw_series(LineSeries::new(p.clone(), c.stroke_width(2)))
+            .map_err(|e| anyhow::anyhow!("{e}"))?
+            .label(s.label.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+    }
+    for (p, label) in &opts.marks {
+        let q = (tx(p[0]), ty(p[1]));
+        chart
+            .draw_series(std::iter::once(
+                EmptyElement::at(q)
+                    + Circle::new((0, 0), 5, BLACK.filled())
+                    + Text::new(label.clone(), (8, -14), ("sans-serif", 13).into_font().color(&BLACK)),
+            ))
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
+    }
+    if series.len() > 1 || !series.is_empty() && !series[0].label.is_empty() {
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 13))
+            .draw()
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
+    }
+    foot.draw(&Text::new(opts.caption.clone(), (8, 4), ("sans-serif", 11).into_font().color(&BLACK)))
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    root.present().map_err(|e| anyhow::anyhow!("{e}"))?;
+    Ok(())
+}
+
+/// Curves `y(x)` to `path` (`.png` or `.svg`).
+pub fn curve_plot(path: &Path, series: &[Series], opts: &CurveOptions) -> Result<()> {
+    register_fonts();
+    if let Some(parent) = path.parent() {
+        std::fs::create_dir_all(parent)?;
+    }
+    if is_svg(path) {
+        draw_curves(SVGBackend::new(path, opts.size).into_drawing_area(), series, opts)
+    } else {
+        draw_curves(BitMapBackend::new(path, opts.size).into_drawing_area(), series, opts)
+    }
+    .with_context(|| format!("drawing {}", path.display()))
+}
+
+/// The caption of a provenance, for curve plots.
+pub fn caption(p: &Provenance) -> String {
+    p.caption()
+}

@@ -1,0 +1,254 @@
+//! Sweeps of one vertex: over a grid, along a segment, and along an approach sequence toward a
+//! target (geometric steps, so limits and blow-up rates can be read off).
+//!
+//! Grid and line coordinates are computed as `a + i (b - a) / (n - 1)`, never by accumulating a
+//! step (the reference program's loops accumulated, so its "0" came out as 7.5e-16, SPEC §9).
+//! Parallel sweeps collect in grid order, so the output does not depend on the thread count.
+
+use super::{eval_at, Connectivity, LandscapeError, Provenance};
+use crate::energy::EnergySpec;
+use crate::mesh::{LabeledMesh, VertexId};
+use crate::scalar::{Real, Scalar};
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use std::io::IsTerminal;
+
+/// How a sweep runs.
+#[derive(Clone, Debug)]
+pub struct SweepOptions {
+    pub connectivity: Connectivity,
+    pub parallel: bool,
+    /// Show an indicatif bar (only when stderr is a terminal).
+    pub progress: bool,
+    /// Recorded in the provenance.
+    pub input: String,
+}
+
+impl Default for SweepOptions {
+    fn default() -> Self {
+        SweepOptions { connectivity: Connectivity::Keep, parallel: true, progress: false, input: "mesh".into() }
+    }
+}
+
+/// `n` points from `a` to `b` inclusive, each computed directly from its index.
+pub fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
+    match n {
+        0 => vec![],
+        1 => vec![a],
+        _ => (0..n).map(|i| if i == n - 1 { b } else { a + (b - a) * (i as f64) / ((n - 1) as f64) }).collect(),
+    }
+}
+
+/// A rectangular grid of positions.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GridSpec {
+    pub x: [f64; 2],
+    pub y: [f64; 2],
+    pub nx: usize,
+    pub ny: usize,
+}
+
+/// Energies over a grid. `values[s][j * nx + i]` is spec `s` at `(xs[i], ys[j])`; `None` where the
+/// energy is undefined (a zero-area triangle, or re-triangulation failed).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct GridSweep {
+    pub provenance: Provenance,
+    pub grid: GridSpec,
+    pub xs: Vec<f64>,
+    pub ys: Vec<f64>,
+    pub values: Vec<Vec<Option<f64>>>,
+}
+
+impl GridSweep {
+    pub fn value(&self, spec: usize, i: usize, j: usize) -> Option<f64> {
+        self.values[spec][j * self.grid.nx + i]
+    }
+}
+
+fn progress_bar(n: usize, on: bool, msg: &str) -> ProgressBar {
+    if on && std::io::stderr().is_terminal() {
+        let pb = ProgressBar::new(n as u64);
+        pb.set_style(
+            ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} ({eta})").unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
+        pb.set_message(msg.to_string());
+        pb
+    } else {
+        ProgressBar::hidden()
+    }
+}
+
+/// Evaluates at many points, in order, possibly in parallel.
+fn eval_many<S: Scalar>(
+    mesh: &LabeledMesh,
+    v: VertexId,
+    points: &[[S; 2]],
+    specs: &[EnergySpec],
+    opts: &SweepOptions,
+    msg: &str,
+) -> Vec<Vec<Option<f64>>> {
+    let pb = progress_bar(points.len(), opts.progress, msg);
+    let one = |p: &[S; 2]| -> Vec<Option<f64>> {
+        let r = match eval_at(mesh, v, p, specs, opts.connectivity) {
+            Ok(vals) => vals.iter().map(|x| Some(x.to_f64()).filter(|f| !f.is_nan())).collect(),
+            Err(_) => vec![None; specs.len()],
+        };
+        pb.inc(1);
+        r
+    };
+    let rows: Vec<Vec<Option<f64>>> =
+        if opts.parallel { points.par_iter().map(one).collect() } else { points.iter().map(one).collect() };
+    pb.finish_and_clear();
+    // Transpose to [spec][point].
+    (0..specs.len()).map(|s| rows.iter().map(|r| r[s]).collect()).collect()
+}
+
+fn provenance<S: Scalar>(mesh: &LabeledMesh, v: VertexId, specs: &[EnergySpec], opts: &SweepOptions) -> Provenance {
+    let mut p = Provenance::new::<S>(&opts.input, v, specs, opts.connectivity);
+    if opts.connectivity == Connectivity::Delaunay {
+        let w0 = mesh.labels.weights.first().copied().unwrap_or(0.0);
+        if mesh.labels.weights.iter().any(|&w| w != w0) {
+            p.notes.push("weights are unequal: M_D is the Delaunay (not the regular) triangulation".into());
+        }
+    }
+    p
+}
+
+/// The energies with `v` at `p`, in `S`: the building block of every sweep.
+pub fn moved_energies<S: Scalar>(
+    mesh: &LabeledMesh,
+    v: VertexId,
+    p: &[S; 2],
+    specs: &[EnergySpec],
+    connectivity: Connectivity,
+) -> Result<Vec<S>, LandscapeError> {
+    if v.index() >= mesh.n_vertices() {
+        return Err(LandscapeError::NoSuchVertex(v.index()));
+    }
+    eval_at(mesh, v, p, specs, connectivity)
+}
+
+/// Moves `v` over `grid` (row by row, `y` outer) and evaluates `specs` in `S`.
+pub fn sweep_grid<S: Scalar>(
+    mesh: &LabeledMesh,
+    v: VertexId,
+    grid: &GridSpec,
+    specs: &[EnergySpec],
+    opts: &SweepOptions,
+) -> Result<GridSweep, LandscapeError> {
+    if v.index() >= mesh.n_vertices() {
+        return Err(LandscapeError::NoSuchVertex(v.index()));
+    }
+    let xs = linspace(grid.x[0], grid.x[1], grid.nx);
+    let ys = linspace(grid.y[0], grid.y[1], grid.ny);
+    let points: Vec<[S; 2]> =
+        ys.iter().flat_map(|&y| xs.iter().map(move |&x| [S::from_f64(x), S::from_f64(y)])).collect();
+    let values = eval_many(mesh, v, &points, specs, opts, "grid sweep");
+    Ok(GridSweep { provenance: provenance::<S>(mesh, v, specs, opts), grid: grid.clone(), xs, ys, values })
+}
+
+/// Energies along a segment.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct LineSweep {
+    pub provenance: Provenance,
+    pub from: [f64; 2],
+    pub to: [f64; 2],
+    /// The parameter in `[0, 1]`.
+    pub t: Vec<f64>,
+    pub points: Vec<[f64; 2]>,
+    /// `values[s][i]`.
+    pub values: Vec<Vec<Option<f64>>>,
+}
+
+/// Moves `v` along the segment `from → to` in `n` points.
+pub fn line_sweep<S: Scalar>(
+    mesh: &LabeledMesh,
+    v: VertexId,
+    from: [f64; 2],
+    to: [f64; 2],
+    n: usize,
+    specs: &[EnergySpec],
+    opts: &SweepOptions,
+) -> Result<LineSweep, LandscapeError> {
+    if v.index() >= mesh.n_vertices() {
+        return Err(LandscapeError::NoSuchVertex(v.index()));
+    }
+    let t = linspace(0.0, 1.0, n);
+    let points: Vec<[f64; 2]> = t
+        .iter()
+        .enumerate()
+        .map(|(i, &t)| {
+            if i + 1 == n {
+                to
+            } else {
+                [from[0] + t * (to[0] - from[0]), from[1] + t * (to[1] - from[1])]
+            }
+        })
+        .collect();
+    let sp: Vec<[S; 2]> = points.iter().map(|p| p.map(S::from_f64)).collect();
+    let values = eval_many(mesh, v, &sp, specs, opts, "line sweep");
+    Ok(LineSweep { provenance: provenance::<S>(mesh, v, specs, opts), from, to, t, points, values })
+}
+
+/// An approach sequence `target + δ_n · direction`, `δ_n = start · ratio^n`, `n = 0..steps`.
+/// Target and direction are in `S`, so a target such as `16/3` need not be rounded to f64.
+#[derive(Clone, Debug)]
+pub struct ApproachSpec<S> {
+    pub target: [S; 2],
+    /// Need not be a unit vector; `δ` is measured in units of its length.
+    pub direction: [S; 2],
+    pub start: f64,
+    pub ratio: f64,
+    pub steps: usize,
+}
+
+/// Energies along an approach sequence, with the verdict per spec.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct ApproachSweep {
+    pub provenance: Provenance,
+    pub target: [f64; 2],
+    pub direction: [f64; 2],
+    pub deltas: Vec<f64>,
+    /// `values[s][n]`, the energies at `δ_n`, rounded to f64 after an evaluation in `S`.
+    pub values: Vec<Vec<Option<f64>>>,
+    pub verdicts: Vec<super::ApproachVerdict>,
+}
+
+/// Moves `v` along the approach sequence (sequentially: each point is cheap; the caller may run
+/// several approaches in parallel) and classifies the limit of every spec.
+pub fn approach_sweep<S: Real>(
+    mesh: &LabeledMesh,
+    v: VertexId,
+    approach: &ApproachSpec<S>,
+    specs: &[EnergySpec],
+    opts: &SweepOptions,
+) -> Result<ApproachSweep, LandscapeError> {
+    if v.index() >= mesh.n_vertices() {
+        return Err(LandscapeError::NoSuchVertex(v.index()));
+    }
+    let ratio = S::from_f64(approach.ratio);
+    let mut delta = S::from_f64(approach.start);
+    let mut deltas = Vec::with_capacity(approach.steps);
+    let mut points = Vec::with_capacity(approach.steps);
+    for _ in 0..approach.steps {
+        // δ_n = start · ratio^n: multiplying by an exact ratio (0.5) is exact in every backend.
+        points.push([
+            approach.target[0].clone() + delta.clone() * approach.direction[0].clone(),
+            approach.target[1].clone() + delta.clone() * approach.direction[1].clone(),
+        ]);
+        deltas.push(delta.to_f64());
+        delta = delta * ratio.clone();
+    }
+    let seq = SweepOptions { parallel: false, ..opts.clone() };
+    let values = eval_many(mesh, v, &points, specs, &seq, "approach");
+    let verdicts = values.iter().map(|vals| super::classify_approach(&deltas, vals)).collect();
+    Ok(ApproachSweep {
+        provenance: provenance::<S>(mesh, v, specs, opts),
+        target: approach.target.clone().map(|x| x.to_f64()),
+        direction: approach.direction.clone().map(|x| x.to_f64()),
+        deltas,
+        values,
+        verdicts,
+    })
+}

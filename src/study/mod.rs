@@ -1,0 +1,9 @@
+//! Studies: [M]'s claims and figures recomputed (`paper`), and the reference program's
+//! experiments as bundled specs (`experiment`).
+
+pub mod claims;
+pub mod experiments;
+pub mod paper;
+
+pub use experiments::{list_experiments, run_experiment, ExperimentOutcome, ExperimentSpec};
+pub use paper::{run_paper, ClaimOutcome, PaperOptions, PaperReport};
