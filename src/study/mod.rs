@@ -5,5 +5,5 @@ pub mod claims;
 pub mod experiments;
 pub mod paper;
 
-pub use experiments::{list_experiments, run_experiment, ExperimentOutcome, ExperimentSpec};
+pub use experiments::{list_experiments, load_experiment, run_experiment, ExperimentOutcome, ExperimentSpec, Setup};
 pub use paper::{run_paper, ClaimOutcome, PaperOptions, PaperReport};

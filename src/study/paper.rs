@@ -164,7 +164,7 @@ fn contour(ctx: &Ctx, sweep: &GridSweep, spec: usize, overlay: &Overlay, name: &
 }
 
 /// A grid sweep of one edge's per-edge contribution (for Figure 3.1): `f` and `t` on edge `e`.
-fn edge_grid(mesh: &LabeledMesh, v: VertexId, edge: [usize; 2], grid: &GridSpec, specs: &[EnergySpec], input: &str) -> GridSweep {
+pub(crate) fn edge_grid(mesh: &LabeledMesh, v: VertexId, edge: [usize; 2], grid: &GridSpec, specs: &[EnergySpec], input: &str) -> GridSweep {
     use rayon::prelude::*;
     let xs = crate::landscape::linspace(grid.x[0], grid.x[1], grid.nx);
     let ys = crate::landscape::linspace(grid.y[0], grid.y[1], grid.ny);
