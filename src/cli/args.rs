@@ -77,6 +77,84 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Regenerate every computational claim of [M] (C4-C12, C14) into DIR: report.md with
+    /// PASS/FAIL per claim, report.json, CSVs and the pictures (Fig 3.1, 5.1, 5.2 analogues).
+    Paper {
+        #[arg(long, default_value = "out/paper")]
+        out: PathBuf,
+        /// Small grids and short approach sequences (a few seconds).
+        #[arg(long)]
+        quick: bool,
+        /// Write SVG pictures instead of PNG.
+        #[arg(long)]
+        svg: bool,
+    },
+    /// Run one of the reference program's experiments (SPEC §9), bundled in
+    /// examples/experiments/, or a spec file; `list` names them.
+    Experiment {
+        /// An experiment name, a path to a spec JSON, or `list`.
+        name: String,
+        #[arg(long, default_value = "out/experiments")]
+        out: PathBuf,
+    },
+    /// The kernel of a vertex's patch (exact where the input is): the positions from which the
+    /// whole link is visible.
+    Kernel {
+        mesh: PathBuf,
+        #[arg(long)]
+        vertex: usize,
+        #[arg(long)]
+        json: bool,
+    },
+    /// Barrier analysis ([M] Thm 6.2) of an interior vertex: p_ij and its roots per link edge,
+    /// and measured limits and blow-up rates along approach sequences (MPFR) for every energy.
+    Barrier {
+        mesh: PathBuf,
+        #[arg(long)]
+        vertex: usize,
+        #[arg(long)]
+        json: bool,
+    },
+    /// Sweep one vertex over a grid: a CSV of energies and a contour map with the mesh, the
+    /// kernel and the vertex drawn on it.
+    Sweep {
+        mesh: PathBuf,
+        #[arg(long)]
+        vertex: usize,
+        /// The grid's box: x0,x1,y0,y1 (default: the kernel's bounding box).
+        #[arg(long, value_delimiter = ',', num_args = 4)]
+        bounds: Option<Vec<f64>>,
+        /// Grid points per axis.
+        #[arg(long, default_value_t = 101)]
+        n: usize,
+        /// keep: the connectivity stays (M(x,y)); delaunay: re-triangulate (M_D(x,y)).
+        #[arg(long, value_enum, default_value = "keep")]
+        connectivity: crate::landscape::Connectivity,
+        #[command(flatten)]
+        energy: EnergyArgs,
+        /// Output CSV.
+        #[arg(short, long, default_value = "out/sweep.csv")]
+        output: PathBuf,
+        /// Also draw the contour map (.png or .svg).
+        #[arg(long)]
+        plot: Option<PathBuf>,
+    },
+    /// Build the regular triangulation of weighted points (a mesh file whose triangles are
+    /// ignored, or JSON with points and weights). Hidden points are reported.
+    Regular {
+        points: PathBuf,
+        #[arg(short, long)]
+        output: PathBuf,
+        #[arg(long)]
+        json: bool,
+    },
+    /// Check a mesh for regularity, exactly: non-locally-regular edges, inverted triangles,
+    /// whether the boundary is the convex hull.
+    Check {
+        mesh: PathBuf,
+        #[arg(long)]
+        json: bool,
+    },
 }
 
 /// The energy to evaluate: star × family × boundary policy × normalization, and the precision.

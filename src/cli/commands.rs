@@ -35,7 +35,129 @@ pub fn run(cli: Cli) -> Result<()> {
             size,
         } => cmd_plot(&mesh, &output, !no_dual, size),
         Command::Report { json } => cmd_report(json),
+        Command::Paper { out, quick, svg } => cmd_paper(&out, quick, svg),
+        Command::Experiment { name, out } => cmd_experiment(&name, &out),
+        Command::Kernel { mesh, vertex, json } => cmd_kernel(&mesh, vertex, json),
+        Command::Barrier { mesh, vertex, json } => cmd_barrier(&mesh, vertex, json),
+        Command::Sweep { mesh, vertex, bounds, n, connectivity, energy, output, plot } => {
+            cmd_sweep(&mesh, vertex, bounds, n, connectivity, &energy, &output, plot.as_deref())
+        }
+        Command::Regular { points, output, json } => super::regular::cmd_regular(&points, &output, json),
+        Command::Check { mesh, json } => super::regular::cmd_check(&mesh, json),
     }
+}
+
+fn cmd_paper(out: &Path, quick: bool, svg: bool) -> Result<()> {
+    let mut opts = if quick { crate::study::PaperOptions::quick() } else { crate::study::PaperOptions::default() };
+    opts.progress = !quick;
+    if svg {
+        opts.image_ext = "svg".into();
+    }
+    let report = crate::study::run_paper(out, &opts)?;
+    for c in &report.claims {
+        println!("{:<5} {}  {}", c.id, if c.pass { "PASS" } else { "FAIL" }, c.statement);
+    }
+    println!("wrote {} ({:.1} s)", out.join("report.md").display(), report.seconds);
+    if !report.all_pass() {
+        anyhow::bail!("some claims FAILED; see {}", out.join("report.md").display());
+    }
+    Ok(())
+}
+
+fn cmd_experiment(name: &str, out: &Path) -> Result<()> {
+    if name == "list" {
+        for (n, title) in crate::study::list_experiments() {
+            println!("{n:<28} {title}");
+        }
+        return Ok(());
+    }
+    let outcome = crate::study::run_experiment(name, out)?;
+    println!("{}", outcome.summary);
+    for f in &outcome.files {
+        println!("wrote {f}");
+    }
+    Ok(())
+}
+
+fn vertex_of(loaded: &Loaded, v: usize) -> Result<crate::mesh::VertexId> {
+    anyhow::ensure!(v < loaded.mesh.n_vertices(), "--vertex {v}: the mesh has {} vertices", loaded.mesh.n_vertices());
+    Ok(crate::mesh::VertexId::new(v))
+}
+
+fn cmd_kernel(path: &Path, v: usize, as_json: bool) -> Result<()> {
+    let loaded = load_mesh(path)?;
+    let vid = vertex_of(&loaded, v)?;
+    let (fractions, floats) = crate::landscape::kernel_report(&loaded.mesh, vid)?;
+    if as_json {
+        println!("{}", serde_json::to_string_pretty(&json!({ "vertex": v, "kernel_exact": fractions, "kernel": floats, "provenance": provenance(&loaded) }))?);
+    } else {
+        println!("kernel of vertex {v} ({} corners, counter-clockwise):", fractions.len());
+        for [x, y] in fractions {
+            println!("  ({x}, {y})");
+        }
+    }
+    Ok(())
+}
+
+fn cmd_barrier(path: &Path, v: usize, as_json: bool) -> Result<()> {
+    let loaded = load_mesh(path)?;
+    let vid = vertex_of(&loaded, v)?;
+    let mut specs: Vec<EnergySpec> = Star::ALL.into_iter().map(EnergySpec::formula).collect();
+    specs.push(EnergySpec::theory(Star::Star1));
+    specs.extend(Star::ALL.into_iter().map(|s| EnergySpec::formula(s).normalized(crate::energy::Normalization::Area2)));
+    let opts = crate::landscape::BarrierOptions { input: loaded.source.clone(), ..Default::default() };
+    let report = crate::landscape::barrier_analysis(&loaded.mesh, vid, &specs, &opts)?;
+    if as_json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+    } else {
+        println!("{}", report.to_markdown());
+    }
+    Ok(())
+}
+
+#[allow(clippy::too_many_arguments)]
+fn cmd_sweep(
+    path: &Path,
+    v: usize,
+    bounds: Option<Vec<f64>>,
+    n: usize,
+    connectivity: crate::landscape::Connectivity,
+    args: &EnergyArgs,
+    output: &Path,
+    plot: Option<&Path>,
+) -> Result<()> {
+    use crate::landscape::plot::Overlay;
+    use crate::landscape::{csv, plot as lplot, sweep_grid, GridSpec, SweepOptions};
+    let loaded = load_mesh(path)?;
+    let vid = vertex_of(&loaded, v)?;
+    anyhow::ensure!((2..=2000).contains(&n), "--n {n}: choose between 2 and 2000 points per axis");
+    let b = match bounds {
+        Some(b) => b,
+        None => {
+            let (_, k) = crate::landscape::kernel_report(&loaded.mesh, vid)?;
+            let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+            for p in k {
+                (x0, x1, y0, y1) = (x0.min(p[0]), x1.max(p[0]), y0.min(p[1]), y1.max(p[1]));
+            }
+            vec![x0, x1, y0, y1]
+        }
+    };
+    let grid = GridSpec { x: [b[0], b[1]], y: [b[2], b[3]], nx: n, ny: n };
+    let spec = args.spec();
+    let opts = SweepOptions { connectivity, parallel: true, progress: true, input: loaded.source.clone() };
+    if args.precision != Precision::F64 {
+        eprintln!("note: sweeps run in f64 here; use the library for MPFR/exact sweeps");
+    }
+    let s = sweep_grid::<f64>(&loaded.mesh, vid, &grid, &[spec], &opts)?;
+    csv::write(output, &csv::grid_csv(&s)).with_context(|| format!("{}: cannot write", output.display()))?;
+    eprintln!("wrote {}", output.display());
+    if let Some(p) = plot {
+        let overlay = Overlay::of_mesh(&loaded.mesh, vid, true);
+        let opts = lplot::ContourOptions { title: format!("{spec} over vertex {v}"), ..Default::default() };
+        lplot::contour_map(p, &s, 0, &overlay, &opts)?;
+        eprintln!("wrote {}", p.display());
+    }
+    Ok(())
 }
 
 /// Loads a mesh, printing the loader's notices to stderr.
