@@ -92,3 +92,14 @@ fn breakdowns_sum_to_the_total() {
         assert!(b.condition.is_finite() && b.condition >= 1.0);
     }
 }
+
+#[test]
+fn sb_energy_of_the_unit_right_triangle() {
+    use hotmesh::energy::{sb_energy, SbSpec};
+    // c = (1/2, 1/2), centroid (1/3, 1/3): |c - g|² = 1/18; a = 1/2.
+    let m = unit_right_triangle();
+    let sb = |area_power, dist_power| sb_energy::<Exact>(&m, &SbSpec { area_power, dist_power }).unwrap();
+    assert_eq!(sb(1, 2), Exact::ratio(1, 36));
+    assert_eq!(sb(0, 4), Exact::ratio(1, 324));
+    assert_eq!(sb(-2, 2), Exact::ratio(4, 18));
+}
