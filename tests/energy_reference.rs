@@ -102,4 +102,5 @@ fn sb_energy_of_the_unit_right_triangle() {
     assert_eq!(sb(1, 2), Exact::ratio(1, 36));
     assert_eq!(sb(0, 4), Exact::ratio(1, 324));
     assert_eq!(sb(-2, 2), Exact::ratio(4, 18));
+    assert!(sb_energy::<f64>(&m, &SbSpec { area_power: 1, dist_power: 3 }).is_err());
 }

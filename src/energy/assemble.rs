@@ -24,6 +24,8 @@ pub const CHUNK: usize = 4096;
 pub enum EnergyError {
     #[error("triangle {triangle} has zero area: its energy is undefined")]
     ZeroArea { triangle: usize },
+    #[error("the Sb energy needs an even distance power (got {0}) to stay rational")]
+    OddSbPower(u32),
 }
 
 /// Where the positions and weights come from, in the scalar of the evaluation. The mesh's own

@@ -6,9 +6,12 @@ use crate::geometry::triangle_geometry;
 use crate::mesh::LabeledMesh;
 use crate::scalar::Scalar;
 
-/// The Sb energy. `pd` must be even (the energy is then rational and exact in [`crate::scalar::Exact`]);
-/// an odd `pd` is rounded down to the even power below it and should be rejected by callers.
+/// The Sb energy. `dist_power` must be even (the energy is then rational, exact in
+/// [`crate::scalar::Exact`]); an odd one is an error.
 pub fn sb_energy<S: Scalar>(mesh: &LabeledMesh, spec: &SbSpec) -> Result<S, EnergyError> {
+    if spec.dist_power % 2 == 1 {
+        return Err(EnergyError::OddSbPower(spec.dist_power));
+    }
     let mut total = S::zero();
     for t in mesh.topology.triangle_ids() {
         let (x, w) = triangle_inputs::<S, _>(&mesh.topology, &mesh.labels, t);
