@@ -197,7 +197,8 @@ pub fn exposed_hidden(mesh: &LabeledMesh) -> Vec<usize> {
     let mut out = Vec::new();
     match import(mesh) {
         Ok(mut tds) => {
-            for v in unref {
+            let ids: Vec<u32> = unref.iter().map(|v| v.0).collect();
+            for v in super::repair::spatially_sorted(&tds, &ids).into_iter().map(crate::mesh::VertexId) {
                 let t = tds.locate(v.0);
                 if t == u32::MAX {
                     out.push(v.index());
@@ -227,5 +228,6 @@ pub fn exposed_hidden(mesh: &LabeledMesh) -> Vec<usize> {
             }
         }
     }
+    out.sort_unstable();
     out
 }

@@ -35,7 +35,7 @@ mod tds;
 
 pub use check::{check, convex_hull, exposed_hidden, CheckReport};
 pub use repair::{repair, RepairMethod, RepairReport};
-pub use spatial::brio_order;
+pub use spatial::{brio_order, hilbert_order};
 
 use crate::mesh::{LabeledMesh, MeshError, Topology};
 use crate::predicates::{self, WPoint};

@@ -128,11 +128,12 @@ pub fn repair(mesh: &LabeledMesh) -> Result<(RegularTriangulation, RepairReport)
         Err(e) => return rebuild(e),
     };
     // Vertices taken out while untangling go back in like hidden ones (they may stay hidden).
-    for &v in &pending {
+    // Both lists are inserted in spatial order, so each walk is short.
+    for v in spatially_sorted(&tds, &pending) {
         tds.insert(v);
     }
     let mut inserted = 0;
-    for &v in &previously_hidden {
+    for v in spatially_sorted(&tds, &previously_hidden) {
         if tds.insert(v) {
             inserted += 1;
         }
@@ -146,6 +147,12 @@ pub fn repair(mesh: &LabeledMesh) -> Result<(RegularTriangulation, RepairReport)
     }
     let r = mesh_from_tds(&tds, points, weights)?;
     Ok((r, RepairReport { method: RepairMethod::Flips, flips, removed, inserted, reason: None }))
+}
+
+/// `vs` in Hilbert order of their positions.
+pub(crate) fn spatially_sorted(tds: &Tds, vs: &[u32]) -> Vec<u32> {
+    let pts: Vec<[f64; 2]> = vs.iter().map(|&v| tds.pts[v as usize].p).collect();
+    super::spatial::hilbert_order(&pts).into_iter().map(|i| vs[i as usize]).collect()
 }
 
 enum FlipOutcome {
@@ -221,7 +228,13 @@ impl Tds {
     pub(crate) fn untangle(&mut self) -> Result<(usize, Vec<u32>), String> {
         let mut flips = 0;
         let mut pending = Vec::new();
-        let live_bad = |s: &Self| (0..s.tv.len() as u32).filter(|&t| s.is_bad(t)).collect::<Vec<u32>>();
+        // Flags are only ever cleared (new triangles are counter-clockwise), so the list of
+        // inverted triangles only shrinks.
+        let mut bad_list: Vec<u32> = (0..self.tv.len() as u32).filter(|&t| self.is_bad(t)).collect();
+        let mut live_bad = |s: &Self| {
+            bad_list.retain(|&t| s.is_bad(t));
+            bad_list.clone()
+        };
         for _round in 0..4 {
             loop {
                 let bads = live_bad(self);

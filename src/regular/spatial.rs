@@ -57,6 +57,14 @@ fn keys(points: &[[f64; 2]]) -> Vec<u64> {
         .collect()
 }
 
+/// `0..points.len()` sorted along the Hilbert curve of their bounding box.
+pub fn hilbert_order(points: &[[f64; 2]]) -> Vec<u32> {
+    let keys = keys(points);
+    let mut idx: Vec<u32> = (0..points.len() as u32).collect();
+    idx.sort_unstable_by_key(|&i| keys[i as usize]);
+    idx
+}
+
 /// A BRIO order of `0..points.len()`: a random subset of about half the points goes last,
 /// half of the rest before it, and so on; each round is sorted along the Hilbert curve.
 pub fn brio_order(points: &[[f64; 2]]) -> Vec<u32> {
