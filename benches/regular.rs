@@ -5,6 +5,15 @@
 //! pairs that such a move folds) and on a jittered grid (well spaced, like an optimized mesh).
 //!
 //! Run: `cargo bench --bench regular`. The ratio build / spade is printed per size.
+//!
+//! Recorded on the 2-core shared dev machine (load average ≈ 2.5–3 from other jobs, so
+//! absolute times are inflated; ratios are more stable), criterion medians:
+//!
+//! | n | triangulate | build (with LabeledMesh) | spade bulk_load | repair 1% (uniform) | repair 1% (jittered grid) |
+//! |---|---|---|---|---|---|
+//! | 10k | 7.2 ms | 8.4 ms | 5.4 ms | 4.0 ms (flips) | 3.8 ms (flips) |
+//! | 100k | 84 ms | 92 ms | 64 ms | 62 ms (flips) | 50 ms (flips) |
+//! | 1M | 0.94 s | 1.36 s | 1.07 s | 1.30 s (flips) | 0.79 s (flips) |
 
 use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion};
 use hotmesh::regular;
