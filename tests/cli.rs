@@ -216,3 +216,25 @@ fn usage_errors_exit_2_and_help_explains() {
     let text = String::from_utf8_lossy(&help.stdout);
     assert!(text.contains("--precision") && text.contains("mpfr:BITS"));
 }
+
+#[test]
+fn regular_and_check_report_hidden_points_and_regularity() {
+    let dir = tempfile::tempdir().unwrap();
+    let pts = dir.path().join("p.json");
+    // A heavy centre point hides its lighter duplicate.
+    std::fs::write(&pts, r#"{"points": [[0,0],[1,0],[0,1],[1,1],[0.5,0.5],[0.5,0.5]], "weights": [0,0,0,0,0.3,0.1]}"#).unwrap();
+    let mesh = dir.path().join("m.json");
+    let v = json_of(&["regular", pts.to_str().unwrap(), "-o", mesh.to_str().unwrap(), "--json"]);
+    assert_eq!(v["hidden"], serde_json::json!([5]));
+    let c = json_of(&["check", mesh.to_str().unwrap(), "--json"]);
+    for key in ["regular", "non_regular_edges", "inverted_triangles", "hull_ok"] {
+        assert!(c.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(c["regular"], true);
+    // The flipped diagonal of a square with a heavy corner is not regular.
+    let bad = dir.path().join("bad.json");
+    std::fs::write(&bad, r#"{"points": [[0,0],[1,0],[1,1],[0,1]], "weights": [0.5,0,0,0], "triangles": [[1,2,3],[1,3,0]]}"#).unwrap();
+    let c = json_of(&["check", bad.to_str().unwrap(), "--json"]);
+    assert_eq!(c["regular"], false);
+    assert_eq!(c["non_regular_edges"], serde_json::json!([[1, 3]]));
+}

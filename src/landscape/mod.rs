@@ -35,9 +35,8 @@ use std::sync::Arc;
 pub enum Connectivity {
     /// `M(x, y)`: the original triangles, whatever the new position (may invert).
     Keep,
-    /// `M_D(x, y)`: the Delaunay triangulation of the moved points (spade), weights kept as
-    /// labels. With unequal weights this is *not* the regular triangulation; the provenance says
-    /// so.
+    /// `M_D(x, y)`: the regular triangulation of the moved weighted points (`regular::build`,
+    /// exact predicates), which is the Delaunay triangulation when the weights are equal.
     Delaunay,
 }
 
@@ -148,16 +147,14 @@ pub fn kernel_report(mesh: &LabeledMesh, v: VertexId) -> Result<(Vec<[String; 2]
     Ok((exact, approx))
 }
 
-/// The topology of `M_D`: the Delaunay triangulation of `mesh`'s points with `v` at `p` (f64),
-/// in the mesh's vertex numbering. `None` when spade cannot triangulate.
+/// The topology of `M_D`: the regular triangulation (exact predicates; Delaunay when the weights
+/// are equal) of `mesh`'s weighted points with `v` at `p` (f64), in the mesh's vertex numbering.
+/// Hidden points stay as unused vertices. `None` when there is no triangle (all collinear).
 pub fn retriangulated(mesh: &LabeledMesh, v: VertexId, p: [f64; 2]) -> Option<Arc<Topology>> {
     let mut pts = mesh.labels.points.clone();
     pts[v.index()] = p;
-    let m = crate::testmeshes::delaunay(&pts, Some(&mesh.labels.weights))?;
-    if m.n_vertices() != mesh.n_vertices() {
-        return None;
-    }
-    Some(m.topology)
+    let r = crate::regular::build(&pts, &mesh.labels.weights).ok()?;
+    (r.mesh.n_triangles() > 0).then_some(r.mesh.topology)
 }
 
 /// The energies of `mesh` with `v` moved to `p` (in `S`, never rounded to f64 except to pick the

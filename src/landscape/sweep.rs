@@ -109,7 +109,7 @@ fn provenance<S: Scalar>(mesh: &LabeledMesh, v: VertexId, specs: &[EnergySpec], 
     if opts.connectivity == Connectivity::Delaunay {
         let w0 = mesh.labels.weights.first().copied().unwrap_or(0.0);
         if mesh.labels.weights.iter().any(|&w| w != w0) {
-            p.notes.push("weights are unequal: M_D is the Delaunay (not the regular) triangulation".into());
+            p.notes.push("weights are unequal: M_D is the regular (weighted) triangulation, not the Delaunay one".into());
         }
     }
     p
