@@ -11,6 +11,8 @@ pub mod io;
 pub mod landscape;
 pub mod mesh;
 pub mod plot;
+pub mod predicates;
+pub mod regular;
 pub mod scalar;
 pub mod study;
 pub mod testmeshes;

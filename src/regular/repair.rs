@@ -1,0 +1,313 @@
+//! Restoring regularity after vertices moved: flips where flips suffice, a rebuild otherwise.
+//!
+//! The mesh is imported into the adjacency structure (with infinite triangles on its
+//! boundary); every edge is queued and tested with the exact, perturbed power test. A
+//! non-regular edge whose quadrilateral is convex is flipped (2-2); when the quadrilateral has
+//! a reflex vertex of degree 3 whose lifted point is above its neighbours' plane, that vertex
+//! is removed (3-1 flip: it becomes hidden). Hull edges are handled by the same flips through
+//! the infinite triangles (a reflex hull vertex is flipped inside). Previously hidden vertices
+//! are then re-inserted when they have become visible. Everything that flips cannot handle
+//! (inverted or degenerate triangles, a non-disk mesh, an unflippable configuration, a
+//! collinear hull vertex that should be hidden) leads to a rebuild. Because the perturbed
+//! regular triangulation is unique, both paths give the same result as [`super::build`].
+
+use super::tds::{nx, pv, Tds, INF, NIL};
+use super::{assemble, build, output, validate, RegularError, RegularTriangulation};
+use crate::mesh::LabeledMesh;
+use crate::predicates::WPoint;
+use std::cmp::Ordering;
+
+/// Which path [`repair`] took.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum RepairMethod {
+    /// The mesh was already regular; its topology is shared, not copied.
+    Unchanged,
+    /// Flips (and re-insertion of hidden points) sufficed.
+    Flips,
+    /// Rebuilt from scratch; `reason` says why.
+    Rebuild,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct RepairReport {
+    pub method: RepairMethod,
+    /// 2-2 flips done (0 for a rebuild).
+    pub flips: usize,
+    /// Vertices removed by 3-1 flips (they became hidden).
+    pub removed: usize,
+    /// Previously hidden vertices that became visible and were inserted.
+    pub inserted: usize,
+    /// Why flips did not suffice, for a rebuild.
+    pub reason: Option<String>,
+}
+
+/// Imports a mesh whose triangles are all counter-clockwise and whose boundary is one
+/// simple cycle.
+pub(crate) fn import(mesh: &LabeledMesh) -> Result<Tds, String> {
+    let topo = &mesh.topology;
+    let n = mesh.n_vertices();
+    let nt = topo.n_triangles();
+    if nt == 0 {
+        return Err("no triangles".into());
+    }
+    let pts: Vec<WPoint> =
+        (0..n).map(|v| WPoint::new(mesh.labels.points[v], mesh.labels.weights[v])).collect();
+    let mut tds = Tds::new(pts, (0..n as u32).collect(), nt + nt / 8 + 16);
+    for (t, tri) in topo.triangles().iter().enumerate() {
+        let v = tri.map(|x| x.0);
+        let id = tds.push_triangle(v);
+        debug_assert_eq!(id as usize, t);
+        if tds.orient(v[0], v[1], v[2]) != Ordering::Greater {
+            return Err(format!("triangle {t} is inverted or degenerate"));
+        }
+        for x in v {
+            tds.vt[x as usize] = t as u32;
+        }
+    }
+    let mut boundary = Vec::new();
+    for t in topo.triangle_ids() {
+        let v = tds.tv[t.index()];
+        for k in 0..3 {
+            match topo.twin(t, k) {
+                Some(side) => {
+                    // A consistently oriented neighbour traverses the edge the other way.
+                    let o = side.opposite as usize;
+                    let w = tds.tv[side.triangle.index()];
+                    if w[nx(o)] != v[pv(k)] || w[pv(o)] != v[nx(k)] {
+                        return Err(format!("triangles {} and {} overlap", t.index(), side.triangle.index()));
+                    }
+                    tds.tn[t.index()][k] = side.triangle.0;
+                }
+                None => boundary.push((t.0, k)),
+            }
+        }
+    }
+    tds.attach_hull(&boundary).map_err(str::to_string)?;
+    tds.last = 0;
+    Ok(tds)
+}
+
+/// Restores regularity of `mesh` (typically: a regular triangulation whose vertices moved a
+/// little). Cheap when few edges changed: one filtered test per edge plus the flips.
+pub fn repair(mesh: &LabeledMesh) -> Result<(RegularTriangulation, RepairReport), RegularError> {
+    let points = &mesh.labels.points;
+    let weights = &mesh.labels.weights;
+    validate(points, weights)?;
+    let rebuild = |reason: String| -> Result<(RegularTriangulation, RepairReport), RegularError> {
+        let r = build(points, weights)?;
+        Ok((r, RepairReport { method: RepairMethod::Rebuild, flips: 0, removed: 0, inserted: 0, reason: Some(reason) }))
+    };
+    let mut tds = match import(mesh) {
+        Ok(t) => t,
+        Err(e) => return rebuild(e),
+    };
+    let previously_hidden: Vec<u32> = (0..tds.pts.len() as u32).filter(|&v| tds.vt[v as usize] == NIL).collect();
+    let (flips, removed) = match tds.flip_all() {
+        Ok(x) => x,
+        Err(e) => return rebuild(e),
+    };
+    let mut inserted = 0;
+    for &v in &previously_hidden {
+        if tds.insert(v) {
+            inserted += 1;
+        }
+    }
+    if flips == 0 && removed == 0 && inserted == 0 {
+        let hidden = previously_hidden.iter().map(|&v| v as usize).collect();
+        return Ok((
+            RegularTriangulation { mesh: mesh.clone(), hidden },
+            RepairReport { method: RepairMethod::Unchanged, flips, removed, inserted, reason: None },
+        ));
+    }
+    let (tris, hidden) = output(&tds);
+    let r = assemble(points, weights, &tris, hidden)?;
+    Ok((r, RepairReport { method: RepairMethod::Flips, flips, removed, inserted, reason: None }))
+}
+
+enum FlipOutcome {
+    Regular,
+    Flipped,
+    Removed,
+    Stuck,
+}
+
+impl Tds {
+    #[inline]
+    fn slot_not_in(&self, t: u32, a: u32, b: u32) -> usize {
+        let v = self.tv[t as usize];
+        (0..3).find(|&j| v[j] != a && v[j] != b).unwrap_or(0)
+    }
+
+    fn set_vt(&mut self, v: u32, t: u32) {
+        if v != INF {
+            self.vt[v as usize] = t;
+        }
+    }
+
+    /// Flips until every edge is regular. Returns (2-2 flips, 3-1 removals).
+    pub(crate) fn flip_all(&mut self) -> Result<(usize, usize), String> {
+        let mut queue: Vec<(u32, u32, u32)> = Vec::with_capacity(self.tv.len() * 3 / 2);
+        for t in 0..self.tv.len() as u32 {
+            if self.dead[t as usize] {
+                continue;
+            }
+            let v = self.tv[t as usize];
+            for k in 0..3 {
+                if t < self.tn[t as usize][k] {
+                    queue.push((t, v[nx(k)], v[pv(k)]));
+                }
+            }
+        }
+        let budget = 20 * self.tv.len() + 1000;
+        let (mut flips, mut removed) = (0usize, 0usize);
+        let mut stuck: Vec<(u32, u32, u32)> = Vec::new();
+        loop {
+            let before = flips + removed;
+            while let Some((t, a, b)) = queue.pop() {
+                if self.dead[t as usize] {
+                    continue;
+                }
+                let v = self.tv[t as usize];
+                let Some(k) = (0..3).find(|&k| {
+                    let (x, y) = (v[nx(k)], v[pv(k)]);
+                    (x == a && y == b) || (x == b && y == a)
+                }) else {
+                    continue;
+                };
+                match self.try_flip(t, k, &mut queue) {
+                    FlipOutcome::Regular => {}
+                    FlipOutcome::Flipped => flips += 1,
+                    FlipOutcome::Removed => removed += 1,
+                    FlipOutcome::Stuck => stuck.push((t, a, b)),
+                }
+                if flips + removed > budget {
+                    return Err("flip budget exceeded".into());
+                }
+            }
+            if stuck.is_empty() {
+                return Ok((flips, removed));
+            }
+            if flips + removed == before {
+                return Err(format!("{} non-regular edges cannot be flipped", stuck.len()));
+            }
+            queue.append(&mut stuck);
+        }
+    }
+
+    /// Tests the edge opposite slot `k` of `t` and flips it when it is not regular.
+    fn try_flip(&mut self, t: u32, k: usize, queue: &mut Vec<(u32, u32, u32)>) -> FlipOutcome {
+        let n = self.tn[t as usize][k];
+        let v = self.tv[t as usize];
+        let (c, a, b) = (v[k], v[nx(k)], v[pv(k)]);
+        let j = self.slot_not_in(n, a, b);
+        let d = self.tv[n as usize][j];
+        if c == INF || d == INF {
+            // A hull edge: regular as long as the finite triangle is counter-clockwise.
+            return FlipOutcome::Regular;
+        }
+        if !self.conflict(t, d) {
+            return FlipOutcome::Regular;
+        }
+        let oa = if a == INF { Ordering::Greater } else { self.orient(c, a, d) };
+        let ob = if b == INF { Ordering::Greater } else { self.orient(d, b, c) };
+        if oa == Ordering::Greater && ob == Ordering::Greater {
+            self.flip22(t, k, n, j);
+            queue.push((t, c, a));
+            queue.push((t, a, d));
+            queue.push((n, d, b));
+            queue.push((n, b, c));
+            return FlipOutcome::Flipped;
+        }
+        let reflex = if oa == Ordering::Less { a } else if ob == Ordering::Less { b } else { return FlipOutcome::Stuck };
+        if reflex == INF {
+            return FlipOutcome::Stuck;
+        }
+        match self.remove_deg3(reflex) {
+            Some(nt) => {
+                let w = self.tv[nt as usize];
+                queue.push((nt, w[0], w[1]));
+                queue.push((nt, w[1], w[2]));
+                queue.push((nt, w[2], w[0]));
+                FlipOutcome::Removed
+            }
+            None => FlipOutcome::Stuck,
+        }
+    }
+
+    /// 2-2 flip of the edge between `t = [c, a, b]` (c at slot k) and `n = [d, b, a]` (d at
+    /// slot j): afterwards `t = [c, a, d]` and `n = [d, b, c]`.
+    fn flip22(&mut self, t: u32, k: usize, n: u32, j: usize) {
+        let vt = self.tv[t as usize];
+        let (c, a, b) = (vt[k], vt[nx(k)], vt[pv(k)]);
+        let d = self.tv[n as usize][j];
+        let x1 = self.tn[t as usize][pv(k)];
+        let x2 = self.tn[t as usize][nx(k)];
+        let y1 = self.tn[n as usize][nx(j)];
+        let y2 = self.tn[n as usize][pv(j)];
+        self.tv[t as usize] = [c, a, d];
+        self.tn[t as usize] = [y1, n, x1];
+        self.tv[n as usize] = [d, b, c];
+        self.tn[n as usize] = [x2, t, y2];
+        let s = self.slot_not_in(y1, a, d);
+        self.tn[y1 as usize][s] = t;
+        let s = self.slot_not_in(x2, b, c);
+        self.tn[x2 as usize][s] = n;
+        self.set_vt(a, t);
+        self.set_vt(c, t);
+        self.set_vt(d, t);
+        self.set_vt(b, n);
+    }
+
+    /// Removes vertex `v` when it has degree 3, its link is finite, and its lifted point is
+    /// not below the plane of its three neighbours (3-1 flip). Returns the new triangle.
+    fn remove_deg3(&mut self, v: u32) -> Option<u32> {
+        let t1 = self.vt[v as usize];
+        if t1 == NIL {
+            return None;
+        }
+        let mut ts = [NIL; 3];
+        let mut t = t1;
+        for slot in ts.iter_mut() {
+            *slot = t;
+            let w = self.tv[t as usize];
+            let s = (0..3).find(|&s| w[s] == v)?;
+            // [v, x, y]: the next triangle counter-clockwise around v shares (v, y), opposite x.
+            t = self.tn[t as usize][nx(s)];
+        }
+        if t != t1 || ts[0] == ts[1] || ts[1] == ts[2] || ts[0] == ts[2] {
+            return None;
+        }
+        let mut link = [NIL; 3];
+        let mut outer = [NIL; 3];
+        for i in 0..3 {
+            let w = self.tv[ts[i] as usize];
+            let s = (0..3).find(|&s| w[s] == v)?;
+            link[i] = w[nx(s)];
+            outer[i] = self.tn[ts[i] as usize][s];
+        }
+        if link.contains(&INF) {
+            return None;
+        }
+        let [x, y, z] = link;
+        if self.orient(x, y, z) != Ordering::Greater || self.power_sos(x, y, z, v) != Ordering::Less {
+            return None;
+        }
+        // ts[0] = [v,x,y], ts[1] = [v,y,z], ts[2] = [v,z,x]; new [x, y, z].
+        let nt = ts[0];
+        self.tv[nt as usize] = [x, y, z];
+        self.tn[nt as usize] = [outer[1], outer[2], outer[0]];
+        for (o, (p, q)) in [(outer[1], (y, z)), (outer[2], (z, x))] {
+            let s = self.slot_not_in(o, p, q);
+            self.tn[o as usize][s] = nt;
+        }
+        self.kill_pub(ts[1]);
+        self.kill_pub(ts[2]);
+        self.vt[v as usize] = NIL;
+        for w in [x, y, z] {
+            self.vt[w as usize] = nt;
+        }
+        self.last = nt;
+        Some(nt)
+    }
+}

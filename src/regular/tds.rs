@@ -1,0 +1,409 @@
+//! A compact triangle-adjacency structure with an infinite vertex, for incremental
+//! (Bowyer–Watson) insertion and flips.
+//!
+//! Every hull edge `a → b` (interior on its left) carries an *infinite* triangle `[b, a, INF]`,
+//! so the structure is a triangulated sphere and walks, cavities and flips never special-case
+//! the boundary. Triangle `t` has vertices `tv[t]` counter-clockwise and `tn[t][k]` is the
+//! neighbour across the edge opposite `tv[t][k]`.
+
+use crate::predicates::{self, WPoint};
+use std::cmp::Ordering;
+
+pub(crate) const INF: u32 = u32::MAX;
+pub(crate) const NIL: u32 = u32::MAX;
+
+#[inline(always)]
+pub(crate) fn nx(k: usize) -> usize {
+    if k == 2 {
+        0
+    } else {
+        k + 1
+    }
+}
+#[inline(always)]
+pub(crate) fn pv(k: usize) -> usize {
+    if k == 0 {
+        2
+    } else {
+        k - 1
+    }
+}
+
+pub(crate) struct Tds {
+    pub pts: Vec<WPoint>,
+    /// Perturbation index of each vertex (its input index).
+    pub prio: Vec<u32>,
+    pub tv: Vec<[u32; 3]>,
+    pub tn: Vec<[u32; 3]>,
+    pub dead: Vec<bool>,
+    free: Vec<u32>,
+    /// Some live triangle incident to each vertex; `NIL` when the vertex is not in the
+    /// triangulation (hidden, or not inserted yet).
+    pub vt: Vec<u32>,
+    tmark: Vec<u32>,
+    vmark: Vec<u32>,
+    stamp: u32,
+    pub last: u32,
+    rng: u64,
+    start_of: Vec<u32>,
+    stack: Vec<u32>,
+    cavity: Vec<u32>,
+    boundary: Vec<(u32, u32, u32)>,
+}
+
+impl Tds {
+    pub fn new(pts: Vec<WPoint>, prio: Vec<u32>, capacity: usize) -> Self {
+        let n = pts.len();
+        Tds {
+            pts,
+            prio,
+            tv: Vec::with_capacity(capacity),
+            tn: Vec::with_capacity(capacity),
+            dead: Vec::with_capacity(capacity),
+            free: Vec::new(),
+            vt: vec![NIL; n],
+            tmark: Vec::with_capacity(capacity),
+            vmark: vec![0; n],
+            stamp: 0,
+            last: NIL,
+            rng: 0x9E37_79B9_7F4A_7C15,
+            start_of: vec![NIL; n + 1],
+            stack: Vec::new(),
+            cavity: Vec::new(),
+            boundary: Vec::new(),
+        }
+    }
+
+    #[inline(always)]
+    fn rand3(&mut self) -> usize {
+        // xorshift64*
+        self.rng ^= self.rng >> 12;
+        self.rng ^= self.rng << 25;
+        self.rng ^= self.rng >> 27;
+        ((self.rng.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 33) % 3) as usize
+    }
+
+    #[inline(always)]
+    pub fn orient(&self, a: u32, b: u32, c: u32) -> Ordering {
+        predicates::orient2d(self.pts[a as usize].p, self.pts[b as usize].p, self.pts[c as usize].p)
+    }
+
+    #[inline(always)]
+    pub fn power_sos(&self, a: u32, b: u32, c: u32, d: u32) -> Ordering {
+        let p = |v: u32| self.pts[v as usize];
+        let i = |v: u32| self.prio[v as usize] as usize;
+        predicates::power_test_sos(p(a), i(a), p(b), i(b), p(c), i(c), p(d), i(d))
+    }
+
+    /// Collinear `p` on the line of the segment `a b`: is it in the closed segment?
+    #[inline]
+    pub fn in_closed_segment(&self, a: u32, b: u32, p: u32) -> bool {
+        let (a, b, p) = (self.pts[a as usize].p, self.pts[b as usize].p, self.pts[p as usize].p);
+        (0..2).all(|i| a[i].min(b[i]) <= p[i] && p[i] <= a[i].max(b[i]))
+    }
+
+    pub fn below_1d_sos(&self, a: u32, b: u32, p: u32) -> Ordering {
+        let q = |v: u32| self.pts[v as usize];
+        let i = |v: u32| self.prio[v as usize] as usize;
+        predicates::lifted_below_1d_sos(q(a), i(a), q(b), i(b), q(p), i(p))
+    }
+
+    /// The finite edge `(a, b)` of an infinite triangle (outside on the left of `a → b`), or
+    /// `None` for a finite triangle.
+    #[inline(always)]
+    pub fn inf_edge(&self, t: u32) -> Option<(u32, u32, usize)> {
+        let [v0, v1, v2] = self.tv[t as usize];
+        if v2 == INF {
+            Some((v0, v1, 2))
+        } else if v0 == INF {
+            Some((v1, v2, 0))
+        } else if v1 == INF {
+            Some((v2, v0, 1))
+        } else {
+            None
+        }
+    }
+
+    /// Does inserting `p` destroy triangle `t` (is `p` inside its perturbed power circle)?
+    #[inline]
+    pub fn conflict(&self, t: u32, p: u32) -> bool {
+        match self.inf_edge(t) {
+            Some((a, b, _)) => match self.orient(a, b, p) {
+                Ordering::Greater => true,
+                Ordering::Less => false,
+                Ordering::Equal => {
+                    self.in_closed_segment(a, b, p) && self.below_1d_sos(a, b, p) == Ordering::Greater
+                }
+            },
+            None => {
+                let [a, b, c] = self.tv[t as usize];
+                self.power_sos(a, b, c, p) == Ordering::Greater
+            }
+        }
+    }
+
+    fn alloc(&mut self) -> u32 {
+        if let Some(t) = self.free.pop() {
+            self.dead[t as usize] = false;
+            t
+        } else {
+            self.tv.push([NIL; 3]);
+            self.tn.push([NIL; 3]);
+            self.dead.push(false);
+            self.tmark.push(0);
+            (self.tv.len() - 1) as u32
+        }
+    }
+
+    pub(crate) fn push_triangle(&mut self, v: [u32; 3]) -> u32 {
+        let t = self.alloc();
+        self.tv[t as usize] = v;
+        t
+    }
+
+    pub(crate) fn kill_pub(&mut self, t: u32) {
+        self.kill(t);
+    }
+
+    fn kill(&mut self, t: u32) {
+        self.dead[t as usize] = true;
+        self.free.push(t);
+    }
+
+    /// Creates infinite triangles on the given boundary edges (finite triangle, local slot of
+    /// the vertex opposite the edge) and links them. Fails when the boundary is not one
+    /// simple cycle.
+    pub fn attach_hull(&mut self, boundary: &[(u32, usize)]) -> Result<(), &'static str> {
+        let mut infs = Vec::with_capacity(boundary.len());
+        for &(t, k) in boundary {
+            let a = self.tv[t as usize][nx(k)];
+            let b = self.tv[t as usize][pv(k)];
+            let i = self.alloc();
+            self.tv[i as usize] = [b, a, INF];
+            self.tn[i as usize] = [NIL, NIL, t];
+            self.tn[t as usize][k] = i;
+            if self.start_of[b as usize] != NIL {
+                return Err("a boundary vertex has two outgoing boundary edges");
+            }
+            self.start_of[b as usize] = i;
+            infs.push(i);
+        }
+        for &i in &infs {
+            let a = self.tv[i as usize][1];
+            let j = self.start_of[a as usize];
+            if j == NIL {
+                return Err("the boundary is not closed");
+            }
+            self.tn[i as usize][0] = j;
+            self.tn[j as usize][1] = i;
+        }
+        // One cycle around the infinite vertex.
+        if let Some(&i0) = infs.first() {
+            let mut i = i0;
+            let mut steps = 0;
+            loop {
+                i = self.tn[i as usize][0];
+                steps += 1;
+                if i == i0 || steps > infs.len() {
+                    break;
+                }
+            }
+            if i != i0 || steps != infs.len() {
+                return Err("the boundary has several components");
+            }
+        }
+        for &i in &infs {
+            let b = self.tv[i as usize][0];
+            self.start_of[b as usize] = NIL;
+        }
+        Ok(())
+    }
+
+    /// Starts with one counter-clockwise triangle `a, b, c`.
+    pub fn init(&mut self, a: u32, b: u32, c: u32) {
+        let t = self.alloc();
+        self.tv[t as usize] = [a, b, c];
+        self.attach_hull(&[(t, 0), (t, 1), (t, 2)]).expect("a triangle has a simple boundary");
+        for v in [a, b, c] {
+            self.vt[v as usize] = t;
+        }
+        self.last = t;
+    }
+
+    /// Some triangle containing `p` (closed), or an infinite triangle whose edge has `p`
+    /// strictly outside. A remembering stochastic walk from the last triangle created.
+    pub fn locate(&mut self, p: u32) -> u32 {
+        let mut t = self.last;
+        if t == NIL || self.dead[t as usize] {
+            t = (0..self.tv.len() as u32).find(|&t| !self.dead[t as usize]).unwrap_or(0);
+        }
+        let mut prev = NIL;
+        let limit = 4 * self.tv.len() + 64;
+        for _ in 0..limit {
+            if let Some((a, b, k)) = self.inf_edge(t) {
+                if self.orient(a, b, p) == Ordering::Greater {
+                    return t;
+                }
+                prev = t;
+                t = self.tn[t as usize][k];
+                continue;
+            }
+            let v = self.tv[t as usize];
+            let r = self.rand3();
+            let mut moved = false;
+            for i in 0..3 {
+                let k = (r + i) % 3;
+                let n = self.tn[t as usize][k];
+                if n == prev {
+                    continue;
+                }
+                if self.orient(v[nx(k)], v[pv(k)], p) == Ordering::Less {
+                    prev = t;
+                    t = n;
+                    moved = true;
+                    break;
+                }
+            }
+            if !moved {
+                return t;
+            }
+        }
+        self.locate_brute(p)
+    }
+
+    fn locate_brute(&self, p: u32) -> u32 {
+        let mut outside = NIL;
+        for t in 0..self.tv.len() as u32 {
+            if self.dead[t as usize] {
+                continue;
+            }
+            match self.inf_edge(t) {
+                Some((a, b, _)) => {
+                    if self.orient(a, b, p) == Ordering::Greater {
+                        outside = t;
+                    }
+                }
+                None => {
+                    let [a, b, c] = self.tv[t as usize];
+                    if self.orient(a, b, p) != Ordering::Less
+                        && self.orient(b, c, p) != Ordering::Less
+                        && self.orient(c, a, p) != Ordering::Less
+                    {
+                        return t;
+                    }
+                }
+            }
+        }
+        outside
+    }
+
+    /// Inserts vertex `p`. Returns `false` (and changes nothing) when `p` is hidden. Vertices
+    /// that the insertion hides get `vt = NIL`.
+    pub fn insert(&mut self, p: u32) -> bool {
+        let t0 = self.locate(p);
+        if t0 == NIL || !self.conflict(t0, p) {
+            return false;
+        }
+        self.insert_from(p, t0);
+        true
+    }
+
+    fn insert_from(&mut self, p: u32, t0: u32) {
+        self.stamp = self.stamp.wrapping_add(2);
+        if self.stamp < 2 {
+            self.tmark.iter_mut().for_each(|m| *m = 0);
+            self.vmark.iter_mut().for_each(|m| *m = 0);
+            self.stamp = 2;
+        }
+        let cav = self.stamp;
+        let rej = cav + 1;
+        let mut stack = std::mem::take(&mut self.stack);
+        let mut cavity = std::mem::take(&mut self.cavity);
+        let mut boundary = std::mem::take(&mut self.boundary);
+        stack.clear();
+        cavity.clear();
+        boundary.clear();
+        self.tmark[t0 as usize] = cav;
+        stack.push(t0);
+        while let Some(t) = stack.pop() {
+            cavity.push(t);
+            for k in 0..3 {
+                let n = self.tn[t as usize][k];
+                let m = self.tmark[n as usize];
+                if m == cav {
+                    continue;
+                }
+                if m != rej && self.conflict(n, p) {
+                    self.tmark[n as usize] = cav;
+                    stack.push(n);
+                } else {
+                    self.tmark[n as usize] = rej;
+                    let v = self.tv[t as usize];
+                    boundary.push((v[nx(k)], v[pv(k)], n));
+                }
+            }
+        }
+        // Vertices of the cavity that are not on its boundary become hidden.
+        for &(a, _, _) in &boundary {
+            if a != INF {
+                self.vmark[a as usize] = cav;
+            }
+        }
+        for &t in &cavity {
+            for v in self.tv[t as usize] {
+                if v != INF && self.vmark[v as usize] != cav {
+                    self.vt[v as usize] = NIL;
+                }
+            }
+        }
+        for &t in &cavity {
+            self.kill(t);
+        }
+        let ninf = self.pts.len();
+        let mut last_finite = NIL;
+        let mut any = NIL;
+        for &(a, b, n) in &boundary {
+            let t = self.alloc();
+            self.tv[t as usize] = [p, a, b];
+            self.tn[t as usize] = [n, NIL, NIL];
+            // The outer triangle's slot facing the edge is the one holding neither a nor b.
+            let nv = self.tv[n as usize];
+            let j = (0..3).find(|&j| nv[j] != a && nv[j] != b).unwrap_or(0);
+            self.tn[n as usize][j] = t;
+            let ia = if a == INF { ninf } else { a as usize };
+            self.start_of[ia] = t;
+            if a != INF {
+                self.vt[a as usize] = t;
+            }
+            if a != INF && b != INF {
+                last_finite = t;
+            }
+            any = t;
+        }
+        // Link consecutive new triangles: t = [p, a, b] and m = [p, b, c] share edge (p, b),
+        // opposite a in t (slot 1) and opposite c in m (slot 2).
+        for &(a, _, _) in &boundary {
+            let ia = if a == INF { ninf } else { a as usize };
+            let t = self.start_of[ia];
+            let b = self.tv[t as usize][2];
+            let ib = if b == INF { ninf } else { b as usize };
+            let m = self.start_of[ib];
+            self.tn[t as usize][1] = m;
+            self.tn[m as usize][2] = t;
+        }
+        self.vt[p as usize] = any;
+        self.last = if last_finite != NIL { last_finite } else { any };
+        self.stack = stack;
+        self.cavity = cavity;
+        self.boundary = boundary;
+    }
+
+    /// Live finite triangles.
+    pub fn finite_triangles(&self) -> impl Iterator<Item = (u32, [u32; 3])> + '_ {
+        self.tv
+            .iter()
+            .enumerate()
+            .filter(move |(t, v)| !self.dead[*t] && !v.contains(&INF))
+            .map(|(t, v)| (t as u32, *v))
+    }
+}
