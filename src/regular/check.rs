@@ -23,8 +23,8 @@ pub struct CheckReport {
     /// hull of *all* the mesh's points (collinear hull points may or may not be vertices).
     pub hull_ok: bool,
     /// Unreferenced vertices whose lifted point is strictly below the lifted triangulation
-    /// (so they should not be hidden). Computed only when the mesh is otherwise valid. Not
-    /// part of the JSON report.
+    /// (so they should not be hidden). Computed only when the mesh is otherwise valid and has
+    /// triangles. Not part of the JSON report.
     #[serde(skip)]
     pub exposed_hidden: Vec<usize>,
 }
@@ -76,7 +76,7 @@ pub fn check(mesh: &LabeledMesh) -> CheckReport {
 
 /// The extreme points of the convex hull (distinct positions, counter-clockwise, collinear
 /// points dropped), by Andrew's monotone chain with exact orientation.
-pub(crate) fn convex_hull(points: &[[f64; 2]]) -> Vec<[f64; 2]> {
+pub fn convex_hull(points: &[[f64; 2]]) -> Vec<[f64; 2]> {
     let mut p: Vec<[f64; 2]> = points.to_vec();
     p.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
     p.dedup();
@@ -177,6 +177,11 @@ fn hull_ok(mesh: &LabeledMesh) -> bool {
 pub fn exposed_hidden(mesh: &LabeledMesh) -> Vec<usize> {
     let unref = mesh.topology.unreferenced_vertices();
     if unref.is_empty() {
+        return Vec::new();
+    }
+    if mesh.n_triangles() == 0 {
+        // Collinear points: every vertex is unreferenced, hidden or not; the mesh alone
+        // cannot say which (see `verify` for build results).
         return Vec::new();
     }
     let below = |tri: [usize; 3], v: usize| {

@@ -33,7 +33,7 @@ mod repair;
 mod spatial;
 mod tds;
 
-pub use check::{check, exposed_hidden, CheckReport};
+pub use check::{check, convex_hull, exposed_hidden, CheckReport};
 pub use repair::{repair, RepairMethod, RepairReport};
 pub use spatial::brio_order;
 
@@ -157,7 +157,7 @@ pub(crate) fn assemble(
 
 /// Hidden points when all points are collinear: the one-dimensional regular triangulation
 /// along the line (lower hull of the lifted points, with the same perturbation).
-fn hidden_collinear(points: &[[f64; 2]], weights: &[f64]) -> Vec<usize> {
+pub(crate) fn hidden_collinear(points: &[[f64; 2]], weights: &[f64]) -> Vec<usize> {
     let n = points.len();
     if n == 0 {
         return Vec::new();
@@ -218,8 +218,9 @@ pub fn fuzz_build(points: &[[f64; 2]], weights: &[f64]) -> Result<(), String> {
 }
 
 /// Exact verification of a build result: [`check`] passes (boundary = convex hull, no
-/// inverted triangle, every interior edge locally regular), and every hidden point is truly
-/// hidden and every unreferenced vertex is reported hidden.
+/// inverted triangle, every interior edge locally regular), every hidden point is truly
+/// hidden, and the hidden list is exactly the unreferenced vertices (for collinear input,
+/// exactly the points hidden in the one-dimensional regular triangulation).
 pub fn verify(r: &RegularTriangulation) -> Result<(), String> {
     let rep = check(&r.mesh);
     if !rep.hull_ok {
@@ -234,7 +235,11 @@ pub fn verify(r: &RegularTriangulation) -> Result<(), String> {
     if !rep.exposed_hidden.is_empty() {
         return Err(format!("hidden points below the lower hull: {:?}", rep.exposed_hidden));
     }
-    let unref: Vec<usize> = r.mesh.topology.unreferenced_vertices().iter().map(|v| v.index()).collect();
+    let unref: Vec<usize> = if r.mesh.n_triangles() == 0 {
+        hidden_collinear(&r.mesh.labels.points, &r.mesh.labels.weights)
+    } else {
+        r.mesh.topology.unreferenced_vertices().iter().map(|v| v.index()).collect()
+    };
     if unref != r.hidden {
         return Err(format!("hidden list {:?} differs from unreferenced vertices {:?}", r.hidden, unref));
     }

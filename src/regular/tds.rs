@@ -95,13 +95,6 @@ impl Tds {
         predicates::power_test_sos(p(a), i(a), p(b), i(b), p(c), i(c), p(d), i(d))
     }
 
-    /// Collinear `p` on the line of the segment `a b`: is it in the closed segment?
-    #[inline]
-    pub fn in_closed_segment(&self, a: u32, b: u32, p: u32) -> bool {
-        let (a, b, p) = (self.pts[a as usize].p, self.pts[b as usize].p, self.pts[p as usize].p);
-        (0..2).all(|i| a[i].min(b[i]) <= p[i] && p[i] <= a[i].max(b[i]))
-    }
-
     pub fn below_1d_sos(&self, a: u32, b: u32, p: u32) -> Ordering {
         let q = |v: u32| self.pts[v as usize];
         let i = |v: u32| self.prio[v as usize] as usize;
@@ -131,9 +124,11 @@ impl Tds {
             Some((a, b, _)) => match self.orient(a, b, p) {
                 Ordering::Greater => true,
                 Ordering::Less => false,
-                Ordering::Equal => {
-                    self.in_closed_segment(a, b, p) && self.below_1d_sos(a, b, p) == Ordering::Greater
-                }
+                // Collinear with the hull edge: the one-dimensional power test against the
+                // lifted line through a and b (beyond the segment too: a point beyond b that
+                // is below that line hides b). Consistent with the finite triangle on the
+                // other side, whose plane restricted to the line is the same lifted line.
+                Ordering::Equal => self.below_1d_sos(a, b, p) == Ordering::Greater,
             },
             None => {
                 let [a, b, c] = self.tv[t as usize];
