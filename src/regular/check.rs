@@ -77,7 +77,8 @@ pub fn check(mesh: &LabeledMesh) -> CheckReport {
 /// The extreme points of the convex hull (distinct positions, counter-clockwise, collinear
 /// points dropped), by Andrew's monotone chain with exact orientation.
 pub fn convex_hull(points: &[[f64; 2]]) -> Vec<[f64; 2]> {
-    let mut p: Vec<[f64; 2]> = points.to_vec();
+    // `+ 0.0` turns −0 into +0, so that equal positions sort next to each other.
+    let mut p: Vec<[f64; 2]> = points.iter().map(|q| [q[0] + 0.0, q[1] + 0.0]).collect();
     p.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
     p.dedup();
     if p.len() < 3 {

@@ -169,7 +169,8 @@ pub(crate) fn hidden_collinear(points: &[[f64; 2]], weights: &[f64]) -> Vec<usiz
         None => 0,
     };
     let mut idx: Vec<usize> = (0..n).collect();
-    idx.sort_by(|&i, &j| points[i][axis].total_cmp(&points[j][axis]).then(i.cmp(&j)));
+    // `+ 0.0` maps −0 to +0 so that equal positions are adjacent.
+    idx.sort_by(|&i, &j| (points[i][axis] + 0.0).total_cmp(&(points[j][axis] + 0.0)).then(i.cmp(&j)));
     let mut hidden = Vec::new();
     // Duplicates: keep the largest weight, then the smallest index.
     let mut winners: Vec<usize> = Vec::new();

@@ -105,3 +105,10 @@ fn repair_after_small_moves() {
     assert_ne!(rep.method, RepairMethod::Unchanged, "{rep:?}");
 
 }
+
+#[test]
+fn regression_signed_zero_and_subnormal() {
+    // Found by proptest: −0 and +0 at the same position, a subnormal coordinate.
+    let p = [[0.0, 0.0], [0.0, 0.0], [-1.0012976440249665e-6, 0.0], [0.0, 0.0], [-0.0, 2.280782498097417e-309], [-0.0, 0.0]];
+    fuzz_build(&p, &[0.0; 6]).unwrap();
+}

@@ -1,0 +1,105 @@
+//! Regular triangulation speed (issue 4): build on 10k / 100k / 1M points uniform in the unit
+//! square with weights uniform in [0, 0.1/N]; spade's bulk_load Delaunay on the same points
+//! (zero weights) in the same run; and repair after a typical optimizer step (every vertex
+//! moved by 1% of the mean spacing).
+//!
+//! Run: `cargo bench --bench regular`. The ratio build / spade is printed per size.
+
+use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion};
+use hotmesh::regular;
+use std::time::{Duration, Instant};
+
+fn lcg(seed: u64) -> impl FnMut() -> f64 {
+    let mut s = seed;
+    move || {
+        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+fn input(n: usize) -> (Vec<[f64; 2]>, Vec<f64>) {
+    let mut r = lcg(n as u64);
+    let p = (0..n).map(|_| [r(), r()]).collect();
+    let w = (0..n).map(|_| r() * 0.1 / n as f64).collect();
+    (p, w)
+}
+
+fn spade(points: &[[f64; 2]]) -> usize {
+    use spade::{DelaunayTriangulation, Point2, Triangulation};
+    let d: DelaunayTriangulation<Point2<f64>> =
+        DelaunayTriangulation::bulk_load(points.iter().map(|p| Point2::new(p[0], p[1])).collect()).unwrap();
+    d.num_inner_faces()
+}
+
+fn time_it<F: FnMut()>(reps: usize, mut f: F) -> f64 {
+    let mut best = f64::INFINITY;
+    for _ in 0..reps {
+        let t = Instant::now();
+        f();
+        best = best.min(t.elapsed().as_secs_f64());
+    }
+    best
+}
+
+fn bench(c: &mut Criterion) {
+    let mut g = c.benchmark_group("regular");
+    g.sample_size(10).warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(3));
+    for n in [10_000usize, 100_000, 1_000_000] {
+        let (p, w) = input(n);
+        if n == 1_000_000 {
+            g.sample_size(10).measurement_time(Duration::from_secs(12));
+        }
+        g.bench_with_input(BenchmarkId::new("triangulate", n), &n, |b, _| {
+            b.iter(|| regular::triangulate(&p, &w).unwrap())
+        });
+        g.bench_with_input(BenchmarkId::new("build_mesh", n), &n, |b, _| b.iter(|| regular::build(&p, &w).unwrap()));
+        g.bench_with_input(BenchmarkId::new("spade_bulk_load", n), &n, |b, _| b.iter(|| spade(&p)));
+
+        // A direct ratio, best of a few runs.
+        let reps = if n >= 1_000_000 { 3 } else { 5 };
+        let t_tri = time_it(reps, || {
+            regular::triangulate(&p, &w).unwrap();
+        });
+        let t_build = time_it(reps, || {
+            regular::build(&p, &w).unwrap();
+        });
+        let t_spade = time_it(reps, || {
+            spade(&p);
+        });
+
+        // Repair after every vertex moved by 1% of the mean spacing.
+        let built = regular::build(&p, &w).unwrap();
+        let spacing = 1.0 / (n as f64).sqrt();
+        let mut r = lcg(99);
+        let mut moved = built.mesh.clone();
+        for x in moved.labels.points.iter_mut() {
+            x[0] += (r() - 0.5) * 2.0 * 0.01 * spacing;
+            x[1] += (r() - 0.5) * 2.0 * 0.01 * spacing;
+        }
+        let (_, report) = regular::repair(&moved).unwrap();
+        g.bench_with_input(BenchmarkId::new("repair_1pct", n), &n, |b, _| {
+            b.iter_batched(|| moved.clone(), |m| regular::repair(&m).unwrap(), BatchSize::LargeInput)
+        });
+        let t_repair = time_it(reps, || {
+            regular::repair(&moved).unwrap();
+        });
+        eprintln!(
+            "REGULAR n={n}: triangulate {:.4}s, build (with LabeledMesh) {:.4}s, spade bulk_load {:.4}s, \
+             ratio triangulate/spade {:.2}, build/spade {:.2}; repair after 1% move {:.4}s \
+             ({:?}, {} flips, reason {:?})",
+            t_tri,
+            t_build,
+            t_spade,
+            t_tri / t_spade,
+            t_build / t_spade,
+            t_repair,
+            report.method,
+            report.flips,
+            report.reason
+        );
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
