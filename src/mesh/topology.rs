@@ -190,6 +190,40 @@ impl Topology {
             })
             .collect()
     }
+    /// Builds from triangles whose adjacency is already known, without hashing: the fast path
+    /// for triangulation code that maintains neighbours itself. `neighbors[t][k]` is the
+    /// triangle across edge `k` of `t` with the local index of its vertex opposite that edge,
+    /// or `None` on the boundary. The caller guarantees validity and symmetry. Edge numbering
+    /// and sides come out exactly as [`Topology::new`] would produce them.
+    pub(crate) fn from_adjacency_unchecked(
+        n_vertices: usize,
+        triangles: Vec<[VertexId; 3]>,
+        neighbors: &[[Option<(u32, u8)>; 3]],
+    ) -> Self {
+        let nt = triangles.len();
+        let mut edges = Vec::with_capacity(nt * 3 / 2 + 2);
+        let mut edge_sides = Vec::with_capacity(nt * 3 / 2 + 2);
+        let mut triangle_edges = vec![[EdgeId(u32::MAX); 3]; nt];
+        for t in 0..nt {
+            for k in 0..3 {
+                if triangle_edges[t][k].0 != u32::MAX {
+                    continue;
+                }
+                let (i, j) = edge_endpoints(k);
+                let (a, b) = (triangles[t][i], triangles[t][j]);
+                let e = EdgeId::new(edges.len());
+                edges.push([a.min(b), a.max(b)]);
+                let first = EdgeSide { triangle: TriangleId::new(t), opposite: k as u8 };
+                let second = neighbors[t][k].map(|(nt, nk)| {
+                    triangle_edges[nt as usize][nk as usize] = e;
+                    EdgeSide { triangle: TriangleId(nt), opposite: nk }
+                });
+                edge_sides.push([Some(first), second]);
+                triangle_edges[t][k] = e;
+            }
+        }
+        Topology { n_vertices, triangles, edges, triangle_edges, edge_sides }
+    }
     /// Reverses the orientation of triangle `t` (swaps its last two vertices) and rebuilds the
     /// local edge tables, which depend on the vertex order.
     pub(crate) fn with_flipped(&self, flip: &[bool]) -> Self {

@@ -92,9 +92,12 @@ pub(crate) fn validate(points: &[[f64; 2]], weights: &[f64]) -> Result<(), Regul
     Ok(())
 }
 
-/// Triangles (input indices, counter-clockwise) and hidden input indices (ascending), without
-/// assembling a [`LabeledMesh`]. This is the core of [`build`].
-pub fn triangulate(points: &[[f64; 2]], weights: &[f64]) -> Result<(Vec<[usize; 3]>, Vec<usize>), RegularError> {
+enum Constructed {
+    Triangulated(Tds),
+    Collinear(Vec<usize>),
+}
+
+fn construct(points: &[[f64; 2]], weights: &[f64]) -> Result<Constructed, RegularError> {
     validate(points, weights)?;
     let n = points.len();
     let order = spatial::brio_order(points);
@@ -106,7 +109,7 @@ pub fn triangulate(points: &[[f64; 2]], weights: &[f64]) -> Result<(Vec<[usize; 
     let c = b.and_then(|b| (b + 1..n as u32).find(|&v| tds.orient(a, b, v) != Ordering::Equal));
     let (b, c) = match (b, c) {
         (Some(b), Some(c)) => (b, c),
-        _ => return Ok((Vec::new(), hidden_collinear(points, weights))),
+        _ => return Ok(Constructed::Collinear(hidden_collinear(points, weights))),
     };
     if tds.orient(a, b, c) == Ordering::Greater {
         tds.init(a, b, c);
@@ -118,41 +121,78 @@ pub fn triangulate(points: &[[f64; 2]], weights: &[f64]) -> Result<(Vec<[usize; 
             tds.insert(v);
         }
     }
-    Ok(output(&tds))
+    Ok(Constructed::Triangulated(tds))
+}
+
+/// Triangles (input indices, counter-clockwise) and hidden input indices (ascending), without
+/// assembling a [`LabeledMesh`]. This is the core of [`build`].
+pub fn triangulate(points: &[[f64; 2]], weights: &[f64]) -> Result<(Vec<[usize; 3]>, Vec<usize>), RegularError> {
+    Ok(match construct(points, weights)? {
+        Constructed::Triangulated(tds) => output(&tds),
+        Constructed::Collinear(hidden) => (Vec::new(), hidden),
+    })
 }
 
 pub(crate) fn output(tds: &Tds) -> (Vec<[usize; 3]>, Vec<usize>) {
     let prio = &tds.prio;
     let tris = tds.finite_triangles().map(|(_, t)| t.map(|v| prio[v as usize] as usize)).collect();
+    (tris, hidden_of(tds))
+}
+
+fn hidden_of(tds: &Tds) -> Vec<usize> {
+    let prio = &tds.prio;
     let mut hidden: Vec<usize> =
         (0..tds.pts.len()).filter(|&v| tds.vt[v] == NIL).map(|v| prio[v] as usize).collect();
     hidden.sort_unstable();
-    (tris, hidden)
+    hidden
+}
+
+/// The labeled mesh of a triangulation, in input numbering, with its topology built from the
+/// known adjacency (no hashing).
+pub(crate) fn mesh_from_tds(tds: &Tds, points: &[[f64; 2]], weights: &[f64]) -> Result<RegularTriangulation, RegularError> {
+    let prio = &tds.prio;
+    let mut newid = vec![NIL; tds.tv.len()];
+    let mut tris = Vec::with_capacity(tds.tv.len() / 2 + 1);
+    for (t, v) in tds.finite_triangles() {
+        newid[t as usize] = tris.len() as u32;
+        tris.push((t, v));
+    }
+    let neighbors: Vec<[Option<(u32, u8)>; 3]> = tris
+        .iter()
+        .map(|&(t, v)| {
+            std::array::from_fn(|k| {
+                let n = tds.tn[t as usize][k];
+                let m = newid[n as usize];
+                (m != NIL).then(|| {
+                    let (a, b) = (v[tds::nx(k)], v[tds::pv(k)]);
+                    (m, tds.slot_not_in(n, a, b) as u8)
+                })
+            })
+        })
+        .collect();
+    let triangles: Vec<[crate::mesh::VertexId; 3]> =
+        tris.iter().map(|(_, v)| v.map(|x| crate::mesh::VertexId(prio[x as usize]))).collect();
+    let topology = Topology::from_adjacency_unchecked(points.len(), triangles, &neighbors);
+    let labels = crate::mesh::Labels { points: points.to_vec(), weights: weights.to_vec() };
+    let mesh = LabeledMesh::new(topology, labels)?;
+    Ok(RegularTriangulation { mesh, hidden: hidden_of(tds) })
 }
 
 /// The regular triangulation of weighted points (see the module docs for the tie-break
 /// rules). Non-finite input is a typed error; every finite input succeeds.
 pub fn build(points: &[[f64; 2]], weights: &[f64]) -> Result<RegularTriangulation, RegularError> {
-    let (tris, hidden) = triangulate(points, weights)?;
-    let mesh = LabeledMesh::from_arrays(points, Some(weights), &tris)?;
-    Ok(RegularTriangulation { mesh, hidden })
+    match construct(points, weights)? {
+        Constructed::Triangulated(tds) => mesh_from_tds(&tds, points, weights),
+        Constructed::Collinear(hidden) => {
+            let mesh = LabeledMesh::from_arrays(points, Some(weights), &[])?;
+            Ok(RegularTriangulation { mesh, hidden })
+        }
+    }
 }
 
 /// [`build`] with all weights zero: the Delaunay triangulation.
 pub fn build_delaunay(points: &[[f64; 2]]) -> Result<RegularTriangulation, RegularError> {
     build(points, &vec![0.0; points.len()])
-}
-
-/// Assembles the mesh from triangles in input numbering (helper for repair).
-pub(crate) fn assemble(
-    points: &[[f64; 2]],
-    weights: &[f64],
-    tris: &[[usize; 3]],
-    hidden: Vec<usize>,
-) -> Result<RegularTriangulation, RegularError> {
-    let topology = Topology::from_indices(points.len(), tris)?;
-    let mesh = LabeledMesh::new(topology, crate::mesh::Labels { points: points.to_vec(), weights: weights.to_vec() })?;
-    Ok(RegularTriangulation { mesh, hidden })
 }
 
 /// Hidden points when all points are collinear: the one-dimensional regular triangulation

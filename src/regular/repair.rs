@@ -12,7 +12,7 @@
 //! regular triangulation is unique, both paths give the same result as [`super::build`].
 
 use super::tds::{nx, pv, Tds, INF, NIL};
-use super::{assemble, build, output, validate, RegularError, RegularTriangulation};
+use super::{build, mesh_from_tds, validate, RegularError, RegularTriangulation};
 use crate::mesh::LabeledMesh;
 use crate::predicates::WPoint;
 use std::cmp::Ordering;
@@ -58,9 +58,7 @@ pub(crate) fn import(mesh: &LabeledMesh) -> Result<Tds, String> {
         let v = tri.map(|x| x.0);
         let id = tds.push_triangle(v);
         debug_assert_eq!(id as usize, t);
-        if tds.orient(v[0], v[1], v[2]) != Ordering::Greater {
-            return Err(format!("triangle {t} is inverted or degenerate"));
-        }
+        tds.bad.push(tds.orient(v[0], v[1], v[2]) != Ordering::Greater);
         for x in v {
             tds.vt[x as usize] = t as u32;
         }
@@ -84,6 +82,8 @@ pub(crate) fn import(mesh: &LabeledMesh) -> Result<Tds, String> {
         }
     }
     tds.attach_hull(&boundary).map_err(str::to_string)?;
+    let len = tds.tv.len();
+    tds.bad.resize(len, false);
     tds.last = 0;
     Ok(tds)
 }
@@ -120,8 +120,7 @@ pub fn repair(mesh: &LabeledMesh) -> Result<(RegularTriangulation, RepairReport)
             RepairReport { method: RepairMethod::Unchanged, flips, removed, inserted, reason: None },
         ));
     }
-    let (tris, hidden) = output(&tds);
-    let r = assemble(points, weights, &tris, hidden)?;
+    let r = mesh_from_tds(&tds, points, weights)?;
     Ok((r, RepairReport { method: RepairMethod::Flips, flips, removed, inserted, reason: None }))
 }
 
@@ -133,10 +132,45 @@ enum FlipOutcome {
 }
 
 impl Tds {
+    /// The hull cycle (around the infinite vertex) has exactly one lexicographic (y, x) local
+    /// minimum. With every triangle counter-clockwise and every hull vertex convex, this makes
+    /// the boundary a simple convex polygon, so by a degree argument the triangles cover its
+    /// inside exactly once: no overlaps.
+    fn hull_winds_once(&self) -> bool {
+        let Some(t0) = (0..self.tv.len() as u32).find(|&t| !self.dead[t as usize] && self.inf_edge(t).is_some()) else {
+            return false;
+        };
+        let mut seq = Vec::new();
+        let mut t = t0;
+        loop {
+            let Some((a, _, s)) = self.inf_edge(t) else { return false };
+            seq.push(a);
+            t = self.tn[t as usize][nx(s)];
+            if t == t0 {
+                break;
+            }
+            if seq.len() > self.tv.len() {
+                return false;
+            }
+        }
+        let key = |v: u32| {
+            let p = self.pts[v as usize].p;
+            (p[1], p[0])
+        };
+        let m = seq.len();
+        let minima = (0..m)
+            .filter(|&i| {
+                let (k, kp, kn) = (key(seq[i]), key(seq[(i + m - 1) % m]), key(seq[(i + 1) % m]));
+                k < kp && k < kn
+            })
+            .count();
+        let distinct = (0..m).all(|i| key(seq[i]) != key(seq[(i + 1) % m]));
+        minima == 1 && distinct
+    }
+
     #[inline]
-    fn slot_not_in(&self, t: u32, a: u32, b: u32) -> usize {
-        let v = self.tv[t as usize];
-        (0..3).find(|&j| v[j] != a && v[j] != b).unwrap_or(0)
+    fn is_bad(&self, t: u32) -> bool {
+        self.bad.get(t as usize).copied().unwrap_or(false) && !self.dead[t as usize]
     }
 
     fn set_vt(&mut self, v: u32, t: u32) {
@@ -156,6 +190,18 @@ impl Tds {
             for k in 0..3 {
                 if t < self.tn[t as usize][k] {
                     queue.push((t, v[nx(k)], v[pv(k)]));
+                }
+            }
+        }
+        // Edges of inverted triangles go last, so they are popped (untangled) first.
+        let any_bad = self.bad.iter().any(|&b| b);
+        if any_bad {
+            for t in 0..self.tv.len() as u32 {
+                if self.is_bad(t) {
+                    let v = self.tv[t as usize];
+                    for k in 0..3 {
+                        queue.push((t, v[nx(k)], v[pv(k)]));
+                    }
                 }
             }
         }
@@ -186,6 +232,14 @@ impl Tds {
                 }
             }
             if stuck.is_empty() {
+                if any_bad {
+                    if let Some(t) = (0..self.tv.len() as u32).find(|&t| self.is_bad(t)) {
+                        return Err(format!("inverted triangle with vertices {:?} could not be untangled", self.tv[t as usize]));
+                    }
+                }
+                if !self.hull_winds_once() {
+                    return Err("the boundary does not wind once around the mesh".into());
+                }
                 return Ok((flips, removed));
             }
             if flips + removed == before {
@@ -202,9 +256,42 @@ impl Tds {
         let (c, a, b) = (v[k], v[nx(k)], v[pv(k)]);
         let j = self.slot_not_in(n, a, b);
         let d = self.tv[n as usize][j];
-        if c == INF || d == INF {
-            // A hull edge: regular as long as the finite triangle is counter-clockwise.
-            return FlipOutcome::Regular;
+        if c == INF {
+            if d == INF {
+                return FlipOutcome::Regular;
+            }
+            // Look at the hull edge from its finite side.
+            return self.try_flip(n, j, queue);
+        }
+        let t_bad = self.is_bad(t);
+        if d == INF {
+            // A hull edge: regular as long as the finite triangle is counter-clockwise. An
+            // inverted one whose apex crossed the hull edge is flipped out: the apex becomes a
+            // hull vertex.
+            if t_bad && self.orient(c, a, b) == Ordering::Less {
+                self.flip22(t, k, n, j);
+                for x in [t, n] {
+                    let w = self.tv[x as usize];
+                    queue.extend([(x, w[0], w[1]), (x, w[1], w[2]), (x, w[2], w[0])]);
+                }
+                return FlipOutcome::Flipped;
+            }
+            return if t_bad { FlipOutcome::Stuck } else { FlipOutcome::Regular };
+        }
+        if t_bad || self.is_bad(n) {
+            // Untangling: the power test means nothing on an inverted triangle; flip whenever
+            // both new triangles are counter-clockwise.
+            let oa = if a == INF { Ordering::Greater } else { self.orient(c, a, d) };
+            let ob = if b == INF { Ordering::Greater } else { self.orient(d, b, c) };
+            if oa == Ordering::Greater && ob == Ordering::Greater {
+                self.flip22(t, k, n, j);
+                queue.push((t, c, a));
+                queue.push((t, a, d));
+                queue.push((n, d, b));
+                queue.push((n, b, c));
+                return FlipOutcome::Flipped;
+            }
+            return FlipOutcome::Stuck;
         }
         if !self.conflict(t, d) {
             return FlipOutcome::Regular;
@@ -253,6 +340,11 @@ impl Tds {
         self.tn[y1 as usize][s] = t;
         let s = self.slot_not_in(x2, b, c);
         self.tn[x2 as usize][s] = n;
+        for x in [t, n] {
+            if let Some(f) = self.bad.get_mut(x as usize) {
+                *f = false;
+            }
+        }
         self.set_vt(a, t);
         self.set_vt(c, t);
         self.set_vt(d, t);
@@ -275,7 +367,7 @@ impl Tds {
             // [v, x, y]: the next triangle counter-clockwise around v shares (v, y), opposite x.
             t = self.tn[t as usize][nx(s)];
         }
-        if t != t1 || ts[0] == ts[1] || ts[1] == ts[2] || ts[0] == ts[2] {
+        if t != t1 || ts[0] == ts[1] || ts[1] == ts[2] || ts[0] == ts[2] || ts.iter().any(|&t| self.is_bad(t)) {
             return None;
         }
         let mut link = [NIL; 3];

@@ -36,6 +36,9 @@ pub(crate) struct Tds {
     pub tv: Vec<[u32; 3]>,
     pub tn: Vec<[u32; 3]>,
     pub dead: Vec<bool>,
+    /// Inverted or degenerate finite triangles (only after importing a moved mesh; empty
+    /// otherwise). Flips only ever create counter-clockwise triangles.
+    pub bad: Vec<bool>,
     free: Vec<u32>,
     /// Some live triangle incident to each vertex; `NIL` when the vertex is not in the
     /// triangulation (hidden, or not inserted yet).
@@ -60,6 +63,7 @@ impl Tds {
             tv: Vec::with_capacity(capacity),
             tn: Vec::with_capacity(capacity),
             dead: Vec::with_capacity(capacity),
+            bad: Vec::new(),
             free: Vec::new(),
             vt: vec![NIL; n],
             tmark: Vec::with_capacity(capacity),
@@ -140,6 +144,9 @@ impl Tds {
     fn alloc(&mut self) -> u32 {
         if let Some(t) = self.free.pop() {
             self.dead[t as usize] = false;
+            if let Some(b) = self.bad.get_mut(t as usize) {
+                *b = false;
+            }
             t
         } else {
             self.tv.push([NIL; 3]);
@@ -148,6 +155,13 @@ impl Tds {
             self.tmark.push(0);
             (self.tv.len() - 1) as u32
         }
+    }
+
+    /// The local slot of `t`'s vertex that is neither `a` nor `b`.
+    #[inline]
+    pub(crate) fn slot_not_in(&self, t: u32, a: u32, b: u32) -> usize {
+        let v = self.tv[t as usize];
+        (0..3).find(|&j| v[j] != a && v[j] != b).unwrap_or(0)
     }
 
     pub(crate) fn push_triangle(&mut self, v: [u32; 3]) -> u32 {

@@ -102,7 +102,8 @@ fn repair_after_small_moves() {
     };
     assert_eq!(norm(&rep_mesh), norm(&fresh), "{rep:?}");
     assert_eq!(rep_mesh.hidden, fresh.hidden);
-    assert_ne!(rep.method, RepairMethod::Unchanged, "{rep:?}");
+    assert_eq!(rep.method, RepairMethod::Flips, "{rep:?}");
+    assert!(rep.flips > 0);
 
 }
 
@@ -111,4 +112,14 @@ fn regression_signed_zero_and_subnormal() {
     // Found by proptest: −0 and +0 at the same position, a subnormal coordinate.
     let p = [[0.0, 0.0], [0.0, 0.0], [-1.0012976440249665e-6, 0.0], [0.0, 0.0], [-0.0, 2.280782498097417e-309], [-0.0, 0.0]];
     fuzz_build(&p, &[0.0; 6]).unwrap();
+}
+
+#[test]
+fn fast_topology_equals_hashed_topology() {
+    let mut r = lcg(5);
+    let pts: Vec<[f64; 2]> = (0..500).map(|_| [r(), r()]).collect();
+    let w: Vec<f64> = (0..500).map(|_| r() * 1e-3).collect();
+    let b = build(&pts, &w).unwrap();
+    let slow = crate::mesh::Topology::from_indices(pts.len(), &b.triangles()).unwrap();
+    assert_eq!(*b.mesh.topology, slow);
 }
