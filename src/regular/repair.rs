@@ -103,17 +103,28 @@ pub fn repair(mesh: &LabeledMesh) -> Result<(RegularTriangulation, RepairReport)
         Err(e) => return rebuild(e),
     };
     let previously_hidden: Vec<u32> = (0..tds.pts.len() as u32).filter(|&v| tds.vt[v as usize] == NIL).collect();
+    let (mut untangle_flips, mut pending) = (0, Vec::new());
+    if tds.bad.iter().any(|&b| b) {
+        match tds.untangle() {
+            Ok((f, p)) => (untangle_flips, pending) = (f, p),
+            Err(e) => return rebuild(e),
+        }
+    }
     let (flips, removed) = match tds.flip_all() {
-        Ok(x) => x,
+        Ok((f, r)) => (f + untangle_flips, r),
         Err(e) => return rebuild(e),
     };
+    // Vertices taken out while untangling go back in like hidden ones (they may stay hidden).
+    for &v in &pending {
+        tds.insert(v);
+    }
     let mut inserted = 0;
     for &v in &previously_hidden {
         if tds.insert(v) {
             inserted += 1;
         }
     }
-    if flips == 0 && removed == 0 && inserted == 0 {
+    if flips == 0 && removed == 0 && inserted == 0 && pending.is_empty() {
         let hidden = previously_hidden.iter().map(|&v| v as usize).collect();
         return Ok((
             RegularTriangulation { mesh: mesh.clone(), hidden },
@@ -168,6 +179,16 @@ impl Tds {
         minima == 1 && distinct
     }
 
+    /// The slot opposite the longest edge of finite triangle `t` (float lengths).
+    fn longest_edge(&self, t: u32) -> usize {
+        let v = self.tv[t as usize];
+        let len = |k: usize| {
+            let (p, q) = (self.pts[v[nx(k)] as usize].p, self.pts[v[pv(k)] as usize].p);
+            (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2)
+        };
+        (0..3).max_by(|&i, &j| len(i).total_cmp(&len(j))).unwrap_or(0)
+    }
+
     #[inline]
     fn is_bad(&self, t: u32) -> bool {
         self.bad.get(t as usize).copied().unwrap_or(false) && !self.dead[t as usize]
@@ -177,6 +198,171 @@ impl Tds {
         if v != INF {
             self.vt[v as usize] = t;
         }
+    }
+
+    #[cfg(test)]
+    pub(crate) fn flip_all_debug(&mut self) -> Result<(usize, usize), String> {
+        self.debug = true;
+        self.flip_all()
+    }
+
+    /// Removes inverted triangles: flips of their longest edge while both new triangles are
+    /// counter-clockwise (or, on the hull, the folded apex becomes a hull vertex); where that
+    /// does not suffice, takes a vertex of the inverted triangle out (its star is deleted and
+    /// its link polygon ear-clipped) to be re-inserted after the flips. Returns the flips done
+    /// and the vertices taken out.
+    pub(crate) fn untangle(&mut self) -> Result<(usize, Vec<u32>), String> {
+        let mut flips = 0;
+        let mut pending = Vec::new();
+        let live_bad = |s: &Self| (0..s.tv.len() as u32).filter(|&t| s.is_bad(t)).collect::<Vec<u32>>();
+        for _round in 0..4 {
+            loop {
+                let bads = live_bad(self);
+                if bads.is_empty() {
+                    return Ok((flips, pending));
+                }
+                let mut progress = false;
+                for t in bads {
+                    if self.is_bad(t) && self.untangle_flip(t) {
+                        flips += 1;
+                        progress = true;
+                    }
+                }
+                if !progress {
+                    break;
+                }
+            }
+            for t in live_bad(self) {
+                if !self.is_bad(t) {
+                    continue;
+                }
+                for x in self.tv[t as usize] {
+                    if self.remove_by_ear_clipping(x) {
+                        pending.push(x);
+                        break;
+                    }
+                }
+            }
+        }
+        match live_bad(self).first() {
+            None => Ok((flips, pending)),
+            Some(&t) => Err(format!("inverted triangle with vertices {:?} could not be untangled", self.tv[t as usize])),
+        }
+    }
+
+    fn untangle_flip(&mut self, t: u32) -> bool {
+        let k = self.longest_edge(t);
+        let n = self.tn[t as usize][k];
+        let v = self.tv[t as usize];
+        let (c, a, b) = (v[k], v[nx(k)], v[pv(k)]);
+        let j = self.slot_not_in(n, a, b);
+        let d = self.tv[n as usize][j];
+        let ok = if d == INF {
+            self.orient(c, a, b) == Ordering::Less
+        } else {
+            let oa = if a == INF { Ordering::Greater } else { self.orient(c, a, d) };
+            let ob = if b == INF { Ordering::Greater } else { self.orient(d, b, c) };
+            oa == Ordering::Greater && ob == Ordering::Greater
+        };
+        if ok {
+            self.flip22(t, k, n, j);
+        }
+        ok
+    }
+
+    /// Deletes the star of interior vertex `v` and triangulates its link polygon by ear
+    /// clipping (exact orientation). Refuses (changing nothing) when the star touches the
+    /// hull, the link is not a simple-looking polygon, or no ear is found.
+    fn remove_by_ear_clipping(&mut self, v: u32) -> bool {
+        let t1 = self.vt[v as usize];
+        if v == INF || t1 == NIL {
+            return false;
+        }
+        let mut star = Vec::new();
+        let mut poly = Vec::new();
+        let mut outer = Vec::new();
+        let mut t = t1;
+        loop {
+            let w = self.tv[t as usize];
+            if w.contains(&INF) || star.len() > 64 {
+                return false;
+            }
+            let Some(s) = (0..3).find(|&s| w[s] == v) else { return false };
+            star.push(t);
+            poly.push(w[nx(s)]);
+            outer.push(self.tn[t as usize][s]);
+            t = self.tn[t as usize][nx(s)];
+            if t == t1 {
+                break;
+            }
+        }
+        let k = poly.len();
+        let mut sorted = poly.clone();
+        sorted.sort_unstable();
+        sorted.dedup();
+        if k < 3 || sorted.len() != k || outer.iter().any(|o| star.contains(o)) {
+            return false;
+        }
+        // Ear clipping.
+        let mut idx: Vec<usize> = (0..k).collect();
+        let mut tris: Vec<[u32; 3]> = Vec::with_capacity(k - 2);
+        while idx.len() > 3 {
+            let m = idx.len();
+            let ear = (0..m).find(|&i| {
+                let (p, c, n) = (poly[idx[(i + m - 1) % m]], poly[idx[i]], poly[idx[(i + 1) % m]]);
+                self.orient(p, c, n) == Ordering::Greater
+                    && idx.iter().all(|&q| {
+                        let q = poly[q];
+                        q == p || q == c || q == n
+                            || self.orient(p, c, q) == Ordering::Less
+                            || self.orient(c, n, q) == Ordering::Less
+                            || self.orient(n, p, q) == Ordering::Less
+                    })
+            });
+            let Some(i) = ear else { return false };
+            tris.push([poly[idx[(i + m - 1) % m]], poly[idx[i]], poly[idx[(i + 1) % m]]]);
+            idx.remove(i);
+        }
+        let last = [poly[idx[0]], poly[idx[1]], poly[idx[2]]];
+        if self.orient(last[0], last[1], last[2]) != Ordering::Greater {
+            return false;
+        }
+        tris.push(last);
+        // Commit: reuse k − 2 star slots, kill the other two.
+        let ids: Vec<u32> = star[..k - 2].to_vec();
+        for &x in &star[k - 2..] {
+            self.kill_pub(x);
+        }
+        for (i, &id) in ids.iter().enumerate() {
+            self.tv[id as usize] = tris[i];
+            if let Some(f) = self.bad.get_mut(id as usize) {
+                *f = false;
+            }
+        }
+        for (i, &id) in ids.iter().enumerate() {
+            let w = tris[i];
+            for s in 0..3 {
+                let (x, y) = (w[nx(s)], w[pv(s)]);
+                let nb = if let Some(e) = (0..k).find(|&e| poly[e] == x && poly[(e + 1) % k] == y) {
+                    let o = outer[e];
+                    let so = self.slot_not_in(o, x, y);
+                    self.tn[o as usize][so] = id;
+                    o
+                } else {
+                    let m = (0..ids.len())
+                        .find(|&m| (0..3).any(|r| tris[m][nx(r)] == y && tris[m][pv(r)] == x))
+                        .unwrap_or(i);
+                    ids[m]
+                };
+                self.tn[id as usize][s] = nb;
+            }
+            for x in w {
+                self.vt[x as usize] = id;
+            }
+        }
+        self.vt[v as usize] = NIL;
+        self.last = ids[0];
+        true
     }
 
     /// Flips until every edge is regular. Returns (2-2 flips, 3-1 removals).
@@ -225,7 +411,15 @@ impl Tds {
                     FlipOutcome::Regular => {}
                     FlipOutcome::Flipped => flips += 1,
                     FlipOutcome::Removed => removed += 1,
-                    FlipOutcome::Stuck => stuck.push((t, a, b)),
+                    FlipOutcome::Stuck => {
+                        if self.debug {
+                            let v = self.tv[t as usize];
+                            let k = (0..3).find(|&k| v[k] != a && v[k] != b).unwrap();
+                            let nn = self.tn[t as usize][k];
+                            eprintln!("stuck t={t} {:?} bad={} n={nn} {:?} bad={}", v, self.is_bad(t), self.tv[nn as usize], self.is_bad(nn));
+                        }
+                        stuck.push((t, a, b))
+                    }
                 }
                 if flips + removed > budget {
                     return Err("flip budget exceeded".into());
@@ -268,7 +462,7 @@ impl Tds {
             // A hull edge: regular as long as the finite triangle is counter-clockwise. An
             // inverted one whose apex crossed the hull edge is flipped out: the apex becomes a
             // hull vertex.
-            if t_bad && self.orient(c, a, b) == Ordering::Less {
+            if t_bad && self.longest_edge(t) == k && self.orient(c, a, b) == Ordering::Less {
                 self.flip22(t, k, n, j);
                 for x in [t, n] {
                     let w = self.tv[x as usize];
@@ -278,9 +472,16 @@ impl Tds {
             }
             return if t_bad { FlipOutcome::Stuck } else { FlipOutcome::Regular };
         }
-        if t_bad || self.is_bad(n) {
-            // Untangling: the power test means nothing on an inverted triangle; flip whenever
-            // both new triangles are counter-clockwise.
+        let n_bad = self.is_bad(n);
+        if t_bad || n_bad {
+            // Untangling: the power test means nothing on an inverted triangle. The vertex of a
+            // folded triangle that crossed an edge is the middle one, so only the longest edge
+            // of an inverted triangle is flipped, and only when both new triangles are
+            // counter-clockwise. (A heuristic: the end result is verified exactly.)
+            let crossed = (t_bad && self.longest_edge(t) == k) || (n_bad && self.longest_edge(n) == j);
+            if !crossed {
+                return FlipOutcome::Stuck;
+            }
             let oa = if a == INF { Ordering::Greater } else { self.orient(c, a, d) };
             let ob = if b == INF { Ordering::Greater } else { self.orient(d, b, c) };
             if oa == Ordering::Greater && ob == Ordering::Greater {

@@ -123,3 +123,30 @@ fn fast_topology_equals_hashed_topology() {
     let slow = crate::mesh::Topology::from_indices(pts.len(), &b.triangles()).unwrap();
     assert_eq!(*b.mesh.topology, slow);
 }
+
+#[test]
+#[ignore]
+fn debug_repair_stuck() {
+    let n = 10000;
+    let mut r = lcg(n as u64);
+    let p: Vec<[f64; 2]> = (0..n).map(|_| [r(), r()]).collect();
+    let w: Vec<f64> = (0..n).map(|_| r() * 0.1 / n as f64).collect();
+    let built = build(&p, &w).unwrap();
+    let spacing = 1.0 / (n as f64).sqrt();
+    let mut r = lcg(99);
+    let mut moved = built.mesh.clone();
+    for x in moved.labels.points.iter_mut() {
+        x[0] += (r() - 0.5) * 2.0 * 0.01 * spacing;
+        x[1] += (r() - 0.5) * 2.0 * 0.01 * spacing;
+    }
+    let rep = check(&moved);
+    eprintln!("inverted {:?} nonreg {}", rep.inverted_triangles, rep.non_regular_edges.len());
+    for v in [4601usize, 1815, 4156, 9546, 1763] {
+        eprintln!("{v}: old {:?} new {:?}", built.mesh.labels.points[v], moved.labels.points[v]);
+    }
+    let mut tds = repair::import(&moved).unwrap();
+    eprintln!("untangle {:?}", tds.untangle());
+    eprintln!("{:?}", tds.flip_all_debug());
+    let (_, rep) = repair(&moved).unwrap();
+    eprintln!("{rep:?}");
+}
