@@ -1,15 +1,28 @@
 //! Restoring regularity after vertices moved: flips where flips suffice, a rebuild otherwise.
 //!
-//! The mesh is imported into the adjacency structure (with infinite triangles on its
-//! boundary); every edge is queued and tested with the exact, perturbed power test. A
-//! non-regular edge whose quadrilateral is convex is flipped (2-2); when the quadrilateral has
-//! a reflex vertex of degree 3 whose lifted point is above its neighbours' plane, that vertex
-//! is removed (3-1 flip: it becomes hidden). Hull edges are handled by the same flips through
-//! the infinite triangles (a reflex hull vertex is flipped inside). Previously hidden vertices
-//! are then re-inserted when they have become visible. Everything that flips cannot handle
-//! (inverted or degenerate triangles, a non-disk mesh, an unflippable configuration, a
-//! collinear hull vertex that should be hidden) leads to a rebuild. Because the perturbed
-//! regular triangulation is unique, both paths give the same result as [`super::build`].
+//! 1. **Import** the mesh into the adjacency structure (infinite triangles on its boundary).
+//!    It must be a disk: one boundary cycle, consistently oriented. Triangles that moved
+//!    clockwise or flat are marked *inverted*.
+//! 2. **Untangle** (only if some triangle is inverted): flip the longest edge of an inverted
+//!    triangle when both new triangles are counter-clockwise (on the hull, the folded apex
+//!    becomes a hull vertex); where that stalls, take a vertex of the inverted triangle out
+//!    (delete its star, ear-clip the link polygon with exact orientation) and re-insert it at
+//!    the end.
+//! 3. **Flip** every edge that the exact, perturbed power test finds non-regular: a 2-2 flip
+//!    when its quadrilateral is convex, a 3-1 flip when the reflex vertex has degree 3 and is
+//!    above its neighbours' plane (it becomes hidden). Hull vertices are handled by the same
+//!    flips through the infinite triangles. Edges that cannot be flipped yet are retried
+//!    while progress is made.
+//! 4. **Re-insert** the vertices taken out in step 2 and the previously hidden vertices (they
+//!    may have become visible), by the same Bowyer–Watson insertion as `build`.
+//! 5. The result is accepted only when no inverted triangle remains, every edge is regular
+//!    and the hull cycle winds exactly once (so nothing overlaps). Anything else (a non-disk
+//!    mesh, a fold that untangling cannot resolve, an unflippable configuration, a collinear
+//!    hull vertex that should be hidden) leads to a rebuild, and the report says why.
+//!
+//! The perturbed regular triangulation is unique, so both paths give exactly the result of
+//! [`super::build`] on the moved points. Cost: one filtered power test per edge plus the
+//! flips, i.e. linear with a small constant, when few edges changed.
 
 use super::tds::{nx, pv, Tds, INF, NIL};
 use super::{build, mesh_from_tds, validate, RegularError, RegularTriangulation};
@@ -198,12 +211,6 @@ impl Tds {
         if v != INF {
             self.vt[v as usize] = t;
         }
-    }
-
-    #[cfg(test)]
-    pub(crate) fn flip_all_debug(&mut self) -> Result<(usize, usize), String> {
-        self.debug = true;
-        self.flip_all()
     }
 
     /// Removes inverted triangles: flips of their longest edge while both new triangles are
@@ -411,15 +418,7 @@ impl Tds {
                     FlipOutcome::Regular => {}
                     FlipOutcome::Flipped => flips += 1,
                     FlipOutcome::Removed => removed += 1,
-                    FlipOutcome::Stuck => {
-                        if self.debug {
-                            let v = self.tv[t as usize];
-                            let k = (0..3).find(|&k| v[k] != a && v[k] != b).unwrap();
-                            let nn = self.tn[t as usize][k];
-                            eprintln!("stuck t={t} {:?} bad={} n={nn} {:?} bad={}", v, self.is_bad(t), self.tv[nn as usize], self.is_bad(nn));
-                        }
-                        stuck.push((t, a, b))
-                    }
+                    FlipOutcome::Stuck => stuck.push((t, a, b)),
                 }
                 if flips + removed > budget {
                     return Err("flip budget exceeded".into());

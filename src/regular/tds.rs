@@ -39,7 +39,6 @@ pub(crate) struct Tds {
     /// Inverted or degenerate finite triangles (only after importing a moved mesh; empty
     /// otherwise). Flips only ever create counter-clockwise triangles.
     pub bad: Vec<bool>,
-    pub debug: bool,
     free: Vec<u32>,
     /// Some live triangle incident to each vertex; `NIL` when the vertex is not in the
     /// triangulation (hidden, or not inserted yet).
@@ -65,7 +64,6 @@ impl Tds {
             tn: Vec::with_capacity(capacity),
             dead: Vec::with_capacity(capacity),
             bad: Vec::new(),
-            debug: false,
             free: Vec::new(),
             vt: vec![NIL; n],
             tmark: Vec::with_capacity(capacity),

@@ -125,28 +125,30 @@ fn fast_topology_equals_hashed_topology() {
 }
 
 #[test]
-#[ignore]
-fn debug_repair_stuck() {
-    let n = 10000;
-    let mut r = lcg(n as u64);
-    let p: Vec<[f64; 2]> = (0..n).map(|_| [r(), r()]).collect();
-    let w: Vec<f64> = (0..n).map(|_| r() * 0.1 / n as f64).collect();
-    let built = build(&p, &w).unwrap();
-    let spacing = 1.0 / (n as f64).sqrt();
-    let mut r = lcg(99);
+fn repair_untangles_and_reports() {
+    // Every vertex moved by up to a quarter of the spacing: many inverted triangles.
+    let mut r = lcg(21);
+    let n = 2000;
+    let pts: Vec<[f64; 2]> = (0..n).map(|_| [r(), r()]).collect();
+    let w = vec![0.0; n];
+    let built = build(&pts, &w).unwrap();
     let mut moved = built.mesh.clone();
-    for x in moved.labels.points.iter_mut() {
-        x[0] += (r() - 0.5) * 2.0 * 0.01 * spacing;
-        x[1] += (r() - 0.5) * 2.0 * 0.01 * spacing;
+    let s = 0.25 / (n as f64).sqrt();
+    for p in moved.labels.points.iter_mut() {
+        p[0] += (r() - 0.5) * s;
+        p[1] += (r() - 0.5) * s;
     }
-    let rep = check(&moved);
-    eprintln!("inverted {:?} nonreg {}", rep.inverted_triangles, rep.non_regular_edges.len());
-    for v in [4601usize, 1815, 4156, 9546, 1763] {
-        eprintln!("{v}: old {:?} new {:?}", built.mesh.labels.points[v], moved.labels.points[v]);
+    assert!(!check(&moved).inverted_triangles.is_empty());
+    let (fixed, rep) = repair(&moved).unwrap();
+    verify(&fixed).unwrap();
+    let fresh = build(&moved.labels.points, &moved.labels.weights).unwrap();
+    let mut a = fixed.triangles();
+    let mut b = fresh.triangles();
+    for t in a.iter_mut().chain(b.iter_mut()) {
+        let m = (0..3).min_by_key(|&i| t[i]).unwrap();
+        *t = [t[m], t[(m + 1) % 3], t[(m + 2) % 3]];
     }
-    let mut tds = repair::import(&moved).unwrap();
-    eprintln!("untangle {:?}", tds.untangle());
-    eprintln!("{:?}", tds.flip_all_debug());
-    let (_, rep) = repair(&moved).unwrap();
-    eprintln!("{rep:?}");
+    a.sort_unstable();
+    b.sort_unstable();
+    assert_eq!(a, b, "{rep:?}");
 }
