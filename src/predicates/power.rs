@@ -85,6 +85,7 @@ pub fn power_test(a: WPoint, b: WPoint, c: WPoint, d: WPoint) -> Ordering {
 ///
 /// `ia..id` are the points' perturbation indices (their input indices); they must be
 /// distinct.
+#[allow(clippy::too_many_arguments)]
 pub fn power_test_sos(
     a: WPoint,
     ia: usize,

@@ -205,9 +205,7 @@ pub fn exposed_hidden(mesh: &LabeledMesh) -> Vec<usize> {
                 }
                 tds.last = t;
                 let tri = tds.tv[t as usize];
-                if tri.contains(&INF) {
-                    out.push(v.index());
-                } else if below(tri.map(|x| x as usize), v.index()) {
+                if tri.contains(&INF) || below(tri.map(|x| x as usize), v.index()) {
                     out.push(v.index());
                 }
             }

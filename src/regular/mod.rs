@@ -93,7 +93,7 @@ pub(crate) fn validate(points: &[[f64; 2]], weights: &[f64]) -> Result<(), Regul
 }
 
 enum Constructed {
-    Triangulated(Tds),
+    Triangulated(Box<Tds>),
     Collinear(Vec<usize>),
 }
 
@@ -121,7 +121,7 @@ fn construct(points: &[[f64; 2]], weights: &[f64]) -> Result<Constructed, Regula
             tds.insert(v);
         }
     }
-    Ok(Constructed::Triangulated(tds))
+    Ok(Constructed::Triangulated(Box::new(tds)))
 }
 
 /// Triangles (input indices, counter-clockwise) and hidden input indices (ascending), without

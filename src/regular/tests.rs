@@ -41,7 +41,7 @@ fn grid_circle_collinear_duplicates() {
     // Collinear plus one point off the line.
     let mut l2 = line.clone();
     l2.push([0.0, 5.0]);
-    let r = build(&l2, &vec![0.0; 11]).unwrap();
+    let r = build(&l2, &[0.0; 11]).unwrap();
     assert_eq!(r.triangles().len(), 9);
     verify(&r).unwrap();
     // Duplicates with different weights: the largest weight wins.
