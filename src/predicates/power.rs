@@ -17,7 +17,7 @@
 //! *computed* permanent (which is within a few `ε` of the exact one), so the margin absorbs
 //! the second-order terms and the rounding of the bound itself. Underflow adds absolute errors
 //! of at most `2⁻¹⁰⁷⁴` per operation, each multiplied by at most one other factor; the term
-//! `UNDER · (Σ |lift_r| + |minor_r| + 1)` covers them. Overflow produces `inf`/`NaN`; the
+//! `UNDER · (Σ |lift_r| + |minor_r| + 1)`, with `UNDER = 2⁻¹⁰⁰⁰`, covers them. Overflow produces `inf`/`NaN`; the
 //! comparisons then fail and the exact path decides.
 
 use super::orient::{orient2d, HALF_EPS};
@@ -25,8 +25,10 @@ use super::{exact, WPoint};
 use std::cmp::Ordering;
 
 const POWER_ERRBOUND: f64 = 16.0 * HALF_EPS;
-/// 2⁻¹⁰⁶⁴: 1024 times the smallest subnormal, far above the few underflow errors it covers.
-const UNDER: f64 = 5.0e-321;
+/// 2⁻¹⁰⁰⁰, far above the few underflow errors (each at most 2⁻¹⁰⁷⁴ times one factor) that
+/// it covers. It is deliberately a *normal* number: multiplying by a subnormal constant costs
+/// a microcode assist on x86 on every call (it made the whole filter several times slower).
+const UNDER: f64 = 9.332636185032189e-302;
 
 /// Unperturbed power test. For `a, b, c` counter-clockwise: `Greater` iff the lifted `d` is
 /// strictly below the plane through the lifted `a, b, c` (`d` is strictly inside their weighted
