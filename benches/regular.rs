@@ -1,7 +1,8 @@
 //! Regular triangulation speed (issue 4): build on 10k / 100k / 1M points uniform in the unit
 //! square with weights uniform in [0, 0.1/N]; spade's bulk_load Delaunay on the same points
 //! (zero weights) in the same run; and repair after a typical optimizer step (every vertex
-//! moved by 1% of the mean spacing).
+//! moved by 1% of the mean spacing), both on those uniform points (which have near-coincident
+//! pairs that such a move folds) and on a jittered grid (well spaced, like an optimized mesh).
 //!
 //! Run: `cargo bench --bench regular`. The ratio build / spade is printed per size.
 
@@ -21,6 +22,21 @@ fn input(n: usize) -> (Vec<[f64; 2]>, Vec<f64>) {
     let mut r = lcg(n as u64);
     let p = (0..n).map(|_| [r(), r()]).collect();
     let w = (0..n).map(|_| r() * 0.1 / n as f64).collect();
+    (p, w)
+}
+
+/// About `n` points on a jittered grid (±30% of the spacing), weights uniform in [0, 0.1/N].
+fn jittered_grid(n: usize) -> (Vec<[f64; 2]>, Vec<f64>) {
+    let m = (n as f64).sqrt().round() as usize;
+    let h = 1.0 / m as f64;
+    let mut r = lcg(7 + n as u64);
+    let mut p = Vec::with_capacity(m * m);
+    for i in 0..m {
+        for j in 0..m {
+            p.push([(i as f64 + 0.5 + 0.6 * (r() - 0.5)) * h, (j as f64 + 0.5 + 0.6 * (r() - 0.5)) * h]);
+        }
+    }
+    let w = (0..p.len()).map(|_| r() * 0.1 / n as f64).collect();
     (p, w)
 }
 
@@ -83,6 +99,30 @@ fn bench(c: &mut Criterion) {
         let t_repair = time_it(reps, || {
             regular::repair(&moved).unwrap();
         });
+        // The same step on a well-spaced mesh (a jittered grid, as an optimized mesh would be):
+        // no near-coincident pairs, so no folds.
+        let (gp, gw) = jittered_grid(n);
+        let gbuilt = regular::build(&gp, &gw).unwrap();
+        let gspacing = 1.0 / (gp.len() as f64).sqrt();
+        let mut gmoved = gbuilt.mesh.clone();
+        for x in gmoved.labels.points.iter_mut() {
+            x[0] += (r() - 0.5) * 2.0 * 0.01 * gspacing;
+            x[1] += (r() - 0.5) * 2.0 * 0.01 * gspacing;
+        }
+        let (_, greport) = regular::repair(&gmoved).unwrap();
+        g.bench_with_input(BenchmarkId::new("repair_1pct_jittered_grid", n), &n, |b, _| {
+            b.iter_batched(|| gmoved.clone(), |m| regular::repair(&m).unwrap(), BatchSize::LargeInput)
+        });
+        let t_grid_repair = time_it(reps, || {
+            regular::repair(&gmoved).unwrap();
+        });
+        let t_grid_build = time_it(reps, || {
+            regular::build(&gp, &gw).unwrap();
+        });
+        eprintln!(
+            "REGULAR n={n} jittered grid: build {:.4}s; repair after 1% move {:.4}s ({:?}, {} flips, reason {:?})",
+            t_grid_build, t_grid_repair, greport.method, greport.flips, greport.reason
+        );
         eprintln!(
             "REGULAR n={n}: triangulate {:.4}s, build (with LabeledMesh) {:.4}s, spade bulk_load {:.4}s, \
              ratio triangulate/spade {:.2}, build/spade {:.2}; repair after 1% move {:.4}s \

@@ -257,6 +257,33 @@ impl Tds {
         }
     }
 
+    /// Whether edge `(c, d)` exists (rotation around `c`; conservatively `true` when the
+    /// rotation does not close within 64 steps). Folded meshes can have a flippable-looking
+    /// quadrilateral whose new diagonal already exists; flipping it would glue two triangles
+    /// along two edges.
+    fn has_edge(&self, c: u32, d: u32) -> bool {
+        if c == INF {
+            return d == INF || self.vt[d as usize] == NIL || self.has_edge(d, c);
+        }
+        let t0 = self.vt[c as usize];
+        if t0 == NIL {
+            return true;
+        }
+        let mut t = t0;
+        for _ in 0..64 {
+            let w = self.tv[t as usize];
+            if w.contains(&d) {
+                return true;
+            }
+            let Some(s) = (0..3).find(|&s| w[s] == c) else { return true };
+            t = self.tn[t as usize][nx(s)];
+            if t == t0 {
+                return false;
+            }
+        }
+        true
+    }
+
     fn untangle_flip(&mut self, t: u32) -> bool {
         let k = self.longest_edge(t);
         let n = self.tn[t as usize][k];
@@ -271,27 +298,64 @@ impl Tds {
             let ob = if b == INF { Ordering::Greater } else { self.orient(d, b, c) };
             oa == Ordering::Greater && ob == Ordering::Greater
         };
-        if ok {
+        if ok && !self.has_edge(c, d) {
             self.flip22(t, k, n, j);
+            return true;
         }
-        ok
+        false
     }
 
-    /// Deletes the star of interior vertex `v` and triangulates its link polygon by ear
-    /// clipping (exact orientation). Refuses (changing nothing) when the star touches the
-    /// hull, the link is not a simple-looking polygon, or no ear is found.
+    /// Ear clipping of a polygon given counter-clockwise (exact orientation); `None` when no
+    /// ear is found (the polygon is not simple, or is degenerate).
+    fn ear_clip(&self, poly: &[u32]) -> Option<Vec<[u32; 3]>> {
+        let mut idx: Vec<usize> = (0..poly.len()).collect();
+        let mut tris = Vec::with_capacity(poly.len().saturating_sub(2));
+        while idx.len() > 3 {
+            let m = idx.len();
+            let ear = (0..m).find(|&i| {
+                let (p, c, n) = (poly[idx[(i + m - 1) % m]], poly[idx[i]], poly[idx[(i + 1) % m]]);
+                self.orient(p, c, n) == Ordering::Greater
+                    && idx.iter().all(|&q| {
+                        let q = poly[q];
+                        q == p
+                            || q == c
+                            || q == n
+                            || self.orient(p, c, q) == Ordering::Less
+                            || self.orient(c, n, q) == Ordering::Less
+                            || self.orient(n, p, q) == Ordering::Less
+                    })
+            })?;
+            tris.push([poly[idx[(ear + m - 1) % m]], poly[idx[ear]], poly[idx[(ear + 1) % m]]]);
+            idx.remove(ear);
+        }
+        if idx.len() == 3 {
+            let last = [poly[idx[0]], poly[idx[1]], poly[idx[2]]];
+            if self.orient(last[0], last[1], last[2]) != Ordering::Greater {
+                return None;
+            }
+            tris.push(last);
+        }
+        Some(tris)
+    }
+
+    /// Deletes the star of vertex `v` and re-triangulates the hole. For an interior vertex the
+    /// link polygon is ear-clipped; for a hull vertex the link chain between its two hull
+    /// neighbours gets its convex hull as the new hull, and the pockets between chain and hull
+    /// are ear-clipped. Everything is computed and matched before anything is changed; on any
+    /// failure nothing changes and `false` is returned.
     fn remove_by_ear_clipping(&mut self, v: u32) -> bool {
         let t1 = self.vt[v as usize];
         if v == INF || t1 == NIL {
             return false;
         }
+        // The star, counter-clockwise: star[i] = [v, poly[i], poly[i + 1]], outer[i] across.
         let mut star = Vec::new();
         let mut poly = Vec::new();
         let mut outer = Vec::new();
         let mut t = t1;
         loop {
             let w = self.tv[t as usize];
-            if w.contains(&INF) || star.len() > 64 {
+            if star.len() > 64 {
                 return false;
             }
             let Some(s) = (0..3).find(|&s| w[s] == v) else { return false };
@@ -310,31 +374,67 @@ impl Tds {
         if k < 3 || sorted.len() != k || outer.iter().any(|o| star.contains(o)) {
             return false;
         }
-        // Ear clipping.
-        let mut idx: Vec<usize> = (0..k).collect();
-        let mut tris: Vec<[u32; 3]> = Vec::with_capacity(k - 2);
-        while idx.len() > 3 {
-            let m = idx.len();
-            let ear = (0..m).find(|&i| {
-                let (p, c, n) = (poly[idx[(i + m - 1) % m]], poly[idx[i]], poly[idx[(i + 1) % m]]);
-                self.orient(p, c, n) == Ordering::Greater
-                    && idx.iter().all(|&q| {
-                        let q = poly[q];
-                        q == p || q == c || q == n
-                            || self.orient(p, c, q) == Ordering::Less
-                            || self.orient(c, n, q) == Ordering::Less
-                            || self.orient(n, p, q) == Ordering::Less
-                    })
-            });
-            let Some(i) = ear else { return false };
-            tris.push([poly[idx[(i + m - 1) % m]], poly[idx[i]], poly[idx[(i + 1) % m]]]);
-            idx.remove(i);
-        }
-        let last = [poly[idx[0]], poly[idx[1]], poly[idx[2]]];
-        if self.orient(last[0], last[1], last[2]) != Ordering::Greater {
+        let tris: Vec<[u32; 3]> = match poly.iter().position(|&x| x == INF) {
+            None => match self.ear_clip(&poly) {
+                Some(t) => t,
+                None => return false,
+            },
+            Some(z) => {
+                // chain = poly[z+1], …, poly[z-1]: from the hull successor x_1 to the hull
+                // predecessor x_m of v; the hull runs x_m → v → x_1.
+                let chain: Vec<u32> = (1..k).map(|i| poly[(z + i) % k]).collect();
+                let m = chain.len();
+                // Convex hull of the chain, traversed x_m → … → x_1 with the inside on the left.
+                let mut hull: Vec<usize> = Vec::with_capacity(m);
+                for i in (0..m).rev() {
+                    while hull.len() >= 2
+                        && self.orient(chain[hull[hull.len() - 2]], chain[hull[hull.len() - 1]], chain[i])
+                            != Ordering::Greater
+                    {
+                        hull.pop();
+                    }
+                    hull.push(i);
+                }
+                if hull.first() != Some(&(m - 1)) || hull.last() != Some(&0) {
+                    return false;
+                }
+                let mut tris = Vec::new();
+                for w in hull.windows(2) {
+                    let (j, kk) = (w[0], w[1]); // chain[j] → chain[kk] is a new hull edge, j > kk
+                    tris.push([chain[kk], chain[j], INF]);
+                    if j > kk + 1 {
+                        // Pocket: chain[j] → chain[kk] → chain[kk+1] → … → chain[j-1].
+                        let mut pocket = vec![chain[j]];
+                        pocket.extend((kk..j).map(|i| chain[i]));
+                        match self.ear_clip(&pocket) {
+                            Some(t) => tris.extend(t),
+                            None => return false,
+                        }
+                    }
+                }
+                tris
+            }
+        };
+        if tris.len() + 2 != k {
             return false;
         }
-        tris.push(last);
+        // Match every new directed edge: with the hole boundary (poly[e] → poly[e+1], whose
+        // outside neighbour is outer[e]) or with the reverse edge of another new triangle.
+        let mut links = vec![[(false, 0usize); 3]; tris.len()];
+        for (i, w) in tris.iter().enumerate() {
+            for s in 0..3 {
+                let (x, y) = (w[nx(s)], w[pv(s)]);
+                if let Some(e) = (0..k).find(|&e| poly[e] == x && poly[(e + 1) % k] == y) {
+                    links[i][s] = (true, e);
+                } else if let Some(m2) =
+                    (0..tris.len()).find(|&m2| m2 != i && (0..3).any(|r| tris[m2][nx(r)] == y && tris[m2][pv(r)] == x))
+                {
+                    links[i][s] = (false, m2);
+                } else {
+                    return false;
+                }
+            }
+        }
         // Commit: reuse k − 2 star slots, kill the other two.
         let ids: Vec<u32> = star[..k - 2].to_vec();
         for &x in &star[k - 2..] {
@@ -350,21 +450,19 @@ impl Tds {
             let w = tris[i];
             for s in 0..3 {
                 let (x, y) = (w[nx(s)], w[pv(s)]);
-                let nb = if let Some(e) = (0..k).find(|&e| poly[e] == x && poly[(e + 1) % k] == y) {
-                    let o = outer[e];
-                    let so = self.slot_not_in(o, x, y);
-                    self.tn[o as usize][so] = id;
-                    o
-                } else {
-                    let m = (0..ids.len())
-                        .find(|&m| (0..3).any(|r| tris[m][nx(r)] == y && tris[m][pv(r)] == x))
-                        .unwrap_or(i);
-                    ids[m]
+                let nb = match links[i][s] {
+                    (true, e) => {
+                        let o = outer[e];
+                        let so = self.slot_not_in(o, x, y);
+                        self.tn[o as usize][so] = id;
+                        o
+                    }
+                    (false, m2) => ids[m2],
                 };
                 self.tn[id as usize][s] = nb;
             }
             for x in w {
-                self.vt[x as usize] = id;
+                self.set_vt(x, id);
             }
         }
         self.vt[v as usize] = NIL;
@@ -374,15 +472,24 @@ impl Tds {
 
     /// Flips until every edge is regular. Returns (2-2 flips, 3-1 removals).
     pub(crate) fn flip_all(&mut self) -> Result<(usize, usize), String> {
-        let mut queue: Vec<(u32, u32, u32)> = Vec::with_capacity(self.tv.len() * 3 / 2);
+        let mut queue: Vec<(u32, u32, u32)> = Vec::new();
+        let budget = 20 * self.tv.len() + 1000;
+        let (mut flips, mut removed) = (0usize, 0usize);
+        let mut stuck: Vec<(u32, u32, u32)> = Vec::new();
+        // First a sweep over every edge in memory order (no queue). Every edge that a flip
+        // changes is queued, so an edge the sweep misses because its triangle was rewritten
+        // is tested from the queue.
         for t in 0..self.tv.len() as u32 {
-            if self.dead[t as usize] {
-                continue;
-            }
-            let v = self.tv[t as usize];
             for k in 0..3 {
-                if t < self.tn[t as usize][k] {
-                    queue.push((t, v[nx(k)], v[pv(k)]));
+                if self.dead[t as usize] || t > self.tn[t as usize][k] {
+                    continue;
+                }
+                let v = self.tv[t as usize];
+                match self.try_flip(t, k, &mut queue) {
+                    FlipOutcome::Regular => {}
+                    FlipOutcome::Flipped => flips += 1,
+                    FlipOutcome::Removed => removed += 1,
+                    FlipOutcome::Stuck => stuck.push((t, v[nx(k)], v[pv(k)])),
                 }
             }
         }
@@ -398,11 +505,9 @@ impl Tds {
                 }
             }
         }
-        let budget = 20 * self.tv.len() + 1000;
-        let (mut flips, mut removed) = (0usize, 0usize);
-        let mut stuck: Vec<(u32, u32, u32)> = Vec::new();
+        // Progress count at the last retry of the stuck edges (none yet).
+        let mut at_last_retry = usize::MAX;
         loop {
-            let before = flips + removed;
             while let Some((t, a, b)) = queue.pop() {
                 if self.dead[t as usize] {
                     continue;
@@ -435,9 +540,10 @@ impl Tds {
                 }
                 return Ok((flips, removed));
             }
-            if flips + removed == before {
+            if flips + removed == at_last_retry {
                 return Err(format!("{} non-regular edges cannot be flipped", stuck.len()));
             }
+            at_last_retry = flips + removed;
             queue.append(&mut stuck);
         }
     }
@@ -461,7 +567,7 @@ impl Tds {
             // A hull edge: regular as long as the finite triangle is counter-clockwise. An
             // inverted one whose apex crossed the hull edge is flipped out: the apex becomes a
             // hull vertex.
-            if t_bad && self.longest_edge(t) == k && self.orient(c, a, b) == Ordering::Less {
+            if t_bad && self.longest_edge(t) == k && self.orient(c, a, b) == Ordering::Less && !self.has_edge(c, d) {
                 self.flip22(t, k, n, j);
                 for x in [t, n] {
                     let w = self.tv[x as usize];
@@ -483,7 +589,7 @@ impl Tds {
             }
             let oa = if a == INF { Ordering::Greater } else { self.orient(c, a, d) };
             let ob = if b == INF { Ordering::Greater } else { self.orient(d, b, c) };
-            if oa == Ordering::Greater && ob == Ordering::Greater {
+            if oa == Ordering::Greater && ob == Ordering::Greater && !self.has_edge(c, d) {
                 self.flip22(t, k, n, j);
                 queue.push((t, c, a));
                 queue.push((t, a, d));
