@@ -10,6 +10,7 @@ pub mod grad;
 pub mod io;
 pub mod landscape;
 pub mod mesh;
+pub mod optimize;
 pub mod plot;
 pub mod predicates;
 pub mod regular;

@@ -1,0 +1,612 @@
+//! The [H]/[M] mesh optimization loop (SPEC §6, [M] §2):
+//!
+//! ```text
+//! repeat
+//!   positions: direction d^x at (x^n, w^n); α by a strong Wolfe line search on M'
+//!   (the labeled abstract triangulation: same connectivity, moved labels); rebuild → M''
+//!   weights:   direction d^w at (x^{n+1}, w^n); β by the same line search; rebuild
+//! until converged
+//! ```
+//!
+//! # Choices (documented, all in [`OptimizeOptions`])
+//!
+//! - **Direction.** L-BFGS (memory 7, Nocedal–Wright Alg. 7.4), one memory per block
+//!   (positions, weights). Both memories are **cleared whenever re-triangulation changes the
+//!   connectivity**: the energy is then a different function of the labels. An empty memory
+//!   gives steepest descent, which is also the fallback when the L-BFGS direction is not a
+//!   descent direction or its line search fails. [`Direction::SteepestDescent`] forces it.
+//! - **Line search.** Strong Wolfe, `c1 = 1e-4`, `c2 = 0.9` (the usual quasi-Newton values),
+//!   bracketing + zoom with safeguarded cubic interpolation ([`line_search`]). The step is
+//!   capped so that no vertex moves more than `max_displacement` mean edge lengths (a weight
+//!   no more than `max_displacement` squared mean edge lengths) in one search: the formula
+//!   family can go to −∞ on inverted meshes ([M] Fig. 3.1), and the cap keeps the search finite.
+//!   First trial: `α = 1` with L-BFGS memory, else the step that moves the fastest vertex by
+//!   `0.1` mean edge lengths.
+//! - **Undefined trial points are `+∞`**: a zero-area triangle (energy error), a free interior
+//!   vertex leaving the initial convex hull (`confine_to_hull`, default on: moving out would
+//!   change the domain), and, when `allow_inversion` is off, any clockwise triangle. With
+//!   `allow_inversion` on (default, as in [H]/[M]), `M'` may be inverted and the energy is
+//!   the extrapolation of the chosen family.
+//! - **Convergence** after a full iteration (positions then weights), in this order:
+//!   the relative energy change `|E_n − E_{n+1}| / |E_n| < tol` (default 1e-9); every block's
+//!   scaled gradient `‖g‖_∞ ℓ^k / |E| ≤ gtol` (default 1e-10; `ℓ` the initial mean edge
+//!   length, `k` = 1 for positions, 2 for weights); no block found a step with sufficient
+//!   decrease; `max_iters`.
+//! - **Fixed vertices** default to every boundary vertex (of the input and of its regular
+//!   triangulation). Weights of fixed vertices stay free unless `fix_boundary_weights`.
+//! - **Determinism.** Energies and gradients come from the deterministic assembly of
+//!   [`crate::grad::gradient`]; trial points are `x₀ + α d` componentwise; nothing depends on
+//!   the thread count or on hashing order.
+//!
+//! Every step is recorded ([`StepRecord`]): the objective on `M`, on `M'` and on `M''`, the
+//! yardstick ★-HOT (formula, signed boundary) on the same three meshes, the repair report,
+//! step length, gradient norm. This is what claim C14 is measured from ([`study`]).
+
+mod lbfgs;
+pub mod line_search;
+pub mod study;
+
+pub use line_search::WolfeParams;
+pub use study::{run_c14_study, C14Report, C14StudyOptions};
+
+use crate::energy::{energy, EnergyError, EnergySpec};
+use crate::grad::{gradient, Gradient, Method, Wrt};
+use crate::mesh::{LabeledMesh, Labels, VertexId};
+use crate::predicates::orient2d;
+use crate::regular::{convex_hull, repair, RegularError, RepairReport};
+use lbfgs::{dot, Lbfgs};
+use serde::Serialize;
+use std::cmp::Ordering;
+
+/// How the descent direction is chosen.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Direction {
+    SteepestDescent,
+    /// L-BFGS with this many curvature pairs, restarted after every re-triangulation that
+    /// changes the connectivity.
+    Lbfgs { memory: usize },
+}
+
+/// Which vertices keep their positions.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FixedVertices {
+    /// Every boundary vertex of the input mesh and of its regular triangulation.
+    Boundary,
+    /// Every vertex moves (the domain may change).
+    Nothing,
+    /// Exactly these (`mask[v]` = vertex `v` is fixed).
+    Mask(Vec<bool>),
+}
+
+/// What [`optimize`] does. [`OptimizeOptions::new`] gives the documented defaults.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct OptimizeOptions {
+    /// The energy minimized (star, family f or t, boundary policy, normalization).
+    pub spec: EnergySpec,
+    /// The energy every record also reports on M, M', M'': by default ★-HOT as [H] computes
+    /// it (formula, signed boundary) with the same star and normalization.
+    pub yardstick: EnergySpec,
+    pub fixed: FixedVertices,
+    pub optimize_positions: bool,
+    pub optimize_weights: bool,
+    /// Also keep the weights of fixed vertices.
+    pub fix_boundary_weights: bool,
+    pub max_iters: usize,
+    /// Relative energy change per iteration below which the loop has converged.
+    pub tol: f64,
+    /// Scaled gradient norm below which a block is stationary.
+    pub gtol: f64,
+    /// Re-triangulate (regular::repair) after every step. `false` keeps the connectivity.
+    pub retriangulate: bool,
+    pub direction: Direction,
+    /// `c1`, `c2`, evaluation budget (`alpha_max` is set per search from `max_displacement`).
+    pub wolfe: WolfeParams,
+    /// Largest move of one vertex in one line search, in initial mean edge lengths.
+    pub max_displacement: f64,
+    /// Whether a trial point may have clockwise triangles.
+    pub allow_inversion: bool,
+    /// Whether a free interior vertex may leave the initial convex hull.
+    pub confine_to_hull: bool,
+}
+
+impl OptimizeOptions {
+    pub fn new(spec: EnergySpec) -> Self {
+        OptimizeOptions {
+            spec,
+            yardstick: EnergySpec::formula(spec.star).normalized(spec.normalization),
+            fixed: FixedVertices::Boundary,
+            optimize_positions: true,
+            optimize_weights: true,
+            fix_boundary_weights: false,
+            max_iters: 100,
+            tol: 1e-9,
+            gtol: 1e-10,
+            retriangulate: true,
+            direction: Direction::Lbfgs { memory: 7 },
+            wolfe: WolfeParams::default(),
+            max_displacement: 1.0,
+            allow_inversion: true,
+            confine_to_hull: true,
+        }
+    }
+}
+
+impl Default for OptimizeOptions {
+    fn default() -> Self {
+        Self::new(EnergySpec::formula(crate::energy::Star::Star1))
+    }
+}
+
+/// The two blocks of variables, stepped in turn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Block {
+    Positions,
+    Weights,
+}
+
+/// Which direction a step used.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum StepDirection {
+    SteepestDescent,
+    Lbfgs,
+    /// No step: the block is stationary (`gtol`) or no step with sufficient decrease exists.
+    None,
+}
+
+/// One line search and the re-triangulation after it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct StepRecord {
+    pub block: Block,
+    /// The objective on M (the current mesh): `φ(0)`.
+    pub energy_before: f64,
+    /// The objective on M' (same connectivity, moved labels): `φ(α)`, the extrapolation.
+    pub energy_trial: f64,
+    /// The objective on M'' (after re-triangulation; equal to `energy_trial` when nothing
+    /// changed or in no-rebuild mode).
+    pub energy_after: f64,
+    /// The yardstick ★-HOT on M, M' (`f(M')`), M''.
+    pub hot_before: f64,
+    pub hot_trial: f64,
+    pub hot_after: f64,
+    /// The accepted step `α` (0 when no step was taken).
+    pub step: f64,
+    /// `φ'(0) = gᵀd`.
+    pub dir_deriv: f64,
+    /// `φ'(α)` at the accepted step.
+    pub final_deriv: f64,
+    /// `‖g‖₂` over the free variables of this block, on M.
+    pub grad_norm: f64,
+    /// The largest vertex move (positions) or weight change (weights) of the step.
+    pub max_change: f64,
+    pub direction: StepDirection,
+    /// Energy+gradient evaluations of the line search(es).
+    pub evals: usize,
+    /// Both strong Wolfe conditions hold at the accepted step.
+    pub strong_wolfe: bool,
+    /// Clockwise or flat triangles of M'.
+    pub inverted_trial: usize,
+    /// The repair that produced M'' (`None` in no-rebuild mode).
+    pub repair: Option<RepairReport>,
+    /// Whether M'' has other triangles than M'.
+    pub topology_changed: bool,
+    /// Hidden vertices of M''.
+    pub hidden: usize,
+}
+
+/// One iteration of the loop: a position step, then (optionally) a weight step.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct IterationRecord {
+    pub iter: usize,
+    pub steps: Vec<StepRecord>,
+    /// The objective at the start and at the end of the iteration.
+    pub energy_start: f64,
+    pub energy_end: f64,
+}
+
+/// Why the loop stopped.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum StopReason {
+    RelativeDecrease,
+    GradientNorm,
+    LineSearchFailed,
+    MaxIterations,
+}
+
+impl StopReason {
+    pub fn converged(self) -> bool {
+        matches!(self, StopReason::RelativeDecrease | StopReason::GradientNorm)
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct OptimizeResult {
+    /// The final mesh (regular unless `retriangulate` is off).
+    pub mesh: LabeledMesh,
+    pub history: Vec<IterationRecord>,
+    pub converged: bool,
+    pub reason: StopReason,
+    /// The repair that made the input regular before the first step.
+    pub initial_repair: Option<RepairReport>,
+    /// The objective and yardstick of the starting (repaired) mesh and of the final one.
+    pub initial_energy: f64,
+    pub final_energy: f64,
+    pub initial_hot: f64,
+    pub final_hot: f64,
+    /// Which vertices were fixed.
+    pub fixed: Vec<bool>,
+    /// Hidden vertices of the final mesh.
+    pub hidden: Vec<usize>,
+}
+
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum OptimizeError {
+    #[error("energy: {0}")]
+    Energy(#[from] EnergyError),
+    #[error("regular triangulation: {0}")]
+    Regular(#[from] RegularError),
+    #[error("invalid options: {0}")]
+    Options(String),
+}
+
+/// Mean edge length: the length scale of steps and of the gradient tolerance.
+fn mean_edge_length(mesh: &LabeledMesh) -> f64 {
+    let topo = &mesh.topology;
+    let (mut sum, mut n) = (0.0, 0usize);
+    for &[a, b] in topo.edges() {
+        let (p, q) = (mesh.point(a), mesh.point(b));
+        sum += ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2)).sqrt();
+        n += 1;
+    }
+    if n == 0 || !(sum > 0.0) {
+        1.0
+    } else {
+        sum / n as f64
+    }
+}
+
+fn boundary_vertices(mesh: &LabeledMesh, mask: &mut [bool]) {
+    let topo = &mesh.topology;
+    for e in topo.boundary_edges() {
+        for v in topo.edge(e) {
+            mask[v.index()] = true;
+        }
+    }
+}
+
+fn count_inverted(mesh: &LabeledMesh) -> usize {
+    mesh.topology
+        .triangles()
+        .iter()
+        .filter(|t| {
+            let [a, b, c] = t.map(|v| mesh.point(v));
+            orient2d(a, b, c) != Ordering::Greater
+        })
+        .count()
+}
+
+/// `p` strictly inside the counter-clockwise convex polygon `hull`.
+fn strictly_inside(hull: &[[f64; 2]], p: [f64; 2]) -> bool {
+    hull.len() >= 3 && (0..hull.len()).all(|i| orient2d(hull[i], hull[(i + 1) % hull.len()], p) == Ordering::Greater)
+}
+
+struct Ctx<'a> {
+    opts: &'a OptimizeOptions,
+    fixed: Vec<bool>,
+    weight_fixed: Option<Vec<bool>>,
+    /// Vertices that must stay strictly inside `hull`.
+    confined: Vec<bool>,
+    hull: Vec<[f64; 2]>,
+    ell: f64,
+}
+
+impl Ctx<'_> {
+    fn wrt(block: Block) -> Wrt {
+        match block {
+            Block::Positions => Wrt::Positions,
+            Block::Weights => Wrt::Weights,
+        }
+    }
+    fn grad(&self, mesh: &LabeledMesh, block: Block) -> Result<(f64, Vec<f64>), EnergyError> {
+        let mask = match block {
+            Block::Positions => Some(self.fixed.as_slice()),
+            Block::Weights => self.weight_fixed.as_deref(),
+        };
+        let g: Gradient = gradient(mesh, &self.opts.spec, Method::Analytic, Self::wrt(block), mask)?;
+        let flat = match block {
+            Block::Positions => g.grad_x.iter().flat_map(|p| p.iter().copied()).collect(),
+            Block::Weights => g.grad_w,
+        };
+        Ok((g.value, flat))
+    }
+    fn objective(&self, mesh: &LabeledMesh) -> Result<f64, EnergyError> {
+        self.grad(mesh, Block::Weights).map(|(v, _)| v)
+    }
+    fn hot(&self, mesh: &LabeledMesh) -> f64 {
+        energy::<f64>(mesh, &self.opts.yardstick).unwrap_or(f64::NAN)
+    }
+    fn values(mesh: &LabeledMesh, block: Block) -> Vec<f64> {
+        match block {
+            Block::Positions => mesh.labels.points.iter().flat_map(|p| p.iter().copied()).collect(),
+            Block::Weights => mesh.labels.weights.clone(),
+        }
+    }
+    fn with_values(mesh: &LabeledMesh, block: Block, x: &[f64]) -> LabeledMesh {
+        let labels = match block {
+            Block::Positions => Labels {
+                points: x.chunks_exact(2).map(|c| [c[0], c[1]]).collect(),
+                weights: mesh.labels.weights.clone(),
+            },
+            Block::Weights => Labels { points: mesh.labels.points.clone(), weights: x.to_vec() },
+        };
+        LabeledMesh { topology: mesh.topology.clone(), labels }
+    }
+    /// The largest per-vertex change of `d`.
+    fn max_change(block: Block, d: &[f64]) -> f64 {
+        match block {
+            Block::Positions => d.chunks_exact(2).map(|c| c[0].hypot(c[1])).fold(0.0, f64::max),
+            Block::Weights => d.iter().map(|x| x.abs()).fold(0.0, f64::max),
+        }
+    }
+    fn scale(&self, block: Block) -> f64 {
+        match block {
+            Block::Positions => self.ell,
+            Block::Weights => self.ell * self.ell,
+        }
+    }
+    /// Is the trial mesh admissible (else its energy is +∞)?
+    fn admissible(&self, mesh: &LabeledMesh, block: Block) -> bool {
+        if block == Block::Positions && self.opts.confine_to_hull {
+            for (v, &c) in self.confined.iter().enumerate() {
+                if c && !strictly_inside(&self.hull, mesh.labels.points[v]) {
+                    return false;
+                }
+            }
+        }
+        self.opts.allow_inversion || count_inverted(mesh) == 0
+    }
+}
+
+struct Memories {
+    x: Lbfgs,
+    w: Lbfgs,
+}
+
+impl Memories {
+    fn get(&mut self, block: Block) -> &mut Lbfgs {
+        match block {
+            Block::Positions => &mut self.x,
+            Block::Weights => &mut self.w,
+        }
+    }
+}
+
+/// One line search on `block` from `mesh`, then the re-triangulation.
+fn step(ctx: &Ctx, mesh: &LabeledMesh, block: Block, mem: &mut Memories) -> Result<(StepRecord, LabeledMesh), OptimizeError> {
+    let opts = ctx.opts;
+    let (phi0, g0) = ctx.grad(mesh, block)?;
+    let hot_before = ctx.hot(mesh);
+    let grad_norm = dot(&g0, &g0).sqrt();
+    let ginf = g0.iter().map(|x| x.abs()).fold(0.0, f64::max);
+    let mut rec = StepRecord {
+        block,
+        energy_before: phi0,
+        energy_trial: phi0,
+        energy_after: phi0,
+        hot_before,
+        hot_trial: hot_before,
+        hot_after: hot_before,
+        step: 0.0,
+        dir_deriv: 0.0,
+        final_deriv: 0.0,
+        grad_norm,
+        max_change: 0.0,
+        direction: StepDirection::None,
+        evals: 0,
+        strong_wolfe: false,
+        inverted_trial: count_inverted(mesh),
+        repair: None,
+        topology_changed: false,
+        hidden: mesh.topology.unreferenced_vertices().len(),
+    };
+    if ginf * ctx.scale(block) <= opts.gtol * phi0.abs().max(f64::MIN_POSITIVE) || ginf == 0.0 {
+        return Ok((rec, mesh.clone()));
+    }
+    let x0 = Ctx::values(mesh, block);
+    let mut found = None;
+    let mut tries = 0;
+    while found.is_none() && tries < 2 {
+        tries += 1;
+        let memory = mem.get(block);
+        let mut d = match opts.direction {
+            Direction::Lbfgs { .. } => memory.direction(&g0),
+            Direction::SteepestDescent => g0.iter().map(|x| -x).collect(),
+        };
+        let mut dphi0 = dot(&g0, &d);
+        let mut kind = if memory.is_empty() || opts.direction == Direction::SteepestDescent {
+            StepDirection::SteepestDescent
+        } else {
+            StepDirection::Lbfgs
+        };
+        if !(dphi0 < 0.0) || !dphi0.is_finite() {
+            memory.clear();
+            d = g0.iter().map(|x| -x).collect();
+            dphi0 = dot(&g0, &d);
+            kind = StepDirection::SteepestDescent;
+        }
+        let dmax = Ctx::max_change(block, &d);
+        if !(dmax > 0.0) {
+            break;
+        }
+        let alpha_max = opts.max_displacement * ctx.scale(block) / dmax;
+        let alpha_init = match kind {
+            StepDirection::Lbfgs => 1.0,
+            _ => 0.1 * ctx.scale(block) / dmax,
+        }
+        .min(alpha_max);
+        let params = WolfeParams { alpha_max, ..opts.wolfe };
+        let outcome = line_search::strong_wolfe(phi0, dphi0, alpha_init, &params, |a| {
+            let x: Vec<f64> = x0.iter().zip(&d).map(|(xi, di)| xi + a * di).collect();
+            let trial = Ctx::with_values(mesh, block, &x);
+            if !ctx.admissible(&trial, block) {
+                return None;
+            }
+            let (v, g) = ctx.grad(&trial, block).ok()?;
+            v.is_finite().then(|| (v, dot(&g, &d), (trial, g)))
+        });
+        rec.evals += outcome.evals;
+        match outcome.point {
+            Some(p) => {
+                rec.step = p.alpha;
+                rec.dir_deriv = dphi0;
+                rec.final_deriv = p.deriv;
+                rec.energy_trial = p.value;
+                rec.max_change = p.alpha * dmax;
+                rec.direction = kind;
+                rec.strong_wolfe = outcome.strong_wolfe;
+                let (trial, g1) = p.payload;
+                let s: Vec<f64> = d.iter().map(|di| p.alpha * di).collect();
+                let y: Vec<f64> = g1.iter().zip(&g0).map(|(a, b)| a - b).collect();
+                if let Direction::Lbfgs { .. } = opts.direction {
+                    memory.push(s, y);
+                }
+                found = Some(trial);
+            }
+            None => {
+                // An L-BFGS direction that fails is retried once as steepest descent.
+                memory.clear();
+                if kind == StepDirection::SteepestDescent {
+                    break;
+                }
+            }
+        }
+    }
+    let Some(trial) = found else {
+        return Ok((rec, mesh.clone()));
+    };
+    rec.hot_trial = ctx.hot(&trial);
+    rec.inverted_trial = count_inverted(&trial);
+    if !opts.retriangulate {
+        rec.energy_after = rec.energy_trial;
+        rec.hot_after = rec.hot_trial;
+        return Ok((rec, trial));
+    }
+    let (r, report) = repair(&trial)?;
+    rec.topology_changed = r.mesh.topology.triangles() != trial.topology.triangles();
+    rec.hidden = r.hidden.len();
+    rec.repair = Some(report);
+    let next = if rec.topology_changed {
+        mem.x.clear();
+        mem.w.clear();
+        rec.energy_after = ctx.objective(&r.mesh)?;
+        rec.hot_after = ctx.hot(&r.mesh);
+        r.mesh
+    } else {
+        rec.energy_after = rec.energy_trial;
+        rec.hot_after = rec.hot_trial;
+        trial
+    };
+    Ok((rec, next))
+}
+
+/// Runs the optimization loop of SPEC §6 on `mesh` (see the module docs for every choice).
+///
+/// With `retriangulate` on, the input is first made regular (`regular::repair`), and every
+/// step ends on a regular triangulation. Same input and options give the same bits.
+pub fn optimize(mesh: &LabeledMesh, opts: &OptimizeOptions) -> Result<OptimizeResult, OptimizeError> {
+    let n = mesh.n_vertices();
+    if !opts.optimize_positions && !opts.optimize_weights {
+        return Err(OptimizeError::Options("neither positions nor weights are optimized".into()));
+    }
+    if !(opts.wolfe.c1 > 0.0 && opts.wolfe.c1 < opts.wolfe.c2 && opts.wolfe.c2 < 1.0) {
+        return Err(OptimizeError::Options(format!("need 0 < c1 < c2 < 1, got c1 = {}, c2 = {}", opts.wolfe.c1, opts.wolfe.c2)));
+    }
+    let (mut current, initial_repair) = if opts.retriangulate {
+        let (r, rep) = repair(mesh)?;
+        (r.mesh, Some(rep))
+    } else {
+        (mesh.clone(), None)
+    };
+    let fixed = match &opts.fixed {
+        FixedVertices::Boundary => {
+            let mut m = vec![false; n];
+            boundary_vertices(mesh, &mut m);
+            boundary_vertices(&current, &mut m);
+            m
+        }
+        FixedVertices::Nothing => vec![false; n],
+        FixedVertices::Mask(m) if m.len() == n => m.clone(),
+        FixedVertices::Mask(m) => {
+            return Err(OptimizeError::Options(format!("fixed mask has {} entries for {n} vertices", m.len())));
+        }
+    };
+    let hull = convex_hull(&current.labels.points);
+    let confined = (0..n).map(|v| !fixed[v] && strictly_inside(&hull, current.labels.points[v])).collect();
+    let ctx = Ctx {
+        opts,
+        weight_fixed: opts.fix_boundary_weights.then(|| fixed.clone()),
+        fixed,
+        confined,
+        hull,
+        ell: mean_edge_length(&current),
+    };
+    let memory = match opts.direction {
+        Direction::Lbfgs { memory } => memory,
+        Direction::SteepestDescent => 0,
+    };
+    let mut mem = Memories { x: Lbfgs::new(memory), w: Lbfgs::new(memory) };
+    let initial_energy = ctx.objective(&current)?;
+    let initial_hot = ctx.hot(&current);
+    let mut history = Vec::new();
+    let mut reason = StopReason::MaxIterations;
+    let blocks: Vec<Block> = [(opts.optimize_positions, Block::Positions), (opts.optimize_weights, Block::Weights)]
+        .into_iter()
+        .filter_map(|(on, b)| on.then_some(b))
+        .collect();
+    for iter in 0..opts.max_iters {
+        let mut steps = Vec::with_capacity(2);
+        for &block in &blocks {
+            let (rec, next) = step(&ctx, &current, block, &mut mem)?;
+            current = next;
+            steps.push(rec);
+        }
+        let energy_start = steps[0].energy_before;
+        let energy_end = steps[steps.len() - 1].energy_after;
+        let stationary = steps.iter().all(|s| s.direction == StepDirection::None && s.evals == 0);
+        let stuck = steps.iter().all(|s| s.direction == StepDirection::None);
+        history.push(IterationRecord { iter, steps, energy_start, energy_end });
+        let rel = (energy_start - energy_end).abs() / energy_start.abs().max(f64::MIN_POSITIVE);
+        if stationary {
+            reason = StopReason::GradientNorm;
+            break;
+        }
+        if stuck {
+            reason = StopReason::LineSearchFailed;
+            break;
+        }
+        if rel < opts.tol {
+            reason = StopReason::RelativeDecrease;
+            break;
+        }
+    }
+    let final_energy = ctx.objective(&current)?;
+    let final_hot = ctx.hot(&current);
+    let hidden = current.topology.unreferenced_vertices().iter().map(|v: &VertexId| v.index()).collect();
+    Ok(OptimizeResult {
+        mesh: current,
+        history,
+        converged: reason.converged(),
+        reason,
+        initial_repair,
+        initial_energy,
+        final_energy,
+        initial_hot,
+        final_hot,
+        fixed: ctx.fixed,
+        hidden,
+    })
+}
