@@ -167,3 +167,22 @@ fn c14_study_counts_are_consistent() {
     let json = serde_json::to_string(&rep).unwrap();
     assert!(json.contains("\"seeds\""));
 }
+
+/// The full study (a measurement, not a check): `cargo test --release --test optimize --
+/// --ignored --nocapture full_c14_study`. `HOTMESH_C14_WEIGHTS=0`: positions only;
+/// `HOTMESH_C14_FIX_BOUNDARY_WEIGHTS=0` frees the boundary weights; `HOTMESH_C14_ITERS=N`; `HOTMESH_C14_JSON=path`.
+#[test]
+#[ignore]
+fn full_c14_study() {
+    let weights = std::env::var("HOTMESH_C14_WEIGHTS").map_or(true, |v| v != "0");
+    let fix_bw = std::env::var("HOTMESH_C14_FIX_BOUNDARY_WEIGHTS").map_or(true, |v| v != "0");
+    let max_iters = std::env::var("HOTMESH_C14_ITERS").ok().and_then(|v| v.parse().ok()).unwrap_or(60);
+    let opts = C14StudyOptions { optimize_weights: weights, fix_boundary_weights: fix_bw, max_iters, ..C14StudyOptions::default() };
+    let t = std::time::Instant::now();
+    let rep = run_c14_study(&opts);
+    println!("{}", rep.to_markdown());
+    println!("({:.1} s)", t.elapsed().as_secs_f64());
+    if let Ok(path) = std::env::var("HOTMESH_C14_JSON") {
+        std::fs::write(path, serde_json::to_string_pretty(&rep).unwrap()).unwrap();
+    }
+}

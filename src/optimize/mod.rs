@@ -42,6 +42,9 @@
 //! yardstick ★-HOT (formula, signed boundary) on the same three meshes, the repair report,
 //! step length, gradient norm. This is what claim C14 is measured from ([`study`]).
 
+// `!(x < 0.0)` is deliberate throughout: it is true for NaN too.
+#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)]
+
 mod lbfgs;
 pub mod line_search;
 pub mod study;

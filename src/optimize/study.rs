@@ -29,7 +29,7 @@ use serde::Serialize;
 use std::fmt::Write;
 
 /// What [`run_c14_study`] runs. Defaults: seeds 1..=30, 40 points (about 30 interior), ★1,
-/// no normalization, weights optimized, 60 iterations, Q3 on the first 3 seeds with 8
+/// no normalization, weights optimized (boundary weights fixed), 60 iterations, Q3 on the first 3 seeds with 8
 /// perturbations of 0.1 mean edge lengths.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct C14StudyOptions {
@@ -38,6 +38,10 @@ pub struct C14StudyOptions {
     pub star: Star,
     pub normalization: Normalization,
     pub optimize_weights: bool,
+    /// Keep the weights of the (fixed) boundary vertices. Default on: with free boundary
+    /// weights the formula family with the signed boundary drifts to large negative ★-HOT
+    /// (hull edges with negative `h` count negatively, C5), e.g. −1e20 on seed 16.
+    pub fix_boundary_weights: bool,
     pub max_iters: usize,
     pub tol: f64,
     /// Question 3: how many of the seeds, how many perturbed starts each, how far (in mean
@@ -59,6 +63,7 @@ impl Default for C14StudyOptions {
             star: Star::Star1,
             normalization: Normalization::None,
             optimize_weights: true,
+            fix_boundary_weights: true,
             max_iters: 60,
             tol: 1e-9,
             q3_seeds: 3,
@@ -209,6 +214,11 @@ pub struct FinalComparison {
     pub ties: usize,
     /// Mean of `(t − f) / |f|` (positive: the f-run ends lower).
     pub mean_relative_difference: f64,
+    /// The same finals judged by the theory energy `t` (theory boundary), which is ≥ 0 (C4):
+    /// `(seed, t of the f-run's final mesh, t of the t-run's final mesh)`, and who is lower.
+    pub per_seed_t: Vec<(u64, f64, f64)>,
+    pub f_better_by_t: usize,
+    pub t_better_by_t: usize,
     /// Mean relative decrease from the common start, per family.
     pub mean_decrease_f: f64,
     pub mean_decrease_t: f64,
@@ -228,6 +238,8 @@ pub struct MinimaStudy {
     /// `(max − min) / |min|`.
     pub relative_spread: f64,
     pub converged: usize,
+    /// Distinct values among the converged runs only.
+    pub distinct_converged: usize,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -245,6 +257,7 @@ fn run_options(spec: EnergySpec, o: &C14StudyOptions) -> OptimizeOptions {
     opts.max_iters = o.max_iters;
     opts.tol = o.tol;
     opts.optimize_weights = o.optimize_weights;
+    opts.fix_boundary_weights = o.fix_boundary_weights;
     opts
 }
 
@@ -262,12 +275,14 @@ pub fn run_c14_study(o: &C14StudyOptions) -> C14Report {
     for &seed in &o.seeds {
         let mesh = random_delaunay(seed, o.n_points, 0.0);
         let mut finals = [f64::NAN; 2];
+        let mut finals_t = [f64::NAN; 2];
         for (k, (stats, spec)) in [(&mut formula, f_spec), (&mut theory, t_spec)].into_iter().enumerate() {
             bar.set_message(format!("seed {seed} {spec}"));
             match optimize(&mesh, &run_options(spec, o)) {
                 Ok(r) => {
                     let (nonregular_steps, flips, rebuilds) = stats.add_history(seed, &r.history);
                     finals[k] = r.final_hot;
+                    finals_t[k] = crate::energy::energy::<f64>(&r.mesh, &t_spec).unwrap_or(f64::NAN);
                     let decrease = (r.initial_hot - r.final_hot) / r.initial_hot.abs();
                     if k == 0 {
                         dec_f += decrease;
@@ -292,6 +307,13 @@ pub fn run_c14_study(o: &C14StudyOptions) -> C14Report {
                 Err(e) => bar.println(format!("seed {seed} {spec}: {e}")),
             }
             bar.inc(1);
+        }
+        let [ft, tt] = finals_t;
+        comparison.per_seed_t.push((seed, ft, tt));
+        if ft < tt {
+            comparison.f_better_by_t += 1;
+        } else if tt < ft {
+            comparison.t_better_by_t += 1;
         }
         let [f, t] = finals;
         comparison.per_seed.push((seed, f, t));
@@ -340,6 +362,7 @@ fn local_minima(seed: u64, spec: EnergySpec, o: &C14StudyOptions, bar: &Progress
     let r = o.q3_magnitude * ell;
     let mut final_hot = Vec::new();
     let mut converged = 0;
+    let mut converged_hot = Vec::new();
     for k in 0..o.q3_perturbations {
         let mut rng = ChaCha8Rng::seed_from_u64(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ (k as u64 + 1));
         let mut m = base.clone();
@@ -360,6 +383,9 @@ fn local_minima(seed: u64, spec: EnergySpec, o: &C14StudyOptions, bar: &Progress
         match optimize(&m, &opts) {
             Ok(res) => {
                 converged += usize::from(res.converged);
+                if res.converged {
+                    converged_hot.push(res.final_hot);
+                }
                 final_hot.push(res.final_hot);
             }
             Err(e) => {
@@ -369,15 +395,20 @@ fn local_minima(seed: u64, spec: EnergySpec, o: &C14StudyOptions, bar: &Progress
         }
         bar.inc(1);
     }
-    let mut sorted: Vec<f64> = final_hot.iter().copied().filter(|x| x.is_finite()).collect();
-    sorted.sort_by(f64::total_cmp);
-    let distinct = if sorted.is_empty() {
-        0
-    } else {
-        1 + sorted.windows(2).filter(|w| (w[1] - w[0]) > o.distinct_tol * w[0].abs()).count()
+    let clusters = |v: &[f64]| -> (usize, Vec<f64>) {
+        let mut sorted: Vec<f64> = v.iter().copied().filter(|x| x.is_finite()).collect();
+        sorted.sort_by(f64::total_cmp);
+        let n = if sorted.is_empty() {
+            0
+        } else {
+            1 + sorted.windows(2).filter(|w| (w[1] - w[0]) > o.distinct_tol * w[0].abs()).count()
+        };
+        (n, sorted)
     };
+    let (distinct, sorted) = clusters(&final_hot);
+    let (distinct_converged, _) = clusters(&converged_hot);
     let (min, max) = (sorted.first().copied().unwrap_or(f64::NAN), sorted.last().copied().unwrap_or(f64::NAN));
-    MinimaStudy { seed, spec, final_hot, distinct, min, max, relative_spread: (max - min) / min.abs(), converged }
+    MinimaStudy { seed, spec, final_hot, distinct, min, max, relative_spread: (max - min) / min.abs(), converged, distinct_converged }
 }
 
 impl C14Report {
@@ -388,13 +419,14 @@ impl C14Report {
         let _ = writeln!(
             s,
             "{} random Delaunay meshes (`testmeshes::random_delaunay(seed, {}, 0.0)`, boundary fixed), seeds {:?}; \
-             ★{}, normalization {:?}, weights optimized: {}, at most {} iterations, tol {:e}.\n",
+             ★{}, normalization {:?}, weights optimized: {} (boundary weights fixed: {}), at most {} iterations, tol {:e}.\n",
             self.seeds.len(),
             o.n_points,
             self.seeds,
             o.star.index(),
             o.normalization,
             o.optimize_weights,
+            o.fix_boundary_weights,
             o.max_iters,
             o.tol
         );
@@ -435,14 +467,21 @@ impl C14Report {
             "f-run lower: {}, t-run lower: {}, ties: {}; mean (t − f)/|f| = {:.3e}; mean relative decrease from the start: f {:.4}, t {:.4}.\n",
             c.f_better, c.t_better, c.ties, c.mean_relative_difference, c.mean_decrease_f, c.mean_decrease_t
         );
-        let _ = writeln!(s, "| seed | start ★-HOT | final ★-HOT (f-run) | final ★-HOT (t-run) | f iters / reason | t iters / reason |");
-        let _ = writeln!(s, "|---|---|---|---|---|---|");
+        let _ = writeln!(
+            s,
+            "Judged by t (theory boundary) instead: f-run lower {}, t-run lower {}.\n",
+            c.f_better_by_t, c.t_better_by_t
+        );
+        let _ = writeln!(s, "| seed | start ★-HOT | final ★-HOT (f-run) | final ★-HOT (t-run) | final t (f-run) | final t (t-run) | f iters / reason | t iters / reason |");
+        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|");
         for (i, (seed, f, t)) in c.per_seed.iter().enumerate() {
             let (fr, tr) = (self.formula.runs.get(i), self.theory.runs.get(i));
             let _ = writeln!(
                 s,
-                "| {seed} | {} | {f:.6e} | {t:.6e} | {} | {} |",
+                "| {seed} | {} | {f:.6e} | {t:.6e} | {:.6e} | {:.6e} | {} | {} |",
                 fr.map_or("-".into(), |r| format!("{:.6e}", r.initial_hot)),
+                c.per_seed_t[i].1,
+                c.per_seed_t[i].2,
                 fr.map_or("-".into(), |r| format!("{} / {:?}", r.iterations, r.reason)),
                 tr.map_or("-".into(), |r| format!("{} / {:?}", r.iterations, r.reason)),
             );
@@ -453,13 +492,13 @@ impl C14Report {
                 "\n## Q3: local minima from {} perturbations (free vertices moved up to {} mean edge lengths), distinct if relative gap > {:e}\n",
                 o.q3_perturbations, o.q3_magnitude, o.distinct_tol
             );
-            let _ = writeln!(s, "| seed | energy | distinct | min | max | relative spread | converged |");
-            let _ = writeln!(s, "|---|---|---|---|---|---|---|");
+            let _ = writeln!(s, "| seed | energy | distinct | distinct among converged | min | max | relative spread | converged |");
+            let _ = writeln!(s, "|---|---|---|---|---|---|---|---|");
             for q in &self.minima {
                 let _ = writeln!(
                     s,
-                    "| {} | {} | {} | {:.6e} | {:.6e} | {:.3e} | {}/{} |",
-                    q.seed, q.spec, q.distinct, q.min, q.max, q.relative_spread, q.converged, q.final_hot.len()
+                    "| {} | {} | {} | {} | {:.6e} | {:.6e} | {:.3e} | {}/{} |",
+                    q.seed, q.spec, q.distinct, q.distinct_converged, q.min, q.max, q.relative_spread, q.converged, q.final_hot.len()
                 );
             }
         }
