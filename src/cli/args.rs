@@ -148,6 +148,36 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Optimize a mesh the way [H] does ([M] §2): L-BFGS steps with a strong-Wolfe line search,
+    /// positions then weights, re-triangulating (regular) after each; boundary vertices fixed.
+    Optimize {
+        mesh: PathBuf,
+        #[command(flatten)]
+        energy: EnergyArgs,
+        /// The optimized mesh (.json, .node/.ele, .msh, .vtu).
+        #[arg(short, long)]
+        output: PathBuf,
+        #[arg(long, default_value_t = 100)]
+        iters: usize,
+        /// Keep the weights fixed (optimize positions only).
+        #[arg(long)]
+        no_weights: bool,
+        /// Keep the connectivity (no re-triangulation): the labeled abstract triangulation moves.
+        #[arg(long)]
+        keep_connectivity: bool,
+        /// Print the run (energies per iteration, stop reason) as JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// [M] §8 questions 1-3 and C14 statistically: over seeded random meshes, does re-triangulating
+    /// raise the energy, and do f- and t-driven optimization end differently?
+    RetriangulationStudy {
+        /// Number of seeds (1..=N).
+        #[arg(long, default_value_t = 30)]
+        seeds: u64,
+        #[arg(long)]
+        json: bool,
+    },
     /// Check a mesh for regularity, exactly: non-locally-regular edges, inverted triangles,
     /// whether the boundary is the convex hull.
     Check {

@@ -44,6 +44,19 @@ pub fn run(cli: Cli) -> Result<()> {
         }
         Command::Regular { points, output, json } => super::regular::cmd_regular(&points, &output, json),
         Command::Check { mesh, json } => super::regular::cmd_check(&mesh, json),
+        Command::Optimize { mesh, energy, output, iters, no_weights, keep_connectivity, json } => {
+            cmd_optimize(&mesh, &energy, &output, iters, !no_weights, !keep_connectivity, json)
+        }
+        Command::RetriangulationStudy { seeds, json } => {
+            let opts = crate::optimize::C14StudyOptions { seeds: (1..=seeds).collect(), ..Default::default() };
+            let report = crate::optimize::run_c14_study(&opts);
+            if json {
+                println!("{}", serde_json::to_string_pretty(&report)?);
+            } else {
+                println!("{}", report.to_markdown());
+            }
+            Ok(())
+        }
     }
 }
 
@@ -464,6 +477,39 @@ fn cmd_report(as_json: bool) -> Result<()> {
             "{}",
             serde_json::to_string_pretty(&json!({ "energies": all }))?
         );
+    }
+    Ok(())
+}
+
+fn cmd_optimize(path: &Path, args: &EnergyArgs, output: &Path, iters: usize, weights: bool, retriangulate: bool, as_json: bool) -> Result<()> {
+    let loaded = load_mesh(path)?;
+    let spec = args.spec();
+    let mut opts = crate::optimize::OptimizeOptions::new(spec);
+    opts.max_iters = iters;
+    opts.optimize_weights = weights;
+    opts.retriangulate = retriangulate;
+    let r = crate::optimize::optimize(&loaded.mesh, &opts).with_context(|| format!("{}: optimizing {spec}", path.display()))?;
+    save(output, &r.mesh, &[])?;
+    if as_json {
+        let obj = json!({
+            "spec": spec_json(&spec),
+            "initial_energy": r.initial_energy,
+            "final_energy": r.final_energy,
+            "initial_hot": r.initial_hot,
+            "final_hot": r.final_hot,
+            "iterations": r.history.len(),
+            "converged": r.converged,
+            "reason": format!("{:?}", r.reason),
+            "hidden": r.hidden,
+            "history": r.history,
+            "output": output.display().to_string(),
+            "provenance": provenance(&loaded),
+        });
+        println!("{}", serde_json::to_string_pretty(&obj)?);
+    } else {
+        println!("{spec}: {} -> {} in {} iterations ({:?})", r.initial_energy, r.final_energy, r.history.len(), r.reason);
+        println!("★-HOT yardstick: {} -> {}", r.initial_hot, r.final_hot);
+        eprintln!("wrote {}", output.display());
     }
     Ok(())
 }
