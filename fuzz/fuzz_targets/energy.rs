@@ -1,5 +1,6 @@
 //! Energy evaluation on degenerate-prone meshes: no panic; t ≥ 0 exactly; the f64 value within
-//! its own reported error bound of the exact value.
+//! its own reported (absolute) error bound of the exact value. A triangle whose f64 area rounds
+//! to zero is a typed error in f64 (tests/fuzz_regressions.rs), so such meshes are skipped.
 #![no_main]
 use hotmesh::energy::{breakdown, energy, EnergySpec, Normalization, Star};
 use hotmesh::scalar::{Exact, Scalar};
@@ -13,12 +14,12 @@ fuzz_target!(|data: &[u8]| {
     assert!(t.sign() != std::cmp::Ordering::Less, "t < 0: {mesh:?}");
     for spec in [EnergySpec::formula(Star::Star0), EnergySpec::formula(Star::Star1).normalized(Normalization::Area2)] {
         let exact = energy::<Exact>(&mesh, &spec).expect("nondegenerate").to_f64();
-        let b = breakdown::<f64>(&mesh, &spec).expect("nondegenerate");
+        let Ok(b) = breakdown::<f64>(&mesh, &spec) else { continue };
         if !exact.is_finite() || !b.total.is_finite() {
             continue; // beyond f64's range: nothing to compare
         }
         let err = (b.total - exact).abs();
-        let bound = b.relative_error_estimate() * exact.abs() + 1e-300;
+        let bound = b.error_bound;
         assert!(err <= bound || !bound.is_finite(), "f64 {} vs exact {exact}: error {err:e} beyond bound {bound:e}: {mesh:?}", b.total);
     }
 });

@@ -17,9 +17,10 @@ fuzz_target!(|data: &[u8]| {
         let (x, w) = (tri.map(|v| mesh.point(v)), tri.map(|v| mesh.weight(v)));
         let v = local::pack(&x, &w);
         let factors = [1, 1, 1];
-        let (Ok((va, ga)), Ok((vd, gd))) = (local::analytic(&v, &spec, factors), local::dual(&v, &spec, factors)) else {
-            panic!("nondegenerate triangle rejected: {mesh:?}");
-        };
+        let (an, du) = (local::analytic(&v, &spec, factors), local::dual(&v, &spec, factors));
+        // Where the f64 area rounds to zero both kernels must say so (a typed error).
+        assert_eq!(an.is_err(), du.is_err(), "kernels disagree on degeneracy: {mesh:?}");
+        let (Ok((va, ga)), Ok((vd, gd))) = (an, du) else { continue };
         let bounds = term_error_bounds(&x, &w, spec.star, spec.normalization);
         let rel = bounds.iter().sum::<f64>() * f64::EPSILON / va.abs().max(1e-300);
         if !(rel < 1e-8) || !va.is_finite() || ga.iter().chain(&gd).any(|g| !g.is_finite()) {

@@ -23,6 +23,9 @@ pub struct Breakdown<S> {
     /// weighted distances), plus the summation, over `|total|`. `Σ|terms| / |Σ terms|` is the
     /// special case with well-conditioned terms. Infinite when the total is zero.
     pub condition: f64,
+    /// The estimated absolute error of an f64 evaluation, `(local + summation) · ε`: finite even
+    /// where the total is zero (and `condition` infinite).
+    pub error_bound: f64,
 }
 
 impl<S: Scalar> Breakdown<S> {
@@ -93,7 +96,8 @@ pub fn breakdown_with<S: Scalar, L: VertexLabels<S>, F: VertexLabels<f64>>(
     // per chunk, each contributing ε |partial sum| ≤ ε Σ|terms|.
     let depth = (3 * super::assemble::CHUNK).min(n_terms.max(1))
         + n_terms.div_ceil(3 * super::assemble::CHUNK);
-    let condition = (local_error + depth as f64 * abs_sum) / total.to_f64().abs();
+    let absolute = local_error + depth as f64 * abs_sum;
+    let condition = absolute / total.to_f64().abs();
     Ok(Breakdown {
         spec: *spec,
         total,
@@ -101,5 +105,6 @@ pub fn breakdown_with<S: Scalar, L: VertexLabels<S>, F: VertexLabels<f64>>(
         per_edge,
         abs_sum,
         condition,
+        error_bound: absolute * f64::EPSILON,
     })
 }
