@@ -603,12 +603,7 @@ impl Tds {
             let oa = if a == INF { Ordering::Greater } else { self.orient(c, a, d) };
             let ob = if b == INF { Ordering::Greater } else { self.orient(d, b, c) };
             if oa == Ordering::Greater && ob == Ordering::Greater && !self.has_edge(c, d) {
-                self.flip22(t, k, n, j);
-                queue.push((t, c, a));
-                queue.push((t, a, d));
-                queue.push((n, d, b));
-                queue.push((n, b, c));
-                return FlipOutcome::Flipped;
+                return self.flip_and_queue(t, k, n, j, [a, b, c, d], queue);
             }
             return FlipOutcome::Stuck;
         }
@@ -618,12 +613,7 @@ impl Tds {
         let oa = if a == INF { Ordering::Greater } else { self.orient(c, a, d) };
         let ob = if b == INF { Ordering::Greater } else { self.orient(d, b, c) };
         if oa == Ordering::Greater && ob == Ordering::Greater {
-            self.flip22(t, k, n, j);
-            queue.push((t, c, a));
-            queue.push((t, a, d));
-            queue.push((n, d, b));
-            queue.push((n, b, c));
-            return FlipOutcome::Flipped;
+            return self.flip_and_queue(t, k, n, j, [a, b, c, d], queue);
         }
         let reflex = if oa == Ordering::Less { a } else if ob == Ordering::Less { b } else { return FlipOutcome::Stuck };
         if reflex == INF {
@@ -639,6 +629,14 @@ impl Tds {
             }
             None => FlipOutcome::Stuck,
         }
+    }
+
+    /// Flips the edge shared by `t` (local edge `k`) and `n` (local edge `j`), whose quad is
+    /// `c, a, d, b` in order, and queues the four outer edges for re-examination.
+    fn flip_and_queue(&mut self, t: u32, k: usize, n: u32, j: usize, [a, b, c, d]: [u32; 4], queue: &mut Vec<(u32, u32, u32)>) -> FlipOutcome {
+        self.flip22(t, k, n, j);
+        queue.extend([(t, c, a), (t, a, d), (n, d, b), (n, b, c)]);
+        FlipOutcome::Flipped
     }
 
     /// 2-2 flip of the edge between `t = [c, a, b]` (c at slot k) and `n = [d, b, a]` (d at
