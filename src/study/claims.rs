@@ -251,18 +251,7 @@ pub fn c10_mesh() -> LabeledMesh {
 }
 pub const C10_FREE: VertexId = VertexId(6);
 
-/// Whether every interior edge is locally regular (`h_k + h_l > 0`), exactly.
-pub fn locally_regular(m: &LabeledMesh) -> bool {
-    let topo = &m.topology;
-    let h = HeightCache::<Exact>::build(topo, &m.labels, false).expect("nondegenerate");
-    topo.edge_ids().all(|e| match topo.edge_sides(e) {
-        [Some(a), Some(b)] => {
-            (h.get(a.triangle, a.opposite as usize).clone() + h.get(b.triangle, b.opposite as usize).clone()).sign()
-                == std::cmp::Ordering::Greater
-        }
-        _ => true,
-    })
-}
+pub use crate::barrier_search::locally_regular;
 
 /// Barrier analysis of [`c10_mesh`] for `t_{1,2}` (the theorem's energy) and `f_{1,2}`.
 pub fn c10(steps: usize) -> BarrierReport {

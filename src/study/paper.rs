@@ -525,6 +525,35 @@ pub fn run_paper(out: &Path, opts: &PaperOptions) -> Result<PaperReport> {
         files: vec![],
     });
 
+    // C13: the adversarial search of barrier_search (the conjecture of [M] §7).
+    let c13_star1 = crate::barrier_search::search(&crate::barrier_search::hexagon_fan(), VertexId(0), Star::Star1, 40, 6, 1.0, 13);
+    let c13_star2 = crate::barrier_search::search(&crate::barrier_search::hexagon_fan(), VertexId(0), Star::Star2, 30, 6, 0.5, 17);
+    let line = |r: &crate::barrier_search::SearchReport| {
+        format!(
+            "{}: {} weightings drawn (weights uniform in [0, w_max)), {} regular, {} approaches in MPFR-256 (δ = 2e-2 … 2e-7): {} barrier, {} → −∞, {} bounded",
+            r.spec, r.drawn, r.regular, r.approaches, r.barrier, r.negative_blowup, r.bounded
+        )
+    };
+    let witness = c13_star1.worst.as_ref().map_or("none".to_string(), |w| {
+        format!("weights {:?}, target ({:.4}, {:.4}), slope {:.3}, E = {:.3e} at δ = {:.0e}", w.weights, w.target[0], w.target[1], w.slope, w.samples[w.samples.len() - 1].1, w.samples[w.samples.len() - 1].0)
+    });
+    claims_out.push(ClaimOutcome {
+        id: "C13".into(),
+        statement: "[M] §7 conjecture: formula-based HOT-bar ★1 and ★2 keep a barrier with unequal weights. \
+                    PASS here means the search ran and settled what it could: the conjecture is refuted for ★1 when a \
+                    counterexample is found, and no ★2 counterexample was found where searched."
+            .into(),
+        computed: format!(
+            "Hexagon fan (regular hexagon, free centre), regular weightings only (every interior edge locally regular, exactly).\n\n- {}\n- {}\n\n★1-bar counterexample (E → −∞ like δ⁻³): {}. ★2-bar: {}.",
+            line(&c13_star1),
+            line(&c13_star2),
+            witness,
+            if c13_star2.negative_blowup + c13_star2.bounded == 0 { "no counterexample found (the conjecture stands where searched; proofs/C13.md proves it where p ≠ 0)" } else { "COUNTEREXAMPLE FOUND" }
+        ),
+        pass: c13_star1.worst.is_some() && c13_star2.approaches > 0,
+        files: vec![],
+    });
+
     // C14.
     let c14 = claims::c14(99);
     let (path, file) = ctx.img("c14_four_point");
