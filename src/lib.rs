@@ -3,6 +3,7 @@
 //! Data flows one way: `scalar → geometry → mesh → energy → gradient → optimize → study / CLI`.
 
 pub mod barrier_search;
+pub mod dec;
 pub mod cli;
 pub mod energy;
 pub mod geometry;

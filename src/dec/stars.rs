@@ -1,0 +1,96 @@
+//! The weighted primal–dual diagonal Hodge stars of SPEC §7 ([G], [H]).
+//!
+//! Per triangle, from [`triangle_geometry`] (edge `k` opposite local vertex `k`, from local
+//! `i = k+1` to `j = k+2`, `d_ij = D_ij/(2L)`, `h_k = H_k/L`):
+//!
+//! - `⋆1(σ) += h_k / L = H_k / L²` (an interior edge gets `(h_k + h_l)/L`, a boundary edge its one
+//!   `h_k/L`);
+//! - `⋆0(i) += ½ d_ij h_k = D_ij H_k / (4 L²)` and `⋆0(j) += D_ji H_k / (4 L²)`: the signed
+//!   area of the two right triangles `x_i, w(σ), c` and `x_j, w(σ), c`;
+//! - `⋆2(Δ) = 1/a(Δ)`.
+//!
+//! No square root appears, so the stars are rational in the inputs and this one kernel runs in
+//! every backend (`f64`, MPFR, exact rationals).
+//!
+//! **Sum of ⋆0.** Per triangle, `Σ_k ½ L_k h_k = a(Δ)` for any weights (the three triangles
+//! `c, x_i, x_j` tile `Δ` with signs, whether `c` is inside or not), and the two halves `d_ij`,
+//! `d_ji` add to `L`. So `Σ_v ⋆0(v) = Σ_Δ a(Δ)`: the area of the domain for any weights and any
+//! boundary, with the boundary edges' single `h` (tested exactly in `tests/dec.rs`). The
+//! individual ⋆0 may be negative (weighted cells, obtuse hull triangles); on an inverted mesh
+//! the sum is the sum of *unsigned* areas, not the covered area.
+
+use crate::geometry::{triangle_geometry, ZeroArea};
+use crate::mesh::{EdgeId, LabeledMesh, TriangleId, VertexId};
+use crate::scalar::Scalar;
+
+use super::DecError;
+
+/// The three diagonal Hodge stars of a mesh, indexed by vertex, edge and triangle id.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HodgeStars<S> {
+    /// Signed dual (power-cell) areas, one per vertex.
+    pub star0: Vec<S>,
+    /// `|⋆σ| / |σ|`, one per edge (the edge order of [`crate::mesh::Topology::edges`]).
+    pub star1: Vec<S>,
+    /// `1/a(Δ)`, one per triangle.
+    pub star2: Vec<S>,
+}
+
+impl<S: Scalar> HodgeStars<S> {
+    pub fn star0(&self, v: VertexId) -> &S {
+        &self.star0[v.index()]
+    }
+    pub fn star1(&self, e: EdgeId) -> &S {
+        &self.star1[e.index()]
+    }
+    pub fn star2(&self, t: TriangleId) -> &S {
+        &self.star2[t.index()]
+    }
+    /// Edges with `⋆1 ≤ 0` (where the Laplacian may stop being positive definite).
+    pub fn nonpositive_star1(&self) -> Vec<EdgeId> {
+        self.star1
+            .iter()
+            .enumerate()
+            .filter(|(_, s)| s.sign() != std::cmp::Ordering::Greater)
+            .map(|(e, _)| EdgeId::new(e))
+            .collect()
+    }
+}
+
+/// The stars in any scalar: positions and weights are converted with `S::from_f64` (exact for
+/// the exact and MPFR backends). A zero-area triangle is [`DecError::ZeroArea`].
+pub fn hodge_stars<S: Scalar>(mesh: &LabeledMesh) -> Result<HodgeStars<S>, DecError> {
+    let topo = &mesh.topology;
+    let mut star0 = vec![S::zero(); mesh.n_vertices()];
+    let mut star1 = vec![S::zero(); topo.n_edges()];
+    let mut star2 = Vec::with_capacity(topo.n_triangles());
+    let quarter = S::from_f64(0.25);
+    for t in topo.triangle_ids() {
+        let tri = topo.triangle(t);
+        let x = tri.map(|v| {
+            let p = mesh.point(v);
+            [S::from_f64(p[0]), S::from_f64(p[1])]
+        });
+        let w = tri.map(|v| S::from_f64(mesh.weight(v)));
+        let g = triangle_geometry(&x, &w).map_err(|ZeroArea| DecError::ZeroArea {
+            triangle: t.index(),
+        })?;
+        let edges = topo.triangle_edges(t);
+        for (k, ed) in g.edges.iter().enumerate() {
+            let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+            let h_over_l = ed.h_num.clone() / ed.len2.clone();
+            let e = edges[k].index();
+            star1[e] = star1[e].clone() + h_over_l.clone();
+            let q = h_over_l * quarter.clone();
+            let (vi, vj) = (tri[i].index(), tri[j].index());
+            star0[vi] = star0[vi].clone() + ed.d_num[0].clone() * q.clone();
+            star0[vj] = star0[vj].clone() + ed.d_num[1].clone() * q;
+        }
+        star2.push(S::one() / g.area());
+    }
+    Ok(HodgeStars {
+        star0,
+        star1,
+        star2,
+    })
+}
