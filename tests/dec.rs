@@ -225,3 +225,18 @@ fn indefinite_laplacian_is_a_typed_error() {
     println!("{e}");
     assert!(matches!(e, DecError::NotPositiveDefinite { nonpositive_star1: 4, .. }));
 }
+
+#[test]
+fn q4_study_runs_and_is_finite() {
+    let start = std::time::Instant::now();
+    let report = hotmesh::dec::run_q4_study(&hotmesh::dec::Q4Options::default());
+    println!("{}", report.to_markdown());
+    println!("Q4 study: {:.1} s", start.elapsed().as_secs_f64());
+    assert_eq!(report.rows.len(), 12);
+    for r in &report.rows {
+        assert!(r.error.is_none(), "{r:?}");
+        assert!(r.hot1.is_finite() && r.hotbar1.is_finite(), "{r:?}");
+        assert!(r.norms.l2_abs.is_finite() && r.norms.max.is_finite(), "{r:?}");
+    }
+    serde_json::to_string(&report).unwrap();
+}

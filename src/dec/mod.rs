@@ -10,6 +10,7 @@
 //!   a residual check when Cholesky finds the system not positive definite (some `⋆1 < 0`);
 //!   a typed error when neither gives a small residual. Never an unchecked solution.
 //! - [`norms`]: manufactured solutions, the ⋆0-weighted L2 and max norms, refinement orders.
+//! - [`study`]: the Q4 comparison, a serializable report with `to_markdown()`.
 
 // `!(x > 0.0)` is deliberate: it is true for NaN too.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -18,6 +19,7 @@ pub mod norms;
 pub mod operators;
 pub mod poisson;
 pub mod stars;
+pub mod study;
 
 pub use norms::{
     convergence, error_norms, unit_square_mesh, ConvergenceReport, ConvergenceRow, ErrorNorms,
@@ -26,6 +28,7 @@ pub use norms::{
 pub use operators::{apply_laplacian, boundary_vertices, d0, interior_vertices, laplacian};
 pub use poisson::{solve_dirichlet, solve_manufactured, PoissonSolution, SolverMethod};
 pub use stars::{hodge_stars, HodgeStars};
+pub use study::{run_q4_study, Q4Mesh, Q4Options, Q4Report, Q4Row, Q4Variant};
 
 /// What can go wrong in the DEC pipeline.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]

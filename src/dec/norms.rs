@@ -43,7 +43,8 @@ impl Manufactured {
     }
 }
 
-/// The error `u_h − u` at the vertices.
+/// The error `u_h − u` at the vertices of the mesh (vertices no triangle uses, e.g. hidden
+/// points of a regular triangulation, are skipped).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct ErrorNorms {
     /// `sqrt(Σ_v ⋆0(v) e_v²)`; `None` when some interior vertex has `⋆0 ≤ 0` (the weighted sum
@@ -59,8 +60,17 @@ pub struct ErrorNorms {
 
 pub fn error_norms(mesh: &LabeledMesh, stars: &HodgeStars<f64>, u_h: &[f64], problem: Manufactured) -> ErrorNorms {
     let boundary = boundary_vertices(&mesh.topology);
+    let mut referenced = vec![false; mesh.n_vertices()];
+    for tri in mesh.topology.triangles() {
+        for v in tri {
+            referenced[v.index()] = true;
+        }
+    }
     let (mut s, mut s_abs, mut max, mut bad) = (0.0, 0.0, 0.0f64, 0usize);
     for (v, p) in mesh.labels.points.iter().enumerate() {
+        if !referenced[v] {
+            continue; // a hidden vertex carries no value
+        }
         let e = u_h[v] - problem.u(*p);
         let a = stars.star0[v];
         if !boundary[v] && !(a > 0.0) {
