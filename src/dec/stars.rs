@@ -94,3 +94,36 @@ pub fn hodge_stars<S: Scalar>(mesh: &LabeledMesh) -> Result<HodgeStars<S>, DecEr
         star2,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scalar::Exact;
+
+    #[test]
+    fn equilateral_triangle_stars() {
+        let m = crate::testmeshes::equilateral_triangle();
+        let s = hodge_stars::<f64>(&m).unwrap();
+        let area = 3f64.sqrt() / 4.0;
+        for a in &s.star0 {
+            assert!((a - area / 3.0).abs() < 1e-15); // the circumcenter is the centroid
+        }
+        for e in &s.star1 {
+            assert!((e - 1.0 / (2.0 * 3f64.sqrt())).abs() < 1e-15); // cot 60° / 2
+        }
+        assert!((s.star2[0] - 1.0 / area).abs() < 1e-13);
+    }
+
+    #[test]
+    fn weighted_single_triangle_cells_tile_exactly() {
+        let m = LabeledMesh::from_arrays(
+            &[[0.0, 0.0], [3.0, 0.5], [1.0, 2.0]],
+            Some(&[0.25, -1.0, 0.5]),
+            &[[0, 1, 2]],
+        )
+        .unwrap();
+        let s = hodge_stars::<Exact>(&m).unwrap();
+        let sum = s.star0.iter().cloned().fold(Exact::zero(), |a, b| a + b);
+        assert_eq!(sum, Exact::one() / s.star2[0].clone());
+    }
+}

@@ -78,17 +78,18 @@ pub struct Q4Options {
 }
 
 impl Default for Q4Options {
-    /// Two jittered 10×10 grids and two random Delaunay meshes, `sin πx sin πy`, 40 iterations.
+    /// Two jittered 16×16 grids and two random Delaunay meshes (200 interior points), seeds
+    /// 1–4, `sin πx sin πy`, 100 iterations.
     fn default() -> Self {
         Q4Options {
             meshes: vec![
-                Q4Mesh::JitteredGrid { n: 10, jitter: 0.25, seed: 1 },
-                Q4Mesh::JitteredGrid { n: 10, jitter: 0.25, seed: 2 },
-                Q4Mesh::RandomDelaunay { interior: 80, side: 8, seed: 3 },
-                Q4Mesh::RandomDelaunay { interior: 80, side: 8, seed: 4 },
+                Q4Mesh::JitteredGrid { n: 16, jitter: 0.25, seed: 1 },
+                Q4Mesh::JitteredGrid { n: 16, jitter: 0.25, seed: 2 },
+                Q4Mesh::RandomDelaunay { interior: 200, side: 12, seed: 3 },
+                Q4Mesh::RandomDelaunay { interior: 200, side: 12, seed: 4 },
             ],
             problem: Manufactured::SinSin,
-            max_iters: 40,
+            max_iters: 100,
         }
     }
 }
