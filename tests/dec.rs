@@ -75,8 +75,17 @@ fn star0_sums_to_area_exactly_unweighted_and_weighted() {
         let sw = hodge_stars::<Exact>(&mw).unwrap();
         let sum = sw.star0.iter().cloned().fold(Exact::zero(), |a, b| a + b);
         assert_eq!(sum, exact_area, "seed {seed}: weighted ⋆0 tiles exactly");
-        let negative = sw.star0.iter().filter(|a| a.sign().is_lt()).count();
-        println!("seed {seed}: weighted, {negative} vertices with ⋆0 < 0 (sum still exact)");
+        let bd = boundary_vertices(&m.topology);
+        let neg = |st: &[Exact]| {
+            let v: Vec<usize> = (0..st.len()).filter(|&v| st[v].sign().is_lt()).collect();
+            let on_boundary = v.iter().filter(|&&v| bd[v]).count();
+            (v.len(), on_boundary)
+        };
+        println!(
+            "seed {seed}: (⋆0 < 0, of which on the boundary): unweighted {:?}, weighted {:?}; sums exact",
+            neg(&s.star0),
+            neg(&sw.star0)
+        );
         assert!((total_area(&mw) - 1.0).abs() < 1e-12);
     }
 }
