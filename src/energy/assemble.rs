@@ -144,11 +144,13 @@ impl<S: Scalar> HeightCache<S> {
         labels: &L,
         parallel: bool,
     ) -> Result<Self, EnergyError> {
+        // Only the heights: the geometry, without the moments' divisions.
         let compute = |range: Range<usize>| -> Result<Vec<[S; 3]>, EnergyError> {
             range
                 .map(|t| {
-                    let lt = local_terms(topo, labels, TriangleId::new(t))?;
-                    Ok(std::array::from_fn(|k| lt.h_num(k).clone()))
+                    let (x, w) = triangle_inputs(topo, labels, TriangleId::new(t));
+                    let g = crate::geometry::triangle_geometry(&x, &w).map_err(|_| EnergyError::ZeroArea { triangle: t })?;
+                    Ok(g.edges.map(|e| e.h_num))
                 })
                 .collect()
         };
@@ -209,7 +211,14 @@ where
         let local = local_terms(topo, labels, tid)?;
         for (s, spec) in specs.iter().enumerate() {
             let normalizer = local.normalizer(spec.normalization);
+            // [H]'s signed formula counts every term as it stands: no edge lookup needed.
+            let every_term_counts = spec.family == Family::Formula && spec.boundary == BoundaryPolicy::Signed;
             for k in 0..3 {
+                if every_term_counts {
+                    let value = local.edge_value(k, spec, normalizer.as_ref());
+                    sink(Term { triangle: tid, edge: k, spec: s, value, local: &local });
+                    continue;
+                }
                 let twin = topo.twin(tid, k);
                 let twin_h = match (twin, spec.needs_neighbors()) {
                     (None, _) => None,
