@@ -238,3 +238,18 @@ fn regular_and_check_report_hidden_points_and_regularity() {
     assert_eq!(c["regular"], false);
     assert_eq!(c["non_regular_edges"], serde_json::json!([[1, 3]]));
 }
+
+#[test]
+fn optimize_lowers_the_energy_and_poisson_reports_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("opt.json");
+    let v = json_of(&["optimize", "examples/hot_fig1/HOT_fig1", "-o", out.to_str().unwrap(), "--iters", "10", "--json"]);
+    assert!(v["final_energy"].as_f64().unwrap() < v["initial_energy"].as_f64().unwrap());
+    let after = json_of(&["energy", out.to_str().unwrap(), "--json"]);
+    assert!((after["value"].as_f64().unwrap() - v["final_hot"].as_f64().unwrap()).abs() <= 1e-9 * after["value"].as_f64().unwrap().abs());
+    let p = json_of(&["poisson", "examples/hot_fig1/HOT_fig1", "--problem", "quadratic", "--json"]);
+    for key in ["l2", "l2_abs", "max", "solver", "residual"] {
+        assert!(p.get(key).is_some(), "missing {key}");
+    }
+    assert!(p["residual"].as_f64().unwrap() < 1e-10);
+}

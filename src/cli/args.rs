@@ -178,6 +178,22 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Solve the Poisson problem -Δu = f with DEC (weighted diagonal Hodge stars, L = d0ᵀ⋆1 d0)
+    /// for a manufactured solution, with its Dirichlet data on the boundary, and report the
+    /// error in the ⋆0-weighted L2 norm and the max norm at vertices.
+    Poisson {
+        mesh: PathBuf,
+        #[arg(long, value_enum, default_value = "sin-sin")]
+        problem: crate::dec::Manufactured,
+        #[arg(long)]
+        json: bool,
+    },
+    /// [M] §8 question 4: DEC Poisson errors on initial, ★1-HOT-optimized and HOT-bar-optimized
+    /// meshes of the unit square (seeded).
+    DecStudy {
+        #[arg(long)]
+        json: bool,
+    },
     /// Check a mesh for regularity, exactly: non-locally-regular edges, inverted triangles,
     /// whether the boundary is the convex hull.
     Check {

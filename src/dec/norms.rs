@@ -11,7 +11,7 @@ use serde::Serialize;
 use std::f64::consts::PI;
 
 /// Manufactured solutions of `-Δu = f` on (around) the unit square.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, clap::ValueEnum)]
 #[serde(rename_all = "kebab-case")]
 pub enum Manufactured {
     /// `u = x² + y²`, `f = -4`. Reproduced exactly by the unweighted DEC Laplacian on any
