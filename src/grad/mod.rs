@@ -72,11 +72,13 @@ pub(crate) fn prepare(
     spec: &EnergySpec,
 ) -> Result<(Vec<[i8; 3]>, Vec<local::Inputs>), EnergyError> {
     let topo = &mesh.topology;
-    let heights = HeightCache::<f64>::build(topo, &mesh.labels, false)?;
-    let factors = topo
-        .triangle_ids()
-        .map(|t| heights.factors(topo, spec, t))
-        .collect();
+    // [H]'s signed formula counts every term with +1: no heights needed.
+    let factors = if spec.family == crate::energy::Family::Formula && spec.boundary == crate::energy::BoundaryPolicy::Signed {
+        vec![[1i8; 3]; topo.n_triangles()]
+    } else {
+        let heights = HeightCache::<f64>::build(topo, &mesh.labels, true)?;
+        topo.triangle_ids().map(|t| heights.factors(topo, spec, t)).collect()
+    };
     let inputs = topo
         .triangle_ids()
         .map(|t| {
