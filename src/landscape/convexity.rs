@@ -7,7 +7,7 @@
 //! evaluating the same three points as exact rationals: the reported sign is a proof, not a
 //! rounding artefact.
 
-use super::{eval_at, Connectivity, LandscapeError, Provenance};
+use super::{moved_energies, Connectivity, LandscapeError, Provenance};
 use crate::energy::EnergySpec;
 use crate::mesh::{LabeledMesh, VertexId};
 use crate::scalar::{Exact, Scalar};
@@ -98,7 +98,7 @@ pub fn exact_second_difference(
     connectivity: Connectivity,
 ) -> Result<Exact, LandscapeError> {
     let e = |p: &[f64; 2]| -> Result<Exact, LandscapeError> {
-        Ok(eval_at::<Exact>(mesh, v, &p.map(Exact::from_f64), std::slice::from_ref(spec), connectivity)?.remove(0))
+        Ok(moved_energies::<Exact>(mesh, v, &p.map(Exact::from_f64), std::slice::from_ref(spec), connectivity)?.remove(0))
     };
     Ok(e(&points[0])? - Exact::from_i64(2) * e(&points[1])? + e(&points[2])?)
 }
@@ -143,7 +143,7 @@ pub fn convexity_probe(
         if !inside(p) {
             return None;
         }
-        eval_at::<f64>(mesh, v, p, std::slice::from_ref(spec), opts.connectivity).ok().map(|v| v[0]).filter(|x| x.is_finite())
+        moved_energies::<f64>(mesh, v, p, std::slice::from_ref(spec), opts.connectivity).ok().map(|v| v[0]).filter(|x| x.is_finite())
     };
     let flat: Vec<Option<f64>> = if opts.parallel { pts.par_iter().map(eval).collect() } else { pts.iter().map(eval).collect() };
     let values: Vec<Vec<Option<f64>>> = flat.chunks(t.len()).map(<[Option<f64>]>::to_vec).collect();

@@ -18,7 +18,7 @@ pub use barrier::{
 };
 pub use convexity::{convexity_probe, exact_second_difference, ConvexityOptions, ConvexityReport, ConvexityWitness, Lines};
 pub use sweep::{
-    approach_sweep, line_sweep, linspace, moved_energies, sweep_grid, ApproachSpec, ApproachSweep, GridSpec, GridSweep,
+    approach_sweep, line_sweep, linspace, sweep_grid, ApproachSpec, ApproachSweep, GridSpec, GridSweep,
     LineSweep, SweepOptions,
 };
 
@@ -158,14 +158,17 @@ pub fn retriangulated(mesh: &LabeledMesh, v: VertexId, p: [f64; 2]) -> Option<Ar
 }
 
 /// The energies of `mesh` with `v` moved to `p` (in `S`, never rounded to f64 except to pick the
-/// Delaunay connectivity).
-pub(crate) fn eval_at<S: Scalar>(
+/// re-triangulated connectivity): the building block of every sweep.
+pub fn moved_energies<S: Scalar>(
     mesh: &LabeledMesh,
     v: VertexId,
     p: &[S; 2],
     specs: &[EnergySpec],
     connectivity: Connectivity,
 ) -> Result<Vec<S>, LandscapeError> {
+    if v.index() >= mesh.n_vertices() {
+        return Err(LandscapeError::NoSuchVertex(v.index()));
+    }
     let labels = MovedVertex { base: &mesh.labels, vertex: v, point: p.clone(), weight: S::from_f64(mesh.weight(v)) };
     match connectivity {
         Connectivity::Keep => Ok(totals_with(&mesh.topology, &labels, specs, false)?),

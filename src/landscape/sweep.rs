@@ -5,7 +5,7 @@
 //! step (the reference program's loops accumulated, so its "0" came out as 7.5e-16, SPEC §9).
 //! Parallel sweeps collect in grid order, so the output does not depend on the thread count.
 
-use super::{eval_at, Connectivity, LandscapeError, Provenance};
+use super::{moved_energies, Connectivity, LandscapeError, Provenance};
 use crate::energy::EnergySpec;
 use crate::mesh::{LabeledMesh, VertexId};
 use crate::scalar::{Real, Scalar};
@@ -90,7 +90,7 @@ fn eval_many<S: Scalar>(
 ) -> Vec<Vec<Option<f64>>> {
     let pb = progress_bar(points.len(), opts.progress, msg);
     let one = |p: &[S; 2]| -> Vec<Option<f64>> {
-        let r = match eval_at(mesh, v, p, specs, opts.connectivity) {
+        let r = match moved_energies(mesh, v, p, specs, opts.connectivity) {
             Ok(vals) => vals.iter().map(|x| Some(x.to_f64()).filter(|f| !f.is_nan())).collect(),
             Err(_) => vec![None; specs.len()],
         };
@@ -113,20 +113,6 @@ fn provenance<S: Scalar>(mesh: &LabeledMesh, v: VertexId, specs: &[EnergySpec], 
         }
     }
     p
-}
-
-/// The energies with `v` at `p`, in `S`: the building block of every sweep.
-pub fn moved_energies<S: Scalar>(
-    mesh: &LabeledMesh,
-    v: VertexId,
-    p: &[S; 2],
-    specs: &[EnergySpec],
-    connectivity: Connectivity,
-) -> Result<Vec<S>, LandscapeError> {
-    if v.index() >= mesh.n_vertices() {
-        return Err(LandscapeError::NoSuchVertex(v.index()));
-    }
-    eval_at(mesh, v, p, specs, connectivity)
 }
 
 /// Moves `v` over `grid` (row by row, `y` outer) and evaluates `specs` in `S`.
