@@ -66,27 +66,29 @@ impl Gradient {
     }
 }
 
-/// The sign factors of every triangle (from f64 heights) and the packed inputs.
-pub(crate) fn prepare(
-    mesh: &LabeledMesh,
-    spec: &EnergySpec,
-) -> Result<(Vec<[i8; 3]>, Vec<local::Inputs>), EnergyError> {
-    let topo = &mesh.topology;
-    // [H]'s signed formula counts every term with +1: no heights needed.
-    let factors = if spec.family == crate::energy::Family::Formula && spec.boundary == crate::energy::BoundaryPolicy::Signed {
-        vec![[1i8; 3]; topo.n_triangles()]
+/// The heights the sign factors need, or `None` for [H]'s signed formula, where every term
+/// counts with +1.
+fn heights_for(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<Option<HeightCache<f64>>, EnergyError> {
+    let every_term_counts = spec.family == crate::energy::Family::Formula && spec.boundary == crate::energy::BoundaryPolicy::Signed;
+    if every_term_counts {
+        Ok(None)
     } else {
-        let heights = HeightCache::<f64>::build(topo, &mesh.labels, true)?;
-        topo.triangle_ids().map(|t| heights.factors(topo, spec, t)).collect()
-    };
-    let inputs = topo
-        .triangle_ids()
-        .map(|t| {
-            let tri = topo.triangle(t);
-            local::pack(&tri.map(|v| mesh.point(v)), &tri.map(|v| mesh.weight(v)))
-        })
-        .collect();
-    Ok((factors, inputs))
+        HeightCache::<f64>::build(&mesh.topology, &mesh.labels, true).map(Some)
+    }
+}
+
+/// Triangle `t`'s sign factors and packed inputs.
+fn local_problem(mesh: &LabeledMesh, spec: &EnergySpec, heights: Option<&HeightCache<f64>>, t: TriangleId) -> ([i8; 3], local::Inputs) {
+    let topo = &mesh.topology;
+    let factors = heights.map_or([1; 3], |h| h.factors(topo, spec, t));
+    let tri = topo.triangle(t);
+    (factors, local::pack(&tri.map(|v| mesh.point(v)), &tri.map(|v| mesh.weight(v))))
+}
+
+/// The sign factors and packed inputs of every triangle.
+pub(crate) fn prepare(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<(Vec<[i8; 3]>, Vec<local::Inputs>), EnergyError> {
+    let heights = heights_for(mesh, spec)?;
+    Ok(mesh.topology.triangle_ids().map(|t| local_problem(mesh, spec, heights.as_ref(), t)).unzip())
 }
 
 /// The energy and its gradient by `method`. `fixed[v]` (if given) zeroes vertex `v`'s entries.
@@ -100,18 +102,20 @@ pub fn gradient(
     wrt: Wrt,
     fixed: Option<&[bool]>,
 ) -> Result<Gradient, EnergyError> {
-    let (factors, inputs) = prepare(mesh, spec)?;
+    let heights = heights_for(mesh, spec)?;
     let kernel = match method {
         Method::Analytic => local::analytic,
         Method::Dual => local::dual,
         Method::Fd => local::finite_difference,
     };
-    let locals: Vec<Result<(f64, local::Inputs), EnergyError>> = inputs
-        .par_iter()
-        .zip(factors.par_iter())
-        .enumerate()
+    // Inputs are gathered inside the parallel map, not stored: the pass is memory-bound.
+    let locals: Vec<Result<(f64, local::Inputs), EnergyError>> = (0..mesh.n_triangles())
+        .into_par_iter()
         .with_min_len(1024)
-        .map(|(t, (v, f))| kernel(v, spec, *f).map_err(|_| EnergyError::ZeroArea { triangle: t }))
+        .map(|t| {
+            let (f, v) = local_problem(mesh, spec, heights.as_ref(), TriangleId::new(t));
+            kernel(&v, spec, f).map_err(|_| EnergyError::ZeroArea { triangle: t })
+        })
         .collect();
     let n = mesh.n_vertices();
     let mut g = Gradient {
