@@ -1,10 +1,11 @@
 //! Energy evaluation throughput: f64 on 10k/100k/1M triangles, one star vs all stars plus t in
 //! one pass, single-threaded vs parallel, and the MPFR-256 and exact cost per triangle.
 //!
-//! Run: `cargo bench --bench energy`. Criterion prints triangles/s (throughput) per case;
-//! ratios are read off the same run.
+//! Run: `cargo bench --bench energy`. Criterion prints triangles/s (throughput) per case; the
+//! closing summary prints millions of triangles per second and the ratios (parallel speed-up,
+//! all-stars cost, MPFR-256 / f64, exact / f64) computed from the same run's estimates.
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use criterion::{criterion_group, BenchmarkId, Criterion, Throughput};
 use hotmesh::energy::{totals_with, EnergySpec, Star};
 use hotmesh::scalar::{Exact, Mpfr256};
 use hotmesh::testmeshes::jittered_grid;
@@ -67,5 +68,33 @@ fn precision_cost(c: &mut Criterion) {
     g.finish();
 }
 
+#[path = "support/ratios.rs"]
+mod ratios;
+
 criterion_group!(benches, f64_throughput, precision_cost);
-criterion_main!(benches);
+
+fn main() {
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+    let f64_times = ratios::mean_times("energy_f64");
+    println!("\nmillions of triangles per second (this run)");
+    for (id, ns) in &f64_times {
+        let n: f64 = id.rsplit('/').next().and_then(|n| n.parse().ok()).unwrap_or(f64::NAN);
+        println!("  {id:<52} {:>8.2}", n / ns * 1e3);
+    }
+    let sizes: Vec<String> = f64_times.keys().filter_map(|k| k.rsplit('/').next().map(String::from)).collect();
+    let mut pairs = Vec::new();
+    for n in sizes.iter().collect::<std::collections::BTreeSet<_>>() {
+        for name in ["one_star", "all_stars_plus_t"] {
+            pairs.push((format!("energy_f64/{name}/single/{n}"), format!("energy_f64/{name}/parallel/{n}")));
+        }
+        pairs.push((format!("energy_f64/all_stars_plus_t/single/{n}"), format!("energy_f64/one_star/single/{n}")));
+    }
+    ratios::print_ratios("ratios (single/parallel = speed-up; all/one = cost of all stars plus t)", &f64_times, &pairs);
+    let p = ratios::mean_times("energy_precision");
+    let pairs: Vec<(String, String)> = ["mpfr256", "exact"]
+        .iter()
+        .map(|b| (format!("energy_precision/{b}/800"), "energy_precision/f64/800".to_string()))
+        .collect();
+    ratios::print_ratios("cost per triangle relative to f64 (800 triangles)", &p, &pairs);
+}

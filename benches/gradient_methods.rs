@@ -1,10 +1,10 @@
 //! Value plus full gradient by each method, against energy-only in the same run; Hessian
 //! assembly; and the reference program's "global finite differences" baseline.
 //!
-//! Run: `cargo bench --bench gradient_methods`. Ratios (method time / energy-only time) are read
-//! off the same run's lines.
+//! Run: `cargo bench --bench gradient_methods`. The closing summary prints each method's time
+//! over energy-only at the same size, computed from the same run's estimates.
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use criterion::{criterion_group, BenchmarkId, Criterion, Throughput};
 use hotmesh::energy::{energy_par, EnergySpec, Star};
 use hotmesh::grad::{global_finite_difference, gradient, hessian, Method, Wrt};
 use hotmesh::testmeshes::jittered_grid;
@@ -45,5 +45,22 @@ fn methods(c: &mut Criterion) {
     g.finish();
 }
 
+#[path = "support/ratios.rs"]
+mod ratios;
+
 criterion_group!(benches, methods);
-criterion_main!(benches);
+
+fn main() {
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+    let times = ratios::mean_times("gradient_methods");
+    let mut pairs = Vec::new();
+    for id in times.keys() {
+        let mut parts = id.rsplitn(2, '/');
+        let (n, head) = (parts.next().unwrap_or(""), parts.next().unwrap_or(""));
+        if !head.ends_with("energy_only") {
+            pairs.push((id.clone(), format!("gradient_methods/energy_only/{n}")));
+        }
+    }
+    ratios::print_ratios("time relative to energy-only at the same size (goals: analytic ≤ 3, dual ≤ 8)", &times, &pairs);
+}

@@ -11,10 +11,16 @@ command -v cargo-fuzz >/dev/null 2>&1 || cargo install cargo-fuzz --locked
 for target in $(cargo fuzz list); do
     echo "fuzz: $target for ${SECONDS_PER_TARGET}s"
     mkdir -p "corpus/$target"
-    cargo fuzz run -s none "$target" "corpus/$target" -- -max_total_time="$SECONDS_PER_TARGET" -print_final_stats=1 2>&1 \
-        | grep -E "^(Done|stat::number_of_executed_units|stat::peak_rss)|panicked|SUMMARY|ERROR" || true
-    if [ -n "$(ls -A "artifacts/$target" 2>/dev/null)" ]; then
-        echo "fuzz: $target found a crash: fuzz/artifacts/$target" >&2
+    log="$(mktemp)"
+    # A build failure, a crash or a run that never finished must fail the script, so the exit
+    # status is checked and libFuzzer's closing "Done" line is required.
+    status=0
+    cargo fuzz run -s none "$target" "corpus/$target" -- -max_total_time="$SECONDS_PER_TARGET" -print_final_stats=1 >"$log" 2>&1 || status=$?
+    grep -E "^(Done|stat::number_of_executed_units|stat::peak_rss)|panicked|SUMMARY|ERROR" "$log" || true
+    if [ "$status" -ne 0 ] || ! grep -q "^Done" "$log" || [ -n "$(ls -A "artifacts/$target" 2>/dev/null)" ]; then
+        tail -n 40 "$log" >&2
+        echo "fuzz: $target failed (exit status $status); crashes, if any, are in fuzz/artifacts/$target" >&2
         exit 1
     fi
+    rm -f "$log"
 done

@@ -2,15 +2,30 @@
 //! HOT-bar energy (★1, ★2) keep a barrier when the weights are unequal?
 //!
 //! A barrier means `E(M(x)) → +∞` as the free vertex `x` approaches any point of its kernel's
-//! boundary, for every *regular* weighted mesh `M`. The search draws regular weightings of a
-//! vertex patch, a target point on the kernel boundary and an approach direction, evaluates the
-//! energy at geometrically shrinking distances in MPFR-256 (f64 would cancel), and classifies
-//! the approach by the sign of the last value and the log-log slope of `|E|` against the
-//! distance. A configuration where `E` stays bounded or tends to −∞ is a counterexample.
+//! boundary, for every *regular* weighted mesh `M`. Two searches:
+//!
+//! - [`search`] draws regular weightings of a vertex patch, a target on the kernel boundary (a
+//!   kernel vertex or a random edge point) and an approach direction up to 75° off the inward
+//!   normal;
+//! - [`search_p_roots`] attacks the case that proofs/C13.md leaves open. Along an approach to a
+//!   point `c` of a link edge, HOT-bar's leading term is `∝ p_ij(c)^k / δ³`, so a counterexample
+//!   for ★2 can only sit where `p_ij(c) = 0`. The search picks a rational point `c` on a link
+//!   edge and *solves* for the free vertex's weight that makes `p_ij(c) = 0` exactly
+//!   (`q(τ) = L²τ² + (w_j − w_i − L²)τ + (w_i − w_k)` is linear in `w_k`), keeps the weighting
+//!   if the mesh is regular, and approaches `c` from several directions.
+//!
+//! Every approach is evaluated at geometrically shrinking distances in MPFR-256 (f64 would
+//! cancel) with the target and the solved weight carried exactly into MPFR, and classified by
+//! least-squares log-log slopes over the tail ([`classify_approach`]). A configuration where `E`
+//! stays bounded or tends to −∞ is a counterexample.
+//!
+//! Weights are drawn non-negative without loss of generality: the energies depend on weight
+//! differences only (`d_ij = (L² + w_i − w_j) / 2L`), and the solved weight may be negative.
 
-use crate::energy::{totals_with, EnergySpec, HeightCache, MovedVertex, Normalization, Star};
+use crate::energy::{totals_with, EnergySpec, HeightCache, MovedVertex, Normalization, Star, VertexLabels};
 use crate::geometry::kernel_polygon;
-use crate::mesh::{LabeledMesh, VertexId};
+use crate::landscape::{classify_approach, Limit};
+use crate::mesh::{LabeledMesh, Topology, VertexId};
 use crate::scalar::{Exact, Mpfr256, Scalar};
 use rand::rngs::ChaCha8Rng;
 use rand::{RngExt, SeedableRng};
@@ -24,21 +39,36 @@ pub enum Verdict {
     Barrier,
     /// `E → -∞`: no barrier (the optimizer is pulled toward inversion).
     NegativeBlowup,
-    /// `E` stays bounded: no barrier.
+    /// `E` converges: no barrier.
     Bounded,
+    /// Neither test was conclusive (counted, never taken as a counterexample).
+    Unclear,
+}
+
+impl Verdict {
+    fn of(limit: &Limit) -> Self {
+        match limit {
+            Limit::PlusInfinity { .. } => Verdict::Barrier,
+            Limit::MinusInfinity { .. } => Verdict::NegativeBlowup,
+            Limit::Finite { .. } => Verdict::Bounded,
+            Limit::Unclear => Verdict::Unclear,
+        }
+    }
 }
 
 /// One probed approach.
 #[derive(Clone, Debug, Serialize)]
 pub struct Probe {
+    /// The weights of the patch; the free vertex's is `free_weight` (exact, as a fraction).
     pub weights: Vec<f64>,
+    pub free_weight: String,
     /// The kernel-boundary point approached.
     pub target: [f64; 2],
     /// The unit direction the vertex comes from (pointing into the kernel).
     pub direction: [f64; 2],
     /// `(distance, energy)` along the approach.
     pub samples: Vec<(f64, f64)>,
-    /// Slope of `log|E|` against `log distance` over the last two samples.
+    /// Least-squares slope of `log|E|` against `log distance` over the tail.
     pub slope: f64,
     pub verdict: Verdict,
 }
@@ -47,6 +77,8 @@ pub struct Probe {
 #[derive(Clone, Debug, Serialize)]
 pub struct SearchReport {
     pub spec: EnergySpec,
+    /// `"random kernel-boundary targets"` or `"roots of p_ij (solved free weight)"`.
+    pub strategy: String,
     pub seed: u64,
     /// Weightings drawn, and how many of them were regular (the others are skipped).
     pub drawn: usize,
@@ -55,15 +87,67 @@ pub struct SearchReport {
     pub barrier: usize,
     pub negative_blowup: usize,
     pub bounded: usize,
-    /// The counterexample with the most negative final energy, if any.
+    pub unclear: usize,
+    /// The range of blow-up rates `−slope` seen on barrier approaches.
+    pub barrier_rates: Option<(f64, f64)>,
+    /// The counterexample with the most negative final energy (else the bounded one), if any.
     pub worst: Option<Probe>,
+}
+
+impl SearchReport {
+    fn new(spec: EnergySpec, strategy: &str, seed: u64) -> Self {
+        SearchReport {
+            spec,
+            strategy: strategy.into(),
+            seed,
+            drawn: 0,
+            regular: 0,
+            approaches: 0,
+            barrier: 0,
+            negative_blowup: 0,
+            bounded: 0,
+            unclear: 0,
+            barrier_rates: None,
+            worst: None,
+        }
+    }
+
+    pub fn counterexamples(&self) -> usize {
+        self.negative_blowup + self.bounded
+    }
+
+    fn record(&mut self, probe: Probe) {
+        self.approaches += 1;
+        match probe.verdict {
+            Verdict::Barrier => {
+                self.barrier += 1;
+                let r = -probe.slope;
+                self.barrier_rates = Some(self.barrier_rates.map_or((r, r), |(lo, hi)| (lo.min(r), hi.max(r))));
+                return;
+            }
+            Verdict::NegativeBlowup => self.negative_blowup += 1,
+            Verdict::Bounded => self.bounded += 1,
+            Verdict::Unclear => {
+                self.unclear += 1;
+                return;
+            }
+        }
+        let last = |p: &Probe| p.samples.last().map_or(f64::INFINITY, |s| s.1);
+        if self.worst.as_ref().is_none_or(|w| last(&probe) < last(w)) {
+            self.worst = Some(probe);
+        }
+    }
 }
 
 /// Whether every interior edge is locally regular (`h_k + h_l ≥ 0`, exactly; proofs/C5.md) —
 /// with a convex boundary this makes the mesh regular for its weights.
 pub fn locally_regular(mesh: &LabeledMesh) -> bool {
-    let Ok(h) = HeightCache::<Exact>::build(&mesh.topology, &mesh.labels, false) else { return false };
-    mesh.topology.edge_ids().all(|e| match mesh.topology.edge_sides(e) {
+    locally_regular_with(&mesh.topology, &mesh.labels)
+}
+
+fn locally_regular_with<L: VertexLabels<Exact>>(topo: &Topology, labels: &L) -> bool {
+    let Ok(h) = HeightCache::<Exact>::build(topo, labels, false) else { return false };
+    topo.edge_ids().all(|e| match topo.edge_sides(e) {
         [Some(a), Some(b)] => {
             let s = h.get(a.triangle, a.opposite as usize).clone() + h.get(b.triangle, b.opposite as usize).clone();
             s.sign() != Ordering::Less
@@ -72,51 +156,91 @@ pub fn locally_regular(mesh: &LabeledMesh) -> bool {
     })
 }
 
-/// The distances of an approach: 10⁻², 10⁻³, …, 10⁻⁷ of the patch size.
-pub const DEPTHS: [f64; 6] = [1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7];
+/// The distances of an approach: 10⁻², 10⁻³, …, 10⁻¹¹ of the patch size.
+pub const DEPTHS: [f64; 10] = [1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11];
 
-/// Evaluates `spec` with `vertex` at `target + δ·direction` for each depth, in MPFR-256.
-pub fn approach(mesh: &LabeledMesh, vertex: VertexId, spec: &EnergySpec, target: [f64; 2], direction: [f64; 2], scale: f64) -> Option<Vec<(f64, f64)>> {
+/// Evaluates `spec` with `vertex` (weight `weight`) at `target + δ·direction` for each depth, in
+/// MPFR-256; `None` where an evaluation fails (a triangle of zero area).
+pub fn approach(
+    mesh: &LabeledMesh,
+    vertex: VertexId,
+    spec: &EnergySpec,
+    target: &[Mpfr256; 2],
+    weight: &Mpfr256,
+    direction: [f64; 2],
+    scale: f64,
+) -> Vec<(f64, Option<f64>)> {
     DEPTHS
         .iter()
         .map(|&d| {
             let delta = Mpfr256::from_f64(d * scale);
-            let point = [0, 1].map(|c| Mpfr256::from_f64(target[c]) + delta.clone() * Mpfr256::from_f64(direction[c]));
-            let labels = MovedVertex { base: &mesh.labels, vertex, point, weight: Mpfr256::from_f64(mesh.weight(vertex)) };
-            let e = totals_with::<Mpfr256, _>(&mesh.topology, &labels, std::slice::from_ref(spec), false).ok()?;
-            Some((d * scale, e[0].to_f64()))
+            let point = [0, 1].map(|c| target[c].clone() + delta.clone() * Mpfr256::from_f64(direction[c]));
+            let labels = MovedVertex { base: &mesh.labels, vertex, point, weight: weight.clone() };
+            let e = totals_with::<Mpfr256, _>(&mesh.topology, &labels, std::slice::from_ref(spec), false).ok();
+            (d * scale, e.map(|e| e[0].to_f64()))
         })
         .collect()
 }
 
-/// Classifies an approach from its last two samples.
-pub fn classify(samples: &[(f64, f64)]) -> (f64, Verdict) {
-    let n = samples.len();
-    let ((d1, e1), (d2, e2)) = (samples[n - 2], samples[n - 1]);
-    let slope = (e2.abs().max(1e-300).ln() - e1.abs().max(1e-300).ln()) / (d2.ln() - d1.ln());
-    let verdict = if slope > -0.25 {
-        Verdict::Bounded
-    } else if e2 > 0.0 {
-        Verdict::Barrier
-    } else {
-        Verdict::NegativeBlowup
-    };
-    (slope, verdict)
+/// Probes one approach and classifies it.
+#[allow(clippy::too_many_arguments)]
+fn probe(
+    mesh: &LabeledMesh,
+    vertex: VertexId,
+    spec: &EnergySpec,
+    target: [Exact; 2],
+    weight: &Exact,
+    direction: [f64; 2],
+    scale: f64,
+) -> Probe {
+    let to_mpfr = |q: &Exact| crate::scalar::Mpfr(rug::Float::with_val(256, q.as_rational()));
+    let samples = approach(mesh, vertex, spec, &target.clone().map(|c| to_mpfr(&c)), &to_mpfr(weight), direction, scale);
+    let deltas: Vec<f64> = samples.iter().map(|s| s.0).collect();
+    let values: Vec<Option<f64>> = samples.iter().map(|s| s.1).collect();
+    let verdict = classify_approach(&deltas, &values);
+    let mut weights = mesh.labels.weights.clone();
+    weights[vertex.index()] = weight.to_f64();
+    Probe {
+        weights,
+        free_weight: weight.to_fraction_string(),
+        target: target.map(|c| c.to_f64()),
+        direction,
+        samples: samples.iter().filter_map(|&(d, v)| v.map(|v| (d, v))).collect(),
+        slope: verdict.value_slope,
+        verdict: Verdict::of(&verdict.limit),
+    }
+}
+
+/// A unit direction `angle` radians off the inward normal of the counter-clockwise edge `a → b`.
+fn inward(a: [f64; 2], b: [f64; 2], angle: f64) -> [f64; 2] {
+    let len = (b[0] - a[0]).hypot(b[1] - a[1]);
+    let normal = [-(b[1] - a[1]) / len, (b[0] - a[0]) / len];
+    let (s, c) = angle.sin_cos();
+    [c * normal[0] - s * normal[1], s * normal[0] + c * normal[1]]
+}
+
+/// The kernel of `vertex` (counter-clockwise) and its diameter, when it is a polygon.
+fn kernel_ring(mesh: &LabeledMesh, vertex: VertexId) -> Option<(Vec<[f64; 2]>, f64)> {
+    let ring = kernel_polygon::<f64>(mesh, vertex)?.vertices;
+    if ring.len() < 3 {
+        return None;
+    }
+    let scale = ring
+        .iter()
+        .flat_map(|p| ring.iter().map(move |q| (p[0] - q[0]).hypot(p[1] - q[1])))
+        .fold(0.0, f64::max);
+    Some((ring, scale))
 }
 
 /// Searches `draws` random weightings of `mesh` (weights uniform in `[0, max_weight)`, the free
 /// vertex's included), skipping non-regular ones, and for each probes `targets` approaches: a
-/// random point on the kernel boundary, from a random direction within 60° of the inward normal.
+/// kernel vertex (a quarter of the time) or a random point of a kernel edge, from a random
+/// direction up to 75° off the inward normal.
 pub fn search(mesh: &LabeledMesh, vertex: VertexId, star: Star, draws: usize, targets: usize, max_weight: f64, seed: u64) -> SearchReport {
     let spec = EnergySpec::formula(star).normalized(Normalization::Area2);
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let mut report = SearchReport { spec, seed, drawn: 0, regular: 0, approaches: 0, barrier: 0, negative_blowup: 0, bounded: 0, worst: None };
-    let Some(kernel) = kernel_polygon::<f64>(mesh, vertex) else { return report };
-    let ring = &kernel.vertices;
-    if ring.len() < 3 {
-        return report;
-    }
-    let scale = ring.iter().map(|p| ((p[0] - ring[0][0]).powi(2) + (p[1] - ring[0][1]).powi(2)).sqrt()).fold(0.0, f64::max);
+    let mut report = SearchReport::new(spec, "random kernel-boundary targets", seed);
+    let Some((ring, scale)) = kernel_ring(mesh, vertex) else { return report };
     for _ in 0..draws {
         report.drawn += 1;
         let mut m = mesh.clone();
@@ -130,29 +254,50 @@ pub fn search(mesh: &LabeledMesh, vertex: VertexId, star: Star, draws: usize, ta
         for _ in 0..targets {
             let side = rng.random_range(0..ring.len());
             let (a, b) = (ring[side], ring[(side + 1) % ring.len()]);
-            let t = rng.random_range(0.02..0.98);
-            let target = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])];
-            let len = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
-            // The kernel is counter-clockwise, so the inward normal is the edge turned left.
-            let normal = [-(b[1] - a[1]) / len, (b[0] - a[0]) / len];
-            let angle: f64 = rng.random_range(-1.0..1.0);
-            let (s, c) = angle.sin_cos();
-            let direction = [c * normal[0] - s * normal[1], s * normal[0] + c * normal[1]];
-            let Some(samples) = approach(&m, vertex, &spec, target, direction, scale) else { continue };
-            report.approaches += 1;
-            let (slope, verdict) = classify(&samples);
-            match verdict {
-                Verdict::Barrier => report.barrier += 1,
-                Verdict::NegativeBlowup => report.negative_blowup += 1,
-                Verdict::Bounded => report.bounded += 1,
-            }
-            if verdict != Verdict::Barrier {
-                let last = samples[samples.len() - 1].1;
-                let worse = report.worst.as_ref().is_none_or(|w| last < w.samples[w.samples.len() - 1].1);
-                if worse {
-                    report.worst = Some(Probe { weights: m.labels.weights.clone(), target, direction, samples, slope, verdict });
-                }
-            }
+            let t = if rng.random_range(0..4) == 0 { 0.0 } else { rng.random_range(0.02..0.98) };
+            let target = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])].map(Exact::from_f64);
+            let direction = inward(a, b, rng.random_range(-1.3..1.3));
+            report.record(probe(&m, vertex, &spec, target, &Exact::from_f64(m.weight(vertex)), direction, scale));
+        }
+    }
+    report
+}
+
+/// The open case of C13: for `draws` random link weightings (uniform in `[0, max_weight)`), a
+/// random link edge `(i, j)` and a rational `τ = k/64` in `(0, 1)`, solves exactly for the free
+/// vertex's weight that makes `p_ij` vanish at `c = x_i + τ (x_j − x_i)`, keeps the weighting if
+/// the mesh (free vertex where it is) is regular, and approaches `c` from five directions
+/// (0°, ±35°, ±70° off the inward normal). The patch must be convex, so that its kernel is the
+/// link polygon and `c` lies on the kernel boundary.
+pub fn search_p_roots(mesh: &LabeledMesh, vertex: VertexId, star: Star, draws: usize, max_weight: f64, seed: u64) -> SearchReport {
+    let spec = EnergySpec::formula(star).normalized(Normalization::Area2);
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut report = SearchReport::new(spec, "roots of p_ij (solved free weight)", seed);
+    let Some((_, scale)) = kernel_ring(mesh, vertex) else { return report };
+    let links = mesh.patch(vertex).link_edges;
+    let exact_point = |v: VertexId| mesh.point(v).map(Exact::from_f64);
+    for _ in 0..draws {
+        report.drawn += 1;
+        let mut m = mesh.clone();
+        for w in m.labels.weights.iter_mut() {
+            *w = rng.random_range(0.0..max_weight);
+        }
+        let (i, j) = links[rng.random_range(0..links.len())];
+        let tau = Exact::ratio(rng.random_range(1..64), 64);
+        let (a, b) = (exact_point(i), exact_point(j));
+        let l2 = (b[0].clone() - a[0].clone()).square() + (b[1].clone() - a[1].clone()).square();
+        let (wi, wj) = (Exact::from_f64(m.weight(i)), Exact::from_f64(m.weight(j)));
+        // q(τ) = 0 solved for w_k.
+        let wk = wi.clone() + (wj - wi - l2.clone()) * tau.clone() + l2 * tau.square();
+        let start = MovedVertex { base: &m.labels, vertex, point: exact_point(vertex), weight: wk.clone() };
+        if !locally_regular_with(&m.topology, &start) {
+            continue;
+        }
+        report.regular += 1;
+        let target = [0, 1].map(|c| a[c].clone() + tau.clone() * (b[c].clone() - a[c].clone()));
+        for angle in [0.0, 0.6, -0.6, 1.2, -1.2] {
+            let direction = inward(m.point(i), m.point(j), angle);
+            report.record(probe(&m, vertex, &spec, target.clone(), &wk, direction, scale));
         }
     }
     report
@@ -167,4 +312,19 @@ pub fn hexagon_fan() -> LabeledMesh {
     }
     let tris: Vec<[usize; 3]> = (0..6).map(|k| [0, 1 + k, 1 + (k + 1) % 6]).collect();
     LabeledMesh::from_arrays(&points, None, &tris).expect("valid hexagon")
+}
+
+/// A seeded convex fan: 5 to 8 vertices at random angles on the unit circle (every gap below
+/// 120°) around a free vertex 0 placed at random near the centre.
+pub fn convex_fan(seed: u64) -> LabeledMesh {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let k = rng.random_range(5..9usize);
+    let gap = std::f64::consts::TAU / k as f64;
+    let mut points = vec![[rng.random_range(-0.2..0.2), rng.random_range(-0.2..0.2)]];
+    for i in 0..k {
+        let a = (i as f64 + rng.random_range(-0.3..0.3)) * gap;
+        points.push([a.cos(), a.sin()]);
+    }
+    let tris: Vec<[usize; 3]> = (0..k).map(|i| [0, 1 + i, 1 + (i + 1) % k]).collect();
+    LabeledMesh::from_arrays(&points, None, &tris).expect("valid fan")
 }

@@ -1,5 +1,6 @@
 //! Meshes every test, benchmark and study shares: the paper's examples, SPEC's reference
-//! triangles, and seeded random generators (Delaunay, weighted, inverted, slivers).
+//! triangles, and seeded random generators (Delaunay, weighted, inverted, and thin: caps,
+//! needles, slivers).
 //!
 //! Random meshes take an explicit seed and use ChaCha8, whose stream is fixed across platforms
 //! and versions, so a seed names the same mesh everywhere.
@@ -164,4 +165,72 @@ pub fn jittered_grid(
         *w = rng.random_range(0.0..1.0) * weight_scale;
     }
     m
+}
+
+/// The badly shaped triangles of the degenerate-configuration suites, by their 2D names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Thin {
+    /// One angle near 180°: a vertex sits `delta` inside the middle of the opposite edge.
+    Cap,
+    /// One edge `delta` long, with a tiny angle opposite it and two near 90°.
+    Needle,
+    /// Every triangle flat: a random Delaunay mesh with `y` scaled by `delta`.
+    Sliver,
+}
+
+impl Thin {
+    pub const ALL: [Thin; 3] = [Thin::Cap, Thin::Needle, Thin::Sliver];
+}
+
+/// A seeded mesh with thin triangles of the given kind, of thickness `delta` relative to a unit
+/// size, with weights of either sign up to `weight_scale · delta²` (weights are squared lengths,
+/// so this keeps the weighted circumcenters near the thin triangles instead of far away).
+///
+/// Caps and needles are fans: a centre vertex and 5 to 8 vertices on the unit circle (a convex
+/// ring, so every fan triangle is counter-clockwise) with one fan triangle made thin.
+pub fn thin_mesh(seed: u64, kind: Thin, delta: f64, weight_scale: f64) -> LabeledMesh {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0xC0FF_EE00_7417_0001);
+    let mut mesh = match kind {
+        Thin::Sliver => {
+            let mut m = random_delaunay(seed, 5 + (seed % 12) as usize, 0.0);
+            for p in m.labels.points.iter_mut() {
+                p[1] *= delta;
+            }
+            m
+        }
+        Thin::Cap | Thin::Needle => {
+            let k = 5 + (seed % 4) as usize;
+            let gap = std::f64::consts::TAU / k as f64;
+            let mut angles: Vec<f64> = (0..k)
+                .map(|i| (i as f64 + symmetric(&mut rng, 0.3)) * gap)
+                .collect();
+            if kind == Thin::Needle {
+                // Ring vertex 1 a chord of length `delta` from ring vertex 0.
+                angles[1] = angles[0] + 2.0 * (delta / 2.0).asin();
+            }
+            let ring: Vec<[f64; 2]> = angles.iter().map(|a| [a.cos(), a.sin()]).collect();
+            let centre = if kind == Thin::Cap {
+                // On the chord from ring 0 to ring 1, moved `delta` towards the inside.
+                let s = rng.random_range(0.3..0.7);
+                let (a, b) = (ring[0], ring[1]);
+                let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
+                let len = ex.hypot(ey);
+                let inward = [-ey / len, ex / len];
+                [
+                    a[0] + s * ex + delta * inward[0],
+                    a[1] + s * ey + delta * inward[1],
+                ]
+            } else {
+                [symmetric(&mut rng, 0.2), symmetric(&mut rng, 0.2)]
+            };
+            let mut points = vec![centre];
+            points.extend(ring);
+            let triangles: Vec<[usize; 3]> = (0..k).map(|i| [0, 1 + i, 1 + (i + 1) % k]).collect();
+            LabeledMesh::from_arrays(&points, None, &triangles).expect("a valid fan")
+        }
+    };
+    for w in mesh.labels.weights.iter_mut() {
+        *w = symmetric(&mut rng, weight_scale * delta * delta);
+    }
+    mesh
 }

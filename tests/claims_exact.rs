@@ -3,6 +3,8 @@
 //! identities of rational functions of bounded degree, so a false one fails at a random point
 //! with probability 1), and the numerical transport check of C3.
 
+mod common;
+
 use hotmesh::energy::{breakdown, EnergySpec, Star};
 use hotmesh::geometry::{cross, triangle_geometry};
 use hotmesh::scalar::{Exact, Scalar};
@@ -46,7 +48,7 @@ fn dot(a: &[Exact; 2], b: &[Exact; 2]) -> Exact {
 fn c1_formula_2_2_equals_the_geometric_height() {
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     let two = Exact::from_i64(2);
-    for _ in 0..1000 {
+    for _ in 0..common::scaled(1000) {
         let (x, w) = random_triangle(&mut rng);
         let g = triangle_geometry(&x, &w).unwrap();
         let twice_area = g.doubled_signed_area.abs_value();
@@ -74,7 +76,7 @@ fn c1_formula_2_2_equals_the_geometric_height() {
 #[test]
 fn c2_dual_edge_is_orthogonal_in_abstract_meshes() {
     let (mut checked, mut folds) = (0, 0);
-    for seed in 0..60u64 {
+    for seed in 0..common::scaled(60) {
         let mesh = random_abstract(seed, 12, 0.3, 0.1);
         let topo = &mesh.topology;
         let geo = |t| {
@@ -136,7 +138,7 @@ fn half_edge_integrals_exactly() {
         area * (f(&mid(tri[0], tri[1])) + f(&mid(tri[1], tri[2])) + f(&mid(tri[2], tri[0])))
             / Exact::from_i64(3)
     };
-    for _ in 0..1000 {
+    for _ in 0..common::scaled(1000) {
         let (x, w) = random_triangle(&mut rng);
         let g = triangle_geometry(&x, &w).unwrap();
         let sa = g.doubled_signed_area.signum_scalar();
@@ -233,11 +235,53 @@ fn c3_transport_converges_to_the_theory_edge_term() {
 #[test]
 fn f1_is_f0_plus_f2_on_every_mesh() {
     use hotmesh::energy::{BoundaryPolicy, Normalization};
-    for seed in 0..100u64 {
+    for seed in 0..common::scaled(1000) {
         let mesh = random_abstract(seed, 5 + seed as usize % 10, 0.3, 0.1);
         let boundary = [BoundaryPolicy::Signed, BoundaryPolicy::Theory, BoundaryPolicy::PositiveOnly][seed as usize % 3];
         let norm = [Normalization::None, Normalization::Area, Normalization::Area2][(seed / 3) as usize % 3];
         let e = |s: Star| hotmesh::energy::energy::<Exact>(&mesh, &EnergySpec::formula(s).with_boundary(boundary).normalized(norm)).unwrap();
         assert_eq!(e(Star::Star1), e(Star::Star0) + e(Star::Star2), "seed {seed}");
+    }
+}
+
+/// C13 for ★2 (proofs/C13.md): on a counter-clockwise triangle, for any weights, the formula-based
+/// ★2 energy is `∫_Δ |x − c|² = a·(ℓ₀² + ℓ₁² + ℓ₂²)/36 + a·|g − c|²` (g the centroid, c the
+/// weighted circumcenter, solved here independently by Cramer's rule). Hence
+/// `E₂(Δ)/a² ≥ Σℓ²/(36 a)`: HOT-bar ★2 blows up wherever a triangle flattens with its edges
+/// bounded below, whatever the weights.
+#[test]
+fn c13_star2_energy_is_the_centroidal_moment_plus_the_offset() {
+    use hotmesh::grad::local::local_value;
+    let mut rng = ChaCha8Rng::seed_from_u64(13);
+    let spec = EnergySpec::formula(Star::Star2);
+    let (two, three, n36) = (Exact::from_i64(2), Exact::from_i64(3), Exact::from_i64(36));
+    for _ in 0..common::scaled(1000) {
+        let (mut x, mut w) = random_triangle(&mut rng);
+        if cross(&sub(&x[1], &x[0]), &sub(&x[2], &x[0])).sign() == std::cmp::Ordering::Less {
+            x.swap(1, 2);
+            w.swap(1, 2);
+        }
+        let area = cross(&sub(&x[1], &x[0]), &sub(&x[2], &x[0])) / two.clone();
+        // 2 (x_j − x_0)·c = |x_j|² − |x_0|² − w_j + w_0, j = 1, 2.
+        let row = |j: usize| {
+            let d = sub(&x[j], &x[0]);
+            let rhs = dot(&x[j], &x[j]) - dot(&x[0], &x[0]) - w[j].clone() + w[0].clone();
+            ([two.clone() * d[0].clone(), two.clone() * d[1].clone()], rhs)
+        };
+        let ((a1, r1), (a2, r2)) = (row(1), row(2));
+        let det = a1[0].clone() * a2[1].clone() - a1[1].clone() * a2[0].clone();
+        let c = [
+            (r1.clone() * a2[1].clone() - a1[1].clone() * r2.clone()) / det.clone(),
+            (a1[0].clone() * r2 - r1 * a2[0].clone()) / det,
+        ];
+        let g = [0, 1].map(|k| (x[0][k].clone() + x[1][k].clone() + x[2][k].clone()) / three.clone());
+        let edges: Exact = (0..3).map(|k| { let e = sub(&x[(k + 1) % 3], &x[k]); dot(&e, &e) }).fold(Exact::from_i64(0), |s, v| s + v);
+        let offset = sub(&g, &c);
+        let want = area.clone() * edges / n36.clone() + area * dot(&offset, &offset);
+        let inputs: [Exact; 9] = [
+            x[0][0].clone(), x[0][1].clone(), x[1][0].clone(), x[1][1].clone(), x[2][0].clone(), x[2][1].clone(),
+            w[0].clone(), w[1].clone(), w[2].clone(),
+        ];
+        assert_eq!(local_value(&inputs, &spec, [1, 1, 1]).unwrap(), want);
     }
 }

@@ -253,3 +253,50 @@ fn optimize_lowers_the_energy_and_poisson_reports_errors() {
     }
     assert!(p["residual"].as_f64().unwrap() < 1e-10);
 }
+
+/// The README's main job, in its quick form: every claim of SPEC §4 is recomputed and passes,
+/// and report.md / report.json say so.
+#[test]
+fn paper_quick_reproduces_every_claim() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("paper");
+    let run = hotmesh()
+        .args(["paper", "--quick", "--out", out.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let report: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("report.json")).unwrap()).unwrap();
+    let claims = report["claims"].as_array().unwrap();
+    let ids: Vec<&str> = claims.iter().map(|c| c["id"].as_str().unwrap()).collect();
+    for id in ["C4", "C5", "C6", "C7", "C8", "C9", "C10", "C11", "C12", "C13", "C14", "Fig 3.1", "Fig 5.2"] {
+        assert!(ids.contains(&id), "{id} missing from {ids:?}");
+    }
+    for c in claims {
+        assert_eq!(c["pass"], true, "{} failed: {}", c["id"], c["computed"]);
+        for f in c["files"].as_array().unwrap() {
+            let f = Path::new(f.as_str().unwrap());
+            let f = if f.is_absolute() { f.to_path_buf() } else { out.join(f) };
+            assert!(f.exists(), "{} lists {} but it is not there", c["id"], f.display());
+        }
+    }
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(!md.contains("FAIL") && md.matches("PASS").count() >= claims.len());
+}
+
+/// `--weight-attribute N` reads a Triangle .node attribute as the weight: the energy then equals
+/// that of the same mesh given as JSON with those weights, and differs from the zero-weight one.
+#[test]
+fn node_attribute_as_weight() {
+    let dir = tempfile::tempdir().unwrap();
+    let node = dir.path().join("q.node");
+    std::fs::write(&node, "4 2 2 0\n1 0 0 9 0.1\n2 1 0 9 0.0\n3 1 1 9 0.2\n4 0 1 9 0.05\n").unwrap();
+    std::fs::write(dir.path().join("q.ele"), "2 3 0\n1 1 2 3\n2 1 3 4\n").unwrap();
+    let json = dir.path().join("q.json");
+    std::fs::write(&json, r#"{"points": [[0,0],[1,0],[1,1],[0,1]], "weights": [0.1,0,0.2,0.05], "triangles": [[0,1,2],[0,2,3]]}"#).unwrap();
+    let value = |args: &[&str]| json_of(args)["exact"].as_str().unwrap().to_string();
+    let node = node.to_str().unwrap();
+    let weighted = value(&["energy", node, "--weight-attribute", "1", "--precision", "exact", "--json"]);
+    assert_eq!(weighted, value(&["energy", json.to_str().unwrap(), "--precision", "exact", "--json"]));
+    assert_ne!(weighted, value(&["energy", node, "--precision", "exact", "--json"]));
+}

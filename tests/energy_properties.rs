@@ -55,14 +55,18 @@ fn rel_err(approx: f64, exact: &Exact) -> f64 {
 #[test]
 fn precision_ladder_on_200_meshes() {
     let specs = all_specs();
-    let mut ill_conditioned = 0;
-    for seed in 0..200u64 {
+    let (mut ill_conditioned, mut with_inverted) = (0, 0);
+    let meshes = common::scaled(200);
+    for seed in 0..meshes {
         let n = 4 + (seed as usize % 20);
         let mesh = if seed % 4 == 0 {
             random_abstract(seed, n, 0.3, 0.05)
         } else {
             random_delaunay(seed, n, 0.02)
         };
+        if mesh.topology.triangle_ids().any(|t| mesh.doubled_signed_area(t) < 0.0) {
+            with_inverted += 1;
+        }
         let spec = specs[(seed as usize * 7) % specs.len()];
         let exact = energy::<Exact>(&mesh, &spec).unwrap();
         let mpfr = energy::<Mpfr256>(&mesh, &spec).unwrap();
@@ -98,8 +102,13 @@ fn precision_ladder_on_200_meshes() {
     }
     // Most random meshes are well conditioned; if not, the estimate is too pessimistic to use.
     assert!(
-        ill_conditioned < 40,
-        "{ill_conditioned} of 200 reported ill-conditioned"
+        ill_conditioned < meshes / 5,
+        "{ill_conditioned} of {meshes} reported ill-conditioned"
+    );
+    // The jittered quarter must really exercise inverted triangles.
+    assert!(
+        with_inverted >= meshes / 8,
+        "only {with_inverted} of {meshes} meshes have an inverted triangle"
     );
 }
 

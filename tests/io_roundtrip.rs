@@ -26,6 +26,15 @@ fn sample() -> LabeledMesh {
     LabeledMesh::from_arrays(&p, Some(&w), &t).unwrap()
 }
 
+/// Fails with every warning listed unless one of them contains `needle`.
+fn assert_warned(loaded: &hotmesh::io::Loaded, needle: &str) {
+    assert!(
+        loaded.warnings.iter().any(|w| w.contains(needle)),
+        "no warning contains {needle:?}: {:?}",
+        loaded.warnings
+    );
+}
+
 fn same(a: &LabeledMesh, b: &LabeledMesh) {
     assert_eq!(a.labels.points.len(), b.labels.points.len());
     for (p, q) in a.labels.points.iter().zip(&b.labels.points) {
@@ -49,13 +58,7 @@ fn hot_fig1_fixture_loads_and_is_flipped() {
         "the fixture is clockwise in y-up coordinates"
     );
     assert!(l.orientation.inverted.is_empty());
-    assert!(
-        l.warnings
-            .iter()
-            .any(|w| w.contains("orientation normalized")),
-        "{:?}",
-        l.warnings
-    );
+    assert_warned(&l, "orientation normalized");
     assert_eq!(l.mesh.labels.points[0], [344.0, 170.0]);
     // Naming one of the three files works too.
     let p = fixture().with_file_name("HOT_fig1_triangles.txt");
@@ -156,20 +159,8 @@ $Nodes\n4\n10 0 0 0\n20 1 0 0\n30 1 1 0\n40 0 1 0\n$EndNodes\n$Elements\n5\n\
     let l = load_text("m.msh", text);
     assert_eq!(l.mesh.labels.points, SQUARE.to_vec());
     assert_eq!(l.mesh.n_triangles(), 2);
-    assert!(
-        l.warnings
-            .iter()
-            .any(|w| w.contains("m.msh:18: ignored 2 element(s) of type 1 (line)")),
-        "{:?}",
-        l.warnings
-    );
-    assert!(
-        l.warnings
-            .iter()
-            .any(|w| w.contains("m.msh:17: ignored 1 element(s) of type 15")),
-        "{:?}",
-        l.warnings
-    );
+    assert_warned(&l, "m.msh:18: ignored 2 element(s) of type 1 (line)");
+    assert_warned(&l, "m.msh:17: ignored 1 element(s) of type 15");
 }
 
 #[test]
@@ -190,18 +181,8 @@ v 0 0 5\nv 1 0 5\nv 1 1 5\nv 0 1 5\nvn 0 0 1\nf 1//1 2//1 3//1 4//1\nv 2 0.5 0\n
     let l = load_text("m.obj", text);
     assert_eq!(l.mesh.n_vertices(), 5);
     assert_eq!(l.mesh.n_triangles(), 3);
-    assert!(
-        l.warnings
-            .iter()
-            .any(|w| w.contains("m.obj:9: 1 polygon(s)")),
-        "{:?}",
-        l.warnings
-    );
-    assert!(
-        l.warnings.iter().any(|w| w.contains("\"vn\"")),
-        "{:?}",
-        l.warnings
-    );
+    assert_warned(&l, "m.obj:9: 1 polygon(s)");
+    assert_warned(&l, "\"vn\"");
     assert!(l.orientation.inverted.is_empty(), "{:?}", l.warnings);
 }
 
@@ -222,20 +203,8 @@ fn off_fans_polygons_and_ignores_colours() {
 fn zero_area_and_unreferenced_vertices_are_warnings() {
     let text = "{\"points\": [[0,0],[1,0],[2,0],[0,1],[5,5]],\n \"triangles\": [\n [0,1,3],\n [1,2,3],\n [0,2,1]]}";
     let l = load_text("m.json", text);
-    assert!(
-        l.warnings
-            .iter()
-            .any(|w| w.contains("m.json:5: triangle [0, 2, 1] (as written) has zero area")),
-        "{:?}",
-        l.warnings
-    );
-    assert!(
-        l.warnings
-            .iter()
-            .any(|w| w.contains("m.json:1: vertex 4 (0-based) is not used")),
-        "{:?}",
-        l.warnings
-    );
+    assert_warned(&l, "m.json:5: triangle [0, 2, 1] (as written) has zero area");
+    assert_warned(&l, "m.json:1: vertex 4 (0-based) is not used");
     assert_eq!(l.orientation.degenerate.len(), 1);
 }
 
@@ -255,18 +224,8 @@ fn triangle_node_attributes_one_based_and_quadratic() {
     .unwrap();
     let l = load(&node, &LoadOptions::default()).unwrap();
     assert_eq!(l.mesh.labels.weights, vec![0.0; 4]);
-    assert!(
-        l.warnings
-            .iter()
-            .any(|w| w.contains("2 node attributes ignored")),
-        "{:?}",
-        l.warnings
-    );
-    assert!(
-        l.warnings.iter().any(|w| w.contains("mid-edge nodes")),
-        "{:?}",
-        l.warnings
-    );
+    assert_warned(&l, "2 node attributes ignored");
+    assert_warned(&l, "mid-edge nodes");
     let l = load(
         &node,
         &LoadOptions {

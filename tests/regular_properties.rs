@@ -14,6 +14,8 @@
 //! 5. repair after random small moves gives the triangulation that build gives on the moved
 //!    points.
 
+mod common;
+
 use hotmesh::predicates::{orient2d, power_test, WPoint};
 use hotmesh::regular::{self, RegularTriangulation};
 use proptest::prelude::*;
@@ -21,7 +23,7 @@ use rug::Rational;
 use std::cmp::Ordering;
 
 fn cases() -> u32 {
-    std::env::var("HOTMESH_PROPTEST_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(64)
+    common::cases(64)
 }
 
 fn q(x: f64) -> Rational {
@@ -203,9 +205,10 @@ fn extreme_scale() -> impl Strategy<Value = (Vec<[f64; 2]>, Vec<f64>)> {
     })
 }
 
-/// A few heavy points that hide most of the others.
+/// A few heavy points that hide most of the others (checked by
+/// `the_heavy_generator_hides_most_points`).
 fn heavy() -> impl Strategy<Value = (Vec<[f64; 2]>, Vec<f64>)> {
-    (uniform(120), prop::collection::vec((0usize..120, 0.01f64..2.0), 1..5)).prop_map(|((p, mut w), heavy)| {
+    (uniform(120), prop::collection::vec((0usize..120, 0.5f64..4.0), 1..5)).prop_map(|((p, mut w), heavy)| {
         for (i, h) in heavy {
             let k = i % w.len();
             w[k] = h;
@@ -318,4 +321,24 @@ proptest! {
         let w: Vec<f64> = data.chunks_exact(3).map(|c| c[2]).collect();
         regular::fuzz_build(&pts, &w).map_err(TestCaseError::fail)?;
     }
+}
+
+/// The `heavy` generator does what its name says: over 32 fixed draws, most input points end up
+/// hidden (only points near the hull keep a power cell against a weight of order the squared
+/// diameter), so `heavy_weights_hide_points` really tests hiding.
+#[test]
+fn the_heavy_generator_hides_most_points() {
+    use proptest::strategy::ValueTree;
+    let mut runner = proptest::test_runner::TestRunner::new_with_rng(
+        ProptestConfig::default(),
+        proptest::test_runner::TestRng::from_seed(proptest::test_runner::RngAlgorithm::ChaCha, &[7; 32]),
+    );
+    let (mut hidden, mut total) = (0, 0);
+    for _ in 0..32 {
+        let (p, w) = heavy().new_tree(&mut runner).unwrap().current();
+        let r = regular::build(&p, &w).unwrap();
+        hidden += r.hidden.len();
+        total += p.len();
+    }
+    assert!(2 * hidden > total, "only {hidden} of {total} points hidden");
 }

@@ -15,6 +15,10 @@ use std::path::PathBuf;
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,
+    /// Triangle .node input: read node attribute N (0-based) as the vertex weight (by default
+    /// weights are zero and attributes are reported as ignored).
+    #[arg(long, global = true, value_name = "N")]
+    pub weight_attribute: Option<usize>,
 }
 
 #[derive(Subcommand, Debug)]

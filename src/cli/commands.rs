@@ -4,13 +4,21 @@ use super::args::{Cli, Command, EnergyArgs};
 use crate::energy::{evaluate, EnergySpec, Evaluated, Family, Precision, Star};
 use crate::grad::{gradient, Method, Wrt};
 use crate::io::{load, save, Field, LoadOptions, Loaded};
+use std::sync::OnceLock;
 use crate::mesh::LabeledMesh;
 use anyhow::{Context, Result};
 use serde_json::{json, Value};
 use std::io::Write;
 use std::path::Path;
 
+/// How every command loads its mesh files: set once from the global flags, before any load.
+static LOAD_OPTIONS: OnceLock<LoadOptions> = OnceLock::new();
+
 pub fn run(cli: Cli) -> Result<()> {
+    let _ = LOAD_OPTIONS.set(LoadOptions {
+        node_weight_attribute: cli.weight_attribute,
+        ..LoadOptions::default()
+    });
     match cli.command {
         Command::Energy {
             mesh,
@@ -183,9 +191,9 @@ fn cmd_sweep(
     Ok(())
 }
 
-/// Loads a mesh, printing the loader's notices to stderr.
-fn load_mesh(path: &Path) -> Result<Loaded> {
-    let loaded = load(path, &LoadOptions::default())?;
+/// Loads a mesh with the global load options, printing the loader's notices to stderr.
+pub(super) fn load_mesh(path: &Path) -> Result<Loaded> {
+    let loaded = load(path, LOAD_OPTIONS.get_or_init(LoadOptions::default))?;
     for w in &loaded.warnings {
         eprintln!("warning: {w}");
     }

@@ -1,6 +1,7 @@
 //! `regular` and `check`.
 
-use crate::io::{load, save, LoadOptions};
+use super::commands::load_mesh;
+use crate::io::save;
 use crate::regular::{build, check};
 use anyhow::{Context, Result};
 use serde_json::json;
@@ -30,7 +31,7 @@ fn read_points(path: &Path) -> Result<(Vec<[f64; 2]>, Vec<f64>)> {
             return Ok((p.points, w));
         }
     }
-    let loaded = load(path, &LoadOptions::default())?;
+    let loaded = load_mesh(path)?;
     Ok((loaded.mesh.labels.points, loaded.mesh.labels.weights))
 }
 
@@ -56,10 +57,7 @@ pub fn cmd_regular(points: &Path, output: &Path, as_json: bool) -> Result<()> {
 }
 
 pub fn cmd_check(path: &Path, as_json: bool) -> Result<()> {
-    let loaded = load(path, &LoadOptions::default())?;
-    for w in &loaded.warnings {
-        eprintln!("warning: {w}");
-    }
+    let loaded = load_mesh(path)?;
     let report = check(&loaded.mesh);
     if as_json {
         let mut v = serde_json::to_value(&report)?;

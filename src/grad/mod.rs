@@ -222,35 +222,36 @@ pub fn global_finite_difference(
             incident[v.index()].push((t, slot));
         }
     }
-    let value = crate::energy::energy::<f64>(mesh, spec)?;
-    let mut g = Gradient {
-        value,
-        grad_x: vec![[0.0; 2]; n],
-        grad_w: vec![0.0; n],
-    };
+    let value = crate::energy::energy_par::<f64>(mesh, spec)?;
     let zero_area = |t: usize| EnergyError::ZeroArea { triangle: t };
-    for (v, tris) in incident.iter().enumerate() {
-        let Some(&(t0, _)) = tris.first() else {
-            continue;
-        };
-        for c in 0..3 {
-            let h = local::fd_step(&inputs[t0], if c < 2 { 0 } else { 6 }, 2);
-            let mut diff = 0.0;
-            for &(t, slot) in tris {
-                let i = if c < 2 { 2 * slot + c } else { 6 + slot };
-                let (mut plus, mut minus) = (inputs[t], inputs[t]);
-                plus[i] += h;
-                minus[i] -= h;
-                let fp = local::local_value(&plus, spec, factors[t]).map_err(|_| zero_area(t))?;
-                let fm = local::local_value(&minus, spec, factors[t]).map_err(|_| zero_area(t))?;
-                diff += (fp - fm) / (2.0 * h);
+    // Vertices in parallel, like the other methods (each vertex's three partials are
+    // independent, so the bits do not depend on the thread count).
+    let partials: Vec<[f64; 3]> = incident
+        .par_iter()
+        .map(|tris| -> Result<[f64; 3], EnergyError> {
+            let Some(&(t0, _)) = tris.first() else {
+                return Ok([0.0; 3]);
+            };
+            let mut out = [0.0; 3];
+            for (c, slot_out) in out.iter_mut().enumerate() {
+                let h = local::fd_step(&inputs[t0], if c < 2 { 0 } else { 6 }, 2);
+                for &(t, slot) in tris {
+                    let i = if c < 2 { 2 * slot + c } else { 6 + slot };
+                    let (mut plus, mut minus) = (inputs[t], inputs[t]);
+                    plus[i] += h;
+                    minus[i] -= h;
+                    let fp = local::local_value(&plus, spec, factors[t]).map_err(|_| zero_area(t))?;
+                    let fm = local::local_value(&minus, spec, factors[t]).map_err(|_| zero_area(t))?;
+                    *slot_out += (fp - fm) / (2.0 * h);
+                }
             }
-            if c < 2 {
-                g.grad_x[v][c] = diff
-            } else {
-                g.grad_w[v] = diff
-            }
-        }
-    }
+            Ok(out)
+        })
+        .collect::<Result<_, _>>()?;
+    let g = Gradient {
+        value,
+        grad_x: partials.iter().map(|p| [p[0], p[1]]).collect(),
+        grad_w: partials.iter().map(|p| p[2]).collect(),
+    };
     Ok(g)
 }

@@ -56,11 +56,9 @@ impl<'a> Reader<'a> {
     ) -> Result<Line<'a>, IoError> {
         let l = self.next(expected)?;
         if l.tokens[0].starts_with('$') {
-            return Err(self.at(&l).err(ParseErrorKind::CountMismatch {
-                what: format!("{what} in ${section}"),
-                expected: count,
-                got,
-            }));
+            return Err(self
+                .at(&l)
+                .count_mismatch(format!("{what} in ${section}"), count, got));
         }
         Ok(l)
     }
@@ -214,11 +212,7 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                             total += k;
                         }
                         if total != n {
-                            return Err(hat.err(ParseErrorKind::CountMismatch {
-                                what: "nodes".into(),
-                                expected: n,
-                                got: total,
-                            }));
+                            return Err(hat.count_mismatch("nodes", n, total));
                         }
                         r.end("Nodes", "entity blocks", blocks)?;
                     }
@@ -310,11 +304,7 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                             total += k;
                         }
                         if total != m {
-                            return Err(hat.err(ParseErrorKind::CountMismatch {
-                                what: "elements".into(),
-                                expected: m,
-                                got: total,
-                            }));
+                            return Err(hat.count_mismatch("elements", m, total));
                         }
                         r.end("Elements", "entity blocks", blocks)?;
                     }

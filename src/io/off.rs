@@ -75,11 +75,7 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
         for j in 0..k {
             let tok = l.tokens.get(1 + j).copied();
             if tok.is_none() {
-                return Err(at.err(ParseErrorKind::CountMismatch {
-                    what: "vertices of the face".into(),
-                    expected: k,
-                    got: j,
-                }));
+                return Err(at.count_mismatch("vertices of the face", k, j));
             }
             idx.push(at.int(tok, "a 0-based vertex index")?);
         }

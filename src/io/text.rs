@@ -109,6 +109,15 @@ impl At<'_> {
         })
     }
 
+    /// `expected` items of `what` were promised (by a header or a count) but `got` were found.
+    pub fn count_mismatch(&self, what: impl Into<String>, expected: usize, got: usize) -> IoError {
+        self.err(ParseErrorKind::CountMismatch {
+            what: what.into(),
+            expected,
+            got,
+        })
+    }
+
     /// A finite f64. `what` names it in messages ("the x coordinate").
     pub fn f64(&self, token: Option<&str>, what: &'static str) -> Result<f64, IoError> {
         let Some(t) = token else {

@@ -133,11 +133,7 @@ pub(crate) fn read(path: &Path, options: &LoadOptions) -> Result<RawMesh, IoErro
             path: &node_path,
             line: extra.no,
         }
-        .err(ParseErrorKind::CountMismatch {
-            what: "vertices".into(),
-            expected: n,
-            got: n + 1 + nodes.count(),
-        }));
+        .count_mismatch("vertices", n, n + 1 + nodes.count()));
     }
     if weight_attr.is_some() {
         raw.weights = Some(weights);
@@ -217,11 +213,7 @@ pub(crate) fn read(path: &Path, options: &LoadOptions) -> Result<RawMesh, IoErro
             path: &ele_path,
             line: extra.no,
         }
-        .err(ParseErrorKind::CountMismatch {
-            what: "triangles".into(),
-            expected: m,
-            got: m + 1 + eles.count(),
-        }));
+        .count_mismatch("triangles", m, m + 1 + eles.count()));
     }
     Ok(raw)
 }

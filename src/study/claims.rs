@@ -12,6 +12,7 @@ use crate::landscape::{
 use crate::mesh::{LabeledMesh, VertexId};
 use crate::scalar::{Exact, Scalar};
 use crate::testmeshes::{delaunay, fig51, random_abstract, random_delaunay, FIG51_FREE};
+use crate::barrier_search::SearchReport;
 use serde::Serialize;
 
 /// `f_{1,2}` with the signed boundary: [H]'s formulas, what [M] calls ★1-HOT on a regular mesh.
@@ -266,6 +267,29 @@ pub fn c11_hexagon(steps: usize) -> BarrierReport {
     let specs = [hot_bar(Star::Star0), hot_bar(Star::Star1), hot_bar(Star::Star2)];
     let opts = BarrierOptions { steps, input: "C10 hexagon fan, weights 0".into(), ..BarrierOptions::default() };
     barrier_analysis(&m, C10_FREE, &specs, &opts).expect("interior vertex")
+}
+
+// ---------------------------------------------------------------- C13
+
+/// The C13 searches: ★1-bar by random targets, ★2-bar by random targets and at the roots of
+/// `p_ij` (the case the asymptotics leave open), on the hexagon fan and on seeded convex fans.
+#[derive(Clone, Debug, Serialize)]
+pub struct C13Result {
+    pub star1: SearchReport,
+    pub star2: Vec<SearchReport>,
+}
+
+pub fn c13() -> C13Result {
+    use crate::barrier_search::{convex_fan, hexagon_fan, search, search_p_roots};
+    let hexagon = hexagon_fan();
+    let mut star2 = vec![
+        search(&hexagon, VertexId(0), Star::Star2, 30, 6, 0.5, 17),
+        search_p_roots(&hexagon, VertexId(0), Star::Star2, 40, 0.5, 19),
+    ];
+    for seed in 0..3 {
+        star2.push(search_p_roots(&convex_fan(seed), VertexId(0), Star::Star2, 20, 0.5, 23 + seed));
+    }
+    C13Result { star1: search(&hexagon, VertexId(0), Star::Star1, 40, 6, 1.0, 13), star2 }
 }
 
 // ---------------------------------------------------------------- C12

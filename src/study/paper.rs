@@ -525,33 +525,40 @@ pub fn run_paper(out: &Path, opts: &PaperOptions) -> Result<PaperReport> {
         files: vec![],
     });
 
-    // C13: the adversarial search of barrier_search (the conjecture of [M] §7).
-    let c13_star1 = crate::barrier_search::search(&crate::barrier_search::hexagon_fan(), VertexId(0), Star::Star1, 40, 6, 1.0, 13);
-    let c13_star2 = crate::barrier_search::search(&crate::barrier_search::hexagon_fan(), VertexId(0), Star::Star2, 30, 6, 0.5, 17);
+    // C13: the adversarial searches of barrier_search (the conjecture of [M] §7).
+    let c13 = claims::c13();
     let line = |r: &crate::barrier_search::SearchReport| {
+        let rates = r.barrier_rates.map_or(String::new(), |(lo, hi)| format!(" (rates {lo:.2}–{hi:.2})"));
         format!(
-            "{}: {} weightings drawn (weights uniform in [0, w_max)), {} regular, {} approaches in MPFR-256 (δ = 2e-2 … 2e-7): {} barrier, {} → −∞, {} bounded",
-            r.spec, r.drawn, r.regular, r.approaches, r.barrier, r.negative_blowup, r.bounded
+            "{} [{}]: {} weightings drawn, {} regular, {} approaches in MPFR-256 (δ = 1e-2 … 1e-11 of the patch size): \
+             {} barrier{rates}, {} → −∞, {} bounded, {} unclear",
+            r.spec, r.strategy, r.drawn, r.regular, r.approaches, r.barrier, r.negative_blowup, r.bounded, r.unclear
         )
     };
-    let witness = c13_star1.worst.as_ref().map_or("none".to_string(), |w| {
+    let witness = c13.star1.worst.as_ref().map_or("none".to_string(), |w| {
         format!("weights {:?}, target ({:.4}, {:.4}), slope {:.3}, E = {:.3e} at δ = {:.0e}", w.weights, w.target[0], w.target[1], w.slope, w.samples[w.samples.len() - 1].1, w.samples[w.samples.len() - 1].0)
     });
+    let star2_counter: usize = c13.star2.iter().map(|r| r.counterexamples()).sum();
+    let star2_searched: usize = c13.star2.iter().map(|r| r.approaches).sum();
+    let c13_file = ctx.write("c13_search.json", &serde_json::to_string_pretty(&c13)?)?;
     claims_out.push(ClaimOutcome {
         id: "C13".into(),
         statement: "[M] §7 conjecture: formula-based HOT-bar ★1 and ★2 keep a barrier with unequal weights. \
-                    PASS here means the search ran and settled what it could: the conjecture is refuted for ★1 when a \
-                    counterexample is found, and no ★2 counterexample was found where searched."
+                    Settled here: refuted for ★1 (the search finds regular weightings where ★1-bar → −∞); proved for ★2 \
+                    (proofs/C13.md: ★2-bar ≥ L²/(36a) for any weights). PASS means the ★1 counterexample is found and \
+                    the ★2 searches, including exactly at the roots of p_ij where the δ⁻³ term vanishes, find no \
+                    counterexample to the proof."
             .into(),
         computed: format!(
-            "Hexagon fan (regular hexagon, free centre), regular weightings only (every interior edge locally regular, exactly).\n\n- {}\n- {}\n\n★1-bar counterexample (E → −∞ like δ⁻³): {}. ★2-bar: {}.",
-            line(&c13_star1),
-            line(&c13_star2),
+            "Regular weightings only (every interior edge locally regular, exactly).\n\n{}\n\n★1-bar counterexample (E → −∞ like δ⁻³): {}. \
+             ★2-bar: {} approaches, {}.",
+            std::iter::once(&c13.star1).chain(&c13.star2).map(|r| format!("- {}", line(r))).collect::<Vec<_>>().join("\n"),
             witness,
-            if c13_star2.negative_blowup + c13_star2.bounded == 0 { "no counterexample found (the conjecture stands where searched; proofs/C13.md proves it where p ≠ 0)" } else { "COUNTEREXAMPLE FOUND" }
+            star2_searched,
+            if star2_counter == 0 { "every approach → +∞, as proved (rate 3 where p ≠ 0, 1 at the roots of p)".to_string() } else { format!("{star2_counter} COUNTEREXAMPLES to the proof (see c13_search.json)") }
         ),
-        pass: c13_star1.worst.is_some() && c13_star2.approaches > 0,
-        files: vec![],
+        pass: c13.star1.worst.is_some() && star2_searched > 0 && star2_counter == 0,
+        files: vec![c13_file],
     });
 
     // C14.
@@ -617,13 +624,33 @@ pub fn run_paper(out: &Path, opts: &PaperOptions) -> Result<PaperReport> {
             ov.marks.clear();
             files.extend(contour(&ctx, &sw, 0, &ov, &format!("fig52_fig51_triangle{j}"), &format!("f_{j}(x,y) = ★1-HOT(Δ(v{a}, v{b}, (x,y)))"))?);
         }
+        // The pictures' claim, computed: with the apex at (x, y), |f_j| blows up as y → 0 over the
+        // base's midpoint (the circumcenter leaves to infinity) and does not grow over an endpoint
+        // (the circumcenter tends to the base's midpoint and the energy to 0).
+        let at = |x: f64, y: f64, s: Star| -> Result<f64> {
+            Ok(crate::energy::energy::<f64>(&tri.with_vertex_moved(VertexId(2), [x, y]), &EnergySpec::formula(s))?)
+        };
+        let mut fig52 = Vec::new();
+        for s in Star::ALL {
+            let middle = (at(0.0, 1e-6, s)? / at(0.0, 1e-2, s)?).abs();
+            let end = (at(1.0, 1e-6, s)? / at(1.0, 1e-2, s)?).abs();
+            fig52.push((s, middle, end));
+        }
+        let fig52_pass = fig52.iter().all(|&(_, middle, end)| middle > 1e3 && end <= 1.0);
+        let computed = fig52
+            .iter()
+            .map(|(s, middle, end)| {
+                format!("★{}: |f(0,1e-6)| / |f(0,1e-2)| = {middle:.3e}, |f(1,1e-6)| / |f(1,1e-2)| = {end:.3e}", s.index())
+            })
+            .collect::<Vec<_>>()
+            .join("; ");
         claims_out.push(ClaimOutcome {
             id: "Fig 5.2".into(),
-            statement: "(Pictures.) Per-triangle energies f_j have non-convex contours; on a single triangle over \
+            statement: "Per-triangle energies f_j have non-convex contours (pictures); on a single triangle over \
                         (-1,0)-(1,0) the energy blows up toward the x-axis except at (±1, 0)."
                 .into(),
-            computed: "Contour maps below (quantile color scale).".into(),
-            pass: true,
+            computed: format!("{computed}. Contour maps below (quantile color scale)."),
+            pass: fig52_pass,
             files,
         });
     }

@@ -1,12 +1,28 @@
 //! Shared by the integration tests.
 #![allow(dead_code)]
 
-/// Property-test case count: `HOTMESH_PROPTEST_CASES` scales it for deep runs (README).
+/// The deep-run multiplier: `HOTMESH_TEST_SCALE=N` multiplies every property suite's case count
+/// and every seeded loop's length by N (README), so each suite keeps its relative weight.
+pub fn scale() -> u32 {
+    std::env::var("HOTMESH_TEST_SCALE")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1)
+        .max(1)
+}
+
+/// A seeded loop's length, `default` times the deep-run scale.
+pub fn scaled(default: u64) -> u64 {
+    default * u64::from(scale())
+}
+
+/// Property-test case count: `default` times the deep-run scale, or exactly
+/// `HOTMESH_PROPTEST_CASES` when that is set (to pin one count for every suite).
 pub fn cases(default: u32) -> u32 {
     std::env::var("HOTMESH_PROPTEST_CASES")
         .ok()
         .and_then(|s| s.parse().ok())
-        .unwrap_or(default)
+        .unwrap_or(default * scale())
 }
 
 /// Proptest's seed: fixed so every run checks the same cases (reproducible CI), overridable with
