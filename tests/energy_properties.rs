@@ -257,3 +257,40 @@ fn c4_fails_for_normalized_theory_energy_witness() {
     eprintln!("normalized t_1 negative: random_abstract seed {seed}, edge {edge}, value {value:e}");
     assert!(value < 0.0);
 }
+
+/// The interior edge's term of `spec` on two triangles (0,0),(1,0),(0,1) and (1,0),(0,0),x_l,
+/// with x_l moved off the first triangle's circumcircle by `eta` along the radius (outward > 0),
+/// exactly.
+fn edge_term_off_the_circle(spec: &EnergySpec, eta: &Exact) -> Exact {
+    // x_l = (3/5, -1/5) is on the circumcircle of (0,0),(1,0),(0,1) (centre (1/2,1/2)), so
+    // h_k + h_l = 0 there (proofs/theory_family.md).
+    let radial = [Exact::ratio(1, 10), Exact::ratio(-7, 10)];
+    let xl = [Exact::ratio(3, 5) + eta.clone() * radial[0].clone(), Exact::ratio(-1, 5) + eta.clone() * radial[1].clone()];
+    let points = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [0.6, -0.2]];
+    let mesh = hotmesh::mesh::LabeledMesh::from_arrays(&points, None, &[[0, 1, 2], [1, 0, 3]]).unwrap();
+    let labels = hotmesh::energy::MovedVertex { base: &mesh.labels, vertex: VertexId(3), point: xl, weight: Exact::from_i64(0) };
+    let b = breakdown_with::<Exact, _, _>(&mesh.topology, &labels, &mesh.labels, spec).unwrap();
+    let interior = mesh.topology.edge_ids().find(|&e| !mesh.topology.is_boundary_edge(e)).unwrap();
+    b.per_edge[interior.index()].clone()
+}
+
+/// proofs/theory_family.md: across h_k + h_l = 0 the theory edge term is continuous (it is
+/// |f(σ)|, which vanishes there), while the normalized t̄ jumps by an amount that does not shrink
+/// with the distance to the switch, and is negative just on the Delaunay side.
+#[test]
+fn normalized_theory_term_jumps_across_the_switch() {
+    let t = EnergySpec::theory(Star::Star1);
+    let t_bar = t.normalized(Normalization::Area2);
+    let (near, nearer) = (Exact::ratio(1, 1_000_000), Exact::ratio(1, 1_000_000_000));
+    let gap = |spec: &EnergySpec, eta: &Exact| {
+        (edge_term_off_the_circle(spec, eta) - edge_term_off_the_circle(spec, &-eta.clone())).to_f64().abs()
+    };
+    // Continuous: the one-sided difference shrinks with η (like η).
+    let (c1, c2) = (gap(&t, &near), gap(&t, &nearer));
+    assert!(c2 < c1 * 1e-2, "t: gaps {c1:e} → {c2:e} do not shrink");
+    // A jump: the gap stays (to 1e-3) as η → 0, and is not small against the term.
+    let (j1, j2) = (gap(&t_bar, &near), gap(&t_bar, &nearer));
+    assert!((j1 - j2).abs() <= 1e-3 * j1 && j1 > 0.1, "t̄: gaps {j1:e}, {j2:e}");
+    // Negative just outside the circle (the Delaunay side, h_k + h_l > 0).
+    assert!(edge_term_off_the_circle(&t_bar, &nearer).sign() == Ordering::Less);
+}

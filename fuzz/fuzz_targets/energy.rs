@@ -1,4 +1,4 @@
-//! Energy evaluation on degenerate-prone meshes: no panic; t ≥ 0 exactly; the f64 value within
+//! Energy evaluation on degenerate-prone meshes: no panic; t ≥ 0 exactly for every star; the f64 value within
 //! its own reported (absolute) error bound of the exact value. A triangle whose f64 area rounds
 //! to zero is a typed error in f64 (tests/fuzz_regressions.rs), so such meshes are skipped.
 #![no_main]
@@ -10,8 +10,11 @@ mod common;
 
 fuzz_target!(|data: &[u8]| {
     let Some(mesh) = common::mesh_from_bytes(data) else { return };
-    let t = energy::<Exact>(&mesh, &EnergySpec::theory(Star::Star1)).expect("nondegenerate");
-    assert!(t.sign() != std::cmp::Ordering::Less, "t < 0: {mesh:?}");
+    // C4 (and its extension to ★0, ★2, proofs/C4.md): every theory-family energy is ≥ 0.
+    for star in Star::ALL {
+        let t = energy::<Exact>(&mesh, &EnergySpec::theory(star)).expect("nondegenerate");
+        assert!(t.sign() != std::cmp::Ordering::Less, "t_{} < 0: {mesh:?}", star.index());
+    }
     for spec in [EnergySpec::formula(Star::Star0), EnergySpec::formula(Star::Star1).normalized(Normalization::Area2)] {
         let exact = energy::<Exact>(&mesh, &spec).expect("nondegenerate").to_f64();
         let Ok(b) = breakdown::<f64>(&mesh, &spec) else { continue };
