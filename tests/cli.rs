@@ -208,10 +208,14 @@ fn usage_errors_exit_2_and_help_explains() {
         .args(["energy", "examples/fig51.json", "--precision", "double"])
         .assert()
         .code(2);
-    hotmesh()
-        .args(["energy", "no/such/file.json"])
-        .assert()
-        .code(2);
+    // A missing file and an unreadable one (a directory: root can read any file, so a
+    // permission test would not fail here) name the path.
+    for path in ["no/such/file.json", "tests/data"] {
+        let out = hotmesh().args(["energy", path]).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{path}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(path) && !err.contains("panicked"), "{path}: {err}");
+    }
     let help = hotmesh().args(["energy", "--help"]).output().unwrap();
     let text = String::from_utf8_lossy(&help.stdout);
     assert!(text.contains("--precision") && text.contains("mpfr:BITS"));
