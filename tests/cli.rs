@@ -304,3 +304,27 @@ fn node_attribute_as_weight() {
     assert_eq!(weighted, value(&["energy", json.to_str().unwrap(), "--precision", "exact", "--json"]));
     assert_ne!(weighted, value(&["energy", node, "--precision", "exact", "--json"]));
 }
+
+/// `sweep` over a grid, along a line and along an approach, in the precision asked for: the
+/// approach to (4,0) on the Figure 5.1 mesh finds C9's finite limit.
+#[test]
+fn sweep_grid_line_and_approach() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = |name: &str| dir.path().join(name).to_str().unwrap().to_string();
+    let rows = |path: &str| std::fs::read_to_string(path).unwrap().lines().filter(|l| !l.starts_with('#')).count();
+    let run = |args: &[&str]| {
+        let out = hotmesh().args(args).output().unwrap();
+        assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+        String::from_utf8_lossy(&out.stdout).to_string()
+    };
+    let grid = csv("grid.csv");
+    run(&["sweep", "examples/fig51.json", "--vertex", "4", "--bounds", "4.5,7.5,-0.2,0.2", "--n", "6", "-o", &grid]);
+    assert_eq!(rows(&grid), 1 + 36, "header plus 6×6 points");
+    let line = csv("line.csv");
+    run(&["sweep", "examples/fig51.json", "--vertex", "4", "--line", "4.5,0,7.5,0", "--n", "7", "--precision", "exact", "-o", &line]);
+    assert_eq!(rows(&line), 1 + 7);
+    let ap = csv("approach.csv");
+    let said = run(&["sweep", "examples/fig51.json", "--vertex", "4", "--approach", "4,0,1,0", "--n", "30", "--precision", "mpfr:256", "-o", &ap]);
+    assert!(said.contains("finite → 7.48708333"), "{said}");
+    hotmesh().args(["sweep", "examples/fig51.json", "--vertex", "4", "--line", "1,2,3"]).assert().code(2);
+}

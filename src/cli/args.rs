@@ -126,9 +126,17 @@ pub enum Command {
         #[arg(long)]
         vertex: usize,
         /// The grid's box: x0,x1,y0,y1 (default: the kernel's bounding box).
-        #[arg(long, value_delimiter = ',', num_args = 4)]
-        bounds: Option<Vec<f64>>,
-        /// Grid points per axis.
+        #[arg(long, value_name = "X0,X1,Y0,Y1", value_parser = four_numbers, allow_hyphen_values = true)]
+        bounds: Option<[f64; 4]>,
+        /// Sweep along the segment x0,y0,x1,y1 instead of a grid (N points); --plot draws the curve.
+        #[arg(long, value_name = "X0,Y0,X1,Y1", value_parser = four_numbers, allow_hyphen_values = true, conflicts_with = "bounds")]
+        line: Option<[f64; 4]>,
+        /// Approach the point tx,ty from the direction dx,dy: the vertex at target + δ·direction
+        /// for δ = 0.1, 0.05, … (N halvings), then the limit verdict (finite, ±∞ with the
+        /// log-log rate). Use --precision mpfr:256 or exact where f64 would cancel.
+        #[arg(long, value_name = "TX,TY,DX,DY", value_parser = four_numbers, allow_hyphen_values = true, conflicts_with_all = ["bounds", "line"])]
+        approach: Option<[f64; 4]>,
+        /// Grid points per axis, points along a line, or steps of an approach.
         #[arg(long, default_value_t = 101)]
         n: usize,
         /// keep: the connectivity stays (M(x,y)); delaunay: re-triangulate (M_D(x,y)).
@@ -242,4 +250,13 @@ impl EnergyArgs {
             normalization: self.normalize,
         }
     }
+}
+
+/// Four comma-separated finite numbers (`--bounds`, `--line`, `--approach`).
+fn four_numbers(s: &str) -> Result<[f64; 4], String> {
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|t| t.trim().parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| format!("{t:?} is not a finite number")))
+        .collect::<Result<_, _>>()?;
+    v.try_into().map_err(|v: Vec<f64>| format!("expected 4 comma-separated numbers, got {}", v.len()))
 }

@@ -47,8 +47,13 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Experiment { name, out } => cmd_experiment(&name, &out),
         Command::Kernel { mesh, vertex, json } => cmd_kernel(&mesh, vertex, json),
         Command::Barrier { mesh, vertex, json } => cmd_barrier(&mesh, vertex, json),
-        Command::Sweep { mesh, vertex, bounds, n, connectivity, energy, output, plot } => {
-            cmd_sweep(&mesh, vertex, bounds, n, connectivity, &energy, &output, plot.as_deref())
+        Command::Sweep { mesh, vertex, bounds, line, approach, n, connectivity, energy, output, plot } => {
+            let shape = match (line, approach) {
+                (Some(l), _) => SweepShape::Line([l[0], l[1]], [l[2], l[3]]),
+                (_, Some(a)) => SweepShape::Approach([a[0], a[1]], [a[2], a[3]]),
+                _ => SweepShape::Grid(bounds),
+            };
+            cmd_sweep(&mesh, vertex, shape, n, connectivity, &energy, &output, plot.as_deref())
         }
         Command::Regular { points, output, json } => super::regular::cmd_regular(&points, &output, json),
         Command::Check { mesh, json } => super::regular::cmd_check(&mesh, json),
@@ -147,45 +152,114 @@ fn cmd_barrier(path: &Path, v: usize, as_json: bool) -> Result<()> {
 }
 
 #[allow(clippy::too_many_arguments)]
+/// What `hotmesh sweep` moves the vertex over.
+enum SweepShape {
+    /// A grid over x0,x1,y0,y1 (default: the kernel's bounding box).
+    Grid(Option<[f64; 4]>),
+    Line([f64; 2], [f64; 2]),
+    /// Target and direction.
+    Approach([f64; 2], [f64; 2]),
+}
+
+enum SweepOutput {
+    Grid(crate::landscape::GridSweep),
+    Line(crate::landscape::LineSweep),
+    Approach(crate::landscape::ApproachSweep),
+}
+
+/// One sweep in the number type of `--precision`.
+struct SweepJob<'a> {
+    mesh: &'a crate::mesh::LabeledMesh,
+    vertex: crate::mesh::VertexId,
+    shape: &'a SweepShape,
+    grid: Option<crate::landscape::GridSpec>,
+    n: usize,
+    spec: EnergySpec,
+    opts: crate::landscape::SweepOptions,
+}
+
+impl crate::energy::AtPrecision for SweepJob<'_> {
+    type Output = Result<SweepOutput, crate::landscape::LandscapeError>;
+    fn run<S: crate::scalar::Scalar>(self) -> Self::Output {
+        use crate::landscape::{approach_sweep, line_sweep, sweep_grid, ApproachSpec};
+        let specs = [self.spec];
+        Ok(match (self.shape, &self.grid) {
+            (SweepShape::Line(a, b), _) => SweepOutput::Line(line_sweep::<S>(self.mesh, self.vertex, *a, *b, self.n, &specs, &self.opts)?),
+            (SweepShape::Approach(target, direction), _) => {
+                let approach = ApproachSpec { target: target.map(S::from_f64), direction: direction.map(S::from_f64), start: 0.1, ratio: 0.5, steps: self.n };
+                SweepOutput::Approach(approach_sweep::<S>(self.mesh, self.vertex, &approach, &specs, &self.opts)?)
+            }
+            (SweepShape::Grid(_), Some(grid)) => SweepOutput::Grid(sweep_grid::<S>(self.mesh, self.vertex, grid, &specs, &self.opts)?),
+            (SweepShape::Grid(_), None) => unreachable!("the grid is resolved before dispatch"),
+        })
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
 fn cmd_sweep(
     path: &Path,
     v: usize,
-    bounds: Option<Vec<f64>>,
+    shape: SweepShape,
     n: usize,
     connectivity: crate::landscape::Connectivity,
     args: &EnergyArgs,
     output: &Path,
     plot: Option<&Path>,
 ) -> Result<()> {
-    use crate::landscape::plot::Overlay;
-    use crate::landscape::{csv, plot as lplot, sweep_grid, GridSpec, SweepOptions};
+    use crate::landscape::plot::{curve_plot, CurveOptions, Overlay, Series};
+    use crate::landscape::{csv, plot as lplot, GridSpec, SweepOptions};
     let loaded = load_mesh(path)?;
     let vid = vertex_of(&loaded, v)?;
-    anyhow::ensure!((2..=2000).contains(&n), "--n {n}: choose between 2 and 2000 points per axis");
-    let b = match bounds {
-        Some(b) => b,
-        None => {
-            let (_, k) = crate::landscape::kernel_report(&loaded.mesh, vid)?;
-            let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
-            for p in k {
-                (x0, x1, y0, y1) = (x0.min(p[0]), x1.max(p[0]), y0.min(p[1]), y1.max(p[1]));
-            }
-            vec![x0, x1, y0, y1]
+    anyhow::ensure!((2..=2000).contains(&n), "--n {n}: choose between 2 and 2000");
+    let grid = match &shape {
+        SweepShape::Grid(bounds) => {
+            let b = match bounds {
+                Some(b) => *b,
+                None => {
+                    let (_, k) = crate::landscape::kernel_report(&loaded.mesh, vid)?;
+                    let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+                    for p in k {
+                        (x0, x1, y0, y1) = (x0.min(p[0]), x1.max(p[0]), y0.min(p[1]), y1.max(p[1]));
+                    }
+                    [x0, x1, y0, y1]
+                }
+            };
+            Some(GridSpec { x: [b[0], b[1]], y: [b[2], b[3]], nx: n, ny: n })
         }
+        _ => None,
     };
-    let grid = GridSpec { x: [b[0], b[1]], y: [b[2], b[3]], nx: n, ny: n };
     let spec = args.spec();
     let opts = SweepOptions { connectivity, parallel: true, progress: true, input: loaded.source.clone() };
-    if args.precision != Precision::F64 {
-        eprintln!("note: sweeps run in f64 here; use the library for MPFR/exact sweeps");
+    let job = SweepJob { mesh: &loaded.mesh, vertex: vid, shape: &shape, grid, n, spec, opts };
+    let result = args.precision.dispatch(job)?;
+    let text = match &result {
+        SweepOutput::Grid(s) => csv::grid_csv(s),
+        SweepOutput::Line(s) => csv::line_csv(s),
+        SweepOutput::Approach(s) => csv::approach_csv(s),
+    };
+    csv::write(output, &text).with_context(|| format!("{}: cannot write", output.display()))?;
+    eprintln!("wrote {} ({} precision)", output.display(), args.precision);
+    if let SweepOutput::Approach(s) = &result {
+        println!("{spec} toward ({}, {}): {}", s.target[0], s.target[1], s.verdicts[0].limit.short());
     }
-    let s = sweep_grid::<f64>(&loaded.mesh, vid, &grid, &[spec], &opts)?;
-    csv::write(output, &csv::grid_csv(&s)).with_context(|| format!("{}: cannot write", output.display()))?;
-    eprintln!("wrote {}", output.display());
     if let Some(p) = plot {
-        let overlay = Overlay::of_mesh(&loaded.mesh, vid, true);
-        let opts = lplot::ContourOptions { title: format!("{spec} over vertex {v}"), ..Default::default() };
-        lplot::contour_map(p, &s, 0, &overlay, &opts)?;
+        let title = format!("{spec} over vertex {v}");
+        match &result {
+            SweepOutput::Grid(s) => {
+                let opts = lplot::ContourOptions { title, ..Default::default() };
+                lplot::contour_map(p, s, 0, &Overlay::of_mesh(&loaded.mesh, vid, true), &opts)?;
+            }
+            SweepOutput::Line(s) => {
+                let series = [Series { label: spec.to_string(), x: s.t.clone(), y: s.values[0].clone() }];
+                let opts = CurveOptions { title, x_label: "t along the segment".into(), caption: lplot::caption(&s.provenance), ..Default::default() };
+                curve_plot(p, &series, &opts)?;
+            }
+            SweepOutput::Approach(s) => {
+                let series = [Series { label: spec.to_string(), x: s.deltas.clone(), y: s.values[0].clone() }];
+                let opts = CurveOptions { title, x_label: "δ".into(), y_label: "energy".into(), log_x: true, log_abs_y: true, caption: lplot::caption(&s.provenance), ..Default::default() };
+                curve_plot(p, &series, &opts)?;
+            }
+        }
         eprintln!("wrote {}", p.display());
     }
     Ok(())

@@ -15,7 +15,7 @@ pub use assemble::{
 };
 pub use breakdown::{breakdown, breakdown_with, Breakdown};
 pub use condition::term_error_bounds;
-pub use precision::{evaluate, Evaluated, Precision, AUTO_TARGET, MPFR_BITS};
+pub use precision::{evaluate, AtPrecision, Evaluated, Precision, AUTO_TARGET, MPFR_BITS};
 pub use sb::sb_energy;
 pub use spec::{BoundaryPolicy, EnergySpec, Family, Normalization, SbSpec, Star};
 pub use terms::{EdgeMoments, LocalTerms};

@@ -98,18 +98,35 @@ fn reduce<S: Scalar>(
     }
 }
 
-fn mpfr<const BITS: u32>(
-    mesh: &LabeledMesh,
-    spec: &EnergySpec,
-    condition: f64,
-) -> Result<Evaluated, EnergyError> {
-    let b = breakdown::<Mpfr<BITS>>(mesh, spec)?;
-    Ok(reduce(
-        b,
-        format!("mpfr:{BITS}"),
-        2f64.powi(-(BITS as i32)),
-        condition,
-    ))
+/// A computation to run in the number type of a [`Precision`] chosen at run time: implement
+/// `run` once, generically, and [`Precision::dispatch`] picks the type.
+pub trait AtPrecision {
+    type Output;
+    fn run<S: Scalar>(self) -> Self::Output;
+}
+
+impl Precision {
+    /// Runs `job` in this precision's number type. An MPFR request between two compiled-in
+    /// precisions ([`MPFR_BITS`]) is rounded up; `auto` runs in MPFR-256 (a job of many
+    /// evaluations cannot escalate each one separately).
+    pub fn dispatch<J: AtPrecision>(self, job: J) -> J::Output {
+        match self {
+            Precision::F64 => job.run::<f64>(),
+            Precision::Exact => job.run::<Exact>(),
+            Precision::Auto => job.run::<Mpfr<256>>(),
+            Precision::Mpfr(bits) => match bits {
+                0..=64 => job.run::<Mpfr<64>>(),
+                65..=128 => job.run::<Mpfr<128>>(),
+                129..=192 => job.run::<Mpfr<192>>(),
+                193..=256 => job.run::<Mpfr<256>>(),
+                257..=384 => job.run::<Mpfr<384>>(),
+                385..=512 => job.run::<Mpfr<512>>(),
+                513..=1024 => job.run::<Mpfr<1024>>(),
+                1025..=2048 => job.run::<Mpfr<2048>>(),
+                _ => job.run::<Mpfr<4096>>(),
+            },
+        }
+    }
 }
 
 fn mpfr_dispatch(
@@ -118,17 +135,21 @@ fn mpfr_dispatch(
     spec: &EnergySpec,
     condition: f64,
 ) -> Result<Evaluated, EnergyError> {
-    match bits {
-        64 => mpfr::<64>(mesh, spec, condition),
-        128 => mpfr::<128>(mesh, spec, condition),
-        192 => mpfr::<192>(mesh, spec, condition),
-        256 => mpfr::<256>(mesh, spec, condition),
-        384 => mpfr::<384>(mesh, spec, condition),
-        512 => mpfr::<512>(mesh, spec, condition),
-        1024 => mpfr::<1024>(mesh, spec, condition),
-        2048 => mpfr::<2048>(mesh, spec, condition),
-        _ => mpfr::<4096>(mesh, spec, condition),
+    struct Job<'a> {
+        bits: u32,
+        mesh: &'a LabeledMesh,
+        spec: &'a EnergySpec,
+        condition: f64,
     }
+    impl AtPrecision for Job<'_> {
+        type Output = Result<Evaluated, EnergyError>;
+        fn run<S: Scalar>(self) -> Self::Output {
+            let b = breakdown::<S>(self.mesh, self.spec)?;
+            Ok(reduce(b, format!("mpfr:{}", self.bits), 2f64.powi(-(self.bits as i32)), self.condition))
+        }
+    }
+    let bits = MPFR_BITS.into_iter().find(|&b| b >= bits).unwrap_or(4096);
+    Precision::Mpfr(bits).dispatch(Job { bits, mesh, spec, condition })
 }
 
 fn exact(mesh: &LabeledMesh, spec: &EnergySpec, condition: f64) -> Result<Evaluated, EnergyError> {

@@ -8,7 +8,7 @@
 use super::{moved_energies, Connectivity, LandscapeError, Provenance};
 use crate::energy::EnergySpec;
 use crate::mesh::{LabeledMesh, VertexId};
-use crate::scalar::{Real, Scalar};
+use crate::scalar::Scalar;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -203,7 +203,7 @@ pub struct ApproachSweep {
 
 /// Moves `v` along the approach sequence (sequentially: each point is cheap; the caller may run
 /// several approaches in parallel) and classifies the limit of every spec.
-pub fn approach_sweep<S: Real>(
+pub fn approach_sweep<S: Scalar>(
     mesh: &LabeledMesh,
     v: VertexId,
     approach: &ApproachSpec<S>,
