@@ -304,7 +304,7 @@ fn energy_is_polynomial_in_the_weights_exactly() {
             (0..=k).fold(Exact::zero(), |acc, i| {
                 let c = (1..=i).fold(1i64, |c, m| c * (k - m + 1) as i64 / m as i64);
                 let term = values[i].clone() * Exact::from_i64(c);
-                if (k - i) % 2 == 0 {
+                if (k - i).is_multiple_of(2) {
                     acc + term
                 } else {
                     acc - term

@@ -58,7 +58,7 @@ quickcheck! {
         let tri = mesh.topology.triangle(t);
         let x = tri.map(|v| mesh.point(v));
         let w = tri.map(|v| mesh.weight(v));
-        let xd = x.map(|p| p.map(|c| DualSVec64::<9>::from_re(c)));
+        let xd = x.map(|p| p.map(DualSVec64::<9>::from_re));
         let wd = w.map(DualSVec64::<9>::from_re);
         let (lf, ld) = (LocalTerms::new(&x, &w).unwrap(), LocalTerms::new(&xd, &wd).unwrap());
         let close = |a: f64, b: f64| (a - b).abs() <= 1e-13 * a.abs().max(b.abs()) + 1e-300;

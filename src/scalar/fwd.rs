@@ -55,6 +55,8 @@ impl<S: Scalar, const N: usize> Sub for Fwd<S, N> {
 }
 impl<S: Scalar, const N: usize> Mul for Fwd<S, N> {
     type Output = Self;
+    // The product rule needs `+` inside `Mul`.
+    #[allow(clippy::suspicious_arithmetic_impl)]
     fn mul(self, r: Self) -> Self {
         // (a + a'ε)(b + b'ε) = ab + (a'b + ab')ε
         let eps = std::array::from_fn(|i| {
@@ -68,6 +70,8 @@ impl<S: Scalar, const N: usize> Mul for Fwd<S, N> {
 }
 impl<S: Scalar, const N: usize> Div for Fwd<S, N> {
     type Output = Self;
+    // The quotient rule needs `*` and `-` inside `Div`.
+    #[allow(clippy::suspicious_arithmetic_impl)]
     fn div(self, r: Self) -> Self {
         // (a/b)' = (a' b - a b') / b²
         let b2 = r.re.square();
