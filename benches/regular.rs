@@ -6,14 +6,17 @@
 //!
 //! Run: `cargo bench --bench regular`. The ratio build / spade is printed per size.
 //!
-//! Recorded on the 2-core shared dev machine (load average ≈ 2.5–3 from other jobs, so
-//! absolute times are inflated; ratios are more stable), criterion medians:
+//! Recorded on the 2-core dev machine, quiet (2026-12-15), criterion medians:
 //!
 //! | n | triangulate | build (with LabeledMesh) | spade bulk_load | repair 1% (uniform) | repair 1% (jittered grid) |
 //! |---|---|---|---|---|---|
-//! | 10k | 7.2 ms | 8.4 ms | 5.4 ms | 4.0 ms (flips) | 3.8 ms (flips) |
-//! | 100k | 84 ms | 92 ms | 64 ms | 62 ms (flips) | 50 ms (flips) |
-//! | 1M | 0.94 s | 1.36 s | 1.07 s | 1.30 s (flips) | 0.79 s (flips) |
+//! | 10k | 6.3 ms | 7.6 ms | 4.9 ms | 4.5 ms (flips) | 3.6 ms (flips) |
+//! | 100k | 84 ms | 117 ms | 77 ms | 82 ms (flips) | 53 ms (flips) |
+//! | 1M | 0.87 s | 1.08 s | 0.74 s | 1.13 s (flips) | 0.87 s (flips) |
+//!
+//! Repair costs about a build: per 1M-point repair, `import` (Topology → adjacency) is about
+//! 0.33 s and `mesh_from_tds` about 0.2 s (perf), which a handle kept between optimizer steps
+//! would remove.
 
 use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion};
 use hotmesh::regular;
