@@ -211,6 +211,15 @@ fn cmd_sweep(
     let loaded = load_mesh(path)?;
     let vid = vertex_of(&loaded, v)?;
     anyhow::ensure!((2..=2000).contains(&n), "--n {n}: choose between 2 and 2000");
+    // δ halves each step from 0.1: past ~1000 steps it leaves f64's range, where the CSV,
+    // the verdict and the log-scale plot are reported.
+    anyhow::ensure!(
+        !matches!(shape, SweepShape::Approach(..)) || n <= 1000,
+        "--n {n}: an approach takes at most 1000 halvings (δ = 0.1·2^-1000 ≈ 1e-302)"
+    );
+    if let SweepShape::Approach(_, d) = &shape {
+        anyhow::ensure!(d[0] != 0.0 || d[1] != 0.0, "--approach: the direction dx,dy must not be zero");
+    }
     let grid = match &shape {
         SweepShape::Grid(bounds) => {
             let b = match bounds {
