@@ -79,3 +79,42 @@ fn comparisons_are_exact_where_f64_is_not() {
     assert_eq!(m.sign(), Ordering::Less);
     assert_eq!(Scalar::sign(&(a * b - 1.0)), Ordering::Equal);
 }
+
+/// The new f64 backends carry the f64 evaluation unchanged in their value part: the same energy
+/// bits from `Fwd<f64, 9>` (its quotient keeps `a/b`), from a complex number with zero imaginary
+/// part, and from reverse mode's tape (whose gradient is then read off the same recording).
+#[test]
+fn value_parts_of_the_f64_backends_are_the_f64_evaluation() {
+    use hotmesh::grad::local;
+    use hotmesh::scalar::{Complex, Rev};
+    for seed in 0..8 {
+        let mesh = hotmesh::testmeshes::random_abstract(seed, 7, 0.2, 0.05);
+        for spec in [EnergySpec::formula(Star::Star0), EnergySpec::theory(Star::Star2)] {
+            let f = energy::<f64>(&mesh, &spec).unwrap();
+            assert_eq!(energy::<Fwd<f64, 9>>(&mesh, &spec).unwrap().re.to_bits(), f.to_bits());
+            let c = energy::<Complex>(&mesh, &spec).unwrap();
+            assert_eq!((c.re.to_bits(), c.im), (f.to_bits(), 0.0));
+            let t = mesh.topology.triangle_ids().next().unwrap();
+            let tri = mesh.topology.triangle(t);
+            let v = local::pack(&tri.map(|v| mesh.point(v)), &tri.map(|v| mesh.weight(v)));
+            let plain = local::local_value(&v, &spec, [1, -1, 1]).unwrap();
+            let (value, _) = Rev::gradient(&v, |x| local::local_value(x, &spec, [1, -1, 1])).unwrap();
+            assert_eq!(value.to_bits(), plain.to_bits());
+        }
+    }
+}
+
+quickcheck! {
+    /// Complex and reverse-mode arithmetic agree with f64 on the real line: the same field
+    /// defects, bit for bit.
+    fn complex_and_reverse_satisfy_the_f64_laws(a: f64, b: f64, c: f64) -> TestResult {
+        use hotmesh::scalar::{Complex, Rev};
+        if !(ok(a) && ok(b) && ok(c)) || a == 0.0 {
+            return TestResult::discard();
+        }
+        let f = field_defects::<f64>(a, b, c);
+        let z = field_defects::<Complex>(a, b, c);
+        let r = Rev::gradient(&[a], |_| Ok::<_, ()>(Rev::from_f64(0.0))).map(|_| field_defects::<Rev>(a, b, c)).unwrap();
+        TestResult::from_bool(f == z && f == r)
+    }
+}

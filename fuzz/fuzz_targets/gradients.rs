@@ -1,10 +1,14 @@
-//! Gradients: the hand-derived adjoint against forward-mode duals, triangle by triangle, for
-//! both families (the theory family's per-edge signs are drawn from the input), wherever the
-//! value is well enough conditioned for f64 to mean something. The tolerance is 1e-8 plus the
-//! shape² loss a thin triangle explains (tests/thin_triangles.rs).
+//! Gradients: every f64 method (hand-derived adjoint, the project's forward dual, reverse mode,
+//! complex step; num-dual's dual as the reference) triangle by triangle, for both families (the
+//! theory family's per-edge signs are drawn from the input), wherever the value is well enough
+//! conditioned for f64 to mean something. The tolerance is 1e-8 plus the shape² loss a thin
+//! triangle explains (tests/thin_triangles.rs). On the first triangle, the adjoint run in exact
+//! arithmetic must equal exact forward mode, bit for bit, and the Hessian-vector product must
+//! match the forward-over-analytic Hessian.
 #![no_main]
 use hotmesh::energy::{term_error_bounds, EnergySpec, Normalization, Star};
-use hotmesh::grad::local;
+use hotmesh::grad::{adjoint, local, Method};
+use hotmesh::scalar::{Exact, Scalar as _};
 use libfuzzer_sys::fuzz_target;
 
 mod common;
@@ -21,14 +25,48 @@ fuzz_target!(|data: &[u8]| {
         // Formula family: all +1; theory family: the signs of h_k + h_l, here drawn from the input.
         let bits = data.first().copied().unwrap_or(0) >> (t.index() % 6);
         let factors: [i8; 3] = std::array::from_fn(|k| if bits >> k & 1 == 1 { -1 } else { 1 });
-        let (an, du) = (local::analytic(&v, &spec, factors), local::dual(&v, &spec, factors));
-        // Where the f64 area rounds to zero both kernels must say so (a typed error).
-        assert_eq!(an.is_err(), du.is_err(), "kernels disagree on degeneracy: {mesh:?}");
-        let (Ok((va, ga)), Ok((vd, gd))) = (an, du) else { continue };
-        let bounds = term_error_bounds(&x, &w, spec.star, spec.normalization);
+        if t.index() == 0 {
+            let exact_inputs = v.map(Exact::from_f64);
+            match (local::exact(&v, &spec, factors), adjoint(&exact_inputs, &spec, factors)) {
+                (Ok(want), Ok(got)) => assert!(got == want, "exact adjoint differs from exact forward mode: {mesh:?}"),
+                (want, got) => assert_eq!(want.is_err(), got.is_err(), "exact kernels disagree on degeneracy"),
+            }
+            let d: local::Inputs = std::array::from_fn(|i| (i as f64 - 4.0) / 4.0);
+            if let (Ok((_, _, hv)), Ok((_, _, h))) = (local::hvp(&v, &d, &spec, factors), local::hessian(&v, &spec, factors)) {
+                for i in 0..9 {
+                    let want: f64 = (0..9).map(|j| h[i][j] * d[j]).sum();
+                    let scale: f64 = (0..9).map(|j| (h[i][j] * d[j]).abs()).sum();
+                    assert!((hv[i] - want).abs() <= 1e-12 * scale + 1e-300 || !scale.is_finite(), "hvp row {i}: {} vs {want}: {mesh:?}", hv[i]);
+                }
+            }
+        }
+        let du = local::dual(&v, &spec, factors);
+        for method in [Method::Analytic, Method::Fwd, Method::Reverse, Method::Complex] {
+            check(method, method.kernel()(&v, &spec, factors), &du, &x, &w, &spec, factors, &mesh);
+        }
+    }
+});
+
+#[allow(clippy::too_many_arguments)]
+fn check(
+    method: Method,
+    an: Result<(f64, local::Inputs), hotmesh::geometry::ZeroArea>,
+    du: &Result<(f64, local::Inputs), hotmesh::geometry::ZeroArea>,
+    x: &[[f64; 2]; 3],
+    w: &[f64; 3],
+    spec: &EnergySpec,
+    factors: [i8; 3],
+    mesh: &hotmesh::mesh::LabeledMesh,
+) {
+    {
+        // Where the f64 area rounds to zero every kernel must say so (a typed error).
+        assert_eq!(an.is_err(), du.is_err(), "{} and dual disagree on degeneracy: {mesh:?}", method.name());
+        let (Ok((va, ga)), Ok((vd, gd))) = (an, du) else { return };
+        let (vd, gd) = (*vd, *gd);
+        let bounds = term_error_bounds(x, w, spec.star, spec.normalization);
         let rel = bounds.iter().sum::<f64>() * f64::EPSILON / va.abs().max(1e-300);
         if !(rel < 1e-8) || !va.is_finite() || ga.iter().chain(&gd).any(|g| !g.is_finite()) {
-            continue;
+            return;
         }
         assert!((va - vd).abs() <= 1e-9 * va.abs().max(vd.abs()), "values differ");
         // The natural size of a partial is value/length (positions) or value/length² (weights),
@@ -40,7 +78,7 @@ fuzz_target!(|data: &[u8]| {
         let tol = 1e-8 + 256.0 * f64::EPSILON * shape * shape;
         for i in 0..9 {
             let natural = if i < 6 { va.abs() / ell } else { va.abs() / (ell * ell) };
-            assert!((ga[i] - gd[i]).abs() <= tol * (scale + natural) + 1e-300, "component {i}: {} vs {} (factors {factors:?}): {mesh:?}", ga[i], gd[i]);
+            assert!((ga[i] - gd[i]).abs() <= tol * (scale + natural) + 1e-300, "{} component {i}: {} vs {} (factors {factors:?}): {mesh:?}", method.name(), ga[i], gd[i]);
         }
     }
-});
+}

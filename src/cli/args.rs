@@ -46,12 +46,27 @@ pub enum Command {
         /// Differentiate with respect to positions, weights, or both.
         #[arg(long, value_enum, default_value = "all")]
         wrt: Wrt,
-        /// analytic (hand-derived), dual (forward-mode dual numbers) or fd (finite differences).
+        /// analytic (hand-derived), fwd (the project's forward dual), reverse (reverse-mode
+        /// tape), complex (complex step), fd (finite differences), exact (exact rationals, the
+        /// ground truth; slow) or dual (num-dual's forward dual, the reference).
         #[arg(long, value_enum, default_value = "analytic")]
         method: Method,
         /// Print JSON: value, grad_x ([[gx, gy], ...]), grad_w ([...]).
         #[arg(long)]
         json: bool,
+        /// Instead of one gradient: a table of every method (time over one energy evaluation,
+        /// max relative error against the exact gradient and its bound, the shape ℓ²/2A of the
+        /// triangle where the method is worst), Hessian-vector product and Hessian timings, and
+        /// an accuracy-against-cost picture (--plot). Computes the exact gradient: slow on big
+        /// meshes. A scrambled vertex numbering is renumbered in Hilbert order first (reported).
+        #[arg(long)]
+        compare: bool,
+        /// With --compare: where to write the picture (PNG).
+        #[arg(long, value_name = "FILE.png", default_value = "grad_compare.png", requires = "compare")]
+        plot: PathBuf,
+        /// With --compare: timing repeats per method (the best is reported).
+        #[arg(long, default_value_t = 3, requires = "compare")]
+        repeats: usize,
     },
     /// Counts, boundary, orientation and degeneracies of a mesh.
     Info {

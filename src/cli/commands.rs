@@ -27,12 +27,16 @@ pub fn run(cli: Cli) -> Result<()> {
             per_triangle,
             json,
         } => cmd_energy(&mesh, &energy, all, per_triangle.as_deref(), json),
+        Command::Grad { mesh, energy, compare: true, plot, repeats, json, .. } => {
+            super::grad_compare::cmd_grad_compare(&mesh, &energy.spec(), repeats, &plot, json)
+        }
         Command::Grad {
             mesh,
             energy,
             wrt,
             method,
             json,
+            ..
         } => cmd_grad(&mesh, &energy, wrt, method, json),
         Command::Info { mesh, json } => cmd_info(&mesh, json),
         Command::Convert { input, output } => cmd_convert(&input, &output),

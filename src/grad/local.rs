@@ -5,13 +5,16 @@
 //! the assembly (they are locally constant: the theory family's `sgn(h_k + h_l)` only changes
 //! where the edge term vanishes, so the total is continuous there, with a kink).
 
-use crate::energy::{EnergySpec, LocalTerms, Normalization};
+use crate::energy::{EnergySpec, LocalTerms};
 use crate::geometry::ZeroArea;
-use crate::scalar::Scalar;
+use crate::scalar::{Complex, Exact, Fwd, Rev, Scalar};
 use num_dual::{Dual2SVec64, DualSVec64};
 
 /// The triangle's inputs packed as 9 numbers.
 pub type Inputs = [f64; 9];
+
+/// A gradient method on one triangle: inputs and sign factors to value and 9 partials.
+pub type Kernel = fn(&Inputs, &EnergySpec, [i8; 3]) -> Result<(f64, Inputs), ZeroArea>;
 
 pub fn unpack<S: Scalar>(v: &[S; 9]) -> ([[S; 2]; 3], [S; 3]) {
     (
@@ -51,7 +54,8 @@ pub fn local_value<S: Scalar>(
     Ok(total)
 }
 
-/// Value and gradient through `DualSVec64<9>`: one forward pass carries all 9 partials.
+/// Value and gradient through num-dual's `DualSVec64<9>`: one forward pass carries all 9
+/// partials. Kept as the independent reference for [`fwd`].
 pub fn dual(v: &Inputs, spec: &EnergySpec, factors: [i8; 3]) -> Result<(f64, Inputs), ZeroArea> {
     let d: [DualSVec64<9>; 9] = std::array::from_fn(|i| DualSVec64::from_re(v[i]).derivative(i));
     let r = local_value(&d, spec, factors)?;
@@ -59,8 +63,9 @@ pub fn dual(v: &Inputs, spec: &EnergySpec, factors: [i8; 3]) -> Result<(f64, Inp
     Ok((r.re, std::array::from_fn(|i| g[i])))
 }
 
-/// Value, gradient and 9×9 Hessian through second-order duals.
-pub fn hessian(
+/// Value, gradient and 9×9 Hessian through num-dual's second-order duals (the reference for
+/// [`hessian`]).
+pub fn hessian_dual2(
     v: &Inputs,
     spec: &EnergySpec,
     factors: [i8; 3],
@@ -127,116 +132,90 @@ pub fn finite_difference(
     Ok((value, g))
 }
 
-/// The hand-derived gradient: the forward computation of [`crate::geometry::triangle_geometry`]
-/// and [`LocalTerms::new`], then its adjoint written out step by step (proofs/gradient.md).
+/// The hand-derived gradient in f64 ([`super::adjoint::adjoint`]).
 pub fn analytic(
     v: &Inputs,
     spec: &EnergySpec,
     factors: [i8; 3],
 ) -> Result<(f64, Inputs), ZeroArea> {
-    let (x, w) = unpack(v);
-    let (cp, cq) = spec.star.twelfths();
-    let (cp, cq) = (cp as f64 / 12.0, cq as f64 / 12.0);
-    // Forward.
-    let e1 = [x[1][0] - x[0][0], x[1][1] - x[0][1]];
-    let e2 = [x[2][0] - x[0][0], x[2][1] - x[0][1]];
-    let a = e1[0] * e2[1] - e1[1] * e2[0];
-    if a == 0.0 {
-        return Err(ZeroArea);
+    super::adjoint::adjoint(v, spec, factors)
+}
+
+/// Value and gradient through the project's own forward dual `Fwd<f64, 9>`.
+pub fn fwd(v: &Inputs, spec: &EnergySpec, factors: [i8; 3]) -> Result<(f64, Inputs), ZeroArea> {
+    let d: [Fwd<f64, 9>; 9] = std::array::from_fn(|i| Fwd::variable(v[i], i));
+    let r = local_value(&d, spec, factors)?;
+    Ok((r.re, r.eps))
+}
+
+/// Value and gradient by reverse mode: one recording of [`local_value`] on the tape, one
+/// backward sweep.
+pub fn reverse(v: &Inputs, spec: &EnergySpec, factors: [i8; 3]) -> Result<(f64, Inputs), ZeroArea> {
+    Rev::gradient(v, |x| local_value(x, spec, factors))
+}
+
+/// Value and gradient by the complex step: 9 evaluations of [`local_value`] in [`Complex`],
+/// input `i` moved by `i·h` in the `i`-th, `∂_i ≈ Im / h` with `h` = [`Complex::STEP`].
+pub fn complex_step(
+    v: &Inputs,
+    spec: &EnergySpec,
+    factors: [i8; 3],
+) -> Result<(f64, Inputs), ZeroArea> {
+    let mut value = 0.0;
+    let mut g = [0.0; 9];
+    for (i, gi) in g.iter_mut().enumerate() {
+        let z: [Complex; 9] = std::array::from_fn(|k| {
+            Complex::new(v[k], if k == i { Complex::STEP } else { 0.0 })
+        });
+        let r = local_value(&z, spec, factors)?;
+        value = r.re;
+        *gi = r.im / Complex::STEP;
     }
-    let sa = a.signum();
-    let alpha = 0.5 * (e1[0] * e1[0] + e1[1] * e1[1] + w[0] - w[1]);
-    let beta = 0.5 * (e2[0] * e2[0] + e2[1] * e2[1] + w[0] - w[2]);
-    let ia = 1.0 / a;
-    let num = [alpha * e2[1] - beta * e1[1], beta * e1[0] - alpha * e2[0]];
-    let r = [num[0] * ia, num[1] * ia];
-    let rel = [[0.0, 0.0], e1, e2];
-    let norm = match spec.normalization {
-        Normalization::None => 1.0,
-        Normalization::Area => 2.0 / a.abs(),
-        Normalization::Area2 => 4.0 / (a * a),
-    };
-    let mut sum = 0.0; // Σ f_k v_k, before normalization
-    let mut dr = [0.0; 2];
-    let mut drel = [[0.0; 2]; 3];
-    let mut dw = [0.0; 3];
-    // Per edge, forward then backward; the edges only meet again in r, rel and w.
-    for k in 0..3 {
-        let f = factors[k] as f64;
-        if f == 0.0 {
-            continue;
-        }
-        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-        let u = [rel[j][0] - rel[i][0], rel[j][1] - rel[i][1]];
-        let s = [r[0] - rel[i][0], r[1] - rel[i][1]];
-        let h = sa * (u[0] * s[1] - u[1] * s[0]);
-        let l2 = u[0] * u[0] + u[1] * u[1];
-        let dwij = w[i] - w[j];
-        let (dp, dm) = (l2 + dwij, l2 - dwij);
-        let c = dp * dp * dp + dm * dm * dm;
-        let inv8l4 = 1.0 / (8.0 * l2 * l2);
-        let p = h * c * inv8l4;
-        let q = h * h * h / l2;
-        sum += f * (cp * p + cq * q);
-        // Backward: ∂total/∂v_k = N f.
-        let dv = norm * f;
-        let (dp_, dq_) = (dv * cp, dv * cq);
-        let dh = dp_ * c * inv8l4 + dq_ * 3.0 * h * h / l2;
-        let dc = dp_ * h * inv8l4;
-        let dl2 = dp_ * (-2.0 * p / l2) + dq_ * (-q / l2) + dc * 3.0 * (dp * dp + dm * dm);
-        let ddw = dc * 3.0 * (dp * dp - dm * dm);
-        dw[i] += ddw;
-        dw[j] -= ddw;
-        let dhs = sa * dh;
-        let du = [
-            s[1] * dhs + 2.0 * u[0] * dl2,
-            -s[0] * dhs + 2.0 * u[1] * dl2,
-        ];
-        let ds = [-u[1] * dhs, u[0] * dhs];
-        dr[0] += ds[0];
-        dr[1] += ds[1];
-        for c in 0..2 {
-            drel[i][c] -= ds[c] + du[c];
-            drel[j][c] += du[c];
-        }
-    }
-    let value = norm * sum;
-    // Normalization: N = 2/|A| gives dN/dA = -N/A; N = 4/A² gives -2N/A.
-    let mut da = match spec.normalization {
-        Normalization::None => 0.0,
-        Normalization::Area => -norm / a * sum,
-        Normalization::Area2 => -2.0 * norm / a * sum,
-    };
-    // r = num / A.
-    let dnum = [dr[0] * ia, dr[1] * ia];
-    da -= (dr[0] * num[0] + dr[1] * num[1]) * ia * ia;
-    let dalpha = dnum[0] * e2[1] - dnum[1] * e2[0];
-    let dbeta = -dnum[0] * e1[1] + dnum[1] * e1[0];
-    let mut de1 = [drel[1][0] + dnum[1] * beta, drel[1][1] - dnum[0] * beta];
-    let mut de2 = [drel[2][0] - dnum[1] * alpha, drel[2][1] + dnum[0] * alpha];
-    // α = (|e1|² + w0 - w1)/2, β = (|e2|² + w0 - w2)/2.
-    dw[0] += 0.5 * (dalpha + dbeta);
-    dw[1] -= 0.5 * dalpha;
-    dw[2] -= 0.5 * dbeta;
-    for c in 0..2 {
-        de1[c] += dalpha * e1[c];
-        de2[c] += dbeta * e2[c];
-    }
-    // A = e1x e2y - e1y e2x.
-    de1[0] += da * e2[1];
-    de1[1] -= da * e2[0];
-    de2[0] -= da * e1[1];
-    de2[1] += da * e1[0];
-    let g = [
-        -de1[0] - de2[0],
-        -de1[1] - de2[1],
-        de1[0],
-        de1[1],
-        de2[0],
-        de2[1],
-        dw[0],
-        dw[1],
-        dw[2],
-    ];
     Ok((value, g))
+}
+
+/// The exact value and gradient, by exact forward duals `Fwd<Exact, 9>`.
+pub fn exact(
+    v: &Inputs,
+    spec: &EnergySpec,
+    factors: [i8; 3],
+) -> Result<(Exact, [Exact; 9]), ZeroArea> {
+    let d: [Fwd<Exact, 9>; 9] = std::array::from_fn(|i| Fwd::variable(Exact::from_f64(v[i]), i));
+    let r = local_value(&d, spec, factors)?;
+    Ok((r.re, r.eps))
+}
+
+/// [`exact`], each number rounded to the nearest f64.
+pub fn exact_rounded(
+    v: &Inputs,
+    spec: &EnergySpec,
+    factors: [i8; 3],
+) -> Result<(f64, Inputs), ZeroArea> {
+    let (value, g) = exact(v, spec, factors)?;
+    Ok((value.to_f64(), g.each_ref().map(Scalar::to_f64)))
+}
+
+/// Value, gradient and the Hessian-vector product `H d` of one triangle: the analytic adjoint
+/// evaluated in `Fwd<f64, 1>` along `d` (forward over analytic).
+pub fn hvp(
+    v: &Inputs,
+    d: &Inputs,
+    spec: &EnergySpec,
+    factors: [i8; 3],
+) -> Result<(f64, Inputs, Inputs), ZeroArea> {
+    let x: [Fwd<f64, 1>; 9] = std::array::from_fn(|i| Fwd { re: v[i], eps: [d[i]] });
+    let (value, g) = super::adjoint::adjoint(&x, spec, factors)?;
+    Ok((value.re, g.map(|gi| gi.re), g.map(|gi| gi.eps[0])))
+}
+
+/// Value, gradient and 9×9 Hessian (`[i][j] = ∂²/∂v_i∂v_j`): the analytic adjoint evaluated in
+/// `Fwd<f64, 9>` (forward over analytic). The reference is [`hessian_dual2`].
+pub fn hessian(
+    v: &Inputs,
+    spec: &EnergySpec,
+    factors: [i8; 3],
+) -> Result<(f64, Inputs, [[f64; 9]; 9]), ZeroArea> {
+    let x: [Fwd<f64, 9>; 9] = std::array::from_fn(|i| Fwd::variable(v[i], i));
+    let (value, g) = super::adjoint::adjoint(&x, spec, factors)?;
+    Ok((value.re, g.map(|gi| gi.re), g.map(|gi| gi.eps)))
 }

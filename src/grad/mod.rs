@@ -1,30 +1,86 @@
-//! Gradients and Hessians of every energy, with respect to positions and weights, four ways
-//! (SPEC §5): hand-derived, forward-mode duals, finite differences, second-order duals.
+//! Gradients and Hessians of every energy, with respect to positions and weights (SPEC §5),
+//! by seven methods behind one [`Method`]: hand-derived, the project's forward dual, reverse
+//! mode, complex step, finite differences, exact forward duals, and num-dual as the reference.
 //!
 //! Each method is a local kernel on a triangle's 9 inputs ([`local`]); one deterministic scatter
 //! assembles any of them ([`gradient`]). The theory family's per-edge signs are read once from a
 //! height cache and held fixed, so every method differentiates the same piecewise-smooth function.
+//! Second derivatives ([`hvp`], [`hessian`]) are forward duals over the hand-derived adjoint.
 
+mod adjoint;
+mod assemble;
+pub mod compare;
+pub mod layout;
 pub mod local;
 mod sparse;
 
+pub use adjoint::adjoint;
 pub use sparse::CsrMatrix;
 
 use crate::energy::{EnergyError, EnergySpec, HeightCache};
 use crate::mesh::{LabeledMesh, TriangleId};
+use crate::scalar::{Exact, Scalar};
 use rayon::prelude::*;
 use serde::Serialize;
 
 /// How the local partials are computed.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, clap::ValueEnum)]
 #[serde(rename_all = "kebab-case")]
 pub enum Method {
     /// The hand-derived adjoint ([`local::analytic`]).
     Analytic,
-    /// Forward-mode `DualSVec64<9>` through the generic energy code.
-    Dual,
+    /// The project's forward dual `Fwd<f64, 9>` through the generic energy code ([`local::fwd`]).
+    Fwd,
+    /// Reverse mode: a tape per triangle through the generic energy code ([`local::reverse`]).
+    Reverse,
+    /// Complex step, `Im f(x + ih)/h` with h = 1e-200, 9 evaluations ([`local::complex_step`]).
+    Complex,
     /// Central differences with the step of [`local::fd_step`].
     Fd,
+    /// Exact forward duals `Fwd<Exact, 9>` with exact sign factors, summed exactly and rounded
+    /// once: the ground truth the others are measured against. Slow.
+    Exact,
+    /// num-dual's `DualSVec64<9>` through the generic energy code: the independent reference
+    /// for the project's own forward dual.
+    Dual,
+}
+
+impl Method {
+    pub const ALL: [Method; 7] = [
+        Method::Analytic,
+        Method::Fwd,
+        Method::Reverse,
+        Method::Complex,
+        Method::Fd,
+        Method::Exact,
+        Method::Dual,
+    ];
+
+    /// The f64 local kernel (for [`Method::Exact`], the exact kernel rounded per triangle; the
+    /// global exact gradient sums before rounding).
+    pub fn kernel(self) -> local::Kernel {
+        match self {
+            Method::Analytic => local::analytic,
+            Method::Fwd => local::fwd,
+            Method::Reverse => local::reverse,
+            Method::Complex => local::complex_step,
+            Method::Fd => local::finite_difference,
+            Method::Exact => local::exact_rounded,
+            Method::Dual => local::dual,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Analytic => "analytic",
+            Method::Fwd => "fwd",
+            Method::Reverse => "reverse",
+            Method::Complex => "complex",
+            Method::Fd => "fd",
+            Method::Exact => "exact",
+            Method::Dual => "dual",
+        }
+    }
 }
 
 /// Which inputs the gradient is taken with respect to.
@@ -45,40 +101,61 @@ impl Wrt {
     }
 }
 
-/// An energy and its gradient, per vertex.
+/// An energy and its gradient, per vertex, in scalar `S`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Gradient {
-    pub value: f64,
+pub struct GradientOf<S> {
+    pub value: S,
     /// `∂E/∂(x_v, y_v)`; zero for fixed vertices, empty when positions are excluded.
-    pub grad_x: Vec<[f64; 2]>,
+    pub grad_x: Vec<[S; 2]>,
     /// `∂E/∂w_v`; zero for fixed vertices, empty when weights are excluded.
-    pub grad_w: Vec<f64>,
+    pub grad_w: Vec<S>,
 }
 
-impl Gradient {
+/// An energy and its gradient in f64.
+pub type Gradient = GradientOf<f64>;
+
+impl<S: Scalar> GradientOf<S> {
     /// The gradient as one vector: positions (x, y interleaved) then weights.
-    pub fn flat(&self) -> Vec<f64> {
+    pub fn flat(&self) -> Vec<S> {
         self.grad_x
             .iter()
-            .flat_map(|g| g.iter().copied())
-            .chain(self.grad_w.iter().copied())
+            .flat_map(|g| g.iter().cloned())
+            .chain(self.grad_w.iter().cloned())
             .collect()
+    }
+    /// Every number rounded to the nearest f64.
+    pub fn to_f64(&self) -> Gradient {
+        GradientOf {
+            value: self.value.to_f64(),
+            grad_x: self.grad_x.iter().map(|g| [g[0].to_f64(), g[1].to_f64()]).collect(),
+            grad_w: self.grad_w.iter().map(Scalar::to_f64).collect(),
+        }
     }
 }
 
-/// The heights the sign factors need, or `None` for [H]'s signed formula, where every term
-/// counts with +1.
-fn heights_for(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<Option<HeightCache<f64>>, EnergyError> {
-    let every_term_counts = spec.family == crate::energy::Family::Formula && spec.boundary == crate::energy::BoundaryPolicy::Signed;
+/// The heights the sign factors need, in scalar `S`, or `None` for [H]'s signed formula, where
+/// every term counts with +1.
+fn heights_for<S: Scalar>(
+    mesh: &LabeledMesh,
+    spec: &EnergySpec,
+) -> Result<Option<HeightCache<S>>, EnergyError> {
+    let every_term_counts = spec.family == crate::energy::Family::Formula
+        && spec.boundary == crate::energy::BoundaryPolicy::Signed;
     if every_term_counts {
         Ok(None)
     } else {
-        HeightCache::<f64>::build(&mesh.topology, &mesh.labels, true).map(Some)
+        HeightCache::<S>::build(&mesh.topology, &mesh.labels, true).map(Some)
     }
 }
 
 /// Triangle `t`'s sign factors and packed inputs.
-fn local_problem(mesh: &LabeledMesh, spec: &EnergySpec, heights: Option<&HeightCache<f64>>, t: TriangleId) -> ([i8; 3], local::Inputs) {
+#[inline(always)]
+fn local_problem<S: Scalar>(
+    mesh: &LabeledMesh,
+    spec: &EnergySpec,
+    heights: Option<&HeightCache<S>>,
+    t: TriangleId,
+) -> ([i8; 3], local::Inputs) {
     let topo = &mesh.topology;
     let factors = heights.map_or([1; 3], |h| h.factors(topo, spec, t));
     let tri = topo.triangle(t);
@@ -86,15 +163,52 @@ fn local_problem(mesh: &LabeledMesh, spec: &EnergySpec, heights: Option<&HeightC
 }
 
 /// The sign factors and packed inputs of every triangle.
-pub(crate) fn prepare(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<(Vec<[i8; 3]>, Vec<local::Inputs>), EnergyError> {
-    let heights = heights_for(mesh, spec)?;
+pub(crate) fn prepare(
+    mesh: &LabeledMesh,
+    spec: &EnergySpec,
+) -> Result<(Vec<[i8; 3]>, Vec<local::Inputs>), EnergyError> {
+    let heights = heights_for::<f64>(mesh, spec)?;
     Ok(mesh.topology.triangle_ids().map(|t| local_problem(mesh, spec, heights.as_ref(), t)).unzip())
+}
+
+/// `kernel` on every triangle, in parallel, in triangle order (for callers that need each
+/// triangle's result, not only the sums). Heights (for the sign factors) are in scalar `H`.
+fn local_results<H: Scalar, R: Send>(
+    mesh: &LabeledMesh,
+    spec: &EnergySpec,
+    kernel: impl Fn(TriangleId, &local::Inputs, [i8; 3]) -> Result<R, crate::geometry::ZeroArea> + Sync,
+) -> Result<Vec<R>, EnergyError> {
+    let heights = heights_for::<H>(mesh, spec)?;
+    (0..mesh.n_triangles())
+        .into_par_iter()
+        .with_min_len(1024)
+        .map(|t| {
+            let t = TriangleId::new(t);
+            let (f, v) = local_problem(mesh, spec, heights.as_ref(), t);
+            kernel(t, &v, f).map_err(|_| EnergyError::ZeroArea { triangle: t.index() })
+        })
+        .collect()
+}
+
+/// The energy and per-vertex sums of a kernel's per-slot results ([`assemble::assemble`]),
+/// gathering each triangle's inputs and sign factors (heights in scalar `H`) inside the pass.
+fn pass<H: Scalar, S: Scalar, const K: usize>(
+    mesh: &LabeledMesh,
+    spec: &EnergySpec,
+    fixed: Option<&[bool]>,
+    kernel: impl Fn(TriangleId, &local::Inputs, [i8; 3]) -> Result<(S, [[S; K]; 3]), crate::geometry::ZeroArea> + Sync,
+) -> Result<(S, Vec<[S; K]>), EnergyError> {
+    let heights = heights_for::<H>(mesh, spec)?;
+    assemble::assemble(mesh, fixed, |t| {
+        let (f, v) = local_problem(mesh, spec, heights.as_ref(), t);
+        kernel(t, &v, f)
+    })
 }
 
 /// The energy and its gradient by `method`. `fixed[v]` (if given) zeroes vertex `v`'s entries.
 ///
-/// Local results are computed in parallel but scattered in triangle order, so the result has the
-/// same bits on any number of threads.
+/// The same bits on any number of threads ([`assemble`]). [`Method::Exact`] takes its sign
+/// factors from exact heights and sums exactly, then rounds each number once.
 pub fn gradient(
     mesh: &LabeledMesh,
     spec: &EnergySpec,
@@ -102,79 +216,92 @@ pub fn gradient(
     wrt: Wrt,
     fixed: Option<&[bool]>,
 ) -> Result<Gradient, EnergyError> {
-    let heights = heights_for(mesh, spec)?;
-    let kernel = match method {
-        Method::Analytic => local::analytic,
-        Method::Dual => local::dual,
-        Method::Fd => local::finite_difference,
-    };
-    // Inputs are gathered inside the parallel map, not stored: the pass is memory-bound.
-    let locals: Vec<Result<(f64, local::Inputs), EnergyError>> = (0..mesh.n_triangles())
-        .into_par_iter()
-        .with_min_len(1024)
-        .map(|t| {
-            let (f, v) = local_problem(mesh, spec, heights.as_ref(), TriangleId::new(t));
-            kernel(&v, spec, f).map_err(|_| EnergyError::ZeroArea { triangle: t })
-        })
-        .collect();
-    let n = mesh.n_vertices();
-    let mut g = Gradient {
-        value: 0.0,
-        grad_x: if wrt.positions() {
-            vec![[0.0; 2]; n]
-        } else {
-            Vec::new()
-        },
-        grad_w: if wrt.weights() {
-            vec![0.0; n]
-        } else {
-            Vec::new()
-        },
-    };
-    // The value is summed in fixed chunks of triangles, in order: deterministic on any pool.
-    let mut chunk = 0.0;
-    for (t, local) in locals.into_iter().enumerate() {
-        let (value, partials) = local?;
-        chunk += value;
-        if (t + 1) % crate::energy::CHUNK == 0 {
-            g.value += chunk;
-            chunk = 0.0;
+    if method == Method::Exact {
+        return Ok(exact_gradient(mesh, spec, wrt, fixed)?.to_f64());
+    }
+    let kernel = method.kernel();
+    let (value, sums) = pass::<f64, f64, 3>(mesh, spec, fixed, |_, v, f| {
+        kernel(v, spec, f).map(|(value, g)| (value, assemble::slots(&g)))
+    })?;
+    Ok(assemble::into_gradient(value, &sums, wrt))
+}
+
+/// The exact gradient: exact sign factors, exact local gradients, exact sums.
+pub fn exact_gradient(
+    mesh: &LabeledMesh,
+    spec: &EnergySpec,
+    wrt: Wrt,
+    fixed: Option<&[bool]>,
+) -> Result<GradientOf<Exact>, EnergyError> {
+    let (value, sums) = pass::<Exact, Exact, 3>(mesh, spec, fixed, |_, v, f| {
+        local::exact(v, spec, f).map(|(value, g)| (value, assemble::slots(&g)))
+    })?;
+    Ok(assemble::into_gradient(value, &sums, wrt))
+}
+
+/// The local direction of triangle `t`: its 9 inputs' entries of `direction`, which is laid out
+/// like [`Gradient::flat`] for `wrt` (zero for the inputs `wrt` excludes).
+fn gather_direction(mesh: &LabeledMesh, wrt: Wrt, direction: &[f64], t: TriangleId) -> local::Inputs {
+    let tri = mesh.topology.triangle(t);
+    let offset = if wrt.positions() { 2 * mesh.n_vertices() } else { 0 };
+    let mut d = [0.0; 9];
+    for (slot, v) in tri.iter().enumerate() {
+        if wrt.positions() {
+            d[2 * slot] = direction[2 * v.index()];
+            d[2 * slot + 1] = direction[2 * v.index() + 1];
         }
-        let tri = mesh.topology.triangle(TriangleId::new(t));
-        for (slot, v) in tri.iter().enumerate() {
-            if fixed.is_some_and(|f| f[v.index()]) {
-                continue;
-            }
-            if wrt.positions() {
-                g.grad_x[v.index()][0] += partials[2 * slot];
-                g.grad_x[v.index()][1] += partials[2 * slot + 1];
-            }
-            if wrt.weights() {
-                g.grad_w[v.index()] += partials[6 + slot];
-            }
+        if wrt.weights() {
+            d[6 + slot] = direction[offset + v.index()];
         }
     }
-    g.value += chunk;
-    Ok(g)
+    d
+}
+
+/// A gradient and a Hessian-vector product at the same point.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct HessianVectorProduct {
+    pub gradient: Gradient,
+    /// `H d`, laid out like [`Gradient::flat`] for the `wrt` given.
+    pub hv: Vec<f64>,
+}
+
+/// The gradient and `H d` for a direction `d` laid out like [`Gradient::flat`] for `wrt`
+/// (`2n`, `n` or `3n` numbers), for Newton-CG: forward duals over the analytic adjoint, in one
+/// pass, with no Hessian stored. `fixed[v]` zeroes vertex `v`'s rows (give `d` zero there too
+/// for the Hessian of the free block). Same bits on any number of threads.
+pub fn hvp(
+    mesh: &LabeledMesh,
+    spec: &EnergySpec,
+    direction: &[f64],
+    wrt: Wrt,
+    fixed: Option<&[bool]>,
+) -> Result<HessianVectorProduct, EnergyError> {
+    let n = mesh.n_vertices();
+    let expected = if wrt.positions() { 2 * n } else { 0 } + if wrt.weights() { n } else { 0 };
+    assert_eq!(direction.len(), expected, "hvp: the direction has the wrong length for {wrt:?}");
+    let (value, sums) = pass::<f64, f64, 6>(mesh, spec, fixed, |t, v, f| {
+        let (value, g, hv) = local::hvp(v, &gather_direction(mesh, wrt, direction, t), spec, f)?;
+        let (g, hv) = (assemble::slots(&g), assemble::slots(&hv));
+        Ok((value, std::array::from_fn(|s| [g[s][0], g[s][1], g[s][2], hv[s][0], hv[s][1], hv[s][2]])))
+    })?;
+    let grad: Vec<[f64; 3]> = sums.iter().map(|s| [s[0], s[1], s[2]]).collect();
+    let hv: Vec<[f64; 3]> = sums.iter().map(|s| [s[3], s[4], s[5]]).collect();
+    Ok(HessianVectorProduct {
+        gradient: assemble::into_gradient(value, &grad, wrt),
+        hv: assemble::into_gradient(0.0, &hv, wrt).flat(),
+    })
 }
 
 /// The global Hessian over all inputs, ordered `[x_0, y_0, …, x_{n-1}, y_{n-1}, w_0, …, w_{n-1}]`,
-/// assembled from the 9×9 local Hessians of second-order duals.
+/// assembled from the 9×9 local Hessians of forward duals over the analytic adjoint, into the
+/// sparsity pattern of the vertex adjacency (no triplet sort). Entries are summed in triangle
+/// order: the same bits on any number of threads.
 pub fn hessian(
     mesh: &LabeledMesh,
     spec: &EnergySpec,
 ) -> Result<(Gradient, CsrMatrix), EnergyError> {
-    let (factors, inputs) = prepare(mesh, spec)?;
+    let locals = local_results::<f64, _>(mesh, spec, |_, v, f| local::hessian(v, spec, f))?;
     let n = mesh.n_vertices();
-    let locals: Vec<_> = inputs
-        .par_iter()
-        .zip(factors.par_iter())
-        .enumerate()
-        .with_min_len(256)
-        .map(|(t, (v, f))| {
-            local::hessian(v, spec, *f).map_err(|_| EnergyError::ZeroArea { triangle: t })
-        })
-        .collect();
     let global_index = |tri: &[crate::mesh::VertexId; 3], i: usize| -> usize {
         if i < 6 {
             2 * tri[i / 2].index() + i % 2
@@ -182,29 +309,22 @@ pub fn hessian(
             2 * n + tri[i - 6].index()
         }
     };
-    let mut triplets = Vec::with_capacity(81 * mesh.n_triangles());
-    let mut g = Gradient {
-        value: 0.0,
-        grad_x: vec![[0.0; 2]; n],
-        grad_w: vec![0.0; n],
-    };
-    for (t, local) in locals.into_iter().enumerate() {
-        let (value, grad, hess) = local?;
-        g.value += value;
+    let mut h = CsrMatrix::vertex_pattern(n, mesh.topology.triangles());
+    for (t, (_, _, local_h)) in locals.iter().enumerate() {
         let tri = mesh.topology.triangle(TriangleId::new(t));
-        for i in 0..9 {
+        for (i, row) in local_h.iter().enumerate() {
             let gi = global_index(&tri, i);
-            if i < 6 {
-                g.grad_x[gi / 2][gi % 2] += grad[i];
-            } else {
-                g.grad_w[gi - 2 * n] += grad[i];
-            }
-            for j in 0..9 {
-                triplets.push((gi, global_index(&tri, j), hess[i][j]));
+            for (j, &value) in row.iter().enumerate() {
+                h.add(gi, global_index(&tri, j), value);
             }
         }
     }
-    Ok((g, CsrMatrix::from_triplets(3 * n, triplets)))
+    // The gradient, summed as `gradient` sums it.
+    let (value, sums) = assemble::assemble(mesh, None, |t| {
+        let (value, g, _) = &locals[t.index()];
+        Ok((*value, assemble::slots(g)))
+    })?;
+    Ok((assemble::into_gradient(value, &sums, Wrt::All), h))
 }
 
 /// The reference program's approach, as a baseline: perturb each input of each vertex and

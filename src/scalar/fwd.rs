@@ -4,18 +4,24 @@
 //! rationals cannot. This type needs only the ring operations, so the same generic energy code
 //! yields gradients in MPFR or exact arithmetic: the reference that f64 gradients are measured
 //! against on ill-conditioned triangles.
+//!
+//! Over `f64` it is also the fast forward mode of [`crate::grad::Method::Fwd`]: a plain
+//! `{ re, [f64; N] }` with no `Option` and no heap, `Copy`, so a clone is a register move and the
+//! 9 derivative lanes vectorize. Quotients and square roots take one reciprocal and multiply the
+//! lanes by it rather than dividing each lane.
 
 use super::{Real, Scalar};
 use std::cmp::Ordering;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Fwd<S, const N: usize> {
     pub re: S,
     pub eps: [S; N],
 }
 
 impl<S: Scalar, const N: usize> Fwd<S, N> {
+    #[inline(always)]
     pub fn constant(re: S) -> Self {
         Fwd {
             re,
@@ -28,6 +34,7 @@ impl<S: Scalar, const N: usize> Fwd<S, N> {
         v.eps[index] = S::one();
         v
     }
+    #[inline(always)]
     fn map_eps(&self, f: impl Fn(&S) -> S) -> [S; N] {
         std::array::from_fn(|i| f(&self.eps[i]))
     }
@@ -35,6 +42,7 @@ impl<S: Scalar, const N: usize> Fwd<S, N> {
 
 impl<S: Scalar, const N: usize> Add for Fwd<S, N> {
     type Output = Self;
+    #[inline(always)]
     fn add(self, r: Self) -> Self {
         let eps = std::array::from_fn(|i| self.eps[i].clone() + r.eps[i].clone());
         Fwd {
@@ -45,6 +53,7 @@ impl<S: Scalar, const N: usize> Add for Fwd<S, N> {
 }
 impl<S: Scalar, const N: usize> Sub for Fwd<S, N> {
     type Output = Self;
+    #[inline(always)]
     fn sub(self, r: Self) -> Self {
         let eps = std::array::from_fn(|i| self.eps[i].clone() - r.eps[i].clone());
         Fwd {
@@ -57,6 +66,7 @@ impl<S: Scalar, const N: usize> Mul for Fwd<S, N> {
     type Output = Self;
     // The product rule needs `+` inside `Mul`.
     #[allow(clippy::suspicious_arithmetic_impl)]
+    #[inline(always)]
     fn mul(self, r: Self) -> Self {
         // (a + a'ε)(b + b'ε) = ab + (a'b + ab')ε
         let eps = std::array::from_fn(|i| {
@@ -72,20 +82,21 @@ impl<S: Scalar, const N: usize> Div for Fwd<S, N> {
     type Output = Self;
     // The quotient rule needs `*` and `-` inside `Div`.
     #[allow(clippy::suspicious_arithmetic_impl)]
+    #[inline(always)]
     fn div(self, r: Self) -> Self {
-        // (a/b)' = (a' b - a b') / b²
-        let b2 = r.re.square();
+        // (a/b)' = (a' - (a/b) b') / b: one reciprocal for all lanes. The value is a/b as the
+        // plain scalar computes it, so the real part has the same bits as the scalar evaluation.
+        let q = self.re / r.re.clone();
+        let inv = S::one() / r.re;
         let eps = std::array::from_fn(|i| {
-            (self.eps[i].clone() * r.re.clone() - self.re.clone() * r.eps[i].clone()) / b2.clone()
+            (self.eps[i].clone() - q.clone() * r.eps[i].clone()) * inv.clone()
         });
-        Fwd {
-            re: self.re / r.re,
-            eps,
-        }
+        Fwd { re: q, eps }
     }
 }
 impl<S: Scalar, const N: usize> Neg for Fwd<S, N> {
     type Output = Self;
+    #[inline(always)]
     fn neg(self) -> Self {
         Fwd {
             eps: self.map_eps(|e| -e.clone()),
@@ -95,12 +106,15 @@ impl<S: Scalar, const N: usize> Neg for Fwd<S, N> {
 }
 
 impl<S: Scalar, const N: usize> Scalar for Fwd<S, N> {
+    #[inline(always)]
     fn from_f64(x: f64) -> Self {
         Self::constant(S::from_f64(x))
     }
+    #[inline(always)]
     fn to_f64(&self) -> f64 {
         self.re.to_f64()
     }
+    #[inline(always)]
     fn sign(&self) -> Ordering {
         self.re.sign()
     }
@@ -110,11 +124,12 @@ impl<S: Scalar, const N: usize> Scalar for Fwd<S, N> {
 }
 
 impl<S: Real, const N: usize> Real for Fwd<S, N> {
+    #[inline(always)]
     fn sqrt_real(&self) -> Self {
         let r = self.re.sqrt_real();
-        let two_r = r.clone() + r.clone();
+        let inv_two_r = S::one() / (r.clone() + r.clone());
         Fwd {
-            eps: self.map_eps(|e| e.clone() / two_r.clone()),
+            eps: self.map_eps(|e| e.clone() * inv_two_r.clone()),
             re: r,
         }
     }

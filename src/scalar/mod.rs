@@ -9,18 +9,25 @@
 //! - [`Exact`]: an exact rational. The energies are rational functions of the inputs
 //!   (SPEC §2), so this backend is the ground truth.
 //! - [`Fwd<S, N>`]: a forward-mode dual number over *any* scalar, for gradients in MPFR or exact
-//!   arithmetic (num-dual's types need a `num_traits::Float` inner type).
+//!   arithmetic (num-dual's types need a `num_traits::Float` inner type), and over `f64` the
+//!   project's own fast forward mode (`Copy`, no `Option`, no heap);
+//! - [`Rev`]: reverse mode, a value on a thread-local tape (one recording per triangle);
+//! - [`Complex`]: complex numbers over `f64`, for the complex-step derivative.
 //!
 //! Only ring operations, division, conversion from `f64` and an exact sign are required; square
 //! roots live in the [`Real`] extension, which `Exact` does not implement.
 
+mod complex;
 mod exact;
 mod fwd;
 mod mpfr;
+mod rev;
 
+pub use complex::Complex;
 pub use exact::Exact;
 pub use fwd::Fwd;
 pub use mpfr::{Mpfr, Mpfr256};
+pub use rev::Rev;
 
 use num_dual::DualNum;
 use std::cmp::Ordering;

@@ -1,0 +1,168 @@
+//! Memory layout for the gradient pass: vertices in Hilbert-curve order, triangles in the order
+//! of their vertices, so that each triangle's 9 inputs are gathered from nearby cache lines and
+//! the scatter writes where the last triangle wrote.
+//!
+//! The mesh readers keep the file's numbering; a caller that meets a scrambled one (a mesh
+//! generator's hash order, a shuffled file) renumbers with [`renumber_if_scrambled`] and reports
+//! the [`Renumbering`] it returns. Renumbering is a relabelling: every energy and gradient is the
+//! same up to the order of the sums.
+
+use crate::mesh::{LabeledMesh, Labels, MeshError, Topology};
+use serde::Serialize;
+
+/// The Hilbert curve's cells per side: 2^16, finer than any mesh's vertex spacing that matters
+/// for the cache.
+const ORDER: u32 = 16;
+
+/// The position of cell `(x, y)` along the Hilbert curve over a `2^ORDER`-sided grid.
+fn hilbert_key(mut x: u32, mut y: u32) -> u64 {
+    let mut d: u64 = 0;
+    let mut s = 1u32 << (ORDER - 1);
+    while s > 0 {
+        let rx = u32::from(x & s > 0);
+        let ry = u32::from(y & s > 0);
+        d += u64::from(s) * u64::from(s) * u64::from((3 * rx) ^ ry);
+        // Rotate the quadrant so the curve stays continuous.
+        if ry == 0 {
+            if rx == 1 {
+                // Reflect: only the bits below `s` matter from here on.
+                x = !x & ((1 << ORDER) - 1);
+                y = !y & ((1 << ORDER) - 1);
+            }
+            std::mem::swap(&mut x, &mut y);
+        }
+        s >>= 1;
+    }
+    d
+}
+
+/// The vertices in Hilbert order of their positions over the bounding box: `order[new] = old`.
+/// Ties (vertices in one cell) keep their input order, so the result is deterministic.
+pub fn hilbert_order(points: &[[f64; 2]]) -> Vec<usize> {
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for p in points {
+        for c in 0..2 {
+            lo[c] = lo[c].min(p[c]);
+            hi[c] = hi[c].max(p[c]);
+        }
+    }
+    let side = (hi[0] - lo[0]).max(hi[1] - lo[1]);
+    let cells = f64::from((1u32 << ORDER) - 1);
+    let cell = |p: f64, c: usize| -> u32 {
+        if side > 0.0 {
+            (((p - lo[c]) / side) * cells).clamp(0.0, cells) as u32
+        } else {
+            0
+        }
+    };
+    let mut order: Vec<usize> = (0..points.len()).collect();
+    order.sort_by_cached_key(|&v| (hilbert_key(cell(points[v][0], 0), cell(points[v][1], 1)), v));
+    order
+}
+
+/// How far apart, in vertex numbers, a triangle's vertices lie on average (the mean over
+/// triangles of max - min index), over the number of vertices: about 1/2 for a random
+/// numbering, about `1/√n` for a row-by-row grid, less for a Hilbert order.
+pub fn index_spread(mesh: &LabeledMesh) -> f64 {
+    let tris = mesh.topology.triangles();
+    if tris.is_empty() {
+        return 0.0;
+    }
+    let total: f64 = tris
+        .iter()
+        .map(|t| {
+            let i = t.map(|v| v.index());
+            (i.iter().max().unwrap_or(&0) - i.iter().min().unwrap_or(&0)) as f64
+        })
+        .sum();
+    total / tris.len() as f64 / mesh.n_vertices().max(1) as f64
+}
+
+/// What [`renumber_if_scrambled`] did.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Renumbering {
+    /// Whether the mesh was renumbered.
+    pub applied: bool,
+    /// [`index_spread`] of the input and of the result.
+    pub spread_before: f64,
+    pub spread_after: f64,
+    /// `order[new] = old` when applied (new vertex `i` is input vertex `order[i]`).
+    #[serde(skip)]
+    pub order: Vec<usize>,
+}
+
+/// The spread above which a numbering counts as scrambled: a random numbering has about 1/2, a
+/// row-by-row grid of 100 vertices about 1/10 and of more vertices less.
+pub const SCRAMBLED_SPREAD: f64 = 0.125;
+
+/// The mesh with vertices in Hilbert order and triangles sorted by their smallest new vertex
+/// (each triangle keeps its vertices' cyclic order, hence its orientation).
+pub fn renumber(mesh: &LabeledMesh, order: &[usize]) -> Result<LabeledMesh, MeshError> {
+    let mut new_of = vec![0usize; order.len()];
+    for (new, &old) in order.iter().enumerate() {
+        new_of[old] = new;
+    }
+    let mut tris: Vec<[usize; 3]> = mesh
+        .topology
+        .triangles()
+        .iter()
+        .map(|t| t.map(|v| new_of[v.index()]))
+        .collect();
+    tris.sort_by_key(|t| {
+        let mut s = *t;
+        s.sort_unstable();
+        s
+    });
+    let labels = Labels::new(
+        order.iter().map(|&old| mesh.labels.points[old]).collect(),
+        order.iter().map(|&old| mesh.labels.weights[old]).collect(),
+    )?;
+    LabeledMesh::new(Topology::from_indices(order.len(), &tris)?, labels)
+}
+
+/// Renumbers in Hilbert order when the input numbering is scrambled ([`SCRAMBLED_SPREAD`]),
+/// and says so; otherwise returns the mesh as it is.
+pub fn renumber_if_scrambled(mesh: &LabeledMesh) -> Result<(LabeledMesh, Renumbering), MeshError> {
+    let before = index_spread(mesh);
+    if before <= SCRAMBLED_SPREAD {
+        return Ok((
+            mesh.clone(),
+            Renumbering { applied: false, spread_before: before, spread_after: before, order: Vec::new() },
+        ));
+    }
+    let order = hilbert_order(&mesh.labels.points);
+    let renumbered = renumber(mesh, &order)?;
+    let after = index_spread(&renumbered);
+    Ok((renumbered, Renumbering { applied: true, spread_before: before, spread_after: after, order }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::energy::{energy, EnergySpec, Star};
+    use crate::scalar::Exact;
+
+    #[test]
+    fn hilbert_keys_visit_every_cell_of_a_small_grid_once_and_adjacently() {
+        // On the coarsest 2×2 level the curve visits (0,0), (0,1), (1,1), (1,0).
+        let s = 1u32 << (ORDER - 1);
+        let keys = [hilbert_key(0, 0), hilbert_key(0, s), hilbert_key(s, s), hilbert_key(s, 0)];
+        assert!(keys.windows(2).all(|w| w[0] < w[1]), "{keys:?}");
+    }
+
+    #[test]
+    fn renumbering_a_shuffled_grid_restores_locality_and_keeps_the_energy() {
+        let mesh = crate::testmeshes::jittered_grid(1, 20, 20, 0.2, 0.05);
+        // Scramble: a fixed permutation of the vertices.
+        let n = mesh.n_vertices();
+        let scramble: Vec<usize> = (0..n).map(|i| (i * 7919) % n).collect();
+        let shuffled = renumber(&mesh, &scramble).unwrap();
+        assert!(index_spread(&shuffled) > SCRAMBLED_SPREAD);
+        let (fixed, report) = renumber_if_scrambled(&shuffled).unwrap();
+        assert!(report.applied && report.spread_after < index_spread(&mesh) * 2.0, "{report:?}");
+        let spec = EnergySpec::theory(Star::Star1);
+        assert_eq!(energy::<Exact>(&fixed, &spec).unwrap(), energy::<Exact>(&mesh, &spec).unwrap());
+        let (same, report) = renumber_if_scrambled(&mesh).unwrap();
+        assert!(!report.applied && same == mesh);
+    }
+}
