@@ -203,8 +203,8 @@ fn off_fans_polygons_and_ignores_colours() {
 fn zero_area_and_unreferenced_vertices_are_warnings() {
     let text = "{\"points\": [[0,0],[1,0],[2,0],[0,1],[5,5]],\n \"triangles\": [\n [0,1,3],\n [1,2,3],\n [0,2,1]]}";
     let l = load_text("m.json", text);
-    assert_warned(&l, "m.json:5: triangle [0, 2, 1] (as written) has zero area");
-    assert_warned(&l, "m.json:1: vertex 4 (0-based) is not used");
+    assert_warned(&l, "m.json:5: 1 triangle(s) of zero area: [0, 2, 1] (as written)");
+    assert_warned(&l, "m.json:1: 1 vertex/vertices not used by any triangle (0-based: 4)");
     assert_eq!(l.orientation.degenerate.len(), 1);
 }
 

@@ -71,8 +71,8 @@ pub enum Command {
         /// Leave out the power dual.
         #[arg(long)]
         no_dual: bool,
-        /// Picture width and height in pixels.
-        #[arg(long, default_value_t = 800)]
+        /// Picture width and height in pixels (16 to 8192).
+        #[arg(long, default_value_t = 800, value_parser = clap::value_parser!(u32).range(16..=crate::cli::output::MAX_PICTURE_SIZE as i64))]
         size: u32,
     },
     /// Energy reports on the bundled meshes ([M] Figure 5.1 and the reference program's
@@ -232,7 +232,8 @@ pub struct EnergyArgs {
     #[arg(long, value_enum, default_value = "none")]
     pub normalize: Normalization,
     /// f64, mpfr:BITS (64..4096), exact (rational, the ground truth), or auto (f64, escalating
-    /// until the estimated relative error is below 1e-12).
+    /// to MPFR-256 and exact until the rigorous relative error bound is within 1e-12). At f64 or
+    /// MPFR a value whose bound exceeds 1e-6 relative is refused with exit code 3.
     #[arg(long, default_value = "f64")]
     pub precision: Precision,
 }

@@ -1,14 +1,12 @@
 //! What each subcommand does.
 
 use super::args::{Cli, Command, EnergyArgs};
-use crate::energy::{evaluate, EnergySpec, Evaluated, Family, Precision, Star};
+use crate::energy::{evaluate, EnergySpec, Precision, Star};
 use crate::grad::{gradient, Method, Wrt};
 use crate::io::{load, save, Field, LoadOptions, Loaded};
 use std::sync::OnceLock;
-use crate::mesh::LabeledMesh;
 use anyhow::{Context, Result};
 use serde_json::{json, Value};
-use std::io::Write;
 use std::path::Path;
 
 /// How every command loads its mesh files: set once from the global flags, before any load.
@@ -26,7 +24,7 @@ pub fn run(cli: Cli) -> Result<()> {
             all,
             per_triangle,
             json,
-        } => cmd_energy(&mesh, &energy, all, per_triangle.as_deref(), json),
+        } => super::energy::cmd_energy(&mesh, &energy, all, per_triangle.as_deref(), json),
         Command::Grad {
             mesh,
             energy,
@@ -42,7 +40,7 @@ pub fn run(cli: Cli) -> Result<()> {
             no_dual,
             size,
         } => cmd_plot(&mesh, &output, !no_dual, size),
-        Command::Report { json } => cmd_report(json),
+        Command::Report { json } => super::energy::cmd_report(json),
         Command::Paper { out, quick, svg } => cmd_paper(&out, quick, svg),
         Command::Experiment { name, out } => cmd_experiment(&name, &out),
         Command::Kernel { mesh, vertex, json } => cmd_kernel(&mesh, vertex, json),
@@ -115,6 +113,11 @@ fn cmd_experiment(name: &str, out: &Path) -> Result<()> {
     Ok(())
 }
 
+/// `file:line` of vertex `v`, for messages about it (the boundary, the kernel).
+fn vertex_at(loaded: &Loaded, v: usize) -> String {
+    loaded.locations.vertex(v).unwrap_or_else(|| loaded.source.clone())
+}
+
 fn vertex_of(loaded: &Loaded, v: usize) -> Result<crate::mesh::VertexId> {
     anyhow::ensure!(v < loaded.mesh.n_vertices(), "--vertex {v}: the mesh has {} vertices", loaded.mesh.n_vertices());
     Ok(crate::mesh::VertexId::new(v))
@@ -123,7 +126,7 @@ fn vertex_of(loaded: &Loaded, v: usize) -> Result<crate::mesh::VertexId> {
 fn cmd_kernel(path: &Path, v: usize, as_json: bool) -> Result<()> {
     let loaded = load_mesh(path)?;
     let vid = vertex_of(&loaded, v)?;
-    let (fractions, floats) = crate::landscape::kernel_report(&loaded.mesh, vid)?;
+    let (fractions, floats) = crate::landscape::kernel_report(&loaded.mesh, vid).with_context(|| vertex_at(&loaded, v))?;
     if as_json {
         println!("{}", serde_json::to_string_pretty(&json!({ "vertex": v, "kernel_exact": fractions, "kernel": floats, "provenance": provenance(&loaded) }))?);
     } else {
@@ -142,7 +145,7 @@ fn cmd_barrier(path: &Path, v: usize, as_json: bool) -> Result<()> {
     specs.push(EnergySpec::theory(Star::Star1));
     specs.extend(Star::ALL.into_iter().map(|s| EnergySpec::formula(s).normalized(crate::energy::Normalization::Area2)));
     let opts = crate::landscape::BarrierOptions { input: loaded.source.clone(), ..Default::default() };
-    let report = crate::landscape::barrier_analysis(&loaded.mesh, vid, &specs, &opts)?;
+    let report = crate::landscape::barrier_analysis(&loaded.mesh, vid, &specs, &opts).with_context(|| vertex_at(&loaded, v))?;
     if as_json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
@@ -225,7 +228,7 @@ fn cmd_sweep(
             let b = match bounds {
                 Some(b) => *b,
                 None => {
-                    let (_, k) = crate::landscape::kernel_report(&loaded.mesh, vid)?;
+                    let (_, k) = crate::landscape::kernel_report(&loaded.mesh, vid).with_context(|| vertex_at(&loaded, v))?;
                     let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
                     for p in k {
                         (x0, x1, y0, y1) = (x0.min(p[0]), x1.max(p[0]), y0.min(p[1]), y1.max(p[1]));
@@ -240,13 +243,16 @@ fn cmd_sweep(
     let spec = args.spec();
     let opts = SweepOptions { connectivity, parallel: true, progress: true, input: loaded.source.clone() };
     let job = SweepJob { mesh: &loaded.mesh, vertex: vid, shape: &shape, grid, n, spec, opts };
-    let result = args.precision.dispatch(job)?;
+    let result = args.precision.dispatch(job).with_context(|| vertex_at(&loaded, v))?;
     let text = match &result {
         SweepOutput::Grid(s) => csv::grid_csv(s),
         SweepOutput::Line(s) => csv::line_csv(s),
         SweepOutput::Approach(s) => csv::approach_csv(s),
     };
-    csv::write(output, &text).with_context(|| format!("{}: cannot write", output.display()))?;
+    if let Some(p) = plot {
+        super::output::picture_extension(p)?;
+    }
+    super::output::write_text(output, &text)?;
     eprintln!("wrote {} ({} precision)", output.display(), args.precision);
     if let SweepOutput::Approach(s) = &result {
         println!("{spec} toward ({}, {}): {}", s.target[0], s.target[1], s.verdicts[0].limit.short());
@@ -256,22 +262,27 @@ fn cmd_sweep(
         match &result {
             SweepOutput::Grid(s) => {
                 let opts = lplot::ContourOptions { title, ..Default::default() };
-                lplot::contour_map(p, s, 0, &Overlay::of_mesh(&loaded.mesh, vid, true), &opts)?;
+                super::output::write_atomic(p, |tmp| lplot::contour_map(tmp, s, 0, &Overlay::of_mesh(&loaded.mesh, vid, true), &opts))?;
             }
             SweepOutput::Line(s) => {
                 let series = [Series { label: spec.to_string(), x: s.t.clone(), y: s.values[0].clone() }];
                 let opts = CurveOptions { title, x_label: "t along the segment".into(), caption: lplot::caption(&s.provenance), ..Default::default() };
-                curve_plot(p, &series, &opts)?;
+                super::output::write_atomic(p, |tmp| curve_plot(tmp, &series, &opts))?;
             }
             SweepOutput::Approach(s) => {
                 let series = [Series { label: spec.to_string(), x: s.deltas.clone(), y: s.values[0].clone() }];
                 let opts = CurveOptions { title, x_label: "δ".into(), y_label: "energy".into(), log_x: true, log_abs_y: true, caption: lplot::caption(&s.provenance), ..Default::default() };
-                curve_plot(p, &series, &opts)?;
+                super::output::write_atomic(p, |tmp| curve_plot(tmp, &series, &opts))?;
             }
         }
         eprintln!("wrote {}", p.display());
     }
     Ok(())
+}
+
+/// The global load options (from `--weight-attribute`).
+pub(super) fn load_options() -> LoadOptions {
+    LOAD_OPTIONS.get_or_init(LoadOptions::default).clone()
 }
 
 /// Loads a mesh with the global load options, printing the loader's notices to stderr.
@@ -284,7 +295,7 @@ pub(super) fn load_mesh(path: &Path) -> Result<Loaded> {
 }
 
 /// What produced an output: recorded in every JSON object.
-fn provenance(loaded: &Loaded) -> Value {
+pub(super) fn provenance(loaded: &Loaded) -> Value {
     json!({
         "hotmesh_version": env!("CARGO_PKG_VERSION"),
         "input": loaded.source,
@@ -296,128 +307,17 @@ fn provenance(loaded: &Loaded) -> Value {
     })
 }
 
-fn spec_json(spec: &EnergySpec) -> Value {
+pub(super) fn spec_json(spec: &EnergySpec) -> Value {
     serde_json::to_value(spec).unwrap_or(Value::Null)
-}
-
-fn evaluate_on(
-    mesh: &LabeledMesh,
-    spec: &EnergySpec,
-    precision: Precision,
-    path: &Path,
-) -> Result<Evaluated> {
-    evaluate(mesh, spec, precision)
-        .with_context(|| format!("{}: evaluating {spec}", path.display()))
-}
-
-fn energy_json(loaded: &Loaded, spec: &EnergySpec, e: &Evaluated) -> Value {
-    json!({
-        "value": e.value,
-        "exact": e.exact,
-        "spec": spec_json(spec),
-        "precision": e.precision,
-        "triangles": loaded.mesh.n_triangles(),
-        "condition": if e.condition.is_finite() { json!(e.condition) } else { json!(null) },
-        "relative_error_estimate": e.relative_error_estimate,
-        "provenance": provenance(loaded),
-    })
-}
-
-fn print_energy(spec: &EnergySpec, e: &Evaluated) {
-    let exact = e
-        .exact
-        .as_ref()
-        .map(|q| format!(" (= {q})"))
-        .unwrap_or_default();
-    println!("{spec}  [{}]: {}{exact}", e.precision, e.value);
-    println!(
-        "    condition {:.3e}, estimated relative error {:.1e}",
-        e.condition, e.relative_error_estimate
-    );
-}
-
-/// The energies a report shows: the three formula stars and the theory star 1.
-fn report_specs(base: &EnergyArgs) -> Vec<EnergySpec> {
-    let mut v: Vec<EnergySpec> = Star::ALL
-        .into_iter()
-        .map(|s| EnergySpec::formula(s).normalized(base.normalize))
-        .collect();
-    v.push(EnergySpec::theory(Star::Star1).normalized(base.normalize));
-    v
-}
-
-fn cmd_energy(
-    path: &Path,
-    args: &EnergyArgs,
-    all: bool,
-    per_triangle: Option<&Path>,
-    as_json: bool,
-) -> Result<()> {
-    let loaded = load_mesh(path)?;
-    let specs = if all {
-        report_specs(args)
-    } else {
-        vec![args.spec()]
-    };
-    let mut results = Vec::new();
-    for spec in &specs {
-        results.push((spec, evaluate_on(&loaded.mesh, spec, args.precision, path)?));
-    }
-    if let Some(csv) = per_triangle {
-        write_per_triangle(csv, &results)?;
-    }
-    if as_json {
-        let objs: Vec<Value> = results
-            .iter()
-            .map(|(s, e)| energy_json(&loaded, s, e))
-            .collect();
-        let out = if all {
-            json!({ "energies": objs })
-        } else {
-            objs.into_iter().next().unwrap_or(Value::Null)
-        };
-        println!("{}", serde_json::to_string_pretty(&out)?);
-    } else {
-        println!(
-            "{} ({} vertices, {} triangles)",
-            loaded.source,
-            loaded.mesh.n_vertices(),
-            loaded.mesh.n_triangles()
-        );
-        for (spec, e) in &results {
-            print_energy(spec, e);
-        }
-    }
-    Ok(())
-}
-
-fn write_per_triangle(path: &Path, results: &[(&EnergySpec, Evaluated)]) -> Result<()> {
-    let mut out = std::fs::File::create(path)
-        .with_context(|| format!("{}: cannot create", path.display()))?;
-    let header: Vec<String> = results.iter().map(|(s, _)| format!("\"{s}\"")).collect();
-    writeln!(out, "triangle,{}", header.join(","))?;
-    let n = results.first().map_or(0, |(_, e)| e.per_triangle.len());
-    for t in 0..n {
-        let row: Vec<String> = results
-            .iter()
-            .map(|(_, e)| format!("{:e}", e.per_triangle[t]))
-            .collect();
-        writeln!(out, "{t},{}", row.join(","))?;
-    }
-    Ok(())
 }
 
 fn cmd_grad(path: &Path, args: &EnergyArgs, wrt: Wrt, method: Method, as_json: bool) -> Result<()> {
     let loaded = load_mesh(path)?;
     let spec = args.spec();
-    if args.precision != Precision::F64 {
-        eprintln!(
-            "note: gradients are computed in f64 (--precision {} applies to `energy`)",
-            args.precision
-        );
-    }
+    super::guard::grad_precision(&loaded.mesh, &spec, args.precision, path)?;
     let g = gradient(&loaded.mesh, &spec, method, wrt, None)
         .with_context(|| format!("{}: differentiating {spec}", path.display()))?;
+    super::guard::grad_finite(&g.grad_x, &g.grad_w, &spec, path)?;
     if as_json {
         let mut obj = json!({
             "value": g.value,
@@ -500,23 +400,24 @@ fn cmd_info(path: &Path, as_json: bool) -> Result<()> {
 fn cmd_convert(input: &Path, output: &Path) -> Result<()> {
     let loaded = load_mesh(input)?;
     let m = &loaded.mesh;
-    // Per-triangle energies travel along where the format can hold them; a zero-area triangle
-    // gets NaN rather than failing the conversion.
-    let per_triangle: Vec<Vec<f64>> = Star::ALL
+    // Per-triangle energies travel along where the format can hold them, evaluated with `auto`;
+    // where they are undefined (a zero-area triangle) they are left out, with a warning, rather
+    // than written as NaN.
+    let per_triangle: Result<Vec<Vec<f64>>, _> = Star::ALL
         .into_iter()
-        .map(|s| {
-            evaluate(m, &EnergySpec::formula(s), Precision::F64)
-                .map(|e| e.per_triangle)
-                .unwrap_or_else(|_| vec![f64::NAN; m.n_triangles()])
-        })
+        .map(|s| evaluate(m, &EnergySpec::formula(s), Precision::Auto).map(|e| e.per_triangle))
         .collect();
+    let per_triangle = per_triangle.unwrap_or_else(|e| {
+        eprintln!("warning: {}: per-triangle energies left out: {e}", input.display());
+        Vec::new()
+    });
     let names = ["energy_star0", "energy_star1", "energy_star2"];
     let fields: Vec<Field> = names
         .iter()
         .zip(&per_triangle)
         .map(|(n, v)| Field::cell(n, v))
         .collect();
-    save(output, m, &fields)?;
+    super::output::write_atomic(output, |tmp| Ok(save(tmp, m, &fields)?))?;
     eprintln!(
         "wrote {} ({} vertices, {} triangles)",
         output.display(),
@@ -534,51 +435,9 @@ fn cmd_plot(path: &Path, output: &Path, dual: bool, size: u32) -> Result<()> {
         dual,
         ..Default::default()
     };
-    crate::plot::plot_mesh(output, &loaded.mesh, &options)?;
+    super::output::picture_extension(output)?;
+    super::output::write_atomic(output, |tmp| Ok(crate::plot::plot_mesh(tmp, &loaded.mesh, &options)?))?;
     eprintln!("wrote {}", output.display());
-    Ok(())
-}
-
-/// The bundled meshes, relative to the crate root (where the README's commands run).
-pub const BUNDLED: [&str; 2] = ["examples/fig51.json", "examples/hot_fig1/HOT_fig1"];
-
-fn cmd_report(as_json: bool) -> Result<()> {
-    let args = EnergyArgs {
-        star: Star::Star1,
-        family: Family::Formula,
-        boundary: None,
-        normalize: crate::energy::Normalization::None,
-        precision: Precision::Exact,
-    };
-    let mut all = Vec::new();
-    for path in BUNDLED {
-        let loaded = load_mesh(Path::new(path))?;
-        let mut specs = report_specs(&args);
-        specs
-            .push(EnergySpec::formula(Star::Star1).normalized(crate::energy::Normalization::Area2));
-        if !as_json {
-            println!(
-                "{} ({} vertices, {} triangles)",
-                loaded.source,
-                loaded.mesh.n_vertices(),
-                loaded.mesh.n_triangles()
-            );
-        }
-        for spec in &specs {
-            let e = evaluate_on(&loaded.mesh, spec, Precision::Exact, Path::new(path))?;
-            if as_json {
-                all.push(energy_json(&loaded, spec, &e));
-            } else {
-                print_energy(spec, &e);
-            }
-        }
-    }
-    if as_json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&json!({ "energies": all }))?
-        );
-    }
     Ok(())
 }
 
@@ -590,7 +449,7 @@ fn cmd_optimize(path: &Path, args: &EnergyArgs, output: &Path, iters: usize, wei
     opts.optimize_weights = weights;
     opts.retriangulate = retriangulate;
     let r = crate::optimize::optimize(&loaded.mesh, &opts).with_context(|| format!("{}: optimizing {spec}", path.display()))?;
-    save(output, &r.mesh, &[])?;
+    super::output::write_atomic(output, |tmp| Ok(save(tmp, &r.mesh, &[])?))?;
     if as_json {
         let obj = json!({
             "spec": spec_json(&spec),

@@ -7,38 +7,27 @@ use anyhow::{Context, Result};
 use serde_json::json;
 use std::path::Path;
 
-/// `{"points": [[x, y], ...], "weights": [...]}` with no triangles: the input `regular` also
-/// accepts besides any mesh file (whose triangles it ignores).
-#[derive(serde::Deserialize)]
-struct PointsOnly {
-    points: Vec<[f64; 2]>,
-    #[serde(default)]
-    weights: Option<Vec<f64>>,
-    #[serde(default)]
-    triangles: Option<serde_json::Value>,
-}
-
+/// The weighted points of any mesh file, with or without triangles (those present are ignored).
 fn read_points(path: &Path) -> Result<(Vec<[f64; 2]>, Vec<f64>)> {
-    let is_json = path.extension().and_then(|e| e.to_str()).is_some_and(|e| e.eq_ignore_ascii_case("json"));
-    if is_json {
-        let text = std::fs::read_to_string(path).with_context(|| format!("{}: cannot read", path.display()))?;
-        let p: PointsOnly = serde_json::from_str(&text)
-            .map_err(|e| anyhow::anyhow!("{}:{}: {e}", path.display(), e.line()))?;
-        if p.triangles.is_none() {
-            let n = p.points.len();
-            let w = p.weights.unwrap_or_else(|| vec![0.0; n]);
-            anyhow::ensure!(w.len() == n, "{}:1: {} weights for {n} points", path.display(), w.len());
-            return Ok((p.points, w));
-        }
+    let (points, weights, warnings) = crate::io::load_points(path, &super::commands::load_options())?;
+    for w in warnings {
+        eprintln!("warning: {w}");
     }
-    let loaded = load_mesh(path)?;
-    Ok((loaded.mesh.labels.points, loaded.mesh.labels.weights))
+    Ok((points, weights))
 }
 
 pub fn cmd_regular(points: &Path, output: &Path, as_json: bool) -> Result<()> {
     let (p, w) = read_points(points)?;
     let r = build(&p, &w).with_context(|| format!("{}: building the regular triangulation", points.display()))?;
-    save(output, &r.mesh, &[])?;
+    // A point set with no triangle (collinear or coincident points) has no triangulation to
+    // write: a 0-triangle file would be rejected by every reader.
+    anyhow::ensure!(
+        r.mesh.n_triangles() > 0,
+        "{}: the {} points span no triangle (they are collinear or coincide); nothing written",
+        points.display(),
+        p.len()
+    );
+    super::output::write_atomic(output, |tmp| Ok(save(tmp, &r.mesh, &[])?))?;
     if as_json {
         let out = json!({
             "input": points.display().to_string(),

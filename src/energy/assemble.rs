@@ -104,21 +104,37 @@ fn local_terms<S: Scalar, L: VertexLabels<S>>(
 /// - boundary edge: +1 (`signed`), `sgn(H)` (`theory`), or `[H > 0]` (`positive-only`).
 #[inline(always)]
 pub fn edge_factor<S: Scalar>(spec: &EnergySpec, own_h: &S, twin_h: Option<&S>) -> i8 {
+    factor_of(spec, twin_h.is_some(), deciding(spec, own_h, twin_h).as_ref())
+}
+
+/// The value whose sign decides an edge term's factor under `spec`, or `None` where the term
+/// counts +1 whatever the signs (the case analysis of [`edge_factor`]).
+#[inline(always)]
+fn deciding<S: Scalar>(spec: &EnergySpec, own_h: &S, twin_h: Option<&S>) -> Option<S> {
+    match twin_h {
+        Some(other) => match spec.family {
+            Family::Formula => None,
+            Family::Theory => Some(own_h.clone() + other.clone()),
+        },
+        None => match spec.boundary {
+            BoundaryPolicy::Signed => None,
+            BoundaryPolicy::Theory | BoundaryPolicy::PositiveOnly => Some(own_h.clone()),
+        },
+    }
+}
+
+/// The factor, from the deciding value (`interior`: the edge has a twin).
+#[inline(always)]
+fn factor_of<S: Scalar>(spec: &EnergySpec, interior: bool, decider: Option<&S>) -> i8 {
     let sign = |o: Ordering| match o {
         Ordering::Less => -1,
         Ordering::Equal => 0,
         Ordering::Greater => 1,
     };
-    match twin_h {
-        Some(other) => match spec.family {
-            Family::Formula => 1,
-            Family::Theory => sign((own_h.clone() + other.clone()).sign()),
-        },
-        None => match spec.boundary {
-            BoundaryPolicy::Signed => 1,
-            BoundaryPolicy::Theory => sign(own_h.sign()),
-            BoundaryPolicy::PositiveOnly => i8::from(own_h.sign() == Ordering::Greater),
-        },
+    match decider {
+        None => 1,
+        Some(d) if interior || spec.boundary == BoundaryPolicy::Theory => sign(d.sign()),
+        Some(d) => i8::from(d.sign() == Ordering::Greater),
     }
 }
 
@@ -236,8 +252,18 @@ where
                     // The formula family ignores the neighbor's value: any stand-in will do.
                     (Some(_), false) => Some(local.h_num(k).clone()),
                 };
-                let factor = edge_factor(spec, local.h_num(k), twin_h.as_ref());
-                if let Some(value) = apply(factor, local.edge_value(k, spec, normalizer.as_ref())) {
+                let decider = deciding(spec, local.h_num(k), twin_h.as_ref());
+                let factor = factor_of(spec, twin_h.is_some(), decider.as_ref());
+                let term = local.edge_value(k, spec, normalizer.as_ref());
+                let signed = match decider {
+                    // A sign a bounded type cannot vouch for: count the term as chosen, with a
+                    // bound that covers +term, −term and 0.
+                    Some(d) if !d.sign_is_certain() => {
+                        Some(apply(factor, term.clone()).unwrap_or_else(S::zero).or_any_sign_of(&term))
+                    }
+                    _ => apply(factor, term),
+                };
+                if let Some(value) = signed {
                     sink(Term {
                         triangle: tid,
                         edge: k,

@@ -2,6 +2,7 @@
 //! normalization (SPEC §3).
 
 mod assemble;
+mod bounded;
 mod breakdown;
 mod condition;
 mod precision;
@@ -13,9 +14,13 @@ pub use assemble::{
     edge_factor, energies, energy, energy_par, totals_with, triangle_inputs, visit, EnergyError,
     HeightCache, MovedVertex, Term, VertexLabels, CHUNK,
 };
+pub use bounded::{Bounded, Rounding};
 pub use breakdown::{breakdown, breakdown_with, Breakdown};
 pub use condition::term_error_bounds;
-pub use precision::{evaluate, AtPrecision, Evaluated, Precision, AUTO_TARGET, MPFR_BITS};
+pub use precision::{
+    evaluate, AtFloatPrecision, AtPrecision, Evaluated, Precision, Unvouched, AUTO_TARGET, MPFR_BITS,
+    VOUCH_TARGET,
+};
 pub use sb::sb_energy;
 pub use spec::{BoundaryPolicy, EnergySpec, Family, Normalization, SbSpec, Star};
 pub use terms::{EdgeMoments, LocalTerms};

@@ -1,6 +1,7 @@
 //! Choosing the number type at run time, and the precision ladder (`auto`).
 
 use super::assemble::EnergyError;
+use super::bounded::{Bounded, Rounding};
 use super::breakdown::{breakdown, Breakdown};
 use super::spec::EnergySpec;
 use crate::mesh::LabeledMesh;
@@ -18,12 +19,13 @@ pub enum Precision {
     F64,
     Mpfr(u32),
     Exact,
-    /// f64, escalating to MPFR-256 and then exact until the estimated relative error is below
-    /// [`AUTO_TARGET`].
+    /// f64, escalating to MPFR-256 and then exact until the rigorous relative error bound is
+    /// within [`AUTO_TARGET`].
     Auto,
 }
 
-/// The relative accuracy `auto` guarantees (by its error estimate).
+/// The relative accuracy `auto` guarantees (by a rigorous bound; exact, its last rung, always
+/// meets it).
 pub const AUTO_TARGET: f64 = 1e-12;
 
 impl FromStr for Precision {
@@ -40,7 +42,12 @@ impl FromStr for Precision {
                 let bits: u32 = bits
                     .parse()
                     .map_err(|_| format!("mpfr:{bits}: BITS must be a positive integer"))?;
-                let max = MPFR_BITS[MPFR_BITS.len() - 1];
+                let (min, max) = (MPFR_BITS[0], MPFR_BITS[MPFR_BITS.len() - 1]);
+                if bits < min {
+                    // Never silently wider than asked: below 64 bits MPFR would be no better
+                    // than f64's 53, so the request is a mistake, not a precision.
+                    return Err(format!("mpfr:{bits}: at least {min} bits (use f64 for 53)"));
+                }
                 MPFR_BITS
                     .iter()
                     .find(|&&b| b >= bits)
@@ -62,40 +69,161 @@ impl fmt::Display for Precision {
     }
 }
 
-/// An energy evaluated at a run-time precision, reduced to what reports need.
+/// An energy evaluated at a run-time precision, reduced to what reports need, with a rigorous
+/// bound on the error of what is printed.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct Evaluated {
-    /// The value, rounded to f64.
+    /// The value, rounded to f64 (correctly rounded from the rational when exact).
     pub value: f64,
     /// `"p/q"`, when evaluated exactly.
     pub exact: Option<String>,
     /// The precision actually used (for `auto`, the rung it stopped at).
     pub precision: String,
-    /// The f64 condition estimate (see [`Breakdown::condition`]).
-    pub condition: f64,
-    /// The estimated relative error of `value` at the precision used (0 when exact).
+    /// A bound on `|value − E|`, `E` the exact energy of the input as read: the running-error
+    /// bound of the evaluation ([`Bounded`]) plus the final rounding to f64. Infinite where the
+    /// evaluation could not bound its error (overflow, a divisor or sign it cannot resolve).
+    pub error_bound: f64,
+    /// `error_bound / |value|` (0 when the bound is 0; infinite when only the value is 0).
+    pub relative_error_bound: f64,
+    /// The same as `relative_error_bound` (the name older scripts read).
     pub relative_error_estimate: f64,
+    /// The f64 run's relative bound in units of ε: how many digits f64 loses on this input
+    /// (infinite where f64 cannot vouch for any).
+    pub condition: f64,
+    /// The triangle whose contribution carries the largest error bound at the precision used.
+    pub worst_triangle: Option<usize>,
     #[serde(skip)]
     pub per_triangle: Vec<f64>,
+    /// A bound on each per-triangle value's error, as `error_bound` is for the total.
+    #[serde(skip)]
+    pub per_triangle_bound: Vec<f64>,
     #[serde(skip)]
     pub per_edge: Vec<f64>,
 }
 
-fn reduce<S: Scalar>(
-    b: Breakdown<S>,
-    precision: String,
-    unit_roundoff: f64,
-    condition: f64,
-) -> Evaluated {
+/// The relative error bound a command needs before it prints a value computed at a precision
+/// the user chose (f64 or MPFR): at least six correct significant digits. Above it the command
+/// refuses with [`Unvouched`] (the CLI's exit code 3); `auto` escalates instead.
+pub const VOUCH_TARGET: f64 = 1e-6;
+
+/// A value the evaluation cannot vouch for at the precision asked.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error(
+    "{spec} at {precision}: the error bound {bound:.1e} is {relative:.1e} of the value {value:e} \
+     (at most {target:.0e} is vouched for){worst}; rerun with --precision auto or exact"
+)]
+pub struct Unvouched {
+    pub spec: String,
+    pub precision: String,
+    pub value: f64,
+    pub bound: f64,
+    pub relative: f64,
+    pub target: f64,
+    /// ", worst triangle N (vertices a b c)" or empty.
+    pub worst: String,
+}
+
+impl Evaluated {
+    /// Whether the relative bound is within `target`.
+    pub fn is_vouched(&self, target: f64) -> bool {
+        self.relative_error_bound <= target
+    }
+    /// `Ok` when the value is vouched for at [`VOUCH_TARGET`], else the reason, naming the
+    /// worst triangle and its vertices.
+    pub fn vouch(&self, mesh: &LabeledMesh, spec: &EnergySpec) -> Result<(), Unvouched> {
+        if self.is_vouched(VOUCH_TARGET) {
+            return Ok(());
+        }
+        let worst = self.worst_triangle.map_or(String::new(), |t| {
+            let v = mesh.topology.triangle(crate::mesh::TriangleId::new(t)).map(|v| v.index());
+            format!(", worst triangle {t} (vertices {} {} {})", v[0], v[1], v[2])
+        });
+        Err(Unvouched {
+            spec: spec.to_string(),
+            precision: self.precision.clone(),
+            value: self.value,
+            bound: self.error_bound,
+            relative: self.relative_error_bound,
+            target: VOUCH_TARGET,
+            worst,
+        })
+    }
+}
+
+fn relative(bound: f64, value: f64) -> f64 {
+    if bound == 0.0 {
+        0.0
+    } else {
+        bound / value.abs()
+    }
+}
+
+fn worst(bounds: &[f64]) -> Option<usize> {
+    // NaN never occurs (bounds are non-negative or +inf); the first maximum wins.
+    bounds
+        .iter()
+        .enumerate()
+        .fold(None, |best: Option<(usize, f64)>, (t, &b)| match best {
+            Some((_, m)) if m >= b => best,
+            _ => Some((t, b)),
+        })
+        .map(|(t, _)| t)
+}
+
+/// The report of a bounded run.
+fn reduce<S: Rounding>(b: Breakdown<Bounded<S>>, precision: String) -> Evaluated {
+    let value = b.total.value.to_f64();
+    let error_bound = b.total.f64_error_bound();
+    let per_triangle_bound: Vec<f64> = b.per_triangle.iter().map(Bounded::f64_error_bound).collect();
+    let rel = relative(error_bound, value);
     Evaluated {
-        value: b.total.to_f64(),
+        value,
         exact: None,
         precision,
-        condition,
-        relative_error_estimate: condition * unit_roundoff,
+        error_bound,
+        relative_error_bound: rel,
+        relative_error_estimate: rel,
+        condition: f64::NAN,
+        worst_triangle: worst(&per_triangle_bound),
         per_triangle: b.per_triangle.iter().map(Scalar::to_f64).collect(),
+        per_triangle_bound,
         per_edge: b.per_edge.iter().map(Scalar::to_f64).collect(),
     }
+}
+
+/// `|fl(q) − q|` for the correctly rounded `fl(q)`, rounded up.
+fn rounding_gap(q: &Exact) -> f64 {
+    let f = q.to_f64();
+    if !f.is_finite() {
+        return f64::INFINITY;
+    }
+    let gap = (Exact::from_f64(f) - q.clone()).abs_value().to_f64();
+    if gap == 0.0 {
+        0.0
+    } else {
+        gap * (1.0 + f64::EPSILON) + f64::from_bits(1)
+    }
+}
+
+fn exact(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<Evaluated, EnergyError> {
+    let b = breakdown::<Exact>(mesh, spec)?;
+    let value = b.total.to_f64();
+    let error_bound = rounding_gap(&b.total);
+    let rel = relative(error_bound, value);
+    let per_triangle_bound: Vec<f64> = b.per_triangle.iter().map(rounding_gap).collect();
+    Ok(Evaluated {
+        value,
+        exact: Some(b.total.to_fraction_string()),
+        precision: "exact".into(),
+        error_bound,
+        relative_error_bound: rel,
+        relative_error_estimate: rel,
+        condition: f64::NAN,
+        worst_triangle: worst(&per_triangle_bound),
+        per_triangle: b.per_triangle.iter().map(Scalar::to_f64).collect(),
+        per_triangle_bound,
+        per_edge: b.per_edge.iter().map(Scalar::to_f64).collect(),
+    })
 }
 
 /// A computation to run in the number type of a [`Precision`] chosen at run time: implement
@@ -105,15 +233,41 @@ pub trait AtPrecision {
     fn run<S: Scalar>(self) -> Self::Output;
 }
 
+/// A computation that needs a floating type whose rounding [`Bounded`] can bound (f64 or MPFR):
+/// [`Precision::dispatch_float`] picks it.
+pub trait AtFloatPrecision {
+    type Output;
+    fn run<S: Rounding>(self) -> Self::Output;
+}
+
+/// Any job is a float job too: the one table of compiled-in precisions serves both dispatches.
+struct AsFloat<J>(J);
+
+impl<J: AtPrecision> AtFloatPrecision for AsFloat<J> {
+    type Output = J::Output;
+    fn run<S: Rounding>(self) -> J::Output {
+        self.0.run::<S>()
+    }
+}
+
 impl Precision {
     /// Runs `job` in this precision's number type. An MPFR request between two compiled-in
     /// precisions ([`MPFR_BITS`]) is rounded up; `auto` runs in MPFR-256 (a job of many
     /// evaluations cannot escalate each one separately).
     pub fn dispatch<J: AtPrecision>(self, job: J) -> J::Output {
         match self {
-            Precision::F64 => job.run::<f64>(),
             Precision::Exact => job.run::<Exact>(),
             Precision::Auto => job.run::<Mpfr<256>>(),
+            Precision::F64 | Precision::Mpfr(_) => self.dispatch_float(AsFloat(job)),
+        }
+    }
+
+    /// Runs `job` in f64 or the MPFR type of this precision (`exact` and `auto` run in
+    /// MPFR-256 here; callers that need the rational path take it themselves).
+    pub fn dispatch_float<J: AtFloatPrecision>(self, job: J) -> J::Output {
+        match self {
+            Precision::F64 => job.run::<f64>(),
+            Precision::Exact | Precision::Auto => job.run::<Mpfr<256>>(),
             Precision::Mpfr(bits) => match bits {
                 0..=64 => job.run::<Mpfr<64>>(),
                 65..=128 => job.run::<Mpfr<128>>(),
@@ -129,58 +283,95 @@ impl Precision {
     }
 }
 
-fn mpfr_dispatch(
-    bits: u32,
-    mesh: &LabeledMesh,
-    spec: &EnergySpec,
-    condition: f64,
-) -> Result<Evaluated, EnergyError> {
-    struct Job<'a> {
-        bits: u32,
-        mesh: &'a LabeledMesh,
-        spec: &'a EnergySpec,
-        condition: f64,
-    }
-    impl AtPrecision for Job<'_> {
-        type Output = Result<Evaluated, EnergyError>;
-        fn run<S: Scalar>(self) -> Self::Output {
-            let b = breakdown::<S>(self.mesh, self.spec)?;
-            Ok(reduce(b, format!("mpfr:{}", self.bits), 2f64.powi(-(self.bits as i32)), self.condition))
+/// One bounded run at a floating precision.
+struct BoundedRun<'a> {
+    mesh: &'a LabeledMesh,
+    spec: &'a EnergySpec,
+    name: String,
+}
+
+impl AtFloatPrecision for BoundedRun<'_> {
+    type Output = Result<Evaluated, EnergyError>;
+    fn run<S: Rounding>(self) -> Self::Output {
+        match breakdown::<Bounded<S>>(self.mesh, self.spec) {
+            Ok(b) => Ok(reduce(b, self.name)),
+            // A computed zero area may be rounding: only the exact orientation makes it an error.
+            Err(EnergyError::ZeroArea { triangle }) if !exactly_degenerate(self.mesh, triangle) => {
+                Ok(unbounded(self.mesh, self.name, triangle))
+            }
+            Err(e) => Err(e),
         }
     }
-    let bits = MPFR_BITS.into_iter().find(|&b| b >= bits).unwrap_or(4096);
-    Precision::Mpfr(bits).dispatch(Job { bits, mesh, spec, condition })
 }
 
-fn exact(mesh: &LabeledMesh, spec: &EnergySpec, condition: f64) -> Result<Evaluated, EnergyError> {
-    let b = breakdown::<Exact>(mesh, spec)?;
-    let fraction = b.total.to_fraction_string();
-    let mut e = reduce(b, "exact".into(), 0.0, condition);
-    e.exact = Some(fraction);
-    Ok(e)
+fn exactly_degenerate(mesh: &LabeledMesh, t: usize) -> bool {
+    let [a, b, c] = mesh.topology.triangle(crate::mesh::TriangleId::new(t)).map(|v| mesh.point(v));
+    crate::predicates::orient2d(a, b, c) == std::cmp::Ordering::Equal
 }
 
-/// Evaluates `spec` on `mesh` at `precision`, with per-triangle and per-edge parts.
+/// A run that could not bound anything: triangle `t` defeated it.
+fn unbounded(mesh: &LabeledMesh, precision: String, t: usize) -> Evaluated {
+    let n = mesh.n_triangles();
+    let mut per_triangle_bound = vec![0.0; n];
+    per_triangle_bound[t] = f64::INFINITY;
+    Evaluated {
+        value: f64::NAN,
+        exact: None,
+        precision,
+        error_bound: f64::INFINITY,
+        relative_error_bound: f64::INFINITY,
+        relative_error_estimate: f64::INFINITY,
+        condition: f64::INFINITY,
+        worst_triangle: Some(t),
+        per_triangle: vec![f64::NAN; n],
+        per_triangle_bound,
+        per_edge: vec![f64::NAN; mesh.topology.n_edges()],
+    }
+}
+
+fn bounded_at(mesh: &LabeledMesh, spec: &EnergySpec, precision: Precision) -> Result<Evaluated, EnergyError> {
+    let name = match precision {
+        Precision::Mpfr(bits) => format!("mpfr:{}", MPFR_BITS.into_iter().find(|&b| b >= bits).unwrap_or(4096)),
+        p => p.to_string(),
+    };
+    precision.dispatch_float(BoundedRun { mesh, spec, name })
+}
+
+/// The rungs `auto` climbs: f64, MPFR-256, then exact (which always vouches).
+const AUTO_LADDER: [Precision; 2] = [Precision::F64, Precision::Mpfr(256)];
+
+/// Evaluates `spec` on `mesh` at `precision`, with per-triangle and per-edge parts and a rigorous
+/// error bound ([`Evaluated::error_bound`]). `auto` climbs f64 → MPFR-256 → exact until the
+/// relative bound is within [`AUTO_TARGET`]; the other precisions report their bound, and
+/// [`Evaluated::vouch`] says whether it is tight enough to print.
 pub fn evaluate(
     mesh: &LabeledMesh,
     spec: &EnergySpec,
     precision: Precision,
 ) -> Result<Evaluated, EnergyError> {
-    let f64_run = breakdown::<f64>(mesh, spec)?;
-    let condition = f64_run.condition;
-    match precision {
-        Precision::F64 => Ok(reduce(f64_run, "f64".into(), f64::EPSILON, condition)),
-        Precision::Mpfr(bits) => mpfr_dispatch(bits, mesh, spec, condition),
-        Precision::Exact => exact(mesh, spec, condition),
+    let mut e = match precision {
+        Precision::F64 => return bounded_at(mesh, spec, precision).map(with_f64_condition),
+        Precision::Mpfr(_) => bounded_at(mesh, spec, precision)?,
+        Precision::Exact => exact(mesh, spec)?,
         Precision::Auto => {
-            if condition * f64::EPSILON <= AUTO_TARGET {
-                return Ok(reduce(f64_run, "f64".into(), f64::EPSILON, condition));
+            let mut condition = f64::NAN;
+            for rung in AUTO_LADDER {
+                let e = bounded_at(mesh, spec, rung)?;
+                if rung == Precision::F64 {
+                    condition = e.relative_error_bound / f64::EPSILON;
+                }
+                if e.is_vouched(AUTO_TARGET) {
+                    return Ok(Evaluated { condition, ..e });
+                }
             }
-            let m = mpfr_dispatch(256, mesh, spec, condition)?;
-            if m.relative_error_estimate <= AUTO_TARGET {
-                return Ok(m);
-            }
-            exact(mesh, spec, condition)
+            return Ok(Evaluated { condition, ..exact(mesh, spec)? });
         }
-    }
+    };
+    // The condition describes f64 on this input whatever precision was asked.
+    e.condition = bounded_at(mesh, spec, Precision::F64)?.relative_error_bound / f64::EPSILON;
+    Ok(e)
+}
+
+fn with_f64_condition(e: Evaluated) -> Evaluated {
+    Evaluated { condition: e.relative_error_bound / f64::EPSILON, ..e }
 }

@@ -1,5 +1,6 @@
-//! Gmsh `.msh`, ASCII, versions 2.2 and 4.1. Triangles (element type 2) are read; other
-//! elements are ignored with a notice. Node tags may be arbitrary; vertices are numbered in the
+//! Gmsh `.msh`, ASCII, versions 2.2 and 4.1 (binary files go to `gmsh_binary`). Triangles
+//! (element type 2) are read, 6-node triangles (type 9) by their corners; other elements are
+//! ignored with a notice. Node tags may be arbitrary; vertices are numbered in the
 //! order the nodes appear. A `$NodeData` view named `"weight"` (one component) gives the
 //! weights; the writer emits one.
 
@@ -80,7 +81,39 @@ fn element_name(t: i64) -> &'static str {
     }
 }
 
+/// The format line of a `.msh` header, read from the raw bytes before any UTF-8 check (a
+/// binary file is not text past its header): version, file type (1: binary), data size.
+fn format_line(bytes: &[u8]) -> Option<(String, i64, usize)> {
+    let mut lines = bytes.split(|&b| b == b'\n').map(|l| String::from_utf8_lossy(l).trim().to_string());
+    lines.find(|l| !l.is_empty()).filter(|l| l == "$MeshFormat")?;
+    let format = lines.next()?;
+    let mut t = format.split_whitespace();
+    Some((t.next()?.to_string(), t.next()?.parse().ok()?, t.next().and_then(|d| d.parse().ok()).unwrap_or(8)))
+}
+
 pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
+    if let Some((version, 1, size)) = format_line(&super::read_head(path, 1 << 10)?) {
+        let v41 = match version.as_str() {
+            "4.1" => true,
+            "2.2" | "2.1" | "2" | "2.0" => false,
+            v => {
+                return Err(IoError::Parse(super::ParseError {
+                    path: path.to_path_buf(),
+                    line: 2,
+                    kind: ParseErrorKind::Unsupported(format!("msh version {v} is not supported (only 2.2 and 4.1)")),
+                }))
+            }
+        };
+        if size != 4 && size != 8 {
+            return Err(IoError::Parse(super::ParseError {
+                path: path.to_path_buf(),
+                line: 2,
+                kind: ParseErrorKind::Unsupported(format!("binary .msh data size {size}: only 4 or 8 bytes are read")),
+            }));
+        }
+        let bytes = super::read_bytes(path, super::max_input_bytes())?;
+        return super::gmsh_binary::read(path, &bytes, v41, size);
+    }
     let text = read_file(path)?;
     let mut r = Reader {
         lines: Lines::new(path, &text, None),
@@ -122,8 +155,8 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
     let mut seen_nodes = false;
     let mut seen_elements = false;
     let mut ignored: BTreeMap<i64, (usize, usize)> = BTreeMap::new(); // type -> (count, first line)
-                                                                      // The `$NodeData "weight"` view: its first line, then (node tag, weight, where).
-    type WeightView = (usize, Vec<(i64, f64, Loc)>);
+    let mut second_order: Option<(usize, usize)> = None; // (count, first line) of type 9
+
     let mut weight_data: Option<WeightView> = None;
 
     while let Some(l) = r.lines.next() {
@@ -153,7 +186,8 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                             let tag = at.int(l.tokens.first().copied(), "the node tag")?;
                             let x = at.f64(l.tokens.get(1).copied(), "the x coordinate")?;
                             let y = at.f64(l.tokens.get(2).copied(), "the y coordinate")?;
-                            at.f64(l.tokens.get(3).copied(), "the z coordinate")?;
+                            let z = at.f64(l.tokens.get(3).copied(), "the z coordinate")?;
+                            raw.note_z(z, l.no);
                             at.no_more(&l.tokens, 4, "\"tag x y z\"")?;
                             add(&mut raw, tag, [x, y], l.no, at)?;
                         }
@@ -201,7 +235,8 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                                 let at = r.at(&l);
                                 let x = at.f64(l.tokens.first().copied(), "the x coordinate")?;
                                 let y = at.f64(l.tokens.get(1).copied(), "the y coordinate")?;
-                                at.f64(l.tokens.get(2).copied(), "the z coordinate")?;
+                                let z = at.f64(l.tokens.get(2).copied(), "the z coordinate")?;
+                                raw.note_z(z, l.no);
                                 at.no_more(
                                     &l.tokens,
                                     3 + extra,
@@ -231,29 +266,9 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                                    at: At,
                                    line: usize|
                  -> Result<(), IoError> {
-                    if ty != 2 {
-                        let e = ignored.entry(ty).or_insert((0, line));
-                        e.0 += 1;
-                        return Ok(());
-                    }
-                    if nodes.len() != 3 {
-                        return Err(at.malformed("three node tags for a triangle", nodes.join(" ")));
-                    }
-                    let mut written = [0i64; 3];
-                    let mut res = [0i64; 3];
-                    for k in 0..3 {
-                        written[k] = at.int(Some(nodes[k]), "a node tag")?;
-                        res[k] = match tag_index.get(&written[k]) {
-                            Some(&i) => i as i64,
-                            None => {
-                                return Err(
-                                    at.err(ParseErrorKind::UnknownNodeTag { tag: written[k] })
-                                )
-                            }
-                        };
-                    }
-                    raw.push_triangle(res, written, Loc { file: 0, line });
-                    Ok(())
+                    let tags = nodes.iter().map(|t| at.int(Some(t), "a node tag")).collect::<Result<Vec<i64>, _>>()?;
+                    push_element(raw, &tag_index, &mut ignored, &mut second_order, ty, &tags, line)
+                        .map_err(|kind| at.err(kind))
                 };
                 match version {
                     Version::V2 => {
@@ -389,6 +404,66 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
     }
     if !seen_elements {
         return Err(r.lines.eof("an $Elements section"));
+    }
+    wrap_up(raw, path, &tag_index, second_order, ignored, weight_data)
+}
+
+/// One element: a triangle (type 2) or a 6-node triangle (type 9, read by its corners, the
+/// first three nodes) becomes a triangle; other types are counted for one notice each.
+pub(super) fn push_element(
+    raw: &mut RawMesh,
+    tag_index: &HashMap<i64, usize>,
+    ignored: &mut BTreeMap<i64, (usize, usize)>,
+    second_order: &mut Option<(usize, usize)>,
+    ty: i64,
+    tags: &[i64],
+    line: usize,
+) -> Result<(), ParseErrorKind> {
+    if ty != 2 && ty != 9 {
+        ignored.entry(ty).or_insert((0, line)).0 += 1;
+        return Ok(());
+    }
+    let corners = if ty == 9 { 6 } else { 3 };
+    if tags.len() != corners {
+        let found: Vec<String> = tags.iter().map(i64::to_string).collect();
+        return Err(ParseErrorKind::Malformed {
+            expected: format!("{corners} node tags for a {}", element_name(ty)),
+            found: found.join(" "),
+        });
+    }
+    if ty == 9 {
+        second_order.get_or_insert((0, line)).0 += 1;
+    }
+    let mut written = [0i64; 3];
+    let mut res = [0i64; 3];
+    for k in 0..3 {
+        written[k] = tags[k];
+        res[k] = match tag_index.get(&tags[k]) {
+            Some(&i) => i as i64,
+            None => return Err(ParseErrorKind::UnknownNodeTag { tag: tags[k] }),
+        };
+    }
+    raw.push_triangle(res, written, Loc { file: 0, line });
+    Ok(())
+}
+
+/// The `$NodeData "weight"` view: its first line, then (node tag, weight, where).
+pub(super) type WeightView = (usize, Vec<(i64, f64, Loc)>);
+
+/// The notices and the weights, from what either reader collected.
+pub(super) fn wrap_up(
+    mut raw: RawMesh,
+    path: &Path,
+    tag_index: &HashMap<i64, usize>,
+    second_order: Option<(usize, usize)>,
+    ignored: BTreeMap<i64, (usize, usize)>,
+    weight_data: Option<WeightView>,
+) -> Result<RawMesh, IoError> {
+    if let Some((count, line)) = second_order {
+        raw.warnings.push(format!(
+            "{}:{line}: read {count} 6-node triangle(s) (type 9) by their corner nodes; the mid-edge nodes are unused",
+            path.display()
+        ));
     }
     for (ty, (count, line)) in ignored {
         raw.warnings.push(format!(

@@ -14,6 +14,8 @@ struct JsonMesh {
     points: Vec<Vec<f64>>,
     #[serde(default)]
     weights: Option<Vec<f64>>,
+    /// Absent or empty in a point set (`regular`'s input); a mesh load then says "no triangles".
+    #[serde(default)]
     triangles: Vec<[i64; 3]>,
 }
 
@@ -32,6 +34,12 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
             .rsplit_once(" at line ")
             .map_or(msg.as_str(), |(m, _)| m)
             .to_string();
+        // An index that is no i64 (2^64, 1.5, -0.5e3) reads as "floating point ..., expected
+        // i64": say what an index must be.
+        let msg = match msg.strip_suffix(", expected i64") {
+            Some(found) => format!("{}: a vertex index must be an integer from 0 to 2^63 - 1", found.replace("invalid type: ", "").replace("invalid value: ", "")),
+            None => msg,
+        };
         raw.err(at_line(e.line()), ParseErrorKind::Json(msg))
     })?;
     let point_lines = element_lines(&text, "points");

@@ -6,7 +6,7 @@
 //! | JSON `{"points", "weights"?, "triangles"}` | yes | yes | 0-based |
 //! | reference three-file text (`PREFIX_points.txt` …) | yes | no | 1-based |
 //! | Shewchuk's Triangle `.node` / `.ele` | yes | yes | base from the first node number |
-//! | Gmsh `.msh` 2.2 and 4.1 ASCII | yes | 4.1 | triangles only; `$NodeData "weight"` |
+//! | Gmsh `.msh` 2.2 and 4.1, ASCII and binary | yes | 4.1 ASCII | triangles (type 9 by its corners); `$NodeData "weight"` |
 //! | Wavefront `.obj`, `.off` | yes | no | z ignored, polygons fanned |
 //! | VTK `.vtu` (ASCII XML) | no | yes | point and cell fields |
 //!
@@ -14,6 +14,7 @@
 //! clockwise) and collects notices in [`Loaded::warnings`]. [`save`] dispatches on the extension.
 
 mod gmsh;
+mod gmsh_binary;
 mod json;
 mod obj;
 mod off;
@@ -34,19 +35,22 @@ pub use vtu::write_vtu;
 /// Why a mesh file could not be read or written.
 #[derive(Debug, thiserror::Error)]
 pub enum IoError {
-    /// The file could not be opened, read or written.
-    #[error("{}: {action}: {source}", path.display())]
+    /// The file could not be opened, read or written. (`cause` is not a `source`: it is part of
+    /// this message, so an error chain does not print it twice.)
+    #[error("{}: {action}: {cause}", path.display())]
     Io {
         path: PathBuf,
         action: &'static str,
-        #[source]
-        source: std::io::Error,
+        cause: std::io::Error,
     },
+    /// The input is larger than [`max_input_bytes`] (an endless stream such as `/dev/zero`).
+    #[error("{}: the input is larger than {limit} bytes; raise the limit with HOTMESH_MAX_INPUT_BYTES", path.display())]
+    TooLarge { path: PathBuf, limit: u64 },
     /// The content is wrong at a known line.
     #[error(transparent)]
     Parse(#[from] ParseError),
     /// The extension names no format this module knows.
-    #[error("{}: unknown mesh format (expected .json, .node, .ele, .msh, .obj, .off, .vtu, or a PREFIX with PREFIX_points.txt beside it)", path.display())]
+    #[error("{}: unknown mesh format (expected .json, .node, .ele, .msh, .obj, .off, or a PREFIX with PREFIX_points.txt beside it; .vtu is written, not read)", path.display())]
     UnknownFormat { path: PathBuf },
     /// The format can be written but not read (or the reverse).
     #[error("{}: {what}", path.display())]
@@ -74,6 +78,7 @@ impl IoError {
     pub fn path(&self) -> &Path {
         match self {
             IoError::Io { path, .. }
+            | IoError::TooLarge { path, .. }
             | IoError::UnknownFormat { path }
             | IoError::Unsupported { path, .. }
             | IoError::FieldLength { path, .. } => path,
@@ -84,14 +89,14 @@ impl IoError {
         IoError::Io {
             path: path.to_path_buf(),
             action: "cannot read",
-            source,
+            cause: source,
         }
     }
     pub(crate) fn write(path: &Path, source: std::io::Error) -> Self {
         IoError::Io {
             path: path.to_path_buf(),
             action: "cannot write",
-            source,
+            cause: source,
         }
     }
 }
@@ -124,10 +129,10 @@ impl fmt::Display for IndexBase {
 /// What was wrong at the line of a [`ParseError`].
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ParseErrorKind {
-    #[error("expected {expected}, found {found:?}")]
+    #[error("expected {expected}, found {}", short(.found))]
     Malformed { expected: String, found: String },
     #[error(
-        "{what} is not finite ({found:?}); every coordinate and weight must be a finite number"
+        "{what} is not finite ({}); every coordinate and weight must be a finite number", short(.found)
     )]
     NotFinite { what: &'static str, found: String },
     #[error("expected {expected}, found end of file")]
@@ -167,10 +172,23 @@ pub enum ParseErrorKind {
     NonOrientable,
     #[error("no triangles in the file")]
     NoTriangles,
+    #[error("this triangle repeats the one at line {first} (the same three vertices, in either orientation)")]
+    DuplicateTriangle { first: usize },
+    #[error("vertex {vertex:?} (as written) is a bow-tie: this triangle and the one at line {other} meet only at it")]
+    BowTie { vertex: i64, other: usize },
     #[error("{0}")]
     Json(String),
     #[error("{0}")]
     Unsupported(String),
+}
+
+/// A token as messages quote it: at most 40 characters (a 10,000-digit number is not echoed).
+fn short(token: &str) -> String {
+    const MAX: usize = 40;
+    match token.char_indices().nth(MAX) {
+        None => format!("{token:?}"),
+        Some((cut, _)) => format!("{:?}... ({} characters)", &token[..cut], token.chars().count()),
+    }
 }
 
 /// A file format, detected from the path or forced by [`LoadOptions::format`].
@@ -243,11 +261,49 @@ pub struct Loaded {
     /// What was read, e.g. `reference format: HOT_fig1_{points,weights,triangles}.txt`.
     pub source: String,
     pub format: Format,
+    /// Where each triangle and vertex was read, for messages about them after loading.
+    pub locations: Locations,
+}
+
+/// The file and line of every triangle and vertex of a [`Loaded`] mesh.
+#[derive(Clone, Debug, Default)]
+pub struct Locations {
+    files: Vec<PathBuf>,
+    triangles: Vec<Loc>,
+    vertices: Vec<Loc>,
+}
+
+impl Locations {
+    fn at(&self, loc: Option<&Loc>) -> Option<String> {
+        let l = loc?;
+        Some(format!("{}:{}", self.files.get(l.file)?.display(), l.line))
+    }
+    /// `path:line` of triangle `t` (0-based, in load order).
+    pub fn triangle(&self, t: usize) -> Option<String> {
+        self.at(self.triangles.get(t))
+    }
+    /// `path:line` of vertex `v`.
+    pub fn vertex(&self, v: usize) -> Option<String> {
+        self.at(self.vertices.get(v))
+    }
 }
 
 /// Reads a mesh, detecting its format.
 pub fn load(path: impl AsRef<Path>, options: &LoadOptions) -> Result<Loaded, IoError> {
-    let path = path.as_ref();
+    let (raw, format) = read_raw(path.as_ref(), options, false)?;
+    raw.finish(format, options)
+}
+
+/// The weighted points of a file, for `regular`: any mesh format, with or without triangles
+/// (those present are ignored, not checked): a `.node` without `.ele`, a face-less OBJ, JSON
+/// with `"triangles": []` or none. Returns the points, the weights (zero when absent) and the
+/// notices.
+pub fn load_points(path: impl AsRef<Path>, options: &LoadOptions) -> Result<(Vec<[f64; 2]>, Vec<f64>, Vec<String>), IoError> {
+    read_raw(path.as_ref(), options, true)?.0.into_points()
+}
+
+/// Detects the format and runs its reader.
+fn read_raw(path: &Path, options: &LoadOptions, points_only: bool) -> Result<(RawMesh, Format), IoError> {
     let format = match options.format {
         Some(f) => f,
         None => Format::detect(path).ok_or_else(|| IoError::UnknownFormat {
@@ -257,7 +313,7 @@ pub fn load(path: impl AsRef<Path>, options: &LoadOptions) -> Result<Loaded, IoE
     let raw = match format {
         Format::Json => json::read(path)?,
         Format::Reference => reference::read(path)?,
-        Format::Triangle => triangle::read(path, options)?,
+        Format::Triangle => triangle::read(path, options, points_only)?,
         Format::Gmsh => gmsh::read(path)?,
         Format::Obj => obj::read(path)?,
         Format::Off => off::read(path)?,
@@ -268,7 +324,7 @@ pub fn load(path: impl AsRef<Path>, options: &LoadOptions) -> Result<Loaded, IoE
             })
         }
     };
-    raw.finish(format, options)
+    Ok((raw, format))
 }
 
 /// A named per-vertex or per-triangle array for writers that carry fields.
@@ -373,9 +429,53 @@ pub(crate) fn write_file(path: &Path, text: &str) -> Result<(), IoError> {
     std::fs::write(path, text).map_err(|e| IoError::write(path, e))
 }
 
-/// Reads a whole file as text, mapping the error to [`IoError::Io`].
+/// The default of [`max_input_bytes`]: 2 GiB, several times the largest mesh the CLI is meant
+/// for (a 1M-point JSON mesh is about 80 MB).
+pub const DEFAULT_MAX_INPUT_BYTES: u64 = 2 << 30;
+
+/// The largest input a reader accepts: `HOTMESH_MAX_INPUT_BYTES` when set to a number, else
+/// [`DEFAULT_MAX_INPUT_BYTES`]. Inputs are streamed up to it, so an endless input fails fast
+/// instead of filling the memory.
+pub fn max_input_bytes() -> u64 {
+    std::env::var("HOTMESH_MAX_INPUT_BYTES")
+        .ok()
+        .and_then(|v| v.trim().parse().ok())
+        .unwrap_or(DEFAULT_MAX_INPUT_BYTES)
+}
+
+/// Reads at most `limit` bytes (a larger input is [`IoError::TooLarge`]).
+pub(crate) fn read_bytes(path: &Path, limit: u64) -> Result<Vec<u8>, IoError> {
+    use std::io::Read;
+    let file = std::fs::File::open(path).map_err(|e| IoError::read(path, e))?;
+    if file.metadata().is_ok_and(|m| m.is_dir()) {
+        return Err(IoError::read(path, std::io::Error::other("is a directory")));
+    }
+    let mut bytes = Vec::new();
+    file.take(limit.saturating_add(1))
+        .read_to_end(&mut bytes)
+        .map_err(|e| IoError::read(path, e))?;
+    if bytes.len() as u64 > limit {
+        return Err(IoError::TooLarge { path: path.to_path_buf(), limit });
+    }
+    Ok(bytes)
+}
+
+/// The first `n` bytes of a file (all of it when shorter).
+pub(crate) fn read_head(path: &Path, n: u64) -> Result<Vec<u8>, IoError> {
+    use std::io::Read;
+    let file = std::fs::File::open(path).map_err(|e| IoError::read(path, e))?;
+    let mut bytes = Vec::new();
+    file.take(n).read_to_end(&mut bytes).map_err(|e| IoError::read(path, e))?;
+    Ok(bytes)
+}
+
+/// Reads a whole file as text, mapping the error to [`IoError::Io`]. A UTF-8 byte-order mark
+/// is dropped (Windows editors write one; left in, it would glue itself to the first token).
 pub(crate) fn read_file(path: &Path) -> Result<String, IoError> {
-    let bytes = std::fs::read(path).map_err(|e| IoError::read(path, e))?;
+    let mut bytes = read_bytes(path, max_input_bytes())?;
+    if bytes.starts_with(b"\xEF\xBB\xBF") {
+        bytes.drain(..3);
+    }
     String::from_utf8(bytes).map_err(|e| {
         // Name the line of the first invalid byte.
         let good = &e.as_bytes()[..e.utf8_error().valid_up_to()];
@@ -423,6 +523,8 @@ pub(crate) struct RawMesh {
     pub warnings: Vec<String>,
     pub source: String,
     pub indices: Option<Indices>,
+    /// The largest |z| read and its line, for the one notice that z was dropped.
+    pub max_z: Option<(f64, usize)>,
 }
 
 impl RawMesh {
@@ -444,6 +546,33 @@ impl RawMesh {
 
     pub fn at(&self, loc: Loc) -> String {
         format!("{}:{}", self.files[loc.file].display(), loc.line)
+    }
+
+    /// Records a z coordinate that is dropped (the meshes are planar).
+    pub fn note_z(&mut self, z: f64, line: usize) {
+        if z != 0.0 && self.max_z.is_none_or(|(m, _)| z.abs() > m) {
+            self.max_z = Some((z.abs(), line));
+        }
+    }
+
+    /// The points and weights alone, for inputs whose triangles are not wanted (`regular`):
+    /// no triangle is required, and those present are not checked.
+    pub fn into_points(self) -> Result<(Vec<[f64; 2]>, Vec<f64>, Vec<String>), IoError> {
+        let n = self.points.len();
+        let weights = self.weights.clone().unwrap_or_else(|| vec![0.0; n]);
+        let labels = crate::mesh::Labels::new(self.points.clone(), weights).map_err(|e| self.map_mesh_error(e))?;
+        let mut warnings = self.warnings.clone();
+        warnings.extend(self.z_notice());
+        Ok((labels.points, labels.weights, warnings))
+    }
+
+    fn z_notice(&self) -> Option<String> {
+        self.max_z.map(|(z, line)| {
+            format!(
+                "{}: z coordinates dropped (the mesh is read as planar); the largest |z| is {z:e}, at line {line}",
+                self.files[0].display()
+            )
+        })
     }
 
     pub fn push_triangle(&mut self, raw: [i64; 3], written: [i64; 3], loc: Loc) {
@@ -517,22 +646,35 @@ impl RawMesh {
         let weights = self.weights.take();
         let mut mesh = LabeledMesh::from_arrays(&self.points, weights.as_deref(), &tris)
             .map_err(|e| self.map_mesh_error(e))?;
+        if let Some((v, [t0, t1])) = mesh.topology.bowtie_vertex() {
+            return Err(self.map_mesh_error(MeshError::BowTie { vertex: v.index(), triangles: [t0.index(), t1.index()] }));
+        }
         let mut warnings = std::mem::take(&mut self.warnings);
-        for t in mesh.zero_area_triangles() {
+        warnings.extend(self.z_notice());
+        // One line per kind of notice, however many items: a 1M-point file must not print 1M.
+        let zero = mesh.zero_area_triangles();
+        if let Some(first) = zero.first() {
+            let listed: Vec<String> = zero.iter().take(5).map(|t| format!("{:?}", self.written[t.index()])).collect();
             warnings.push(format!(
-                "{}: triangle {:?} (as written) has zero area",
-                self.at(self.tri_locs[t.index()]),
-                self.written[t.index()]
+                "{}: {} triangle(s) of zero area: {}{} (as written)",
+                self.at(self.tri_locs[first.index()]),
+                zero.len(),
+                listed.join(", "),
+                if zero.len() > 5 { ", ..." } else { "" }
             ));
         }
-        for v in mesh.topology.unreferenced_vertices() {
-            let at = match self.point_locs.get(v.index()) {
+        let unused = mesh.topology.unreferenced_vertices();
+        if let Some(first) = unused.first() {
+            let at = match self.point_locs.get(first.index()) {
                 Some(&l) => self.at(l),
                 None => self.files[0].display().to_string(),
             };
+            let listed: Vec<String> = unused.iter().take(10).map(|v| v.index().to_string()).collect();
             warnings.push(format!(
-                "{at}: vertex {} (0-based) is not used by any triangle",
-                v.index()
+                "{at}: {} vertex/vertices not used by any triangle (0-based: {}{})",
+                unused.len(),
+                listed.join(", "),
+                if unused.len() > 10 { ", ..." } else { "" }
             ));
         }
         let orientation = if options.normalize_orientation {
@@ -576,6 +718,7 @@ impl RawMesh {
             warnings,
             source: self.source,
             format,
+            locations: Locations { files: self.files, triangles: self.tri_locs, vertices: self.point_locs },
         })
     }
 
@@ -608,6 +751,18 @@ impl RawMesh {
                         others: vec![tri_loc(triangles[0]).line, tri_loc(triangles[1]).line],
                     },
                 )
+            }
+            MeshError::DuplicateTriangle { triangle, first } => self.err(
+                tri_loc(triangle),
+                ParseErrorKind::DuplicateTriangle { first: tri_loc(first).line },
+            ),
+            MeshError::BowTie { vertex, triangles } => {
+                let [first, t] = triangles;
+                let written = self.triangles[t]
+                    .iter()
+                    .position(|&r| r - matches!(self.indices, Some(Indices::Base(IndexBase::One))) as i64 == vertex as i64)
+                    .map_or(vertex as i64, |k| self.written[t][k]);
+                self.err(tri_loc(t), ParseErrorKind::BowTie { vertex: written, other: tri_loc(first).line })
             }
             MeshError::NonOrientable { triangle } => {
                 self.err(tri_loc(triangle), ParseErrorKind::NonOrientable)

@@ -1,5 +1,6 @@
 //! Wavefront OBJ: `v x y [z [w]]` and `f a b c ...` (1-based; negative indices count back from
-//! the last vertex; `a/b/c` references use their first part). z is ignored. Polygons with more
+//! the last vertex; `a/b/c` references use their first part). z is dropped (one notice with the
+//! largest |z| when it is not zero). Polygons with more
 //! than three vertices are fan-triangulated with a notice. Other statements are ignored.
 
 use super::text::{At, Lines};
@@ -24,7 +25,10 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                 let x = at.f64(line.tokens.get(1).copied(), "the x coordinate")?;
                 let y = at.f64(line.tokens.get(2).copied(), "the y coordinate")?;
                 for k in 3..line.tokens.len().min(5) {
-                    at.f64(line.tokens.get(k).copied(), "a coordinate")?;
+                    let c = at.f64(line.tokens.get(k).copied(), "a coordinate")?;
+                    if k == 3 {
+                        raw.note_z(c, line.no);
+                    }
                 }
                 at.no_more(&line.tokens, 5, "\"v x y [z [w]]\"")?;
                 raw.points.push([x, y]);

@@ -1,5 +1,5 @@
 //! OFF: `OFF`, then `n_vertices n_faces n_edges`, the vertices `x y z`, and the faces
-//! `k i_1 ... i_k [colour]`, 0-based. z is ignored; polygons are fan-triangulated with a notice.
+//! `k i_1 ... i_k [colour]`, 0-based. z is dropped (one notice with the largest |z| when it is not zero); polygons are fan-triangulated with a notice.
 //! `#` starts a comment. The counts may follow `OFF` on its own line.
 
 use super::text::{At, Lines};
@@ -45,7 +45,8 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
         let x = at.f64(l.tokens.first().copied(), "the x coordinate")?;
         let y = at.f64(l.tokens.get(1).copied(), "the y coordinate")?;
         if l.tokens.len() > 2 {
-            at.f64(l.tokens.get(2).copied(), "the z coordinate")?;
+            let z = at.f64(l.tokens.get(2).copied(), "the z coordinate")?;
+            raw.note_z(z, l.no);
         }
         if extra_per_vertex == 0 {
             at.no_more(

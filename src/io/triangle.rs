@@ -18,11 +18,13 @@ fn sibling(path: &Path, ext: &str) -> PathBuf {
     path.with_extension(ext)
 }
 
-pub(crate) fn read(path: &Path, options: &LoadOptions) -> Result<RawMesh, IoError> {
+/// Reads `.node` + `.ele`; with `points_only`, a missing `.ele` is no error (`regular` wants
+/// the points alone).
+pub(crate) fn read(path: &Path, options: &LoadOptions, points_only: bool) -> Result<RawMesh, IoError> {
     let node_path = sibling(path, "node");
     let ele_path = sibling(path, "ele");
     let node_text = read_file(&node_path)?;
-    let ele_text = read_file(&ele_path)?;
+    let ele_text = if points_only && !ele_path.exists() { None } else { Some(read_file(&ele_path)?) };
     let mut nodes = Lines::new(&node_path, &node_text, Some('#'));
     let header = nodes.next_or("the .node header \"n_vertices 2 n_attributes n_markers\"")?;
     let at = At {
@@ -77,7 +79,7 @@ pub(crate) fn read(path: &Path, options: &LoadOptions) -> Result<RawMesh, IoErro
     raw.source = format!("Triangle: {} + {}", node_path.display(), ele_path.display());
     if n_attr > 0 && weight_attr.is_none() {
         raw.warnings.push(format!(
-            "{}:{}: {n_attr} node attributes ignored; weights are zero (choose one as the weight with the node-weight-attribute option)",
+            "{}:{}: {n_attr} node attributes ignored; weights are zero (choose one as the weight with --weight-attribute N)",
             node_path.display(),
             header.no
         ));
@@ -144,6 +146,9 @@ pub(crate) fn read(path: &Path, options: &LoadOptions) -> Result<RawMesh, IoErro
         IndexBase::Zero
     }));
 
+    let Some(ele_text) = ele_text else {
+        return Ok(raw);
+    };
     let mut eles = Lines::new(&ele_path, &ele_text, Some('#'));
     let header = eles.next_or("the .ele header \"n_triangles nodes_per_triangle n_attributes\"")?;
     let at = At {

@@ -35,6 +35,10 @@ pub enum MeshError {
         edge: [usize; 2],
         triangles: [usize; 3],
     },
+    #[error("triangle {triangle} repeats triangle {first} (the same three vertices)")]
+    DuplicateTriangle { triangle: usize, first: usize },
+    #[error("vertex {vertex} is a bow-tie: triangles {triangles:?} meet only there (its neighbourhood is not a disk)")]
+    BowTie { vertex: usize, triangles: [usize; 2] },
     #[error("{what} has {got} entries, expected {expected} (one per vertex)")]
     LabelCount {
         what: &'static str,

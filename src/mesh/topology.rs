@@ -36,9 +36,11 @@ pub const fn edge_endpoints(k: usize) -> (usize, usize) {
 }
 
 impl Topology {
-    /// Builds and validates: every index is below `n_vertices`, no triangle repeats a vertex, and
-    /// no edge has more than two triangles.
+    /// Builds and validates: every index is below `n_vertices`, no triangle repeats a vertex, no
+    /// triangle is listed twice (in either orientation: it would close a two-triangle "surface"
+    /// and count its energy twice), and no edge has more than two triangles.
     pub fn new(n_vertices: usize, triangles: Vec<[VertexId; 3]>) -> Result<Self, MeshError> {
+        let mut seen: HashMap<[VertexId; 3], usize> = HashMap::with_capacity(triangles.len());
         let mut edges = Vec::new();
         let mut edge_sides: Vec<[Option<EdgeSide>; 2]> = Vec::new();
         let mut triangle_edges = Vec::with_capacity(triangles.len());
@@ -61,6 +63,12 @@ impl Topology {
                     vertices: tri.map(|v| v.index()),
                 });
             }
+            let mut key = *tri;
+            key.sort_unstable();
+            if let Some(&first) = seen.get(&key) {
+                return Err(MeshError::DuplicateTriangle { triangle: t, first });
+            }
+            seen.insert(key, t);
             let mut te = [EdgeId(0); 3];
             for (k, slot) in te.iter_mut().enumerate() {
                 let (i, j) = edge_endpoints(k);
@@ -100,6 +108,48 @@ impl Topology {
             triangle_edges,
             edge_sides,
         })
+    }
+
+    /// A vertex whose triangles form two or more fans that share only the vertex (a "bow-tie":
+    /// its neighbourhood is not a disk or half-disk), with one triangle of two different fans.
+    pub fn bowtie_vertex(&self) -> Option<(VertexId, [TriangleId; 2])> {
+        // Union-find over corners (triangle, local vertex): a corner joins the corners of the
+        // same vertex across the two edges of its triangle that meet there.
+        let n = 3 * self.triangles.len();
+        let mut parent: Vec<usize> = (0..n).collect();
+        fn find(parent: &mut [usize], mut a: usize) -> usize {
+            while parent[a] != a {
+                parent[a] = parent[parent[a]];
+                a = parent[a];
+            }
+            a
+        }
+        for (t, tri) in self.triangles.iter().enumerate() {
+            for c in 0..3 {
+                // The two edges at corner c are the ones opposite the other two corners.
+                for k in [(c + 1) % 3, (c + 2) % 3] {
+                    let Some(side) = self.twin(TriangleId::new(t), k) else { continue };
+                    let other = self.triangles[side.triangle.index()];
+                    let oc = other.iter().position(|&v| v == tri[c]).expect("a twin shares the edge's vertices");
+                    let (a, b) = (find(&mut parent, 3 * t + c), find(&mut parent, 3 * side.triangle.index() + oc));
+                    parent[a] = b;
+                }
+            }
+        }
+        let mut fan: Vec<Option<(usize, usize)>> = vec![None; self.n_vertices]; // (root, corner)
+        for (t, tri) in self.triangles.iter().enumerate() {
+            for c in 0..3 {
+                let root = find(&mut parent, 3 * t + c);
+                match fan[tri[c].index()] {
+                    None => fan[tri[c].index()] = Some((root, t)),
+                    Some((r, first)) if r != root => {
+                        return Some((tri[c], [TriangleId::new(first), TriangleId::new(t)]))
+                    }
+                    Some(_) => {}
+                }
+            }
+        }
+        None
     }
 
     /// Convenience constructor from bare 0-based indices.

@@ -32,7 +32,11 @@ impl Scalar for Exact {
         Exact(Rational::from_f64(x).unwrap_or_default())
     }
     fn to_f64(&self) -> f64 {
-        self.0.to_f64()
+        // Correctly rounded (GMP's own conversion truncates): round to 53 bits with MPFR, then
+        // redo the rounding at the subnormal grid where the result lands there.
+        let (mut f, dir) = rug::Float::with_val_round(53, &self.0, rug::float::Round::Nearest);
+        f.subnormalize_ieee_round(dir, rug::float::Round::Nearest);
+        f.to_f64()
     }
     fn sign(&self) -> Ordering {
         self.0.cmp0()

@@ -64,6 +64,18 @@ pub trait Scalar:
     fn is_zero(&self) -> bool {
         self.sign() == Ordering::Equal
     }
+    /// Whether [`Scalar::sign`] is the sign of the exact result of the same expression. True for
+    /// every backend that carries no error bound (their sign is what they computed); a
+    /// running-error type (`energy::Bounded`) says false where its bound reaches zero.
+    fn sign_is_certain(&self) -> bool {
+        true
+    }
+    /// `self` is a term whose sign (+, − or not counted) was chosen from an uncertain sign, and
+    /// the exact term may be `+term`, `−term` or 0: a bounded type widens its bound to cover all
+    /// three. The identity elsewhere.
+    fn or_any_sign_of(self, _term: &Self) -> Self {
+        self
+    }
     /// `x * x`, written once so the generic code reads like the formulas.
     fn square(&self) -> Self {
         self.clone() * self.clone()

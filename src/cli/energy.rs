@@ -1,0 +1,178 @@
+//! `energy` and `report`: every value printed is vouched for by its bound (or refused with exit
+//! code 3), and the JSON carries the bound. [`energy_report`] builds what `energy` prints, so
+//! the fuzz target can drive the command and check every printed number against exact.
+
+use super::args::EnergyArgs;
+use super::commands::{load_mesh, provenance, spec_json};
+use crate::energy::{evaluate, EnergySpec, Evaluated, Family, Precision, Star};
+use crate::io::Loaded;
+use anyhow::Result;
+use serde_json::{json, Value};
+use std::path::Path;
+
+/// Evaluates and vouches: a value whose bound is too wide for the precision asked is refused
+/// (exit code 3), never printed.
+fn evaluate_on(loaded: &Loaded, spec: &EnergySpec, precision: Precision, path: &Path) -> Result<Evaluated> {
+    let mesh = &loaded.mesh;
+    // Messages about one triangle name its file and line.
+    let at = |t: Option<usize>| t.and_then(|t| loaded.locations.triangle(t)).unwrap_or_else(|| path.display().to_string());
+    let e = evaluate(mesh, spec, precision).map_err(|e| {
+        let t = match e {
+            crate::energy::EnergyError::ZeroArea { triangle } => Some(triangle),
+            _ => None,
+        };
+        anyhow::Error::new(e).context(format!("{}: evaluating {spec}", at(t)))
+    })?;
+    e.vouch(mesh, spec).map_err(|u| anyhow::Error::new(u).context(at(e.worst_triangle)))?;
+    Ok(e)
+}
+
+fn energy_json(loaded: &Loaded, spec: &EnergySpec, e: &Evaluated) -> Value {
+    json!({
+        "value": e.value,
+        "exact": e.exact,
+        "spec": spec_json(spec),
+        "precision": e.precision,
+        "triangles": loaded.mesh.n_triangles(),
+        "condition": if e.condition.is_finite() { json!(e.condition) } else { json!(null) },
+        "error_bound": e.error_bound,
+        "relative_error_bound": e.relative_error_bound,
+        "relative_error_estimate": e.relative_error_estimate,
+        "worst_triangle": e.worst_triangle,
+        "provenance": provenance(loaded),
+    })
+}
+
+fn energy_text(spec: &EnergySpec, e: &Evaluated) -> String {
+    let exact = e.exact.as_ref().map(|q| format!(" (= {q})")).unwrap_or_default();
+    format!(
+        "{spec}  [{}]: {}{exact}\n    error bound {:.1e} (relative {:.1e}); f64 condition {:.3e}\n",
+        e.precision, e.value, e.error_bound, e.relative_error_bound, e.condition
+    )
+}
+
+/// The energies a report shows: the three formula stars and the theory star 1.
+fn report_specs(base: &EnergyArgs) -> Vec<EnergySpec> {
+    let mut v: Vec<EnergySpec> = Star::ALL
+        .into_iter()
+        .map(|s| EnergySpec::formula(s).normalized(base.normalize))
+        .collect();
+    v.push(EnergySpec::theory(Star::Star1).normalized(base.normalize));
+    v
+}
+
+/// What `energy` prints: the JSON object (or `{"energies": [...]}` with `all`) and the text.
+pub fn energy_report(
+    path: &Path,
+    args: &EnergyArgs,
+    all: bool,
+    per_triangle: Option<&Path>,
+) -> Result<(Value, String)> {
+    let loaded = load_mesh(path)?;
+    energy_report_of(&loaded, path, args, all, per_triangle)
+}
+
+pub(super) fn cmd_energy(
+    path: &Path,
+    args: &EnergyArgs,
+    all: bool,
+    per_triangle: Option<&Path>,
+    as_json: bool,
+) -> Result<()> {
+    let (obj, text) = energy_report(path, args, all, per_triangle)?;
+    if as_json {
+        println!("{}", serde_json::to_string_pretty(&obj)?);
+    } else {
+        print!("{text}");
+    }
+    Ok(())
+}
+
+fn energy_report_of(
+    loaded: &Loaded,
+    path: &Path,
+    args: &EnergyArgs,
+    all: bool,
+    per_triangle: Option<&Path>,
+) -> Result<(Value, String)> {
+    let specs = if all { report_specs(args) } else { vec![args.spec()] };
+    let mut results = Vec::new();
+    for spec in &specs {
+        results.push((spec, evaluate_on(loaded, spec, args.precision, path)?));
+    }
+    if let Some(csv) = per_triangle {
+        write_per_triangle(csv, &results)?;
+    }
+    let objs: Vec<Value> = results.iter().map(|(s, e)| energy_json(loaded, s, e)).collect();
+    let obj = if all { json!({ "energies": objs }) } else { objs.into_iter().next().unwrap_or(Value::Null) };
+    let mut text = format!(
+        "{} ({} vertices, {} triangles)\n",
+        loaded.source,
+        loaded.mesh.n_vertices(),
+        loaded.mesh.n_triangles()
+    );
+    for (spec, e) in &results {
+        text.push_str(&energy_text(spec, e));
+    }
+    Ok((obj, text))
+}
+
+/// Each triangle's contribution and the bound on its error, per energy, from the same run as
+/// the totals printed.
+fn write_per_triangle(path: &Path, results: &[(&EnergySpec, Evaluated)]) -> Result<()> {
+    let header: Vec<String> = results.iter().map(|(s, _)| format!("\"{s}\",\"{s} error bound\"")).collect();
+    let mut text = format!("triangle,{}\n", header.join(","));
+    let n = results.first().map_or(0, |(_, e)| e.per_triangle.len());
+    for t in 0..n {
+        let row: Vec<String> = results
+            .iter()
+            .map(|(_, e)| format!("{:e},{:e}", e.per_triangle[t], e.per_triangle_bound[t]))
+            .collect();
+        text.push_str(&format!("{t},{}\n", row.join(",")));
+    }
+    super::output::write_text(path, &text)
+}
+
+/// The bundled meshes, relative to the crate root (where the README's commands run).
+pub const BUNDLED: [&str; 2] = ["examples/fig51.json", "examples/hot_fig1/HOT_fig1"];
+
+pub(super) fn cmd_report(as_json: bool) -> Result<()> {
+    let args = EnergyArgs {
+        star: Star::Star1,
+        family: Family::Formula,
+        boundary: None,
+        normalize: crate::energy::Normalization::None,
+        precision: Precision::Exact,
+    };
+    let mut all = Vec::new();
+    for path in BUNDLED {
+        let loaded = load_mesh(Path::new(path))?;
+        let mut specs = report_specs(&args);
+        specs
+            .push(EnergySpec::formula(Star::Star1).normalized(crate::energy::Normalization::Area2));
+        if !as_json {
+            println!(
+                "{} ({} vertices, {} triangles)",
+                loaded.source,
+                loaded.mesh.n_vertices(),
+                loaded.mesh.n_triangles()
+            );
+        }
+        for spec in &specs {
+            let e = evaluate_on(&loaded, spec, Precision::Exact, Path::new(path))?;
+            if as_json {
+                all.push(energy_json(&loaded, spec, &e));
+            } else {
+                print!("{}", energy_text(spec, &e));
+            }
+        }
+    }
+    if as_json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&json!({ "energies": all }))?
+        );
+    }
+    Ok(())
+}
+

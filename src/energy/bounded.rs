@@ -1,0 +1,258 @@
+//! A running-error number: a value and a rigorous bound on its distance from the exact result.
+//!
+//! [`Bounded<S>`] implements [`Scalar`], so the energy's one generic path evaluated in
+//! `Bounded<f64>` or `Bounded<Mpfr<BITS>>` returns the value that `f64` or `Mpfr<BITS>` alone
+//! would (the same operations in the same order) *and* a bound on its error: no separate
+//! rounding analysis that could drift from the kernel (the filter idea of CGAL's kernels).
+//!
+//! Each operation `z = x ∘ y` on values with bounds `ex`, `ey` propagates the operands' error
+//! (`ex + ey` for a sum, `|x| ey + |y| ex + ex ey` for a product, `(|x| ey + |y| ex) / (|y| (|y| -
+//! ey))` for a quotient, infinite when `ey ≥ |y|`) and adds its own rounding, `u |z|`, plus an
+//! absolute floor (f64 only: it covers what underflow can lose). The bound's own arithmetic
+//! rounds too; every new bound is inflated by `1 + 16u`, more than the `(1 + u)^k` of the at
+//! most 8 operations a bound takes. A non-finite value or bound makes the bound infinite.
+//!
+//! A sign read from a value whose bound reaches zero is not certain ([`Scalar::sign_is_certain`]):
+//! the energy then widens the term that sign chose (see `assemble::visit`), so a wrong branch can
+//! only make the bound larger, never the value wrong beyond it.
+
+use crate::scalar::{Mpfr, Scalar};
+use std::cmp::Ordering;
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+/// A floating-point type whose rounding [`Bounded`] can bound.
+pub trait Rounding: Scalar + PartialOrd {
+    /// The unit roundoff `u`: a correctly rounded operation errs by at most `u |result|`.
+    fn unit_roundoff() -> Self;
+    /// An absolute error every operation may add on top of `u |result|`: for f64 a floor well
+    /// above the smallest subnormal, so that what underflow loses in the bound's own arithmetic
+    /// stays covered; zero for MPFR (its exponent range is beyond any input's reach).
+    fn floor() -> Self;
+    fn infinity() -> Self;
+    fn is_finite_value(&self) -> bool;
+    /// `|self|`.
+    fn magnitude(&self) -> Self;
+}
+
+impl Rounding for f64 {
+    #[inline(always)]
+    fn unit_roundoff() -> f64 {
+        f64::EPSILON / 2.0
+    }
+    #[inline(always)]
+    fn floor() -> f64 {
+        // 2^-1000: values this small lose their relative accuracy to it, which makes them
+        // unvouched in f64 (and `auto` escalates to MPFR, which has no underflow).
+        f64::from_bits(((1023 - 1000) as u64) << 52)
+    }
+    #[inline(always)]
+    fn infinity() -> f64 {
+        f64::INFINITY
+    }
+    #[inline(always)]
+    fn is_finite_value(&self) -> bool {
+        self.is_finite()
+    }
+    #[inline(always)]
+    fn magnitude(&self) -> f64 {
+        self.abs()
+    }
+}
+
+impl<const BITS: u32> Rounding for Mpfr<BITS> {
+    fn unit_roundoff() -> Self {
+        Mpfr(rug::Float::with_val(BITS, rug::Float::u_exp(1, -(BITS as i32))))
+    }
+    fn floor() -> Self {
+        Self::zero()
+    }
+    fn infinity() -> Self {
+        Mpfr(rug::Float::with_val(BITS, rug::float::Special::Infinity))
+    }
+    fn is_finite_value(&self) -> bool {
+        self.0.is_finite()
+    }
+    fn magnitude(&self) -> Self {
+        Mpfr(self.0.clone().abs())
+    }
+}
+
+/// A value and a bound on `|value − exact|`, where `exact` is what the same expression gives
+/// in exact arithmetic on the same inputs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Bounded<S> {
+    pub value: S,
+    pub bound: S,
+}
+
+impl<S: Rounding> Bounded<S> {
+    /// An exactly known value.
+    pub fn exact(value: S) -> Self {
+        let bound = if value.is_finite_value() { S::zero() } else { S::infinity() };
+        Bounded { value, bound }
+    }
+
+    /// The new value with the operands' propagated error, plus this operation's own rounding,
+    /// inflated for the rounding of the bound's arithmetic.
+    #[inline(always)]
+    fn rounded(value: S, propagated: S) -> Self {
+        let u = S::unit_roundoff();
+        let bound = if value.is_finite_value() && propagated.is_finite_value() {
+            let own = value.magnitude() * u.clone() + S::floor();
+            (propagated + own) * (S::one() + S::from_i64(16) * u) + S::floor()
+        } else {
+            S::infinity()
+        };
+        Bounded { value, bound }
+    }
+
+    /// `bound` rounded up to f64, plus the rounding of `value` to the f64 that reports print:
+    /// a bound on `|value.to_f64() − exact|`.
+    pub fn f64_error_bound(&self) -> f64 {
+        let printed = self.value.to_f64();
+        if !printed.is_finite() || !self.bound.is_finite_value() {
+            return f64::INFINITY;
+        }
+        let gap = (S::from_f64(printed) - self.value.clone()).magnitude();
+        up(up(self.bound.to_f64()) + up(gap.to_f64()))
+    }
+}
+
+/// `x` nudged up past the rounding of one conversion or addition.
+fn up(x: f64) -> f64 {
+    if x.is_nan() {
+        f64::INFINITY
+    } else {
+        x * (1.0 + 2.0 * f64::EPSILON) + f64::from_bits(1)
+    }
+}
+
+impl<S: Rounding> Add for Bounded<S> {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, rhs: Self) -> Self {
+        Self::rounded(self.value + rhs.value, self.bound + rhs.bound)
+    }
+}
+
+impl<S: Rounding> Sub for Bounded<S> {
+    type Output = Self;
+    #[inline(always)]
+    fn sub(self, rhs: Self) -> Self {
+        Self::rounded(self.value - rhs.value, self.bound + rhs.bound)
+    }
+}
+
+impl<S: Rounding> Mul for Bounded<S> {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, rhs: Self) -> Self {
+        let propagated = self.value.magnitude() * rhs.bound.clone()
+            + rhs.value.magnitude() * self.bound.clone()
+            + self.bound * rhs.bound;
+        Self::rounded(self.value * rhs.value, propagated)
+    }
+}
+
+impl<S: Rounding> Div for Bounded<S> {
+    type Output = Self;
+    #[inline(always)]
+    fn div(self, rhs: Self) -> Self {
+        let ay = rhs.value.magnitude();
+        // Rounded subtraction of two floats errs by u relative to the exact difference: the
+        // final inflation covers it. A divisor whose bound reaches zero bounds nothing.
+        if !(rhs.bound < ay) {
+            return Bounded { value: self.value / rhs.value, bound: S::infinity() };
+        }
+        let margin = ay.clone() - rhs.bound.clone();
+        let propagated = (self.value.magnitude() * rhs.bound + ay.clone() * self.bound) / (ay * margin);
+        Self::rounded(self.value / rhs.value, propagated)
+    }
+}
+
+impl<S: Rounding> Neg for Bounded<S> {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        Bounded { value: -self.value, bound: self.bound }
+    }
+}
+
+impl<S: Rounding> Scalar for Bounded<S> {
+    #[inline(always)]
+    fn from_f64(x: f64) -> Self {
+        // Exact: f64 into f64, or into MPFR with at least 53 bits.
+        Self::exact(S::from_f64(x))
+    }
+    #[inline(always)]
+    fn from_i64(n: i64) -> Self {
+        Self::exact(S::from_i64(n))
+    }
+    #[inline(always)]
+    fn to_f64(&self) -> f64 {
+        self.value.to_f64()
+    }
+    #[inline(always)]
+    fn sign(&self) -> Ordering {
+        self.value.sign()
+    }
+    fn precision_name() -> String {
+        S::precision_name()
+    }
+    #[inline(always)]
+    fn sign_is_certain(&self) -> bool {
+        self.bound.is_zero() || self.bound < self.value.magnitude()
+    }
+    fn or_any_sign_of(self, term: &Self) -> Self {
+        // The exact term is +T, −T or 0 where T is within `term.bound` of `term.value`; the
+        // chosen one is within |chosen| + |term| + term.bound of each.
+        let propagated = self.value.magnitude() + term.value.magnitude() + term.bound.clone();
+        Self::rounded(self.value, propagated)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scalar::Exact;
+
+    fn b(x: f64) -> Bounded<f64> {
+        Bounded::from_f64(x)
+    }
+
+    #[test]
+    fn cancellation_is_caught() {
+        // (1 + 2^-60) - 1: f64 says 0, the bound must cover the true 2^-60.
+        let z = (b(1.0) + b(2f64.powi(-60))) - b(1.0);
+        assert_eq!(z.value, 0.0);
+        assert!(z.bound >= 2f64.powi(-60));
+        assert!(!z.sign_is_certain());
+    }
+
+    #[test]
+    fn bound_covers_a_rational_expression() {
+        // ((a/b - c) * d)² against exact, for awkward f64 inputs.
+        let (a, bb, c, d) = (0.1, 3.0, 1.0 / 30.0 - 1e-17, 7e10);
+        let v = ((b(a) / b(bb) - b(c)) * b(d)).square();
+        let e = |x: f64| Exact::from_f64(x);
+        let exact = ((e(a) / e(bb) - e(c)) * e(d)).square();
+        let err = (Exact::from_f64(v.value) - exact).abs_value().to_f64();
+        assert!(err <= v.bound, "error {err:e} > bound {:e}", v.bound);
+        assert!(v.bound.is_finite());
+    }
+
+    #[test]
+    fn division_by_an_uncertain_value_bounds_nothing() {
+        let zeroish = (b(1.0) + b(1e-20)) - b(1.0);
+        assert!(((b(1.0) / zeroish).bound).is_infinite());
+    }
+
+    #[test]
+    fn mpfr_bounds_shrink_with_precision() {
+        let third = |one: Bounded<Mpfr<64>>| one.clone() / (one.clone() + one.clone() + one);
+        let t64 = third(Bounded::from_f64(1.0));
+        let t256 = Bounded::<Mpfr<256>>::from_f64(1.0) / Bounded::<Mpfr<256>>::from_f64(3.0);
+        assert!(t64.bound.to_f64() > 0.0 && t64.bound.to_f64() < 1e-18);
+        assert!(t256.bound.to_f64() < 1e-75);
+    }
+}
