@@ -22,15 +22,15 @@
 //! Weights are drawn non-negative without loss of generality: the energies depend on weight
 //! differences only (`d_ij = (L² + w_i − w_j) / 2L`), and the solved weight may be negative.
 
-use crate::energy::{totals_with, EnergySpec, HeightCache, MovedVertex, Normalization, Star, VertexLabels};
+use crate::energy::{totals_with, EnergySpec, MovedVertex, Normalization, Star};
 use crate::geometry::kernel_polygon;
+use crate::landscape::barrier::locally_regular_with;
 use crate::landscape::{classify_approach, Limit};
-use crate::mesh::{LabeledMesh, Topology, VertexId};
+use crate::mesh::{LabeledMesh, VertexId};
 use crate::scalar::{Exact, Mpfr256, Scalar};
 use rand::rngs::ChaCha8Rng;
 use rand::{RngExt, SeedableRng};
 use serde::Serialize;
-use std::cmp::Ordering;
 
 /// How an approach to the kernel boundary behaves.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -143,17 +143,6 @@ impl SearchReport {
 /// with a convex boundary this makes the mesh regular for its weights.
 pub fn locally_regular(mesh: &LabeledMesh) -> bool {
     locally_regular_with(&mesh.topology, &mesh.labels)
-}
-
-fn locally_regular_with<L: VertexLabels<Exact>>(topo: &Topology, labels: &L) -> bool {
-    let Ok(h) = HeightCache::<Exact>::build(topo, labels, false) else { return false };
-    topo.edge_ids().all(|e| match topo.edge_sides(e) {
-        [Some(a), Some(b)] => {
-            let s = h.get(a.triangle, a.opposite as usize).clone() + h.get(b.triangle, b.opposite as usize).clone();
-            s.sign() != Ordering::Less
-        }
-        _ => true,
-    })
 }
 
 /// The distances of an approach: 10⁻², 10⁻³, …, 10⁻¹¹ of the patch size.

@@ -50,3 +50,47 @@ fn finite_limit_exactly_at_the_roots_of_p() {
     println!("finite limits on the axis at x = {finite_at:?}");
     assert_eq!(finite_at, vec![-0.5, 0.75]);
 }
+
+/// [M] Thm 6.2 at a kernel corner: the search over the corners of the Figure 5.1 kernel finds
+/// the counterexample to the theorem as stated (p_axis(b) = 0 predicts a finite limit, t grows
+/// like δ⁻³ because the second link line through the corner has p ≠ 0), and the corrected
+/// condition (p_e(b) = 0 for every link edge whose line holds b) predicts every case, in exact
+/// rationals.
+#[test]
+fn corner_search_refutes_the_statement_and_confirms_the_correction() {
+    use hotmesh::landscape::barrier::corner_search;
+    use hotmesh::study::claims::T1;
+    use hotmesh::testmeshes::{fig51, FIG51_FREE};
+    let cases = corner_search(&fig51(), FIG51_FREE, &T1).expect("interior vertex");
+    for c in &cases {
+        println!(
+            "corner ({}, {}) axis {:?} lines {:?} [{}]: regular {}, q {:?}, stated {}, corrected {}, {:?}, samples {:?}",
+            c.corner[0], c.corner[1], c.axis, c.lines, c.weighting, c.regular, c.q_values,
+            if c.stated_finite { "finite" } else { "∞" }, if c.corrected_finite { "finite" } else { "∞" }, c.limit, c.samples
+        );
+    }
+    // Two non-link-vertex corners, two lines each, three weightings each.
+    assert_eq!(cases.len(), 12, "{cases:#?}");
+    for c in &cases {
+        assert!(c.corrected_holds(), "the corrected condition fails at {c:?}");
+        match c.limit {
+            Limit::PlusInfinity { rate } => assert!((rate - 3.0).abs() < 0.01, "rate {rate} at {c:?}"),
+            Limit::Finite { .. } => {}
+            ref other => panic!("{other:?} at {c:?}"),
+        }
+    }
+    // Counterexamples to the statement as written: regular, p_axis(b) = 0, t → +∞ like δ⁻³.
+    let counter: Vec<_> = cases.iter().filter(|c| c.refutes_statement() && c.regular).collect();
+    assert!(!counter.is_empty(), "no regular counterexample found");
+    // The hand derivation (proofs/C10.md): at b = (16/3, -1/3) on the axis x + 4y = 4
+    // the solved free weight is 68/9.
+    let w = counter
+        .iter()
+        .find(|c| c.corner == ["16/3".to_string(), "-1/3".to_string()] && c.normal == ["1".to_string(), "4".to_string()])
+        .expect("the witness of proofs/C10.md");
+    assert_eq!(w.weights[FIG51_FREE.index()], "68/9");
+    // Both statements agree away from the counterexamples: the mesh's own weights blow up, and
+    // with p = 0 on both lines the limit is finite.
+    assert!(cases.iter().any(|c| c.corrected_finite && c.limit.is_finite()));
+    assert!(cases.iter().filter(|c| !c.stated_finite).all(|c| !c.limit.is_finite()));
+}

@@ -20,8 +20,8 @@
 
 use super::sweep::{approach_sweep, ApproachSpec, ApproachSweep, SweepOptions};
 use super::{kernel, Connectivity, LandscapeError, Provenance};
-use crate::energy::EnergySpec;
-use crate::mesh::{LabeledMesh, VertexId};
+use crate::energy::{totals_with, EnergySpec, HeightCache, VertexLabels};
+use crate::mesh::{LabeledMesh, Topology, VertexId};
 use crate::scalar::{Exact, Mpfr256, Real, Scalar};
 use rayon::prelude::*;
 use rug::{Float, Rational};
@@ -497,4 +497,205 @@ pub fn barrier_analysis(
         polynomials: polys,
         probes,
     })
+}
+
+// ---------------------------------------------------------------- C10 at kernel corners
+
+/// Whether every interior edge is locally regular (`h_k + h_l ≥ 0`, exactly; proofs/C5.md) for
+/// any labels. With an embedded mesh whose boundary is its convex hull this makes it regular.
+pub fn locally_regular_with<L: VertexLabels<Exact>>(topo: &Topology, labels: &L) -> bool {
+    let Ok(h) = HeightCache::<Exact>::build(topo, labels, false) else { return false };
+    topo.edge_ids().all(|e| match topo.edge_sides(e) {
+        [Some(a), Some(b)] => {
+            let s = h.get(a.triangle, a.opposite as usize).clone() + h.get(b.triangle, b.opposite as usize).clone();
+            s.sign() != Ordering::Less
+        }
+        _ => true,
+    })
+}
+
+/// Every point and weight of a mesh as an exact rational, so that solved weights (such as
+/// `68/9`) and corner targets (such as `(16/3, -1/3)`) are carried without rounding.
+#[derive(Clone, Debug)]
+struct ExactLabels {
+    points: Vec<[Exact; 2]>,
+    weights: Vec<Exact>,
+}
+
+impl ExactLabels {
+    fn of(mesh: &LabeledMesh) -> Self {
+        ExactLabels {
+            points: mesh.labels.points.iter().map(|p| p.map(Exact::from_f64)).collect(),
+            weights: mesh.labels.weights.iter().map(|&w| Exact::from_f64(w)).collect(),
+        }
+    }
+}
+
+impl VertexLabels<Exact> for ExactLabels {
+    fn point(&self, v: VertexId) -> [Exact; 2] {
+        self.points[v.index()].clone()
+    }
+    fn weight(&self, v: VertexId) -> Exact {
+        self.weights[v.index()].clone()
+    }
+}
+
+/// One case of the corner search: a kernel corner `b` that is not a link vertex, one link line
+/// through `b` taken as [M]'s axis, and a weighting.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct CornerCase {
+    /// The corner, exactly and as f64.
+    pub corner: [String; 2],
+    pub corner_f64: [f64; 2],
+    /// The link edges `(i, j)` whose line holds the corner (at least two at a corner).
+    pub lines: Vec<(usize, usize)>,
+    /// The link edge taken as [M]'s axis; the vertex comes in along its inward normal.
+    pub axis: (usize, usize),
+    /// The approach direction `n` (the axis edge's inward normal, not normalized): the vertex is
+    /// at `b + δ n`.
+    pub normal: [String; 2],
+    /// Which weights the search solved for, and the resulting weights (exact fractions).
+    pub weighting: String,
+    pub weights: Vec<String>,
+    /// Every interior edge locally regular at the vertex's own position (exactly).
+    pub regular: bool,
+    /// `q_e(τ_e(b))` of each line in `lines` (`p_e = L_e q_e`, same zeros), exact.
+    pub q_values: Vec<String>,
+    /// [M]'s statement: finite iff `p_axis(b) = 0`.
+    pub stated_finite: bool,
+    /// The corrected statement: finite iff `p_e(b) = 0` for every link edge whose line holds `b`.
+    pub corrected_finite: bool,
+    /// `(δ, E(b + δ n))`, each value computed in exact rationals (then rounded to f64).
+    pub samples: Vec<(f64, f64)>,
+    /// What the samples tend to (classified as [`classify_approach`] does).
+    pub limit: Limit,
+}
+
+impl CornerCase {
+    /// A counterexample to [M]'s statement: it predicts a finite limit, the energy blows up.
+    pub fn refutes_statement(&self) -> bool {
+        self.stated_finite && !self.limit.is_finite()
+    }
+    /// The corrected statement predicts the measured outcome.
+    pub fn corrected_holds(&self) -> bool {
+        self.corrected_finite == self.limit.is_finite()
+    }
+}
+
+/// The depths of a corner approach, `δ = 10⁻³ … 10⁻⁷`, exact.
+const CORNER_DEPTHS: [i32; 5] = [3, 4, 5, 6, 7];
+
+/// [M] Thm 6.2 at the kernel corners of interior vertex `v`, in exact rationals.
+///
+/// [M]'s statement looks at one axis: approaching `c` on the line of a link edge, `t` stays
+/// finite iff `p_ij(c) = 0` for the link edges *on that axis*. At a kernel corner `b` two link
+/// lines meet, and both of their triangles flatten. For every corner that is not a link vertex
+/// (the theorem's hypothesis) and every link line through it taken as the axis, the search
+/// evaluates `spec` at `b + δ n` (`n` the axis edge's inward normal, when it points into the
+/// kernel) under three weightings: the mesh's own; the free weight solved exactly so that
+/// `p_axis(b) = 0` (the statement then predicts finite); and in addition one weight of each other
+/// line solved so that its `p` vanishes too (both statements predict finite).
+pub fn corner_search(mesh: &LabeledMesh, v: VertexId, spec: &EnergySpec) -> Result<Vec<CornerCase>, LandscapeError> {
+    let patch = mesh.patch(v);
+    if !patch.interior {
+        return Err(LandscapeError::NotInterior(v.index()));
+    }
+    let kern = kernel::<Exact>(mesh, v)?.vertices;
+    if kern.len() < 3 {
+        return Err(LandscapeError::EmptyKernel(v.index()));
+    }
+    let base = ExactLabels::of(mesh);
+    let links: Vec<(VertexId, VertexId)> = patch.link_edges.clone();
+    let sub = |a: &[Exact; 2], b: &[Exact; 2]| [a[0].clone() - b[0].clone(), a[1].clone() - b[1].clone()];
+    let on_line = |e: (VertexId, VertexId), p: &[Exact; 2]| {
+        let (a, b) = (&base.points[e.0.index()], &base.points[e.1.index()]);
+        crate::geometry::cross(&sub(b, a), &sub(p, a)).is_zero()
+    };
+    // q_e(τ_e(p)) under the weights `w` (p_e = L_e q_e).
+    let q_at = |e: (VertexId, VertexId), p: &[Exact; 2], w: &[Exact]| {
+        let (a, b) = (&base.points[e.0.index()], &base.points[e.1.index()]);
+        let c = q_coeffs(a, b, &w[e.0.index()], &w[e.1.index()], &w[v.index()]);
+        let d = sub(b, a);
+        let r = sub(p, a);
+        let tau = (d[0].clone() * r[0].clone() + d[1].clone() * r[1].clone()) / c[2].clone();
+        eval_q(&c, &tau)
+    };
+    // q is affine in each weight: the weight `u` that makes q_e(p) vanish, if q depends on it.
+    let solve = |e: (VertexId, VertexId), p: &[Exact; 2], w: &[Exact], u: usize| {
+        let mut w0 = w.to_vec();
+        w0[u] = Exact::zero();
+        let q0 = q_at(e, p, &w0);
+        w0[u] = Exact::one();
+        let slope = q_at(e, p, &w0) - q0.clone();
+        (!slope.is_zero()).then(|| -q0 / slope)
+    };
+    let m = kern.len();
+    let mut cases = Vec::new();
+    for (ci, b) in kern.iter().enumerate() {
+        if links.iter().any(|&(i, j)| base.points[i.index()] == *b || base.points[j.index()] == *b) {
+            continue; // a link vertex: outside the theorem's hypothesis (an edge length → 0).
+        }
+        let lines: Vec<(VertexId, VertexId)> = links.iter().copied().filter(|&e| on_line(e, b)).collect();
+        let (next, prev) = (sub(&kern[(ci + 1) % m], b), sub(&kern[(ci + m - 1) % m], b));
+        for &axis in &lines {
+            let d = sub(&base.points[axis.1.index()], &base.points[axis.0.index()]);
+            // The centre is left of a → b, so the left normal points into the kernel side.
+            let n = [-d[1].clone(), d[0].clone()];
+            let cross = crate::geometry::cross::<Exact>;
+            if cross(&next, &n).sign() != Ordering::Greater || cross(&n, &prev).sign() != Ordering::Greater {
+                continue; // the normal leaves the kernel at this corner.
+            }
+            let mut weightings = vec![("the mesh's own".to_string(), base.weights.clone())];
+            let mut w = base.weights.clone();
+            let Some(wk) = solve(axis, b, &w, v.index()) else { continue };
+            w[v.index()] = wk;
+            weightings.push(("free weight solved so that p_axis(b) = 0".into(), w.clone()));
+            let mut all = Some(w);
+            for &e in lines.iter().filter(|&&e| e != axis) {
+                let endpoint_elsewhere = |u: VertexId| lines.iter().any(|&f| f != e && (f.0 == u || f.1 == u));
+                all = all.and_then(|w| {
+                    [e.0, e.1].into_iter().filter(|&u| !endpoint_elsewhere(u)).find_map(|u| {
+                        let mut w2 = w.clone();
+                        w2[u.index()] = solve(e, b, &w, u.index())?;
+                        Some(w2)
+                    })
+                });
+            }
+            if let Some(w) = all {
+                weightings.push(("free weight and one weight of every other line solved so that p_e(b) = 0 on every line".into(), w));
+            }
+            for (weighting, w) in weightings {
+                let labels = ExactLabels { points: base.points.clone(), weights: w.clone() };
+                let q_values: Vec<Exact> = lines.iter().map(|&e| q_at(e, b, &w)).collect();
+                let axis_q = q_at(axis, b, &w);
+                let mut samples = Vec::new();
+                for k in CORNER_DEPTHS {
+                    let delta = Exact::ratio(1, 10i64.pow(k as u32));
+                    let mut moved = labels.clone();
+                    moved.points[v.index()] = [0, 1].map(|c| b[c].clone() + delta.clone() * n[c].clone());
+                    let e = totals_with::<Exact, _>(&mesh.topology, &moved, std::slice::from_ref(spec), false)
+                        .map_err(LandscapeError::from)?;
+                    samples.push((delta.to_f64(), e[0].to_f64()));
+                }
+                let deltas: Vec<f64> = samples.iter().map(|s| s.0).collect();
+                let values: Vec<Option<f64>> = samples.iter().map(|s| Some(s.1)).collect();
+                cases.push(CornerCase {
+                    corner: b.clone().map(|c| c.to_fraction_string()),
+                    corner_f64: b.clone().map(|c| c.to_f64()),
+                    lines: lines.iter().map(|e| (e.0.index(), e.1.index())).collect(),
+                    axis: (axis.0.index(), axis.1.index()),
+                    normal: n.clone().map(|c| c.to_fraction_string()),
+                    weighting,
+                    weights: w.iter().map(Exact::to_fraction_string).collect(),
+                    regular: locally_regular_with(&mesh.topology, &labels),
+                    stated_finite: axis_q.is_zero(),
+                    corrected_finite: q_values.iter().all(Exact::is_zero),
+                    q_values: q_values.iter().map(Exact::to_fraction_string).collect(),
+                    samples,
+                    limit: classify_approach(&deltas, &values).limit,
+                });
+            }
+        }
+    }
+    Ok(cases)
 }
