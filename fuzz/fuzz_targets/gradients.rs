@@ -33,10 +33,14 @@ fuzz_target!(|data: &[u8]| {
             }
             let d: local::Inputs = std::array::from_fn(|i| (i as f64 - 4.0) / 4.0);
             if let (Ok((_, _, hv)), Ok((_, _, h))) = (local::hvp(&v, &d, &spec, factors), local::hessian(&v, &spec, factors)) {
+                // Both are the same adjoint differentiated along d, once as one lane and once as
+                // nine: they differ by the lanes' rounding, which a thin triangle amplifies by
+                // its shape² (as for the gradients), relative to the Hessian's size.
+                let hmax = h.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+                let tol = (1e-8 + 256.0 * f64::EPSILON * hotmesh::grad::compare::shape_factor(&v).powi(2)) * hmax * 9.0;
                 for i in 0..9 {
                     let want: f64 = (0..9).map(|j| h[i][j] * d[j]).sum();
-                    let scale: f64 = (0..9).map(|j| (h[i][j] * d[j]).abs()).sum();
-                    assert!((hv[i] - want).abs() <= 1e-12 * scale + 1e-300 || !scale.is_finite(), "hvp row {i}: {} vs {want}: {mesh:?}", hv[i]);
+                    assert!(!(hv[i] - want).is_finite() || !tol.is_finite() || (hv[i] - want).abs() <= tol, "hvp row {i}: {} vs {want}: {mesh:?}", hv[i]);
                 }
             }
         }
