@@ -5,7 +5,8 @@
 
 mod common;
 
-use hotmesh::energy::{breakdown, energy, EnergySpec, Star};
+use hotmesh::energy::{breakdown, energy, EnergySpec, HeightCache, Star};
+use hotmesh::study::claims::locally_regular;
 use hotmesh::scalar::{Exact, Scalar};
 use hotmesh::testmeshes::random_abstract;
 use proptest::prelude::*;
@@ -15,13 +16,24 @@ use std::cmp::Ordering;
 fn negative_f1_witnesses_are_found() {
     let spec = EnergySpec::formula(Star::Star1);
     // A negative total: unequal weights on an abstract mesh.
+    // SPEC asks for a *non-regular* witness: a regular single triangle can also have f_1 < 0
+    // under the signed boundary (proofs/C6.md (b)), so non-regularity is checked, exactly.
     let total = (0..500u64).find_map(|seed| {
         let m = random_abstract(seed, 8, 0.2, 0.3);
         let v = energy::<Exact>(&m, &spec).ok()?;
-        (v.sign() == Ordering::Less).then_some((seed, v.to_f64()))
+        (v.sign() == Ordering::Less && !locally_regular(&m)).then_some((seed, v.to_f64()))
     });
-    let (seed, v) = total.expect("no negative f_1 total found");
-    eprintln!("f_1 < 0: random_abstract({seed}, 8, 0.2, 0.3) has f_1 = {v:e}");
+    let (seed, v) = total.expect("no non-regular negative f_1 total found");
+    let m = random_abstract(seed, 8, 0.2, 0.3);
+    let h = HeightCache::<Exact>::build(&m.topology, &m.labels, false).expect("nondegenerate witness");
+    let bad = m.topology.edge_ids().find(|&e| match m.topology.edge_sides(e) {
+        [Some(a), Some(b)] => {
+            (h.get(a.triangle, a.opposite as usize).clone() + h.get(b.triangle, b.opposite as usize).clone()).sign() == Ordering::Less
+        }
+        _ => false,
+    });
+    assert!(bad.is_some(), "the witness must have an interior edge with h_k + h_l < 0 (non-regular)");
+    eprintln!("f_1 < 0: random_abstract({seed}, 8, 0.2, 0.3) has f_1 = {v:e}; non-locally-regular edge {bad:?}");
     // A negative edge with equal (zero) weights: an inverted or folded patch.
     let edge = (0..500u64).find_map(|seed| {
         let m = random_abstract(seed, 8, 0.3, 0.0);

@@ -419,7 +419,16 @@ pub fn run_paper(out: &Path, opts: &PaperOptions) -> Result<PaperReport> {
     let link = |p: &crate::landscape::BarrierProbe| {
         p.target_exact.as_ref().is_some_and(|e| (e[0] == "4" || e[0] == "8") && e[1] == "0")
     };
-    let c9_pass = verdict_all(&fb, 0, |p, l| if link(p) { l.is_finite() } else { l.is_plus_infinity() });
+    // As strict as tests/claims_c9.rs: six finite limits (two link vertices, three directions
+    // each), +∞ with rate > 0.9 everywhere else; no probes is a failure, not a pass.
+    let c9_finite = fb.probes.iter().filter(|p| p.approach.verdicts[0].limit.is_finite()).count();
+    let c9_pass = c9_finite == 6
+        && fb.probes.len() > 6
+        && verdict_all(&fb, 0, |p, l| match l {
+            Limit::PlusInfinity { rate } => !link(p) && *rate > 0.9,
+            Limit::Finite { .. } => link(p),
+            _ => false,
+        });
     claims_out.push(ClaimOutcome {
         id: "C9".into(),
         statement: "[M] Thm 6.1: from inside the kernel, f_{1,2}(M(x,y)) tends to a finite value toward (4,0) or (8,0), \
@@ -440,11 +449,59 @@ pub fn run_paper(out: &Path, opts: &PaperOptions) -> Result<PaperReport> {
     // C10.
     let c10 = claims::c10(opts.approach_steps);
     let regular = claims::locally_regular(&claims::c10_mesh());
-    let c10_files = vec![
+    let mut c10_files = vec![
         ctx.write("c10_barriers.json", &serde_json::to_string_pretty(&c10)?)?,
         approach_plot(&ctx, &c10, 0, "c10_t12_approach", "C10: t_{1,2}, unequal weights, approaches to the kernel boundary")?,
     ];
-    let c10_pass = regular && verdict_all(&c10, 0, |p, l| p.theorem_finite == l.is_finite() && (l.is_finite() || l.is_plus_infinity()));
+    let hexagon_pass = regular && verdict_all(&c10, 0, |p, l| p.theorem_finite == l.is_finite() && (l.is_finite() || l.is_plus_infinity()));
+    // The corner search (exact rationals): [M]'s statement looks at one axis; at a kernel corner
+    // two link lines meet and both triangles flatten.
+    let corners = crate::landscape::barrier::corner_search(&fig51(), FIG51_FREE, &T1).context("C10 corner search")?;
+    let corrected_all = !corners.is_empty() && corners.iter().all(|c| c.corrected_holds());
+    let counter: Vec<&crate::landscape::barrier::CornerCase> = corners.iter().filter(|c| c.refutes_statement() && c.regular).collect();
+    let c10_pass = hexagon_pass && corrected_all && !counter.is_empty();
+    c10_files.push(ctx.write("c10_corners.json", &serde_json::to_string_pretty(&corners)?)?);
+    let witness10 = counter.first().map_or("none found".to_string(), |c| {
+        let rate = match c.limit {
+            Limit::PlusInfinity { rate } | Limit::MinusInfinity { rate } => format!("{rate:.3}"),
+            _ => "—".into(),
+        };
+        format!(
+            "Figure 5.1 mesh with weights ({}), corner b = ({}, {}) of the kernel, axis = link edge {}–{} (p_axis(b) = 0, \
+             so the statement predicts a finite limit), approach b + δ({}, {}); the line of link edge(s) {} also holds b, \
+             with q = {}. Exact t_{{1,2}} at δ = {}: {}; t → +∞ like δ^-{rate}. Regular (exactly): {}",
+            c.weights.join(", "),
+            c.corner[0],
+            c.corner[1],
+            c.axis.0,
+            c.axis.1,
+            c.normal[0],
+            c.normal[1],
+            c.lines.iter().filter(|&&e| e != c.axis).map(|e| format!("{}–{}", e.0, e.1)).collect::<Vec<_>>().join(", "),
+            c.q_values.join(", "),
+            c.samples.iter().map(|s| format!("{:.0e}", s.0)).collect::<Vec<_>>().join(", "),
+            c.samples.iter().map(|s| format!("{:.4e}", s.1)).collect::<Vec<_>>().join(", "),
+            c.regular
+        )
+    });
+    let corner_rows = corners
+        .iter()
+        .map(|c| {
+            format!(
+                "| ({}, {}) | {}–{} | {} | {} | {} | {} | {} |",
+                c.corner[0],
+                c.corner[1],
+                c.axis.0,
+                c.axis.1,
+                c.weighting,
+                c.regular,
+                if c.stated_finite { "finite" } else { "∞" },
+                if c.corrected_finite { "finite" } else { "∞" },
+                c.limit.short()
+            )
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
     let roots_on_axis: Vec<String> = c10
         .probes
         .iter()
@@ -454,17 +511,31 @@ pub fn run_paper(out: &Path, opts: &PaperOptions) -> Result<PaperReport> {
     claims_out.push(ClaimOutcome {
         id: "C10".into(),
         statement: "[M] Thm 6.2 with unequal weights: as y → 0, t(M(c,y)) → ∞ iff p_ij(c) ≠ 0 for some opposite edge on \
-                    the axis; report the blow-up rate."
+                    the axis; report the blow-up rate. **Correction to [M]:** false as stated at kernel corners; the limit \
+                    is finite iff p_e(c) = 0 for *every* link edge e whose line contains c (c not a link vertex, \
+                    non-tangential straight approach; proofs/C10.md). PASS means: the measured verdict equals the corrected \
+                    prediction at every probe of the hexagon fan and at every case of the corner search, and the corner \
+                    search finds a regular counterexample to the statement as written."
             .into(),
         computed: format!(
             "Hexagonal fan around (1/4, 9/8) with weights 1, 1/2, 1/4, 0, 1/8, 3/8 on the link and 1/8 at the centre; \
              locally regular (every interior h_k + h_l > 0, exactly): {regular}. Roots of p_ij on the kernel boundary \
              (found by the code): {}. Measured verdict equals Thm 6.2's prediction at every probe: {}. Blow-up rates of \
-             t_{{1,2}} (E ~ δ^-rate): {}.\n\n{}",
+             t_{{1,2}} (E ~ δ^-rate): {}.\n\n{}\n\n**Corner search** (`landscape::barrier::corner_search`, Figure 5.1 \
+             mesh, exact rationals): every kernel corner that is not a link vertex, every link line through it as the \
+             axis, three weightings (the mesh's own; the free weight solved so that p_axis = 0; also one weight of the \
+             other line solved). {} cases; the corrected condition predicts every one: {}; regular counterexamples to the \
+             statement as written: {}.\n\n**Counterexample (found by the code).** {}.\n\n| corner | axis | weighting | \
+             regular | [M] as stated | corrected | measured t_{{1,2}} |\n|---|---|---|---|---|---|---|\n{}",
             roots_on_axis.join(", "),
-            c10_pass,
+            hexagon_pass,
             rates(&c10, 0),
-            barrier_table(&c10)
+            barrier_table(&c10),
+            corners.len(),
+            corrected_all,
+            counter.len(),
+            witness10,
+            corner_rows
         ),
         pass: c10_pass,
         files: c10_files,
@@ -478,7 +549,8 @@ pub fn run_paper(out: &Path, opts: &PaperOptions) -> Result<PaperReport> {
         && verdict_all(&hex, 1, |_, l| l.is_plus_infinity())
         && verdict_all(&hex, 2, |_, l| l.is_plus_infinity())
         && verdict_all(&fb, 2, |p, l| !edge_point(p) || l.is_minus_infinity())
-        && verdict_all(&hex, 0, |p, l| !edge_point(p) || l.is_minus_infinity());
+        && verdict_all(&hex, 0, |p, l| !edge_point(p) || l.is_minus_infinity())
+        && hex.probes.iter().chain(&fb.probes).any(|p| !edge_point(p) && p.approach.verdicts.len() == 3 && p.approach.verdicts[0].limit.is_plus_infinity());
     let corner_plus: Vec<String> = hex
         .probes
         .iter()
@@ -492,14 +564,16 @@ pub fn run_paper(out: &Path, opts: &PaperOptions) -> Result<PaperReport> {
     claims_out.push(ClaimOutcome {
         id: "C11".into(),
         statement: "[M] §7: with equal weights, HOT-bar ★1 and ★2 have barriers (→ +∞ everywhere on the kernel boundary); \
-                    ★0-bar tends to −∞ there."
+                    ★0-bar tends to −∞ there. **Correction to [M]:** the ★0-bar half is false at convex corners of the \
+                    kernel (proved inside kernel edges, proofs/C11.md). PASS means: ★1-bar, ★2-bar → +∞ at every probe, \
+                    ★0-bar → −∞ at every kernel-edge probe, and a corner where ★0-bar → +∞ is found."
             .into(),
         computed: format!(
             "Figure 5.1 mesh (table under C9, columns 3–5) and the C10 hexagon with all weights 0 (below). HOT-bar ★1 and \
              ★2 → +∞ at every probe (edge points, corners, skewed corner approaches). ★0-bar → −∞ at every kernel-edge \
-             point. **Qualification:** at a convex corner of the kernel ★0-bar is unbounded of both signs, depending on \
-             the approach direction: → +∞ (rate 1) along {}; it → −∞ along directions close to the edges. So [M]'s \
-             \"★0-bar → −∞ at the patch boundary\" holds on kernel edges, not at every corner. Rates on Figure 5.1: \
+             point. **Counterexample to [M] (found by the code):** at a convex corner of the kernel ★0-bar → +∞ (rate 1) \
+             along {} (C10 hexagon, weights 0); it → −∞ along directions close to the edges. So [M]'s \
+             \"★0-bar → −∞ at the patch boundary\" holds on kernel edges and is refuted at convex corners. Rates on Figure 5.1: \
              ★0-bar {}, ★1-bar {}, ★2-bar {}.\n\n{}",
             corner_plus.join("; "),
             rates(&fb, 2),
@@ -557,7 +631,13 @@ pub fn run_paper(out: &Path, opts: &PaperOptions) -> Result<PaperReport> {
             star2_searched,
             if star2_counter == 0 { "every approach → +∞, as proved (rate 3 where p ≠ 0, 1 at the roots of p)".to_string() } else { format!("{star2_counter} COUNTEREXAMPLES to the proof (see c13_search.json)") }
         ),
-        pass: c13.star1.worst.is_some() && star2_searched > 0 && star2_counter == 0,
+        // As strict as tests/claims_c13.rs: an "unclear" ★2 approach is a failure, and the ★1
+        // witness must blow up to −∞ at least like δ⁻³ in a large family.
+        pass: c13.star1.worst.as_ref().is_some_and(|w| w.verdict == crate::barrier_search::Verdict::NegativeBlowup && w.slope < -2.9)
+            && c13.star1.negative_blowup >= 10
+            && star2_searched > 0
+            && star2_counter == 0
+            && c13.star2.iter().all(|r| r.approaches > 0 && r.barrier == r.approaches),
         files: vec![c13_file],
     });
 
