@@ -18,7 +18,7 @@
 //! 0.33 s and `mesh_from_tds` about 0.2 s (perf), which a handle kept between optimizer steps
 //! would remove.
 
-use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion};
+use criterion::{criterion_main, BatchSize, BenchmarkId, Criterion};
 use hotmesh::regular;
 use std::time::{Duration, Instant};
 
@@ -153,5 +153,117 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench);
+/// About `n` points on a grid of the unit square, interior ones jittered by ±30% of the
+/// spacing, boundary ones exactly on the sides; weights uniform in [0, 0.1/N] inside, 0 on the
+/// boundary; the boundary cycle (counter-clockwise) as constraints.
+fn square_domain(n: usize) -> (Vec<[f64; 2]>, Vec<f64>, Vec<[usize; 2]>) {
+    let m = (n as f64).sqrt().round() as usize;
+    let h = 1.0 / (m - 1) as f64;
+    let mut r = lcg(11 + n as u64);
+    let mut p = Vec::with_capacity(m * m);
+    let mut w = Vec::with_capacity(m * m);
+    for j in 0..m {
+        for i in 0..m {
+            let edge = i == 0 || j == 0 || i == m - 1 || j == m - 1;
+            let jit = if edge { 0.0 } else { 0.6 };
+            p.push([(i as f64 + jit * (r() - 0.5)) * h, (j as f64 + jit * (r() - 0.5)) * h]);
+            w.push(if edge { 0.0 } else { r() * 0.1 / n as f64 });
+        }
+    }
+    let id = |i: usize, j: usize| j * m + i;
+    let mut ring = Vec::new();
+    ring.extend((0..m - 1).map(|i| id(i, 0)));
+    ring.extend((0..m - 1).map(|j| id(m - 1, j)));
+    ring.extend((1..m).rev().map(|i| id(i, m - 1)));
+    ring.extend((1..m).rev().map(|j| id(0, j)));
+    let cons = (0..ring.len()).map(|k| [ring[k], ring[(k + 1) % ring.len()]]).collect();
+    (p, w, cons)
+}
+
+/// The persistent handle (issue 10): repair after a 1% move (every interior vertex by up to 1%
+/// of the spacing; and 1% of the vertices by up to 30%) against a build, at 100k and 1M, in one
+/// run; and a trial evaluation that crosses no flip against a plain energy evaluation.
+fn bench_handle(c: &mut Criterion) {
+    use hotmesh::energy::{energy, EnergySpec, Star};
+    use hotmesh::regular::Handle;
+    let mut g = c.benchmark_group("regular_handle");
+    g.sample_size(10).warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(3));
+    for n in [100_000usize, 1_000_000] {
+        let (p, w, cons) = square_domain(n);
+        let spacing = 1.0 / (n as f64).sqrt();
+        let reps = if n >= 1_000_000 { 3 } else { 5 };
+        let t_build = time_it(reps, || {
+            regular::build(&p, &w).unwrap();
+        });
+        let t_handle_build = time_it(reps, || {
+            Handle::from_points(&p, &w, &cons).unwrap();
+        });
+        let mut h = Handle::from_points(&p, &w, &cons).unwrap();
+        let base = h.labels().clone();
+        let moved = |frac: f64, amount: f64, seed: u64| {
+            let mut r = lcg(seed);
+            let mut l = base.clone();
+            for (v, x) in l.points.iter_mut().enumerate() {
+                if !h.is_boundary(v) && r() < frac {
+                    x[0] += (r() - 0.5) * 2.0 * amount * spacing;
+                    x[1] += (r() - 0.5) * 2.0 * amount * spacing;
+                }
+            }
+            l
+        };
+        let all_1pct = moved(1.0, 0.01, 99);
+        let some_30pct = moved(0.01, 0.3, 98);
+        let tiny = moved(1.0, 1e-7, 97);
+        let mut report = |name: &str, target: &hotmesh::mesh::Labels, h: &mut Handle| {
+            // Alternate between the base and the moved labels: every call is one repair.
+            let mut flips = 0;
+            let t = time_it(reps, || {
+                flips = h.set_labels(target).unwrap().flips;
+                h.set_labels(&base).unwrap();
+            }) / 2.0;
+            eprintln!(
+                "HANDLE n={n} {name}: repair {t:.4}s ({flips} flips) = {:.3}x build ({t_build:.4}s), \
+                 {:.3}x handle build ({t_handle_build:.4}s)",
+                t / t_build,
+                t / t_handle_build
+            );
+        };
+        report("every vertex moved 1% of spacing", &all_1pct, &mut h);
+        report("1% of vertices moved 30% of spacing", &some_30pct, &mut h);
+        g.bench_with_input(BenchmarkId::new("repair_1pct_all", n), &n, |b, _| {
+            b.iter(|| {
+                h.set_labels(&all_1pct).unwrap();
+                h.set_labels(&base).unwrap();
+            })
+        });
+        // A trial evaluation that crosses no flip, against a plain energy evaluation.
+        let spec = EnergySpec::formula(Star::Star1);
+        let plain = h.mesh().clone();
+        let t_energy = time_it(reps, || {
+            energy::<f64>(&plain, &spec).unwrap();
+        });
+        let t_trial = time_it(reps, || {
+            let rep = h.set_labels(&tiny).unwrap();
+            assert!(!rep.changed());
+            energy::<f64>(h.mesh(), &spec).unwrap();
+            h.set_labels(&base).unwrap();
+            energy::<f64>(h.mesh(), &spec).unwrap();
+        }) / 2.0;
+        eprintln!(
+            "HANDLE n={n} trial without flips (set_labels + energy): {t_trial:.4}s = {:.3}x a plain energy evaluation ({t_energy:.4}s)",
+            t_trial / t_energy
+        );
+    }
+    g.finish();
+}
+
+fn benches() {
+    let mut c = Criterion::default().configure_from_args();
+    // HOTMESH_BENCH_GROUP=handle runs only the handle's group (the build group takes minutes).
+    if std::env::var("HOTMESH_BENCH_GROUP").map_or(true, |g| g != "handle") {
+        bench(&mut c);
+    }
+    bench_handle(&mut c);
+}
+
 criterion_main!(benches);

@@ -6,6 +6,7 @@ pub mod barrier_search;
 pub mod dec;
 pub mod cli;
 pub mod energy;
+pub mod generate;
 pub mod geometry;
 pub mod grad;
 pub mod io;

@@ -206,13 +206,18 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Check a mesh for regularity, exactly: non-locally-regular edges, inverted triangles,
-    /// whether the boundary is the convex hull.
+    /// Check a mesh for regularity, exactly: non-locally-regular interior edges, inverted
+    /// triangles, whether the boundary is the convex hull, and (apart from that) whether the mesh
+    /// is the constrained regular triangulation of its own boundary (L-shapes, holes).
     Check {
         mesh: PathBuf,
         #[arg(long)]
         json: bool,
     },
+    /// Generate an initial mesh of a square, disk, L-shape or polygon with holes (spade's
+    /// constrained Delaunay refinement), with about N vertices.
+    #[command(long_about = super::generate::LONG_ABOUT)]
+    Generate(super::generate::GenerateArgs),
 }
 
 /// The energy to evaluate: star × family × boundary policy × normalization, and the precision.

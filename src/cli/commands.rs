@@ -57,6 +57,7 @@ pub fn run(cli: Cli) -> Result<()> {
         }
         Command::Regular { points, output, json } => super::regular::cmd_regular(&points, &output, json),
         Command::Check { mesh, json } => super::regular::cmd_check(&mesh, json),
+        Command::Generate(args) => super::generate::cmd_generate(&args),
         Command::Optimize { mesh, energy, output, iters, no_weights, keep_connectivity, json } => {
             cmd_optimize(&mesh, &energy, &output, iters, !no_weights, !keep_connectivity, json)
         }

@@ -3,6 +3,7 @@
 
 mod args;
 mod commands;
+mod generate;
 mod regular;
 
 pub use args::{Cli, Command, EnergyArgs};

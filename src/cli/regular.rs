@@ -64,10 +64,20 @@ pub fn cmd_check(path: &Path, as_json: bool) -> Result<()> {
         v["input"] = json!(loaded.source);
         println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
-        println!("{}: {}", loaded.source, if report.regular { "regular" } else { "NOT regular" });
+        let verdict = if report.regular {
+            "regular"
+        } else if report.constrained_regular {
+            "constrained regular (its boundary is not the convex hull)"
+        } else {
+            "NOT regular"
+        };
+        println!("{}: {verdict}", loaded.source);
+        println!("  interior edges locally regular: {}", report.interior_regular);
         println!("  non-regular edges: {:?}", report.non_regular_edges);
         println!("  inverted triangles: {:?}", report.inverted_triangles);
+        println!("  exposed hidden vertices: {:?}", report.exposed_hidden);
         println!("  boundary is the convex hull: {}", report.hull_ok);
+        println!("  constrained regular triangulation of its boundary: {}", report.constrained_regular);
     }
     Ok(())
 }

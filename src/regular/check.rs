@@ -1,8 +1,10 @@
 //! Exact verification of a labeled mesh against the definition of a regular triangulation
 //! (SPEC §1): every interior edge locally regular, no inverted triangle, and the boundary is
-//! the convex hull of the points.
+//! the convex hull of the points. The first two alone (with hidden vertices truly hidden) make
+//! the mesh the *constrained* regular triangulation of its own boundary, which is what a mesh
+//! of a non-convex domain (an L-shape, a domain with holes) should be.
 
-use super::repair::import;
+use super::import::import;
 use super::tds::INF;
 use crate::mesh::{LabeledMesh, TriangleId};
 use crate::predicates::{orient2d, power_test, WPoint};
@@ -14,6 +16,11 @@ pub struct CheckReport {
     /// All of: no non-regular edge, no inverted triangle, `hull_ok`, and every unreferenced
     /// (hidden) vertex is truly hidden (see [`CheckReport::exposed_hidden`]).
     pub regular: bool,
+    /// No non-regular interior edge and no inverted triangle, whatever the boundary.
+    pub interior_regular: bool,
+    /// `interior_regular`, and every unreferenced vertex is truly hidden inside the mesh's
+    /// own boundary: the mesh is the constrained regular triangulation of its boundary edges.
+    pub constrained_regular: bool,
     /// Interior edges `[i, j]` (`i < j`) whose opposite vertex `l` is strictly inside the
     /// weighted circle of the triangle `(i, j, k)` on the other side: exact, unperturbed.
     pub non_regular_edges: Vec<[usize; 2]>,
@@ -63,10 +70,13 @@ pub fn check(mesh: &LabeledMesh) -> CheckReport {
         }
     }
     let hull_ok = hull_ok(mesh);
-    let exposed_hidden =
-        if hull_ok && inverted_triangles.is_empty() { exposed_hidden(mesh) } else { Vec::new() };
+    let interior_regular = non_regular_edges.is_empty() && inverted_triangles.is_empty();
+    // Against the convex hull when the boundary is the hull, else inside the boundary.
+    let exposed_hidden = if inverted_triangles.is_empty() { exposed_in(mesh, !hull_ok) } else { Vec::new() };
     CheckReport {
-        regular: non_regular_edges.is_empty() && inverted_triangles.is_empty() && hull_ok && exposed_hidden.is_empty(),
+        regular: interior_regular && hull_ok && exposed_hidden.is_empty(),
+        interior_regular,
+        constrained_regular: interior_regular && exposed_hidden.is_empty(),
         non_regular_edges,
         inverted_triangles,
         hull_ok,
@@ -176,6 +186,12 @@ fn hull_ok(mesh: &LabeledMesh) -> bool {
 /// outside the triangulated region: vertices that a regular triangulation would not hide.
 /// Exact and unperturbed.
 pub fn exposed_hidden(mesh: &LabeledMesh) -> Vec<usize> {
+    exposed_in(mesh, false)
+}
+
+/// [`exposed_hidden`]; `constrained`: a vertex outside the mesh's boundary counts as exposed,
+/// and the walk never leaves the mesh.
+fn exposed_in(mesh: &LabeledMesh, constrained: bool) -> Vec<usize> {
     let unref = mesh.topology.unreferenced_vertices();
     if unref.is_empty() {
         return Vec::new();
@@ -195,10 +211,10 @@ pub fn exposed_hidden(mesh: &LabeledMesh) -> Vec<usize> {
         }
     };
     let mut out = Vec::new();
-    match import(mesh) {
+    match import(mesh, constrained) {
         Ok(mut tds) => {
             let ids: Vec<u32> = unref.iter().map(|v| v.0).collect();
-            for v in super::repair::spatially_sorted(&tds, &ids).into_iter().map(crate::mesh::VertexId) {
+            for v in super::import::spatially_sorted(&tds, &ids).into_iter().map(crate::mesh::VertexId) {
                 let t = tds.locate(v.0);
                 if t == u32::MAX {
                     out.push(v.index());

@@ -7,6 +7,11 @@
 //!   whether the boundary is the convex hull).
 //! - [`repair`]: restore regularity after vertices moved, by flips when flips suffice and by
 //!   a rebuild otherwise; the report says which.
+//! - [`Handle`]: a persistent *constrained* regular triangulation of a domain (boundary edges
+//!   are constraints; holes and re-entrant corners allowed) that repairs moves by flips in
+//!   time proportional to the moved stars and the flips.
+//! - [`constrained_delaunay`]: spade's constrained Delaunay triangulation of a domain, the
+//!   zero-weight reference.
 //! - [`fuzz_build`]: the entry point for fuzz targets; builds and verifies, never panics.
 //!
 //! # Tie-breaks (documented rules)
@@ -28,12 +33,23 @@
 //!   the output has no triangles and hides exactly the points hidden in the one-dimensional
 //!   regular triangulation along the line.
 
+pub mod cdt;
+mod boundary;
 mod check;
+mod failure;
+mod flips;
+mod handle;
+mod import;
 mod repair;
+mod untangle;
 mod spatial;
 mod tds;
 
+pub use cdt::{constrained_delaunay, CdtError};
+pub use boundary::{BoundaryMode, BoundaryRule, BoundaryRules};
 pub use check::{check, convex_hull, exposed_hidden, CheckReport};
+pub use failure::RepairFailure;
+pub use handle::{Handle, MoveReport, VertexMove};
 pub use repair::{repair, RepairMethod, RepairReport};
 pub use spatial::{brio_order, hilbert_order};
 
@@ -147,9 +163,9 @@ fn hidden_of(tds: &Tds) -> Vec<usize> {
     hidden
 }
 
-/// The labeled mesh of a triangulation, in input numbering, with its topology built from the
+/// The topology of a triangulation's finite triangles, in input numbering, built from the
 /// known adjacency (no hashing).
-pub(crate) fn mesh_from_tds(tds: &Tds, points: &[[f64; 2]], weights: &[f64]) -> Result<RegularTriangulation, RegularError> {
+pub(crate) fn topology_from_tds(tds: &Tds, n_vertices: usize) -> Topology {
     let prio = &tds.prio;
     let mut newid = vec![NIL; tds.tv.len()];
     let mut tris = Vec::with_capacity(tds.tv.len() / 2 + 1);
@@ -172,7 +188,12 @@ pub(crate) fn mesh_from_tds(tds: &Tds, points: &[[f64; 2]], weights: &[f64]) -> 
         .collect();
     let triangles: Vec<[crate::mesh::VertexId; 3]> =
         tris.iter().map(|(_, v)| v.map(|x| crate::mesh::VertexId(prio[x as usize]))).collect();
-    let topology = Topology::from_adjacency_unchecked(points.len(), triangles, &neighbors);
+    Topology::from_adjacency_unchecked(n_vertices, triangles, &neighbors)
+}
+
+/// The labeled mesh of a triangulation, in input numbering.
+pub(crate) fn mesh_from_tds(tds: &Tds, points: &[[f64; 2]], weights: &[f64]) -> Result<RegularTriangulation, RegularError> {
+    let topology = topology_from_tds(tds, points.len());
     let labels = crate::mesh::Labels { points: points.to_vec(), weights: weights.to_vec() };
     let mesh = LabeledMesh::new(topology, labels)?;
     Ok(RegularTriangulation { mesh, hidden: hidden_of(tds) })

@@ -29,8 +29,25 @@ pub(crate) fn pv(k: usize) -> usize {
     }
 }
 
+/// What [`Tds::insert_checked`] did.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Insertion {
+    Inserted,
+    /// Above the lifted triangulation: not inserted, nothing changed.
+    Hidden,
+    /// Constrained: not inside any triangle of the domain.
+    Outside,
+    /// Constrained: the conflict region is not star-shaped from the point (nothing changed).
+    NotStarShaped,
+}
+
+#[derive(Clone)]
 pub(crate) struct Tds {
     pub pts: Vec<WPoint>,
+    /// Constrained mode: the ghost (infinite) triangles only mark boundary edges as
+    /// constraints; they are never in conflict, never flipped, and the boundary may have
+    /// several cycles (holes). Unconstrained, they triangulate the outside of the convex hull.
+    pub constrained: bool,
     /// Perturbation index of each vertex (its input index).
     pub prio: Vec<u32>,
     pub tv: Vec<[u32; 3]>,
@@ -59,6 +76,7 @@ impl Tds {
         let n = pts.len();
         Tds {
             pts,
+            constrained: false,
             prio,
             tv: Vec::with_capacity(capacity),
             tn: Vec::with_capacity(capacity),
@@ -125,6 +143,7 @@ impl Tds {
     #[inline]
     pub fn conflict(&self, t: u32, p: u32) -> bool {
         match self.inf_edge(t) {
+            Some(_) if self.constrained => false,
             Some((a, b, _)) => match self.orient(a, b, p) {
                 Ordering::Greater => true,
                 Ordering::Less => false,
@@ -206,8 +225,8 @@ impl Tds {
             self.tn[i as usize][0] = j;
             self.tn[j as usize][1] = i;
         }
-        // One cycle around the infinite vertex.
-        if let Some(&i0) = infs.first() {
+        // One cycle around the infinite vertex (constrained: any number, one per ring).
+        if let Some(&i0) = infs.first().filter(|_| !self.constrained) {
             let mut i = i0;
             let mut steps = 0;
             loop {
@@ -249,6 +268,11 @@ impl Tds {
         let mut prev = NIL;
         let limit = 4 * self.tv.len() + 64;
         for _ in 0..limit {
+            if self.constrained && self.inf_edge(t).is_some() {
+                // The straight walk left the domain: the point is outside, or the domain is
+                // not convex between here and there.
+                return self.locate_brute(p);
+            }
             if let Some((a, b, k)) = self.inf_edge(t) {
                 if self.orient(a, b, p) == Ordering::Greater {
                     return t;
@@ -287,6 +311,7 @@ impl Tds {
                 continue;
             }
             match self.inf_edge(t) {
+                Some(_) if self.constrained => {}
                 Some((a, b, _)) => {
                     if self.orient(a, b, p) == Ordering::Greater {
                         outside = t;
@@ -309,15 +334,25 @@ impl Tds {
     /// Inserts vertex `p`. Returns `false` (and changes nothing) when `p` is hidden. Vertices
     /// that the insertion hides get `vt = NIL`.
     pub fn insert(&mut self, p: u32) -> bool {
-        let t0 = self.locate(p);
-        if t0 == NIL || !self.conflict(t0, p) {
-            return false;
-        }
-        self.insert_from(p, t0);
-        true
+        self.insert_checked(p) == Insertion::Inserted
     }
 
-    fn insert_from(&mut self, p: u32, t0: u32) {
+    /// [`Tds::insert`], saying why a point was not inserted.
+    pub fn insert_checked(&mut self, p: u32) -> Insertion {
+        let t0 = self.locate(p);
+        if t0 == NIL {
+            return if self.constrained { Insertion::Outside } else { Insertion::Hidden };
+        }
+        if self.constrained && self.inf_edge(t0).is_some() {
+            return Insertion::Outside;
+        }
+        if !self.conflict(t0, p) {
+            return Insertion::Hidden;
+        }
+        self.insert_from(p, t0)
+    }
+
+    fn insert_from(&mut self, p: u32, t0: u32) -> Insertion {
         self.stamp = self.stamp.wrapping_add(2);
         if self.stamp < 2 {
             self.tmark.iter_mut().for_each(|m| *m = 0);
@@ -351,6 +386,14 @@ impl Tds {
                     boundary.push((v[nx(k)], v[pv(k)], n));
                 }
             }
+        }
+        // Constrained, the cavity stops at the boundary; it must still be star-shaped from p
+        // (checked before anything changes).
+        if self.constrained && boundary.iter().any(|&(a, b, _)| self.orient(p, a, b) != Ordering::Greater) {
+            self.stack = stack;
+            self.cavity = cavity;
+            self.boundary = boundary;
+            return Insertion::NotStarShaped;
         }
         // Vertices of the cavity that are not on its boundary become hidden.
         for &(a, _, _) in &boundary {
@@ -405,6 +448,27 @@ impl Tds {
         self.stack = stack;
         self.cavity = cavity;
         self.boundary = boundary;
+        Insertion::Inserted
+    }
+
+    /// Appends the triangles around finite vertex `v` (counter-clockwise, ghosts included) to
+    /// `out`. Nothing for a vertex not in the triangulation.
+    pub fn star(&self, v: u32, out: &mut Vec<u32>) {
+        let t0 = self.vt[v as usize];
+        if t0 == NIL {
+            return;
+        }
+        let mut t = t0;
+        // The bound only guards against a corrupted structure.
+        for _ in 0..self.tv.len() {
+            out.push(t);
+            let w = self.tv[t as usize];
+            let Some(s) = (0..3).find(|&s| w[s] == v) else { return };
+            t = self.tn[t as usize][nx(s)];
+            if t == t0 {
+                return;
+            }
+        }
     }
 
     /// Live finite triangles.

@@ -1,0 +1,111 @@
+//! `generate`: initial meshes of real domains.
+
+use crate::generate::{generate, DomainSpec, PolygonDomain};
+use crate::io::save;
+use anyhow::{Context, Result};
+use serde_json::json;
+use std::path::PathBuf;
+
+pub const LONG_ABOUT: &str = "\
+Generate an initial mesh with spade's constrained Delaunay refinement (30° angle limit).
+
+The boundary is split into edges of about the mean spacing h = sqrt(2·area / (√3·N)); the
+refinement's area bound is adjusted until the vertex count is within 1% of N (an error past 5%).
+Every output is a constrained Delaunay triangulation (zero weights) whose boundary edges are
+exactly the domain's boundary.
+
+Domains: square [0,1]²; disk (unit disk, boundary a regular polygon of spacing h); lshape
+[-1,1]² minus [0,1]×[-1,0] (re-entrant corner at the origin); polygon FILE.
+
+Polygon FILE format: one vertex `x y` per line (spaces, tabs or a comma); the first ring is the
+outer boundary; a line `hole` starts a new ring, a hole; blank lines and text after `#` are
+ignored; rings in either orientation, optionally closed by repeating the first vertex. Rings
+must be simple, holes inside the outer ring and apart from each other. Example, a square with a
+square hole:
+
+  0 0
+  4 0
+  4 4
+  0 4
+  hole
+  1 1
+  1 3
+  3 3
+  3 1
+
+--jitter F moves each interior vertex by a uniform random offset of at most F·h (kept inside its
+star) and re-triangulates; --seed S fixes that randomness (ChaCha8: same seed, same mesh).";
+
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DomainKind {
+    Square,
+    Disk,
+    Lshape,
+    Polygon,
+}
+
+#[derive(clap::Args, Debug)]
+pub struct GenerateArgs {
+    /// The domain.
+    #[arg(value_enum)]
+    pub domain: DomainKind,
+    /// The polygon file (only for `polygon`; format in --help).
+    pub file: Option<PathBuf>,
+    /// About how many vertices (the result is within 5%, usually 1%).
+    #[arg(long, short = 'n')]
+    pub vertices: usize,
+    /// Move interior vertices at random by up to F times the mean spacing (0 <= F < 1).
+    #[arg(long, default_value_t = 0.0, value_name = "F")]
+    pub jitter: f64,
+    /// Seed of the jitter.
+    #[arg(long, default_value_t = 0, value_name = "S")]
+    pub seed: u64,
+    /// The mesh to write (.json, .node/.ele, .msh, .vtu).
+    #[arg(short, long)]
+    pub output: PathBuf,
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn cmd_generate(a: &GenerateArgs) -> Result<()> {
+    let spec = match (a.domain, &a.file) {
+        (DomainKind::Polygon, Some(f)) => DomainSpec::Polygon(PolygonDomain::read(f)?),
+        (DomainKind::Polygon, None) => anyhow::bail!("`generate polygon` needs a polygon FILE (format: hotmesh generate --help)"),
+        (_, Some(f)) => anyhow::bail!("{}: a FILE is only read for `polygon`", f.display()),
+        (DomainKind::Square, None) => DomainSpec::Square,
+        (DomainKind::Disk, None) => DomainSpec::Disk,
+        (DomainKind::Lshape, None) => DomainSpec::LShape,
+    };
+    let source = a.file.as_ref().map_or_else(|| spec.name().to_string(), |f| f.display().to_string());
+    let mesh = generate(&spec, a.vertices, a.jitter, a.seed).with_context(|| format!("{source}: generating a mesh"))?;
+    save(&a.output, &mesh, &[])?;
+    let boundary = mesh.topology.boundary_edges().count();
+    if a.json {
+        let out = json!({
+            "domain": spec.name(),
+            "polygon_file": a.file.as_ref().map(|f| f.display().to_string()),
+            "requested_vertices": a.vertices,
+            "vertices": mesh.n_vertices(),
+            "triangles": mesh.n_triangles(),
+            "boundary_edges": boundary,
+            "jitter": a.jitter,
+            "seed": a.seed,
+            "output": a.output.display().to_string(),
+            "hotmesh_version": env!("CARGO_PKG_VERSION"),
+        });
+        println!("{}", serde_json::to_string_pretty(&out)?);
+    } else {
+        println!(
+            "{}: {} vertices ({} requested), {} triangles, {} boundary edges (jitter {}, seed {})",
+            source,
+            mesh.n_vertices(),
+            a.vertices,
+            mesh.n_triangles(),
+            boundary,
+            a.jitter,
+            a.seed
+        );
+        eprintln!("wrote {}", a.output.display());
+    }
+    Ok(())
+}

@@ -1,0 +1,220 @@
+//! Initial meshes of real domains: a unit square, a disk, an L-shape, or any polygon with
+//! holes, triangulated by spade's constrained Delaunay refinement (Ruppert/Chew, 30° angle
+//! limit) to a requested vertex count, optionally jittered.
+//!
+//! The boundary is split first into edges of about the target spacing `h`, so boundary and
+//! interior resolution match; the refinement's maximum triangle area is then adjusted until
+//! the vertex count is within 1% of the request (an error past 5%). Jitter moves each interior
+//! vertex by a uniform random offset of at most `jitter · h` (seeded ChaCha8, so a seed names
+//! the same mesh everywhere), keeping it inside its star, and the result is re-triangulated
+//! (constrained Delaunay again), so every output is a valid constrained Delaunay mesh whose
+//! boundary edges are exactly the domain's boundary segments.
+
+pub mod polygon;
+
+pub use polygon::{PolygonDomain, PolygonError};
+
+use crate::mesh::LabeledMesh;
+use crate::regular::cdt::{domain_faces, face_triples, spade_cdt, CdtError};
+use crate::regular::constrained_delaunay;
+use crate::predicates::orient2d;
+use rand::rngs::ChaCha8Rng;
+use rand::{RngExt, SeedableRng};
+use spade::{RefinementParameters, Triangulation};
+use std::cmp::Ordering;
+
+/// The domain to mesh.
+#[derive(Clone, Debug, PartialEq)]
+pub enum DomainSpec {
+    /// `[0, 1]²`.
+    Square,
+    /// The unit disk around the origin (its boundary a regular polygon of spacing `h`).
+    Disk,
+    /// `[−1, 1]²` minus `[0, 1] × [−1, 0]`: a re-entrant corner at the origin.
+    LShape,
+    /// Any polygon with holes.
+    Polygon(PolygonDomain),
+}
+
+impl DomainSpec {
+    /// A short name, for reports.
+    pub fn name(&self) -> &'static str {
+        match self {
+            DomainSpec::Square => "square",
+            DomainSpec::Disk => "disk",
+            DomainSpec::LShape => "lshape",
+            DomainSpec::Polygon(_) => "polygon",
+        }
+    }
+
+    /// Area of the domain (of the disk itself, not of its inscribed polygon).
+    pub fn area(&self) -> f64 {
+        match self {
+            DomainSpec::Square => 1.0,
+            DomainSpec::Disk => std::f64::consts::PI,
+            DomainSpec::LShape => 3.0,
+            DomainSpec::Polygon(p) => p.area(),
+        }
+    }
+
+    /// The polygon that is meshed (for the disk: the inscribed regular polygon with edges of
+    /// about `h`).
+    pub fn polygon(&self, h: f64) -> PolygonDomain {
+        let ring = |v: &[[f64; 2]]| v.to_vec();
+        match self {
+            DomainSpec::Square => PolygonDomain { outer: ring(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]), holes: vec![] },
+            DomainSpec::LShape => PolygonDomain {
+                outer: ring(&[[-1.0, -1.0], [0.0, -1.0], [0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [-1.0, 1.0]]),
+                holes: vec![],
+            },
+            DomainSpec::Disk => {
+                let m = ((std::f64::consts::TAU / h).round() as usize).max(8);
+                let outer = (0..m)
+                    .map(|i| {
+                        let t = std::f64::consts::TAU * i as f64 / m as f64;
+                        [t.cos(), t.sin()]
+                    })
+                    .collect();
+                PolygonDomain { outer, holes: vec![] }
+            }
+            DomainSpec::Polygon(p) => p.clone(),
+        }
+    }
+}
+
+/// Why a mesh could not be generated.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum GenerateError {
+    #[error("{requested} vertices are too few: the boundary alone needs about {boundary}")]
+    TooFew { requested: usize, boundary: usize },
+    #[error("jitter must be finite and in [0, 1), got {0}")]
+    Jitter(f64),
+    #[error("the refinement got {got} vertices, not within 5% of the {requested} requested")]
+    Missed { requested: usize, got: usize },
+    #[error("the domain cannot be triangulated: {0}")]
+    Cdt(#[from] CdtError),
+}
+
+/// A constrained Delaunay mesh of `domain` with about `n` vertices (within 5%, usually 1%),
+/// zero weights, triangles counter-clockwise, boundary edges = the domain's boundary split
+/// into segments of about the mean spacing. `jitter` (in `[0, 1)`, a fraction of the mean
+/// spacing) displaces interior vertices at random; `seed` fixes that randomness.
+pub fn generate(domain: &DomainSpec, n: usize, jitter: f64, seed: u64) -> Result<LabeledMesh, GenerateError> {
+    if !(jitter.is_finite() && (0.0..1.0).contains(&jitter)) {
+        return Err(GenerateError::Jitter(jitter));
+    }
+    let area = domain.area();
+    // Mean spacing of an equilateral mesh with n vertices: n · (√3/2) h² ≈ area.
+    let h = (2.0 * area / (3f64.sqrt() * n.max(1) as f64)).sqrt();
+    let poly = domain.polygon(h);
+    let (points, constraints) = split_boundary(&poly, h);
+    let nb = points.len();
+    // Room for at least a few interior vertices per boundary vertex is not needed, but the
+    // count must be reachable: the boundary alone may not exceed the request.
+    if n < 8 || nb * 20 > n * 19 {
+        return Err(GenerateError::TooFew { requested: n, boundary: nb });
+    }
+    let holes = poly.holes.len();
+    // Triangles of a triangulation with n vertices, nb on the boundary and `holes` holes.
+    let triangles = (2 * n + 2 * holes).saturating_sub(nb + 2).max(1);
+    let mut max_area = 2.0 * area / triangles as f64;
+    let mut best: Option<(usize, crate::regular::cdt::Cdt)> = None;
+    for _ in 0..16 {
+        let mut cdt = spade_cdt(&points, &constraints)?;
+        let params = RefinementParameters::<f64>::new()
+            .exclude_outer_faces(true)
+            .with_max_allowed_area(max_area)
+            .with_max_additional_vertices(8 * n + 1000);
+        cdt.refine(params);
+        let got = cdt.num_vertices();
+        let miss = got.abs_diff(n);
+        let better = best.as_ref().is_none_or(|(m, _)| miss < *m);
+        if better {
+            best = Some((miss, cdt));
+        }
+        if miss * 100 <= n {
+            break;
+        }
+        // The interior vertex count scales like 1 / max_area.
+        let ratio = (got.saturating_sub(nb).max(1)) as f64 / (n - nb).max(1) as f64;
+        max_area *= ratio.clamp(0.25, 4.0);
+    }
+    let Some((miss, cdt)) = best else { return Err(GenerateError::Missed { requested: n, got: 0 }) };
+    let got = cdt.num_vertices();
+    if miss * 20 > n {
+        return Err(GenerateError::Missed { requested: n, got });
+    }
+    let mut pts: Vec<[f64; 2]> = cdt.vertices().map(|v| [v.position().x, v.position().y]).collect();
+    let cons: Vec<[usize; 2]> = cdt
+        .undirected_edges()
+        .filter(|e| e.is_constraint_edge())
+        .map(|e| e.vertices().map(|v| v.fix().index()))
+        .collect();
+    let mut tris = face_triples(&cdt, &domain_faces(&cdt));
+    if jitter > 0.0 {
+        let on_boundary = {
+            let mut b = vec![false; pts.len()];
+            cons.iter().flatten().for_each(|&v| b[v] = true);
+            b
+        };
+        jitter_interior(&mut pts, &tris, &on_boundary, jitter * h, seed);
+        tris = constrained_delaunay(&pts, &cons)?;
+    }
+    LabeledMesh::from_arrays(&pts, None, &tris).map_err(|e| GenerateError::Cdt(CdtError::Point { index: 0, what: e.to_string() }))
+}
+
+/// The rings' vertices, each edge split into equal pieces of length at most about `h`, and
+/// the boundary edges between them.
+fn split_boundary(poly: &PolygonDomain, h: f64) -> (Vec<[f64; 2]>, Vec<[usize; 2]>) {
+    let mut points = Vec::new();
+    let mut edges = Vec::new();
+    for ring in poly.rings() {
+        let start = points.len();
+        let m = ring.len();
+        for i in 0..m {
+            let (a, b) = (ring[i], ring[(i + 1) % m]);
+            let len = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
+            let k = ((len / h).round() as usize).max(1);
+            for j in 0..k {
+                let t = j as f64 / k as f64;
+                // a + t (b − a) keeps a coordinate exact where a and b share it, so axis-
+                // aligned edges stay exactly straight.
+                points.push([a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])]);
+            }
+        }
+        let count = points.len() - start;
+        edges.extend((0..count).map(|j| [start + j, start + (j + 1) % count]));
+    }
+    (points, edges)
+}
+
+/// Moves each interior vertex (in index order) by a uniform offset in the disk of radius
+/// `radius`, retrying a few times when the offset would leave the vertex's star (which keeps
+/// it inside the domain and the mesh valid).
+fn jitter_interior(pts: &mut [[f64; 2]], tris: &[[usize; 3]], on_boundary: &[bool], radius: f64, seed: u64) {
+    let mut star: Vec<Vec<usize>> = vec![Vec::new(); pts.len()];
+    for (t, tri) in tris.iter().enumerate() {
+        for &v in tri {
+            star[v].push(t);
+        }
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    for v in 0..pts.len() {
+        if on_boundary[v] {
+            continue;
+        }
+        for _ in 0..8 {
+            let (r, a): (f64, f64) = (rng.random_range(0.0..1.0), rng.random_range(0.0..1.0));
+            let (r, a) = (radius * r.sqrt(), std::f64::consts::TAU * a);
+            let q = [pts[v][0] + r * a.cos(), pts[v][1] + r * a.sin()];
+            let ok = star[v].iter().all(|&t| {
+                let p = tris[t].map(|x| if x == v { q } else { pts[x] });
+                orient2d(p[0], p[1], p[2]) == Ordering::Greater
+            });
+            if ok {
+                pts[v] = q;
+                break;
+            }
+        }
+    }
+}

@@ -1,0 +1,243 @@
+//! Polygonal domains: an outer ring and holes, the polygon file format, and validation
+//! (every ring simple, holes inside the outer ring and apart from each other).
+//!
+//! # File format
+//!
+//! Plain text, one vertex per line as two numbers `x y` (separated by spaces, tabs or a comma).
+//! The first ring is the outer boundary. A line `hole` starts a new ring, a hole. Blank lines
+//! and everything after `#` are ignored. Rings may be given in either orientation and may
+//! repeat their first vertex at the end. Example (a square with a square hole):
+//!
+//! ```text
+//! # outer
+//! 0 0
+//! 4 0
+//! 4 4
+//! 0 4
+//! hole
+//! 1 1
+//! 1 3
+//! 3 3
+//! 3 1
+//! ```
+
+use crate::predicates::orient2d;
+use crate::regular::cdt::segments_meet;
+use std::cmp::Ordering;
+use std::path::Path;
+
+/// A polygon with holes. Build it with [`PolygonDomain::new`] (which validates) or
+/// [`PolygonDomain::read`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct PolygonDomain {
+    /// The outer ring, counter-clockwise.
+    pub outer: Vec<[f64; 2]>,
+    /// The holes, each clockwise.
+    pub holes: Vec<Vec<[f64; 2]>>,
+}
+
+/// Why a polygon is not a valid domain. `line` is the 1-based line of the file (0 when the
+/// polygon was not read from a file).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum PolygonError {
+    #[error("{file}:{line}: {what}")]
+    Parse { file: String, line: usize, what: String },
+    #[error("{file}:{line}: ring {ring} {what}")]
+    Ring { file: String, line: usize, ring: usize, what: String },
+    #[error("{file}: cannot read: {what}")]
+    Read { file: String, what: String },
+}
+
+impl PolygonDomain {
+    /// Validates and orients the rings (outer counter-clockwise, holes clockwise).
+    pub fn new(outer: Vec<[f64; 2]>, holes: Vec<Vec<[f64; 2]>>) -> Result<Self, PolygonError> {
+        let mut rings = vec![outer];
+        rings.extend(holes);
+        let lines = vec![0; rings.len()];
+        Self::from_rings(rings, &lines, "<polygon>")
+    }
+
+    /// Reads the file format of the module docs.
+    pub fn read(path: &Path) -> Result<Self, PolygonError> {
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| PolygonError::Read { file: file.clone(), what: e.to_string() })?;
+        Self::parse(&text, &file)
+    }
+
+    /// Parses the file format of the module docs; `file` names the source in errors.
+    pub fn parse(text: &str, file: &str) -> Result<Self, PolygonError> {
+        let mut rings: Vec<Vec<[f64; 2]>> = vec![Vec::new()];
+        let mut lines = vec![1usize];
+        for (i, raw) in text.lines().enumerate() {
+            let line = i + 1;
+            let body = raw.split('#').next().unwrap_or("").trim();
+            if body.is_empty() {
+                continue;
+            }
+            if body.eq_ignore_ascii_case("hole") {
+                rings.push(Vec::new());
+                lines.push(line);
+                continue;
+            }
+            let parse_err = |what: String| PolygonError::Parse { file: file.to_string(), line, what };
+            let fields: Vec<&str> = body.split(|c: char| c.is_whitespace() || c == ',').filter(|s| !s.is_empty()).collect();
+            if fields.len() != 2 {
+                return Err(parse_err(format!("expected `x y` or `hole`, found {body:?}")));
+            }
+            let mut p = [0.0; 2];
+            for (k, f) in fields.iter().enumerate() {
+                let v: f64 = f.parse().map_err(|_| parse_err(format!("{f:?} is not a number")))?;
+                if !v.is_finite() {
+                    return Err(parse_err(format!("{f:?} is not finite")));
+                }
+                p[k] = v;
+            }
+            // A hole is named by its `hole` line, the outer ring by its first vertex.
+            if rings.len() == 1 && rings[0].is_empty() {
+                lines[0] = line;
+            }
+            if let Some(r) = rings.last_mut() {
+                r.push(p);
+            }
+        }
+        Self::from_rings(rings, &lines, file)
+    }
+
+    fn from_rings(mut rings: Vec<Vec<[f64; 2]>>, lines: &[usize], file: &str) -> Result<Self, PolygonError> {
+        let err = |ring: usize, what: String| PolygonError::Ring { file: file.to_string(), line: lines[ring], ring, what };
+        for (r, ring) in rings.iter_mut().enumerate() {
+            if ring.len() > 1 && ring.first() == ring.last() {
+                ring.pop();
+            }
+            if ring.len() < 3 {
+                return Err(err(r, format!("has {} vertices; a ring needs at least 3", ring.len())));
+            }
+            if let Some(i) = (0..ring.len()).find(|&i| ring[i] == ring[(i + 1) % ring.len()]) {
+                return Err(err(r, format!("repeats vertex {} {:?}", i + 1, ring[i])));
+            }
+            let a = signed_area(ring);
+            if a == 0.0 {
+                return Err(err(r, "has zero area".into()));
+            }
+            // Outer counter-clockwise, holes clockwise.
+            if (a > 0.0) != (r == 0) {
+                ring.reverse();
+            }
+        }
+        // Every pair of edges (within a ring and across rings) meets only at shared endpoints
+        // of consecutive edges of one ring.
+        let edges: Vec<(usize, usize, [f64; 2], [f64; 2])> = rings
+            .iter()
+            .enumerate()
+            .flat_map(|(r, ring)| (0..ring.len()).map(move |i| (r, i, ring[i], ring[(i + 1) % ring.len()])))
+            .collect();
+        for (x, &(r1, i1, a, b)) in edges.iter().enumerate() {
+            for &(r2, i2, c, d) in &edges[x + 1..] {
+                let m = rings[r1].len();
+                let adjacent = r1 == r2 && (i2 == (i1 + 1) % m || i1 == (i2 + 1) % m);
+                let bad = if adjacent {
+                    // Consecutive edges share one vertex; they must not fold back onto each other.
+                    let (p, q, s) = if i2 == (i1 + 1) % m { (a, b, d) } else { (c, d, b) };
+                    orient2d(p, q, s) == Ordering::Equal && dot(sub(p, q), sub(s, q)) > 0.0
+                } else {
+                    segments_meet(a, b, c, d)
+                };
+                if bad {
+                    let what = if r1 == r2 {
+                        format!("is not simple: edges {} and {} meet", i1 + 1, i2 + 1)
+                    } else {
+                        format!("meets ring {r2} (edge {} of ring {r1}, edge {} of ring {r2})", i1 + 1, i2 + 1)
+                    };
+                    return Err(err(r1.max(r2), what));
+                }
+            }
+        }
+        // With no crossings, a ring is inside another iff one of its vertices is.
+        for h in 1..rings.len() {
+            if !point_in_ring(rings[h][0], &rings[0]) {
+                return Err(err(h, "is a hole outside the outer ring".into()));
+            }
+            if let Some(g) = (1..rings.len()).find(|&g| g != h && point_in_ring(rings[h][0], &rings[g])) {
+                return Err(err(h, format!("is a hole inside hole {g}")));
+            }
+        }
+        let outer = rings.remove(0);
+        Ok(PolygonDomain { outer, holes: rings })
+    }
+
+    /// All rings, outer first.
+    pub fn rings(&self) -> impl Iterator<Item = &Vec<[f64; 2]>> {
+        std::iter::once(&self.outer).chain(self.holes.iter())
+    }
+
+    /// Area of the domain (outer minus holes).
+    pub fn area(&self) -> f64 {
+        signed_area(&self.outer) + self.holes.iter().map(|h| signed_area(h)).sum::<f64>()
+    }
+
+    /// Whether `p` is strictly inside the domain (even-odd rule over all rings).
+    pub fn contains(&self, p: [f64; 2]) -> bool {
+        self.rings().filter(|r| point_in_ring(p, r)).count() % 2 == 1
+    }
+}
+
+fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+    [a[0] - b[0], a[1] - b[1]]
+}
+
+fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
+    a[0] * b[0] + a[1] * b[1]
+}
+
+/// Shoelace area, positive for counter-clockwise rings.
+pub(crate) fn signed_area(ring: &[[f64; 2]]) -> f64 {
+    let m = ring.len();
+    0.5 * (0..m).map(|i| {
+        let (p, q) = (ring[i], ring[(i + 1) % m]);
+        p[0] * q[1] - q[0] * p[1]
+    }).sum::<f64>()
+}
+
+/// Even-odd point-in-polygon test (crossing number of a rightward ray; exact orientation).
+pub(crate) fn point_in_ring(p: [f64; 2], ring: &[[f64; 2]]) -> bool {
+    let m = ring.len();
+    let mut inside = false;
+    for i in 0..m {
+        let (a, b) = (ring[i], ring[(i + 1) % m]);
+        if (a[1] > p[1]) != (b[1] > p[1]) {
+            // The ray crosses edge ab iff p is left of the upward-directed edge.
+            let (lo, hi) = if a[1] < b[1] { (a, b) } else { (b, a) };
+            if orient2d(lo, hi, p) == Ordering::Greater {
+                inside = !inside;
+            }
+        }
+    }
+    inside
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_square_with_hole_and_orients_rings() {
+        let d = PolygonDomain::parse("# s\n0 0\n0 4\n4 4\n4 0\n0 0\nhole\n1 1\n3 1\n3 3\n1 3\n", "t").unwrap();
+        assert!(signed_area(&d.outer) > 0.0);
+        assert!(signed_area(&d.holes[0]) < 0.0);
+        assert_eq!(d.outer.len(), 4);
+        assert_eq!(d.area(), 12.0);
+        assert!(d.contains([0.5, 0.5]) && !d.contains([2.0, 2.0]) && !d.contains([5.0, 1.0]));
+    }
+
+    #[test]
+    fn bad_polygons_name_the_line() {
+        let e = PolygonDomain::parse("0 0\n1 0\nx 1\n", "f.poly").unwrap_err();
+        assert!(e.to_string().starts_with("f.poly:3:"), "{e}");
+        let bowtie = PolygonDomain::parse("0 0\n1 1\n1 0\n0 1\n", "b").unwrap_err();
+        assert!(bowtie.to_string().contains("not simple"), "{bowtie}");
+        let out = PolygonDomain::parse("0 0\n1 0\n1 1\nhole\n5 5\n6 5\n6 6\n", "h").unwrap_err();
+        assert!(out.to_string().starts_with("h:4:") && out.to_string().contains("outside"), "{out}");
+        let two = PolygonDomain::parse("0 0\n1 0\n", "t").unwrap_err();
+        assert!(two.to_string().contains("at least 3"), "{two}");
+    }
+}

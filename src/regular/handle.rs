@@ -1,0 +1,420 @@
+//! A persistent constrained regular triangulation that lives through many small moves.
+//!
+//! # The domain and the triangulation
+//!
+//! The domain is bounded by *constraint edges*: the boundary cycles of a mesh (outer boundary
+//! and holes, re-entrant corners allowed), or edges given with the points. The handle holds
+//! the **constrained regular triangulation** of the weighted points inside it: every boundary
+//! edge is present and never flipped, every interior edge is locally regular (exact, with the
+//! symbolic perturbation of [`crate::predicates`], so ties are broken as in [`super::build`]),
+//! and a non-boundary vertex whose lifted point is above the lifted triangulation is *hidden*
+//! (in no triangle). Boundary vertices are never hidden. At zero weights it is the constrained
+//! Delaunay triangulation (spade's CDT of the same points and edges, up to cocircular ties).
+//!
+//! # Moves
+//!
+//! [`Handle::set_labels`] / [`Handle::move_vertices`] change positions and weights and repair
+//! the triangulation in time proportional to the moved vertices' stars plus the flips: the
+//! adjacency is kept between calls (no conversion from and to a mesh). Each moved vertex's
+//! star is tested exactly (orientation, power test), folded triangles are untangled, non-regular
+//! edges flipped (2-2, or 3-1 hiding a vertex), hidden vertices re-tested. The result equals a
+//! fresh build from the new labels ([`Handle::from_points`]).
+//!
+//! A move that cannot be repaired — a vertex outside the domain, a boundary vertex moved so that
+//! the boundary crosses itself, a fold that flips cannot undo, non-finite labels — returns a
+//! [`RepairFailure`] and leaves the handle exactly as before the call (restored by a rebuild, so
+//! a failure costs about one build; an optimizer's line search treats it as a rejected trial).
+//!
+//! # Views
+//!
+//! - [`Handle::mesh`]: the current triangulation as a [`LabeledMesh`]. Its topology is rebuilt
+//!   only when flips happened since the last call; otherwise the same `Arc<Topology>` is kept
+//!   and only the labels are current, so a trial step that crosses no flip costs one pass over
+//!   the moved stars plus the energy evaluation itself.
+//! - [`Handle::triangles`], [`Handle::hidden`], [`Handle::labels`], [`Handle::flips`] (flips
+//!   done since construction), [`Handle::constraints`], [`Handle::is_boundary`].
+//!
+//! Vertex numbering is the input's throughout.
+
+use super::failure::RepairFailure;
+use super::import::{import, spatially_sorted};
+use super::tds::{Insertion, Tds, INF, NIL};
+use super::{topology_from_tds, RegularTriangulation};
+use crate::mesh::{LabeledMesh, Labels};
+use crate::predicates::{orient2d, WPoint};
+use std::cmp::Ordering;
+use std::sync::Arc;
+
+/// One vertex's new position and weight.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct VertexMove {
+    pub vertex: usize,
+    pub point: [f64; 2],
+    pub weight: f64,
+}
+
+/// What one repair did.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub struct MoveReport {
+    /// Vertices whose position or weight changed.
+    pub moved: usize,
+    /// 2-2 flips (including those that untangled folds).
+    pub flips: usize,
+    /// Vertices that became hidden (3-1 flips).
+    pub hidden: usize,
+    /// Hidden vertices that became visible again (inserted).
+    pub revealed: usize,
+}
+
+impl MoveReport {
+    /// Whether the triangulation changed.
+    pub fn changed(&self) -> bool {
+        self.flips + self.hidden + self.revealed > 0
+    }
+}
+
+/// A constrained regular triangulation kept between moves (module docs).
+#[derive(Clone)]
+pub struct Handle {
+    tds: Tds,
+    constraints: Vec<[usize; 2]>,
+    /// For each boundary vertex, its two boundary neighbours (previous, next); `None` inside.
+    ring: Vec<Option<[u32; 2]>>,
+    mesh: LabeledMesh,
+    topology_stale: bool,
+    hidden: Vec<usize>,
+    flips: usize,
+}
+
+/// Above this fraction of moved vertices, a repair sweeps every edge instead of the stars.
+const SWEEP_FRACTION: usize = 4;
+
+impl Handle {
+    /// The constrained regular triangulation of `mesh`'s labels inside its boundary: the
+    /// mesh's boundary edges are the constraints; its interior connectivity is not used.
+    pub fn from_mesh(mesh: &LabeledMesh) -> Result<Self, RepairFailure> {
+        let topo = &mesh.topology;
+        let constraints: Vec<[usize; 2]> = topo
+            .boundary_edges()
+            .filter_map(|e| {
+                let s = topo.edge_sides(e)[0]?;
+                let tri = topo.triangle(s.triangle);
+                let k = s.opposite as usize;
+                Some([tri[(k + 1) % 3].index(), tri[(k + 2) % 3].index()])
+            })
+            .collect();
+        Self::from_points(&mesh.labels.points, &mesh.labels.weights, &constraints)
+    }
+
+    /// The constrained regular triangulation of weighted points inside the domain bounded by
+    /// `constraints` (closed cycles of edges: outer boundary and holes). Every point that is
+    /// not a constraint endpoint must lie strictly inside the domain.
+    pub fn from_points(points: &[[f64; 2]], weights: &[f64], constraints: &[[usize; 2]]) -> Result<Self, RepairFailure> {
+        validate_labels(points, weights)?;
+        let n = points.len();
+        let ring = rings_of(n, constraints)?;
+        // spade's CDT of the boundary vertices alone, restricted to the domain.
+        let bverts: Vec<usize> = (0..n).filter(|&v| ring[v].is_some()).collect();
+        let mut local = vec![usize::MAX; n];
+        for (i, &v) in bverts.iter().enumerate() {
+            local[v] = i;
+        }
+        let bpts: Vec<[f64; 2]> = bverts.iter().map(|&v| points[v]).collect();
+        let bcons: Vec<[usize; 2]> = constraints.iter().map(|e| e.map(|v| local[v])).collect();
+        let tris: Vec<[usize; 3]> = super::cdt::constrained_delaunay(&bpts, &bcons)?
+            .into_iter()
+            .map(|t| t.map(|i| bverts[i]))
+            .collect();
+        let skeleton = LabeledMesh::from_arrays(points, Some(weights), &tris)
+            .map_err(|_| RepairFailure::Boundary("the boundary cannot be triangulated"))?;
+        let mut tds = import(&skeleton, true)?;
+        // The boundary vertices' own constrained regular triangulation first.
+        tds.flip_all(None)?;
+        let interior: Vec<u32> = (0..n as u32).filter(|&v| ring[v as usize].is_none()).collect();
+        let ipts: Vec<[f64; 2]> = interior.iter().map(|&v| points[v as usize]).collect();
+        for i in super::spatial::brio_order(&ipts) {
+            let v = interior[i as usize];
+            match tds.insert_checked(v) {
+                Insertion::Inserted | Insertion::Hidden => {}
+                Insertion::Outside => return Err(RepairFailure::OutsideDomain { vertex: v as usize }),
+                Insertion::NotStarShaped => return Err(RepairFailure::Insertion { vertex: v as usize }),
+            }
+        }
+        // A last exact sweep: interior edges regular (it flips nothing after a clean insertion).
+        tds.flip_all(None)?;
+        let topology = Arc::new(topology_from_tds(&tds, n));
+        let labels = Labels { points: points.to_vec(), weights: weights.to_vec() };
+        let mesh = LabeledMesh { topology, labels };
+        let hidden = (0..n).filter(|&v| tds.vt[v] == NIL).collect();
+        Ok(Handle { tds, constraints: constraints.to_vec(), ring, mesh, topology_stale: false, hidden, flips: 0 })
+    }
+
+    /// Sets every vertex's position and weight; only the vertices that changed are repaired.
+    pub fn set_labels(&mut self, labels: &Labels) -> Result<MoveReport, RepairFailure> {
+        let n = self.n_vertices();
+        if labels.points.len() != n || labels.weights.len() != n {
+            let got = if labels.points.len() != n { labels.points.len() } else { labels.weights.len() };
+            return Err(RepairFailure::Count { what: "labels", got, expected: n });
+        }
+        let cur = &self.mesh.labels;
+        let moves: Vec<VertexMove> = (0..n)
+            .filter(|&v| labels.points[v] != cur.points[v] || labels.weights[v].to_bits() != cur.weights[v].to_bits())
+            .map(|v| VertexMove { vertex: v, point: labels.points[v], weight: labels.weights[v] })
+            .collect();
+        self.move_vertices(&moves)
+    }
+
+    /// Moves vertices (new positions and weights) and repairs by flips.
+    pub fn move_vertices(&mut self, moves: &[VertexMove]) -> Result<MoveReport, RepairFailure> {
+        let n = self.n_vertices();
+        for m in moves {
+            if m.vertex >= n {
+                return Err(RepairFailure::NoSuchVertex { vertex: m.vertex, n });
+            }
+            for value in m.point {
+                if !value.is_finite() {
+                    return Err(RepairFailure::NotFinite { vertex: m.vertex, what: "a coordinate", value });
+                }
+            }
+            if !m.weight.is_finite() {
+                return Err(RepairFailure::NotFinite { vertex: m.vertex, what: "the weight", value: m.weight });
+            }
+        }
+        if moves.is_empty() {
+            return Ok(MoveReport::default());
+        }
+        let old: Vec<VertexMove> = moves
+            .iter()
+            .map(|m| VertexMove { vertex: m.vertex, point: self.mesh.labels.points[m.vertex], weight: self.mesh.labels.weights[m.vertex] })
+            .collect();
+        for m in moves {
+            self.mesh.labels.points[m.vertex] = m.point;
+            self.mesh.labels.weights[m.vertex] = m.weight;
+            self.tds.pts[m.vertex] = WPoint::new(m.point, m.weight);
+        }
+        match self.repair(moves) {
+            Ok(report) => {
+                if report.changed() {
+                    self.topology_stale = true;
+                }
+                self.flips += report.flips;
+                Ok(report)
+            }
+            Err(e) => {
+                for m in &old {
+                    self.mesh.labels.points[m.vertex] = m.point;
+                    self.mesh.labels.weights[m.vertex] = m.weight;
+                }
+                let labels = &self.mesh.labels;
+                let mut back = Self::from_points(&labels.points, &labels.weights, &self.constraints)?;
+                back.flips = self.flips;
+                *self = back;
+                Err(e)
+            }
+        }
+    }
+
+    fn repair(&mut self, moves: &[VertexMove]) -> Result<MoveReport, RepairFailure> {
+        let n = self.n_vertices();
+        for m in moves {
+            if self.ring[m.vertex].is_some() {
+                self.check_boundary_move(m.vertex as u32)?;
+            }
+        }
+        let sweep = moves.len() * SWEEP_FRACTION > n;
+        let mut seeds: Vec<u32> = Vec::new();
+        let mut any_bad = false;
+        if sweep {
+            for t in 0..self.tds.tv.len() {
+                if !self.tds.dead[t] {
+                    any_bad |= self.mark_orientation(t as u32);
+                }
+            }
+        } else {
+            for m in moves {
+                let v = m.vertex as u32;
+                if self.tds.vt[m.vertex] == NIL {
+                    continue;
+                }
+                let start = seeds.len();
+                self.tds.star(v, &mut seeds);
+                for i in start..seeds.len() {
+                    any_bad |= self.mark_orientation(seeds[i]);
+                }
+            }
+        }
+        let (mut untangle_flips, mut pending) = (0, Vec::new());
+        if any_bad {
+            (untangle_flips, pending) = self.tds.untangle()?;
+        }
+        // Untangling flips and re-triangulates outside the stars without queueing what it
+        // changed, so after a fold every edge is tested.
+        let (flips, removed) = self.tds.flip_all(if sweep || any_bad { None } else { Some(&seeds) })?;
+        for v in spatially_sorted(&self.tds, &pending) {
+            self.insert_or_fail(v)?;
+        }
+        let previously_hidden: Vec<u32> = self.hidden.iter().map(|&v| v as u32).collect();
+        let mut revealed = 0;
+        for v in spatially_sorted(&self.tds, &previously_hidden) {
+            if self.insert_or_fail(v)? {
+                revealed += 1;
+            }
+        }
+        if removed > 0 || revealed > 0 || !pending.is_empty() {
+            self.hidden = (0..n).filter(|&v| self.tds.vt[v] == NIL).collect();
+        }
+        let hidden_now = self.hidden.len();
+        let newly_hidden = (hidden_now + revealed).saturating_sub(previously_hidden.len());
+        Ok(MoveReport { moved: moves.len(), flips: flips + untangle_flips, hidden: newly_hidden, revealed })
+    }
+
+    /// Marks finite triangle `t` inverted when it is not counter-clockwise; returns whether.
+    fn mark_orientation(&mut self, t: u32) -> bool {
+        let v = self.tds.tv[t as usize];
+        if v.contains(&INF) {
+            return false;
+        }
+        let bad = self.tds.orient(v[0], v[1], v[2]) != Ordering::Greater;
+        if bad {
+            if self.tds.bad.len() < self.tds.tv.len() {
+                self.tds.bad.resize(self.tds.tv.len(), false);
+            }
+            self.tds.bad[t as usize] = true;
+        }
+        bad
+    }
+
+    /// Inserts vertex `v` when it is visible; `Ok(false)` when it stays hidden.
+    fn insert_or_fail(&mut self, v: u32) -> Result<bool, RepairFailure> {
+        match self.tds.insert_checked(v) {
+            Insertion::Inserted => Ok(true),
+            Insertion::Hidden => Ok(false),
+            Insertion::Outside => Err(RepairFailure::OutsideDomain { vertex: v as usize }),
+            Insertion::NotStarShaped => Err(RepairFailure::Insertion { vertex: v as usize }),
+        }
+    }
+
+    /// A moved boundary vertex keeps the boundary simple: exactly on the line between its
+    /// boundary neighbours and between them (a slide), or its two boundary edges cross no
+    /// other boundary edge.
+    fn check_boundary_move(&self, v: u32) -> Result<(), RepairFailure> {
+        let Some([a, b]) = self.ring[v as usize] else { return Ok(()) };
+        let p = |x: u32| self.tds.pts[x as usize].p;
+        let (pa, pv, pb) = (p(a), p(v), p(b));
+        let slide = orient2d(pa, pv, pb) == Ordering::Equal
+            && (pv[0] - pa[0]) * (pb[0] - pv[0]) + (pv[1] - pa[1]) * (pb[1] - pv[1]) > 0.0;
+        if slide {
+            return Ok(());
+        }
+        for &[c, d] in &self.constraints {
+            let (c, d) = (c as u32, d as u32);
+            for (x, y) in [(a, v), (v, b)] {
+                if [c, d].contains(&x) || [c, d].contains(&y) {
+                    continue;
+                }
+                if super::cdt::segments_meet(p(x), p(y), p(c), p(d)) {
+                    return Err(RepairFailure::BoundaryCrossing { vertex: v as usize });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The current triangulation as a labeled mesh; the topology is rebuilt only when the
+    /// triangulation changed since the last call.
+    pub fn mesh(&mut self) -> &LabeledMesh {
+        if self.topology_stale {
+            self.mesh.topology = Arc::new(topology_from_tds(&self.tds, self.n_vertices()));
+            self.topology_stale = false;
+        }
+        &self.mesh
+    }
+
+    /// [`Handle::mesh`] with the hidden vertices, as [`super::build`] returns it.
+    pub fn triangulation(&mut self) -> RegularTriangulation {
+        let mesh = self.mesh().clone();
+        RegularTriangulation { mesh, hidden: self.hidden.clone() }
+    }
+
+    /// The current triangles (counter-clockwise, input numbering), in storage order.
+    pub fn triangles(&self) -> impl Iterator<Item = [usize; 3]> + '_ {
+        self.tds.finite_triangles().map(|(_, t)| t.map(|v| v as usize))
+    }
+
+    /// Hidden vertices, ascending.
+    pub fn hidden(&self) -> &[usize] {
+        &self.hidden
+    }
+
+    /// The current positions and weights.
+    pub fn labels(&self) -> &Labels {
+        &self.mesh.labels
+    }
+
+    /// 2-2 flips done by all repairs since construction.
+    pub fn flips(&self) -> usize {
+        self.flips
+    }
+
+    /// The constraint (boundary) edges.
+    pub fn constraints(&self) -> &[[usize; 2]] {
+        &self.constraints
+    }
+
+    /// Whether `v` is a boundary vertex (an endpoint of a constraint edge).
+    pub fn is_boundary(&self, v: usize) -> bool {
+        self.ring.get(v).is_some_and(|r| r.is_some())
+    }
+
+    pub fn n_vertices(&self) -> usize {
+        self.mesh.labels.points.len()
+    }
+}
+
+fn validate_labels(points: &[[f64; 2]], weights: &[f64]) -> Result<(), RepairFailure> {
+    if weights.len() != points.len() {
+        return Err(RepairFailure::Count { what: "weights", got: weights.len(), expected: points.len() });
+    }
+    if points.len() >= u32::MAX as usize - 1 {
+        return Err(RepairFailure::Count { what: "points (at most 2^32 - 2)", got: points.len(), expected: u32::MAX as usize - 2 });
+    }
+    for (v, p) in points.iter().enumerate() {
+        for &value in p {
+            if !value.is_finite() {
+                return Err(RepairFailure::NotFinite { vertex: v, what: "a coordinate", value });
+            }
+        }
+        if !weights[v].is_finite() {
+            return Err(RepairFailure::NotFinite { vertex: v, what: "the weight", value: weights[v] });
+        }
+    }
+    Ok(())
+}
+
+/// Each constraint endpoint's (previous, next) along the boundary cycles; every endpoint must
+/// have exactly one incoming and one outgoing edge (edges may be given in either direction
+/// per cycle, but consistently).
+fn rings_of(n: usize, constraints: &[[usize; 2]]) -> Result<Vec<Option<[u32; 2]>>, RepairFailure> {
+    if constraints.len() < 3 {
+        return Err(RepairFailure::Boundary("fewer than three boundary edges"));
+    }
+    let mut next = vec![NIL; n];
+    let mut prev = vec![NIL; n];
+    for &[a, b] in constraints {
+        if a >= n || b >= n {
+            return Err(RepairFailure::NoSuchVertex { vertex: a.max(b), n });
+        }
+        if a == b || next[a] != NIL || prev[b] != NIL {
+            return Err(RepairFailure::Boundary("a boundary vertex has two outgoing or incoming boundary edges"));
+        }
+        next[a] = b as u32;
+        prev[b] = a as u32;
+    }
+    (0..n)
+        .map(|v| match (prev[v], next[v]) {
+            (NIL, NIL) => Ok(None),
+            (p, q) if p != NIL && q != NIL => Ok(Some([p, q])),
+            _ => Err(RepairFailure::Boundary("the boundary is not closed")),
+        })
+        .collect()
+}
