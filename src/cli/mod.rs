@@ -8,6 +8,7 @@ mod grad_compare;
 mod energy;
 mod guard;
 pub mod output;
+mod generate;
 mod regular;
 
 pub use args::{Cli, Command, EnergyArgs};
