@@ -160,27 +160,13 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Optimize a mesh the way [H] does ([M] §2): L-BFGS steps with a strong-Wolfe line search,
-    /// positions then weights, re-triangulating (regular) after each; boundary vertices fixed.
-    Optimize {
-        mesh: PathBuf,
-        #[command(flatten)]
-        energy: EnergyArgs,
-        /// The optimized mesh (.json, .node/.ele, .msh, .vtu).
-        #[arg(short, long)]
-        output: PathBuf,
-        #[arg(long, default_value_t = 100)]
-        iters: usize,
-        /// Keep the weights fixed (optimize positions only).
-        #[arg(long)]
-        no_weights: bool,
-        /// Keep the connectivity (no re-triangulation): the labeled abstract triangulation moves.
-        #[arg(long)]
-        keep_connectivity: bool,
-        /// Print the run (energies per iteration, stop reason) as JSON.
-        #[arg(long)]
-        json: bool,
-    },
+    /// Optimize a mesh: [N]'s method (nsh, default), [H]'s loop (hot), or the classical smoothers
+    /// (lloyd, odt), all with boundary vertices and weights fixed and the input's boundary
+    /// edges as constraints. See `hotmesh optimize --help`.
+    Optimize(super::optimize::OptimizeArgs),
+    /// Every method on a jittered grid, a random Delaunay square and an L-shape: ★1/★2-HOT,
+    /// angles, DEC Poisson error, time. Writes report.md and report.json.
+    OptimizeStudy(super::optimize::StudyArgs),
     /// [M] §8 questions 1-3 and C14 statistically: over seeded random meshes, does re-triangulating
     /// raise the energy, and do f- and t-driven optimization end differently?
     RetriangulationStudy {

@@ -57,9 +57,8 @@ pub fn run(cli: Cli) -> Result<()> {
         }
         Command::Regular { points, output, json } => super::regular::cmd_regular(&points, &output, json),
         Command::Check { mesh, json } => super::regular::cmd_check(&mesh, json),
-        Command::Optimize { mesh, energy, output, iters, no_weights, keep_connectivity, json } => {
-            cmd_optimize(&mesh, &energy, &output, iters, !no_weights, !keep_connectivity, json)
-        }
+        Command::Optimize(args) => super::optimize::cmd_optimize(&args),
+        Command::OptimizeStudy(args) => super::optimize::cmd_optimize_study(&args),
         Command::Poisson { mesh, problem, json } => cmd_poisson(&mesh, problem, json),
         Command::DecStudy { json } => {
             let report = crate::dec::run_q4_study(&crate::dec::Q4Options::default());
@@ -284,7 +283,7 @@ pub(super) fn load_mesh(path: &Path) -> Result<Loaded> {
 }
 
 /// What produced an output: recorded in every JSON object.
-fn provenance(loaded: &Loaded) -> Value {
+pub(super) fn provenance(loaded: &Loaded) -> Value {
     json!({
         "hotmesh_version": env!("CARGO_PKG_VERSION"),
         "input": loaded.source,
@@ -296,7 +295,7 @@ fn provenance(loaded: &Loaded) -> Value {
     })
 }
 
-fn spec_json(spec: &EnergySpec) -> Value {
+pub(super) fn spec_json(spec: &EnergySpec) -> Value {
     serde_json::to_value(spec).unwrap_or(Value::Null)
 }
 
@@ -578,39 +577,6 @@ fn cmd_report(as_json: bool) -> Result<()> {
             "{}",
             serde_json::to_string_pretty(&json!({ "energies": all }))?
         );
-    }
-    Ok(())
-}
-
-fn cmd_optimize(path: &Path, args: &EnergyArgs, output: &Path, iters: usize, weights: bool, retriangulate: bool, as_json: bool) -> Result<()> {
-    let loaded = load_mesh(path)?;
-    let spec = args.spec();
-    let mut opts = crate::optimize::OptimizeOptions::new(spec);
-    opts.max_iters = iters;
-    opts.optimize_weights = weights;
-    opts.retriangulate = retriangulate;
-    let r = crate::optimize::optimize(&loaded.mesh, &opts).with_context(|| format!("{}: optimizing {spec}", path.display()))?;
-    save(output, &r.mesh, &[])?;
-    if as_json {
-        let obj = json!({
-            "spec": spec_json(&spec),
-            "initial_energy": r.initial_energy,
-            "final_energy": r.final_energy,
-            "initial_hot": r.initial_hot,
-            "final_hot": r.final_hot,
-            "iterations": r.history.len(),
-            "converged": r.converged,
-            "reason": format!("{:?}", r.reason),
-            "hidden": r.hidden,
-            "history": r.history,
-            "output": output.display().to_string(),
-            "provenance": provenance(&loaded),
-        });
-        println!("{}", serde_json::to_string_pretty(&obj)?);
-    } else {
-        println!("{spec}: {} -> {} in {} iterations ({:?})", r.initial_energy, r.final_energy, r.history.len(), r.reason);
-        println!("★-HOT yardstick: {} -> {}", r.initial_hot, r.final_hot);
-        eprintln!("wrote {}", output.display());
     }
     Ok(())
 }

@@ -3,6 +3,7 @@
 
 mod args;
 mod commands;
+mod optimize;
 mod regular;
 
 pub use args::{Cli, Command, EnergyArgs};

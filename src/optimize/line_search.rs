@@ -14,6 +14,14 @@
 //! that satisfies sufficient decrease is returned with `strong_wolfe = false`. A point is
 //! never returned unless sufficient decrease holds; if none is found the search fails
 //! (`alpha = 0`).
+//!
+//! **Kinks.** `E_RT` (the energy of the re-triangulated trial point) is continuous but has
+//! kinks where the connectivity flips: `φ'` jumps there, the cubic model of the zoom is wrong
+//! across the jump, and the curvature condition may be unattainable near a kink. [`search`]
+//! therefore falls back, when the strong Wolfe search finds no point, to Armijo backtracking
+//! (Nocedal–Wright Alg. 3.1: `α ← ρ α` from the first trial until sufficient decrease, with
+//! `ρ = 1/2` and at most `max_backtracks` halvings). Sufficient decrease, the condition every
+//! accepted step satisfies, needs no derivative, so it is meaningful across kinks.
 
 use serde::Serialize;
 
@@ -28,11 +36,41 @@ pub struct WolfeParams {
     pub alpha_max: f64,
     /// Most energy+gradient evaluations per search.
     pub max_evals: usize,
+    /// The backtracking factor of the Armijo fallback.
+    pub rho: f64,
+    /// Most halvings of the Armijo fallback.
+    pub max_backtracks: usize,
 }
 
 impl Default for WolfeParams {
     fn default() -> Self {
-        WolfeParams { c1: 1e-4, c2: 0.9, alpha_max: f64::INFINITY, max_evals: 40 }
+        WolfeParams { c1: 1e-4, c2: 0.9, alpha_max: f64::INFINITY, max_evals: 40, rho: 0.5, max_backtracks: 30 }
+    }
+}
+
+/// Which rule accepted a step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SearchRule {
+    /// No step.
+    None,
+    /// Both strong Wolfe conditions.
+    StrongWolfe,
+    /// Sufficient decrease only: the strong Wolfe search ran out of evaluations or hit
+    /// `alpha_max`.
+    SufficientDecrease,
+    /// Sufficient decrease by the Armijo backtracking fallback.
+    Armijo,
+}
+
+impl SearchRule {
+    pub fn name(self) -> &'static str {
+        match self {
+            SearchRule::None => "none",
+            SearchRule::StrongWolfe => "strong-wolfe",
+            SearchRule::SufficientDecrease => "sufficient-decrease",
+            SearchRule::Armijo => "armijo",
+        }
     }
 }
 
@@ -51,6 +89,41 @@ pub struct Outcome<T> {
     pub evals: usize,
     /// Both strong Wolfe conditions hold at `point`.
     pub strong_wolfe: bool,
+    pub rule: SearchRule,
+}
+
+fn rule_of<T>(o: &Outcome<T>) -> SearchRule {
+    match (&o.point, o.strong_wolfe) {
+        (None, _) => SearchRule::None,
+        (Some(_), true) => SearchRule::StrongWolfe,
+        (Some(_), false) => SearchRule::SufficientDecrease,
+    }
+}
+
+/// The strong Wolfe search, and where it finds nothing and `kinks` is set, the Armijo
+/// backtracking fallback (see the module docs). `eval` as in [`strong_wolfe`].
+pub fn search<T, F>(phi0: f64, dphi0: f64, alpha_init: f64, params: &WolfeParams, kinks: bool, eval: F) -> Outcome<T>
+where
+    F: Fn(f64) -> Option<(f64, f64, T)>,
+{
+    let mut o = strong_wolfe(phi0, dphi0, alpha_init, params, &eval);
+    o.rule = rule_of(&o);
+    if o.point.is_some() || !kinks || !(dphi0 < 0.0) || !phi0.is_finite() {
+        return o;
+    }
+    let mut a = alpha_init.min(params.alpha_max);
+    for _ in 0..params.max_backtracks {
+        o.evals += 1;
+        if let Some((v, d, payload)) = eval(a) {
+            if v <= phi0 + params.c1 * a * dphi0 {
+                o.point = Some(Point { alpha: a, value: v, deriv: d, payload });
+                o.rule = SearchRule::Armijo;
+                return o;
+            }
+        }
+        a *= params.rho;
+    }
+    o
 }
 
 /// Searches along a line for a strong Wolfe point. `eval(α)` returns `Some((φ(α), φ'(α),
@@ -59,9 +132,9 @@ pub fn strong_wolfe<T, F>(phi0: f64, dphi0: f64, alpha_init: f64, params: &Wolfe
 where
     F: FnMut(f64) -> Option<(f64, f64, T)>,
 {
-    let WolfeParams { c1, c2, alpha_max, max_evals } = *params;
+    let WolfeParams { c1, c2, alpha_max, max_evals, .. } = *params;
     let mut evals = 0usize;
-    let fail = |evals| Outcome { point: None, evals, strong_wolfe: false };
+    let fail = |evals| Outcome { point: None, evals, strong_wolfe: false, rule: SearchRule::None };
     if !(dphi0 < 0.0) || !phi0.is_finite() || !(alpha_init > 0.0) {
         return fail(evals);
     }
@@ -85,7 +158,7 @@ where
                     return zoom(Bracket { lo: prev, lo_a: a_prev, lo_v: v_prev, lo_d: d_prev, hi_a: a, hi }, phi0, dphi0, params, evals, eval);
                 }
                 if curvature(d) {
-                    return Outcome { point: Some(p), evals, strong_wolfe: true };
+                    return Outcome { point: Some(p), evals, strong_wolfe: true, rule: SearchRule::StrongWolfe };
                 }
                 if d >= 0.0 {
                     let hi = prev.as_ref().map(|q| (q.value, q.deriv)).or(Some((phi0, dphi0)));
@@ -94,7 +167,7 @@ where
                 }
                 // Still descending with sufficient decrease: expand.
                 if a >= alpha_max || evals >= max_evals {
-                    return Outcome { point: Some(p), evals, strong_wolfe: false };
+                    return Outcome { point: Some(p), evals, strong_wolfe: false, rule: SearchRule::SufficientDecrease };
                 }
                 (a_prev, v_prev, d_prev) = (a, v, d);
                 prev = Some(p);
@@ -133,7 +206,10 @@ where
     F: FnMut(f64) -> Option<(f64, f64, T)>,
 {
     let WolfeParams { c1, c2, max_evals, .. } = *params;
-    let done = |lo: Option<Point<T>>, evals| Outcome { point: lo, evals, strong_wolfe: false };
+    let done = |lo: Option<Point<T>>, evals| {
+        let rule = if lo.is_some() { SearchRule::SufficientDecrease } else { SearchRule::None };
+        Outcome { point: lo, evals, strong_wolfe: false, rule }
+    };
     loop {
         let width = br.hi_a - br.lo_a;
         if evals >= max_evals || width.abs() <= 1e-14 * br.lo_a.abs().max(br.hi_a.abs()) || width == 0.0 {
@@ -163,7 +239,7 @@ where
                 } else {
                     let p = Point { alpha: a, value: v, deriv: d, payload };
                     if d.abs() <= -c2 * dphi0 {
-                        return Outcome { point: Some(p), evals, strong_wolfe: true };
+                        return Outcome { point: Some(p), evals, strong_wolfe: true, rule: SearchRule::StrongWolfe };
                     }
                     if d * (br.hi_a - br.lo_a) >= 0.0 {
                         br.hi_a = br.lo_a;
@@ -206,6 +282,21 @@ mod tests {
         let p = o.point.unwrap();
         assert!(p.alpha < 1.0 && p.alpha > 0.0);
         assert!(p.value <= 4.0 + 1e-4 * p.alpha * -4.0);
+    }
+
+    #[test]
+    fn armijo_fallback_accepts_a_kink_the_wolfe_search_cannot() {
+        // φ(α) = |α - 1| - α/2 ... a kink at 1 with φ' = -1.5 then +0.5; the budget of 1
+        // evaluation makes the Wolfe search fail at α = 4 (no decrease), and backtracking
+        // halves to α = 1 where sufficient decrease holds.
+        let f = |a: f64| Some(((a - 1.0).abs() - 0.5 * a + 1.0, if a < 1.0 { -1.5 } else { 0.5 }, ()));
+        let params = WolfeParams { max_evals: 1, ..WolfeParams::default() };
+        let o = search(2.0, -1.5, 4.0, &params, true, f);
+        let p = o.point.unwrap();
+        assert_eq!(o.rule, SearchRule::Armijo);
+        assert!(p.value <= 2.0 + 1e-4 * p.alpha * -1.5);
+        let none = search(2.0, -1.5, 4.0, &params, false, f);
+        assert!(none.point.is_none());
     }
 
     #[test]

@@ -33,7 +33,13 @@
 //!   length, `k` = 1 for positions, 2 for weights); no block found a step with sufficient
 //!   decrease; `max_iters`.
 //! - **Fixed vertices** default to every boundary vertex (of the input and of its regular
-//!   triangulation). Weights of fixed vertices stay free unless `fix_boundary_weights`.
+//!   triangulation). Their weights stay fixed too (`fix_boundary_weights`, default on): free
+//!   boundary weights let the signed boundary terms run the energy negative (−1.75 on 2,000
+//!   uniform random points, with 262 hidden vertices).
+//! - **Objective** ([`Objective`]): [H]'s extrapolation `f(M')`, or [N]'s `E_RT`, the energy of
+//!   the re-triangulated trial point. With `E_RT` the L-BFGS memories are kept across flips
+//!   (it is one function of the labels, continuous across a flip by C15), and the line search
+//!   falls back to Armijo backtracking where the strong Wolfe search fails at a kink.
 //! - **Determinism.** Energies and gradients come from the deterministic assembly of
 //!   [`crate::grad::gradient`]; trial points are `x₀ + α d` componentwise; nothing depends on
 //!   the thread count or on hashing order.
@@ -45,18 +51,33 @@
 // `!(x < 0.0)` is deliberate throughout: it is true for NaN too.
 #![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)]
 
+pub mod cells;
+pub mod compare;
 mod lbfgs;
 pub mod line_search;
+pub mod log;
+pub mod method;
+pub mod moves;
+pub mod retri;
+pub mod smooth;
 pub mod study;
+pub mod study_meshes;
+pub mod tri;
 
 pub use line_search::WolfeParams;
+pub use log::IterRow;
+pub use method::{run_method, Method, MethodOptions, MethodResult, NshStart};
+pub use moves::MoveOptions;
+pub use retri::Retriangulator;
 pub use study::{run_c14_study, C14Report, C14StudyOptions};
 
 use crate::energy::{energy, EnergyError, EnergySpec};
-use crate::grad::{gradient, Gradient, Method, Wrt};
+use crate::grad::{gradient, Gradient, Method as GradMethod, Wrt};
 use crate::mesh::{LabeledMesh, Labels, VertexId};
 use crate::predicates::orient2d;
 use crate::regular::{convex_hull, repair, RegularError, RepairReport};
+use line_search::SearchRule;
+use std::time::Instant;
 use lbfgs::{dot, Lbfgs};
 use serde::Serialize;
 use std::cmp::Ordering;
@@ -112,6 +133,25 @@ pub struct OptimizeOptions {
     pub allow_inversion: bool,
     /// Whether a free interior vertex may leave the initial convex hull.
     pub confine_to_hull: bool,
+    /// What the line search evaluates: the extrapolation on M' ([H]) or E_RT ([N]).
+    pub objective: Objective,
+    /// How M'' is made from moved labels.
+    pub retriangulator: Retriangulator,
+    /// [N]'s connectivity moves after each iteration (`None`: no moves).
+    pub moves: Option<MoveOptions>,
+}
+
+/// What the line search sees at a trial point `x + α d`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum Objective {
+    /// `f(M')`: the moved labels on the current connectivity, extrapolated ([H], [M] §2).
+    /// M'' is made after the search.
+    Extrapolated,
+    /// `E_RT(x, w) = E(RT(x, w))`: the trial point is re-triangulated before it is evaluated,
+    /// so a step can cross flip thresholds ([N]'s "recompute just beyond the flip"). E_RT has
+    /// kinks at flips; the search accepts them (see [`line_search`]).
+    Regular,
 }
 
 impl OptimizeOptions {
@@ -122,7 +162,7 @@ impl OptimizeOptions {
             fixed: FixedVertices::Boundary,
             optimize_positions: true,
             optimize_weights: true,
-            fix_boundary_weights: false,
+            fix_boundary_weights: true,
             max_iters: 100,
             tol: 1e-9,
             gtol: 1e-10,
@@ -132,6 +172,9 @@ impl OptimizeOptions {
             max_displacement: 1.0,
             allow_inversion: true,
             confine_to_hull: true,
+            objective: Objective::Extrapolated,
+            retriangulator: Retriangulator::ConvexHull,
+            moves: None,
         }
     }
 }
@@ -190,6 +233,13 @@ pub struct StepRecord {
     pub evals: usize,
     /// Both strong Wolfe conditions hold at the accepted step.
     pub strong_wolfe: bool,
+    /// Which rule accepted the step.
+    pub rule: SearchRule,
+    /// What the search evaluated; the sufficient-decrease condition holds on `energy_trial`
+    /// (extrapolated) or on `energy_after` (`E_RT`).
+    pub objective: Objective,
+    /// Flips of the re-triangulation that made M''.
+    pub flips: usize,
     /// Clockwise or flat triangles of M'.
     pub inverted_trial: usize,
     /// The repair that produced M'' (`None` in no-rebuild mode).
@@ -208,6 +258,10 @@ pub struct IterationRecord {
     /// The objective at the start and at the end of the iteration.
     pub energy_start: f64,
     pub energy_end: f64,
+    /// The connectivity moves after the steps (`None` when moves are off).
+    pub moves: Option<moves::MoveReport>,
+    /// The log row of the iteration.
+    pub row: IterRow,
 }
 
 /// Why the loop stopped.
@@ -254,10 +308,12 @@ pub enum OptimizeError {
     Regular(#[from] RegularError),
     #[error("invalid options: {0}")]
     Options(String),
+    #[error("{0}")]
+    Rejected(#[from] retri::Rejected),
 }
 
 /// Mean edge length: the length scale of steps and of the gradient tolerance.
-fn mean_edge_length(mesh: &LabeledMesh) -> f64 {
+pub(crate) fn mean_edge_length(mesh: &LabeledMesh) -> f64 {
     let topo = &mesh.topology;
     let (mut sum, mut n) = (0.0, 0usize);
     for &[a, b] in topo.edges() {
@@ -319,7 +375,7 @@ impl Ctx<'_> {
             Block::Positions => Some(self.fixed.as_slice()),
             Block::Weights => self.weight_fixed.as_deref(),
         };
-        let g: Gradient = gradient(mesh, &self.opts.spec, Method::Analytic, Self::wrt(block), mask)?;
+        let g: Gradient = gradient(mesh, &self.opts.spec, GradMethod::Analytic, Self::wrt(block), mask)?;
         let flat = match block {
             Block::Positions => g.grad_x.iter().flat_map(|p| p.iter().copied()).collect(),
             Block::Weights => g.grad_w,
@@ -388,7 +444,36 @@ impl Memories {
     }
 }
 
-/// One line search on `block` from `mesh`, then the re-triangulation.
+/// A trial point of a line search: the mesh it evaluated (M' or RT of it), the gradient and
+/// the re-triangulation that made it (E_RT only).
+struct Trial {
+    mesh: LabeledMesh,
+    grad: Vec<f64>,
+    retri: Option<retri::Retriangulated>,
+}
+
+impl Ctx<'_> {
+    /// `φ(α)`, `φ'(α)` at the labels `x` of `block`, or `None` for an undefined point.
+    fn evaluate(&self, mesh: &LabeledMesh, block: Block, x: &[f64], d: &[f64]) -> Option<(f64, f64, Trial)> {
+        let moved = Ctx::with_values(mesh, block, x);
+        let (trial, info) = match self.opts.objective {
+            Objective::Extrapolated => {
+                if !self.admissible(&moved, block) {
+                    return None;
+                }
+                (moved, None)
+            }
+            Objective::Regular => {
+                let (m, info) = self.opts.retriangulator.apply(mesh, &moved.labels).ok()?;
+                (m, Some(info))
+            }
+        };
+        let (v, g) = self.grad(&trial, block).ok()?;
+        v.is_finite().then(|| (v, dot(&g, d), Trial { mesh: trial, grad: g, retri: info }))
+    }
+}
+
+/// One line search on `block` from `mesh`, then (extrapolated objective) the re-triangulation.
 fn step(ctx: &Ctx, mesh: &LabeledMesh, block: Block, mem: &mut Memories) -> Result<(StepRecord, LabeledMesh), OptimizeError> {
     let opts = ctx.opts;
     let (phi0, g0) = ctx.grad(mesh, block)?;
@@ -411,6 +496,9 @@ fn step(ctx: &Ctx, mesh: &LabeledMesh, block: Block, mem: &mut Memories) -> Resu
         direction: StepDirection::None,
         evals: 0,
         strong_wolfe: false,
+        rule: SearchRule::None,
+        objective: opts.objective,
+        flips: 0,
         inverted_trial: count_inverted(mesh),
         repair: None,
         topology_changed: false,
@@ -452,15 +540,11 @@ fn step(ctx: &Ctx, mesh: &LabeledMesh, block: Block, mem: &mut Memories) -> Resu
         }
         .min(alpha_max);
         let params = WolfeParams { alpha_max, ..opts.wolfe };
-        let outcome = line_search::strong_wolfe(phi0, dphi0, alpha_init, &params, |a| {
+        let eval = |a: f64| {
             let x: Vec<f64> = x0.iter().zip(&d).map(|(xi, di)| xi + a * di).collect();
-            let trial = Ctx::with_values(mesh, block, &x);
-            if !ctx.admissible(&trial, block) {
-                return None;
-            }
-            let (v, g) = ctx.grad(&trial, block).ok()?;
-            v.is_finite().then(|| (v, dot(&g, &d), (trial, g)))
-        });
+            ctx.evaluate(mesh, block, &x, &d)
+        };
+        let outcome = line_search::search(phi0, dphi0, alpha_init, &params, opts.objective == Objective::Regular, eval);
         rec.evals += outcome.evals;
         match outcome.point {
             Some(p) => {
@@ -471,13 +555,14 @@ fn step(ctx: &Ctx, mesh: &LabeledMesh, block: Block, mem: &mut Memories) -> Resu
                 rec.max_change = p.alpha * dmax;
                 rec.direction = kind;
                 rec.strong_wolfe = outcome.strong_wolfe;
-                let (trial, g1) = p.payload;
+                rec.rule = outcome.rule;
+                let trial = p.payload;
                 let s: Vec<f64> = d.iter().map(|di| p.alpha * di).collect();
-                let y: Vec<f64> = g1.iter().zip(&g0).map(|(a, b)| a - b).collect();
+                let y: Vec<f64> = trial.grad.iter().zip(&g0).map(|(a, b)| a - b).collect();
                 if let Direction::Lbfgs { .. } = opts.direction {
                     memory.push(s, y);
                 }
-                found = Some(trial);
+                found = Some((trial, s_labels(&x0, &d, p.alpha)));
             }
             None => {
                 // An L-BFGS direction that fails is retried once as steepest descent.
@@ -488,9 +573,26 @@ fn step(ctx: &Ctx, mesh: &LabeledMesh, block: Block, mem: &mut Memories) -> Resu
             }
         }
     }
-    let Some(trial) = found else {
+    let Some((trial, x)) = found else {
         return Ok((rec, mesh.clone()));
     };
+    if opts.objective == Objective::Regular {
+        // The search evaluated E_RT: the accepted point is M'' already. f(M') is the same
+        // labels on the old connectivity, for the log ([M] §8 Q2).
+        let moved = Ctx::with_values(mesh, block, &x);
+        rec.energy_after = rec.energy_trial;
+        rec.energy_trial = ctx.objective(&moved).unwrap_or(f64::NAN);
+        rec.hot_trial = ctx.hot(&moved);
+        rec.hot_after = ctx.hot(&trial.mesh);
+        rec.inverted_trial = count_inverted(&moved);
+        let info = trial.retri.unwrap_or(retri::Retriangulated { flips: 0, hidden: 0, changed: false, repair: None });
+        rec.flips = info.flips;
+        rec.topology_changed = info.changed;
+        rec.repair = info.repair;
+        rec.hidden = trial.mesh.topology.unreferenced_vertices().len();
+        return Ok((rec, trial.mesh));
+    }
+    let trial = trial.mesh;
     rec.hot_trial = ctx.hot(&trial);
     rec.inverted_trial = count_inverted(&trial);
     if !opts.retriangulate {
@@ -498,47 +600,46 @@ fn step(ctx: &Ctx, mesh: &LabeledMesh, block: Block, mem: &mut Memories) -> Resu
         rec.hot_after = rec.hot_trial;
         return Ok((rec, trial));
     }
-    let (r, report) = repair(&trial)?;
-    rec.topology_changed = r.mesh.topology.triangles() != trial.topology.triangles();
-    rec.hidden = r.hidden.len();
-    rec.repair = Some(report);
-    let next = if rec.topology_changed {
+    let (next, info) = match opts.retriangulator.apply(&trial, &trial.labels) {
+        Ok(r) => r,
+        // The domain re-triangulation cannot take this M' (a vertex would be hidden): no step.
+        Err(_) => {
+            rec.direction = StepDirection::None;
+            rec.step = 0.0;
+            rec.energy_trial = phi0;
+            return Ok((rec, mesh.clone()));
+        }
+    };
+    rec.topology_changed = info.changed;
+    rec.hidden = next.topology.unreferenced_vertices().len();
+    rec.flips = info.flips;
+    rec.repair = info.repair;
+    if rec.topology_changed {
+        // The extrapolated objective is a different function of the labels on the new
+        // connectivity: curvature pairs from the old one say nothing about it.
         mem.x.clear();
         mem.w.clear();
-        rec.energy_after = ctx.objective(&r.mesh)?;
-        rec.hot_after = ctx.hot(&r.mesh);
-        r.mesh
+        rec.energy_after = ctx.objective(&next)?;
+        rec.hot_after = ctx.hot(&next);
     } else {
         rec.energy_after = rec.energy_trial;
         rec.hot_after = rec.hot_trial;
-        trial
-    };
+    }
     Ok((rec, next))
 }
 
-/// Runs the optimization loop of SPEC §6 on `mesh` (see the module docs for every choice).
-///
-/// With `retriangulate` on, the input is first made regular (`regular::repair`), and every
-/// step ends on a regular triangulation. Same input and options give the same bits.
-pub fn optimize(mesh: &LabeledMesh, opts: &OptimizeOptions) -> Result<OptimizeResult, OptimizeError> {
+fn s_labels(x0: &[f64], d: &[f64], alpha: f64) -> Vec<f64> {
+    x0.iter().zip(d).map(|(xi, di)| xi + alpha * di).collect()
+}
+
+/// The fixed-vertex mask of `opts.fixed` for `mesh` and its starting triangulation.
+fn fixed_mask(opts: &OptimizeOptions, mesh: &LabeledMesh, current: &LabeledMesh) -> Result<Vec<bool>, OptimizeError> {
     let n = mesh.n_vertices();
-    if !opts.optimize_positions && !opts.optimize_weights {
-        return Err(OptimizeError::Options("neither positions nor weights are optimized".into()));
-    }
-    if !(opts.wolfe.c1 > 0.0 && opts.wolfe.c1 < opts.wolfe.c2 && opts.wolfe.c2 < 1.0) {
-        return Err(OptimizeError::Options(format!("need 0 < c1 < c2 < 1, got c1 = {}, c2 = {}", opts.wolfe.c1, opts.wolfe.c2)));
-    }
-    let (mut current, initial_repair) = if opts.retriangulate {
-        let (r, rep) = repair(mesh)?;
-        (r.mesh, Some(rep))
-    } else {
-        (mesh.clone(), None)
-    };
-    let fixed = match &opts.fixed {
+    Ok(match &opts.fixed {
         FixedVertices::Boundary => {
             let mut m = vec![false; n];
             boundary_vertices(mesh, &mut m);
-            boundary_vertices(&current, &mut m);
+            boundary_vertices(current, &mut m);
             m
         }
         FixedVertices::Nothing => vec![false; n],
@@ -546,7 +647,43 @@ pub fn optimize(mesh: &LabeledMesh, opts: &OptimizeOptions) -> Result<OptimizeRe
         FixedVertices::Mask(m) => {
             return Err(OptimizeError::Options(format!("fixed mask has {} entries for {n} vertices", m.len())));
         }
+    })
+}
+
+/// Runs the optimization loop of SPEC §6 on `mesh` (see the module docs for every choice).
+///
+/// With `retriangulate` on, the input is first made regular, and every step ends on a
+/// regular triangulation. Same input and options give the same bits.
+pub fn optimize(mesh: &LabeledMesh, opts: &OptimizeOptions) -> Result<OptimizeResult, OptimizeError> {
+    optimize_observed(mesh, opts, &mut |_| {})
+}
+
+/// [`optimize`], calling `observe` with every iteration's log row as it is made (the CLI
+/// draws its progress bar from it).
+pub fn optimize_observed(mesh: &LabeledMesh, opts: &OptimizeOptions, observe: &mut dyn FnMut(&IterRow)) -> Result<OptimizeResult, OptimizeError> {
+    let start = Instant::now();
+    if !opts.optimize_positions && !opts.optimize_weights {
+        return Err(OptimizeError::Options("neither positions nor weights are optimized".into()));
+    }
+    if !(opts.wolfe.c1 > 0.0 && opts.wolfe.c1 < opts.wolfe.c2 && opts.wolfe.c2 < 1.0) {
+        return Err(OptimizeError::Options(format!("need 0 < c1 < c2 < 1, got c1 = {}, c2 = {}", opts.wolfe.c1, opts.wolfe.c2)));
+    }
+    if opts.objective == Objective::Regular && !opts.retriangulate {
+        return Err(OptimizeError::Options("the E_RT objective re-triangulates every trial point; it cannot keep the connectivity".into()));
+    }
+    let (mut current, initial_repair) = if opts.retriangulate {
+        match opts.retriangulator {
+            Retriangulator::ConvexHull => {
+                let (r, rep) = repair(mesh)?;
+                (r.mesh, Some(rep))
+            }
+            Retriangulator::Domain => (opts.retriangulator.apply(mesh, &mesh.labels)?.0, None),
+        }
+    } else {
+        (mesh.clone(), None)
     };
+    let fixed = fixed_mask(opts, mesh, &current)?;
+    let n = mesh.n_vertices();
     let hull = convex_hull(&current.labels.points);
     let confined = (0..n).map(|v| !fixed[v] && strictly_inside(&hull, current.labels.points[v])).collect();
     let ctx = Ctx {
@@ -578,11 +715,31 @@ pub fn optimize(mesh: &LabeledMesh, opts: &OptimizeOptions) -> Result<OptimizeRe
             steps.push(rec);
         }
         let energy_start = steps[0].energy_before;
-        let energy_end = steps[steps.len() - 1].energy_after;
+        let mut energy_end = steps[steps.len() - 1].energy_after;
+        let move_report = match &opts.moves {
+            Some(mo) => {
+                let (next, rep) = moves::apply_moves(&current, &ctx.fixed, &opts.spec, opts.retriangulator, mo)?;
+                if rep.accepted() > 0 {
+                    current = next;
+                    energy_end = rep.energy_after;
+                    // The vertex set moved: the curvature pairs are stale.
+                    mem.x.clear();
+                    mem.w.clear();
+                }
+                Some(rep)
+            }
+            None => None,
+        };
         let stationary = steps.iter().all(|s| s.direction == StepDirection::None && s.evals == 0);
         let stuck = steps.iter().all(|s| s.direction == StepDirection::None);
-        history.push(IterationRecord { iter, steps, energy_start, energy_end });
+        let row = iteration_row(iter, &steps, move_report.as_ref(), &current, energy_start, energy_end, ctx.ell, start);
+        observe(&row);
+        let moved_something = move_report.as_ref().is_some_and(|r| r.accepted() > 0);
+        history.push(IterationRecord { iter, steps, energy_start, energy_end, moves: move_report, row });
         let rel = (energy_start - energy_end).abs() / energy_start.abs().max(f64::MIN_POSITIVE);
+        if moved_something {
+            continue;
+        }
         if stationary {
             reason = StopReason::GradientNorm;
             break;
@@ -612,4 +769,42 @@ pub fn optimize(mesh: &LabeledMesh, opts: &OptimizeOptions) -> Result<OptimizeRe
         fixed: ctx.fixed,
         hidden,
     })
+}
+
+#[allow(clippy::too_many_arguments)]
+fn iteration_row(
+    iter: usize,
+    steps: &[StepRecord],
+    moves: Option<&moves::MoveReport>,
+    mesh: &LabeledMesh,
+    energy: f64,
+    after: f64,
+    ell: f64,
+    start: Instant,
+) -> IterRow {
+    let (lo, hi, inverted) = log::angles(mesh);
+    let by = |b: Block| steps.iter().find(|s| s.block == b);
+    let rule = by(Block::Positions).or(steps.first()).map_or(SearchRule::None, |s| s.rule);
+    IterRow {
+        stage: if moves.is_some() { "nsh" } else { "hot" }.into(),
+        iter,
+        energy,
+        trial: steps.last().map_or(energy, |s| s.energy_trial),
+        after,
+        flips: steps.iter().map(|s| s.flips).sum(),
+        collapses: moves.map_or(0, |m| m.collapses),
+        removals: moves.map_or(0, |m| m.removals),
+        insertions: moves.map_or(0, |m| m.insertions),
+        step_x: by(Block::Positions).map_or(0.0, |s| s.step),
+        step_w: by(Block::Weights).map_or(0.0, |s| s.step),
+        search: rule.name().into(),
+        grad_norm: steps.iter().map(|s| s.grad_norm * s.grad_norm).sum::<f64>().sqrt(),
+        max_move: by(Block::Positions).map_or(0.0, |s| s.max_change) / ell,
+        min_angle_deg: lo,
+        max_angle_deg: hi,
+        inverted,
+        hidden: mesh.topology.unreferenced_vertices().len(),
+        vertices: mesh.n_vertices(),
+        wall_s: start.elapsed().as_secs_f64(),
+    }
 }

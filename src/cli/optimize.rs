@@ -1,0 +1,221 @@
+//! `hotmesh optimize` and `hotmesh optimize-study`.
+
+use super::args::EnergyArgs;
+use super::commands::{load_mesh, provenance, spec_json};
+use crate::energy::{evaluate, Precision};
+use crate::io::save;
+use crate::optimize::compare::{run_compare, CompareOptions};
+use crate::optimize::log::{plot_energy, to_csv};
+use crate::optimize::study_meshes::StudyMesh;
+use crate::optimize::{run_method, IterRow, Method, MethodOptions, NshStart};
+use anyhow::{bail, Context, Result};
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use serde_json::json;
+use std::io::IsTerminal;
+use std::path::PathBuf;
+
+#[derive(Args, Debug, Clone)]
+#[command(after_long_help = "\
+Methods (boundary vertices and weights fixed, the input's boundary edges constrained, vertex \
+count kept):
+  nsh    [N]'s method: the line search evaluates E_RT, the energy of the re-triangulated trial \
+point (steps cross flips); strong Wolfe (c1 = 1e-4, c2 = 0.9) with Armijo backtracking \
+(rho = 1/2) where a kink defeats it; edge collapse / near-hidden vertex removal, each paired \
+with an insertion and accepted only when E_RT drops. Starts from the best of the input, \
+Lloyd's and ODT's results (--nsh-start).
+  hot    [H]'s loop: the line search on the extrapolation f(M'), re-triangulation after.
+  lloyd  Lloyd / CVT: every free vertex to its (domain-clipped) Voronoi cell's centroid.
+  odt    Chen-Xu's optimal Delaunay triangulation update.
+
+The per-iteration log (--log CSV, --log-json) has E(M), f(M'), E(M''), flips, collapses, \
+removals, insertions, step lengths, gradient norm, min/max angle, inverted, hidden, wall time.")]
+pub struct OptimizeArgs {
+    pub mesh: PathBuf,
+    #[command(flatten)]
+    pub energy: EnergyArgs,
+    /// The optimized mesh (.json, .node/.ele, .msh, .vtu).
+    #[arg(short, long)]
+    pub output: PathBuf,
+    #[arg(long, value_enum, default_value = "nsh")]
+    pub method: Method,
+    /// Iterations of hot/nsh.
+    #[arg(long, default_value_t = 200)]
+    pub iters: usize,
+    /// Most iterations of Lloyd/ODT (also for nsh's warm start).
+    #[arg(long, default_value_t = 300)]
+    pub smooth_iters: usize,
+    /// Where nsh's descent starts.
+    #[arg(long, value_enum, default_value = "best")]
+    pub nsh_start: NshStart,
+    /// Whether to optimize the interior weights too (default: hot yes, nsh no — with weights,
+    /// nsh's DEC Poisson error on the study meshes is 6-7% above Lloyd's).
+    #[arg(long)]
+    pub weights: Option<bool>,
+    /// hot only: keep the connectivity (the labeled abstract triangulation moves; no
+    /// re-triangulation). The other methods re-triangulate by definition and refuse it.
+    #[arg(long)]
+    pub keep_connectivity: bool,
+    /// Let nsh's moves remove a vertex without re-inserting it, when that lowers the energy.
+    #[arg(long)]
+    pub allow_count_change: bool,
+    /// The per-iteration log as CSV.
+    #[arg(long)]
+    pub log: Option<PathBuf>,
+    /// The per-iteration log as JSON.
+    #[arg(long)]
+    pub log_json: Option<PathBuf>,
+    /// The energy against iteration (.png or .svg).
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+    /// Print the run as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Args, Debug, Clone)]
+pub struct StudyArgs {
+    /// Output folder for report.md, report.json and the energy pictures.
+    #[arg(long, default_value = "out/optimize-study")]
+    pub out: PathBuf,
+    #[arg(long, default_value_t = 2000)]
+    pub vertices: usize,
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    #[arg(long, default_value_t = 200)]
+    pub iters: usize,
+    #[arg(long, default_value_t = 300)]
+    pub smooth_iters: usize,
+    /// Whether hot and nsh also optimize the interior weights (default: hot yes, nsh no).
+    #[arg(long)]
+    pub weights: Option<bool>,
+    /// Which meshes (default: all three).
+    #[arg(long, value_enum, value_delimiter = ',')]
+    pub meshes: Vec<StudyMesh>,
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn bar(len: u64, msg: &str) -> ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let b = ProgressBar::new(len);
+    b.set_style(ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} {wide_msg}").unwrap_or_else(|_| ProgressStyle::default_bar()));
+    b.set_message(msg.to_string());
+    b
+}
+
+pub fn cmd_optimize(a: &OptimizeArgs) -> Result<()> {
+    if a.energy.precision != Precision::F64 {
+        bail!(
+            "--precision {}: optimize runs its line searches in f64 only (a higher precision would make every trial evaluation tens of times slower); the final energies are re-evaluated with the auto precision ladder and printed with their error estimates",
+            a.energy.precision
+        );
+    }
+    let loaded = load_mesh(&a.mesh)?;
+    let spec = a.energy.spec();
+    let mut o = MethodOptions::new(a.method, spec);
+    o.iters = a.iters;
+    o.smooth.iters = a.smooth_iters;
+    o.nsh_start = a.nsh_start;
+    if let Some(w) = a.weights {
+        o.optimize_weights = w;
+    }
+    o.moves.allow_count_change = a.allow_count_change;
+    o.keep_connectivity = a.keep_connectivity;
+    let pb = bar((a.iters + 2 * a.smooth_iters) as u64, a.method.name());
+    let mut observe = |r: &IterRow| {
+        pb.inc(1);
+        pb.set_message(format!("{} iter {} E = {:.6e}", r.stage, r.iter, r.after));
+    };
+    let r = run_method(&loaded.mesh, &o, &mut observe).with_context(|| format!("{}: optimizing with {}", a.mesh.display(), a.method.name()))?;
+    pb.finish_and_clear();
+    save(&a.output, &r.mesh, &[])?;
+    if let Some(p) = &a.log {
+        std::fs::write(p, to_csv(&r.rows)).with_context(|| format!("writing {}", p.display()))?;
+    }
+    if let Some(p) = &a.log_json {
+        std::fs::write(p, serde_json::to_string_pretty(&r.rows)?).with_context(|| format!("writing {}", p.display()))?;
+    }
+    if let Some(p) = &a.plot {
+        plot_energy(p, &r.rows, &format!("{} on {}: {spec}", a.method.name(), loaded.source), &format!("hotmesh {}", env!("CARGO_PKG_VERSION")))?;
+    }
+    let initial = evaluate(&loaded.mesh, &spec, Precision::Auto)?;
+    let fin = evaluate(&r.mesh, &spec, Precision::Auto)?;
+    // The yardstick: ★-HOT as [H] computes it (formula, signed boundary), same star and
+    // normalization.
+    let yard = crate::energy::EnergySpec::formula(spec.star).normalized(spec.normalization);
+    let (hot0, hot1) = (evaluate(&loaded.mesh, &yard, Precision::Auto)?, evaluate(&r.mesh, &yard, Precision::Auto)?);
+    let (lo, hi, inverted) = crate::optimize::log::angles(&r.mesh);
+    if a.json {
+        let obj = json!({
+            "method": a.method,
+            "spec": spec_json(&spec),
+            "options": o,
+            "initial_energy": initial.value,
+            "final_energy": fin.value,
+            "initial_hot": hot0.value,
+            "final_hot": hot1.value,
+            "evaluated": { "initial": initial, "final": fin, "initial_hot": hot0, "final_hot": hot1 },
+            "start": r.start,
+            "start_energies": r.start_energies,
+            "reason": r.reason,
+            "iterations": r.rows.len(),
+            "hidden": r.hidden,
+            "inverted": inverted,
+            "min_angle_deg": lo,
+            "max_angle_deg": hi,
+            "wall_s": r.wall_s,
+            "rows": r.rows,
+            "output": a.output.display().to_string(),
+            "provenance": provenance(&loaded),
+        });
+        println!("{}", serde_json::to_string_pretty(&obj)?);
+    } else {
+        println!(
+            "{} {spec}: {:.10e} -> {:.10e} (relative error estimates {:.1e}, {:.1e}; precision {}) in {} iterations{}",
+            a.method.name(),
+            initial.value,
+            fin.value,
+            initial.relative_error_estimate,
+            fin.relative_error_estimate,
+            fin.precision,
+            r.rows.len(),
+            r.start.as_ref().map_or(String::new(), |s| format!(", started from {s}"))
+        );
+        println!("angles {lo:.2}° to {hi:.2}°, {inverted} inverted, {} hidden, {:.1} s", r.hidden, r.wall_s);
+        eprintln!("wrote {}", a.output.display());
+    }
+    Ok(())
+}
+
+pub fn cmd_optimize_study(a: &StudyArgs) -> Result<()> {
+    let o = CompareOptions {
+        meshes: if a.meshes.is_empty() { StudyMesh::ALL.to_vec() } else { a.meshes.clone() },
+        vertices: a.vertices,
+        seed: a.seed,
+        iters: a.iters,
+        smooth_iters: a.smooth_iters,
+        optimize_weights: a.weights,
+        ..CompareOptions::default()
+    };
+    let pb = bar((o.meshes.len() * 5) as u64, "optimize-study");
+    let report = run_compare(&o, &mut |mesh, method| {
+        pb.inc(1);
+        pb.set_message(format!("{mesh}: {method}"));
+    })
+    .map_err(anyhow::Error::msg)?;
+    pb.finish_and_clear();
+    std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
+    let md = report.to_markdown();
+    std::fs::write(a.out.join("report.md"), &md)?;
+    std::fs::write(a.out.join("report.json"), serde_json::to_string_pretty(&report)?)?;
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+    } else {
+        print!("{md}");
+        eprintln!("wrote {}", a.out.join("report.md").display());
+    }
+    Ok(())
+}

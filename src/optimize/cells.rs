@@ -1,0 +1,202 @@
+//! The geometry of the classical smoothers: circumcenters, vertex stars in cyclic order, the
+//! domain's boundary loops, and the two update targets.
+//!
+//! - **Lloyd / CVT**: the centroid of the vertex's Voronoi cell restricted to the domain. On a
+//!   Delaunay mesh the cell of an interior vertex is the polygon of the circumcenters of its
+//!   triangles, in cyclic order. Cells of vertices within two rings of the boundary are
+//!   clipped to the domain (Sutherland–Hodgman, with the convex cell as the clipper and each
+//!   boundary loop as the subject, which may be non-convex; holes have negative area and
+//!   subtract). Deeper cells are taken whole: their circumcenters lie inside the domain on any
+//!   mesh whose boundary triangles are not degenerate.
+//! - **ODT** (Chen–Xu's optimal Delaunay triangulation): the area-weighted mean of the
+//!   circumcenters of the vertex's triangles, `x_v = Σ_T |T| c_T / Σ_T |T|`.
+
+use crate::mesh::LabeledMesh;
+
+pub type P = [f64; 2];
+
+pub fn circumcenter(a: P, b: P, c: P) -> P {
+    let (bx, by) = (b[0] - a[0], b[1] - a[1]);
+    let (cx, cy) = (c[0] - a[0], c[1] - a[1]);
+    let d = 2.0 * (bx * cy - by * cx);
+    let (b2, c2) = (bx * bx + by * by, cx * cx + cy * cy);
+    [a[0] + (cy * b2 - by * c2) / d, a[1] + (bx * c2 - cx * b2) / d]
+}
+
+fn area(a: P, b: P, c: P) -> f64 {
+    0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]))
+}
+
+/// Signed area and first moments `(A, ∫x, ∫y)` of a closed polygon (shoelace).
+fn moments(poly: &[P]) -> (f64, f64, f64) {
+    let (mut a, mut mx, mut my) = (0.0, 0.0, 0.0);
+    for i in 0..poly.len() {
+        let (p, q) = (poly[i], poly[(i + 1) % poly.len()]);
+        let cr = p[0] * q[1] - q[0] * p[1];
+        a += cr;
+        mx += (p[0] + q[0]) * cr;
+        my += (p[1] + q[1]) * cr;
+    }
+    (a / 2.0, mx / 6.0, my / 6.0)
+}
+
+/// Sutherland–Hodgman: `subject` clipped by the convex counter-clockwise `clip`.
+fn clip(subject: &[P], clip: &[P]) -> Vec<P> {
+    let mut out = subject.to_vec();
+    for i in 0..clip.len() {
+        if out.is_empty() {
+            break;
+        }
+        let (a, b) = (clip[i], clip[(i + 1) % clip.len()]);
+        let side = |p: P| (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
+        let input = std::mem::take(&mut out);
+        for j in 0..input.len() {
+            let (p, q) = (input[j], input[(j + 1) % input.len()]);
+            let (sp, sq) = (side(p), side(q));
+            if sp >= 0.0 {
+                out.push(p);
+            }
+            if (sp >= 0.0) != (sq >= 0.0) {
+                let t = sp / (sp - sq);
+                out.push([p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])]);
+            }
+        }
+    }
+    out
+}
+
+/// The mesh's static view for the smoothers: stars in cyclic order, boundary loops, and which
+/// vertices are near the boundary. The connectivity changes between iterations, so this is
+/// rebuilt each time (linear).
+pub struct Stars {
+    /// Triangle indices around each vertex, counter-clockwise.
+    pub star: Vec<Vec<usize>>,
+    /// Within two rings of a boundary vertex.
+    pub near_boundary: Vec<bool>,
+}
+
+impl Stars {
+    pub fn new(mesh: &LabeledMesh) -> Self {
+        let n = mesh.n_vertices();
+        let tris = mesh.topology.triangles();
+        let mut star: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for (t, tri) in tris.iter().enumerate() {
+            for v in tri {
+                star[v.index()].push(t);
+            }
+        }
+        for (v, s) in star.iter_mut().enumerate() {
+            let c = mesh.labels.points[v];
+            let key = |t: &usize| {
+                let g = tris[*t].iter().fold([0.0, 0.0], |acc, x| {
+                    let p = mesh.point(*x);
+                    [acc[0] + p[0], acc[1] + p[1]]
+                });
+                (g[1] / 3.0 - c[1]).atan2(g[0] / 3.0 - c[0])
+            };
+            s.sort_by(|a, b| key(a).total_cmp(&key(b)));
+        }
+        let boundary = crate::dec::boundary_vertices(&mesh.topology);
+        let mut ring = boundary.clone();
+        for _ in 0..2 {
+            let mut next = ring.clone();
+            for tri in tris {
+                if tri.iter().any(|v| ring[v.index()]) {
+                    for v in tri {
+                        next[v.index()] = true;
+                    }
+                }
+            }
+            ring = next;
+        }
+        Stars { star, near_boundary: ring }
+    }
+}
+
+/// The boundary loops of the domain (the union of the mesh's triangles): the outer boundary
+/// counter-clockwise, holes clockwise.
+pub fn boundary_loops(mesh: &LabeledMesh) -> Vec<Vec<P>> {
+    let topo = &mesh.topology;
+    let mut next = std::collections::BTreeMap::new();
+    for t in topo.triangle_ids() {
+        let tri = topo.triangle(t);
+        for k in 0..3 {
+            if topo.twin(t, k).is_none() {
+                next.insert(tri[(k + 1) % 3].index(), tri[(k + 2) % 3].index());
+            }
+        }
+    }
+    let mut loops = Vec::new();
+    loop {
+        let Some(start) = next.keys().next().copied() else { break };
+        let mut lp = Vec::new();
+        let mut v = start;
+        while let Some(w) = next.remove(&v) {
+            lp.push(mesh.labels.points[v]);
+            v = w;
+        }
+        loops.push(lp);
+    }
+    loops
+}
+
+/// The circumcenters of vertex `v`'s triangles, in its star's order.
+fn cell(mesh: &LabeledMesh, stars: &Stars, v: usize) -> Vec<P> {
+    let tris = mesh.topology.triangles();
+    stars.star[v]
+        .iter()
+        .map(|&t| {
+            let [a, b, c] = tris[t].map(|x| mesh.point(x));
+            circumcenter(a, b, c)
+        })
+        .collect()
+}
+
+/// Lloyd's target for interior vertex `v`: the centroid of its Voronoi cell within the domain.
+pub fn lloyd_target(mesh: &LabeledMesh, stars: &Stars, loops: &[Vec<P>], v: usize) -> Option<P> {
+    let poly = cell(mesh, stars, v);
+    let (a, mx, my) = if stars.near_boundary[v] {
+        loops.iter().map(|lp| moments(&clip(lp, &poly))).fold((0.0, 0.0, 0.0), |s, m| (s.0 + m.0, s.1 + m.1, s.2 + m.2))
+    } else {
+        moments(&poly)
+    };
+    (a > 0.0 && mx.is_finite() && my.is_finite()).then(|| [mx / a, my / a])
+}
+
+/// ODT's target for interior vertex `v`.
+pub fn odt_target(mesh: &LabeledMesh, stars: &Stars, v: usize) -> Option<P> {
+    let tris = mesh.topology.triangles();
+    let (mut s, mut sx, mut sy) = (0.0, 0.0, 0.0);
+    for &t in &stars.star[v] {
+        let [a, b, c] = tris[t].map(|x| mesh.point(x));
+        let (ar, cc) = (area(a, b, c), circumcenter(a, b, c));
+        s += ar;
+        sx += ar * cc[0];
+        sy += ar * cc[1];
+    }
+    (s > 0.0 && sx.is_finite() && sy.is_finite()).then(|| [sx / s, sy / s])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn clipping_a_square_cell_by_an_l_shape() {
+        // L-shape: [0,2]² minus [1,2]×[1,2]; cell [0.5,1.5]²: inside part is 3/4 of it.
+        let l = vec![[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [1.0, 1.0], [1.0, 2.0], [0.0, 2.0]];
+        let cell = vec![[0.5, 0.5], [1.5, 0.5], [1.5, 1.5], [0.5, 1.5]];
+        let (a, mx, my) = moments(&clip(&l, &cell));
+        assert!((a - 0.75).abs() < 1e-15, "{a}");
+        // Centroid of three unit quarter-squares at (0.75,0.75), (1.25,0.75), (0.75,1.25).
+        assert!((mx / a - 2.75 / 3.0).abs() < 1e-14 && (my / a - 2.75 / 3.0).abs() < 1e-14);
+    }
+
+    #[test]
+    fn circumcenter_is_equidistant() {
+        let (a, b, c) = ([0.1, 0.2], [1.3, -0.4], [0.7, 0.9]);
+        let o = circumcenter(a, b, c);
+        let d = |p: P| (p[0] - o[0]).hypot(p[1] - o[1]);
+        assert!((d(a) - d(b)).abs() < 1e-13 && (d(a) - d(c)).abs() < 1e-13);
+    }
+}

@@ -1,0 +1,197 @@
+//! The four methods of `hotmesh optimize --method`, on one domain and one set of boundary
+//! rules: boundary vertices fixed, boundary weights fixed, the input's boundary edges
+//! constrained ([`Retriangulator::Domain`]).
+//!
+//! - `hot`: [H]'s loop — L-BFGS on positions then weights, the line search on the
+//!   extrapolation `f(M')` (trial points that fold a triangle are rejected), re-triangulation
+//!   after each step.
+//! - `nsh` (default): [N]'s improvement — the line search on `E_RT` (every trial point is
+//!   re-triangulated, so steps cross flip thresholds), strong Wolfe with the Armijo fallback at
+//!   kinks, and the connectivity moves of [`super::moves`] after every iteration, vertex count
+//!   kept. It starts from a warm start ([`NshStart`]; default `best`: the input, Lloyd's and
+//!   ODT's results are all computed and the descent starts from the one with the lowest
+//!   objective). Descent from there only lowers the objective, so `nsh` ends at or below the
+//!   smoothers' energy by construction; `--nsh-start input` gives the cold start.
+//! - `lloyd`, `odt`: the classical smoothers ([`super::smooth`]).
+
+use super::log::IterRow;
+use super::moves::MoveOptions;
+use super::retri::Retriangulator;
+use super::smooth::{smooth, SmoothOptions, Smoother};
+use super::{optimize_observed, FixedVertices, Objective, OptimizeError, OptimizeOptions, StopReason};
+use crate::energy::{energy, EnergySpec};
+use crate::mesh::LabeledMesh;
+use serde::Serialize;
+use std::time::Instant;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum Method {
+    Hot,
+    Nsh,
+    Lloyd,
+    Odt,
+}
+
+impl Method {
+    pub const ALL: [Method; 4] = [Method::Hot, Method::Nsh, Method::Lloyd, Method::Odt];
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Hot => "hot",
+            Method::Nsh => "nsh",
+            Method::Lloyd => "lloyd",
+            Method::Odt => "odt",
+        }
+    }
+}
+
+/// Where `nsh`'s descent starts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum NshStart {
+    Input,
+    Lloyd,
+    Odt,
+    /// The lowest objective among the input, Lloyd's and ODT's results.
+    Best,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct MethodOptions {
+    pub method: Method,
+    /// The objective of `hot` and `nsh`; what every method's log reports.
+    pub spec: EnergySpec,
+    /// Iterations of `hot`/`nsh`.
+    pub iters: usize,
+    pub smooth: SmoothOptions,
+    pub optimize_weights: bool,
+    pub nsh_start: NshStart,
+    pub moves: MoveOptions,
+    /// `hot` only: no re-triangulation (the labeled abstract triangulation moves).
+    pub keep_connectivity: bool,
+}
+
+impl MethodOptions {
+    pub fn new(method: Method, spec: EnergySpec) -> Self {
+        MethodOptions {
+            method,
+            spec,
+            iters: 200,
+            smooth: SmoothOptions::default(),
+            // nsh moves positions only by default: on the study meshes, descending in the
+            // weights too lowers ★1-HOT a little more but raises the DEC Poisson error by 6-7%
+            // over Lloyd's (report of `optimize-study --weights`), and the goal asks for both.
+            optimize_weights: method != Method::Nsh,
+            nsh_start: NshStart::Best,
+            moves: MoveOptions::default(),
+            keep_connectivity: false,
+        }
+    }
+
+    /// The loop options of `hot` and `nsh`.
+    pub fn loop_options(&self) -> OptimizeOptions {
+        let mut o = OptimizeOptions::new(self.spec);
+        o.max_iters = self.iters;
+        o.optimize_weights = self.optimize_weights;
+        o.fixed = FixedVertices::Boundary;
+        o.fix_boundary_weights = true;
+        o.retriangulate = !self.keep_connectivity;
+        o.retriangulator = Retriangulator::Domain;
+        // The domain re-triangulation rejects folds exactly; the hull test is not the domain.
+        o.allow_inversion = false;
+        o.confine_to_hull = false;
+        if self.method == Method::Nsh {
+            o.objective = Objective::Regular;
+            o.moves = Some(self.moves);
+        }
+        o
+    }
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct MethodResult {
+    pub method: Method,
+    #[serde(skip)]
+    pub mesh: LabeledMesh,
+    /// Every iteration, the warm start's included (its rows carry the smoother's stage).
+    pub rows: Vec<IterRow>,
+    /// `nsh`: which start the descent took, and the objective of each candidate start.
+    pub start: Option<String>,
+    pub start_energies: Vec<(String, f64)>,
+    pub reason: Option<StopReason>,
+    pub initial_energy: f64,
+    pub final_energy: f64,
+    pub hidden: usize,
+    pub wall_s: f64,
+}
+
+fn boundary_mask(mesh: &LabeledMesh) -> Vec<bool> {
+    crate::dec::boundary_vertices(&mesh.topology)
+}
+
+/// Runs `o.method` on `mesh`; `observe` sees every log row as it is made.
+pub fn run_method(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut dyn FnMut(&IterRow)) -> Result<MethodResult, OptimizeError> {
+    let t0 = Instant::now();
+    if o.keep_connectivity && o.method != Method::Hot {
+        return Err(OptimizeError::Options(format!("{} re-triangulates by definition; only hot can keep the connectivity", o.method.name())));
+    }
+    let fixed = boundary_mask(mesh);
+    let initial_energy = energy::<f64>(mesh, &o.spec)?;
+    let smoother = |kind: Smoother, observe: &mut dyn FnMut(&IterRow)| smooth(mesh, kind, &fixed, &o.spec, &o.smooth, observe);
+    let finish = |method: Method,
+                  out: LabeledMesh,
+                  rows: Vec<IterRow>,
+                  start: Option<String>,
+                  start_energies: Vec<(String, f64)>,
+                  reason: Option<StopReason>|
+     -> Result<MethodResult, OptimizeError> {
+        Ok(MethodResult {
+            method,
+            final_energy: energy::<f64>(&out, &o.spec)?,
+            hidden: out.topology.unreferenced_vertices().len(),
+            mesh: out,
+            rows,
+            start,
+            start_energies,
+            reason,
+            initial_energy,
+            wall_s: t0.elapsed().as_secs_f64(),
+        })
+    };
+    match o.method {
+        Method::Lloyd | Method::Odt => {
+            let kind = if o.method == Method::Lloyd { Smoother::Lloyd } else { Smoother::Odt };
+            let (out, rows) = smoother(kind, &mut *observe)?;
+            finish(o.method, out, rows, None, Vec::new(), None)
+        }
+        Method::Hot => {
+            let r = optimize_observed(mesh, &o.loop_options(), &mut *observe)?;
+            let rows = r.history.iter().map(|h| h.row.clone()).collect();
+            finish(o.method, r.mesh, rows, None, Vec::new(), Some(r.reason))
+        }
+        Method::Nsh => {
+            let mut rows = Vec::new();
+            let mut starts: Vec<(String, LabeledMesh)> = Vec::new();
+            if matches!(o.nsh_start, NshStart::Input | NshStart::Best) {
+                starts.push(("input".into(), mesh.clone()));
+            }
+            for (which, kind) in [(NshStart::Lloyd, Smoother::Lloyd), (NshStart::Odt, Smoother::Odt)] {
+                if o.nsh_start == which || o.nsh_start == NshStart::Best {
+                    let (m, r) = smoother(kind, &mut *observe)?;
+                    rows.extend(r);
+                    starts.push((format!("{kind:?}").to_lowercase(), m));
+                }
+            }
+            let mut start_energies = Vec::new();
+            for (name, m) in &starts {
+                start_energies.push((name.clone(), energy::<f64>(m, &o.spec)?));
+            }
+            // The lowest objective; ties go to the earlier (input first).
+            let best = (0..starts.len()).fold(0, |b, i| if start_energies[i].1 < start_energies[b].1 { i } else { b });
+            let (name, start) = starts.swap_remove(best);
+            let r = optimize_observed(&start, &o.loop_options(), &mut *observe)?;
+            rows.extend(r.history.iter().map(|h| h.row.clone()));
+            finish(o.method, r.mesh, rows, Some(name), start_energies, Some(r.reason))
+        }
+    }
+}

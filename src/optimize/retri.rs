@@ -1,0 +1,70 @@
+//! The seam between the optimizer and the triangulation: "given moved labels on the current
+//! connectivity, give the regular triangulation of the domain". Two implementations:
+//!
+//! - [`Retriangulator::Domain`] (the default of every method): the domain is the input mesh's
+//!   boundary, whose edges are constraints, and the interior is made locally regular by Lawson
+//!   flips ([`super::tri`]). It works on non-convex domains (an L-shape). A trial whose labels
+//!   fold a triangle, or whose regular triangulation would hide a vertex, is rejected: the
+//!   loops keep the vertex count and never hand an inverted mesh to the energy.
+//! - [`Retriangulator::ConvexHull`]: `regular::repair`, the regular triangulation of the
+//!   convex hull (hidden vertices allowed, folds untangled). This is [H]'s loop as it was.
+//!
+//! The persistent constrained handle of `regular` replaces `Domain` behind this enum.
+
+use super::tri::{FlipMesh, Stuck};
+use crate::mesh::{LabeledMesh, Labels};
+use crate::regular::{repair, RepairReport};
+use serde::Serialize;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum Retriangulator {
+    /// Constrained to the input's boundary; flips only; folds and hidden vertices rejected.
+    Domain,
+    /// `regular::repair` on the convex hull (hidden vertices and untangling allowed).
+    ConvexHull,
+}
+
+/// What one re-triangulation did.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Retriangulated {
+    pub flips: usize,
+    /// Hidden vertices of the result (only `ConvexHull` hides any).
+    pub hidden: usize,
+    pub changed: bool,
+    /// The `regular::repair` report (only with `ConvexHull`).
+    pub repair: Option<RepairReport>,
+}
+
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum Rejected {
+    #[error("the trial labels cannot be triangulated in the domain: {0:?}")]
+    Stuck(Stuck),
+    #[error("regular triangulation: {0}")]
+    Regular(String),
+}
+
+impl Retriangulator {
+    /// The regular triangulation of `labels`, starting from `topology_of`'s connectivity.
+    pub fn apply(self, topology_of: &LabeledMesh, labels: &Labels) -> Result<(LabeledMesh, Retriangulated), Rejected> {
+        match self {
+            Retriangulator::Domain => {
+                let mut fm = FlipMesh::from_topology(&topology_of.topology);
+                let flips = fm.make_regular(labels, None).map_err(Rejected::Stuck)?;
+                let mesh = if flips == 0 {
+                    LabeledMesh { topology: topology_of.topology.clone(), labels: labels.clone() }
+                } else {
+                    fm.to_mesh(labels)
+                };
+                Ok((mesh, Retriangulated { flips, hidden: 0, changed: flips > 0, repair: None }))
+            }
+            Retriangulator::ConvexHull => {
+                let moved = LabeledMesh { topology: topology_of.topology.clone(), labels: labels.clone() };
+                let (r, rep) = repair(&moved).map_err(|e| Rejected::Regular(e.to_string()))?;
+                let changed = r.mesh.topology.triangles() != moved.topology.triangles();
+                let out = Retriangulated { flips: rep.flips, hidden: r.hidden.len(), changed, repair: Some(rep) };
+                Ok((if changed { r.mesh } else { moved }, out))
+            }
+        }
+    }
+}

@@ -1,0 +1,162 @@
+//! The classical smoothers, Lloyd/CVT and ODT, on the same domain and boundary rules as the
+//! HOT loops: boundary vertices fixed, the domain's boundary edges constrained, Delaunay
+//! (all weights zero) re-triangulation by flips after every iteration.
+//!
+//! One iteration moves every free vertex to its target ([`super::cells`]) at once (Jacobi).
+//! A vertex whose move would fold one of its triangles on the current connectivity has its
+//! move halved, up to 30 times, and is left in place if that does not help: the smoothers
+//! never produce an inverted mesh. They stop when the largest move is below `tol` mean edge
+//! lengths, or after `iters` iterations.
+
+use super::cells::{boundary_loops, lloyd_target, odt_target, Stars};
+use super::log::{angles, IterRow};
+use super::retri::Retriangulator;
+use super::OptimizeError;
+use crate::energy::{energy, EnergySpec};
+use crate::mesh::{LabeledMesh, Labels};
+use crate::predicates::orient2d;
+use rayon::prelude::*;
+use serde::Serialize;
+use std::cmp::Ordering;
+use std::time::Instant;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Smoother {
+    Lloyd,
+    Odt,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct SmoothOptions {
+    pub iters: usize,
+    /// Stop when no vertex moves more than `tol` mean edge lengths.
+    pub tol: f64,
+}
+
+impl Default for SmoothOptions {
+    fn default() -> Self {
+        SmoothOptions { iters: 300, tol: 1e-5 }
+    }
+}
+
+/// Triangles that are clockwise or flat under `labels`.
+fn folded(mesh: &LabeledMesh, labels: &Labels) -> Vec<usize> {
+    mesh.topology
+        .triangles()
+        .iter()
+        .enumerate()
+        .filter(|(_, t)| {
+            let [a, b, c] = t.map(|v| labels.points[v.index()]);
+            orient2d(a, b, c) != Ordering::Greater
+        })
+        .map(|(i, _)| i)
+        .collect()
+}
+
+/// Runs `kind` from `mesh` (made Delaunay in its domain first). `spec` is only measured
+/// (logged), never used by the update. `observe` sees every row as it is made.
+pub fn smooth(
+    mesh: &LabeledMesh,
+    kind: Smoother,
+    fixed: &[bool],
+    spec: &EnergySpec,
+    opts: &SmoothOptions,
+    observe: &mut dyn FnMut(&IterRow),
+) -> Result<(LabeledMesh, Vec<IterRow>), OptimizeError> {
+    let start = Instant::now();
+    let zero = Labels { points: mesh.labels.points.clone(), weights: vec![0.0; mesh.n_vertices()] };
+    let (mut current, _) = Retriangulator::Domain
+        .apply(mesh, &zero)
+        .map_err(|e| OptimizeError::Options(format!("the input cannot be made Delaunay in its domain: {e}")))?;
+    let loops = boundary_loops(&current);
+    let ell = super::mean_edge_length(&current);
+    let mut rows = Vec::new();
+    let free: Vec<usize> = (0..current.n_vertices()).filter(|&v| !fixed[v]).collect();
+    for iter in 0..opts.iters {
+        let e0 = energy::<f64>(&current, spec)?;
+        let stars = Stars::new(&current);
+        let targets: Vec<Option<[f64; 2]>> = free
+            .par_iter()
+            .map(|&v| {
+                if stars.star[v].is_empty() {
+                    return None;
+                }
+                match kind {
+                    Smoother::Lloyd => lloyd_target(&current, &stars, &loops, v),
+                    Smoother::Odt => odt_target(&current, &stars, v),
+                }
+            })
+            .collect();
+        let old = current.labels.clone();
+        let mut labels = old.clone();
+        let mut scale = vec![1.0f64; free.len()];
+        let place = |labels: &mut Labels, scale: &[f64]| {
+            for (i, &v) in free.iter().enumerate() {
+                if let Some(t) = targets[i] {
+                    let p = old.points[v];
+                    labels.points[v] = [p[0] + scale[i] * (t[0] - p[0]), p[1] + scale[i] * (t[1] - p[1])];
+                }
+            }
+        };
+        place(&mut labels, &scale);
+        let index_of: std::collections::HashMap<usize, usize> = free.iter().enumerate().map(|(i, &v)| (v, i)).collect();
+        for round in 0..=30 {
+            let bad = folded(&current, &labels);
+            if bad.is_empty() {
+                break;
+            }
+            for t in bad {
+                for v in current.topology.triangles()[t] {
+                    if let Some(&i) = index_of.get(&v.index()) {
+                        scale[i] = if round == 30 { 0.0 } else { scale[i] * 0.5 };
+                    }
+                }
+            }
+            place(&mut labels, &scale);
+        }
+        let max_move = free
+            .iter()
+            .map(|&v| {
+                let (p, q) = (old.points[v], labels.points[v]);
+                (p[0] - q[0]).hypot(p[1] - q[1])
+            })
+            .fold(0.0, f64::max)
+            / ell;
+        let trial_mesh = LabeledMesh { topology: current.topology.clone(), labels: labels.clone() };
+        let trial = energy::<f64>(&trial_mesh, spec).unwrap_or(f64::NAN);
+        let (next, info) = Retriangulator::Domain
+            .apply(&current, &labels)
+            .map_err(|e| OptimizeError::Options(format!("{kind:?} iteration {iter}: {e}")))?;
+        current = next;
+        let after = energy::<f64>(&current, spec)?;
+        let (lo, hi, inv) = angles(&current);
+        let row = IterRow {
+            stage: match kind {
+                Smoother::Lloyd => "lloyd",
+                Smoother::Odt => "odt",
+            }
+            .into(),
+            iter,
+            energy: e0,
+            trial,
+            after,
+            flips: info.flips,
+            search: "smoother".into(),
+            max_move,
+            min_angle_deg: lo,
+            max_angle_deg: hi,
+            inverted: inv,
+            hidden: current.topology.unreferenced_vertices().len(),
+            vertices: current.n_vertices(),
+            wall_s: start.elapsed().as_secs_f64(),
+            ..Default::default()
+        };
+        observe(&row);
+        rows.push(row);
+        if max_move < opts.tol {
+            break;
+        }
+    }
+    Ok((current, rows))
+}

@@ -1,0 +1,337 @@
+//! A small flip structure for the optimizer: triangles with their neighbours, the input's
+//! boundary edges as constraints (never flipped), and the three local operations the loops
+//! need — Lawson flips to regularity, vertex removal (flips down to degree 3, then a 3→1
+//! merge) and vertex insertion (1→3 split, then flips).
+//!
+//! Why here and not in `regular`: the optimizer's domain is the input mesh's boundary, which
+//! need not be convex (an L-shape); `regular::repair` triangulates the convex hull. This is the
+//! internal seam ([`super::retri`]) until the constrained handle of `regular` lands.
+//!
+//! Every predicate is exact ([`crate::predicates`]). A flip is done only when its quadrilateral
+//! is strictly convex, so no operation creates an inverted triangle from a valid one.
+
+use crate::mesh::{LabeledMesh, Labels, Topology, VertexId};
+use crate::predicates::{orient2d, power_test, WPoint};
+use std::cmp::Ordering;
+
+const NONE: u32 = u32::MAX;
+
+/// Why the structure cannot be made regular (the caller rejects the trial point).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Stuck {
+    /// A triangle is clockwise or flat: the labels folded the mesh.
+    Inverted,
+    /// A non-regular interior edge whose quadrilateral is not convex remains (a vertex would
+    /// have to become hidden, which the count-keeping loops do not allow).
+    Unflippable,
+    /// The local operation has no valid configuration (e.g. removal of a boundary vertex).
+    Invalid,
+}
+
+#[derive(Clone, Debug)]
+pub struct FlipMesh {
+    pub tri: Vec<[u32; 3]>,
+    /// `nb[t][k]`: the triangle across the edge opposite local vertex `k`, or `NONE` (boundary).
+    nb: Vec<[u32; 3]>,
+    dead: Vec<bool>,
+    n_vertices: usize,
+}
+
+fn wp(l: &Labels, v: u32) -> WPoint {
+    WPoint::new(l.points[v as usize], l.weights[v as usize])
+}
+
+fn orient(l: &Labels, a: u32, b: u32, c: u32) -> Ordering {
+    orient2d(l.points[a as usize], l.points[b as usize], l.points[c as usize])
+}
+
+impl FlipMesh {
+    pub fn from_topology(topo: &Topology) -> Self {
+        let tri: Vec<[u32; 3]> = topo.triangles().iter().map(|t| t.map(|v| v.0)).collect();
+        let nb = topo
+            .triangle_ids()
+            .map(|t| std::array::from_fn(|k| topo.twin(t, k).map_or(NONE, |s| s.triangle.0)))
+            .collect();
+        FlipMesh { dead: vec![false; tri.len()], tri, nb, n_vertices: topo.n_vertices() }
+    }
+
+    pub fn topology(&self) -> Topology {
+        let tris: Vec<[usize; 3]> =
+            self.tri.iter().zip(&self.dead).filter(|(_, &d)| !d).map(|(t, _)| t.map(|v| v as usize)).collect();
+        // The structure is a valid manifold triangulation by construction.
+        Topology::from_indices(self.n_vertices, &tris).expect("flip structure is a valid triangulation")
+    }
+
+    pub fn to_mesh(&self, labels: &Labels) -> LabeledMesh {
+        LabeledMesh { topology: std::sync::Arc::new(self.topology()), labels: labels.clone() }
+    }
+
+    fn slot(&self, t: u32, v: u32) -> usize {
+        self.tri[t as usize].iter().position(|&x| x == v).expect("vertex in triangle")
+    }
+    fn slot_of_nb(&self, t: u32, u: u32) -> usize {
+        self.nb[t as usize].iter().position(|&x| x == u).expect("neighbour")
+    }
+
+    fn live(&self) -> impl Iterator<Item = u32> + '_ {
+        (0..self.tri.len() as u32).filter(|&t| !self.dead[t as usize])
+    }
+
+    pub fn any_inverted(&self, l: &Labels) -> bool {
+        self.live().any(|t| {
+            let [a, b, c] = self.tri[t as usize];
+            orient(l, a, b, c) != Ordering::Greater
+        })
+    }
+
+    /// Is the edge opposite `k` in `t` interior and not locally regular?
+    fn non_regular(&self, l: &Labels, t: u32, k: usize) -> bool {
+        let u = self.nb[t as usize][k];
+        if u == NONE {
+            return false;
+        }
+        let [a, b, c] = self.tri[t as usize];
+        let ku = self.slot_of_nb(u, t);
+        let d = self.tri[u as usize][ku];
+        power_test(wp(l, a), wp(l, b), wp(l, c), wp(l, d)) == Ordering::Greater
+    }
+
+    /// Flips the edge opposite `k` in `t` if its quadrilateral is strictly convex. Returns the
+    /// two triangles, which now hold the four outer edges.
+    fn flip(&mut self, l: &Labels, t: u32, k: usize) -> Option<(u32, u32)> {
+        let u = self.nb[t as usize][k];
+        let tv = self.tri[t as usize];
+        let (p, q, r) = (tv[k], tv[(k + 1) % 3], tv[(k + 2) % 3]);
+        let ku = self.slot_of_nb(u, t);
+        let d = self.tri[u as usize][ku];
+        if orient(l, p, q, d) != Ordering::Greater || orient(l, p, d, r) != Ordering::Greater {
+            return None;
+        }
+        let a_nb = self.nb[t as usize][(k + 1) % 3]; // across r–p (opposite q)
+        let b_nb = self.nb[t as usize][(k + 2) % 3]; // across p–q (opposite r)
+        let uv = self.tri[u as usize];
+        let (sr, sq) = (uv.iter().position(|&x| x == r).unwrap(), uv.iter().position(|&x| x == q).unwrap());
+        let c_nb = self.nb[u as usize][sr]; // across q–d (opposite r)
+        let d_nb = self.nb[u as usize][sq]; // across d–r (opposite q)
+        self.tri[t as usize] = [p, q, d];
+        self.nb[t as usize] = [c_nb, u, b_nb];
+        self.tri[u as usize] = [p, d, r];
+        self.nb[u as usize] = [d_nb, a_nb, t];
+        if c_nb != NONE {
+            let s = self.slot_of_nb(c_nb, u);
+            self.nb[c_nb as usize][s] = t;
+        }
+        if a_nb != NONE {
+            let s = self.slot_of_nb(a_nb, t);
+            self.nb[a_nb as usize][s] = u;
+        }
+        Some((t, u))
+    }
+
+    /// Lawson flips until every interior edge is locally regular. Returns the number of flips.
+    /// `seeds`: triangles whose edges may be non-regular (all live triangles when `None`).
+    pub fn make_regular(&mut self, l: &Labels, seeds: Option<&[u32]>) -> Result<usize, Stuck> {
+        if self.any_inverted(l) {
+            return Err(Stuck::Inverted);
+        }
+        let mut stack: Vec<(u32, usize)> = match seeds {
+            Some(s) => s.iter().flat_map(|&t| (0..3).map(move |k| (t, k))).collect(),
+            None => self.live().flat_map(|t| (0..3).map(move |k| (t, k))).collect(),
+        };
+        let mut flips = 0usize;
+        // Flips lower the lifted surface, so the loop ends; the bound is a guard against a bug.
+        let budget = 64 * self.tri.len() + 1024;
+        loop {
+            let mut deferred = Vec::new();
+            let mut progress = false;
+            while let Some((t, k)) = stack.pop() {
+                if self.dead[t as usize] || !self.non_regular(l, t, k) {
+                    continue;
+                }
+                match self.flip(l, t, k) {
+                    Some((a, b)) => {
+                        flips += 1;
+                        progress = true;
+                        if flips > budget {
+                            return Err(Stuck::Unflippable);
+                        }
+                        stack.extend((0..3).map(|k| (a, k)));
+                        stack.extend((0..3).map(|k| (b, k)));
+                    }
+                    None => deferred.push((t, k)),
+                }
+            }
+            if deferred.is_empty() {
+                return Ok(flips);
+            }
+            if !progress {
+                return Err(Stuck::Unflippable);
+            }
+            stack = deferred;
+        }
+    }
+
+    /// The live triangles around `v`, or `None` when `v` is on the boundary or unused.
+    fn interior_star(&self, v: u32) -> Option<Vec<u32>> {
+        let start = self.live().find(|&t| self.tri[t as usize].contains(&v))?;
+        let mut star = vec![start];
+        let mut t = start;
+        loop {
+            // Turn counter-clockwise around v: across the edge (v, next vertex).
+            let s = self.slot(t, v);
+            let n = self.nb[t as usize][(s + 2) % 3];
+            if n == NONE {
+                return None;
+            }
+            if n == start {
+                return Some(star);
+            }
+            star.push(n);
+            t = n;
+        }
+    }
+
+    /// Removes interior vertex `v` (it becomes unreferenced): flips its edges away until it has
+    /// degree 3, then merges its three triangles. Returns the surviving triangle and the freed
+    /// slots. The caller re-regularizes.
+    pub fn remove(&mut self, l: &Labels, v: u32) -> Result<(u32, [u32; 2]), Stuck> {
+        loop {
+            let star = self.interior_star(v).ok_or(Stuck::Invalid)?;
+            if star.len() == 3 {
+                let [t0, t1, t2] = [star[0], star[1], star[2]];
+                // Each triangle's edge opposite v is a link edge; the merged triangle is the link.
+                let outer = |fm: &Self, t: u32| {
+                    let s = fm.slot(t, v);
+                    let tv = fm.tri[t as usize];
+                    (tv[(s + 1) % 3], tv[(s + 2) % 3], fm.nb[t as usize][s])
+                };
+                let (a, b, na) = outer(self, t0);
+                let (b2, c, nb_) = outer(self, t1);
+                let (c2, a2, nc) = outer(self, t2);
+                if b2 != b || c2 != c || a2 != a {
+                    return Err(Stuck::Invalid);
+                }
+                if orient(l, a, b, c) != Ordering::Greater {
+                    return Err(Stuck::Invalid);
+                }
+                // New triangle [a, b, c] in slot t0: opposite a = b–c (nb_), b = c–a (nc), c = a–b (na).
+                self.tri[t0 as usize] = [a, b, c];
+                self.nb[t0 as usize] = [nb_, nc, na];
+                for (n, old) in [(nb_, t1), (nc, t2)] {
+                    if n != NONE {
+                        let s = self.slot_of_nb(n, old);
+                        self.nb[n as usize][s] = t0;
+                    }
+                }
+                self.dead[t1 as usize] = true;
+                self.dead[t2 as usize] = true;
+                return Ok((t0, [t1, t2]));
+            }
+            // Flip an incident edge whose quadrilateral is convex (an ear of the link).
+            let mut flipped = false;
+            for &t in &star {
+                let s = self.slot(t, v);
+                // The edge (v, next) is opposite local vertex s+2.
+                let k = (s + 2) % 3;
+                if self.nb[t as usize][k] != NONE && self.flip(l, t, k).is_some() {
+                    flipped = true;
+                    break;
+                }
+            }
+            if !flipped {
+                return Err(Stuck::Invalid);
+            }
+        }
+    }
+
+    /// Inserts vertex `v` (currently unreferenced) at `labels.points[v]`, strictly inside some
+    /// live triangle, reusing the two `free` slots. Returns the three new triangles.
+    pub fn insert(&mut self, l: &Labels, v: u32, free: [u32; 2]) -> Result<[u32; 3], Stuck> {
+        let t = self
+            .live()
+            .find(|&t| {
+                let [a, b, c] = self.tri[t as usize];
+                orient(l, a, b, v) == Ordering::Greater
+                    && orient(l, b, c, v) == Ordering::Greater
+                    && orient(l, c, a, v) == Ordering::Greater
+            })
+            .ok_or(Stuck::Invalid)?;
+        let [a, b, c] = self.tri[t as usize];
+        let [n0, n1, n2] = self.nb[t as usize];
+        let (t1, t2) = (free[0], free[1]);
+        self.dead[t1 as usize] = false;
+        self.dead[t2 as usize] = false;
+        // t = [a, b, v], t1 = [b, c, v], t2 = [c, a, v].
+        self.tri[t as usize] = [a, b, v];
+        self.nb[t as usize] = [t1, t2, n2];
+        self.tri[t1 as usize] = [b, c, v];
+        self.nb[t1 as usize] = [t2, t, n0];
+        self.tri[t2 as usize] = [c, a, v];
+        self.nb[t2 as usize] = [t, t1, n1];
+        for (n, new) in [(n0, t1), (n1, t2)] {
+            if n != NONE {
+                let s = self.slot_of_nb(n, t);
+                self.nb[n as usize][s] = new;
+            }
+        }
+        Ok([t, t1, t2])
+    }
+
+    /// Moves interior vertex `v` to `labels.points[v]` (already set there) by removal and
+    /// re-insertion, then restores regularity. `before` are the labels the structure is
+    /// regular for (the removal's flips are tested against them).
+    pub fn relocate(&mut self, before: &Labels, after: &Labels, v: u32) -> Result<usize, Stuck> {
+        let (t0, free) = self.remove(before, v)?;
+        let mut flips = self.make_regular(before, Some(&[t0][..]))?;
+        let new = self.insert(after, v, free)?;
+        flips += self.make_regular(after, Some(&new[..]))?;
+        Ok(flips)
+    }
+
+    pub fn vertex_used(&self, v: VertexId) -> bool {
+        self.live().any(|t| self.tri[t as usize].contains(&v.0))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::testmeshes::random_delaunay;
+
+    #[test]
+    fn regular_input_needs_no_flip_and_a_moved_one_is_repaired() {
+        let mesh = random_delaunay(3, 60, 0.0);
+        let mut fm = FlipMesh::from_topology(&mesh.topology);
+        assert_eq!(fm.make_regular(&mesh.labels, None), Ok(0));
+        // Swap the connectivity of a convex quad away from Delaunay, then repair.
+        let t = (0..fm.tri.len() as u32).find(|&t| (0..3).any(|k| fm.nb[t as usize][k] != NONE && {
+            let mut g = fm.clone();
+            g.flip(&mesh.labels, t, k).is_some()
+        })).unwrap();
+        let k = (0..3).find(|&k| fm.nb[t as usize][k] != NONE && fm.clone().flip(&mesh.labels, t, k).is_some()).unwrap();
+        fm.flip(&mesh.labels, t, k).unwrap();
+        let flips = fm.make_regular(&mesh.labels, None).unwrap();
+        assert!(flips >= 1);
+        let out = fm.to_mesh(&mesh.labels);
+        assert!(crate::regular::check(&out).regular);
+    }
+
+    #[test]
+    fn relocation_keeps_every_vertex_and_regularity() {
+        let mesh = random_delaunay(5, 80, 0.0);
+        let mut fm = FlipMesh::from_topology(&mesh.topology);
+        let boundary = crate::dec::boundary_vertices(&mesh.topology);
+        let v = (0..mesh.n_vertices()).find(|&v| !boundary[v]).unwrap() as u32;
+        let mut after = mesh.labels.clone();
+        // Move it to the centroid of some far triangle.
+        let far = mesh.topology.triangles().iter().rev().find(|t| !t.iter().any(|x| x.0 == v)).unwrap();
+        let c = far.iter().fold([0.0, 0.0], |s, x| [s[0] + mesh.point(*x)[0] / 3.0, s[1] + mesh.point(*x)[1] / 3.0]);
+        after.points[v as usize] = c;
+        fm.relocate(&mesh.labels, &after, v).unwrap();
+        let out = fm.to_mesh(&after);
+        assert!(out.topology.unreferenced_vertices().is_empty());
+        assert_eq!(out.n_triangles(), mesh.n_triangles());
+        assert!(crate::regular::check(&out).regular);
+    }
+}
