@@ -78,7 +78,7 @@ pub fn cmd_generate(a: &GenerateArgs) -> Result<()> {
     };
     let source = a.file.as_ref().map_or_else(|| spec.name().to_string(), |f| f.display().to_string());
     let mesh = generate(&spec, a.vertices, a.jitter, a.seed).with_context(|| format!("{source}: generating a mesh"))?;
-    save(&a.output, &mesh, &[])?;
+    super::output::write_atomic(&a.output, |tmp| Ok(save(tmp, &mesh, &[])?))?;
     let boundary = mesh.topology.boundary_edges().count();
     if a.json {
         let out = json!({

@@ -9,6 +9,7 @@ mod energy;
 mod guard;
 pub mod output;
 mod generate;
+mod optimize;
 mod regular;
 
 pub use args::{Cli, Command, EnergyArgs};
