@@ -214,7 +214,7 @@ fn bench_handle(c: &mut Criterion) {
         let all_1pct = moved(1.0, 0.01, 99);
         let some_30pct = moved(0.01, 0.3, 98);
         let tiny = moved(1.0, 1e-7, 97);
-        let mut report = |name: &str, target: &hotmesh::mesh::Labels, h: &mut Handle| {
+        let report = |name: &str, target: &hotmesh::mesh::Labels, h: &mut Handle| {
             // Alternate between the base and the moved labels: every call is one repair.
             let mut flips = 0;
             let t = time_it(reps, || {

@@ -291,11 +291,11 @@ mod tests {
         // halves to α = 1 where sufficient decrease holds.
         let f = |a: f64| Some(((a - 1.0).abs() - 0.5 * a + 1.0, if a < 1.0 { -1.5 } else { 0.5 }, ()));
         let params = WolfeParams { max_evals: 1, ..WolfeParams::default() };
-        let o = search(2.0, -1.5, 4.0, &params, true, f);
+        let o = super::search(2.0, -1.5, 4.0, &params, true, f);
         let p = o.point.unwrap();
         assert_eq!(o.rule, SearchRule::Armijo);
         assert!(p.value <= 2.0 + 1e-4 * p.alpha * -1.5);
-        let none = search(2.0, -1.5, 4.0, &params, false, f);
+        let none = super::search(2.0, -1.5, 4.0, &params, false, f);
         assert!(none.point.is_none());
     }
 
