@@ -25,12 +25,16 @@ pub fn run(cli: Cli) -> Result<()> {
             per_triangle,
             json,
         } => super::energy::cmd_energy(&mesh, &energy, all, per_triangle.as_deref(), json),
+        Command::Grad { mesh, energy, compare: true, plot, repeats, json, .. } => {
+            super::grad_compare::cmd_grad_compare(&mesh, &energy.spec(), repeats, &plot, json)
+        }
         Command::Grad {
             mesh,
             energy,
             wrt,
             method,
             json,
+            ..
         } => cmd_grad(&mesh, &energy, wrt, method, json),
         Command::Info { mesh, json } => cmd_info(&mesh, json),
         Command::Convert { input, output } => cmd_convert(&input, &output),
@@ -314,7 +318,7 @@ pub(super) fn spec_json(spec: &EnergySpec) -> Value {
 fn cmd_grad(path: &Path, args: &EnergyArgs, wrt: Wrt, method: Method, as_json: bool) -> Result<()> {
     let loaded = load_mesh(path)?;
     let spec = args.spec();
-    super::guard::grad_precision(&loaded.mesh, &spec, args.precision, path)?;
+    super::guard::grad_precision(&loaded.mesh, &spec, args.precision, method, path)?;
     let g = gradient(&loaded.mesh, &spec, method, wrt, None)
         .with_context(|| format!("{}: differentiating {spec}", path.display()))?;
     super::guard::grad_finite(&g.grad_x, &g.grad_w, &spec, path)?;

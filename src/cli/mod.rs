@@ -5,6 +5,7 @@
 mod args;
 mod commands;
 mod energy;
+mod grad_compare;
 mod guard;
 pub mod output;
 mod regular;
