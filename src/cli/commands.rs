@@ -318,7 +318,7 @@ pub(super) fn spec_json(spec: &EnergySpec) -> Value {
 fn cmd_grad(path: &Path, args: &EnergyArgs, wrt: Wrt, method: Method, as_json: bool) -> Result<()> {
     let loaded = load_mesh(path)?;
     let spec = args.spec();
-    super::guard::grad_precision(&loaded.mesh, &spec, args.precision, path)?;
+    super::guard::grad_precision(&loaded.mesh, &spec, args.precision, method, path)?;
     let g = gradient(&loaded.mesh, &spec, method, wrt, None)
         .with_context(|| format!("{}: differentiating {spec}", path.display()))?;
     super::guard::grad_finite(&g.grad_x, &g.grad_w, &spec, path)?;

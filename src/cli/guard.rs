@@ -9,10 +9,14 @@ use std::path::Path;
 /// Refuses a precision `grad` cannot honour (it computes in f64; `auto` means "f64 where it can
 /// be vouched for"), and refuses (exit 3) where the f64 energy itself is not vouched for: its
 /// derivatives lose at least as many digits as it does.
-pub fn grad_precision(mesh: &LabeledMesh, spec: &EnergySpec, precision: Precision, path: &Path) -> Result<()> {
+pub fn grad_precision(mesh: &LabeledMesh, spec: &EnergySpec, precision: Precision, method: crate::grad::Method, path: &Path) -> Result<()> {
+    // The exact method differentiates in rationals: nothing of f64's to vouch for.
+    if method == crate::grad::Method::Exact {
+        return Ok(());
+    }
     anyhow::ensure!(
         matches!(precision, Precision::F64 | Precision::Auto),
-        "--precision {precision}: grad computes in f64 only (use f64 or auto; `energy` takes every precision)"
+        "--precision {precision}: grad computes in f64 (use f64 or auto, or --method exact; `energy` takes every precision)"
     );
     let e = evaluate(mesh, spec, Precision::F64)?;
     e.vouch(mesh, spec)

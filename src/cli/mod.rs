@@ -4,8 +4,8 @@
 
 mod args;
 mod commands;
-mod grad_compare;
 mod energy;
+mod grad_compare;
 mod guard;
 pub mod output;
 mod generate;
