@@ -186,8 +186,14 @@ pub fn run_method(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut dyn FnMut
             for (name, m) in &starts {
                 start_energies.push((name.clone(), energy::<f64>(m, &o.spec)?));
             }
-            // The lowest objective; ties go to the earlier (input first).
-            let best = (0..starts.len()).fold(0, |b, i| if start_energies[i].1 < start_energies[b].1 { i } else { b });
+            // The lowest positive objective; ties go to the earlier (input first). A negative
+            // ★-HOT comes from signed boundary terms of near-flat triangles, not from a better
+            // mesh, so such a start is never chosen over the input.
+            let ok = |e: f64| e > 0.0;
+            let best = (0..starts.len()).fold(0, |b, i| {
+                let (ei, eb) = (start_energies[i].1, start_energies[b].1);
+                if ok(ei) && (!ok(eb) || ei < eb) { i } else { b }
+            });
             let (name, start) = starts.swap_remove(best);
             let r = optimize_observed(&start, &o.loop_options(), &mut *observe)?;
             rows.extend(r.history.iter().map(|h| h.row.clone()));
