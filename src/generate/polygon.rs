@@ -233,7 +233,8 @@ mod tests {
     fn bad_polygons_name_the_line() {
         let e = PolygonDomain::parse("0 0\n1 0\nx 1\n", "f.poly").unwrap_err();
         assert!(e.to_string().starts_with("f.poly:3:"), "{e}");
-        let bowtie = PolygonDomain::parse("0 0\n1 1\n1 0\n0 1\n", "b").unwrap_err();
+        // Asymmetric, so its signed area is not zero and the simplicity check is what fires.
+        let bowtie = PolygonDomain::parse("0 0\n2 2\n2 0\n0 1\n", "b").unwrap_err();
         assert!(bowtie.to_string().contains("not simple"), "{bowtie}");
         let out = PolygonDomain::parse("0 0\n1 0\n1 1\nhole\n5 5\n6 5\n6 6\n", "h").unwrap_err();
         assert!(out.to_string().starts_with("h:4:") && out.to_string().contains("outside"), "{out}");

@@ -219,8 +219,14 @@ mod tests {
             LabeledMesh::from_arrays(&p, None, &[[0, 1, 1]]),
             Err(MeshError::RepeatedVertex { triangle: 0, .. })
         ));
+        // The same triangle twice (here reversed) is a duplicate, caught before manifoldness.
         assert!(matches!(
             LabeledMesh::from_arrays(&p, None, &[[0, 1, 2], [0, 1, 3], [1, 0, 2]]),
+            Err(MeshError::DuplicateTriangle { triangle: 2, first: 0 })
+        ));
+        let p5 = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, -1.0], [1.0, 1.0]];
+        assert!(matches!(
+            LabeledMesh::from_arrays(&p5, None, &[[0, 1, 2], [1, 0, 3], [0, 1, 4]]),
             Err(MeshError::NonManifoldEdge { edge: [0, 1], .. })
         ));
         assert!(matches!(

@@ -178,9 +178,12 @@ impl FlipMesh {
         let mut star = vec![start];
         let mut t = start;
         loop {
-            // Turn counter-clockwise around v: across the edge (v, next vertex).
+            // Turn counter-clockwise around v: in t = [v, a, b] (counter-clockwise) the next
+            // triangle shares the edge (v, b), which is opposite a, the local slot s + 1. (The
+            // degree-3 merge below relies on this order: each outer edge starts where the
+            // previous one ended.)
             let s = self.slot(t, v);
-            let n = self.nb[t as usize][(s + 2) % 3];
+            let n = self.nb[t as usize][(s + 1) % 3];
             if n == NONE {
                 return None;
             }
@@ -283,7 +286,10 @@ impl FlipMesh {
     /// regular for (the removal's flips are tested against them).
     pub fn relocate(&mut self, before: &Labels, after: &Labels, v: u32) -> Result<usize, Stuck> {
         let (t0, free) = self.remove(before, v)?;
-        let mut flips = self.make_regular(before, Some(&[t0][..]))?;
+        // The removal's ear flips touch triangles all around the old link, not only `t0`, so
+        // every edge is checked (O(n); a seed list of the flipped triangles would be cheaper).
+        let _ = t0;
+        let mut flips = self.make_regular(before, None)?;
         let new = self.insert(after, v, free)?;
         flips += self.make_regular(after, Some(&new[..]))?;
         Ok(flips)
