@@ -2,23 +2,34 @@
 //! p_ij(c) = 0, on a mesh whose link has an edge on the x-axis.
 
 use hotmesh::landscape::{barrier_polynomial, Limit};
-use hotmesh::study::claims::{c10, c10_mesh, locally_regular, C10_FREE};
+use hotmesh::study::claims::c10::{analysis, mesh, verdict, FREE};
+use hotmesh::study::claims::locally_regular;
+use hotmesh::study::claims::c10::Evidence;
+use std::sync::OnceLock;
+
+fn evidence() -> &'static Evidence {
+    static E: OnceLock<Evidence> = OnceLock::new();
+    E.get_or_init(|| analysis(30))
+}
 
 #[test]
 fn finite_limit_exactly_at_the_roots_of_p() {
-    let m = c10_mesh();
+    let m = mesh();
     assert!(locally_regular(&m), "the theorem is about a regular mesh");
     let w = &m.labels.weights;
     assert!(w.iter().any(|&x| x != w[0]), "unequal weights");
     // The roots on the axis edge (-1,0)-(1,0), computed exactly by the code.
-    let polys = barrier_polynomial(&m, C10_FREE);
+    let polys = barrier_polynomial(&m, FREE);
     let axis = polys.iter().find(|p| p.a[1] == 0.0 && p.b[1] == 0.0).expect("a link edge on the x-axis");
     println!("axis edge: q = {:?}, roots τ = {:?}, points {:?}", axis.q_coefficients, axis.roots_tau_exact, axis.root_points);
     let mut xs: Vec<f64> = axis.root_points.iter().map(|p| p[0]).collect();
     xs.sort_by(f64::total_cmp);
     assert_eq!(xs, vec![-0.5, 0.75]);
 
-    let r = c10(30);
+    let e = evidence();
+    let v = verdict(e);
+    assert!(v.pass, "{:#?}", v.reasons);
+    let r = &e.hexagon;
     println!("{}", r.to_markdown());
     // On the axis: approach (c, y → 0) vertically.
     let on_axis: Vec<_> = r.probes.iter().filter(|p| p.target[1] == 0.0 && p.kind != "kernel vertex (skewed)").collect();
@@ -58,11 +69,11 @@ fn finite_limit_exactly_at_the_roots_of_p() {
 /// rationals.
 #[test]
 fn corner_search_refutes_the_statement_and_confirms_the_correction() {
-    use hotmesh::landscape::barrier::corner_search;
-    use hotmesh::study::claims::T1;
-    use hotmesh::testmeshes::{fig51, FIG51_FREE};
-    let cases = corner_search(&fig51(), FIG51_FREE, &T1).expect("interior vertex");
-    for c in &cases {
+    use hotmesh::testmeshes::FIG51_FREE;
+    // The corner search is part of the same evidence the verdict judges (checked above); its
+    // counts and the hand-derived witness are checked here.
+    let cases = &evidence().corners;
+    for c in cases {
         println!(
             "corner ({}, {}) axis {:?} lines {:?} [{}]: regular {}, q {:?}, stated {}, corrected {}, {:?}, samples {:?}",
             c.corner[0], c.corner[1], c.axis, c.lines, c.weighting, c.regular, c.q_values,
@@ -71,7 +82,7 @@ fn corner_search_refutes_the_statement_and_confirms_the_correction() {
     }
     // Two non-link-vertex corners, two lines each, three weightings each.
     assert_eq!(cases.len(), 12, "{cases:#?}");
-    for c in &cases {
+    for c in cases {
         assert!(c.corrected_holds(), "the corrected condition fails at {c:?}");
         match c.limit {
             Limit::PlusInfinity { rate } => assert!((rate - 3.0).abs() < 0.01, "rate {rate} at {c:?}"),

@@ -2,69 +2,85 @@
 //! weights. The adversarial searches look for regular weightings and approach directions where
 //! the energy stays bounded or goes to −∞ at the kernel boundary: at random kernel-boundary
 //! points, and (for ★2, the case proofs/C13.md leaves open) exactly at the roots of `p_ij`.
+//! The searches are the `paper` report's evidence, judged by the same verdict; the verdict must
+//! fail when one ★2 approach is unclear.
 
-use hotmesh::barrier_search::{convex_fan, hexagon_fan, search, search_p_roots, SearchReport, Verdict};
+use hotmesh::barrier_search::{search, SearchReport};
 use hotmesh::energy::Star;
-use hotmesh::mesh::VertexId;
+use hotmesh::study::claims::c13::{at_roots, searches, verdict, Evidence};
 use hotmesh::testmeshes::{fig51, FIG51_FREE};
+use std::sync::OnceLock;
 
-fn summary(name: &str, r: &SearchReport) {
+fn evidence() -> &'static Evidence {
+    static E: OnceLock<Evidence> = OnceLock::new();
+    E.get_or_init(searches)
+}
+
+fn summary(r: &SearchReport) {
     eprintln!(
-        "{} on {name} [{}]: {} drawn, {} regular, {} approaches: {} barrier (rates {:?}), {} → −∞, {} bounded, {} unclear",
-        r.spec, r.strategy, r.drawn, r.regular, r.approaches, r.barrier, r.barrier_rates, r.negative_blowup, r.bounded, r.unclear
+        "{} [{}, seed {}]: {} drawn, {} regular, {} approaches: {} barrier (rates {:?}), {} → −∞, {} bounded, {} unclear",
+        r.spec, r.strategy, r.seed, r.drawn, r.regular, r.approaches, r.barrier, r.barrier_rates, r.negative_blowup, r.bounded, r.unclear
     );
 }
 
 #[test]
-fn star1_bar_conjecture_is_refuted_by_search() {
-    let r = search(&hexagon_fan(), VertexId(0), Star::Star1, 40, 6, 1.0, 13);
-    summary("the hexagon fan", &r);
-    let w = r.worst.expect("the search should find a counterexample for ★1-bar");
-    eprintln!("witness: weights {:?}, target {:?}, direction {:?}, slope {:.3}, samples {:?}", w.weights, w.target, w.direction, w.slope, w.samples);
-    assert_eq!(w.verdict, Verdict::NegativeBlowup);
-    // The witness is a real blow-up: |E| grows at least like δ⁻³ (proofs/C13.md: δ⁻³ at a
-    // kernel-edge point, faster at a kernel vertex) and E decreases monotonically.
-    assert!(w.slope < -2.9, "slope {}", w.slope);
-    assert!(w.samples.windows(2).all(|p| p[1].1 < p[0].1), "E decreases monotonically toward the boundary");
-    assert!(r.negative_blowup >= 10, "one witness is luck; the family is large");
-}
-
-#[test]
-fn star2_bar_search_finds_no_counterexample_at_random_targets() {
-    for (name, mesh, v) in [("hexagon", hexagon_fan(), VertexId(0)), ("fig 5.1", fig51(), FIG51_FREE)] {
-        let r = search(&mesh, v, Star::Star2, 30, 6, 0.5, 17);
-        summary(name, &r);
-        assert!(r.approaches >= 100, "{name}: too few approaches ({})", r.approaches);
-        assert_eq!(r.counterexamples(), 0, "{name}: counterexample {:?}", r.worst);
-        // Away from the roots of p the rate is 3 (proofs/C13.md); a target near a root is still in
-        // transit toward rate 1 at these depths, so the slowest measured rate is a little lower.
-        let (lo, _) = r.barrier_rates.unwrap();
-        assert!(lo > 2.5, "{name}: slowest blow-up rate {lo}");
-    }
-}
-
-/// The case the asymptotics leave open: at a point where `p_ij` vanishes (the free weight solved
-/// exactly for it), the δ⁻³ term of ★2-bar is gone. The search finds the barrier still there,
-/// at rate 1: what the lower bound ★2-bar ≥ Σℓ²/(36a) of proofs/C13.md predicts (the
-/// circumcenter stays bounded, so the triangle's ★2 energy is Θ(a) and divided by a² it is
-/// Θ(1/a)).
-#[test]
-fn star2_bar_at_the_roots_of_p() {
-    let mut reports = vec![("hexagon".to_string(), search_p_roots(&hexagon_fan(), VertexId(0), Star::Star2, 40, 0.5, 19))];
-    for seed in 0..3 {
-        reports.push((format!("convex fan {seed}"), search_p_roots(&convex_fan(seed), VertexId(0), Star::Star2, 20, 0.5, 23 + seed)));
-    }
-    for (name, r) in &reports {
-        summary(name, r);
+fn star1_refuted_and_star2_barrier_found_by_search() {
+    let e = evidence();
+    for r in std::iter::once(&e.star1).chain(&e.star2) {
+        summary(r);
         if let Some(w) = &r.worst {
             eprintln!("  worst: {:?} at {:?} from {:?}, free weight {}, slope {:.3}, samples {:?}", w.verdict, w.target, w.direction, w.free_weight, w.slope, w.samples);
         }
     }
-    let approaches: usize = reports.iter().map(|r| r.1.approaches).sum();
-    assert!(approaches >= 100, "only {approaches} approaches at roots of p");
-    for (name, r) in &reports {
-        assert_eq!(r.barrier, r.approaches, "{name}: not every approach blows up to +∞: {:?}", r.worst);
-        let (lo, hi) = r.barrier_rates.unwrap();
-        assert!(lo > 0.85 && hi < 1.05, "{name}: rates {lo}–{hi}, not 1");
+    let v = verdict(e);
+    assert!(v.pass, "{:#?}", v.reasons);
+    // What the verdict rests on, counted here: the ★1 family of counterexamples, and ★2 searched
+    // both ways with no counterexample.
+    assert!(e.star1.negative_blowup >= 10);
+    assert!(e.star2.iter().any(at_roots) && e.star2.iter().any(|r| !at_roots(r)));
+    assert_eq!(e.star2.iter().map(|r| r.counterexamples()).sum::<usize>(), 0);
+}
+
+/// Beyond the report: the random-target ★2 search on the Figure 5.1 mesh too.
+#[test]
+fn star2_bar_search_finds_no_counterexample_on_fig51() {
+    let r = search(&fig51(), FIG51_FREE, Star::Star2, 30, 6, 0.5, 17);
+    summary(&r);
+    assert!(r.approaches >= 100, "too few approaches ({})", r.approaches);
+    assert_eq!(r.counterexamples(), 0, "counterexample {:?}", r.worst);
+    assert_eq!(r.barrier, r.approaches, "not every approach is a barrier");
+    let (lo, _) = r.barrier_rates.unwrap();
+    assert!(lo > 2.5, "slowest blow-up rate {lo}");
+}
+
+#[test]
+fn verdict_fails_on_an_unclear_star2_approach() {
+    // At the roots of p and at random targets: one approach classified unclear instead of barrier
+    // (no counterexample, so only the "every approach is a barrier" criterion can catch it).
+    for roots in [true, false] {
+        let mut e = evidence().clone();
+        let r = e.star2.iter_mut().find(|r| at_roots(r) == roots).expect("a ★2 search of each kind");
+        r.barrier -= 1;
+        r.unclear += 1;
+        assert_eq!(r.counterexamples(), 0);
+        let v = verdict(&e);
+        assert!(!v.pass, "an unclear ★2 approach must fail (roots: {roots})");
+        assert!(v.reasons.iter().any(|s| s.contains("not every approach is a barrier")), "{:#?}", v.reasons);
     }
+}
+
+#[test]
+fn verdict_fails_without_star2_searches_or_star1_witness() {
+    let mut e = evidence().clone();
+    e.star2.clear();
+    assert!(!verdict(&e).pass, "no ★2 search must not pass");
+    let mut e = evidence().clone();
+    e.star2.iter_mut().for_each(|r| {
+        r.unclear += r.barrier;
+        r.barrier = 0;
+    });
+    assert!(!verdict(&e).pass, "every ★2 approach unclear must not pass");
+    let mut e = evidence().clone();
+    e.star1.worst = None;
+    assert!(!verdict(&e).pass, "no ★1 witness must not pass");
 }

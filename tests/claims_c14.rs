@@ -1,10 +1,12 @@
 //! C14 ([M] §4, Fig. 4.1 example 1): re-triangulation vs the extrapolated energy.
 
-use hotmesh::study::claims::c14;
+use hotmesh::study::claims::c14::{heights, verdict};
 
 #[test]
 fn retriangulating_the_four_point_configuration() {
-    let r = c14(49);
+    let r = heights(49);
+    let v = verdict(&r);
+    assert!(v.pass, "{:#?}", v.reasons);
     let n = r.h.len();
     println!("★p-HOT(M) at h = 1: {:?}", r.hot_m);
     for i in [0, n / 2, n - 1] {

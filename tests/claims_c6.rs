@@ -6,11 +6,20 @@
 mod common;
 
 use hotmesh::energy::{breakdown, energy, EnergySpec, HeightCache, Star};
-use hotmesh::study::claims::locally_regular;
+use hotmesh::study::claims::{c6, locally_regular};
 use hotmesh::scalar::{Exact, Scalar};
 use hotmesh::testmeshes::random_abstract;
 use proptest::prelude::*;
 use std::cmp::Ordering;
+
+/// The report's search (fewer seeds), judged by the report's verdict.
+#[test]
+fn verdict_passes_on_the_report_search() {
+    let e = c6::search(0..32, 0.3);
+    let v = c6::verdict(&e);
+    assert!(v.pass, "{:#?}", v.reasons);
+    assert!(!locally_regular(&random_abstract(e.seed.unwrap(), 6, 0.45, 0.3)), "the witness is the mesh of its seed");
+}
 
 #[test]
 fn negative_f1_witnesses_are_found() {

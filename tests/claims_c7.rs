@@ -2,14 +2,28 @@
 
 use hotmesh::landscape::{exact_second_difference, Connectivity};
 use hotmesh::scalar::Scalar;
-use hotmesh::study::claims::{c7_keep, c7_md_line, F1};
+use hotmesh::study::claims::c7::{probes, verdict, Evidence};
+use hotmesh::study::claims::F1;
 use hotmesh::testmeshes::{fig51, FIG51_FREE};
 use std::cmp::Ordering;
+use std::sync::OnceLock;
+
+/// Smaller probes than the report's (257 samples on the axis, 12 lines of 65 in the kernel).
+fn evidence() -> &'static Evidence {
+    static E: OnceLock<Evidence> = OnceLock::new();
+    E.get_or_init(|| probes(257, 12, 65))
+}
+
+#[test]
+fn verdict_passes() {
+    let v = verdict(evidence());
+    assert!(v.pass, "{:#?}", v.reasons);
+}
 
 #[test]
 fn hot1_of_md_along_the_axis_is_not_convex() {
-    let r = c7_md_line(257);
-    let w = r.witness.expect("a negative second difference was found");
+    let r = &evidence().md;
+    let w = r.witness.as_ref().expect("a negative second difference was found");
     println!("M_D(h,0) witness: {w:?} ({} f64 candidates)", r.negative_candidates);
     // Three points of (4, 8) × {0}, exactly equally spaced.
     for p in &w.points {
@@ -24,8 +38,7 @@ fn hot1_of_md_along_the_axis_is_not_convex() {
 
 #[test]
 fn f12_of_m_inside_the_kernel_is_not_convex() {
-    let r = c7_keep([5.75, 0.0], 12, 65);
-    let w = r.witness.expect("a negative second difference inside the kernel");
+    let w = evidence().keep.witness.as_ref().expect("a negative second difference inside the kernel");
     println!("M(x,y) witness: {w:?}");
     let sd = exact_second_difference(&fig51(), FIG51_FREE, &w.points, &F1, Connectivity::Keep).unwrap();
     assert_eq!(sd.sign(), Ordering::Less);

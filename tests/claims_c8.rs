@@ -20,5 +20,6 @@ fn kernel_of_fig51_is_exact() {
     for i in 0..4 {
         assert_eq!(k[(s + i) % 4], expected[i]);
     }
-    assert!(hotmesh::study::claims::c8().equal);
+    let v = hotmesh::study::claims::c8::verdict(&hotmesh::study::claims::c8::kernel());
+    assert!(v.pass, "{:#?}", v.reasons);
 }

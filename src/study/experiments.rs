@@ -4,7 +4,7 @@
 //! Each run writes `OUT/summary.md` (what was computed, the spec, and what differs from the
 //! original program), CSVs with provenance headers, and pictures.
 
-use super::paper::edge_grid;
+use super::claims::fig31::edge_grid;
 use crate::energy::{energies, EnergySpec};
 use crate::landscape::csv as lcsv;
 use crate::landscape::plot::{contour_map, curve_plot, ContourOptions, CurveOptions, Overlay, Series};

@@ -1,0 +1,45 @@
+//! C8: the kernel of (6,0) in the Figure 5.1 mesh, exactly.
+
+use super::{Entry, Options, Verdict};
+use crate::landscape::kernel_report;
+use crate::testmeshes::{fig51, FIG51_FREE};
+use serde::Serialize;
+
+pub const STATEMENT: &str = "The kernel of vertex (6,0) in the Figure 5.1 mesh is (4,0), (16/3,-1/3), (8,0), (16/3,1/3).";
+
+#[derive(Clone, Debug, Serialize)]
+pub struct Evidence {
+    pub kernel_exact: Vec<[String; 2]>,
+    /// SPEC's kernel.
+    pub expected: Vec<[String; 2]>,
+    /// Equal as cyclic sequences of exact points.
+    pub equal: bool,
+}
+
+pub static CLAIM: Entry<Evidence> = Entry { id: "C8", statement: STATEMENT, evidence, verdict, markdown };
+
+pub fn evidence(_: &Options) -> Evidence {
+    kernel()
+}
+
+pub fn kernel() -> Evidence {
+    let (exact, _) = kernel_report(&fig51(), FIG51_FREE).expect("kernel");
+    let expected: Vec<[String; 2]> =
+        [("4", "0"), ("16/3", "-1/3"), ("8", "0"), ("16/3", "1/3")].iter().map(|(a, b)| [a.to_string(), b.to_string()]).collect();
+    let n = exact.len();
+    let equal = n == expected.len() && (0..n).any(|s| (0..n).all(|i| exact[(i + s) % n] == expected[i]));
+    Evidence { kernel_exact: exact, expected, equal }
+}
+
+pub fn verdict(e: &Evidence) -> Verdict {
+    let mut v = Verdict::new();
+    v.require(e.equal, || format!("kernel {:?}, expected {:?} (cyclically)", e.kernel_exact, e.expected));
+    v
+}
+
+pub fn markdown(e: &Evidence, _: &Options) -> String {
+    format!(
+        "Exact kernel (rational clipping of the patch by its link half-planes): {}.",
+        e.kernel_exact.iter().map(|p| format!("({}, {})", p[0], p[1])).collect::<Vec<_>>().join(", ")
+    )
+}
