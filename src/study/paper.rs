@@ -1,6 +1,6 @@
 //! `paper --out DIR`: every computational claim of SPEC §4 (C4–C14, Figures 3.1 and 5.2),
 //! recomputed into `DIR/report.md` (statement, what was computed, PASS/FAIL and why),
-//! `DIR/report.json`, CSVs and pictures, including the [M] Figure 5.1 set.
+//! `DIR/report.json`, CSVs and pictures, including the \[M\] Figure 5.1 set.
 //!
 //! The claims and their verdicts are those of the registry [`super::claims::all`] (the tests judge
 //! with the same verdicts); this module only loops over it and draws each claim's files.
@@ -272,7 +272,7 @@ fn fig31_files(ctx: &Ctx, e: &fig31::Evidence) -> Result<Vec<String>> {
     Ok(files)
 }
 
-/// C7's witnesses and the [M] Figure 5.1 set: the curve `h ↦ ★1-HOT(M_D(h, 0))` and contours of
+/// C7's witnesses and the \[M\] Figure 5.1 set: the curve `h ↦ ★1-HOT(M_D(h, 0))` and contours of
 /// `f_{1,2}(M(x,y))` and `★1-HOT(M_D(x,y))` over the kernel.
 fn c7_files(ctx: &Ctx, e: &c7::Evidence) -> Result<Vec<String>> {
     let m = fig51();

@@ -1,4 +1,4 @@
-//! C10 ([M] Thm 6.2) with unequal weights: `t_{1,2}(M(c, y))` has a finite limit as `y → 0` iff
+//! C10 (\[M\] Thm 6.2) with unequal weights: `t_{1,2}(M(c, y))` has a finite limit as `y → 0` iff
 //! `p_ij(c) = 0`; and the corner search that refutes the statement as written at kernel corners
 //! and confirms the corrected one (proofs/C10.md).
 
@@ -72,7 +72,7 @@ pub fn barriers(steps: usize) -> BarrierReport {
     barrier_analysis(&mesh(), FREE, &[T1, F1], &opts).expect("interior vertex")
 }
 
-/// The corner cases that refute [M]'s statement as written, on regular weightings.
+/// The corner cases that refute \[M\]'s statement as written, on regular weightings.
 pub fn counterexamples(corners: &[CornerCase]) -> Vec<&CornerCase> {
     corners.iter().filter(|c| c.refutes_statement() && c.regular).collect()
 }

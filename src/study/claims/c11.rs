@@ -1,4 +1,4 @@
-//! C11 ([M] §7): with equal weights HOT-bar ★1 and ★2 blow up everywhere on the kernel boundary;
+//! C11 (\[M\] §7): with equal weights HOT-bar ★1 and ★2 blow up everywhere on the kernel boundary;
 //! ★0-bar goes to −∞ inside the kernel edges, and (the correction, proofs/C11.md) not at every
 //! convex corner.
 
@@ -54,7 +54,7 @@ fn meshes(e: &Evidence) -> [(&'static str, &BarrierReport, [usize; 3]); 2] {
     [("Figure 5.1", &e.fig51, FIG51_COLUMNS), ("hexagon", &e.hexagon, HEXAGON_COLUMNS)]
 }
 
-/// The corner approaches where ★0-bar → +∞ (the counterexample to [M]'s ★0-bar half).
+/// The corner approaches where ★0-bar → +∞ (the counterexample to \[M\]'s ★0-bar half).
 pub fn corner_plus(e: &Evidence) -> Vec<(&'static str, &BarrierProbe)> {
     meshes(e)
         .into_iter()

@@ -1,4 +1,4 @@
-//! C13 ([M] §7's conjecture): formula-based HOT-bar ★1 and ★2 keep a barrier with unequal
+//! C13 (\[M\] §7's conjecture): formula-based HOT-bar ★1 and ★2 keep a barrier with unequal
 //! weights. The adversarial searches of `barrier_search`: refuted for ★1, and for ★2 (proved,
 //! proofs/C13.md) no counterexample, including exactly at the roots of `p_ij`.
 

@@ -1,4 +1,4 @@
-//! C14 ([M] §4, Fig. 4.1 example 1): re-triangulation vs the extrapolated energy on the four-point
+//! C14 (\[M\] §4, Fig. 4.1 example 1): re-triangulation vs the extrapolated energy on the four-point
 //! configuration (SPEC §9 "DT vs non-DT").
 
 use super::{Entry, Options, Verdict};

@@ -1,4 +1,4 @@
-//! C6: `f_{1,2}` is negative on some non-regular labeled triangulations ([M] Fig. 3.1); the
+//! C6: `f_{1,2}` is negative on some non-regular labeled triangulations (\[M\] Fig. 3.1); the
 //! witness is found by search and confirmed exactly.
 
 use super::{locally_regular, Entry, Options, Verdict, F1};
@@ -32,7 +32,7 @@ pub fn evidence(opts: &Options) -> Evidence {
 
 /// Searches seeded random labeled abstract triangulations for `f_{1,2} < 0`, confirming each hit
 /// exactly. With all weights equal every triangle's `E_1(Δ)` is a positive integral, so the
-/// total cannot be negative (only an edge's share can, [M] Fig. 3.1): the search draws weights
+/// total cannot be negative (only an edge's share can, \[M\] Fig. 3.1): the search draws weights
 /// in `±weight_scale`.
 pub fn search(seeds: std::ops::Range<u64>, weight_scale: f64) -> Evidence {
     let mut res =

@@ -1,4 +1,4 @@
-//! C7 ([M] Thm 5.1): `h ↦ ★1-HOT(M_D(h, 0))` on `h ∈ (4, 8)` is not convex, and neither is
+//! C7 (\[M\] Thm 5.1): `h ↦ ★1-HOT(M_D(h, 0))` on `h ∈ (4, 8)` is not convex, and neither is
 //! `f_{1,2}(M(x, y))` inside the kernel; witnesses found by search and confirmed exactly.
 
 use super::{Entry, Options, Verdict, F1};

@@ -1,4 +1,4 @@
-//! C9 ([M] Thm 6.1): `f_{1,2}` has no barrier on the Figure 5.1 mesh: finite limits toward
+//! C9 (\[M\] Thm 6.1): `f_{1,2}` has no barrier on the Figure 5.1 mesh: finite limits toward
 //! (4,0) and (8,0), +∞ toward every other probed point of the kernel boundary.
 
 use super::{hot_bar, rates, target, Entry, Options, Verdict, F1, T1};

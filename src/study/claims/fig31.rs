@@ -1,4 +1,4 @@
-//! Figure 3.1 of [M] (a picture, judged here on its curve): the edge term `f_{1,2}(σ)` of the
+//! Figure 3.1 of \[M\] (a picture, judged here on its curve): the edge term `f_{1,2}(σ)` of the
 //! formula family tends to −∞ as the free vertex moves onto σ, the theory term `t_{1,2}(σ)` to +∞.
 
 use super::{Entry, Options, Verdict, F1, T1};

@@ -1,4 +1,4 @@
-//! Figure 5.2 of [M] (pictures of per-triangle contours), judged on its computable part: on one
+//! Figure 5.2 of \[M\] (pictures of per-triangle contours), judged on its computable part: on one
 //! triangle over (-1,0)–(1,0) the energy blows up as the apex goes down onto the base's midpoint
 //! (the circumcenter leaves to infinity) and does not grow over an endpoint (the circumcenter
 //! tends to the base's midpoint and the energy to 0).

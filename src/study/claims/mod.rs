@@ -26,12 +26,12 @@ use std::any::Any;
 
 pub use crate::barrier_search::locally_regular;
 
-/// `f_{1,2}` with the signed boundary: [H]'s formulas, what [M] calls ★1-HOT on a regular mesh.
+/// `f_{1,2}` with the signed boundary: \[H\]'s formulas, what \[M\] calls ★1-HOT on a regular mesh.
 pub const F1: EnergySpec = EnergySpec::formula(Star::Star1);
 /// `t_{1,2}` with the theory boundary.
 pub const T1: EnergySpec = EnergySpec::theory(Star::Star1);
 
-/// The boundary policy the study uses for ★-HOT of regular meshes: [H]'s signed formulas.
+/// The boundary policy the study uses for ★-HOT of regular meshes: \[H\]'s signed formulas.
 pub const HOT_BOUNDARY: BoundaryPolicy = BoundaryPolicy::Signed;
 
 /// HOT-bar (formula family, divided by `a²`) of each star.
