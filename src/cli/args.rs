@@ -192,20 +192,20 @@ pub enum Command {
     },
     /// Solve the Poisson problem -Δu = f with DEC (weighted diagonal Hodge stars, L = d0ᵀ⋆1 d0)
     /// for a manufactured solution, with its Dirichlet data on the boundary, and report the
-    /// error in the ⋆0-weighted L2 norm and the max norm at vertices.
-    Poisson {
-        mesh: PathBuf,
-        #[arg(long, value_enum, default_value = "sin-sin")]
-        problem: crate::dec::Manufactured,
-        #[arg(long)]
-        json: bool,
-    },
-    /// [M] §8 question 4: DEC Poisson errors on initial, ★1-HOT-optimized and HOT-bar-optimized
-    /// meshes of the unit square (seeded).
-    DecStudy {
-        #[arg(long)]
-        json: bool,
-    },
+    /// error in the ⋆0-weighted L2 norm and the max norm at vertices. Solver: sparse Cholesky
+    /// with AMD ordering (faer), CG when the matrix is indefinite; the residual is checked.
+    Poisson(super::dec::PoissonArgs),
+    /// The weighted Hodge stars of a mesh: where ⋆0, ⋆1 or ⋆2 is ≤ 0, Σ⋆0 against the area,
+    /// and what hull slivers do to the dual cells; --stars -o FILE writes them (.csv/.json/.vtu).
+    Dec(super::dec::DecArgs),
+    /// Convergence under refinement: generate meshes of a domain level by level, optionally
+    /// optimize each (--method), solve a known problem, fit the orders; writes a CSV, report.md
+    /// and a log-log PNG.
+    Convergence(super::dec::ConvergenceArgs),
+    /// [M] §8 question 4 under refinement: DEC errors and orders on generated meshes of the
+    /// square, disk and L-shape and on the same meshes optimized by each --method, with their
+    /// weights and with zero weights; CSV, report.md (with the answer) and a log-log PNG.
+    DecStudy(super::dec::DecStudyArgs),
     /// Check a mesh for regularity, exactly: non-locally-regular edges, inverted triangles,
     /// whether the boundary is the convex hull.
     Check {

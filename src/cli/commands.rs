@@ -60,16 +60,10 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Optimize { mesh, energy, output, iters, no_weights, keep_connectivity, json } => {
             cmd_optimize(&mesh, &energy, &output, iters, !no_weights, !keep_connectivity, json)
         }
-        Command::Poisson { mesh, problem, json } => cmd_poisson(&mesh, problem, json),
-        Command::DecStudy { json } => {
-            let report = crate::dec::run_q4_study(&crate::dec::Q4Options::default());
-            if json {
-                println!("{}", serde_json::to_string_pretty(&report)?);
-            } else {
-                println!("{}", report.to_markdown());
-            }
-            Ok(())
-        }
+        Command::Poisson(a) => super::dec::cmd_poisson(&a),
+        Command::Dec(a) => super::dec::cmd_dec(&a),
+        Command::Convergence(a) => super::dec::cmd_convergence(&a),
+        Command::DecStudy(a) => super::dec::cmd_dec_study(&a),
         Command::RetriangulationStudy { seeds, json } => {
             let opts = crate::optimize::C14StudyOptions { seeds: (1..=seeds).collect(), ..Default::default() };
             let report = crate::optimize::run_c14_study(&opts);
@@ -284,7 +278,7 @@ pub(super) fn load_mesh(path: &Path) -> Result<Loaded> {
 }
 
 /// What produced an output: recorded in every JSON object.
-fn provenance(loaded: &Loaded) -> Value {
+pub(super) fn provenance(loaded: &Loaded) -> Value {
     json!({
         "hotmesh_version": env!("CARGO_PKG_VERSION"),
         "input": loaded.source,
@@ -611,33 +605,6 @@ fn cmd_optimize(path: &Path, args: &EnergyArgs, output: &Path, iters: usize, wei
         println!("{spec}: {} -> {} in {} iterations ({:?})", r.initial_energy, r.final_energy, r.history.len(), r.reason);
         println!("★-HOT yardstick: {} -> {}", r.initial_hot, r.final_hot);
         eprintln!("wrote {}", output.display());
-    }
-    Ok(())
-}
-
-fn cmd_poisson(path: &Path, problem: crate::dec::Manufactured, as_json: bool) -> Result<()> {
-    let loaded = load_mesh(path)?;
-    let m = &loaded.mesh;
-    let stars = crate::dec::hodge_stars::<f64>(m).with_context(|| format!("{}: Hodge stars", path.display()))?;
-    let sol = crate::dec::solve_manufactured(m, &stars, problem).with_context(|| format!("{}: Poisson solve", path.display()))?;
-    let err = crate::dec::error_norms(m, &stars, &sol.u, problem);
-    if as_json {
-        let obj = json!({
-            "problem": problem,
-            "l2": err.l2,
-            "l2_abs": err.l2_abs,
-            "max": err.max,
-            "solver": format!("{:?}", sol.method),
-            "residual": sol.residual,
-            "nonpositive_star1": sol.nonpositive_star1,
-            "interior_vertices": sol.n_interior,
-            "provenance": provenance(&loaded),
-        });
-        println!("{}", serde_json::to_string_pretty(&obj)?);
-    } else {
-        let l2 = err.l2.map_or("undefined (some interior ⋆0 ≤ 0)".to_string(), |v| format!("{v:.3e}"));
-        println!("{problem:?} on {} ({} interior vertices): L2 error {l2}, |⋆0|-L2 {:.3e}, max {:.3e}", loaded.source, sol.n_interior, err.l2_abs, err.max);
-        println!("  solver {:?}, residual {:.1e}, {} edges with ⋆1 ≤ 0", sol.method, sol.residual, sol.nonpositive_star1);
     }
     Ok(())
 }

@@ -3,6 +3,7 @@
 
 mod args;
 mod commands;
+mod dec;
 mod regular;
 
 pub use args::{Cli, Command, EnergyArgs};

@@ -6,28 +6,49 @@
 //! - [`stars`]: one kernel, generic over [`crate::scalar::Scalar`] (the stars are rational:
 //!   no square root), on top of [`crate::geometry::triangle_geometry`].
 //! - [`operators`]: `d0`, `L`, boundary/interior vertices (f64, `nalgebra-sparse` CSC).
-//! - [`poisson`]: `L_II u_I = ⋆0 f − L_IB g` by sparse Cholesky; a Jacobi-preconditioned CG with
-//!   a residual check when Cholesky finds the system not positive definite (some `⋆1 < 0`);
-//!   a typed error when neither gives a small residual. Never an unchecked solution.
+//! - [`solver`]: the SPD system (lower CSC) and its back ends: faer's AMD-ordered sparse
+//!   Cholesky (default), nalgebra-sparse's natural-order Cholesky (the yardstick), Jacobi CG.
+//! - [`poisson`]: `L_II u_I = ⋆0 f − L_IB g`, assembled, solved by faer's Cholesky; a
+//!   Jacobi-preconditioned CG when Cholesky finds the system not positive definite (some
+//!   `⋆1 < 0`); a typed error when the recomputed residual is not small. Never an unchecked
+//!   solution.
+//! - [`meshes`]: renumberings (shuffled, Z-order) and seeded quality meshes of the square, disk,
+//!   L-shape and holed square (spade's constrained refinement).
+//! - [`refinement`]: refinement studies over named mesh producers, orders, CSV.
+//! - [`q4`]: [M] §8 Q4 under refinement over a list of mesh producers, with its answer.
+//! - [`summary`]: where stars are ≤ 0, `Σ⋆0` against the area, and what hull slivers do.
 //! - [`norms`]: manufactured solutions, the ⋆0-weighted L2 and max norms, refinement orders.
 //! - [`study`]: the Q4 comparison, a serializable report with `to_markdown()`.
 
 // `!(x > 0.0)` is deliberate: it is true for NaN too.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod meshes;
 pub mod norms;
 pub mod operators;
 pub mod poisson;
+pub mod producers;
+pub mod q4;
+pub mod refinement;
+pub mod solver;
 pub mod stars;
 pub mod study;
+pub mod summary;
 
 pub use norms::{
     convergence, error_norms, unit_square_mesh, ConvergenceReport, ConvergenceRow, ErrorNorms,
     Manufactured,
 };
 pub use operators::{apply_laplacian, boundary_vertices, d0, interior_vertices, laplacian};
-pub use poisson::{solve_dirichlet, solve_manufactured, PoissonSolution, SolverMethod};
+pub use poisson::{
+    dirichlet_system, solve_dirichlet, solve_manufactured, solve_system, DirichletSystem, PoissonSolution,
+    SolverMethod,
+};
+pub use solver::{Backend, SpdMatrix};
 pub use stars::{hodge_stars, HodgeStars};
+pub use meshes::{random_square, refined_domain, renumbered, shuffled, spatially_sorted, Domain};
+pub use refinement::{judge, refinement_study, LevelRow, Producer, RefinementOptions, RefinementReport, WeightUse};
+pub use summary::StarSummary;
 pub use study::{run_q4_study, Q4Mesh, Q4Options, Q4Report, Q4Row, Q4Variant};
 
 /// What can go wrong in the DEC pipeline.
@@ -47,6 +68,8 @@ pub enum DecError {
     },
     #[error("the solve finished with relative residual {residual:e} (> {tol:e})")]
     Residual { residual: f64, tol: f64 },
+    #[error("the sparse solver failed: {0}")]
+    Solver(String),
     #[error("input length {got}, expected {expected} (one value per vertex)")]
     Length { got: usize, expected: usize },
 }

@@ -10,7 +10,8 @@ use rand::{RngExt, SeedableRng};
 use serde::Serialize;
 use std::f64::consts::PI;
 
-/// Manufactured solutions of `-Δu = f` on (around) the unit square.
+/// Known solutions of `-Δu = f`; the Dirichlet data is `u` itself, so any domain works, and
+/// each names the domain it is meant for ([`super::meshes::Domain`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, clap::ValueEnum)]
 #[serde(rename_all = "kebab-case")]
 pub enum Manufactured {
@@ -22,6 +23,13 @@ pub enum Manufactured {
     SinSin,
     /// `u = sin(πx) sinh(πy) / sinh(π)`, harmonic (`f = 0`).
     Harmonic,
+    /// `u = r^{2/3} sin(2θ/3)`, `θ ∈ [0, 2π)`, harmonic: the corner singularity of the
+    /// L-shape (re-entrant corner at the origin, the cut-out quadrant `θ ∈ (3π/2, 2π)`).
+    /// `∇u ~ r^{-1/3}` is not square-integrable to second order, and on quasi-uniform meshes
+    /// the L2 error converges at order `2·(2/3) = 4/3` in `h`, not 2.
+    LshapeCorner,
+    /// `u = ln r`, harmonic away from the origin: for the square with a hole around it.
+    LogRadius,
 }
 
 impl Manufactured {
@@ -31,6 +39,19 @@ impl Manufactured {
             Manufactured::Quadratic => x * x + y * y,
             Manufactured::SinSin => (PI * x).sin() * (PI * y).sin(),
             Manufactured::Harmonic => (PI * x).sin() * (PI * y).sinh() / PI.sinh(),
+            Manufactured::LshapeCorner => {
+                let t = y.atan2(x);
+                let t = if t < 0.0 { t + 2.0 * PI } else { t };
+                (x * x + y * y).powf(1.0 / 3.0) * (2.0 * t / 3.0).sin()
+            }
+            Manufactured::LogRadius => 0.5 * (x * x + y * y).ln(),
+        }
+    }
+    /// The L2 order the theory predicts on quasi-uniform meshes of the intended domain.
+    pub fn expected_l2_order(self) -> f64 {
+        match self {
+            Manufactured::LshapeCorner => 4.0 / 3.0,
+            _ => 2.0,
         }
     }
     /// `-Δu`.
@@ -38,7 +59,7 @@ impl Manufactured {
         match self {
             Manufactured::Quadratic => -4.0,
             Manufactured::SinSin => 2.0 * PI * PI * self.u(p),
-            Manufactured::Harmonic => 0.0,
+            Manufactured::Harmonic | Manufactured::LshapeCorner | Manufactured::LogRadius => 0.0,
         }
     }
 }

@@ -29,7 +29,7 @@ use std::path::{Path, PathBuf};
 pub use gmsh::write_msh41;
 pub use json::write_json;
 pub use triangle::write_node_ele;
-pub use vtu::write_vtu;
+pub use vtu::{write_vtu, write_vtu_with_edges};
 
 /// Why a mesh file could not be read or written.
 #[derive(Debug, thiserror::Error)]

@@ -1,0 +1,163 @@
+//! DEC Poisson solve at scale (issue 13): Hodge stars + assembly + factorization + solve +
+//! residual check, on Delaunay meshes of uniform random points in the unit square, in the
+//! random order the points were drawn and renumbered along a Z-order curve, at 10k, 100k and
+//! 1M vertices; the back ends compared on small meshes; the peak heap of one solve per size
+//! (a counting allocator: bytes held at once, above what was held before the solve).
+//!
+//! Run: `cargo bench --bench dec` (`HOTMESH_DEC_BENCH_MAX=100000` skips 1M;
+//! `HOTMESH_DEC_EXPORT=DIR` also writes each size's matrix and right-hand side as MatrixMarket
+//! for `scripts/scipy_spsolve.py`). Each size prints a `DEC n=...` line with the ratios of the
+//! same run.
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use hotmesh::dec::{
+    dirichlet_system, hodge_stars, random_square, solve_system, spatially_sorted, Backend, Manufactured,
+};
+use hotmesh::mesh::LabeledMesh;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering::Relaxed};
+use std::time::{Duration, Instant};
+
+/// Counts live heap bytes and their high-water mark.
+struct Counting;
+static LIVE: AtomicUsize = AtomicUsize::new(0);
+static PEAK: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        let p = System.alloc(l);
+        if !p.is_null() {
+            let now = LIVE.fetch_add(l.size(), Relaxed) + l.size();
+            PEAK.fetch_max(now, Relaxed);
+        }
+        p
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        System.dealloc(p, l);
+        LIVE.fetch_sub(l.size(), Relaxed);
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, new: usize) -> *mut u8 {
+        let q = System.realloc(p, l, new);
+        if !q.is_null() {
+            if new >= l.size() {
+                let now = LIVE.fetch_add(new - l.size(), Relaxed) + new - l.size();
+                PEAK.fetch_max(now, Relaxed);
+            } else {
+                LIVE.fetch_sub(l.size() - new, Relaxed);
+            }
+        }
+        q
+    }
+}
+
+#[global_allocator]
+static ALLOC: Counting = Counting;
+
+const PROBLEM: Manufactured = Manufactured::SinSin;
+
+/// The whole pipeline from a mesh: stars, assembly, solve (faer unless told), residual check.
+fn pipeline(m: &LabeledMesh, backend: Backend) -> (f64, Option<usize>) {
+    let s = hodge_stars::<f64>(m).unwrap();
+    let f: Vec<f64> = m.labels.points.iter().map(|p| PROBLEM.f(*p)).collect();
+    let g: Vec<f64> = m.labels.points.iter().map(|p| PROBLEM.u(*p)).collect();
+    let sys = dirichlet_system(m, &s, &f, &g).unwrap();
+    let sol = solve_system(&sys, backend).unwrap();
+    (sol.residual, sol.factor_nnz.or(sol.cg_iterations))
+}
+
+/// Seconds and peak extra heap bytes of one run.
+fn measure<T>(f: impl FnOnce() -> T) -> (f64, usize, T) {
+    let base = LIVE.load(Relaxed);
+    PEAK.store(base, Relaxed);
+    let t = Instant::now();
+    let out = f();
+    let secs = t.elapsed().as_secs_f64();
+    (secs, PEAK.load(Relaxed) - base, out)
+}
+
+fn best_of(reps: usize, mut f: impl FnMut() -> f64) -> f64 {
+    (0..reps).map(|_| f()).fold(f64::INFINITY, f64::min)
+}
+
+fn export(dir: &str, m: &LabeledMesh, name: &str) {
+    let s = hodge_stars::<f64>(m).unwrap();
+    let f: Vec<f64> = m.labels.points.iter().map(|p| PROBLEM.f(*p)).collect();
+    let g: Vec<f64> = m.labels.points.iter().map(|p| PROBLEM.u(*p)).collect();
+    let sys = dirichlet_system(m, &s, &f, &g).unwrap();
+    std::fs::create_dir_all(dir).unwrap();
+    let mut w = std::io::BufWriter::new(std::fs::File::create(format!("{dir}/{name}.mtx")).unwrap());
+    sys.matrix.write_matrix_market(&mut w).unwrap();
+    let rhs: String = sys.rhs.iter().map(|v| format!("{v:e}\n")).collect();
+    std::fs::write(format!("{dir}/{name}_rhs.txt"), rhs).unwrap();
+}
+
+fn sizes() -> Vec<usize> {
+    let max: usize = std::env::var("HOTMESH_DEC_BENCH_MAX").ok().and_then(|v| v.parse().ok()).unwrap_or(1_000_000);
+    [10_000usize, 100_000, 1_000_000].into_iter().filter(|&n| n <= max).collect()
+}
+
+fn bench_scale(c: &mut Criterion) {
+    let mut g = c.benchmark_group("dec_poisson");
+    g.sample_size(10).warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(3));
+    for n in sizes() {
+        let random = random_square(n, 13);
+        let sorted = spatially_sorted(&random);
+        if let Ok(dir) = std::env::var("HOTMESH_DEC_EXPORT") {
+            export(&dir, &random, &format!("poisson_random_{n}"));
+        }
+        if n >= 1_000_000 {
+            g.measurement_time(Duration::from_secs(20));
+        }
+        g.bench_with_input(BenchmarkId::new("random_order", n), &n, |b, _| b.iter(|| pipeline(&random, Backend::FaerLlt)));
+        g.bench_with_input(BenchmarkId::new("z_order", n), &n, |b, _| b.iter(|| pipeline(&sorted, Backend::FaerLlt)));
+
+        let (t_random, peak, (res, fill)) = measure(|| pipeline(&random, Backend::FaerLlt));
+        let reps = if n >= 1_000_000 { 2 } else { 5 };
+        let t_random = best_of(reps, || measure(|| pipeline(&random, Backend::FaerLlt)).0).min(t_random);
+        let t_sorted = best_of(reps, || measure(|| pipeline(&sorted, Backend::FaerLlt)).0);
+        let (_, _, (_, fill_sorted)) = measure(|| pipeline(&sorted, Backend::FaerLlt));
+        eprintln!(
+            "DEC n={n} ({} unknowns' system): faer LLT+AMD, stars+assembly+solve+residual: random order {t_random:.3}s, \
+             Z-order {t_sorted:.3}s, ratio random/Z {:.2}; peak heap {:.1} MB; nnz(L) {} (random) vs {} (Z); residual {res:.1e}",
+            random.n_vertices(),
+            t_random / t_sorted,
+            peak as f64 / 1e6,
+            fill.unwrap_or(0),
+            fill_sorted.unwrap_or(0),
+        );
+    }
+    g.finish();
+}
+
+/// The back ends on meshes small enough for nalgebra-sparse's unordered Cholesky.
+fn bench_backends(c: &mut Criterion) {
+    let mut g = c.benchmark_group("dec_backends");
+    g.sample_size(10).warm_up_time(Duration::from_millis(300)).measurement_time(Duration::from_secs(2));
+    for n in [4_000usize, 16_000] {
+        let random = random_square(n, 17);
+        let sorted = spatially_sorted(&random);
+        let mut line = format!("DEC backends n={n}:");
+        for (name, m) in [("random", &random), ("z-order", &sorted)] {
+            for be in [Backend::FaerLlt, Backend::NalgebraCholesky, Backend::JacobiCg] {
+                // The natural-order Cholesky on a random numbering is the issue's 391 s at 17k.
+                if be == Backend::NalgebraCholesky && name == "random" && n > 4_000 {
+                    continue;
+                }
+                g.bench_with_input(BenchmarkId::new(format!("{be:?}_{name}"), n), &n, |b, _| b.iter(|| pipeline(m, be)));
+                let (t, peak, (_, extra)) = measure(|| pipeline(m, be));
+                let t = best_of(2, || measure(|| pipeline(m, be)).0).min(t);
+                let what = if be == Backend::JacobiCg { "iterations" } else { "nnz(L)" };
+                line += &format!(
+                    " {be:?}/{name} {t:.4}s ({what} {}, peak {:.1} MB);",
+                    extra.unwrap_or(0),
+                    peak as f64 / 1e6
+                );
+            }
+        }
+        eprintln!("{line}");
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench_backends, bench_scale);
+criterion_main!(benches);

@@ -1,0 +1,380 @@
+//! `poisson`, `dec`, `convergence` and `dec-study`: the DEC commands.
+
+use super::commands::{load_mesh, provenance};
+use crate::dec::{
+    hodge_stars, producers, refinement_study, solve_manufactured, Domain, Manufactured, RefinementOptions,
+    RefinementReport, StarSummary, WeightUse,
+};
+use crate::io::{Field, FieldLocation};
+use crate::mesh::LabeledMesh;
+use anyhow::{bail, Context, Result};
+use clap::Args;
+use serde_json::json;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+#[derive(Args, Debug, Clone)]
+pub struct PoissonArgs {
+    pub mesh: PathBuf,
+    #[arg(long, value_enum, default_value = "sin-sin")]
+    pub problem: Manufactured,
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Args, Debug, Clone)]
+pub struct DecArgs {
+    pub mesh: PathBuf,
+    /// Write ⋆0 (per vertex), ⋆1 (per edge) and ⋆2 (per triangle) to the file given by -o.
+    #[arg(long, requires = "output")]
+    pub stars: bool,
+    /// .csv (columns star,id,vertices,value), .json, or .vtu (⋆0 point data, ⋆2 triangle cell
+    /// data, ⋆1 on line cells, one per edge, after the triangles).
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+    /// Print the summary as JSON (all vertices and edges with a star ≤ 0).
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Args, Debug, Clone)]
+pub struct ConvergenceArgs {
+    #[arg(long, value_enum, default_value = "square")]
+    pub domain: Domain,
+    /// The known solution. Default: sin-sin on the square and the disk, lshape-corner on the
+    /// L-shape, log-radius on the holed square.
+    #[arg(long, value_enum)]
+    pub problem: Option<Manufactured>,
+    /// Number of refinement levels.
+    #[arg(long, default_value_t = 4)]
+    pub levels: usize,
+    /// Vertices at the coarsest level.
+    #[arg(long, default_value_t = 500)]
+    pub base: usize,
+    /// Vertex-count ratio between levels (4 halves h).
+    #[arg(long, default_value_t = 4)]
+    pub factor: usize,
+    /// Mesh producers, comma-separated: input (the generated mesh), hot (★1-HOT optimized,
+    /// positions and weights), hot-bar (HOT-bar ★1 optimized).
+    #[arg(long, value_delimiter = ',', default_value = "input")]
+    pub method: Vec<String>,
+    /// Optimizer iterations at most.
+    #[arg(long, default_value_t = 50)]
+    pub iters: usize,
+    /// Also solve each mesh with its weights set to zero (same triangulation).
+    #[arg(long)]
+    pub unweighted: bool,
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Output folder: convergence.csv, report.md, convergence.png.
+    #[arg(long, default_value = "out/convergence")]
+    pub out: PathBuf,
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn default_problem(d: Domain) -> Manufactured {
+    match d {
+        Domain::Square | Domain::Disk => Manufactured::SinSin,
+        Domain::Lshape => Manufactured::LshapeCorner,
+        Domain::Holed => Manufactured::LogRadius,
+    }
+}
+
+pub fn cmd_poisson(a: &PoissonArgs) -> Result<()> {
+    let path = &a.mesh;
+    let loaded = load_mesh(path)?;
+    let m = &loaded.mesh;
+    let stars = hodge_stars::<f64>(m).with_context(|| format!("{}: Hodge stars", path.display()))?;
+    let sol = solve_manufactured(m, &stars, a.problem).with_context(|| format!("{}: Poisson solve", path.display()))?;
+    let err = crate::dec::error_norms(m, &stars, &sol.u, a.problem);
+    let summary = StarSummary::new(m, &stars);
+    if a.json {
+        let obj = json!({
+            "problem": a.problem,
+            "l2": err.l2,
+            "l2_abs": err.l2_abs,
+            "max": err.max,
+            "solver": format!("{:?}", sol.method),
+            "backend": sol.backend,
+            "factor_nnz": sol.factor_nnz,
+            "residual": sol.residual,
+            "nonpositive_star1": sol.nonpositive_star1,
+            "interior_vertices": sol.n_interior,
+            "star0_sum": summary.star0_sum,
+            "star0_abs_sum": summary.star0_abs_sum,
+            "mesh_area": summary.mesh_area,
+            "notes": summary.notes,
+            "provenance": provenance(&loaded),
+        });
+        println!("{}", serde_json::to_string_pretty(&obj)?);
+    } else {
+        let l2 = err.l2.map_or("undefined (some interior ⋆0 ≤ 0)".to_string(), |v| format!("{v:.3e}"));
+        println!(
+            "{:?} on {} ({} interior vertices): L2 error {l2}, |⋆0|-L2 {:.3e}, max {:.3e}",
+            a.problem, loaded.source, sol.n_interior, err.l2_abs, err.max
+        );
+        println!(
+            "  solver {:?} ({:?}), residual {:.1e} (checked), {} edges with ⋆1 ≤ 0",
+            sol.method, sol.backend, sol.residual, sol.nonpositive_star1
+        );
+        for n in summary.notes.iter().skip(1) {
+            println!("  note: {n}");
+        }
+    }
+    Ok(())
+}
+
+fn list(v: &[usize], max: usize) -> String {
+    let mut s: Vec<String> = v.iter().take(max).map(|x| x.to_string()).collect();
+    if v.len() > max {
+        s.push(format!("… ({} more)", v.len() - max));
+    }
+    s.join(" ")
+}
+
+fn extension(p: &Path) -> String {
+    p.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase()
+}
+
+fn write_stars(path: &Path, m: &LabeledMesh, s: &crate::dec::HodgeStars<f64>, summary: &StarSummary, prov: serde_json::Value) -> Result<()> {
+    let topo = &m.topology;
+    match extension(path).as_str() {
+        "csv" => {
+            let mut out = String::from("star,id,vertices,value\n");
+            for (v, x) in s.star0.iter().enumerate() {
+                let _ = writeln!(out, "0,{v},{v},{x:e}");
+            }
+            for (e, [i, j]) in topo.edges().iter().enumerate() {
+                let _ = writeln!(out, "1,{e},{i} {j},{:e}", s.star1[e]);
+            }
+            for (t, [a, b, c]) in topo.triangles().iter().enumerate() {
+                let _ = writeln!(out, "2,{t},{a} {b} {c},{:e}", s.star2[t]);
+            }
+            std::fs::write(path, out).with_context(|| format!("{}: cannot write", path.display()))?;
+        }
+        "json" => {
+            let edges: Vec<[usize; 2]> = topo.edges().iter().map(|e| e.map(|v| v.index())).collect();
+            let obj = json!({
+                "star0": s.star0, "star1": s.star1, "star2": s.star2, "edges": edges,
+                "summary": summary, "provenance": prov,
+            });
+            std::fs::write(path, serde_json::to_string(&obj)?).with_context(|| format!("{}: cannot write", path.display()))?;
+        }
+        "vtu" => {
+            let fields = [
+                Field { name: "star0", location: FieldLocation::Point, values: &s.star0 },
+                Field { name: "star2", location: FieldLocation::Cell, values: &s.star2 },
+            ];
+            crate::io::write_vtu_with_edges(path, m, &fields, &[("star1", &s.star1)])
+                .with_context(|| format!("{}: cannot write", path.display()))?;
+        }
+        other => bail!("{}: unknown star output format {other:?} (use .csv, .json or .vtu)", path.display()),
+    }
+    Ok(())
+}
+
+pub fn cmd_dec(a: &DecArgs) -> Result<()> {
+    let loaded = load_mesh(&a.mesh)?;
+    let m = &loaded.mesh;
+    let stars = hodge_stars::<f64>(m).with_context(|| format!("{}: Hodge stars", a.mesh.display()))?;
+    let summary = StarSummary::new(m, &stars);
+    if let (true, Some(out)) = (a.stars, &a.output) {
+        write_stars(out, m, &stars, &summary, provenance(&loaded))?;
+        eprintln!("wrote {}", out.display());
+    } else if a.output.is_some() {
+        bail!("-o names where the stars go: add --stars");
+    }
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&json!({"summary": summary, "provenance": provenance(&loaded)}))?);
+        return Ok(());
+    }
+    println!(
+        "{}: {} vertices, {} edges, {} triangles",
+        loaded.source, summary.n_vertices, summary.n_edges, summary.n_triangles
+    );
+    println!(
+        "⋆0 ≤ 0 at {} vertices ({} interior): {}",
+        summary.nonpositive_star0.len(),
+        summary.nonpositive_star0_interior,
+        list(&summary.nonpositive_star0, 30)
+    );
+    println!(
+        "⋆1 ≤ 0 on {} edges ({} on the boundary): {}",
+        summary.nonpositive_star1.len(),
+        summary.nonpositive_star1_boundary,
+        list(&summary.nonpositive_star1, 30)
+    );
+    if !summary.nonpositive_star2.is_empty() {
+        println!("⋆2 ≤ 0 on {} triangles: {}", summary.nonpositive_star2.len(), list(&summary.nonpositive_star2, 30));
+    }
+    for n in &summary.notes {
+        println!("{n}");
+    }
+    Ok(())
+}
+
+/// Runs every method (and weight use) of a convergence command, rendering progress.
+fn run_refinement(a: &ConvergenceArgs, domain: Domain, problem: Manufactured, levels: &[usize]) -> Result<Vec<RefinementReport>> {
+    let methods: Vec<_> = a
+        .method
+        .iter()
+        .map(|m| producers::producer(m.trim(), a.iters).map_err(anyhow::Error::msg))
+        .collect::<Result<_>>()?;
+    let uses: &[WeightUse] = if a.unweighted { &[WeightUse::Weighted, WeightUse::Unweighted] } else { &[WeightUse::Weighted] };
+    let bar = indicatif::ProgressBar::new((methods.len() * uses.len() * levels.len()) as u64);
+    bar.set_style(indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} {msg} [{elapsed}]").expect("static template"));
+    let mut out = Vec::new();
+    for p in &methods {
+        for &w in uses {
+            bar.set_message(format!("{:?} {} {:?}", domain, p.name, w));
+            let opts = RefinementOptions { domain, problem, levels: levels.to_vec(), seed: a.seed, weights: w };
+            out.push(refinement_study(&opts, p, &mut |k, _| {
+                if k > 0 {
+                    bar.inc(1);
+                }
+            }));
+        }
+    }
+    bar.finish_and_clear();
+    Ok(out)
+}
+
+/// A log-log picture of the L2 and max errors against h, one curve per report and norm.
+pub fn refinement_plot(path: &Path, title: &str, reports: &[RefinementReport], caption: &str) -> Result<()> {
+    use crate::landscape::plot::{curve_plot, CurveOptions, Series};
+    let mut series = Vec::new();
+    for r in reports {
+        let x: Vec<f64> = r.rows.iter().map(|row| row.h).collect();
+        let tag = format!("{:?} {} {:?}", r.domain, r.method, r.weights);
+        series.push(Series { label: format!("{tag} l2"), x: x.clone(), y: r.rows.iter().map(|row| row.norms.map(|n| n.l2_abs)).collect() });
+        series.push(Series { label: format!("{tag} max"), x, y: r.rows.iter().map(|row| row.norms.map(|n| n.max)).collect() });
+    }
+    let opts = CurveOptions {
+        title: title.to_string(),
+        x_label: "h".into(),
+        y_label: "error".into(),
+        log_x: true,
+        log_abs_y: true,
+        size: (1000, 700),
+        marks: vec![],
+        caption: caption.to_string(),
+    };
+    curve_plot(path, &series, &opts)
+}
+
+pub fn cmd_convergence(a: &ConvergenceArgs) -> Result<()> {
+    if a.levels < 2 || a.base < 10 || a.factor < 2 {
+        bail!("need --levels ≥ 2, --base ≥ 10 and --factor ≥ 2 (got {}, {}, {})", a.levels, a.base, a.factor);
+    }
+    let problem = a.problem.unwrap_or_else(|| default_problem(a.domain));
+    let levels: Vec<usize> = (0..a.levels).map(|k| a.base * a.factor.pow(k as u32)).collect();
+    let reports = run_refinement(a, a.domain, problem, &levels)?;
+    std::fs::create_dir_all(&a.out).with_context(|| format!("{}: cannot create", a.out.display()))?;
+    let mut csv = String::new();
+    for (k, r) in reports.iter().enumerate() {
+        let c = r.to_csv();
+        csv += if k == 0 { &c } else { c.split_once('\n').map_or("", |x| x.1) };
+    }
+    let command = format!(
+        "hotmesh convergence --domain {:?} --problem {:?} --levels {} --base {} --factor {} --method {} --seed {}{}",
+        a.domain, problem, a.levels, a.base, a.factor, a.method.join(","), a.seed, if a.unweighted { " --unweighted" } else { "" }
+    )
+    .to_lowercase();
+    std::fs::write(a.out.join("convergence.csv"), csv)?;
+    let title = format!("DEC convergence: {:?} on the {:?} domain", problem, a.domain);
+    std::fs::write(a.out.join("report.md"), crate::dec::refinement::reports_markdown(&title, &reports, &command))?;
+    refinement_plot(&a.out.join("convergence.png"), &title, &reports, &command)?;
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&json!({"reports": reports, "command": command}))?);
+    } else {
+        for r in &reports {
+            println!(
+                "{:?} {:?} {} {:?}: order l2 {}, max {} (theory l2 {:.3})",
+                r.domain,
+                r.problem,
+                r.method,
+                r.weights,
+                r.order_l2.map_or("—".into(), |v| format!("{v:.3}")),
+                r.order_max.map_or("—".into(), |v| format!("{v:.3}")),
+                r.expected_l2_order
+            );
+        }
+        eprintln!("wrote {}/convergence.csv, report.md, convergence.png", a.out.display());
+    }
+    Ok(())
+}
+
+#[derive(Args, Debug, Clone)]
+pub struct DecStudyArgs {
+    /// Domains, comma-separated.
+    #[arg(long, value_enum, value_delimiter = ',', default_value = "square,disk,lshape")]
+    pub domains: Vec<Domain>,
+    /// Mesh producers, comma-separated (input is always included as the reference).
+    #[arg(long, value_delimiter = ',', default_value = "input,hot,hot-bar")]
+    pub method: Vec<String>,
+    #[arg(long, default_value_t = 3)]
+    pub levels: usize,
+    /// Vertices at the coarsest level.
+    #[arg(long, default_value_t = 1000)]
+    pub base: usize,
+    /// Vertex-count ratio between levels.
+    #[arg(long, default_value_t = 4)]
+    pub factor: usize,
+    /// Optimizer iterations at most.
+    #[arg(long, default_value_t = 30)]
+    pub iters: usize,
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Output folder: q4.csv, report.md, q4.png.
+    #[arg(long, default_value = "out/dec-study")]
+    pub out: PathBuf,
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn cmd_dec_study(a: &DecStudyArgs) -> Result<()> {
+    use crate::dec::q4::{run_q4_refinement, Q4RefinementOptions};
+    if a.levels < 2 || a.base < 10 || a.factor < 2 {
+        bail!("need --levels ≥ 2, --base ≥ 10 and --factor ≥ 2 (got {}, {}, {})", a.levels, a.base, a.factor);
+    }
+    let mut names: Vec<String> = vec!["input".into()];
+    names.extend(a.method.iter().map(|m| m.trim().to_string()).filter(|m| m != "input"));
+    let producers: Vec<_> = names.iter().map(|m| producers::producer(m, a.iters).map_err(anyhow::Error::msg)).collect::<Result<_>>()?;
+    let opts = Q4RefinementOptions {
+        domains: a.domains.clone(),
+        producers,
+        weights: vec![WeightUse::Weighted, WeightUse::Unweighted],
+        levels: (0..a.levels).map(|k| a.base * a.factor.pow(k as u32)).collect(),
+        seed: a.seed,
+    };
+    let bar = indicatif::ProgressBar::new(0);
+    bar.set_style(indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} {msg} [{elapsed}]").expect("static template"));
+    let report = run_q4_refinement(&opts, &mut |done, total, msg| {
+        bar.set_length(total as u64);
+        bar.set_position(done as u64);
+        bar.set_message(msg.to_string());
+    });
+    bar.finish_and_clear();
+    let domains: Vec<String> = a.domains.iter().map(|d| format!("{d:?}").to_lowercase()).collect();
+    let command = format!(
+        "hotmesh dec-study --domains {} --method {} --levels {} --base {} --factor {} --iters {} --seed {}",
+        domains.join(","), names.join(","), a.levels, a.base, a.factor, a.iters, a.seed
+    );
+    std::fs::create_dir_all(&a.out).with_context(|| format!("{}: cannot create", a.out.display()))?;
+    let mut csv = String::new();
+    for (k, r) in report.reports.iter().enumerate() {
+        let c = r.to_csv();
+        csv += if k == 0 { &c } else { c.split_once('\n').map_or("", |x| x.1) };
+    }
+    std::fs::write(a.out.join("q4.csv"), csv)?;
+    std::fs::write(a.out.join("report.md"), report.to_markdown(&command))?;
+    refinement_plot(&a.out.join("q4.png"), "[M] §8 Q4: DEC error against h, per method", &report.reports, &command)?;
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&json!({"report": report, "answer": report.answer(), "command": command}))?);
+    } else {
+        println!("{}", report.answer());
+        eprintln!("wrote {}/q4.csv, report.md, q4.png", a.out.display());
+    }
+    Ok(())
+}
