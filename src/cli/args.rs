@@ -46,12 +46,27 @@ pub enum Command {
         /// Differentiate with respect to positions, weights, or both.
         #[arg(long, value_enum, default_value = "all")]
         wrt: Wrt,
-        /// analytic (hand-derived), dual (forward-mode dual numbers) or fd (finite differences).
+        /// analytic (hand-derived), fwd (the project's forward dual), reverse (reverse-mode
+        /// tape), complex (complex step), fd (finite differences), exact (exact rationals, the
+        /// ground truth; slow) or dual (num-dual's forward dual, the reference).
         #[arg(long, value_enum, default_value = "analytic")]
         method: Method,
         /// Print JSON: value, grad_x ([[gx, gy], ...]), grad_w ([...]).
         #[arg(long)]
         json: bool,
+        /// Instead of one gradient: a table of every method (time over one energy evaluation,
+        /// max relative error against the exact gradient and its bound, the shape ℓ²/2A of the
+        /// triangle where the method is worst), Hessian-vector product and Hessian timings, and
+        /// an accuracy-against-cost picture (--plot). Computes the exact gradient: slow on big
+        /// meshes. A scrambled vertex numbering is renumbered in Hilbert order first (reported).
+        #[arg(long)]
+        compare: bool,
+        /// With --compare: where to write the picture (PNG).
+        #[arg(long, value_name = "FILE.png", default_value = "grad_compare.png", requires = "compare")]
+        plot: PathBuf,
+        /// With --compare: timing repeats per method (the best is reported).
+        #[arg(long, default_value_t = 3, requires = "compare")]
+        repeats: usize,
     },
     /// Counts, boundary, orientation and degeneracies of a mesh.
     Info {
@@ -71,8 +86,8 @@ pub enum Command {
         /// Leave out the power dual.
         #[arg(long)]
         no_dual: bool,
-        /// Picture width and height in pixels.
-        #[arg(long, default_value_t = 800)]
+        /// Picture width and height in pixels (16 to 8192).
+        #[arg(long, default_value_t = 800, value_parser = clap::value_parser!(u32).range(16..=crate::cli::output::MAX_PICTURE_SIZE as i64))]
         size: u32,
     },
     /// Energy reports on the bundled meshes ([M] Figure 5.1 and the reference program's
@@ -160,27 +175,13 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Optimize a mesh the way [H] does ([M] §2): L-BFGS steps with a strong-Wolfe line search,
-    /// positions then weights, re-triangulating (regular) after each; boundary vertices fixed.
-    Optimize {
-        mesh: PathBuf,
-        #[command(flatten)]
-        energy: EnergyArgs,
-        /// The optimized mesh (.json, .node/.ele, .msh, .vtu).
-        #[arg(short, long)]
-        output: PathBuf,
-        #[arg(long, default_value_t = 100)]
-        iters: usize,
-        /// Keep the weights fixed (optimize positions only).
-        #[arg(long)]
-        no_weights: bool,
-        /// Keep the connectivity (no re-triangulation): the labeled abstract triangulation moves.
-        #[arg(long)]
-        keep_connectivity: bool,
-        /// Print the run (energies per iteration, stop reason) as JSON.
-        #[arg(long)]
-        json: bool,
-    },
+    /// Optimize a mesh: [N]'s method (nsh, default), [H]'s loop (hot), or the classical smoothers
+    /// (lloyd, odt), all with boundary vertices and weights fixed and the input's boundary
+    /// edges as constraints. See `hotmesh optimize --help`.
+    Optimize(super::optimize::OptimizeArgs),
+    /// Every method on a jittered grid, a random Delaunay square and an L-shape: ★1/★2-HOT,
+    /// angles, DEC Poisson error, time. Writes report.md and report.json.
+    OptimizeStudy(super::optimize::StudyArgs),
     /// [M] §8 questions 1-3 and C14 statistically: over seeded random meshes, does re-triangulating
     /// raise the energy, and do f- and t-driven optimization end differently?
     RetriangulationStudy {
@@ -206,13 +207,18 @@ pub enum Command {
     /// square, disk and L-shape and on the same meshes optimized by each --method, with their
     /// weights and with zero weights; CSV, report.md (with the answer) and a log-log PNG.
     DecStudy(super::dec::DecStudyArgs),
-    /// Check a mesh for regularity, exactly: non-locally-regular edges, inverted triangles,
-    /// whether the boundary is the convex hull.
+    /// Check a mesh for regularity, exactly: non-locally-regular interior edges, inverted
+    /// triangles, whether the boundary is the convex hull, and (apart from that) whether the mesh
+    /// is the constrained regular triangulation of its own boundary (L-shapes, holes).
     Check {
         mesh: PathBuf,
         #[arg(long)]
         json: bool,
     },
+    /// Generate an initial mesh of a square, disk, L-shape or polygon with holes (spade's
+    /// constrained Delaunay refinement), with about N vertices.
+    #[command(long_about = super::generate::LONG_ABOUT)]
+    Generate(super::generate::GenerateArgs),
 }
 
 /// The energy to evaluate: star × family × boundary policy × normalization, and the precision.
@@ -232,7 +238,8 @@ pub struct EnergyArgs {
     #[arg(long, value_enum, default_value = "none")]
     pub normalize: Normalization,
     /// f64, mpfr:BITS (64..4096), exact (rational, the ground truth), or auto (f64, escalating
-    /// until the estimated relative error is below 1e-12).
+    /// to MPFR-256 and exact until the rigorous relative error bound is within 1e-12). At f64 or
+    /// MPFR a value whose bound exceeds 1e-6 relative is refused with exit code 3.
     #[arg(long, default_value = "f64")]
     pub precision: Precision,
 }
