@@ -1,32 +1,33 @@
-//! The mesh producers the refinement studies know by name: the generated mesh itself and the
-//! optimizers of [`crate::optimize`]. A producer's output is checked before it is judged: it
-//! must cover the same area as its input (an optimizer that re-triangulates the convex hull of
-//! a non-convex domain fills it in, and that mesh is refused, not judged).
+//! The mesh producers the refinement studies know by name: the generated mesh itself, the
+//! classical smoothers and the HOT optimizers of [`crate::optimize::method`]. A producer's
+//! output is checked before it is judged: it must cover the same area as its input (a
+//! re-triangulation that filled in a re-entrant corner would change the problem), so such a
+//! mesh is refused, not judged.
 
 use super::refinement::Producer;
-use crate::energy::{EnergySpec, Normalization, Star};
+use crate::energy::{EnergySpec, Star};
 use crate::mesh::LabeledMesh;
-use crate::optimize::{optimize, OptimizeOptions};
+use crate::optimize::{run_method, Method, MethodOptions};
 
-/// The names [`producer`] accepts.
-pub const METHODS: &[&str] = &["input", "hot", "hot-bar"];
+/// The names [`producer`] accepts. `nsh-w` is `nsh` descending in the weights too.
+pub const METHODS: &[&str] = &["input", "lloyd", "odt", "hot", "nsh", "nsh-w"];
 
 fn area(m: &LabeledMesh) -> f64 {
     m.topology.triangle_ids().map(|t| m.doubled_signed_area(t).abs() / 2.0).sum()
 }
 
-/// Runs the optimizer for `spec` (positions and weights, boundary fixed, re-triangulated,
-/// `iters` iterations at most) and checks that the domain kept its area.
-fn optimizer(name: &str, spec: EnergySpec, iters: usize) -> Producer {
+/// Runs `method` on ★1-HOT (boundary fixed, the domain's edges constrained, `iters`
+/// iterations at most) and checks that the domain kept its area.
+fn method_producer(name: &str, method: Method, weights: bool, iters: usize) -> Producer {
+    let label = name.to_string();
     Producer::new(name, move |m| {
-        let mut o = OptimizeOptions::new(spec);
-        o.max_iters = iters;
-        let r = optimize(m, &o).map_err(|e| e.to_string())?;
+        let mut o = MethodOptions::new(method, EnergySpec::formula(Star::Star1));
+        o.iters = iters;
+        o.optimize_weights = weights;
+        let r = run_method(m, &o, &mut |_| {}).map_err(|e| e.to_string())?;
         let (a0, a1) = (area(m), area(&r.mesh));
         if (a1 - a0).abs() > 1e-9 * a0 {
-            return Err(format!(
-                "the optimized mesh covers area {a1} instead of {a0} (re-triangulating the convex hull changed the domain)"
-            ));
+            return Err(format!("the {label} mesh covers area {a1} instead of {a0}: the domain changed"));
         }
         Ok(r.mesh)
     })
@@ -34,11 +35,13 @@ fn optimizer(name: &str, spec: EnergySpec, iters: usize) -> Producer {
 
 /// The producer called `name` (one of [`METHODS`]); `iters` bounds an optimizer's iterations.
 pub fn producer(name: &str, iters: usize) -> Result<Producer, String> {
-    let hot = EnergySpec::formula(Star::Star1);
     match name {
         "input" => Ok(Producer::input()),
-        "hot" => Ok(optimizer(name, hot, iters)),
-        "hot-bar" => Ok(optimizer(name, hot.normalized(Normalization::Area2), iters)),
+        "lloyd" => Ok(method_producer(name, Method::Lloyd, false, iters)),
+        "odt" => Ok(method_producer(name, Method::Odt, false, iters)),
+        "hot" => Ok(method_producer(name, Method::Hot, true, iters)),
+        "nsh" => Ok(method_producer(name, Method::Nsh, false, iters)),
+        "nsh-w" => Ok(method_producer(name, Method::Nsh, true, iters)),
         other => Err(format!("unknown method {other:?}; known: {}", METHODS.join(", "))),
     }
 }
