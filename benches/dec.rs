@@ -65,6 +65,30 @@ fn pipeline(m: &LabeledMesh, backend: Backend) -> (f64, Option<usize>) {
     (sol.residual, sol.factor_nnz.or(sol.cg_iterations))
 }
 
+/// Where one pipeline run's time goes: stars, assembly, the AMD symbolic analysis, and the
+/// rest of the solve (numeric factorization, triangular solves, residual check; the solve
+/// redoes the symbolic step, so it is subtracted).
+fn phases(m: &LabeledMesh) -> String {
+    let t = Instant::now();
+    let s = hodge_stars::<f64>(m).unwrap();
+    let t_stars = t.elapsed().as_secs_f64();
+    let f: Vec<f64> = m.labels.points.iter().map(|p| PROBLEM.f(*p)).collect();
+    let g: Vec<f64> = m.labels.points.iter().map(|p| PROBLEM.u(*p)).collect();
+    let t = Instant::now();
+    let sys = dirichlet_system(m, &s, &f, &g).unwrap();
+    let t_assembly = t.elapsed().as_secs_f64();
+    let t = Instant::now();
+    sys.matrix.symbolic_cholesky().unwrap();
+    let t_symbolic = t.elapsed().as_secs_f64();
+    let t = Instant::now();
+    solve_system(&sys, Backend::FaerLlt).unwrap();
+    let t_solve = t.elapsed().as_secs_f64();
+    format!(
+        "stars {t_stars:.3}s, assembly {t_assembly:.3}s, AMD symbolic {t_symbolic:.3}s, numeric+solve+residual {:.3}s",
+        (t_solve - t_symbolic).max(0.0)
+    )
+}
+
 /// Seconds and peak extra heap bytes of one run.
 fn measure<T>(f: impl FnOnce() -> T) -> (f64, usize, T) {
     let base = LIVE.load(Relaxed);
@@ -105,11 +129,14 @@ fn bench_scale(c: &mut Criterion) {
         if let Ok(dir) = std::env::var("HOTMESH_DEC_EXPORT") {
             export(&dir, &random, &format!("poisson_random_{n}"));
         }
-        if n >= 1_000_000 {
-            g.measurement_time(Duration::from_secs(20));
+        // At 1M one run takes seconds: the one-shot timings below (best of 2) say enough, and
+        // criterion's ten samples would take many minutes on a loaded 2-core machine.
+        if n < 1_000_000 {
+            g.bench_with_input(BenchmarkId::new("random_order", n), &n, |b, _| b.iter(|| pipeline(&random, Backend::FaerLlt)));
+            g.bench_with_input(BenchmarkId::new("z_order", n), &n, |b, _| b.iter(|| pipeline(&sorted, Backend::FaerLlt)));
         }
-        g.bench_with_input(BenchmarkId::new("random_order", n), &n, |b, _| b.iter(|| pipeline(&random, Backend::FaerLlt)));
-        g.bench_with_input(BenchmarkId::new("z_order", n), &n, |b, _| b.iter(|| pipeline(&sorted, Backend::FaerLlt)));
+        eprintln!("DEC n={n} phases, random order: {}", phases(&random));
+        eprintln!("DEC n={n} phases, Z-order:      {}", phases(&sorted));
 
         let (t_random, peak, (res, fill)) = measure(|| pipeline(&random, Backend::FaerLlt));
         let reps = if n >= 1_000_000 { 2 } else { 5 };

@@ -62,8 +62,8 @@ fn renumbering_is_a_permutation_of_the_same_mesh() {
 }
 
 fn study(domain: Domain, problem: Manufactured, levels: Vec<usize>) -> hotmesh::dec::RefinementReport {
-    let opts = RefinementOptions { domain, problem, levels, seed: 7, weights: WeightUse::Weighted };
-    let r = refinement_study(&opts, &Producer::input(), &mut |_, _| {});
+    let opts = RefinementOptions { domain, problem, levels, seed: 7, weights: vec![WeightUse::Weighted] };
+    let r = refinement_study(&opts, &Producer::input(), &mut |_, _| {}).remove(0);
     for row in &r.rows {
         let n = row.norms.unwrap_or_else(|| panic!("{domain:?} {problem:?} level {}: {:?}", row.level, row.error));
         println!(

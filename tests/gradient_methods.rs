@@ -5,8 +5,9 @@
 //! products against the assembled Hessian; renumbering.
 
 mod common;
+use common::spec_strategy;
 
-use hotmesh::energy::{BoundaryPolicy, EnergySpec, Family, Normalization, Star};
+use hotmesh::energy::{BoundaryPolicy, EnergySpec, Normalization, Star};
 use hotmesh::grad::compare::{compare, local_budget, shape_factor, Options};
 use hotmesh::grad::layout::{hilbert_order, renumber};
 use hotmesh::grad::{adjoint, gradient, hessian, hvp, local, Method, Wrt};
@@ -14,15 +15,6 @@ use hotmesh::mesh::LabeledMesh;
 use hotmesh::scalar::{Exact, Scalar};
 use hotmesh::testmeshes::{jittered_grid, random_abstract, random_delaunay, thin_mesh, Thin};
 use proptest::prelude::*;
-
-fn spec_strategy() -> impl Strategy<Value = EnergySpec> {
-    (0usize..3, any::<bool>(), 0usize..3, 0usize..3).prop_map(|(s, theory, b, n)| EnergySpec {
-        star: Star::ALL[s],
-        family: if theory { Family::Theory } else { Family::Formula },
-        boundary: [BoundaryPolicy::Signed, BoundaryPolicy::Theory, BoundaryPolicy::PositiveOnly][b],
-        normalization: [Normalization::None, Normalization::Area, Normalization::Area2][n],
-    })
-}
 
 /// Every sign pattern a triangle's three edges can carry: the theory family's `sgn(h_k + h_l)`
 /// and the boundary policies give -1, 0 or +1 per edge.

@@ -4,22 +4,14 @@
 //! than the conditioning of a thin triangle predicts.
 
 mod common;
+use common::spec_strategy;
 
-use hotmesh::energy::{breakdown, energy, BoundaryPolicy, EnergySpec, Family, Normalization, Star};
+use hotmesh::energy::{breakdown, energy, EnergySpec, Star};
 use hotmesh::grad::local;
 use hotmesh::scalar::{Exact, Fwd, Mpfr256, Scalar};
 use hotmesh::testmeshes::{thin_mesh, Thin};
 use proptest::prelude::*;
 use std::cmp::Ordering;
-
-fn spec_strategy() -> impl Strategy<Value = EnergySpec> {
-    (0usize..3, any::<bool>(), 0usize..3, 0usize..3).prop_map(|(s, theory, b, n)| EnergySpec {
-        star: Star::ALL[s],
-        family: if theory { Family::Theory } else { Family::Formula },
-        boundary: [BoundaryPolicy::Signed, BoundaryPolicy::Theory, BoundaryPolicy::PositiveOnly][b],
-        normalization: [Normalization::None, Normalization::Area, Normalization::Area2][n],
-    })
-}
 
 fn thin_strategy() -> impl Strategy<Value = (u64, Thin, f64)> {
     (0u64..1_000_000, 0usize..3, -12.0f64..-2.0)

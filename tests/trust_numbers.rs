@@ -4,9 +4,10 @@
 //! correctly rounded.
 
 mod common;
+use common::spec_strategy;
 
 use hotmesh::energy::{
-    energy, evaluate, BoundaryPolicy, EnergySpec, Evaluated, Family, Normalization, Precision, Star,
+    energy, evaluate, EnergySpec, Evaluated, Normalization, Precision, Star,
     AUTO_TARGET, VOUCH_TARGET,
 };
 use hotmesh::mesh::LabeledMesh;
@@ -171,15 +172,6 @@ fn exact_values_are_correctly_rounded() {
     let tiny = Exact::from_f64(f64::from_bits(3)) * Exact::ratio(1, 2);
     assert!(is_nearest(tiny.to_f64(), &tiny));
     assert!(checked > 0);
-}
-
-fn spec_strategy() -> impl Strategy<Value = EnergySpec> {
-    (0usize..3, any::<bool>(), 0usize..3, 0usize..3).prop_map(|(s, theory, b, n)| EnergySpec {
-        star: Star::ALL[s],
-        family: if theory { Family::Theory } else { Family::Formula },
-        boundary: [BoundaryPolicy::Signed, BoundaryPolicy::Theory, BoundaryPolicy::PositiveOnly][b],
-        normalization: [Normalization::None, Normalization::Area, Normalization::Area2][n],
-    })
 }
 
 proptest! {

@@ -222,20 +222,18 @@ fn run_refinement(a: &ConvergenceArgs, domain: Domain, problem: Manufactured, le
         .iter()
         .map(|m| producers::producer(m.trim(), a.iters).map_err(anyhow::Error::msg))
         .collect::<Result<_>>()?;
-    let uses: &[WeightUse] = if a.unweighted { &[WeightUse::Weighted, WeightUse::Unweighted] } else { &[WeightUse::Weighted] };
-    let bar = indicatif::ProgressBar::new((methods.len() * uses.len() * levels.len()) as u64);
+    let uses = if a.unweighted { vec![WeightUse::Weighted, WeightUse::Unweighted] } else { vec![WeightUse::Weighted] };
+    let bar = indicatif::ProgressBar::new((methods.len() * levels.len()) as u64);
     bar.set_style(indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} {msg} [{elapsed}]").expect("static template"));
     let mut out = Vec::new();
     for p in &methods {
-        for &w in uses {
-            bar.set_message(format!("{:?} {} {:?}", domain, p.name, w));
-            let opts = RefinementOptions { domain, problem, levels: levels.to_vec(), seed: a.seed, weights: w };
-            out.push(refinement_study(&opts, p, &mut |k, _| {
-                if k > 0 {
-                    bar.inc(1);
-                }
-            }));
-        }
+        bar.set_message(format!("{:?} {}", domain, p.name));
+        let opts = RefinementOptions { domain, problem, levels: levels.to_vec(), seed: a.seed, weights: uses.clone() };
+        out.extend(refinement_study(&opts, p, &mut |k, _| {
+            if k > 0 {
+                bar.inc(1);
+            }
+        }));
     }
     bar.finish_and_clear();
     Ok(out)

@@ -57,11 +57,15 @@ pub fn run_q4_refinement(opts: &Q4RefinementOptions, progress: &mut dyn FnMut(us
     let mut reports = Vec::new();
     for &domain in &opts.domains {
         for p in &opts.producers {
-            for &w in &opts.weights {
-                progress(reports.len(), total, &format!("{domain:?} {} {w:?}", p.name));
-                let o = RefinementOptions { domain, problem: q4_problem(domain), levels: opts.levels.clone(), seed: opts.seed, weights: w };
-                reports.push(refinement_study(&o, p, &mut |_, _| {}));
-            }
+            progress(reports.len(), total, &format!("{domain:?} {}", p.name));
+            let o = RefinementOptions {
+                domain,
+                problem: q4_problem(domain),
+                levels: opts.levels.clone(),
+                seed: opts.seed,
+                weights: opts.weights.clone(),
+            };
+            reports.extend(refinement_study(&o, p, &mut |_, _| {}));
         }
     }
     progress(total, total, "done");

@@ -134,45 +134,58 @@ pub struct RefinementOptions {
     /// Target vertex counts, coarse to fine.
     pub levels: Vec<usize>,
     pub seed: u64,
-    pub weights: WeightUse,
+    /// The weight uses to judge each produced mesh with (one report each).
+    pub weights: Vec<WeightUse>,
 }
 
-/// Generates each level ([`refined_domain`]), runs `producer` on it, judges it, fits orders.
-/// `progress(level, total)` is called before each level.
-pub fn refinement_study(opts: &RefinementOptions, producer: &Producer, progress: &mut dyn FnMut(usize, usize)) -> RefinementReport {
-    let mut rows = Vec::new();
+/// Generates each level ([`refined_domain`]), runs `producer` on it, judges it with each of
+/// `opts.weights`, fits orders: one report per weight use, in that order. The producer runs
+/// once per level, whatever the weight uses, because an optimizer's run costs far more than a
+/// solve. `progress(level, total)` is called before each level.
+pub fn refinement_study(opts: &RefinementOptions, producer: &Producer, progress: &mut dyn FnMut(usize, usize)) -> Vec<RefinementReport> {
+    let weights = &opts.weights;
+    let mut rows: Vec<Vec<LevelRow>> = vec![Vec::new(); weights.len()];
     for (k, &n) in opts.levels.iter().enumerate() {
         progress(k, opts.levels.len());
         let base = refined_domain(opts.domain, n, opts.seed + k as u64);
-        let row = match (producer.run)(&base) {
-            Ok(mut m) => {
-                if opts.weights == WeightUse::Unweighted {
-                    m.labels.weights.iter_mut().for_each(|w| *w = 0.0);
+        let produced = (producer.run)(&base);
+        for (w, out) in weights.iter().zip(rows.iter_mut()) {
+            out.push(match &produced {
+                Ok(m) => {
+                    let mut m = m.clone();
+                    if *w == WeightUse::Unweighted {
+                        m.labels.weights.iter_mut().for_each(|w| *w = 0.0);
+                    }
+                    judge(&m, opts.problem, k, n)
                 }
-                judge(&m, opts.problem, k, n)
-            }
-            Err(e) => {
-                let mut r = judge(&base, opts.problem, k, n);
-                r.norms = None;
-                r.error = Some(format!("{}: {e}", producer.name));
-                r
-            }
-        };
-        rows.push(row);
+                Err(e) => {
+                    let mut r = judge(&base, opts.problem, k, n);
+                    r.norms = None;
+                    r.error = Some(format!("{}: {e}", producer.name));
+                    r
+                }
+            });
+        }
     }
     progress(opts.levels.len(), opts.levels.len());
-    let (order_l2, order_max) = fit_orders(&rows);
-    RefinementReport {
-        domain: opts.domain,
-        problem: opts.problem,
-        method: producer.name.clone(),
-        weights: opts.weights,
-        seed: opts.seed,
-        rows,
-        order_l2,
-        order_max,
-        expected_l2_order: opts.problem.expected_l2_order(),
-    }
+    weights
+        .iter()
+        .zip(rows)
+        .map(|(&w, rows)| {
+            let (order_l2, order_max) = fit_orders(&rows);
+            RefinementReport {
+                domain: opts.domain,
+                problem: opts.problem,
+                method: producer.name.clone(),
+                weights: w,
+                seed: opts.seed,
+                rows,
+                order_l2,
+                order_max,
+                expected_l2_order: opts.problem.expected_l2_order(),
+            }
+        })
+        .collect()
 }
 
 /// Orders from the rows that solved: `(L2 with |⋆0|, max)`.

@@ -170,15 +170,16 @@ fn worst(bounds: &[f64]) -> Option<usize> {
         .map(|(t, _)| t)
 }
 
-/// The report of a bounded run.
-fn reduce<S: Rounding>(b: Breakdown<Bounded<S>>, precision: String) -> Evaluated {
-    let value = b.total.value.to_f64();
-    let error_bound = b.total.f64_error_bound();
-    let per_triangle_bound: Vec<f64> = b.per_triangle.iter().map(Bounded::f64_error_bound).collect();
+/// The report of a run from its breakdown: the total's and each triangle's f64 value and
+/// error bound (`bound`), the worst triangle, and the exact value when there is one.
+fn report<S: Scalar>(b: &Breakdown<S>, bound: impl Fn(&S) -> f64, precision: String, exact: Option<String>) -> Evaluated {
+    let value = b.total.to_f64();
+    let error_bound = bound(&b.total);
+    let per_triangle_bound: Vec<f64> = b.per_triangle.iter().map(&bound).collect();
     let rel = relative(error_bound, value);
     Evaluated {
         value,
-        exact: None,
+        exact,
         precision,
         error_bound,
         relative_error_bound: rel,
@@ -189,6 +190,11 @@ fn reduce<S: Rounding>(b: Breakdown<Bounded<S>>, precision: String) -> Evaluated
         per_triangle_bound,
         per_edge: b.per_edge.iter().map(Scalar::to_f64).collect(),
     }
+}
+
+/// The report of a bounded run.
+fn reduce<S: Rounding>(b: Breakdown<Bounded<S>>, precision: String) -> Evaluated {
+    report(&b, Bounded::f64_error_bound, precision, None)
 }
 
 /// `|fl(q) − q|` for the correctly rounded `fl(q)`, rounded up.
@@ -207,23 +213,7 @@ fn rounding_gap(q: &Exact) -> f64 {
 
 fn exact(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<Evaluated, EnergyError> {
     let b = breakdown::<Exact>(mesh, spec)?;
-    let value = b.total.to_f64();
-    let error_bound = rounding_gap(&b.total);
-    let rel = relative(error_bound, value);
-    let per_triangle_bound: Vec<f64> = b.per_triangle.iter().map(rounding_gap).collect();
-    Ok(Evaluated {
-        value,
-        exact: Some(b.total.to_fraction_string()),
-        precision: "exact".into(),
-        error_bound,
-        relative_error_bound: rel,
-        relative_error_estimate: rel,
-        condition: f64::NAN,
-        worst_triangle: worst(&per_triangle_bound),
-        per_triangle: b.per_triangle.iter().map(Scalar::to_f64).collect(),
-        per_triangle_bound,
-        per_edge: b.per_edge.iter().map(Scalar::to_f64).collect(),
-    })
+    Ok(report(&b, rounding_gap, "exact".into(), Some(b.total.to_fraction_string())))
 }
 
 /// A computation to run in the number type of a [`Precision`] chosen at run time: implement

@@ -210,6 +210,18 @@ impl Topology {
     pub fn boundary_edges(&self) -> impl Iterator<Item = EdgeId> + '_ {
         self.edge_ids().filter(|&e| self.is_boundary_edge(e))
     }
+    /// Each boundary edge as its vertex pair, in the orientation of the triangle that has it
+    /// (so the domain lies to the left): the constraints of the mesh's domain.
+    pub fn boundary_vertex_pairs(&self) -> Vec<[usize; 2]> {
+        self.boundary_edges()
+            .filter_map(|e| {
+                let s = self.edge_sides(e)[0]?;
+                let tri = self.triangle(s.triangle);
+                let k = s.opposite as usize;
+                Some([tri[(k + 1) % 3].index(), tri[(k + 2) % 3].index()])
+            })
+            .collect()
+    }
     /// Vertices that no triangle uses.
     pub fn unreferenced_vertices(&self) -> Vec<VertexId> {
         let mut used = vec![false; self.n_vertices];

@@ -45,16 +45,7 @@ const STRAIGHT_TOLERANCE: f64 = 1e-12;
 impl BoundaryRules {
     /// Rules for `mesh`, whose boundary edges form the boundary cycles.
     pub fn classify(mesh: &LabeledMesh, mode: BoundaryMode) -> Self {
-        let topo = &mesh.topology;
-        let edges: Vec<[usize; 2]> = topo
-            .boundary_edges()
-            .filter_map(|e| {
-                let s = topo.edge_sides(e)[0]?;
-                let tri = topo.triangle(s.triangle);
-                let k = s.opposite as usize;
-                Some([tri[(k + 1) % 3].index(), tri[(k + 2) % 3].index()])
-            })
-            .collect();
+        let edges = mesh.topology.boundary_vertex_pairs();
         Self::from_constraints(&mesh.labels.points, &edges, mode)
     }
 

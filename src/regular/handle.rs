@@ -93,16 +93,7 @@ impl Handle {
     /// The constrained regular triangulation of `mesh`'s labels inside its boundary: the
     /// mesh's boundary edges are the constraints; its interior connectivity is not used.
     pub fn from_mesh(mesh: &LabeledMesh) -> Result<Self, RepairFailure> {
-        let topo = &mesh.topology;
-        let constraints: Vec<[usize; 2]> = topo
-            .boundary_edges()
-            .filter_map(|e| {
-                let s = topo.edge_sides(e)[0]?;
-                let tri = topo.triangle(s.triangle);
-                let k = s.opposite as usize;
-                Some([tri[(k + 1) % 3].index(), tri[(k + 2) % 3].index()])
-            })
-            .collect();
+        let constraints = mesh.topology.boundary_vertex_pairs();
         Self::from_points(&mesh.labels.points, &mesh.labels.weights, &constraints)
     }
 

@@ -42,3 +42,16 @@ pub fn config(default: u32) -> proptest::test_runner::Config {
         ..proptest::test_runner::Config::default()
     }
 }
+
+/// Every `EnergySpec`: star, family, boundary policy and normalization, each shrinking toward
+/// the first (★0, formula, signed, none).
+pub fn spec_strategy() -> impl proptest::strategy::Strategy<Value = hotmesh::energy::EnergySpec> {
+    use hotmesh::energy::{BoundaryPolicy, EnergySpec, Family, Normalization, Star};
+    use proptest::prelude::*;
+    (0usize..3, any::<bool>(), 0usize..3, 0usize..3).prop_map(|(s, theory, b, n)| EnergySpec {
+        star: Star::ALL[s],
+        family: if theory { Family::Theory } else { Family::Formula },
+        boundary: [BoundaryPolicy::Signed, BoundaryPolicy::Theory, BoundaryPolicy::PositiveOnly][b],
+        normalization: [Normalization::None, Normalization::Area, Normalization::Area2][n],
+    })
+}
