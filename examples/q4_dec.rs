@@ -3,7 +3,7 @@
 //! `cargo run --release --example q4_dec [OUT.json]` prints the markdown table (the default,
 //! seeded study of `hotmesh::dec::Q4Options::default()`) and writes the JSON report if asked.
 
-fn main() -> anyhow::Result<()> {
+fn main() -> Result<(), Box<dyn std::error::Error>> {
     let start = std::time::Instant::now();
     let report = hotmesh::dec::run_q4_study(&hotmesh::dec::Q4Options::default());
     println!("{}", report.to_markdown());

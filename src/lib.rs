@@ -4,7 +4,6 @@
 
 pub mod barrier_search;
 pub mod dec;
-pub mod cli;
 pub mod energy;
 pub mod generate;
 pub mod geometry;
@@ -15,6 +14,7 @@ pub mod mesh;
 pub mod optimize;
 pub mod plot;
 pub mod predicates;
+pub mod progress;
 pub mod regular;
 pub mod scalar;
 pub mod study;

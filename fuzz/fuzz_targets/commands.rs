@@ -1,10 +1,10 @@
-//! Whole `energy` commands through the library's command layer (`hotmesh::cli::energy_report`:
-//! read the file, evaluate, vouch, build the JSON the command prints) on degenerate-prone meshes.
-//! Asserts: no panic; every value printed (exit 0) lies within its stated `error_bound` of the
-//! exact energy; a refusal is a typed error (the CLI's exit 2 or 3), never a wrong number.
+//! Whole energy evaluations as the `energy` command runs them, through the library alone: write
+//! the mesh to a file, load it back (`hotmesh::io::load`), evaluate at every precision, vouch,
+//! and serialize the result ([`hotmesh::energy::Evaluated`] is what the command prints).
+//! Asserts: no panic; every vouched value, read back from its JSON, lies within its stated
+//! `error_bound` of the exact energy; a refusal is a typed error, never a wrong number.
 #![no_main]
-use hotmesh::cli::EnergyArgs;
-use hotmesh::energy::{energy, BoundaryPolicy, Family, Normalization, Precision, Star};
+use hotmesh::energy::{energy, evaluate, BoundaryPolicy, EnergySpec, Family, Normalization, Precision, Star};
 use hotmesh::scalar::{Exact, Scalar};
 use libfuzzer_sys::fuzz_target;
 
@@ -18,17 +18,20 @@ fuzz_target!(|data: &[u8]| {
     hotmesh::io::save(&path, &mesh, &[]).unwrap();
     // The last byte picks the energy; every precision the CLI offers is driven.
     let pick = data.last().copied().unwrap_or(0) as usize;
-    let args = |precision| EnergyArgs {
+    let spec = EnergySpec {
         star: Star::ALL[pick % 3],
         family: if pick & 4 == 0 { Family::Formula } else { Family::Theory },
-        boundary: Some([BoundaryPolicy::Signed, BoundaryPolicy::Theory, BoundaryPolicy::PositiveOnly][(pick >> 3) % 3]),
-        normalize: [Normalization::None, Normalization::Area, Normalization::Area2][(pick >> 5) % 3],
-        precision,
+        boundary: [BoundaryPolicy::Signed, BoundaryPolicy::Theory, BoundaryPolicy::PositiveOnly][(pick >> 3) % 3],
+        normalization: [Normalization::None, Normalization::Area, Normalization::Area2][(pick >> 5) % 3],
     };
+    let Ok(loaded) = hotmesh::io::load(&path, &Default::default()) else { return };
+    let exact = energy::<Exact>(&mesh, &spec).expect("nondegenerate");
     for precision in [Precision::F64, Precision::Mpfr(64), Precision::Mpfr(256), Precision::Auto, Precision::Exact] {
-        let a = args(precision);
-        let exact = energy::<Exact>(&mesh, &a.spec()).expect("nondegenerate");
-        let Ok((obj, _text)) = hotmesh::cli::energy_report(&path, &a, false, None) else { continue };
+        let Ok(e) = evaluate(&loaded.mesh, &spec, precision) else { continue };
+        if e.vouch(&loaded.mesh, &spec).is_err() {
+            continue;
+        }
+        let obj = serde_json::to_value(&e).expect("an evaluation serializes");
         let value = obj["value"].as_f64().expect("a printed value is a number");
         let bound = obj["error_bound"].as_f64().expect("a printed value has a finite bound");
         let err = (Exact::from_f64(value) - exact.clone()).abs_value();

@@ -69,7 +69,8 @@ pub fn random_square(n: usize, seed: u64) -> LabeledMesh {
 }
 
 /// The domains of the DEC problems with known solutions.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Domain {
     /// The unit square `[0, 1]²`.

@@ -12,7 +12,8 @@ use std::f64::consts::PI;
 
 /// Known solutions of `-Δu = f`; the Dirichlet data is `u` itself, so any domain works, and
 /// each names the domain it is meant for ([`super::meshes::Domain`]).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Manufactured {
     /// `u = x² + y²`, `f = -4`. Reproduced exactly by the unweighted DEC Laplacian on any

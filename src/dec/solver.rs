@@ -34,7 +34,8 @@ pub struct SpdMatrix {
 }
 
 /// Which solver produced a solution.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Backend {
     /// faer sparse Cholesky with AMD ordering.

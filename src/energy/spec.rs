@@ -4,16 +4,17 @@ use serde::{Deserialize, Serialize};
 use std::fmt;
 
 /// The Hodge star whose error the energy bounds.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum Star {
     #[serde(rename = "0")]
-    #[value(name = "0")]
+    #[cfg_attr(feature = "clap", value(name = "0"))]
     Star0,
     #[serde(rename = "1")]
-    #[value(name = "1")]
+    #[cfg_attr(feature = "clap", value(name = "1"))]
     Star1,
     #[serde(rename = "2")]
-    #[value(name = "2")]
+    #[cfg_attr(feature = "clap", value(name = "2"))]
     Star2,
 }
 
@@ -40,7 +41,8 @@ impl Star {
 }
 
 /// How HOT is extrapolated from regular meshes to labeled abstract triangulations.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Family {
     /// `f_{p,2}`: the [H] appendix formulas summed as they stand.
@@ -51,7 +53,8 @@ pub enum Family {
 }
 
 /// How a boundary edge (one incident triangle) counts.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum BoundaryPolicy {
     /// As the formula gives it ([H]; the default for `f`).
@@ -63,7 +66,8 @@ pub enum BoundaryPolicy {
 }
 
 /// What each triangle's contribution is divided by.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Normalization {
     None,

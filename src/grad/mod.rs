@@ -24,7 +24,8 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 /// How the local partials are computed.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Method {
     /// The hand-derived adjoint ([`local::analytic`]).
@@ -84,7 +85,8 @@ impl Method {
 }
 
 /// Which inputs the gradient is taken with respect to.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Wrt {
     Positions,

@@ -466,7 +466,7 @@ pub fn barrier_analysis(
             }
         }
     }
-    let sweep_opts = SweepOptions { connectivity: Connectivity::Keep, parallel: false, progress: false, input: opts.input.clone() };
+    let sweep_opts = SweepOptions { connectivity: Connectivity::Keep, parallel: false, progress: crate::progress::Progress::silent(), input: opts.input.clone() };
     let run = |(kind, target, lines, q_values, theorem_finite, dir): &(String, Target, Vec<usize>, Vec<f64>, bool, [Mpfr256; 2])| {
         let tm = target.mpfr();
         let dist = ((cm[0].clone() - tm[0].clone()).square() + (cm[1].clone() - tm[1].clone()).square()).sqrt_real().to_f64();

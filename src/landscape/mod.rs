@@ -30,7 +30,8 @@ use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
 /// How the mesh is connected once the vertex has moved.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Connectivity {
     /// `M(x, y)`: the original triangles, whatever the new position (may invert).

@@ -11,7 +11,7 @@
 use super::sweep::GridSweep;
 use super::Provenance;
 use crate::mesh::{LabeledMesh, VertexId};
-use anyhow::{Context, Result};
+use crate::plot::PlotError;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
@@ -167,11 +167,11 @@ fn draw_contour<DB: DrawingBackend>(
     spec: usize,
     overlay: &Overlay,
     opts: &ContourOptions,
-) -> Result<()>
+) -> Result<(), String>
 where
     DB::ErrorType: 'static,
 {
-    root.fill(&WHITE).map_err(|e| anyhow::anyhow!("{e}"))?;
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
     let (main, bar) = root.split_horizontally(opts.size.0.saturating_sub(130));
     let (main, foot) = main.split_vertically(opts.size.1.saturating_sub(28));
     let vals = &sweep.values[spec];
@@ -183,8 +183,8 @@ where
         .x_label_area_size(30)
         .y_label_area_size(44)
         .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
-    chart.configure_mesh().disable_mesh().draw().map_err(|e| anyhow::anyhow!("{e}"))?;
+        .map_err(|e| e.to_string())?;
+    chart.configure_mesh().disable_mesh().draw().map_err(|e| e.to_string())?;
     let (nx, ny) = (sweep.xs.len(), sweep.ys.len());
     let hx = if nx > 1 { (x1 - x0) / (nx - 1) as f64 } else { 1.0 };
     let hy = if ny > 1 { (y1 - y0) / (ny - 1) as f64 } else { 1.0 };
@@ -197,7 +197,7 @@ where
             };
             Rectangle::new([(x - hx / 2.0, y - hy / 2.0), (x + hx / 2.0, y + hy / 2.0)], color.filled())
         }))
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
+        .map_err(|e| e.to_string())?;
     // Isolines at evenly spaced quantiles.
     for l in 1..=opts.levels {
         let q = l as f64 / (opts.levels + 1) as f64;
@@ -208,22 +208,22 @@ where
         let segs = isolines(&sweep.xs, &sweep.ys, vals, level);
         chart
             .draw_series(segs.into_iter().map(|s| PathElement::new(vec![s[0], s[1]], WHITE.mix(0.85).stroke_width(1))))
-            .map_err(|e| anyhow::anyhow!("{e}"))?;
+            .map_err(|e| e.to_string())?;
     }
     chart
         .draw_series(overlay.edges.iter().map(|(a, b)| {
             PathElement::new(vec![(a[0], a[1]), (b[0], b[1])], BLACK.stroke_width(2))
         }))
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
+        .map_err(|e| e.to_string())?;
     if overlay.kernel.len() >= 2 {
         let mut k: Vec<(f64, f64)> = overlay.kernel.iter().map(|p| (p[0], p[1])).collect();
         k.push(k[0]);
-        chart.draw_series(std::iter::once(PathElement::new(k, RED.stroke_width(3)))).map_err(|e| anyhow::anyhow!("{e}"))?;
+        chart.draw_series(std::iter::once(PathElement::new(k, RED.stroke_width(3)))).map_err(|e| e.to_string())?;
     }
     if let Some(p) = overlay.vertex {
         chart
             .draw_series(std::iter::once(Circle::new((p[0], p[1]), 6, RGBColor(255, 80, 0).filled())))
-            .map_err(|e| anyhow::anyhow!("{e}"))?;
+            .map_err(|e| e.to_string())?;
     }
     for (p, label) in &overlay.marks {
         chart
@@ -232,10 +232,10 @@ where
                     + Cross::new((0, 0), 6, MAGENTA.stroke_width(2))
                     + Text::new(label.clone(), (8, -8), ("sans-serif", 13).into_font().color(&BLACK)),
             ))
-            .map_err(|e| anyhow::anyhow!("{e}"))?;
+            .map_err(|e| e.to_string())?;
     }
     foot.draw(&Text::new(sweep.provenance.caption(), (8, 6), ("sans-serif", 11).into_font().color(&BLACK)))
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
+        .map_err(|e| e.to_string())?;
     // Colorbar.
     let (bw, bh) = bar.dim_in_pixel();
     let top = 40i32;
@@ -245,19 +245,19 @@ where
         let q0 = s as f64 / steps as f64;
         let ya = bottom - ((bottom - top) as f64 * q0) as i32;
         let yb = bottom - ((bottom - top) as f64 * (q0 + 1.0 / steps as f64)) as i32;
-        bar.draw(&Rectangle::new([(10, yb), (34, ya)], viridis(q0).filled())).map_err(|e| anyhow::anyhow!("{e}"))?;
+        bar.draw(&Rectangle::new([(10, yb), (34, ya)], viridis(q0).filled())).map_err(|e| e.to_string())?;
     }
     for k in 0..=4 {
         let q = k as f64 / 4.0;
         let y = bottom - ((bottom - top) as f64 * q) as i32;
         let v = scale.value_at(q);
         bar.draw(&Text::new(format!("{v:.4e}"), (38, y - 6), ("sans-serif", 12).into_font().color(&BLACK)))
-            .map_err(|e| anyhow::anyhow!("{e}"))?;
+            .map_err(|e| e.to_string())?;
     }
     bar.draw(&Text::new("quantile scale", (4, bottom + 14), ("sans-serif", 12).into_font().color(&BLACK)))
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
+        .map_err(|e| e.to_string())?;
     let _ = bw;
-    root.present().map_err(|e| anyhow::anyhow!("{e}"))?;
+    root.present().map_err(|e| e.to_string())?;
     Ok(())
 }
 
@@ -266,17 +266,17 @@ fn is_svg(path: &Path) -> bool {
 }
 
 /// A contour map of energy `spec` of `sweep`, to `path` (`.png` or `.svg`).
-pub fn contour_map(path: &Path, sweep: &GridSweep, spec: usize, overlay: &Overlay, opts: &ContourOptions) -> Result<()> {
+pub fn contour_map(path: &Path, sweep: &GridSweep, spec: usize, overlay: &Overlay, opts: &ContourOptions) -> Result<(), PlotError> {
     register_fonts();
     if let Some(parent) = path.parent() {
-        std::fs::create_dir_all(parent)?;
+        std::fs::create_dir_all(parent).map_err(|source| PlotError::Io { path: parent.to_path_buf(), source })?;
     }
     if is_svg(path) {
         draw_contour(SVGBackend::new(path, opts.size).into_drawing_area(), sweep, spec, overlay, opts)
     } else {
         draw_contour(BitMapBackend::new(path, opts.size).into_drawing_area(), sweep, spec, overlay, opts)
     }
-    .with_context(|| format!("drawing {}", path.display()))
+    .map_err(|message| PlotError::Draw { path: path.to_path_buf(), message })
 }
 
 /// One curve of a [`curve_plot`].
@@ -319,11 +319,11 @@ impl Default for CurveOptions {
 const PALETTE: [RGBColor; 6] =
     [RGBColor(31, 119, 180), RGBColor(214, 39, 40), RGBColor(44, 160, 44), RGBColor(148, 103, 189), RGBColor(255, 127, 14), RGBColor(23, 190, 207)];
 
-fn draw_curves<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, series: &[Series], opts: &CurveOptions) -> Result<()>
+fn draw_curves<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, series: &[Series], opts: &CurveOptions) -> Result<(), String>
 where
     DB::ErrorType: 'static,
 {
-    root.fill(&WHITE).map_err(|e| anyhow::anyhow!("{e}"))?;
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
     let (main, foot) = root.split_vertically(opts.size.1.saturating_sub(24));
     let tx = |x: f64| if opts.log_x { x.log10() } else { x };
     let ty = |y: f64| if opts.log_abs_y { y.abs().log10() } else { y };
@@ -359,19 +359,19 @@ where
         .x_label_area_size(40)
         .y_label_area_size(80)
         .build_cartesian_2d(xmin..xmax, ymin..ymax)
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
+        .map_err(|e| e.to_string())?;
     chart
         .configure_mesh()
         .x_desc(xl)
         .y_desc(yl)
         .label_style(("sans-serif", 13))
         .draw()
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
+        .map_err(|e| e.to_string())?;
     for (k, (s, p)) in series.iter().zip(&pts).enumerate() {
         let c = PALETTE[k % PALETTE.len()];
         chart
             .draw_series(LineSeries::new(p.clone(), c.stroke_width(2)))
-            .map_err(|e| anyhow::anyhow!("{e}"))?
+            .map_err(|e| e.to_string())?
             .label(s.label.clone())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
     }
@@ -383,7 +383,7 @@ where
                     + Circle::new((0, 0), 5, BLACK.filled())
                     + Text::new(label.clone(), (8, -14), ("sans-serif", 13).into_font().color(&BLACK)),
             ))
-            .map_err(|e| anyhow::anyhow!("{e}"))?;
+            .map_err(|e| e.to_string())?;
     }
     if series.len() > 1 || !series.is_empty() && !series[0].label.is_empty() {
         chart
@@ -392,26 +392,26 @@ where
             .border_style(BLACK)
             .label_font(("sans-serif", 13))
             .draw()
-            .map_err(|e| anyhow::anyhow!("{e}"))?;
+            .map_err(|e| e.to_string())?;
     }
     foot.draw(&Text::new(opts.caption.clone(), (8, 4), ("sans-serif", 11).into_font().color(&BLACK)))
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
-    root.present().map_err(|e| anyhow::anyhow!("{e}"))?;
+        .map_err(|e| e.to_string())?;
+    root.present().map_err(|e| e.to_string())?;
     Ok(())
 }
 
 /// Curves `y(x)` to `path` (`.png` or `.svg`).
-pub fn curve_plot(path: &Path, series: &[Series], opts: &CurveOptions) -> Result<()> {
+pub fn curve_plot(path: &Path, series: &[Series], opts: &CurveOptions) -> Result<(), PlotError> {
     register_fonts();
     if let Some(parent) = path.parent() {
-        std::fs::create_dir_all(parent)?;
+        std::fs::create_dir_all(parent).map_err(|source| PlotError::Io { path: parent.to_path_buf(), source })?;
     }
     if is_svg(path) {
         draw_curves(SVGBackend::new(path, opts.size).into_drawing_area(), series, opts)
     } else {
         draw_curves(BitMapBackend::new(path, opts.size).into_drawing_area(), series, opts)
     }
-    .with_context(|| format!("drawing {}", path.display()))
+    .map_err(|message| PlotError::Draw { path: path.to_path_buf(), message })
 }
 
 /// The caption of a provenance, for curve plots.

@@ -9,25 +9,24 @@ use super::{moved_energies, Connectivity, LandscapeError, Provenance};
 use crate::energy::EnergySpec;
 use crate::mesh::{LabeledMesh, VertexId};
 use crate::scalar::Scalar;
-use indicatif::{ProgressBar, ProgressStyle};
+use crate::progress::Progress;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-use std::io::IsTerminal;
 
 /// How a sweep runs.
 #[derive(Clone, Debug)]
 pub struct SweepOptions {
     pub connectivity: Connectivity,
     pub parallel: bool,
-    /// Show an indicatif bar (only when stderr is a terminal).
-    pub progress: bool,
+    /// Told one step per evaluated point (silent by default).
+    pub progress: Progress,
     /// Recorded in the provenance.
     pub input: String,
 }
 
 impl Default for SweepOptions {
     fn default() -> Self {
-        SweepOptions { connectivity: Connectivity::Keep, parallel: true, progress: false, input: "mesh".into() }
+        SweepOptions { connectivity: Connectivity::Keep, parallel: true, progress: Progress::silent(), input: "mesh".into() }
     }
 }
 
@@ -66,19 +65,6 @@ impl GridSweep {
     }
 }
 
-fn progress_bar(n: usize, on: bool, msg: &str) -> ProgressBar {
-    if on && std::io::stderr().is_terminal() {
-        let pb = ProgressBar::new(n as u64);
-        pb.set_style(
-            ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} ({eta})").unwrap_or_else(|_| ProgressStyle::default_bar()),
-        );
-        pb.set_message(msg.to_string());
-        pb
-    } else {
-        ProgressBar::hidden()
-    }
-}
-
 /// Evaluates at many points, in order, possibly in parallel.
 fn eval_many<S: Scalar>(
     mesh: &LabeledMesh,
@@ -88,18 +74,19 @@ fn eval_many<S: Scalar>(
     opts: &SweepOptions,
     msg: &str,
 ) -> Vec<Vec<Option<f64>>> {
-    let pb = progress_bar(points.len(), opts.progress, msg);
+    let pb = &opts.progress;
+    pb.begin(points.len() as u64, msg);
     let one = |p: &[S; 2]| -> Vec<Option<f64>> {
         let r = match moved_energies(mesh, v, p, specs, opts.connectivity) {
             Ok(vals) => vals.iter().map(|x| Some(x.to_f64()).filter(|f| !f.is_nan())).collect(),
             Err(_) => vec![None; specs.len()],
         };
-        pb.inc(1);
+        pb.advance(1);
         r
     };
     let rows: Vec<Vec<Option<f64>>> =
         if opts.parallel { points.par_iter().map(one).collect() } else { points.iter().map(one).collect() };
-    pb.finish_and_clear();
+    pb.end();
     // Transpose to [spec][point].
     (0..specs.len()).map(|s| rows.iter().map(|r| r[s]).collect()).collect()
 }

@@ -102,7 +102,7 @@ pub fn to_csv(rows: &[IterRow]) -> String {
 }
 
 /// The objective against iteration (`E(M)` and `E(M'')`), PNG or SVG by the extension.
-pub fn plot_energy(path: &Path, rows: &[IterRow], title: &str, caption: &str) -> anyhow::Result<()> {
+pub fn plot_energy(path: &Path, rows: &[IterRow], title: &str, caption: &str) -> Result<(), crate::plot::PlotError> {
     use crate::landscape::plot::{curve_plot, CurveOptions, Series};
     let x: Vec<f64> = rows.iter().map(|r| r.iter as f64).collect();
     let series = vec![

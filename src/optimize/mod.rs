@@ -142,7 +142,8 @@ pub struct OptimizeOptions {
 }
 
 /// What the line search sees at a trial point `x + α d`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Objective {
     /// `f(M')`: the moved labels on the current connectivity, extrapolated ([H], [M] §2).

@@ -16,7 +16,8 @@ use crate::mesh::{LabeledMesh, Labels};
 use crate::regular::{repair, RepairReport};
 use serde::Serialize;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Retriangulator {
     /// Constrained to the input's boundary; flips only; folds and hidden vertices rejected.

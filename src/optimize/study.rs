@@ -22,7 +22,7 @@ use super::{optimize, IterationRecord, OptimizeOptions, StopReason};
 use crate::energy::{EnergySpec, Normalization, Star};
 use crate::regular::convex_hull;
 use crate::testmeshes::random_delaunay;
-use indicatif::{ProgressBar, ProgressStyle};
+use crate::progress::Progress;
 use rand::rngs::ChaCha8Rng;
 use rand::{RngExt, SeedableRng};
 use serde::Serialize;
@@ -50,9 +50,9 @@ pub struct C14StudyOptions {
     pub q3_perturbations: usize,
     pub q3_magnitude: f64,
     pub distinct_tol: f64,
-    /// Show a progress bar on stderr.
+    /// Told one step per optimization run (silent by default).
     #[serde(skip)]
-    pub progress: bool,
+    pub progress: Progress,
 }
 
 impl Default for C14StudyOptions {
@@ -70,7 +70,7 @@ impl Default for C14StudyOptions {
             q3_perturbations: 8,
             q3_magnitude: 0.1,
             distinct_tol: 1e-6,
-            progress: false,
+            progress: Progress::silent(),
         }
     }
 }
@@ -269,15 +269,15 @@ pub fn run_c14_study(o: &C14StudyOptions) -> C14Report {
     let mut theory = FamilyStats::new(t_spec);
     let mut comparison = FinalComparison::default();
     let total = (2 * o.seeds.len() + o.q3_seeds.min(o.seeds.len()) * o.q3_perturbations) as u64;
-    let bar = if o.progress { ProgressBar::new(total) } else { ProgressBar::hidden() };
-    bar.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} runs {msg}").unwrap_or_else(|_| ProgressStyle::default_bar()));
+    let bar = &o.progress;
+    bar.begin(total, "runs");
     let (mut sum_rel, mut dec_f, mut dec_t) = (0.0, 0.0, 0.0);
     for &seed in &o.seeds {
         let mesh = random_delaunay(seed, o.n_points, 0.0);
         let mut finals = [f64::NAN; 2];
         let mut finals_t = [f64::NAN; 2];
         for (k, (stats, spec)) in [(&mut formula, f_spec), (&mut theory, t_spec)].into_iter().enumerate() {
-            bar.set_message(format!("seed {seed} {spec}"));
+            bar.relabel(&format!("seed {seed} {spec}"));
             match optimize(&mesh, &run_options(spec, o)) {
                 Ok(r) => {
                     let (nonregular_steps, flips, rebuilds) = stats.add_history(seed, &r.history);
@@ -304,9 +304,9 @@ pub fn run_c14_study(o: &C14StudyOptions) -> C14Report {
                         hidden_final: r.hidden.len(),
                     });
                 }
-                Err(e) => bar.println(format!("seed {seed} {spec}: {e}")),
+                Err(e) => bar.note(&format!("seed {seed} {spec}: {e}")),
             }
-            bar.inc(1);
+            bar.advance(1);
         }
         let [ft, tt] = finals_t;
         comparison.per_seed_t.push((seed, ft, tt));
@@ -334,14 +334,14 @@ pub fn run_c14_study(o: &C14StudyOptions) -> C14Report {
 
     let mut minima = Vec::new();
     for &seed in o.seeds.iter().take(o.q3_seeds) {
-        minima.push(local_minima(seed, f_spec, o, &bar));
+        minima.push(local_minima(seed, f_spec, o, bar));
     }
-    bar.finish_and_clear();
+    bar.end();
     C14Report { options: o.clone(), seeds: o.seeds.clone(), formula, theory, comparison, minima }
 }
 
 /// Question 3: optimize `q3_perturbations` random perturbations of the seed's mesh.
-fn local_minima(seed: u64, spec: EnergySpec, o: &C14StudyOptions, bar: &ProgressBar) -> MinimaStudy {
+fn local_minima(seed: u64, spec: EnergySpec, o: &C14StudyOptions, bar: &Progress) -> MinimaStudy {
     let base = random_delaunay(seed, o.n_points, 0.0);
     let opts = run_options(spec, o);
     let hull = convex_hull(&base.labels.points);
@@ -389,11 +389,11 @@ fn local_minima(seed: u64, spec: EnergySpec, o: &C14StudyOptions, bar: &Progress
                 final_hot.push(res.final_hot);
             }
             Err(e) => {
-                bar.println(format!("Q3 seed {seed} perturbation {k}: {e}"));
+                bar.note(&format!("Q3 seed {seed} perturbation {k}: {e}"));
                 final_hot.push(f64::NAN);
             }
         }
-        bar.inc(1);
+        bar.advance(1);
     }
     let clusters = |v: &[f64]| -> (usize, Vec<f64>) {
         let mut sorted: Vec<f64> = v.iter().copied().filter(|x| x.is_finite()).collect();

@@ -11,7 +11,8 @@ use crate::landscape::plot::{contour_map, curve_plot, ContourOptions, CurveOptio
 use crate::landscape::{linspace, sweep_grid, Connectivity, GridSpec, GridSweep, SweepOptions};
 use crate::mesh::{LabeledMesh, VertexId};
 use crate::testmeshes::delaunay;
-use anyhow::{bail, Context, Result};
+use super::error::{Context, Result, StudyError};
+use crate::progress::Progress;
 use rand::rngs::ChaCha8Rng;
 use rand::{RngExt, SeedableRng};
 use serde::{Deserialize, Serialize};
@@ -104,8 +105,7 @@ pub fn load_experiment(name_or_path: &str) -> Result<ExperimentSpec> {
         let text = std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
         return serde_json::from_str(&text).with_context(|| format!("parsing {}", p.display()));
     }
-    let names: Vec<&str> = BUNDLED.iter().map(|(n, _)| *n).collect();
-    bail!("no experiment named {name_or_path:?} (and no such file); bundled: {}", names.join(", "))
+    Err(StudyError::UnknownExperiment { name: name_or_path.into(), bundled: BUNDLED.iter().map(|(n, _)| n.to_string()).collect() })
 }
 
 fn inside_polygon(poly: &[[f64; 2]], p: [f64; 2]) -> bool {
@@ -169,8 +169,8 @@ fn mesh(points: &[[f64; 2]], tris: &[[usize; 3]]) -> Option<LabeledMesh> {
     Some(m)
 }
 
-/// Runs an experiment into `out`.
-pub fn run_experiment(name_or_path: &str, out: &Path) -> Result<ExperimentOutcome> {
+/// Runs an experiment into `out`, telling `progress` how far each sweep is.
+pub fn run_experiment(name_or_path: &str, out: &Path, progress: &Progress) -> Result<ExperimentOutcome> {
     let spec = load_experiment(name_or_path)?;
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
     let mut files = Vec::new();
@@ -199,7 +199,7 @@ pub fn run_experiment(name_or_path: &str, out: &Path) -> Result<ExperimentOutcom
                         v,
                         &grid,
                         &spec.specs,
-                        &SweepOptions { connectivity: conn, parallel: true, progress: true, input: spec.name.clone() },
+                        &SweepOptions { connectivity: conn, parallel: true, progress: progress.clone(), input: spec.name.clone() },
                     )?,
                 };
                 if let Some(d) = domain {

@@ -11,7 +11,7 @@ use crate::landscape::{
 };
 use crate::mesh::{LabeledMesh, VertexId};
 use crate::testmeshes::{fig51, FIG51_FREE};
-use anyhow::{Context, Result};
+use super::error::{Context, Result};
 use serde::Serialize;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -26,21 +26,22 @@ pub struct PaperOptions {
     pub approach_steps: usize,
     /// `png` or `svg`.
     pub image_ext: String,
-    pub progress: bool,
+    /// Told how far each sweep is (silent by default).
+    pub progress: crate::progress::Progress,
     /// Random meshes for C4/C5/C12 and seeds searched for C6.
     pub random_meshes: u64,
 }
 
 impl Default for PaperOptions {
     fn default() -> Self {
-        PaperOptions { grid: 201, approach_steps: 36, image_ext: "png".into(), progress: true, random_meshes: 60 }
+        PaperOptions { grid: 201, approach_steps: 36, image_ext: "png".into(), progress: Default::default(), random_meshes: 60 }
     }
 }
 
 impl PaperOptions {
     /// Small sizes for tests.
     pub fn quick() -> Self {
-        PaperOptions { grid: 41, approach_steps: 24, image_ext: "png".into(), progress: false, random_meshes: 8 }
+        PaperOptions { grid: 41, approach_steps: 24, image_ext: "png".into(), progress: Default::default(), random_meshes: 8 }
     }
 }
 
@@ -111,7 +112,7 @@ impl Ctx<'_> {
         Ok(name.to_string())
     }
     fn sweep_opts(&self, connectivity: Connectivity, input: &str) -> SweepOptions {
-        SweepOptions { connectivity, parallel: true, progress: self.opts.progress, input: input.into() }
+        SweepOptions { connectivity, parallel: true, progress: self.opts.progress.clone(), input: input.into() }
     }
 }
 

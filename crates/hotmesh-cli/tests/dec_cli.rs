@@ -6,7 +6,7 @@ use serde_json::Value;
 
 fn hotmesh() -> Command {
     let mut c = Command::cargo_bin("hotmesh").unwrap();
-    c.current_dir(env!("CARGO_MANIFEST_DIR"));
+    c.current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
     c
 }
 

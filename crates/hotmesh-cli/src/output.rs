@@ -15,14 +15,14 @@
 use anyhow::{Context, Result};
 use std::path::{Path, PathBuf};
 
-/// Exit code of a refused number ([`crate::energy::Unvouched`]).
+/// Exit code of a refused number ([`hotmesh::energy::Unvouched`]).
 pub const EXIT_UNVOUCHED: u8 = 3;
 /// Exit code of bad input, usage and write errors.
 pub const EXIT_ERROR: u8 = 2;
 
 /// The exit code for a command's error.
 pub fn exit_code(e: &anyhow::Error) -> u8 {
-    if e.chain().any(|c| c.is::<crate::energy::Unvouched>()) {
+    if e.chain().any(|c| c.is::<hotmesh::energy::Unvouched>()) {
         EXIT_UNVOUCHED
     } else {
         EXIT_ERROR

@@ -2,12 +2,12 @@
 
 use super::args::EnergyArgs;
 use super::commands::{load_mesh, provenance, spec_json};
-use crate::energy::{evaluate, Precision};
-use crate::io::save;
-use crate::optimize::compare::{run_compare, CompareOptions};
-use crate::optimize::log::{plot_energy, to_csv};
-use crate::optimize::study_meshes::StudyMesh;
-use crate::optimize::{run_method, IterRow, Method, MethodOptions, NshStart};
+use hotmesh::energy::{evaluate, Precision};
+use hotmesh::io::save;
+use hotmesh::optimize::compare::{run_compare, CompareOptions};
+use hotmesh::optimize::log::{plot_energy, to_csv};
+use hotmesh::optimize::study_meshes::StudyMesh;
+use hotmesh::optimize::{run_method, IterRow, Method, MethodOptions, NshStart};
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -145,9 +145,9 @@ pub fn cmd_optimize(a: &OptimizeArgs) -> Result<()> {
     let fin = evaluate(&r.mesh, &spec, Precision::Auto)?;
     // The yardstick: ★-HOT as [H] computes it (formula, signed boundary), same star and
     // normalization.
-    let yard = crate::energy::EnergySpec::formula(spec.star).normalized(spec.normalization);
+    let yard = hotmesh::energy::EnergySpec::formula(spec.star).normalized(spec.normalization);
     let (hot0, hot1) = (evaluate(&loaded.mesh, &yard, Precision::Auto)?, evaluate(&r.mesh, &yard, Precision::Auto)?);
-    let (lo, hi, inverted) = crate::optimize::log::angles(&r.mesh);
+    let (lo, hi, inverted) = hotmesh::optimize::log::angles(&r.mesh);
     if a.json {
         let obj = json!({
             "method": a.method,

@@ -3,9 +3,9 @@
 //! shape of the triangle where the method is worst), and an accuracy-against-cost picture.
 
 use super::commands::load_mesh;
-use crate::energy::EnergySpec;
-use crate::grad::compare::{compare, Options, Table};
-use crate::grad::layout::renumber_if_scrambled;
+use hotmesh::energy::EnergySpec;
+use hotmesh::grad::compare::{compare, Options, Table};
+use hotmesh::grad::layout::renumber_if_scrambled;
 use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use plotters::prelude::*;
@@ -62,7 +62,7 @@ pub fn cmd_grad_compare(path: &Path, spec: &EnergySpec, repeats: usize, plot: &P
 /// Max relative error (log) against time over one energy evaluation (log), one labelled point per
 /// method; methods whose error is exactly zero sit on the bottom edge.
 fn draw(table: &Table, path: &Path, source: &str) -> Result<()> {
-    crate::landscape::plot::register_fonts();
+    hotmesh::landscape::plot::register_fonts();
     let points: Vec<(String, f64, f64)> = table
         .rows
         .iter()

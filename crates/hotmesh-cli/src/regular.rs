@@ -1,15 +1,15 @@
 //! `regular` and `check`.
 
 use super::commands::load_mesh;
-use crate::io::save;
-use crate::regular::{build, check};
+use hotmesh::io::save;
+use hotmesh::regular::{build, check};
 use anyhow::{Context, Result};
 use serde_json::json;
 use std::path::Path;
 
 /// The weighted points of any mesh file, with or without triangles (those present are ignored).
 fn read_points(path: &Path) -> Result<(Vec<[f64; 2]>, Vec<f64>)> {
-    let (points, weights, warnings) = crate::io::load_points(path, &super::commands::load_options())?;
+    let (points, weights, warnings) = hotmesh::io::load_points(path, &super::commands::load_options())?;
     for w in warnings {
         eprintln!("warning: {w}");
     }

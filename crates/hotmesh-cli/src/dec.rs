@@ -1,12 +1,12 @@
 //! `poisson`, `dec`, `convergence` and `dec-study`: the DEC commands.
 
 use super::commands::{load_mesh, provenance};
-use crate::dec::{
+use hotmesh::dec::{
     hodge_stars, producers, refinement_study, solve_manufactured, Domain, Manufactured, RefinementOptions,
     RefinementReport, StarSummary, WeightUse,
 };
-use crate::io::{Field, FieldLocation};
-use crate::mesh::LabeledMesh;
+use hotmesh::io::{Field, FieldLocation};
+use hotmesh::mesh::LabeledMesh;
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use serde_json::json;
@@ -88,7 +88,7 @@ pub fn cmd_poisson(a: &PoissonArgs) -> Result<()> {
     let m = &loaded.mesh;
     let stars = hodge_stars::<f64>(m).with_context(|| format!("{}: Hodge stars", path.display()))?;
     let sol = solve_manufactured(m, &stars, a.problem).with_context(|| format!("{}: Poisson solve", path.display()))?;
-    let err = crate::dec::error_norms(m, &stars, &sol.u, a.problem);
+    let err = hotmesh::dec::error_norms(m, &stars, &sol.u, a.problem);
     let summary = StarSummary::new(m, &stars);
     if a.json {
         let obj = json!({
@@ -138,7 +138,7 @@ fn extension(p: &Path) -> String {
     p.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase()
 }
 
-fn write_stars(path: &Path, m: &LabeledMesh, s: &crate::dec::HodgeStars<f64>, summary: &StarSummary, prov: serde_json::Value) -> Result<()> {
+fn write_stars(path: &Path, m: &LabeledMesh, s: &hotmesh::dec::HodgeStars<f64>, summary: &StarSummary, prov: serde_json::Value) -> Result<()> {
     let topo = &m.topology;
     match extension(path).as_str() {
         "csv" => {
@@ -167,7 +167,7 @@ fn write_stars(path: &Path, m: &LabeledMesh, s: &crate::dec::HodgeStars<f64>, su
                 Field { name: "star0", location: FieldLocation::Point, values: &s.star0 },
                 Field { name: "star2", location: FieldLocation::Cell, values: &s.star2 },
             ];
-            crate::io::write_vtu_with_edges(path, m, &fields, &[("star1", &s.star1)])
+            hotmesh::io::write_vtu_with_edges(path, m, &fields, &[("star1", &s.star1)])
                 .with_context(|| format!("{}: cannot write", path.display()))?;
         }
         other => bail!("{}: unknown star output format {other:?} (use .csv, .json or .vtu)", path.display()),
@@ -243,7 +243,7 @@ fn run_refinement(a: &ConvergenceArgs, domain: Domain, problem: Manufactured, le
 
 /// A log-log picture of the L2 and max errors against h, one curve per report and norm.
 pub fn refinement_plot(path: &Path, title: &str, reports: &[RefinementReport], caption: &str) -> Result<()> {
-    use crate::landscape::plot::{curve_plot, CurveOptions, Series};
+    use hotmesh::landscape::plot::{curve_plot, CurveOptions, Series};
     let mut series = Vec::new();
     for r in reports {
         let x: Vec<f64> = r.rows.iter().map(|row| row.h).collect();
@@ -261,7 +261,7 @@ pub fn refinement_plot(path: &Path, title: &str, reports: &[RefinementReport], c
         marks: vec![],
         caption: caption.to_string(),
     };
-    curve_plot(path, &series, &opts)
+    Ok(curve_plot(path, &series, &opts)?)
 }
 
 pub fn cmd_convergence(a: &ConvergenceArgs) -> Result<()> {
@@ -284,7 +284,7 @@ pub fn cmd_convergence(a: &ConvergenceArgs) -> Result<()> {
     .to_lowercase();
     std::fs::write(a.out.join("convergence.csv"), csv)?;
     let title = format!("DEC convergence: {:?} on the {:?} domain", problem, a.domain);
-    std::fs::write(a.out.join("report.md"), crate::dec::refinement::reports_markdown(&title, &reports, &command))?;
+    std::fs::write(a.out.join("report.md"), hotmesh::dec::refinement::reports_markdown(&title, &reports, &command))?;
     refinement_plot(&a.out.join("convergence.png"), &title, &reports, &command)?;
     if a.json {
         println!("{}", serde_json::to_string_pretty(&json!({"reports": reports, "command": command}))?);
@@ -336,7 +336,7 @@ pub struct DecStudyArgs {
 }
 
 pub fn cmd_dec_study(a: &DecStudyArgs) -> Result<()> {
-    use crate::dec::q4::{run_q4_refinement, Q4RefinementOptions};
+    use hotmesh::dec::q4::{run_q4_refinement, Q4RefinementOptions};
     if a.levels < 2 || a.base < 10 || a.factor < 2 {
         bail!("need --levels ≥ 2, --base ≥ 10 and --factor ≥ 2 (got {}, {}, {})", a.levels, a.base, a.factor);
     }

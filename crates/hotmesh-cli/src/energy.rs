@@ -4,8 +4,8 @@
 
 use super::args::EnergyArgs;
 use super::commands::{load_mesh, provenance, spec_json};
-use crate::energy::{evaluate, EnergySpec, Evaluated, Family, Precision, Star};
-use crate::io::Loaded;
+use hotmesh::energy::{evaluate, EnergySpec, Evaluated, Family, Precision, Star};
+use hotmesh::io::Loaded;
 use anyhow::Result;
 use serde_json::{json, Value};
 use std::path::Path;
@@ -18,7 +18,7 @@ fn evaluate_on(loaded: &Loaded, spec: &EnergySpec, precision: Precision, path: &
     let at = |t: Option<usize>| t.and_then(|t| loaded.locations.triangle(t)).unwrap_or_else(|| path.display().to_string());
     let e = evaluate(mesh, spec, precision).map_err(|e| {
         let t = match e {
-            crate::energy::EnergyError::ZeroArea { triangle } => Some(triangle),
+            hotmesh::energy::EnergyError::ZeroArea { triangle } => Some(triangle),
             _ => None,
         };
         anyhow::Error::new(e).context(format!("{}: evaluating {spec}", at(t)))
@@ -141,7 +141,7 @@ pub(super) fn cmd_report(as_json: bool) -> Result<()> {
         star: Star::Star1,
         family: Family::Formula,
         boundary: None,
-        normalize: crate::energy::Normalization::None,
+        normalize: hotmesh::energy::Normalization::None,
         precision: Precision::Exact,
     };
     let mut all = Vec::new();
@@ -149,7 +149,7 @@ pub(super) fn cmd_report(as_json: bool) -> Result<()> {
         let loaded = load_mesh(Path::new(path))?;
         let mut specs = report_specs(&args);
         specs
-            .push(EnergySpec::formula(Star::Star1).normalized(crate::energy::Normalization::Area2));
+            .push(EnergySpec::formula(Star::Star1).normalized(hotmesh::energy::Normalization::Area2));
         if !as_json {
             println!(
                 "{} ({} vertices, {} triangles)",

@@ -8,7 +8,7 @@ use std::process::Stdio;
 
 fn hotmesh() -> Command {
     let mut c = Command::cargo_bin("hotmesh").unwrap();
-    c.current_dir(env!("CARGO_MANIFEST_DIR"));
+    c.current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
     c
 }
 
@@ -150,7 +150,7 @@ fn full_disk_on_stdout_exits_2_without_a_panic() {
         return;
     }
     let out = bin()
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
         .args(["energy", "examples/fig51.json", "--json"])
         .stdout(std::fs::File::create("/dev/full").unwrap())
         .output()
@@ -163,7 +163,7 @@ fn full_disk_on_stdout_exits_2_without_a_panic() {
 #[test]
 fn closed_pipe_ends_quietly() {
     let mut child = bin()
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
         .args(["grad", "examples/fig51.json", "--json"])
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())

@@ -1,17 +1,17 @@
 //! `grad`'s precision guard: the gradient is computed in f64, so it is printed only where f64
 //! can vouch for the energy it differentiates, and never with a non-finite component.
 
-use crate::energy::{evaluate, EnergySpec, Precision, Unvouched};
-use crate::mesh::LabeledMesh;
+use hotmesh::energy::{evaluate, EnergySpec, Precision, Unvouched};
+use hotmesh::mesh::LabeledMesh;
 use anyhow::Result;
 use std::path::Path;
 
 /// Refuses a precision `grad` cannot honour (it computes in f64; `auto` means "f64 where it can
 /// be vouched for"), and refuses (exit 3) where the f64 energy itself is not vouched for: its
 /// derivatives lose at least as many digits as it does.
-pub fn grad_precision(mesh: &LabeledMesh, spec: &EnergySpec, precision: Precision, method: crate::grad::Method, path: &Path) -> Result<()> {
+pub fn grad_precision(mesh: &LabeledMesh, spec: &EnergySpec, precision: Precision, method: hotmesh::grad::Method, path: &Path) -> Result<()> {
     // The exact method differentiates in rationals: nothing of f64's to vouch for.
-    if method == crate::grad::Method::Exact {
+    if method == hotmesh::grad::Method::Exact {
         return Ok(());
     }
     anyhow::ensure!(
@@ -35,7 +35,7 @@ pub fn grad_finite(grad_x: &[[f64; 2]], grad_w: &[f64], spec: &EnergySpec, path:
             value: f64::NAN,
             bound: f64::INFINITY,
             relative: f64::INFINITY,
-            target: crate::energy::VOUCH_TARGET,
+            target: hotmesh::energy::VOUCH_TARGET,
             worst: format!(", the gradient at vertex {v} is not finite (f64 overflow)"),
         })
         .context(path.display().to_string())),

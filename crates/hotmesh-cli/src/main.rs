@@ -1,26 +1,37 @@
 //! The `hotmesh` command line. Thin: it parses arguments, calls the library and prints. Every
 //! failure on user input exits with code 2 and a message naming the file and line; a number
 //! that cannot be vouched for at the precision asked exits with code 3 ([`output`]).
+//!
+//! One file per command (`dec`, `optimize` and `regular` hold their closely related commands);
+//! `commands` dispatches and holds what they share.
 
 mod args;
+mod barrier;
 mod commands;
+mod convert;
 mod dec;
 mod energy;
+mod experiment;
+mod generate;
+mod grad;
 mod grad_compare;
 mod guard;
-pub mod output;
-mod generate;
+mod info;
+mod kernel;
 mod optimize;
+mod output;
+mod paper;
+mod plot;
+mod progress;
 mod regular;
+mod retriangulation_study;
+mod sweep;
 
-pub use args::{Cli, Command, EnergyArgs};
-pub use energy::energy_report;
-
+use args::Cli;
 use clap::Parser;
 use std::process::ExitCode;
 
-/// Entry point of the binary.
-pub fn main() -> ExitCode {
+fn main() -> ExitCode {
     output::install_stream_handling();
     let cli = Cli::parse();
     match commands::run(cli) {

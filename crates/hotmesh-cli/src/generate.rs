@@ -1,7 +1,7 @@
 //! `generate`: initial meshes of real domains.
 
-use crate::generate::{generate, DomainSpec, PolygonDomain};
-use crate::io::save;
+use hotmesh::generate::{generate, DomainSpec, PolygonDomain};
+use hotmesh::io::save;
 use anyhow::{Context, Result};
 use serde_json::json;
 use std::path::PathBuf;

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 fn hotmesh() -> Command {
     let mut c = Command::cargo_bin("hotmesh").unwrap();
-    c.current_dir(env!("CARGO_MANIFEST_DIR"));
+    c.current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
     c
 }
 
@@ -167,7 +167,7 @@ fn per_triangle_csv_sums_to_the_total() {
 }
 
 fn bad_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/bad")
+    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../..")).join("tests/data/bad")
 }
 
 /// Every file of the bad corpus: exit code 2, a message naming file and line, no panic.

@@ -1,7 +1,7 @@
 //! Argument definitions (clap derive).
 
-use crate::energy::{BoundaryPolicy, EnergySpec, Family, Normalization, Precision, Star};
-use crate::grad::{Method, Wrt};
+use hotmesh::energy::{BoundaryPolicy, EnergySpec, Family, Normalization, Precision, Star};
+use hotmesh::grad::{Method, Wrt};
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
 
@@ -87,7 +87,7 @@ pub enum Command {
         #[arg(long)]
         no_dual: bool,
         /// Picture width and height in pixels (16 to 8192).
-        #[arg(long, default_value_t = 800, value_parser = clap::value_parser!(u32).range(16..=crate::cli::output::MAX_PICTURE_SIZE as i64))]
+        #[arg(long, default_value_t = 800, value_parser = clap::value_parser!(u32).range(16..=crate::output::MAX_PICTURE_SIZE as i64))]
         size: u32,
     },
     /// Energy reports on the bundled meshes ([M] Figure 5.1 and the reference program's
@@ -156,7 +156,7 @@ pub enum Command {
         n: usize,
         /// keep: the connectivity stays (M(x,y)); delaunay: re-triangulate (M_D(x,y)).
         #[arg(long, value_enum, default_value = "keep")]
-        connectivity: crate::landscape::Connectivity,
+        connectivity: hotmesh::landscape::Connectivity,
         #[command(flatten)]
         energy: EnergyArgs,
         /// Output CSV.

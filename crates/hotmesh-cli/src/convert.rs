@@ -1,0 +1,37 @@
+//! `convert`: between mesh formats, with per-triangle energies where the format holds them.
+
+use super::commands::load_mesh;
+use anyhow::Result;
+use hotmesh::energy::{evaluate, EnergySpec, Precision, Star};
+use hotmesh::io::{save, Field};
+use std::path::Path;
+
+pub(super) fn cmd_convert(input: &Path, output: &Path) -> Result<()> {
+    let loaded = load_mesh(input)?;
+    let m = &loaded.mesh;
+    // Per-triangle energies travel along where the format can hold them, evaluated with `auto`;
+    // where they are undefined (a zero-area triangle) they are left out, with a warning, rather
+    // than written as NaN.
+    let per_triangle: Result<Vec<Vec<f64>>, _> = Star::ALL
+        .into_iter()
+        .map(|s| evaluate(m, &EnergySpec::formula(s), Precision::Auto).map(|e| e.per_triangle))
+        .collect();
+    let per_triangle = per_triangle.unwrap_or_else(|e| {
+        eprintln!("warning: {}: per-triangle energies left out: {e}", input.display());
+        Vec::new()
+    });
+    let names = ["energy_star0", "energy_star1", "energy_star2"];
+    let fields: Vec<Field> = names
+        .iter()
+        .zip(&per_triangle)
+        .map(|(n, v)| Field::cell(n, v))
+        .collect();
+    super::output::write_atomic(output, |tmp| Ok(save(tmp, m, &fields)?))?;
+    eprintln!(
+        "wrote {} ({} vertices, {} triangles)",
+        output.display(),
+        m.n_vertices(),
+        m.n_triangles()
+    );
+    Ok(())
+}

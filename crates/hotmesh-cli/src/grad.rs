@@ -1,0 +1,47 @@
+//! `grad`: the gradient of an energy by one method.
+
+use super::args::EnergyArgs;
+use super::commands::{load_mesh, provenance, spec_json};
+use anyhow::{Context, Result};
+use hotmesh::grad::{gradient, Method, Wrt};
+use serde_json::json;
+use std::path::Path;
+
+pub(super) fn cmd_grad(path: &Path, args: &EnergyArgs, wrt: Wrt, method: Method, as_json: bool) -> Result<()> {
+    let loaded = load_mesh(path)?;
+    let spec = args.spec();
+    super::guard::grad_precision(&loaded.mesh, &spec, args.precision, method, path)?;
+    let g = gradient(&loaded.mesh, &spec, method, wrt, None)
+        .with_context(|| format!("{}: differentiating {spec}", path.display()))?;
+    super::guard::grad_finite(&g.grad_x, &g.grad_w, &spec, path)?;
+    if as_json {
+        let mut obj = json!({
+            "value": g.value,
+            "spec": spec_json(&spec),
+            "method": method,
+            "wrt": wrt,
+            "grad_x": g.grad_x,
+            "provenance": provenance(&loaded),
+        });
+        if wrt.weights() {
+            obj["grad_w"] = json!(g.grad_w);
+        }
+        println!("{}", serde_json::to_string_pretty(&obj)?);
+    } else {
+        println!("{spec}: {} (gradient by {method:?})", g.value);
+        for v in 0..loaded.mesh.n_vertices() {
+            let gx = g
+                .grad_x
+                .get(v)
+                .map(|g| format!("  d/dx {:+.6e}  d/dy {:+.6e}", g[0], g[1]))
+                .unwrap_or_default();
+            let gw = g
+                .grad_w
+                .get(v)
+                .map(|g| format!("  d/dw {g:+.6e}"))
+                .unwrap_or_default();
+            println!("vertex {v:>5}{gx}{gw}");
+        }
+    }
+    Ok(())
+}
