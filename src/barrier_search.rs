@@ -1,4 +1,4 @@
-//! An adversarial search for [M] §7's open conjecture (claim C13): does the formula-based
+//! An adversarial search for \[M\] §7's open conjecture (claim C13): does the formula-based
 //! HOT-bar energy (★1, ★2) keep a barrier when the weights are unequal?
 //!
 //! A barrier means `E(M(x)) → +∞` as the free vertex `x` approaches any point of its kernel's

@@ -1,6 +1,52 @@
 //! hotmesh: HOT-type energies of meshes for Discrete Exterior Calculus, in every precision.
 //!
-//! Data flows one way: `scalar → geometry → mesh → energy → gradient → optimize → study / CLI`.
+//! The reference for every formula is SPEC.md; the command line is the separate `hotmesh-cli`
+//! crate (binary `hotmesh`), which only parses, calls this library and prints.
+//!
+//! # Modules, in the direction data flows
+//!
+//! `scalar → predicates / geometry → mesh → energy → grad → regular / optimize → landscape /
+//! dec → study`, with `io`, `generate` and `testmeshes` feeding meshes in, and `plot` drawing
+//! them out. Results move rightwards; nothing here prints or parses arguments (the CLI does).
+//!
+//! - [`scalar`]: the number types (f64, MPFR, exact rationals, duals, complex step) behind one
+//!   [`scalar::Scalar`] trait; every formula is written once, generic over it.
+//! - [`predicates`], [`geometry`]: exact orientation and power tests; per-triangle weighted
+//!   circumcenters, `d`, `h`, areas, and a vertex's kernel.
+//! - [`mesh`]: labeled triangulations (topology plus positions and weights).
+//! - [`io`] (files in every supported format, typed errors with `file:line`), [`generate`]
+//!   (meshes of real domains), [`testmeshes`] (the paper's examples and seeded random meshes).
+//! - [`energy`]: every star × family × boundary policy × normalization, evaluated in one generic
+//!   path, with rigorous error bounds ([`energy::evaluate`]).
+//! - [`grad`]: gradients and Hessians by seven methods; [`transport`]: the independent
+//!   transport check of claim C3.
+//! - [`regular`]: regular (weighted Delaunay) triangulations; [`optimize`]: the \[H\]/\[M\]
+//!   optimization loop and the classical smoothers.
+//! - [`landscape`]: one vertex swept over grids, lines and approach sequences, kernels and
+//!   barriers (\[M\] Thm 6.2); [`barrier_search`]: the search for \[M\] §7's conjecture.
+//! - [`dec`]: weighted Hodge stars, the DEC Laplacian and Poisson solves under refinement.
+//! - [`study`]: \[M\]'s claims and figures recomputed, and the bundled experiments.
+//! - [`plot`] (SVG/PNG pictures) and [`progress`] (how long computations report how far they
+//!   are, silent unless the caller listens).
+//!
+//! # Example
+//!
+//! ★1-HOT of \[M\]'s Figure 5.1 mesh, in f64 and exactly; the bounded f64 evaluation lies
+//! within the error bound it reports of the exact value:
+//!
+//! ```
+//! use hotmesh::energy::{energy, evaluate, EnergySpec, Precision, Star};
+//! use hotmesh::scalar::{Exact, Scalar};
+//!
+//! let mesh = hotmesh::testmeshes::fig51();
+//! let spec = EnergySpec::formula(Star::Star1);
+//! let in_f64: f64 = energy(&mesh, &spec)?;
+//! let exact: Exact = energy(&mesh, &spec)?;
+//! let bounded = evaluate(&mesh, &spec, Precision::F64)?;
+//! assert!((bounded.value - exact.to_f64()).abs() <= bounded.error_bound);
+//! println!("{spec}: {in_f64} in f64, {} exactly (f64 within {:.1e})", exact.0, bounded.error_bound);
+//! # Ok::<(), hotmesh::energy::EnergyError>(())
+//! ```
 
 pub mod barrier_search;
 pub mod dec;

@@ -10,7 +10,7 @@ use rand::rngs::ChaCha8Rng;
 use rand::{RngExt, SeedableRng};
 use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation};
 
-/// The [M] Figure 5.1 mesh: points `(0,-1), (0,1), (4,0), (8,0), (6,0)`, vertex 4 = (6,0) free.
+/// The \[M\] Figure 5.1 mesh: points `(0,-1), (0,1), (4,0), (8,0), (6,0)`, vertex 4 = (6,0) free.
 pub fn fig51() -> LabeledMesh {
     let points = [[0.0, -1.0], [0.0, 1.0], [4.0, 0.0], [8.0, 0.0], [6.0, 0.0]];
     let triangles = [[0, 1, 2], [1, 2, 4], [0, 2, 4], [1, 4, 3], [0, 4, 3]];

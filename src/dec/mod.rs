@@ -1,6 +1,6 @@
-//! Discrete Exterior Calculus on weighted meshes (SPEC §7, [G], [H]): the diagonal Hodge
+//! Discrete Exterior Calculus on weighted meshes (SPEC §7, \[G\], \[H\]): the diagonal Hodge
 //! stars, `d0`, the weighted Laplacian `L = d0ᵀ ⋆1 d0`, a Dirichlet Poisson solver, error norms
-//! against known solutions, convergence orders, and the [M] §8 Q4 study (do HOT-bar-optimized
+//! against known solutions, convergence orders, and the \[M\] §8 Q4 study (do HOT-bar-optimized
 //! meshes give better DEC solutions?).
 //!
 //! - [`stars`]: one kernel, generic over [`crate::scalar::Scalar`] (the stars are rational:
@@ -15,7 +15,7 @@
 //! - [`meshes`]: renumberings (shuffled, Z-order) and seeded quality meshes of the square, disk,
 //!   L-shape and holed square (spade's constrained refinement).
 //! - [`refinement`]: refinement studies over named mesh producers, orders, CSV.
-//! - [`q4`]: [M] §8 Q4 under refinement over a list of mesh producers, with its answer.
+//! - [`q4`]: \[M\] §8 Q4 under refinement over a list of mesh producers, with its answer.
 //! - [`summary`]: where stars are ≤ 0, `Σ⋆0` against the area, and what hull slivers do.
 //! - [`norms`]: manufactured solutions, the ⋆0-weighted L2 and max norms, refinement orders.
 //! - [`study`]: the Q4 comparison, a serializable report with `to_markdown()`.

@@ -1,4 +1,4 @@
-//! [M] §8 Q4 under refinement: do optimized meshes give better DEC solutions? For each domain,
+//! \[M\] §8 Q4 under refinement: do optimized meshes give better DEC solutions? For each domain,
 //! each mesh producer (the generated input, and every optimizer or smoother in the list) and
 //! each weight use (the mesh's weights, or zero weights on the same triangulation), a
 //! refinement study ([`super::refinement`]); the report compares every method with the input at

@@ -1,4 +1,4 @@
-//! [M] §8 Q4: do HOT-bar-optimized meshes give better DEC solutions?
+//! \[M\] §8 Q4: do HOT-bar-optimized meshes give better DEC solutions?
 //!
 //! For each seeded mesh of the unit square (jittered grids and random Delaunay meshes, boundary
 //! vertices on the boundary and fixed by the optimizer), the Poisson problem is solved on

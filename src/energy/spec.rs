@@ -45,9 +45,9 @@ impl Star {
 #[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Family {
-    /// `f_{p,2}`: the [H] appendix formulas summed as they stand.
+    /// `f_{p,2}`: the \[H\] appendix formulas summed as they stand.
     Formula,
-    /// `t_{p,2}`: each edge's terms times `sgn(Σ_{Δ∋σ} h_Δ(σ))` ([M] (3.1)/(3.2)). For stars 0 and
+    /// `t_{p,2}`: each edge's terms times `sgn(Σ_{Δ∋σ} h_Δ(σ))` (\[M\] (3.1)/(3.2)). For stars 0 and
     /// 2 this is an extension by definition (proofs/theory_family.md).
     Theory,
 }
@@ -57,7 +57,7 @@ pub enum Family {
 #[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum BoundaryPolicy {
-    /// As the formula gives it ([H]; the default for `f`).
+    /// As the formula gives it (\[H\]; the default for `f`).
     Signed,
     /// Times `sgn(h)` (the default for `t`).
     Theory,
@@ -73,7 +73,7 @@ pub enum Normalization {
     None,
     /// `a(Δ)`.
     Area,
-    /// `a(Δ)²`: HOT-bar of [M] §7, dimensionless and scale invariant.
+    /// `a(Δ)²`: HOT-bar of \[M\] §7, dimensionless and scale invariant.
     Area2,
 }
 
@@ -87,7 +87,7 @@ pub struct EnergySpec {
 }
 
 impl EnergySpec {
-    /// `f_{p,2}` with the signed boundary: [H]'s HOT_{2,2}.
+    /// `f_{p,2}` with the signed boundary: \[H\]'s HOT_{2,2}.
     pub const fn formula(star: Star) -> Self {
         EnergySpec {
             star,

@@ -135,7 +135,7 @@ impl<S: Scalar> GradientOf<S> {
     }
 }
 
-/// The heights the sign factors need, in scalar `S`, or `None` for [H]'s signed formula, where
+/// The heights the sign factors need, in scalar `S`, or `None` for \[H\]'s signed formula, where
 /// every term counts with +1.
 fn heights_for<S: Scalar>(
     mesh: &LabeledMesh,
@@ -209,7 +209,7 @@ fn pass<H: Scalar, S: Scalar, const K: usize>(
 
 /// The energy and its gradient by `method`. `fixed[v]` (if given) zeroes vertex `v`'s entries.
 ///
-/// The same bits on any number of threads ([`assemble`]). [`Method::Exact`] takes its sign
+/// The same bits on any number of threads (the kernels' results are summed in a fixed order). [`Method::Exact`] takes its sign
 /// factors from exact heights and sums exactly, then rounds each number once.
 pub fn gradient(
     mesh: &LabeledMesh,

@@ -1,7 +1,7 @@
-//! Barrier analysis of an interior vertex ([M] §6, Thm 6.2).
+//! Barrier analysis of an interior vertex (\[M\] §6, Thm 6.2).
 //!
 //! For each link edge `e_ij` (endpoints `a = x_i`, `b = x_j`, length `L`) of the moving vertex
-//! `x_k`, put the edge on an axis with `s_i = 0`, `s_j = L`. [M]'s polynomial is then
+//! `x_k`, put the edge on an axis with `s_i = 0`, `s_j = L`. \[M\]'s polynomial is then
 //! `p_ij(u) = L u (u - L) - w_i (u - L) + w_j u - w_k L`, and with `u = τ L`,
 //! `p_ij = L · q(τ)` where
 //!
@@ -129,7 +129,7 @@ pub fn classify_approach(deltas: &[f64], values: &[Option<f64>]) -> ApproachVerd
     ApproachVerdict { limit, value_slope, difference_slope, tail_points: k }
 }
 
-/// [M]'s `p_ij` for one link edge, as `p_ij = L q(τ)`.
+/// \[M\]'s `p_ij` for one link edge, as `p_ij = L q(τ)`.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct BarrierPolynomial {
     /// The link edge `(i, j)` as the patch orients it.
@@ -541,7 +541,7 @@ impl VertexLabels<Exact> for ExactLabels {
 }
 
 /// One case of the corner search: a kernel corner `b` that is not a link vertex, one link line
-/// through `b` taken as [M]'s axis, and a weighting.
+/// through `b` taken as \[M\]'s axis, and a weighting.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct CornerCase {
     /// The corner, exactly and as f64.
@@ -549,7 +549,7 @@ pub struct CornerCase {
     pub corner_f64: [f64; 2],
     /// The link edges `(i, j)` whose line holds the corner (at least two at a corner).
     pub lines: Vec<(usize, usize)>,
-    /// The link edge taken as [M]'s axis; the vertex comes in along its inward normal.
+    /// The link edge taken as \[M\]'s axis; the vertex comes in along its inward normal.
     pub axis: (usize, usize),
     /// The approach direction `n` (the axis edge's inward normal, not normalized): the vertex is
     /// at `b + δ n`.
@@ -561,7 +561,7 @@ pub struct CornerCase {
     pub regular: bool,
     /// `q_e(τ_e(b))` of each line in `lines` (`p_e = L_e q_e`, same zeros), exact.
     pub q_values: Vec<String>,
-    /// [M]'s statement: finite iff `p_axis(b) = 0`.
+    /// \[M\]'s statement: finite iff `p_axis(b) = 0`.
     pub stated_finite: bool,
     /// The corrected statement: finite iff `p_e(b) = 0` for every link edge whose line holds `b`.
     pub corrected_finite: bool,
@@ -572,7 +572,7 @@ pub struct CornerCase {
 }
 
 impl CornerCase {
-    /// A counterexample to [M]'s statement: it predicts a finite limit, the energy blows up.
+    /// A counterexample to \[M\]'s statement: it predicts a finite limit, the energy blows up.
     pub fn refutes_statement(&self) -> bool {
         self.stated_finite && !self.limit.is_finite()
     }
@@ -585,9 +585,9 @@ impl CornerCase {
 /// The depths of a corner approach, `δ = 10⁻³ … 10⁻⁷`, exact.
 const CORNER_DEPTHS: [i32; 5] = [3, 4, 5, 6, 7];
 
-/// [M] Thm 6.2 at the kernel corners of interior vertex `v`, in exact rationals.
+/// \[M\] Thm 6.2 at the kernel corners of interior vertex `v`, in exact rationals.
 ///
-/// [M]'s statement looks at one axis: approaching `c` on the line of a link edge, `t` stays
+/// \[M\]'s statement looks at one axis: approaching `c` on the line of a link edge, `t` stays
 /// finite iff `p_ij(c) = 0` for the link edges *on that axis*. At a kernel corner `b` two link
 /// lines meet, and both of their triangles flatten. For every corner that is not a link vertex
 /// (the theorem's hypothesis) and every link line through it taken as the axis, the search

@@ -1,4 +1,4 @@
-//! Convexity probe ([M] Thm 5.1): search lines through a point for a negative second
+//! Convexity probe (\[M\] Thm 5.1): search lines through a point for a negative second
 //! difference of an energy of the moved vertex, then confirm the witness in exact arithmetic.
 //!
 //! The sample points are chosen on a dyadic lattice (center on a 2^-30 grid, direction

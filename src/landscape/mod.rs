@@ -1,5 +1,5 @@
 //! Energy landscapes of one moving vertex: sweeps (grid, line, approach sequences), the patch
-//! kernel, barrier analysis ([M] Thm 6.2), and a convexity probe ([M] Thm 5.1).
+//! kernel, barrier analysis (\[M\] Thm 6.2), and a convexity probe (\[M\] Thm 5.1).
 //!
 //! Every sweep moves one vertex `v` of a labeled mesh to a point `(x, y)` and evaluates any list
 //! of [`EnergySpec`]s there, in any [`Scalar`], either keeping the connectivity (`M(x, y)`) or

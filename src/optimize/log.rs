@@ -10,7 +10,7 @@ use std::path::Path;
 
 /// One iteration of any method. Energies are the method's objective (★-HOT of its spec);
 /// `trial` is `f(M')`, the objective of the moved labels on the old connectivity (the
-/// extrapolation [H]'s loop sees), `after` is `E(M'')` on the re-triangulated mesh.
+/// extrapolation \[H\]'s loop sees), `after` is `E(M'')` on the re-triangulated mesh.
 #[derive(Clone, Debug, Default, Serialize)]
 pub struct IterRow {
     /// The stage that made the row: "hot", "nsh", "lloyd", "odt" (nsh's warm start is logged

@@ -2,10 +2,10 @@
 //! rules: boundary vertices fixed, boundary weights fixed, the input's boundary edges
 //! constrained ([`Retriangulator::Domain`]).
 //!
-//! - `hot`: [H]'s loop — L-BFGS on positions then weights, the line search on the
+//! - `hot`: \[H\]'s loop — L-BFGS on positions then weights, the line search on the
 //!   extrapolation `f(M')` (trial points that fold a triangle are rejected), re-triangulation
 //!   after each step.
-//! - `nsh` (default): [N]'s improvement — the line search on `E_RT` (every trial point is
+//! - `nsh` (default): \[N\]'s improvement — the line search on `E_RT` (every trial point is
 //!   re-triangulated, so steps cross flip thresholds), strong Wolfe with the Armijo fallback at
 //!   kinks, and the connectivity moves of [`super::moves`] after every iteration, vertex count
 //!   kept. It starts from a warm start ([`NshStart`]; default `best`: the input, Lloyd's and

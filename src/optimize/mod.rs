@@ -1,4 +1,4 @@
-//! The [H]/[M] mesh optimization loop (SPEC §6, [M] §2):
+//! The \[H\]/\[M\] mesh optimization loop (SPEC §6, \[M\] §2):
 //!
 //! ```text
 //! repeat
@@ -19,13 +19,13 @@
 //!   bracketing + zoom with safeguarded cubic interpolation ([`line_search`]). The step is
 //!   capped so that no vertex moves more than `max_displacement` mean edge lengths (a weight
 //!   no more than `max_displacement` squared mean edge lengths) in one search: the formula
-//!   family can go to −∞ on inverted meshes ([M] Fig. 3.1), and the cap keeps the search finite.
+//!   family can go to −∞ on inverted meshes (\[M\] Fig. 3.1), and the cap keeps the search finite.
 //!   First trial: `α = 1` with L-BFGS memory, else the step that moves the fastest vertex by
 //!   `0.1` mean edge lengths.
 //! - **Undefined trial points are `+∞`**: a zero-area triangle (energy error), a free interior
 //!   vertex leaving the initial convex hull (`confine_to_hull`, default on: moving out would
 //!   change the domain), and, when `allow_inversion` is off, any clockwise triangle. With
-//!   `allow_inversion` on (default, as in [H]/[M]), `M'` may be inverted and the energy is
+//!   `allow_inversion` on (default, as in \[H\]/\[M\]), `M'` may be inverted and the energy is
 //!   the extrapolation of the chosen family.
 //! - **Convergence** after a full iteration (positions then weights), in this order:
 //!   the relative energy change `|E_n − E_{n+1}| / |E_n| < tol` (default 1e-9); every block's
@@ -36,7 +36,7 @@
 //!   triangulation). Their weights stay fixed too (`fix_boundary_weights`, default on): free
 //!   boundary weights let the signed boundary terms run the energy negative (−1.75 on 2,000
 //!   uniform random points, with 262 hidden vertices).
-//! - **Objective** ([`Objective`]): [H]'s extrapolation `f(M')`, or [N]'s `E_RT`, the energy of
+//! - **Objective** ([`Objective`]): \[H\]'s extrapolation `f(M')`, or \[N\]'s `E_RT`, the energy of
 //!   the re-triangulated trial point. With `E_RT` the L-BFGS memories are kept across flips
 //!   (it is one function of the labels, continuous across a flip by C15), and the line search
 //!   falls back to Armijo backtracking where the strong Wolfe search fails at a kink.
@@ -109,7 +109,7 @@ pub enum FixedVertices {
 pub struct OptimizeOptions {
     /// The energy minimized (star, family f or t, boundary policy, normalization).
     pub spec: EnergySpec,
-    /// The energy every record also reports on M, M', M'': by default ★-HOT as [H] computes
+    /// The energy every record also reports on M, M', M'': by default ★-HOT as \[H\] computes
     /// it (formula, signed boundary) with the same star and normalization.
     pub yardstick: EnergySpec,
     pub fixed: FixedVertices,
@@ -133,11 +133,11 @@ pub struct OptimizeOptions {
     pub allow_inversion: bool,
     /// Whether a free interior vertex may leave the initial convex hull.
     pub confine_to_hull: bool,
-    /// What the line search evaluates: the extrapolation on M' ([H]) or E_RT ([N]).
+    /// What the line search evaluates: the extrapolation on M' (\[H\]) or E_RT (\[N\]).
     pub objective: Objective,
     /// How M'' is made from moved labels.
     pub retriangulator: Retriangulator,
-    /// [N]'s connectivity moves after each iteration (`None`: no moves).
+    /// \[N\]'s connectivity moves after each iteration (`None`: no moves).
     pub moves: Option<MoveOptions>,
 }
 
@@ -146,11 +146,11 @@ pub struct OptimizeOptions {
 #[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Objective {
-    /// `f(M')`: the moved labels on the current connectivity, extrapolated ([H], [M] §2).
+    /// `f(M')`: the moved labels on the current connectivity, extrapolated (\[H\], \[M\] §2).
     /// M'' is made after the search.
     Extrapolated,
     /// `E_RT(x, w) = E(RT(x, w))`: the trial point is re-triangulated before it is evaluated,
-    /// so a step can cross flip thresholds ([N]'s "recompute just beyond the flip"). E_RT has
+    /// so a step can cross flip thresholds (\[N\]'s "recompute just beyond the flip"). E_RT has
     /// kinks at flips; the search accepts them (see [`line_search`]).
     Regular,
 }

@@ -1,4 +1,4 @@
-//! [N]'s connectivity moves, interleaved with the continuous steps.
+//! \[N\]'s connectivity moves, interleaved with the continuous steps.
 //!
 //! Candidates, each a free interior vertex:
 //!

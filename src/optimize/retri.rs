@@ -7,7 +7,7 @@
 //!   fold a triangle, or whose regular triangulation would hide a vertex, is rejected: the
 //!   loops keep the vertex count and never hand an inverted mesh to the energy.
 //! - [`Retriangulator::ConvexHull`]: `regular::repair`, the regular triangulation of the
-//!   convex hull (hidden vertices allowed, folds untangled). This is [H]'s loop as it was.
+//!   convex hull (hidden vertices allowed, folds untangled). This is \[H\]'s loop as it was.
 //!
 //! The persistent constrained handle of `regular` replaces `Domain` behind this enum.
 

@@ -1,4 +1,4 @@
-//! Claim C14 over optimizer runs, and [M] §8 open questions 1–3.
+//! Claim C14 over optimizer runs, and \[M\] §8 open questions 1–3.
 //!
 //! For each seed, a random Delaunay mesh of `n_points` uniform points in the unit square
 //! (weights 0; boundary = hull, fixed) is optimized twice for the same star: once driven by
@@ -7,10 +7,10 @@
 //! the connectivity) is compared:
 //!
 //! - **vs extrapolated**: objective(M'') against objective(M'), the extrapolated value the line
-//!   search accepted ([M] §4's `★-HOT(M'')` vs `f(M')`, for the f-run);
+//!   search accepted (\[M\] §4's `★-HOT(M'')` vs `f(M')`, for the f-run);
 //! - **vs previous**: objective(M'') against objective(M), the previous iterate;
 //! - the same two with the yardstick ★-HOT (formula, signed boundary) on all three meshes,
-//!   which for the t-run is the fair comparison with [M] §4.
+//!   which for the t-run is the fair comparison with \[M\] §4.
 //!
 //! Question 1 compares the final meshes of f- and t-driven runs by one yardstick, ★-HOT on the
 //! final regular mesh. Question 3 optimizes several random perturbations of one start and

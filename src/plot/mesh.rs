@@ -1,6 +1,6 @@
 //! A mesh and its power dual, as SVG or PNG.
 //!
-//! The dual drawn is the one of [G]: segments joining the weighted circumcenters of the two
+//! The dual drawn is the one of \[G\]: segments joining the weighted circumcenters of the two
 //! triangles on each interior edge, and on a boundary edge the segment from its triangle's
 //! weighted circumcenter to the edge's weighted projection point `w(σ) = x_i + d_ij ê`. Inverted
 //! (clockwise) triangles are filled in red, zero-area ones outlined in orange. The view fits

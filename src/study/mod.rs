@@ -1,4 +1,4 @@
-//! Studies: [M]'s claims and figures recomputed (`paper`), and the reference program's
+//! Studies: \[M\]'s claims and figures recomputed (`paper`), and the reference program's
 //! experiments as bundled specs (`experiment`).
 
 pub mod claims;

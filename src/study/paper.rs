@@ -1,6 +1,6 @@
 //! `paper --out DIR`: every computational claim of SPEC §4 (C4–C12, and C14's example),
 //! recomputed into `DIR/report.md` (statement, what was computed, PASS/FAIL), `DIR/report.json`,
-//! CSVs and pictures, including the [M] Figure 5.1 set.
+//! CSVs and pictures, including the \[M\] Figure 5.1 set.
 
 use super::claims::{self, F1, T1};
 use crate::energy::{breakdown_with, EnergySpec, MovedVertex, Star};
