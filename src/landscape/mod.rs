@@ -1,5 +1,5 @@
 //! Energy landscapes of one moving vertex: sweeps (grid, line, approach sequences), the patch
-//! kernel, barrier analysis ([M] Thm 6.2), and a convexity probe ([M] Thm 5.1).
+//! kernel, barrier analysis (\[M\] Thm 6.2), and a convexity probe (\[M\] Thm 5.1).
 //!
 //! Every sweep moves one vertex `v` of a labeled mesh to a point `(x, y)` and evaluates any list
 //! of [`EnergySpec`]s there, in any [`Scalar`], either keeping the connectivity (`M(x, y)`) or
@@ -30,7 +30,8 @@ use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
 /// How the mesh is connected once the vertex has moved.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Connectivity {
     /// `M(x, y)`: the original triangles, whatever the new position (may invert).
