@@ -4,16 +4,17 @@ use serde::{Deserialize, Serialize};
 use std::fmt;
 
 /// The Hodge star whose error the energy bounds.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum Star {
     #[serde(rename = "0")]
-    #[value(name = "0")]
+    #[cfg_attr(feature = "clap", value(name = "0"))]
     Star0,
     #[serde(rename = "1")]
-    #[value(name = "1")]
+    #[cfg_attr(feature = "clap", value(name = "1"))]
     Star1,
     #[serde(rename = "2")]
-    #[value(name = "2")]
+    #[cfg_attr(feature = "clap", value(name = "2"))]
     Star2,
 }
 
@@ -40,21 +41,23 @@ impl Star {
 }
 
 /// How HOT is extrapolated from regular meshes to labeled abstract triangulations.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Family {
-    /// `f_{p,2}`: the [H] appendix formulas summed as they stand.
+    /// `f_{p,2}`: the \[H\] appendix formulas summed as they stand.
     Formula,
-    /// `t_{p,2}`: each edge's terms times `sgn(Σ_{Δ∋σ} h_Δ(σ))` ([M] (3.1)/(3.2)). For stars 0 and
+    /// `t_{p,2}`: each edge's terms times `sgn(Σ_{Δ∋σ} h_Δ(σ))` (\[M\] (3.1)/(3.2)). For stars 0 and
     /// 2 this is an extension by definition (proofs/theory_family.md).
     Theory,
 }
 
 /// How a boundary edge (one incident triangle) counts.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum BoundaryPolicy {
-    /// As the formula gives it ([H]; the default for `f`).
+    /// As the formula gives it (\[H\]; the default for `f`).
     Signed,
     /// Times `sgn(h)` (the default for `t`).
     Theory,
@@ -63,13 +66,14 @@ pub enum BoundaryPolicy {
 }
 
 /// What each triangle's contribution is divided by.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Normalization {
     None,
     /// `a(Δ)`.
     Area,
-    /// `a(Δ)²`: HOT-bar of [M] §7, dimensionless and scale invariant.
+    /// `a(Δ)²`: HOT-bar of \[M\] §7, dimensionless and scale invariant.
     Area2,
 }
 
@@ -83,7 +87,7 @@ pub struct EnergySpec {
 }
 
 impl EnergySpec {
-    /// `f_{p,2}` with the signed boundary: [H]'s HOT_{2,2}.
+    /// `f_{p,2}` with the signed boundary: \[H\]'s HOT_{2,2}.
     pub const fn formula(star: Star) -> Self {
         EnergySpec {
             star,

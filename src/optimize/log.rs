@@ -10,7 +10,7 @@ use std::path::Path;
 
 /// One iteration of any method. Energies are the method's objective (★-HOT of its spec);
 /// `trial` is `f(M')`, the objective of the moved labels on the old connectivity (the
-/// extrapolation [H]'s loop sees), `after` is `E(M'')` on the re-triangulated mesh.
+/// extrapolation \[H\]'s loop sees), `after` is `E(M'')` on the re-triangulated mesh.
 #[derive(Clone, Debug, Default, Serialize)]
 pub struct IterRow {
     /// The stage that made the row: "hot", "nsh", "lloyd", "odt" (nsh's warm start is logged
@@ -102,7 +102,7 @@ pub fn to_csv(rows: &[IterRow]) -> String {
 }
 
 /// The objective against iteration (`E(M)` and `E(M'')`), PNG or SVG by the extension.
-pub fn plot_energy(path: &Path, rows: &[IterRow], title: &str, caption: &str) -> anyhow::Result<()> {
+pub fn plot_energy(path: &Path, rows: &[IterRow], title: &str, caption: &str) -> Result<(), crate::plot::PlotError> {
     use crate::landscape::plot::{curve_plot, CurveOptions, Series};
     let x: Vec<f64> = rows.iter().map(|r| r.iter as f64).collect();
     let series = vec![

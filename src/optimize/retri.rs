@@ -7,7 +7,7 @@
 //!   fold a triangle, or whose regular triangulation would hide a vertex, is rejected: the
 //!   loops keep the vertex count and never hand an inverted mesh to the energy.
 //! - [`Retriangulator::ConvexHull`]: `regular::repair`, the regular triangulation of the
-//!   convex hull (hidden vertices allowed, folds untangled). This is [H]'s loop as it was.
+//!   convex hull (hidden vertices allowed, folds untangled). This is \[H\]'s loop as it was.
 //!
 //! The persistent constrained handle of `regular` replaces `Domain` behind this enum.
 
@@ -16,7 +16,8 @@ use crate::mesh::{LabeledMesh, Labels};
 use crate::regular::{repair, RepairReport};
 use serde::Serialize;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Retriangulator {
     /// Constrained to the input's boundary; flips only; folds and hidden vertices rejected.

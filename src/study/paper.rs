@@ -12,7 +12,7 @@ use crate::landscape::plot::{contour_map, curve_plot, ContourOptions, CurveOptio
 use crate::landscape::{line_sweep, sweep_grid, BarrierReport, Connectivity, GridSpec, GridSweep, SweepOptions};
 use crate::mesh::LabeledMesh;
 use crate::testmeshes::{fig51, FIG51_FREE};
-use anyhow::{Context, Result};
+use super::error::{Context, Result};
 use serde::Serialize;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -27,19 +27,20 @@ pub struct PaperOptions {
     pub claims: claims::Options,
     /// `png` or `svg`.
     pub image_ext: String,
-    pub progress: bool,
+    /// Told how far each sweep is (silent by default).
+    pub progress: crate::progress::Progress,
 }
 
 impl Default for PaperOptions {
     fn default() -> Self {
-        PaperOptions { grid: 201, claims: claims::Options::paper(), image_ext: "png".into(), progress: true }
+        PaperOptions { grid: 201, claims: claims::Options::paper(), image_ext: "png".into(), progress: Default::default() }
     }
 }
 
 impl PaperOptions {
     /// Small sizes for tests.
     pub fn quick() -> Self {
-        PaperOptions { grid: 41, claims: claims::Options::quick(), image_ext: "png".into(), progress: false }
+        PaperOptions { grid: 41, claims: claims::Options::quick(), image_ext: "png".into(), progress: Default::default() }
     }
 }
 
@@ -122,7 +123,7 @@ impl Ctx<'_> {
         self.write(name, &serde_json::to_string_pretty(value)?)
     }
     fn sweep_opts(&self, connectivity: Connectivity, input: &str) -> SweepOptions {
-        SweepOptions { connectivity, parallel: true, progress: self.opts.progress, input: input.into() }
+        SweepOptions { connectivity, parallel: true, progress: self.opts.progress.clone(), input: input.into() }
     }
 }
 

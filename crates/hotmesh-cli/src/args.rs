@@ -1,7 +1,7 @@
 //! Argument definitions (clap derive).
 
-use crate::energy::{BoundaryPolicy, EnergySpec, Family, Normalization, Precision, Star};
-use crate::grad::{Method, Wrt};
+use hotmesh::energy::{BoundaryPolicy, EnergySpec, Family, Normalization, Precision, Star};
+use hotmesh::grad::{Method, Wrt};
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
 
@@ -87,7 +87,7 @@ pub enum Command {
         #[arg(long)]
         no_dual: bool,
         /// Picture width and height in pixels (16 to 8192).
-        #[arg(long, default_value_t = 800, value_parser = clap::value_parser!(u32).range(16..=crate::cli::output::MAX_PICTURE_SIZE as i64))]
+        #[arg(long, default_value_t = 800, value_parser = clap::value_parser!(u32).range(16..=crate::output::MAX_PICTURE_SIZE as i64))]
         size: u32,
     },
     /// Energy reports on the bundled meshes ([M] Figure 5.1 and the reference program's
@@ -156,7 +156,7 @@ pub enum Command {
         n: usize,
         /// keep: the connectivity stays (M(x,y)); delaunay: re-triangulate (M_D(x,y)).
         #[arg(long, value_enum, default_value = "keep")]
-        connectivity: crate::landscape::Connectivity,
+        connectivity: hotmesh::landscape::Connectivity,
         #[command(flatten)]
         energy: EnergyArgs,
         /// Output CSV.
@@ -193,20 +193,20 @@ pub enum Command {
     },
     /// Solve the Poisson problem -Δu = f with DEC (weighted diagonal Hodge stars, L = d0ᵀ⋆1 d0)
     /// for a manufactured solution, with its Dirichlet data on the boundary, and report the
-    /// error in the ⋆0-weighted L2 norm and the max norm at vertices.
-    Poisson {
-        mesh: PathBuf,
-        #[arg(long, value_enum, default_value = "sin-sin")]
-        problem: crate::dec::Manufactured,
-        #[arg(long)]
-        json: bool,
-    },
-    /// [M] §8 question 4: DEC Poisson errors on initial, ★1-HOT-optimized and HOT-bar-optimized
-    /// meshes of the unit square (seeded).
-    DecStudy {
-        #[arg(long)]
-        json: bool,
-    },
+    /// error in the ⋆0-weighted L2 norm and the max norm at vertices. Solver: sparse Cholesky
+    /// with AMD ordering (faer), CG when the matrix is indefinite; the residual is checked.
+    Poisson(super::dec::PoissonArgs),
+    /// The weighted Hodge stars of a mesh: where ⋆0, ⋆1 or ⋆2 is ≤ 0, Σ⋆0 against the area,
+    /// and what hull slivers do to the dual cells; --stars -o FILE writes them (.csv/.json/.vtu).
+    Dec(super::dec::DecArgs),
+    /// Convergence under refinement: generate meshes of a domain level by level, optionally
+    /// optimize each (--method), solve a known problem, fit the orders; writes a CSV, report.md
+    /// and a log-log PNG.
+    Convergence(super::dec::ConvergenceArgs),
+    /// [M] §8 question 4 under refinement: DEC errors and orders on generated meshes of the
+    /// square, disk and L-shape and on the same meshes optimized by each --method, with their
+    /// weights and with zero weights; CSV, report.md (with the answer) and a log-log PNG.
+    DecStudy(super::dec::DecStudyArgs),
     /// Check a mesh for regularity, exactly: non-locally-regular interior edges, inverted
     /// triangles, whether the boundary is the convex hull, and (apart from that) whether the mesh
     /// is the constrained regular triangulation of its own boundary (L-shapes, holes).
