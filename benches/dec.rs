@@ -10,9 +10,7 @@
 //! same run.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use hotmesh::dec::{
-    dirichlet_system, hodge_stars, random_square, solve_system, spatially_sorted, Backend, Manufactured,
-};
+use hotmesh::dec::{hodge_stars, random_square, spatially_sorted, Backend};
 use hotmesh::mesh::LabeledMesh;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering::Relaxed};
@@ -53,41 +51,9 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static ALLOC: Counting = Counting;
 
-const PROBLEM: Manufactured = Manufactured::SinSin;
-
-/// The whole pipeline from a mesh: stars, assembly, solve (faer unless told), residual check.
-fn pipeline(m: &LabeledMesh, backend: Backend) -> (f64, Option<usize>) {
-    let s = hodge_stars::<f64>(m).unwrap();
-    let f: Vec<f64> = m.labels.points.iter().map(|p| PROBLEM.f(*p)).collect();
-    let g: Vec<f64> = m.labels.points.iter().map(|p| PROBLEM.u(*p)).collect();
-    let sys = dirichlet_system(m, &s, &f, &g).unwrap();
-    let sol = solve_system(&sys, backend).unwrap();
-    (sol.residual, sol.factor_nnz.or(sol.cg_iterations))
-}
-
-/// Where one pipeline run's time goes: stars, assembly, the AMD symbolic analysis, and the
-/// rest of the solve (numeric factorization, triangular solves, residual check; the solve
-/// redoes the symbolic step, so it is subtracted).
-fn phases(m: &LabeledMesh) -> String {
-    let t = Instant::now();
-    let s = hodge_stars::<f64>(m).unwrap();
-    let t_stars = t.elapsed().as_secs_f64();
-    let f: Vec<f64> = m.labels.points.iter().map(|p| PROBLEM.f(*p)).collect();
-    let g: Vec<f64> = m.labels.points.iter().map(|p| PROBLEM.u(*p)).collect();
-    let t = Instant::now();
-    let sys = dirichlet_system(m, &s, &f, &g).unwrap();
-    let t_assembly = t.elapsed().as_secs_f64();
-    let t = Instant::now();
-    sys.matrix.symbolic_cholesky().unwrap();
-    let t_symbolic = t.elapsed().as_secs_f64();
-    let t = Instant::now();
-    solve_system(&sys, Backend::FaerLlt).unwrap();
-    let t_solve = t.elapsed().as_secs_f64();
-    format!(
-        "stars {t_stars:.3}s, assembly {t_assembly:.3}s, AMD symbolic {t_symbolic:.3}s, numeric+solve+residual {:.3}s",
-        (t_solve - t_symbolic).max(0.0)
-    )
-}
+#[path = "support/dec_pipeline.rs"]
+mod dec_pipeline;
+use dec_pipeline::{phases, pipeline, system};
 
 /// Seconds and peak extra heap bytes of one run.
 fn measure<T>(f: impl FnOnce() -> T) -> (f64, usize, T) {
@@ -104,10 +70,7 @@ fn best_of(reps: usize, mut f: impl FnMut() -> f64) -> f64 {
 }
 
 fn export(dir: &str, m: &LabeledMesh, name: &str) {
-    let s = hodge_stars::<f64>(m).unwrap();
-    let f: Vec<f64> = m.labels.points.iter().map(|p| PROBLEM.f(*p)).collect();
-    let g: Vec<f64> = m.labels.points.iter().map(|p| PROBLEM.u(*p)).collect();
-    let sys = dirichlet_system(m, &s, &f, &g).unwrap();
+    let sys = system(m, &hodge_stars::<f64>(m).unwrap());
     std::fs::create_dir_all(dir).unwrap();
     let mut w = std::io::BufWriter::new(std::fs::File::create(format!("{dir}/{name}.mtx")).unwrap());
     sys.matrix.write_matrix_market(&mut w).unwrap();
