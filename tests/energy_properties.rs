@@ -5,9 +5,9 @@ mod common;
 
 use hotmesh::energy::{
     breakdown, breakdown_with, energy, energy_par, totals_with, BoundaryPolicy, EnergySpec, Family,
-    Normalization, Star, VertexLabels,
+    Normalization, Star,
 };
-use hotmesh::mesh::{Labels, VertexId};
+use hotmesh::mesh::VertexId;
 use hotmesh::scalar::{Exact, Mpfr256, Scalar};
 use hotmesh::testmeshes::{random_abstract, random_delaunay};
 use proptest::prelude::*;
@@ -169,20 +169,7 @@ fn many_specs_in_one_pass_match_one_at_a_time() {
     }
 }
 
-/// Labels scaled exactly: `x → s x`, `w → s² w`, in rationals.
-struct Scaled<'a> {
-    base: &'a Labels,
-    s: Exact,
-}
-
-impl VertexLabels<Exact> for Scaled<'_> {
-    fn point(&self, v: VertexId) -> [Exact; 2] {
-        self.base.points[v.index()].map(|c| Exact::from_f64(c) * self.s.clone())
-    }
-    fn weight(&self, v: VertexId) -> Exact {
-        Exact::from_f64(self.base.weights[v.index()]) * self.s.square()
-    }
-}
+use hotmesh::study::claims::c12::Scaled;
 
 proptest! {
     #![proptest_config(common::config(24))]

@@ -19,7 +19,7 @@
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::sparse::linalg::cholesky::{factorize_symbolic_cholesky, SymbolicCholesky, SymmetricOrdering};
-use faer::sparse::{SparseColMat, Triplet};
+use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use faer::{Conj, MatMut, Par, Side};
 use serde::Serialize;
 
@@ -67,17 +67,43 @@ pub enum BackendError {
 
 impl SpdMatrix {
     /// From `(row, col, value)` entries of the lower triangle (`row >= col`); duplicates are
-    /// summed, in the order given (so the sum is deterministic).
+    /// summed, in the order given (so the sum is deterministic). Built directly in compressed
+    /// columns by a counting sort on the column and a small stable sort within each column:
+    /// faer's general triplet constructor took 10 s for the 7M entries of a 1M-vertex mesh.
     pub fn from_lower_triplets(n: usize, entries: &[(usize, usize, f64)]) -> Self {
-        let t: Vec<Triplet<usize, usize, f64>> = entries
-            .iter()
-            .map(|&(r, c, v)| {
-                assert!(r >= c && r < n, "lower-triangle entry ({r}, {c}) of an {n}×{n} matrix");
-                Triplet::new(r, c, v)
-            })
-            .collect();
-        let lower = SparseColMat::try_new_from_triplets(n, n, &t).expect("indices checked above");
-        SpdMatrix { lower }
+        let mut start = vec![0usize; n + 1];
+        for &(r, c, _) in entries {
+            assert!(r >= c && r < n, "lower-triangle entry ({r}, {c}) of an {n}×{n} matrix");
+            start[c + 1] += 1;
+        }
+        for c in 0..n {
+            start[c + 1] += start[c];
+        }
+        let mut next = start.clone();
+        let mut by_column = vec![(0usize, 0.0f64); entries.len()];
+        for &(r, c, v) in entries {
+            by_column[next[c]] = (r, v);
+            next[c] += 1;
+        }
+        let mut col_ptr = Vec::with_capacity(n + 1);
+        let mut row_idx = Vec::with_capacity(entries.len());
+        let mut values = Vec::with_capacity(entries.len());
+        col_ptr.push(0usize);
+        for c in 0..n {
+            let column = &mut by_column[start[c]..start[c + 1]];
+            column.sort_by_key(|&(r, _)| r); // stable: duplicates keep the given order
+            for &(r, v) in column.iter() {
+                if row_idx.len() > col_ptr[c] && row_idx.last() == Some(&r) {
+                    *values.last_mut().expect("a row was pushed") += v;
+                } else {
+                    row_idx.push(r);
+                    values.push(v);
+                }
+            }
+            col_ptr.push(row_idx.len());
+        }
+        let symbolic = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
+        SpdMatrix { lower: SparseColMat::new(symbolic, values) }
     }
 
     pub fn n(&self) -> usize {

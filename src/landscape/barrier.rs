@@ -329,13 +329,9 @@ impl Target {
     }
 }
 
-/// Probes the kernel boundary of interior vertex `v` for every energy in `specs`.
-pub fn barrier_analysis(
-    mesh: &LabeledMesh,
-    v: VertexId,
-    specs: &[EnergySpec],
-    opts: &BarrierOptions,
-) -> Result<BarrierReport, LandscapeError> {
+/// The patch of interior vertex `v` and its exact kernel polygon: what every barrier probe
+/// starts from; an error when `v` is on the boundary or its kernel has no interior.
+fn interior_patch_and_kernel(mesh: &LabeledMesh, v: VertexId) -> Result<(crate::mesh::Patch, Vec<[Exact; 2]>), LandscapeError> {
     let patch = mesh.patch(v);
     if !patch.interior {
         return Err(LandscapeError::NotInterior(v.index()));
@@ -344,6 +340,17 @@ pub fn barrier_analysis(
     if kern.len() < 3 {
         return Err(LandscapeError::EmptyKernel(v.index()));
     }
+    Ok((patch, kern))
+}
+
+/// Probes the kernel boundary of interior vertex `v` for every energy in `specs`.
+pub fn barrier_analysis(
+    mesh: &LabeledMesh,
+    v: VertexId,
+    specs: &[EnergySpec],
+    opts: &BarrierOptions,
+) -> Result<BarrierReport, LandscapeError> {
+    let (patch, kern) = interior_patch_and_kernel(mesh, v)?;
     let polys = barrier_polynomial(mesh, v);
     let ex = |u: VertexId| mesh.point(u).map(Exact::from_f64);
     let wk = Exact::from_f64(mesh.weight(v));
@@ -596,14 +603,7 @@ const CORNER_DEPTHS: [i32; 5] = [3, 4, 5, 6, 7];
 /// `p_axis(b) = 0` (the statement then predicts finite); and in addition one weight of each other
 /// line solved so that its `p` vanishes too (both statements predict finite).
 pub fn corner_search(mesh: &LabeledMesh, v: VertexId, spec: &EnergySpec) -> Result<Vec<CornerCase>, LandscapeError> {
-    let patch = mesh.patch(v);
-    if !patch.interior {
-        return Err(LandscapeError::NotInterior(v.index()));
-    }
-    let kern = kernel::<Exact>(mesh, v)?.vertices;
-    if kern.len() < 3 {
-        return Err(LandscapeError::EmptyKernel(v.index()));
-    }
+    let (patch, kern) = interior_patch_and_kernel(mesh, v)?;
     let base = ExactLabels::of(mesh);
     let links: Vec<(VertexId, VertexId)> = patch.link_edges.clone();
     let sub = |a: &[Exact; 2], b: &[Exact; 2]| [a[0].clone() - b[0].clone(), a[1].clone() - b[1].clone()];

@@ -25,10 +25,11 @@ pub fn evidence(opts: &Options) -> Evidence {
     scaling(0..opts.random_meshes.min(20), 3, 2)
 }
 
-/// The labels of a mesh scaled exactly: `x → s x`, `w → s² w`, in exact arithmetic.
-struct Scaled<'a> {
-    base: &'a Labels,
-    s: Exact,
+/// The labels of a mesh scaled exactly: `x → s x`, `w → s² w`, in exact arithmetic (what
+/// C12's scaling law is checked on; the energy property tests use it too).
+pub struct Scaled<'a> {
+    pub base: &'a Labels,
+    pub s: Exact,
 }
 
 impl VertexLabels<Exact> for Scaled<'_> {
