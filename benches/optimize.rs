@@ -32,7 +32,7 @@ fn bench(c: &mut Criterion) {
     g.sample_size(10).measurement_time(Duration::from_secs(3)).warm_up_time(Duration::from_secs(1));
     for n in sizes() {
         let mesh = study_mesh(StudyMesh::JitteredGrid, n, 1).expect("study mesh");
-        let fixed = hotmesh::dec::boundary_vertices(&mesh.topology);
+        let fixed = mesh.topology.boundary_vertex_mask();
         let h = 1.0 / (n as f64).sqrt();
         // A 1% move of every free vertex (a typical late line-search trial).
         let mut moved = mesh.labels.clone();

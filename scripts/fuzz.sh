@@ -1,13 +1,21 @@
 #!/usr/bin/env bash
 # Fuzz smoke (CI) or deep run: each target for SECONDS (default 30), on stable Rust with
 # `-s none` (no sanitizer). Installs cargo-fuzz if it is missing. Crashes land in
-# fuzz/artifacts/TARGET/; turn each into a named regression test (tests/fuzz_regressions.rs).
+# fuzz/artifacts/TARGET/; turn each into a named regression test (tests/suite/fuzz_regressions.rs).
 #   bash scripts/fuzz.sh            # 30 s per target
 #   bash scripts/fuzz.sh 600        # a deep run, 10 minutes per target
 set -euo pipefail
 cd "$(dirname "$0")/../fuzz"
 SECONDS_PER_TARGET="${1:-30}"
 command -v cargo-fuzz >/dev/null 2>&1 || cargo install cargo-fuzz --locked
+# A smoke run (a minute or less per target) builds the targets at opt-level 1 without debug
+# info: the instrumented opt-level-3 build of the library and its dependencies took longer than
+# the whole test suite, for a run too short to profit from it. Same checks (cargo-fuzz's
+# release mode, no debug assertions); deep runs keep the optimized build.
+if [ "$SECONDS_PER_TARGET" -le 60 ]; then
+    export CARGO_PROFILE_RELEASE_OPT_LEVEL=1 CARGO_PROFILE_RELEASE_DEBUG=false
+fi
+cargo fuzz build -s none
 for target in $(cargo fuzz list); do
     echo "fuzz: $target for ${SECONDS_PER_TARGET}s"
     mkdir -p "corpus/$target"

@@ -23,7 +23,7 @@
 //! differences only (`d_ij = (L² + w_i − w_j) / 2L`), and the solved weight may be negative.
 
 use crate::energy::{totals_with, EnergySpec, MovedVertex, Normalization, Star};
-use crate::geometry::kernel_polygon;
+use crate::mesh::kernel_polygon;
 use crate::landscape::barrier::locally_regular_with;
 use crate::landscape::{classify_approach, Limit};
 use crate::mesh::{LabeledMesh, VertexId};

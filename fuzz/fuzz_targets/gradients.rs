@@ -2,11 +2,11 @@
 //! complex step; num-dual's dual as the reference) triangle by triangle, for both families (the
 //! theory family's per-edge signs are drawn from the input), wherever the value is well enough
 //! conditioned for f64 to mean something. The tolerance is 1e-8 plus the shape² loss a thin
-//! triangle explains (tests/thin_triangles.rs). On the first triangle, the adjoint run in exact
+//! triangle explains (tests/suite/thin_triangles.rs). On the first triangle, the adjoint run in exact
 //! arithmetic must equal exact forward mode, bit for bit, and the Hessian-vector product must
 //! match the forward-over-analytic Hessian.
 #![no_main]
-use hotmesh::energy::{term_error_bounds, EnergySpec, Normalization, Star};
+use hotmesh::energy::{Bounded, EnergySpec, Normalization, Star};
 use hotmesh::grad::{adjoint, local, Method};
 use hotmesh::scalar::{Exact, Scalar as _};
 use libfuzzer_sys::fuzz_target;
@@ -67,8 +67,10 @@ fn check(
         assert_eq!(an.is_err(), du.is_err(), "{} and dual disagree on degeneracy: {mesh:?}", method.name());
         let (Ok((va, ga)), Ok((vd, gd))) = (an, du) else { return };
         let (vd, gd) = (*vd, *gd);
-        let bounds = term_error_bounds(x, w, spec.star, spec.normalization);
-        let rel = bounds.iter().sum::<f64>() * f64::EPSILON / va.abs().max(1e-300);
+        // The triangle's own rounding bound, from the same kernel in running-error numbers.
+        let inputs = local::pack(x, w).map(Bounded::exact);
+        let Ok(bounded) = local::local_value(&inputs, spec, factors) else { return };
+        let rel = bounded.f64_error_bound() / va.abs().max(1e-300);
         if !(rel < 1e-8) || !va.is_finite() || ga.iter().chain(&gd).any(|g| !g.is_finite()) {
             return;
         }

@@ -1,7 +1,7 @@
 //! Discrete Exterior Calculus on weighted meshes (SPEC §7, \[G\], \[H\]): the diagonal Hodge
 //! stars, `d0`, the weighted Laplacian `L = d0ᵀ ⋆1 d0`, a Dirichlet Poisson solver, error norms
-//! against known solutions, convergence orders, and the \[M\] §8 Q4 study (do HOT-bar-optimized
-//! meshes give better DEC solutions?).
+//! against known solutions and convergence orders. The studies that run optimizers on the
+//! meshes (refinement over mesh producers, \[M\] §8 Q4) are in [`crate::study`], above both.
 //!
 //! - [`stars`]: one kernel, generic over [`crate::scalar::Scalar`] (the stars are rational:
 //!   no square root), on top of [`crate::geometry::triangle_geometry`].
@@ -14,11 +14,8 @@
 //!   solution.
 //! - [`meshes`]: renumberings (shuffled, Z-order) and seeded quality meshes of the square, disk,
 //!   L-shape and holed square (spade's constrained refinement).
-//! - [`refinement`]: refinement studies over named mesh producers, orders, CSV.
-//! - [`q4`]: \[M\] §8 Q4 under refinement over a list of mesh producers, with its answer.
 //! - [`summary`]: where stars are ≤ 0, `Σ⋆0` against the area, and what hull slivers do.
 //! - [`norms`]: manufactured solutions, the ⋆0-weighted L2 and max norms, refinement orders.
-//! - [`study`]: the Q4 comparison, a serializable report with `to_markdown()`.
 
 // `!(x > 0.0)` is deliberate: it is true for NaN too.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -27,19 +24,15 @@ pub mod meshes;
 pub mod norms;
 pub mod operators;
 pub mod poisson;
-pub mod producers;
-pub mod q4;
-pub mod refinement;
 pub mod solver;
 pub mod stars;
-pub mod study;
 pub mod summary;
 
 pub use norms::{
     convergence, error_norms, unit_square_mesh, ConvergenceReport, ConvergenceRow, ErrorNorms,
     Manufactured,
 };
-pub use operators::{apply_laplacian, boundary_vertices, d0, interior_vertices, laplacian};
+pub use operators::{apply_laplacian, d0, interior_vertices, laplacian};
 pub use poisson::{
     dirichlet_system, solve_dirichlet, solve_manufactured, solve_system, DirichletSystem, PoissonSolution,
     SolverMethod,
@@ -47,9 +40,7 @@ pub use poisson::{
 pub use solver::{Backend, SpdMatrix};
 pub use stars::{hodge_stars, HodgeStars};
 pub use meshes::{random_square, refined_domain, renumbered, shuffled, spatially_sorted, Domain};
-pub use refinement::{judge, refinement_study, LevelRow, Producer, RefinementOptions, RefinementReport, WeightUse};
 pub use summary::StarSummary;
-pub use study::{run_q4_study, Q4Mesh, Q4Options, Q4Report, Q4Row, Q4Variant};
 
 /// What can go wrong in the DEC pipeline.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]

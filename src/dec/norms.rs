@@ -1,7 +1,6 @@
 //! Known solutions, error norms and convergence orders (SPEC §7, "judging a mesh").
 
 use super::poisson::solve_manufactured;
-use super::operators::boundary_vertices;
 use super::stars::{hodge_stars, HodgeStars};
 use super::DecError;
 use crate::mesh::LabeledMesh;
@@ -81,7 +80,7 @@ pub struct ErrorNorms {
 }
 
 pub fn error_norms(mesh: &LabeledMesh, stars: &HodgeStars<f64>, u_h: &[f64], problem: Manufactured) -> ErrorNorms {
-    let boundary = boundary_vertices(&mesh.topology);
+    let boundary = mesh.topology.boundary_vertex_mask();
     let mut referenced = vec![false; mesh.n_vertices()];
     for tri in mesh.topology.triangles() {
         for v in tri {

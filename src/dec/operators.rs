@@ -39,20 +39,9 @@ pub fn apply_laplacian(topo: &Topology, star1: &[f64], u: &[f64]) -> Vec<f64> {
     out
 }
 
-/// `mask[v]`: vertex `v` lies on a boundary edge.
-pub fn boundary_vertices(topo: &Topology) -> Vec<bool> {
-    let mut mask = vec![false; topo.n_vertices()];
-    for e in topo.boundary_edges() {
-        for v in topo.edge(e) {
-            mask[v.index()] = true;
-        }
-    }
-    mask
-}
-
 /// The vertices not on the boundary, in increasing order.
 pub fn interior_vertices(topo: &Topology) -> Vec<VertexId> {
-    boundary_vertices(topo)
+    topo.boundary_vertex_mask()
         .iter()
         .enumerate()
         .filter(|(_, &b)| !b)

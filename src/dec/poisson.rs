@@ -13,7 +13,6 @@
 //! residual.
 
 use super::norms::Manufactured;
-use super::operators::boundary_vertices;
 use super::stars::HodgeStars;
 use super::DecError;
 use crate::mesh::LabeledMesh;
@@ -72,7 +71,7 @@ pub fn dirichlet_system(mesh: &LabeledMesh, stars: &HodgeStars<f64>, f: &[f64], 
         }
     }
     let topo = &mesh.topology;
-    let boundary = boundary_vertices(topo);
+    let boundary = topo.boundary_vertex_mask();
     let mut referenced = vec![false; n];
     for tri in topo.triangles() {
         for v in tri {

@@ -15,7 +15,7 @@
 //! **Sum of ⋆0.** Per triangle, `Σ_k ½ L_k h_k = a(Δ)` for any weights (the three triangles
 //! `c, x_i, x_j` tile `Δ` with signs, whether `c` is inside or not), and the two halves `d_ij`,
 //! `d_ji` add to `L`. So `Σ_v ⋆0(v) = Σ_Δ a(Δ)`: the area of the domain for any weights and any
-//! boundary, with the boundary edges' single `h` (tested exactly in `tests/dec.rs`). The
+//! boundary, with the boundary edges' single `h` (tested exactly in `tests/suite/dec.rs`). The
 //! individual ⋆0 may be negative (weighted cells, obtuse hull triangles); on an inverted mesh
 //! the sum is the sum of *unsigned* areas, not the covered area.
 

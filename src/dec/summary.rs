@@ -11,7 +11,6 @@
 //! which is larger than `sqrt(area) · max|e|` — how the `|⋆0|`-weighted L2 error can exceed the
 //! max error on a unit-area domain.
 
-use super::operators::boundary_vertices;
 use super::stars::HodgeStars;
 use crate::mesh::LabeledMesh;
 use serde::Serialize;
@@ -45,7 +44,7 @@ pub struct StarSummary {
 impl StarSummary {
     pub fn new(mesh: &LabeledMesh, stars: &HodgeStars<f64>) -> Self {
         let topo = &mesh.topology;
-        let boundary = boundary_vertices(topo);
+        let boundary = topo.boundary_vertex_mask();
         let mut used = vec![false; mesh.n_vertices()];
         for t in topo.triangles() {
             for v in t {

@@ -26,6 +26,8 @@ pub enum EnergyError {
     ZeroArea { triangle: usize },
     #[error("the Sb energy needs an even distance power (got {0}) to stay rational")]
     OddSbPower(u32),
+    #[error("the fixed-vertex mask has {got} entries for {expected} vertices")]
+    FixedMask { got: usize, expected: usize },
 }
 
 /// Where the positions and weights come from, in the scalar of the evaluation. The mesh's own
@@ -228,9 +230,8 @@ where
         for (s, spec) in specs.iter().enumerate() {
             let normalizer = local.normalizer(spec.normalization);
             // [H]'s signed formula counts every term as it stands: no edge lookup needed.
-            let every_term_counts = spec.family == Family::Formula && spec.boundary == BoundaryPolicy::Signed;
             for k in 0..3 {
-                if every_term_counts {
+                if spec.every_term_counts() {
                     let value = local.edge_value(k, spec, normalizer.as_ref());
                     sink(Term { triangle: tid, edge: k, spec: s, value, local: &local });
                     continue;

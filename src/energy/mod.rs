@@ -4,7 +4,6 @@
 mod assemble;
 mod bounded;
 mod breakdown;
-mod condition;
 mod precision;
 mod sb;
 mod spec;
@@ -16,7 +15,6 @@ pub use assemble::{
 };
 pub use bounded::{Bounded, Rounding};
 pub use breakdown::{breakdown, breakdown_with, Breakdown};
-pub use condition::term_error_bounds;
 pub use precision::{
     evaluate, AtFloatPrecision, AtPrecision, Evaluated, Precision, Unvouched, AUTO_TARGET, MPFR_BITS,
     VOUCH_TARGET,

@@ -77,6 +77,40 @@ pub enum Normalization {
     Area2,
 }
 
+impl Family {
+    pub const ALL: [Family; 2] = [Family::Formula, Family::Theory];
+}
+
+impl BoundaryPolicy {
+    pub const ALL: [BoundaryPolicy; 3] = [BoundaryPolicy::Signed, BoundaryPolicy::Theory, BoundaryPolicy::PositiveOnly];
+}
+
+impl Normalization {
+    pub const ALL: [Normalization; 3] = [Normalization::None, Normalization::Area, Normalization::Area2];
+
+    /// The power of the area a contribution is divided by (0, 1 or 2): the normalizer is
+    /// `a^-p`, so its derivative with respect to the area is `-p · normalizer / area`.
+    pub const fn area_power(self) -> i32 {
+        match self {
+            Normalization::None => 0,
+            Normalization::Area => 1,
+            Normalization::Area2 => 2,
+        }
+    }
+
+    /// The factor every contribution of a triangle is multiplied by, `1/a(Δ)^p`, from the
+    /// triangle's doubled signed area `A = ±2a` (so `1/a = 2/|A|`, `1/a² = 4/A²`); `None` for
+    /// no normalization. The one definition every kernel (value, adjoint) uses.
+    #[inline(always)]
+    pub fn factor<S: crate::scalar::Scalar>(self, doubled_signed_area: &S) -> Option<S> {
+        match self {
+            Normalization::None => None,
+            Normalization::Area => Some(S::from_f64(2.0) / doubled_signed_area.abs_value()),
+            Normalization::Area2 => Some(S::from_f64(4.0) / doubled_signed_area.square()),
+        }
+    }
+}
+
 /// One HOT-type energy.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub struct EnergySpec {
@@ -117,6 +151,11 @@ impl EnergySpec {
     /// Whether an edge's sign needs the other incident triangle.
     pub const fn needs_neighbors(&self) -> bool {
         matches!(self.family, Family::Theory)
+    }
+    /// \[H\]'s signed formula: every term counts with +1 as it stands, so no edge needs its
+    /// neighbour or its own height's sign (the kernels' fast path).
+    pub const fn every_term_counts(&self) -> bool {
+        matches!((self.family, self.boundary), (Family::Formula, BoundaryPolicy::Signed))
     }
 }
 

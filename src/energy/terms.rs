@@ -58,13 +58,7 @@ impl<S: Scalar> LocalTerms<S> {
     /// The factor every contribution of this triangle is multiplied by: 1, `1/a` or `1/a²`.
     #[inline(always)]
     pub fn normalizer(&self, normalization: Normalization) -> Option<S> {
-        // a = |A|/2, so 1/a = 2/|A| and 1/a² = 4/A².
-        let a2 = &self.geometry.doubled_signed_area;
-        match normalization {
-            Normalization::None => None,
-            Normalization::Area => Some(S::from_f64(2.0) / a2.abs_value()),
-            Normalization::Area2 => Some(S::from_f64(4.0) / a2.square()),
-        }
+        normalization.factor(&self.geometry.doubled_signed_area)
     }
 
     /// `E_p(σ_k, Δ)`, normalized as `spec` says, before any sign is applied.

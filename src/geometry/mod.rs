@@ -1,8 +1,6 @@
-//! Per-triangle geometry (weighted circumcenter, `d`, `h`, area) and the kernel of a vertex,
-//! generic over the scalar.
+//! Per-triangle geometry (weighted circumcenter, `d`, `h`, area), generic over the scalar (the
+//! kernel of a vertex in a mesh is [`crate::mesh::kernel_polygon`]).
 
-mod kernel;
 mod triangle;
 
-pub use kernel::{kernel_polygon, KernelPolygon};
 pub use triangle::{cross, triangle_geometry, EdgeData, TriangleGeometry, ZeroArea};

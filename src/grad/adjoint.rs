@@ -3,12 +3,12 @@
 //! written out step by step (proofs/gradient.md).
 //!
 //! Generic over [`Scalar`], once: in `f64` it is the analytic method; in [`crate::scalar::Exact`]
-//! it must equal the exact forward-mode gradient to the last bit (tests/gradient_methods.rs);
+//! it must equal the exact forward-mode gradient to the last bit (tests/suite/gradient_methods.rs);
 //! differentiated once more by forward duals it gives Hessian-vector products (`Fwd<f64, 1>`)
 //! and the full local Hessian (`Fwd<f64, 9>`), "forward over analytic".
 
 use super::local::unpack;
-use crate::energy::{EnergySpec, Normalization};
+use crate::energy::EnergySpec;
 use crate::geometry::{cross, ZeroArea};
 use crate::scalar::Scalar;
 use std::cmp::Ordering;
@@ -67,11 +67,7 @@ pub fn adjoint<S: Scalar>(
     ];
     let r = [num[0].clone() * ia.clone(), num[1].clone() * ia.clone()];
     let rel = [[S::zero(), S::zero()], e1.clone(), e2.clone()];
-    let norm = match spec.normalization {
-        Normalization::None => S::one(),
-        Normalization::Area => k(2.0) / a.abs_value(),
-        Normalization::Area2 => k(4.0) / (a.clone() * a.clone()),
-    };
+    let norm = spec.normalization.factor(&a).unwrap_or_else(S::one);
     let mut sum = S::zero(); // Σ f_k v_k, before normalization
     let mut dr = [S::zero(), S::zero()];
     let mut drel: [[S; 2]; 3] = std::array::from_fn(|_| [S::zero(), S::zero()]);
@@ -121,11 +117,10 @@ pub fn adjoint<S: Scalar>(
         }
     }
     let value = norm.clone() * sum.clone();
-    // Normalization: N = 2/|A| gives dN/dA = -N/A; N = 4/A² gives -2N/A.
-    let mut da = match spec.normalization {
-        Normalization::None => S::zero(),
-        Normalization::Area => -(norm / a.clone() * sum),
-        Normalization::Area2 => -(k(2.0) * norm / a.clone() * sum),
+    // Normalization N = c/A^p (p = 0, 1, 2) gives dN/dA = -p N/A.
+    let mut da = match spec.normalization.area_power() {
+        0 => S::zero(),
+        p => -(S::from_i64(p as i64) * norm / a.clone() * sum),
     };
     // r = num / A.
     let dnum = [dr[0].clone() * ia.clone(), dr[1].clone() * ia.clone()];

@@ -1,7 +1,7 @@
 //! One accuracy-and-cost table for a mesh and an energy: every gradient method's time relative
 //! to one energy evaluation, its error against the exact gradient, the bound that error must
 //! stay within, and the shape of the triangle where the method is least accurate. The CLI's
-//! `hotmesh grad MESH --compare` prints it; tests/gradient_methods.rs asserts the bounds.
+//! `hotmesh grad MESH --compare` prints it; tests/suite/gradient_methods.rs asserts the bounds.
 //!
 //! Errors are measured against [`super::exact_gradient`] (exact sign factors, exact sums, one
 //! rounding), normwise: `‖g − g_exact‖∞ / ‖g_exact‖∞` over positions and weights together.
@@ -26,7 +26,7 @@ pub fn shape_factor(v: &local::Inputs) -> f64 {
 ///
 /// - Every method that evaluates the energy's own formulas in f64 (analytic, the forward duals,
 ///   reverse mode, complex step) loses about `shape²` in relative accuracy: the area and the
-///   heights of a thin triangle cancel (measured in tests/thin_triangles.rs): `256 ε shape²`.
+///   heights of a thin triangle cancel (measured in tests/suite/thin_triangles.rs): `256 ε shape²`.
 /// - Finite differences add their truncation, and divide the rounding of the values by a step
 ///   `ε^{1/5}` times the smallest altitude: `1e-6 + 256 ε shape² / ε^{1/5}`.
 /// - Exact: correctly rounded, `ε/2`.

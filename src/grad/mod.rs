@@ -141,9 +141,7 @@ fn heights_for<S: Scalar>(
     mesh: &LabeledMesh,
     spec: &EnergySpec,
 ) -> Result<Option<HeightCache<S>>, EnergyError> {
-    let every_term_counts = spec.family == crate::energy::Family::Formula
-        && spec.boundary == crate::energy::BoundaryPolicy::Signed;
-    if every_term_counts {
+    if spec.every_term_counts() {
         Ok(None)
     } else {
         HeightCache::<S>::build(&mesh.topology, &mesh.labels, true).map(Some)
@@ -200,6 +198,9 @@ fn pass<H: Scalar, S: Scalar, const K: usize>(
     fixed: Option<&[bool]>,
     kernel: impl Fn(TriangleId, &local::Inputs, [i8; 3]) -> Result<(S, [[S; K]; 3]), crate::geometry::ZeroArea> + Sync,
 ) -> Result<(S, Vec<[S; K]>), EnergyError> {
+    if let Some(mask) = fixed.filter(|m| m.len() != mesh.n_vertices()) {
+        return Err(EnergyError::FixedMask { got: mask.len(), expected: mesh.n_vertices() });
+    }
     let heights = heights_for::<H>(mesh, spec)?;
     assemble::assemble(mesh, fixed, |t| {
         let (f, v) = local_problem(mesh, spec, heights.as_ref(), t);

@@ -6,7 +6,7 @@
 
 use super::text::{At, Line, Lines};
 use super::{
-    fmt_f64, read_file, write_file, Field, FieldLocation, Indices, IoError, Loc, ParseErrorKind,
+    fmt_f64, write_file, Field, FieldLocation, Indices, IoError, Loc, ParseErrorKind,
     RawMesh,
 };
 use crate::mesh::LabeledMesh;
@@ -91,8 +91,9 @@ fn format_line(bytes: &[u8]) -> Option<(String, i64, usize)> {
     Some((t.next()?.to_string(), t.next()?.parse().ok()?, t.next().and_then(|d| d.parse().ok()).unwrap_or(8)))
 }
 
-pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
-    if let Some((version, 1, size)) = format_line(&super::read_head(path, 1 << 10)?) {
+/// Parses the bytes of one `.msh` file, ASCII or binary (`path` names it in messages).
+pub(crate) fn parse(path: &Path, bytes: Vec<u8>) -> Result<RawMesh, IoError> {
+    if let Some((version, 1, size)) = format_line(&bytes[..bytes.len().min(1 << 10)]) {
         let v41 = match version.as_str() {
             "4.1" => true,
             "2.2" | "2.1" | "2" | "2.0" => false,
@@ -111,10 +112,9 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
                 kind: ParseErrorKind::Unsupported(format!("binary .msh data size {size}: only 4 or 8 bytes are read")),
             }));
         }
-        let bytes = super::read_bytes(path, super::max_input_bytes())?;
         return super::gmsh_binary::read(path, &bytes, v41, size);
     }
-    let text = read_file(path)?;
+    let text = super::decode_text(path, bytes)?;
     let mut r = Reader {
         lines: Lines::new(path, &text, None),
         path,

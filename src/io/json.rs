@@ -3,7 +3,7 @@
 //! `"point_fields"` and `"cell_fields"` objects when given fields.
 
 use super::{
-    fmt_f64, read_file, write_file, Field, FieldLocation, IndexBase, Indices, IoError, Loc,
+    fmt_f64, decode_text, write_file, Field, FieldLocation, IndexBase, Indices, IoError, Loc,
     ParseErrorKind, RawMesh,
 };
 use crate::mesh::LabeledMesh;
@@ -19,8 +19,9 @@ struct JsonMesh {
     triangles: Vec<[i64; 3]>,
 }
 
-pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
-    let text = read_file(path)?;
+/// Parses the bytes of one file (`path` names it in messages).
+pub(crate) fn parse(path: &Path, bytes: Vec<u8>) -> Result<RawMesh, IoError> {
+    let text = decode_text(path, bytes)?;
     let mut raw = RawMesh::new(vec![path.to_path_buf()], Indices::Base(IndexBase::Zero));
     raw.source = format!("JSON: {}", path.display());
     let at_line = |line: usize| Loc {

@@ -4,12 +4,13 @@
 //! than three vertices are fan-triangulated with a notice. Other statements are ignored.
 
 use super::text::{At, Lines};
-use super::{read_file, Indices, IoError, Loc, ParseErrorKind, RawMesh};
+use super::{decode_text, Indices, IoError, Loc, ParseErrorKind, RawMesh};
 use std::collections::BTreeMap;
 use std::path::Path;
 
-pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
-    let text = read_file(path)?;
+/// Parses the bytes of one file (`path` names it in messages).
+pub(crate) fn parse(path: &Path, bytes: Vec<u8>) -> Result<RawMesh, IoError> {
+    let text = decode_text(path, bytes)?;
     let mut raw = RawMesh::new(vec![path.to_path_buf()], Indices::Resolved);
     raw.source = format!("OBJ: {}", path.display());
     let mut fanned = 0usize;

@@ -3,11 +3,13 @@
 //! `#` starts a comment. The counts may follow `OFF` on its own line.
 
 use super::text::{At, Lines};
-use super::{read_file, IndexBase, Indices, IoError, Loc, ParseErrorKind, RawMesh};
+use super::{decode_text, fmt_f64, write_file, Field, IndexBase, Indices, IoError, Loc, ParseErrorKind, RawMesh};
+use crate::mesh::LabeledMesh;
 use std::path::Path;
 
-pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
-    let text = read_file(path)?;
+/// Parses the bytes of one file (`path` names it in messages).
+pub(crate) fn parse(path: &Path, bytes: Vec<u8>) -> Result<RawMesh, IoError> {
+    let text = decode_text(path, bytes)?;
     let mut lines = Lines::new(path, &text, Some('#'));
     let mut raw = RawMesh::new(vec![path.to_path_buf()], Indices::Base(IndexBase::Zero));
     raw.source = format!("OFF: {}", path.display());
@@ -121,4 +123,25 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
         ));
     }
     Ok(raw)
+}
+
+/// Writes `OFF` with z = 0 and the triangles as 3-gons, in the mesh's vertex order (so it reads
+/// back to the same mesh). OFF has no place for weights or fields: a mesh with a non-zero
+/// weight, or any field, is refused rather than written without them.
+pub fn write_off(path: &Path, mesh: &LabeledMesh, fields: &[Field]) -> Result<(), IoError> {
+    let refuse = |what: String| Err(IoError::Unsupported { path: path.to_path_buf(), what });
+    if let Some(v) = mesh.labels.weights.iter().position(|&w| w != 0.0) {
+        return refuse(format!("OFF cannot hold weights (vertex {v} has weight {}); write .json, .msh or .node/.ele", mesh.labels.weights[v]));
+    }
+    if let Some(f) = fields.first() {
+        return refuse(format!("OFF cannot hold fields (\"{}\"); write .json, .msh or .vtu", f.name));
+    }
+    let mut s = format!("OFF\n# written by hotmesh\n{} {} 0\n", mesh.n_vertices(), mesh.n_triangles());
+    for p in &mesh.labels.points {
+        s += &format!("{} {} 0\n", fmt_f64(p[0]), fmt_f64(p[1]));
+    }
+    for t in mesh.topology.triangles() {
+        s += &format!("3 {} {} {}\n", t[0], t[1], t[2]);
+    }
+    write_file(path, &s)
 }

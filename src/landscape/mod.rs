@@ -23,7 +23,7 @@ pub use sweep::{
 };
 
 use crate::energy::{EnergyError, EnergySpec, MovedVertex, totals_with};
-use crate::geometry::{kernel_polygon, KernelPolygon};
+use crate::mesh::{kernel_polygon, KernelPolygon};
 use crate::mesh::{LabeledMesh, Topology, VertexId};
 use crate::scalar::{Exact, Scalar};
 use serde::{Deserialize, Serialize};

@@ -4,11 +4,13 @@
 //! inverted or overlap, and every energy is still defined (SPEC §1).
 
 mod ids;
+mod kernel;
 mod orientation;
 mod patch;
 mod topology;
 
 pub use ids::{EdgeId, TriangleId, VertexId};
+pub use kernel::{kernel_polygon, KernelPolygon};
 pub use orientation::OrientationReport;
 pub use patch::Patch;
 pub use topology::{edge_endpoints, EdgeSide, Topology};
@@ -186,6 +188,23 @@ impl LabeledMesh {
             None => Ok(()),
         }
     }
+    /// The same mesh with new labels for some vertices, sharing the topology: each move sets a
+    /// vertex's position and weight. Validated as [`Labels::new`] validates (a non-finite
+    /// number is an error, not a silent zero in exact arithmetic), and an index past the last
+    /// vertex is an error.
+    pub fn with_moves(&self, moves: &[(VertexId, [f64; 2], f64)]) -> Result<Self, MeshError> {
+        let mut labels = self.labels.clone();
+        for &(v, p, w) in moves {
+            let n = labels.points.len();
+            if v.index() >= n {
+                return Err(MeshError::LabelCount { what: "moved vertex index", got: v.index(), expected: n });
+            }
+            labels.points[v.index()] = p;
+            labels.weights[v.index()] = w;
+        }
+        let labels = Labels::new(labels.points, labels.weights)?;
+        Ok(LabeledMesh { topology: self.topology.clone(), labels })
+    }
     /// The same mesh with vertex `v` moved to `p`, sharing the topology.
     pub fn with_vertex_moved(&self, v: VertexId, p: [f64; 2]) -> Self {
         let mut m = self.clone();
@@ -204,9 +223,57 @@ impl LabeledMesh {
     }
 }
 
+/// A mesh in JSON (or any serde format) as the mesh file format writes it: `points`,
+/// `weights`, `triangles` (0-based). Reading validates as [`LabeledMesh::from_arrays`] does.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct MeshArrays {
+    points: Vec<[f64; 2]>,
+    weights: Vec<f64>,
+    triangles: Vec<[usize; 3]>,
+}
+
+impl serde::Serialize for LabeledMesh {
+    fn serialize<Ser: serde::Serializer>(&self, serializer: Ser) -> Result<Ser::Ok, Ser::Error> {
+        MeshArrays {
+            points: self.labels.points.clone(),
+            weights: self.labels.weights.clone(),
+            triangles: self.topology.triangles().iter().map(|t| t.map(VertexId::index)).collect(),
+        }
+        .serialize(serializer)
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for LabeledMesh {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        let a = MeshArrays::deserialize(deserializer)?;
+        LabeledMesh::from_arrays(&a.points, Some(&a.weights), &a.triangles).map_err(serde::de::Error::custom)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn serde_round_trips_and_validates() {
+        let m = crate::testmeshes::fig51();
+        let json = serde_json::to_string(&m).unwrap();
+        let back: LabeledMesh = serde_json::from_str(&json).unwrap();
+        assert_eq!(back, m);
+        let bad = r#"{"points": [[0, 0], [1, 0], [0, 1]], "weights": [0, 0, 0], "triangles": [[0, 1, 5]]}"#;
+        assert!(serde_json::from_str::<LabeledMesh>(bad).is_err());
+    }
+
+    #[test]
+    fn bulk_moves_validate() {
+        let m = crate::testmeshes::fig51();
+        let moved = m.with_moves(&[(VertexId(0), [0.5, 0.25], 1.0), (VertexId(1), [2.0, 0.0], 0.0)]).unwrap();
+        assert_eq!(moved.labels.points[0], [0.5, 0.25]);
+        assert_eq!(moved.labels.weights[0], 1.0);
+        assert!(Arc::ptr_eq(&moved.topology, &m.topology));
+        assert!(m.with_moves(&[(VertexId(0), [f64::NAN, 0.0], 0.0)]).is_err());
+        assert!(m.with_moves(&[(VertexId(99), [0.0, 0.0], 0.0)]).is_err());
+    }
 
     #[test]
     fn validation_names_the_fault() {

@@ -210,6 +210,16 @@ impl Topology {
     pub fn boundary_edges(&self) -> impl Iterator<Item = EdgeId> + '_ {
         self.edge_ids().filter(|&e| self.is_boundary_edge(e))
     }
+    /// `mask[v]`: whether vertex `v` is on a boundary edge.
+    pub fn boundary_vertex_mask(&self) -> Vec<bool> {
+        let mut mask = vec![false; self.n_vertices];
+        for e in self.boundary_edges() {
+            for v in self.edge(e) {
+                mask[v.index()] = true;
+            }
+        }
+        mask
+    }
     /// Each boundary edge as its vertex pair, in the orientation of the triangle that has it
     /// (so the domain lies to the left): the constraints of the mesh's domain.
     pub fn boundary_vertex_pairs(&self) -> Vec<[usize; 2]> {

@@ -96,7 +96,7 @@ impl Stars {
             };
             s.sort_by(|a, b| key(a).total_cmp(&key(b)));
         }
-        let boundary = crate::dec::boundary_vertices(&mesh.topology);
+        let boundary = mesh.topology.boundary_vertex_mask();
         let mut ring = boundary.clone();
         for _ in 0..2 {
             let mut next = ring.clone();

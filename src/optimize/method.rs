@@ -128,7 +128,7 @@ pub struct MethodResult {
 }
 
 fn boundary_mask(mesh: &LabeledMesh) -> Vec<bool> {
-    crate::dec::boundary_vertices(&mesh.topology)
+    mesh.topology.boundary_vertex_mask()
 }
 
 /// Runs `o.method` on `mesh`; `observe` sees every log row as it is made.

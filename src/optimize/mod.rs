@@ -52,7 +52,6 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)]
 
 pub mod cells;
-pub mod compare;
 mod lbfgs;
 pub mod line_search;
 pub mod log;
@@ -60,7 +59,6 @@ pub mod method;
 pub mod moves;
 pub mod retri;
 pub mod smooth;
-pub mod study;
 pub mod study_meshes;
 pub mod tri;
 
@@ -69,7 +67,6 @@ pub use log::IterRow;
 pub use method::{run_method, Method, MethodOptions, MethodResult, NshStart};
 pub use moves::MoveOptions;
 pub use retri::Retriangulator;
-pub use study::{run_c14_study, C14Report, C14StudyOptions};
 
 use crate::energy::{energy, EnergyError, EnergySpec};
 use crate::grad::{gradient, Gradient, Method as GradMethod, Wrt};
@@ -329,15 +326,6 @@ pub(crate) fn mean_edge_length(mesh: &LabeledMesh) -> f64 {
     }
 }
 
-fn boundary_vertices(mesh: &LabeledMesh, mask: &mut [bool]) {
-    let topo = &mesh.topology;
-    for e in topo.boundary_edges() {
-        for v in topo.edge(e) {
-            mask[v.index()] = true;
-        }
-    }
-}
-
 fn count_inverted(mesh: &LabeledMesh) -> usize {
     mesh.topology
         .triangles()
@@ -350,7 +338,7 @@ fn count_inverted(mesh: &LabeledMesh) -> usize {
 }
 
 /// `p` strictly inside the counter-clockwise convex polygon `hull`.
-fn strictly_inside(hull: &[[f64; 2]], p: [f64; 2]) -> bool {
+pub(crate) fn strictly_inside(hull: &[[f64; 2]], p: [f64; 2]) -> bool {
     hull.len() >= 3 && (0..hull.len()).all(|i| orient2d(hull[i], hull[(i + 1) % hull.len()], p) == Ordering::Greater)
 }
 
@@ -638,10 +626,8 @@ fn fixed_mask(opts: &OptimizeOptions, mesh: &LabeledMesh, current: &LabeledMesh)
     let n = mesh.n_vertices();
     Ok(match &opts.fixed {
         FixedVertices::Boundary => {
-            let mut m = vec![false; n];
-            boundary_vertices(mesh, &mut m);
-            boundary_vertices(current, &mut m);
-            m
+            let (a, b) = (mesh.topology.boundary_vertex_mask(), current.topology.boundary_vertex_mask());
+            a.iter().zip(&b).map(|(x, y)| x | y).collect()
         }
         FixedVertices::Nothing => vec![false; n],
         FixedVertices::Mask(m) if m.len() == n => m.clone(),

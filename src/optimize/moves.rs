@@ -18,13 +18,14 @@
 //! when it lowers the energy.
 //!
 //! A move is **accepted only if `E_RT` drops**: the energy of the constrained regular
-//! triangulation after the move is strictly below the energy before it. Every attempt is
+//! triangulation after the move is below the energy before it by more than the rounding bound
+//! of the change (evaluated exactly where the move acted: [`apply_moves`]). Every attempt is
 //! recorded ([`MoveAttempt`]) so that tests can check this.
 
 use super::retri::Retriangulator;
 use super::tri::FlipMesh;
 use super::OptimizeError;
-use crate::energy::{breakdown, energy, EnergySpec};
+use crate::energy::{breakdown, energy, evaluate, EnergySpec, Precision};
 use crate::mesh::{LabeledMesh, Labels};
 use serde::Serialize;
 
@@ -126,24 +127,74 @@ fn candidates(mesh: &LabeledMesh, fixed: &[bool], o: &MoveOptions) -> Vec<(f64, 
     out
 }
 
-/// One move of vertex `v`: removal, and re-insertion at `site` (`None`: removal only).
-fn try_move(mesh: &LabeledMesh, v: usize, site: Option<&Labels>) -> Option<LabeledMesh> {
-    let mut fm = FlipMesh::from_topology(&mesh.topology);
-    match site {
-        Some(after) => {
-            fm.relocate(&mesh.labels, after, v as u32).ok()?;
-            Some(fm.to_mesh(after))
+/// The energy of the triangles in `slots` (those live in `fm`) and in `ring`, as a mesh of
+/// their own, with its rigorous f64 error bound. `None` when it cannot be evaluated.
+fn patch_energy(fm: &FlipMesh, slots: &[u32], ring: &[u32], labels: &Labels, spec: &EnergySpec) -> Option<(f64, f64)> {
+    let tris: Vec<[u32; 3]> = slots.iter().filter_map(|&t| fm.live_triangle(t)).chain(ring.iter().map(|&t| fm.tri[t as usize])).collect();
+    let mut verts: Vec<u32> = tris.iter().flatten().copied().collect();
+    verts.sort_unstable();
+    verts.dedup();
+    let local = |v: u32| verts.binary_search(&v).expect("a patch vertex");
+    let points: Vec<[f64; 2]> = verts.iter().map(|&v| labels.points[v as usize]).collect();
+    let weights: Vec<f64> = verts.iter().map(|&v| labels.weights[v as usize]).collect();
+    let tris: Vec<[usize; 3]> = tris.iter().map(|t| t.map(local)).collect();
+    let patch = LabeledMesh::from_arrays(&points, Some(&weights), &tris).ok()?;
+    let e = evaluate(&patch, spec, Precision::F64).ok()?;
+    e.value.is_finite().then_some((e.value, e.error_bound))
+}
+
+/// The change of the energy from `before` (labels `lb`) to `after` (labels `la`), two states of
+/// the same flip structure that differ only in the slots `touched`: the energy is a sum of
+/// triangle and edge terms, so it is the energy of the changed triangles with the unchanged
+/// ones across their edges (the ring, whose outer edges are alike in both states), after minus
+/// before. Returns the change and a bound on its rounding error.
+fn energy_change(before: &FlipMesh, after: &FlipMesh, touched: &[u32], lb: &Labels, la: &Labels, spec: &EnergySpec) -> Option<(f64, f64)> {
+    let mut ring: Vec<u32> = touched.iter().flat_map(|&t| before.neighbours(t).chain(after.neighbours(t))).filter(|t| touched.binary_search(t).is_err()).collect();
+    ring.sort_unstable();
+    ring.dedup();
+    let (e0, b0) = patch_energy(before, touched, &ring, lb, spec)?;
+    let (e1, b1) = patch_energy(after, touched, &ring, la, spec)?;
+    Some((e1 - e0, b0 + b1 + f64::EPSILON * (e1 - e0).abs()))
+}
+
+/// One tried move: the structure after it, its labels and the energy change.
+struct Tried {
+    fm: FlipMesh,
+    labels: Labels,
+    change: f64,
+    touched: Vec<u32>,
+}
+
+/// Removes `v` from `fm` and, with `site`, re-inserts it there (labels `site`, near triangle
+/// `hint`). `None` when the move has no valid configuration.
+fn try_move(fm: &FlipMesh, labels: &Labels, v: usize, site: Option<(&Labels, u32)>, spec: &EnergySpec) -> Option<(Tried, f64)> {
+    let mut a = fm.clone();
+    a.take_touched();
+    let after = match site {
+        Some((after, hint)) => {
+            a.relocate(labels, after, v as u32, Some(hint)).ok()?;
+            after.clone()
         }
         None => {
-            let (t0, _) = fm.remove(&mesh.labels, v as u32).ok()?;
-            fm.make_regular(&mesh.labels, Some(&[t0][..])).ok()?;
-            Some(fm.to_mesh(&mesh.labels))
+            let removed = a.remove(labels, v as u32).ok()?;
+            a.make_regular(labels, Some(&removed.region)).ok()?;
+            labels.clone()
         }
-    }
+    };
+    let touched = a.take_touched();
+    let (change, bound) = energy_change(fm, &a, &touched, labels, &after, spec)?;
+    Some((Tried { fm: a, labels: after, change, touched }, bound))
 }
 
 /// Tries the moves on `mesh` (see the module docs). Only the `Domain` re-triangulation has
 /// the local operations; with `ConvexHull` nothing is tried.
+///
+/// Every attempt is local: the flip structure is built once, a move touches only the old and
+/// the new star of its vertex, and its energy change is evaluated on those triangles and their
+/// neighbours ([`energy_change`]). A move is accepted only when the energy drops by more than
+/// the rounding bound of that change, so an accepted drop is real. The insertion sites are
+/// ranked once per call by the input's per-triangle energies; slots that an accepted move
+/// changed are not offered again in the same call.
 pub fn apply_moves(
     mesh: &LabeledMesh,
     fixed: &[bool],
@@ -151,58 +202,77 @@ pub fn apply_moves(
     retri: Retriangulator,
     o: &MoveOptions,
 ) -> Result<(LabeledMesh, MoveReport), OptimizeError> {
-    let mut current = mesh.clone();
-    let mut e = energy::<f64>(&current, spec)?;
-    let mut rep = MoveReport { energy_before: e, energy_after: e, ..Default::default() };
+    let e0 = energy::<f64>(mesh, spec)?;
+    let mut rep = MoveReport { energy_before: e0, energy_after: e0, ..Default::default() };
     if retri != Retriangulator::Domain {
-        return Ok((current, rep));
+        return Ok((mesh.clone(), rep));
     }
-    for (_, v, why) in candidates(mesh, fixed, o) {
-        let mut done = false;
-        if o.allow_count_change {
-            if let Some(m) = try_move(&current, v, None) {
-                let e1 = energy::<f64>(&m, spec).unwrap_or(f64::NAN);
-                let accepted = e1 < e;
-                rep.attempts.push(MoveAttempt { vertex: v, why, reinserted: false, energy_before: e, energy_after: e1, accepted });
-                if accepted {
-                    (current, e, done) = (m, e1, true);
-                    count(&mut rep, why, false);
-                }
-            }
+    let candidates = candidates(mesh, fixed, o);
+    if candidates.is_empty() {
+        return Ok((mesh.clone(), rep));
+    }
+    let mut fm = FlipMesh::from_topology(&mesh.topology);
+    let mut labels = mesh.labels.clone();
+    let mut e = e0;
+    let per = breakdown::<f64>(mesh, spec)?.per_triangle;
+    let mut ranked: Vec<u32> = (0..per.len() as u32).collect();
+    ranked.sort_by(|&a, &b| per[b as usize].total_cmp(&per[a as usize]).then(a.cmp(&b)));
+    let mut stale = vec![false; fm.n_slots()];
+    let accept = |fm: &mut FlipMesh, labels: &mut Labels, e: &mut f64, stale: &mut [bool], t: Tried| {
+        for &s in &t.touched {
+            stale[s as usize] = true;
         }
-        if done {
+        *e += t.change;
+        (*fm, *labels) = (t.fm, t.labels);
+    };
+    for (_, v, why) in candidates {
+        if !fm.vertex_used(crate::mesh::VertexId::new(v)) {
             continue;
         }
-        let per = breakdown::<f64>(&current, spec)?.per_triangle;
-        let tris = current.topology.triangles();
-        let mut order: Vec<usize> = (0..tris.len()).filter(|&t| !tris[t].iter().any(|x| x.index() == v)).collect();
-        order.sort_by(|&a, &b| per[b].total_cmp(&per[a]).then(a.cmp(&b)));
-        let mut best: Option<(f64, LabeledMesh)> = None;
-        for &t in order.iter().take(o.targets) {
-            let p = tris[t].map(|x| current.point(x));
-            let w = tris[t].iter().map(|&x| current.weight(x)).sum::<f64>() / 3.0;
-            let mut after = current.labels.clone();
-            after.points[v] = [(p[0][0] + p[1][0] + p[2][0]) / 3.0, (p[0][1] + p[1][1] + p[2][1]) / 3.0];
-            after.weights[v] = w;
-            let e1 = try_move(&current, v, Some(&after)).map(|m| (energy::<f64>(&m, spec).unwrap_or(f64::NAN), m));
-            if let Some((e1, m)) = e1 {
-                if best.as_ref().is_none_or(|b| e1 < b.0) {
-                    best = Some((e1, m));
+        if o.allow_count_change {
+            if let Some((t, bound)) = try_move(&fm, &labels, v, None, spec) {
+                let accepted = t.change < -bound;
+                rep.attempts.push(MoveAttempt { vertex: v, why, reinserted: false, energy_before: e, energy_after: e + t.change, accepted });
+                if accepted {
+                    accept(&mut fm, &mut labels, &mut e, &mut stale, t);
+                    count(&mut rep, why, false);
+                    continue;
                 }
             }
         }
-        let e1 = best.as_ref().map_or(f64::NAN, |b| b.0);
-        let accepted = e1 < e;
-        rep.attempts.push(MoveAttempt { vertex: v, why, reinserted: true, energy_before: e, energy_after: e1, accepted });
-        if accepted {
-            if let Some((e1, m)) = best {
-                (current, e) = (m, e1);
-                count(&mut rep, why, true);
+        let sites = ranked
+            .iter()
+            .copied()
+            .filter(|&t| !stale[t as usize] && fm.live_triangle(t).is_some_and(|tv| !tv.contains(&(v as u32))))
+            .take(o.targets);
+        let mut best: Option<(Tried, f64)> = None;
+        for t in sites.collect::<Vec<_>>() {
+            let tv = fm.tri[t as usize];
+            let p = tv.map(|x| labels.points[x as usize]);
+            let mut after = labels.clone();
+            after.points[v] = [(p[0][0] + p[1][0] + p[2][0]) / 3.0, (p[0][1] + p[1][1] + p[2][1]) / 3.0];
+            after.weights[v] = tv.iter().map(|&x| labels.weights[x as usize]).sum::<f64>() / 3.0;
+            if let Some(tried) = try_move(&fm, &labels, v, Some((&after, t)), spec) {
+                if best.as_ref().is_none_or(|b| tried.0.change < b.0.change) {
+                    best = Some(tried);
+                }
             }
         }
+        let change = best.as_ref().map_or(f64::NAN, |b| b.0.change);
+        let accepted = best.as_ref().is_some_and(|(t, bound)| t.change < -bound);
+        rep.attempts.push(MoveAttempt { vertex: v, why, reinserted: true, energy_before: e, energy_after: e + change, accepted });
+        if let (true, Some((t, _))) = (accepted, best) {
+            accept(&mut fm, &mut labels, &mut e, &mut stale, t);
+            count(&mut rep, why, true);
+        }
     }
-    rep.energy_after = e;
-    Ok((current, rep))
+    if rep.accepted() == 0 {
+        return Ok((mesh.clone(), rep));
+    }
+    let out = fm.to_mesh(&labels);
+    // The reported energy is the whole mesh's again, not the sum of the patch changes.
+    rep.energy_after = energy::<f64>(&out, spec)?;
+    Ok((out, rep))
 }
 
 fn count(rep: &mut MoveReport, why: Why, reinserted: bool) {

@@ -136,7 +136,7 @@ mod tests {
             let n = m.n_vertices();
             assert!((250..=350).contains(&n), "{kind:?}: {n} vertices");
             assert!(m.topology.unreferenced_vertices().is_empty());
-            let b = crate::dec::boundary_vertices(&m.topology);
+            let b = m.topology.boundary_vertex_mask();
             for (v, p) in m.labels.points.iter().enumerate() {
                 if b[v] {
                     let on = p[0] == 0.0 || p[1] == 0.0 || p[0] == 1.0 || p[1] == 1.0 || p[0] == 0.5 || p[1] == 0.5;

@@ -35,7 +35,25 @@ pub struct FlipMesh {
     /// `nb[t][k]`: the triangle across the edge opposite local vertex `k`, or `NONE` (boundary).
     nb: Vec<[u32; 3]>,
     dead: Vec<bool>,
+    /// `vt[v]`: a live triangle that has `v`, or `NONE` (so a vertex's star is found without
+    /// scanning every triangle).
+    vt: Vec<u32>,
+    /// Slots written since the last [`FlipMesh::take_touched`] (may repeat): the region a local
+    /// operation changed, for evaluating its energy change on a patch.
+    touched: Vec<u32>,
     n_vertices: usize,
+}
+
+/// What [`FlipMesh::remove`] did.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Removed {
+    /// The triangle that replaced the last three around the vertex.
+    pub merged: u32,
+    /// The two slots the merge freed (for a later [`FlipMesh::insert`]).
+    pub free: [u32; 2],
+    /// The live slots of the removed vertex's former star: the only triangles the removal
+    /// changed, so the only ones whose edges may have become non-regular.
+    pub region: Vec<u32>,
 }
 
 fn wp(l: &Labels, v: u32) -> WPoint {
@@ -53,14 +71,70 @@ impl FlipMesh {
             .triangle_ids()
             .map(|t| std::array::from_fn(|k| topo.twin(t, k).map_or(NONE, |s| s.triangle.0)))
             .collect();
-        FlipMesh { dead: vec![false; tri.len()], tri, nb, n_vertices: topo.n_vertices() }
+        let mut vt = vec![NONE; topo.n_vertices()];
+        for (t, tv) in tri.iter().enumerate() {
+            for &v in tv {
+                vt[v as usize] = t as u32;
+            }
+        }
+        FlipMesh { dead: vec![false; tri.len()], tri, nb, vt, touched: Vec::new(), n_vertices: topo.n_vertices() }
     }
 
+    /// Writes triangle `t` (and records it as touched and as a triangle of its vertices).
+    fn set(&mut self, t: u32, verts: [u32; 3], nb: [u32; 3]) {
+        self.tri[t as usize] = verts;
+        self.nb[t as usize] = nb;
+        for v in verts {
+            self.vt[v as usize] = t;
+        }
+        self.touched.push(t);
+    }
+
+    /// The slots written since the last call, each once, in increasing order.
+    pub fn take_touched(&mut self) -> Vec<u32> {
+        let mut t = std::mem::take(&mut self.touched);
+        t.sort_unstable();
+        t.dedup();
+        t
+    }
+
+    /// The live triangle in slot `t`, if any.
+    pub fn live_triangle(&self, t: u32) -> Option<[u32; 3]> {
+        (!self.dead[t as usize]).then(|| self.tri[t as usize])
+    }
+
+    /// The live triangles across the edges of `t` (none for a dead slot).
+    pub fn neighbours(&self, t: u32) -> impl Iterator<Item = u32> + '_ {
+        let live = !self.dead[t as usize];
+        self.nb[t as usize].into_iter().filter(move |&u| live && u != NONE)
+    }
+
+    pub fn n_slots(&self) -> usize {
+        self.tri.len()
+    }
+
+    /// The live triangles as a topology, built from the kept adjacency (no hashing: at 100k
+    /// vertices the hashed `Topology::from_indices` was most of a line-search trial's cost).
+    /// Edge numbering is exactly what `from_indices` gives for the same triangle list.
     pub fn topology(&self) -> Topology {
-        let tris: Vec<[usize; 3]> =
-            self.tri.iter().zip(&self.dead).filter(|(_, &d)| !d).map(|(t, _)| t.map(|v| v as usize)).collect();
+        let mut newid = vec![NONE; self.tri.len()];
+        let mut live = Vec::with_capacity(self.tri.len());
+        for t in self.live() {
+            newid[t as usize] = live.len() as u32;
+            live.push(t);
+        }
+        let neighbors: Vec<[Option<(u32, u8)>; 3]> = live
+            .iter()
+            .map(|&t| {
+                std::array::from_fn(|k| {
+                    let u = self.nb[t as usize][k];
+                    (u != NONE).then(|| (newid[u as usize], self.slot_of_nb(u, t) as u8))
+                })
+            })
+            .collect();
+        let triangles = live.iter().map(|&t| self.tri[t as usize].map(VertexId)).collect();
         // The structure is a valid manifold triangulation by construction.
-        Topology::from_indices(self.n_vertices, &tris).expect("flip structure is a valid triangulation")
+        Topology::from_adjacency_unchecked(self.n_vertices, triangles, &neighbors)
     }
 
     pub fn to_mesh(&self, labels: &Labels) -> LabeledMesh {
@@ -114,10 +188,8 @@ impl FlipMesh {
         let (sr, sq) = (uv.iter().position(|&x| x == r).unwrap(), uv.iter().position(|&x| x == q).unwrap());
         let c_nb = self.nb[u as usize][sr]; // across q–d (opposite r)
         let d_nb = self.nb[u as usize][sq]; // across d–r (opposite q)
-        self.tri[t as usize] = [p, q, d];
-        self.nb[t as usize] = [c_nb, u, b_nb];
-        self.tri[u as usize] = [p, d, r];
-        self.nb[u as usize] = [d_nb, a_nb, t];
+        self.set(u, [p, d, r], [d_nb, a_nb, t]);
+        self.set(t, [p, q, d], [c_nb, u, b_nb]);
         if c_nb != NONE {
             let s = self.slot_of_nb(c_nb, u);
             self.nb[c_nb as usize][s] = t;
@@ -130,9 +202,18 @@ impl FlipMesh {
     }
 
     /// Lawson flips until every interior edge is locally regular. Returns the number of flips.
-    /// `seeds`: triangles whose edges may be non-regular (all live triangles when `None`).
+    /// `seeds`: the triangles whose edges may be non-regular and which alone may be inverted
+    /// (all live triangles when `None`): a local operation passes the region it changed.
     pub fn make_regular(&mut self, l: &Labels, seeds: Option<&[u32]>) -> Result<usize, Stuck> {
-        if self.any_inverted(l) {
+        let inverted = |t: u32| {
+            let [a, b, c] = self.tri[t as usize];
+            orient(l, a, b, c) != Ordering::Greater
+        };
+        let folded = match seeds {
+            Some(s) => s.iter().any(|&t| !self.dead[t as usize] && inverted(t)),
+            None => self.live().any(inverted),
+        };
+        if folded {
             return Err(Stuck::Inverted);
         }
         let mut stack: Vec<(u32, usize)> = match seeds {
@@ -174,7 +255,10 @@ impl FlipMesh {
 
     /// The live triangles around `v`, or `None` when `v` is on the boundary or unused.
     fn interior_star(&self, v: u32) -> Option<Vec<u32>> {
-        let start = self.live().find(|&t| self.tri[t as usize].contains(&v))?;
+        let start = self.vt[v as usize];
+        if start == NONE {
+            return None;
+        }
         let mut star = vec![start];
         let mut t = start;
         loop {
@@ -196,9 +280,11 @@ impl FlipMesh {
     }
 
     /// Removes interior vertex `v` (it becomes unreferenced): flips its edges away until it has
-    /// degree 3, then merges its three triangles. Returns the surviving triangle and the freed
-    /// slots. The caller re-regularizes.
-    pub fn remove(&mut self, l: &Labels, v: u32) -> Result<(u32, [u32; 2]), Stuck> {
+    /// degree 3, then merges its three triangles. The caller re-regularizes the returned region.
+    pub fn remove(&mut self, l: &Labels, v: u32) -> Result<Removed, Stuck> {
+        // Ear flips replace two triangles of v's star by two in the same slots, and the merge
+        // writes one of the last three: every changed slot is a slot of the first star.
+        let first_star = self.interior_star(v).ok_or(Stuck::Invalid)?;
         loop {
             let star = self.interior_star(v).ok_or(Stuck::Invalid)?;
             if star.len() == 3 {
@@ -219,8 +305,7 @@ impl FlipMesh {
                     return Err(Stuck::Invalid);
                 }
                 // New triangle [a, b, c] in slot t0: opposite a = b–c (nb_), b = c–a (nc), c = a–b (na).
-                self.tri[t0 as usize] = [a, b, c];
-                self.nb[t0 as usize] = [nb_, nc, na];
+                self.set(t0, [a, b, c], [nb_, nc, na]);
                 for (n, old) in [(nb_, t1), (nc, t2)] {
                     if n != NONE {
                         let s = self.slot_of_nb(n, old);
@@ -229,7 +314,10 @@ impl FlipMesh {
                 }
                 self.dead[t1 as usize] = true;
                 self.dead[t2 as usize] = true;
-                return Ok((t0, [t1, t2]));
+                self.touched.extend([t1, t2]);
+                self.vt[v as usize] = NONE;
+                let region = first_star.into_iter().filter(|&t| !self.dead[t as usize]).collect();
+                return Ok(Removed { merged: t0, free: [t1, t2], region });
             }
             // Flip an incident edge whose quadrilateral is convex (an ear of the link).
             let mut flipped = false;
@@ -248,30 +336,47 @@ impl FlipMesh {
         }
     }
 
+    /// The live triangle that has `v`'s point strictly inside, found by walking from `hint`
+    /// towards the point (every step crosses an edge that separates the triangle from it; on a
+    /// regular triangulation such a walk cannot cycle), with a scan of every triangle when the
+    /// walk leaves the domain or runs past its budget (a non-convex domain).
+    fn locate(&self, l: &Labels, v: u32, hint: Option<u32>) -> Option<u32> {
+        let inside = |t: u32| {
+            let [a, b, c] = self.tri[t as usize];
+            [(a, b), (b, c), (c, a)].map(|(p, q)| orient(l, p, q, v))
+        };
+        let mut t = hint.filter(|&t| !self.dead[t as usize]);
+        let mut budget = 4 * (self.tri.len() as f64).sqrt() as usize + 64;
+        while let Some(cur) = t {
+            let o = inside(cur);
+            // Edge (a, b) is opposite local vertex 2, (b, c) opposite 0, (c, a) opposite 1.
+            match [2, 0, 1].into_iter().zip(o).find(|&(_, s)| s == Ordering::Less) {
+                None if o.iter().all(|&s| s == Ordering::Greater) => return Some(cur),
+                None => break, // on an edge: not strictly inside any triangle near here
+                Some((k, _)) => {
+                    let u = self.nb[cur as usize][k];
+                    budget = budget.saturating_sub(1);
+                    t = (u != NONE && budget > 0).then_some(u);
+                }
+            }
+        }
+        self.live().find(|&t| inside(t).iter().all(|&s| s == Ordering::Greater))
+    }
+
     /// Inserts vertex `v` (currently unreferenced) at `labels.points[v]`, strictly inside some
-    /// live triangle, reusing the two `free` slots. Returns the three new triangles.
-    pub fn insert(&mut self, l: &Labels, v: u32, free: [u32; 2]) -> Result<[u32; 3], Stuck> {
-        let t = self
-            .live()
-            .find(|&t| {
-                let [a, b, c] = self.tri[t as usize];
-                orient(l, a, b, v) == Ordering::Greater
-                    && orient(l, b, c, v) == Ordering::Greater
-                    && orient(l, c, a, v) == Ordering::Greater
-            })
-            .ok_or(Stuck::Invalid)?;
+    /// live triangle (searched from `hint`), reusing the two `free` slots. Returns the three
+    /// new triangles.
+    pub fn insert(&mut self, l: &Labels, v: u32, free: [u32; 2], hint: Option<u32>) -> Result<[u32; 3], Stuck> {
+        let t = self.locate(l, v, hint).ok_or(Stuck::Invalid)?;
         let [a, b, c] = self.tri[t as usize];
         let [n0, n1, n2] = self.nb[t as usize];
         let (t1, t2) = (free[0], free[1]);
         self.dead[t1 as usize] = false;
         self.dead[t2 as usize] = false;
         // t = [a, b, v], t1 = [b, c, v], t2 = [c, a, v].
-        self.tri[t as usize] = [a, b, v];
-        self.nb[t as usize] = [t1, t2, n2];
-        self.tri[t1 as usize] = [b, c, v];
-        self.nb[t1 as usize] = [t2, t, n0];
-        self.tri[t2 as usize] = [c, a, v];
-        self.nb[t2 as usize] = [t, t1, n1];
+        self.set(t, [a, b, v], [t1, t2, n2]);
+        self.set(t1, [b, c, v], [t2, t, n0]);
+        self.set(t2, [c, a, v], [t, t1, n1]);
         for (n, new) in [(n0, t1), (n1, t2)] {
             if n != NONE {
                 let s = self.slot_of_nb(n, t);
@@ -283,20 +388,18 @@ impl FlipMesh {
 
     /// Moves interior vertex `v` to `labels.points[v]` (already set there) by removal and
     /// re-insertion, then restores regularity. `before` are the labels the structure is
-    /// regular for (the removal's flips are tested against them).
-    pub fn relocate(&mut self, before: &Labels, after: &Labels, v: u32) -> Result<usize, Stuck> {
-        let (t0, free) = self.remove(before, v)?;
-        // The removal's ear flips touch triangles all around the old link, not only `t0`, so
-        // every edge is checked (O(n); a seed list of the flipped triangles would be cheaper).
-        let _ = t0;
-        let mut flips = self.make_regular(before, None)?;
-        let new = self.insert(after, v, free)?;
+    /// regular for (the removal's flips are tested against them); `hint` is a triangle near
+    /// the new position. Every step is local to the old and the new star.
+    pub fn relocate(&mut self, before: &Labels, after: &Labels, v: u32, hint: Option<u32>) -> Result<usize, Stuck> {
+        let removed = self.remove(before, v)?;
+        let mut flips = self.make_regular(before, Some(&removed.region))?;
+        let new = self.insert(after, v, removed.free, hint)?;
         flips += self.make_regular(after, Some(&new[..]))?;
         Ok(flips)
     }
 
     pub fn vertex_used(&self, v: VertexId) -> bool {
-        self.live().any(|t| self.tri[t as usize].contains(&v.0))
+        self.vt[v.index()] != NONE
     }
 }
 
@@ -327,14 +430,14 @@ mod tests {
     fn relocation_keeps_every_vertex_and_regularity() {
         let mesh = random_delaunay(5, 80, 0.0);
         let mut fm = FlipMesh::from_topology(&mesh.topology);
-        let boundary = crate::dec::boundary_vertices(&mesh.topology);
+        let boundary = mesh.topology.boundary_vertex_mask();
         let v = (0..mesh.n_vertices()).find(|&v| !boundary[v]).unwrap() as u32;
         let mut after = mesh.labels.clone();
         // Move it to the centroid of some far triangle.
         let far = mesh.topology.triangles().iter().rev().find(|t| !t.iter().any(|x| x.0 == v)).unwrap();
         let c = far.iter().fold([0.0, 0.0], |s, x| [s[0] + mesh.point(*x)[0] / 3.0, s[1] + mesh.point(*x)[1] / 3.0]);
         after.points[v as usize] = c;
-        fm.relocate(&mesh.labels, &after, v).unwrap();
+        fm.relocate(&mesh.labels, &after, v, None).unwrap();
         let out = fm.to_mesh(&after);
         assert!(out.topology.unreferenced_vertices().is_empty());
         assert_eq!(out.n_triangles(), mesh.n_triangles());

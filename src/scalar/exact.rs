@@ -25,6 +25,13 @@ impl Exact {
     }
 }
 
+/// `p/q`, or `p` for an integer (exactly; the form the CLI prints).
+impl std::fmt::Display for Exact {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.0)
+    }
+}
+
 impl Scalar for Exact {
     fn from_f64(x: f64) -> Self {
         // Non-finite inputs are rejected by mesh validation; NaN maps to 0 here rather than

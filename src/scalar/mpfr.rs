@@ -20,6 +20,14 @@ impl<const BITS: u32> Mpfr<BITS> {
     }
 }
 
+/// The decimal expansion rug gives for the full `BITS` (enough digits to read back the same
+/// value at this precision).
+impl<const BITS: u32> std::fmt::Display for Mpfr<BITS> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.0)
+    }
+}
+
 impl<const BITS: u32> Scalar for Mpfr<BITS> {
     fn from_f64(x: f64) -> Self {
         Mpfr(Float::with_val(BITS, x))

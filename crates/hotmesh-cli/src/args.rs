@@ -182,15 +182,12 @@ pub enum Command {
     /// Every method on a jittered grid, a random Delaunay square and an L-shape: ★1/★2-HOT,
     /// angles, DEC Poisson error, time. Writes report.md and report.json.
     OptimizeStudy(super::optimize::StudyArgs),
-    /// [M] §8 questions 1-3 and C14 statistically: over seeded random meshes, does re-triangulating
-    /// raise the energy, and do f- and t-driven optimization end differently?
-    RetriangulationStudy {
-        /// Number of seeds (1..=N).
-        #[arg(long, default_value_t = 30)]
-        seeds: u64,
-        #[arg(long)]
-        json: bool,
-    },
+    /// [M] §8 questions 1-3 at scale: every method on the study meshes of 1k-10k vertices. Q1: how
+    /// often re-triangulation raises the energy above the extrapolation f(M') the line search
+    /// saw; Q2: formula- vs theory-driven final energies and DEC errors; Q3: distinct local
+    /// minima from perturbed starts. Writes report.md and report.json; --c14 runs the 40-point
+    /// C14 study over seeds instead.
+    RetriangulationStudy(super::retriangulation_study::RetriangulationStudyArgs),
     /// Solve the Poisson problem -Δu = f with DEC (weighted diagonal Hodge stars, L = d0ᵀ⋆1 d0)
     /// for a manufactured solution, with its Dirichlet data on the boundary, and report the
     /// error in the ⋆0-weighted L2 norm and the max norm at vertices. Solver: sparse Cholesky

@@ -66,7 +66,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Dec(a) => super::dec::cmd_dec(&a),
         Command::Convergence(a) => super::dec::cmd_convergence(&a),
         Command::DecStudy(a) => super::dec::cmd_dec_study(&a),
-        Command::RetriangulationStudy { seeds, json } => super::retriangulation_study::cmd_retriangulation_study(seeds, json),
+        Command::RetriangulationStudy(a) => super::retriangulation_study::cmd_retriangulation_study(&a),
     }
 }
 

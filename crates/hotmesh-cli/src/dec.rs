@@ -1,10 +1,8 @@
 //! `poisson`, `dec`, `convergence` and `dec-study`: the DEC commands.
 
 use super::commands::{load_mesh, provenance};
-use hotmesh::dec::{
-    hodge_stars, producers, refinement_study, solve_manufactured, Domain, Manufactured, RefinementOptions,
-    RefinementReport, StarSummary, WeightUse,
-};
+use hotmesh::dec::{hodge_stars, solve_manufactured, Domain, Manufactured, StarSummary};
+use hotmesh::study::{producers, refinement_study, RefinementOptions, RefinementReport, WeightUse};
 use hotmesh::io::{Field, FieldLocation};
 use hotmesh::mesh::LabeledMesh;
 use anyhow::{bail, Context, Result};
@@ -282,7 +280,7 @@ pub fn cmd_convergence(a: &ConvergenceArgs) -> Result<()> {
     .to_lowercase();
     std::fs::write(a.out.join("convergence.csv"), csv)?;
     let title = format!("DEC convergence: {:?} on the {:?} domain", problem, a.domain);
-    std::fs::write(a.out.join("report.md"), hotmesh::dec::refinement::reports_markdown(&title, &reports, &command))?;
+    std::fs::write(a.out.join("report.md"), hotmesh::study::refinement::reports_markdown(&title, &reports, &command))?;
     refinement_plot(&a.out.join("convergence.png"), &title, &reports, &command)?;
     if a.json {
         println!("{}", serde_json::to_string_pretty(&json!({"reports": reports, "command": command}))?);
@@ -334,7 +332,7 @@ pub struct DecStudyArgs {
 }
 
 pub fn cmd_dec_study(a: &DecStudyArgs) -> Result<()> {
-    use hotmesh::dec::q4::{run_q4_refinement, Q4RefinementOptions};
+    use hotmesh::study::q4::{run_q4_refinement, Q4RefinementOptions};
     if a.levels < 2 || a.base < 10 || a.factor < 2 {
         bail!("need --levels ≥ 2, --base ≥ 10 and --factor ≥ 2 (got {}, {}, {})", a.levels, a.base, a.factor);
     }

@@ -4,7 +4,7 @@ use super::args::EnergyArgs;
 use super::commands::{load_mesh, provenance, spec_json};
 use hotmesh::energy::{evaluate, Precision};
 use hotmesh::io::save;
-use hotmesh::optimize::compare::{run_compare, CompareOptions};
+use hotmesh::study::optimize_compare::{run_compare, CompareOptions};
 use hotmesh::optimize::log::{plot_energy, to_csv};
 use hotmesh::optimize::study_meshes::StudyMesh;
 use hotmesh::optimize::{run_method, IterRow, Method, MethodOptions, NshStart};

@@ -72,7 +72,7 @@ pub(crate) fn edge_grid(mesh: &LabeledMesh, v: VertexId, edge: [usize; 2], grid:
             let labels = MovedVertex { base: &mesh.labels, vertex: v, point: *p, weight: mesh.weight(v) };
             specs
                 .iter()
-                .map(|s| breakdown_with::<f64, _, _>(&mesh.topology, &labels, &labels, s).ok().map(|b| b.per_edge[e.index()]))
+                .map(|s| breakdown_with::<f64, _>(&mesh.topology, &labels, s).ok().map(|b| b.per_edge[e.index()]))
                 .collect()
         })
         .collect();

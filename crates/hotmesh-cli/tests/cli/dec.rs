@@ -1,0 +1,78 @@
+//! The DEC commands as a user meets them: `dec --stars` in every format, `convergence`, bad
+//! input.
+
+use crate::hotmesh;
+use serde_json::Value;
+
+
+fn run(args: &[&str]) -> std::process::Output {
+    hotmesh().args(args).output().unwrap()
+}
+
+fn ok(args: &[&str]) -> String {
+    let out = run(args);
+    assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    String::from_utf8(out.stdout).unwrap()
+}
+
+const MESH: &str = "examples/hot_fig1/HOT_fig1";
+
+#[test]
+fn dec_writes_the_stars_as_csv_json_and_vtu() {
+    let dir = tempfile::tempdir().unwrap();
+    let summary: Value = serde_json::from_str(&ok(&["dec", MESH, "--json"])).unwrap();
+    let s = &summary["summary"];
+    let (nv, ne, nt) = (s["n_vertices"].as_u64().unwrap(), s["n_edges"].as_u64().unwrap(), s["n_triangles"].as_u64().unwrap());
+    let area = s["mesh_area"].as_f64().unwrap();
+    assert!((s["star0_sum"].as_f64().unwrap() - area).abs() < 1e-12 * area);
+
+    let csv = dir.path().join("stars.csv");
+    ok(&["dec", MESH, "--stars", "-o", csv.to_str().unwrap()]);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let count = |k: &str| text.lines().filter(|l| l.starts_with(&format!("{k},"))).count() as u64;
+    assert_eq!((count("0"), count("1"), count("2")), (nv, ne, nt));
+
+    let js = dir.path().join("stars.json");
+    ok(&["dec", MESH, "--stars", "-o", js.to_str().unwrap()]);
+    let v: Value = serde_json::from_str(&std::fs::read_to_string(&js).unwrap()).unwrap();
+    let star0: Vec<f64> = v["star0"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    assert_eq!(star0.len() as u64, nv);
+    assert!((star0.iter().sum::<f64>() - area).abs() < 1e-12 * area);
+    assert_eq!(v["star1"].as_array().unwrap().len() as u64, ne);
+
+    let vtu = dir.path().join("stars.vtu");
+    ok(&["dec", MESH, "--stars", "-o", vtu.to_str().unwrap()]);
+    let x = std::fs::read_to_string(&vtu).unwrap();
+    assert!(x.contains(&format!("NumberOfCells=\"{}\"", nt + ne)));
+    for name in ["star0", "star1", "star2", "cell_kind"] {
+        assert!(x.contains(&format!("Name=\"{name}\"")), "{name}");
+    }
+}
+
+#[test]
+fn dec_refuses_bad_output_and_input_with_exit_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("stars.txt");
+    let out = run(&["dec", MESH, "--stars", "-o", bad.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("stars.txt"));
+    let out = run(&["dec", "no/such/mesh.json"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("no/such/mesh.json"));
+}
+
+#[test]
+fn convergence_writes_csv_report_and_picture() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("conv");
+    let v: Value = serde_json::from_str(&ok(&[
+        "convergence", "--domain", "square", "--levels", "3", "--base", "200", "--out", out.to_str().unwrap(), "--json",
+    ]))
+    .unwrap();
+    let r = &v["reports"][0];
+    assert!(r["order_l2"].as_f64().unwrap() > 1.7, "{r}");
+    let csv = std::fs::read_to_string(out.join("convergence.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 4);
+    assert!(std::fs::read_to_string(out.join("report.md")).unwrap().contains("order l2"));
+    assert!(std::fs::metadata(out.join("convergence.png")).unwrap().len() > 1000);
+}

@@ -1,0 +1,400 @@
+//! Issue 12 as a user meets it: each case a named test with the asked behaviour. Exit codes:
+//! 0 success (or a closed pipe), 2 bad input or a failed write, 3 a number refused.
+
+use crate::hotmesh;
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::Stdio;
+
+
+fn bin() -> std::process::Command {
+    std::process::Command::new(assert_cmd::cargo::cargo_bin("hotmesh"))
+}
+
+struct Run {
+    code: Option<i32>,
+    stdout: String,
+    stderr: String,
+}
+
+fn run(args: &[&str]) -> Run {
+    let out = hotmesh().args(args).output().unwrap();
+    Run {
+        code: out.status.code(),
+        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+    }
+}
+
+fn no_panic(r: &Run) {
+    assert!(!r.stderr.contains("panicked"), "panic: {}", r.stderr);
+    assert_ne!(r.code, Some(101), "{}", r.stderr);
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+/// The unit square (times `scale`) fanned from `apex`, as JSON.
+fn fan_json(apex: [f64; 2], scale: f64) -> String {
+    let s = |x: f64| format!("{:?}", x * scale);
+    format!(
+        r#"{{"points": [[0, 0], [{}, 0], [{}, {}], [0, {}], [{}, {}]], "triangles": [[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]]}}"#,
+        s(1.0), s(1.0), s(1.0), s(1.0), s(apex[0]), s(apex[1])
+    )
+}
+
+fn p(path: &Path) -> &str {
+    path.to_str().unwrap()
+}
+
+fn json(r: &Run) -> Value {
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    serde_json::from_str(&r.stdout).unwrap()
+}
+
+// ---- wrong numbers with exit 0 ----
+
+#[test]
+fn cap_in_f64_exits_3_naming_the_worst_triangle_and_auto_is_right() {
+    let d = tempfile::tempdir().unwrap();
+    let m = write(d.path(), "cap.json", &fan_json([0.5, 1e-12], 1.0));
+    let r = run(&["energy", p(&m), "--json"]);
+    no_panic(&r);
+    assert_eq!(r.code, Some(3), "{}", r.stderr);
+    assert!(r.stderr.contains("worst triangle") && r.stderr.contains("cap.json:1"), "{}", r.stderr);
+    assert!(r.stdout.is_empty(), "a refused number was printed: {}", r.stdout);
+    let auto = json(&run(&["energy", p(&m), "--precision", "auto", "--json"]));
+    let exact = json(&run(&["energy", p(&m), "--precision", "exact", "--json"]));
+    let (a, x) = (auto["value"].as_f64().unwrap(), exact["value"].as_f64().unwrap());
+    assert!((a - x).abs() <= auto["error_bound"].as_f64().unwrap());
+    assert!(x > 1e9, "the exact energy is about 5.2e9, got {x}");
+}
+
+#[test]
+fn apex_at_1e_300_at_mpfr_256_exits_3() {
+    let d = tempfile::tempdir().unwrap();
+    let m = write(d.path(), "far.json", &fan_json([1e-300, 0.5], 1.0));
+    let r = run(&["energy", p(&m), "--precision", "mpfr:256", "--json"]);
+    no_panic(&r);
+    assert_eq!(r.code, Some(3), "{}", r.stderr);
+}
+
+#[test]
+fn mpfr_below_64_bits_is_a_usage_error() {
+    let r = run(&["energy", "examples/fig51.json", "--precision", "mpfr:32"]);
+    assert_eq!(r.code, Some(2));
+    assert!(r.stderr.contains("at least 64"), "{}", r.stderr);
+}
+
+#[test]
+fn per_triangle_rows_come_from_the_run_reported_with_bounds() {
+    let d = tempfile::tempdir().unwrap();
+    let m = write(d.path(), "cap.json", &fan_json([0.5, 1e-12], 1.0));
+    let csv = d.path().join("parts.csv");
+    let e = json(&run(&["energy", p(&m), "--precision", "auto", "--per-triangle", p(&csv), "--json"]));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let rows: Vec<Vec<f64>> = text.lines().skip(1).map(|l| l.split(',').skip(1).map(|x| x.parse().unwrap()).collect()).collect();
+    assert_eq!(rows.len(), 4);
+    let sum: f64 = rows.iter().map(|r| r[0]).sum();
+    let bounds: f64 = rows.iter().map(|r| r[1]).sum();
+    let total = e["value"].as_f64().unwrap();
+    assert!((sum - total).abs() <= bounds + e["error_bound"].as_f64().unwrap() + 4.0 * f64::EPSILON * total.abs(), "rows sum to {sum}, total {total}");
+    assert!(rows.iter().all(|r| r[0] != 0.0), "a row printed 0: {text}");
+}
+
+#[test]
+fn grad_refuses_where_f64_cannot_vouch_and_on_overflow() {
+    let d = tempfile::tempdir().unwrap();
+    let cap = write(d.path(), "cap.json", &fan_json([0.5, 1e-12], 1.0));
+    let r = run(&["grad", p(&cap), "--json"]);
+    no_panic(&r);
+    assert_eq!(r.code, Some(3), "{}", r.stderr);
+    let huge = write(d.path(), "huge.json", &fan_json([0.5, 0.5], 1e150));
+    let r = run(&["grad", p(&huge), "--json"]);
+    assert_eq!(r.code, Some(3), "{}", r.stderr);
+    assert!(!r.stdout.contains("null"));
+    let r = run(&["grad", "examples/fig51.json", "--precision", "exact"]);
+    assert_eq!(r.code, Some(2), "grad must refuse a precision it does not honour");
+    json(&run(&["grad", "examples/fig51.json", "--json"]));
+}
+
+// ---- panics, hangs and lost files ----
+
+#[test]
+fn endless_input_stops_at_the_size_limit_with_exit_2() {
+    if !Path::new("/dev/zero").exists() {
+        return;
+    }
+    let d = tempfile::tempdir().unwrap();
+    for ext in ["obj", "json", "msh", "node"] {
+        let link = d.path().join(format!("zero.{ext}"));
+        std::os::unix::fs::symlink("/dev/zero", &link).unwrap();
+        let out = hotmesh().env("HOTMESH_MAX_INPUT_BYTES", "1000000").args(["info", p(&link)]).output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{ext}: {err}");
+        assert!(err.contains("larger than 1000000 bytes"), "{ext}: {err}");
+    }
+}
+
+#[test]
+fn full_disk_on_stdout_exits_2_without_a_panic() {
+    if !Path::new("/dev/full").exists() {
+        return;
+    }
+    let out = bin()
+        .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+        .args(["energy", "examples/fig51.json", "--json"])
+        .stdout(std::fs::File::create("/dev/full").unwrap())
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+#[test]
+fn closed_pipe_ends_quietly() {
+    let mut child = bin()
+        .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+        .args(["grad", "examples/fig51.json", "--json"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take()); // `| head -0`
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+#[test]
+fn plot_size_is_bounded() {
+    let d = tempfile::tempdir().unwrap();
+    let out = d.path().join("big.png");
+    let r = run(&["plot", "examples/fig51.json", "-o", p(&out), "--size", "70000"]);
+    no_panic(&r);
+    assert_eq!(r.code, Some(2));
+    assert!(!out.exists());
+}
+
+#[test]
+fn bad_picture_extension_leaves_no_file() {
+    let d = tempfile::tempdir().unwrap();
+    let gif = d.path().join("x.gif");
+    let r = run(&["plot", "examples/fig51.json", "-o", p(&gif)]);
+    assert_eq!(r.code, Some(2));
+    let csv = d.path().join("s.csv");
+    let r2 = run(&["sweep", "examples/fig51.json", "--vertex", "4", "--n", "3", "-o", p(&csv), "--plot", p(&gif)]);
+    assert_eq!(r2.code, Some(2), "{}", r2.stderr);
+    assert_eq!(std::fs::read_dir(d.path()).unwrap().count(), 0, "{:?} left files", [r.stderr, r2.stderr]);
+}
+
+#[test]
+fn a_failed_write_keeps_the_existing_file() {
+    // A write that fails: the target's directory cannot take the temporary file. The old
+    // file must survive whole.
+    let d = tempfile::tempdir().unwrap();
+    let keep = write(d.path(), "keep.json", "old contents");
+    let mut perms = std::fs::metadata(d.path()).unwrap().permissions();
+    std::os::unix::fs::PermissionsExt::set_mode(&mut perms, 0o500);
+    std::fs::set_permissions(d.path(), perms.clone()).unwrap();
+    let r = run(&["regular", "examples/fig51.json", "-o", p(&keep)]);
+    std::os::unix::fs::PermissionsExt::set_mode(&mut perms, 0o700);
+    std::fs::set_permissions(d.path(), perms).unwrap();
+    if r.code == Some(0) {
+        return; // running as root: permissions do not stop the write
+    }
+    assert_eq!(r.code, Some(2), "{}", r.stderr);
+    assert_eq!(std::fs::read_to_string(&keep).unwrap(), "old contents");
+}
+
+#[test]
+fn missing_parent_directories_are_created_by_every_writer() {
+    let d = tempfile::tempdir().unwrap();
+    let base = d.path().join("a/b");
+    let cases: Vec<(Vec<String>, PathBuf)> = vec![
+        (vec!["regular".into(), "examples/fig51.json".into(), "-o".into()], base.join("r.json")),
+        (vec!["plot".into(), "examples/fig51.json".into(), "-o".into()], base.join("p.svg")),
+        (vec!["convert".into(), "examples/fig51.json".into()], base.join("c.vtu")),
+        (vec!["optimize".into(), "examples/fig51.json".into(), "--iters".into(), "0".into(), "-o".into()], base.join("o.json")),
+    ];
+    for (mut args, out) in cases {
+        args.push(p(&out).to_string());
+        let a: Vec<&str> = args.iter().map(String::as_str).collect();
+        let r = run(&a);
+        assert_eq!(r.code, Some(0), "{args:?}: {}", r.stderr);
+        assert!(out.exists(), "{args:?} did not write {}", out.display());
+    }
+}
+
+#[test]
+fn per_triangle_on_a_full_disk_names_the_path() {
+    if !Path::new("/dev/full").exists() {
+        return;
+    }
+    let r = run(&["energy", "examples/fig51.json", "--per-triangle", "/dev/full"]);
+    assert_eq!(r.code, Some(2));
+    assert!(r.stderr.contains("/dev/full"), "{}", r.stderr);
+}
+
+// ---- invalid meshes accepted ----
+
+#[test]
+fn duplicate_triangles_are_rejected_with_their_line() {
+    let d = tempfile::tempdir().unwrap();
+    let m = write(d.path(), "dup.json", "{\"points\": [[0,0],[1,0],[0,1]],\n\"triangles\": [[0,1,2],\n[2,1,0]]}");
+    let r = run(&["energy", p(&m)]);
+    assert_eq!(r.code, Some(2));
+    assert!(r.stderr.contains("dup.json:3:") && r.stderr.contains("repeats"), "{}", r.stderr);
+}
+
+#[test]
+fn regular_on_collinear_or_coincident_points_exits_2() {
+    let d = tempfile::tempdir().unwrap();
+    let line = write(d.path(), "line.json", r#"{"points": [[0,0],[1,1],[2,2],[3,3]]}"#);
+    let same = write(d.path(), "same.json", &format!(r#"{{"points": [{}]}}"#, vec!["[0.5,0.5]"; 1000].join(",")));
+    for input in [line, same] {
+        let out = d.path().join("out.json");
+        let r = run(&["regular", p(&input), "-o", p(&out)]);
+        no_panic(&r);
+        assert_eq!(r.code, Some(2), "{}", r.stderr);
+        assert!(!out.exists());
+    }
+}
+
+#[test]
+fn regular_accepts_point_only_input() {
+    let d = tempfile::tempdir().unwrap();
+    let node = write(d.path(), "pts.node", "4 2 0 0\n0 0 0\n1 1 0\n2 1 1\n3 0 1\n");
+    let obj = write(d.path(), "pts.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n");
+    let js = write(d.path(), "pts.json", r#"{"points": [[0,0],[1,0],[1,1],[0,1]], "triangles": []}"#);
+    for input in [node, obj, js] {
+        let out = d.path().join("out.json");
+        let r = run(&["regular", p(&input), "-o", p(&out), "--json"]);
+        let v = json(&r);
+        assert_eq!(v["triangles"], 2, "{}", p(&input));
+    }
+}
+
+#[test]
+fn utf8_bom_before_obj_is_stripped() {
+    let d = tempfile::tempdir().unwrap();
+    let body = "v 0 0\nv 2 0\nv 0 1\nv 3 3\nf 1 2 3\nf 2 4 3\n";
+    let plain = write(d.path(), "plain.obj", body);
+    let bom = write(d.path(), "bom.obj", &format!("\u{feff}{body}"));
+    let a = json(&run(&["energy", p(&plain), "--precision", "exact", "--json"]));
+    let b = json(&run(&["energy", p(&bom), "--precision", "exact", "--json"]));
+    assert_eq!(a["exact"], b["exact"]);
+}
+
+// ---- readers and messages ----
+
+#[test]
+fn gmsh_second_order_triangles_are_read_by_their_corners() {
+    let d = tempfile::tempdir().unwrap();
+    let nodes = "$Nodes\n6\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0.5 0 0\n5 0.5 0.5 0\n6 0 0.5 0\n$EndNodes\n";
+    let m9 = write(d.path(), "t9.msh", &format!("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n{nodes}$Elements\n1\n1 9 0 1 2 3 4 5 6\n$EndElements\n"));
+    let m2 = write(d.path(), "t2.msh", &format!("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n{nodes}$Elements\n1\n1 2 0 1 2 3\n$EndElements\n"));
+    let r9 = run(&["energy", p(&m9), "--precision", "exact", "--json"]);
+    assert_eq!(r9.stderr.matches("6-node").count(), 1, "{}", r9.stderr);
+    let (a, b) = (json(&r9), json(&run(&["energy", p(&m2), "--precision", "exact", "--json"])));
+    assert_eq!(a["exact"], b["exact"]);
+}
+
+#[test]
+fn nonzero_z_warns_once_with_the_largest() {
+    let d = tempfile::tempdir().unwrap();
+    let m = write(d.path(), "z.obj", "v 0 0 0.5\nv 1 0 -2.5\nv 0 1 0\nf 1 2 3\n");
+    let r = run(&["info", p(&m)]);
+    assert_eq!(r.code, Some(0));
+    assert_eq!(r.stderr.matches("warning").count(), 1, "{}", r.stderr);
+    assert!(r.stderr.contains("2.5e0"), "{}", r.stderr);
+}
+
+#[test]
+fn unreferenced_vertices_are_summarized() {
+    let d = tempfile::tempdir().unwrap();
+    let extra: Vec<String> = (0..500).map(|i| format!("[{}, 5]", i + 10)).collect();
+    let m = write(d.path(), "u.json", &format!(r#"{{"points": [[0,0],[1,0],[0,1],{}], "triangles": [[0,1,2]]}}"#, extra.join(",")));
+    let r = run(&["info", p(&m)]);
+    assert_eq!(r.code, Some(0));
+    assert_eq!(r.stderr.lines().count(), 1, "{}", r.stderr);
+    assert!(r.stderr.contains("500"), "{}", r.stderr);
+}
+
+#[test]
+fn messages_users_meet() {
+    let d = tempfile::tempdir().unwrap();
+    // The .node notice names the real flag.
+    write(d.path(), "a.node", "3 2 1 0\n0 0 0 7\n1 1 0 7\n2 0 1 7\n");
+    write(d.path(), "a.ele", "1 3 0\n0 0 1 2\n");
+    let r = run(&["info", p(&d.path().join("a.node"))]);
+    assert!(r.stderr.contains("--weight-attribute"), "{}", r.stderr);
+    // The unknown-format message does not offer .vtu as an input.
+    let r = run(&["info", p(&write(d.path(), "x.xyz", ""))]);
+    assert!(r.stderr.contains("written, not read") && !r.stderr.contains(".off, .vtu"), "{}", r.stderr);
+    // "No such file or directory" once.
+    let r = run(&["info", p(&d.path().join("missing.json"))]);
+    assert_eq!(r.stderr.matches("No such file").count(), 1, "{}", r.stderr);
+    // A 10,000-digit token is not echoed whole.
+    let long = "9".repeat(10_000);
+    let r = run(&["info", p(&write(d.path(), "long.obj", &format!("v 0 0\nv 1 {long}x\n")))]);
+    assert_eq!(r.code, Some(2));
+    assert!(r.stderr.len() < 600, "{} bytes of message", r.stderr.len());
+    // A JSON index of 2^64 says what an index must be.
+    let r = run(&["info", p(&write(d.path(), "big.json", r#"{"points": [[0,0],[1,0],[0,1]], "triangles": [[0, 1, 18446744073709551616]]}"#))]);
+    assert!(r.stderr.contains("vertex index must be an integer"), "{}", r.stderr);
+    // A zero-area triangle is named by file and line.
+    let r = run(&["energy", p(&write(d.path(), "flat.json", "{\"points\": [[0,0],[1,0],[2,0],[0,1]],\n\"triangles\": [[0,1,3],\n[0,1,2]]}"))]);
+    assert_eq!(r.code, Some(2));
+    assert!(r.stderr.contains("flat.json:3:"), "{}", r.stderr);
+}
+
+#[test]
+fn convert_of_a_zero_area_mesh_writes_no_nan() {
+    let d = tempfile::tempdir().unwrap();
+    let m = write(d.path(), "flat.json", r#"{"points": [[0,0],[1,0],[2,0],[0,1]], "triangles": [[0,1,3],[0,1,2]]}"#);
+    let out = d.path().join("flat.vtu");
+    let r = run(&["convert", p(&m), p(&out)]);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(!text.to_lowercase().contains("nan"), "NaN in the VTU");
+}
+
+#[test]
+fn binary_msh_22_reads_like_its_ascii_twin() {
+    // The unit square in Gmsh 2.2 binary (little-endian, as meshio writes it) and in ASCII.
+    let mut b: Vec<u8> = b"$MeshFormat\n2.2 1 8\n".to_vec();
+    b.extend(1i32.to_le_bytes());
+    b.extend(b"\n$EndMeshFormat\n$Nodes\n4\n");
+    for (tag, p) in [(1i32, [0.0f64, 0.0]), (2, [1.0, 0.0]), (3, [1.0, 1.0]), (4, [0.0, 1.0])] {
+        b.extend(tag.to_le_bytes());
+        for c in [p[0], p[1], 0.0] {
+            b.extend(c.to_le_bytes());
+        }
+    }
+    b.extend(b"\n$EndNodes\n$Elements\n2\n");
+    for v in [2i32, 2, 2] {
+        b.extend(v.to_le_bytes()); // type 2, two elements, two tags each
+    }
+    for (n, tri) in [(1i32, [1i32, 2, 3]), (2, [1, 3, 4])] {
+        for v in [n, 0, 0] {
+            b.extend(v.to_le_bytes());
+        }
+        for v in tri {
+            b.extend(v.to_le_bytes());
+        }
+    }
+    b.extend(b"\n$EndElements\n");
+    let d = tempfile::tempdir().unwrap();
+    let bin_path = d.path().join("sq_bin.msh");
+    std::fs::write(&bin_path, &b).unwrap();
+    let ascii = write(d.path(), "sq.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n$EndNodes\n$Elements\n2\n1 2 2 0 0 1 2 3\n2 2 2 0 0 1 3 4\n$EndElements\n");
+    let a = json(&run(&["energy", p(&bin_path), "--precision", "exact", "--json"]));
+    let c = json(&run(&["energy", p(&ascii), "--precision", "exact", "--json"]));
+    assert_eq!(a["exact"], c["exact"]);
+}

@@ -1,0 +1,243 @@
+//! `hotmesh optimize-study`: every method on the study meshes, judged the same way — ★1- and
+//! ★2-HOT (formula, signed boundary, no normalization; evaluated with the `auto` precision
+//! ladder, so each value carries its error estimate), angles, inverted triangles, hidden
+//! vertices, constrained regularity, the DEC Poisson error (`sin(πx) sin(πy)`, Dirichlet data
+//! on the boundary), and time. Rows: the input, `hot`, `nsh` (default warm start), `nsh-cold`
+//! (`nsh` from the input, to show what the warm start contributes), `lloyd`, `odt`. All at
+//! equal vertex count: the moves keep it.
+//!
+//! The goal checks of the report are computed from the rows, never typed in.
+
+use crate::optimize::log::angles;
+use crate::optimize::method::{run_method, Method, MethodOptions, NshStart};
+use crate::optimize::study_meshes::{study_mesh, StudyMesh};
+use crate::dec::{error_norms, hodge_stars, solve_manufactured, Manufactured};
+use crate::energy::{evaluate, EnergySpec, Precision, Star};
+use crate::mesh::LabeledMesh;
+use serde::Serialize;
+use std::fmt::Write;
+use std::time::Instant;
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CompareOptions {
+    pub meshes: Vec<StudyMesh>,
+    pub vertices: usize,
+    pub seed: u64,
+    /// Iterations of `hot` and `nsh`.
+    pub iters: usize,
+    pub smooth_iters: usize,
+    pub problem: Manufactured,
+    /// Whether hot and nsh also optimize the (interior) weights; `None`: each method's
+    /// default (hot: yes, nsh: no).
+    pub optimize_weights: Option<bool>,
+}
+
+impl Default for CompareOptions {
+    fn default() -> Self {
+        CompareOptions { meshes: StudyMesh::ALL.to_vec(), vertices: 2000, seed: 1, iters: 200, smooth_iters: 300, problem: Manufactured::SinSin, optimize_weights: None }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CompareRow {
+    pub mesh: String,
+    pub method: String,
+    pub vertices: usize,
+    pub hot1: f64,
+    pub hot1_rel_err: f64,
+    pub hot2: f64,
+    pub hot2_rel_err: f64,
+    pub min_angle_deg: f64,
+    pub max_angle_deg: f64,
+    pub inverted: usize,
+    pub hidden: usize,
+    /// Every interior edge locally regular (constrained regular triangulation).
+    pub regular: bool,
+    /// `⋆0`-weighted L2 error; `None` when some interior `⋆0 ≤ 0`.
+    pub l2: Option<f64>,
+    pub l2_abs: f64,
+    pub max_err: f64,
+    pub time_s: f64,
+    pub iterations: usize,
+    /// `nsh`: the warm start the descent took.
+    pub start: Option<String>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct GoalCheck {
+    pub mesh: String,
+    pub below_lloyd: bool,
+    pub below_odt: bool,
+    pub l2_ratio_to_lloyd: Option<f64>,
+    pub l2_ok: bool,
+    pub regular: bool,
+    pub no_inverted: bool,
+    pub positive: bool,
+    pub no_hidden: bool,
+    pub met: bool,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CompareReport {
+    pub options: CompareOptions,
+    pub rows: Vec<CompareRow>,
+    pub goals: Vec<GoalCheck>,
+    pub version: String,
+}
+
+/// Judges one final mesh: ★1/★2-HOT (the `auto` ladder), angles, regularity, the Poisson error.
+pub(crate) fn judge(mesh_name: &str, method: &str, m: &LabeledMesh, time_s: f64, iterations: usize, start: Option<String>, problem: Manufactured) -> CompareRow {
+    let eval = |star| evaluate(m, &EnergySpec::formula(star), Precision::Auto).map_or((f64::NAN, f64::NAN), |e| (e.value, e.relative_error_estimate));
+    let (hot1, hot1_rel_err) = eval(Star::Star1);
+    let (hot2, hot2_rel_err) = eval(Star::Star2);
+    let (lo, hi, inverted) = angles(m);
+    let rep = crate::regular::check(m);
+    let (l2, l2_abs, max_err) = match hodge_stars::<f64>(m).and_then(|s| solve_manufactured(m, &s, problem).map(|sol| error_norms(m, &s, &sol.u, problem))) {
+        Ok(e) => (e.l2, e.l2_abs, e.max),
+        Err(_) => (None, f64::NAN, f64::NAN),
+    };
+    CompareRow {
+        mesh: mesh_name.into(),
+        method: method.into(),
+        vertices: m.n_vertices(),
+        hot1,
+        hot1_rel_err,
+        hot2,
+        hot2_rel_err,
+        min_angle_deg: lo,
+        max_angle_deg: hi,
+        inverted,
+        hidden: m.topology.unreferenced_vertices().len(),
+        regular: rep.non_regular_edges.is_empty() && rep.inverted_triangles.is_empty(),
+        l2,
+        l2_abs,
+        max_err,
+        time_s,
+        iterations,
+        start,
+    }
+}
+
+/// Runs the study. `progress(mesh, method)` is called before each run.
+pub fn run_compare(o: &CompareOptions, progress: &mut dyn FnMut(&str, &str)) -> Result<CompareReport, String> {
+    let mut rows = Vec::new();
+    let mut goals = Vec::new();
+    let spec = EnergySpec::formula(Star::Star1);
+    for &kind in &o.meshes {
+        let input = study_mesh(kind, o.vertices, o.seed)?;
+        let name = kind.name();
+        rows.push(judge(name, "input", &input, 0.0, 0, None, o.problem));
+        let runs: [(&str, Method, NshStart); 5] = [
+            ("hot", Method::Hot, NshStart::Best),
+            ("nsh", Method::Nsh, NshStart::Best),
+            ("nsh-cold", Method::Nsh, NshStart::Input),
+            ("lloyd", Method::Lloyd, NshStart::Best),
+            ("odt", Method::Odt, NshStart::Best),
+        ];
+        for (label, method, start) in runs {
+            progress(name, label);
+            let mut mo = MethodOptions::new(method, spec);
+            mo.iters = o.iters;
+            mo.smooth.iters = o.smooth_iters;
+            mo.nsh_start = start;
+            if let Some(w) = o.optimize_weights {
+                mo.optimize_weights = w;
+            }
+            let t = Instant::now();
+            let r = run_method(&input, &mo, &mut |_| {}).map_err(|e| format!("{name}, {label}: {e}"))?;
+            let time = t.elapsed().as_secs_f64();
+            rows.push(judge(name, label, &r.mesh, time, r.rows.len(), r.start.clone(), o.problem));
+        }
+        let get = |m: &str| rows.iter().rev().find(|r| r.mesh == name && r.method == m).cloned();
+        if let (Some(n), Some(l), Some(d)) = (get("nsh"), get("lloyd"), get("odt")) {
+            let ratio = match (n.l2, l.l2) {
+                (Some(a), Some(b)) => Some(a / b),
+                _ => None,
+            };
+            let g = GoalCheck {
+                mesh: name.into(),
+                below_lloyd: n.hot1 < l.hot1,
+                below_odt: n.hot1 < d.hot1,
+                l2_ratio_to_lloyd: ratio,
+                l2_ok: ratio.is_some_and(|r| r <= 1.05),
+                regular: n.regular,
+                no_inverted: n.inverted == 0,
+                positive: n.hot1 > 0.0 && n.hot2 > 0.0,
+                no_hidden: n.hidden == 0,
+                met: false,
+            };
+            let met = g.below_lloyd && g.below_odt && g.l2_ok && g.regular && g.no_inverted && g.positive && g.no_hidden;
+            goals.push(GoalCheck { met, ..g });
+        }
+    }
+    Ok(CompareReport { options: o.clone(), rows, goals, version: env!("CARGO_PKG_VERSION").into() })
+}
+
+fn opt(x: Option<f64>) -> String {
+    x.map_or("undefined".into(), |v| format!("{v:.4e}"))
+}
+
+impl CompareReport {
+    pub fn to_markdown(&self) -> String {
+        let o = &self.options;
+        let mut s = String::new();
+        let _ = writeln!(s, "# Mesh optimization: hot, nsh, Lloyd and ODT on the same domains\n");
+        let _ = writeln!(
+            s,
+            "About {} vertices per mesh, seed {}, {} iterations of hot/nsh, up to {} of Lloyd/ODT. \
+             Boundary vertices and weights fixed; the input's boundary edges are constraints. \
+             Every method keeps the vertex count. ★-HOT: formula family, signed boundary, no \
+             normalization, evaluated with the auto precision ladder (relative error estimate \
+             ≤ 1e-12 or the estimate is given). Poisson: {:?}, DEC with the mesh's weighted \
+             stars; L2 is ⋆0-weighted. hot/nsh optimize {}. hotmesh {}.\n",
+            o.vertices, o.seed, o.iters, o.smooth_iters, o.problem, match o.optimize_weights {
+                None => "by their defaults (hot: positions and interior weights; nsh: positions)",
+                Some(true) => "positions and interior weights",
+                Some(false) => "positions only (weights stay 0)",
+            }, self.version
+        );
+        let _ = writeln!(s, "| mesh | method | V | ★1-HOT | ★2-HOT | min angle | max angle | inverted | hidden | regular | Poisson L2 | Poisson max | time (s) | start |");
+        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+        for r in &self.rows {
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {:.4e} | {:.4e} | {:.2}° | {:.2}° | {} | {} | {} | {} | {:.4e} | {:.1} | {} |",
+                r.mesh,
+                r.method,
+                r.vertices,
+                r.hot1,
+                r.hot2,
+                r.min_angle_deg,
+                r.max_angle_deg,
+                r.inverted,
+                r.hidden,
+                if r.regular { "yes" } else { "NO" },
+                opt(r.l2),
+                r.max_err,
+                r.time_s,
+                r.start.as_deref().unwrap_or("")
+            );
+        }
+        let _ = writeln!(s, "\n## The goal, per mesh (nsh against lloyd and odt)\n");
+        let _ = writeln!(s, "| mesh | ★1 < lloyd | ★1 < odt | L2 / lloyd | ≤ 1.05 | regular | none inverted | positive | none hidden | met |");
+        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|");
+        let yn = |b: bool| if b { "yes" } else { "NO" };
+        for g in &self.goals {
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+                g.mesh,
+                yn(g.below_lloyd),
+                yn(g.below_odt),
+                g.l2_ratio_to_lloyd.map_or("undefined".into(), |r| format!("{r:.4}")),
+                yn(g.l2_ok),
+                yn(g.regular),
+                yn(g.no_inverted),
+                yn(g.positive),
+                yn(g.no_hidden),
+                yn(g.met)
+            );
+        }
+        s
+    }
+}

@@ -1,0 +1,279 @@
+//! Refinement studies: a known solution solved on a sequence of meshes of one domain, each
+//! mesh optionally transformed by a named mesh producer (an optimizer, a smoother), errors per
+//! level and least-squares orders.
+//!
+//! Mesh producers are values ([`Producer`]): a name and a closure from the generated mesh to
+//! the mesh to judge. The study neither knows nor cares what a producer does, so new methods
+//! plug in by adding to a list (`hotmesh convergence --method`, `dec-study`).
+//!
+//! `h = sqrt(area / V)` (`V` the vertices a triangle uses): at equal vertex count an optimized
+//! mesh has the same `h` as its input, so methods compare at equal cost.
+
+use crate::dec::meshes::{refined_domain, Domain};
+use crate::dec::norms::{error_norms, loglog_slope, ErrorNorms, Manufactured};
+use crate::dec::poisson::{solve_manufactured, SolverMethod};
+use crate::dec::stars::hodge_stars;
+use crate::dec::summary::StarSummary;
+use crate::mesh::LabeledMesh;
+use serde::Serialize;
+use std::fmt::Write as _;
+use std::sync::Arc;
+
+/// A named mesh transformation: `Ok(mesh)` to judge, `Err(why)` when it cannot run.
+pub type ProducerFn = dyn Fn(&LabeledMesh) -> Result<LabeledMesh, String> + Send + Sync;
+
+#[derive(Clone)]
+pub struct Producer {
+    pub name: String,
+    pub run: Arc<ProducerFn>,
+}
+
+impl std::fmt::Debug for Producer {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Producer({})", self.name)
+    }
+}
+
+impl Producer {
+    pub fn new(name: &str, run: impl Fn(&LabeledMesh) -> Result<LabeledMesh, String> + Send + Sync + 'static) -> Self {
+        Producer {
+            name: name.to_string(),
+            run: Arc::new(run),
+        }
+    }
+    /// The generated mesh itself.
+    pub fn input() -> Self {
+        Producer::new("input", |m| Ok(m.clone()))
+    }
+}
+
+/// Whether the DEC solve uses the mesh's weights or sets them to zero (same triangulation).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum WeightUse {
+    Weighted,
+    Unweighted,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LevelRow {
+    pub level: usize,
+    /// Vertices asked of the generator.
+    pub target_vertices: usize,
+    /// Vertices a triangle uses.
+    pub vertices: usize,
+    pub h: f64,
+    pub norms: Option<ErrorNorms>,
+    pub solver: Option<SolverMethod>,
+    pub residual: Option<f64>,
+    pub nonpositive_star1: usize,
+    /// `Σ|⋆0| / area` (1 when every cell is positive).
+    pub star0_abs_over_area: f64,
+    /// Why this level has no errors (producer or solver failure), if it has none.
+    pub error: Option<String>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RefinementReport {
+    pub domain: Domain,
+    pub problem: Manufactured,
+    pub method: String,
+    pub weights: WeightUse,
+    pub seed: u64,
+    pub rows: Vec<LevelRow>,
+    /// Least-squares slopes of `log error` against `log h` over the levels that solved (at
+    /// least two), `|⋆0|`-weighted L2 and max.
+    pub order_l2: Option<f64>,
+    pub order_max: Option<f64>,
+    /// What the theory predicts for the L2 order on quasi-uniform meshes.
+    pub expected_l2_order: f64,
+}
+
+/// Judges one mesh: stars, solve, error norms, residual.
+pub fn judge(mesh: &LabeledMesh, problem: Manufactured, level: usize, target: usize) -> LevelRow {
+    let used = mesh.n_vertices() - mesh.topology.unreferenced_vertices().len();
+    let mut row = LevelRow {
+        level,
+        target_vertices: target,
+        vertices: used,
+        h: f64::NAN,
+        norms: None,
+        solver: None,
+        residual: None,
+        nonpositive_star1: 0,
+        star0_abs_over_area: f64::NAN,
+        error: None,
+    };
+    let stars = match hodge_stars::<f64>(mesh) {
+        Ok(s) => s,
+        Err(e) => {
+            row.error = Some(e.to_string());
+            return row;
+        }
+    };
+    let summary = StarSummary::new(mesh, &stars);
+    row.h = (summary.mesh_area / used.max(1) as f64).sqrt();
+    row.star0_abs_over_area = summary.star0_abs_sum / summary.mesh_area;
+    row.nonpositive_star1 = summary.nonpositive_star1.len();
+    match solve_manufactured(mesh, &stars, problem) {
+        Ok(sol) => {
+            row.norms = Some(error_norms(mesh, &stars, &sol.u, problem));
+            row.solver = Some(sol.method);
+            row.residual = Some(sol.residual);
+        }
+        Err(e) => row.error = Some(e.to_string()),
+    }
+    row
+}
+
+/// The options of a refinement study.
+#[derive(Clone, Debug)]
+pub struct RefinementOptions {
+    pub domain: Domain,
+    pub problem: Manufactured,
+    /// Target vertex counts, coarse to fine.
+    pub levels: Vec<usize>,
+    pub seed: u64,
+    /// The weight uses to judge each produced mesh with (one report each).
+    pub weights: Vec<WeightUse>,
+}
+
+/// Generates each level ([`refined_domain`]), runs `producer` on it, judges it with each of
+/// `opts.weights`, fits orders: one report per weight use, in that order. The producer runs
+/// once per level, whatever the weight uses, because an optimizer's run costs far more than a
+/// solve. `progress(level, total)` is called before each level.
+pub fn refinement_study(opts: &RefinementOptions, producer: &Producer, progress: &mut dyn FnMut(usize, usize)) -> Vec<RefinementReport> {
+    let weights = &opts.weights;
+    let mut rows: Vec<Vec<LevelRow>> = vec![Vec::new(); weights.len()];
+    for (k, &n) in opts.levels.iter().enumerate() {
+        progress(k, opts.levels.len());
+        let base = refined_domain(opts.domain, n, opts.seed + k as u64);
+        let produced = (producer.run)(&base);
+        for (w, out) in weights.iter().zip(rows.iter_mut()) {
+            out.push(match &produced {
+                Ok(m) => {
+                    let mut m = m.clone();
+                    if *w == WeightUse::Unweighted {
+                        m.labels.weights.iter_mut().for_each(|w| *w = 0.0);
+                    }
+                    judge(&m, opts.problem, k, n)
+                }
+                Err(e) => {
+                    let mut r = judge(&base, opts.problem, k, n);
+                    r.norms = None;
+                    r.error = Some(format!("{}: {e}", producer.name));
+                    r
+                }
+            });
+        }
+    }
+    progress(opts.levels.len(), opts.levels.len());
+    weights
+        .iter()
+        .zip(rows)
+        .map(|(&w, rows)| {
+            let (order_l2, order_max) = fit_orders(&rows);
+            RefinementReport {
+                domain: opts.domain,
+                problem: opts.problem,
+                method: producer.name.clone(),
+                weights: w,
+                seed: opts.seed,
+                rows,
+                order_l2,
+                order_max,
+                expected_l2_order: opts.problem.expected_l2_order(),
+            }
+        })
+        .collect()
+}
+
+/// Orders from the rows that solved: `(L2 with |⋆0|, max)`.
+pub fn fit_orders(rows: &[LevelRow]) -> (Option<f64>, Option<f64>) {
+    let ok: Vec<(&LevelRow, &ErrorNorms)> = rows.iter().filter_map(|r| r.norms.as_ref().map(|n| (r, n))).collect();
+    if ok.len() < 2 {
+        return (None, None);
+    }
+    let h: Vec<f64> = ok.iter().map(|(r, _)| r.h).collect();
+    let l2: Vec<f64> = ok.iter().map(|(_, n)| n.l2_abs).collect();
+    let mx: Vec<f64> = ok.iter().map(|(_, n)| n.max).collect();
+    (Some(loglog_slope(&h, &l2)), Some(loglog_slope(&h, &mx)))
+}
+
+impl RefinementReport {
+    /// One CSV row per level (header included).
+    pub fn to_csv(&self) -> String {
+        let mut s = String::from(
+            "domain,problem,method,weights,seed,level,target_vertices,vertices,h,l2,l2_abs,max,nonpositive_star0_interior,nonpositive_star1,star0_abs_over_area,solver,residual,error\n",
+        );
+        for r in &self.rows {
+            s += &self.csv_row(r);
+        }
+        s
+    }
+
+    pub fn csv_row(&self, r: &LevelRow) -> String {
+        let opt = |v: Option<f64>| v.map_or(String::new(), |v| format!("{v:e}"));
+        format!(
+            "{:?},{:?},{},{:?},{},{},{},{},{:e},{},{},{},{},{},{:e},{},{},{}\n",
+            self.domain,
+            self.problem,
+            self.method,
+            self.weights,
+            self.seed,
+            r.level,
+            r.target_vertices,
+            r.vertices,
+            r.h,
+            opt(r.norms.and_then(|n| n.l2)),
+            opt(r.norms.map(|n| n.l2_abs)),
+            opt(r.norms.map(|n| n.max)),
+            r.norms.map_or(String::new(), |n| n.nonpositive_star0_interior.to_string()),
+            r.nonpositive_star1,
+            r.star0_abs_over_area,
+            r.solver.map_or(String::new(), |m| format!("{m:?}")),
+            opt(r.residual),
+            r.error.as_deref().unwrap_or("").replace([',', '\n'], ";"),
+        )
+    }
+}
+
+/// report.md of a list of refinement reports (one table, one line of orders per report).
+pub fn reports_markdown(title: &str, reports: &[RefinementReport], command: &str) -> String {
+    let mut s = format!("# {title}\n\nMade by `{command}` (hotmesh {}).\n\n", env!("CARGO_PKG_VERSION"));
+    s += "`h = sqrt(area / V)`. `l2` is `sqrt(Σ|⋆0| e²)` at the vertices, `max` the max error at vertices; \
+          orders are least-squares slopes of `log error` against `log h`.\n\n";
+    s += "| domain | problem | method | weights | V | h | l2 | max | ⋆1≤0 | Σ\\|⋆0\\|/area | solver | note |\n|---|---|---|---|---:|---:|---:|---:|---:|---:|---|---|\n";
+    for r in reports {
+        for row in &r.rows {
+            let (l2, mx) = row.norms.map_or(("—".into(), "—".into()), |n| (format!("{:.3e}", n.l2_abs), format!("{:.3e}", n.max)));
+            let _ = writeln!(
+                s,
+                "| {:?} | {:?} | {} | {:?} | {} | {:.4} | {} | {} | {} | {:.4} | {} | {} |",
+                r.domain,
+                r.problem,
+                r.method,
+                r.weights,
+                row.vertices,
+                row.h,
+                l2,
+                mx,
+                row.nonpositive_star1,
+                row.star0_abs_over_area,
+                row.solver.map_or("—".into(), |m| format!("{m:?} ({:.0e})", row.residual.unwrap_or(f64::NAN))),
+                row.error.as_deref().unwrap_or("")
+            );
+        }
+    }
+    s += "\n| domain | problem | method | weights | order l2 | order max | theory l2 |\n|---|---|---|---|---:|---:|---:|\n";
+    let f = |o: Option<f64>| o.map_or("—".to_string(), |v| format!("{v:.3}"));
+    for r in reports {
+        let _ = writeln!(
+            s,
+            "| {:?} | {:?} | {} | {:?} | {} | {} | {:.3} |",
+            r.domain, r.problem, r.method, r.weights, f(r.order_l2), f(r.order_max), r.expected_l2_order
+        );
+    }
+    s
+}
+

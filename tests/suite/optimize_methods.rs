@@ -1,0 +1,189 @@
+//! The methods of `optimize --method`: nsh's line search on E_RT, its connectivity moves,
+//! the smoothers, the domain rules (boundary fixed, L-shape kept), determinism.
+
+use crate::common;
+
+use hotmesh::energy::{energy, EnergySpec, Star};
+use hotmesh::mesh::LabeledMesh;
+use hotmesh::optimize::line_search::SearchRule;
+use hotmesh::optimize::study_meshes::{study_mesh, StudyMesh};
+use hotmesh::optimize::{optimize, run_method, Method, MethodOptions, NshStart, Objective, StepDirection};
+use hotmesh::regular::check;
+use hotmesh::testmeshes::random_delaunay;
+
+fn small(method: Method) -> MethodOptions {
+    let mut o = MethodOptions::new(method, EnergySpec::formula(Star::Star1));
+    o.iters = common::scaled(12) as usize;
+    o.smooth.iters = common::scaled(40) as usize;
+    o
+}
+
+fn constrained_regular(m: &LabeledMesh) -> bool {
+    let r = check(m);
+    r.non_regular_edges.is_empty() && r.inverted_triangles.is_empty()
+}
+
+fn boundary_area(m: &LabeledMesh) -> f64 {
+    m.topology.triangle_ids().map(|t| 0.5 * m.doubled_signed_area(t)).sum()
+}
+
+#[test]
+fn every_accepted_nsh_step_satisfies_its_logged_line_search_conditions() {
+    let mesh = study_mesh(StudyMesh::RandomSquare, 150, 3).unwrap();
+    let mut o = small(Method::Nsh);
+    o.nsh_start = NshStart::Input;
+    let lo = o.loop_options();
+    let r = optimize(&mesh, &lo).unwrap();
+    let (c1, c2) = (lo.wolfe.c1, lo.wolfe.c2);
+    let mut moved = 0;
+    let mut crossed = 0;
+    for it in &r.history {
+        for s in &it.steps {
+            assert_eq!(s.objective, Objective::Regular);
+            if s.direction == StepDirection::None {
+                continue;
+            }
+            moved += 1;
+            assert!(s.step > 0.0 && s.dir_deriv < 0.0);
+            // Sufficient decrease of E_RT, the function the search evaluated.
+            assert!(
+                s.energy_after <= s.energy_before + c1 * s.step * s.dir_deriv,
+                "iter {}: E_RT = {} > {}",
+                it.iter,
+                s.energy_after,
+                s.energy_before + c1 * s.step * s.dir_deriv
+            );
+            match s.rule {
+                SearchRule::StrongWolfe => assert!(s.strong_wolfe && s.final_deriv.abs() <= c2 * s.dir_deriv.abs()),
+                SearchRule::SufficientDecrease | SearchRule::Armijo => assert!(!s.strong_wolfe),
+                SearchRule::None => panic!("a step without a rule"),
+            }
+            if s.topology_changed {
+                crossed += 1;
+            }
+        }
+        // The row of the iteration reports what the steps did.
+        assert_eq!(it.row.flips, it.steps.iter().map(|s| s.flips).sum::<usize>());
+        assert_eq!(it.row.inverted, 0);
+    }
+    assert!(moved > 0, "no step taken");
+    println!("{moved} steps, {crossed} crossed a flip");
+    assert!(constrained_regular(&r.mesh));
+}
+
+#[test]
+fn moves_are_accepted_only_when_e_rt_drops_and_keep_the_vertex_count() {
+    let mesh = study_mesh(StudyMesh::RandomSquare, 200, 5).unwrap();
+    let spec = EnergySpec::formula(Star::Star1);
+    let fixed = mesh.topology.boundary_vertex_mask();
+    // Generous thresholds so that there are candidates on a random mesh.
+    let mo = hotmesh::optimize::MoveOptions { collapse_ratio: 0.5, hidden_ratio: 0.4, max_per_iter: 12, ..Default::default() };
+    let start = hotmesh::optimize::Retriangulator::Domain.apply(&mesh, &mesh.labels).unwrap().0;
+    let (out, rep) = hotmesh::optimize::moves::apply_moves(&start, &fixed, &spec, hotmesh::optimize::Retriangulator::Domain, &mo).unwrap();
+    assert!(!rep.attempts.is_empty(), "no candidate");
+    for a in &rep.attempts {
+        if a.accepted {
+            assert!(a.energy_after < a.energy_before, "{a:?}");
+        }
+        assert!(a.reinserted);
+    }
+    let accepted = rep.attempts.iter().filter(|a| a.accepted).count();
+    assert_eq!(accepted, rep.accepted());
+    assert_eq!(rep.insertions, rep.accepted());
+    assert_eq!(out.n_vertices(), mesh.n_vertices());
+    assert!(out.topology.unreferenced_vertices().is_empty(), "vertex count kept: nothing hidden");
+    assert_eq!(out.n_triangles(), start.n_triangles());
+    assert!(constrained_regular(&out));
+    let e0 = energy::<f64>(&start, &spec).unwrap();
+    let e1 = energy::<f64>(&out, &spec).unwrap();
+    assert!(e1 <= e0);
+    if accepted > 0 {
+        assert!(e1 < e0);
+    }
+    println!("{} attempts, {accepted} accepted: {e0} -> {e1}", rep.attempts.len());
+    // Fixed vertices are never moved.
+    for (v, &f) in fixed.iter().enumerate() {
+        if f {
+            assert_eq!(out.labels.points[v], mesh.labels.points[v]);
+        }
+    }
+}
+
+#[test]
+fn nsh_defaults_on_uniform_random_points_end_positive_with_nothing_hidden() {
+    // The Delaunay mesh of uniform random points has sliver hull triangles; with free boundary
+    // weights the old loop ran to a negative energy with hidden vertices.
+    let mesh = random_delaunay(2, 300, 0.0);
+    let r = run_method(&mesh, &small(Method::Nsh), &mut |_| {}).unwrap();
+    // The objective (★1) and ★2 end positive. ★0 is not asserted: it is printed for the input
+    // and the result, since the fixed hull vertices keep the input's sliver hull triangles.
+    for star in Star::ALL {
+        let e = energy::<f64>(&r.mesh, &EnergySpec::formula(star)).unwrap();
+        let e_in = energy::<f64>(&mesh, &EnergySpec::formula(star)).unwrap();
+        println!("★{star:?}-HOT: input {e_in:e}, nsh {e:e}");
+        if star != Star::Star0 {
+            assert!(e > 0.0, "★{star:?}-HOT = {e}");
+        }
+    }
+    assert_eq!(r.hidden, 0);
+    assert!(constrained_regular(&r.mesh));
+    assert!(check(&r.mesh).regular, "the domain is convex: regular outright");
+    assert!(r.final_energy < r.initial_energy);
+}
+
+#[test]
+fn every_method_keeps_the_domain_and_the_boundary_and_never_folds() {
+    for kind in [StudyMesh::LShape, StudyMesh::JitteredGrid] {
+        let mesh = study_mesh(kind, 200, 7).unwrap();
+        let area = boundary_area(&mesh);
+        let boundary = mesh.topology.boundary_vertex_mask();
+        let spec = EnergySpec::formula(Star::Star1);
+        let e_in = energy::<f64>(&mesh, &spec).unwrap();
+        for method in Method::ALL {
+            let r = run_method(&mesh, &small(method), &mut |_| {}).unwrap();
+            let m = &r.mesh;
+            assert!((boundary_area(m) - area).abs() < 1e-12, "{kind:?} {method:?}: the domain changed");
+            assert!(constrained_regular(m), "{kind:?} {method:?}");
+            assert_eq!(m.n_vertices(), mesh.n_vertices());
+            assert!(m.topology.unreferenced_vertices().is_empty());
+            for (v, &b) in boundary.iter().enumerate() {
+                if b {
+                    assert_eq!(m.labels.points[v], mesh.labels.points[v], "{kind:?} {method:?}: boundary vertex {v} moved");
+                    assert_eq!(m.labels.weights[v], mesh.labels.weights[v], "{kind:?} {method:?}: boundary weight {v} changed");
+                }
+            }
+            assert!(r.rows.iter().all(|row| row.inverted == 0));
+            println!("{kind:?} {method:?}: {e_in:.6e} -> {:.6e} ({} rows)", r.final_energy, r.rows.len());
+            if matches!(method, Method::Hot | Method::Nsh) {
+                assert!(r.final_energy < e_in, "{kind:?} {method:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn nsh_with_the_best_start_is_at_most_every_start() {
+    let mesh = study_mesh(StudyMesh::JitteredGrid, 150, 9).unwrap();
+    let r = run_method(&mesh, &small(Method::Nsh), &mut |_| {}).unwrap();
+    assert_eq!(r.start_energies.len(), 3);
+    for (name, e) in &r.start_energies {
+        assert!(r.final_energy <= *e, "final {} above the {name} start {e}", r.final_energy);
+    }
+    let best = r.start_energies.iter().map(|s| s.1).fold(f64::INFINITY, f64::min);
+    let chosen = r.start_energies.iter().find(|s| Some(&s.0) == r.start.as_ref()).unwrap().1;
+    assert_eq!(chosen, best);
+}
+
+#[test]
+fn methods_are_deterministic_on_any_thread_count() {
+    let mesh = study_mesh(StudyMesh::RandomSquare, 120, 4).unwrap();
+    let bits = |m: &LabeledMesh| -> Vec<u64> { m.labels.points.iter().flat_map(|p| p.map(f64::to_bits)).chain(m.labels.weights.iter().map(|w| w.to_bits())).collect() };
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    for method in [Method::Nsh, Method::Lloyd] {
+        let o = small(method);
+        let a = run_method(&mesh, &o, &mut |_| {}).unwrap();
+        let b = pool.install(|| run_method(&mesh, &o, &mut |_| {}).unwrap());
+        assert_eq!(bits(&a.mesh), bits(&b.mesh), "{method:?}");
+        assert_eq!(a.mesh.topology.triangles(), b.mesh.topology.triangles());
+    }
+}
