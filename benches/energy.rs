@@ -1,5 +1,6 @@
 //! Energy evaluation throughput: f64 on 10k/100k/1M triangles, one star vs all stars plus t in
-//! one pass, single-threaded vs parallel, and the MPFR-256 and exact cost per triangle.
+//! one pass, single-threaded vs parallel, the MPFR-256 and exact cost per triangle, and the
+//! bounded f64 evaluation `hotmesh energy` runs against the bare kernel.
 //!
 //! Run: `cargo bench --bench energy`. Criterion prints triangles/s (throughput) per case; the
 //! closing summary prints millions of triangles per second and the ratios (parallel speed-up,
@@ -68,10 +69,32 @@ fn precision_cost(c: &mut Criterion) {
     g.finish();
 }
 
+/// What `hotmesh energy` runs (the f64 value with its rigorous bound, `evaluate`) against the
+/// bare kernel on the same mesh, single-threaded and parallel (issue 16: the pass with its
+/// bound at most 1.5× the kernel).
+fn bounded_pass(c: &mut Criterion) {
+    let mut g = c.benchmark_group("energy_bounded");
+    g.sample_size(10).warm_up_time(std::time::Duration::from_millis(500));
+    let mesh = jittered_grid(3, 224, 224, 0.25, 0.01); // 100k triangles
+    let n = mesh.n_triangles();
+    let specs = one_star();
+    g.throughput(Throughput::Elements(n as u64));
+    for parallel in [false, true] {
+        let id = if parallel { "kernel/parallel" } else { "kernel/single" };
+        g.bench_function(BenchmarkId::new(id, n), |b| {
+            b.iter(|| totals_with::<f64, _>(&mesh.topology, &mesh.labels, black_box(&specs), parallel).unwrap())
+        });
+    }
+    g.bench_function(BenchmarkId::new("evaluate", n), |b| {
+        b.iter(|| hotmesh::energy::evaluate(&mesh, black_box(&specs[0]), hotmesh::energy::Precision::F64).unwrap())
+    });
+    g.finish();
+}
+
 #[path = "support/ratios.rs"]
 mod ratios;
 
-criterion_group!(benches, f64_throughput, precision_cost);
+criterion_group!(benches, f64_throughput, precision_cost, bounded_pass);
 
 fn main() {
     benches();
@@ -97,4 +120,10 @@ fn main() {
         .map(|b| (format!("energy_precision/{b}/800"), "energy_precision/f64/800".to_string()))
         .collect();
     ratios::print_ratios("cost per triangle relative to f64 (800 triangles)", &p, &pairs);
+    let bnd = ratios::mean_times("energy_bounded");
+    let pairs: Vec<(String, String)> = ["single", "parallel"]
+        .iter()
+        .map(|k| ("energy_bounded/evaluate/100352".to_string(), format!("energy_bounded/kernel/{k}/100352")))
+        .collect();
+    ratios::print_ratios("the CLI's pass with its bound (evaluate, f64) over the kernel (goal <= 1.5)", &bnd, &pairs);
 }

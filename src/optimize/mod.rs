@@ -570,7 +570,8 @@ fn step(ctx: &Ctx, mesh: &LabeledMesh, block: Block, mem: &mut Memories) -> Resu
         // labels on the old connectivity, for the log ([M] §8 Q2).
         let moved = Ctx::with_values(mesh, block, &x);
         rec.energy_after = rec.energy_trial;
-        rec.energy_trial = ctx.objective(&moved).unwrap_or(f64::NAN);
+        // A log entry only (f(M'), [M] §8 Q1): the value alone, not a gradient pass.
+        rec.energy_trial = energy::<f64>(&moved, &opts.spec).unwrap_or(f64::NAN);
         rec.hot_trial = ctx.hot(&moved);
         rec.hot_after = ctx.hot(&trial.mesh);
         rec.inverted_trial = count_inverted(&moved);

@@ -218,7 +218,13 @@ impl FlipMesh {
         }
         let mut stack: Vec<(u32, usize)> = match seeds {
             Some(s) => s.iter().flat_map(|&t| (0..3).map(move |k| (t, k))).collect(),
-            None => self.live().flat_map(|t| (0..3).map(move |k| (t, k))).collect(),
+            // Every interior edge once (from its lower-numbered side), and only those that fail
+            // the test: a whole-mesh sweep on a nearly regular mesh pushes almost nothing.
+            None => self
+                .live()
+                .flat_map(|t| (0..3).map(move |k| (t, k)))
+                .filter(|&(t, k)| self.nb[t as usize][k] > t && self.nb[t as usize][k] != NONE && self.non_regular(l, t, k))
+                .collect(),
         };
         let mut flips = 0usize;
         // Flips lower the lifted surface, so the loop ends; the bound is a guard against a bug.

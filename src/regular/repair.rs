@@ -51,8 +51,22 @@ pub struct RepairReport {
     pub removed: usize,
     /// Previously hidden vertices that became visible and were inserted.
     pub inserted: usize,
+    /// Triangles the import found inverted (folded by the move); non-zero means the untangle
+    /// step ran (with `Flips`: it succeeded, without a rebuild).
+    pub inverted_on_import: usize,
+    /// Of the 2-2 flips, those the untangle step made; and the vertices it took out and put
+    /// back.
+    pub untangle_flips: usize,
+    pub untangle_reinserted: usize,
     /// Why flips did not suffice, for a rebuild.
     pub reason: Option<String>,
+}
+
+impl RepairReport {
+    /// Nothing done (the fields a path fills in start here).
+    fn none() -> Self {
+        RepairReport { method: RepairMethod::Unchanged, flips: 0, removed: 0, inserted: 0, inverted_on_import: 0, untangle_flips: 0, untangle_reinserted: 0, reason: None }
+    }
 }
 
 /// Restores regularity of `mesh` (typically: a regular triangulation whose vertices moved a
@@ -64,12 +78,13 @@ pub fn repair(mesh: &LabeledMesh) -> Result<(RegularTriangulation, RepairReport)
     let rebuild = |reason: super::RepairFailure| -> Result<(RegularTriangulation, RepairReport), RegularError> {
         let r = build(points, weights)?;
         let reason = Some(reason.to_string());
-        Ok((r, RepairReport { method: RepairMethod::Rebuild, flips: 0, removed: 0, inserted: 0, reason }))
+        Ok((r, RepairReport { method: RepairMethod::Rebuild, reason, ..RepairReport::none() }))
     };
     let mut tds = match import(mesh, false) {
         Ok(t) => t,
         Err(e) => return rebuild(e),
     };
+    let inverted_on_import = tds.bad.iter().filter(|&&b| b).count();
     let previously_hidden: Vec<u32> = (0..tds.pts.len() as u32).filter(|&v| tds.vt[v as usize] == NIL).collect();
     let (mut untangle_flips, mut pending) = (0, Vec::new());
     if tds.bad.iter().any(|&b| b) {
@@ -97,9 +112,11 @@ pub fn repair(mesh: &LabeledMesh) -> Result<(RegularTriangulation, RepairReport)
         let hidden = previously_hidden.iter().map(|&v| v as usize).collect();
         return Ok((
             RegularTriangulation { mesh: mesh.clone(), hidden },
-            RepairReport { method: RepairMethod::Unchanged, flips, removed, inserted, reason: None },
+            RepairReport { method: RepairMethod::Unchanged, ..RepairReport::none() },
         ));
     }
     let r = mesh_from_tds(&tds, points, weights)?;
-    Ok((r, RepairReport { method: RepairMethod::Flips, flips, removed, inserted, reason: None }))
+    let untangle_reinserted = pending.len();
+    let report = RepairReport { method: RepairMethod::Flips, flips, removed, inserted, inverted_on_import, untangle_flips, untangle_reinserted, reason: None };
+    Ok((r, report))
 }

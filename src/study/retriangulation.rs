@@ -120,6 +120,9 @@ pub struct RetriangulationReport {
 
 /// Q1 counts from a run's log: the method's own iterations that flipped edges.
 fn q1_counts(rows: &[IterRow], method: Method) -> (usize, usize, usize) {
+    if !matches!(method, Method::Hot | Method::Nsh) {
+        return (0, 0, 0); // the smoothers have no f(M'): no line search on an extrapolation
+    }
     let own: Vec<&IterRow> = rows.iter().filter(|r| r.stage == method.name() && r.flips > 0).collect();
     let raised = own.iter().filter(|r| r.after > r.trial).count();
     let lowered = own.iter().filter(|r| r.after < r.trial).count();

@@ -187,3 +187,39 @@ fn methods_are_deterministic_on_any_thread_count() {
         assert_eq!(a.mesh.topology.triangles(), b.mesh.topology.triangles());
     }
 }
+
+#[test]
+fn the_retriangulation_study_counts_what_the_logs_say() {
+    use hotmesh::study::retriangulation::{run_retriangulation_study, RetriangulationOptions};
+    let o = RetriangulationOptions {
+        meshes: vec![StudyMesh::LShape],
+        sizes: vec![150],
+        methods: vec![Method::Hot, Method::Lloyd],
+        iters: 4,
+        perturbations: 2,
+        ..Default::default()
+    };
+    let r = run_retriangulation_study(&o).unwrap();
+    // hot: f- and t-driven from the input, then the perturbed starts; lloyd: one run per start.
+    assert_eq!(r.runs.iter().filter(|x| x.method == "hot").count(), 2 + 2);
+    assert_eq!(r.runs.iter().filter(|x| x.method == "lloyd").count(), 1 + 2);
+    for run in &r.runs {
+        assert!(run.raised + run.lowered <= run.flipping_iterations, "{run:?}");
+        assert!(run.judged.hot1.is_finite() && run.judged.hot1 > 0.0);
+        assert_eq!(run.judged.inverted, 0);
+        if run.method == "lloyd" {
+            assert_eq!(run.flipping_iterations, 0, "the smoothers take no line search");
+        }
+    }
+    for m in &r.minima {
+        assert_eq!(m.starts, 1 + 2);
+        assert!(m.distinct >= 1 && m.distinct <= m.starts);
+        assert!(m.hot1_min <= m.hot1_max && m.l2_min <= m.l2_max);
+    }
+    // Same options, same report (seeded perturbations, deterministic methods).
+    let again = run_retriangulation_study(&o).unwrap();
+    let finals = |r: &hotmesh::study::retriangulation::RetriangulationReport| r.runs.iter().map(|x| x.judged.hot1.to_bits()).collect::<Vec<_>>();
+    assert_eq!(finals(&r), finals(&again));
+    let md = r.to_markdown("test");
+    assert!(md.contains("## Q1") && md.contains("## Q2") && md.contains("## Q3"));
+}

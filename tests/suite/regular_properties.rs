@@ -342,3 +342,38 @@ fn the_heavy_generator_hides_most_points() {
     }
     assert!(2 * hidden > total, "only {hidden} of {total} points hidden");
 }
+
+/// The untangle path is taken, and succeeds without a rebuild: over seeded random meshes, one
+/// interior vertex is pushed across the opposite edge of one of its triangles (a fold), and
+/// `repair` must report the inverted triangles it found on import, end by flips (not a
+/// rebuild), and give exactly the fresh build. (Without the untangle step every such case
+/// would be a rebuild, and the result test alone could not tell.)
+#[test]
+fn repair_untangles_folds_without_rebuilding() {
+    let mut untangled = 0;
+    let mut tried = 0;
+    for seed in 0..common::scaled(40) {
+        let r = regular::build_delaunay(&hotmesh::testmeshes::random_points(&mut <rand::rngs::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(seed), 60)).unwrap();
+        let mesh = &r.mesh;
+        let boundary = mesh.topology.boundary_vertex_mask();
+        let Some(t) = mesh.topology.triangle_ids().find(|&t| !mesh.topology.triangle(t).iter().any(|v| boundary[v.index()])) else { continue };
+        let [a, b, c] = mesh.topology.triangle(t).map(|v| mesh.point(v));
+        // Reflect a across the line bc (a little beyond): the triangle folds.
+        let (ex, ey) = (c[0] - b[0], c[1] - b[1]);
+        let s = ((a[0] - b[0]) * ex + (a[1] - b[1]) * ey) / (ex * ex + ey * ey);
+        let foot = [b[0] + s * ex, b[1] + s * ey];
+        let moved = [2.0 * foot[0] - a[0] + 0.01 * (foot[0] - a[0]), 2.0 * foot[1] - a[1] + 0.01 * (foot[1] - a[1])];
+        let v = mesh.topology.triangle(t)[0];
+        let m = mesh.with_vertex_moved(v, moved);
+        tried += 1;
+        let (rep, report) = regular::repair(&m).unwrap();
+        let fresh = regular::build(&m.labels.points, &m.labels.weights).unwrap();
+        assert_eq!(canon(&rep.triangles()), canon(&fresh.triangles()), "seed {seed}: {report:?}");
+        assert!(report.inverted_on_import > 0, "seed {seed}: the move must fold a triangle: {report:?}");
+        if report.method == regular::RepairMethod::Flips {
+            untangled += 1;
+        }
+    }
+    assert!(tried >= 20, "only {tried} meshes had an interior triangle");
+    assert!(untangled * 2 >= tried, "untangling succeeded without a rebuild in only {untangled} of {tried} folds");
+}
