@@ -51,6 +51,7 @@
 pub mod barrier_search;
 pub mod dec;
 pub mod energy;
+pub mod fit;
 pub mod generate;
 pub mod geometry;
 pub mod grad;

@@ -92,7 +92,12 @@ pub fn random_points(rng: &mut ChaCha8Rng, n: usize) -> Vec<[f64; 2]> {
 }
 
 /// A seeded random Delaunay mesh of `n` points with weights uniform in `[0, weight_scale)`.
+///
+/// # Panics
+/// If `weight_scale` is not finite (no draw could ever give a valid mesh: without this check
+/// the redraw loop below never ended).
 pub fn random_delaunay(seed: u64, n: usize, weight_scale: f64) -> LabeledMesh {
+    assert!(weight_scale.is_finite(), "random_delaunay: weight_scale must be finite, got {weight_scale}");
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     loop {
         let pts = random_points(&mut rng, n.max(3));

@@ -148,16 +148,7 @@ pub struct ConvergenceReport {
     pub order_max: f64,
 }
 
-/// Least-squares slope of `log y` against `log x`.
-pub fn loglog_slope(x: &[f64], y: &[f64]) -> f64 {
-    let lx: Vec<f64> = x.iter().map(|v| v.ln()).collect();
-    let ly: Vec<f64> = y.iter().map(|v| v.ln()).collect();
-    let n = lx.len() as f64;
-    let (mx, my) = (lx.iter().sum::<f64>() / n, ly.iter().sum::<f64>() / n);
-    let sxy: f64 = lx.iter().zip(&ly).map(|(a, b)| (a - mx) * (b - my)).sum();
-    let sxx: f64 = lx.iter().map(|a| (a - mx) * (a - mx)).sum();
-    sxy / sxx
-}
+pub use crate::fit::loglog_slope;
 
 /// Solves `problem` on [`unit_square_mesh`]`(n, jitter, seed)` for each `n` and fits orders.
 pub fn convergence(ns: &[usize], jitter: f64, seed: u64, problem: Manufactured) -> Result<ConvergenceReport, DecError> {

@@ -74,17 +74,7 @@ pub struct ApproachVerdict {
     pub tail_points: usize,
 }
 
-fn lsq_slope(xs: &[f64], ys: &[f64]) -> f64 {
-    let n = xs.len() as f64;
-    if xs.len() < 2 {
-        return f64::NAN;
-    }
-    let mx = xs.iter().sum::<f64>() / n;
-    let my = ys.iter().sum::<f64>() / n;
-    let sxy: f64 = xs.iter().zip(ys).map(|(x, y)| (x - mx) * (y - my)).sum();
-    let sxx: f64 = xs.iter().map(|x| (x - mx) * (x - mx)).sum();
-    sxy / sxx
-}
+use crate::fit::least_squares_slope as lsq_slope;
 
 /// Classifies a sequence `E(δ_n)` with `δ_n → 0` (decreasing). Uses the last 10 defined values:
 ///

@@ -1,7 +1,6 @@
 //! Orientation: exact signs of triangles and consistent reorientation.
 
 use super::{LabeledMesh, MeshError, TriangleId};
-use crate::scalar::{Exact, Scalar};
 use std::cmp::Ordering;
 use std::collections::VecDeque;
 
@@ -17,22 +16,10 @@ pub struct OrientationReport {
     pub components: usize,
 }
 
-/// The sign of twice the signed area, decided exactly: an f64 filter with an error bound, and
-/// rational arithmetic when the filter cannot decide.
+/// The sign of twice the signed area, decided exactly ([`crate::predicates::orient2d`]).
 pub(crate) fn exact_orientation(mesh: &LabeledMesh, t: TriangleId) -> Ordering {
     let [a, b, c] = mesh.topology.triangle(t).map(|v| mesh.point(v));
-    let l = (b[0] - a[0]) * (c[1] - a[1]);
-    let r = (b[1] - a[1]) * (c[0] - a[0]);
-    let det = l - r;
-    // Shewchuk's bound for orient2d's first stage, widened to cover the rounding of the
-    // coordinate differences themselves.
-    let bound = 4.0 * f64::EPSILON * (l.abs() + r.abs());
-    if det.abs() > bound && det.is_finite() {
-        return det.partial_cmp(&0.0).unwrap_or(Ordering::Equal);
-    }
-    let e = |x: f64| Exact::from_f64(x);
-    let det = (e(b[0]) - e(a[0])) * (e(c[1]) - e(a[1])) - (e(b[1]) - e(a[1])) * (e(c[0]) - e(a[0]));
-    det.sign()
+    crate::predicates::orient2d(a, b, c)
 }
 
 pub(super) fn normalize(mesh: &mut LabeledMesh) -> Result<OrientationReport, MeshError> {

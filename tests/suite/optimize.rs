@@ -1,6 +1,7 @@
 //! The optimization loop of SPEC §6: Wolfe decrease on M', regularity after every rebuild,
 //! determinism, fixed vertices, descent on a jittered grid, and the C14 study's bookkeeping.
 
+use crate::common;
 use hotmesh::energy::{energy, EnergySpec, Normalization, Star};
 use hotmesh::optimize::{optimize, Direction, OptimizeOptions, OptimizeResult, StepDirection};
 use hotmesh::study::{run_c14_study, C14StudyOptions};
@@ -13,13 +14,7 @@ fn assert_wolfe_history(r: &OptimizeResult, opts: &OptimizeOptions) {
     for it in &r.history {
         for s in &it.steps {
             // Sufficient decrease on M' (the labeled abstract triangulation), from the record.
-            assert!(
-                s.energy_trial <= s.energy_before + c1 * s.step * s.dir_deriv,
-                "iter {}: φ(α) = {} > φ(0) + c1 α φ'(0) = {}",
-                it.iter,
-                s.energy_trial,
-                s.energy_before + c1 * s.step * s.dir_deriv
-            );
+            common::assert_sufficient_decrease(it.iter, s.energy_trial, s, c1);
             assert!(s.energy_trial <= s.energy_before);
             if s.direction != StepDirection::None {
                 assert!(s.step > 0.0 && s.dir_deriv < 0.0);

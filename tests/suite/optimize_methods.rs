@@ -46,13 +46,7 @@ fn every_accepted_nsh_step_satisfies_its_logged_line_search_conditions() {
             moved += 1;
             assert!(s.step > 0.0 && s.dir_deriv < 0.0);
             // Sufficient decrease of E_RT, the function the search evaluated.
-            assert!(
-                s.energy_after <= s.energy_before + c1 * s.step * s.dir_deriv,
-                "iter {}: E_RT = {} > {}",
-                it.iter,
-                s.energy_after,
-                s.energy_before + c1 * s.step * s.dir_deriv
-            );
+            common::assert_sufficient_decrease(it.iter, s.energy_after, s, c1);
             match s.rule {
                 SearchRule::StrongWolfe => assert!(s.strong_wolfe && s.final_deriv.abs() <= c2 * s.dir_deriv.abs()),
                 SearchRule::SufficientDecrease | SearchRule::Armijo => assert!(!s.strong_wolfe),

@@ -55,3 +55,10 @@ pub fn spec_strategy() -> impl proptest::strategy::Strategy<Value = hotmesh::ene
         normalization: [Normalization::None, Normalization::Area, Normalization::Area2][n],
     })
 }
+
+/// Armijo's sufficient decrease `φ(α) ≤ φ(0) + c1 α φ'(0)` of one logged step, where `value`
+/// is the `φ(α)` the search evaluated (`f(M')` for `hot`, `E_RT` for `nsh`).
+pub fn assert_sufficient_decrease(iter: usize, value: f64, s: &hotmesh::optimize::StepRecord, c1: f64) {
+    let bound = s.energy_before + c1 * s.step * s.dir_deriv;
+    assert!(value <= bound, "iter {iter}: φ(α) = {value} > φ(0) + c1 α φ'(0) = {bound}");
+}
