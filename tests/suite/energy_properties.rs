@@ -51,7 +51,7 @@ fn rel_err(approx: f64, exact: &Exact) -> f64 {
 
 /// The ladder on 200 seeded meshes (a quarter with inverted or overlapping triangles), for a
 /// spread of energies: MPFR-256 within 1e-60 of exact; f64 within 1e-11 of exact unless the
-/// evaluation's own condition estimate says it cannot be.
+/// evaluation's own rigorous bound says it cannot be.
 #[test]
 fn precision_ladder_on_200_meshes() {
     let specs = all_specs();

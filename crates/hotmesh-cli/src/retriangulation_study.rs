@@ -5,7 +5,7 @@ use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
 use hotmesh::optimize::study_meshes::StudyMesh;
 use hotmesh::optimize::Method;
-use hotmesh::study::retriangulation::{run_retriangulation_study, RetriangulationOptions};
+use hotmesh::study::retriangulation::{run_retriangulation_study, RetriangulationOptions, RetriangulationReport};
 use std::path::PathBuf;
 
 #[derive(Args, Debug, Clone)]
@@ -36,7 +36,7 @@ pub struct RetriangulationStudyArgs {
     pub magnitude: f64,
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Output folder: report.md, report.json.
+    /// Output folder: report.md, report.json, q3.png.
     #[arg(long, default_value = "out/retriangulation-study")]
     pub out: PathBuf,
     #[arg(long)]
@@ -78,7 +78,9 @@ pub fn cmd_retriangulation_study(a: &RetriangulationStudyArgs) -> Result<()> {
         o.iters, o.perturbations, o.magnitude, o.seed
     );
     std::fs::create_dir_all(&a.out).with_context(|| format!("{}: cannot create", a.out.display()))?;
-    let md = report.to_markdown(&command);
+    let png = a.out.join("q3.png");
+    super::output::write_atomic(&png, |tmp| spread_plot(tmp, &report, &command))?;
+    let md = format!("{}\n![Q3: spread of the final ★1-HOT over the starts](q3.png)\n", report.to_markdown(&command));
     super::output::write_atomic(&a.out.join("report.md"), |tmp| Ok(std::fs::write(tmp, &md)?))?;
     let json = serde_json::to_string_pretty(&serde_json::json!({"report": report, "command": command}))?;
     super::output::write_atomic(&a.out.join("report.json"), |tmp| Ok(std::fs::write(tmp, &json)?))?;
@@ -86,7 +88,44 @@ pub fn cmd_retriangulation_study(a: &RetriangulationStudyArgs) -> Result<()> {
         println!("{json}");
     } else {
         println!("{md}");
-        eprintln!("wrote {}/report.md, report.json", a.out.display());
+        eprintln!("wrote {}/report.md, report.json, q3.png", a.out.display());
     }
     Ok(())
+}
+
+/// Q3 as a picture: for each method, the relative spread of the final ★1-HOT over its starts
+/// against the vertex count (the largest spread over the meshes at each size), log-log.
+fn spread_plot(path: &std::path::Path, r: &RetriangulationReport, caption: &str) -> Result<()> {
+    use hotmesh::landscape::plot::{curve_plot, CurveOptions, Series};
+    let (sizes, methods) = (&r.options.sizes, &r.options.methods);
+    let series = methods
+        .iter()
+        .enumerate()
+        .map(|(k, m)| {
+            // The rows come mesh by mesh, size by size, method by method.
+            let y = (0..sizes.len())
+                .map(|j| {
+                    r.minima
+                        .iter()
+                        .enumerate()
+                        .filter(|(i, _)| i % methods.len() == k && (i / methods.len()) % sizes.len() == j)
+                        .map(|(_, row)| row.hot1_spread())
+                        .filter(|s| s.is_finite() && *s > 0.0)
+                        .reduce(f64::max)
+                })
+                .collect();
+            Series { label: m.name().to_string(), x: sizes.iter().map(|&n| n as f64).collect(), y }
+        })
+        .collect::<Vec<_>>();
+    let opts = CurveOptions {
+        title: "[M] §8 Q3: spread of the final ★1-HOT over perturbed starts".into(),
+        x_label: "vertices".into(),
+        y_label: "(max − min) / min".into(),
+        log_x: true,
+        log_abs_y: true,
+        size: (900, 600),
+        marks: vec![],
+        caption: caption.to_string(),
+    };
+    Ok(curve_plot(path, &series, &opts)?)
 }
