@@ -124,8 +124,8 @@ fn spread_plot(path: &std::path::Path, r: &RetriangulationReport, caption: &str)
         log_x: true,
         log_abs_y: true,
         size: (900, 600),
-        marks: vec![],
         caption: caption.to_string(),
+        ..Default::default()
     };
     Ok(curve_plot(path, &series, &opts)?)
 }
