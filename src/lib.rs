@@ -64,6 +64,7 @@ pub mod predicates;
 pub mod progress;
 pub mod regular;
 pub mod scalar;
+#[cfg(feature = "solver")]
 pub mod study;
 pub mod testmeshes;
 pub mod transport;

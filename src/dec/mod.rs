@@ -21,22 +21,30 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod meshes;
+#[cfg(feature = "solver")]
 pub mod norms;
+#[cfg(feature = "solver")]
 pub mod operators;
+#[cfg(feature = "solver")]
 pub mod poisson;
+#[cfg(feature = "solver")]
 pub mod solver;
 pub mod stars;
 pub mod summary;
 
+#[cfg(feature = "solver")]
 pub use norms::{
     convergence, error_norms, unit_square_mesh, ConvergenceReport, ConvergenceRow, ErrorNorms,
     Manufactured,
 };
+#[cfg(feature = "solver")]
 pub use operators::{apply_laplacian, d0, interior_vertices, laplacian};
+#[cfg(feature = "solver")]
 pub use poisson::{
     dirichlet_system, solve_dirichlet, solve_manufactured, solve_system, DirichletSystem, PoissonSolution,
     SolverMethod,
 };
+#[cfg(feature = "solver")]
 pub use solver::{Backend, SpdMatrix};
 pub use stars::{hodge_stars, HodgeStars};
 pub use meshes::{random_square, refined_domain, renumbered, shuffled, spatially_sorted, Domain};

@@ -9,7 +9,6 @@
 pub mod barrier;
 pub mod convexity;
 pub mod csv;
-pub mod plot;
 pub mod sweep;
 
 pub use barrier::{

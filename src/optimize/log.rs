@@ -6,7 +6,6 @@ use crate::predicates::orient2d;
 use serde::Serialize;
 use std::cmp::Ordering;
 use std::fmt::Write;
-use std::path::Path;
 
 /// One iteration of any method. Energies are the method's objective (★-HOT of its spec);
 /// `trial` is `f(M')`, the objective of the moved labels on the old connectivity (the
@@ -99,27 +98,6 @@ pub fn to_csv(rows: &[IterRow]) -> String {
         );
     }
     s
-}
-
-/// The objective against iteration (`E(M)` and `E(M'')`), PNG or SVG by the extension.
-pub fn plot_energy(path: &Path, rows: &[IterRow], title: &str, caption: &str) -> Result<(), crate::plot::PlotError> {
-    use crate::landscape::plot::{curve_plot, CurveOptions, Series};
-    let x: Vec<f64> = rows.iter().map(|r| r.iter as f64).collect();
-    let series = vec![
-        Series { label: "E(M'') after the iteration".into(), x: x.clone(), y: rows.iter().map(|r| r.after.is_finite().then_some(r.after)).collect() },
-        Series { label: "f(M') (extrapolated)".into(), x, y: rows.iter().map(|r| r.trial.is_finite().then_some(r.trial)).collect() },
-    ];
-    let opts = CurveOptions {
-        title: title.into(),
-        x_label: "iteration".into(),
-        y_label: "energy".into(),
-        log_x: false,
-        log_abs_y: false,
-        size: (900, 600),
-        marks: Vec::new(),
-        caption: caption.into(),
-    };
-    curve_plot(path, &series, &opts)
 }
 
 /// Equality of everything but the wall time: the same run on another machine or thread count

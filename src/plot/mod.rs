@@ -1,11 +1,22 @@
-//! Pictures: SVG and PNG through plotters.
+//! Pictures: SVG and PNG through plotters, behind the `plot` feature (on by default).
 //!
-//! No text is drawn (plotters' text needs an embedded font, and none is bundled yet), so the
-//! pictures never depend on system font libraries.
+//! [`options`] holds what a picture shows (series, overlays, sizes) as plain data, compiled
+//! either way. The drawing itself (`draw/`) is compiled only with `plot`; without it every entry
+//! point here refuses with [`PlotError::NotBuilt`] rather than writing nothing silently, so a
+//! build for fuzzing or for a headless library user skips plotters and its image encoders.
+//!
+//! Text uses an embedded font, so no picture depends on system font libraries.
 
-pub mod mesh;
+pub mod options;
 
-pub use mesh::{plot_mesh, plot_mesh_svg, MeshPlotOptions};
+#[cfg(feature = "plot")]
+mod draw;
+
+pub use options::{caption, ContourOptions, CurveOptions, LabeledPoint, MeshPlotOptions, Overlay, ScatterOptions, Series};
+
+use crate::landscape::sweep::GridSweep;
+use crate::mesh::LabeledMesh;
+use std::path::Path;
 
 /// Why a picture could not be drawn or written.
 #[derive(Debug, thiserror::Error)]
@@ -25,4 +36,66 @@ pub enum PlotError {
     },
     #[error("nothing to draw: the mesh has no vertices")]
     Empty,
+    #[error("{}: hotmesh was built without its `plot` feature, so it draws no pictures", path.display())]
+    NotBuilt { path: std::path::PathBuf },
+}
+
+/// Whether this build draws pictures (the `plot` feature).
+pub const AVAILABLE: bool = cfg!(feature = "plot");
+
+/// Runs the drawing call with the `plot` feature, and refuses naming `path` without it.
+macro_rules! drawn {
+    ($path:expr, $call:expr) => {{
+        #[cfg(feature = "plot")]
+        {
+            $call
+        }
+        #[cfg(not(feature = "plot"))]
+        {
+            Err(PlotError::NotBuilt { path: std::path::PathBuf::from($path) })
+        }
+    }};
+}
+
+/// Curves `y(x)` to `path` (`.png` or `.svg`).
+#[cfg_attr(not(feature = "plot"), allow(unused_variables))]
+pub fn curve_plot(path: &Path, series: &[Series], opts: &CurveOptions) -> Result<(), PlotError> {
+    drawn!(path, draw::curves::curve_plot(path, series, opts))
+}
+
+/// A contour map of energy `spec` of `sweep`, with `overlay` on top, to `path` (`.png` or `.svg`).
+#[cfg_attr(not(feature = "plot"), allow(unused_variables))]
+pub fn contour_map(path: &Path, sweep: &GridSweep, spec: usize, overlay: &Overlay, opts: &ContourOptions) -> Result<(), PlotError> {
+    drawn!(path, draw::contour::contour_map(path, sweep, spec, overlay, opts))
+}
+
+/// Labelled points on log-log axes to `path` (`.png` or `.svg`).
+#[cfg_attr(not(feature = "plot"), allow(unused_variables))]
+pub fn scatter_plot(path: &Path, points: &[LabeledPoint], opts: &ScatterOptions) -> Result<(), PlotError> {
+    drawn!(path, draw::scatter::scatter_plot(path, points, opts))
+}
+
+/// A mesh and its power dual to `path`; the extension picks SVG (`.svg`) or PNG (`.png`).
+#[cfg_attr(not(feature = "plot"), allow(unused_variables))]
+pub fn plot_mesh(path: impl AsRef<Path>, mesh: &LabeledMesh, options: &MeshPlotOptions) -> Result<(), PlotError> {
+    let path = path.as_ref();
+    drawn!(path, draw::mesh::plot_mesh(path, mesh, options))
+}
+
+/// A mesh and its power dual as an SVG document.
+#[cfg_attr(not(feature = "plot"), allow(unused_variables))]
+pub fn plot_mesh_svg(mesh: &LabeledMesh, options: &MeshPlotOptions) -> Result<String, PlotError> {
+    drawn!("<svg>", draw::mesh::plot_mesh_svg(mesh, options))
+}
+
+/// An optimizer's objective against iteration (`E(M'')` after each iteration and the
+/// extrapolated `f(M')`), PNG or SVG by the extension.
+pub fn energy_history(path: &Path, rows: &[crate::optimize::log::IterRow], title: &str, caption: &str) -> Result<(), PlotError> {
+    let x: Vec<f64> = rows.iter().map(|r| r.iter as f64).collect();
+    let series = vec![
+        Series { label: "E(M'') after the iteration".into(), x: x.clone(), y: rows.iter().map(|r| r.after.is_finite().then_some(r.after)).collect() },
+        Series { label: "f(M') (extrapolated)".into(), x, y: rows.iter().map(|r| r.trial.is_finite().then_some(r.trial)).collect() },
+    ];
+    let opts = CurveOptions { title: title.into(), x_label: "iteration".into(), caption: caption.into(), ..CurveOptions::default() };
+    curve_plot(path, &series, &opts)
 }

@@ -7,7 +7,7 @@
 use super::claims::fig31::edge_grid;
 use crate::energy::{energies, EnergySpec};
 use crate::landscape::csv as lcsv;
-use crate::landscape::plot::{contour_map, curve_plot, ContourOptions, CurveOptions, Overlay, Series};
+use crate::plot::{contour_map, curve_plot, ContourOptions, CurveOptions, Overlay, Series};
 use crate::landscape::{linspace, sweep_grid, Connectivity, GridSpec, GridSweep, SweepOptions};
 use crate::mesh::{LabeledMesh, VertexId};
 use crate::testmeshes::delaunay;

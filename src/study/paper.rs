@@ -8,7 +8,7 @@
 use super::claims::{self, c10, c11, c13, c14, c6, c7, c9, fig31, fig52, Judged, F1, T1};
 use crate::energy::{EnergySpec, Star};
 use crate::landscape::csv as lcsv;
-use crate::landscape::plot::{contour_map, curve_plot, ContourOptions, CurveOptions, Overlay, Series};
+use crate::plot::{contour_map, curve_plot, ContourOptions, CurveOptions, Overlay, Series};
 use crate::landscape::{line_sweep, sweep_grid, BarrierReport, Connectivity, GridSpec, GridSweep, SweepOptions};
 use crate::mesh::LabeledMesh;
 use crate::testmeshes::{fig51, FIG51_FREE};

@@ -1,7 +1,7 @@
 //! Sweeps, CSV, pictures and the approach classifier.
 
 use hotmesh::energy::{EnergySpec, Star};
-use hotmesh::landscape::plot::{contour_map, curve_plot, ContourOptions, CurveOptions, Overlay, Series};
+use hotmesh::plot::{contour_map, curve_plot, ContourOptions, CurveOptions, Overlay, Series};
 use hotmesh::landscape::*;
 use hotmesh::scalar::{Exact, Mpfr256, Scalar};
 use hotmesh::testmeshes::{fig51, FIG51_FREE};

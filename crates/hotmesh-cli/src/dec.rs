@@ -239,7 +239,7 @@ fn run_refinement(a: &ConvergenceArgs, domain: Domain, problem: Manufactured, le
 
 /// A log-log picture of the L2 and max errors against h, one curve per report and norm.
 pub fn refinement_plot(path: &Path, title: &str, reports: &[RefinementReport], caption: &str) -> Result<()> {
-    use hotmesh::landscape::plot::{curve_plot, CurveOptions, Series};
+    use hotmesh::plot::{curve_plot, CurveOptions, Series};
     let mut series = Vec::new();
     for r in reports {
         let x: Vec<f64> = r.rows.iter().map(|row| row.h).collect();

@@ -8,7 +8,7 @@ use hotmesh::grad::compare::{compare, Options, Table};
 use hotmesh::grad::layout::renumber_if_scrambled;
 use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
-use plotters::prelude::*;
+use hotmesh::plot::{scatter_plot, LabeledPoint, ScatterOptions};
 use serde_json::json;
 use std::io::IsTerminal;
 use std::path::Path;
@@ -62,45 +62,16 @@ pub fn cmd_grad_compare(path: &Path, spec: &EnergySpec, repeats: usize, plot: &P
 /// Max relative error (log) against time over one energy evaluation (log), one labelled point per
 /// method; methods whose error is exactly zero sit on the bottom edge.
 fn draw(table: &Table, path: &Path, source: &str) -> Result<()> {
-    hotmesh::landscape::plot::register_fonts();
-    let points: Vec<(String, f64, f64)> = table
+    let points: Vec<LabeledPoint> = table
         .rows
         .iter()
-        .filter_map(|r| Some((r.method.clone(), r.relative_time, r.max_relative_error?)))
+        .filter_map(|r| Some(LabeledPoint { label: r.method.clone(), x: r.relative_time, y: r.max_relative_error? }))
         .collect();
-    let floor = points.iter().map(|p| p.2).filter(|e| *e > 0.0).fold(f64::EPSILON, f64::min) / 10.0;
-    let (tmin, tmax) = points.iter().fold((f64::INFINITY, 0.0f64), |(a, b), p| (a.min(p.1), b.max(p.1)));
-    let emax = points.iter().fold(floor * 10.0, |m, p| m.max(p.2));
-    let root = BitMapBackend::new(path, (900, 640)).into_drawing_area();
-    root.fill(&WHITE).map_err(plot_error)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(format!("{} — {} triangles ({source})", table.spec, table.n_triangles), ("sans-serif", 18))
-        .margin(16)
-        .x_label_area_size(44)
-        .y_label_area_size(70)
-        .build_cartesian_2d(
-            ((tmin / 1.5).max(1e-3)..tmax * 1.5).log_scale(),
-            (floor..emax * 10.0).log_scale(),
-        )
-        .map_err(plot_error)?;
-    chart
-        .configure_mesh()
-        .x_desc("time / one energy evaluation")
-        .y_desc("max relative error vs exact")
-        .draw()
-        .map_err(plot_error)?;
-    for (name, t, e) in &points {
-        let e = e.max(floor);
-        chart.draw_series(std::iter::once(Circle::new((*t, e), 5, BLUE.filled()))).map_err(plot_error)?;
-        chart
-            .draw_series(std::iter::once(Text::new(name.clone(), (*t, e * 1.6), ("sans-serif", 15))))
-            .map_err(plot_error)?;
-    }
-    root.present().map_err(plot_error)?;
-    Ok(())
-}
-
-/// plotters' errors borrow the backend's error type, which is not `Send`.
-fn plot_error(e: impl std::fmt::Display) -> anyhow::Error {
-    anyhow::anyhow!("{e}")
+    let opts = ScatterOptions {
+        title: format!("{} — {} triangles ({source})", table.spec, table.n_triangles),
+        x_label: "time / one energy evaluation".into(),
+        y_label: "max relative error vs exact".into(),
+        ..ScatterOptions::default()
+    };
+    Ok(scatter_plot(path, &points, &opts)?)
 }

@@ -5,7 +5,8 @@ use super::commands::{load_mesh, provenance, spec_json};
 use hotmesh::energy::{evaluate, Precision};
 use hotmesh::io::save;
 use hotmesh::study::optimize_compare::{run_compare, CompareOptions};
-use hotmesh::optimize::log::{plot_energy, to_csv};
+use hotmesh::optimize::log::to_csv;
+use hotmesh::plot::energy_history;
 use hotmesh::optimize::study_meshes::StudyMesh;
 use hotmesh::optimize::{run_method, IterRow, Method, MethodOptions, NshStart};
 use anyhow::{bail, Context, Result};
@@ -139,7 +140,7 @@ pub fn cmd_optimize(a: &OptimizeArgs) -> Result<()> {
         super::output::write_atomic(p, |tmp| Ok(std::fs::write(tmp, serde_json::to_string_pretty(&r.rows)?)?))?;
     }
     if let Some(p) = &a.plot {
-        plot_energy(p, &r.rows, &format!("{} on {}: {spec}", a.method.name(), loaded.source), &format!("hotmesh {}", env!("CARGO_PKG_VERSION")))?;
+        energy_history(p, &r.rows, &format!("{} on {}: {spec}", a.method.name(), loaded.source), &format!("hotmesh {}", env!("CARGO_PKG_VERSION")))?;
     }
     let initial = evaluate(&loaded.mesh, &spec, Precision::Auto)?;
     let fin = evaluate(&r.mesh, &spec, Precision::Auto)?;

@@ -96,7 +96,7 @@ pub fn cmd_retriangulation_study(a: &RetriangulationStudyArgs) -> Result<()> {
 /// Q3 as a picture: for each method, the relative spread of the final ★1-HOT over its starts
 /// against the vertex count (the largest spread over the meshes at each size), log-log.
 fn spread_plot(path: &std::path::Path, r: &RetriangulationReport, caption: &str) -> Result<()> {
-    use hotmesh::landscape::plot::{curve_plot, CurveOptions, Series};
+    use hotmesh::plot::{curve_plot, CurveOptions, Series};
     let (sizes, methods) = (&r.options.sizes, &r.options.methods);
     let series = methods
         .iter()

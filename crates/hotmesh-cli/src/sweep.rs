@@ -60,8 +60,9 @@ pub(super) fn cmd_sweep(
     output: &Path,
     plot: Option<&Path>,
 ) -> Result<()> {
-    use hotmesh::landscape::plot::{curve_plot, CurveOptions, Overlay, Series};
-    use hotmesh::landscape::{csv, plot as lplot, GridSpec, SweepOptions};
+    use hotmesh::plot::{curve_plot, CurveOptions, Overlay, Series};
+    use hotmesh::landscape::{csv, GridSpec, SweepOptions};
+    use hotmesh::plot as lplot;
     let loaded = load_mesh(path)?;
     let vid = vertex_of(&loaded, v)?;
     anyhow::ensure!((2..=2000).contains(&n), "--n {n}: choose between 2 and 2000");

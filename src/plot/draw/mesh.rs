@@ -7,37 +7,11 @@
 //! the points (and the dual, where it stays near them) with a margin, at equal scales in x and y
 //! (y up).
 
-use super::PlotError;
+use crate::plot::{MeshPlotOptions, PlotError};
 use crate::mesh::{LabeledMesh, TriangleId};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
-
-/// What to draw.
-#[derive(Clone, Debug, PartialEq)]
-pub struct MeshPlotOptions {
-    /// Picture size in pixels.
-    pub width: u32,
-    pub height: u32,
-    /// The margin around the fitted bounds, as a fraction of their larger side.
-    pub margin: f64,
-    /// Draw the power dual.
-    pub dual: bool,
-    /// Mark the vertices with dots.
-    pub vertices: bool,
-}
-
-impl Default for MeshPlotOptions {
-    fn default() -> Self {
-        MeshPlotOptions {
-            width: 800,
-            height: 800,
-            margin: 0.05,
-            dual: true,
-            vertices: true,
-        }
-    }
-}
 
 const FILL: RGBColor = RGBColor(222, 232, 245);
 const INVERTED: RGBColor = RGBColor(240, 110, 100);
