@@ -163,6 +163,21 @@ pub fn lloyd_target(mesh: &LabeledMesh, stars: &Stars, loops: &[Vec<P>], v: usiz
     (a > 0.0 && mx.is_finite() && my.is_finite()).then(|| [mx / a, my / a])
 }
 
+/// Laplacian smoothing's target for interior vertex `v`: the mean of its neighbours (each
+/// counted once, however many of `v`'s triangles it is in).
+pub fn laplacian_target(mesh: &LabeledMesh, stars: &Stars, v: usize) -> Option<P> {
+    let tris = mesh.topology.triangles();
+    let mut neighbours: Vec<usize> = stars.star[v].iter().flat_map(|&t| tris[t].map(|x| x.index())).filter(|&u| u != v).collect();
+    neighbours.sort_unstable();
+    neighbours.dedup();
+    let n = neighbours.len() as f64;
+    let (sx, sy) = neighbours.iter().fold((0.0, 0.0), |(sx, sy), &u| {
+        let p = mesh.point(crate::mesh::VertexId::new(u));
+        (sx + p[0], sy + p[1])
+    });
+    (n > 0.0 && sx.is_finite() && sy.is_finite()).then(|| [sx / n, sy / n])
+}
+
 /// ODT's target for interior vertex `v`.
 pub fn odt_target(mesh: &LabeledMesh, stars: &Stars, v: usize) -> Option<P> {
     let tris = mesh.topology.triangles();

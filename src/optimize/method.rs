@@ -1,4 +1,4 @@
-//! The four methods of `hotmesh optimize --method`, on one domain and one set of boundary
+//! The five methods of `hotmesh optimize --method`, on one domain and one set of boundary
 //! rules: boundary vertices fixed, boundary weights fixed, the input's boundary edges
 //! constrained ([`Retriangulator::Domain`]).
 //!
@@ -12,7 +12,7 @@
 //!   ODT's results are all computed and the descent starts from the one with the lowest
 //!   objective). Descent from there only lowers the objective, so `nsh` ends at or below the
 //!   smoothers' energy by construction; `--nsh-start input` gives the cold start.
-//! - `lloyd`, `odt`: the classical smoothers ([`super::smooth`]).
+//! - `lloyd`, `odt`, `laplacian`: the classical smoothers ([`super::smooth`]).
 
 use super::log::IterRow;
 use super::moves::MoveOptions;
@@ -32,16 +32,26 @@ pub enum Method {
     Nsh,
     Lloyd,
     Odt,
+    /// Laplacian smoothing: each interior vertex to the mean of its neighbours.
+    Laplacian,
 }
 
 impl Method {
-    pub const ALL: [Method; 4] = [Method::Hot, Method::Nsh, Method::Lloyd, Method::Odt];
+    pub const ALL: [Method; 5] = [Method::Hot, Method::Nsh, Method::Lloyd, Method::Odt, Method::Laplacian];
     pub fn name(self) -> &'static str {
+        match self.smoother() {
+            Some(s) => s.name(),
+            None if self == Method::Hot => "hot",
+            None => "nsh",
+        }
+    }
+    /// The smoother this method runs, for the smoother-like methods.
+    pub fn smoother(self) -> Option<Smoother> {
         match self {
-            Method::Hot => "hot",
-            Method::Nsh => "nsh",
-            Method::Lloyd => "lloyd",
-            Method::Odt => "odt",
+            Method::Hot | Method::Nsh => None,
+            Method::Lloyd => Some(Smoother::Lloyd),
+            Method::Odt => Some(Smoother::Odt),
+            Method::Laplacian => Some(Smoother::Laplacian),
         }
     }
 }
@@ -161,8 +171,8 @@ pub fn run_method(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut dyn FnMut
         })
     };
     match o.method {
-        Method::Lloyd | Method::Odt => {
-            let kind = if o.method == Method::Lloyd { Smoother::Lloyd } else { Smoother::Odt };
+        Method::Lloyd | Method::Odt | Method::Laplacian => {
+            let kind = o.method.smoother().expect("a smoother method");
             let (out, rows) = smoother(kind, &mut *observe)?;
             finish(o.method, out, rows, None, Vec::new(), None)
         }
@@ -181,7 +191,7 @@ pub fn run_method(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut dyn FnMut
                 if o.nsh_start == which || o.nsh_start == NshStart::Best {
                     let (m, r) = smoother(kind, &mut *observe)?;
                     rows.extend(r);
-                    starts.push((format!("{kind:?}").to_lowercase(), m));
+                    starts.push((kind.name().into(), m));
                 }
             }
             let mut start_energies = Vec::new();

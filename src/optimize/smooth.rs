@@ -8,7 +8,7 @@
 //! never produce an inverted mesh. They stop when the largest move is below `tol` mean edge
 //! lengths, or after `iters` iterations.
 
-use super::cells::{boundary_loops, lloyd_target, odt_target, Stars};
+use super::cells::{boundary_loops, laplacian_target, lloyd_target, odt_target, Stars};
 use super::log::{angles, IterRow};
 use super::retri::Retriangulator;
 use super::OptimizeError;
@@ -25,6 +25,18 @@ use std::time::Instant;
 pub enum Smoother {
     Lloyd,
     Odt,
+    Laplacian,
+}
+
+impl Smoother {
+    /// The name in logs, reports and `--method`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Smoother::Lloyd => "lloyd",
+            Smoother::Odt => "odt",
+            Smoother::Laplacian => "laplacian",
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -85,6 +97,7 @@ pub fn smooth(
                 match kind {
                     Smoother::Lloyd => lloyd_target(&current, &stars, &loops, v),
                     Smoother::Odt => odt_target(&current, &stars, v),
+                    Smoother::Laplacian => laplacian_target(&current, &stars, v),
                 }
             })
             .collect();
@@ -132,11 +145,7 @@ pub fn smooth(
         let after = energy::<f64>(&current, spec)?;
         let (lo, hi, inv) = angles(&current);
         let row = IterRow {
-            stage: match kind {
-                Smoother::Lloyd => "lloyd",
-                Smoother::Odt => "odt",
-            }
-            .into(),
+            stage: kind.name().into(),
             iter,
             energy: e0,
             trial,

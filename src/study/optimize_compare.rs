@@ -127,12 +127,13 @@ pub fn run_compare(o: &CompareOptions, progress: &mut dyn FnMut(&str, &str)) -> 
         let input = study_mesh(kind, o.vertices, o.seed)?;
         let name = kind.name();
         rows.push(judge(name, "input", &input, 0.0, 0, None, o.problem));
-        let runs: [(&str, Method, NshStart); 5] = [
+        let runs: [(&str, Method, NshStart); 6] = [
             ("hot", Method::Hot, NshStart::Best),
             ("nsh", Method::Nsh, NshStart::Best),
             ("nsh-cold", Method::Nsh, NshStart::Input),
             ("lloyd", Method::Lloyd, NshStart::Best),
             ("odt", Method::Odt, NshStart::Best),
+            ("laplacian", Method::Laplacian, NshStart::Best),
         ];
         for (label, method, start) in runs {
             progress(name, label);

@@ -10,7 +10,7 @@ use crate::mesh::LabeledMesh;
 use crate::optimize::{run_method, Method, MethodOptions};
 
 /// The names [`producer`] accepts. `nsh-w` is `nsh` descending in the weights too.
-pub const METHODS: &[&str] = &["input", "lloyd", "odt", "hot", "nsh", "nsh-w"];
+pub const METHODS: &[&str] = &["input", "lloyd", "odt", "laplacian", "hot", "nsh", "nsh-w"];
 
 fn area(m: &LabeledMesh) -> f64 {
     m.topology.triangle_ids().map(|t| m.doubled_signed_area(t).abs() / 2.0).sum()
@@ -39,6 +39,7 @@ pub fn producer(name: &str, iters: usize) -> Result<Producer, String> {
         "input" => Ok(Producer::input()),
         "lloyd" => Ok(method_producer(name, Method::Lloyd, false, iters)),
         "odt" => Ok(method_producer(name, Method::Odt, false, iters)),
+        "laplacian" => Ok(method_producer(name, Method::Laplacian, false, iters)),
         "hot" => Ok(method_producer(name, Method::Hot, true, iters)),
         "nsh" => Ok(method_producer(name, Method::Nsh, false, iters)),
         "nsh-w" => Ok(method_producer(name, Method::Nsh, true, iters)),

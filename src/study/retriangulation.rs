@@ -163,9 +163,11 @@ fn distinct(values: &[f64], tol: f64) -> usize {
 pub fn run_retriangulation_study(o: &RetriangulationOptions) -> Result<RetriangulationReport, String> {
     let start = Instant::now();
     let families = |m: Method| -> Vec<(&'static str, EnergySpec)> {
-        match m {
-            Method::Hot | Method::Nsh => vec![("f", EnergySpec::formula(Star::Star1)), ("t", EnergySpec::theory(Star::Star1))],
-            Method::Lloyd | Method::Odt => vec![("-", EnergySpec::formula(Star::Star1))],
+        // A smoother is driven by no energy, so it runs once; the HOT methods run on each family.
+        if m.smoother().is_some() {
+            vec![("-", EnergySpec::formula(Star::Star1))]
+        } else {
+            vec![("f", EnergySpec::formula(Star::Star1)), ("t", EnergySpec::theory(Star::Star1))]
         }
     };
     let total: usize = o.meshes.len() * o.sizes.len() * o.methods.iter().map(|&m| families(m).len() + o.perturbations).sum::<usize>();

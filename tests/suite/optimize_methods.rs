@@ -217,3 +217,33 @@ fn the_retriangulation_study_counts_what_the_logs_say() {
     let md = r.to_markdown("test");
     assert!(md.contains("## Q1") && md.contains("## Q2") && md.contains("## Q3"));
 }
+
+/// Laplacian smoothing's fixed point: once the smoother stops (no vertex moves more than its
+/// tolerance), every free vertex sits at the mean of its neighbours in the final mesh, up to a
+/// small multiple of the stopping tolerance, and the mesh is smoother than the input.
+#[test]
+fn laplacian_smoothing_ends_with_every_free_vertex_at_its_neighbours_mean() {
+    let mesh = study_mesh(StudyMesh::JitteredGrid, 200, 3).unwrap();
+    let mut o = MethodOptions::new(Method::Laplacian, EnergySpec::formula(Star::Star1));
+    o.smooth.iters = 2000;
+    let r = run_method(&mesh, &o, &mut |_| {}).unwrap();
+    let m = &r.mesh;
+    let h = m.topology.edge_ids().map(|e| {
+        let [a, b] = m.topology.edge(e).map(|x| m.point(x));
+        ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
+    }).sum::<f64>() / m.topology.n_edges() as f64;
+    let fixed = m.topology.boundary_vertex_mask();
+    let mut worst = 0.0f64;
+    for v in (0..m.n_vertices()).filter(|&v| !fixed[v]) {
+        let mut nb: Vec<usize> = m.topology.triangles().iter().filter(|t| t.iter().any(|x| x.index() == v)).flat_map(|t| t.map(|x| x.index())).filter(|&u| u != v).collect();
+        nb.sort_unstable();
+        nb.dedup();
+        let mean = nb.iter().fold([0.0, 0.0], |s, &u| [s[0] + m.labels.points[u][0], s[1] + m.labels.points[u][1]]).map(|c| c / nb.len() as f64);
+        let p = m.labels.points[v];
+        worst = worst.max(((p[0] - mean[0]).powi(2) + (p[1] - mean[1]).powi(2)).sqrt() / h);
+    }
+    println!("laplacian: {} rows, worst distance to the neighbours' mean {worst:.2e} mean edge lengths", r.rows.len());
+    assert!(r.rows.len() < 2000, "the smoother did not converge in 2000 iterations");
+    assert!(worst < 1e-3, "a free vertex is {worst:.2e} mean edge lengths from its neighbours' mean");
+    assert!(r.final_energy < r.initial_energy);
+}

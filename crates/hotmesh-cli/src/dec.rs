@@ -52,8 +52,8 @@ pub struct ConvergenceArgs {
     /// Vertex-count ratio between levels (4 halves h).
     #[arg(long, default_value_t = 4)]
     pub factor: usize,
-    /// Mesh producers, comma-separated: input (the generated mesh), lloyd, odt (the classical
-    /// smoothers), hot ([H]'s loop, positions and weights), nsh ([N]'s improvement, positions),
+    /// Mesh producers, comma-separated: input (the generated mesh), lloyd, odt, laplacian (the
+    /// classical smoothers), hot ([H]'s loop, positions and weights), nsh ([N]'s improvement, positions),
     /// nsh-w (nsh, positions and weights). All optimize ★1-HOT with the boundary fixed.
     #[arg(long, value_delimiter = ',', default_value = "input")]
     pub method: Vec<String>,
@@ -308,7 +308,7 @@ pub struct DecStudyArgs {
     #[arg(long, value_enum, value_delimiter = ',', default_value = "square,disk,lshape")]
     pub domains: Vec<Domain>,
     /// Mesh producers, comma-separated (input is always included as the reference): input,
-    /// lloyd, odt, hot, nsh, nsh-w (see `convergence --help`).
+    /// lloyd, odt, laplacian, hot, nsh, nsh-w (see `convergence --help`).
     #[arg(long, value_delimiter = ',', default_value = "input,lloyd,odt,hot,nsh,nsh-w")]
     pub method: Vec<String>,
     #[arg(long, default_value_t = 3)]

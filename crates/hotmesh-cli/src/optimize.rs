@@ -28,6 +28,8 @@ Lloyd's and ODT's results (--nsh-start).
   hot    [H]'s loop: the line search on the extrapolation f(M'), re-triangulation after.
   lloyd  Lloyd / CVT: every free vertex to its (domain-clipped) Voronoi cell's centroid.
   odt    Chen-Xu's optimal Delaunay triangulation update.
+  laplacian  Laplacian smoothing: every free vertex to the mean of its neighbours (the oldest \
+smoother, a baseline below Lloyd and ODT).
 
 The per-iteration log (--log CSV, --log-json) has E(M), f(M'), E(M''), flips, collapses, \
 removals, insertions, step lengths, gradient norm, min/max angle, inverted, hidden, wall time.")]
