@@ -21,8 +21,8 @@ fuzz_target!(|data: &[u8]| {
     let spec = EnergySpec {
         star: Star::ALL[pick % 3],
         family: if pick & 4 == 0 { Family::Formula } else { Family::Theory },
-        boundary: [BoundaryPolicy::Signed, BoundaryPolicy::Theory, BoundaryPolicy::PositiveOnly][(pick >> 3) % 3],
-        normalization: [Normalization::None, Normalization::Area, Normalization::Area2][(pick >> 5) % 3],
+        boundary: BoundaryPolicy::ALL[(pick >> 3) % BoundaryPolicy::ALL.len()],
+        normalization: Normalization::ALL[(pick >> 5) % Normalization::ALL.len()],
     };
     let Ok(loaded) = hotmesh::io::load(&path, &Default::default()) else { return };
     let exact = energy::<Exact>(&mesh, &spec).expect("nondegenerate");

@@ -103,14 +103,16 @@ fn local_terms<S: Scalar, L: VertexLabels<S>>(
 ///
 /// - interior edge, formula family: +1;
 /// - interior edge, theory family: `sgn(H_k + H_l)` (both share `L`, so this is `sgn(h_k + h_l)`);
-/// - boundary edge: +1 (`signed`), `sgn(H)` (`theory`), or `[H > 0]` (`positive-only`).
+/// - boundary edge: +1 (`signed`), `sgn(H)` (`theory`), `[H > 0]` (`positive-only`), or 0
+///   (`interior`).
 #[inline(always)]
 pub fn edge_factor<S: Scalar>(spec: &EnergySpec, own_h: &S, twin_h: Option<&S>) -> i8 {
     factor_of(spec, twin_h.is_some(), deciding(spec, own_h, twin_h).as_ref())
 }
 
-/// The value whose sign decides an edge term's factor under `spec`, or `None` where the term
-/// counts +1 whatever the signs (the case analysis of [`edge_factor`]).
+/// The value whose sign decides an edge term's factor under `spec`, or `None` where no sign
+/// decides: the term counts +1 whatever the signs, or (a boundary edge under `interior`) not at
+/// all (the case analysis of [`edge_factor`]).
 #[inline(always)]
 fn deciding<S: Scalar>(spec: &EnergySpec, own_h: &S, twin_h: Option<&S>) -> Option<S> {
     match twin_h {
@@ -119,7 +121,7 @@ fn deciding<S: Scalar>(spec: &EnergySpec, own_h: &S, twin_h: Option<&S>) -> Opti
             Family::Theory => Some(own_h.clone() + other.clone()),
         },
         None => match spec.boundary {
-            BoundaryPolicy::Signed => None,
+            BoundaryPolicy::Signed | BoundaryPolicy::Interior => None,
             BoundaryPolicy::Theory | BoundaryPolicy::PositiveOnly => Some(own_h.clone()),
         },
     }
@@ -134,6 +136,7 @@ fn factor_of<S: Scalar>(spec: &EnergySpec, interior: bool, decider: Option<&S>) 
         Ordering::Greater => 1,
     };
     match decider {
+        None if !interior && spec.boundary == BoundaryPolicy::Interior => 0,
         None => 1,
         Some(d) if interior || spec.boundary == BoundaryPolicy::Theory => sign(d.sign()),
         Some(d) => i8::from(d.sign() == Ordering::Greater),

@@ -63,6 +63,10 @@ pub enum BoundaryPolicy {
     Theory,
     /// Only when `h > 0` (the reference program's per-edge evaluation).
     PositiveOnly,
+    /// Not at all: only interior edges count. With the boundary vertices fixed (every optimizer
+    /// here fixes them) this is the part of the energy the free vertices shape most directly;
+    /// its boundary terms are the difference to `signed`.
+    Interior,
 }
 
 /// What each triangle's contribution is divided by.
@@ -82,7 +86,7 @@ impl Family {
 }
 
 impl BoundaryPolicy {
-    pub const ALL: [BoundaryPolicy; 3] = [BoundaryPolicy::Signed, BoundaryPolicy::Theory, BoundaryPolicy::PositiveOnly];
+    pub const ALL: [BoundaryPolicy; 4] = [BoundaryPolicy::Signed, BoundaryPolicy::Theory, BoundaryPolicy::PositiveOnly, BoundaryPolicy::Interior];
 }
 
 impl Normalization {
@@ -174,6 +178,7 @@ impl fmt::Display for EnergySpec {
             BoundaryPolicy::Signed => "signed",
             BoundaryPolicy::Theory => "theory",
             BoundaryPolicy::PositiveOnly => "positive-only",
+            BoundaryPolicy::Interior => "interior",
         };
         write!(f, "{fam}_{{{},2}}{norm} [boundary {b}]", self.star.index())
     }

@@ -237,8 +237,8 @@ fn f1_is_f0_plus_f2_on_every_mesh() {
     use hotmesh::energy::{BoundaryPolicy, Normalization};
     for seed in 0..common::scaled(1000) {
         let mesh = random_abstract(seed, 5 + seed as usize % 10, 0.3, 0.1);
-        let boundary = [BoundaryPolicy::Signed, BoundaryPolicy::Theory, BoundaryPolicy::PositiveOnly][seed as usize % 3];
-        let norm = [Normalization::None, Normalization::Area, Normalization::Area2][(seed / 3) as usize % 3];
+        let boundary = BoundaryPolicy::ALL[seed as usize % BoundaryPolicy::ALL.len()];
+        let norm = Normalization::ALL[(seed / 4) as usize % Normalization::ALL.len()];
         let e = |s: Star| hotmesh::energy::energy::<Exact>(&mesh, &EnergySpec::formula(s).with_boundary(boundary).normalized(norm)).unwrap();
         assert_eq!(e(Star::Star1), e(Star::Star0) + e(Star::Star2), "seed {seed}");
     }

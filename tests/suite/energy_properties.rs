@@ -16,17 +16,9 @@ use std::cmp::Ordering;
 fn all_specs() -> Vec<EnergySpec> {
     let mut v = Vec::new();
     for star in Star::ALL {
-        for family in [Family::Formula, Family::Theory] {
-            for boundary in [
-                BoundaryPolicy::Signed,
-                BoundaryPolicy::Theory,
-                BoundaryPolicy::PositiveOnly,
-            ] {
-                for normalization in [
-                    Normalization::None,
-                    Normalization::Area,
-                    Normalization::Area2,
-                ] {
+        for family in Family::ALL {
+            for boundary in BoundaryPolicy::ALL {
+                for normalization in Normalization::ALL {
                     v.push(EnergySpec {
                         star,
                         family,
@@ -281,4 +273,40 @@ fn normalized_theory_term_jumps_across_the_switch() {
     assert!((j1 - j2).abs() <= 1e-3 * j1 && j1 > 0.1, "t̄: gaps {j1:e}, {j2:e}");
     // Negative just outside the circle (the Delaunay side, h_k + h_l > 0).
     assert!(edge_term_off_the_circle(&t_bar, &nearer).sign() == Ordering::Less);
+}
+
+/// The `interior` boundary policy drops exactly the boundary edges' terms: in exact arithmetic,
+/// edge by edge, its parts vanish on the boundary and equal the `signed` (formula) or `theory`
+/// (theory family) policy's parts inside, so its total is theirs minus their boundary parts.
+/// The difference must be non-zero on some mesh, or the test would not see the policy at all.
+#[test]
+fn the_interior_policy_drops_exactly_the_boundary_terms() {
+    use hotmesh::energy::breakdown;
+    let mut differs = 0;
+    for seed in 0..common::scaled(30) {
+        let mesh = random_abstract(seed, 6 + seed as usize % 8, 0.3, 0.1);
+        let topo = &mesh.topology;
+        for star in Star::ALL {
+            for with in [EnergySpec::formula(star), EnergySpec::theory(star).normalized(Normalization::Area)] {
+                let without = with.with_boundary(BoundaryPolicy::Interior);
+                let (Ok(a), Ok(b)) = (breakdown::<Exact>(&mesh, &with), breakdown::<Exact>(&mesh, &without)) else { continue };
+                let mut boundary_part = Exact::zero();
+                for e in topo.edge_ids() {
+                    let on_boundary = topo.edge_sides(e)[1].is_none();
+                    if on_boundary {
+                        assert!(b.per_edge[e.index()].is_zero(), "seed {seed}, {without}: boundary edge {} counts", e.index());
+                        boundary_part = boundary_part + a.per_edge[e.index()].clone();
+                    } else {
+                        assert_eq!(b.per_edge[e.index()], a.per_edge[e.index()], "seed {seed}, {without}: interior edge {}", e.index());
+                    }
+                }
+                assert_eq!(b.total.clone(), a.total.clone() - boundary_part.clone(), "seed {seed}, {without}");
+                differs += usize::from(!boundary_part.is_zero());
+                // The bounded f64 evaluation of the new policy vouches for its value too.
+                let ev = evaluate(&mesh, &without, Precision::F64).unwrap();
+                assert!((ev.value - b.total.to_f64()).abs() <= ev.error_bound, "seed {seed}, {without}");
+            }
+        }
+    }
+    assert!(differs > 0, "no mesh had a non-zero boundary part");
 }

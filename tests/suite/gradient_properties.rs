@@ -12,26 +12,7 @@ use hotmesh::scalar::{Exact, Fwd, Mpfr256, Scalar};
 use hotmesh::testmeshes::{random_abstract, random_delaunay};
 use proptest::prelude::*;
 
-fn spec_strategy() -> impl Strategy<Value = EnergySpec> {
-    (0usize..3, any::<bool>(), 0usize..3, 0usize..3).prop_map(|(s, theory, b, n)| EnergySpec {
-        star: Star::ALL[s],
-        family: if theory {
-            Family::Theory
-        } else {
-            Family::Formula
-        },
-        boundary: [
-            BoundaryPolicy::Signed,
-            BoundaryPolicy::Theory,
-            BoundaryPolicy::PositiveOnly,
-        ][b],
-        normalization: [
-            Normalization::None,
-            Normalization::Area,
-            Normalization::Area2,
-        ][n],
-    })
-}
+use crate::common::spec_strategy;
 
 fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
     a.iter()
@@ -206,7 +187,7 @@ fn hessian_assembly_on_good_triangles() {
         let mesh = hotmesh::testmeshes::jittered_grid(seed, 3, 3, 0.2, 0.05);
         for star in Star::ALL {
             for family in [Family::Formula, Family::Theory] {
-                for (boundary, normalization) in [(BoundaryPolicy::Signed, Normalization::None), (BoundaryPolicy::Theory, Normalization::Area), (BoundaryPolicy::PositiveOnly, Normalization::Area2)] {
+                for (boundary, normalization) in [(BoundaryPolicy::Signed, Normalization::None), (BoundaryPolicy::Theory, Normalization::Area), (BoundaryPolicy::PositiveOnly, Normalization::Area2), (BoundaryPolicy::Interior, Normalization::Area)] {
                     let spec = EnergySpec { star, family, boundary, normalization };
                     let (_, h) = hessian(&mesh, &spec).unwrap();
                     let compared = fd_columns_of_the_hessian(&mesh, &spec, &h).unwrap_or_else(|e| panic!("seed {seed}: {e}"));

@@ -46,7 +46,7 @@ fn quad(rng: &mut ChaCha8Rng) -> Option<(Vec<[f64; 2]>, Vec<f64>)> {
 fn specs() -> Vec<EnergySpec> {
     let mut v = Vec::new();
     for star in Star::ALL {
-        for b in [BoundaryPolicy::Signed, BoundaryPolicy::Theory, BoundaryPolicy::PositiveOnly] {
+        for b in BoundaryPolicy::ALL {
             v.push(EnergySpec::formula(star).with_boundary(b));
         }
         v.push(EnergySpec::theory(star));

@@ -48,11 +48,11 @@ pub fn config(default: u32) -> proptest::test_runner::Config {
 pub fn spec_strategy() -> impl proptest::strategy::Strategy<Value = hotmesh::energy::EnergySpec> {
     use hotmesh::energy::{BoundaryPolicy, EnergySpec, Family, Normalization, Star};
     use proptest::prelude::*;
-    (0usize..3, any::<bool>(), 0usize..3, 0usize..3).prop_map(|(s, theory, b, n)| EnergySpec {
+    (0usize..Star::ALL.len(), any::<bool>(), 0usize..BoundaryPolicy::ALL.len(), 0usize..Normalization::ALL.len()).prop_map(|(s, theory, b, n)| EnergySpec {
         star: Star::ALL[s],
         family: if theory { Family::Theory } else { Family::Formula },
-        boundary: [BoundaryPolicy::Signed, BoundaryPolicy::Theory, BoundaryPolicy::PositiveOnly][b],
-        normalization: [Normalization::None, Normalization::Area, Normalization::Area2][n],
+        boundary: BoundaryPolicy::ALL[b],
+        normalization: Normalization::ALL[n],
     })
 }
 
