@@ -31,22 +31,34 @@
 //!
 //! # Example
 //!
-//! ★1-HOT of \[M\]'s Figure 5.1 mesh, in f64 and exactly; the bounded f64 evaluation lies
-//! within the error bound it reports of the exact value:
+//! ★1-HOT of \[M\]'s Figure 5.1 mesh in three precisions, from the same generic code: f64,
+//! 256-bit MPFR and exact rationals. The bounded f64 evaluation lies within the error bound it
+//! reports of the exact value:
 //!
 //! ```
 //! use hotmesh::energy::{energy, evaluate, EnergySpec, Precision, Star};
-//! use hotmesh::scalar::{Exact, Scalar};
+//! use hotmesh::scalar::{Exact, Mpfr256, Scalar};
 //!
 //! let mesh = hotmesh::testmeshes::fig51();
 //! let spec = EnergySpec::formula(Star::Star1);
 //! let in_f64: f64 = energy(&mesh, &spec)?;
+//! let in_mpfr: Mpfr256 = energy(&mesh, &spec)?;
 //! let exact: Exact = energy(&mesh, &spec)?;
 //! let bounded = evaluate(&mesh, &spec, Precision::F64)?;
 //! assert!((bounded.value - exact.to_f64()).abs() <= bounded.error_bound);
+//! assert!((in_f64 - exact.to_f64()).abs() <= bounded.error_bound);
+//! assert!((in_mpfr.to_f64() - exact.to_f64()).abs() <= 1e-60 * exact.to_f64().abs());
 //! println!("{spec}: {in_f64} in f64, {} exactly (f64 within {:.1e})", exact.0, bounded.error_bound);
 //! # Ok::<(), hotmesh::energy::EnergyError>(())
 //! ```
+
+/// The crates whose types appear in this crate's signatures, re-exported so that a user's code
+/// names exactly the versions this crate was built with: `num_dual` (its dual numbers are
+/// [`scalar::Scalar`]s), `rug` (behind [`scalar::Mpfr`] and [`scalar::Exact`]) and `rand` (the
+/// seeded generators take its `ChaCha8Rng`).
+pub use num_dual;
+pub use rand;
+pub use rug;
 
 pub mod barrier_search;
 pub mod dec;

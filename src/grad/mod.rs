@@ -6,6 +6,25 @@
 //! assembles any of them ([`gradient`]). The theory family's per-edge signs are read once from a
 //! height cache and held fixed, so every method differentiates the same piecewise-smooth function.
 //! Second derivatives ([`hvp`], [`hessian`]) are forward duals over the hand-derived adjoint.
+//!
+//! # Example
+//!
+//! The hand-derived gradient of ★1-HOT against the exact one, positions and weights:
+//!
+//! ```
+//! use hotmesh::energy::{EnergySpec, Star};
+//! use hotmesh::grad::{gradient, Method, Wrt};
+//!
+//! let mesh = hotmesh::testmeshes::fig51();
+//! let spec = EnergySpec::formula(Star::Star1);
+//! let fast = gradient(&mesh, &spec, Method::Analytic, Wrt::All, None)?;
+//! let exact = gradient(&mesh, &spec, Method::Exact, Wrt::All, None)?;
+//! let scale = exact.grad_x.iter().flatten().chain(&exact.grad_w).fold(0.0f64, |m, g| m.max(g.abs()));
+//! for (a, b) in fast.grad_x.iter().flatten().chain(&fast.grad_w).zip(exact.grad_x.iter().flatten().chain(&exact.grad_w)) {
+//!     assert!((a - b).abs() <= 1e-12 * scale);
+//! }
+//! # Ok::<(), hotmesh::energy::EnergyError>(())
+//! ```
 
 mod adjoint;
 mod assemble;

@@ -15,7 +15,7 @@ pub enum IoError {
         action: &'static str,
         cause: std::io::Error,
     },
-    /// The input is larger than [`max_input_bytes`] (an endless stream such as `/dev/zero`).
+    /// The input is larger than [`max_input_bytes`](super::max_input_bytes) (an endless stream such as `/dev/zero`).
     #[error("{}: the input is larger than {limit} bytes; raise the limit with HOTMESH_MAX_INPUT_BYTES", path.display())]
     TooLarge { path: PathBuf, limit: u64 },
     /// The content is wrong at a known line.

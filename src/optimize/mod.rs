@@ -1,4 +1,21 @@
-//! The \[H\]/\[M\] mesh optimization loop (SPEC §6, \[M\] §2):
+//! The \[H\]/\[M\] mesh optimization loop (SPEC §6, \[M\] §2), \[N\]'s `nsh` and the classical
+//! smoothers, behind [`run_method`]:
+//!
+//! ```
+//! use hotmesh::energy::{EnergySpec, Star};
+//! use hotmesh::optimize::study_meshes::{study_mesh, StudyMesh};
+//! use hotmesh::optimize::{run_method, Method, MethodOptions};
+//!
+//! let mesh = study_mesh(StudyMesh::JitteredGrid, 80, 1).expect("a generated mesh");
+//! let mut options = MethodOptions::new(Method::Nsh, EnergySpec::formula(Star::Star1));
+//! options.iters = 5;
+//! let result = run_method(&mesh, &options, &mut |_row| {})?;
+//! assert!(result.final_energy < result.initial_energy);
+//! println!("nsh from the {:?} start: {} -> {}", result.start, result.initial_energy, result.final_energy);
+//! # Ok::<(), hotmesh::optimize::OptimizeError>(())
+//! ```
+//!
+//! The loop:
 //!
 //! ```text
 //! repeat
@@ -46,7 +63,7 @@
 //!
 //! Every step is recorded ([`StepRecord`]): the objective on `M`, on `M'` and on `M''`, the
 //! yardstick ★-HOT (formula, signed boundary) on the same three meshes, the repair report,
-//! step length, gradient norm. This is what claim C14 is measured from ([`study`]).
+//! step length, gradient norm. This is what claim C14 is measured from (`study::c14_runs`).
 
 // `!(x < 0.0)` is deliberate throughout: it is true for NaN too.
 #![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)]

@@ -191,7 +191,7 @@ fn try_move(fm: &FlipMesh, labels: &Labels, v: usize, site: Option<(&Labels, u32
 ///
 /// Every attempt is local: the flip structure is built once, a move touches only the old and
 /// the new star of its vertex, and its energy change is evaluated on those triangles and their
-/// neighbours ([`energy_change`]). A move is accepted only when the energy drops by more than
+/// neighbours (`energy_change`). A move is accepted only when the energy drops by more than
 /// the rounding bound of that change, so an accepted drop is real. The insertion sites are
 /// ranked once per call by the input's per-triangle energies; slots that an accepted move
 /// changed are not offered again in the same call.

@@ -14,6 +14,29 @@
 //!   zero-weight reference.
 //! - [`fuzz_build`]: the entry point for fuzz targets; builds and verifies, never panics.
 //!
+//! # Example
+//!
+//! Build a regular triangulation, move a vertex far enough to break it, repair it and check
+//! the result exactly:
+//!
+//! ```
+//! use hotmesh::mesh::VertexId;
+//! use hotmesh::regular::{build, check, repair};
+//!
+//! let points: Vec<[f64; 2]> = (0..30).map(|i| {
+//!     let t = i as f64;
+//!     [(t * 0.618_034).fract(), (t * 0.414_214).fract()]
+//! }).collect();
+//! let weights = vec![0.0; points.len()];
+//! let rt = build(&points, &weights)?;
+//! assert!(check(&rt.mesh).regular);
+//! let moved = rt.mesh.with_moves(&[(VertexId::new(7), [0.52, 0.48], 0.01)]).expect("finite labels");
+//! let (repaired, report) = repair(&moved)?;
+//! assert!(check(&repaired.mesh).regular);
+//! println!("repaired by {:?} with {} flips", report.method, report.flips);
+//! # Ok::<(), hotmesh::regular::RegularError>(())
+//! ```
+//!
 //! # Tie-breaks (documented rules)
 //!
 //! All degeneracies are resolved by the symbolic perturbation of [`crate::predicates`]: the

@@ -16,6 +16,46 @@
 //!
 //! Only ring operations, division, conversion from `f64` and an exact sign are required; square
 //! roots live in the [`Real`] extension, which `Exact` does not implement.
+//!
+//! # Example: a user's own generic quantity, with its derivative from a dual number
+//!
+//! Written once over [`Scalar`], the same function runs in f64, exactly, and in num-dual's
+//! `Dual64`, whose `eps` part is the exact derivative (re-exported as `hotmesh::num_dual`, so
+//! no version has to be pinned):
+//!
+//! ```
+//! use hotmesh::mesh::LabeledMesh;
+//! use hotmesh::num_dual::{Dual64, DualNum};
+//! use hotmesh::scalar::{Exact, Scalar};
+//!
+//! /// The sum of squared edge lengths with vertex 0 shifted by `t` along x.
+//! fn stretched<S: Scalar>(mesh: &LabeledMesh, t: &S) -> S {
+//!     let coordinate = |v: usize, axis: usize| {
+//!         let c = S::from_f64(mesh.labels.points[v][axis]);
+//!         if v == 0 && axis == 0 { c + t.clone() } else { c }
+//!     };
+//!     mesh.topology.edge_ids().fold(S::zero(), |sum, e| {
+//!         let [a, b] = mesh.topology.edge(e).map(|v| v.index());
+//!         let dx = coordinate(a, 0) - coordinate(b, 0);
+//!         let dy = coordinate(a, 1) - coordinate(b, 1);
+//!         sum + dx.square() + dy.square()
+//!     })
+//! }
+//!
+//! let mesh = hotmesh::testmeshes::fig51();
+//! let in_f64: f64 = stretched(&mesh, &0.0);
+//! let exact: Exact = stretched(&mesh, &Exact::zero());
+//! let dual = stretched(&mesh, &Dual64::from(0.0).derivative());
+//! assert_eq!(dual.re, in_f64);
+//! assert!((exact.to_f64() - in_f64).abs() <= 1e-14 * in_f64);
+//! // The derivative by hand: 2 (x_0 − x_b) summed over the edges at vertex 0.
+//! let x0 = mesh.labels.points[0][0];
+//! let by_hand: f64 = mesh.topology.edge_ids().map(|e| mesh.topology.edge(e).map(|v| v.index())).filter_map(|[a, b]| match (a, b) {
+//!     (0, b) | (b, 0) => Some(2.0 * (x0 - mesh.labels.points[b][0])),
+//!     _ => None,
+//! }).sum();
+//! assert!((dual.eps - by_hand).abs() <= 1e-12);
+//! ```
 
 mod complex;
 mod exact;

@@ -15,7 +15,7 @@
 //!   the distinct final energies (relative gap above `distinct_tol`) and how far apart they are
 //!   in ★1-HOT and in the Poisson L2 error.
 //!
-//! Every final mesh is judged by [`super::optimize_compare::judge`], the same function as the
+//! Every final mesh is judged by `optimize_compare::judge`, the same function as the
 //! `optimize-study` table.
 
 use super::optimize_compare::{judge, CompareRow};

@@ -5,6 +5,10 @@
 //! One file per command (`dec`, `optimize` and `regular` hold their closely related commands);
 //! `commands` dispatches and holds what they share.
 
+// The doc comments of `args.rs` are also the `--help` text, where `[M]`, `[H]` and `[N]` are
+// citations (SPEC.md's references), not links; escaping them would print the backslashes.
+#![allow(rustdoc::broken_intra_doc_links)]
+
 mod args;
 mod barrier;
 mod commands;
