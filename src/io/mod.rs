@@ -26,6 +26,7 @@ mod obj;
 mod off;
 mod raw;
 mod reference;
+mod summary;
 mod text;
 mod triangle;
 mod vtu;
@@ -34,6 +35,7 @@ use crate::mesh::{LabeledMesh, OrientationReport};
 use std::path::{Path, PathBuf};
 
 pub use error::{IndexBase, IoError, ParseError, ParseErrorKind};
+pub use summary::{InputProvenance, MeshInfo, OrientationCounts, WeightRange};
 use format::read_raw;
 pub use format::{save, Format, FormatInfo, Writer, FORMATS};
 pub(crate) use format::Reader;

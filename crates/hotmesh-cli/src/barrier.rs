@@ -1,12 +1,12 @@
 //! `barrier`: [M] Thm 6.2's barrier analysis of an interior vertex.
 
-use super::commands::{load_mesh, vertex_at, vertex_of};
+use super::commands::{Session, vertex_at, vertex_of};
 use anyhow::{Context, Result};
 use hotmesh::energy::{EnergySpec, Star};
 use std::path::Path;
 
-pub(super) fn cmd_barrier(path: &Path, v: usize, as_json: bool) -> Result<()> {
-    let loaded = load_mesh(path)?;
+pub(super) fn cmd_barrier(session: &Session, path: &Path, v: usize, as_json: bool) -> Result<()> {
+    let loaded = session.load_mesh(path)?;
     let vid = vertex_of(&loaded, v)?;
     let mut specs: Vec<EnergySpec> = Star::ALL.into_iter().map(EnergySpec::formula).collect();
     specs.push(EnergySpec::theory(Star::Star1));

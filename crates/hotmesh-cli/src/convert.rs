@@ -1,13 +1,13 @@
 //! `convert`: between mesh formats, with per-triangle energies where the format holds them.
 
-use super::commands::load_mesh;
+use super::commands::Session;
 use anyhow::Result;
 use hotmesh::energy::{evaluate, EnergySpec, Precision, Star};
 use hotmesh::io::{save, Field};
 use std::path::Path;
 
-pub(super) fn cmd_convert(input: &Path, output: &Path) -> Result<()> {
-    let loaded = load_mesh(input)?;
+pub(super) fn cmd_convert(session: &Session, input: &Path, output: &Path) -> Result<()> {
+    let loaded = session.load_mesh(input)?;
     let m = &loaded.mesh;
     // Per-triangle energies travel along where the format can hold them, evaluated with `auto`;
     // where they are undefined (a zero-area triangle) they are left out, with a warning, rather

@@ -1,6 +1,6 @@
 //! `poisson`, `dec`, `convergence` and `dec-study`: the DEC commands.
 
-use super::commands::{load_mesh, provenance};
+use super::commands::{Session, provenance};
 use hotmesh::dec::{hodge_stars, solve_manufactured, Domain, Manufactured, StarSummary};
 use hotmesh::study::{producers, refinement_study, RefinementOptions, RefinementReport, WeightUse};
 use hotmesh::io::{Field, FieldLocation};
@@ -80,9 +80,9 @@ fn default_problem(d: Domain) -> Manufactured {
     }
 }
 
-pub fn cmd_poisson(a: &PoissonArgs) -> Result<()> {
+pub fn cmd_poisson(session: &Session, a: &PoissonArgs) -> Result<()> {
     let path = &a.mesh;
-    let loaded = load_mesh(path)?;
+    let loaded = session.load_mesh(path)?;
     let m = &loaded.mesh;
     let stars = hodge_stars::<f64>(m).with_context(|| format!("{}: Hodge stars", path.display()))?;
     let sol = solve_manufactured(m, &stars, a.problem).with_context(|| format!("{}: Poisson solve", path.display()))?;
@@ -173,8 +173,8 @@ fn write_stars(path: &Path, m: &LabeledMesh, s: &hotmesh::dec::HodgeStars<f64>, 
     Ok(())
 }
 
-pub fn cmd_dec(a: &DecArgs) -> Result<()> {
-    let loaded = load_mesh(&a.mesh)?;
+pub fn cmd_dec(session: &Session, a: &DecArgs) -> Result<()> {
+    let loaded = session.load_mesh(&a.mesh)?;
     let m = &loaded.mesh;
     let stars = hodge_stars::<f64>(m).with_context(|| format!("{}: Hodge stars", a.mesh.display()))?;
     let summary = StarSummary::new(m, &stars);

@@ -3,7 +3,7 @@
 //! the fuzz target can drive the command and check every printed number against exact.
 
 use super::args::EnergyArgs;
-use super::commands::{load_mesh, provenance, spec_json};
+use super::commands::{Session, provenance, spec_json};
 use hotmesh::energy::{evaluate, EnergySpec, Evaluated, Family, Precision, Star};
 use hotmesh::io::Loaded;
 use anyhow::Result;
@@ -62,24 +62,22 @@ fn report_specs(base: &EnergyArgs) -> Vec<EnergySpec> {
 }
 
 /// What `energy` prints: the JSON object (or `{"energies": [...]}` with `all`) and the text.
-pub fn energy_report(
-    path: &Path,
+pub fn energy_report(session: &Session, path: &Path,
     args: &EnergyArgs,
     all: bool,
     per_triangle: Option<&Path>,
 ) -> Result<(Value, String)> {
-    let loaded = load_mesh(path)?;
+    let loaded = session.load_mesh(path)?;
     energy_report_of(&loaded, path, args, all, per_triangle)
 }
 
-pub(super) fn cmd_energy(
-    path: &Path,
+pub(super) fn cmd_energy(session: &Session, path: &Path,
     args: &EnergyArgs,
     all: bool,
     per_triangle: Option<&Path>,
     as_json: bool,
 ) -> Result<()> {
-    let (obj, text) = energy_report(path, args, all, per_triangle)?;
+    let (obj, text) = energy_report(session, path, args, all, per_triangle)?;
     if as_json {
         println!("{}", serde_json::to_string_pretty(&obj)?);
     } else {
@@ -136,7 +134,7 @@ fn write_per_triangle(path: &Path, results: &[(&EnergySpec, Evaluated)]) -> Resu
 /// The bundled meshes, relative to the crate root (where the README's commands run).
 pub const BUNDLED: [&str; 2] = ["examples/fig51.json", "examples/hot_fig1/HOT_fig1"];
 
-pub(super) fn cmd_report(as_json: bool) -> Result<()> {
+pub(super) fn cmd_report(session: &Session, as_json: bool) -> Result<()> {
     let args = EnergyArgs {
         star: Star::Star1,
         family: Family::Formula,
@@ -146,7 +144,7 @@ pub(super) fn cmd_report(as_json: bool) -> Result<()> {
     };
     let mut all = Vec::new();
     for path in BUNDLED {
-        let loaded = load_mesh(Path::new(path))?;
+        let loaded = session.load_mesh(Path::new(path))?;
         let mut specs = report_specs(&args);
         specs
             .push(EnergySpec::formula(Star::Star1).normalized(hotmesh::energy::Normalization::Area2));

@@ -1,14 +1,14 @@
 //! `grad`: the gradient of an energy by one method.
 
 use super::args::EnergyArgs;
-use super::commands::{load_mesh, provenance, spec_json};
+use super::commands::{Session, provenance, spec_json};
 use anyhow::{Context, Result};
 use hotmesh::grad::{gradient, Method, Wrt};
 use serde_json::json;
 use std::path::Path;
 
-pub(super) fn cmd_grad(path: &Path, args: &EnergyArgs, wrt: Wrt, method: Method, as_json: bool) -> Result<()> {
-    let loaded = load_mesh(path)?;
+pub(super) fn cmd_grad(session: &Session, path: &Path, args: &EnergyArgs, wrt: Wrt, method: Method, as_json: bool) -> Result<()> {
+    let loaded = session.load_mesh(path)?;
     let spec = args.spec();
     super::guard::grad_precision(&loaded.mesh, &spec, args.precision, method, path)?;
     let g = gradient(&loaded.mesh, &spec, method, wrt, None)

@@ -2,7 +2,7 @@
 //! each (time over one energy evaluation, error against the exact gradient and its bound, the
 //! shape of the triangle where the method is worst), and an accuracy-against-cost picture.
 
-use super::commands::load_mesh;
+use super::commands::Session;
 use hotmesh::energy::EnergySpec;
 use hotmesh::grad::compare::{compare, Options, Table};
 use hotmesh::grad::layout::renumber_if_scrambled;
@@ -13,8 +13,8 @@ use serde_json::json;
 use std::io::IsTerminal;
 use std::path::Path;
 
-pub fn cmd_grad_compare(path: &Path, spec: &EnergySpec, repeats: usize, plot: &Path, as_json: bool) -> Result<()> {
-    let loaded = load_mesh(path)?;
+pub fn cmd_grad_compare(session: &Session, path: &Path, spec: &EnergySpec, repeats: usize, plot: &Path, as_json: bool) -> Result<()> {
+    let loaded = session.load_mesh(path)?;
     // A scrambled numbering makes every gather a cache miss; the table should show the methods,
     // not the file's order. Reported below either way.
     let (mesh, renumbering) = renumber_if_scrambled(&loaded.mesh)

@@ -1,12 +1,12 @@
 //! `kernel`: the kernel of a vertex's patch.
 
-use super::commands::{load_mesh, provenance, vertex_at, vertex_of};
+use super::commands::{Session, provenance, vertex_at, vertex_of};
 use anyhow::{Context, Result};
 use serde_json::json;
 use std::path::Path;
 
-pub(super) fn cmd_kernel(path: &Path, v: usize, as_json: bool) -> Result<()> {
-    let loaded = load_mesh(path)?;
+pub(super) fn cmd_kernel(session: &Session, path: &Path, v: usize, as_json: bool) -> Result<()> {
+    let loaded = session.load_mesh(path)?;
     let vid = vertex_of(&loaded, v)?;
     let (fractions, floats) = hotmesh::landscape::kernel_report(&loaded.mesh, vid).with_context(|| vertex_at(&loaded, v))?;
     if as_json {

@@ -1,7 +1,7 @@
 //! `hotmesh optimize` and `hotmesh optimize-study`.
 
 use super::args::EnergyArgs;
-use super::commands::{load_mesh, provenance, spec_json};
+use super::commands::{Session, provenance, spec_json};
 use hotmesh::energy::{evaluate, Precision};
 use hotmesh::io::save;
 use hotmesh::study::optimize_compare::{run_compare, CompareOptions};
@@ -109,14 +109,14 @@ fn bar(len: u64, msg: &str) -> ProgressBar {
     b
 }
 
-pub fn cmd_optimize(a: &OptimizeArgs) -> Result<()> {
+pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
     if a.energy.precision != Precision::F64 {
         bail!(
             "--precision {}: optimize runs its line searches in f64 only (a higher precision would make every trial evaluation tens of times slower); the final energies are re-evaluated with the auto precision ladder and printed with their error estimates",
             a.energy.precision
         );
     }
-    let loaded = load_mesh(&a.mesh)?;
+    let loaded = session.load_mesh(&a.mesh)?;
     let spec = a.energy.spec();
     let mut o = MethodOptions::new(a.method, spec);
     o.iters = a.iters;

@@ -1,11 +1,11 @@
 //! `plot`: the mesh and its power dual as a picture.
 
-use super::commands::load_mesh;
+use super::commands::Session;
 use anyhow::Result;
 use std::path::Path;
 
-pub(super) fn cmd_plot(path: &Path, output: &Path, dual: bool, size: u32) -> Result<()> {
-    let loaded = load_mesh(path)?;
+pub(super) fn cmd_plot(session: &Session, path: &Path, output: &Path, dual: bool, size: u32) -> Result<()> {
+    let loaded = session.load_mesh(path)?;
     let options = hotmesh::plot::MeshPlotOptions {
         width: size,
         height: size,

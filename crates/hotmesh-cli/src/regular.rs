@@ -1,6 +1,6 @@
 //! `regular` and `check`.
 
-use super::commands::load_mesh;
+use super::commands::Session;
 use hotmesh::io::save;
 use hotmesh::regular::{build, check};
 use anyhow::{Context, Result};
@@ -8,16 +8,16 @@ use serde_json::json;
 use std::path::Path;
 
 /// The weighted points of any mesh file, with or without triangles (those present are ignored).
-fn read_points(path: &Path) -> Result<(Vec<[f64; 2]>, Vec<f64>)> {
-    let (points, weights, warnings) = hotmesh::io::load_points(path, &super::commands::load_options())?;
+fn read_points(session: &Session, path: &Path) -> Result<(Vec<[f64; 2]>, Vec<f64>)> {
+    let (points, weights, warnings) = hotmesh::io::load_points(path, &session.load)?;
     for w in warnings {
         eprintln!("warning: {w}");
     }
     Ok((points, weights))
 }
 
-pub fn cmd_regular(points: &Path, output: &Path, as_json: bool) -> Result<()> {
-    let (p, w) = read_points(points)?;
+pub fn cmd_regular(session: &Session, points: &Path, output: &Path, as_json: bool) -> Result<()> {
+    let (p, w) = read_points(session, points)?;
     let r = build(&p, &w).with_context(|| format!("{}: building the regular triangulation", points.display()))?;
     // A point set with no triangle (collinear or coincident points) has no triangulation to
     // write: a 0-triangle file would be rejected by every reader.
@@ -45,8 +45,8 @@ pub fn cmd_regular(points: &Path, output: &Path, as_json: bool) -> Result<()> {
     Ok(())
 }
 
-pub fn cmd_check(path: &Path, as_json: bool) -> Result<()> {
-    let loaded = load_mesh(path)?;
+pub fn cmd_check(session: &Session, path: &Path, as_json: bool) -> Result<()> {
+    let loaded = session.load_mesh(path)?;
     let report = check(&loaded.mesh);
     if as_json {
         let mut v = serde_json::to_value(&report)?;

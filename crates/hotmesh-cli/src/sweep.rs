@@ -1,7 +1,7 @@
 //! `sweep`: one vertex over a grid, a segment or an approach sequence.
 
 use super::args::EnergyArgs;
-use super::commands::{load_mesh, vertex_at, vertex_of};
+use super::commands::{Session, vertex_at, vertex_of};
 use anyhow::{Context, Result};
 use hotmesh::energy::EnergySpec;
 use std::path::Path;
@@ -50,8 +50,7 @@ impl hotmesh::energy::AtPrecision for SweepJob<'_> {
 }
 
 #[allow(clippy::too_many_arguments)]
-pub(super) fn cmd_sweep(
-    path: &Path,
+pub(super) fn cmd_sweep(session: &Session, path: &Path,
     v: usize,
     shape: SweepShape,
     n: usize,
@@ -63,7 +62,7 @@ pub(super) fn cmd_sweep(
     use hotmesh::plot::{curve_plot, CurveOptions, Overlay, Series};
     use hotmesh::landscape::{csv, GridSpec, SweepOptions};
     use hotmesh::plot as lplot;
-    let loaded = load_mesh(path)?;
+    let loaded = session.load_mesh(path)?;
     let vid = vertex_of(&loaded, v)?;
     anyhow::ensure!((2..=2000).contains(&n), "--n {n}: choose between 2 and 2000");
     // δ halves each step from 0.1: past ~1000 steps it leaves f64's range, where the CSV,
