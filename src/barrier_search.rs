@@ -24,7 +24,7 @@
 
 use crate::energy::{totals_with, EnergySpec, MovedVertex, Normalization, Star};
 use crate::mesh::kernel_polygon;
-use crate::landscape::barrier::locally_regular_with;
+use crate::landscape::barrier::{locally_regular_with, EdgeQuadratic};
 use crate::landscape::{classify_approach, Limit};
 use crate::mesh::{LabeledMesh, VertexId};
 use crate::scalar::{Exact, Mpfr256, Scalar};
@@ -274,16 +274,14 @@ pub fn search_p_roots(mesh: &LabeledMesh, vertex: VertexId, star: Star, draws: u
         let (i, j) = links[rng.random_range(0..links.len())];
         let tau = Exact::ratio(rng.random_range(1..64), 64);
         let (a, b) = (exact_point(i), exact_point(j));
-        let l2 = (b[0].clone() - a[0].clone()).square() + (b[1].clone() - a[1].clone()).square();
         let (wi, wj) = (Exact::from_f64(m.weight(i)), Exact::from_f64(m.weight(j)));
-        // q(τ) = 0 solved for w_k.
-        let wk = wi.clone() + (wj - wi - l2.clone()) * tau.clone() + l2 * tau.square();
+        let wk = EdgeQuadratic::centre_weight_vanishing_at(&a, &b, &wi, &wj, &tau);
         let start = MovedVertex { base: &m.labels, vertex, point: exact_point(vertex), weight: wk.clone() };
         if !locally_regular_with(&m.topology, &start) {
             continue;
         }
         report.regular += 1;
-        let target = [0, 1].map(|c| a[c].clone() + tau.clone() * (b[c].clone() - a[c].clone()));
+        let target = EdgeQuadratic::new(&a, &b, &wi, &wj, &wk).point_at(&tau);
         for angle in [0.0, 0.6, -0.6, 1.2, -1.2] {
             let direction = inward(m.point(i), m.point(j), angle);
             report.record(probe(&m, vertex, &spec, target.clone(), &wk, direction, scale));

@@ -138,17 +138,72 @@ pub struct BarrierPolynomial {
     pub root_points: Vec<[f64; 2]>,
 }
 
-/// Exact `q` coefficients `[c0, c1, c2]` for link edge `a → b` with weights `w_i, w_j`, center
-/// weight `w_k`.
-fn q_coeffs(a: &[Exact; 2], b: &[Exact; 2], wi: &Exact, wj: &Exact, wk: &Exact) -> [Exact; 3] {
-    let dx = b[0].clone() - a[0].clone();
-    let dy = b[1].clone() - a[1].clone();
-    let l2 = dx.square() + dy.square();
-    [wi.clone() - wk.clone(), wj.clone() - wi.clone() - l2.clone(), l2]
-}
-
+/// `c0 + τ (c1 + τ c2)`.
 fn eval_q<S: Scalar>(c: &[S; 3], tau: &S) -> S {
     c[0].clone() + tau.clone() * (c[1].clone() + tau.clone() * c[2].clone())
+}
+
+/// `(b − a)·(p − a) / l2`: the parameter of `p`'s projection onto the line `a → b`.
+fn tau_along<S: Scalar>(a: &[S; 2], b: &[S; 2], l2: &S, p: &[S; 2]) -> S {
+    let (dx, dy) = (b[0].clone() - a[0].clone(), b[1].clone() - a[1].clone());
+    (dx * (p[0].clone() - a[0].clone()) + dy * (p[1].clone() - a[1].clone())) / l2.clone()
+}
+
+/// `q(τ)` of one link edge `a → b` with weights `w_i, w_j` and centre weight `w_k`, exactly:
+/// `p_ij = L q(τ)` at the point `a + τ (b − a)`, with
+/// `q(τ) = L² τ² + (w_j − w_i − L²) τ + (w_i − w_k)`. The one definition of \[M\] Thm 6.2's
+/// polynomial: the barrier analysis, the corner search and the root search of
+/// [`crate::barrier_search`] all evaluate it through here.
+#[derive(Clone, Debug)]
+pub(crate) struct EdgeQuadratic {
+    a: [Exact; 2],
+    b: [Exact; 2],
+    /// `[c0, c1, c2]` of `q(τ) = c2 τ² + c1 τ + c0`; `c2 = L²`.
+    coeffs: [Exact; 3],
+}
+
+impl EdgeQuadratic {
+    pub(crate) fn new(a: &[Exact; 2], b: &[Exact; 2], wi: &Exact, wj: &Exact, wk: &Exact) -> Self {
+        let l2 = (b[0].clone() - a[0].clone()).square() + (b[1].clone() - a[1].clone()).square();
+        let coeffs = [wi.clone() - wk.clone(), wj.clone() - wi.clone() - l2.clone(), l2];
+        EdgeQuadratic { a: a.clone(), b: b.clone(), coeffs }
+    }
+    fn direction(&self) -> [Exact; 2] {
+        [self.b[0].clone() - self.a[0].clone(), self.b[1].clone() - self.a[1].clone()]
+    }
+    fn from_a(&self, p: &[Exact; 2]) -> [Exact; 2] {
+        [p[0].clone() - self.a[0].clone(), p[1].clone() - self.a[1].clone()]
+    }
+    /// `q(τ)`.
+    pub(crate) fn eval(&self, tau: &Exact) -> Exact {
+        eval_q(&self.coeffs, tau)
+    }
+    /// The parameter of `p`'s projection onto the edge's line: `(b − a)·(p − a) / L²`.
+    pub(crate) fn tau_of(&self, p: &[Exact; 2]) -> Exact {
+        tau_along(&self.a, &self.b, &self.coeffs[2], p)
+    }
+    /// `q` at the projection of `p`.
+    pub(crate) fn at_point(&self, p: &[Exact; 2]) -> Exact {
+        self.eval(&self.tau_of(p))
+    }
+    /// `q` at the projection of an MPFR point (a root that is not rational), in MPFR.
+    fn at_mpfr_point(&self, p: &[Mpfr256; 2]) -> Mpfr256 {
+        let (a, b, c) = (self.a.clone().map(|x| to_mpfr(&x)), self.b.clone().map(|x| to_mpfr(&x)), self.coeffs.clone().map(|x| to_mpfr(&x)));
+        eval_q(&c, &tau_along(&a, &b, &c[2], p))
+    }
+    /// Whether `p` lies on the edge's line, exactly.
+    pub(crate) fn on_line(&self, p: &[Exact; 2]) -> bool {
+        crate::geometry::cross(&self.direction(), &self.from_a(p)).is_zero()
+    }
+    /// The point `a + τ (b − a)`.
+    pub(crate) fn point_at(&self, tau: &Exact) -> [Exact; 2] {
+        [0, 1].map(|c| self.a[c].clone() + tau.clone() * (self.b[c].clone() - self.a[c].clone()))
+    }
+    /// The centre weight `w_k` for which `q(τ) = 0`: `q` is `w_i − w_k` plus terms free of
+    /// `w_k`, so it is `q(τ)` evaluated with `w_k = 0`.
+    pub(crate) fn centre_weight_vanishing_at(a: &[Exact; 2], b: &[Exact; 2], wi: &Exact, wj: &Exact, tau: &Exact) -> Exact {
+        EdgeQuadratic::new(a, b, wi, wj, &Exact::zero()).eval(tau)
+    }
 }
 
 fn to_mpfr(x: &Exact) -> Mpfr256 {
@@ -195,7 +250,7 @@ pub fn barrier_polynomial(mesh: &LabeledMesh, v: VertexId) -> Vec<BarrierPolynom
         .iter()
         .map(|&(i, j)| {
             let (a, b) = (ex(i), ex(j));
-            let c = q_coeffs(&a, &b, &Exact::from_f64(mesh.weight(i)), &Exact::from_f64(mesh.weight(j)), &wk);
+            let c = EdgeQuadratic::new(&a, &b, &Exact::from_f64(mesh.weight(i)), &Exact::from_f64(mesh.weight(j)), &wk).coeffs;
             let (roots, exact) = q_roots(&c);
             let pa = mesh.point(i);
             let pb = mesh.point(j);
@@ -344,26 +399,12 @@ pub fn barrier_analysis(
     let polys = barrier_polynomial(mesh, v);
     let ex = |u: VertexId| mesh.point(u).map(Exact::from_f64);
     let wk = Exact::from_f64(mesh.weight(v));
-    // Exact data per link edge: endpoints, q coefficients.
-    let edges: Vec<([Exact; 2], [Exact; 2], [Exact; 3])> = patch
+    // q of every link edge, exactly.
+    let edges: Vec<EdgeQuadratic> = patch
         .link_edges
         .iter()
-        .map(|&(i, j)| {
-            let (a, b) = (ex(i), ex(j));
-            let c = q_coeffs(&a, &b, &Exact::from_f64(mesh.weight(i)), &Exact::from_f64(mesh.weight(j)), &wk);
-            (a, b, c)
-        })
+        .map(|&(i, j)| EdgeQuadratic::new(&ex(i), &ex(j), &Exact::from_f64(mesh.weight(i)), &Exact::from_f64(mesh.weight(j)), &wk))
         .collect();
-    let on_line = |e: &([Exact; 2], [Exact; 2], [Exact; 3]), p: &[Exact; 2]| {
-        let d = [e.1[0].clone() - e.0[0].clone(), e.1[1].clone() - e.0[1].clone()];
-        let r = [p[0].clone() - e.0[0].clone(), p[1].clone() - e.0[1].clone()];
-        crate::geometry::cross(&d, &r).is_zero()
-    };
-    let tau_of = |e: &([Exact; 2], [Exact; 2], [Exact; 3]), p: &[Exact; 2]| {
-        let d = [e.1[0].clone() - e.0[0].clone(), e.1[1].clone() - e.0[1].clone()];
-        let r = [p[0].clone() - e.0[0].clone(), p[1].clone() - e.0[1].clone()];
-        (d[0].clone() * r[0].clone() + d[1].clone() * r[1].clone()) / e.2[2].clone()
-    };
     let n = kern.len();
     let centroid = {
         let sx = kern.iter().fold(Exact::zero(), |a, p| a + p[0].clone());
@@ -380,8 +421,8 @@ pub fn barrier_analysis(
     for i in 0..n {
         let (p, q) = (&kern[i], &kern[(i + 1) % n]);
         // The vertex.
-        let lines: Vec<usize> = (0..edges.len()).filter(|&e| on_line(&edges[e], p)).collect();
-        let qv: Vec<Exact> = lines.iter().map(|&e| eval_q(&edges[e].2, &tau_of(&edges[e], p))).collect();
+        let lines: Vec<usize> = (0..edges.len()).filter(|&e| edges[e].on_line(p)).collect();
+        let qv: Vec<Exact> = lines.iter().map(|&e| edges[e].at_point(p)).collect();
         let fin = qv.iter().all(Exact::is_zero);
         let pm = [to_mpfr(&p[0]), to_mpfr(&p[1])];
         let dir = unit([cm[0].clone() - pm[0].clone(), cm[1].clone() - pm[1].clone()]);
@@ -401,14 +442,14 @@ pub fn barrier_analysis(
             probes.push(("kernel vertex (skewed)".into(), Target::Exact(p.clone()), lines.clone(), qf.clone(), fin, d));
         }
         // The edge's lines and inward normal (the kernel is counter-clockwise: left is inside).
-        let seg_lines: Vec<usize> = (0..edges.len()).filter(|&e| on_line(&edges[e], p) && on_line(&edges[e], q)).collect();
+        let seg_lines: Vec<usize> = (0..edges.len()).filter(|&e| edges[e].on_line(p) && edges[e].on_line(q)).collect();
         let qm = [to_mpfr(&q[0]), to_mpfr(&q[1])];
         let normal = unit([pm[1].clone() - qm[1].clone(), qm[0].clone() - pm[0].clone()]);
         let mid = [
             (p[0].clone() + q[0].clone()) / Exact::from_i64(2),
             (p[1].clone() + q[1].clone()) / Exact::from_i64(2),
         ];
-        let qv: Vec<Exact> = seg_lines.iter().map(|&e| eval_q(&edges[e].2, &tau_of(&edges[e], &mid))).collect();
+        let qv: Vec<Exact> = seg_lines.iter().map(|&e| edges[e].at_point(&mid)).collect();
         let fin = !qv.is_empty() && qv.iter().all(Exact::is_zero);
         probes.push((
             "kernel edge midpoint".into(),
@@ -420,22 +461,18 @@ pub fn barrier_analysis(
         ));
         // Roots of q strictly inside this kernel edge.
         for &e in &seg_lines {
-            let (roots, exact) = q_roots(&edges[e].2);
-            let (ta, tb) = (tau_of(&edges[e], p), tau_of(&edges[e], q));
+            let (roots, exact) = q_roots(&edges[e].coeffs);
+            let (ta, tb) = (edges[e].tau_of(p), edges[e].tau_of(q));
             let (lo, hi) = if ta < tb { (ta, tb) } else { (tb, ta) };
             for (r_i, r) in roots.iter().enumerate() {
                 let (inside, target) = match &exact {
                     Some(ex_roots) => {
                         let t = &ex_roots[r_i];
-                        let pt = [
-                            edges[e].0[0].clone() + t.clone() * (edges[e].1[0].clone() - edges[e].0[0].clone()),
-                            edges[e].0[1].clone() + t.clone() * (edges[e].1[1].clone() - edges[e].0[1].clone()),
-                        ];
-                        (*t > lo && *t < hi, Target::Exact(pt))
+                        (*t > lo && *t < hi, Target::Exact(edges[e].point_at(t)))
                     }
                     None => {
-                        let a = [to_mpfr(&edges[e].0[0]), to_mpfr(&edges[e].0[1])];
-                        let b = [to_mpfr(&edges[e].1[0]), to_mpfr(&edges[e].1[1])];
+                        let a = [to_mpfr(&edges[e].a[0]), to_mpfr(&edges[e].a[1])];
+                        let b = [to_mpfr(&edges[e].b[0]), to_mpfr(&edges[e].b[1])];
                         let pt = [
                             a[0].clone() + r.clone() * (b[0].clone() - a[0].clone()),
                             a[1].clone() + r.clone() * (b[1].clone() - a[1].clone()),
@@ -450,13 +487,7 @@ pub fn barrier_analysis(
                 let tm = target.mpfr();
                 let qv: Vec<f64> = seg_lines
                     .iter()
-                    .map(|&e2| {
-                        let a = [to_mpfr(&edges[e2].0[0]), to_mpfr(&edges[e2].0[1])];
-                        let d = [to_mpfr(&edges[e2].1[0]) - a[0].clone(), to_mpfr(&edges[e2].1[1]) - a[1].clone()];
-                        let t = (d[0].clone() * (tm[0].clone() - a[0].clone()) + d[1].clone() * (tm[1].clone() - a[1].clone()))
-                            / to_mpfr(&edges[e2].2[2]);
-                        eval_q(&edges[e2].2.clone().map(|c| to_mpfr(&c)), &t).to_f64()
-                    })
+                    .map(|&e2| edges[e2].at_mpfr_point(&tm).to_f64())
                     .collect();
                 let fin = qv.iter().all(|x| x.abs() < 1e-60);
                 probes.push(("root of p_ij".into(), target, seg_lines.clone(), qv, fin, normal.clone()));
@@ -597,19 +628,12 @@ pub fn corner_search(mesh: &LabeledMesh, v: VertexId, spec: &EnergySpec) -> Resu
     let base = ExactLabels::of(mesh);
     let links: Vec<(VertexId, VertexId)> = patch.link_edges.clone();
     let sub = |a: &[Exact; 2], b: &[Exact; 2]| [a[0].clone() - b[0].clone(), a[1].clone() - b[1].clone()];
-    let on_line = |e: (VertexId, VertexId), p: &[Exact; 2]| {
-        let (a, b) = (&base.points[e.0.index()], &base.points[e.1.index()]);
-        crate::geometry::cross(&sub(b, a), &sub(p, a)).is_zero()
+    // q_e under the weights `w` (p_e = L_e q_e).
+    let q_of = |e: (VertexId, VertexId), w: &[Exact]| {
+        EdgeQuadratic::new(&base.points[e.0.index()], &base.points[e.1.index()], &w[e.0.index()], &w[e.1.index()], &w[v.index()])
     };
-    // q_e(τ_e(p)) under the weights `w` (p_e = L_e q_e).
-    let q_at = |e: (VertexId, VertexId), p: &[Exact; 2], w: &[Exact]| {
-        let (a, b) = (&base.points[e.0.index()], &base.points[e.1.index()]);
-        let c = q_coeffs(a, b, &w[e.0.index()], &w[e.1.index()], &w[v.index()]);
-        let d = sub(b, a);
-        let r = sub(p, a);
-        let tau = (d[0].clone() * r[0].clone() + d[1].clone() * r[1].clone()) / c[2].clone();
-        eval_q(&c, &tau)
-    };
+    let on_line = |e: (VertexId, VertexId), p: &[Exact; 2]| q_of(e, &base.weights).on_line(p);
+    let q_at = |e: (VertexId, VertexId), p: &[Exact; 2], w: &[Exact]| q_of(e, w).at_point(p);
     // q is affine in each weight: the weight `u` that makes q_e(p) vanish, if q depends on it.
     let solve = |e: (VertexId, VertexId), p: &[Exact; 2], w: &[Exact], u: usize| {
         let mut w0 = w.to_vec();
