@@ -143,10 +143,11 @@ fn factor_of<S: Scalar>(spec: &EnergySpec, interior: bool, decider: Option<&S>) 
     }
 }
 
-/// The signed contribution of edge `k` of triangle `t` to energy `spec`, or `None` when it does
-/// not count.
+/// A term under its factor from [`edge_factor`]: `value`, `−value`, or `None` when it does not
+/// count. The one place a sign factor is applied (the energy visit and every gradient kernel's
+/// value).
 #[inline(always)]
-fn apply<S: Scalar>(factor: i8, value: S) -> Option<S> {
+pub fn apply_sign<S: Scalar>(factor: i8, value: S) -> Option<S> {
     match factor {
         1 => Some(value),
         -1 => Some(-value),
@@ -263,9 +264,9 @@ where
                     // A sign a bounded type cannot vouch for: count the term as chosen, with a
                     // bound that covers +term, −term and 0.
                     Some(d) if !d.sign_is_certain() => {
-                        Some(apply(factor, term.clone()).unwrap_or_else(S::zero).or_any_sign_of(&term))
+                        Some(apply_sign(factor, term.clone()).unwrap_or_else(S::zero).or_any_sign_of(&term))
                     }
-                    _ => apply(factor, term),
+                    _ => apply_sign(factor, term),
                 };
                 if let Some(value) = signed {
                     sink(Term {

@@ -10,7 +10,7 @@ mod spec;
 mod terms;
 
 pub use assemble::{
-    edge_factor, energies, energy, energy_par, totals_with, triangle_inputs, visit, EnergyError,
+    apply_sign, edge_factor, energies, energy, energy_par, totals_with, triangle_inputs, visit, EnergyError,
     HeightCache, MovedVertex, Term, VertexLabels, CHUNK,
 };
 pub use bounded::{Bounded, Rounding};

@@ -5,7 +5,7 @@
 //! the assembly (they are locally constant: the theory family's `sgn(h_k + h_l)` only changes
 //! where the edge term vanishes, so the total is continuous there, with a kink).
 
-use crate::energy::{EnergySpec, LocalTerms};
+use crate::energy::{apply_sign, EnergySpec, LocalTerms};
 use crate::geometry::ZeroArea;
 use crate::scalar::{Complex, Exact, Fwd, Rev, Scalar};
 use num_dual::{Dual2SVec64, DualSVec64};
@@ -45,10 +45,11 @@ pub fn local_value<S: Scalar>(
     let n = lt.normalizer(spec.normalization);
     let mut total = S::zero();
     for (k, &f) in factors.iter().enumerate() {
-        match f {
-            1 => total = total + lt.edge_value(k, spec, n.as_ref()),
-            -1 => total = total - lt.edge_value(k, spec, n.as_ref()),
-            _ => {}
+        // An edge that does not count is not evaluated at all.
+        if f != 0 {
+            if let Some(term) = apply_sign(f, lt.edge_value(k, spec, n.as_ref())) {
+                total = total + term;
+            }
         }
     }
     Ok(total)

@@ -48,6 +48,26 @@ pub struct GridSpec {
     pub ny: usize,
 }
 
+impl GridSpec {
+    /// `nx` columns over `x`, and as many rows over `y` as keep the cells about square (at
+    /// least 9).
+    pub fn with_square_cells(x: [f64; 2], y: [f64; 2], nx: usize) -> Self {
+        let ny = (((y[1] - y[0]) / (x[1] - x[0])) * (nx as f64)).round().max(9.0) as usize;
+        GridSpec { x, y, nx, ny }
+    }
+
+    /// `n × n` points over the bounding box of `v`'s kernel: every position where `v` keeps its
+    /// star's triangles counter-clockwise lies inside (the default grid of `hotmesh sweep`).
+    pub fn over_kernel(mesh: &LabeledMesh, v: VertexId, n: usize) -> Result<Self, LandscapeError> {
+        let (_, k) = super::kernel_report(mesh, v)?;
+        let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+        for p in k {
+            (x0, x1, y0, y1) = (x0.min(p[0]), x1.max(p[0]), y0.min(p[1]), y1.max(p[1]));
+        }
+        Ok(GridSpec { x: [x0, x1], y: [y0, y1], nx: n, ny: n })
+    }
+}
+
 /// Energies over a grid. `values[s][j * nx + i]` is spec `s` at `(xs[i], ys[j])`; `None` where the
 /// energy is undefined (a zero-area triangle, or re-triangulation failed).
 #[derive(Clone, Debug, Serialize, Deserialize)]

@@ -127,10 +127,6 @@ impl Ctx<'_> {
     }
 }
 
-fn grid_for(x: [f64; 2], y: [f64; 2], nx: usize) -> GridSpec {
-    let ny = (((y[1] - y[0]) / (x[1] - x[0])) * (nx as f64)).round().max(9.0) as usize;
-    GridSpec { x, y, nx, ny }
-}
 
 fn approach_plot(ctx: &Ctx, r: &BarrierReport, spec: usize, name: &str, title: &str) -> Result<String> {
     let (path, file) = ctx.img(name);
@@ -249,7 +245,7 @@ fn artifacts(ctx: &Ctx, j: &Judged) -> Result<Vec<String>> {
 /// and the judged curve along x = 0.
 fn fig31_files(ctx: &Ctx, e: &fig31::Evidence) -> Result<Vec<String>> {
     let mesh = fig31::mesh();
-    let grid = grid_for([-2.0, 2.0], [0.02, 2.0], ctx.opts.grid);
+    let grid = GridSpec::with_square_cells([-2.0, 2.0], [0.02, 2.0], ctx.opts.grid);
     let sw = fig31::edge_grid(&mesh, fig31::FREE, fig31::EDGE, &grid, &[F1, T1], "Fig 3.1-like: edge (-1,0)-(1,0), fixed apex (0,-√3)");
     let ov = Overlay { edges: vec![([-1.0, 0.0], [1.0, 0.0])], kernel: vec![], vertex: Some([0.0, 1.0]), marks: vec![] };
     let mut files = contour(ctx, &sw, 0, &ov, "fig31_f_edge", "Fig 3.1-like: f_{1,2}(σ), σ = (-1,0)–(1,0)")?;
@@ -309,7 +305,7 @@ fn c7_files(ctx: &Ctx, e: &c7::Evidence) -> Result<Vec<String>> {
     )?;
     files.push(file);
     // Contours over the kernel (padded).
-    let grid = grid_for([3.8, 8.2], [-0.45, 0.45], ctx.opts.grid);
+    let grid = GridSpec::with_square_cells([3.8, 8.2], [-0.45, 0.45], ctx.opts.grid);
     let mut ov = Overlay::of_mesh(&m, FIG51_FREE, true);
     if let Some(w) = &e.keep.witness {
         ov.marks.push((w.points[1], "non-convexity witness".into()));
@@ -349,7 +345,7 @@ fn c14_files(ctx: &Ctx, e: &c14::Evidence) -> Result<Vec<String>> {
 /// triangle and on each triangle of the Figure 5.1 patch.
 fn fig52_files(ctx: &Ctx) -> Result<Vec<String>> {
     let tri = fig52::triangle();
-    let grid = grid_for([-2.0, 2.0], [0.02, 2.0], ctx.opts.grid);
+    let grid = GridSpec::with_square_cells([-2.0, 2.0], [0.02, 2.0], ctx.opts.grid);
     let specs: Vec<EnergySpec> = Star::ALL.iter().map(|&s| EnergySpec::formula(s)).collect();
     let sw = sweep_grid::<f64>(&tri, fig52::APEX, &grid, &specs, &ctx.sweep_opts(Connectivity::Keep, "Fig 5.2-like: one triangle on (-1,0)-(1,0)"))?;
     let ov = Overlay { edges: vec![([-1.0, 0.0], [1.0, 0.0])], kernel: vec![], vertex: Some([0.0, 1.0]), marks: vec![] };
@@ -361,7 +357,7 @@ fn fig52_files(ctx: &Ctx) -> Result<Vec<String>> {
     let patch = m.patch(FIG51_FREE);
     for (j, &(a, b)) in patch.link_edges.iter().enumerate() {
         let t = LabeledMesh::from_arrays(&[m.point(a), m.point(b), m.point(FIG51_FREE)], None, &[[0, 1, 2]]).expect("valid");
-        let g = grid_for([3.8, 8.2], [-0.45, 0.45], ctx.opts.grid / 2);
+        let g = GridSpec::with_square_cells([3.8, 8.2], [-0.45, 0.45], ctx.opts.grid / 2);
         let sw = sweep_grid::<f64>(&t, fig52::APEX, &g, &[F1], &ctx.sweep_opts(Connectivity::Keep, "Fig 5.1 patch triangle"))?;
         let mut ov = Overlay::of_mesh(&m, FIG51_FREE, true);
         ov.marks.clear();

@@ -76,18 +76,10 @@ pub(super) fn cmd_sweep(session: &Session, path: &Path,
     }
     let grid = match &shape {
         SweepShape::Grid(bounds) => {
-            let b = match bounds {
-                Some(b) => *b,
-                None => {
-                    let (_, k) = hotmesh::landscape::kernel_report(&loaded.mesh, vid).with_context(|| vertex_at(&loaded, v))?;
-                    let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
-                    for p in k {
-                        (x0, x1, y0, y1) = (x0.min(p[0]), x1.max(p[0]), y0.min(p[1]), y1.max(p[1]));
-                    }
-                    [x0, x1, y0, y1]
-                }
-            };
-            Some(GridSpec { x: [b[0], b[1]], y: [b[2], b[3]], nx: n, ny: n })
+            Some(match bounds {
+                Some(b) => GridSpec { x: [b[0], b[1]], y: [b[2], b[3]], nx: n, ny: n },
+                None => GridSpec::over_kernel(&loaded.mesh, vid, n).with_context(|| vertex_at(&loaded, v))?,
+            })
         }
         _ => None,
     };
