@@ -24,7 +24,8 @@
 
 use crate::energy::{totals_with, EnergySpec, MovedVertex, Normalization, Star};
 use crate::mesh::kernel_polygon;
-use crate::landscape::barrier::{locally_regular_with, EdgeQuadratic};
+use crate::landscape::barrier::locally_regular_with;
+use crate::landscape::polynomial::EdgeQuadratic;
 use crate::landscape::{classify_approach, Limit};
 use crate::mesh::{LabeledMesh, VertexId};
 use crate::scalar::{Exact, Mpfr256, Scalar};

@@ -26,6 +26,8 @@
 //!   barriers (\[M\] Thm 6.2); [`barrier_search`]: the search for \[M\] §7's conjecture.
 //! - [`dec`]: weighted Hodge stars, the DEC Laplacian and Poisson solves under refinement.
 //! - [`study`]: \[M\]'s claims and figures recomputed, and the bundled experiments.
+//! - `strategies` (feature `proptest`): proptest strategies of meshes, weightings, thin
+//!   triangles and energies that shrink, for property suites of one's own.
 //! - [`plot`] (SVG/PNG pictures) and [`progress`] (how long computations report how far they
 //!   are, silent unless the caller listens).
 //!
@@ -76,6 +78,8 @@ pub mod predicates;
 pub mod progress;
 pub mod regular;
 pub mod scalar;
+#[cfg(feature = "proptest")]
+pub mod strategies;
 #[cfg(feature = "solver")]
 pub mod study;
 pub mod testmeshes;

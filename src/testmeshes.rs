@@ -5,7 +5,7 @@
 //! Random meshes take an explicit seed and use ChaCha8, whose stream is fixed across platforms
 //! and versions, so a seed names the same mesh everywhere.
 
-use crate::mesh::{LabeledMesh, VertexId};
+use crate::mesh::{LabeledMesh, MeshError, VertexId};
 use rand::rngs::ChaCha8Rng;
 use rand::{RngExt, SeedableRng};
 use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation};
@@ -131,9 +131,22 @@ pub fn random_abstract(seed: u64, n: usize, jitter: f64, weight_scale: f64) -> L
     }
 }
 
+/// Why a test mesh could not be made from its parameters.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum TestMeshError {
+    #[error("{name} = {value}: {why}")]
+    Parameter { name: &'static str, value: f64, why: &'static str },
+    #[error(transparent)]
+    Mesh(#[from] MeshError),
+}
+
 /// A regular grid of `nx × ny` squares on `[0, nx] × [0, ny]`, each split along a diagonal,
-/// scaled by `scale`. Meshes of any size for benchmarks; every triangle has the same shape.
-pub fn grid(nx: usize, ny: usize, scale: f64) -> LabeledMesh {
+/// scaled by `scale`. Meshes of any size for benchmarks; every triangle has the same shape. A
+/// scale that is not finite and positive is an error.
+pub fn grid(nx: usize, ny: usize, scale: f64) -> Result<LabeledMesh, TestMeshError> {
+    if !(scale.is_finite() && scale > 0.0) {
+        return Err(TestMeshError::Parameter { name: "scale", value: scale, why: "must be finite and positive" });
+    }
     let id = |i: usize, j: usize| j * (nx + 1) + i;
     let mut points = Vec::with_capacity((nx + 1) * (ny + 1));
     for j in 0..=ny {
@@ -148,7 +161,7 @@ pub fn grid(nx: usize, ny: usize, scale: f64) -> LabeledMesh {
             tris.push([id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
         }
     }
-    LabeledMesh::from_arrays(&points, None, &tris).expect("valid grid")
+    Ok(LabeledMesh::from_arrays(&points, None, &tris)?)
 }
 
 /// A grid with every vertex displaced by up to `jitter` spacings and weights in
@@ -161,7 +174,7 @@ pub fn jittered_grid(
     weight_scale: f64,
 ) -> LabeledMesh {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let mut m = grid(nx, ny, 1.0);
+    let mut m = grid(nx, ny, 1.0).expect("a grid of unit squares is a valid mesh");
     for p in m.labels.points.iter_mut() {
         p[0] += symmetric(&mut rng, jitter);
         p[1] += symmetric(&mut rng, jitter);
@@ -193,7 +206,19 @@ impl Thin {
 ///
 /// Caps and needles are fans: a centre vertex and 5 to 8 vertices on the unit circle (a convex
 /// ring, so every fan triangle is counter-clockwise) with one fan triangle made thin.
-pub fn thin_mesh(seed: u64, kind: Thin, delta: f64, weight_scale: f64) -> LabeledMesh {
+///
+/// `delta` must be finite and positive (at most 2 for a needle: a chord of the unit circle), and
+/// `weight_scale` finite; anything else is an error, never a mesh with NaN coordinates.
+pub fn thin_mesh(seed: u64, kind: Thin, delta: f64, weight_scale: f64) -> Result<LabeledMesh, TestMeshError> {
+    if !(delta.is_finite() && delta > 0.0) {
+        return Err(TestMeshError::Parameter { name: "delta", value: delta, why: "must be finite and positive" });
+    }
+    if kind == Thin::Needle && delta > 2.0 {
+        return Err(TestMeshError::Parameter { name: "delta", value: delta, why: "a needle's short edge is a chord of the unit circle, at most 2 long" });
+    }
+    if !weight_scale.is_finite() {
+        return Err(TestMeshError::Parameter { name: "weight_scale", value: weight_scale, why: "must be finite" });
+    }
     let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0xC0FF_EE00_7417_0001);
     let mut mesh = match kind {
         Thin::Sliver => {
@@ -231,11 +256,11 @@ pub fn thin_mesh(seed: u64, kind: Thin, delta: f64, weight_scale: f64) -> Labele
             let mut points = vec![centre];
             points.extend(ring);
             let triangles: Vec<[usize; 3]> = (0..k).map(|i| [0, 1 + i, 1 + (i + 1) % k]).collect();
-            LabeledMesh::from_arrays(&points, None, &triangles).expect("a valid fan")
+            LabeledMesh::from_arrays(&points, None, &triangles)?
         }
     };
     for w in mesh.labels.weights.iter_mut() {
         *w = symmetric(&mut rng, weight_scale * delta * delta);
     }
-    mesh
+    Ok(mesh)
 }

@@ -28,6 +28,8 @@ pub enum EnergyError {
     OddSbPower(u32),
     #[error("the fixed-vertex mask has {got} entries for {expected} vertices")]
     FixedMask { got: usize, expected: usize },
+    #[error("vertex {vertex}: a coordinate or the weight is not finite")]
+    NotFinite { vertex: usize },
 }
 
 /// Where the positions and weights come from, in the scalar of the evaluation. The mesh's own
@@ -204,14 +206,13 @@ impl<S: Scalar> HeightCache<S> {
 }
 
 /// What a visit reports for each counted term.
-pub struct Term<'a, S> {
+pub struct Term<S> {
     pub triangle: TriangleId,
     /// The local edge (opposite local vertex `edge`).
     pub edge: usize,
     /// Which of the energies being evaluated.
     pub spec: usize,
     pub value: S,
-    pub local: &'a LocalTerms<S>,
 }
 
 /// Visits triangles `range`, calling `sink` with every counted term of every spec.
@@ -226,7 +227,7 @@ pub fn visit<S, L, F>(
 where
     S: Scalar,
     L: VertexLabels<S>,
-    F: FnMut(Term<'_, S>),
+    F: FnMut(Term<S>),
 {
     for t in range {
         let tid = TriangleId::new(t);
@@ -237,7 +238,7 @@ where
             for k in 0..3 {
                 if spec.every_term_counts() {
                     let value = local.edge_value(k, spec, normalizer.as_ref());
-                    sink(Term { triangle: tid, edge: k, spec: s, value, local: &local });
+                    sink(Term { triangle: tid, edge: k, spec: s, value });
                     continue;
                 }
                 let twin = topo.twin(tid, k);
@@ -274,7 +275,6 @@ where
                         edge: k,
                         spec: s,
                         value,
-                        local: &local,
                     });
                 }
             }
@@ -333,6 +333,27 @@ pub fn energy<S: Scalar>(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<S, Ene
         false,
     )?
     .remove(0))
+}
+
+/// The energy of one triangle on its own, in scalar `S`: its vertices in the order given, every
+/// edge a boundary edge (so `spec`'s boundary policy decides each term). Labels that are not
+/// finite are [`EnergyError::NotFinite`]. For \[H\]'s signed formula every term counts whatever
+/// the neighbours, so a mesh's energy is the sum of its triangles' energies.
+///
+/// ```
+/// use hotmesh::energy::{triangle_energy, EnergySpec, Star};
+/// use hotmesh::scalar::Exact;
+/// let e: Exact = triangle_energy([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], [0.0; 3], &EnergySpec::formula(Star::Star1))?;
+/// println!("★1-HOT of the unit right triangle: {e}");
+/// # Ok::<(), hotmesh::energy::EnergyError>(())
+/// ```
+pub fn triangle_energy<S: Scalar>(points: [[f64; 2]; 3], weights: [f64; 3], spec: &EnergySpec) -> Result<S, EnergyError> {
+    if let Some(vertex) = (0..3).find(|&i| !(points[i][0].is_finite() && points[i][1].is_finite() && weights[i].is_finite())) {
+        return Err(EnergyError::NotFinite { vertex });
+    }
+    // Three distinct indices and finite labels: nothing `from_arrays` checks can fail.
+    let mesh = LabeledMesh::from_arrays(&points, Some(&weights), &[[0, 1, 2]]).expect("one triangle with finite labels");
+    energy(&mesh, spec)
 }
 
 /// The same value as [`energy`], bit for bit, computed on rayon's thread pool.

@@ -10,9 +10,11 @@ mod spec;
 mod terms;
 
 pub use assemble::{
-    apply_sign, edge_factor, energies, energy, energy_par, totals_with, triangle_inputs, visit, EnergyError,
-    HeightCache, MovedVertex, Term, VertexLabels, CHUNK,
+    apply_sign, edge_factor, energies, energy, energy_par, totals_with, triangle_energy, triangle_inputs, EnergyError, HeightCache,
+    MovedVertex, VertexLabels,
 };
+// The chunk size is how the crate's passes share one deterministic order, not an interface.
+pub(crate) use assemble::CHUNK;
 pub use bounded::{Bounded, Rounding};
 pub use breakdown::{breakdown, breakdown_with, Breakdown};
 pub use precision::{

@@ -1,16 +1,8 @@
 //! Barrier analysis of an interior vertex (\[M\] §6, Thm 6.2).
 //!
-//! For each link edge `e_ij` (endpoints `a = x_i`, `b = x_j`, length `L`) of the moving vertex
-//! `x_k`, put the edge on an axis with `s_i = 0`, `s_j = L`. \[M\]'s polynomial is then
-//! `p_ij(u) = L u (u - L) - w_i (u - L) + w_j u - w_k L`, and with `u = τ L`,
-//! `p_ij = L · q(τ)` where
-//!
-//! `q(τ) = L² τ² + (w_j - w_i - L²) τ + (w_i - w_k)`
-//!
-//! has **rational** coefficients (`L²` is rational), so its roots are exact when the
-//! discriminant is a rational square and MPFR-accurate otherwise. Thm 6.2: approaching a point
-//! `c` of the line of `e_ij` (non-tangentially), `t → ∞` iff `p(c) ≠ 0` for some link edge on
-//! that line. With equal weights the roots are `τ = 0, 1`: the edge's endpoints.
+//! Thm 6.2: approaching a point `c` of the line of a link edge `e_ij` (non-tangentially),
+//! `t → ∞` iff `p(c) ≠ 0` for some link edge on that line; [`super::polynomial`] holds `p_ij`
+//! and its roots, [`super::limits`] the classification of an approach sequence.
 //!
 //! The analysis probes every kernel vertex, every kernel-edge midpoint and every root of a `q`
 //! that lies on the kernel boundary, approaching each along a geometric sequence in MPFR-256
@@ -19,260 +11,15 @@
 //! log-log rate) is reported for every requested energy, next to what Thm 6.2 predicts.
 
 use super::sweep::{approach_sweep, ApproachSpec, ApproachSweep, SweepOptions};
+use super::limits::{classify_approach, Limit};
+use super::polynomial::{barrier_polynomial, q_roots, to_mpfr, BarrierPolynomial, EdgeQuadratic};
 use super::{kernel, Connectivity, LandscapeError, Provenance};
 use crate::energy::{totals_with, EnergySpec, HeightCache, VertexLabels};
 use crate::mesh::{LabeledMesh, Topology, VertexId};
 use crate::scalar::{Exact, Mpfr256, Real, Scalar};
 use rayon::prelude::*;
-use rug::{Float, Rational};
 use serde::{Deserialize, Serialize};
 use std::cmp::Ordering;
-
-/// What an approach sequence tends to.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "kebab-case")]
-pub enum Limit {
-    /// Converges; `value` is the last value, `tail` an estimate of `|value - limit|`.
-    Finite { value: f64, tail: f64 },
-    /// `|E| ~ δ^-rate → ∞` with a fixed sign.
-    PlusInfinity { rate: f64 },
-    MinusInfinity { rate: f64 },
-    /// Neither test was conclusive (e.g. a logarithmic divergence, or too few defined values).
-    Unclear,
-}
-
-impl Limit {
-    pub fn is_finite(&self) -> bool {
-        matches!(self, Limit::Finite { .. })
-    }
-    pub fn is_plus_infinity(&self) -> bool {
-        matches!(self, Limit::PlusInfinity { .. })
-    }
-    pub fn is_minus_infinity(&self) -> bool {
-        matches!(self, Limit::MinusInfinity { .. })
-    }
-    pub fn short(&self) -> String {
-        match self {
-            Limit::Finite { value, tail } => format!("finite → {value:.10e} (±{tail:.1e})"),
-            Limit::PlusInfinity { rate } => format!("+∞, ~δ^-{rate:.3}"),
-            Limit::MinusInfinity { rate } => format!("−∞, ~δ^-{rate:.3}"),
-            Limit::Unclear => "unclear".into(),
-        }
-    }
-}
-
-/// The verdict on one approach sequence, with the measurements it rests on.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct ApproachVerdict {
-    pub limit: Limit,
-    /// Least-squares slope of `ln|E|` against `ln δ` over the tail.
-    pub value_slope: f64,
-    /// Least-squares slope of `ln|E_n - E_{n-1}|` against `ln δ_n` over the tail: positive when
-    /// the sequence converges (geometrically in δ).
-    pub difference_slope: f64,
-    /// How many of the last points the slopes use.
-    pub tail_points: usize,
-}
-
-use crate::fit::least_squares_slope as lsq_slope;
-
-/// Classifies a sequence `E(δ_n)` with `δ_n → 0` (decreasing). Uses the last 10 defined values:
-///
-/// - `ln|E|` against `ln δ` with slope `< -0.5` and a fixed sign: `±∞`, rate `= -slope`;
-/// - otherwise successive differences with log-log slope `> 0.25` (or all zero): finite;
-/// - otherwise unclear.
-pub fn classify_approach(deltas: &[f64], values: &[Option<f64>]) -> ApproachVerdict {
-    let pts: Vec<(f64, f64)> = deltas.iter().zip(values).filter_map(|(&d, v)| v.map(|v| (d, v))).collect();
-    let k = pts.len().min(10);
-    let tail = &pts[pts.len() - k..];
-    let unclear = |vs, ds| ApproachVerdict { limit: Limit::Unclear, value_slope: vs, difference_slope: ds, tail_points: k };
-    if k < 4 {
-        return unclear(f64::NAN, f64::NAN);
-    }
-    let lx: Vec<f64> = tail.iter().map(|p| p.0.ln()).collect();
-    let nonzero = tail.iter().all(|p| p.1 != 0.0);
-    let value_slope = if nonzero { lsq_slope(&lx, &tail.iter().map(|p| p.1.abs().ln()).collect::<Vec<_>>()) } else { f64::NAN };
-    let diffs: Vec<(f64, f64)> = tail.windows(2).map(|w| (w[1].0.ln(), (w[1].1 - w[0].1).abs())).collect();
-    let all_zero = diffs.iter().all(|d| d.1 == 0.0);
-    let pos: Vec<&(f64, f64)> = diffs.iter().filter(|d| d.1 > 0.0).collect();
-    let difference_slope = if pos.len() >= 2 {
-        lsq_slope(&pos.iter().map(|d| d.0).collect::<Vec<_>>(), &pos.iter().map(|d| d.1.ln()).collect::<Vec<_>>())
-    } else {
-        f64::INFINITY
-    };
-    let same_sign = tail.iter().all(|p| p.1 > 0.0) || tail.iter().all(|p| p.1 < 0.0);
-    let last = tail[k - 1].1;
-    let limit = if value_slope < -0.5 && same_sign {
-        if last > 0.0 {
-            Limit::PlusInfinity { rate: -value_slope }
-        } else {
-            Limit::MinusInfinity { rate: -value_slope }
-        }
-    } else if all_zero || difference_slope > 0.25 {
-        let (dl, ratio) = (diffs.last().map_or(0.0, |d| d.1), tail[k - 1].0 / tail[k - 2].0);
-        let r = ratio.powf(difference_slope.min(50.0));
-        let tail_err = if all_zero { 0.0 } else { dl * r / (1.0 - r) };
-        Limit::Finite { value: last, tail: tail_err }
-    } else {
-        Limit::Unclear
-    };
-    ApproachVerdict { limit, value_slope, difference_slope, tail_points: k }
-}
-
-/// \[M\]'s `p_ij` for one link edge, as `p_ij = L q(τ)`.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct BarrierPolynomial {
-    /// The link edge `(i, j)` as the patch orients it.
-    pub link_edge: (usize, usize),
-    pub a: [f64; 2],
-    pub b: [f64; 2],
-    /// `w_i, w_j, w_k`.
-    pub weights: [f64; 3],
-    /// `[c0, c1, c2]` of `q(τ) = c2 τ² + c1 τ + c0`, exact fractions.
-    pub q_coefficients: [String; 3],
-    /// Real roots in `τ` (`u = τ L` along the edge from `a`), ascending.
-    pub roots_tau: Vec<f64>,
-    /// The roots as exact fractions when the discriminant is a rational square.
-    pub roots_tau_exact: Option<Vec<String>>,
-    /// The root points `a + τ (b - a)`.
-    pub root_points: Vec<[f64; 2]>,
-}
-
-/// `c0 + τ (c1 + τ c2)`.
-fn eval_q<S: Scalar>(c: &[S; 3], tau: &S) -> S {
-    c[0].clone() + tau.clone() * (c[1].clone() + tau.clone() * c[2].clone())
-}
-
-/// `(b − a)·(p − a) / l2`: the parameter of `p`'s projection onto the line `a → b`.
-fn tau_along<S: Scalar>(a: &[S; 2], b: &[S; 2], l2: &S, p: &[S; 2]) -> S {
-    let (dx, dy) = (b[0].clone() - a[0].clone(), b[1].clone() - a[1].clone());
-    (dx * (p[0].clone() - a[0].clone()) + dy * (p[1].clone() - a[1].clone())) / l2.clone()
-}
-
-/// `q(τ)` of one link edge `a → b` with weights `w_i, w_j` and centre weight `w_k`, exactly:
-/// `p_ij = L q(τ)` at the point `a + τ (b − a)`, with
-/// `q(τ) = L² τ² + (w_j − w_i − L²) τ + (w_i − w_k)`. The one definition of \[M\] Thm 6.2's
-/// polynomial: the barrier analysis, the corner search and the root search of
-/// [`crate::barrier_search`] all evaluate it through here.
-#[derive(Clone, Debug)]
-pub(crate) struct EdgeQuadratic {
-    a: [Exact; 2],
-    b: [Exact; 2],
-    /// `[c0, c1, c2]` of `q(τ) = c2 τ² + c1 τ + c0`; `c2 = L²`.
-    coeffs: [Exact; 3],
-}
-
-impl EdgeQuadratic {
-    pub(crate) fn new(a: &[Exact; 2], b: &[Exact; 2], wi: &Exact, wj: &Exact, wk: &Exact) -> Self {
-        let l2 = (b[0].clone() - a[0].clone()).square() + (b[1].clone() - a[1].clone()).square();
-        let coeffs = [wi.clone() - wk.clone(), wj.clone() - wi.clone() - l2.clone(), l2];
-        EdgeQuadratic { a: a.clone(), b: b.clone(), coeffs }
-    }
-    fn direction(&self) -> [Exact; 2] {
-        [self.b[0].clone() - self.a[0].clone(), self.b[1].clone() - self.a[1].clone()]
-    }
-    fn from_a(&self, p: &[Exact; 2]) -> [Exact; 2] {
-        [p[0].clone() - self.a[0].clone(), p[1].clone() - self.a[1].clone()]
-    }
-    /// `q(τ)`.
-    pub(crate) fn eval(&self, tau: &Exact) -> Exact {
-        eval_q(&self.coeffs, tau)
-    }
-    /// The parameter of `p`'s projection onto the edge's line: `(b − a)·(p − a) / L²`.
-    pub(crate) fn tau_of(&self, p: &[Exact; 2]) -> Exact {
-        tau_along(&self.a, &self.b, &self.coeffs[2], p)
-    }
-    /// `q` at the projection of `p`.
-    pub(crate) fn at_point(&self, p: &[Exact; 2]) -> Exact {
-        self.eval(&self.tau_of(p))
-    }
-    /// `q` at the projection of an MPFR point (a root that is not rational), in MPFR.
-    fn at_mpfr_point(&self, p: &[Mpfr256; 2]) -> Mpfr256 {
-        let (a, b, c) = (self.a.clone().map(|x| to_mpfr(&x)), self.b.clone().map(|x| to_mpfr(&x)), self.coeffs.clone().map(|x| to_mpfr(&x)));
-        eval_q(&c, &tau_along(&a, &b, &c[2], p))
-    }
-    /// Whether `p` lies on the edge's line, exactly.
-    pub(crate) fn on_line(&self, p: &[Exact; 2]) -> bool {
-        crate::geometry::cross(&self.direction(), &self.from_a(p)).is_zero()
-    }
-    /// The point `a + τ (b − a)`.
-    pub(crate) fn point_at(&self, tau: &Exact) -> [Exact; 2] {
-        [0, 1].map(|c| self.a[c].clone() + tau.clone() * (self.b[c].clone() - self.a[c].clone()))
-    }
-    /// The centre weight `w_k` for which `q(τ) = 0`: `q` is `w_i − w_k` plus terms free of
-    /// `w_k`, so it is `q(τ)` evaluated with `w_k = 0`.
-    pub(crate) fn centre_weight_vanishing_at(a: &[Exact; 2], b: &[Exact; 2], wi: &Exact, wj: &Exact, tau: &Exact) -> Exact {
-        EdgeQuadratic::new(a, b, wi, wj, &Exact::zero()).eval(tau)
-    }
-}
-
-fn to_mpfr(x: &Exact) -> Mpfr256 {
-    crate::scalar::Mpfr(Float::with_val(256, x.as_rational()))
-}
-
-/// Roots of `c2 τ² + c1 τ + c0` (`c2 = L² > 0`): exact when possible, and in MPFR.
-fn q_roots(c: &[Exact; 3]) -> (Vec<Mpfr256>, Option<Vec<Exact>>) {
-    let disc = c[1].square() - Exact::from_i64(4) * c[0].clone() * c[2].clone();
-    match disc.sign() {
-        Ordering::Less => (vec![], Some(vec![])),
-        Ordering::Equal => {
-            let r = -c[1].clone() / (Exact::from_i64(2) * c[2].clone());
-            (vec![to_mpfr(&r)], Some(vec![r]))
-        }
-        Ordering::Greater => {
-            let two_a = Exact::from_i64(2) * c[2].clone();
-            let (num, den) = disc.as_rational().clone().into_numer_denom();
-            let exact = if num.is_perfect_square() && den.is_perfect_square() {
-                let s = Exact(Rational::from((num.sqrt(), den.sqrt())));
-                Some(vec![(-c[1].clone() - s.clone()) / two_a.clone(), (-c[1].clone() + s) / two_a.clone()])
-            } else {
-                None
-            };
-            let sq = to_mpfr(&disc).sqrt_real();
-            let mb = to_mpfr(&-c[1].clone());
-            let ta = to_mpfr(&two_a);
-            let mut roots = vec![(mb.clone() - sq.clone()) / ta.clone(), (mb + sq) / ta];
-            if let Some(e) = &exact {
-                roots = e.iter().map(to_mpfr).collect();
-            }
-            (roots, exact)
-        }
-    }
-}
-
-/// The barrier polynomial of every link edge of `v`.
-pub fn barrier_polynomial(mesh: &LabeledMesh, v: VertexId) -> Vec<BarrierPolynomial> {
-    let patch = mesh.patch(v);
-    let ex = |u: VertexId| mesh.point(u).map(Exact::from_f64);
-    let wk = Exact::from_f64(mesh.weight(v));
-    patch
-        .link_edges
-        .iter()
-        .map(|&(i, j)| {
-            let (a, b) = (ex(i), ex(j));
-            let c = EdgeQuadratic::new(&a, &b, &Exact::from_f64(mesh.weight(i)), &Exact::from_f64(mesh.weight(j)), &wk).coeffs;
-            let (roots, exact) = q_roots(&c);
-            let pa = mesh.point(i);
-            let pb = mesh.point(j);
-            BarrierPolynomial {
-                link_edge: (i.index(), j.index()),
-                a: pa,
-                b: pb,
-                weights: [mesh.weight(i), mesh.weight(j), mesh.weight(v)],
-                q_coefficients: c.clone().map(|x| x.to_fraction_string()),
-                roots_tau: roots.iter().map(Scalar::to_f64).collect(),
-                roots_tau_exact: exact.map(|e| e.iter().map(Exact::to_fraction_string).collect()),
-                root_points: roots
-                    .iter()
-                    .map(|t| {
-                        let t = t.to_f64();
-                        [pa[0] + t * (pb[0] - pa[0]), pa[1] + t * (pb[1] - pa[1])]
-                    })
-                    .collect(),
-            }
-        })
-        .collect()
-}
 
 /// Options of [`barrier_analysis`].
 #[derive(Clone, Debug)]
@@ -374,6 +121,26 @@ impl Target {
     }
 }
 
+/// A point of the kernel boundary to approach, before the approach is run.
+struct PlannedProbe {
+    kind: String,
+    target: Target,
+    /// The link lines through the target.
+    lines: Vec<usize>,
+    /// `q` of each of those lines at the target.
+    q_values: Vec<f64>,
+    /// Whether Thm 6.2 predicts a finite limit (every `q` on the lines vanishes).
+    theorem_finite: bool,
+    /// The unit direction the approach comes from.
+    direction: [Mpfr256; 2],
+}
+
+impl PlannedProbe {
+    fn new(kind: &str, target: Target, lines: &[usize], q_values: &[f64], theorem_finite: bool, direction: [Mpfr256; 2]) -> Self {
+        PlannedProbe { kind: kind.into(), target, lines: lines.to_vec(), q_values: q_values.to_vec(), theorem_finite, direction }
+    }
+}
+
 /// The patch of interior vertex `v` and its exact kernel polygon: what every barrier probe
 /// starts from; an error when `v` is on the boundary or its kernel has no interior.
 fn interior_patch_and_kernel(mesh: &LabeledMesh, v: VertexId) -> Result<(crate::mesh::Patch, Vec<[Exact; 2]>), LandscapeError> {
@@ -412,8 +179,7 @@ pub fn barrier_analysis(
         [sx / Exact::from_i64(n as i64), sy / Exact::from_i64(n as i64)]
     };
     let cm = [to_mpfr(&centroid[0]), to_mpfr(&centroid[1])];
-    // (kind, target, lines, q values, theorem-finite, direction)
-    let mut probes: Vec<(String, Target, Vec<usize>, Vec<f64>, bool, [Mpfr256; 2])> = Vec::new();
+    let mut probes: Vec<PlannedProbe> = Vec::new();
     let unit = |d: [Mpfr256; 2]| {
         let l = (d[0].square() + d[1].square()).sqrt_real();
         [d[0].clone() / l.clone(), d[1].clone() / l]
@@ -427,7 +193,7 @@ pub fn barrier_analysis(
         let pm = [to_mpfr(&p[0]), to_mpfr(&p[1])];
         let dir = unit([cm[0].clone() - pm[0].clone(), cm[1].clone() - pm[1].clone()]);
         let qf: Vec<f64> = qv.iter().map(Exact::to_f64).collect();
-        probes.push(("kernel vertex".into(), Target::Exact(p.clone()), lines.clone(), qf.clone(), fin, dir));
+        probes.push(PlannedProbe::new("kernel vertex", Target::Exact(p.clone()), &lines, &qf, fin, dir));
         // Two skewed approaches to the corner, 1:3 and 3:1 between its two kernel edges: a limit
         // at a corner may depend on the direction.
         let prev = &kern[(i + n - 1) % n];
@@ -439,7 +205,7 @@ pub fn barrier_analysis(
                 wa.clone() * ua[0].clone() + wb.clone() * ub[0].clone(),
                 wa.clone() * ua[1].clone() + wb.clone() * ub[1].clone(),
             ]);
-            probes.push(("kernel vertex (skewed)".into(), Target::Exact(p.clone()), lines.clone(), qf.clone(), fin, d));
+            probes.push(PlannedProbe::new("kernel vertex (skewed)", Target::Exact(p.clone()), &lines, &qf, fin, d));
         }
         // The edge's lines and inward normal (the kernel is counter-clockwise: left is inside).
         let seg_lines: Vec<usize> = (0..edges.len()).filter(|&e| edges[e].on_line(p) && edges[e].on_line(q)).collect();
@@ -451,14 +217,8 @@ pub fn barrier_analysis(
         ];
         let qv: Vec<Exact> = seg_lines.iter().map(|&e| edges[e].at_point(&mid)).collect();
         let fin = !qv.is_empty() && qv.iter().all(Exact::is_zero);
-        probes.push((
-            "kernel edge midpoint".into(),
-            Target::Exact(mid),
-            seg_lines.clone(),
-            qv.iter().map(Exact::to_f64).collect(),
-            fin,
-            normal.clone(),
-        ));
+        let qf: Vec<f64> = qv.iter().map(Exact::to_f64).collect();
+        probes.push(PlannedProbe::new("kernel edge midpoint", Target::Exact(mid), &seg_lines, &qf, fin, normal.clone()));
         // Roots of q strictly inside this kernel edge.
         for &e in &seg_lines {
             let (roots, exact) = q_roots(&edges[e].coeffs);
@@ -490,12 +250,12 @@ pub fn barrier_analysis(
                     .map(|&e2| edges[e2].at_mpfr_point(&tm).to_f64())
                     .collect();
                 let fin = qv.iter().all(|x| x.abs() < 1e-60);
-                probes.push(("root of p_ij".into(), target, seg_lines.clone(), qv, fin, normal.clone()));
+                probes.push(PlannedProbe::new("root of p_ij", target, &seg_lines, &qv, fin, normal.clone()));
             }
         }
     }
     let sweep_opts = SweepOptions { connectivity: Connectivity::Keep, parallel: false, progress: crate::progress::Progress::silent(), input: opts.input.clone() };
-    let run = |(kind, target, lines, q_values, theorem_finite, dir): &(String, Target, Vec<usize>, Vec<f64>, bool, [Mpfr256; 2])| {
+    let run = |PlannedProbe { kind, target, lines, q_values, theorem_finite, direction: dir }: &PlannedProbe| {
         let tm = target.mpfr();
         let dist = ((cm[0].clone() - tm[0].clone()).square() + (cm[1].clone() - tm[1].clone()).square()).sqrt_real().to_f64();
         // A power of two, so δ_n = δ_0 2^-n is exact.

@@ -7,14 +7,15 @@
 //! what produced them.
 
 pub mod barrier;
+pub mod limits;
+pub mod polynomial;
 pub mod convexity;
 pub mod csv;
 pub mod sweep;
 
-pub use barrier::{
-    barrier_analysis, barrier_polynomial, classify_approach, ApproachVerdict, BarrierOptions, BarrierPolynomial,
-    BarrierProbe, BarrierReport, Limit,
-};
+pub use barrier::{barrier_analysis, BarrierOptions, BarrierProbe, BarrierReport};
+pub use limits::{classify_approach, ApproachVerdict, Limit};
+pub use polynomial::{barrier_polynomial, BarrierPolynomial};
 pub use convexity::{convexity_probe, exact_second_difference, ConvexityOptions, ConvexityReport, ConvexityWitness, Lines};
 pub use sweep::{
     approach_sweep, line_sweep, linspace, sweep_grid, ApproachSpec, ApproachSweep, GridSpec, GridSweep,

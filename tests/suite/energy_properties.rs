@@ -310,3 +310,30 @@ fn the_interior_policy_drops_exactly_the_boundary_terms() {
     }
     assert!(differs > 0, "no mesh had a non-zero boundary part");
 }
+
+/// \[H\]'s signed formula counts every term whatever the neighbours, so in exact arithmetic a
+/// mesh's energy is the sum of its triangles' one-triangle energies, for every star and
+/// normalization; the theory family, which reads the neighbours' signs, is not (on some mesh).
+#[test]
+fn a_mesh_energy_is_the_sum_of_its_triangle_energies_under_the_signed_formula() {
+    use hotmesh::energy::triangle_energy;
+    let mut theory_differs = false;
+    for seed in 0..common::scaled(20) {
+        let mesh = random_abstract(seed, 5 + seed as usize % 8, 0.3, 0.1);
+        let one = |t: hotmesh::mesh::TriangleId, spec: &EnergySpec| {
+            let v = mesh.topology.triangle(t);
+            triangle_energy::<Exact>(v.map(|v| mesh.point(v)), v.map(|v| mesh.weight(v)), spec).unwrap()
+        };
+        for star in Star::ALL {
+            for normalization in Normalization::ALL {
+                let spec = EnergySpec::formula(star).normalized(normalization);
+                let sum = mesh.topology.triangle_ids().fold(Exact::zero(), |s, t| s + one(t, &spec));
+                assert_eq!(energy::<Exact>(&mesh, &spec).unwrap(), sum, "seed {seed}, {spec}");
+            }
+            let theory = EnergySpec::theory(star);
+            let sum = mesh.topology.triangle_ids().fold(Exact::zero(), |s, t| s + one(t, &theory));
+            theory_differs |= energy::<Exact>(&mesh, &theory).unwrap() != sum;
+        }
+    }
+    assert!(theory_differs, "the theory family never depended on the neighbours");
+}

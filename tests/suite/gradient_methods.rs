@@ -88,7 +88,7 @@ proptest! {
     /// The complex step on caps, needles and slivers: within the shape² budget of exact.
     #[test]
     fn complex_step_on_thin_triangles(seed in 0u64..1_000_000, kind in 0usize..3, log_delta in -9.0f64..-2.0, spec in spec_strategy(), ws in 0.0f64..2.0) {
-        let mesh = thin_mesh(seed, Thin::ALL[kind], 10f64.powf(log_delta), ws);
+        let mesh = thin_mesh(seed, Thin::ALL[kind], 10f64.powf(log_delta), ws).expect("valid thin-mesh parameters");
         for v in triangle_inputs(&mesh) {
             let Ok((_, want)) = local::exact(&v, &spec, [1, -1, 1]) else { continue };
             let Ok((_, got)) = local::complex_step(&v, &spec, [1, -1, 1]) else { continue };

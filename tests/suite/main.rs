@@ -34,5 +34,6 @@ mod precision_auto;
 mod regular_domains;
 mod regular_properties;
 mod scalar_laws;
+mod strategies;
 mod thin_triangles;
 mod trust_numbers;

@@ -30,7 +30,7 @@ proptest! {
     /// ~2·12 of them here), and f64 right to 1e-11 whenever its estimate says so.
     #[test]
     fn f64_stays_within_its_reported_bound((seed, kind, delta) in thin_strategy(), spec in spec_strategy(), ws in 0.0f64..2.0) {
-        let mesh = thin_mesh(seed, kind, delta, ws);
+        let mesh = thin_mesh(seed, kind, delta, ws).expect("valid thin-mesh parameters");
         let exact = energy::<Exact>(&mesh, &spec).unwrap();
         let b = evaluate(&mesh, &spec, Precision::F64).unwrap();
         let abs_err = (b.value - exact.to_f64()).abs();
@@ -47,7 +47,7 @@ proptest! {
     /// C4 (t ≥ 0 per edge) and f_1 = f_0 + f_2 hold exactly on thin triangles too.
     #[test]
     fn universal_claims_hold_exactly((seed, kind, delta) in thin_strategy(), ws in 0.0f64..2.0) {
-        let mesh = thin_mesh(seed, kind, delta, ws);
+        let mesh = thin_mesh(seed, kind, delta, ws).expect("valid thin-mesh parameters");
         let t = breakdown::<Exact>(&mesh, &EnergySpec::theory(Star::Star1)).unwrap();
         prop_assert!(t.per_edge.iter().all(|v| v.sign() != Ordering::Less));
         let f = |s| energy::<Exact>(&mesh, &EnergySpec::formula(s)).unwrap();
@@ -59,7 +59,7 @@ proptest! {
     /// about (L/h)² in relative accuracy (its area and its H both cancel), and no more.
     #[test]
     fn f64_gradients_lose_digits_no_faster_than_the_shape_predicts((seed, kind, delta) in thin_strategy(), spec in spec_strategy(), ws in 0.0f64..2.0) {
-        let mesh = thin_mesh(seed, kind, delta, ws);
+        let mesh = thin_mesh(seed, kind, delta, ws).expect("valid thin-mesh parameters");
         for t in mesh.topology.triangle_ids() {
             let [a, b, c] = mesh.topology.triangle(t).map(|v| mesh.labels.points[v.index()]);
             let w = mesh.topology.triangle(t).map(|v| mesh.labels.weights[v.index()]);
@@ -79,4 +79,23 @@ proptest! {
             }
         }
     }
+}
+
+/// Parameters no mesh can have are errors naming the parameter, not panics or NaN coordinates.
+#[test]
+fn impossible_test_mesh_parameters_are_errors() {
+    use hotmesh::testmeshes::{grid, TestMeshError};
+    let named = |r: Result<hotmesh::mesh::LabeledMesh, TestMeshError>, param: &str| match r {
+        Err(TestMeshError::Parameter { name, .. }) => assert_eq!(name, param),
+        other => panic!("expected a {param} error, got {other:?}"),
+    };
+    named(grid(3, 3, f64::NAN), "scale");
+    named(grid(3, 3, -1.0), "scale");
+    named(thin_mesh(1, Thin::Needle, 2.5, 0.1), "delta");
+    for kind in Thin::ALL {
+        named(thin_mesh(1, kind, f64::NAN, 0.1), "delta");
+        named(thin_mesh(1, kind, 1e-3, f64::INFINITY), "weight_scale");
+    }
+    assert!(thin_mesh(1, Thin::Needle, 1e-3, 0.1).is_ok());
+    assert_eq!(grid(2, 3, 0.5).unwrap().n_triangles(), 12);
 }

@@ -156,7 +156,7 @@ fn is_nearest(f: f64, q: &Exact) -> bool {
 fn exact_values_are_correctly_rounded() {
     let mut checked = 0;
     for seed in 0..common::scaled(40) {
-        let m = thin_mesh(seed, Thin::ALL[seed as usize % 3], 1e-3, 0.5);
+        let m = thin_mesh(seed, Thin::ALL[seed as usize % 3], 1e-3, 0.5).expect("valid thin-mesh parameters");
         for star in Star::ALL {
             let q = energy::<Exact>(&m, &EnergySpec::formula(star)).unwrap();
             let e = evaluate(&m, &EnergySpec::formula(star), Precision::Exact).unwrap();
@@ -184,7 +184,7 @@ proptest! {
         seed in 0u64..1_000_000, kind in 0usize..3, log_delta in -14.0f64..-1.0,
         spec in spec_strategy(), ws in 0.0f64..2.0,
     ) {
-        let m = thin_mesh(seed, Thin::ALL[kind], 10f64.powf(log_delta), ws);
+        let m = thin_mesh(seed, Thin::ALL[kind], 10f64.powf(log_delta), ws).expect("valid thin-mesh parameters");
         check_every_precision("thin", &m, &spec);
     }
 }

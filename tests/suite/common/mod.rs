@@ -43,18 +43,8 @@ pub fn config(default: u32) -> proptest::test_runner::Config {
     }
 }
 
-/// Every `EnergySpec`: star, family, boundary policy and normalization, each shrinking toward
-/// the first (★0, formula, signed, none).
-pub fn spec_strategy() -> impl proptest::strategy::Strategy<Value = hotmesh::energy::EnergySpec> {
-    use hotmesh::energy::{BoundaryPolicy, EnergySpec, Family, Normalization, Star};
-    use proptest::prelude::*;
-    (0usize..Star::ALL.len(), any::<bool>(), 0usize..BoundaryPolicy::ALL.len(), 0usize..Normalization::ALL.len()).prop_map(|(s, theory, b, n)| EnergySpec {
-        star: Star::ALL[s],
-        family: if theory { Family::Theory } else { Family::Formula },
-        boundary: BoundaryPolicy::ALL[b],
-        normalization: Normalization::ALL[n],
-    })
-}
+/// Every `EnergySpec`, shrinking toward the first: the library's own strategy.
+pub use hotmesh::strategies::energy_spec as spec_strategy;
 
 /// Armijo's sufficient decrease `φ(α) ≤ φ(0) + c1 α φ'(0)` of one logged step, where `value`
 /// is the `φ(α)` the search evaluated (`f(M')` for `hot`, `E_RT` for `nsh`).

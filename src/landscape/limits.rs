@@ -1,0 +1,95 @@
+//! What an approach sequence `E(δ_n)`, `δ_n → 0`, tends to: a finite limit, `±∞` with its
+//! log-log rate, or unclear, from the measurements alone.
+
+use serde::{Deserialize, Serialize};
+
+/// What an approach sequence tends to.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
+pub enum Limit {
+    /// Converges; `value` is the last value, `tail` an estimate of `|value - limit|`.
+    Finite { value: f64, tail: f64 },
+    /// `|E| ~ δ^-rate → ∞` with a fixed sign.
+    PlusInfinity { rate: f64 },
+    MinusInfinity { rate: f64 },
+    /// Neither test was conclusive (e.g. a logarithmic divergence, or too few defined values).
+    Unclear,
+}
+
+impl Limit {
+    pub fn is_finite(&self) -> bool {
+        matches!(self, Limit::Finite { .. })
+    }
+    pub fn is_plus_infinity(&self) -> bool {
+        matches!(self, Limit::PlusInfinity { .. })
+    }
+    pub fn is_minus_infinity(&self) -> bool {
+        matches!(self, Limit::MinusInfinity { .. })
+    }
+    pub fn short(&self) -> String {
+        match self {
+            Limit::Finite { value, tail } => format!("finite → {value:.10e} (±{tail:.1e})"),
+            Limit::PlusInfinity { rate } => format!("+∞, ~δ^-{rate:.3}"),
+            Limit::MinusInfinity { rate } => format!("−∞, ~δ^-{rate:.3}"),
+            Limit::Unclear => "unclear".into(),
+        }
+    }
+}
+
+/// The verdict on one approach sequence, with the measurements it rests on.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ApproachVerdict {
+    pub limit: Limit,
+    /// Least-squares slope of `ln|E|` against `ln δ` over the tail.
+    pub value_slope: f64,
+    /// Least-squares slope of `ln|E_n - E_{n-1}|` against `ln δ_n` over the tail: positive when
+    /// the sequence converges (geometrically in δ).
+    pub difference_slope: f64,
+    /// How many of the last points the slopes use.
+    pub tail_points: usize,
+}
+
+use crate::fit::least_squares_slope as lsq_slope;
+
+/// Classifies a sequence `E(δ_n)` with `δ_n → 0` (decreasing). Uses the last 10 defined values:
+///
+/// - `ln|E|` against `ln δ` with slope `< -0.5` and a fixed sign: `±∞`, rate `= -slope`;
+/// - otherwise successive differences with log-log slope `> 0.25` (or all zero): finite;
+/// - otherwise unclear.
+pub fn classify_approach(deltas: &[f64], values: &[Option<f64>]) -> ApproachVerdict {
+    let pts: Vec<(f64, f64)> = deltas.iter().zip(values).filter_map(|(&d, v)| v.map(|v| (d, v))).collect();
+    let k = pts.len().min(10);
+    let tail = &pts[pts.len() - k..];
+    let unclear = |vs, ds| ApproachVerdict { limit: Limit::Unclear, value_slope: vs, difference_slope: ds, tail_points: k };
+    if k < 4 {
+        return unclear(f64::NAN, f64::NAN);
+    }
+    let lx: Vec<f64> = tail.iter().map(|p| p.0.ln()).collect();
+    let nonzero = tail.iter().all(|p| p.1 != 0.0);
+    let value_slope = if nonzero { lsq_slope(&lx, &tail.iter().map(|p| p.1.abs().ln()).collect::<Vec<_>>()) } else { f64::NAN };
+    let diffs: Vec<(f64, f64)> = tail.windows(2).map(|w| (w[1].0.ln(), (w[1].1 - w[0].1).abs())).collect();
+    let all_zero = diffs.iter().all(|d| d.1 == 0.0);
+    let pos: Vec<&(f64, f64)> = diffs.iter().filter(|d| d.1 > 0.0).collect();
+    let difference_slope = if pos.len() >= 2 {
+        lsq_slope(&pos.iter().map(|d| d.0).collect::<Vec<_>>(), &pos.iter().map(|d| d.1.ln()).collect::<Vec<_>>())
+    } else {
+        f64::INFINITY
+    };
+    let same_sign = tail.iter().all(|p| p.1 > 0.0) || tail.iter().all(|p| p.1 < 0.0);
+    let last = tail[k - 1].1;
+    let limit = if value_slope < -0.5 && same_sign {
+        if last > 0.0 {
+            Limit::PlusInfinity { rate: -value_slope }
+        } else {
+            Limit::MinusInfinity { rate: -value_slope }
+        }
+    } else if all_zero || difference_slope > 0.25 {
+        let (dl, ratio) = (diffs.last().map_or(0.0, |d| d.1), tail[k - 1].0 / tail[k - 2].0);
+        let r = ratio.powf(difference_slope.min(50.0));
+        let tail_err = if all_zero { 0.0 } else { dl * r / (1.0 - r) };
+        Limit::Finite { value: last, tail: tail_err }
+    } else {
+        Limit::Unclear
+    };
+    ApproachVerdict { limit, value_slope, difference_slope, tail_points: k }
+}
