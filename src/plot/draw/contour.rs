@@ -5,7 +5,7 @@
 //! scale): landscapes with barriers span many orders of magnitude, and a linear scale would
 //! show one color. The colorbar labels give the actual values at its quantiles.
 
-use super::{backend_for, Backend};
+use super::{render, titled, Figure};
 use crate::landscape::sweep::GridSweep;
 use crate::plot::{ContourOptions, Overlay, PlotError};
 use plotters::coord::Shift;
@@ -95,111 +95,108 @@ fn isolines(xs: &[f64], ys: &[f64], f: &[Option<f64>], level: f64) -> Vec<[(f64,
     segs
 }
 
-fn draw_contour<DB: DrawingBackend>(
-    root: DrawingArea<DB, Shift>,
-    sweep: &GridSweep,
-    spec: usize,
-    overlay: &Overlay,
-    opts: &ContourOptions,
-) -> Result<(), String>
-where
-    DB::ErrorType: 'static,
-{
-    root.fill(&WHITE).map_err(|e| e.to_string())?;
-    let (main, bar) = root.split_horizontally(opts.size.0.saturating_sub(130));
-    let (main, foot) = main.split_vertically(opts.size.1.saturating_sub(28));
-    let vals = &sweep.values[spec];
-    let scale = QuantileScale::new(vals.iter().flatten().copied(), opts.clip_quantile);
-    let (x0, x1, y0, y1) = (sweep.grid.x[0], sweep.grid.x[1], sweep.grid.y[0], sweep.grid.y[1]);
-    let mut chart = ChartBuilder::on(&main)
-        .caption(&opts.title, ("sans-serif", 18))
-        .margin(8)
-        .x_label_area_size(30)
-        .y_label_area_size(44)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(|e| e.to_string())?;
-    chart.configure_mesh().disable_mesh().draw().map_err(|e| e.to_string())?;
-    let (nx, ny) = (sweep.xs.len(), sweep.ys.len());
-    let hx = if nx > 1 { (x1 - x0) / (nx - 1) as f64 } else { 1.0 };
-    let hy = if ny > 1 { (y1 - y0) / (ny - 1) as f64 } else { 1.0 };
-    chart
-        .draw_series((0..ny).flat_map(|j| (0..nx).map(move |i| (i, j))).map(|(i, j)| {
-            let (x, y) = (sweep.xs[i], sweep.ys[j]);
-            let color = match vals[j * nx + i] {
-                Some(v) if v.is_finite() => viridis(scale.of(v)),
-                _ => RGBColor(190, 190, 190),
-            };
-            Rectangle::new([(x - hx / 2.0, y - hy / 2.0), (x + hx / 2.0, y + hy / 2.0)], color.filled())
-        }))
-        .map_err(|e| e.to_string())?;
-    // Isolines at evenly spaced quantiles.
-    for l in 1..=opts.levels {
-        let q = l as f64 / (opts.levels + 1) as f64;
-        let level = scale.value_at(q);
-        if !level.is_finite() {
-            continue;
+impl Figure for Contour<'_> {
+    fn draw_on<DB: DrawingBackend>(&self, root: DrawingArea<DB, Shift>) -> Result<(), String>
+    where
+        DB::ErrorType: 'static,
+    {
+        let (sweep, spec, overlay, opts) = (self.sweep, self.spec, self.overlay, self.opts);
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let (main, bar) = root.split_horizontally(opts.size.0.saturating_sub(130));
+        let (main, foot) = main.split_vertically(opts.size.1.saturating_sub(28));
+        let vals = &sweep.values[spec];
+        let scale = QuantileScale::new(vals.iter().flatten().copied(), opts.clip_quantile);
+        let (x0, x1, y0, y1) = (sweep.grid.x[0], sweep.grid.x[1], sweep.grid.y[0], sweep.grid.y[1]);
+        let mut chart = titled(&main, &opts.title, 8, [30, 44])
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(|e| e.to_string())?;
+        chart.configure_mesh().disable_mesh().draw().map_err(|e| e.to_string())?;
+        let (nx, ny) = (sweep.xs.len(), sweep.ys.len());
+        let hx = if nx > 1 { (x1 - x0) / (nx - 1) as f64 } else { 1.0 };
+        let hy = if ny > 1 { (y1 - y0) / (ny - 1) as f64 } else { 1.0 };
+        chart
+            .draw_series((0..ny).flat_map(|j| (0..nx).map(move |i| (i, j))).map(|(i, j)| {
+                let (x, y) = (sweep.xs[i], sweep.ys[j]);
+                let color = match vals[j * nx + i] {
+                    Some(v) if v.is_finite() => viridis(scale.of(v)),
+                    _ => RGBColor(190, 190, 190),
+                };
+                Rectangle::new([(x - hx / 2.0, y - hy / 2.0), (x + hx / 2.0, y + hy / 2.0)], color.filled())
+            }))
+            .map_err(|e| e.to_string())?;
+        // Isolines at evenly spaced quantiles.
+        for l in 1..=opts.levels {
+            let q = l as f64 / (opts.levels + 1) as f64;
+            let level = scale.value_at(q);
+            if !level.is_finite() {
+                continue;
+            }
+            let segs = isolines(&sweep.xs, &sweep.ys, vals, level);
+            chart
+                .draw_series(segs.into_iter().map(|s| PathElement::new(vec![s[0], s[1]], WHITE.mix(0.85).stroke_width(1))))
+                .map_err(|e| e.to_string())?;
         }
-        let segs = isolines(&sweep.xs, &sweep.ys, vals, level);
         chart
-            .draw_series(segs.into_iter().map(|s| PathElement::new(vec![s[0], s[1]], WHITE.mix(0.85).stroke_width(1))))
+            .draw_series(overlay.edges.iter().map(|(a, b)| {
+                PathElement::new(vec![(a[0], a[1]), (b[0], b[1])], BLACK.stroke_width(2))
+            }))
             .map_err(|e| e.to_string())?;
-    }
-    chart
-        .draw_series(overlay.edges.iter().map(|(a, b)| {
-            PathElement::new(vec![(a[0], a[1]), (b[0], b[1])], BLACK.stroke_width(2))
-        }))
-        .map_err(|e| e.to_string())?;
-    if overlay.kernel.len() >= 2 {
-        let mut k: Vec<(f64, f64)> = overlay.kernel.iter().map(|p| (p[0], p[1])).collect();
-        k.push(k[0]);
-        chart.draw_series(std::iter::once(PathElement::new(k, RED.stroke_width(3)))).map_err(|e| e.to_string())?;
-    }
-    if let Some(p) = overlay.vertex {
-        chart
-            .draw_series(std::iter::once(Circle::new((p[0], p[1]), 6, RGBColor(255, 80, 0).filled())))
+        if overlay.kernel.len() >= 2 {
+            let mut k: Vec<(f64, f64)> = overlay.kernel.iter().map(|p| (p[0], p[1])).collect();
+            k.push(k[0]);
+            chart.draw_series(std::iter::once(PathElement::new(k, RED.stroke_width(3)))).map_err(|e| e.to_string())?;
+        }
+        if let Some(p) = overlay.vertex {
+            chart
+                .draw_series(std::iter::once(Circle::new((p[0], p[1]), 6, RGBColor(255, 80, 0).filled())))
+                .map_err(|e| e.to_string())?;
+        }
+        for (p, label) in &overlay.marks {
+            chart
+                .draw_series(std::iter::once(
+                    EmptyElement::at((p[0], p[1]))
+                        + Cross::new((0, 0), 6, MAGENTA.stroke_width(2))
+                        + Text::new(label.clone(), (8, -8), ("sans-serif", 13).into_font().color(&BLACK)),
+                ))
+                .map_err(|e| e.to_string())?;
+        }
+        foot.draw(&Text::new(sweep.provenance.caption(), (8, 6), ("sans-serif", 11).into_font().color(&BLACK)))
             .map_err(|e| e.to_string())?;
-    }
-    for (p, label) in &overlay.marks {
-        chart
-            .draw_series(std::iter::once(
-                EmptyElement::at((p[0], p[1]))
-                    + Cross::new((0, 0), 6, MAGENTA.stroke_width(2))
-                    + Text::new(label.clone(), (8, -8), ("sans-serif", 13).into_font().color(&BLACK)),
-            ))
+        // Colorbar.
+        let (bw, bh) = bar.dim_in_pixel();
+        let top = 40i32;
+        let bottom = bh as i32 - 60;
+        let steps = 100;
+        for s in 0..steps {
+            let q0 = s as f64 / steps as f64;
+            let ya = bottom - ((bottom - top) as f64 * q0) as i32;
+            let yb = bottom - ((bottom - top) as f64 * (q0 + 1.0 / steps as f64)) as i32;
+            bar.draw(&Rectangle::new([(10, yb), (34, ya)], viridis(q0).filled())).map_err(|e| e.to_string())?;
+        }
+        for k in 0..=4 {
+            let q = k as f64 / 4.0;
+            let y = bottom - ((bottom - top) as f64 * q) as i32;
+            let v = scale.value_at(q);
+            bar.draw(&Text::new(format!("{v:.4e}"), (38, y - 6), ("sans-serif", 12).into_font().color(&BLACK)))
+                .map_err(|e| e.to_string())?;
+        }
+        bar.draw(&Text::new("quantile scale", (4, bottom + 14), ("sans-serif", 12).into_font().color(&BLACK)))
             .map_err(|e| e.to_string())?;
+        let _ = bw;
+        root.present().map_err(|e| e.to_string())?;
+        Ok(())
     }
-    foot.draw(&Text::new(sweep.provenance.caption(), (8, 6), ("sans-serif", 11).into_font().color(&BLACK)))
-        .map_err(|e| e.to_string())?;
-    // Colorbar.
-    let (bw, bh) = bar.dim_in_pixel();
-    let top = 40i32;
-    let bottom = bh as i32 - 60;
-    let steps = 100;
-    for s in 0..steps {
-        let q0 = s as f64 / steps as f64;
-        let ya = bottom - ((bottom - top) as f64 * q0) as i32;
-        let yb = bottom - ((bottom - top) as f64 * (q0 + 1.0 / steps as f64)) as i32;
-        bar.draw(&Rectangle::new([(10, yb), (34, ya)], viridis(q0).filled())).map_err(|e| e.to_string())?;
-    }
-    for k in 0..=4 {
-        let q = k as f64 / 4.0;
-        let y = bottom - ((bottom - top) as f64 * q) as i32;
-        let v = scale.value_at(q);
-        bar.draw(&Text::new(format!("{v:.4e}"), (38, y - 6), ("sans-serif", 12).into_font().color(&BLACK)))
-            .map_err(|e| e.to_string())?;
-    }
-    bar.draw(&Text::new("quantile scale", (4, bottom + 14), ("sans-serif", 12).into_font().color(&BLACK)))
-        .map_err(|e| e.to_string())?;
-    let _ = bw;
-    root.present().map_err(|e| e.to_string())?;
-    Ok(())
 }
 
 /// A contour map of energy `spec` of `sweep`, to `path` (`.png` or `.svg`).
 pub fn contour_map(path: &Path, sweep: &GridSweep, spec: usize, overlay: &Overlay, opts: &ContourOptions) -> Result<(), PlotError> {
-    match backend_for(path)? {
-        Backend::Svg => draw_contour(SVGBackend::new(path, opts.size).into_drawing_area(), sweep, spec, overlay, opts),
-        Backend::Png => draw_contour(BitMapBackend::new(path, opts.size).into_drawing_area(), sweep, spec, overlay, opts),
-    }
-    .map_err(|message| PlotError::Draw { path: path.to_path_buf(), message })
+    render(path, opts.size, &Contour { sweep, spec, overlay, opts })
 }
+
+struct Contour<'a> {
+    sweep: &'a GridSweep,
+    spec: usize,
+    overlay: &'a Overlay,
+    opts: &'a ContourOptions,
+}
+

@@ -6,6 +6,8 @@ pub mod mesh;
 pub mod scatter;
 
 use super::PlotError;
+use plotters::coord::Shift;
+use plotters::prelude::*;
 use plotters::style::FontStyle;
 use std::path::Path;
 use std::sync::Once;
@@ -23,19 +25,33 @@ fn register_fonts() {
     });
 }
 
-/// Which plotters back end a file gets.
-pub enum Backend {
-    Svg,
-    /// The bitmap back end, which encodes by the extension (PNG for `.png`).
-    Png,
+/// A picture that draws itself on any plotters back end: [`render`] picks the back end once
+/// for every kind of figure.
+pub trait Figure {
+    fn draw_on<DB: DrawingBackend>(&self, root: DrawingArea<DB, Shift>) -> Result<(), String>
+    where
+        DB::ErrorType: 'static;
 }
 
-/// Prepares to draw into `path`: the fonts, the parent folder, and the back end its extension
-/// asks for.
-pub fn backend_for(path: &Path) -> Result<Backend, PlotError> {
+/// Draws `figure` into `path` at `size` pixels: the fonts, the parent folder, then SVG for `.svg` and the bitmap
+/// back end (which encodes by the extension, PNG for `.png`) otherwise.
+pub fn render(path: &Path, size: (u32, u32), figure: &impl Figure) -> Result<(), PlotError> {
     register_fonts();
     if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
         std::fs::create_dir_all(parent).map_err(|source| PlotError::Io { path: parent.to_path_buf(), source })?;
     }
-    Ok(if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg")) { Backend::Svg } else { Backend::Png })
+    if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg")) {
+        figure.draw_on(SVGBackend::new(path, size).into_drawing_area())
+    } else {
+        figure.draw_on(BitMapBackend::new(path, size).into_drawing_area())
+    }
+    .map_err(|message| PlotError::Draw { path: path.to_path_buf(), message })
+}
+
+/// The frame every chart shares: its title on top, a margin, and room for the axis labels
+/// (`[x, y]` pixels); the caller picks the coordinates.
+pub fn titled<'a, 'b, DB: DrawingBackend>(area: &'a DrawingArea<DB, Shift>, title: &'b str, margin: u32, label_areas: [u32; 2]) -> ChartBuilder<'a, 'b, DB> {
+    let mut builder = ChartBuilder::on(area);
+    builder.caption(title, ("sans-serif", 18)).margin(margin).x_label_area_size(label_areas[0]).y_label_area_size(label_areas[1]);
+    builder
 }
