@@ -178,12 +178,7 @@ impl<S: Scalar> HeightCache<S> {
                 })
                 .collect()
         };
-        let chunks = chunk_ranges(topo.n_triangles());
-        let parts: Vec<Result<Vec<[S; 3]>, EnergyError>> = if parallel {
-            chunks.into_par_iter().map(compute).collect()
-        } else {
-            chunks.into_iter().map(compute).collect()
-        };
+        let parts = map_chunks(topo.n_triangles(), parallel, compute);
         let mut h = Vec::with_capacity(topo.n_triangles());
         for p in parts {
             h.extend(p?);
@@ -289,6 +284,17 @@ pub(crate) fn chunk_ranges(n: usize) -> Vec<Range<usize>> {
         .collect()
 }
 
+/// `job` on each chunk of `0..n`, on rayon's pool when `parallel`, the results in chunk order:
+/// the one place the deterministic reduction's chunks are handed out.
+pub(crate) fn map_chunks<T: Send>(n: usize, parallel: bool, job: impl Fn(Range<usize>) -> T + Sync + Send) -> Vec<T> {
+    let chunks = chunk_ranges(n);
+    if parallel {
+        chunks.into_par_iter().map(job).collect()
+    } else {
+        chunks.into_iter().map(job).collect()
+    }
+}
+
 /// Totals of several energies in one pass over the mesh, summed deterministically.
 pub fn totals_with<S: Scalar, L: VertexLabels<S>>(
     topo: &Topology,
@@ -309,12 +315,7 @@ pub fn totals_with<S: Scalar, L: VertexLabels<S>>(
         })?;
         Ok(acc)
     };
-    let chunks = chunk_ranges(topo.n_triangles());
-    let parts: Vec<Result<Vec<S>, EnergyError>> = if parallel {
-        chunks.into_par_iter().map(chunk_sum).collect()
-    } else {
-        chunks.into_iter().map(chunk_sum).collect()
-    };
+    let parts = map_chunks(topo.n_triangles(), parallel, chunk_sum);
     let mut total = vec![S::zero(); specs.len()];
     for part in parts {
         for (t, p) in total.iter_mut().zip(part?) {

@@ -94,15 +94,17 @@ impl<S: Rounding> Bounded<S> {
 
     /// The new value with the operands' propagated error, plus this operation's own rounding,
     /// inflated for the rounding of the bound's arithmetic.
+    ///
+    /// No branch: a non-finite value or operand bound makes this bound infinite or NaN by
+    /// itself (`|∞| u = ∞`, `∞ + x = ∞`, NaN spreads), and every reader of a bound treats
+    /// "not finite" as "bounds nothing" (`f64_error_bound`, `sign_is_certain` and the divisor
+    /// test all compare, and NaN compares false). A branch per operation cost more than the
+    /// bound's arithmetic and kept the compiler from interleaving it with the value's.
     #[inline(always)]
     fn rounded(value: S, propagated: S) -> Self {
         let u = S::unit_roundoff();
-        let bound = if value.is_finite_value() && propagated.is_finite_value() {
-            let own = value.magnitude() * u.clone() + S::floor();
-            (propagated + own) * (S::one() + S::from_i64(16) * u) + S::floor()
-        } else {
-            S::infinity()
-        };
+        let own = value.magnitude() * u.clone() + S::floor();
+        let bound = (propagated + own) * (S::one() + S::from_i64(16) * u) + S::floor();
         Bounded { value, bound }
     }
 
@@ -147,9 +149,8 @@ impl<S: Rounding> Mul for Bounded<S> {
     type Output = Self;
     #[inline(always)]
     fn mul(self, rhs: Self) -> Self {
-        let propagated = self.value.magnitude() * rhs.bound.clone()
-            + rhs.value.magnitude() * self.bound.clone()
-            + self.bound * rhs.bound;
+        // |x| ey + |y| ex + ex ey, with one product fewer.
+        let propagated = (self.value.magnitude() + self.bound.clone()) * rhs.bound + rhs.value.magnitude() * self.bound;
         Self::rounded(self.value * rhs.value, propagated)
     }
 }
@@ -201,7 +202,10 @@ impl<S: Rounding> Scalar for Bounded<S> {
     }
     #[inline(always)]
     fn sign_is_certain(&self) -> bool {
-        self.bound.is_zero() || self.bound < self.value.magnitude()
+        // Finiteness first: `is_zero` reads a NaN as zero (its sign compares Equal), and a NaN
+        // bound, which the branch-free operations produce, bounds nothing.
+        let (v, b) = (&self.value, &self.bound);
+        v.is_finite_value() && b.is_finite_value() && (b.is_zero() || *b < v.magnitude())
     }
     fn or_any_sign_of(self, term: &Self) -> Self {
         // The exact term is +T, −T or 0 where T is within `term.bound` of `term.value`; the
@@ -239,6 +243,18 @@ mod tests {
         let err = (Exact::from_f64(v.value) - exact).abs_value().to_f64();
         assert!(err <= v.bound, "error {err:e} > bound {:e}", v.bound);
         assert!(v.bound.is_finite());
+    }
+
+    #[test]
+    fn an_overflow_is_never_a_certain_sign_or_a_finite_bound() {
+        // ∞ − ∞ = NaN, and NaN · 0 has a NaN bound: the operations do not branch, so only the
+        // readers stand between it and a sign read as certain or a bound read as 0.
+        let big = b(1e300) * b(1e300);
+        let nan = (big.clone() - big) * b(0.0);
+        assert!(nan.bound.is_nan());
+        assert!(!nan.sign_is_certain());
+        assert!(!(nan.clone() + b(1.0)).sign_is_certain());
+        assert!(nan.f64_error_bound().is_infinite());
     }
 
     #[test]

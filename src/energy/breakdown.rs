@@ -1,9 +1,10 @@
 //! Per-triangle and per-edge contributions, from the same visit as the totals.
 
-use super::assemble::{chunk_ranges, visit, EnergyError, HeightCache, VertexLabels};
+use super::assemble::{map_chunks, visit, EnergyError, HeightCache, VertexLabels};
 use super::spec::EnergySpec;
 use crate::mesh::{LabeledMesh, Topology};
 use crate::scalar::Scalar;
+use std::ops::Range;
 
 /// An energy with its parts.
 #[derive(Clone, Debug)]
@@ -31,32 +32,84 @@ pub fn breakdown_with<S: Scalar, L: VertexLabels<S>>(
     labels: &L,
     spec: &EnergySpec,
 ) -> Result<Breakdown<S>, EnergyError> {
+    let chunks = chunk_parts(topo, labels, spec, false, true)?;
+    // Each edge sums its (at most two) terms in triangle order, as a sequential visit would:
+    // the bits do not depend on how the chunks were computed.
+    let mut per_edge = vec![S::zero(); topo.n_edges()];
+    let mut t = 0;
+    for chunk in &chunks {
+        for terms in &chunk.edge_terms {
+            let edges = topo.triangle_edges(crate::mesh::TriangleId::new(t));
+            for (k, term) in terms.iter().enumerate() {
+                if let Some(v) = term {
+                    let e = edges[k].index();
+                    per_edge[e] = std::mem::replace(&mut per_edge[e], S::zero()) + v.clone();
+                }
+            }
+            t += 1;
+        }
+    }
+    let (total, per_triangle) = join(chunks);
+    Ok(Breakdown { spec: *spec, total, per_triangle, per_edge })
+}
+
+/// The total and each triangle's contribution (no per-edge parts), on rayon's pool when
+/// `parallel`: the same bits either way, and the same total as [`breakdown_with`].
+pub(crate) fn triangle_parts<S: Scalar, L: VertexLabels<S>>(
+    topo: &Topology,
+    labels: &L,
+    spec: &EnergySpec,
+    parallel: bool,
+) -> Result<(S, Vec<S>), EnergyError> {
+    Ok(join(chunk_parts(topo, labels, spec, parallel, false)?))
+}
+
+/// What one chunk of the deterministic reduction contributes.
+struct ChunkParts<S> {
+    /// The chunk's terms summed in visit order (exactly as `totals_with` sums them).
+    sum: S,
+    per_triangle: Vec<S>,
+    /// Each triangle's three signed edge terms (`None`: not counted); empty unless asked for.
+    edge_terms: Vec<[Option<S>; 3]>,
+}
+
+fn chunk_parts<S: Scalar, L: VertexLabels<S>>(
+    topo: &Topology,
+    labels: &L,
+    spec: &EnergySpec,
+    parallel: bool,
+    keep_edge_terms: bool,
+) -> Result<Vec<ChunkParts<S>>, EnergyError> {
     let heights = if spec.needs_neighbors() {
-        Some(HeightCache::build(topo, labels, false)?)
+        Some(HeightCache::build(topo, labels, parallel)?)
     } else {
         None
     };
-    let mut per_triangle = vec![S::zero(); topo.n_triangles()];
-    let mut per_edge = vec![S::zero(); topo.n_edges()];
+    let one_chunk = |range: Range<usize>| -> Result<ChunkParts<S>, EnergyError> {
+        let first = range.start;
+        let mut per_triangle = vec![S::zero(); range.len()];
+        let mut edge_terms = if keep_edge_terms { vec![[None, None, None]; range.len()] } else { Vec::new() };
+        let mut sum = S::zero();
+        visit(topo, labels, std::slice::from_ref(spec), heights.as_ref(), range, |term| {
+            let t = term.triangle.index() - first;
+            per_triangle[t] = std::mem::replace(&mut per_triangle[t], S::zero()) + term.value.clone();
+            if keep_edge_terms {
+                edge_terms[t][term.edge] = Some(term.value.clone());
+            }
+            sum = std::mem::replace(&mut sum, S::zero()) + term.value;
+        })?;
+        Ok(ChunkParts { sum, per_triangle, edge_terms })
+    };
+    map_chunks(topo.n_triangles(), parallel, one_chunk).into_iter().collect()
+}
+
+/// The total (chunk sums added in chunk order) and the per-triangle values in triangle order.
+fn join<S: Scalar>(chunks: Vec<ChunkParts<S>>) -> (S, Vec<S>) {
     let mut total = S::zero();
-    for range in chunk_ranges(topo.n_triangles()) {
-        let mut chunk = S::zero();
-        visit(
-            topo,
-            labels,
-            std::slice::from_ref(spec),
-            heights.as_ref(),
-            range,
-            |term| {
-                let t = term.triangle.index();
-                let e = topo.triangle_edges(term.triangle)[term.edge].index();
-                per_triangle[t] =
-                    std::mem::replace(&mut per_triangle[t], S::zero()) + term.value.clone();
-                per_edge[e] = std::mem::replace(&mut per_edge[e], S::zero()) + term.value.clone();
-                chunk = std::mem::replace(&mut chunk, S::zero()) + term.value;
-            },
-        )?;
-        total = total + chunk;
+    let mut per_triangle = Vec::with_capacity(chunks.iter().map(|c| c.per_triangle.len()).sum());
+    for c in chunks {
+        total = total + c.sum;
+        per_triangle.extend(c.per_triangle);
     }
-    Ok(Breakdown { spec: *spec, total, per_triangle, per_edge })
+    (total, per_triangle)
 }

@@ -2,7 +2,7 @@
 
 use super::assemble::EnergyError;
 use super::bounded::{Bounded, Rounding};
-use super::breakdown::{breakdown, Breakdown};
+use super::breakdown::triangle_parts;
 use super::spec::EnergySpec;
 use crate::mesh::LabeledMesh;
 use crate::scalar::{Exact, Mpfr, Scalar};
@@ -97,8 +97,6 @@ pub struct Evaluated {
     /// A bound on each per-triangle value's error, as `error_bound` is for the total.
     #[serde(skip)]
     pub per_triangle_bound: Vec<f64>,
-    #[serde(skip)]
-    pub per_edge: Vec<f64>,
 }
 
 /// The relative error bound a command needs before it prints a value computed at a precision
@@ -170,12 +168,17 @@ fn worst(bounds: &[f64]) -> Option<usize> {
         .map(|(t, _)| t)
 }
 
-/// The report of a run from its breakdown: the total's and each triangle's f64 value and
-/// error bound (`bound`), the worst triangle, and the exact value when there is one.
-fn report<S: Scalar>(b: &Breakdown<S>, bound: impl Fn(&S) -> f64, precision: String, exact: Option<String>) -> Evaluated {
-    let value = b.total.to_f64();
-    let error_bound = bound(&b.total);
-    let per_triangle_bound: Vec<f64> = b.per_triangle.iter().map(&bound).collect();
+/// The report of a run from its total and per-triangle parts: their f64 values and error bounds
+/// (`bound`), the worst triangle, and the exact value when there is one.
+fn report<S: Scalar>(
+    (total, per_triangle): &(S, Vec<S>),
+    bound: impl Fn(&S) -> f64,
+    precision: String,
+    exact: Option<String>,
+) -> Evaluated {
+    let value = total.to_f64();
+    let error_bound = bound(total);
+    let per_triangle_bound: Vec<f64> = per_triangle.iter().map(&bound).collect();
     let rel = relative(error_bound, value);
     Evaluated {
         value,
@@ -186,15 +189,14 @@ fn report<S: Scalar>(b: &Breakdown<S>, bound: impl Fn(&S) -> f64, precision: Str
         relative_error_estimate: rel,
         condition: f64::NAN,
         worst_triangle: worst(&per_triangle_bound),
-        per_triangle: b.per_triangle.iter().map(Scalar::to_f64).collect(),
+        per_triangle: per_triangle.iter().map(Scalar::to_f64).collect(),
         per_triangle_bound,
-        per_edge: b.per_edge.iter().map(Scalar::to_f64).collect(),
     }
 }
 
 /// The report of a bounded run.
-fn reduce<S: Rounding>(b: Breakdown<Bounded<S>>, precision: String) -> Evaluated {
-    report(&b, Bounded::f64_error_bound, precision, None)
+fn reduce<S: Rounding>(parts: (Bounded<S>, Vec<Bounded<S>>), precision: String) -> Evaluated {
+    report(&parts, Bounded::f64_error_bound, precision, None)
 }
 
 /// `|fl(q) − q|` for the correctly rounded `fl(q)`, rounded up.
@@ -211,9 +213,16 @@ fn rounding_gap(q: &Exact) -> f64 {
     }
 }
 
+/// The parts a report needs, computed on rayon's pool (the chunked reduction gives the same
+/// bits on any number of threads).
+fn evaluation_parts<S: Scalar>(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<(S, Vec<S>), EnergyError> {
+    triangle_parts(&mesh.topology, &mesh.labels, spec, true)
+}
+
 fn exact(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<Evaluated, EnergyError> {
-    let b = breakdown::<Exact>(mesh, spec)?;
-    Ok(report(&b, rounding_gap, "exact".into(), Some(b.total.to_fraction_string())))
+    let parts = evaluation_parts::<Exact>(mesh, spec)?;
+    let fraction = parts.0.to_fraction_string();
+    Ok(report(&parts, rounding_gap, "exact".into(), Some(fraction)))
 }
 
 /// A computation to run in the number type of a [`Precision`] chosen at run time: implement
@@ -283,7 +292,7 @@ struct BoundedRun<'a> {
 impl AtFloatPrecision for BoundedRun<'_> {
     type Output = Result<Evaluated, EnergyError>;
     fn run<S: Rounding>(self) -> Self::Output {
-        match breakdown::<Bounded<S>>(self.mesh, self.spec) {
+        match evaluation_parts::<Bounded<S>>(self.mesh, self.spec) {
             Ok(b) => Ok(reduce(b, self.name)),
             // A computed zero area may be rounding: only the exact orientation makes it an error.
             Err(EnergyError::ZeroArea { triangle }) if !exactly_degenerate(self.mesh, triangle) => {
@@ -315,7 +324,6 @@ fn unbounded(mesh: &LabeledMesh, precision: String, t: usize) -> Evaluated {
         worst_triangle: Some(t),
         per_triangle: vec![f64::NAN; n],
         per_triangle_bound,
-        per_edge: vec![f64::NAN; mesh.topology.n_edges()],
     }
 }
 
