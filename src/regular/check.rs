@@ -5,7 +5,7 @@
 //! of a non-convex domain (an L-shape, a domain with holes) should be.
 
 use super::import::import;
-use super::tds::INF;
+use super::tds::{VertexHandle, INF, NIL};
 use crate::mesh::{LabeledMesh, TriangleId};
 use crate::predicates::{orient2d, power_test, WPoint};
 use std::cmp::Ordering;
@@ -213,17 +213,17 @@ fn exposed_in(mesh: &LabeledMesh, constrained: bool) -> Vec<usize> {
     let mut out = Vec::new();
     match import(mesh, constrained) {
         Ok(mut tds) => {
-            let ids: Vec<u32> = unref.iter().map(|v| v.0).collect();
-            for v in super::import::spatially_sorted(&tds, &ids).into_iter().map(crate::mesh::VertexId) {
-                let t = tds.locate(v.0);
-                if t == u32::MAX {
-                    out.push(v.index());
+            let ids: Vec<VertexHandle> = unref.iter().map(|v| VertexHandle::new(v.index())).collect();
+            for v in super::import::spatially_sorted(&tds, &ids) {
+                let t = tds.locate(v);
+                if t == NIL {
+                    out.push(v.ix());
                     continue;
                 }
                 tds.last = t;
-                let tri = tds.tv[t as usize];
-                if tri.contains(&INF) || below(tri.map(|x| x as usize), v.index()) {
-                    out.push(v.index());
+                let tri = tds.tv[t.ix()];
+                if tri.contains(&INF) || below(tri.map(VertexHandle::ix), v.ix()) {
+                    out.push(v.ix());
                 }
             }
         }

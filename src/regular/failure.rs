@@ -39,7 +39,7 @@ pub enum RepairFailure {
 
 impl RepairFailure {
     /// For a triangle's vertex list that may hold the infinite vertex: only the finite ones.
-    pub(crate) fn untangle(v: [u32; 3]) -> Self {
-        RepairFailure::Untangle(v.iter().filter(|&&x| x != super::tds::INF).map(|&x| x as usize).collect())
+    pub(crate) fn untangle(v: [super::tds::VertexHandle; 3]) -> Self {
+        RepairFailure::Untangle(v.iter().filter(|&&x| x != super::tds::INF).map(|x| x.ix()).collect())
     }
 }

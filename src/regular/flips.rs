@@ -5,7 +5,7 @@
 //! flipped. Edges that cannot be flipped yet are retried while progress is made.
 
 use super::failure::RepairFailure;
-use super::tds::{nx, pv, Tds, INF, NIL};
+use super::tds::{nx, pv, FaceHandle, Tds, VertexHandle, INF, NIL};
 use std::cmp::Ordering;
 
 pub(crate) enum FlipOutcome {
@@ -21,7 +21,7 @@ impl Tds {
     /// the boundary a simple convex polygon, so by a degree argument the triangles cover its
     /// inside exactly once: no overlaps.
     fn hull_winds_once(&self) -> bool {
-        let Some(t0) = (0..self.tv.len() as u32).find(|&t| !self.dead[t as usize] && self.inf_edge(t).is_some()) else {
+        let Some(t0) = FaceHandle::all(self.tv.len()).find(|&t| !self.dead[t.ix()] && self.inf_edge(t).is_some()) else {
             return false;
         };
         let mut seq = Vec::new();
@@ -29,7 +29,7 @@ impl Tds {
         loop {
             let Some((a, _, s)) = self.inf_edge(t) else { return false };
             seq.push(a);
-            t = self.tn[t as usize][nx(s)];
+            t = self.tn[t.ix()][nx(s)];
             if t == t0 {
                 break;
             }
@@ -37,8 +37,8 @@ impl Tds {
                 return false;
             }
         }
-        let key = |v: u32| {
-            let p = self.pts[v as usize].p;
+        let key = |v: VertexHandle| {
+            let p = self.pts[v.ix()].p;
             (p[1], p[0])
         };
         let m = seq.len();
@@ -55,28 +55,28 @@ impl Tds {
     /// Flips until every edge is regular. Returns (2-2 flips, 3-1 removals). With `seeds`,
     /// only the edges of those triangles are tested at first (the edges a move can have made
     /// non-regular); every edge a flip changes is tested in turn.
-    pub(crate) fn flip_all(&mut self, seeds: Option<&[u32]>) -> Result<(usize, usize), RepairFailure> {
-        let mut queue: Vec<(u32, u32, u32)> = Vec::new();
+    pub(crate) fn flip_all(&mut self, seeds: Option<&[FaceHandle]>) -> Result<(usize, usize), RepairFailure> {
+        let mut queue: Vec<(FaceHandle, VertexHandle, VertexHandle)> = Vec::new();
         let budget = 20 * self.tv.len() + 1000;
         let (mut flips, mut removed) = (0usize, 0usize);
-        let mut stuck: Vec<(u32, u32, u32)> = Vec::new();
+        let mut stuck: Vec<(FaceHandle, VertexHandle, VertexHandle)> = Vec::new();
         // First a sweep over every edge in memory order (no queue), or over the seeds' edges.
         // Every edge that a flip changes is queued, so an edge the sweep misses because its
         // triangle was rewritten is tested from the queue.
-        let all: Vec<u32>;
-        let sweep: &[u32] = match seeds {
+        let all: Vec<FaceHandle>;
+        let sweep: &[FaceHandle] = match seeds {
             Some(s) => s,
             None => {
-                all = (0..self.tv.len() as u32).collect();
+                all = FaceHandle::all(self.tv.len()).collect();
                 &all
             }
         };
         for &t in sweep {
             for k in 0..3 {
-                if self.dead[t as usize] || (seeds.is_none() && t > self.tn[t as usize][k]) {
+                if self.dead[t.ix()] || (seeds.is_none() && t > self.tn[t.ix()][k]) {
                     continue;
                 }
-                let v = self.tv[t as usize];
+                let v = self.tv[t.ix()];
                 match self.try_flip(t, k, &mut queue) {
                     FlipOutcome::Regular => {}
                     FlipOutcome::Flipped => flips += 1,
@@ -88,9 +88,9 @@ impl Tds {
         // Edges of inverted triangles go last, so they are popped (untangled) first.
         let any_bad = self.bad.iter().any(|&b| b);
         if any_bad {
-            for t in 0..self.tv.len() as u32 {
+            for t in FaceHandle::all(self.tv.len()) {
                 if self.is_bad(t) {
-                    let v = self.tv[t as usize];
+                    let v = self.tv[t.ix()];
                     for k in 0..3 {
                         queue.push((t, v[nx(k)], v[pv(k)]));
                     }
@@ -101,10 +101,10 @@ impl Tds {
         let mut at_last_retry = usize::MAX;
         loop {
             while let Some((t, a, b)) = queue.pop() {
-                if self.dead[t as usize] {
+                if self.dead[t.ix()] {
                     continue;
                 }
-                let v = self.tv[t as usize];
+                let v = self.tv[t.ix()];
                 let Some(k) = (0..3).find(|&k| {
                     let (x, y) = (v[nx(k)], v[pv(k)]);
                     (x == a && y == b) || (x == b && y == a)
@@ -123,8 +123,8 @@ impl Tds {
             }
             if stuck.is_empty() {
                 if any_bad {
-                    if let Some(t) = (0..self.tv.len() as u32).find(|&t| self.is_bad(t)) {
-                        return Err(RepairFailure::untangle(self.tv[t as usize]));
+                    if let Some(t) = FaceHandle::all(self.tv.len()).find(|&t| self.is_bad(t)) {
+                        return Err(RepairFailure::untangle(self.tv[t.ix()]));
                     }
                 }
                 // Constrained, the boundary is fixed (its edges are never flipped), so the
@@ -143,12 +143,12 @@ impl Tds {
     }
 
     /// Tests the edge opposite slot `k` of `t` and flips it when it is not regular.
-    fn try_flip(&mut self, t: u32, k: usize, queue: &mut Vec<(u32, u32, u32)>) -> FlipOutcome {
-        let n = self.tn[t as usize][k];
-        let v = self.tv[t as usize];
+    fn try_flip(&mut self, t: FaceHandle, k: usize, queue: &mut Vec<(FaceHandle, VertexHandle, VertexHandle)>) -> FlipOutcome {
+        let n = self.tn[t.ix()][k];
+        let v = self.tv[t.ix()];
         let (c, a, b) = (v[k], v[nx(k)], v[pv(k)]);
         let j = self.slot_not_in(n, a, b);
-        let d = self.tv[n as usize][j];
+        let d = self.tv[n.ix()][j];
         if c == INF {
             if d == INF {
                 return FlipOutcome::Regular;
@@ -169,7 +169,7 @@ impl Tds {
             if t_bad && self.longest_edge(t) == k && self.orient(c, a, b) == Ordering::Less && !self.has_edge(c, d) {
                 self.flip22(t, k, n, j);
                 for x in [t, n] {
-                    let w = self.tv[x as usize];
+                    let w = self.tv[x.ix()];
                     queue.extend([(x, w[0], w[1]), (x, w[1], w[2]), (x, w[2], w[0])]);
                 }
                 return FlipOutcome::Flipped;
@@ -207,7 +207,7 @@ impl Tds {
         }
         match self.remove_deg3(reflex) {
             Some(nt) => {
-                let w = self.tv[nt as usize];
+                let w = self.tv[nt.ix()];
                 queue.push((nt, w[0], w[1]));
                 queue.push((nt, w[1], w[2]));
                 queue.push((nt, w[2], w[0]));
@@ -219,7 +219,7 @@ impl Tds {
 
     /// Flips the edge shared by `t` (local edge `k`) and `n` (local edge `j`), whose quad is
     /// `c, a, d, b` in order, and queues the four outer edges for re-examination.
-    fn flip_and_queue(&mut self, t: u32, k: usize, n: u32, j: usize, [a, b, c, d]: [u32; 4], queue: &mut Vec<(u32, u32, u32)>) -> FlipOutcome {
+    fn flip_and_queue(&mut self, t: FaceHandle, k: usize, n: FaceHandle, j: usize, [a, b, c, d]: [VertexHandle; 4], queue: &mut Vec<(FaceHandle, VertexHandle, VertexHandle)>) -> FlipOutcome {
         self.flip22(t, k, n, j);
         queue.extend([(t, c, a), (t, a, d), (n, d, b), (n, b, c)]);
         FlipOutcome::Flipped
@@ -227,24 +227,24 @@ impl Tds {
 
     /// 2-2 flip of the edge between `t = [c, a, b]` (c at slot k) and `n = [d, b, a]` (d at
     /// slot j): afterwards `t = [c, a, d]` and `n = [d, b, c]`.
-    pub(crate) fn flip22(&mut self, t: u32, k: usize, n: u32, j: usize) {
-        let vt = self.tv[t as usize];
+    pub(crate) fn flip22(&mut self, t: FaceHandle, k: usize, n: FaceHandle, j: usize) {
+        let vt = self.tv[t.ix()];
         let (c, a, b) = (vt[k], vt[nx(k)], vt[pv(k)]);
-        let d = self.tv[n as usize][j];
-        let x1 = self.tn[t as usize][pv(k)];
-        let x2 = self.tn[t as usize][nx(k)];
-        let y1 = self.tn[n as usize][nx(j)];
-        let y2 = self.tn[n as usize][pv(j)];
-        self.tv[t as usize] = [c, a, d];
-        self.tn[t as usize] = [y1, n, x1];
-        self.tv[n as usize] = [d, b, c];
-        self.tn[n as usize] = [x2, t, y2];
+        let d = self.tv[n.ix()][j];
+        let x1 = self.tn[t.ix()][pv(k)];
+        let x2 = self.tn[t.ix()][nx(k)];
+        let y1 = self.tn[n.ix()][nx(j)];
+        let y2 = self.tn[n.ix()][pv(j)];
+        self.tv[t.ix()] = [c, a, d];
+        self.tn[t.ix()] = [y1, n, x1];
+        self.tv[n.ix()] = [d, b, c];
+        self.tn[n.ix()] = [x2, t, y2];
         let s = self.slot_not_in(y1, a, d);
-        self.tn[y1 as usize][s] = t;
+        self.tn[y1.ix()][s] = t;
         let s = self.slot_not_in(x2, b, c);
-        self.tn[x2 as usize][s] = n;
+        self.tn[x2.ix()][s] = n;
         for x in [t, n] {
-            if let Some(f) = self.bad.get_mut(x as usize) {
+            if let Some(f) = self.bad.get_mut(x.ix()) {
                 *f = false;
             }
         }
@@ -256,8 +256,8 @@ impl Tds {
 
     /// Removes vertex `v` when it has degree 3, its link is finite, and its lifted point is
     /// not below the plane of its three neighbours (3-1 flip). Returns the new triangle.
-    fn remove_deg3(&mut self, v: u32) -> Option<u32> {
-        let t1 = self.vt[v as usize];
+    fn remove_deg3(&mut self, v: VertexHandle) -> Option<FaceHandle> {
+        let t1 = self.vt[v.ix()];
         if t1 == NIL {
             return None;
         }
@@ -265,21 +265,21 @@ impl Tds {
         let mut t = t1;
         for slot in ts.iter_mut() {
             *slot = t;
-            let w = self.tv[t as usize];
+            let w = self.tv[t.ix()];
             let s = (0..3).find(|&s| w[s] == v)?;
             // [v, x, y]: the next triangle counter-clockwise around v shares (v, y), opposite x.
-            t = self.tn[t as usize][nx(s)];
+            t = self.tn[t.ix()][nx(s)];
         }
         if t != t1 || ts[0] == ts[1] || ts[1] == ts[2] || ts[0] == ts[2] || ts.iter().any(|&t| self.is_bad(t)) {
             return None;
         }
-        let mut link = [NIL; 3];
+        let mut link = [INF; 3];
         let mut outer = [NIL; 3];
         for i in 0..3 {
-            let w = self.tv[ts[i] as usize];
+            let w = self.tv[ts[i].ix()];
             let s = (0..3).find(|&s| w[s] == v)?;
             link[i] = w[nx(s)];
-            outer[i] = self.tn[ts[i] as usize][s];
+            outer[i] = self.tn[ts[i].ix()][s];
         }
         if link.contains(&INF) {
             return None;
@@ -290,17 +290,17 @@ impl Tds {
         }
         // ts[0] = [v,x,y], ts[1] = [v,y,z], ts[2] = [v,z,x]; new [x, y, z].
         let nt = ts[0];
-        self.tv[nt as usize] = [x, y, z];
-        self.tn[nt as usize] = [outer[1], outer[2], outer[0]];
+        self.tv[nt.ix()] = [x, y, z];
+        self.tn[nt.ix()] = [outer[1], outer[2], outer[0]];
         for (o, (p, q)) in [(outer[1], (y, z)), (outer[2], (z, x))] {
             let s = self.slot_not_in(o, p, q);
-            self.tn[o as usize][s] = nt;
+            self.tn[o.ix()][s] = nt;
         }
         self.kill_pub(ts[1]);
         self.kill_pub(ts[2]);
-        self.vt[v as usize] = NIL;
+        self.vt[v.ix()] = NIL;
         for w in [x, y, z] {
-            self.vt[w as usize] = nt;
+            self.vt[w.ix()] = nt;
         }
         self.last = nt;
         Some(nt)

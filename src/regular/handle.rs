@@ -38,7 +38,7 @@
 
 use super::failure::RepairFailure;
 use super::import::{import, spatially_sorted};
-use super::tds::{Insertion, Tds, INF, NIL};
+use super::tds::{FaceHandle, Insertion, Tds, VertexHandle, INF, NIL};
 use super::{topology_from_tds, RegularTriangulation};
 use crate::mesh::{LabeledMesh, Labels};
 use crate::predicates::{orient2d, WPoint};
@@ -79,7 +79,7 @@ pub struct Handle {
     tds: Tds,
     constraints: Vec<[usize; 2]>,
     /// For each boundary vertex, its two boundary neighbours (previous, next); `None` inside.
-    ring: Vec<Option<[u32; 2]>>,
+    ring: Vec<Option<[VertexHandle; 2]>>,
     mesh: LabeledMesh,
     topology_stale: bool,
     hidden: Vec<usize>,
@@ -121,14 +121,14 @@ impl Handle {
         let mut tds = import(&skeleton, true)?;
         // The boundary vertices' own constrained regular triangulation first.
         tds.flip_all(None)?;
-        let interior: Vec<u32> = (0..n as u32).filter(|&v| ring[v as usize].is_none()).collect();
-        let ipts: Vec<[f64; 2]> = interior.iter().map(|&v| points[v as usize]).collect();
+        let interior: Vec<VertexHandle> = (0..n).filter(|&v| ring[v].is_none()).map(VertexHandle::new).collect();
+        let ipts: Vec<[f64; 2]> = interior.iter().map(|&v| points[v.ix()]).collect();
         for i in super::spatial::brio_order(&ipts) {
             let v = interior[i as usize];
             match tds.insert_checked(v) {
                 Insertion::Inserted | Insertion::Hidden => {}
-                Insertion::Outside => return Err(RepairFailure::OutsideDomain { vertex: v as usize }),
-                Insertion::NotStarShaped => return Err(RepairFailure::Insertion { vertex: v as usize }),
+                Insertion::Outside => return Err(RepairFailure::OutsideDomain { vertex: v.ix() }),
+                Insertion::NotStarShaped => return Err(RepairFailure::Insertion { vertex: v.ix() }),
             }
         }
         // A last exact sweep: interior edges regular (it flips nothing after a clean insertion).
@@ -209,21 +209,21 @@ impl Handle {
         let n = self.n_vertices();
         for m in moves {
             if self.ring[m.vertex].is_some() {
-                self.check_boundary_move(m.vertex as u32)?;
+                self.check_boundary_move(VertexHandle::new(m.vertex))?;
             }
         }
         let sweep = moves.len() * SWEEP_FRACTION > n;
-        let mut seeds: Vec<u32> = Vec::new();
+        let mut seeds: Vec<FaceHandle> = Vec::new();
         let mut any_bad = false;
         if sweep {
             for t in 0..self.tds.tv.len() {
                 if !self.tds.dead[t] {
-                    any_bad |= self.mark_orientation(t as u32);
+                    any_bad |= self.mark_orientation(FaceHandle::new(t));
                 }
             }
         } else {
             for m in moves {
-                let v = m.vertex as u32;
+                let v = VertexHandle::new(m.vertex);
                 if self.tds.vt[m.vertex] == NIL {
                     continue;
                 }
@@ -244,7 +244,7 @@ impl Handle {
         for v in spatially_sorted(&self.tds, &pending) {
             self.insert_or_fail(v)?;
         }
-        let previously_hidden: Vec<u32> = self.hidden.iter().map(|&v| v as u32).collect();
+        let previously_hidden: Vec<VertexHandle> = self.hidden.iter().map(|&v| VertexHandle::new(v)).collect();
         let mut revealed = 0;
         for v in spatially_sorted(&self.tds, &previously_hidden) {
             if self.insert_or_fail(v)? {
@@ -260,8 +260,8 @@ impl Handle {
     }
 
     /// Marks finite triangle `t` inverted when it is not counter-clockwise; returns whether.
-    fn mark_orientation(&mut self, t: u32) -> bool {
-        let v = self.tds.tv[t as usize];
+    fn mark_orientation(&mut self, t: FaceHandle) -> bool {
+        let v = self.tds.tv[t.ix()];
         if v.contains(&INF) {
             return false;
         }
@@ -270,27 +270,27 @@ impl Handle {
             if self.tds.bad.len() < self.tds.tv.len() {
                 self.tds.bad.resize(self.tds.tv.len(), false);
             }
-            self.tds.bad[t as usize] = true;
+            self.tds.bad[t.ix()] = true;
         }
         bad
     }
 
     /// Inserts vertex `v` when it is visible; `Ok(false)` when it stays hidden.
-    fn insert_or_fail(&mut self, v: u32) -> Result<bool, RepairFailure> {
+    fn insert_or_fail(&mut self, v: VertexHandle) -> Result<bool, RepairFailure> {
         match self.tds.insert_checked(v) {
             Insertion::Inserted => Ok(true),
             Insertion::Hidden => Ok(false),
-            Insertion::Outside => Err(RepairFailure::OutsideDomain { vertex: v as usize }),
-            Insertion::NotStarShaped => Err(RepairFailure::Insertion { vertex: v as usize }),
+            Insertion::Outside => Err(RepairFailure::OutsideDomain { vertex: v.ix() }),
+            Insertion::NotStarShaped => Err(RepairFailure::Insertion { vertex: v.ix() }),
         }
     }
 
     /// A moved boundary vertex keeps the boundary simple: exactly on the line between its
     /// boundary neighbours and between them (a slide), or its two boundary edges cross no
     /// other boundary edge.
-    fn check_boundary_move(&self, v: u32) -> Result<(), RepairFailure> {
-        let Some([a, b]) = self.ring[v as usize] else { return Ok(()) };
-        let p = |x: u32| self.tds.pts[x as usize].p;
+    fn check_boundary_move(&self, v: VertexHandle) -> Result<(), RepairFailure> {
+        let Some([a, b]) = self.ring[v.ix()] else { return Ok(()) };
+        let p = |x: VertexHandle| self.tds.pts[x.ix()].p;
         let (pa, pv, pb) = (p(a), p(v), p(b));
         let slide = orient2d(pa, pv, pb) == Ordering::Equal
             && (pv[0] - pa[0]) * (pb[0] - pv[0]) + (pv[1] - pa[1]) * (pb[1] - pv[1]) > 0.0;
@@ -298,13 +298,13 @@ impl Handle {
             return Ok(());
         }
         for &[c, d] in &self.constraints {
-            let (c, d) = (c as u32, d as u32);
+            let (c, d) = (VertexHandle::new(c), VertexHandle::new(d));
             for (x, y) in [(a, v), (v, b)] {
                 if [c, d].contains(&x) || [c, d].contains(&y) {
                     continue;
                 }
                 if super::cdt::segments_meet(p(x), p(y), p(c), p(d)) {
-                    return Err(RepairFailure::BoundaryCrossing { vertex: v as usize });
+                    return Err(RepairFailure::BoundaryCrossing { vertex: v.ix() });
                 }
             }
         }
@@ -329,7 +329,7 @@ impl Handle {
 
     /// The current triangles (counter-clockwise, input numbering), in storage order.
     pub fn triangles(&self) -> impl Iterator<Item = [usize; 3]> + '_ {
-        self.tds.finite_triangles().map(|(_, t)| t.map(|v| v as usize))
+        self.tds.finite_triangles().map(|(_, t)| t.map(VertexHandle::ix))
     }
 
     /// Hidden vertices, ascending.
@@ -385,26 +385,26 @@ fn validate_labels(points: &[[f64; 2]], weights: &[f64]) -> Result<(), RepairFai
 /// Each constraint endpoint's (previous, next) along the boundary cycles; every endpoint must
 /// have exactly one incoming and one outgoing edge (edges may be given in either direction
 /// per cycle, but consistently).
-fn rings_of(n: usize, constraints: &[[usize; 2]]) -> Result<Vec<Option<[u32; 2]>>, RepairFailure> {
+fn rings_of(n: usize, constraints: &[[usize; 2]]) -> Result<Vec<Option<[VertexHandle; 2]>>, RepairFailure> {
     if constraints.len() < 3 {
         return Err(RepairFailure::Boundary("fewer than three boundary edges"));
     }
-    let mut next = vec![NIL; n];
-    let mut prev = vec![NIL; n];
+    let mut next: Vec<Option<VertexHandle>> = vec![None; n];
+    let mut prev: Vec<Option<VertexHandle>> = vec![None; n];
     for &[a, b] in constraints {
         if a >= n || b >= n {
             return Err(RepairFailure::NoSuchVertex { vertex: a.max(b), n });
         }
-        if a == b || next[a] != NIL || prev[b] != NIL {
+        if a == b || next[a].is_some() || prev[b].is_some() {
             return Err(RepairFailure::Boundary("a boundary vertex has two outgoing or incoming boundary edges"));
         }
-        next[a] = b as u32;
-        prev[b] = a as u32;
+        next[a] = Some(VertexHandle::new(b));
+        prev[b] = Some(VertexHandle::new(a));
     }
     (0..n)
         .map(|v| match (prev[v], next[v]) {
-            (NIL, NIL) => Ok(None),
-            (p, q) if p != NIL && q != NIL => Ok(Some([p, q])),
+            (None, None) => Ok(None),
+            (Some(p), Some(q)) => Ok(Some([p, q])),
             _ => Err(RepairFailure::Boundary("the boundary is not closed")),
         })
         .collect()

@@ -4,7 +4,7 @@
 //! holes), and the ghosts only mark the boundary edges as constraints.
 
 use super::failure::RepairFailure;
-use super::tds::{nx, pv, Tds};
+use super::tds::{nx, pv, FaceHandle, Tds, VertexHandle};
 use crate::mesh::LabeledMesh;
 use crate::predicates::WPoint;
 use std::cmp::Ordering;
@@ -23,12 +23,12 @@ pub(crate) fn import(mesh: &LabeledMesh, constrained: bool) -> Result<Tds, Repai
     let mut tds = Tds::new(pts, (0..n as u32).collect(), nt + nt / 8 + 16);
     tds.constrained = constrained;
     for (t, tri) in topo.triangles().iter().enumerate() {
-        let v = tri.map(|x| x.0);
+        let v = tri.map(|x| VertexHandle::new(x.index()));
         let id = tds.push_triangle(v);
-        debug_assert_eq!(id as usize, t);
+        debug_assert_eq!(id.ix(), t);
         tds.bad.push(tds.orient(v[0], v[1], v[2]) != Ordering::Greater);
         for x in v {
-            tds.vt[x as usize] = t as u32;
+            tds.vt[x.ix()] = id;
         }
     }
     let mut boundary = Vec::new();
@@ -43,21 +43,21 @@ pub(crate) fn import(mesh: &LabeledMesh, constrained: bool) -> Result<Tds, Repai
                     if w[nx(o)] != v[pv(k)] || w[pv(o)] != v[nx(k)] {
                         return Err(RepairFailure::Overlap(t.index(), side.triangle.index()));
                     }
-                    tds.tn[t.index()][k] = side.triangle.0;
+                    tds.tn[t.index()][k] = FaceHandle::new(side.triangle.index());
                 }
-                None => boundary.push((t.0, k)),
+                None => boundary.push((FaceHandle::new(t.index()), k)),
             }
         }
     }
     tds.attach_hull(&boundary).map_err(RepairFailure::Boundary)?;
     let len = tds.tv.len();
     tds.bad.resize(len, false);
-    tds.last = 0;
+    tds.last = FaceHandle::new(0);
     Ok(tds)
 }
 
 /// `vs` in Hilbert order of their positions.
-pub(crate) fn spatially_sorted(tds: &Tds, vs: &[u32]) -> Vec<u32> {
-    let pts: Vec<[f64; 2]> = vs.iter().map(|&v| tds.pts[v as usize].p).collect();
+pub(crate) fn spatially_sorted(tds: &Tds, vs: &[VertexHandle]) -> Vec<VertexHandle> {
+    let pts: Vec<[f64; 2]> = vs.iter().map(|&v| tds.pts[v.ix()].p).collect();
     super::spatial::hilbert_order(&pts).into_iter().map(|i| vs[i as usize]).collect()
 }

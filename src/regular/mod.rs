@@ -79,7 +79,7 @@ pub use spatial::{brio_order, hilbert_order};
 use crate::mesh::{LabeledMesh, MeshError, Topology};
 use crate::predicates::{self, WPoint};
 use std::cmp::Ordering;
-use tds::{Tds, NIL};
+use tds::{Tds, VertexHandle, NIL};
 
 /// Why a regular triangulation could not be built.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -143,9 +143,9 @@ fn construct(points: &[[f64; 2]], weights: &[f64]) -> Result<Constructed, Regula
     let pts: Vec<WPoint> = order.iter().map(|&i| WPoint::new(points[i as usize], weights[i as usize])).collect();
     let mut tds = Tds::new(pts, order, 2 * n + 16);
     // The first non-degenerate triangle, in insertion order.
-    let a = 0u32;
-    let b = (1..n as u32).find(|&v| tds.pts[v as usize].p != tds.pts[0].p);
-    let c = b.and_then(|b| (b + 1..n as u32).find(|&v| tds.orient(a, b, v) != Ordering::Equal));
+    let a = VertexHandle::new(0);
+    let b = (1..n).map(VertexHandle::new).find(|&v| tds.pts[v.ix()].p != tds.pts[0].p);
+    let c = b.and_then(|b| (b.ix() + 1..n).map(VertexHandle::new).find(|&v| tds.orient(a, b, v) != Ordering::Equal));
     let (b, c) = match (b, c) {
         (Some(b), Some(c)) => (b, c),
         _ => return Ok(Constructed::Collinear(hidden_collinear(points, weights))),
@@ -155,7 +155,7 @@ fn construct(points: &[[f64; 2]], weights: &[f64]) -> Result<Constructed, Regula
     } else {
         tds.init(a, c, b);
     }
-    for v in 1..n as u32 {
+    for v in (1..n).map(VertexHandle::new) {
         if v != b && v != c {
             tds.insert(v);
         }
@@ -174,7 +174,7 @@ pub fn triangulate(points: &[[f64; 2]], weights: &[f64]) -> Result<(Vec<[usize; 
 
 pub(crate) fn output(tds: &Tds) -> (Vec<[usize; 3]>, Vec<usize>) {
     let prio = &tds.prio;
-    let tris = tds.finite_triangles().map(|(_, t)| t.map(|v| prio[v as usize] as usize)).collect();
+    let tris = tds.finite_triangles().map(|(_, t)| t.map(|v| prio[v.ix()] as usize)).collect();
     (tris, hidden_of(tds))
 }
 
@@ -190,19 +190,19 @@ fn hidden_of(tds: &Tds) -> Vec<usize> {
 /// known adjacency (no hashing).
 pub(crate) fn topology_from_tds(tds: &Tds, n_vertices: usize) -> Topology {
     let prio = &tds.prio;
-    let mut newid = vec![NIL; tds.tv.len()];
+    // Each live finite triangle's index among the output's (ghosts and dead slots: none).
+    let mut newid: Vec<Option<u32>> = vec![None; tds.tv.len()];
     let mut tris = Vec::with_capacity(tds.tv.len() / 2 + 1);
     for (t, v) in tds.finite_triangles() {
-        newid[t as usize] = tris.len() as u32;
+        newid[t.ix()] = Some(tris.len() as u32);
         tris.push((t, v));
     }
     let neighbors: Vec<[Option<(u32, u8)>; 3]> = tris
         .iter()
         .map(|&(t, v)| {
             std::array::from_fn(|k| {
-                let n = tds.tn[t as usize][k];
-                let m = newid[n as usize];
-                (m != NIL).then(|| {
+                let n = tds.tn[t.ix()][k];
+                newid[n.ix()].map(|m| {
                     let (a, b) = (v[tds::nx(k)], v[tds::pv(k)]);
                     (m, tds.slot_not_in(n, a, b) as u8)
                 })
@@ -210,7 +210,7 @@ pub(crate) fn topology_from_tds(tds: &Tds, n_vertices: usize) -> Topology {
         })
         .collect();
     let triangles: Vec<[crate::mesh::VertexId; 3]> =
-        tris.iter().map(|(_, v)| v.map(|x| crate::mesh::VertexId(prio[x as usize]))).collect();
+        tris.iter().map(|(_, v)| v.map(|x| crate::mesh::VertexId(prio[x.ix()]))).collect();
     Topology::from_adjacency_unchecked(n_vertices, triangles, &neighbors)
 }
 

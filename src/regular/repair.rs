@@ -26,7 +26,7 @@
 //! flips, i.e. linear with a small constant, when few edges changed.
 
 use super::import::{import, spatially_sorted};
-use super::tds::NIL;
+use super::tds::{VertexHandle, NIL};
 use super::{build, mesh_from_tds, validate, RegularError, RegularTriangulation};
 use crate::mesh::LabeledMesh;
 
@@ -85,7 +85,7 @@ pub fn repair(mesh: &LabeledMesh) -> Result<(RegularTriangulation, RepairReport)
         Err(e) => return rebuild(e),
     };
     let inverted_on_import = tds.bad.iter().filter(|&&b| b).count();
-    let previously_hidden: Vec<u32> = (0..tds.pts.len() as u32).filter(|&v| tds.vt[v as usize] == NIL).collect();
+    let previously_hidden: Vec<VertexHandle> = (0..tds.pts.len()).filter(|&v| tds.vt[v] == NIL).map(VertexHandle::new).collect();
     let (mut untangle_flips, mut pending) = (0, Vec::new());
     if tds.bad.iter().any(|&b| b) {
         match tds.untangle() {
@@ -109,7 +109,7 @@ pub fn repair(mesh: &LabeledMesh) -> Result<(RegularTriangulation, RepairReport)
         }
     }
     if flips == 0 && removed == 0 && inserted == 0 && pending.is_empty() {
-        let hidden = previously_hidden.iter().map(|&v| v as usize).collect();
+        let hidden = previously_hidden.iter().map(|v| v.ix()).collect();
         return Ok((
             RegularTriangulation { mesh: mesh.clone(), hidden },
             RepairReport { method: RepairMethod::Unchanged, ..RepairReport::none() },

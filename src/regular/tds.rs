@@ -9,8 +9,53 @@
 use crate::predicates::{self, WPoint};
 use std::cmp::Ordering;
 
-pub(crate) const INF: u32 = u32::MAX;
-pub(crate) const NIL: u32 = u32::MAX;
+/// A vertex of the structure: an input point's index, or the infinite vertex [`INF`].
+///
+/// Vertices and triangles are different types so that the infinite vertex and the missing
+/// triangle ([`NIL`]) cannot be mistaken for each other, though both are stored as
+/// `u32::MAX` (four bytes a handle keeps the arrays small).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub(crate) struct VertexHandle(u32);
+
+/// A triangle slot of the structure (finite or infinite, live or dead), or [`NIL`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub(crate) struct FaceHandle(u32);
+
+/// The infinite vertex: the apex of every triangle outside the hull.
+pub(crate) const INF: VertexHandle = VertexHandle(u32::MAX);
+/// No triangle.
+pub(crate) const NIL: FaceHandle = FaceHandle(u32::MAX);
+
+impl VertexHandle {
+    /// The vertex of input point `i` (callers keep `i` below `u32::MAX`: the builds check).
+    #[inline(always)]
+    pub fn new(i: usize) -> Self {
+        debug_assert!(i < u32::MAX as usize);
+        VertexHandle(i as u32)
+    }
+    /// The input index, for indexing per-vertex arrays (never call it on [`INF`]).
+    #[inline(always)]
+    pub fn ix(self) -> usize {
+        self.0 as usize
+    }
+}
+
+impl FaceHandle {
+    #[inline(always)]
+    pub fn new(i: usize) -> Self {
+        debug_assert!(i < u32::MAX as usize);
+        FaceHandle(i as u32)
+    }
+    /// The slot, for indexing per-triangle arrays (never call it on [`NIL`]).
+    #[inline(always)]
+    pub fn ix(self) -> usize {
+        self.0 as usize
+    }
+    /// Every slot of a structure with `n` of them.
+    pub fn all(n: usize) -> impl Iterator<Item = FaceHandle> {
+        (0..n).map(FaceHandle::new)
+    }
+}
 
 #[inline(always)]
 pub(crate) fn nx(k: usize) -> usize {
@@ -50,25 +95,26 @@ pub(crate) struct Tds {
     pub constrained: bool,
     /// Perturbation index of each vertex (its input index).
     pub prio: Vec<u32>,
-    pub tv: Vec<[u32; 3]>,
-    pub tn: Vec<[u32; 3]>,
+    pub tv: Vec<[VertexHandle; 3]>,
+    pub tn: Vec<[FaceHandle; 3]>,
     pub dead: Vec<bool>,
     /// Inverted or degenerate finite triangles (only after importing a moved mesh; empty
     /// otherwise). Flips only ever create counter-clockwise triangles.
     pub bad: Vec<bool>,
-    free: Vec<u32>,
+    free: Vec<FaceHandle>,
     /// Some live triangle incident to each vertex; `NIL` when the vertex is not in the
     /// triangulation (hidden, or not inserted yet).
-    pub vt: Vec<u32>,
+    pub vt: Vec<FaceHandle>,
     tmark: Vec<u32>,
     vmark: Vec<u32>,
     stamp: u32,
-    pub last: u32,
+    pub last: FaceHandle,
     rng: u64,
-    start_of: Vec<u32>,
-    stack: Vec<u32>,
-    cavity: Vec<u32>,
-    boundary: Vec<(u32, u32, u32)>,
+    /// The new triangle that starts at each vertex (index `n` for [`INF`]) during an insertion.
+    start_of: Vec<FaceHandle>,
+    stack: Vec<FaceHandle>,
+    cavity: Vec<FaceHandle>,
+    boundary: Vec<(VertexHandle, VertexHandle, FaceHandle)>,
 }
 
 impl Tds {
@@ -106,28 +152,28 @@ impl Tds {
     }
 
     #[inline(always)]
-    pub fn orient(&self, a: u32, b: u32, c: u32) -> Ordering {
-        predicates::orient2d(self.pts[a as usize].p, self.pts[b as usize].p, self.pts[c as usize].p)
+    pub fn orient(&self, a: VertexHandle, b: VertexHandle, c: VertexHandle) -> Ordering {
+        predicates::orient2d(self.pts[a.ix()].p, self.pts[b.ix()].p, self.pts[c.ix()].p)
     }
 
     #[inline(always)]
-    pub fn power_sos(&self, a: u32, b: u32, c: u32, d: u32) -> Ordering {
-        let p = |v: u32| self.pts[v as usize];
-        let i = |v: u32| self.prio[v as usize] as usize;
+    pub fn power_sos(&self, a: VertexHandle, b: VertexHandle, c: VertexHandle, d: VertexHandle) -> Ordering {
+        let p = |v: VertexHandle| self.pts[v.ix()];
+        let i = |v: VertexHandle| self.prio[v.ix()] as usize;
         predicates::power_test_sos(p(a), i(a), p(b), i(b), p(c), i(c), p(d), i(d))
     }
 
-    pub fn below_1d_sos(&self, a: u32, b: u32, p: u32) -> Ordering {
-        let q = |v: u32| self.pts[v as usize];
-        let i = |v: u32| self.prio[v as usize] as usize;
+    pub fn below_1d_sos(&self, a: VertexHandle, b: VertexHandle, p: VertexHandle) -> Ordering {
+        let q = |v: VertexHandle| self.pts[v.ix()];
+        let i = |v: VertexHandle| self.prio[v.ix()] as usize;
         predicates::lifted_below_1d_sos(q(a), i(a), q(b), i(b), q(p), i(p))
     }
 
     /// The finite edge `(a, b)` of an infinite triangle (outside on the left of `a → b`), or
     /// `None` for a finite triangle.
     #[inline(always)]
-    pub fn inf_edge(&self, t: u32) -> Option<(u32, u32, usize)> {
-        let [v0, v1, v2] = self.tv[t as usize];
+    pub fn inf_edge(&self, t: FaceHandle) -> Option<(VertexHandle, VertexHandle, usize)> {
+        let [v0, v1, v2] = self.tv[t.ix()];
         if v2 == INF {
             Some((v0, v1, 2))
         } else if v0 == INF {
@@ -141,7 +187,7 @@ impl Tds {
 
     /// Does inserting `p` destroy triangle `t` (is `p` inside its perturbed power circle)?
     #[inline]
-    pub fn conflict(&self, t: u32, p: u32) -> bool {
+    pub fn conflict(&self, t: FaceHandle, p: VertexHandle) -> bool {
         match self.inf_edge(t) {
             Some(_) if self.constrained => false,
             Some((a, b, _)) => match self.orient(a, b, p) {
@@ -154,83 +200,83 @@ impl Tds {
                 Ordering::Equal => self.below_1d_sos(a, b, p) == Ordering::Greater,
             },
             None => {
-                let [a, b, c] = self.tv[t as usize];
+                let [a, b, c] = self.tv[t.ix()];
                 self.power_sos(a, b, c, p) == Ordering::Greater
             }
         }
     }
 
-    fn alloc(&mut self) -> u32 {
+    fn alloc(&mut self) -> FaceHandle {
         if let Some(t) = self.free.pop() {
-            self.dead[t as usize] = false;
-            if let Some(b) = self.bad.get_mut(t as usize) {
+            self.dead[t.ix()] = false;
+            if let Some(b) = self.bad.get_mut(t.ix()) {
                 *b = false;
             }
             t
         } else {
-            self.tv.push([NIL; 3]);
+            self.tv.push([INF; 3]);
             self.tn.push([NIL; 3]);
             self.dead.push(false);
             self.tmark.push(0);
-            (self.tv.len() - 1) as u32
+            FaceHandle::new(self.tv.len() - 1)
         }
     }
 
     /// The local slot of `t`'s vertex that is neither `a` nor `b`.
     #[inline]
-    pub(crate) fn slot_not_in(&self, t: u32, a: u32, b: u32) -> usize {
-        let v = self.tv[t as usize];
+    pub(crate) fn slot_not_in(&self, t: FaceHandle, a: VertexHandle, b: VertexHandle) -> usize {
+        let v = self.tv[t.ix()];
         (0..3).find(|&j| v[j] != a && v[j] != b).unwrap_or(0)
     }
 
-    pub(crate) fn push_triangle(&mut self, v: [u32; 3]) -> u32 {
+    pub(crate) fn push_triangle(&mut self, v: [VertexHandle; 3]) -> FaceHandle {
         let t = self.alloc();
-        self.tv[t as usize] = v;
+        self.tv[t.ix()] = v;
         t
     }
 
-    pub(crate) fn kill_pub(&mut self, t: u32) {
+    pub(crate) fn kill_pub(&mut self, t: FaceHandle) {
         self.kill(t);
     }
 
-    fn kill(&mut self, t: u32) {
-        self.dead[t as usize] = true;
+    fn kill(&mut self, t: FaceHandle) {
+        self.dead[t.ix()] = true;
         self.free.push(t);
     }
 
     /// Creates infinite triangles on the given boundary edges (finite triangle, local slot of
     /// the vertex opposite the edge) and links them. Fails when the boundary is not one
     /// simple cycle.
-    pub fn attach_hull(&mut self, boundary: &[(u32, usize)]) -> Result<(), &'static str> {
+    pub fn attach_hull(&mut self, boundary: &[(FaceHandle, usize)]) -> Result<(), &'static str> {
         let mut infs = Vec::with_capacity(boundary.len());
         for &(t, k) in boundary {
-            let a = self.tv[t as usize][nx(k)];
-            let b = self.tv[t as usize][pv(k)];
+            let a = self.tv[t.ix()][nx(k)];
+            let b = self.tv[t.ix()][pv(k)];
             let i = self.alloc();
-            self.tv[i as usize] = [b, a, INF];
-            self.tn[i as usize] = [NIL, NIL, t];
-            self.tn[t as usize][k] = i;
-            if self.start_of[b as usize] != NIL {
+            self.tv[i.ix()] = [b, a, INF];
+            self.tn[i.ix()] = [NIL, NIL, t];
+            self.tn[t.ix()][k] = i;
+            if self.start_of[b.ix()] != NIL {
                 return Err("a boundary vertex has two outgoing boundary edges");
             }
-            self.start_of[b as usize] = i;
+            self.start_of[b.ix()] = i;
             infs.push(i);
         }
         for &i in &infs {
-            let a = self.tv[i as usize][1];
-            let j = self.start_of[a as usize];
+            let a = self.tv[i.ix()][1];
+            let j = self.start_of[a.ix()];
             if j == NIL {
                 return Err("the boundary is not closed");
             }
-            self.tn[i as usize][0] = j;
-            self.tn[j as usize][1] = i;
+            self.tn[i.ix()][0] = j;
+            self.tn[j.ix()][1] = i;
         }
         // One cycle around the infinite vertex (constrained: any number, one per ring).
         if let Some(&i0) = infs.first().filter(|_| !self.constrained) {
             let mut i = i0;
             let mut steps = 0;
             loop {
-                i = self.tn[i as usize][0];
+                i = self.tn[i.ix()][0];
                 steps += 1;
                 if i == i0 || steps > infs.len() {
                     break;
@@ -241,29 +287,29 @@ impl Tds {
             }
         }
         for &i in &infs {
-            let b = self.tv[i as usize][0];
-            self.start_of[b as usize] = NIL;
+            let b = self.tv[i.ix()][0];
+            self.start_of[b.ix()] = NIL;
         }
         Ok(())
     }
 
     /// Starts with one counter-clockwise triangle `a, b, c`.
-    pub fn init(&mut self, a: u32, b: u32, c: u32) {
+    pub fn init(&mut self, a: VertexHandle, b: VertexHandle, c: VertexHandle) {
         let t = self.alloc();
-        self.tv[t as usize] = [a, b, c];
+        self.tv[t.ix()] = [a, b, c];
         self.attach_hull(&[(t, 0), (t, 1), (t, 2)]).expect("a triangle has a simple boundary");
         for v in [a, b, c] {
-            self.vt[v as usize] = t;
+            self.vt[v.ix()] = t;
         }
         self.last = t;
     }
 
     /// Some triangle containing `p` (closed), or an infinite triangle whose edge has `p`
     /// strictly outside. A remembering stochastic walk from the last triangle created.
-    pub fn locate(&mut self, p: u32) -> u32 {
+    pub fn locate(&mut self, p: VertexHandle) -> FaceHandle {
         let mut t = self.last;
-        if t == NIL || self.dead[t as usize] {
-            t = (0..self.tv.len() as u32).find(|&t| !self.dead[t as usize]).unwrap_or(0);
+        if t == NIL || self.dead[t.ix()] {
+            t = FaceHandle::all(self.tv.len()).find(|&t| !self.dead[t.ix()]).unwrap_or(FaceHandle::new(0));
         }
         let mut prev = NIL;
         let limit = 4 * self.tv.len() + 64;
@@ -278,15 +324,15 @@ impl Tds {
                     return t;
                 }
                 prev = t;
-                t = self.tn[t as usize][k];
+                t = self.tn[t.ix()][k];
                 continue;
             }
-            let v = self.tv[t as usize];
+            let v = self.tv[t.ix()];
             let r = self.rand3();
             let mut moved = false;
             for i in 0..3 {
                 let k = (r + i) % 3;
-                let n = self.tn[t as usize][k];
+                let n = self.tn[t.ix()][k];
                 if n == prev {
                     continue;
                 }
@@ -304,10 +350,10 @@ impl Tds {
         self.locate_brute(p)
     }
 
-    fn locate_brute(&self, p: u32) -> u32 {
+    fn locate_brute(&self, p: VertexHandle) -> FaceHandle {
         let mut outside = NIL;
-        for t in 0..self.tv.len() as u32 {
-            if self.dead[t as usize] {
+        for t in FaceHandle::all(self.tv.len()) {
+            if self.dead[t.ix()] {
                 continue;
             }
             match self.inf_edge(t) {
@@ -318,7 +364,7 @@ impl Tds {
                     }
                 }
                 None => {
-                    let [a, b, c] = self.tv[t as usize];
+                    let [a, b, c] = self.tv[t.ix()];
                     if self.orient(a, b, p) != Ordering::Less
                         && self.orient(b, c, p) != Ordering::Less
                         && self.orient(c, a, p) != Ordering::Less
@@ -333,12 +379,12 @@ impl Tds {
 
     /// Inserts vertex `p`. Returns `false` (and changes nothing) when `p` is hidden. Vertices
     /// that the insertion hides get `vt = NIL`.
-    pub fn insert(&mut self, p: u32) -> bool {
+    pub fn insert(&mut self, p: VertexHandle) -> bool {
         self.insert_checked(p) == Insertion::Inserted
     }
 
     /// [`Tds::insert`], saying why a point was not inserted.
-    pub fn insert_checked(&mut self, p: u32) -> Insertion {
+    pub fn insert_checked(&mut self, p: VertexHandle) -> Insertion {
         let t0 = self.locate(p);
         if t0 == NIL {
             return if self.constrained { Insertion::Outside } else { Insertion::Hidden };
@@ -352,7 +398,7 @@ impl Tds {
         self.insert_from(p, t0)
     }
 
-    fn insert_from(&mut self, p: u32, t0: u32) -> Insertion {
+    fn insert_from(&mut self, p: VertexHandle, t0: FaceHandle) -> Insertion {
         self.stamp = self.stamp.wrapping_add(2);
         if self.stamp < 2 {
             self.tmark.iter_mut().for_each(|m| *m = 0);
@@ -367,22 +413,22 @@ impl Tds {
         stack.clear();
         cavity.clear();
         boundary.clear();
-        self.tmark[t0 as usize] = cav;
+        self.tmark[t0.ix()] = cav;
         stack.push(t0);
         while let Some(t) = stack.pop() {
             cavity.push(t);
             for k in 0..3 {
-                let n = self.tn[t as usize][k];
-                let m = self.tmark[n as usize];
+                let n = self.tn[t.ix()][k];
+                let m = self.tmark[n.ix()];
                 if m == cav {
                     continue;
                 }
                 if m != rej && self.conflict(n, p) {
-                    self.tmark[n as usize] = cav;
+                    self.tmark[n.ix()] = cav;
                     stack.push(n);
                 } else {
-                    self.tmark[n as usize] = rej;
-                    let v = self.tv[t as usize];
+                    self.tmark[n.ix()] = rej;
+                    let v = self.tv[t.ix()];
                     boundary.push((v[nx(k)], v[pv(k)], n));
                 }
             }
@@ -398,13 +444,13 @@ impl Tds {
         // Vertices of the cavity that are not on its boundary become hidden.
         for &(a, _, _) in &boundary {
             if a != INF {
-                self.vmark[a as usize] = cav;
+                self.vmark[a.ix()] = cav;
             }
         }
         for &t in &cavity {
-            for v in self.tv[t as usize] {
-                if v != INF && self.vmark[v as usize] != cav {
-                    self.vt[v as usize] = NIL;
+            for v in self.tv[t.ix()] {
+                if v != INF && self.vmark[v.ix()] != cav {
+                    self.vt[v.ix()] = NIL;
                 }
             }
         }
@@ -416,16 +462,16 @@ impl Tds {
         let mut any = NIL;
         for &(a, b, n) in &boundary {
             let t = self.alloc();
-            self.tv[t as usize] = [p, a, b];
-            self.tn[t as usize] = [n, NIL, NIL];
+            self.tv[t.ix()] = [p, a, b];
+            self.tn[t.ix()] = [n, NIL, NIL];
             // The outer triangle's slot facing the edge is the one holding neither a nor b.
-            let nv = self.tv[n as usize];
+            let nv = self.tv[n.ix()];
             let j = (0..3).find(|&j| nv[j] != a && nv[j] != b).unwrap_or(0);
-            self.tn[n as usize][j] = t;
-            let ia = if a == INF { ninf } else { a as usize };
+            self.tn[n.ix()][j] = t;
+            let ia = if a == INF { ninf } else { a.ix() };
             self.start_of[ia] = t;
             if a != INF {
-                self.vt[a as usize] = t;
+                self.vt[a.ix()] = t;
             }
             if a != INF && b != INF {
                 last_finite = t;
@@ -435,15 +481,15 @@ impl Tds {
         // Link consecutive new triangles: t = [p, a, b] and m = [p, b, c] share edge (p, b),
         // opposite a in t (slot 1) and opposite c in m (slot 2).
         for &(a, _, _) in &boundary {
-            let ia = if a == INF { ninf } else { a as usize };
+            let ia = if a == INF { ninf } else { a.ix() };
             let t = self.start_of[ia];
-            let b = self.tv[t as usize][2];
-            let ib = if b == INF { ninf } else { b as usize };
+            let b = self.tv[t.ix()][2];
+            let ib = if b == INF { ninf } else { b.ix() };
             let m = self.start_of[ib];
-            self.tn[t as usize][1] = m;
-            self.tn[m as usize][2] = t;
+            self.tn[t.ix()][1] = m;
+            self.tn[m.ix()][2] = t;
         }
-        self.vt[p as usize] = any;
+        self.vt[p.ix()] = any;
         self.last = if last_finite != NIL { last_finite } else { any };
         self.stack = stack;
         self.cavity = cavity;
@@ -453,8 +499,8 @@ impl Tds {
 
     /// Appends the triangles around finite vertex `v` (counter-clockwise, ghosts included) to
     /// `out`. Nothing for a vertex not in the triangulation.
-    pub fn star(&self, v: u32, out: &mut Vec<u32>) {
-        let t0 = self.vt[v as usize];
+    pub fn star(&self, v: VertexHandle, out: &mut Vec<FaceHandle>) {
+        let t0 = self.vt[v.ix()];
         if t0 == NIL {
             return;
         }
@@ -462,9 +508,9 @@ impl Tds {
         // The bound only guards against a corrupted structure.
         for _ in 0..self.tv.len() {
             out.push(t);
-            let w = self.tv[t as usize];
+            let w = self.tv[t.ix()];
             let Some(s) = (0..3).find(|&s| w[s] == v) else { return };
-            t = self.tn[t as usize][nx(s)];
+            t = self.tn[t.ix()][nx(s)];
             if t == t0 {
                 return;
             }
@@ -472,11 +518,11 @@ impl Tds {
     }
 
     /// Live finite triangles.
-    pub fn finite_triangles(&self) -> impl Iterator<Item = (u32, [u32; 3])> + '_ {
+    pub fn finite_triangles(&self) -> impl Iterator<Item = (FaceHandle, [VertexHandle; 3])> + '_ {
         self.tv
             .iter()
             .enumerate()
             .filter(move |(t, v)| !self.dead[*t] && !v.contains(&INF))
-            .map(|(t, v)| (t as u32, *v))
+            .map(|(t, v)| (FaceHandle::new(t), *v))
     }
 }

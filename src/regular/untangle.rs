@@ -5,28 +5,28 @@
 //! edges are never flipped and boundary vertices never taken out.
 
 use super::failure::RepairFailure;
-use super::tds::{nx, pv, Tds, INF, NIL};
+use super::tds::{nx, pv, FaceHandle, Tds, VertexHandle, INF, NIL};
 use std::cmp::Ordering;
 
 impl Tds {
     /// The slot opposite the longest edge of finite triangle `t` (float lengths).
-    pub(crate) fn longest_edge(&self, t: u32) -> usize {
-        let v = self.tv[t as usize];
+    pub(crate) fn longest_edge(&self, t: FaceHandle) -> usize {
+        let v = self.tv[t.ix()];
         let len = |k: usize| {
-            let (p, q) = (self.pts[v[nx(k)] as usize].p, self.pts[v[pv(k)] as usize].p);
+            let (p, q) = (self.pts[v[nx(k)].ix()].p, self.pts[v[pv(k)].ix()].p);
             (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2)
         };
         (0..3).max_by(|&i, &j| len(i).total_cmp(&len(j))).unwrap_or(0)
     }
 
     #[inline]
-    pub(crate) fn is_bad(&self, t: u32) -> bool {
-        self.bad.get(t as usize).copied().unwrap_or(false) && !self.dead[t as usize]
+    pub(crate) fn is_bad(&self, t: FaceHandle) -> bool {
+        self.bad.get(t.ix()).copied().unwrap_or(false) && !self.dead[t.ix()]
     }
 
-    pub(crate) fn set_vt(&mut self, v: u32, t: u32) {
+    pub(crate) fn set_vt(&mut self, v: VertexHandle, t: FaceHandle) {
         if v != INF {
-            self.vt[v as usize] = t;
+            self.vt[v.ix()] = t;
         }
     }
 
@@ -35,12 +35,12 @@ impl Tds {
     /// does not suffice, takes a vertex of the inverted triangle out (its star is deleted and
     /// its link polygon ear-clipped) to be re-inserted after the flips. Returns the flips done
     /// and the vertices taken out.
-    pub(crate) fn untangle(&mut self) -> Result<(usize, Vec<u32>), RepairFailure> {
+    pub(crate) fn untangle(&mut self) -> Result<(usize, Vec<VertexHandle>), RepairFailure> {
         let mut flips = 0;
         let mut pending = Vec::new();
         // Flags are only ever cleared (new triangles are counter-clockwise), so the list of
         // inverted triangles only shrinks.
-        let mut bad_list: Vec<u32> = (0..self.tv.len() as u32).filter(|&t| self.is_bad(t)).collect();
+        let mut bad_list: Vec<FaceHandle> = FaceHandle::all(self.tv.len()).filter(|&t| self.is_bad(t)).collect();
         let mut live_bad = |s: &Self| {
             bad_list.retain(|&t| s.is_bad(t));
             bad_list.clone()
@@ -66,7 +66,7 @@ impl Tds {
                 if !self.is_bad(t) {
                     continue;
                 }
-                for x in self.tv[t as usize] {
+                for x in self.tv[t.ix()] {
                     if self.remove_by_ear_clipping(x) {
                         pending.push(x);
                         break;
@@ -76,7 +76,7 @@ impl Tds {
         }
         match live_bad(self).first() {
             None => Ok((flips, pending)),
-            Some(&t) => Err(RepairFailure::untangle(self.tv[t as usize])),
+            Some(&t) => Err(RepairFailure::untangle(self.tv[t.ix()])),
         }
     }
 
@@ -84,22 +84,22 @@ impl Tds {
     /// rotation does not close within 64 steps). Folded meshes can have a flippable-looking
     /// quadrilateral whose new diagonal already exists; flipping it would glue two triangles
     /// along two edges.
-    pub(crate) fn has_edge(&self, c: u32, d: u32) -> bool {
+    pub(crate) fn has_edge(&self, c: VertexHandle, d: VertexHandle) -> bool {
         if c == INF {
-            return d == INF || self.vt[d as usize] == NIL || self.has_edge(d, c);
+            return d == INF || self.vt[d.ix()] == NIL || self.has_edge(d, c);
         }
-        let t0 = self.vt[c as usize];
+        let t0 = self.vt[c.ix()];
         if t0 == NIL {
             return true;
         }
         let mut t = t0;
         for _ in 0..64 {
-            let w = self.tv[t as usize];
+            let w = self.tv[t.ix()];
             if w.contains(&d) {
                 return true;
             }
             let Some(s) = (0..3).find(|&s| w[s] == c) else { return true };
-            t = self.tn[t as usize][nx(s)];
+            t = self.tn[t.ix()][nx(s)];
             if t == t0 {
                 return false;
             }
@@ -107,13 +107,13 @@ impl Tds {
         true
     }
 
-    fn untangle_flip(&mut self, t: u32) -> bool {
+    fn untangle_flip(&mut self, t: FaceHandle) -> bool {
         let k = self.longest_edge(t);
-        let n = self.tn[t as usize][k];
-        let v = self.tv[t as usize];
+        let n = self.tn[t.ix()][k];
+        let v = self.tv[t.ix()];
         let (c, a, b) = (v[k], v[nx(k)], v[pv(k)]);
         let j = self.slot_not_in(n, a, b);
-        let d = self.tv[n as usize][j];
+        let d = self.tv[n.ix()][j];
         let ok = if d == INF {
             // Constrained, a boundary edge is never flipped.
             !self.constrained && self.orient(c, a, b) == Ordering::Less
@@ -131,7 +131,7 @@ impl Tds {
 
     /// Ear clipping of a polygon given counter-clockwise (exact orientation); `None` when no
     /// ear is found (the polygon is not simple, or is degenerate).
-    fn ear_clip(&self, poly: &[u32]) -> Option<Vec<[u32; 3]>> {
+    fn ear_clip(&self, poly: &[VertexHandle]) -> Option<Vec<[VertexHandle; 3]>> {
         let mut idx: Vec<usize> = (0..poly.len()).collect();
         let mut tris = Vec::with_capacity(poly.len().saturating_sub(2));
         while idx.len() > 3 {
@@ -167,8 +167,8 @@ impl Tds {
     /// neighbours gets its convex hull as the new hull, and the pockets between chain and hull
     /// are ear-clipped. Everything is computed and matched before anything is changed; on any
     /// failure nothing changes and `false` is returned.
-    fn remove_by_ear_clipping(&mut self, v: u32) -> bool {
-        let t1 = self.vt[v as usize];
+    fn remove_by_ear_clipping(&mut self, v: VertexHandle) -> bool {
+        let t1 = self.vt[v.ix()];
         if v == INF || t1 == NIL {
             return false;
         }
@@ -178,15 +178,15 @@ impl Tds {
         let mut outer = Vec::new();
         let mut t = t1;
         loop {
-            let w = self.tv[t as usize];
+            let w = self.tv[t.ix()];
             if star.len() > 64 {
                 return false;
             }
             let Some(s) = (0..3).find(|&s| w[s] == v) else { return false };
             star.push(t);
             poly.push(w[nx(s)]);
-            outer.push(self.tn[t as usize][s]);
-            t = self.tn[t as usize][nx(s)];
+            outer.push(self.tn[t.ix()][s]);
+            t = self.tn[t.ix()][nx(s)];
             if t == t1 {
                 break;
             }
@@ -198,7 +198,7 @@ impl Tds {
         if k < 3 || sorted.len() != k || outer.iter().any(|o| star.contains(o)) {
             return false;
         }
-        let tris: Vec<[u32; 3]> = match poly.iter().position(|&x| x == INF) {
+        let tris: Vec<[VertexHandle; 3]> = match poly.iter().position(|&x| x == INF) {
             None => match self.ear_clip(&poly) {
                 Some(t) => t,
                 None => return false,
@@ -208,7 +208,7 @@ impl Tds {
             Some(z) => {
                 // chain = poly[z+1], …, poly[z-1]: from the hull successor x_1 to the hull
                 // predecessor x_m of v; the hull runs x_m → v → x_1.
-                let chain: Vec<u32> = (1..k).map(|i| poly[(z + i) % k]).collect();
+                let chain: Vec<VertexHandle> = (1..k).map(|i| poly[(z + i) % k]).collect();
                 let m = chain.len();
                 // Convex hull of the chain, traversed x_m → … → x_1 with the inside on the left.
                 let mut hull: Vec<usize> = Vec::with_capacity(m);
@@ -262,13 +262,13 @@ impl Tds {
             }
         }
         // Commit: reuse k − 2 star slots, kill the other two.
-        let ids: Vec<u32> = star[..k - 2].to_vec();
+        let ids: Vec<FaceHandle> = star[..k - 2].to_vec();
         for &x in &star[k - 2..] {
             self.kill_pub(x);
         }
         for (i, &id) in ids.iter().enumerate() {
-            self.tv[id as usize] = tris[i];
-            if let Some(f) = self.bad.get_mut(id as usize) {
+            self.tv[id.ix()] = tris[i];
+            if let Some(f) = self.bad.get_mut(id.ix()) {
                 *f = false;
             }
         }
@@ -280,18 +280,18 @@ impl Tds {
                     (true, e) => {
                         let o = outer[e];
                         let so = self.slot_not_in(o, x, y);
-                        self.tn[o as usize][so] = id;
+                        self.tn[o.ix()][so] = id;
                         o
                     }
                     (false, m2) => ids[m2],
                 };
-                self.tn[id as usize][s] = nb;
+                self.tn[id.ix()][s] = nb;
             }
             for x in w {
                 self.set_vt(x, id);
             }
         }
-        self.vt[v as usize] = NIL;
+        self.vt[v.ix()] = NIL;
         self.last = ids[0];
         true
     }
