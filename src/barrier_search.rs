@@ -22,11 +22,11 @@
 //! Weights are drawn non-negative without loss of generality: the energies depend on weight
 //! differences only (`d_ij = (L² + w_i − w_j) / 2L`), and the solved weight may be negative.
 
-use crate::energy::{totals_with, EnergySpec, MovedVertex, Normalization, Star};
+use crate::energy::{EnergySpec, MovedVertex, Normalization, Star};
 use crate::mesh::kernel_polygon;
 use crate::landscape::barrier::locally_regular_with;
 use crate::landscape::polynomial::EdgeQuadratic;
-use crate::landscape::{classify_approach, Limit};
+use crate::landscape::{approach_sweep, classify_approach, ApproachSpec, ApproachSweep, LandscapeError, Limit, SweepOptions};
 use crate::mesh::{LabeledMesh, VertexId};
 use crate::scalar::{Exact, Mpfr256, Scalar};
 use rand::rngs::ChaCha8Rng;
@@ -146,11 +146,20 @@ pub fn locally_regular(mesh: &LabeledMesh) -> bool {
     locally_regular_with(&mesh.topology, &mesh.labels)
 }
 
-/// The distances of an approach: 10⁻², 10⁻³, …, 10⁻¹¹ of the patch size.
-pub const DEPTHS: [f64; 10] = [1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11];
+/// The distances of an approach, in units of the patch size: `10⁻², 10⁻³, …, 10⁻¹¹`.
+pub const DEPTHS: ApproachDepths = ApproachDepths { start: 1e-2, ratio: 0.1, steps: 10 };
 
-/// Evaluates `spec` with `vertex` (weight `weight`) at `target + δ·direction` for each depth, in
-/// MPFR-256; `None` where an evaluation fails (a triangle of zero area).
+/// A geometric schedule of approach distances: `start · ratio^n`, `n = 0..steps`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ApproachDepths {
+    pub start: f64,
+    pub ratio: f64,
+    pub steps: usize,
+}
+
+/// Evaluates `spec` with `vertex` (weight `weight`) at `target + δ·direction` for each of
+/// [`DEPTHS`] (times `scale`), in MPFR-256, through the landscape's one approach loop
+/// ([`approach_sweep`]); `None` where an evaluation fails (a triangle of zero area).
 pub fn approach(
     mesh: &LabeledMesh,
     vertex: VertexId,
@@ -159,17 +168,17 @@ pub fn approach(
     weight: &Mpfr256,
     direction: [f64; 2],
     scale: f64,
-) -> Vec<(f64, Option<f64>)> {
-    DEPTHS
-        .iter()
-        .map(|&d| {
-            let delta = Mpfr256::from_f64(d * scale);
-            let point = [0, 1].map(|c| target[c].clone() + delta.clone() * Mpfr256::from_f64(direction[c]));
-            let labels = MovedVertex { base: &mesh.labels, vertex, point, weight: weight.clone() };
-            let e = totals_with::<Mpfr256, _>(&mesh.topology, &labels, std::slice::from_ref(spec), false).ok();
-            (d * scale, e.map(|e| e[0].to_f64()))
-        })
-        .collect()
+) -> Result<ApproachSweep, LandscapeError> {
+    let sequence = ApproachSpec {
+        target: target.clone(),
+        direction: direction.map(Mpfr256::from_f64),
+        start: DEPTHS.start * scale,
+        ratio: DEPTHS.ratio,
+        steps: DEPTHS.steps,
+        weight: Some(weight.clone()),
+    };
+    let opts = SweepOptions { parallel: false, ..SweepOptions::default() };
+    approach_sweep::<Mpfr256>(mesh, vertex, &sequence, std::slice::from_ref(spec), &opts)
 }
 
 /// Probes one approach and classifies it.
@@ -184,10 +193,13 @@ fn probe(
     scale: f64,
 ) -> Probe {
     let to_mpfr = |q: &Exact| crate::scalar::Mpfr(rug::Float::with_val(256, q.as_rational()));
-    let samples = approach(mesh, vertex, spec, &target.clone().map(|c| to_mpfr(&c)), &to_mpfr(weight), direction, scale);
-    let deltas: Vec<f64> = samples.iter().map(|s| s.0).collect();
-    let values: Vec<Option<f64>> = samples.iter().map(|s| s.1).collect();
-    let verdict = classify_approach(&deltas, &values);
+    let sweep = approach(mesh, vertex, spec, &target.clone().map(|c| to_mpfr(&c)), &to_mpfr(weight), direction, scale);
+    // The vertex exists (the search picked it from the mesh), so the sweep cannot fail; an
+    // empty one classifies as unclear rather than as a verdict.
+    let (deltas, values, verdict) = match sweep {
+        Ok(mut s) => (s.deltas, s.values.remove(0), s.verdicts.remove(0)),
+        Err(_) => (Vec::new(), Vec::new(), classify_approach(&[], &[])),
+    };
     let mut weights = mesh.labels.weights.clone();
     weights[vertex.index()] = weight.to_f64();
     Probe {
@@ -195,7 +207,7 @@ fn probe(
         free_weight: weight.to_fraction_string(),
         target: target.map(|c| c.to_f64()),
         direction,
-        samples: samples.iter().filter_map(|&(d, v)| v.map(|v| (d, v))).collect(),
+        samples: deltas.iter().zip(&values).filter_map(|(&d, v)| v.map(|v| (d, v))).collect(),
         slope: verdict.value_slope,
         verdict: Verdict::of(&verdict.limit),
     }

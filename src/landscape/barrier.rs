@@ -260,7 +260,7 @@ pub fn barrier_analysis(
         let dist = ((cm[0].clone() - tm[0].clone()).square() + (cm[1].clone() - tm[1].clone()).square()).sqrt_real().to_f64();
         // A power of two, so δ_n = δ_0 2^-n is exact.
         let start = 2f64.powi((dist * opts.start_fraction).log2().floor() as i32);
-        let spec = ApproachSpec { target: tm, direction: dir.clone(), start, ratio: 0.5, steps: opts.steps };
+        let spec = ApproachSpec { target: tm, direction: dir.clone(), start, ratio: 0.5, steps: opts.steps, weight: None };
         let approach = approach_sweep::<Mpfr256>(mesh, v, &spec, specs, &sweep_opts)?;
         Ok(BarrierProbe {
             kind: kind.clone(),

@@ -152,9 +152,16 @@ pub fn kernel_report(mesh: &LabeledMesh, v: VertexId) -> Result<(Vec<[String; 2]
 /// are equal) of `mesh`'s weighted points with `v` at `p` (f64), in the mesh's vertex numbering.
 /// Hidden points stay as unused vertices. `None` when there is no triangle (all collinear).
 pub fn retriangulated(mesh: &LabeledMesh, v: VertexId, p: [f64; 2]) -> Option<Arc<Topology>> {
+    retriangulated_with_weight(mesh, v, p, mesh.weight(v))
+}
+
+/// [`retriangulated`] with `v`'s weight `w` as well.
+fn retriangulated_with_weight(mesh: &LabeledMesh, v: VertexId, p: [f64; 2], w: f64) -> Option<Arc<Topology>> {
     let mut pts = mesh.labels.points.clone();
     pts[v.index()] = p;
-    let r = crate::regular::build(&pts, &mesh.labels.weights).ok()?;
+    let mut weights = mesh.labels.weights.clone();
+    weights[v.index()] = w;
+    let r = crate::regular::build(&pts, &weights).ok()?;
     (r.mesh.n_triangles() > 0).then_some(r.mesh.topology)
 }
 
@@ -167,15 +174,31 @@ pub fn moved_energies<S: Scalar>(
     specs: &[EnergySpec],
     connectivity: Connectivity,
 ) -> Result<Vec<S>, LandscapeError> {
+    moved_energies_weighted(mesh, v, p, None, specs, connectivity)
+}
+
+/// [`moved_energies`] with `v`'s weight replaced as well (`None`: the mesh's own). The weight
+/// is in `S` too: one solved so that a power difference vanishes is rational, and rounding it
+/// to f64 would move the point it makes special.
+pub fn moved_energies_weighted<S: Scalar>(
+    mesh: &LabeledMesh,
+    v: VertexId,
+    p: &[S; 2],
+    weight: Option<&S>,
+    specs: &[EnergySpec],
+    connectivity: Connectivity,
+) -> Result<Vec<S>, LandscapeError> {
     if v.index() >= mesh.n_vertices() {
         return Err(LandscapeError::NoSuchVertex(v.index()));
     }
-    let labels = MovedVertex { base: &mesh.labels, vertex: v, point: p.clone(), weight: S::from_f64(mesh.weight(v)) };
+    let weight = weight.cloned().unwrap_or_else(|| S::from_f64(mesh.weight(v)));
+    let labels = MovedVertex { base: &mesh.labels, vertex: v, point: p.clone(), weight };
     match connectivity {
         Connectivity::Keep => Ok(totals_with(&mesh.topology, &labels, specs, false)?),
         Connectivity::Delaunay => {
             let pf = [p[0].to_f64(), p[1].to_f64()];
-            let topo = retriangulated(mesh, v, pf).ok_or(LandscapeError::Retriangulation { x: pf[0], y: pf[1] })?;
+            let topo = retriangulated_with_weight(mesh, v, pf, labels.weight.to_f64())
+                .ok_or(LandscapeError::Retriangulation { x: pf[0], y: pf[1] })?;
             Ok(totals_with(&topo, &labels, specs, false)?)
         }
     }

@@ -5,7 +5,7 @@
 //! step (the reference program's loops accumulated, so its "0" came out as 7.5e-16, SPEC §9).
 //! Parallel sweeps collect in grid order, so the output does not depend on the thread count.
 
-use super::{moved_energies, Connectivity, LandscapeError, Provenance};
+use super::{moved_energies_weighted, Connectivity, LandscapeError, Provenance};
 use crate::energy::EnergySpec;
 use crate::mesh::{LabeledMesh, VertexId};
 use crate::scalar::Scalar;
@@ -85,11 +85,13 @@ impl GridSweep {
     }
 }
 
-/// Evaluates at many points, in order, possibly in parallel.
+/// Evaluates at many points (with `v`'s weight replaced when `weight` is given), in order,
+/// possibly in parallel.
 fn eval_many<S: Scalar>(
     mesh: &LabeledMesh,
     v: VertexId,
     points: &[[S; 2]],
+    weight: Option<&S>,
     specs: &[EnergySpec],
     opts: &SweepOptions,
     msg: &str,
@@ -97,7 +99,7 @@ fn eval_many<S: Scalar>(
     let pb = &opts.progress;
     pb.begin(points.len() as u64, msg);
     let one = |p: &[S; 2]| -> Vec<Option<f64>> {
-        let r = match moved_energies(mesh, v, p, specs, opts.connectivity) {
+        let r = match moved_energies_weighted(mesh, v, p, weight, specs, opts.connectivity) {
             Ok(vals) => vals.iter().map(|x| Some(x.to_f64()).filter(|f| !f.is_nan())).collect(),
             Err(_) => vec![None; specs.len()],
         };
@@ -137,7 +139,7 @@ pub fn sweep_grid<S: Scalar>(
     let ys = linspace(grid.y[0], grid.y[1], grid.ny);
     let points: Vec<[S; 2]> =
         ys.iter().flat_map(|&y| xs.iter().map(move |&x| [S::from_f64(x), S::from_f64(y)])).collect();
-    let values = eval_many(mesh, v, &points, specs, opts, "grid sweep");
+    let values = eval_many(mesh, v, &points, None, specs, opts, "grid sweep");
     Ok(GridSweep { provenance: provenance::<S>(mesh, v, specs, opts), grid: grid.clone(), xs, ys, values })
 }
 
@@ -180,7 +182,7 @@ pub fn line_sweep<S: Scalar>(
         })
         .collect();
     let sp: Vec<[S; 2]> = points.iter().map(|p| p.map(S::from_f64)).collect();
-    let values = eval_many(mesh, v, &sp, specs, opts, "line sweep");
+    let values = eval_many(mesh, v, &sp, None, specs, opts, "line sweep");
     Ok(LineSweep { provenance: provenance::<S>(mesh, v, specs, opts), from, to, t, points, values })
 }
 
@@ -194,6 +196,8 @@ pub struct ApproachSpec<S> {
     pub start: f64,
     pub ratio: f64,
     pub steps: usize,
+    /// The moving vertex's weight all along (`None`: the mesh's own).
+    pub weight: Option<S>,
 }
 
 /// Energies along an approach sequence, with the verdict per spec.
@@ -234,7 +238,7 @@ pub fn approach_sweep<S: Scalar>(
         delta = delta * ratio.clone();
     }
     let seq = SweepOptions { parallel: false, ..opts.clone() };
-    let values = eval_many(mesh, v, &points, specs, &seq, "approach");
+    let values = eval_many(mesh, v, &points, approach.weight.as_ref(), specs, &seq, "approach");
     let verdicts = values.iter().map(|vals| super::classify_approach(&deltas, vals)).collect();
     Ok(ApproachSweep {
         provenance: provenance::<S>(mesh, v, specs, opts),

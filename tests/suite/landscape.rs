@@ -55,7 +55,7 @@ fn approach_sweep_in_mpfr_keeps_targets_that_f64_cannot_represent() {
     // Toward (16/3, 1/3) from the kernel's centre (6, 0).
     let target = [Mpfr256::from_f64(16.0) * third.clone(), third];
     let dir = [Mpfr256::from_f64(6.0) - target[0].clone(), -target[1].clone()];
-    let spec = ApproachSpec { target, direction: dir, start: 0.25, ratio: 0.5, steps: 30 };
+    let spec = ApproachSpec { target, direction: dir, start: 0.25, ratio: 0.5, steps: 30, weight: None };
     let a = approach_sweep(&m, FIG51_FREE, &spec, &[F1], &SweepOptions::default()).unwrap();
     assert!(a.verdicts[0].limit.is_plus_infinity(), "{:?}", a.verdicts[0]);
     let csv = csv::approach_csv(&a);

@@ -40,7 +40,7 @@ impl hotmesh::energy::AtPrecision for SweepJob<'_> {
         Ok(match (self.shape, &self.grid) {
             (SweepShape::Line(a, b), _) => SweepOutput::Line(line_sweep::<S>(self.mesh, self.vertex, *a, *b, self.n, &specs, &self.opts)?),
             (SweepShape::Approach(target, direction), _) => {
-                let approach = ApproachSpec { target: target.map(S::from_f64), direction: direction.map(S::from_f64), start: 0.1, ratio: 0.5, steps: self.n };
+                let approach = ApproachSpec { target: target.map(S::from_f64), direction: direction.map(S::from_f64), start: 0.1, ratio: 0.5, steps: self.n, weight: None };
                 SweepOutput::Approach(approach_sweep::<S>(self.mesh, self.vertex, &approach, &specs, &self.opts)?)
             }
             (SweepShape::Grid(_), Some(grid)) => SweepOutput::Grid(sweep_grid::<S>(self.mesh, self.vertex, grid, &specs, &self.opts)?),
