@@ -10,55 +10,9 @@
 use crate::mesh::{LabeledMesh, Labels, MeshError, Topology};
 use serde::Serialize;
 
-/// The Hilbert curve's cells per side: 2^16, finer than any mesh's vertex spacing that matters
-/// for the cache.
-const ORDER: u32 = 16;
-
-/// The position of cell `(x, y)` along the Hilbert curve over a `2^ORDER`-sided grid.
-fn hilbert_key(mut x: u32, mut y: u32) -> u64 {
-    let mut d: u64 = 0;
-    let mut s = 1u32 << (ORDER - 1);
-    while s > 0 {
-        let rx = u32::from(x & s > 0);
-        let ry = u32::from(y & s > 0);
-        d += u64::from(s) * u64::from(s) * u64::from((3 * rx) ^ ry);
-        // Rotate the quadrant so the curve stays continuous.
-        if ry == 0 {
-            if rx == 1 {
-                // Reflect: only the bits below `s` matter from here on.
-                x = !x & ((1 << ORDER) - 1);
-                y = !y & ((1 << ORDER) - 1);
-            }
-            std::mem::swap(&mut x, &mut y);
-        }
-        s >>= 1;
-    }
-    d
-}
-
-/// The vertices in Hilbert order of their positions over the bounding box: `order[new] = old`.
-/// Ties (vertices in one cell) keep their input order, so the result is deterministic.
-pub fn hilbert_order(points: &[[f64; 2]]) -> Vec<usize> {
-    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-    for p in points {
-        for c in 0..2 {
-            lo[c] = lo[c].min(p[c]);
-            hi[c] = hi[c].max(p[c]);
-        }
-    }
-    let side = (hi[0] - lo[0]).max(hi[1] - lo[1]);
-    let cells = f64::from((1u32 << ORDER) - 1);
-    let cell = |p: f64, c: usize| -> u32 {
-        if side > 0.0 {
-            (((p - lo[c]) / side) * cells).clamp(0.0, cells) as u32
-        } else {
-            0
-        }
-    };
-    let mut order: Vec<usize> = (0..points.len()).collect();
-    order.sort_by_cached_key(|&v| (hilbert_key(cell(points[v][0], 0), cell(points[v][1], 1)), v));
-    order
-}
+/// The vertices in Hilbert order of their positions (the crate's one spatial sort):
+/// `order[new] = old`.
+pub use crate::mesh::hilbert_order;
 
 /// How far apart, in vertex numbers, a triangle's vertices lie on average (the mean over
 /// triangles of max - min index), over the number of vertices: about 1/2 for a random
@@ -141,14 +95,6 @@ mod tests {
     use super::*;
     use crate::energy::{energy, EnergySpec, Star};
     use crate::scalar::Exact;
-
-    #[test]
-    fn hilbert_keys_visit_every_cell_of_a_small_grid_once_and_adjacently() {
-        // On the coarsest 2×2 level the curve visits (0,0), (0,1), (1,1), (1,0).
-        let s = 1u32 << (ORDER - 1);
-        let keys = [hilbert_key(0, 0), hilbert_key(0, s), hilbert_key(s, s), hilbert_key(s, 0)];
-        assert!(keys.windows(2).all(|w| w[0] < w[1]), "{keys:?}");
-    }
 
     #[test]
     fn renumbering_a_shuffled_grid_restores_locality_and_keeps_the_energy() {

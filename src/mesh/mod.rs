@@ -3,12 +3,14 @@
 //! The connectivity is data, not derived from positions: once a vertex moves, triangles may be
 //! inverted or overlap, and every energy is still defined (SPEC §1).
 
+mod hilbert;
 mod ids;
 mod kernel;
 mod orientation;
 mod patch;
 mod topology;
 
+pub use hilbert::{hilbert_keys, hilbert_order};
 pub use ids::{EdgeId, TriangleId, VertexId};
 pub use kernel::{kernel_polygon, KernelPolygon};
 pub use orientation::OrientationReport;

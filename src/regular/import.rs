@@ -59,5 +59,5 @@ pub(crate) fn import(mesh: &LabeledMesh, constrained: bool) -> Result<Tds, Repai
 /// `vs` in Hilbert order of their positions.
 pub(crate) fn spatially_sorted(tds: &Tds, vs: &[VertexHandle]) -> Vec<VertexHandle> {
     let pts: Vec<[f64; 2]> = vs.iter().map(|&v| tds.pts[v.ix()].p).collect();
-    super::spatial::hilbert_order(&pts).into_iter().map(|i| vs[i as usize]).collect()
+    crate::mesh::hilbert_order(&pts).into_iter().map(|i| vs[i]).collect()
 }

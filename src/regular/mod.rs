@@ -74,7 +74,7 @@ pub use check::{check, convex_hull, exposed_hidden, CheckReport};
 pub use failure::RepairFailure;
 pub use handle::{Handle, MoveReport, VertexMove};
 pub use repair::{repair, RepairMethod, RepairReport};
-pub use spatial::{brio_order, hilbert_order};
+pub use spatial::brio_order;
 
 use crate::mesh::{LabeledMesh, MeshError, Topology};
 use crate::predicates::{self, WPoint};

@@ -1,75 +1,14 @@
-//! Insertion order: BRIO (biased randomized insertion order) with each round sorted along a
-//! Hilbert curve. Deterministic (fixed seed), so a build is reproducible.
+//! Insertion order: BRIO (biased randomized insertion order) with each round sorted along the
+//! crate's Hilbert curve ([`hilbert_keys`]). Deterministic (fixed seed), so a build is
+//! reproducible.
 
-/// Hilbert index of `(x, y)` on a `2^16 × 2^16` grid.
-#[inline]
-fn hilbert(mut x: u32, mut y: u32) -> u64 {
-    const N: u32 = 1 << 16;
-    let mut d: u64 = 0;
-    let mut s = N / 2;
-    while s > 0 {
-        let rx = (x & s) > 0;
-        let ry = (y & s) > 0;
-        d += (s as u64) * (s as u64) * ((3 * rx as u64) ^ ry as u64);
-        if !ry {
-            if rx {
-                x = N - 1 - x;
-                y = N - 1 - y;
-            }
-            std::mem::swap(&mut x, &mut y);
-        }
-        s /= 2;
-    }
-    d
-}
-
-/// Hilbert keys of the points, on a grid spanning their bounding box.
-fn keys(points: &[[f64; 2]]) -> Vec<u64> {
-    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-    for p in points {
-        for i in 0..2 {
-            lo[i] = lo[i].min(p[i]);
-            hi[i] = hi[i].max(p[i]);
-        }
-    }
-    // Scale each axis separately; guard against zero or overflowing extents.
-    let scale: Vec<f64> = (0..2)
-        .map(|i| {
-            let ext = hi[i] - lo[i];
-            if ext > 0.0 && ext.is_finite() {
-                65535.0 / ext
-            } else if ext > 0.0 {
-                65535.0 / (hi[i] * 0.5 - lo[i] * 0.5) * 0.5
-            } else {
-                0.0
-            }
-        })
-        .collect();
-    points
-        .iter()
-        .map(|p| {
-            let g = |i: usize| {
-                let v = if scale[i] == 0.0 { 0.0 } else { (p[i] * 0.5 - lo[i] * 0.5) * 2.0 * scale[i] };
-                v.clamp(0.0, 65535.0) as u32
-            };
-            hilbert(g(0), g(1))
-        })
-        .collect()
-}
-
-/// `0..points.len()` sorted along the Hilbert curve of their bounding box.
-pub fn hilbert_order(points: &[[f64; 2]]) -> Vec<u32> {
-    let keys = keys(points);
-    let mut idx: Vec<u32> = (0..points.len() as u32).collect();
-    idx.sort_unstable_by_key(|&i| keys[i as usize]);
-    idx
-}
+use crate::mesh::hilbert_keys;
 
 /// A BRIO order of `0..points.len()`: a random subset of about half the points goes last,
 /// half of the rest before it, and so on; each round is sorted along the Hilbert curve.
 pub fn brio_order(points: &[[f64; 2]]) -> Vec<u32> {
     let n = points.len();
-    let keys = keys(points);
+    let keys = hilbert_keys(points);
     let mut idx: Vec<u32> = (0..n as u32).collect();
     // Fisher–Yates with splitmix64.
     let mut state: u64 = 0x0123_4567_89AB_CDEF;
