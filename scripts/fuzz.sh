@@ -8,12 +8,14 @@ set -euo pipefail
 cd "$(dirname "$0")/../fuzz"
 SECONDS_PER_TARGET="${1:-30}"
 command -v cargo-fuzz >/dev/null 2>&1 || cargo install cargo-fuzz --locked
-# A smoke run (a minute or less per target) builds the targets at opt-level 1 without debug
-# info: the instrumented opt-level-3 build of the library and its dependencies took longer than
-# the whole test suite, for a run too short to profit from it. Same checks (cargo-fuzz's
-# release mode, no debug assertions); deep runs keep the optimized build.
+# A smoke run (a minute or less per target) builds the targets unoptimized and without debug
+# info: its job is to replay the corpus and try some new inputs, and the build is most of its
+# time. Measured on this 2-core machine from an empty target directory: the instrumented build
+# took 104 s at opt-level 0 against 266 s at opt-level 1, and a 10 s run still executed
+# 1.6k-12.7k inputs per target (against 20k-49k at opt-level 1), the whole corpus first. Same
+# checks (cargo-fuzz's release mode, no debug assertions); deep runs keep the optimized build.
 if [ "$SECONDS_PER_TARGET" -le 60 ]; then
-    export CARGO_PROFILE_RELEASE_OPT_LEVEL=1 CARGO_PROFILE_RELEASE_DEBUG=false
+    export CARGO_PROFILE_RELEASE_OPT_LEVEL=0 CARGO_PROFILE_RELEASE_DEBUG=false
 fi
 cargo fuzz build -s none
 for target in $(cargo fuzz list); do
