@@ -5,10 +5,10 @@
 //!
 //!     cargo run --release --example dec_scale -- 1000000 [SEED]
 //!
-//! The criterion bench (`benches/dec.rs`) runs the same pipeline at 10k and 100k; at 1M a
+//! The criterion bench (`crates/hotmesh-bench/benches/dec.rs`) runs the same pipeline at 10k and 100k; at 1M a
 //! single run is what a 2-core machine can afford.
 
-#[path = "../benches/support/dec_pipeline.rs"]
+#[path = "../crates/hotmesh-bench/benches/support/dec_pipeline.rs"]
 mod dec_pipeline;
 
 use hotmesh::dec::{random_square, spatially_sorted, Backend};

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Times scipy's sparse direct solve on the DEC Poisson matrices the dec bench exports.
 
-    HOTMESH_DEC_EXPORT=out/mtx cargo bench --bench dec -- dec_poisson   # writes the matrices
+    HOTMESH_DEC_EXPORT=out/mtx cargo bench -p hotmesh-bench --bench dec -- dec_poisson   # writes the matrices
     python3 scripts/scipy_spsolve.py out/mtx/poisson_random_*.mtx
 
 For each matrix (MatrixMarket, symmetric lower triangle) and its `*_rhs.txt`, it times

@@ -4,7 +4,7 @@
 //! 1M vertices; the back ends compared on small meshes; the peak heap of one solve per size
 //! (a counting allocator: bytes held at once, above what was held before the solve).
 //!
-//! Run: `cargo bench --bench dec` (`HOTMESH_DEC_BENCH_MAX=100000` skips 1M;
+//! Run: `cargo bench -p hotmesh-bench --bench dec` (`HOTMESH_DEC_BENCH_MAX=100000` skips 1M;
 //! `HOTMESH_DEC_EXPORT=DIR` also writes each size's matrix and right-hand side as MatrixMarket
 //! for `scripts/scipy_spsolve.py`). Each size prints a `DEC n=...` line with the ratios of the
 //! same run.
@@ -90,7 +90,10 @@ fn bench_scale(c: &mut Criterion) {
         let random = random_square(n, 13);
         let sorted = spatially_sorted(&random);
         if let Ok(dir) = std::env::var("HOTMESH_DEC_EXPORT") {
-            export(&dir, &random, &format!("poisson_random_{n}"));
+            // Relative to the repository root, where the command was typed (a bench runs in its
+            // package's folder).
+            let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").join(dir);
+            export(&dir.display().to_string(), &random, &format!("poisson_random_{n}"));
         }
         // At 1M one run takes seconds: the one-shot timings below (best of 2) say enough, and
         // criterion's ten samples would take many minutes on a loaded 2-core machine.

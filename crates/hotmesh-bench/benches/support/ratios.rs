@@ -7,7 +7,10 @@ use std::path::{Path, PathBuf};
 /// Mean time in nanoseconds of every benchmark of `group` that this run measured, by full id
 /// (`group/function/parameter`).
 pub fn mean_times(group: &str) -> BTreeMap<String, f64> {
-    let target = std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| PathBuf::from("target"), PathBuf::from);
+    // Criterion writes under the workspace's target directory; a bench runs in its package's
+    // folder, two levels below the workspace root.
+    let workspace_target = || Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target");
+    let target = std::env::var_os("CARGO_TARGET_DIR").map_or_else(workspace_target, PathBuf::from);
     let mut out = BTreeMap::new();
     collect(&target.join("criterion").join(group), &mut out);
     out

@@ -4,7 +4,7 @@
 //! moved by 1% of the mean spacing), both on those uniform points (which have near-coincident
 //! pairs that such a move folds) and on a jittered grid (well spaced, like an optimized mesh).
 //!
-//! Run: `cargo bench --bench regular`. The ratio build / spade is printed per size.
+//! Run: `cargo bench -p hotmesh-bench --bench regular`. The ratio build / spade is printed per size.
 //!
 //! Recorded on the 2-core dev machine, quiet (2026-12-15), criterion medians:
 //!
@@ -18,7 +18,9 @@
 //! 0.33 s and `mesh_from_tds` about 0.2 s (perf), which a handle kept between optimizer steps
 //! would remove.
 
-use criterion::{criterion_main, BatchSize, BenchmarkId, Criterion};
+use criterion::measurement::WallTime;
+use criterion::{criterion_main, BatchSize, BenchmarkGroup, BenchmarkId, Criterion};
+use hotmesh::mesh::LabeledMesh;
 use hotmesh::regular;
 use std::time::{Duration, Instant};
 
@@ -69,6 +71,32 @@ fn time_it<F: FnMut()>(reps: usize, mut f: F) -> f64 {
     best
 }
 
+/// Every vertex of `mesh` moved by up to 1 % of `spacing` in each coordinate (offsets from `r`),
+/// then repaired: once for the report, under criterion as `id`, and timed (best of `reps`).
+fn repair_after_one_percent_move(
+    g: &mut BenchmarkGroup<'_, WallTime>,
+    id: &str,
+    n: usize,
+    reps: usize,
+    mesh: &LabeledMesh,
+    spacing: f64,
+    r: &mut impl FnMut() -> f64,
+) -> (regular::RepairReport, f64) {
+    let mut moved = mesh.clone();
+    for x in moved.labels.points.iter_mut() {
+        x[0] += (r() - 0.5) * 2.0 * 0.01 * spacing;
+        x[1] += (r() - 0.5) * 2.0 * 0.01 * spacing;
+    }
+    let (_, report) = regular::repair(&moved).unwrap();
+    g.bench_with_input(BenchmarkId::new(id, n), &n, |b, _| {
+        b.iter_batched(|| moved.clone(), |m| regular::repair(&m).unwrap(), BatchSize::LargeInput)
+    });
+    let t = time_it(reps, || {
+        regular::repair(&moved).unwrap();
+    });
+    (report, t)
+}
+
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("regular");
     g.sample_size(10).warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(3));
@@ -99,35 +127,14 @@ fn bench(c: &mut Criterion) {
         let built = regular::build(&p, &w).unwrap();
         let spacing = 1.0 / (n as f64).sqrt();
         let mut r = lcg(99);
-        let mut moved = built.mesh.clone();
-        for x in moved.labels.points.iter_mut() {
-            x[0] += (r() - 0.5) * 2.0 * 0.01 * spacing;
-            x[1] += (r() - 0.5) * 2.0 * 0.01 * spacing;
-        }
-        let (_, report) = regular::repair(&moved).unwrap();
-        g.bench_with_input(BenchmarkId::new("repair_1pct", n), &n, |b, _| {
-            b.iter_batched(|| moved.clone(), |m| regular::repair(&m).unwrap(), BatchSize::LargeInput)
-        });
-        let t_repair = time_it(reps, || {
-            regular::repair(&moved).unwrap();
-        });
+        let (report, t_repair) = repair_after_one_percent_move(&mut g, "repair_1pct", n, reps, &built.mesh, spacing, &mut r);
         // The same step on a well-spaced mesh (a jittered grid, as an optimized mesh would be):
         // no near-coincident pairs, so no folds.
         let (gp, gw) = jittered_grid(n);
         let gbuilt = regular::build(&gp, &gw).unwrap();
         let gspacing = 1.0 / (gp.len() as f64).sqrt();
-        let mut gmoved = gbuilt.mesh.clone();
-        for x in gmoved.labels.points.iter_mut() {
-            x[0] += (r() - 0.5) * 2.0 * 0.01 * gspacing;
-            x[1] += (r() - 0.5) * 2.0 * 0.01 * gspacing;
-        }
-        let (_, greport) = regular::repair(&gmoved).unwrap();
-        g.bench_with_input(BenchmarkId::new("repair_1pct_jittered_grid", n), &n, |b, _| {
-            b.iter_batched(|| gmoved.clone(), |m| regular::repair(&m).unwrap(), BatchSize::LargeInput)
-        });
-        let t_grid_repair = time_it(reps, || {
-            regular::repair(&gmoved).unwrap();
-        });
+        let (greport, t_grid_repair) =
+            repair_after_one_percent_move(&mut g, "repair_1pct_jittered_grid", n, reps, &gbuilt.mesh, gspacing, &mut r);
         let t_grid_build = time_it(reps, || {
             regular::build(&gp, &gw).unwrap();
         });

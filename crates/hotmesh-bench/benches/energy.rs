@@ -2,7 +2,7 @@
 //! one pass, single-threaded vs parallel, the MPFR-256 and exact cost per triangle, and the
 //! bounded f64 evaluation `hotmesh energy` runs against the bare kernel.
 //!
-//! Run: `cargo bench --bench energy`. Criterion prints triangles/s (throughput) per case; the
+//! Run: `cargo bench -p hotmesh-bench --bench energy`. Criterion prints triangles/s (throughput) per case; the
 //! closing summary prints millions of triangles per second and the ratios (parallel speed-up,
 //! all-stars cost, MPFR-256 / f64, exact / f64) computed from the same run's estimates.
 

@@ -4,7 +4,7 @@
 //! costs), and the connectivity moves.
 //!
 //! Mesh: a jittered grid of the unit square (`optimize::study_meshes`), weights zero.
-//! Run: `cargo bench --bench optimize -- --warm-up-time 1 --measurement-time 3`;
+//! Run: `cargo bench -p hotmesh-bench --bench optimize -- --warm-up-time 1 --measurement-time 3`;
 //! `HOTMESH_BENCH_SIZES=10000` limits the sizes. The summary prints each part over the
 //! iteration, from the same run.
 

@@ -3,7 +3,7 @@
 //! program's "global finite differences" baseline; sliver meshes (every triangle flattened by
 //! δ = 1e-3, 1e-5, 1e-7); and a scrambled 1M mesh before and after Hilbert renumbering.
 //!
-//! Run: `cargo bench --bench gradient_methods -- --warm-up-time 1 --measurement-time 3`.
+//! Run: `cargo bench -p hotmesh-bench --bench gradient_methods -- --warm-up-time 1 --measurement-time 3`.
 //! The closing summary prints each method's time over energy-only at the same size, computed
 //! from the same run's estimates, then the accuracy-and-cost table of `grad::compare` (the same
 //! table `hotmesh grad MESH --compare` prints) on the 1k mesh and the sliver meshes.
