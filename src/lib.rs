@@ -18,14 +18,15 @@
 //!   (meshes of real domains), [`testmeshes`] (the paper's examples and seeded random meshes).
 //! - [`energy`]: every star × family × boundary policy × normalization, evaluated in one generic
 //!   path, with rigorous error bounds ([`energy::evaluate`]).
-//! - [`grad`]: gradients and Hessians by seven methods; [`transport`]: the independent
-//!   transport check of claim C3.
+//! - [`grad`]: gradients and Hessians by seven methods.
 //! - [`regular`]: regular (weighted Delaunay) triangulations; [`optimize`]: the \[H\]/\[M\]
 //!   optimization loop and the classical smoothers.
 //! - [`landscape`]: one vertex swept over grids, lines and approach sequences, kernels and
-//!   barriers (\[M\] Thm 6.2); [`barrier_search`]: the search for \[M\] §7's conjecture.
+//!   barriers (\[M\] Thm 6.2).
 //! - [`dec`]: weighted Hodge stars, the DEC Laplacian and Poisson solves under refinement.
-//! - [`study`]: \[M\]'s claims and figures recomputed, and the bundled experiments.
+//! - [`study`]: \[M\]'s claims and figures recomputed, and the bundled experiments; among them
+//!   [`study::barrier_search`], the search for \[M\] §7's conjecture, and [`study::transport`],
+//!   the independent transport check of claim C3.
 //! - `strategies` (feature `proptest`): proptest strategies of meshes, weightings, thin
 //!   triangles and energies that shrink, for property suites of one's own.
 //! - [`plot`] (SVG/PNG pictures) and [`progress`] (how long computations report how far they
@@ -62,7 +63,6 @@ pub use num_dual;
 pub use rand;
 pub use rug;
 
-pub mod barrier_search;
 pub mod dec;
 pub mod energy;
 pub mod fit;
@@ -83,4 +83,3 @@ pub mod strategies;
 #[cfg(feature = "solver")]
 pub mod study;
 pub mod testmeshes;
-pub mod transport;

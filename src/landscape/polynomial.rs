@@ -51,7 +51,7 @@ fn tau_along<S: Scalar>(a: &[S; 2], b: &[S; 2], l2: &S, p: &[S; 2]) -> S {
 /// `p_ij = L q(τ)` at the point `a + τ (b − a)`, with
 /// `q(τ) = L² τ² + (w_j − w_i − L²) τ + (w_i − w_k)`. The one definition of \[M\] Thm 6.2's
 /// polynomial: the barrier analysis, the corner search and the root search of
-/// [`crate::barrier_search`] all evaluate it through here.
+/// [`crate::study::barrier_search`] all evaluate it through here.
 #[derive(Clone, Debug)]
 pub(crate) struct EdgeQuadratic {
     pub(crate) a: [Exact; 2],

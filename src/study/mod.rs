@@ -1,6 +1,7 @@
 //! Studies: \[M\]'s claims and figures recomputed (`paper`), and the reference program's
 //! experiments as bundled specs (`experiment`).
 
+pub mod barrier_search;
 pub mod c14_runs;
 pub mod claims;
 pub mod error;
@@ -12,6 +13,7 @@ pub mod q4;
 pub mod q4_square;
 pub mod refinement;
 pub mod retriangulation;
+pub mod transport;
 
 pub use experiments::{list_experiments, load_experiment, run_experiment, ExperimentOutcome, ExperimentSpec, Setup};
 pub use error::StudyError;

@@ -5,7 +5,7 @@
 //! The searches are the `paper` report's evidence, judged by the same verdict; the verdict must
 //! fail when one ★2 approach is unclear.
 
-use hotmesh::barrier_search::{search, SearchReport};
+use hotmesh::study::barrier_search::{search, SearchReport};
 use hotmesh::energy::Star;
 use hotmesh::study::claims::c13::{at_roots, searches, verdict, Evidence};
 use hotmesh::testmeshes::{fig51, FIG51_FREE};

@@ -204,14 +204,14 @@ fn c3_transport_converges_to_the_theory_edge_term() {
                 .map(|s| mesh.doubled_signed_area(s.triangle).signum())
                 .collect();
             if sides.len() == 2 && sides[0] != sides[1] {
-                let discrete = hotmesh::transport::edge_transport_energy(&mesh, e, 128).unwrap();
+                let discrete = hotmesh::study::transport::edge_transport_energy(&mesh, e, 128).unwrap();
                 fold_mismatch += usize::from(((discrete - closed) / closed).abs() > 1e-2);
                 continue;
             }
             let errs: Vec<f64> = [8usize, 32, 128]
                 .iter()
                 .map(|&n| {
-                    let discrete = hotmesh::transport::edge_transport_energy(&mesh, e, n).unwrap();
+                    let discrete = hotmesh::study::transport::edge_transport_energy(&mesh, e, n).unwrap();
                     ((discrete - closed) / closed).abs()
                 })
                 .collect();

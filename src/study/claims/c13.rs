@@ -3,7 +3,7 @@
 //! proofs/C13.md) no counterexample, including exactly at the roots of `p_ij`.
 
 use super::{Entry, Options, Verdict};
-use crate::barrier_search::{self, convex_fan, hexagon_fan, search, search_p_roots, SearchReport};
+use crate::study::barrier_search::{self, convex_fan, hexagon_fan, search, search_p_roots, SearchReport};
 use crate::energy::Star;
 use crate::mesh::VertexId;
 use serde::Serialize;

@@ -24,7 +24,7 @@ use crate::energy::{BoundaryPolicy, EnergySpec, Normalization, Star};
 use serde::Serialize;
 use std::any::Any;
 
-pub use crate::barrier_search::locally_regular;
+pub use crate::study::barrier_search::locally_regular;
 
 /// `f_{1,2}` with the signed boundary: \[H\]'s formulas, what \[M\] calls ★1-HOT on a regular mesh.
 pub const F1: EnergySpec = EnergySpec::formula(Star::Star1);
