@@ -99,6 +99,52 @@ fn local_terms<S: Scalar, L: VertexLabels<S>>(
     })
 }
 
+/// What the visit reads of one triangle: the heights `H_k` (whose signs the families and
+/// boundary policies read) and, per energy, the three normalized edge values before any sign.
+pub(crate) trait TriangleTerms<S> {
+    fn height(&self, k: usize) -> S;
+    fn edge_values(&self, spec: &EnergySpec) -> [S; 3];
+}
+
+impl<S: Scalar> TriangleTerms<S> for LocalTerms<S> {
+    #[inline(always)]
+    fn height(&self, k: usize) -> S {
+        self.h_num(k).clone()
+    }
+    #[inline(always)]
+    fn edge_values(&self, spec: &EnergySpec) -> [S; 3] {
+        let normalizer = self.normalizer(spec.normalization);
+        std::array::from_fn(|k| self.edge_value(k, spec, normalizer.as_ref()))
+    }
+}
+
+/// How a visit gets a triangle's terms from the labels. [`Generic`] runs the one generic kernel
+/// in `S`; `filter::StaticFilter` runs it in f64 and bounds its error statically, for
+/// `Bounded<f64>` evaluations of the mesh's own labels. Either way the formulas are the kernel's.
+pub(crate) trait LocalKernel<S, L>: Sync {
+    type Terms: TriangleTerms<S>;
+    fn terms(&self, topo: &Topology, labels: &L, t: TriangleId) -> Result<Self::Terms, EnergyError>;
+    /// The three heights alone (the neighbours' signs), without the moments' divisions.
+    fn heights(&self, topo: &Topology, labels: &L, t: TriangleId) -> Result<[S; 3], EnergyError>;
+}
+
+/// The generic kernel, in the scalar of the evaluation.
+pub(crate) struct Generic;
+
+impl<S: Scalar, L: VertexLabels<S>> LocalKernel<S, L> for Generic {
+    type Terms = LocalTerms<S>;
+    #[inline(always)]
+    fn terms(&self, topo: &Topology, labels: &L, t: TriangleId) -> Result<LocalTerms<S>, EnergyError> {
+        local_terms(topo, labels, t)
+    }
+    #[inline(always)]
+    fn heights(&self, topo: &Topology, labels: &L, t: TriangleId) -> Result<[S; 3], EnergyError> {
+        let (x, w) = triangle_inputs(topo, labels, t);
+        let g = crate::geometry::triangle_geometry(&x, &w).map_err(|_| EnergyError::ZeroArea { triangle: t.index() })?;
+        Ok(g.edges.map(|e| e.h_num))
+    }
+}
+
 /// Whether an edge term counts with +1, −1 or 0. `own_h` is this triangle's `H` for the edge,
 /// `twin_h` the other triangle's (`None` on the boundary). This function *is* the definition of
 /// the families and boundary policies (SPEC §3):
@@ -168,15 +214,20 @@ impl<S: Scalar> HeightCache<S> {
         labels: &L,
         parallel: bool,
     ) -> Result<Self, EnergyError> {
-        // Only the heights: the geometry, without the moments' divisions.
+        Self::build_with(&Generic, topo, labels, parallel)
+    }
+
+    pub(crate) fn build_with<L, K: LocalKernel<S, L>>(
+        kernel: &K,
+        topo: &Topology,
+        labels: &L,
+        parallel: bool,
+    ) -> Result<Self, EnergyError>
+    where
+        L: Sync,
+    {
         let compute = |range: Range<usize>| -> Result<Vec<[S; 3]>, EnergyError> {
-            range
-                .map(|t| {
-                    let (x, w) = triangle_inputs(topo, labels, TriangleId::new(t));
-                    let g = crate::geometry::triangle_geometry(&x, &w).map_err(|_| EnergyError::ZeroArea { triangle: t })?;
-                    Ok(g.edges.map(|e| e.h_num))
-                })
-                .collect()
+            range.map(|t| kernel.heights(topo, labels, TriangleId::new(t))).collect()
         };
         let parts = map_chunks(topo.n_triangles(), parallel, compute);
         let mut h = Vec::with_capacity(topo.n_triangles());
@@ -211,7 +262,8 @@ pub struct Term<S> {
 }
 
 /// Visits triangles `range`, calling `sink` with every counted term of every spec.
-pub fn visit<S, L, F>(
+pub(crate) fn visit<S, L, K, F>(
+    kernel: &K,
     topo: &Topology,
     labels: &L,
     specs: &[EnergySpec],
@@ -221,21 +273,21 @@ pub fn visit<S, L, F>(
 ) -> Result<(), EnergyError>
 where
     S: Scalar,
-    L: VertexLabels<S>,
+    K: LocalKernel<S, L>,
     F: FnMut(Term<S>),
 {
     for t in range {
         let tid = TriangleId::new(t);
-        let local = local_terms(topo, labels, tid)?;
+        let local = kernel.terms(topo, labels, tid)?;
         for (s, spec) in specs.iter().enumerate() {
-            let normalizer = local.normalizer(spec.normalization);
-            // [H]'s signed formula counts every term as it stands: no edge lookup needed.
-            for k in 0..3 {
+            let values = local.edge_values(spec);
+            for (k, term) in values.into_iter().enumerate() {
+                // [H]'s signed formula counts every term as it stands: no edge lookup needed.
                 if spec.every_term_counts() {
-                    let value = local.edge_value(k, spec, normalizer.as_ref());
-                    sink(Term { triangle: tid, edge: k, spec: s, value });
+                    sink(Term { triangle: tid, edge: k, spec: s, value: term });
                     continue;
                 }
+                let own_h = local.height(k);
                 let twin = topo.twin(tid, k);
                 let twin_h = match (twin, spec.needs_neighbors()) {
                     (None, _) => None,
@@ -244,18 +296,13 @@ where
                             Some(cache.get(side.triangle, side.opposite as usize).clone())
                         }
                         // Without a cache, recompute the neighbor (slower, same value).
-                        None => Some(
-                            local_terms(topo, labels, side.triangle)?
-                                .h_num(side.opposite as usize)
-                                .clone(),
-                        ),
+                        None => Some(kernel.terms(topo, labels, side.triangle)?.height(side.opposite as usize)),
                     },
                     // The formula family ignores the neighbor's value: any stand-in will do.
-                    (Some(_), false) => Some(local.h_num(k).clone()),
+                    (Some(_), false) => Some(own_h.clone()),
                 };
-                let decider = deciding(spec, local.h_num(k), twin_h.as_ref());
+                let decider = deciding(spec, &own_h, twin_h.as_ref());
                 let factor = factor_of(spec, twin_h.is_some(), decider.as_ref());
-                let term = local.edge_value(k, spec, normalizer.as_ref());
                 let signed = match decider {
                     // A sign a bounded type cannot vouch for: count the term as chosen, with a
                     // bound that covers +term, −term and 0.
@@ -309,7 +356,7 @@ pub fn totals_with<S: Scalar, L: VertexLabels<S>>(
     };
     let chunk_sum = |range: Range<usize>| -> Result<Vec<S>, EnergyError> {
         let mut acc = vec![S::zero(); specs.len()];
-        visit(topo, labels, specs, heights.as_ref(), range, |term| {
+        visit(&Generic, topo, labels, specs, heights.as_ref(), range, |term| {
             let slot = &mut acc[term.spec];
             *slot = std::mem::replace(slot, S::zero()) + term.value;
         })?;

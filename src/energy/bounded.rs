@@ -16,6 +16,11 @@
 //! the energy then widens the term that sign chose (see `assemble::visit`), so a wrong branch can
 //! only make the bound larger, never the value wrong beyond it.
 
+use super::assemble::{EnergyError, Generic};
+use super::breakdown::triangle_parts;
+use super::filter::StaticFilter;
+use super::spec::EnergySpec;
+use crate::mesh::{Labels, Topology};
 use crate::scalar::{Mpfr, Scalar};
 use std::cmp::Ordering;
 use std::ops::{Add, Div, Mul, Neg, Sub};
@@ -32,6 +37,18 @@ pub trait Rounding: Scalar + PartialOrd {
     fn is_finite_value(&self) -> bool;
     /// `|self|`.
     fn magnitude(&self) -> Self;
+    /// The total and per-triangle parts of `spec` over the mesh's own labels in `Bounded<Self>`
+    /// (on rayon's pool when `parallel`): the generic kernel with its running bound, unless the
+    /// type has a cheaper route to the same values and a rigorous bound (f64: the static filter).
+    #[allow(clippy::type_complexity)]
+    fn bounded_parts(
+        topo: &Topology,
+        labels: &Labels,
+        spec: &EnergySpec,
+        parallel: bool,
+    ) -> Result<(Bounded<Self>, Vec<Bounded<Self>>), EnergyError> {
+        triangle_parts(&Generic, topo, labels, spec, parallel)
+    }
 }
 
 impl Rounding for f64 {
@@ -56,6 +73,14 @@ impl Rounding for f64 {
     #[inline(always)]
     fn magnitude(&self) -> f64 {
         self.abs()
+    }
+    fn bounded_parts(
+        topo: &Topology,
+        labels: &Labels,
+        spec: &EnergySpec,
+        parallel: bool,
+    ) -> Result<(Bounded<f64>, Vec<Bounded<f64>>), EnergyError> {
+        triangle_parts(&StaticFilter, topo, labels, spec, parallel)
     }
 }
 

@@ -1,6 +1,6 @@
 //! Per-triangle and per-edge contributions, from the same visit as the totals.
 
-use super::assemble::{map_chunks, visit, EnergyError, HeightCache, VertexLabels};
+use super::assemble::{map_chunks, visit, EnergyError, Generic, HeightCache, LocalKernel, VertexLabels};
 use super::spec::EnergySpec;
 use crate::mesh::{LabeledMesh, Topology};
 use crate::scalar::Scalar;
@@ -32,7 +32,7 @@ pub fn breakdown_with<S: Scalar, L: VertexLabels<S>>(
     labels: &L,
     spec: &EnergySpec,
 ) -> Result<Breakdown<S>, EnergyError> {
-    let chunks = chunk_parts(topo, labels, spec, false, true)?;
+    let chunks = chunk_parts(&Generic, topo, labels, spec, false, true)?;
     // Each edge sums its (at most two) terms in triangle order, as a sequential visit would:
     // the bits do not depend on how the chunks were computed.
     let mut per_edge = vec![S::zero(); topo.n_edges()];
@@ -54,14 +54,16 @@ pub fn breakdown_with<S: Scalar, L: VertexLabels<S>>(
 }
 
 /// The total and each triangle's contribution (no per-edge parts), on rayon's pool when
-/// `parallel`: the same bits either way, and the same total as [`breakdown_with`].
-pub(crate) fn triangle_parts<S: Scalar, L: VertexLabels<S>>(
+/// `parallel`: the same bits either way, and the same total as [`breakdown_with`]. `kernel` says
+/// how each triangle's terms are computed ([`Generic`], or the f64 static filter).
+pub(crate) fn triangle_parts<S: Scalar, L: Sync, K: LocalKernel<S, L>>(
+    kernel: &K,
     topo: &Topology,
     labels: &L,
     spec: &EnergySpec,
     parallel: bool,
 ) -> Result<(S, Vec<S>), EnergyError> {
-    Ok(join(chunk_parts(topo, labels, spec, parallel, false)?))
+    Ok(join(chunk_parts(kernel, topo, labels, spec, parallel, false)?))
 }
 
 /// What one chunk of the deterministic reduction contributes.
@@ -73,7 +75,8 @@ struct ChunkParts<S> {
     edge_terms: Vec<[Option<S>; 3]>,
 }
 
-fn chunk_parts<S: Scalar, L: VertexLabels<S>>(
+fn chunk_parts<S: Scalar, L: Sync, K: LocalKernel<S, L>>(
+    kernel: &K,
     topo: &Topology,
     labels: &L,
     spec: &EnergySpec,
@@ -81,7 +84,7 @@ fn chunk_parts<S: Scalar, L: VertexLabels<S>>(
     keep_edge_terms: bool,
 ) -> Result<Vec<ChunkParts<S>>, EnergyError> {
     let heights = if spec.needs_neighbors() {
-        Some(HeightCache::build(topo, labels, parallel)?)
+        Some(HeightCache::build_with(kernel, topo, labels, parallel)?)
     } else {
         None
     };
@@ -90,7 +93,7 @@ fn chunk_parts<S: Scalar, L: VertexLabels<S>>(
         let mut per_triangle = vec![S::zero(); range.len()];
         let mut edge_terms = if keep_edge_terms { vec![[None, None, None]; range.len()] } else { Vec::new() };
         let mut sum = S::zero();
-        visit(topo, labels, std::slice::from_ref(spec), heights.as_ref(), range, |term| {
+        visit(kernel, topo, labels, std::slice::from_ref(spec), heights.as_ref(), range, |term| {
             let t = term.triangle.index() - first;
             per_triangle[t] = std::mem::replace(&mut per_triangle[t], S::zero()) + term.value.clone();
             if keep_edge_terms {

@@ -4,6 +4,7 @@
 mod assemble;
 mod bounded;
 mod breakdown;
+mod filter;
 mod precision;
 mod sb;
 mod spec;

@@ -1,6 +1,6 @@
 //! Choosing the number type at run time, and the precision ladder (`auto`).
 
-use super::assemble::EnergyError;
+use super::assemble::{EnergyError, Generic};
 use super::bounded::{Bounded, Rounding};
 use super::breakdown::triangle_parts;
 use super::spec::EnergySpec;
@@ -79,16 +79,19 @@ pub struct Evaluated {
     pub exact: Option<String>,
     /// The precision actually used (for `auto`, the rung it stopped at).
     pub precision: String,
-    /// A bound on `|value − E|`, `E` the exact energy of the input as read: the running-error
-    /// bound of the evaluation ([`Bounded`]) plus the final rounding to f64. Infinite where the
-    /// evaluation could not bound its error (overflow, a divisor or sign it cannot resolve).
+    /// A bound on `|value − E|`, `E` the exact energy of the input as read, plus the final
+    /// rounding to f64: at `f64`, the static filter's bound (proofs/static_filter.md), with the
+    /// running bound of [`Bounded`] on the triangles the filter does not take; at MPFR and at
+    /// `auto`'s rungs, the running bound throughout. Infinite where the evaluation could not bound
+    /// its error (overflow, a divisor or sign it cannot resolve).
     pub error_bound: f64,
     /// `error_bound / |value|` (0 when the bound is 0; infinite when only the value is 0).
     pub relative_error_bound: f64,
     /// The same as `relative_error_bound` (the name older scripts read).
     pub relative_error_estimate: f64,
-    /// The f64 run's relative bound in units of ε: how many digits f64 loses on this input
-    /// (infinite where f64 cannot vouch for any).
+    /// The f64 running bound, relative, in units of ε: how many digits f64 loses on this input
+    /// at most (infinite where f64 cannot vouch for any). An `f64` run reports its own, static
+    /// bound here, which is looser (an upper estimate of the same).
     pub condition: f64,
     /// The triangle whose contribution carries the largest error bound at the precision used.
     pub worst_triangle: Option<usize>,
@@ -213,14 +216,10 @@ fn rounding_gap(q: &Exact) -> f64 {
     }
 }
 
-/// The parts a report needs, computed on rayon's pool (the chunked reduction gives the same
-/// bits on any number of threads).
-fn evaluation_parts<S: Scalar>(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<(S, Vec<S>), EnergyError> {
-    triangle_parts(&mesh.topology, &mesh.labels, spec, true)
-}
-
+// The parts a report needs are computed on rayon's pool (the chunked reduction gives the same
+// bits on any number of threads).
 fn exact(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<Evaluated, EnergyError> {
-    let parts = evaluation_parts::<Exact>(mesh, spec)?;
+    let parts = triangle_parts::<Exact, _, _>(&Generic, &mesh.topology, &mesh.labels, spec, true)?;
     let fraction = parts.0.to_fraction_string();
     Ok(report(&parts, rounding_gap, "exact".into(), Some(fraction)))
 }
@@ -282,17 +281,33 @@ impl Precision {
     }
 }
 
+/// How tight a bounded run's bound must be.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Bound {
+    /// The type's cheapest rigorous bound: for f64 the static filter (a few times looser than
+    /// the running bound, at about the kernel's cost), enough to vouch at [`VOUCH_TARGET`].
+    Fast,
+    /// The running bound of every operation (`auto`'s rung, whose target is [`AUTO_TARGET`]).
+    Tight,
+}
+
 /// One bounded run at a floating precision.
 struct BoundedRun<'a> {
     mesh: &'a LabeledMesh,
     spec: &'a EnergySpec,
     name: String,
+    bound: Bound,
 }
 
 impl AtFloatPrecision for BoundedRun<'_> {
     type Output = Result<Evaluated, EnergyError>;
     fn run<S: Rounding>(self) -> Self::Output {
-        match evaluation_parts::<Bounded<S>>(self.mesh, self.spec) {
+        let (topo, labels) = (&self.mesh.topology, &self.mesh.labels);
+        let parts = match self.bound {
+            Bound::Fast => S::bounded_parts(topo, labels, self.spec, true),
+            Bound::Tight => triangle_parts(&Generic, topo, labels, self.spec, true),
+        };
+        match parts {
             Ok(b) => Ok(reduce(b, self.name)),
             // A computed zero area may be rounding: only the exact orientation makes it an error.
             Err(EnergyError::ZeroArea { triangle }) if !exactly_degenerate(self.mesh, triangle) => {
@@ -327,20 +342,21 @@ fn unbounded(mesh: &LabeledMesh, precision: String, t: usize) -> Evaluated {
     }
 }
 
-fn bounded_at(mesh: &LabeledMesh, spec: &EnergySpec, precision: Precision) -> Result<Evaluated, EnergyError> {
+fn bounded_at(mesh: &LabeledMesh, spec: &EnergySpec, precision: Precision, bound: Bound) -> Result<Evaluated, EnergyError> {
     let name = match precision {
         Precision::Mpfr(bits) => format!("mpfr:{}", MPFR_BITS.into_iter().find(|&b| b >= bits).unwrap_or(4096)),
         p => p.to_string(),
     };
-    precision.dispatch_float(BoundedRun { mesh, spec, name })
+    precision.dispatch_float(BoundedRun { mesh, spec, name, bound })
 }
 
 /// The rungs `auto` climbs: f64, MPFR-256, then exact (which always vouches).
 const AUTO_LADDER: [Precision; 2] = [Precision::F64, Precision::Mpfr(256)];
 
 /// Evaluates `spec` on `mesh` at `precision`, with per-triangle and per-edge parts and a rigorous
-/// error bound ([`Evaluated::error_bound`]). `auto` climbs f64 → MPFR-256 → exact until the
-/// relative bound is within [`AUTO_TARGET`]; the other precisions report their bound, and
+/// error bound ([`Evaluated::error_bound`]). `auto` climbs f64 → MPFR-256 → exact, with running
+/// bounds, until the relative bound is within [`AUTO_TARGET`]; the other precisions report their
+/// bound (`f64` the static filter's, at about the kernel's cost), and
 /// [`Evaluated::vouch`] says whether it is tight enough to print.
 pub fn evaluate(
     mesh: &LabeledMesh,
@@ -348,13 +364,13 @@ pub fn evaluate(
     precision: Precision,
 ) -> Result<Evaluated, EnergyError> {
     let mut e = match precision {
-        Precision::F64 => return bounded_at(mesh, spec, precision).map(with_f64_condition),
-        Precision::Mpfr(_) => bounded_at(mesh, spec, precision)?,
+        Precision::F64 => return f64_run(mesh, spec).map(with_f64_condition),
+        Precision::Mpfr(_) => bounded_at(mesh, spec, precision, Bound::Fast)?,
         Precision::Exact => exact(mesh, spec)?,
         Precision::Auto => {
             let mut condition = f64::NAN;
             for rung in AUTO_LADDER {
-                let e = bounded_at(mesh, spec, rung)?;
+                let e = bounded_at(mesh, spec, rung, Bound::Tight)?;
                 if rung == Precision::F64 {
                     condition = e.relative_error_bound / f64::EPSILON;
                 }
@@ -366,8 +382,40 @@ pub fn evaluate(
         }
     };
     // The condition describes f64 on this input whatever precision was asked.
-    e.condition = bounded_at(mesh, spec, Precision::F64)?.relative_error_bound / f64::EPSILON;
+    e.condition = bounded_at(mesh, spec, Precision::F64, Bound::Tight)?.relative_error_bound / f64::EPSILON;
     Ok(e)
+}
+
+/// Above this relative bound, an `f64` run also computes the running bound and reports the
+/// tighter of the two (the values are the same bits): the static filter's bound is a few times
+/// the running one on ordinary meshes, but on ill-conditioned ones it can cost a vouching.
+const TIGHTEN_ABOVE: f64 = 1e-11;
+
+/// The `f64` run: the static filter's bound, tightened where it is loose ([`TIGHTEN_ABOVE`]).
+fn f64_run(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<Evaluated, EnergyError> {
+    let fast = bounded_at(mesh, spec, Precision::F64, Bound::Fast)?;
+    if fast.relative_error_bound <= TIGHTEN_ABOVE || fast.value.is_nan() {
+        return Ok(fast);
+    }
+    let tight = bounded_at(mesh, spec, Precision::F64, Bound::Tight)?;
+    Ok(tighter(fast, tight))
+}
+
+/// Two reports of the same f64 values with different rigorous bounds: each bound, the total's
+/// and every triangle's, the smaller of the two.
+fn tighter(a: Evaluated, b: Evaluated) -> Evaluated {
+    debug_assert_eq!(a.value.to_bits(), b.value.to_bits());
+    let per_triangle_bound: Vec<f64> = a.per_triangle_bound.iter().zip(&b.per_triangle_bound).map(|(x, y)| x.min(*y)).collect();
+    let error_bound = a.error_bound.min(b.error_bound);
+    let rel = relative(error_bound, a.value);
+    Evaluated {
+        error_bound,
+        relative_error_bound: rel,
+        relative_error_estimate: rel,
+        worst_triangle: worst(&per_triangle_bound),
+        per_triangle_bound,
+        ..a
+    }
 }
 
 fn with_f64_condition(e: Evaluated) -> Evaluated {

@@ -1,0 +1,363 @@
+//! A static error filter for the f64 kernel: the idea of Shewchuk's and CGAL's filtered
+//! predicates, applied to the energy's local terms.
+//!
+//! [`super::Bounded`] carries a running error bound through every operation, which costs several
+//! times the kernel. Here the kernel runs in plain f64 (the same generic code, so the same bits)
+//! and each triangle gets its error bounds from a handful of magnitudes: the largest coordinate
+//! difference `m`, the largest weight `ω`, the doubled area `a`, the shortest and longest squared
+//! edge and the largest `|H|` and `|D|`. `proofs/static_filter.md` derives every constant below
+//! from the standard model of floating-point arithmetic, operation by operation in the order the
+//! kernel computes; the bounds hold for the values the kernel returns, whatever the inputs, as long
+//! as the triangle passes the guards of [`Scales::of`].
+//!
+//! A triangle outside the guards (a needle beyond `m²/a = 2³⁰`, an edge `2¹³·⁵` times shorter than
+//! `m`, weights more than `2²⁰ m²`, coordinates differing by less than `2⁻³²` or more than `2³²`,
+//! anything not finite) is evaluated in `Bounded<f64>` instead, and so is one whose static bound
+//! is loose against its own terms. The filter can only make the evaluation faster: it never
+//! changes a value, and it never vouches for more than its proof covers.
+
+use super::assemble::{triangle_inputs, EnergyError, LocalKernel, TriangleTerms};
+use super::bounded::Bounded;
+use super::spec::{EnergySpec, Normalization};
+use super::terms::LocalTerms;
+use crate::geometry::{triangle_geometry, TriangleGeometry};
+use crate::mesh::{Labels, Topology, TriangleId};
+
+/// The unit roundoff of f64.
+const U: f64 = f64::EPSILON / 2.0;
+
+/// The computed bound is doubled before use. The proof's bounds already hold; the factor covers,
+/// with a wide margin, the `(1 + u)^k` factors the proof folds into its constants (the bound's own
+/// arithmetic, the majorants' roundings, the guards' lower bounds), each under `1 + 2⁻¹⁸`.
+const SAFETY: f64 = 2.0;
+
+/// A triangle whose static bound on a term exceeds this fraction of the term's own majorant is
+/// evaluated in `Bounded<f64>` instead: the running bound is then much tighter than the static
+/// one, and the static one could cost a mesh its vouching.
+const LOOSE: f64 = 1.0 / (1u64 << 40) as f64;
+
+/// The filter: the f64 kernel with static bounds, the running bound where the guards fail.
+pub(crate) struct StaticFilter;
+
+/// One triangle's terms, statically bounded or from the running-bound kernel.
+pub(crate) enum FilteredTerms {
+    Static { local: LocalTerms<f64>, bounds: MomentBounds },
+    Running(LocalTerms<Bounded<f64>>),
+}
+
+impl TriangleTerms<Bounded<f64>> for FilteredTerms {
+    #[inline(always)]
+    fn height(&self, k: usize) -> Bounded<f64> {
+        match self {
+            FilteredTerms::Static { local, bounds } => Bounded { value: *local.h_num(k), bound: bounds.scales.eps_h[k] * SAFETY },
+            FilteredTerms::Running(local) => local.height(k),
+        }
+    }
+    #[inline(always)]
+    fn edge_values(&self, spec: &EnergySpec) -> [Bounded<f64>; 3] {
+        match self {
+            FilteredTerms::Static { local, bounds } => {
+                let bound = bounds.edge_bounds(spec);
+                let values = local.edge_values(spec);
+                std::array::from_fn(|k| Bounded { value: values[k], bound: bound[k] })
+            }
+            FilteredTerms::Running(local) => local.edge_values(spec),
+        }
+    }
+}
+
+impl LocalKernel<Bounded<f64>, Labels> for StaticFilter {
+    type Terms = FilteredTerms;
+
+    fn terms(&self, topo: &Topology, labels: &Labels, t: TriangleId) -> Result<FilteredTerms, EnergyError> {
+        let (x, w) = triangle_inputs::<f64, _>(topo, labels, t);
+        if let Ok(local) = LocalTerms::new(&x, &w) {
+            if let Some(bounds) = Scales::of(&x, &w, &local.geometry).and_then(|sc| MomentBounds::of(sc, &local.geometry)) {
+                return Ok(FilteredTerms::Static { local, bounds });
+            }
+        }
+        // Outside the guards, or a computed zero area (which only the exact orientation can
+        // confirm as an error): the running bound decides, as without the filter.
+        let local = super::assemble::Generic.terms(topo, labels, t)?;
+        Ok(FilteredTerms::Running(local))
+    }
+
+    fn heights(&self, topo: &Topology, labels: &Labels, t: TriangleId) -> Result<[Bounded<f64>; 3], EnergyError> {
+        let (x, w) = triangle_inputs::<f64, _>(topo, labels, t);
+        if let Ok(g) = triangle_geometry(&x, &w) {
+            if let Some(scales) = Scales::of(&x, &w, &g) {
+                return Ok(std::array::from_fn(|k| Bounded { value: g.edges[k].h_num, bound: scales.eps_h[k] * SAFETY }));
+            }
+        }
+        super::assemble::Generic.heights(topo, labels, t)
+    }
+}
+
+/// The magnitudes of one triangle and the error bounds of its geometry (proofs/static_filter.md,
+/// §2–§3). Every bound is on `|computed − exact|`, exact meaning the same expression evaluated
+/// exactly on the same f64 inputs.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Scales {
+    /// `|A|`, the computed doubled area, and the bound on its error.
+    a: f64,
+    eps_a: f64,
+    /// The bounds on the `H_k`'s errors.
+    eps_h: [f64; 3],
+    /// Bounds on every `L²_k`'s and every `D`'s error.
+    eps_l: f64,
+    eps_d: f64,
+}
+
+impl Scales {
+    /// The scales of the triangle `x`, `w` whose geometry the kernel computed as `g`, or `None`
+    /// outside the guards that keep the proof's ranges (no overflow; every rounding term large
+    /// enough to absorb underflow; the divisors' errors under `2⁻²⁰` of their values).
+    #[inline(always)]
+    pub(crate) fn of(x: &[[f64; 2]; 3], w: &[f64; 3], g: &TriangleGeometry<f64>) -> Option<Scales> {
+        // The kernel's own edge vectors from x_0 (the same subtractions, so the same bits).
+        let e = [x[1][0] - x[0][0], x[1][1] - x[0][1], x[2][0] - x[0][0], x[2][1] - x[0][1]];
+        let m = e[0].abs().max(e[1].abs()).max(e[2].abs()).max(e[3].abs());
+        let omega = w[0].abs().max(w[1].abs()).max(w[2].abs());
+        let a = g.doubled_signed_area.abs();
+        let m2 = m * m;
+        let [l0, l1, l2] = [g.edges[0].len2, g.edges[1].len2, g.edges[2].len2];
+        let len2_min = l0.min(l1).min(l2);
+        // `max` passes over a NaN, so finiteness is checked on its own: a sum of the inputs is
+        // finite only if each is (an overflowing sum only sends a finite triangle to the
+        // running bound).
+        let sum = x[0][0] + x[0][1] + x[1][0] + x[1][1] + x[2][0] + x[2][1] + w[0] + w[1] + w[2];
+        let inside = sum.is_finite()
+            && (m >= 2f64.powi(-32) && m <= 2f64.powi(32))
+            && omega <= 2f64.powi(20) * m2
+            && a >= 2f64.powi(-30) * m2
+            && len2_min >= 2f64.powi(-27) * m2;
+        if !inside {
+            return None;
+        }
+        let s = m2 + omega;
+        let eps_a = 8.0 * U * m2;
+        // The circumcenter from x_0, r = N / A (§3.5): N's error is of the order of S m, the
+        // division's of the area's relative error.
+        let [rx, ry] = g.circumcenter_from_x0;
+        let r = rx.abs().max(ry.abs());
+        let eps_r = 18.01 * U * s * m / a + r * (eps_a / a + 2.0 * U);
+        // s = r − rel_i (§3.6), and edge k's vector: ê₂ − ê₁ for k = 0, a copy of ±ê for k = 1, 2.
+        let eps_s = eps_r + 2.0 * U * m + U * r;
+        let maj_s = r + m + eps_r;
+        let eps_h = std::array::from_fn(|k| {
+            let (maj_u, eps_u) = if k == 0 { (2.0 * m, 4.0 * U * m) } else { (m, U * m) };
+            2.0 * (maj_u * eps_s + maj_s * eps_u + U * maj_u * maj_s) + U * g.edges[k].h_num.abs()
+        });
+        Some(Scales { a, eps_a, eps_h, eps_l: 48.0 * U * m2, eps_d: 56.0 * U * s })
+    }
+}
+
+/// Majorants and error bounds of one triangle's moments `Σ d³h` and `Σ d h³`, edge by edge
+/// (proofs/static_filter.md, §4): from them [`MomentBounds::edge_bounds`] bounds the edge values
+/// under any star and normalization.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct MomentBounds {
+    scales: Scales,
+    /// Per edge, `(majorant, error bound)` of `d3h = H (D_ij³ + D_ji³) / (8 L⁴)`.
+    d3h: [(f64, f64); 3],
+    /// Per edge, `(majorant, error bound)` of `dh3 = H³ / L²`.
+    dh3: [(f64, f64); 3],
+}
+
+impl MomentBounds {
+    #[inline(always)]
+    fn of(scales: Scales, g: &TriangleGeometry<f64>) -> Option<MomentBounds> {
+        let Scales { eps_h, eps_l, eps_d, .. } = scales;
+        let mut d3h = [(0.0, 0.0); 3];
+        let mut dh3 = [(0.0, 0.0); 3];
+        // Compared over the whole triangle: an edge whose H is near 0 has a bound near its own
+        // (tiny) size, and that costs nothing against the triangle's other terms.
+        let (mut eps_sum, mut maj_sum) = (0.0, 0.0);
+        for (k, edge) in g.edges.iter().enumerate() {
+            let b_l = edge.len2 - eps_l;
+            let m_l = edge.len2 + eps_l;
+            let m_d = edge.d_num[0].abs().max(edge.d_num[1].abs()) + eps_d;
+            let eps_h = eps_h[k];
+            let m_h = edge.h_num.abs() + eps_h;
+            // d3 = D_ij³ + D_ji³.
+            let m_d2 = m_d * m_d;
+            let m_d3 = m_d2 * m_d;
+            let eps_d3 = 6.0 * m_d2 * eps_d + 6.0 * U * m_d3;
+            let maj_d3 = 2.0 * m_d3;
+            // d3h = (H d3) / (8 L²·L²).
+            let eps_l4 = 2.0 * m_l * eps_l + U * m_l * m_l;
+            let inv_l = 1.0 / b_l;
+            let inv_den = 0.125 * inv_l * inv_l;
+            let maj_num = m_h * maj_d3;
+            let eps_num = m_h * eps_d3 + maj_d3 * eps_h + U * maj_num;
+            let maj_d3h = maj_num * inv_den;
+            let eps_d3h = maj_d3h * (8.0 * eps_l4) * inv_den + eps_num * inv_den + U * maj_d3h;
+            // dh3 = (H·H·H) / L².
+            let m_h3 = m_h * m_h * m_h;
+            let eps_h3 = 3.0 * m_h * m_h * eps_h + 2.0 * U * m_h3;
+            let maj_dh3 = m_h3 * inv_l;
+            let eps_dh3 = maj_dh3 * eps_l * inv_l + eps_h3 * inv_l + U * maj_dh3;
+            eps_sum += eps_d3h + eps_dh3;
+            maj_sum += maj_d3h + maj_dh3;
+            d3h[k] = (maj_d3h, eps_d3h);
+            dh3[k] = (maj_dh3, eps_dh3);
+        }
+        if !(eps_sum <= LOOSE * maj_sum) {
+            return None;
+        }
+        Some(MomentBounds { scales, d3h, dh3 })
+    }
+
+    /// Bounds on the errors of this triangle's three edge values under `spec`: the star's
+    /// combination `(c_p d3h + c_q dh3) / 12`, times the normalizer (§5), doubled ([`SAFETY`]).
+    #[inline(always)]
+    fn edge_bounds(&self, spec: &EnergySpec) -> [f64; 3] {
+        let (cp, cq) = spec.star.twelfths();
+        let (cp, cq) = (cp as f64, cq as f64);
+        let Scales { a, eps_a, .. } = self.scales;
+        let b_a = a - eps_a;
+        // The normalizer's (majorant, error bound), if any.
+        let normalizer = match spec.normalization {
+            Normalization::None => None,
+            Normalization::Area => {
+                let maj_n = 2.0 / b_a;
+                Some((maj_n, 2.0 * eps_a / (b_a * b_a) + U * maj_n))
+            }
+            Normalization::Area2 => {
+                let m_a = a + eps_a;
+                let eps_a2 = 2.0 * m_a * eps_a + U * m_a * m_a;
+                let b_a2 = b_a * b_a * (1.0 - 2.0 * U);
+                let maj_n = 4.0 / b_a2;
+                Some((maj_n, 4.0 * eps_a2 / (b_a2 * b_a2) + U * maj_n))
+            }
+        };
+        std::array::from_fn(|k| {
+            let (d3h, dh3) = (self.d3h[k], self.dh3[k]);
+            let maj_t = (cp * d3h.0 + cq * dh3.0) / 12.0;
+            let eps_t = (cp * d3h.1 + cq * dh3.1) / 12.0 + 3.0 * U * maj_t;
+            let eps_v = match normalizer {
+                None => eps_t,
+                Some((maj_n, eps_n)) => maj_t * eps_n + maj_n * eps_t + U * maj_t * maj_n,
+            };
+            eps_v * SAFETY
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::energy::{BoundaryPolicy, Family, Star};
+    use crate::scalar::{Exact, Scalar};
+    use rand::rngs::ChaCha8Rng;
+    use rand::{RngExt, SeedableRng};
+
+    /// Every star under every normalization (the family and boundary policy do not change an
+    /// edge value, only its sign).
+    fn specs() -> Vec<EnergySpec> {
+        let mut out = Vec::new();
+        for star in Star::ALL {
+            for n in Normalization::ALL {
+                out.push(EnergySpec { star, family: Family::Formula, boundary: BoundaryPolicy::Signed, normalization: n });
+            }
+        }
+        out
+    }
+
+    /// Triangles of every kind the guards are meant for and a few beyond: random shapes,
+    /// near-caps and near-needles, scaled by powers of two from 2⁻²⁰ to 2²⁰, moved far from the
+    /// origin, with weights from zero to far beyond `m²` and offset by a common constant.
+    fn triangles(seed: u64, n: usize) -> Vec<([[f64; 2]; 3], [f64; 3])> {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        (0..n)
+            .map(|i| {
+                let scale = 2f64.powi(rng.random_range(-20..=20));
+                let offset = [rng.random_range(-1.0..1.0) * 2f64.powi(rng.random_range(0..30)) * scale, rng.random_range(-1.0..1.0) * scale];
+                let mut p: [[f64; 2]; 3] = std::array::from_fn(|_| [rng.random_range(0.0..1.0), rng.random_range(0.0..1.0)]);
+                match i % 4 {
+                    // A cap: the third vertex close to the middle of the first edge.
+                    1 => p[2] = [(p[0][0] + p[1][0]) / 2.0 + rng.random_range(-1e-4..1e-4), (p[0][1] + p[1][1]) / 2.0 + rng.random_range(-1e-4..1e-4)],
+                    // A needle: the second vertex close to the first.
+                    2 => p[1] = [p[0][0] + rng.random_range(-1e-3..1e-3), p[0][1] + rng.random_range(-1e-3..1e-3)],
+                    _ => {}
+                }
+                let x = p.map(|q| [q[0] * scale + offset[0], q[1] * scale + offset[1]]);
+                let wscale = scale * scale * 2f64.powi(rng.random_range(-10..=12));
+                let common = if i % 3 == 0 { rng.random_range(-1.0..1.0) * wscale * 64.0 } else { 0.0 };
+                let w = std::array::from_fn(|_| if i % 5 == 0 { 0.0 } else { rng.random_range(-1.0..1.0) * wscale + common });
+                (x, w)
+            })
+            .collect()
+    }
+
+    fn exact_error(computed: f64, exact: &Exact) -> f64 {
+        // Rounded up: the comparison below must not be decided by this conversion.
+        let e = (Exact::from_f64(computed) - exact.clone()).abs_value().to_f64();
+        e * (1.0 + f64::EPSILON) + f64::from_bits(1)
+    }
+
+    /// The proof's bounds, without the code's doubling, hold for `H_k` and for every edge value
+    /// against the exact kernel on the same inputs; and the filter accepts most triangles.
+    #[test]
+    fn the_static_bounds_hold_against_the_exact_kernel() {
+        let (mut accepted, mut worst) = (0, 0f64);
+        let all = triangles(7, 3000);
+        for (x, w) in &all {
+            let Ok(local) = LocalTerms::new(x, w) else { continue };
+            let Some(bounds) = Scales::of(x, w, &local.geometry).and_then(|sc| MomentBounds::of(sc, &local.geometry)) else { continue };
+            accepted += 1;
+            let exact = LocalTerms::new(&x.map(|p| p.map(Exact::from_f64)), &w.map(Exact::from_f64)).unwrap();
+            for k in 0..3 {
+                let err = exact_error(*local.h_num(k), exact.h_num(k));
+                let bound = bounds.scales.eps_h[k];
+                assert!(err <= bound, "{x:?} {w:?}: H_{k} errs by {err:e} > {bound:e}");
+                worst = worst.max(err / bound);
+            }
+            for spec in specs() {
+                let bounds = bounds.edge_bounds(&spec);
+                let (values, exact_values) = (local.edge_values(&spec), exact.edge_values(&spec));
+                for k in 0..3 {
+                    let bound = bounds[k] / SAFETY;
+                    let err = exact_error(values[k], &exact_values[k]);
+                    assert!(err <= bound, "{x:?} {w:?} {spec}: edge {k} errs by {err:e} > {bound:e}");
+                    worst = worst.max(err / bound);
+                }
+            }
+        }
+        // A third of the draws are beyond the guards on purpose (scales, weights, needles).
+        assert!(accepted * 3 > all.len(), "the filter took {accepted} of {} triangles", all.len());
+        eprintln!("static filter: {accepted} of {} triangles accepted; the largest error was {worst:.2e} of its bound", all.len());
+    }
+
+    #[test]
+    fn triangles_outside_the_guards_take_the_running_bound() {
+        let g = |x: &[[f64; 2]; 3], w: &[f64; 3]| Scales::of(x, w, &triangle_geometry(x, w).unwrap());
+        let ok = [[0.0, 0.0], [1.0, 0.0], [0.3, 0.8]];
+        assert!(g(&ok, &[0.0; 3]).is_some());
+        // A needle past m²/a = 2³⁰, weights past 2²⁰ m², a triangle 2⁻⁴⁰ across, a NaN.
+        assert!(g(&[[0.0, 0.0], [1.0, 0.0], [0.5, 1e-10]], &[0.0; 3]).is_none());
+        assert!(g(&ok, &[0.0, 0.0, 1e7]).is_none());
+        assert!(g(&ok.map(|p| p.map(|c| c * 2f64.powi(-40))), &[0.0; 3]).is_none());
+        assert!(g(&ok, &[0.0, f64::NAN, 0.0]).is_none());
+    }
+
+    /// On an ordinary mesh the filter takes every triangle, so the evaluation costs about the
+    /// kernel's time, and its total bound is within a few orders of the running bound's.
+    #[test]
+    fn an_ordinary_mesh_is_filtered_throughout_with_a_useful_bound() {
+        let mesh = crate::testmeshes::jittered_grid(3, 20, 20, 0.25, 0.01);
+        let (topo, labels) = (&mesh.topology, &mesh.labels);
+        let running = (0..mesh.n_triangles())
+            .filter(|&t| matches!(StaticFilter.terms(topo, labels, TriangleId::new(t)).unwrap(), FilteredTerms::Running(_)))
+            .count();
+        assert_eq!(running, 0, "{running} triangles fell back");
+        for spec in specs() {
+            let (fast, _) = super::super::breakdown::triangle_parts(&StaticFilter, topo, labels, &spec, false).unwrap();
+            let (slow, _) = super::super::breakdown::triangle_parts(&super::super::assemble::Generic, topo, labels, &spec, false).unwrap();
+            let slow: Bounded<f64> = slow;
+            assert_eq!(fast.value.to_bits(), slow.value.to_bits(), "{spec}: the filter changed the value");
+            eprintln!("{spec}: static {:.2e} running {:.2e} ratio {:.1}", fast.bound / fast.value.abs(), slow.bound / slow.value.abs(), fast.bound / slow.bound);
+            assert!(fast.bound <= 1e4 * slow.bound && fast.bound / fast.value.abs() < 1e-10, "{spec}: static {:e} against running {:e}", fast.bound, slow.bound);
+        }
+    }
+}
