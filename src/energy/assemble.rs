@@ -123,9 +123,35 @@ impl<S: Scalar> TriangleTerms<S> for LocalTerms<S> {
 /// `Bounded<f64>` evaluations of the mesh's own labels. Either way the formulas are the kernel's.
 pub(crate) trait LocalKernel<S, L>: Sync {
     type Terms: TriangleTerms<S>;
+    /// How this kernel's terms are added up.
+    type Sum: TermSum<S>;
     fn terms(&self, topo: &Topology, labels: &L, t: TriangleId) -> Result<Self::Terms, EnergyError>;
     /// The three heights alone (the neighbours' signs), without the moments' divisions.
     fn heights(&self, topo: &Topology, labels: &L, t: TriangleId) -> Result<[S; 3], EnergyError>;
+}
+
+/// A sum of terms in the order they are added, as the deterministic reduction needs it.
+pub(crate) trait TermSum<S> {
+    fn new() -> Self;
+    fn add(&mut self, term: S);
+    fn total(&self) -> S;
+}
+
+/// Terms added in `S`'s own arithmetic.
+pub(crate) struct Running<S>(S);
+
+impl<S: Scalar> TermSum<S> for Running<S> {
+    #[inline(always)]
+    fn new() -> Self {
+        Running(S::zero())
+    }
+    #[inline(always)]
+    fn add(&mut self, term: S) {
+        self.0 = std::mem::replace(&mut self.0, S::zero()) + term;
+    }
+    fn total(&self) -> S {
+        self.0.clone()
+    }
 }
 
 /// The generic kernel, in the scalar of the evaluation.
@@ -133,6 +159,7 @@ pub(crate) struct Generic;
 
 impl<S: Scalar, L: VertexLabels<S>> LocalKernel<S, L> for Generic {
     type Terms = LocalTerms<S>;
+    type Sum = Running<S>;
     #[inline(always)]
     fn terms(&self, topo: &Topology, labels: &L, t: TriangleId) -> Result<LocalTerms<S>, EnergyError> {
         local_terms(topo, labels, t)

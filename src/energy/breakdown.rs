@@ -1,6 +1,6 @@
 //! Per-triangle and per-edge contributions, from the same visit as the totals.
 
-use super::assemble::{map_chunks, visit, EnergyError, Generic, HeightCache, LocalKernel, VertexLabels};
+use super::assemble::{map_chunks, visit, EnergyError, Generic, HeightCache, LocalKernel, TermSum, VertexLabels};
 use super::spec::EnergySpec;
 use crate::mesh::{LabeledMesh, Topology};
 use crate::scalar::Scalar;
@@ -92,16 +92,32 @@ fn chunk_parts<S: Scalar, L: Sync, K: LocalKernel<S, L>>(
         let first = range.start;
         let mut per_triangle = vec![S::zero(); range.len()];
         let mut edge_terms = if keep_edge_terms { vec![[None, None, None]; range.len()] } else { Vec::new() };
-        let mut sum = S::zero();
+        let mut sum = K::Sum::new();
+        // The visit hands over a triangle's terms one after another: each triangle's own sum is
+        // closed when the next triangle's first term arrives.
+        let mut open: Option<(usize, K::Sum)> = None;
         visit(kernel, topo, labels, std::slice::from_ref(spec), heights.as_ref(), range, |term| {
             let t = term.triangle.index() - first;
-            per_triangle[t] = std::mem::replace(&mut per_triangle[t], S::zero()) + term.value.clone();
+            match &mut open {
+                Some((current, part)) if *current == t => part.add(term.value.clone()),
+                _ => {
+                    if let Some((done, part)) = open.take() {
+                        per_triangle[done] = part.total();
+                    }
+                    let mut part = K::Sum::new();
+                    part.add(term.value.clone());
+                    open = Some((t, part));
+                }
+            }
             if keep_edge_terms {
                 edge_terms[t][term.edge] = Some(term.value.clone());
             }
-            sum = std::mem::replace(&mut sum, S::zero()) + term.value;
+            sum.add(term.value);
         })?;
-        Ok(ChunkParts { sum, per_triangle, edge_terms })
+        if let Some((done, part)) = open {
+            per_triangle[done] = part.total();
+        }
+        Ok(ChunkParts { sum: sum.total(), per_triangle, edge_terms })
     };
     map_chunks(topo.n_triangles(), parallel, one_chunk).into_iter().collect()
 }

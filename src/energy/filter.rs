@@ -16,7 +16,7 @@
 //! is loose against its own terms. The filter can only make the evaluation faster: it never
 //! changes a value, and it never vouches for more than its proof covers.
 
-use super::assemble::{triangle_inputs, EnergyError, LocalKernel, TriangleTerms};
+use super::assemble::{triangle_inputs, EnergyError, LocalKernel, TermSum, TriangleTerms};
 use super::bounded::Bounded;
 use super::spec::{EnergySpec, Normalization};
 use super::terms::LocalTerms;
@@ -68,6 +68,7 @@ impl TriangleTerms<Bounded<f64>> for FilteredTerms {
 
 impl LocalKernel<Bounded<f64>, Labels> for StaticFilter {
     type Terms = FilteredTerms;
+    type Sum = BoundedSum;
 
     fn terms(&self, topo: &Topology, labels: &Labels, t: TriangleId) -> Result<FilteredTerms, EnergyError> {
         let (x, w) = triangle_inputs::<f64, _>(topo, labels, t);
@@ -90,6 +91,40 @@ impl LocalKernel<Bounded<f64>, Labels> for StaticFilter {
             }
         }
         super::assemble::Generic.heights(topo, labels, t)
+    }
+}
+
+/// Bounded f64 terms added in order: the same value bits as `Bounded`'s own `+`, with the
+/// additions' rounding bounded beside the value (each addition errs by at most `u` times the
+/// partial sum it produces; sums do not underflow) instead of after it, which took the bound off
+/// the sum's dependency chain.
+pub(crate) struct BoundedSum {
+    value: f64,
+    /// `Σ` of the terms' bounds.
+    bounds: f64,
+    /// `Σ |partial sum|`.
+    partials: f64,
+}
+
+/// The rounding of `bounds` and `partials` themselves: at most `3 CHUNK + 2` additions of
+/// non-negative numbers, so a relative error under `2⁻³⁸`; inflating by `2⁻³⁰` covers it.
+const SUM_SLACK: f64 = 1.0 + 1.0 / (1u64 << 30) as f64;
+const _: () = assert!(3 * super::assemble::CHUNK < 1 << 14);
+
+impl TermSum<Bounded<f64>> for BoundedSum {
+    #[inline(always)]
+    fn new() -> Self {
+        BoundedSum { value: 0.0, bounds: 0.0, partials: 0.0 }
+    }
+    #[inline(always)]
+    fn add(&mut self, term: Bounded<f64>) {
+        self.value += term.value;
+        self.bounds += term.bound;
+        self.partials += self.value.abs();
+    }
+    #[inline(always)]
+    fn total(&self) -> Bounded<f64> {
+        Bounded { value: self.value, bound: (self.bounds + U * self.partials) * SUM_SLACK }
     }
 }
 
@@ -136,11 +171,12 @@ impl Scales {
         }
         let s = m2 + omega;
         let eps_a = 8.0 * U * m2;
+        let inv_a = 1.0 / a;
         // The circumcenter from x_0, r = N / A (§3.5): N's error is of the order of S m, the
         // division's of the area's relative error.
         let [rx, ry] = g.circumcenter_from_x0;
         let r = rx.abs().max(ry.abs());
-        let eps_r = 18.01 * U * s * m / a + r * (eps_a / a + 2.0 * U);
+        let eps_r = (18.01 * U * s * m + r * eps_a) * inv_a + 2.0 * U * r;
         // s = r − rel_i (§3.6), and edge k's vector: ê₂ − ê₁ for k = 0, a copy of ±ê for k = 1, 2.
         let eps_s = eps_r + 2.0 * U * m + U * r;
         let maj_s = r + m + eps_r;
@@ -174,29 +210,20 @@ impl MomentBounds {
         // (tiny) size, and that costs nothing against the triangle's other terms.
         let (mut eps_sum, mut maj_sum) = (0.0, 0.0);
         for (k, edge) in g.edges.iter().enumerate() {
-            let b_l = edge.len2 - eps_l;
-            let m_l = edge.len2 + eps_l;
-            let m_d = edge.d_num[0].abs().max(edge.d_num[1].abs()) + eps_d;
             let eps_h = eps_h[k];
+            let inv_l = 1.0 / (edge.len2 - eps_l);
+            let rho_l = eps_l * inv_l;
+            let m_d = edge.d_num[0].abs().max(edge.d_num[1].abs()) + eps_d;
             let m_h = edge.h_num.abs() + eps_h;
-            // d3 = D_ij³ + D_ji³.
-            let m_d2 = m_d * m_d;
-            let m_d3 = m_d2 * m_d;
-            let eps_d3 = 6.0 * m_d2 * eps_d + 6.0 * U * m_d3;
-            let maj_d3 = 2.0 * m_d3;
-            // d3h = (H d3) / (8 L²·L²).
-            let eps_l4 = 2.0 * m_l * eps_l + U * m_l * m_l;
-            let inv_l = 1.0 / b_l;
-            let inv_den = 0.125 * inv_l * inv_l;
-            let maj_num = m_h * maj_d3;
-            let eps_num = m_h * eps_d3 + maj_d3 * eps_h + U * maj_num;
-            let maj_d3h = maj_num * inv_den;
-            let eps_d3h = maj_d3h * (8.0 * eps_l4) * inv_den + eps_num * inv_den + U * maj_d3h;
-            // dh3 = (H·H·H) / L².
-            let m_h3 = m_h * m_h * m_h;
-            let eps_h3 = 3.0 * m_h * m_h * eps_h + 2.0 * U * m_h3;
-            let maj_dh3 = m_h3 * inv_l;
-            let eps_dh3 = maj_dh3 * eps_l * inv_l + eps_h3 * inv_l + U * maj_dh3;
+            // d3h = H (D_ij³ + D_ji³) / (8 L⁴): majorant M_H M_D³ / (4 b_L²), relative error
+            // 2ρ_L + ρ_H + 3ρ_D + 6u (§4), written without dividing by M_H or M_D.
+            let p = 0.25 * m_d * m_d * inv_l * inv_l;
+            let maj_d3h = p * m_h * m_d;
+            let eps_d3h = p * (m_h * m_d * (2.0 * rho_l + 6.0 * U) + 3.0 * m_h * eps_d + m_d * eps_h);
+            // dh3 = H³ / L²: majorant M_H³ / b_L, relative error ρ_L + 3ρ_H + 3u.
+            let q = m_h * m_h * inv_l;
+            let maj_dh3 = q * m_h;
+            let eps_dh3 = q * (m_h * (rho_l + 3.0 * U) + 3.0 * eps_h);
             eps_sum += eps_d3h + eps_dh3;
             maj_sum += maj_d3h + maj_dh3;
             d3h[k] = (maj_d3h, eps_d3h);
@@ -215,20 +242,21 @@ impl MomentBounds {
         let (cp, cq) = spec.star.twelfths();
         let (cp, cq) = (cp as f64, cq as f64);
         let Scales { a, eps_a, .. } = self.scales;
-        let b_a = a - eps_a;
         // The normalizer's (majorant, error bound), if any.
         let normalizer = match spec.normalization {
             Normalization::None => None,
             Normalization::Area => {
-                let maj_n = 2.0 / b_a;
-                Some((maj_n, 2.0 * eps_a / (b_a * b_a) + U * maj_n))
+                let inv_ba = 1.0 / (a - eps_a);
+                let maj_n = 2.0 * inv_ba;
+                Some((maj_n, maj_n * (eps_a * inv_ba + U)))
             }
             Normalization::Area2 => {
                 let m_a = a + eps_a;
                 let eps_a2 = 2.0 * m_a * eps_a + U * m_a * m_a;
-                let b_a2 = b_a * b_a * (1.0 - 2.0 * U);
-                let maj_n = 4.0 / b_a2;
-                Some((maj_n, 4.0 * eps_a2 / (b_a2 * b_a2) + U * maj_n))
+                let inv_ba = 1.0 / (a - eps_a);
+                let inv_ba2 = inv_ba * inv_ba / (1.0 - 2.0 * U);
+                let maj_n = 4.0 * inv_ba2;
+                Some((maj_n, maj_n * (eps_a2 * inv_ba2 + U)))
             }
         };
         std::array::from_fn(|k| {
