@@ -19,7 +19,7 @@
 use super::assemble::{triangle_inputs, EnergyError, LocalKernel, TermSum, TriangleTerms};
 use super::bounded::Bounded;
 use super::spec::{EnergySpec, Normalization};
-use super::terms::LocalTerms;
+use super::terms::{EdgeMoments, LocalTerms};
 use crate::geometry::{triangle_geometry, TriangleGeometry};
 use crate::mesh::{Labels, Topology, TriangleId};
 
@@ -41,25 +41,37 @@ pub(crate) struct StaticFilter;
 
 /// One triangle's terms, statically bounded or from the running-bound kernel.
 pub(crate) enum FilteredTerms {
-    Static { local: LocalTerms<f64>, bounds: MomentBounds },
-    Running(LocalTerms<Bounded<f64>>),
+    Static(StaticTerms),
+    // Boxed: the rare fallback is twice the size of the common case, and every triangle's terms
+    // are moved at the size of the larger variant.
+    Running(Box<LocalTerms<Bounded<f64>>>),
+}
+
+/// What the visit reads of a statically bounded triangle: the f64 kernel's heights, moments and
+/// doubled area (the edge values come from them through the kernel's own functions), and their
+/// bounds. Only these, so that moving it costs little.
+pub(crate) struct StaticTerms {
+    heights: [f64; 3],
+    moments: [EdgeMoments<f64>; 3],
+    doubled_signed_area: f64,
+    bounds: MomentBounds,
 }
 
 impl TriangleTerms<Bounded<f64>> for FilteredTerms {
     #[inline(always)]
     fn height(&self, k: usize) -> Bounded<f64> {
         match self {
-            FilteredTerms::Static { local, bounds } => Bounded { value: *local.h_num(k), bound: bounds.scales.eps_h[k] * SAFETY },
+            FilteredTerms::Static(t) => Bounded { value: t.heights[k], bound: t.bounds.scales.eps_h[k] * SAFETY },
             FilteredTerms::Running(local) => local.height(k),
         }
     }
     #[inline(always)]
     fn edge_values(&self, spec: &EnergySpec) -> [Bounded<f64>; 3] {
         match self {
-            FilteredTerms::Static { local, bounds } => {
-                let bound = bounds.edge_bounds(spec);
-                let values = local.edge_values(spec);
-                std::array::from_fn(|k| Bounded { value: values[k], bound: bound[k] })
+            FilteredTerms::Static(t) => {
+                let bound = t.bounds.edge_bounds(spec);
+                let normalizer = spec.normalization.factor(&t.doubled_signed_area);
+                std::array::from_fn(|k| Bounded { value: t.moments[k].edge_value(spec, normalizer.as_ref()), bound: bound[k] })
             }
             FilteredTerms::Running(local) => local.edge_values(spec),
         }
@@ -74,13 +86,19 @@ impl LocalKernel<Bounded<f64>, Labels> for StaticFilter {
         let (x, w) = triangle_inputs::<f64, _>(topo, labels, t);
         if let Ok(local) = LocalTerms::new(&x, &w) {
             if let Some(bounds) = Scales::of(&x, &w, &local.geometry).and_then(|sc| MomentBounds::of(sc, &local.geometry)) {
-                return Ok(FilteredTerms::Static { local, bounds });
+                let g = &local.geometry;
+                return Ok(FilteredTerms::Static(StaticTerms {
+                    heights: [g.edges[0].h_num, g.edges[1].h_num, g.edges[2].h_num],
+                    moments: local.moments,
+                    doubled_signed_area: g.doubled_signed_area,
+                    bounds,
+                }));
             }
         }
         // Outside the guards, or a computed zero area (which only the exact orientation can
         // confirm as an error): the running bound decides, as without the filter.
         let local = super::assemble::Generic.terms(topo, labels, t)?;
-        Ok(FilteredTerms::Running(local))
+        Ok(FilteredTerms::Running(Box::new(local)))
     }
 
     fn heights(&self, topo: &Topology, labels: &Labels, t: TriangleId) -> Result<[Bounded<f64>; 3], EnergyError> {

@@ -24,6 +24,17 @@ impl<S: Scalar> EdgeMoments<S> {
         let (cp, cq) = star.twelfths();
         (S::from_i64(cp) * self.d3h.clone() + S::from_i64(cq) * self.dh3.clone()) / S::from_i64(12)
     }
+
+    /// `E_p(σ, Δ)` times the triangle's normalizer (see [`LocalTerms::normalizer`]), before any
+    /// sign is applied.
+    #[inline(always)]
+    pub fn edge_value(&self, spec: &EnergySpec, normalizer: Option<&S>) -> S {
+        let v = self.star_term(spec.star);
+        match normalizer {
+            Some(n) => v * n.clone(),
+            None => v,
+        }
+    }
 }
 
 /// The per-edge data of one triangle that every family is assembled from.
@@ -64,10 +75,6 @@ impl<S: Scalar> LocalTerms<S> {
     /// `E_p(σ_k, Δ)`, normalized as `spec` says, before any sign is applied.
     #[inline(always)]
     pub fn edge_value(&self, k: usize, spec: &EnergySpec, normalizer: Option<&S>) -> S {
-        let v = self.moments[k].star_term(spec.star);
-        match normalizer {
-            Some(n) => v * n.clone(),
-            None => v,
-        }
+        self.moments[k].edge_value(spec, normalizer)
     }
 }
