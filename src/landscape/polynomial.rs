@@ -98,7 +98,9 @@ impl EdgeQuadratic {
         [0, 1].map(|c| self.a[c].clone() + tau.clone() * (self.b[c].clone() - self.a[c].clone()))
     }
     /// The centre weight `w_k` for which `q(τ) = 0`: `q` is `w_i − w_k` plus terms free of
-    /// `w_k`, so it is `q(τ)` evaluated with `w_k = 0`.
+    /// `w_k`, so it is `q(τ)` evaluated with `w_k = 0`. (Used by `study::barrier_search`, which
+    /// the `solver` feature builds.)
+    #[cfg(feature = "solver")]
     pub(crate) fn centre_weight_vanishing_at(a: &[Exact; 2], b: &[Exact; 2], wi: &Exact, wj: &Exact, tau: &Exact) -> Exact {
         EdgeQuadratic::new(a, b, wi, wj, &Exact::zero()).eval(tau)
     }
