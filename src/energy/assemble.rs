@@ -308,12 +308,15 @@ where
         let local = kernel.terms(topo, labels, tid)?;
         for (s, spec) in specs.iter().enumerate() {
             let values = local.edge_values(spec);
-            for (k, term) in values.into_iter().enumerate() {
-                // [H]'s signed formula counts every term as it stands: no edge lookup needed.
-                if spec.every_term_counts() {
-                    sink(Term { triangle: tid, edge: k, spec: s, value: term });
-                    continue;
+            // [H]'s signed formula counts every term as it stands: no edge lookup needed.
+            if spec.every_term_counts() {
+                let [v0, v1, v2] = values;
+                for (k, value) in [(0, v0), (1, v1), (2, v2)] {
+                    sink(Term { triangle: tid, edge: k, spec: s, value });
                 }
+                continue;
+            }
+            for (k, term) in values.into_iter().enumerate() {
                 let own_h = local.height(k);
                 let twin = topo.twin(tid, k);
                 let twin_h = match (twin, spec.needs_neighbors()) {

@@ -4,8 +4,8 @@
 //! [`super::Bounded`] carries a running error bound through every operation, which costs several
 //! times the kernel. Here the kernel runs in plain f64 (the same generic code, so the same bits)
 //! and each triangle gets its error bounds from a handful of magnitudes: the largest coordinate
-//! difference `m`, the largest weight `ω`, the doubled area `a`, the shortest and longest squared
-//! edge and the largest `|H|` and `|D|`. `proofs/static_filter.md` derives every constant below
+//! difference `m`, the largest weight `ω`, the doubled area `a`, the size of the circumcenter
+//! from `x_0`, and each edge's `L²`, `D` and `H`. `proofs/static_filter.md` derives every constant below
 //! from the standard model of floating-point arithmetic, operation by operation in the order the
 //! kernel computes; the bounds hold for the values the kernel returns, whatever the inputs, as long
 //! as the triangle passes the guards of [`Scales::of`].
@@ -191,9 +191,16 @@ impl Scales {
         let eps_a = 8.0 * U * m2;
         let inv_a = 1.0 / a;
         // The circumcenter from x_0, r = N / A (§3.5): N's error is of the order of S m, the
-        // division's of the area's relative error.
-        let [rx, ry] = g.circumcenter_from_x0;
-        let r = rx.abs().max(ry.abs());
+        // division's of the area's relative error. The kernel keeps only w(Δ) = fl(r + x_0), so
+        // r's size is taken back from it, with the two roundings between.
+        let c = g.circumcenter;
+        let back = (c[0] - x[0][0]).abs().max((c[1] - x[0][1]).abs());
+        let r = back * (1.0 + 2.0 * U) + 2.0 * U * c[0].abs().max(c[1].abs());
+        // |r| ≤ 2 S m / a always (§3.5); past twice that, the roundings of w(Δ) dominate (a small
+        // triangle far from the origin) and the proof's ranges (§6) need r's natural size.
+        if !(r <= 4.0 * s * m * inv_a) {
+            return None;
+        }
         let eps_r = (18.01 * U * s * m + r * eps_a) * inv_a + 2.0 * U * r;
         // s = r − rel_i (§3.6), and edge k's vector: ê₂ − ê₁ for k = 0, a copy of ±ê for k = 1, 2.
         let eps_s = eps_r + 2.0 * U * m + U * r;

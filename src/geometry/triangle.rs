@@ -66,9 +66,6 @@ pub struct TriangleGeometry<S> {
     pub doubled_signed_area: S,
     /// The weighted circumcenter `w(Δ)`.
     pub circumcenter: [S; 2],
-    /// `w(Δ) − x_0` as the kernel computed it (before adding `x_0`): the heights are built from
-    /// it, and the f64 static filter bounds their error by its size.
-    pub circumcenter_from_x0: [S; 2],
     /// Edge `k` is the one opposite local vertex `k`.
     pub edges: [EdgeData<S>; 3],
 }
@@ -133,7 +130,6 @@ pub fn triangle_geometry<S: Scalar>(
     Ok(TriangleGeometry {
         doubled_signed_area: a,
         circumcenter,
-        circumcenter_from_x0: r,
         edges,
     })
 }
