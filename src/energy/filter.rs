@@ -146,6 +146,17 @@ impl TermSum<Bounded<f64>> for BoundedSum {
     }
 }
 
+/// `max` and `min` as one instruction each: `f64::max` spends several more on NaN, which the
+/// guards reject on their own (the finite-sum test), so nothing here depends on it.
+#[inline(always)]
+fn larger(a: f64, b: f64) -> f64 {
+    if a > b { a } else { b }
+}
+#[inline(always)]
+fn smaller(a: f64, b: f64) -> f64 {
+    if a < b { a } else { b }
+}
+
 /// The magnitudes of one triangle and the error bounds of its geometry (proofs/static_filter.md,
 /// §2–§3). Every bound is on `|computed − exact|`, exact meaning the same expression evaluated
 /// exactly on the same f64 inputs.
@@ -169,14 +180,14 @@ impl Scales {
     pub(crate) fn of(x: &[[f64; 2]; 3], w: &[f64; 3], g: &TriangleGeometry<f64>) -> Option<Scales> {
         // The kernel's own edge vectors from x_0 (the same subtractions, so the same bits).
         let e = [x[1][0] - x[0][0], x[1][1] - x[0][1], x[2][0] - x[0][0], x[2][1] - x[0][1]];
-        let m = e[0].abs().max(e[1].abs()).max(e[2].abs()).max(e[3].abs());
-        let omega = w[0].abs().max(w[1].abs()).max(w[2].abs());
+        let m = larger(larger(e[0].abs(), e[1].abs()), larger(e[2].abs(), e[3].abs()));
+        let omega = larger(larger(w[0].abs(), w[1].abs()), w[2].abs());
         let a = g.doubled_signed_area.abs();
         let m2 = m * m;
         let [l0, l1, l2] = [g.edges[0].len2, g.edges[1].len2, g.edges[2].len2];
-        let len2_min = l0.min(l1).min(l2);
-        // `max` passes over a NaN, so finiteness is checked on its own: a sum of the inputs is
-        // finite only if each is (an overflowing sum only sends a finite triangle to the
+        let len2_min = smaller(smaller(l0, l1), l2);
+        // The maxima pass over a NaN, so finiteness is checked on its own: a sum of the inputs
+        // is finite only if each is (an overflowing sum only sends a finite triangle to the
         // running bound).
         let sum = x[0][0] + x[0][1] + x[1][0] + x[1][1] + x[2][0] + x[2][1] + w[0] + w[1] + w[2];
         let inside = sum.is_finite()
@@ -194,8 +205,8 @@ impl Scales {
         // division's of the area's relative error. The kernel keeps only w(Δ) = fl(r + x_0), so
         // r's size is taken back from it, with the two roundings between.
         let c = g.circumcenter;
-        let back = (c[0] - x[0][0]).abs().max((c[1] - x[0][1]).abs());
-        let r = back * (1.0 + 2.0 * U) + 2.0 * U * c[0].abs().max(c[1].abs());
+        let back = larger((c[0] - x[0][0]).abs(), (c[1] - x[0][1]).abs());
+        let r = back * (1.0 + 2.0 * U) + 2.0 * U * larger(c[0].abs(), c[1].abs());
         // |r| ≤ 2 S m / a always (§3.5); past twice that, the roundings of w(Δ) dominate (a small
         // triangle far from the origin) and the proof's ranges (§6) need r's natural size.
         if !(r <= 4.0 * s * m * inv_a) {
@@ -238,7 +249,7 @@ impl MomentBounds {
             let eps_h = eps_h[k];
             let inv_l = 1.0 / (edge.len2 - eps_l);
             let rho_l = eps_l * inv_l;
-            let m_d = edge.d_num[0].abs().max(edge.d_num[1].abs()) + eps_d;
+            let m_d = larger(edge.d_num[0].abs(), edge.d_num[1].abs()) + eps_d;
             let m_h = edge.h_num.abs() + eps_h;
             // d3h = H (D_ij³ + D_ji³) / (8 L⁴): majorant M_H M_D³ / (4 b_L²), relative error
             // 2ρ_L + ρ_H + 3ρ_D + 6u (§4), written without dividing by M_H or M_D.
