@@ -12,7 +12,7 @@
 //!
 //! A triangle outside the guards (a needle beyond `m²/a = 2³⁰`, an edge `2¹³·⁵` times shorter than
 //! `m`, weights more than `2²⁰ m²`, coordinates differing by less than `2⁻³²` or more than `2³²`,
-//! anything not finite) is evaluated in `Bounded<f64>` instead, and so is one whose static bound
+//! a triangle far from the origin for its size, anything not finite) is evaluated in `Bounded<f64>` instead, and so is one whose static bound
 //! is loose against its own terms. The filter can only make the evaluation faster: it never
 //! changes a value, and it never vouches for more than its proof covers.
 
@@ -405,8 +405,8 @@ mod tests {
         assert!(g(&ok, &[0.0, f64::NAN, 0.0]).is_none());
     }
 
-    /// On an ordinary mesh the filter takes every triangle, so the evaluation costs about the
-    /// kernel's time, and its total bound is within a few orders of the running bound's.
+    /// On an ordinary mesh the filter takes every triangle, changes no value bit, and its total
+    /// bound is within a small factor of the running bound's.
     #[test]
     fn an_ordinary_mesh_is_filtered_throughout_with_a_useful_bound() {
         let mesh = crate::testmeshes::jittered_grid(3, 20, 20, 0.25, 0.01);
@@ -421,7 +421,8 @@ mod tests {
             let slow: Bounded<f64> = slow;
             assert_eq!(fast.value.to_bits(), slow.value.to_bits(), "{spec}: the filter changed the value");
             eprintln!("{spec}: static {:.2e} running {:.2e} ratio {:.1}", fast.bound / fast.value.abs(), slow.bound / slow.value.abs(), fast.bound / slow.bound);
-            assert!(fast.bound <= 1e4 * slow.bound && fast.bound / fast.value.abs() < 1e-10, "{spec}: static {:e} against running {:e}", fast.bound, slow.bound);
+            // Measured 2.6-3.3 times on this mesh: 8 leaves room without hiding a regression.
+            assert!(fast.bound <= 8.0 * slow.bound && fast.bound / fast.value.abs() < 1e-11, "{spec}: static {:e} against running {:e}", fast.bound, slow.bound);
         }
     }
 }
