@@ -285,7 +285,7 @@ impl Precision {
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Bound {
     /// The type's cheapest rigorous bound: for f64 the static filter (a few times looser than
-    /// the running bound, at about the kernel's cost), enough to vouch at [`VOUCH_TARGET`].
+    /// the running bound, at well under half its cost), enough to vouch at [`VOUCH_TARGET`].
     Fast,
     /// The running bound of every operation (`auto`'s rung, whose target is [`AUTO_TARGET`]).
     Tight,
@@ -356,7 +356,7 @@ const AUTO_LADDER: [Precision; 2] = [Precision::F64, Precision::Mpfr(256)];
 /// Evaluates `spec` on `mesh` at `precision`, with per-triangle and per-edge parts and a rigorous
 /// error bound ([`Evaluated::error_bound`]). `auto` climbs f64 → MPFR-256 → exact, with running
 /// bounds, until the relative bound is within [`AUTO_TARGET`]; the other precisions report their
-/// bound (`f64` the static filter's, at about the kernel's cost), and
+/// bound (`f64` the static filter's, the cheaper and a few times looser), and
 /// [`Evaluated::vouch`] says whether it is tight enough to print.
 pub fn evaluate(
     mesh: &LabeledMesh,
