@@ -3,18 +3,19 @@
 //!
 //! [`super::Bounded`] carries a running error bound through every operation, which costs several
 //! times the kernel. Here the kernel runs in plain f64 (the same generic code, so the same bits)
-//! and each triangle gets its error bounds from a handful of magnitudes: the largest coordinate
+//! and each edge gets its error bound from a handful of magnitudes: the largest coordinate
 //! difference `m`, the largest weight `ω`, the doubled area `a`, the size of the circumcenter
-//! from `x_0`, and each edge's `L²`, `D` and `H`. `proofs/static_filter.md` derives every constant below
-//! from the standard model of floating-point arithmetic, operation by operation in the order the
-//! kernel computes; the bounds hold for the values the kernel returns, whatever the inputs, as long
-//! as the triangle passes the guards of [`Scales::of`].
+//! from `x_0`, and the edge's `L²`, `D` and `H`. `proofs/static_filter.md` derives every
+//! constant below from the standard model of floating-point arithmetic, operation by operation in
+//! the order the kernel computes; the bounds hold for the values the kernel returns, whatever the
+//! inputs, as long as the triangle passes the guards of [`Scales::of`].
 //!
-//! A triangle outside the guards (a needle beyond `m²/a = 2³⁰`, an edge `2¹³·⁵` times shorter than
-//! `m`, weights more than `2²⁰ m²`, coordinates differing by less than `2⁻³²` or more than `2³²`,
-//! a triangle far from the origin for its size, anything not finite) is evaluated in `Bounded<f64>` instead, and so is one whose static bound
-//! is loose against its own terms. The filter can only make the evaluation faster: it never
-//! changes a value, and it never vouches for more than its proof covers.
+//! A triangle outside the guards is evaluated in `Bounded<f64>` instead: a needle beyond
+//! `m²/a = 2³⁰`, an edge `2¹³·⁵` times shorter than `m`, weights more than `2²⁰ m²`, coordinates
+//! differing by less than `2⁻³²` or more than `2³²`, a triangle far from the origin for its size,
+//! anything not finite. So is one whose static bound is loose against its own terms. The filter
+//! can only make the evaluation faster: it never changes a value, and it never vouches for more
+//! than its proof covers.
 
 use super::assemble::{triangle_inputs, EnergyError, LocalKernel, TermSum, TriangleTerms};
 use super::bounded::Bounded;
@@ -31,9 +32,9 @@ const U: f64 = f64::EPSILON / 2.0;
 /// arithmetic, the majorants' roundings, the guards' lower bounds), each under `1 + 2⁻¹⁸`.
 const SAFETY: f64 = 2.0;
 
-/// A triangle whose static bound on a term exceeds this fraction of the term's own majorant is
-/// evaluated in `Bounded<f64>` instead: the running bound is then much tighter than the static
-/// one, and the static one could cost a mesh its vouching.
+/// A triangle whose static bounds exceed this fraction of its terms' majorants (summed over its
+/// edges) is evaluated in `Bounded<f64>` instead: the running bound is then much tighter than
+/// the static one, and the static one could cost a mesh its vouching.
 const LOOSE: f64 = 1.0 / (1u64 << 40) as f64;
 
 /// The filter: the f64 kernel with static bounds, the running bound where the guards fail.
