@@ -36,10 +36,11 @@
 //!
 //! ★1-HOT of \[M\]'s Figure 5.1 mesh in three precisions, from the same generic code: f64,
 //! 256-bit MPFR and exact rationals. The bounded f64 evaluation lies within the error bound it
-//! reports of the exact value:
+//! reports of the exact value; evaluated in `Bounded<Mpfr256>`, one result carries the full
+//! MPFR value and a rigorous bound on its error:
 //!
 //! ```
-//! use hotmesh::energy::{energy, evaluate, EnergySpec, Precision, Star};
+//! use hotmesh::energy::{energy, evaluate, Bounded, EnergySpec, Precision, Star};
 //! use hotmesh::scalar::{Exact, Mpfr256, Scalar};
 //!
 //! let mesh = hotmesh::testmeshes::fig51();
@@ -51,6 +52,9 @@
 //! assert!((bounded.value - exact.to_f64()).abs() <= bounded.error_bound);
 //! assert!((in_f64 - exact.to_f64()).abs() <= bounded.error_bound);
 //! assert!((in_mpfr.to_f64() - exact.to_f64()).abs() <= 1e-60 * exact.to_f64().abs());
+//! let carried: Bounded<Mpfr256> = energy(&mesh, &spec)?;
+//! assert_eq!(carried.value, in_mpfr); // the same bits as MPFR alone
+//! assert!((carried.value.to_f64() - exact.to_f64()).abs() <= carried.f64_error_bound());
 //! println!("{spec}: {in_f64} in f64, {} exactly (f64 within {:.1e})", exact.0, bounded.error_bound);
 //! # Ok::<(), hotmesh::energy::EnergyError>(())
 //! ```
