@@ -92,12 +92,21 @@ pub fn random_points(rng: &mut ChaCha8Rng, n: usize) -> Vec<[f64; 2]> {
 }
 
 /// A seeded random Delaunay mesh of `n` points with weights uniform in `[0, weight_scale)`.
-///
-/// # Panics
-/// If `weight_scale` is not finite (no draw could ever give a valid mesh: without this check
-/// the redraw loop below never ended).
-pub fn random_delaunay(seed: u64, n: usize, weight_scale: f64) -> LabeledMesh {
-    assert!(weight_scale.is_finite(), "random_delaunay: weight_scale must be finite, got {weight_scale}");
+/// A weight scale that is not finite is an error: no draw could ever give a valid mesh.
+pub fn random_delaunay(seed: u64, n: usize, weight_scale: f64) -> Result<LabeledMesh, TestMeshError> {
+    if !weight_scale.is_finite() {
+        return Err(TestMeshError::Parameter { name: "weight_scale", value: weight_scale, why: "must be finite" });
+    }
+    Ok(draw_delaunay(seed, n, weight_scale))
+}
+
+/// [`random_delaunay`] with zero weights, which cannot fail.
+pub(crate) fn random_delaunay_unweighted(seed: u64, n: usize) -> LabeledMesh {
+    draw_delaunay(seed, n, 0.0)
+}
+
+/// Draws until the points and weights (`weight_scale` finite) make a valid Delaunay mesh.
+fn draw_delaunay(seed: u64, n: usize, weight_scale: f64) -> LabeledMesh {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     loop {
         let pts = random_points(&mut rng, n.max(3));
@@ -115,7 +124,7 @@ pub fn random_delaunay(seed: u64, n: usize, weight_scale: f64) -> LabeledMesh {
 /// weights of either sign up to `weight_scale`. Zero-area triangles are re-drawn.
 pub fn random_abstract(seed: u64, n: usize, jitter: f64, weight_scale: f64) -> LabeledMesh {
     let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x9E37_79B9_7F4A_7C15);
-    let base = random_delaunay(seed, n, 0.0);
+    let base = random_delaunay_unweighted(seed, n);
     loop {
         let mut m = base.clone();
         for p in m.labels.points.iter_mut() {
@@ -222,7 +231,7 @@ pub fn thin_mesh(seed: u64, kind: Thin, delta: f64, weight_scale: f64) -> Result
     let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0xC0FF_EE00_7417_0001);
     let mut mesh = match kind {
         Thin::Sliver => {
-            let mut m = random_delaunay(seed, 5 + (seed % 12) as usize, 0.0);
+            let mut m = random_delaunay_unweighted(seed, 5 + (seed % 12) as usize);
             for p in m.labels.points.iter_mut() {
                 p[1] *= delta;
             }

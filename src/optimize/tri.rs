@@ -412,11 +412,11 @@ impl FlipMesh {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::testmeshes::random_delaunay;
+    use crate::testmeshes::random_delaunay_unweighted;
 
     #[test]
     fn regular_input_needs_no_flip_and_a_moved_one_is_repaired() {
-        let mesh = random_delaunay(3, 60, 0.0);
+        let mesh = random_delaunay_unweighted(3, 60);
         let mut fm = FlipMesh::from_topology(&mesh.topology);
         assert_eq!(fm.make_regular(&mesh.labels, None), Ok(0));
         // Swap the connectivity of a convex quad away from Delaunay, then repair.
@@ -434,7 +434,7 @@ mod tests {
 
     #[test]
     fn relocation_keeps_every_vertex_and_regularity() {
-        let mesh = random_delaunay(5, 80, 0.0);
+        let mesh = random_delaunay_unweighted(5, 80);
         let mut fm = FlipMesh::from_topology(&mesh.topology);
         let boundary = mesh.topology.boundary_vertex_mask();
         let v = (0..mesh.n_vertices()).find(|&v| !boundary[v]).unwrap() as u32;

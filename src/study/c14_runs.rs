@@ -21,7 +21,7 @@
 use crate::optimize::{optimize, IterationRecord, OptimizeOptions, StopReason};
 use crate::energy::{EnergySpec, Normalization, Star};
 use crate::regular::convex_hull;
-use crate::testmeshes::random_delaunay;
+use crate::testmeshes::random_delaunay_unweighted;
 use crate::progress::Progress;
 use rand::rngs::ChaCha8Rng;
 use rand::{RngExt, SeedableRng};
@@ -273,7 +273,7 @@ pub fn run_c14_study(o: &C14StudyOptions) -> C14Report {
     bar.begin(total, "runs");
     let (mut sum_rel, mut dec_f, mut dec_t) = (0.0, 0.0, 0.0);
     for &seed in &o.seeds {
-        let mesh = random_delaunay(seed, o.n_points, 0.0);
+        let mesh = random_delaunay_unweighted(seed, o.n_points);
         let mut finals = [f64::NAN; 2];
         let mut finals_t = [f64::NAN; 2];
         for (k, (stats, spec)) in [(&mut formula, f_spec), (&mut theory, t_spec)].into_iter().enumerate() {
@@ -342,7 +342,7 @@ pub fn run_c14_study(o: &C14StudyOptions) -> C14Report {
 
 /// Question 3: optimize `q3_perturbations` random perturbations of the seed's mesh.
 fn local_minima(seed: u64, spec: EnergySpec, o: &C14StudyOptions, bar: &Progress) -> MinimaStudy {
-    let base = random_delaunay(seed, o.n_points, 0.0);
+    let base = random_delaunay_unweighted(seed, o.n_points);
     let opts = run_options(spec, o);
     let hull = convex_hull(&base.labels.points);
     let mut boundary = vec![false; base.n_vertices()];

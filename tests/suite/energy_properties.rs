@@ -54,7 +54,7 @@ fn precision_ladder_on_200_meshes() {
         let mesh = if seed % 4 == 0 {
             random_abstract(seed, n, 0.3, 0.05)
         } else {
-            random_delaunay(seed, n, 0.02)
+            random_delaunay(seed, n, 0.02).unwrap()
         };
         if mesh.topology.triangle_ids().any(|t| mesh.doubled_signed_area(t) < 0.0) {
             with_inverted += 1;
@@ -169,7 +169,7 @@ proptest! {
     /// C12: HOT-bar is invariant and HOT scales by s⁴ under x → s x, w → s² w, exactly.
     #[test]
     fn c12_scaling(seed in 0u64..1_000_000, n in 3usize..25, num in 1i64..50, den in 1i64..50, inverted in any::<bool>()) {
-        let mesh = if inverted { random_abstract(seed, n, 0.2, 0.05) } else { random_delaunay(seed, n, 0.03) };
+        let mesh = if inverted { random_abstract(seed, n, 0.2, 0.05) } else { random_delaunay(seed, n, 0.03).unwrap() };
         let s = Exact::ratio(num, den);
         let scaled = Scaled { base: &mesh.labels, s: s.clone() };
         for star in Star::ALL {
@@ -197,7 +197,7 @@ proptest! {
     /// interior edge; on a boundary edge they agree iff h ≥ 0.
     #[test]
     fn c5_agreement_on_delaunay(seed in 0u64..1_000_000, n in 3usize..40) {
-        let mesh = random_delaunay(seed, n, 0.0);
+        let mesh = random_delaunay(seed, n, 0.0).unwrap();
         let f = breakdown::<Exact>(&mesh, &EnergySpec::formula(Star::Star1)).unwrap();
         let t = breakdown::<Exact>(&mesh, &EnergySpec::theory(Star::Star1)).unwrap();
         let h = hotmesh::energy::HeightCache::<Exact>::build(&mesh.topology, &mesh.labels, false).unwrap();

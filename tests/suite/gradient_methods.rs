@@ -52,7 +52,7 @@ proptest! {
     /// budget `compare` computes for it, over positions and weights, for every spec.
     #[test]
     fn every_method_within_its_budget_of_the_exact_gradient(seed in 0u64..1_000_000, n in 3usize..16, spec in spec_strategy(), inverted in any::<bool>()) {
-        let mesh = if inverted { random_abstract(seed, n, 0.15, 0.02) } else { random_delaunay(seed, n, 0.01) };
+        let mesh = if inverted { random_abstract(seed, n, 0.15, 0.02) } else { random_delaunay(seed, n, 0.01).unwrap() };
         let opts = Options { methods: Method::ALL.to_vec(), repeats: 1, second_derivatives: false };
         let table = compare(&mesh, &spec, &opts, &mut |_, _, _| {}).unwrap();
         for row in &table.rows {
@@ -204,7 +204,7 @@ fn hessian_vector_products_match_the_assembled_hessian() {
 /// of the sums).
 #[test]
 fn renumbered_mesh_has_the_permuted_gradient() {
-    let mesh = random_delaunay(8, 40, 0.01);
+    let mesh = random_delaunay(8, 40, 0.01).unwrap();
     let order = hilbert_order(&mesh.labels.points);
     let renumbered = renumber(&mesh, &order).unwrap();
     let spec = EnergySpec::theory(Star::Star0);

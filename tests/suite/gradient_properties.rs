@@ -64,7 +64,7 @@ proptest! {
 
     #[test]
     fn analytic_dual_and_fd_agree(seed in 0u64..1_000_000, n in 3usize..20, spec in spec_strategy(), inverted in any::<bool>()) {
-        let mesh = if inverted { random_abstract(seed, n, 0.15, 0.02) } else { random_delaunay(seed, n, 0.01) };
+        let mesh = if inverted { random_abstract(seed, n, 0.15, 0.02) } else { random_delaunay(seed, n, 0.01).unwrap() };
         let dual = gradient(&mesh, &spec, Method::Dual, Wrt::All, None).unwrap();
         let analytic = gradient(&mesh, &spec, Method::Analytic, Wrt::All, None).unwrap();
         let fd = gradient(&mesh, &spec, Method::Fd, Wrt::All, None).unwrap();
@@ -200,7 +200,7 @@ fn hessian_assembly_on_good_triangles() {
 
 #[test]
 fn fixed_vertices_get_zero_gradient_and_wrt_selects_blocks() {
-    let mesh = random_delaunay(5, 12, 0.01);
+    let mesh = random_delaunay(5, 12, 0.01).unwrap();
     let spec = EnergySpec::formula(Star::Star1);
     let mut fixed = vec![false; mesh.n_vertices()];
     fixed[0] = true;

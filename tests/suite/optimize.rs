@@ -31,7 +31,7 @@ fn assert_wolfe_history(r: &OptimizeResult, opts: &OptimizeOptions) {
 #[test]
 fn wolfe_decrease_and_regular_after_every_rebuild() {
     for (seed, spec) in [(1u64, EnergySpec::formula(Star::Star1)), (2, EnergySpec::theory(Star::Star1))] {
-        let mesh = random_delaunay(seed, 30, 0.0);
+        let mesh = random_delaunay(seed, 30, 0.0).unwrap();
         let mut opts = OptimizeOptions::new(spec);
         opts.max_iters = 15;
         // Check every intermediate mesh: run one iteration at a time from the last result.
@@ -60,7 +60,7 @@ fn wolfe_decrease_and_regular_after_every_rebuild() {
 
 #[test]
 fn steepest_descent_and_no_rebuild_keep_wolfe() {
-    let mesh = random_delaunay(3, 25, 0.0);
+    let mesh = random_delaunay(3, 25, 0.0).unwrap();
     let mut opts = OptimizeOptions::new(EnergySpec::formula(Star::Star1));
     opts.direction = Direction::SteepestDescent;
     opts.max_iters = 10;
@@ -81,7 +81,7 @@ fn steepest_descent_and_no_rebuild_keep_wolfe() {
 
 #[test]
 fn deterministic_bits() {
-    let mesh = random_delaunay(7, 30, 0.0);
+    let mesh = random_delaunay(7, 30, 0.0).unwrap();
     let mut opts = OptimizeOptions::new(EnergySpec::formula(Star::Star1));
     opts.max_iters = 10;
     let a = optimize(&mesh, &opts).unwrap();
@@ -100,7 +100,7 @@ fn deterministic_bits() {
 
 #[test]
 fn fixed_vertices_do_not_move() {
-    let mesh = random_delaunay(11, 30, 0.0);
+    let mesh = random_delaunay(11, 30, 0.0).unwrap();
     let mut opts = OptimizeOptions::new(EnergySpec::theory(Star::Star1));
     opts.max_iters = 10;
     let r = optimize(&mesh, &opts).unwrap();

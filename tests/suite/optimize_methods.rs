@@ -107,7 +107,7 @@ fn moves_are_accepted_only_when_e_rt_drops_and_keep_the_vertex_count() {
 fn nsh_defaults_on_uniform_random_points_end_positive_with_nothing_hidden() {
     // The Delaunay mesh of uniform random points has sliver hull triangles; with free boundary
     // weights the old loop ran to a negative energy with hidden vertices.
-    let mesh = random_delaunay(2, 300, 0.0);
+    let mesh = random_delaunay(2, 300, 0.0).unwrap();
     let r = run_method(&mesh, &small(Method::Nsh), &mut |_| {}).unwrap();
     // The objective (★1) and ★2 end positive. ★0 is not asserted: it is printed for the input
     // and the result, since the fixed hull vertices keep the input's sliver hull triangles.

@@ -98,4 +98,9 @@ fn impossible_test_mesh_parameters_are_errors() {
     }
     assert!(thin_mesh(1, Thin::Needle, 1e-3, 0.1).is_ok());
     assert_eq!(grid(2, 3, 0.5).unwrap().n_triangles(), 12);
+    // A weight scale no draw can satisfy: before, the redraw loop never returned.
+    use hotmesh::testmeshes::random_delaunay;
+    named(random_delaunay(1, 10, f64::NAN), "weight_scale");
+    named(random_delaunay(1, 10, f64::NEG_INFINITY), "weight_scale");
+    assert_eq!(random_delaunay(1, 10, 0.1).unwrap().n_vertices(), 10);
 }

@@ -5,7 +5,7 @@ use super::{Entry, Options, Verdict, F1, T1};
 use crate::energy::{breakdown, energy, HeightCache};
 use crate::mesh::LabeledMesh;
 use crate::scalar::{Exact, Scalar};
-use crate::testmeshes::{fig51, random_delaunay};
+use crate::testmeshes::{fig51, random_delaunay_unweighted};
 use serde::Serialize;
 
 pub const STATEMENT: &str = "On a regular triangulation f_{1,2} and t_{1,2} agree edge by edge on interior edges; on a boundary \
@@ -74,7 +74,7 @@ pub fn agreement(random: u64) -> Evidence {
     let mut ri = 0;
     let mut rb = 0;
     for seed in 0..random {
-        let m = random_delaunay(seed, 12, 0.0);
+        let m = random_delaunay_unweighted(seed, 12);
         let (i, _, mm) = edge_agreement(&m);
         ri += i;
         rb += mm;
