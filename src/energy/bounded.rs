@@ -20,7 +20,7 @@ use super::assemble::{EnergyError, Generic};
 use super::breakdown::triangle_parts;
 use super::filter::StaticFilter;
 use super::spec::EnergySpec;
-use crate::mesh::{Labels, Topology};
+use crate::mesh::LabeledMesh;
 use crate::scalar::{Mpfr, Scalar};
 use std::cmp::Ordering;
 use std::ops::{Add, Div, Mul, Neg, Sub};
@@ -37,19 +37,16 @@ pub trait Rounding: Scalar + PartialOrd {
     fn is_finite_value(&self) -> bool;
     /// `|self|`.
     fn magnitude(&self) -> Self;
-    /// The total and per-triangle parts of `spec` over the mesh's own labels in `Bounded<Self>`
-    /// (on rayon's pool when `parallel`): the generic kernel with its running bound, unless the
-    /// type has a cheaper route to the same values and a rigorous bound (f64: the static filter).
-    #[allow(clippy::type_complexity)]
-    fn bounded_parts(
-        topo: &Topology,
-        labels: &Labels,
-        spec: &EnergySpec,
-        parallel: bool,
-    ) -> Result<(Bounded<Self>, Vec<Bounded<Self>>), EnergyError> {
-        triangle_parts(&Generic, topo, labels, spec, parallel)
+    /// The total and per-triangle parts of `spec` over `mesh` in `Bounded<Self>`, on rayon's pool:
+    /// the generic kernel with its running bound, unless the type has a cheaper route to the same
+    /// values and a rigorous bound (f64: the static filter).
+    fn bounded_parts(mesh: &LabeledMesh, spec: &EnergySpec) -> BoundedParts<Self> {
+        triangle_parts(&Generic, &mesh.topology, &mesh.labels, spec, true)
     }
 }
+
+/// A bounded evaluation's total and per-triangle parts.
+pub type BoundedParts<S> = Result<(Bounded<S>, Vec<Bounded<S>>), EnergyError>;
 
 impl Rounding for f64 {
     #[inline(always)]
@@ -74,13 +71,8 @@ impl Rounding for f64 {
     fn magnitude(&self) -> f64 {
         self.abs()
     }
-    fn bounded_parts(
-        topo: &Topology,
-        labels: &Labels,
-        spec: &EnergySpec,
-        parallel: bool,
-    ) -> Result<(Bounded<f64>, Vec<Bounded<f64>>), EnergyError> {
-        triangle_parts(&StaticFilter, topo, labels, spec, parallel)
+    fn bounded_parts(mesh: &LabeledMesh, spec: &EnergySpec) -> BoundedParts<f64> {
+        triangle_parts(&StaticFilter, &mesh.topology, &mesh.labels, spec, true)
     }
 }
 

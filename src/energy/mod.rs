@@ -16,7 +16,7 @@ pub use assemble::{
 };
 // The chunk size is how the crate's passes share one deterministic order, not an interface.
 pub(crate) use assemble::CHUNK;
-pub use bounded::{Bounded, Rounding};
+pub use bounded::{Bounded, BoundedParts, Rounding};
 pub use breakdown::{breakdown, breakdown_with, Breakdown};
 pub use precision::{
     evaluate, AtFloatPrecision, AtPrecision, Evaluated, Precision, Unvouched, AUTO_TARGET, MPFR_BITS,

@@ -302,10 +302,9 @@ struct BoundedRun<'a> {
 impl AtFloatPrecision for BoundedRun<'_> {
     type Output = Result<Evaluated, EnergyError>;
     fn run<S: Rounding>(self) -> Self::Output {
-        let (topo, labels) = (&self.mesh.topology, &self.mesh.labels);
         let parts = match self.bound {
-            Bound::Fast => S::bounded_parts(topo, labels, self.spec, true),
-            Bound::Tight => triangle_parts(&Generic, topo, labels, self.spec, true),
+            Bound::Fast => S::bounded_parts(self.mesh, self.spec),
+            Bound::Tight => triangle_parts(&Generic, &self.mesh.topology, &self.mesh.labels, self.spec, true),
         };
         match parts {
             Ok(b) => Ok(reduce(b, self.name)),
