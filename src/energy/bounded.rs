@@ -18,7 +18,7 @@
 
 use super::assemble::{EnergyError, Generic};
 use super::breakdown::triangle_parts;
-use super::filter::StaticFilter;
+use super::filter::{signed_formula_parts, StaticFilter};
 use super::spec::EnergySpec;
 use crate::mesh::LabeledMesh;
 use crate::scalar::{Mpfr, Scalar};
@@ -37,16 +37,39 @@ pub trait Rounding: Scalar + PartialOrd {
     fn is_finite_value(&self) -> bool;
     /// `|self|`.
     fn magnitude(&self) -> Self;
-    /// The total and per-triangle parts of `spec` over `mesh` in `Bounded<Self>`, on rayon's pool:
-    /// the generic kernel with its running bound, unless the type has a cheaper route to the same
+    /// The total of `spec` over `mesh` in `Bounded<Self>` and the triangle whose part carries the
+    /// largest bound, with every triangle's part when `keep_per_triangle`, on rayon's pool: the
+    /// generic kernel with its running bound, unless the type has a cheaper route to the same
     /// values and a rigorous bound (f64: the static filter).
-    fn bounded_parts(mesh: &LabeledMesh, spec: &EnergySpec) -> BoundedParts<Self> {
-        triangle_parts(&Generic, &mesh.topology, &mesh.labels, spec, true)
+    fn bounded_parts(mesh: &LabeledMesh, spec: &EnergySpec, keep_per_triangle: bool) -> Result<BoundedParts<Self>, EnergyError> {
+        let _ = keep_per_triangle;
+        Ok(BoundedParts::of(triangle_parts(&Generic, &mesh.topology, &mesh.labels, spec, true)?))
     }
 }
 
-/// A bounded evaluation's total and per-triangle parts.
-pub type BoundedParts<S> = Result<(Bounded<S>, Vec<Bounded<S>>), EnergyError>;
+/// A bounded evaluation's total, its worst triangle, and (when asked for) each triangle's part.
+#[derive(Clone, Debug)]
+pub struct BoundedParts<S> {
+    pub total: Bounded<S>,
+    /// Each triangle's part, in triangle order; empty when not asked for.
+    pub per_triangle: Vec<Bounded<S>>,
+    /// The first triangle whose part carries the largest bound (`None` for an empty mesh).
+    pub worst_triangle: Option<usize>,
+}
+
+impl<S: Rounding> BoundedParts<S> {
+    /// From a total and every triangle's part.
+    pub(crate) fn of((total, per_triangle): (Bounded<S>, Vec<Bounded<S>>)) -> Self {
+        let mut worst: Option<(usize, &S)> = None;
+        for (t, p) in per_triangle.iter().enumerate() {
+            if worst.is_none_or(|(_, b)| p.bound > *b) {
+                worst = Some((t, &p.bound));
+            }
+        }
+        let worst_triangle = worst.map(|(t, _)| t);
+        BoundedParts { total, per_triangle, worst_triangle }
+    }
+}
 
 impl Rounding for f64 {
     #[inline(always)]
@@ -71,8 +94,12 @@ impl Rounding for f64 {
     fn magnitude(&self) -> f64 {
         self.abs()
     }
-    fn bounded_parts(mesh: &LabeledMesh, spec: &EnergySpec) -> BoundedParts<f64> {
-        triangle_parts(&StaticFilter, &mesh.topology, &mesh.labels, spec, true)
+    fn bounded_parts(mesh: &LabeledMesh, spec: &EnergySpec, keep_per_triangle: bool) -> Result<BoundedParts<f64>, EnergyError> {
+        let (topo, labels) = (&mesh.topology, &mesh.labels);
+        if spec.every_term_counts() {
+            return signed_formula_parts(topo, labels, spec, true, keep_per_triangle);
+        }
+        Ok(BoundedParts::of(triangle_parts(&StaticFilter, topo, labels, spec, true)?))
     }
 }
 

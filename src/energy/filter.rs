@@ -18,7 +18,7 @@
 //! than its proof covers.
 
 use super::assemble::{triangle_inputs, EnergyError, LocalKernel, TermSum, TriangleTerms};
-use super::bounded::Bounded;
+use super::bounded::{Bounded, BoundedParts};
 use super::spec::{EnergySpec, Normalization};
 use super::terms::{EdgeMoments, LocalTerms};
 use crate::geometry::{triangle_geometry, TriangleGeometry};
@@ -85,16 +85,14 @@ impl LocalKernel<Bounded<f64>, Labels> for StaticFilter {
 
     fn terms(&self, topo: &Topology, labels: &Labels, t: TriangleId) -> Result<FilteredTerms, EnergyError> {
         let (x, w) = triangle_inputs::<f64, _>(topo, labels, t);
-        if let Ok(local) = LocalTerms::new(&x, &w) {
-            if let Some(bounds) = Scales::of(&x, &w, &local.geometry).and_then(|sc| MomentBounds::of(sc, &local.geometry)) {
-                let g = &local.geometry;
-                return Ok(FilteredTerms::Static(StaticTerms {
-                    heights: [g.edges[0].h_num, g.edges[1].h_num, g.edges[2].h_num],
-                    moments: local.moments,
-                    doubled_signed_area: g.doubled_signed_area,
-                    bounds,
-                }));
-            }
+        if let Some((local, bounds)) = filtered(&x, &w) {
+            let g = &local.geometry;
+            return Ok(FilteredTerms::Static(StaticTerms {
+                heights: [g.edges[0].h_num, g.edges[1].h_num, g.edges[2].h_num],
+                moments: local.moments,
+                doubled_signed_area: g.doubled_signed_area,
+                bounds,
+            }));
         }
         // Outside the guards, or a computed zero area (which only the exact orientation can
         // confirm as an error): the running bound decides, as without the filter.
@@ -111,6 +109,96 @@ impl LocalKernel<Bounded<f64>, Labels> for StaticFilter {
         }
         super::assemble::Generic.heights(topo, labels, t)
     }
+}
+
+/// The f64 kernel's terms of one triangle and their static bounds, or `None` where the guards
+/// (or a computed zero area) send it to the running bound.
+#[inline(always)]
+fn filtered(x: &[[f64; 2]; 3], w: &[f64; 3]) -> Option<(LocalTerms<f64>, MomentBounds)> {
+    let local = LocalTerms::new(x, w).ok()?;
+    let bounds = Scales::of(x, w, &local.geometry).and_then(|sc| MomentBounds::of(sc, &local.geometry))?;
+    Some((local, bounds))
+}
+
+/// The f64 pass of a spec under which every term counts (\[H\]'s signed formula, the CLI's
+/// default): the total, the triangle whose part carries the largest bound, and each triangle's
+/// part when `keep_per_triangle`, all with static bounds, on rayon's pool when `parallel`.
+///
+/// The same values, bit for bit, as the visit of [`StaticFilter`] (and of the generic kernel):
+/// each triangle's three edge values are added to the chunk's sum in edge order, the chunks in
+/// chunk order. What it saves is the visit's per-term machinery: under such a spec nothing reads
+/// a sign or a single edge's bound, so each triangle's bound is formed once, from its edges'
+/// moment bounds summed ([`MomentBounds::triangle_bound`]), and nothing is stored per triangle
+/// unless asked. Triangles outside the guards take the running bound, term by term.
+pub(crate) fn signed_formula_parts(
+    topo: &Topology,
+    labels: &Labels,
+    spec: &EnergySpec,
+    parallel: bool,
+    keep_per_triangle: bool,
+) -> Result<BoundedParts<f64>, EnergyError> {
+    debug_assert!(spec.every_term_counts());
+    let one_chunk = |range: std::ops::Range<usize>| -> Result<ChunkParts, EnergyError> {
+        let (start, len) = (range.start, range.len());
+        let mut chunk = BoundedSum::new();
+        let mut per_triangle = Vec::with_capacity(if keep_per_triangle { len } else { 0 });
+        let mut worst: Option<(usize, f64)> = None;
+        for t in range {
+            let tid = TriangleId::new(t);
+            let (x, w) = triangle_inputs::<f64, _>(topo, labels, tid);
+            let mut part = BoundedSum::new();
+            if let Some((local, bounds)) = filtered(&x, &w) {
+                let normalizer = spec.normalization.factor(&local.geometry.doubled_signed_area);
+                for moments in &local.moments {
+                    let value = moments.edge_value(spec, normalizer.as_ref());
+                    chunk.add_value(value);
+                    part.add_value(value);
+                }
+                let bound = bounds.triangle_bound(spec);
+                chunk.add_bound(bound);
+                part.add_bound(bound);
+            } else {
+                let local: LocalTerms<Bounded<f64>> = super::assemble::Generic.terms(topo, labels, tid)?;
+                for term in local.edge_values(spec) {
+                    chunk.add(term.clone());
+                    part.add(term);
+                }
+            }
+            let part = part.total();
+            // The first largest wins, as in the reports built from per-triangle parts.
+            if worst.is_none_or(|(_, b)| part.bound > b) {
+                worst = Some((t, part.bound));
+            }
+            if keep_per_triangle {
+                per_triangle.push(part);
+            }
+        }
+        debug_assert!(worst.is_none_or(|(t, _)| t - start < len));
+        Ok(ChunkParts { total: chunk.total(), per_triangle, worst })
+    };
+    let mut joined = BoundedParts { total: Bounded { value: 0.0, bound: 0.0 }, per_triangle: Vec::new(), worst_triangle: None };
+    let mut worst_bound = None;
+    // Chunk totals in chunk order, as the deterministic reduction adds them; the first largest
+    // bound over all chunks.
+    for chunk in super::assemble::map_chunks(topo.n_triangles(), parallel, one_chunk) {
+        let c = chunk?;
+        joined.total = joined.total + c.total;
+        if let Some((t, b)) = c.worst {
+            if worst_bound.is_none_or(|w| b > w) {
+                (joined.worst_triangle, worst_bound) = (Some(t), Some(b));
+            }
+        }
+        joined.per_triangle.extend(c.per_triangle);
+    }
+    Ok(joined)
+}
+
+/// What one chunk of [`signed_formula_parts`] contributes: its sum, each triangle's part when
+/// kept, and its worst triangle (by mesh index) with that triangle's bound.
+struct ChunkParts {
+    total: Bounded<f64>,
+    per_triangle: Vec<Bounded<f64>>,
+    worst: Option<(usize, f64)>,
 }
 
 /// Bounded f64 terms added in order: the same value bits as `Bounded`'s own `+`, with the
@@ -130,6 +218,20 @@ pub(crate) struct BoundedSum {
 const SUM_SLACK: f64 = 1.0 + 1.0 / (1u64 << 30) as f64;
 const _: () = assert!(3 * super::assemble::CHUNK < 1 << 14);
 
+impl BoundedSum {
+    /// A term's value alone (its bound is added with [`BoundedSum::add_bound`]).
+    #[inline(always)]
+    fn add_value(&mut self, value: f64) {
+        self.value += value;
+        self.partials += self.value.abs();
+    }
+    /// A bound on the errors of terms added by value.
+    #[inline(always)]
+    fn add_bound(&mut self, bound: f64) {
+        self.bounds += bound;
+    }
+}
+
 impl TermSum<Bounded<f64>> for BoundedSum {
     #[inline(always)]
     fn new() -> Self {
@@ -137,9 +239,8 @@ impl TermSum<Bounded<f64>> for BoundedSum {
     }
     #[inline(always)]
     fn add(&mut self, term: Bounded<f64>) {
-        self.value += term.value;
-        self.bounds += term.bound;
-        self.partials += self.value.abs();
+        self.add_value(term.value);
+        self.add_bound(term.bound);
     }
     #[inline(always)]
     fn total(&self) -> Bounded<f64> {
@@ -235,6 +336,10 @@ pub(crate) struct MomentBounds {
     d3h: [(f64, f64); 3],
     /// Per edge, `(majorant, error bound)` of `dh3 = H³ / L²`.
     dh3: [(f64, f64); 3],
+    /// The same, summed over the edges: what a triangle's bound under a spec that counts every
+    /// term needs (§5: the bound is linear in them).
+    d3h_sum: (f64, f64),
+    dh3_sum: (f64, f64),
 }
 
 impl MomentBounds {
@@ -245,7 +350,7 @@ impl MomentBounds {
         let mut dh3 = [(0.0, 0.0); 3];
         // Compared over the whole triangle: an edge whose H is near 0 has a bound near its own
         // (tiny) size, and that costs nothing against the triangle's other terms.
-        let (mut eps_sum, mut maj_sum) = (0.0, 0.0);
+        let (mut d3h_sum, mut dh3_sum) = ((0.0, 0.0), (0.0, 0.0));
         for (k, edge) in g.edges.iter().enumerate() {
             let eps_h = eps_h[k];
             let inv_l = 1.0 / (edge.len2 - eps_l);
@@ -261,26 +366,38 @@ impl MomentBounds {
             let q = m_h * m_h * inv_l;
             let maj_dh3 = q * m_h;
             let eps_dh3 = q * (m_h * (rho_l + 3.0 * U) + 3.0 * eps_h);
-            eps_sum += eps_d3h + eps_dh3;
-            maj_sum += maj_d3h + maj_dh3;
+            d3h_sum = (d3h_sum.0 + maj_d3h, d3h_sum.1 + eps_d3h);
+            dh3_sum = (dh3_sum.0 + maj_dh3, dh3_sum.1 + eps_dh3);
             d3h[k] = (maj_d3h, eps_d3h);
             dh3[k] = (maj_dh3, eps_dh3);
         }
-        if !(eps_sum <= LOOSE * maj_sum) {
+        if !(d3h_sum.1 + dh3_sum.1 <= LOOSE * (d3h_sum.0 + dh3_sum.0)) {
             return None;
         }
-        Some(MomentBounds { scales, d3h, dh3 })
+        Some(MomentBounds { scales, d3h, dh3, d3h_sum, dh3_sum })
     }
 
     /// Bounds on the errors of this triangle's three edge values under `spec`: the star's
     /// combination `(c_p d3h + c_q dh3) / 12`, times the normalizer (§5), doubled ([`SAFETY`]).
     #[inline(always)]
     fn edge_bounds(&self, spec: &EnergySpec) -> [f64; 3] {
-        let (cp, cq) = spec.star.twelfths();
-        let (cp, cq) = (cp as f64, cq as f64);
+        let normalizer = self.normalizer(spec.normalization);
+        std::array::from_fn(|k| star_bound(spec, self.d3h[k], self.dh3[k], normalizer))
+    }
+
+    /// A bound on the error of the sum of this triangle's three edge values under `spec`: the
+    /// edges' bounds of [`MomentBounds::edge_bounds`] summed, formed once from the edges' summed
+    /// moment bounds (§5: every step is linear in them, with non-negative coefficients).
+    #[inline(always)]
+    fn triangle_bound(&self, spec: &EnergySpec) -> f64 {
+        star_bound(spec, self.d3h_sum, self.dh3_sum, self.normalizer(spec.normalization))
+    }
+
+    /// The normalizer's (majorant, error bound), if `normalization` has one (§5).
+    #[inline(always)]
+    fn normalizer(&self, normalization: Normalization) -> Option<(f64, f64)> {
         let Scales { a, eps_a, .. } = self.scales;
-        // The normalizer's (majorant, error bound), if any.
-        let normalizer = match spec.normalization {
+        match normalization {
             Normalization::None => None,
             Normalization::Area => {
                 let inv_ba = 1.0 / (a - eps_a);
@@ -295,18 +412,23 @@ impl MomentBounds {
                 let maj_n = 4.0 * inv_ba2;
                 Some((maj_n, maj_n * (eps_a2 * inv_ba2 + U)))
             }
-        };
-        std::array::from_fn(|k| {
-            let (d3h, dh3) = (self.d3h[k], self.dh3[k]);
-            let maj_t = (cp * d3h.0 + cq * dh3.0) / 12.0;
-            let eps_t = (cp * d3h.1 + cq * dh3.1) / 12.0 + 3.0 * U * maj_t;
-            let eps_v = match normalizer {
-                None => eps_t,
-                Some((maj_n, eps_n)) => maj_t * eps_n + maj_n * eps_t + U * maj_t * maj_n,
-            };
-            eps_v * SAFETY
-        })
+        }
     }
+}
+
+/// The bound on `(c_p d3h + c_q dh3) / 12` times the normalizer, from the `(majorant, error
+/// bound)` of `d3h` and of `dh3` (§5), doubled ([`SAFETY`]).
+#[inline(always)]
+fn star_bound(spec: &EnergySpec, d3h: (f64, f64), dh3: (f64, f64), normalizer: Option<(f64, f64)>) -> f64 {
+    let (cp, cq) = spec.star.twelfths();
+    let (cp, cq) = (cp as f64, cq as f64);
+    let maj_t = (cp * d3h.0 + cq * dh3.0) / 12.0;
+    let eps_t = (cp * d3h.1 + cq * dh3.1) / 12.0 + 3.0 * U * maj_t;
+    let eps_v = match normalizer {
+        None => eps_t,
+        Some((maj_n, eps_n)) => maj_t * eps_n + maj_n * eps_t + U * maj_t * maj_n,
+    };
+    eps_v * SAFETY
 }
 
 #[cfg(test)]
@@ -425,5 +547,40 @@ mod tests {
             // Measured 2.6-3.3 times on this mesh: 8 leaves room without hiding a regression.
             assert!(fast.bound <= 8.0 * slow.bound && fast.bound / fast.value.abs() < 1e-11, "{spec}: static {:e} against running {:e}", fast.bound, slow.bound);
         }
+    }
+
+    /// The signed formula's own pass gives the visit's values, bit for bit, and its bound (the
+    /// edges' bounds summed per triangle instead of per term: the same up to the bound's own
+    /// rounding); per-triangle parts and the worst triangle do not depend on whether the parts
+    /// are kept or on the threads. The meshes include triangles beyond the guards, so the
+    /// running-bound branch is taken too.
+    #[test]
+    fn the_signed_formula_pass_matches_the_visit() {
+        let thin = crate::testmeshes::thin_mesh(5, crate::testmeshes::Thin::Needle, 1e-10, 0.0).unwrap();
+        let meshes = [crate::testmeshes::jittered_grid(4, 90, 50, 0.25, 0.01), thin];
+        let mut fallbacks = 0;
+        for mesh in &meshes {
+            let (topo, labels) = (&mesh.topology, &mesh.labels);
+            fallbacks += (0..mesh.n_triangles())
+                .filter(|&t| matches!(StaticFilter.terms(topo, labels, TriangleId::new(t)), Ok(FilteredTerms::Running(_))))
+                .count();
+            for spec in specs() {
+                let (total, per_triangle) = super::super::breakdown::triangle_parts(&StaticFilter, topo, labels, &spec, false).unwrap();
+                let kept = signed_formula_parts(topo, labels, &spec, true, true).unwrap();
+                let lean = signed_formula_parts(topo, labels, &spec, false, false).unwrap();
+                assert_eq!(kept.total.value.to_bits(), total.value.to_bits(), "{spec}: the value changed");
+                assert_eq!(lean.total, kept.total, "{spec}: keeping the parts or the threads changed the total");
+                assert!(lean.per_triangle.is_empty());
+                assert_eq!(lean.worst_triangle, kept.worst_triangle, "{spec}");
+                assert_eq!(kept.worst_triangle, BoundedParts::of((kept.total.clone(), kept.per_triangle.clone())).worst_triangle);
+                let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.max(b);
+                assert!(close(kept.total.bound, total.bound), "{spec}: bound {:e} against the visit's {:e}", kept.total.bound, total.bound);
+                for (t, (k, v)) in kept.per_triangle.iter().zip(&per_triangle).enumerate() {
+                    assert_eq!(k.value.to_bits(), v.value.to_bits(), "{spec}: triangle {t}");
+                    assert!(close(k.bound, v.bound), "{spec}: triangle {t}: bound {:e} against {:e}", k.bound, v.bound);
+                }
+            }
+        }
+        assert!(fallbacks > 0, "no triangle took the running bound");
     }
 }

@@ -19,7 +19,7 @@ pub(crate) use assemble::CHUNK;
 pub use bounded::{Bounded, BoundedParts, Rounding};
 pub use breakdown::{breakdown, breakdown_with, Breakdown};
 pub use precision::{
-    evaluate, AtFloatPrecision, AtPrecision, Evaluated, Precision, Unvouched, AUTO_TARGET, MPFR_BITS,
+    evaluate, evaluate_with, AtFloatPrecision, AtPrecision, Evaluated, Parts, Precision, Unvouched, AUTO_TARGET, MPFR_BITS,
     VOUCH_TARGET,
 };
 pub use sb::sb_energy;

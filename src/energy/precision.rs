@@ -1,7 +1,7 @@
 //! Choosing the number type at run time, and the precision ladder (`auto`).
 
 use super::assemble::{EnergyError, Generic};
-use super::bounded::{Bounded, Rounding};
+use super::bounded::{Bounded, BoundedParts, Rounding};
 use super::breakdown::triangle_parts;
 use super::spec::EnergySpec;
 use crate::mesh::LabeledMesh;
@@ -174,8 +174,10 @@ fn worst(bounds: &[f64]) -> Option<usize> {
 /// The report of a run from its total and per-triangle parts: their f64 values and error bounds
 /// (`bound`), the worst triangle, and the exact value when there is one.
 fn report<S: Scalar>(
-    (total, per_triangle): &(S, Vec<S>),
+    total: &S,
+    per_triangle: &[S],
     bound: impl Fn(&S) -> f64,
+    worst_triangle: Option<usize>,
     precision: String,
     exact: Option<String>,
 ) -> Evaluated {
@@ -191,15 +193,15 @@ fn report<S: Scalar>(
         relative_error_bound: rel,
         relative_error_estimate: rel,
         condition: f64::NAN,
-        worst_triangle: worst(&per_triangle_bound),
+        worst_triangle,
         per_triangle: per_triangle.iter().map(Scalar::to_f64).collect(),
         per_triangle_bound,
     }
 }
 
 /// The report of a bounded run.
-fn reduce<S: Rounding>(parts: (Bounded<S>, Vec<Bounded<S>>), precision: String) -> Evaluated {
-    report(&parts, Bounded::f64_error_bound, precision, None)
+fn reduce<S: Rounding>(parts: BoundedParts<S>, precision: String) -> Evaluated {
+    report(&parts.total, &parts.per_triangle, Bounded::f64_error_bound, parts.worst_triangle, precision, None)
 }
 
 /// `|fl(q) − q|` for the correctly rounded `fl(q)`, rounded up.
@@ -219,9 +221,10 @@ fn rounding_gap(q: &Exact) -> f64 {
 // The parts a report needs are computed on rayon's pool (the chunked reduction gives the same
 // bits on any number of threads).
 fn exact(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<Evaluated, EnergyError> {
-    let parts = triangle_parts::<Exact, _, _>(&Generic, &mesh.topology, &mesh.labels, spec, true)?;
-    let fraction = parts.0.to_fraction_string();
-    Ok(report(&parts, rounding_gap, "exact".into(), Some(fraction)))
+    let (total, per_triangle) = triangle_parts::<Exact, _, _>(&Generic, &mesh.topology, &mesh.labels, spec, true)?;
+    let gaps: Vec<f64> = per_triangle.iter().map(rounding_gap).collect();
+    let fraction = total.to_fraction_string();
+    Ok(report(&total, &per_triangle, rounding_gap, worst(&gaps), "exact".into(), Some(fraction)))
 }
 
 /// A computation to run in the number type of a [`Precision`] chosen at run time: implement
@@ -297,20 +300,21 @@ struct BoundedRun<'a> {
     spec: &'a EnergySpec,
     name: String,
     bound: Bound,
+    parts: Parts,
 }
 
 impl AtFloatPrecision for BoundedRun<'_> {
     type Output = Result<Evaluated, EnergyError>;
     fn run<S: Rounding>(self) -> Self::Output {
         let parts = match self.bound {
-            Bound::Fast => S::bounded_parts(self.mesh, self.spec),
-            Bound::Tight => triangle_parts(&Generic, &self.mesh.topology, &self.mesh.labels, self.spec, true),
+            Bound::Fast => S::bounded_parts(self.mesh, self.spec, self.parts == Parts::PerTriangle),
+            Bound::Tight => triangle_parts(&Generic, &self.mesh.topology, &self.mesh.labels, self.spec, true).map(BoundedParts::of),
         };
         match parts {
-            Ok(b) => Ok(reduce(b, self.name)),
+            Ok(b) => Ok(reduce(b, self.name).with_parts(self.parts)),
             // A computed zero area may be rounding: only the exact orientation makes it an error.
             Err(EnergyError::ZeroArea { triangle }) if !exactly_degenerate(self.mesh, triangle) => {
-                Ok(unbounded(self.mesh, self.name, triangle))
+                Ok(unbounded(self.mesh, self.name, triangle).with_parts(self.parts))
             }
             Err(e) => Err(e),
         }
@@ -341,48 +345,82 @@ fn unbounded(mesh: &LabeledMesh, precision: String, t: usize) -> Evaluated {
     }
 }
 
-fn bounded_at(mesh: &LabeledMesh, spec: &EnergySpec, precision: Precision, bound: Bound) -> Result<Evaluated, EnergyError> {
+fn bounded_at(mesh: &LabeledMesh, spec: &EnergySpec, precision: Precision, bound: Bound, parts: Parts) -> Result<Evaluated, EnergyError> {
     let name = match precision {
         Precision::Mpfr(bits) => format!("mpfr:{}", MPFR_BITS.into_iter().find(|&b| b >= bits).unwrap_or(4096)),
         p => p.to_string(),
     };
-    precision.dispatch_float(BoundedRun { mesh, spec, name, bound })
+    precision.dispatch_float(BoundedRun { mesh, spec, name, bound, parts })
 }
 
 /// The rungs `auto` climbs: f64, MPFR-256, then exact (which always vouches).
 const AUTO_LADDER: [Precision; 2] = [Precision::F64, Precision::Mpfr(256)];
 
-/// Evaluates `spec` on `mesh` at `precision`, with per-triangle and per-edge parts and a rigorous
-/// error bound ([`Evaluated::error_bound`]). `auto` climbs f64 → MPFR-256 → exact, with running
-/// bounds, until the relative bound is within [`AUTO_TARGET`]; the other precisions report their
-/// bound (`f64` the static filter's, the cheaper and a few times looser), and
-/// [`Evaluated::vouch`] says whether it is tight enough to print.
+/// What an evaluation reports besides its total.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Parts {
+    /// The total, its bound and the worst triangle; [`Evaluated::per_triangle`] and
+    /// [`Evaluated::per_triangle_bound`] stay empty (what `hotmesh energy` needs, and faster: the
+    /// f64 pass then stores nothing per triangle).
+    Total,
+    /// Every triangle's part and its bound as well.
+    PerTriangle,
+}
+
+/// Evaluates `spec` on `mesh` at `precision`, with per-triangle parts and a rigorous error bound
+/// ([`Evaluated::error_bound`]): [`evaluate_with`] and [`Parts::PerTriangle`].
+///
+/// `auto` climbs f64 → MPFR-256 → exact, with running bounds, until the relative bound is within
+/// [`AUTO_TARGET`]; the other precisions report their bound (`f64` the static filter's, the
+/// cheaper and a few times looser), and [`Evaluated::vouch`] says whether it is tight enough to
+/// print.
 pub fn evaluate(
     mesh: &LabeledMesh,
     spec: &EnergySpec,
     precision: Precision,
 ) -> Result<Evaluated, EnergyError> {
+    evaluate_with(mesh, spec, precision, Parts::PerTriangle)
+}
+
+/// [`evaluate`], reporting the `parts` asked for. The total, its bound and the worst triangle do
+/// not depend on `parts`.
+pub fn evaluate_with(
+    mesh: &LabeledMesh,
+    spec: &EnergySpec,
+    precision: Precision,
+    parts: Parts,
+) -> Result<Evaluated, EnergyError> {
     let mut e = match precision {
-        Precision::F64 => return f64_run(mesh, spec).map(with_f64_condition),
-        Precision::Mpfr(_) => bounded_at(mesh, spec, precision, Bound::Fast)?,
+        Precision::F64 => return f64_run(mesh, spec, parts).map(with_f64_condition),
+        Precision::Mpfr(_) => bounded_at(mesh, spec, precision, Bound::Fast, parts)?,
         Precision::Exact => exact(mesh, spec)?,
         Precision::Auto => {
             let mut condition = f64::NAN;
             for rung in AUTO_LADDER {
-                let e = bounded_at(mesh, spec, rung, Bound::Tight)?;
+                let e = bounded_at(mesh, spec, rung, Bound::Tight, parts)?;
                 if rung == Precision::F64 {
                     condition = e.relative_error_bound / f64::EPSILON;
                 }
                 if e.is_vouched(AUTO_TARGET) {
-                    return Ok(Evaluated { condition, ..e });
+                    return Ok(Evaluated { condition, ..e }.with_parts(parts));
                 }
             }
-            return Ok(Evaluated { condition, ..exact(mesh, spec)? });
+            return Ok(Evaluated { condition, ..exact(mesh, spec)? }.with_parts(parts));
         }
     };
     // The condition describes f64 on this input whatever precision was asked.
-    e.condition = bounded_at(mesh, spec, Precision::F64, Bound::Tight)?.relative_error_bound / f64::EPSILON;
-    Ok(e)
+    e.condition = bounded_at(mesh, spec, Precision::F64, Bound::Tight, Parts::Total)?.relative_error_bound / f64::EPSILON;
+    Ok(e.with_parts(parts))
+}
+
+impl Evaluated {
+    /// Without its per-triangle parts unless `parts` asks for them.
+    fn with_parts(self, parts: Parts) -> Evaluated {
+        match parts {
+            Parts::PerTriangle => self,
+            Parts::Total => Evaluated { per_triangle: Vec::new(), per_triangle_bound: Vec::new(), ..self },
+        }
+    }
 }
 
 /// Above this relative bound, an `f64` run also computes the running bound and reports the
@@ -390,31 +428,18 @@ pub fn evaluate(
 /// the running one on ordinary meshes, but on ill-conditioned ones it can cost a vouching.
 const TIGHTEN_ABOVE: f64 = 1e-11;
 
-/// The `f64` run: the static filter's bound, tightened where it is loose ([`TIGHTEN_ABOVE`]).
-fn f64_run(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<Evaluated, EnergyError> {
-    let fast = bounded_at(mesh, spec, Precision::F64, Bound::Fast)?;
+/// The `f64` run: the static filter's bound, or the running bound where that is tighter on a
+/// mesh where the static one is loose ([`TIGHTEN_ABOVE`]).
+fn f64_run(mesh: &LabeledMesh, spec: &EnergySpec, parts: Parts) -> Result<Evaluated, EnergyError> {
+    let fast = bounded_at(mesh, spec, Precision::F64, Bound::Fast, parts)?;
     if fast.relative_error_bound <= TIGHTEN_ABOVE || fast.value.is_nan() {
         return Ok(fast);
     }
-    let tight = bounded_at(mesh, spec, Precision::F64, Bound::Tight)?;
-    Ok(tighter(fast, tight))
-}
-
-/// Two reports of the same f64 values with different rigorous bounds: each bound, the total's
-/// and every triangle's, the smaller of the two.
-fn tighter(a: Evaluated, b: Evaluated) -> Evaluated {
-    debug_assert_eq!(a.value.to_bits(), b.value.to_bits());
-    let per_triangle_bound: Vec<f64> = a.per_triangle_bound.iter().zip(&b.per_triangle_bound).map(|(x, y)| x.min(*y)).collect();
-    let error_bound = a.error_bound.min(b.error_bound);
-    let rel = relative(error_bound, a.value);
-    Evaluated {
-        error_bound,
-        relative_error_bound: rel,
-        relative_error_estimate: rel,
-        worst_triangle: worst(&per_triangle_bound),
-        per_triangle_bound,
-        ..a
-    }
+    let tight = bounded_at(mesh, spec, Precision::F64, Bound::Tight, parts)?;
+    debug_assert_eq!(fast.value.to_bits(), tight.value.to_bits());
+    // Each report is rigorous throughout: the one with the smaller total bound is kept whole, its
+    // per-triangle bounds and worst triangle with it.
+    Ok(if tight.error_bound < fast.error_bound { tight } else { fast })
 }
 
 fn with_f64_condition(e: Evaluated) -> Evaluated {

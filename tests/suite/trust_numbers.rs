@@ -7,7 +7,7 @@ use crate::common;
 use crate::common::spec_strategy;
 
 use hotmesh::energy::{
-    energy, evaluate, EnergySpec, Evaluated, Normalization, Precision, Star,
+    energy, evaluate, evaluate_with, EnergySpec, Evaluated, Normalization, Parts, Precision, Star,
     AUTO_TARGET, VOUCH_TARGET,
 };
 use hotmesh::mesh::LabeledMesh;
@@ -131,6 +131,26 @@ fn per_triangle_parts_carry_bounds_that_hold() {
         for (t, q) in exact.per_triangle.iter().enumerate() {
             let part = Evaluated { value: e.per_triangle[t], error_bound: e.per_triangle_bound[t], ..e.clone() };
             assert!(within_bound(&part, q), "{p}: triangle {t}: {} vs {} (bound {:e})", e.per_triangle[t], q.to_f64(), e.per_triangle_bound[t]);
+        }
+    }
+}
+
+/// Asking for the total alone (what `hotmesh energy` does without `--per-triangle`) changes
+/// nothing but the parts: the same value bits, bound and worst triangle at every precision, on a
+/// mesh with a cap whose bound dominates, under a spec the f64 signed-formula pass takes and one
+/// it leaves to the visit.
+#[test]
+fn the_total_alone_is_the_same_report_without_parts() {
+    let m = fan([0.5, 1e-9], 1.0);
+    for spec in [EnergySpec::formula(Star::Star1), EnergySpec::theory(Star::Star0).normalized(Normalization::Area)] {
+        for p in [Precision::F64, Precision::Mpfr(128), Precision::Exact, Precision::Auto] {
+            let (all, total) = (evaluate(&m, &spec, p).unwrap(), evaluate_with(&m, &spec, p, Parts::Total).unwrap());
+            assert_eq!(all.per_triangle.len(), m.n_triangles());
+            assert!(total.per_triangle.is_empty() && total.per_triangle_bound.is_empty(), "{p}: parts were kept");
+            assert_eq!(total.value.to_bits(), all.value.to_bits(), "{spec} at {p}");
+            assert_eq!(total.error_bound.to_bits(), all.error_bound.to_bits(), "{spec} at {p}");
+            assert_eq!(total.worst_triangle, all.worst_triangle, "{spec} at {p}");
+            assert!(total.worst_triangle.is_some(), "{spec} at {p}");
         }
     }
 }

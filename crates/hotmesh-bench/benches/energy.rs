@@ -7,7 +7,7 @@
 //! all-stars cost, MPFR-256 / f64, exact / f64) computed from the same run's estimates.
 
 use criterion::{criterion_group, BenchmarkId, Criterion, Throughput};
-use hotmesh::energy::{totals_with, EnergySpec, Star};
+use hotmesh::energy::{evaluate_with, totals_with, EnergySpec, Parts, Precision, Star};
 use hotmesh::scalar::{Exact, Mpfr256};
 use hotmesh::testmeshes::jittered_grid;
 use std::hint::black_box;
@@ -85,9 +85,12 @@ fn bounded_pass(c: &mut Criterion) {
             b.iter(|| totals_with::<f64, _>(&mesh.topology, &mesh.labels, black_box(&specs), parallel).unwrap())
         });
     }
-    g.bench_function(BenchmarkId::new("evaluate", n), |b| {
-        b.iter(|| hotmesh::energy::evaluate(&mesh, black_box(&specs[0]), hotmesh::energy::Precision::F64).unwrap())
-    });
+    // `hotmesh energy` asks for no per-triangle parts unless `--per-triangle` is given.
+    for (name, parts) in [("evaluate", Parts::Total), ("evaluate_per_triangle", Parts::PerTriangle)] {
+        g.bench_function(BenchmarkId::new(name, n), |b| {
+            b.iter(|| evaluate_with(&mesh, black_box(&specs[0]), Precision::F64, parts).unwrap())
+        });
+    }
     g.finish();
 }
 

@@ -6,9 +6,10 @@
 //! `energy_pass_count MODE PASSES`: builds the energy bench's 100,352-triangle jittered grid,
 //! then runs `PASSES` single-threaded passes of MODE: `setup` (none: the cost of the mesh, to
 //! subtract), `kernel` (`totals_with::<f64>`, the bare f64 kernel) or `evaluate`
-//! (`energy::evaluate` at f64, the CLI's pass with its bound). ★1-HOT, [H]'s signed formula.
+//! (`energy::evaluate_with` at f64 without per-triangle parts: `hotmesh energy`'s pass with its
+//! bound). ★1-HOT, [H]'s signed formula.
 
-use hotmesh::energy::{evaluate, totals_with, EnergySpec, Precision, Star};
+use hotmesh::energy::{evaluate_with, totals_with, EnergySpec, Parts, Precision, Star};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -28,7 +29,7 @@ fn main() {
                 std::hint::black_box(totals_with::<f64, _>(&mesh.topology, &mesh.labels, std::slice::from_ref(&spec), false).unwrap());
             }
             "evaluate" => {
-                std::hint::black_box(evaluate(&mesh, &spec, Precision::F64).unwrap());
+                std::hint::black_box(evaluate_with(&mesh, &spec, Precision::F64, Parts::Total).unwrap());
             }
             other => {
                 eprintln!("unknown mode {other:?}: setup, kernel or evaluate");

@@ -4,19 +4,20 @@
 
 use super::args::EnergyArgs;
 use super::commands::{Session, provenance, spec_json};
-use hotmesh::energy::{evaluate, EnergySpec, Evaluated, Family, Precision, Star};
+use hotmesh::energy::{evaluate_with, EnergySpec, Evaluated, Family, Parts, Precision, Star};
 use hotmesh::io::Loaded;
 use anyhow::Result;
 use serde_json::{json, Value};
 use std::path::Path;
 
 /// Evaluates and vouches: a value whose bound is too wide for the precision asked is refused
-/// (exit code 3), never printed.
-fn evaluate_on(loaded: &Loaded, spec: &EnergySpec, precision: Precision, path: &Path) -> Result<Evaluated> {
+/// (exit code 3), never printed. Per-triangle parts only when `parts` asks (`--per-triangle`):
+/// without them the f64 pass stores nothing per triangle.
+fn evaluate_on(loaded: &Loaded, spec: &EnergySpec, precision: Precision, parts: Parts, path: &Path) -> Result<Evaluated> {
     let mesh = &loaded.mesh;
     // Messages about one triangle name its file and line.
     let at = |t: Option<usize>| t.and_then(|t| loaded.locations.triangle(t)).unwrap_or_else(|| path.display().to_string());
-    let e = evaluate(mesh, spec, precision).map_err(|e| {
+    let e = evaluate_with(mesh, spec, precision, parts).map_err(|e| {
         let t = match e {
             hotmesh::energy::EnergyError::ZeroArea { triangle } => Some(triangle),
             _ => None,
@@ -94,9 +95,10 @@ fn energy_report_of(
     per_triangle: Option<&Path>,
 ) -> Result<(Value, String)> {
     let specs = if all { report_specs(args) } else { vec![args.spec()] };
+    let parts = if per_triangle.is_some() { Parts::PerTriangle } else { Parts::Total };
     let mut results = Vec::new();
     for spec in &specs {
-        results.push((spec, evaluate_on(loaded, spec, args.precision, path)?));
+        results.push((spec, evaluate_on(loaded, spec, args.precision, parts, path)?));
     }
     if let Some(csv) = per_triangle {
         write_per_triangle(csv, &results)?;
@@ -157,7 +159,7 @@ pub(super) fn cmd_report(session: &Session, as_json: bool) -> Result<()> {
             );
         }
         for spec in &specs {
-            let e = evaluate_on(&loaded, spec, Precision::Exact, Path::new(path))?;
+            let e = evaluate_on(&loaded, spec, Precision::Exact, Parts::Total, Path::new(path))?;
             if as_json {
                 all.push(energy_json(&loaded, spec, &e));
             } else {
