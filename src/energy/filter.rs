@@ -359,13 +359,17 @@ impl MomentBounds {
             let m_h = edge.h_num.abs() + eps_h;
             // d3h = H (D_ij³ + D_ji³) / (8 L⁴): majorant M_H M_D³ / (4 b_L²), relative error
             // 2ρ_L + ρ_H + 3ρ_D + 6u (§4), written without dividing by M_H or M_D.
-            let p = 0.25 * m_d * m_d * inv_l * inv_l;
+            // Factored to share `ρ_L + 3u` and save multiplications (the same bound up to its
+            // own rounding, inside the proof's margin).
+            let rho = rho_l + 3.0 * U;
+            let half_d = 0.5 * m_d * inv_l;
+            let p = half_d * half_d;
             let maj_d3h = p * m_h * m_d;
-            let eps_d3h = p * (m_h * m_d * (2.0 * rho_l + 6.0 * U) + 3.0 * m_h * eps_d + m_d * eps_h);
+            let eps_d3h = p * (m_h * (2.0 * rho * m_d + 3.0 * eps_d) + m_d * eps_h);
             // dh3 = H³ / L²: majorant M_H³ / b_L, relative error ρ_L + 3ρ_H + 3u.
             let q = m_h * m_h * inv_l;
             let maj_dh3 = q * m_h;
-            let eps_dh3 = q * (m_h * (rho_l + 3.0 * U) + 3.0 * eps_h);
+            let eps_dh3 = q * (m_h * rho + 3.0 * eps_h);
             d3h_sum = (d3h_sum.0 + maj_d3h, d3h_sum.1 + eps_d3h);
             dh3_sum = (dh3_sum.0 + maj_dh3, dh3_sum.1 + eps_dh3);
             d3h[k] = (maj_d3h, eps_d3h);
