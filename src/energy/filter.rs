@@ -10,6 +10,10 @@
 //! the order the kernel computes; the bounds hold for the values the kernel returns, whatever the
 //! inputs, as long as the triangle passes the guards of [`Scales::of`].
 //!
+//! The visit reads these bounds per term ([`StaticFilter`]). Under a spec that counts every term
+//! (\[H\]'s signed formula, the CLI's default) nothing reads a single term's bound or sign, so
+//! [`signed_formula_parts`] runs the pass itself and bounds each triangle once.
+//!
 //! A triangle outside the guards is evaluated in `Bounded<f64>` instead: a needle beyond
 //! `m²/a = 2³⁰`, an edge `2¹³·⁵` times shorter than `m`, weights more than `2²⁰ m²`, coordinates
 //! differing by less than `2⁻³²` or more than `2³²`, a triangle far from the origin for its size,

@@ -95,6 +95,7 @@ pub struct Evaluated {
     pub condition: f64,
     /// The triangle whose contribution carries the largest error bound at the precision used.
     pub worst_triangle: Option<usize>,
+    /// Each triangle's part, rounded to f64; empty when evaluated for [`Parts::Total`].
     #[serde(skip)]
     pub per_triangle: Vec<f64>,
     /// A bound on each per-triangle value's error, as `error_bound` is for the total.
