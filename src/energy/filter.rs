@@ -23,7 +23,7 @@
 
 use super::assemble::{triangle_inputs, EnergyError, LocalKernel, TermSum, TriangleTerms};
 use super::bounded::{Bounded, BoundedParts};
-use super::spec::{EnergySpec, Normalization};
+use super::spec::{EnergySpec, Normalization, Star};
 use super::terms::{EdgeMoments, LocalTerms};
 use crate::geometry::{triangle_geometry, TriangleGeometry};
 use crate::mesh::{Labels, Topology, TriangleId};
@@ -107,7 +107,8 @@ impl LocalKernel<Bounded<f64>, Labels> for StaticFilter {
     fn heights(&self, topo: &Topology, labels: &Labels, t: TriangleId) -> Result<[Bounded<f64>; 3], EnergyError> {
         let (x, w) = triangle_inputs::<f64, _>(topo, labels, t);
         if let Ok(g) = triangle_geometry(&x, &w) {
-            if let Some(scales) = Scales::of(&x, &w, &g) {
+            let scales = Scales::of(&x, &w, &g);
+            if scales.inside {
                 return Ok(std::array::from_fn(|k| Bounded { value: g.edges[k].h_num, bound: scales.eps_h[k] * SAFETY }));
             }
         }
@@ -120,7 +121,7 @@ impl LocalKernel<Bounded<f64>, Labels> for StaticFilter {
 #[inline(always)]
 fn filtered(x: &[[f64; 2]; 3], w: &[f64; 3]) -> Option<(LocalTerms<f64>, MomentBounds)> {
     let local = LocalTerms::new(x, w).ok()?;
-    let bounds = Scales::of(x, w, &local.geometry).and_then(|sc| MomentBounds::of(sc, &local.geometry))?;
+    let bounds = MomentBounds::accepted(x, w, &local.geometry)?;
     Some((local, bounds))
 }
 
@@ -143,41 +144,41 @@ pub(crate) fn signed_formula_parts(
 ) -> Result<BoundedParts<f64>, EnergyError> {
     debug_assert!(spec.every_term_counts());
     let one_chunk = |range: std::ops::Range<usize>| -> Result<ChunkParts, EnergyError> {
-        let (start, len) = (range.start, range.len());
         let mut chunk = BoundedSum::new();
-        let mut per_triangle = Vec::with_capacity(if keep_per_triangle { len } else { 0 });
+        let mut per_triangle = Vec::with_capacity(if keep_per_triangle { range.len() } else { 0 });
         let mut worst: Option<(usize, f64)> = None;
-        for t in range {
-            let tid = TriangleId::new(t);
-            let (x, w) = triangle_inputs::<f64, _>(topo, labels, tid);
-            let mut part = BoundedSum::new();
-            if let Some((local, bounds)) = filtered(&x, &w) {
-                let normalizer = spec.normalization.factor(&local.geometry.doubled_signed_area);
-                for moments in &local.moments {
-                    let value = moments.edge_value(spec, normalizer.as_ref());
-                    chunk.add_value(value);
-                    part.add_value(value);
+        let mut block = Block::new();
+        for first in range.clone().step_by(BLOCK) {
+            let triangles = first..(first + BLOCK).min(range.end);
+            block.fill(topo, labels, spec, triangles.clone());
+            for (i, t) in triangles.enumerate() {
+                let mut part = BoundedSum::new();
+                let bound = block.bound[i];
+                if bound < f64::INFINITY {
+                    for value in block.values[i] {
+                        chunk.add_value(value);
+                        part.add_value(value);
+                    }
+                    chunk.add_bound(bound);
+                    part.add_bound(bound);
+                } else {
+                    let tid = TriangleId::new(t);
+                    let local: LocalTerms<Bounded<f64>> = super::assemble::Generic.terms(topo, labels, tid)?;
+                    for term in local.edge_values(spec) {
+                        chunk.add(term.clone());
+                        part.add(term);
+                    }
                 }
-                let bound = bounds.triangle_bound(spec);
-                chunk.add_bound(bound);
-                part.add_bound(bound);
-            } else {
-                let local: LocalTerms<Bounded<f64>> = super::assemble::Generic.terms(topo, labels, tid)?;
-                for term in local.edge_values(spec) {
-                    chunk.add(term.clone());
-                    part.add(term);
+                let part = part.total();
+                // The first largest wins, as in the reports built from per-triangle parts.
+                if worst.is_none_or(|(_, b)| part.bound > b) {
+                    worst = Some((t, part.bound));
                 }
-            }
-            let part = part.total();
-            // The first largest wins, as in the reports built from per-triangle parts.
-            if worst.is_none_or(|(_, b)| part.bound > b) {
-                worst = Some((t, part.bound));
-            }
-            if keep_per_triangle {
-                per_triangle.push(part);
+                if keep_per_triangle {
+                    per_triangle.push(part);
+                }
             }
         }
-        debug_assert!(worst.is_none_or(|(t, _)| t - start < len));
         Ok(ChunkParts { total: chunk.total(), per_triangle, worst })
     };
     let mut joined = BoundedParts { total: Bounded { value: 0.0, bound: 0.0 }, per_triangle: Vec::new(), worst_triangle: None };
@@ -195,6 +196,114 @@ pub(crate) fn signed_formula_parts(
         joined.per_triangle.extend(c.per_triangle);
     }
     Ok(joined)
+}
+
+/// Triangles per block of [`signed_formula_parts`].
+const BLOCK: usize = 64;
+
+/// A block of triangles on their way through [`signed_formula_parts`]: the f64 kernel fills in
+/// each triangle's inputs, geometry and edge values one at a time; then one loop without
+/// branches forms every triangle's static bound, which the compiler turns into vector code
+/// (several triangles per instruction). Field by field (a struct of arrays), so that the loop
+/// reads each quantity of consecutive triangles from consecutive memory.
+struct Block {
+    x: [[[f64; BLOCK]; 2]; 3],
+    w: [[f64; BLOCK]; 3],
+    area: [f64; BLOCK],
+    centre: [[f64; BLOCK]; 2],
+    len2: [[f64; BLOCK]; 3],
+    d_num: [[[f64; BLOCK]; 2]; 3],
+    h_num: [[f64; BLOCK]; 3],
+    /// The three edge values under the spec, in edge order.
+    values: [[f64; 3]; BLOCK],
+    /// The bound on the error of their sum, or infinity for a triangle the filter leaves to the
+    /// running bound (outside the guards, loose, or of computed zero area).
+    bound: [f64; BLOCK],
+}
+
+impl Block {
+    fn new() -> Box<Block> {
+        let z = [0.0; BLOCK];
+        Box::new(Block {
+            x: [[z; 2]; 3],
+            w: [z; 3],
+            area: z,
+            centre: [z; 2],
+            len2: [z; 3],
+            d_num: [[z; 2]; 3],
+            h_num: [z; 3],
+            values: [[0.0; 3]; BLOCK],
+            bound: z,
+        })
+    }
+
+    /// Runs the kernel on `triangles` (at most [`BLOCK`]), then bounds them.
+    fn fill(&mut self, topo: &Topology, labels: &Labels, spec: &EnergySpec, triangles: std::ops::Range<usize>) {
+        let n = triangles.len();
+        for (i, t) in triangles.enumerate() {
+            let (x, w) = triangle_inputs::<f64, _>(topo, labels, TriangleId::new(t));
+            for (v, p) in x.iter().enumerate() {
+                self.x[v][0][i] = p[0];
+                self.x[v][1][i] = p[1];
+                self.w[v][i] = w[v];
+            }
+            match LocalTerms::new(&x, &w) {
+                Ok(local) => {
+                    let g = &local.geometry;
+                    self.area[i] = g.doubled_signed_area;
+                    self.centre[0][i] = g.circumcenter[0];
+                    self.centre[1][i] = g.circumcenter[1];
+                    for (k, e) in g.edges.iter().enumerate() {
+                        self.len2[k][i] = e.len2;
+                        self.d_num[k][0][i] = e.d_num[0];
+                        self.d_num[k][1][i] = e.d_num[1];
+                        self.h_num[k][i] = e.h_num;
+                    }
+                    let normalizer = spec.normalization.factor(&g.doubled_signed_area);
+                    self.values[i] = std::array::from_fn(|k| local.moments[k].edge_value(spec, normalizer.as_ref()));
+                }
+                // A zero area fails the guards (`a ≥ 2⁻³⁰ m²`, or `m ≥ 2⁻³²` for a point).
+                Err(_) => self.area[i] = 0.0,
+            }
+        }
+        // One loop per normalization, so that none branches inside; each over the whole block
+        // (a fixed trip count, no bounds checks), the slots past `n` holding whatever an earlier
+        // block left there, read by nobody.
+        let _ = n;
+        let mut bound = [0.0; BLOCK];
+        match spec.normalization {
+            Normalization::None => self.bound_each(spec.star, Normalization::None, &mut bound),
+            Normalization::Area => self.bound_each(spec.star, Normalization::Area, &mut bound),
+            Normalization::Area2 => self.bound_each(spec.star, Normalization::Area2, &mut bound),
+        }
+        self.bound = bound;
+    }
+
+    #[inline(always)]
+    fn bound_each(&self, star: Star, normalization: Normalization, out: &mut [f64; BLOCK]) {
+        // The star's coefficients as numbers, read before the loop: a `match` on the star inside
+        // it kept the compiler from vectorizing it.
+        let twelfths = twelfths(star);
+        for (i, out) in out.iter_mut().enumerate() {
+            let (x, w, g) = self.triangle(i);
+            let bounds = MomentBounds::of(Scales::of(&x, &w, &g), &g);
+            let bound = bounds.triangle_bound(twelfths, normalization);
+            *out = if bounds.accepted { bound } else { f64::INFINITY };
+        }
+    }
+
+    /// Triangle `i`'s inputs and geometry, as the kernel computed them.
+    #[inline(always)]
+    fn triangle(&self, i: usize) -> ([[f64; 2]; 3], [f64; 3], TriangleGeometry<f64>) {
+        let x = std::array::from_fn(|v| [self.x[v][0][i], self.x[v][1][i]]);
+        let w = std::array::from_fn(|v| self.w[v][i]);
+        let edges = std::array::from_fn(|k| crate::geometry::EdgeData {
+            len2: self.len2[k][i],
+            d_num: [self.d_num[k][0][i], self.d_num[k][1][i]],
+            h_num: self.h_num[k][i],
+        });
+        (x, w, TriangleGeometry { doubled_signed_area: self.area[i], circumcenter: [self.centre[0][i], self.centre[1][i]], edges })
+    }
 }
 
 /// What one chunk of [`signed_formula_parts`] contributes: its sum, each triangle's part when
@@ -276,14 +385,20 @@ pub(crate) struct Scales {
     /// Bounds on every `L²_k`'s and every `D`'s error.
     eps_l: f64,
     eps_d: f64,
+    /// Whether the triangle is inside the guards. Outside them the fields are computed all the
+    /// same and mean nothing.
+    inside: bool,
 }
 
 impl Scales {
-    /// The scales of the triangle `x`, `w` whose geometry the kernel computed as `g`, or `None`
-    /// outside the guards that keep the proof's ranges (no overflow; every rounding term large
-    /// enough to absorb underflow; the divisors' errors under `2⁻²⁰` of their values).
+    /// The scales of the triangle `x`, `w` whose geometry the kernel computed as `g`, and
+    /// whether it is inside the guards that keep the proof's ranges (no overflow; every rounding
+    /// term large enough to absorb underflow; the divisors' errors under `2⁻²⁰` of their values).
+    ///
+    /// Without a branch (the guards combine with `&`, not `&&`), so that a loop over a block of
+    /// triangles compiles to vector code ([`signed_formula_parts`]).
     #[inline(always)]
-    pub(crate) fn of(x: &[[f64; 2]; 3], w: &[f64; 3], g: &TriangleGeometry<f64>) -> Option<Scales> {
+    pub(crate) fn of(x: &[[f64; 2]; 3], w: &[f64; 3], g: &TriangleGeometry<f64>) -> Scales {
         // The kernel's own edge vectors from x_0 (the same subtractions, so the same bits).
         let e = [x[1][0] - x[0][0], x[1][1] - x[0][1], x[2][0] - x[0][0], x[2][1] - x[0][1]];
         let m = larger(larger(e[0].abs(), e[1].abs()), larger(e[2].abs(), e[3].abs()));
@@ -296,14 +411,12 @@ impl Scales {
         // is finite only if each is (an overflowing sum only sends a finite triangle to the
         // running bound).
         let sum = x[0][0] + x[0][1] + x[1][0] + x[1][1] + x[2][0] + x[2][1] + w[0] + w[1] + w[2];
-        let inside = sum.is_finite()
-            && (m >= 2f64.powi(-32) && m <= 2f64.powi(32))
-            && omega <= 2f64.powi(20) * m2
-            && a >= 2f64.powi(-30) * m2
-            && len2_min >= 2f64.powi(-27) * m2;
-        if !inside {
-            return None;
-        }
+        let guards = sum.is_finite()
+            & (m >= 2f64.powi(-32))
+            & (m <= 2f64.powi(32))
+            & (omega <= 2f64.powi(20) * m2)
+            & (a >= 2f64.powi(-30) * m2)
+            & (len2_min >= 2f64.powi(-27) * m2);
         let s = m2 + omega;
         let eps_a = 8.0 * U * m2;
         let inv_a = 1.0 / a;
@@ -315,9 +428,7 @@ impl Scales {
         let r = back * (1.0 + 2.0 * U) + 2.0 * U * larger(c[0].abs(), c[1].abs());
         // |r| ≤ 2 S m / a always (§3.5); past twice that, the roundings of w(Δ) dominate (a small
         // triangle far from the origin) and the proof's ranges (§6) need r's natural size.
-        if !(r <= 4.0 * s * m * inv_a) {
-            return None;
-        }
+        let inside = guards & (r <= 4.0 * s * m * inv_a);
         let eps_r = (18.01 * U * s * m + r * eps_a) * inv_a + 2.0 * U * r;
         // s = r − rel_i (§3.6), and edge k's vector: ê₂ − ê₁ for k = 0, a copy of ±ê for k = 1, 2.
         let eps_s = eps_r + 2.0 * U * m + U * r;
@@ -326,7 +437,7 @@ impl Scales {
             let (maj_u, eps_u) = if k == 0 { (2.0 * m, 4.0 * U * m) } else { (m, U * m) };
             2.0 * (maj_u * eps_s + maj_s * eps_u + U * maj_u * maj_s) + U * g.edges[k].h_num.abs()
         });
-        Some(Scales { a, eps_a, eps_h, eps_l: 48.0 * U * m2, eps_d: 56.0 * U * s })
+        Scales { a, eps_a, eps_h, eps_l: 48.0 * U * m2, eps_d: 56.0 * U * s, inside }
     }
 }
 
@@ -344,11 +455,15 @@ pub(crate) struct MomentBounds {
     /// term needs (§5: the bound is linear in them).
     d3h_sum: (f64, f64),
     dh3_sum: (f64, f64),
+    /// Whether the static bounds stand in for the running ones: the triangle is inside the
+    /// guards and its bounds are not loose ([`LOOSE`]).
+    accepted: bool,
 }
 
 impl MomentBounds {
+    /// The moment bounds from the triangle's scales, without a branch (as [`Scales::of`]).
     #[inline(always)]
-    fn of(scales: Scales, g: &TriangleGeometry<f64>) -> Option<MomentBounds> {
+    fn of(scales: Scales, g: &TriangleGeometry<f64>) -> MomentBounds {
         let Scales { eps_h, eps_l, eps_d, .. } = scales;
         let mut d3h = [(0.0, 0.0); 3];
         let mut dh3 = [(0.0, 0.0); 3];
@@ -379,10 +494,15 @@ impl MomentBounds {
             d3h[k] = (maj_d3h, eps_d3h);
             dh3[k] = (maj_dh3, eps_dh3);
         }
-        if !(d3h_sum.1 + dh3_sum.1 <= LOOSE * (d3h_sum.0 + dh3_sum.0)) {
-            return None;
-        }
-        Some(MomentBounds { scales, d3h, dh3, d3h_sum, dh3_sum })
+        let accepted = scales.inside & (d3h_sum.1 + dh3_sum.1 <= LOOSE * (d3h_sum.0 + dh3_sum.0));
+        MomentBounds { scales, d3h, dh3, d3h_sum, dh3_sum, accepted }
+    }
+
+    /// The bounds of a triangle the filter takes, `None` for one it leaves to the running bound.
+    #[inline(always)]
+    fn accepted(x: &[[f64; 2]; 3], w: &[f64; 3], g: &TriangleGeometry<f64>) -> Option<MomentBounds> {
+        let bounds = MomentBounds::of(Scales::of(x, w, g), g);
+        bounds.accepted.then_some(bounds)
     }
 
     /// Bounds on the errors of this triangle's three edge values under `spec`: the star's
@@ -390,15 +510,16 @@ impl MomentBounds {
     #[inline(always)]
     fn edge_bounds(&self, spec: &EnergySpec) -> [f64; 3] {
         let normalizer = self.normalizer(spec.normalization);
-        std::array::from_fn(|k| star_bound(spec, self.d3h[k], self.dh3[k], normalizer))
+        let twelfths = twelfths(spec.star);
+        std::array::from_fn(|k| star_bound(twelfths, self.d3h[k], self.dh3[k], normalizer))
     }
 
     /// A bound on the error of the sum of this triangle's three edge values under `spec`: the
     /// edges' bounds of [`MomentBounds::edge_bounds`] summed, formed once from the edges' summed
     /// moment bounds (§5: every step is linear in them, with non-negative coefficients).
     #[inline(always)]
-    fn triangle_bound(&self, spec: &EnergySpec) -> f64 {
-        star_bound(spec, self.d3h_sum, self.dh3_sum, self.normalizer(spec.normalization))
+    fn triangle_bound(&self, twelfths: (f64, f64), normalization: Normalization) -> f64 {
+        star_bound(twelfths, self.d3h_sum, self.dh3_sum, self.normalizer(normalization))
     }
 
     /// The normalizer's (majorant, error bound), if `normalization` has one (§5).
@@ -424,12 +545,17 @@ impl MomentBounds {
     }
 }
 
-/// The bound on `(c_p d3h + c_q dh3) / 12` times the normalizer, from the `(majorant, error
-/// bound)` of `d3h` and of `dh3` (§5), doubled ([`SAFETY`]).
+/// The star's `(c_p, c_q)` (`Star::twelfths`) as f64.
 #[inline(always)]
-fn star_bound(spec: &EnergySpec, d3h: (f64, f64), dh3: (f64, f64), normalizer: Option<(f64, f64)>) -> f64 {
-    let (cp, cq) = spec.star.twelfths();
-    let (cp, cq) = (cp as f64, cq as f64);
+fn twelfths(star: Star) -> (f64, f64) {
+    let (cp, cq) = star.twelfths();
+    (cp as f64, cq as f64)
+}
+
+/// The bound on `(c_p d3h + c_q dh3) / 12` times the normalizer, from the star's `(c_p, c_q)`
+/// and the `(majorant, error bound)` of `d3h` and of `dh3` (§5), doubled ([`SAFETY`]).
+#[inline(always)]
+fn star_bound((cp, cq): (f64, f64), d3h: (f64, f64), dh3: (f64, f64), normalizer: Option<(f64, f64)>) -> f64 {
     let maj_t = (cp * d3h.0 + cq * dh3.0) / 12.0;
     let eps_t = (cp * d3h.1 + cq * dh3.1) / 12.0 + 3.0 * U * maj_t;
     let eps_v = match normalizer {
@@ -499,7 +625,7 @@ mod tests {
         let all = triangles(7, 3000);
         for (x, w) in &all {
             let Ok(local) = LocalTerms::new(x, w) else { continue };
-            let Some(bounds) = Scales::of(x, w, &local.geometry).and_then(|sc| MomentBounds::of(sc, &local.geometry)) else { continue };
+            let Some(bounds) = MomentBounds::accepted(x, w, &local.geometry) else { continue };
             accepted += 1;
             let exact = LocalTerms::new(&x.map(|p| p.map(Exact::from_f64)), &w.map(Exact::from_f64)).unwrap();
             for k in 0..3 {
@@ -526,14 +652,14 @@ mod tests {
 
     #[test]
     fn triangles_outside_the_guards_take_the_running_bound() {
-        let g = |x: &[[f64; 2]; 3], w: &[f64; 3]| Scales::of(x, w, &triangle_geometry(x, w).unwrap());
+        let inside = |x: &[[f64; 2]; 3], w: &[f64; 3]| Scales::of(x, w, &triangle_geometry(x, w).unwrap()).inside;
         let ok = [[0.0, 0.0], [1.0, 0.0], [0.3, 0.8]];
-        assert!(g(&ok, &[0.0; 3]).is_some());
+        assert!(inside(&ok, &[0.0; 3]));
         // A needle past m²/a = 2³⁰, weights past 2²⁰ m², a triangle 2⁻⁴⁰ across, a NaN.
-        assert!(g(&[[0.0, 0.0], [1.0, 0.0], [0.5, 1e-10]], &[0.0; 3]).is_none());
-        assert!(g(&ok, &[0.0, 0.0, 1e7]).is_none());
-        assert!(g(&ok.map(|p| p.map(|c| c * 2f64.powi(-40))), &[0.0; 3]).is_none());
-        assert!(g(&ok, &[0.0, f64::NAN, 0.0]).is_none());
+        assert!(!inside(&[[0.0, 0.0], [1.0, 0.0], [0.5, 1e-10]], &[0.0; 3]));
+        assert!(!inside(&ok, &[0.0, 0.0, 1e7]));
+        assert!(!inside(&ok.map(|p| p.map(|c| c * 2f64.powi(-40))), &[0.0; 3]));
+        assert!(!inside(&ok, &[0.0, f64::NAN, 0.0]));
     }
 
     /// On an ordinary mesh the filter takes every triangle, changes no value bit, and its total
