@@ -266,17 +266,41 @@ impl Block {
                 Err(_) => self.area[i] = 0.0,
             }
         }
-        // One loop per normalization, so that none branches inside; each over the whole block
-        // (a fixed trip count, no bounds checks), the slots past `n` holding whatever an earlier
-        // block left there, read by nobody.
         let _ = n;
+        self.bound = self.bounds(spec);
+    }
+
+    /// Every slot's bound (the slots past the block's triangles hold whatever an earlier block
+    /// left there, and nobody reads their bounds): on x86-64 with AVX2, detected at run time, in
+    /// four-lane vector code, else in the baseline's two lanes. The same operations in the same
+    /// order either way, so the same bits (and no fused multiply-add: Rust never contracts
+    /// `a * b + c`); a test checks it.
+    fn bounds(&self, spec: &EnergySpec) -> [f64; BLOCK] {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: `bounds_avx2` needs only AVX2, which the CPU has (checked just above).
+            return unsafe { self.bounds_avx2(spec) };
+        }
+        self.bounds_baseline(spec)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn bounds_avx2(&self, spec: &EnergySpec) -> [f64; BLOCK] {
+        self.bounds_baseline(spec)
+    }
+
+    /// One loop per normalization, so that none branches inside; each over the whole block (a
+    /// fixed trip count, no bounds checks).
+    #[inline(always)]
+    fn bounds_baseline(&self, spec: &EnergySpec) -> [f64; BLOCK] {
         let mut bound = [0.0; BLOCK];
         match spec.normalization {
             Normalization::None => self.bound_each(spec.star, Normalization::None, &mut bound),
             Normalization::Area => self.bound_each(spec.star, Normalization::Area, &mut bound),
             Normalization::Area2 => self.bound_each(spec.star, Normalization::Area2, &mut bound),
         }
-        self.bound = bound;
+        bound
     }
 
     #[inline(always)]
@@ -716,5 +740,23 @@ mod tests {
             }
         }
         assert!(fallbacks > 0, "no triangle took the running bound");
+    }
+
+    /// The block's bounds in AVX2 code are the baseline's, bit for bit (where the CPU has AVX2).
+    #[test]
+    fn vector_widths_give_the_same_bound_bits() {
+        let mesh = crate::testmeshes::jittered_grid(6, 12, 12, 0.25, 0.01);
+        let mut block = Block::new();
+        block.fill(&mesh.topology, &mesh.labels, &specs()[0], 0..BLOCK);
+        for spec in specs() {
+            let baseline = block.bounds_baseline(&spec);
+            assert!(baseline.iter().all(|b| b.is_finite() && *b > 0.0), "{spec}: a triangle fell back");
+            assert_eq!(block.bounds(&spec).map(f64::to_bits), baseline.map(f64::to_bits), "{spec}");
+            #[cfg(target_arch = "x86_64")]
+            if std::arch::is_x86_feature_detected!("avx2") {
+                // SAFETY: the CPU has AVX2.
+                assert_eq!(unsafe { block.bounds_avx2(&spec) }.map(f64::to_bits), baseline.map(f64::to_bits), "{spec}");
+            }
+        }
     }
 }
