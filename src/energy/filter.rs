@@ -12,7 +12,9 @@
 //!
 //! The visit reads these bounds per term ([`StaticFilter`]). Under a spec that counts every term
 //! (\[H\]'s signed formula, the CLI's default) nothing reads a single term's bound or sign, so
-//! [`signed_formula_parts`] runs the pass itself and bounds each triangle once.
+//! [`signed_formula_parts`] runs the pass itself and bounds each triangle once, a [`Block`] of
+//! triangles at a time: the bound's arithmetic has no branch, so the compiler runs it on several
+//! triangles per instruction.
 //!
 //! A triangle outside the guards is evaluated in `Bounded<f64>` instead: a needle beyond
 //! `m²/a = 2³⁰`, an edge `2¹³·⁵` times shorter than `m`, weights more than `2²⁰ m²`, coordinates
