@@ -154,24 +154,16 @@ pub(crate) fn signed_formula_parts(
             let triangles = first..(first + BLOCK).min(range.end);
             block.fill(topo, labels, spec, triangles.clone());
             for (i, t) in triangles.enumerate() {
-                let mut part = BoundedSum::new();
-                let bound = block.bound[i];
-                if bound < f64::INFINITY {
+                let bound = block.out.bound[i];
+                let part = if bound < f64::INFINITY {
                     for value in block.values[i] {
                         chunk.add_value(value);
-                        part.add_value(value);
                     }
                     chunk.add_bound(bound);
-                    part.add_bound(bound);
+                    Bounded { value: block.out.part_value[i], bound: block.out.part_bound[i] }
                 } else {
-                    let tid = TriangleId::new(t);
-                    let local: LocalTerms<Bounded<f64>> = super::assemble::Generic.terms(topo, labels, tid)?;
-                    for term in local.edge_values(spec) {
-                        chunk.add(term.clone());
-                        part.add(term);
-                    }
-                }
-                let part = part.total();
+                    running_part(topo, labels, spec, TriangleId::new(t), &mut chunk)?
+                };
                 // The first largest wins, as in the reports built from per-triangle parts.
                 if worst.is_none_or(|(_, b)| part.bound > b) {
                     worst = Some((t, part.bound));
@@ -218,9 +210,20 @@ struct Block {
     h_num: [[f64; BLOCK]; 3],
     /// The three edge values under the spec, in edge order.
     values: [[f64; 3]; BLOCK],
-    /// The bound on the error of their sum, or infinity for a triangle the filter leaves to the
-    /// running bound (outside the guards, loose, or of computed zero area).
+    /// The bounds and the triangles' parts.
+    out: BlockBounds,
+}
+
+/// What the vector loop of a [`Block`] forms for each of its triangles.
+#[derive(Clone, Copy)]
+struct BlockBounds {
+    /// The bound on the errors of the three edge values, or infinity for a triangle the filter
+    /// leaves to the running bound (outside the guards, loose, or of computed zero area).
     bound: [f64; BLOCK],
+    /// The triangle's part, as the visit's per-triangle parts add it: the three values summed
+    /// in order, and `bound` plus that sum's rounding.
+    part_value: [f64; BLOCK],
+    part_bound: [f64; BLOCK],
 }
 
 impl Block {
@@ -235,14 +238,16 @@ impl Block {
             d_num: [[z; 2]; 3],
             h_num: [z; 3],
             values: [[0.0; 3]; BLOCK],
-            bound: z,
+            out: BlockBounds { bound: z, part_value: z, part_bound: z },
         })
     }
 
     /// Runs the kernel on `triangles` (at most [`BLOCK`]), then bounds them.
     fn fill(&mut self, topo: &Topology, labels: &Labels, spec: &EnergySpec, triangles: std::ops::Range<usize>) {
-        let n = triangles.len();
-        for (i, t) in triangles.enumerate() {
+        // With `n ≤ BLOCK` known, the slots' indices need no bounds checks.
+        let n = triangles.len().min(BLOCK);
+        for i in 0..n {
+            let t = triangles.start + i;
             let (x, w) = triangle_inputs::<f64, _>(topo, labels, TriangleId::new(t));
             for (v, p) in x.iter().enumerate() {
                 self.x[v][0][i] = p[0];
@@ -269,7 +274,7 @@ impl Block {
             }
         }
         let _ = n;
-        self.bound = self.bounds(spec);
+        self.out = self.bounds(spec);
     }
 
     /// Every slot's bound (the slots past the block's triangles hold whatever an earlier block
@@ -277,7 +282,7 @@ impl Block {
     /// four-lane vector code, else in the baseline's two lanes. The same operations in the same
     /// order either way, so the same bits (and no fused multiply-add: Rust never contracts
     /// `a * b + c`); a test checks it.
-    fn bounds(&self, spec: &EnergySpec) -> [f64; BLOCK] {
+    fn bounds(&self, spec: &EnergySpec) -> BlockBounds {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: `bounds_avx2` needs only AVX2, which the CPU has (checked just above).
@@ -288,33 +293,41 @@ impl Block {
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn bounds_avx2(&self, spec: &EnergySpec) -> [f64; BLOCK] {
+    fn bounds_avx2(&self, spec: &EnergySpec) -> BlockBounds {
         self.bounds_baseline(spec)
     }
 
     /// One loop per normalization, so that none branches inside; each over the whole block (a
     /// fixed trip count, no bounds checks).
     #[inline(always)]
-    fn bounds_baseline(&self, spec: &EnergySpec) -> [f64; BLOCK] {
-        let mut bound = [0.0; BLOCK];
+    fn bounds_baseline(&self, spec: &EnergySpec) -> BlockBounds {
+        let z = [0.0; BLOCK];
+        let mut out = BlockBounds { bound: z, part_value: z, part_bound: z };
         match spec.normalization {
-            Normalization::None => self.bound_each(spec.star, Normalization::None, &mut bound),
-            Normalization::Area => self.bound_each(spec.star, Normalization::Area, &mut bound),
-            Normalization::Area2 => self.bound_each(spec.star, Normalization::Area2, &mut bound),
+            Normalization::None => self.bound_each(spec.star, Normalization::None, &mut out),
+            Normalization::Area => self.bound_each(spec.star, Normalization::Area, &mut out),
+            Normalization::Area2 => self.bound_each(spec.star, Normalization::Area2, &mut out),
         }
-        bound
+        out
     }
 
     #[inline(always)]
-    fn bound_each(&self, star: Star, normalization: Normalization, out: &mut [f64; BLOCK]) {
+    fn bound_each(&self, star: Star, normalization: Normalization, out: &mut BlockBounds) {
         // The star's coefficients as numbers, read before the loop: a `match` on the star inside
         // it kept the compiler from vectorizing it.
         let twelfths = twelfths(star);
-        for (i, out) in out.iter_mut().enumerate() {
+        for i in 0..BLOCK {
             let (x, w, g) = self.triangle(i);
-            let bounds = MomentBounds::of(Scales::of(&x, &w, &g), &g);
-            let bound = bounds.triangle_bound(twelfths, normalization);
-            *out = if bounds.accepted { bound } else { f64::INFINITY };
+            let moments = MomentBounds::of(Scales::of(&x, &w, &g), &g);
+            let bound = moments.triangle_bound(twelfths, normalization);
+            let mut part = BoundedSum::new();
+            for value in self.values[i] {
+                part.add_value(value);
+            }
+            part.add_bound(bound);
+            let part = part.total();
+            out.bound[i] = if moments.accepted { bound } else { f64::INFINITY };
+            (out.part_value[i], out.part_bound[i]) = (part.value, part.bound);
         }
     }
 
@@ -330,6 +343,20 @@ impl Block {
         });
         (x, w, TriangleGeometry { doubled_signed_area: self.area[i], circumcenter: [self.centre[0][i], self.centre[1][i]], edges })
     }
+}
+
+/// A triangle the filter leaves to the running bound: its terms added to the chunk's sum, and
+/// its own part. Rare, so kept out of the loop's way.
+#[cold]
+#[inline(never)]
+fn running_part(topo: &Topology, labels: &Labels, spec: &EnergySpec, t: TriangleId, chunk: &mut BoundedSum) -> Result<Bounded<f64>, EnergyError> {
+    let local: LocalTerms<Bounded<f64>> = super::assemble::Generic.terms(topo, labels, t)?;
+    let mut part = BoundedSum::new();
+    for term in local.edge_values(spec) {
+        chunk.add(term.clone());
+        part.add(term);
+    }
+    Ok(part.total())
 }
 
 /// What one chunk of [`signed_formula_parts`] contributes: its sum, each triangle's part when
@@ -750,14 +777,15 @@ mod tests {
         let mesh = crate::testmeshes::jittered_grid(6, 12, 12, 0.25, 0.01);
         let mut block = Block::new();
         block.fill(&mesh.topology, &mesh.labels, &specs()[0], 0..BLOCK);
+        let bits = |b: BlockBounds| [b.bound, b.part_value, b.part_bound].map(|a| a.map(f64::to_bits));
         for spec in specs() {
             let baseline = block.bounds_baseline(&spec);
-            assert!(baseline.iter().all(|b| b.is_finite() && *b > 0.0), "{spec}: a triangle fell back");
-            assert_eq!(block.bounds(&spec).map(f64::to_bits), baseline.map(f64::to_bits), "{spec}");
+            assert!(baseline.bound.iter().all(|b| b.is_finite() && *b > 0.0), "{spec}: a triangle fell back");
+            assert_eq!(bits(block.bounds(&spec)), bits(baseline), "{spec}");
             #[cfg(target_arch = "x86_64")]
             if std::arch::is_x86_feature_detected!("avx2") {
                 // SAFETY: the CPU has AVX2.
-                assert_eq!(unsafe { block.bounds_avx2(&spec) }.map(f64::to_bits), baseline.map(f64::to_bits), "{spec}");
+                assert_eq!(bits(unsafe { block.bounds_avx2(&spec) }), bits(baseline), "{spec}");
             }
         }
     }
