@@ -152,25 +152,21 @@ pub(crate) fn signed_formula_parts(
         let mut block = Block::new();
         for first in range.clone().step_by(BLOCK) {
             let triangles = first..(first + BLOCK).min(range.end);
-            block.fill(topo, labels, spec, triangles.clone());
-            for (i, t) in triangles.enumerate() {
-                let bound = block.out.bound[i];
-                let part = if bound < f64::INFINITY {
-                    for value in block.values[i] {
-                        chunk.add_value(value);
-                    }
-                    chunk.add_bound(bound);
-                    Bounded { value: block.out.part_value[i], bound: block.out.part_bound[i] }
-                } else {
-                    running_part(topo, labels, spec, TriangleId::new(t), &mut chunk)?
-                };
-                // The first largest wins, as in the reports built from per-triangle parts.
-                if worst.is_none_or(|(_, b)| part.bound > b) {
-                    worst = Some((t, part.bound));
-                }
-                if keep_per_triangle {
-                    per_triangle.push(part);
-                }
+            let n = triangles.len();
+            let summed = block.fill(topo, labels, spec, triangles.clone(), &mut chunk);
+            let mut sums = block.out.sums(n);
+            if summed < n || !(sums.bound < f64::INFINITY) {
+                block.take_fallbacks(topo, labels, spec, triangles, summed, &mut chunk)?;
+                sums = block.out.sums(n);
+            }
+            chunk.add_bound(sums.bound);
+            // The first largest wins, as in the reports built from per-triangle parts.
+            if worst.is_none_or(|(_, b)| sums.largest_part > b) {
+                let i = block.out.part_bound[..n].iter().position(|&b| b == sums.largest_part).unwrap_or(0);
+                worst = Some((first + i, sums.largest_part));
+            }
+            if keep_per_triangle {
+                per_triangle.extend((0..n).map(|i| Bounded { value: block.out.part_value[i], bound: block.out.part_bound[i] }));
             }
         }
         Ok(ChunkParts { total: chunk.total(), per_triangle, worst })
@@ -214,6 +210,15 @@ struct Block {
     out: BlockBounds,
 }
 
+/// Lanes of the sums over a block ([`BlockBounds::sums`]).
+const LANES: usize = 4;
+
+/// A block's bounds summed, and the largest bound of a triangle's part.
+struct BlockSums {
+    bound: f64,
+    largest_part: f64,
+}
+
 /// What the vector loop of a [`Block`] forms for each of its triangles.
 #[derive(Clone, Copy)]
 struct BlockBounds {
@@ -224,6 +229,29 @@ struct BlockBounds {
     /// in order, and `bound` plus that sum's rounding.
     part_value: [f64; BLOCK],
     part_bound: [f64; BLOCK],
+}
+
+impl BlockBounds {
+    /// Over the block's first `n` slots: the bounds summed and the largest bound of a part.
+    /// The sum runs in [`LANES`] lanes, so in vector code: its order does not matter to the
+    /// proof (a sum of non-negative numbers, whose rounding [`SUM_SLACK`] covers in any order),
+    /// and it is the same for any number of threads (blocks never straddle chunks).
+    #[inline(always)]
+    fn sums(&self, n: usize) -> BlockSums {
+        let (mut sum, mut largest) = ([0.0; LANES], [0.0; LANES]);
+        for first in (0..BLOCK).step_by(LANES) {
+            for lane in 0..LANES {
+                let i = first + lane;
+                let (bound, part) = if i < n { (self.bound[i], self.part_bound[i]) } else { (0.0, 0.0) };
+                sum[lane] += bound;
+                largest[lane] = larger(largest[lane], part);
+            }
+        }
+        BlockSums {
+            bound: (sum[0] + sum[1]) + (sum[2] + sum[3]),
+            largest_part: larger(larger(largest[0], largest[1]), larger(largest[2], largest[3])),
+        }
+    }
 }
 
 impl Block {
@@ -242,10 +270,17 @@ impl Block {
         })
     }
 
-    /// Runs the kernel on `triangles` (at most [`BLOCK`]), then bounds them.
-    fn fill(&mut self, topo: &Topology, labels: &Labels, spec: &EnergySpec, triangles: std::ops::Range<usize>) {
+    /// Runs the kernel on `triangles` (at most [`BLOCK`]) and adds their values to `chunk`'s sum,
+    /// in order, up to the first triangle the f64 kernel fails on (a computed zero area); then
+    /// bounds them. Returns how many triangles' values it added.
+    ///
+    /// The values are added here, not after the bounds: the sum is a chain of dependent
+    /// additions, which the kernel's own work hides (as in the bare kernel) and which would stall
+    /// a loop of its own.
+    fn fill(&mut self, topo: &Topology, labels: &Labels, spec: &EnergySpec, triangles: std::ops::Range<usize>, chunk: &mut BoundedSum) -> usize {
         // With `n ≤ BLOCK` known, the slots' indices need no bounds checks.
         let n = triangles.len().min(BLOCK);
+        let mut summed = n;
         for i in 0..n {
             let t = triangles.start + i;
             let (x, w) = triangle_inputs::<f64, _>(topo, labels, TriangleId::new(t));
@@ -268,13 +303,63 @@ impl Block {
                     }
                     let normalizer = spec.normalization.factor(&g.doubled_signed_area);
                     self.values[i] = std::array::from_fn(|k| local.moments[k].edge_value(spec, normalizer.as_ref()));
+                    if i < summed {
+                        for value in self.values[i] {
+                            chunk.add_value(value);
+                        }
+                    }
                 }
-                // A zero area fails the guards (`a ≥ 2⁻³⁰ m²`, or `m ≥ 2⁻³²` for a point).
-                Err(_) => self.area[i] = 0.0,
+                // A zero area fails the guards (`a ≥ 2⁻³⁰ m²`, or `m ≥ 2⁻³²` for a point). The
+                // running bound gives this triangle's values, so the sum waits for it.
+                Err(_) => {
+                    self.area[i] = 0.0;
+                    summed = summed.min(i);
+                }
             }
         }
-        let _ = n;
         self.out = self.bounds(spec);
+        summed
+    }
+
+    /// The block's triangles that the filter leaves to the running bound, in order: their
+    /// bounds (their terms' bounds summed) and parts in `out`; and the values of the triangles
+    /// from `summed` on, which [`Block::fill`] did not add to `chunk`. Rare, so out of the
+    /// common path's way.
+    #[cold]
+    #[inline(never)]
+    fn take_fallbacks(
+        &mut self,
+        topo: &Topology,
+        labels: &Labels,
+        spec: &EnergySpec,
+        triangles: std::ops::Range<usize>,
+        summed: usize,
+        chunk: &mut BoundedSum,
+    ) -> Result<(), EnergyError> {
+        for (i, t) in triangles.enumerate() {
+            if self.out.bound[i] < f64::INFINITY {
+                if i >= summed {
+                    for value in self.values[i] {
+                        chunk.add_value(value);
+                    }
+                }
+                continue;
+            }
+            let local: LocalTerms<Bounded<f64>> = super::assemble::Generic.terms(topo, labels, TriangleId::new(t))?;
+            let (mut part, mut bound) = (BoundedSum::new(), 0.0);
+            for (k, term) in local.edge_values(spec).into_iter().enumerate() {
+                // The running bound's values are the f64 kernel's bits.
+                debug_assert!(i >= summed || self.values[i][k].to_bits() == term.value.to_bits());
+                if i >= summed {
+                    chunk.add_value(term.value);
+                }
+                bound += term.bound;
+                part.add(term);
+            }
+            let part = part.total();
+            (self.out.bound[i], self.out.part_value[i], self.out.part_bound[i]) = (bound, part.value, part.bound);
+        }
+        Ok(())
     }
 
     /// Every slot's bound (the slots past the block's triangles hold whatever an earlier block
@@ -343,20 +428,6 @@ impl Block {
         });
         (x, w, TriangleGeometry { doubled_signed_area: self.area[i], circumcenter: [self.centre[0][i], self.centre[1][i]], edges })
     }
-}
-
-/// A triangle the filter leaves to the running bound: its terms added to the chunk's sum, and
-/// its own part. Rare, so kept out of the loop's way.
-#[cold]
-#[inline(never)]
-fn running_part(topo: &Topology, labels: &Labels, spec: &EnergySpec, t: TriangleId, chunk: &mut BoundedSum) -> Result<Bounded<f64>, EnergyError> {
-    let local: LocalTerms<Bounded<f64>> = super::assemble::Generic.terms(topo, labels, t)?;
-    let mut part = BoundedSum::new();
-    for term in local.edge_values(spec) {
-        chunk.add(term.clone());
-        part.add(term);
-    }
-    Ok(part.total())
 }
 
 /// What one chunk of [`signed_formula_parts`] contributes: its sum, each triangle's part when
@@ -776,7 +847,7 @@ mod tests {
     fn vector_widths_give_the_same_bound_bits() {
         let mesh = crate::testmeshes::jittered_grid(6, 12, 12, 0.25, 0.01);
         let mut block = Block::new();
-        block.fill(&mesh.topology, &mesh.labels, &specs()[0], 0..BLOCK);
+        block.fill(&mesh.topology, &mesh.labels, &specs()[0], 0..BLOCK, &mut BoundedSum::new());
         let bits = |b: BlockBounds| [b.bound, b.part_value, b.part_bound].map(|a| a.map(f64::to_bits));
         for spec in specs() {
             let baseline = block.bounds_baseline(&spec);
