@@ -400,11 +400,11 @@ impl Block {
     fn bound_each(&self, star: Star, normalization: Normalization, out: &mut BlockBounds) {
         // The star's coefficients as numbers, read before the loop: a `match` on the star inside
         // it kept the compiler from vectorizing it.
-        let twelfths = twelfths(star);
+        let weights = star_weights(star);
         for i in 0..BLOCK {
             let (x, w, g) = self.triangle(i);
             let moments = MomentBounds::of(Scales::of(&x, &w, &g), &g);
-            let bound = moments.triangle_bound(twelfths, normalization);
+            let bound = moments.triangle_bound(weights, normalization);
             let mut part = BoundedSum::new();
             for value in self.values[i] {
                 part.add_value(value);
@@ -472,7 +472,9 @@ impl BoundedSum {
 impl TermSum<Bounded<f64>> for BoundedSum {
     #[inline(always)]
     fn new() -> Self {
-        BoundedSum { value: 0.0, bounds: 0.0, partials: 0.0 }
+        // The sums of non-negative numbers start at −0, which the compiler can drop from the
+        // first addition (`−0 + x` is `x` for every `x`); the value starts at +0, as `Scalar::zero`.
+        BoundedSum { value: 0.0, bounds: -0.0, partials: -0.0 }
     }
     #[inline(always)]
     fn add(&mut self, term: Bounded<f64>) {
@@ -509,6 +511,10 @@ pub(crate) struct Scales {
     /// Bounds on every `L²_k`'s and every `D`'s error.
     eps_l: f64,
     eps_d: f64,
+    /// Upper bounds of `1/b_A` and of each edge's `1/b_L` (`b_A = a − ε_A`, `b_L = L̂²_k − ε_L`),
+    /// which is all the bounds need of them ([`GUARDED_DIVISOR`]).
+    inv_ba: f64,
+    inv_bl: [f64; 3],
     /// Whether the triangle is inside the guards. Outside them the fields are computed all the
     /// same and mean nothing.
     inside: bool,
@@ -543,7 +549,13 @@ impl Scales {
             & (len2_min >= 2f64.powi(-27) * m2);
         let s = m2 + omega;
         let eps_a = 8.0 * U * m2;
+        let eps_l = 48.0 * U * m2;
+        // The divisions read only the kernel's `a` and `L̂²_k`, so they start at once instead of
+        // waiting for `m` (one triangle's bound is a long chain of dependent operations, and its
+        // length is what the vector loop's time follows).
         let inv_a = 1.0 / a;
+        let inv_ba = inv_a * GUARDED_DIVISOR;
+        let inv_bl = [l0, l1, l2].map(|l| GUARDED_DIVISOR / l);
         // The circumcenter from x_0, r = N / A (§3.5): N's error is of the order of S m, the
         // division's of the area's relative error. The kernel keeps only w(Δ) = fl(r + x_0), so
         // r's size is taken back from it, with the two roundings between.
@@ -553,15 +565,16 @@ impl Scales {
         // |r| ≤ 2 S m / a always (§3.5); past twice that, the roundings of w(Δ) dominate (a small
         // triangle far from the origin) and the proof's ranges (§6) need r's natural size.
         let inside = guards & (r <= 4.0 * s * m * inv_a);
-        let eps_r = (18.01 * U * s * m + r * eps_a) * inv_a + 2.0 * U * r;
+        let eps_r = (18.01 * U * m * s + r * eps_a) * inv_a + 2.0 * U * r;
         // s = r − rel_i (§3.6), and edge k's vector: ê₂ − ê₁ for k = 0, a copy of ±ê for k = 1, 2.
-        let eps_s = eps_r + 2.0 * U * m + U * r;
+        let eps_s = eps_r + (2.0 * U * m + U * r);
         let maj_s = r + m + eps_r;
-        let eps_h = std::array::from_fn(|k| {
-            let (maj_u, eps_u) = if k == 0 { (2.0 * m, 4.0 * U * m) } else { (m, U * m) };
-            2.0 * (maj_u * eps_s + maj_s * eps_u + U * maj_u * maj_s) + U * g.edges[k].h_num.abs()
-        });
-        Scales { a, eps_a, eps_h, eps_l: 48.0 * U * m2, eps_d: 56.0 * U * s, inside }
+        // ε_H,k = 2(M_u ε_s + M_s ε_u + u M_u M_s) + u|Ĥ_k| (§3.7), with (M_u, ε_u) = (2m, 4um)
+        // for k = 0 and (m, um) otherwise: 4c + 12d and 2c + 4d, where c = m ε_s and d = u m M_s.
+        let (c, d) = (m * eps_s, U * m * maj_s);
+        let shared = [4.0 * c + 12.0 * d, 2.0 * c + 4.0 * d];
+        let eps_h = std::array::from_fn(|k| shared[(k != 0) as usize] + U * g.edges[k].h_num.abs());
+        Scales { a, eps_a, eps_h, eps_l, eps_d: 56.0 * U * s, inv_ba, inv_bl, inside }
     }
 }
 
@@ -588,15 +601,16 @@ impl MomentBounds {
     /// The moment bounds from the triangle's scales, without a branch (as [`Scales::of`]).
     #[inline(always)]
     fn of(scales: Scales, g: &TriangleGeometry<f64>) -> MomentBounds {
-        let Scales { eps_h, eps_l, eps_d, .. } = scales;
+        let Scales { eps_h, eps_l, eps_d, inv_bl, .. } = scales;
         let mut d3h = [(0.0, 0.0); 3];
         let mut dh3 = [(0.0, 0.0); 3];
         // Compared over the whole triangle: an edge whose H is near 0 has a bound near its own
         // (tiny) size, and that costs nothing against the triangle's other terms.
-        let (mut d3h_sum, mut dh3_sum) = ((0.0, 0.0), (0.0, 0.0));
+        // From −0, as the sums of `BoundedSum`.
+        let (mut d3h_sum, mut dh3_sum) = ((-0.0, -0.0), (-0.0, -0.0));
         for (k, edge) in g.edges.iter().enumerate() {
             let eps_h = eps_h[k];
-            let inv_l = 1.0 / (edge.len2 - eps_l);
+            let inv_l = inv_bl[k];
             let rho_l = eps_l * inv_l;
             let m_d = larger(edge.d_num[0].abs(), edge.d_num[1].abs()) + eps_d;
             let m_h = edge.h_num.abs() + eps_h;
@@ -634,34 +648,33 @@ impl MomentBounds {
     #[inline(always)]
     fn edge_bounds(&self, spec: &EnergySpec) -> [f64; 3] {
         let normalizer = self.normalizer(spec.normalization);
-        let twelfths = twelfths(spec.star);
-        std::array::from_fn(|k| star_bound(twelfths, self.d3h[k], self.dh3[k], normalizer))
+        let weights = star_weights(spec.star);
+        std::array::from_fn(|k| star_bound(weights, self.d3h[k], self.dh3[k], normalizer))
     }
 
     /// A bound on the error of the sum of this triangle's three edge values under `spec`: the
     /// edges' bounds of [`MomentBounds::edge_bounds`] summed, formed once from the edges' summed
     /// moment bounds (§5: every step is linear in them, with non-negative coefficients).
     #[inline(always)]
-    fn triangle_bound(&self, twelfths: (f64, f64), normalization: Normalization) -> f64 {
-        star_bound(twelfths, self.d3h_sum, self.dh3_sum, self.normalizer(normalization))
+    fn triangle_bound(&self, weights: (f64, f64), normalization: Normalization) -> f64 {
+        star_bound(weights, self.d3h_sum, self.dh3_sum, self.normalizer(normalization))
     }
 
     /// The normalizer's (majorant, error bound), if `normalization` has one (§5).
     #[inline(always)]
     fn normalizer(&self, normalization: Normalization) -> Option<(f64, f64)> {
-        let Scales { a, eps_a, .. } = self.scales;
+        let Scales { a, eps_a, inv_ba, .. } = self.scales;
         match normalization {
             Normalization::None => None,
             Normalization::Area => {
-                let inv_ba = 1.0 / (a - eps_a);
                 let maj_n = 2.0 * inv_ba;
                 Some((maj_n, maj_n * (eps_a * inv_ba + U)))
             }
             Normalization::Area2 => {
                 let m_a = a + eps_a;
                 let eps_a2 = 2.0 * m_a * eps_a + U * m_a * m_a;
-                let inv_ba = 1.0 / (a - eps_a);
-                let inv_ba2 = inv_ba * inv_ba / (1.0 - 2.0 * U);
+                // `1/(1 − 2u) < 1 + 4u`, and a product where a division was.
+                let inv_ba2 = inv_ba * inv_ba * (1.0 + 4.0 * U);
                 let maj_n = 4.0 * inv_ba2;
                 Some((maj_n, maj_n * (eps_a2 * inv_ba2 + U)))
             }
@@ -669,24 +682,32 @@ impl MomentBounds {
     }
 }
 
-/// The star's `(c_p, c_q)` (`Star::twelfths`) as f64.
+/// `1 + 2⁻¹⁹`: inside the guards, `ε_A ≤ 2⁻²⁰ a` and `ε_L ≤ 2⁻²⁰ L̂²_k`, so
+/// `fl(fl(1/a)·(1 + 2⁻¹⁹)) ≥ 1/(a − ε_A) = 1/b_A` and likewise `fl((1 + 2⁻¹⁹)/L̂²_k) ≥ 1/b_L`:
+/// the bounds need only these upper bounds of the reciprocals, and dividing by the kernel's own
+/// `a` and `L̂²_k` starts each division as soon as they are loaded.
+const GUARDED_DIVISOR: f64 = 1.0 + 1.0 / (1u64 << 19) as f64;
+
+/// The star's `(c_p, c_q)` (`Star::twelfths`) times `SAFETY / 12`: [`star_bound`]'s weights,
+/// with the division by 12 and the doubling folded in (their roundings are the bound's own
+/// arithmetic, inside the proof's margin), which takes two operations off each bound's chain.
 #[inline(always)]
-fn twelfths(star: Star) -> (f64, f64) {
+fn star_weights(star: Star) -> (f64, f64) {
     let (cp, cq) = star.twelfths();
-    (cp as f64, cq as f64)
+    (cp as f64 * (SAFETY / 12.0), cq as f64 * (SAFETY / 12.0))
 }
 
-/// The bound on `(c_p d3h + c_q dh3) / 12` times the normalizer, from the star's `(c_p, c_q)`
-/// and the `(majorant, error bound)` of `d3h` and of `dh3` (§5), doubled ([`SAFETY`]).
+/// The bound on `(c_p d3h + c_q dh3) / 12` times the normalizer, doubled ([`SAFETY`]), from the
+/// star's weights ([`star_weights`]) and the `(majorant, error bound)` of `d3h` and of `dh3`
+/// (§5). `M_T` and `ε_T` come out doubled, and `ε_V` is linear in them, so it does too.
 #[inline(always)]
-fn star_bound((cp, cq): (f64, f64), d3h: (f64, f64), dh3: (f64, f64), normalizer: Option<(f64, f64)>) -> f64 {
-    let maj_t = (cp * d3h.0 + cq * dh3.0) / 12.0;
-    let eps_t = (cp * d3h.1 + cq * dh3.1) / 12.0 + 3.0 * U * maj_t;
-    let eps_v = match normalizer {
+fn star_bound((wp, wq): (f64, f64), d3h: (f64, f64), dh3: (f64, f64), normalizer: Option<(f64, f64)>) -> f64 {
+    let maj_t = wp * d3h.0 + wq * dh3.0;
+    let eps_t = (wp * d3h.1 + wq * dh3.1) + 3.0 * U * maj_t;
+    match normalizer {
         None => eps_t,
         Some((maj_n, eps_n)) => maj_t * eps_n + maj_n * eps_t + U * maj_t * maj_n,
-    };
-    eps_v * SAFETY
+    }
 }
 
 #[cfg(test)]
