@@ -205,7 +205,7 @@ struct Block {
     d_num: [[[f64; BLOCK]; 2]; 3],
     h_num: [[f64; BLOCK]; 3],
     /// The three edge values under the spec, in edge order.
-    values: [[f64; 3]; BLOCK],
+    values: [[f64; BLOCK]; 3],
     /// The bounds and the triangles' parts.
     out: BlockBounds,
 }
@@ -265,7 +265,7 @@ impl Block {
             len2: [z; 3],
             d_num: [[z; 2]; 3],
             h_num: [z; 3],
-            values: [[0.0; 3]; BLOCK],
+            values: [z; 3],
             out: BlockBounds { bound: z, part_value: z, part_bound: z },
         })
     }
@@ -302,10 +302,12 @@ impl Block {
                         self.h_num[k][i] = e.h_num;
                     }
                     let normalizer = spec.normalization.factor(&g.doubled_signed_area);
-                    self.values[i] = std::array::from_fn(|k| local.moments[k].edge_value(spec, normalizer.as_ref()));
+                    for (k, moments) in local.moments.iter().enumerate() {
+                        self.values[k][i] = moments.edge_value(spec, normalizer.as_ref());
+                    }
                     if i < summed {
-                        for value in self.values[i] {
-                            chunk.add_value(value);
+                        for k in 0..3 {
+                            chunk.add_value(self.values[k][i]);
                         }
                     }
                 }
@@ -339,8 +341,8 @@ impl Block {
         for (i, t) in triangles.enumerate() {
             if self.out.bound[i] < f64::INFINITY {
                 if i >= summed {
-                    for value in self.values[i] {
-                        chunk.add_value(value);
+                    for k in 0..3 {
+                        chunk.add_value(self.values[k][i]);
                     }
                 }
                 continue;
@@ -349,7 +351,7 @@ impl Block {
             let (mut part, mut bound) = (BoundedSum::new(), 0.0);
             for (k, term) in local.edge_values(spec).into_iter().enumerate() {
                 // The running bound's values are the f64 kernel's bits.
-                debug_assert!(i >= summed || self.values[i][k].to_bits() == term.value.to_bits());
+                debug_assert!(i >= summed || self.values[k][i].to_bits() == term.value.to_bits());
                 if i >= summed {
                     chunk.add_value(term.value);
                 }
@@ -406,7 +408,8 @@ impl Block {
             let moments = MomentBounds::of(Scales::of(&x, &w, &g), &g);
             let bound = moments.triangle_bound(weights, normalization);
             let mut part = BoundedSum::new();
-            for value in self.values[i] {
+            for k in 0..3 {
+                let value = self.values[k][i];
                 part.add_value(value);
             }
             part.add_bound(bound);
