@@ -137,6 +137,14 @@ fn filtered(x: &[[f64; 2]; 3], w: &[f64; 3]) -> Option<(LocalTerms<f64>, MomentB
 /// a sign or a single edge's bound, so each triangle's bound is formed once, from its edges'
 /// moment bounds summed ([`MomentBounds::triangle_bound`]), and nothing is stored per triangle
 /// unless asked. Triangles outside the guards take the running bound, term by term.
+///
+/// Per [`Block`] of triangles: the kernel's loop adds the values to the chunk's sum; one vector
+/// loop forms the bounds; a short vector loop sums them and finds the largest part
+/// ([`BlockBounds::sums`]). Nothing runs per triangle after the kernel unless a triangle falls
+/// back to the running bound ([`Block::take_fallbacks`]). The vector loop's time follows the
+/// length of one triangle's chain of dependent operations, and how it loads its inputs, more
+/// than its count of operations: fewer divisions alone did not make it faster; shorter chains
+/// and field-by-field loads did.
 pub(crate) fn signed_formula_parts(
     topo: &Topology,
     labels: &Labels,
@@ -155,7 +163,7 @@ pub(crate) fn signed_formula_parts(
             let n = triangles.len();
             let summed = block.fill(topo, labels, spec, triangles.clone(), &mut chunk);
             let mut sums = block.out.sums(n);
-            if summed < n || !(sums.bound < f64::INFINITY) {
+            if summed < n || !sums.bound.is_finite() {
                 block.take_fallbacks(topo, labels, spec, triangles, summed, &mut chunk)?;
                 sums = block.out.sums(n);
             }
