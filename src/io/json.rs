@@ -24,11 +24,22 @@ pub(crate) fn parse(path: &Path, bytes: Vec<u8>) -> Result<RawMesh, IoError> {
     let text = decode_text(path, bytes)?;
     let mut raw = RawMesh::new(vec![path.to_path_buf()], Indices::Base(IndexBase::Zero));
     raw.source = format!("JSON: {}", path.display());
+    match super::json_scan::scan(&text) {
+        // A weight count that does not match is the serde path's to report (it names the line).
+        Some(scanned) if scanned.weights.as_ref().is_none_or(|w| w.len() == scanned.points.len()) => {
+            Ok(from_scanned(raw, scanned))
+        }
+        _ => parse_with_serde(raw, path, &text),
+    }
+}
+
+/// The general reader: serde_json's parse, then the checks, with the line of every fault.
+fn parse_with_serde(mut raw: RawMesh, path: &Path, text: &str) -> Result<RawMesh, IoError> {
     let at_line = |line: usize| Loc {
         file: 0,
         line: line.max(1),
     };
-    let parsed: JsonMesh = serde_json::from_str(&text).map_err(|e| {
+    let parsed: JsonMesh = serde_json::from_str(text).map_err(|e| {
         let msg = e.to_string();
         // serde_json appends " at line L column C"; the line goes in front instead.
         let msg = msg
@@ -43,9 +54,9 @@ pub(crate) fn parse(path: &Path, bytes: Vec<u8>) -> Result<RawMesh, IoError> {
         };
         raw.err(at_line(e.line()), ParseErrorKind::Json(msg))
     })?;
-    let point_lines = element_lines(&text, "points");
-    let weight_lines = element_lines(&text, "weights");
-    let tri_lines = element_lines(&text, "triangles");
+    let point_lines = element_lines(text, "points");
+    let weight_lines = element_lines(text, "weights");
+    let tri_lines = element_lines(text, "triangles");
     let line_of = |lines: &[usize], i: usize| lines.get(i).copied().unwrap_or(1);
     for (i, p) in parsed.points.iter().enumerate() {
         let loc = at_line(line_of(&point_lines, i));
@@ -83,6 +94,19 @@ pub(crate) fn parse(path: &Path, bytes: Vec<u8>) -> Result<RawMesh, IoError> {
         raw.push_triangle(*t, *t, at_line(line_of(&tri_lines, i)));
     }
     Ok(raw)
+}
+
+/// The fast scan's arrays as a [`RawMesh`] (the scan already gave up on everything the serde
+/// path would refuse or report, see `json_scan`).
+fn from_scanned(mut raw: RawMesh, s: super::json_scan::Scanned) -> RawMesh {
+    let loc = |line: usize| Loc { file: 0, line };
+    raw.point_locs = s.point_lines.into_iter().map(loc).collect();
+    raw.points = s.points;
+    raw.weights = s.weights;
+    raw.tri_locs = s.triangle_lines.into_iter().map(loc).collect();
+    raw.written = s.triangles.clone();
+    raw.triangles = s.triangles;
+    raw
 }
 
 /// The 1-based line where each element of the top-level array `key` starts. A small scanner

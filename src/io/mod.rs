@@ -22,6 +22,7 @@ mod format;
 mod gmsh;
 mod gmsh_binary;
 mod json;
+mod json_scan;
 mod obj;
 mod off;
 mod raw;

@@ -165,8 +165,18 @@ impl RawMesh {
         }
         let mut warnings = std::mem::take(&mut self.warnings);
         warnings.extend(self.z_notice());
+        // The normalization decides every triangle's exact sign, so its degenerate list is the
+        // zero-area list (flips keep triangle numbers and zero areas).
+        let normalized = if options.normalize_orientation {
+            Some(mesh.normalize_orientation().map_err(|e| self.map_mesh_error(e))?)
+        } else {
+            None
+        };
         // One line per kind of notice, however many items: a 1M-point file must not print 1M.
-        let zero = mesh.zero_area_triangles();
+        let zero = match &normalized {
+            Some(report) => report.degenerate.clone(),
+            None => mesh.zero_area_triangles(),
+        };
         if let Some(first) = zero.first() {
             let listed: Vec<String> = zero.iter().take(5).map(|t| format!("{:?}", self.written[t.index()])).collect();
             warnings.push(format!(
@@ -191,10 +201,7 @@ impl RawMesh {
                 if unused.len() > 10 { ", ..." } else { "" }
             ));
         }
-        let orientation = if options.normalize_orientation {
-            let report = mesh
-                .normalize_orientation()
-                .map_err(|e| self.map_mesh_error(e))?;
+        let orientation = if let Some(report) = normalized {
             if !report.flipped.is_empty() {
                 warnings.push(format!(
                     "{}: orientation normalized: reversed {} of {} triangles to make them counter-clockwise (y up)",

@@ -23,6 +23,9 @@ pub(crate) fn exact_orientation(mesh: &LabeledMesh, t: TriangleId) -> Ordering {
 }
 
 pub(super) fn normalize(mesh: &mut LabeledMesh) -> Result<OrientationReport, MeshError> {
+    if let Some(report) = already_normalized(mesh) {
+        return Ok(report);
+    }
     let topo = mesh.topology.clone();
     let n = topo.n_triangles();
     // flip[t]: whether triangle t must be reversed to agree with its component's seed.
@@ -103,9 +106,83 @@ pub(super) fn normalize(mesh: &mut LabeledMesh) -> Result<OrientationReport, Mes
     Ok(report)
 }
 
+/// The report of [`normalize`] for a mesh it would leave as it is, without its search: every
+/// triangle counter-clockwise in f64 (so every component's signed area is positive, in any
+/// order of summation) and every interior edge run in opposite directions by its two
+/// triangles (so the search would flip none). `None` when either fails: the search decides.
+/// Most meshes arrive so, and at a million triangles the search's jumps across the mesh cost
+/// more than the rest of loading.
+fn already_normalized(mesh: &LabeledMesh) -> Option<OrientationReport> {
+    let topo = &mesh.topology;
+    if !topo.triangle_ids().all(|t| mesh.doubled_signed_area(t) > 0.0) {
+        return None;
+    }
+    let mut parent: Vec<u32> = (0..topo.n_triangles() as u32).collect();
+    fn root(parent: &mut [u32], mut a: u32) -> u32 {
+        while parent[a as usize] != a {
+            parent[a as usize] = parent[parent[a as usize] as usize];
+            a = parent[a as usize];
+        }
+        a
+    }
+    let mut components = topo.n_triangles();
+    for e in topo.edge_ids() {
+        let [Some(s0), Some(s1)] = topo.edge_sides(e) else { continue };
+        let directed = |side: super::EdgeSide| {
+            let (i, j) = super::edge_endpoints(side.opposite as usize);
+            let tri = topo.triangle(side.triangle);
+            (tri[i], tri[j])
+        };
+        let ((a, b), (c, d)) = (directed(s0), directed(s1));
+        if (a, b) != (d, c) {
+            return None;
+        }
+        let (r0, r1) = (root(&mut parent, s0.triangle.0), root(&mut parent, s1.triangle.0));
+        if r0 != r1 {
+            parent[r0 as usize] = r1;
+            components -= 1;
+        }
+    }
+    let mut report = OrientationReport { components, ..Default::default() };
+    for t in topo.triangle_ids() {
+        match exact_orientation(mesh, t) {
+            Ordering::Less => report.inverted.push(t),
+            Ordering::Equal => report.degenerate.push(t),
+            Ordering::Greater => {}
+        }
+    }
+    Some(report)
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::LabeledMesh;
+
+    /// The shortcut and the search give the same report on a mesh the shortcut takes (in two
+    /// components), and the shortcut declines the rest.
+    #[test]
+    fn the_shortcut_reports_what_the_search_reports() {
+        let p = [
+            [0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0],
+            [5.0, 0.0], [6.0, 0.0], [6.0, 1.0], [5.0, 1.0],
+        ];
+        let m = LabeledMesh::from_arrays(&p, None, &[[0, 1, 2], [0, 2, 3], [4, 5, 6], [4, 6, 7]]).unwrap();
+        let short = super::already_normalized(&m).expect("counter-clockwise and consistent");
+        assert_eq!(short.components, 2);
+        // The search on the same mesh reversed (which the shortcut declines) flips all four
+        // back and reports the same.
+        let mut reversed = m.clone();
+        reversed.topology = std::sync::Arc::new(m.topology.with_flipped(&[true; 4]));
+        assert!(super::already_normalized(&reversed).is_none());
+        let searched = reversed.normalize_orientation().unwrap();
+        assert_eq!(searched.flipped.len(), 4);
+        assert_eq!(searched, super::OrientationReport { flipped: searched.flipped.clone(), ..short });
+        assert_eq!(reversed.topology, m.topology);
+        // Two counter-clockwise triangles on the same side of their shared edge run it the same
+        // way: declined, though every area is positive.
+        let overlapping = LabeledMesh::from_arrays(&p[..4], None, &[[0, 1, 2], [0, 1, 3]]).unwrap();
+        assert!(super::already_normalized(&overlapping).is_none());
+    }
 
     #[test]
     fn clockwise_mesh_is_flipped_and_an_inverted_triangle_is_reported() {

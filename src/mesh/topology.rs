@@ -35,11 +35,91 @@ pub const fn edge_endpoints(k: usize) -> (usize, usize) {
     ((k + 1) % 3, (k + 2) % 3)
 }
 
+/// Each triangle's neighbour across each of its edges (the triangle and its local vertex
+/// opposite the shared edge), found without hashing: the half-edges are bucketed by their
+/// smaller vertex (a counting sort), and within a bucket, a handful of entries, those with the
+/// same larger vertex pair up. `None` when the triangles are not a valid topology (an index out
+/// of range, a repeated vertex, a triangle listed twice, an edge of three or more triangles):
+/// the hashing construction then finds the first fault and names it.
+fn adjacency_by_buckets(n_vertices: usize, triangles: &[[VertexId; 3]]) -> Option<Vec<[Option<(u32, u8)>; 3]>> {
+    // Half-edge h = 3 t + k must fit a u32, and so must every vertex.
+    if triangles.len() >= (u32::MAX / 3) as usize || n_vertices >= u32::MAX as usize {
+        return None;
+    }
+    for tri in triangles {
+        let [a, b, c] = tri.map(VertexId::index);
+        if a.max(b).max(c) >= n_vertices || a == b || b == c || a == c {
+            return None;
+        }
+    }
+    let smaller_larger = |h: usize| {
+        let tri = triangles[h / 3];
+        let (i, j) = edge_endpoints(h % 3);
+        let (a, b) = (tri[i].0, tri[j].0);
+        (a.min(b), a.max(b))
+    };
+    let n_half = 3 * triangles.len();
+    let mut start = vec![0u32; n_vertices + 1];
+    for h in 0..n_half {
+        start[smaller_larger(h).0 as usize + 1] += 1;
+    }
+    for v in 0..n_vertices {
+        start[v + 1] += start[v];
+    }
+    // (larger vertex, half-edge), bucketed by the smaller vertex; within a bucket in half-edge
+    // order, so the result does not depend on anything but the input.
+    let mut next = start.clone();
+    let mut bucketed = vec![(0u32, 0u32); n_half];
+    for h in 0..n_half {
+        let (small, large) = smaller_larger(h);
+        let slot = &mut next[small as usize];
+        bucketed[*slot as usize] = (large, h as u32);
+        *slot += 1;
+    }
+    let mut neighbors = vec![[None; 3]; triangles.len()];
+    for v in 0..n_vertices {
+        let bucket = &mut bucketed[start[v] as usize..start[v + 1] as usize];
+        bucket.sort_unstable();
+        let mut i = 0;
+        while i < bucket.len() {
+            let run = bucket[i..].iter().take_while(|e| e.0 == bucket[i].0).count();
+            match run {
+                1 => {}
+                2 => {
+                    let (h0, h1) = (bucket[i].1 as usize, bucket[i + 1].1 as usize);
+                    let opposite = |h: usize| triangles[h / 3][h % 3];
+                    // Two triangles on one edge with the same third vertex are one triangle
+                    // listed twice.
+                    if opposite(h0) == opposite(h1) {
+                        return None;
+                    }
+                    neighbors[h0 / 3][h0 % 3] = Some(((h1 / 3) as u32, (h1 % 3) as u8));
+                    neighbors[h1 / 3][h1 % 3] = Some(((h0 / 3) as u32, (h0 % 3) as u8));
+                }
+                _ => return None,
+            }
+            i += run;
+        }
+    }
+    Some(neighbors)
+}
+
 impl Topology {
     /// Builds and validates: every index is below `n_vertices`, no triangle repeats a vertex, no
     /// triangle is listed twice (in either orientation: it would close a two-triangle "surface"
     /// and count its energy twice), and no edge has more than two triangles.
     pub fn new(n_vertices: usize, triangles: Vec<[VertexId; 3]>) -> Result<Self, MeshError> {
+        match adjacency_by_buckets(n_vertices, &triangles) {
+            Some(neighbors) => Ok(Self::from_adjacency_unchecked(n_vertices, triangles, &neighbors)),
+            None => Self::new_by_hashing(n_vertices, triangles),
+        }
+    }
+
+    /// [`Topology::new`]'s reference construction: one hash-map look-up per triangle and per
+    /// half-edge, in triangle order, so that the first fault met is the one named. The bucketed
+    /// construction gives the same topology on every valid input and defers to this one on the
+    /// rest (`topology_construction_agrees` checks both claims).
+    fn new_by_hashing(n_vertices: usize, triangles: Vec<[VertexId; 3]>) -> Result<Self, MeshError> {
         let mut seen: HashMap<[VertexId; 3], usize> = HashMap::with_capacity(triangles.len());
         let mut edges = Vec::new();
         let mut edge_sides: Vec<[Option<EdgeSide>; 2]> = Vec::new();
@@ -113,6 +193,76 @@ impl Topology {
     /// A vertex whose triangles form two or more fans that share only the vertex (a "bow-tie":
     /// its neighbourhood is not a disk or half-disk), with one triangle of two different fans.
     pub fn bowtie_vertex(&self) -> Option<(VertexId, [TriangleId; 2])> {
+        if self.every_vertex_has_one_fan() {
+            None
+        } else {
+            self.bowtie_by_union_find()
+        }
+    }
+
+    /// Whether every used vertex's triangles form one fan. Each triangle at a vertex `v`
+    /// contributes an edge to `v`'s link (its other two vertices), and the triangles form one
+    /// fan exactly when that link is connected. So the check buckets each vertex's link edges
+    /// together (a counting sort by vertex, in triangle order) and looks at each bucket alone:
+    /// no walk through the mesh, whose jumps cost a cache miss a step at a million triangles.
+    /// When this says no, [`Topology::bowtie_by_union_find`] finds the two fans to name.
+    fn every_vertex_has_one_fan(&self) -> bool {
+        let n = self.n_vertices;
+        let mut start = vec![0u32; n + 1];
+        for tri in &self.triangles {
+            for v in tri {
+                start[v.index() + 1] += 1;
+            }
+        }
+        for v in 0..n {
+            start[v + 1] += start[v];
+        }
+        let mut next = start.clone();
+        let mut links = vec![[0u32; 2]; 3 * self.triangles.len()];
+        for tri in &self.triangles {
+            for c in 0..3 {
+                let slot = &mut next[tri[c].index()];
+                links[*slot as usize] = [tri[(c + 1) % 3].0, tri[(c + 2) % 3].0];
+                *slot += 1;
+            }
+        }
+        let mut ends: Vec<(u32, u32)> = Vec::new();
+        let mut parent: Vec<u32> = Vec::new();
+        (0..n).all(|v| {
+            let link = &links[start[v] as usize..start[v + 1] as usize];
+            if link.len() <= 1 {
+                return true;
+            }
+            // Union-find over the link's edges, joining those that share an end.
+            ends.clear();
+            ends.extend(link.iter().enumerate().flat_map(|(i, e)| [(e[0], i as u32), (e[1], i as u32)]));
+            ends.sort_unstable();
+            parent.clear();
+            parent.extend(0..link.len() as u32);
+            fn root(parent: &mut [u32], mut a: u32) -> u32 {
+                while parent[a as usize] != a {
+                    parent[a as usize] = parent[parent[a as usize] as usize];
+                    a = parent[a as usize];
+                }
+                a
+            }
+            let mut components = link.len();
+            for pair in ends.windows(2) {
+                if pair[0].0 == pair[1].0 {
+                    let (a, b) = (root(&mut parent, pair[0].1), root(&mut parent, pair[1].1));
+                    if a != b {
+                        parent[a as usize] = b;
+                        components -= 1;
+                    }
+                }
+            }
+            components == 1
+        })
+    }
+
+    /// [`Topology::bowtie_vertex`] by union-find over corners, which names the first vertex
+    /// (in triangle order) with two fans and a triangle of each.
+    fn bowtie_by_union_find(&self) -> Option<(VertexId, [TriangleId; 2])> {
         // Union-find over corners (triangle, local vertex): a corner joins the corners of the
         // same vertex across the two edges of its triangle that meet there.
         let n = 3 * self.triangles.len();
@@ -306,5 +456,95 @@ impl Topology {
             .map(|(t, &f)| if f { [t[0], t[2], t[1]] } else { *t })
             .collect();
         Topology::new(self.n_vertices, tris).expect("flipping preserves validity")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Both constructions on the same triangles: the bucketed one (what `new` runs first) and
+    /// the hashing one.
+    fn both(n: usize, tris: &[[usize; 3]]) -> (Option<Topology>, Result<Topology, MeshError>) {
+        let tris: Vec<[VertexId; 3]> = tris.iter().map(|t| t.map(VertexId::new)).collect();
+        let bucketed = adjacency_by_buckets(n, &tris).map(|nb| Topology::from_adjacency_unchecked(n, tris.clone(), &nb));
+        (bucketed, Topology::new_by_hashing(n, tris))
+    }
+
+    /// A k × k grid of squares, each cut by a diagonal whose direction and the vertex order
+    /// of each triangle vary with `seed`, and the triangles listed in a shuffled order.
+    fn grid(k: usize, seed: u64) -> Vec<[usize; 3]> {
+        use rand::{RngExt, SeedableRng};
+        let mut rng = rand::rngs::ChaCha8Rng::seed_from_u64(seed);
+        let v = |i: usize, j: usize| i * (k + 1) + j;
+        let mut tris = Vec::new();
+        for i in 0..k {
+            for j in 0..k {
+                let (a, b, c, d) = (v(i, j), v(i + 1, j), v(i + 1, j + 1), v(i, j + 1));
+                let pair = if rng.random::<bool>() { [[a, b, c], [a, c, d]] } else { [[a, b, d], [b, c, d]] };
+                for t in pair {
+                    let r = rng.random_range(0..3);
+                    tris.push([t[r], t[(r + 1) % 3], t[(r + 2) % 3]]);
+                }
+            }
+        }
+        for i in (1..tris.len()).rev() {
+            tris.swap(i, rng.random_range(0..=i));
+        }
+        tris
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(2048))]
+        /// On any triangle list over a few vertices (most of them invalid in some way), the
+        /// bucketed construction gives up exactly where the hashing one fails, and otherwise
+        /// builds the same topology, edge numbering and sides included.
+        #[test]
+        fn topology_construction_agrees(tris in proptest::collection::vec(proptest::array::uniform3(0usize..7), 0..12)) {
+            let (bucketed, hashed) = both(6, &tris);
+            match (bucketed, hashed) {
+                (Some(b), Ok(h)) => proptest::prop_assert_eq!(b, h),
+                (None, Err(_)) => {}
+                (b, h) => proptest::prop_assert!(false, "bucketed {:?}, hashed {:?}", b.is_some(), h),
+            }
+        }
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(2048))]
+        /// The fan walk and the union-find agree on whether a valid topology has a bow-tie.
+        #[test]
+        fn bowtie_checks_agree(tris in proptest::collection::vec(proptest::array::uniform3(0usize..7), 0..12)) {
+            if let (_, Ok(topo)) = both(7, &tris) {
+                proptest::prop_assert_eq!(topo.every_vertex_has_one_fan(), topo.bowtie_by_union_find().is_none());
+            }
+        }
+    }
+
+    #[test]
+    fn topology_construction_agrees_on_valid_grids_and_their_corruptions() {
+        for seed in 0..20 {
+            let tris = grid(9, seed);
+            let (bucketed, hashed) = both(100, &tris);
+            assert_eq!(bucketed.expect("a grid is valid"), *hashed.as_ref().unwrap());
+            assert!(hashed.unwrap().every_vertex_has_one_fan());
+            // With two unused vertices 100 and 101: a repeated triangle (reversed), two more
+            // triangles on an edge (at least three in all), an index out of range.
+            let t = tris[seed as usize];
+            for bad in [vec![[t[0], t[2], t[1]]], vec![[t[0], t[1], 100], [t[1], t[0], 101]], vec![[t[0], t[1], 102]]] {
+                let mut corrupt = tris.clone();
+                corrupt.extend(&bad);
+                let (bucketed, hashed) = both(102, &corrupt);
+                assert!(bucketed.is_none() && hashed.is_err(), "{bad:?}");
+            }
+            // Two grids that share one corner vertex: a bow-tie, which the fan check sees.
+            let mut pair = tris.clone();
+            pair.extend(grid(9, seed + 1).iter().map(|t| t.map(|v| if v == 0 { 0 } else { v + 100 })));
+            let (bucketed, hashed) = both(200, &pair);
+            let topo = hashed.unwrap();
+            assert_eq!(bucketed.unwrap(), topo);
+            assert!(!topo.every_vertex_has_one_fan());
+            assert_eq!(topo.bowtie_vertex().map(|(v, _)| v), Some(VertexId(0)));
+        }
     }
 }
