@@ -104,7 +104,7 @@ fn from_scanned(mut raw: RawMesh, s: super::json_scan::Scanned) -> RawMesh {
     raw.points = s.points;
     raw.weights = s.weights;
     raw.tri_locs = s.triangle_lines.into_iter().map(loc).collect();
-    raw.written = s.triangles.clone();
+    // `written` stays empty: the triangles are as written.
     raw.triangles = s.triangles;
     raw
 }

@@ -72,14 +72,16 @@ const MAX_DEPTH: usize = 100;
 
 impl<'a> Scanner<'a> {
     fn skip_whitespace(&mut self) {
-        while let Some(&b) = self.bytes.get(self.at) {
-            match b {
+        let (b, mut at) = (self.bytes, self.at);
+        while at < b.len() {
+            match b[at] {
                 b'\n' => self.line += 1,
                 b' ' | b'\t' | b'\r' => {}
-                _ => return,
+                _ => break,
             }
-            self.at += 1;
+            at += 1;
         }
+        self.at = at;
     }
 
     /// The next byte after whitespace, not consumed.
@@ -89,6 +91,11 @@ impl<'a> Scanner<'a> {
     }
 
     fn eat(&mut self, b: u8) -> bool {
+        // Most punctuation follows its token directly: look before skipping whitespace.
+        if self.bytes.get(self.at) == Some(&b) {
+            self.at += 1;
+            return true;
+        }
         let hit = self.peek() == Some(b);
         self.at += usize::from(hit);
         hit

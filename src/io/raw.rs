@@ -30,7 +30,8 @@ pub(crate) struct RawMesh {
     pub weights: Option<Vec<f64>>,
     /// Triangles as written (raw indices when `indices` is `Base`).
     pub triangles: Vec<[i64; 3]>,
-    /// Triangles as written in the file, for messages (same as `triangles` unless resolved).
+    /// Triangles as written in the file, for messages, where they differ from `triangles`
+    /// (resolved indices); empty when they are the same ([`RawMesh::written`]).
     pub written: Vec<[i64; 3]>,
     pub tri_locs: Vec<Loc>,
     pub point_locs: Vec<Loc>,
@@ -87,6 +88,11 @@ impl RawMesh {
                 self.files[0].display()
             )
         })
+    }
+
+    /// Triangle `t` as written in the file.
+    pub fn written(&self, t: usize) -> [i64; 3] {
+        self.written.get(t).copied().unwrap_or(self.triangles[t])
     }
 
     pub fn push_triangle(&mut self, raw: [i64; 3], written: [i64; 3], loc: Loc) {
@@ -178,7 +184,7 @@ impl RawMesh {
             None => mesh.zero_area_triangles(),
         };
         if let Some(first) = zero.first() {
-            let listed: Vec<String> = zero.iter().take(5).map(|t| format!("{:?}", self.written[t.index()])).collect();
+            let listed: Vec<String> = zero.iter().take(5).map(|t| format!("{:?}", self.written(t.index()))).collect();
             warnings.push(format!(
                 "{}: {} triangle(s) of zero area: {}{} (as written)",
                 self.at(self.tri_locs[first.index()]),
@@ -250,12 +256,12 @@ impl RawMesh {
             MeshError::RepeatedVertex { triangle, .. } => self.err(
                 tri_loc(triangle),
                 ParseErrorKind::RepeatedVertex {
-                    vertices: self.written[triangle],
+                    vertices: self.written(triangle),
                 },
             ),
             MeshError::NonManifoldEdge { edge, triangles } => {
                 let t = triangles[2];
-                let w = self.written[t];
+                let w = self.written(t);
                 let tri = &self.triangles[t];
                 // The edge as written: find the written entries whose resolved index matches.
                 let to_written = |v: usize| {
@@ -282,7 +288,7 @@ impl RawMesh {
                 let written = self.triangles[t]
                     .iter()
                     .position(|&r| r - matches!(self.indices, Some(Indices::Base(IndexBase::One))) as i64 == vertex as i64)
-                    .map_or(vertex as i64, |k| self.written[t][k]);
+                    .map_or(vertex as i64, |k| self.written(t)[k]);
                 self.err(tri_loc(t), ParseErrorKind::BowTie { vertex: written, other: tri_loc(first).line })
             }
             MeshError::NonOrientable { triangle } => {

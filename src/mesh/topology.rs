@@ -52,56 +52,91 @@ fn adjacency_by_buckets(n_vertices: usize, triangles: &[[VertexId; 3]]) -> Optio
             return None;
         }
     }
-    let smaller_larger = |h: usize| {
-        let tri = triangles[h / 3];
-        let (i, j) = edge_endpoints(h % 3);
-        let (a, b) = (tri[i].0, tri[j].0);
-        (a.min(b), a.max(b))
-    };
     let n_half = 3 * triangles.len();
     let mut start = vec![0u32; n_vertices + 1];
-    for h in 0..n_half {
-        start[smaller_larger(h).0 as usize + 1] += 1;
+    for tri in triangles {
+        for k in 0..3 {
+            let (i, j) = edge_endpoints(k);
+            start[tri[i].min(tri[j]).index() + 1] += 1;
+        }
     }
     for v in 0..n_vertices {
         start[v + 1] += start[v];
     }
-    // (larger vertex, half-edge), bucketed by the smaller vertex; within a bucket in half-edge
-    // order, so the result does not depend on anything but the input.
+    // (larger vertex, half-edge), bucketed by the smaller vertex, each bucket in half-edge
+    // order.
     let mut next = start.clone();
     let mut bucketed = vec![(0u32, 0u32); n_half];
-    for h in 0..n_half {
-        let (small, large) = smaller_larger(h);
-        let slot = &mut next[small as usize];
-        bucketed[*slot as usize] = (large, h as u32);
-        *slot += 1;
+    for (t, tri) in triangles.iter().enumerate() {
+        for k in 0..3 {
+            let (i, j) = edge_endpoints(k);
+            let slot = &mut next[tri[i].min(tri[j]).index()];
+            bucketed[*slot as usize] = (tri[i].max(tri[j]).0, (3 * t + k) as u32);
+            *slot += 1;
+        }
     }
     let mut neighbors = vec![[None; 3]; triangles.len()];
+    let opposite = |h: u32| triangles[h as usize / 3][h as usize % 3];
+    let mut pair = |h0: u32, h1: u32| {
+        // Two triangles on one edge with the same third vertex are one triangle listed twice.
+        if opposite(h0) == opposite(h1) {
+            return false;
+        }
+        neighbors[h0 as usize / 3][h0 as usize % 3] = Some((h1 / 3, (h1 % 3) as u8));
+        neighbors[h1 as usize / 3][h1 as usize % 3] = Some((h0 / 3, (h0 % 3) as u8));
+        true
+    };
     for v in 0..n_vertices {
         let bucket = &mut bucketed[start[v] as usize..start[v + 1] as usize];
-        bucket.sort_unstable();
-        let mut i = 0;
-        while i < bucket.len() {
-            let run = bucket[i..].iter().take_while(|e| e.0 == bucket[i].0).count();
-            match run {
-                1 => {}
-                2 => {
-                    let (h0, h1) = (bucket[i].1 as usize, bucket[i + 1].1 as usize);
-                    let opposite = |h: usize| triangles[h / 3][h % 3];
-                    // Two triangles on one edge with the same third vertex are one triangle
-                    // listed twice.
-                    if opposite(h0) == opposite(h1) {
+        // A bucket holds about six entries: pairing them by comparison beats sorting them.
+        // A large one (a vertex of high degree) is sorted, so the work stays n log n.
+        if bucket.len() > 16 {
+            bucket.sort_unstable();
+            for run in bucket.chunk_by(|a, b| a.0 == b.0) {
+                match run {
+                    [_] => {}
+                    [a, b] if pair(a.1, b.1) => {}
+                    _ => return None,
+                }
+            }
+            continue;
+        }
+        for i in 0..bucket.len() {
+            let (w, h) = bucket[i];
+            let mut partners = bucket[i + 1..].iter().filter(|e| e.0 == w);
+            match (partners.next(), partners.next()) {
+                (None, _) => {}
+                // The partner, when it is not the second of a pair met already: an edge's
+                // first entry sees every other entry of its edge.
+                (Some(&(_, h1)), None) => {
+                    if bucket[..i].iter().any(|e| e.0 == w) {
+                        continue;
+                    }
+                    if !pair(h, h1) {
                         return None;
                     }
-                    neighbors[h0 / 3][h0 % 3] = Some(((h1 / 3) as u32, (h1 % 3) as u8));
-                    neighbors[h1 / 3][h1 % 3] = Some(((h0 / 3) as u32, (h0 % 3) as u8));
                 }
-                _ => return None,
+                (Some(_), Some(_)) => return None,
             }
-            i += run;
         }
     }
     Some(neighbors)
+}
+
+/// Whether the link edges of a vertex (at most 32) form one chain: grown from the first edge
+/// at both of its ends, an edge at a time. Manifold edges give each link vertex at most two
+/// link edges, so the chain grows one way at each end.
+fn link_is_connected(link: &[[u32; 2]]) -> bool {
+    let mut reached: u32 = 1;
+    let all = if link.len() == 32 { u32::MAX } else { (1 << link.len()) - 1 };
+    for start_end in [link[0][0], link[0][1]] {
+        let mut end = start_end;
+        while let Some(i) = (0..link.len()).find(|&i| reached & (1 << i) == 0 && link[i].contains(&end)) {
+            reached |= 1 << i;
+            end = if link[i][0] == end { link[i][1] } else { link[i][0] };
+        }
+    }
+    reached == all
 }
 
 impl Topology {
@@ -233,7 +268,10 @@ impl Topology {
             if link.len() <= 1 {
                 return true;
             }
-            // Union-find over the link's edges, joining those that share an end.
+            if link.len() <= 32 {
+                return link_is_connected(link);
+            }
+            // A vertex of high degree: union-find over the link's edges, joining those that share an end.
             ends.clear();
             ends.extend(link.iter().enumerate().flat_map(|(i, e)| [(e[0], i as u32), (e[1], i as u32)]));
             ends.sort_unstable();
