@@ -6,8 +6,10 @@
 //! - [`stars`]: one kernel, generic over [`crate::scalar::Scalar`] (the stars are rational:
 //!   no square root), on top of [`crate::geometry::triangle_geometry`].
 //! - [`operators`]: `d0`, `L`, boundary/interior vertices (f64, `nalgebra-sparse` CSC).
-//! - [`solver`]: the SPD system (lower CSC) and its back ends: faer's AMD-ordered sparse
-//!   Cholesky (default), nalgebra-sparse's natural-order Cholesky (the yardstick), Jacobi CG.
+//! - [`ordering`]: geometric nested dissection (the fill-reducing order of a system that knows
+//!   its points) and the exact entry count of a Cholesky factor under an order.
+//! - [`solver`]: the SPD system (lower CSC) and its back ends: faer's sparse Cholesky, ordered
+//!   by nested dissection or AMD (default), nalgebra-sparse's natural-order Cholesky (the yardstick), Jacobi CG.
 //! - [`poisson`]: `L_II u_I = ⋆0 f − L_IB g`, assembled, solved by faer's Cholesky; a
 //!   Jacobi-preconditioned CG when Cholesky finds the system not positive definite (some
 //!   `⋆1 < 0`); a typed error when the recomputed residual is not small. Never an unchecked
@@ -25,6 +27,8 @@ pub mod meshes;
 pub mod norms;
 #[cfg(feature = "solver")]
 pub mod operators;
+#[cfg(feature = "solver")]
+pub mod ordering;
 #[cfg(feature = "solver")]
 pub mod poisson;
 #[cfg(feature = "solver")]
@@ -45,7 +49,7 @@ pub use poisson::{
     SolverMethod,
 };
 #[cfg(feature = "solver")]
-pub use solver::{Backend, SpdMatrix};
+pub use solver::{Backend, FillOrdering, SpdMatrix, Stage};
 pub use stars::{hodge_stars, HodgeStars};
 pub use meshes::{random_square, refined_domain, renumbered, shuffled, spatially_sorted, Domain};
 pub use summary::StarSummary;

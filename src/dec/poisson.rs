@@ -3,8 +3,8 @@
 //!
 //! Assembly ([`dirichlet_system`]) is separate from the solve ([`solve_system`]) so the benches
 //! and the scipy comparison see the very matrix the solver sees. The solver
-//! ([`super::solver`]) is faer's sparse Cholesky with AMD ordering: its time does not depend on
-//! the vertex numbering. The system is SPD when every `⋆1 > 0` (and the interior connects to
+//! ([`super::solver`]) is faer's sparse Cholesky, ordered by nested dissection of the unknowns'
+//! points: its time does not depend on the vertex numbering. The system is SPD when every `⋆1 > 0` (and the interior connects to
 //! the boundary); with negative `⋆1` it may still be, and Cholesky decides. When Cholesky finds
 //! a non-positive pivot, a Jacobi-preconditioned conjugate gradient runs instead. Either way the
 //! answer is returned only if the relative residual `‖A u − b‖ / ‖b‖`, recomputed from the
@@ -16,7 +16,7 @@ use super::norms::Manufactured;
 use super::stars::HodgeStars;
 use super::DecError;
 use crate::mesh::LabeledMesh;
-use super::solver::{Backend, BackendError, SpdMatrix};
+use super::solver::{Backend, BackendError, FillOrdering, SpdMatrix, Stage};
 use serde::Serialize;
 
 /// The largest relative residual a returned solution may have.
@@ -25,7 +25,7 @@ pub const RESIDUAL_TOL: f64 = 1e-10;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum SolverMethod {
-    /// A sparse Cholesky factorization (faer, AMD ordering, by default).
+    /// A sparse Cholesky factorization (faer, nested-dissection order, by default).
     Cholesky,
     /// Jacobi-preconditioned CG, after Cholesky found the system not positive definite.
     ConjugateGradient,
@@ -41,11 +41,15 @@ pub struct PoissonSolution {
     /// `‖A u_I − b‖₂ / ‖b‖₂` (absolute when `b = 0`), recomputed after the solve.
     pub residual: f64,
     pub cg_iterations: Option<usize>,
-    /// Entries of the Cholesky factor (its fill), when one was computed.
+    /// Entries of the Cholesky factor `L`, diagonal included (its fill), when one was computed.
     pub factor_nnz: Option<usize>,
+    /// The Cholesky factor's fill-reducing order.
+    pub ordering: Option<FillOrdering>,
     /// Edges with `⋆1 ≤ 0`.
     pub nonpositive_star1: usize,
     pub n_interior: usize,
+    /// The solve's stages and their wall times (the residual check last).
+    pub stages: Vec<Stage>,
 }
 
 /// The assembled Dirichlet system `A u_I = b` on the interior vertices.
@@ -120,8 +124,9 @@ pub fn dirichlet_system(mesh: &LabeledMesh, stars: &HodgeStars<f64>, f: &[f64], 
         }
     }
     let boundary_values = (0..n).map(|v| if boundary[v] { g[v] } else { 0.0 }).collect();
+    let points = interior.iter().map(|&v| mesh.labels.points[v]).collect();
     Ok(DirichletSystem {
-        matrix: SpdMatrix::from_lower_triplets(m, &entries),
+        matrix: SpdMatrix::from_lower_triplets(m, &entries).with_points(points),
         rhs,
         interior,
         boundary_values,
@@ -140,7 +145,8 @@ pub fn solve_system(sys: &DirichletSystem, backend: Backend) -> Result<PoissonSo
         ),
         Err(BackendError::Other(msg)) => return Err(DecError::Solver(msg)),
     };
-    let residual = sys.matrix.relative_residual(&raw.x, &sys.rhs);
+    let mut stages = raw.stages;
+    let residual = Stage::timed(&mut stages, "residual check", || sys.matrix.relative_residual(&raw.x, &sys.rhs));
     if !(residual <= RESIDUAL_TOL) {
         return Err(match (method, backend) {
             (Backend::JacobiCg, b) if b != Backend::JacobiCg => DecError::NotPositiveDefinite {
@@ -164,13 +170,15 @@ pub fn solve_system(sys: &DirichletSystem, backend: Backend) -> Result<PoissonSo
         residual,
         cg_iterations: raw.iterations,
         factor_nnz: raw.factor_nnz,
+        ordering: raw.ordering,
         nonpositive_star1: sys.nonpositive_star1,
         n_interior: sys.interior.len(),
+        stages,
     })
 }
 
 /// Solves the Dirichlet problem with per-vertex `f` and `g` (only `g` on boundary vertices
-/// is read), with faer's AMD-ordered Cholesky (CG when the matrix is indefinite).
+/// is read), with faer's Cholesky (nested dissection order) (CG when the matrix is indefinite).
 pub fn solve_dirichlet(mesh: &LabeledMesh, stars: &HodgeStars<f64>, f: &[f64], g: &[f64]) -> Result<PoissonSolution, DecError> {
     solve_system(&dirichlet_system(mesh, stars, f, g)?, Backend::FaerLlt)
 }

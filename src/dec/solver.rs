@@ -3,10 +3,12 @@
 //! The system is stored once, as the lower triangle of a CSC matrix ([`SpdMatrix`]), and any
 //! of three back ends solves it ([`Backend`]):
 //!
-//! - [`Backend::FaerLlt`], the default: faer's sparse Cholesky `L Lᵀ` with its approximate
-//!   minimum degree (AMD) fill-reducing ordering (supernodal when the fill is large). The
-//!   ordering makes the fill, hence the time, independent of the vertex numbering. Run
-//!   sequentially ([`faer::Par::Seq`]) so that the same input gives the same bits on any
+//! - [`Backend::FaerLlt`], the default: faer's sparse Cholesky `L Lᵀ` (supernodal when the
+//!   fill is large) under a fill-reducing order ([`FillOrdering`]): geometric nested dissection
+//!   ([`super::ordering`]) when the matrix knows its unknowns' points
+//!   ([`SpdMatrix::with_points`]), faer's approximate minimum degree (AMD) otherwise. Either
+//!   makes the fill, hence the time, independent of the vertex numbering. The factorization
+//!   runs sequentially ([`faer::Par::Seq`]) so that the same input gives the same bits on any
 //!   number of threads.
 //! - [`Backend::NalgebraCholesky`]: `nalgebra-sparse`'s CSC Cholesky in the given order (no
 //!   fill-reducing ordering). Kept only as the yardstick the benches compare against.
@@ -16,12 +18,17 @@
 //!
 //! No back end vouches for its own answer: [`SpdMatrix::relative_residual`] is computed after
 //! every solve by the caller ([`super::poisson`]) and a solution is only returned with it.
+//! A solve reports the exact entry count of its factor ([`super::ordering::factor_nnz`]) and
+//! the time of each stage ([`Stage`]).
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::sparse::linalg::cholesky::{factorize_symbolic_cholesky, SymbolicCholesky, SymmetricOrdering};
 use faer::sparse::{SparseColMat, SymbolicSparseColMat};
+use faer::perm::PermRef;
 use faer::{Conj, MatMut, Par, Side};
 use serde::Serialize;
+use std::time::Instant;
+use super::ordering::{factor_nnz, nested_dissection, Graph};
 
 /// The relative residual CG aims for: a tenth of what a returned solution may have, so that
 /// the independent residual check after the solve does not fail by rounding.
@@ -31,6 +38,47 @@ pub const CG_TARGET: f64 = 1e-11;
 #[derive(Clone, Debug)]
 pub struct SpdMatrix {
     lower: SparseColMat<usize, f64>,
+    /// The point of each unknown, when known: the geometry nested dissection splits.
+    points: Option<Vec<[f64; 2]>>,
+    /// The fill-reducing order a faer factorization uses.
+    ordering: FillOrdering,
+}
+
+/// How the Cholesky factor's fill-reducing order is found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FillOrdering {
+    /// Geometric nested dissection of the unknowns' points ([`super::ordering`]).
+    NestedDissection,
+    /// faer's approximate minimum degree.
+    Amd,
+}
+
+/// One stage of a solve and its wall time. Times are measurements, not results: they are the
+/// one part of a solve's report that differs between runs.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Stage {
+    pub name: &'static str,
+    pub seconds: f64,
+}
+
+impl Stage {
+    /// Runs `f` and records its time under `name`.
+    pub fn timed<T>(stages: &mut Vec<Stage>, name: &'static str, f: impl FnOnce() -> T) -> T {
+        let start = Instant::now();
+        let out = f();
+        stages.push(Stage { name, seconds: start.elapsed().as_secs_f64() });
+        out
+    }
+}
+
+/// A symbolic factorization and what it cost.
+pub struct Analysis {
+    pub symbolic: SymbolicCholesky<usize>,
+    pub ordering: FillOrdering,
+    /// Entries of `L`, diagonal included (not faer's padded buffer length).
+    pub factor_nnz: usize,
+    pub stages: Vec<Stage>,
 }
 
 /// Which solver produced a solution.
@@ -52,8 +100,11 @@ pub struct RawSolve {
     pub x: Vec<f64>,
     /// CG iterations (`None` for a factorization).
     pub iterations: Option<usize>,
-    /// Stored entries of the Cholesky factor (the fill), when one was computed.
+    /// Entries of the Cholesky factor `L`, diagonal included (its fill), when one was computed.
     pub factor_nnz: Option<usize>,
+    /// The fill-reducing order, for a faer factorization.
+    pub ordering: Option<FillOrdering>,
+    pub stages: Vec<Stage>,
 }
 
 /// Why a back end gave no answer.
@@ -103,7 +154,33 @@ impl SpdMatrix {
             col_ptr.push(row_idx.len());
         }
         let symbolic = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
-        SpdMatrix { lower: SparseColMat::new(symbolic, values) }
+        SpdMatrix { lower: SparseColMat::new(symbolic, values), points: None, ordering: FillOrdering::Amd }
+    }
+
+    /// The same matrix, told the point of each unknown: its factorization is then ordered by
+    /// nested dissection.
+    pub fn with_points(mut self, points: Vec<[f64; 2]>) -> Self {
+        assert_eq!(points.len(), self.n(), "one point per unknown");
+        self.points = Some(points);
+        self.ordering = FillOrdering::NestedDissection;
+        self
+    }
+
+    /// The same matrix, factored under `ordering` (nested dissection needs the points).
+    pub fn ordered_by(mut self, ordering: FillOrdering) -> Self {
+        self.ordering = ordering;
+        self
+    }
+
+    /// The order a faer factorization uses: nested dissection once the points are known, AMD
+    /// before, unless set by [`SpdMatrix::ordered_by`].
+    pub fn fill_ordering(&self) -> FillOrdering {
+        self.ordering
+    }
+
+    /// The matrix's adjacency graph (its off-diagonal pattern, both triangles).
+    pub fn graph(&self) -> Graph {
+        Graph::from_lower(self.n(), self.lower.col_ptr(), self.lower.row_idx())
     }
 
     pub fn n(&self) -> usize {
@@ -199,28 +276,66 @@ impl SpdMatrix {
                     x: x.column(0).iter().copied().collect(),
                     iterations: None,
                     factor_nnz: Some(factor_nnz),
+                    ordering: None,
+                    stages: Vec::new(),
                 })
             }
             Backend::JacobiCg => {
-                let (x, it) = self.jacobi_cg(b, 20 * self.n() + 100);
+                let mut stages = Vec::new();
+                let (x, it) = Stage::timed(&mut stages, "conjugate gradients", || self.jacobi_cg(b, 20 * self.n() + 100));
                 Ok(RawSolve {
                     x,
                     iterations: Some(it),
                     factor_nnz: None,
+                    ordering: None,
+                    stages,
                 })
             }
         }
     }
 
-    /// The AMD-ordered symbolic factorization (the fill pattern).
+    /// The symbolic factorization (the fill pattern) under `ordering`, with the exact entry
+    /// count of `L` and the time of each step.
+    pub fn analyse(&self, ordering: FillOrdering) -> Result<Analysis, BackendError> {
+        let failed = |e: faer::sparse::FaerError| BackendError::Other(format!("{e:?}"));
+        let mut stages = Vec::new();
+        let graph = Stage::timed(&mut stages, "graph", || self.graph());
+        let symbolic = match (ordering, &self.points) {
+            (FillOrdering::NestedDissection, Some(points)) => {
+                let forward = Stage::timed(&mut stages, "nested dissection", || nested_dissection(points, &graph));
+                let mut inverse = vec![0usize; forward.len()];
+                for (k, &v) in forward.iter().enumerate() {
+                    inverse[v] = k;
+                }
+                let perm = PermRef::new_checked(&forward, &inverse, self.n());
+                Stage::timed(&mut stages, "symbolic", || {
+                    factorize_symbolic_cholesky(self.lower.symbolic(), Side::Lower, SymmetricOrdering::Custom(perm), Default::default())
+                })
+            }
+            (FillOrdering::NestedDissection, None) => {
+                return Err(BackendError::Other("nested dissection needs the unknowns' points".into()))
+            }
+            (FillOrdering::Amd, _) => Stage::timed(&mut stages, "AMD + symbolic", || {
+                factorize_symbolic_cholesky(self.lower.symbolic(), Side::Lower, SymmetricOrdering::Amd, Default::default())
+            }),
+        }
+        .map_err(failed)?;
+        let factor_nnz = Stage::timed(&mut stages, "count nnz(L)", || match symbolic.perm() {
+            Some(p) => factor_nnz(&graph, p.arrays().0),
+            None => factor_nnz(&graph, &(0..self.n()).collect::<Vec<_>>()),
+        }) as usize;
+        Ok(Analysis { symbolic, ordering, factor_nnz, stages })
+    }
+
+    /// The symbolic factorization under [`SpdMatrix::fill_ordering`].
     pub fn symbolic_cholesky(&self) -> Result<SymbolicCholesky<usize>, BackendError> {
-        factorize_symbolic_cholesky(self.lower.symbolic(), Side::Lower, SymmetricOrdering::Amd, Default::default())
-            .map_err(|e| BackendError::Other(format!("{e:?}")))
+        Ok(self.analyse(self.fill_ordering())?.symbolic)
     }
 
     fn solve_faer(&self, b: &[f64]) -> Result<RawSolve, BackendError> {
         let other = |e: faer::dyn_stack::mem::AllocError| BackendError::Other(format!("{e:?}"));
-        let symbolic = self.symbolic_cholesky()?;
+        let Analysis { symbolic, ordering, factor_nnz, mut stages } = self.analyse(self.fill_ordering())?;
+        let numeric_start = Instant::now();
         let par = Par::Seq;
         let mut values = vec![0.0f64; symbolic.len_val()];
         let mut mem = MemBuffer::try_new(symbolic.factorize_numeric_llt_scratch::<f64>(par, Default::default()))
@@ -237,14 +352,19 @@ impl SpdMatrix {
             )
             // The numeric factorization's only error is a non-positive pivot.
             .map_err(|_| BackendError::NotPositiveDefinite)?;
+        stages.push(Stage { name: "numeric factorization", seconds: numeric_start.elapsed().as_secs_f64() });
+        let solve_start = Instant::now();
         let mut x = b.to_vec();
         let mut mem = MemBuffer::try_new(symbolic.solve_in_place_scratch::<f64>(1, par)).map_err(other)?;
         let n = self.n();
         llt.solve_in_place_with_conj(Conj::No, MatMut::from_column_major_slice_mut(&mut x, n, 1), par, MemStack::new(&mut mem));
+        stages.push(Stage { name: "triangular solves", seconds: solve_start.elapsed().as_secs_f64() });
         Ok(RawSolve {
             x,
             iterations: None,
-            factor_nnz: Some(symbolic.len_val()),
+            factor_nnz: Some(factor_nnz),
+            ordering: Some(ordering),
+            stages,
         })
     }
 
@@ -320,6 +440,47 @@ mod tests {
         }
         // A tridiagonal matrix has no fill: L has n + (n-1) entries.
         assert_eq!(a.solve(&b, Backend::FaerLlt).unwrap().factor_nnz, Some(99));
+    }
+
+    /// The 5-point Laplacian of a `k × k` grid (Dirichlet), with its points.
+    fn grid(k: usize) -> SpdMatrix {
+        let mut e = Vec::new();
+        for c in 0..k * k {
+            e.push((c, c, 4.0));
+            if c % k + 1 < k {
+                e.push((c + 1, c, -1.0));
+            }
+            if c + k < k * k {
+                e.push((c + k, c, -1.0));
+            }
+        }
+        let points = (0..k * k).map(|c| [(c % k) as f64, (c / k) as f64]).collect();
+        SpdMatrix::from_lower_triplets(k * k, &e).with_points(points)
+    }
+
+    #[test]
+    fn both_orders_solve_and_count_the_fill_they_make() {
+        let a = grid(40);
+        let b: Vec<f64> = (0..a.n()).map(|i| (i as f64 * 0.7).cos()).collect();
+        assert_eq!(a.fill_ordering(), FillOrdering::NestedDissection);
+        let mut fills = Vec::new();
+        for ordering in [FillOrdering::NestedDissection, FillOrdering::Amd] {
+            let analysis = a.analyse(ordering).unwrap();
+            // The exact count never exceeds faer's buffer, which may pad supernodes, and is at
+            // least the matrix's own lower triangle.
+            assert!(analysis.factor_nnz <= analysis.symbolic.len_val(), "{ordering:?}");
+            assert!(analysis.factor_nnz >= a.nnz_lower(), "{ordering:?}");
+            fills.push(analysis.factor_nnz);
+        }
+        let s = a.solve(&b, Backend::FaerLlt).unwrap();
+        assert_eq!((s.ordering, s.factor_nnz), (Some(FillOrdering::NestedDissection), Some(fills[0])));
+        assert!(a.relative_residual(&s.x, &b) < 1e-12);
+        // Without points the default is AMD, with the same answer up to rounding.
+        let plain = SpdMatrix { points: None, ..a.clone().ordered_by(FillOrdering::Amd) };
+        let t = plain.solve(&b, Backend::FaerLlt).unwrap();
+        assert_eq!((t.ordering, t.factor_nnz), (Some(FillOrdering::Amd), Some(fills[1])));
+        assert!(s.x.iter().zip(&t.x).all(|(p, q)| (p - q).abs() <= 1e-12 * (1.0 + q.abs())));
+        assert!(plain.analyse(FillOrdering::NestedDissection).is_err());
     }
 
     #[test]

@@ -53,7 +53,7 @@ static ALLOC: Counting = Counting;
 
 #[path = "support/dec_pipeline.rs"]
 mod dec_pipeline;
-use dec_pipeline::{phases, pipeline, system};
+use dec_pipeline::{orderings, phases, pipeline, system};
 
 /// Seconds and peak extra heap bytes of one run.
 fn measure<T>(f: impl FnOnce() -> T) -> (f64, usize, T) {
@@ -101,6 +101,7 @@ fn bench_scale(c: &mut Criterion) {
             g.bench_with_input(BenchmarkId::new("random_order", n), &n, |b, _| b.iter(|| pipeline(&random, Backend::FaerLlt)));
             g.bench_with_input(BenchmarkId::new("z_order", n), &n, |b, _| b.iter(|| pipeline(&sorted, Backend::FaerLlt)));
         }
+        eprintln!("DEC n={n} orderings, random order: {}", orderings(&system(&random, &hodge_stars::<f64>(&random).unwrap()), 3));
         eprintln!("DEC n={n} phases, random order: {}", phases(&random));
         eprintln!("DEC n={n} phases, Z-order:      {}", phases(&sorted));
 
@@ -110,7 +111,7 @@ fn bench_scale(c: &mut Criterion) {
         let t_sorted = best_of(reps, || measure(|| pipeline(&sorted, Backend::FaerLlt)).0);
         let (_, _, (_, fill_sorted)) = measure(|| pipeline(&sorted, Backend::FaerLlt));
         eprintln!(
-            "DEC n={n} ({} unknowns' system): faer LLT+AMD, stars+assembly+solve+residual: random order {t_random:.3}s, \
+            "DEC n={n} ({} unknowns' system): faer LLT (nested dissection), stars+assembly+solve+residual: random order {t_random:.3}s, \
              Z-order {t_sorted:.3}s, ratio random/Z {:.2}; peak heap {:.1} MB; nnz(L) {} (random) vs {} (Z); residual {res:.1e}",
             random.n_vertices(),
             t_random / t_sorted,

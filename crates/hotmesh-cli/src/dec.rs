@@ -1,7 +1,7 @@
 //! `poisson`, `dec`, `convergence` and `dec-study`: the DEC commands.
 
 use super::commands::{Session, provenance};
-use hotmesh::dec::{hodge_stars, solve_manufactured, Domain, Manufactured, StarSummary};
+use hotmesh::dec::{dirichlet_system, hodge_stars, solve_system, Backend, Domain, Manufactured, Stage, StarSummary};
 use hotmesh::study::{producers, refinement_study, RefinementOptions, RefinementReport, WeightUse};
 use hotmesh::io::{Field, FieldLocation};
 use hotmesh::mesh::LabeledMesh;
@@ -82,11 +82,21 @@ fn default_problem(d: Domain) -> Manufactured {
 
 pub fn cmd_poisson(session: &Session, a: &PoissonArgs) -> Result<()> {
     let path = &a.mesh;
-    let loaded = session.load_mesh(path)?;
+    // The stages before the solver's own: loading, the stars, the assembly.
+    let mut stages = Vec::new();
+    let loaded = Stage::timed(&mut stages, "load", || session.load_mesh(path))?;
     let m = &loaded.mesh;
-    let stars = hodge_stars::<f64>(m).with_context(|| format!("{}: Hodge stars", path.display()))?;
-    let sol = solve_manufactured(m, &stars, a.problem).with_context(|| format!("{}: Poisson solve", path.display()))?;
-    let err = hotmesh::dec::error_norms(m, &stars, &sol.u, a.problem);
+    let stars = Stage::timed(&mut stages, "Hodge stars", || hodge_stars::<f64>(m)).with_context(|| format!("{}: Hodge stars", path.display()))?;
+    let points = &m.labels.points;
+    let sys = Stage::timed(&mut stages, "assembly", || {
+        let f: Vec<f64> = points.iter().map(|p| a.problem.f(*p)).collect();
+        let g: Vec<f64> = points.iter().map(|p| a.problem.u(*p)).collect();
+        dirichlet_system(m, &stars, &f, &g)
+    })
+    .with_context(|| format!("{}: Poisson assembly", path.display()))?;
+    let sol = solve_system(&sys, Backend::FaerLlt).with_context(|| format!("{}: Poisson solve", path.display()))?;
+    stages.extend(sol.stages.iter().cloned());
+    let err = Stage::timed(&mut stages, "error norms", || hotmesh::dec::error_norms(m, &stars, &sol.u, a.problem));
     let summary = StarSummary::new(m, &stars);
     if a.json {
         let obj = json!({
@@ -96,6 +106,7 @@ pub fn cmd_poisson(session: &Session, a: &PoissonArgs) -> Result<()> {
             "max": err.max,
             "solver": format!("{:?}", sol.method),
             "backend": sol.backend,
+            "ordering": sol.ordering,
             "factor_nnz": sol.factor_nnz,
             "residual": sol.residual,
             "nonpositive_star1": sol.nonpositive_star1,
@@ -104,6 +115,7 @@ pub fn cmd_poisson(session: &Session, a: &PoissonArgs) -> Result<()> {
             "star0_abs_sum": summary.star0_abs_sum,
             "mesh_area": summary.mesh_area,
             "notes": summary.notes,
+            "stage_seconds": stages,
             "provenance": provenance(&loaded),
         });
         println!("{}", serde_json::to_string_pretty(&obj)?);
@@ -113,8 +125,12 @@ pub fn cmd_poisson(session: &Session, a: &PoissonArgs) -> Result<()> {
             "{:?} on {} ({} interior vertices): L2 error {l2}, |⋆0|-L2 {:.3e}, max {:.3e}",
             a.problem, loaded.source, sol.n_interior, err.l2_abs, err.max
         );
+        let fill = match (sol.factor_nnz, sol.ordering) {
+            (Some(nnz), Some(o)) => format!(", nnz(L) {nnz} ({o:?} order)"),
+            _ => String::new(),
+        };
         println!(
-            "  solver {:?} ({:?}), residual {:.1e} (checked), {} edges with ⋆1 ≤ 0",
+            "  solver {:?} ({:?}){fill}, residual {:.1e} (checked), {} edges with ⋆1 ≤ 0",
             sol.method, sol.backend, sol.residual, sol.nonpositive_star1
         );
         for n in summary.notes.iter().skip(1) {

@@ -1,7 +1,7 @@
 //! The DEC Poisson pipeline the dec bench and `examples/dec_scale.rs` time: Hodge stars,
 //! assembly, factorization, solve, residual check.
 
-use hotmesh::dec::{dirichlet_system, hodge_stars, solve_system, Backend, DirichletSystem, HodgeStars, Manufactured};
+use hotmesh::dec::{dirichlet_system, hodge_stars, solve_system, Backend, DirichletSystem, FillOrdering, HodgeStars, Manufactured};
 use hotmesh::mesh::LabeledMesh;
 use std::time::Instant;
 
@@ -21,9 +21,9 @@ pub fn pipeline(m: &LabeledMesh, backend: Backend) -> (f64, Option<usize>) {
     (sol.residual, sol.factor_nnz.or(sol.cg_iterations))
 }
 
-/// Where one pipeline run's time goes: stars, assembly, the AMD symbolic analysis, and the
-/// rest of the solve (numeric factorization, triangular solves, residual check; the solve
-/// redoes the symbolic step, so it is subtracted).
+/// Where one pipeline run's time goes: stars, assembly, and the solver's own stages (graph,
+/// ordering, symbolic analysis, nnz(L) count, numeric factorization, triangular solves, residual
+/// check), with the order used and the factor's exact entry count.
 pub fn phases(m: &LabeledMesh) -> String {
     let t = Instant::now();
     let s = hodge_stars::<f64>(m).unwrap();
@@ -31,15 +31,34 @@ pub fn phases(m: &LabeledMesh) -> String {
     let t = Instant::now();
     let sys = system(m, &s);
     let t_assembly = t.elapsed().as_secs_f64();
-    let t = Instant::now();
-    sys.matrix.symbolic_cholesky().unwrap();
-    let t_symbolic = t.elapsed().as_secs_f64();
-    let t = Instant::now();
-    solve_system(&sys, Backend::FaerLlt).unwrap();
-    let t_solve = t.elapsed().as_secs_f64();
+    let sol = solve_system(&sys, Backend::FaerLlt).unwrap();
+    let stages: Vec<String> = sol.stages.iter().map(|s| format!("{} {:.3}s", s.name, s.seconds)).collect();
     format!(
-        "stars {t_stars:.3}s, assembly {t_assembly:.3}s, AMD symbolic {t_symbolic:.3}s, numeric+solve+residual {:.3}s",
-        (t_solve - t_symbolic).max(0.0)
+        "stars {t_stars:.3}s, assembly {t_assembly:.3}s, {} ({:?} order, nnz(L) {})",
+        stages.join(", "),
+        sol.ordering,
+        sol.factor_nnz.unwrap_or(0)
     )
 }
 
+/// The same system solved under each fill-reducing order (the solver part alone: ordering,
+/// symbolic analysis, numeric factorization, triangular solves), best of `reps`: seconds and
+/// the exact nnz(L) of each.
+pub fn orderings(sys: &DirichletSystem, reps: usize) -> String {
+    [FillOrdering::NestedDissection, FillOrdering::Amd]
+        .into_iter()
+        .map(|o| {
+            let matrix = sys.matrix.clone().ordered_by(o);
+            let mut best = f64::INFINITY;
+            let mut nnz = 0;
+            for _ in 0..reps.max(1) {
+                let t = Instant::now();
+                let raw = matrix.solve(&sys.rhs, Backend::FaerLlt).unwrap();
+                best = best.min(t.elapsed().as_secs_f64());
+                nnz = raw.factor_nnz.unwrap_or(0);
+            }
+            format!("{o:?}: solver {best:.3}s, nnz(L) {nnz}")
+        })
+        .collect::<Vec<_>>()
+        .join("; ")
+}

@@ -251,6 +251,16 @@ fn optimize_lowers_the_energy_and_poisson_reports_errors() {
         assert!(p.get(key).is_some(), "missing {key}");
     }
     assert!(p["residual"].as_f64().unwrap() < 1e-10);
+    // The order, the exact fill, and every stage's time, from loading to the error norms.
+    assert_eq!(p["ordering"], "nested-dissection");
+    let interior = p["interior_vertices"].as_u64().unwrap();
+    let nnz = p["factor_nnz"].as_u64().unwrap();
+    assert!(nnz >= interior && nnz <= interior * (interior + 1) / 2, "nnz(L) {nnz} for {interior} unknowns");
+    let stages: Vec<&str> = p["stage_seconds"].as_array().unwrap().iter().map(|s| s["name"].as_str().unwrap()).collect();
+    for stage in ["load", "Hodge stars", "assembly", "nested dissection", "numeric factorization", "residual check", "error norms"] {
+        assert!(stages.contains(&stage), "no {stage} in {stages:?}");
+    }
+    assert!(p["stage_seconds"].as_array().unwrap().iter().all(|s| s["seconds"].as_f64().unwrap() >= 0.0));
 }
 
 /// The README's main job, in its quick form: every claim of SPEC §4 is recomputed and passes,
