@@ -96,7 +96,9 @@ pub enum GenerateError {
 }
 
 /// A constrained Delaunay mesh of `domain` with about `n` vertices (within 5%, usually 1%),
-/// zero weights, triangles counter-clockwise, boundary edges = the domain's boundary split
+/// zero weights, vertices in Hilbert order (of their unjittered places) and triangles by their
+/// smallest vertex, triangles
+/// counter-clockwise, boundary edges = the domain's boundary split
 /// into segments of about the mean spacing. `jitter` (in `[0, 1)`, a fraction of the mean
 /// spacing) displaces interior vertices at random; `seed` fixes that randomness.
 pub fn generate(domain: &DomainSpec, n: usize, jitter: f64, seed: u64) -> Result<LabeledMesh, GenerateError> {
@@ -151,6 +153,9 @@ pub fn generate(domain: &DomainSpec, n: usize, jitter: f64, seed: u64) -> Result
         .map(|e| e.vertices().map(|v| v.fix().index()))
         .collect();
     let mut tris = face_triples(&cdt, &domain_faces(&cdt));
+    // The numbering follows the unjittered points, so a vertex has the same number whatever the
+    // jitter and its seed.
+    let order = crate::mesh::hilbert_order(&pts);
     if jitter > 0.0 {
         let on_boundary = {
             let mut b = vec![false; pts.len()];
@@ -160,7 +165,12 @@ pub fn generate(domain: &DomainSpec, n: usize, jitter: f64, seed: u64) -> Result
         jitter_interior(&mut pts, &tris, &on_boundary, jitter * h, seed);
         tris = constrained_delaunay(&pts, &cons)?;
     }
-    LabeledMesh::from_arrays(&pts, None, &tris).map_err(|e| GenerateError::Cdt(CdtError::Point { index: 0, what: e.to_string() }))
+    let invalid = |e: crate::mesh::MeshError| GenerateError::Cdt(CdtError::Point { index: 0, what: e.to_string() });
+    let mesh = LabeledMesh::from_arrays(&pts, None, &tris).map_err(invalid)?;
+    // Written in Hilbert order, triangles by their smallest vertex: every command that sweeps
+    // the mesh then reads each triangle's vertices from nearby memory (at 1M triangles the
+    // refinement's own order made the energy pass 2.4-3x slower).
+    crate::grad::layout::renumber(&mesh, &order).map_err(invalid)
 }
 
 /// The rings' vertices, each edge split into equal pieces of length at most about `h`, and

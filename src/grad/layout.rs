@@ -1,6 +1,8 @@
-//! Memory layout for the gradient pass: vertices in Hilbert-curve order, triangles in the order
-//! of their vertices, so that each triangle's 9 inputs are gathered from nearby cache lines and
-//! the scatter writes where the last triangle wrote.
+//! Memory layout for the passes over a mesh: vertices in Hilbert-curve order, triangles in the
+//! order of their vertices, so that each triangle's 9 inputs are gathered from nearby cache
+//! lines and the scatter writes where the last triangle wrote ([`renumber`]); or, where every
+//! sum must keep its order, the vertices alone renumbered in the order the triangles use them
+//! ([`by_first_use`]).
 //!
 //! The mesh readers keep the file's numbering; a caller that meets a scrambled one (a mesh
 //! generator's hash order, a shuffled file) renumbers with [`renumber_if_scrambled`] and reports
@@ -74,6 +76,42 @@ pub fn renumber(mesh: &LabeledMesh, order: &[usize]) -> Result<LabeledMesh, Mesh
     LabeledMesh::new(Topology::from_indices(order.len(), &tris)?, labels)
 }
 
+/// The mesh with its vertices renumbered in the order the triangle list first uses them
+/// (vertices no triangle uses last, in their order), and `order[new] = old`. The triangles keep
+/// their order and each its vertices' order, so every per-triangle quantity is computed from the
+/// same numbers in the same order and every sum over the triangles is the same, bit for bit; a
+/// pass over the triangles then reads its vertices as locally as the triangle order allows.
+/// `None` when the numbering is already local (spread at most [`SCRAMBLED_SPREAD`]).
+pub fn by_first_use(mesh: &LabeledMesh) -> Result<Option<(LabeledMesh, Vec<usize>)>, MeshError> {
+    if index_spread(mesh) <= SCRAMBLED_SPREAD {
+        return Ok(None);
+    }
+    let n = mesh.n_vertices();
+    const UNSEEN: usize = usize::MAX;
+    let mut new_of = vec![UNSEEN; n];
+    let mut order = Vec::with_capacity(n);
+    for t in mesh.topology.triangles() {
+        for v in t {
+            if new_of[v.index()] == UNSEEN {
+                new_of[v.index()] = order.len();
+                order.push(v.index());
+            }
+        }
+    }
+    for v in 0..n {
+        if new_of[v] == UNSEEN {
+            new_of[v] = order.len();
+            order.push(v);
+        }
+    }
+    // A relabelling of a valid mesh is valid: nothing to check again.
+    let labels = Labels {
+        points: order.iter().map(|&old| mesh.labels.points[old]).collect(),
+        weights: order.iter().map(|&old| mesh.labels.weights[old]).collect(),
+    };
+    Ok(Some((LabeledMesh { topology: mesh.topology.relabeled(&new_of).into(), labels }, order)))
+}
+
 /// Renumbers in Hilbert order when the input numbering is scrambled ([`SCRAMBLED_SPREAD`]),
 /// and says so; otherwise returns the mesh as it is.
 pub fn renumber_if_scrambled(mesh: &LabeledMesh) -> Result<(LabeledMesh, Renumbering), MeshError> {
@@ -110,5 +148,38 @@ mod tests {
         assert_eq!(energy::<Exact>(&fixed, &spec).unwrap(), energy::<Exact>(&mesh, &spec).unwrap());
         let (same, report) = renumber_if_scrambled(&mesh).unwrap();
         assert!(!report.applied && same == mesh);
+    }
+
+    #[test]
+    fn first_use_renumbering_keeps_every_f64_bit_of_the_energy() {
+        use crate::energy::{evaluate_with, Parts, Precision};
+        let mesh = crate::testmeshes::jittered_grid(3, 30, 30, 0.3, 0.02);
+        let n = mesh.n_vertices();
+        let scramble: Vec<usize> = (0..n).map(|i| (i * 7919) % n).collect();
+        // Scrambled vertices, triangles in the grid's order: what a file from an unsorted
+        // generator looks like.
+        let shuffled = {
+            let mut new_of = vec![0; n];
+            for (new, &old) in scramble.iter().enumerate() {
+                new_of[old] = new;
+            }
+            let tris: Vec<[usize; 3]> = mesh.topology.triangles().iter().map(|t| t.map(|v| new_of[v.index()])).collect();
+            let labels = Labels::new(scramble.iter().map(|&o| mesh.labels.points[o]).collect(), scramble.iter().map(|&o| mesh.labels.weights[o]).collect()).unwrap();
+            LabeledMesh::new(Topology::from_indices(n, &tris).unwrap(), labels).unwrap()
+        };
+        let (local, order) = by_first_use(&shuffled).unwrap().expect("a scrambled numbering is renumbered");
+        assert!(index_spread(&local) < index_spread(&shuffled) / 4.0);
+        for (new, &old) in order.iter().enumerate() {
+            assert_eq!(local.labels.points[new], shuffled.labels.points[old]);
+        }
+        for star in [Star::Star0, Star::Star1, Star::Star2] {
+            let spec = EnergySpec::theory(star);
+            let a = evaluate_with(&shuffled, &spec, Precision::F64, Parts::PerTriangle).unwrap();
+            let b = evaluate_with(&local, &spec, Precision::F64, Parts::PerTriangle).unwrap();
+            assert_eq!(a.value.to_bits(), b.value.to_bits(), "{spec}");
+            assert_eq!(a.error_bound.to_bits(), b.error_bound.to_bits(), "{spec}");
+            assert_eq!(a.per_triangle, b.per_triangle, "{spec}");
+        }
+        assert!(by_first_use(&local).unwrap().is_none(), "a local numbering is left alone");
     }
 }

@@ -484,6 +484,23 @@ impl Topology {
         }
         Topology { n_vertices, triangles, edges, triangle_edges, edge_sides }
     }
+    /// The same topology with vertex `v` renamed `new_of_old[v]` (a permutation): triangles,
+    /// edges and their sides keep their numbers, so nothing is validated or searched again.
+    pub(crate) fn relabeled(&self, new_of_old: &[usize]) -> Self {
+        assert_eq!(new_of_old.len(), self.n_vertices, "a new number for every vertex");
+        let new = |v: VertexId| VertexId::new(new_of_old[v.index()]);
+        Topology {
+            n_vertices: self.n_vertices,
+            triangles: self.triangles.iter().map(|t| t.map(new)).collect(),
+            edges: self.edges.iter().map(|&[a, b]| {
+                let (a, b) = (new(a), new(b));
+                [a.min(b), a.max(b)]
+            }).collect(),
+            triangle_edges: self.triangle_edges.clone(),
+            edge_sides: self.edge_sides.clone(),
+        }
+    }
+
     /// Reverses the orientation of triangle `t` (swaps its last two vertices) and rebuilds the
     /// local edge tables, which depend on the vertex order.
     pub(crate) fn with_flipped(&self, flip: &[bool]) -> Self {

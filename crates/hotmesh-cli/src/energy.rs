@@ -6,15 +6,18 @@ use super::args::EnergyArgs;
 use super::commands::{Session, provenance, spec_json};
 use hotmesh::energy::{evaluate_with, EnergySpec, Evaluated, Family, Parts, Precision, Star};
 use hotmesh::io::Loaded;
-use anyhow::Result;
+use hotmesh::mesh::LabeledMesh;
+use anyhow::{Context, Result};
 use serde_json::{json, Value};
 use std::path::Path;
 
 /// Evaluates and vouches: a value whose bound is too wide for the precision asked is refused
 /// (exit code 3), never printed. Per-triangle parts only when `parts` asks (`--per-triangle`):
 /// without them the f64 pass stores nothing per triangle.
-fn evaluate_on(loaded: &Loaded, spec: &EnergySpec, precision: Precision, parts: Parts, path: &Path) -> Result<Evaluated> {
-    let mesh = &loaded.mesh;
+/// Evaluates on `mesh`, which is `loaded`'s mesh or the same mesh with its vertices renumbered
+/// ([`hotmesh::grad::layout::by_first_use`]: the triangles, hence every number reported, are
+/// the same).
+fn evaluate_on(loaded: &Loaded, mesh: &LabeledMesh, spec: &EnergySpec, precision: Precision, parts: Parts, path: &Path) -> Result<Evaluated> {
     // Messages about one triangle name its file and line.
     let at = |t: Option<usize>| t.and_then(|t| loaded.locations.triangle(t)).unwrap_or_else(|| path.display().to_string());
     let e = evaluate_with(mesh, spec, precision, parts).map_err(|e| {
@@ -96,9 +99,13 @@ fn energy_report_of(
 ) -> Result<(Value, String)> {
     let specs = if all { report_specs(args) } else { vec![args.spec()] };
     let parts = if per_triangle.is_some() { Parts::PerTriangle } else { Parts::Total };
+    // A scrambled vertex numbering makes the pass gather each triangle's points from far apart:
+    // renumber the vertices in the order the triangles use them, which keeps every result's bits.
+    let local = hotmesh::grad::layout::by_first_use(&loaded.mesh).with_context(|| format!("{}: renumbering", path.display()))?;
+    let mesh = local.as_ref().map_or(&loaded.mesh, |(m, _)| m);
     let mut results = Vec::new();
     for spec in &specs {
-        results.push((spec, evaluate_on(loaded, spec, args.precision, parts, path)?));
+        results.push((spec, evaluate_on(loaded, mesh, spec, args.precision, parts, path)?));
     }
     if let Some(csv) = per_triangle {
         write_per_triangle(csv, &results)?;
@@ -159,7 +166,7 @@ pub(super) fn cmd_report(session: &Session, as_json: bool) -> Result<()> {
             );
         }
         for spec in &specs {
-            let e = evaluate_on(&loaded, spec, Precision::Exact, Parts::Total, Path::new(path))?;
+            let e = evaluate_on(&loaded, &loaded.mesh, spec, Precision::Exact, Parts::Total, Path::new(path))?;
             if as_json {
                 all.push(energy_json(&loaded, spec, &e));
             } else {
