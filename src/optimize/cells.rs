@@ -1,9 +1,12 @@
-//! The geometry of the classical smoothers: circumcenters, vertex stars in cyclic order, the
-//! domain's boundary loops, and the two update targets.
+//! The geometry of the classical smoothers: (weighted) circumcenters, vertex stars in cyclic
+//! order, the domain's boundary loops, and the two update targets. The weights are the mesh's
+//! own, held fixed: with zero weights the cells are Voronoi cells and the triangulation
+//! Delaunay, as in the classical methods; with weights, power cells of the regular
+//! triangulation (the smoothers move positions only and keep every weight).
 //!
-//! - **Lloyd / CVT**: the centroid of the vertex's Voronoi cell restricted to the domain. On a
-//!   Delaunay mesh the cell of an interior vertex is the polygon of the circumcenters of its
-//!   triangles, in cyclic order. Cells of vertices within two rings of the boundary are
+//! - **Lloyd / CVT**: the centroid of the vertex's (power) cell restricted to the domain. On a
+//!   regular mesh the cell of an interior vertex is the polygon of the weighted circumcenters of
+//!   its triangles, in cyclic order. Cells of vertices within two rings of the boundary are
 //!   clipped to the domain (Sutherland–Hodgman, with the convex cell as the clipper and each
 //!   boundary loop as the subject, which may be non-convex; holes have negative area and
 //!   subtract). Deeper cells are taken whole: their circumcenters lie inside the domain on any
@@ -15,12 +18,13 @@ use crate::mesh::LabeledMesh;
 
 pub type P = [f64; 2];
 
-pub fn circumcenter(a: P, b: P, c: P) -> P {
-    let (bx, by) = (b[0] - a[0], b[1] - a[1]);
-    let (cx, cy) = (c[0] - a[0], c[1] - a[1]);
-    let d = 2.0 * (bx * cy - by * cx);
-    let (b2, c2) = (bx * bx + by * by, cx * cx + cy * cy);
-    [a[0] + (cy * b2 - by * c2) / d, a[1] + (bx * c2 - cx * b2) / d]
+/// The weighted circumcenter of triangle `t` (the crate's one formula,
+/// [`crate::geometry::triangle_geometry`]); NaN for a triangle of zero area, which no target
+/// then uses.
+fn circumcenter(mesh: &LabeledMesh, t: usize) -> P {
+    let tri = mesh.topology.triangles()[t];
+    let (x, w) = (tri.map(|v| mesh.point(v)), tri.map(|v| mesh.labels.weights[v.index()]));
+    crate::geometry::triangle_geometry::<f64>(&x, &w).map_or([f64::NAN; 2], |g| g.circumcenter)
 }
 
 fn area(a: P, b: P, c: P) -> f64 {
@@ -140,16 +144,9 @@ pub fn boundary_loops(mesh: &LabeledMesh) -> Vec<Vec<P>> {
     loops
 }
 
-/// The circumcenters of vertex `v`'s triangles, in its star's order.
+/// The weighted circumcenters of vertex `v`'s triangles, in its star's order.
 fn cell(mesh: &LabeledMesh, stars: &Stars, v: usize) -> Vec<P> {
-    let tris = mesh.topology.triangles();
-    stars.star[v]
-        .iter()
-        .map(|&t| {
-            let [a, b, c] = tris[t].map(|x| mesh.point(x));
-            circumcenter(a, b, c)
-        })
-        .collect()
+    stars.star[v].iter().map(|&t| circumcenter(mesh, t)).collect()
 }
 
 /// Lloyd's target for interior vertex `v`: the centroid of its Voronoi cell within the domain.
@@ -184,7 +181,7 @@ pub fn odt_target(mesh: &LabeledMesh, stars: &Stars, v: usize) -> Option<P> {
     let (mut s, mut sx, mut sy) = (0.0, 0.0, 0.0);
     for &t in &stars.star[v] {
         let [a, b, c] = tris[t].map(|x| mesh.point(x));
-        let (ar, cc) = (area(a, b, c), circumcenter(a, b, c));
+        let (ar, cc) = (area(a, b, c), circumcenter(mesh, t));
         s += ar;
         sx += ar * cc[0];
         sy += ar * cc[1];
@@ -208,10 +205,13 @@ mod tests {
     }
 
     #[test]
-    fn circumcenter_is_equidistant() {
-        let (a, b, c) = ([0.1, 0.2], [1.3, -0.4], [0.7, 0.9]);
-        let o = circumcenter(a, b, c);
-        let d = |p: P| (p[0] - o[0]).hypot(p[1] - o[1]);
-        assert!((d(a) - d(b)).abs() < 1e-13 && (d(a) - d(c)).abs() < 1e-13);
+    fn circumcenter_has_equal_power_distance() {
+        let pts = [[0.1, 0.2], [1.3, -0.4], [0.7, 0.9]];
+        for w in [[0.0; 3], [0.01, -0.02, 0.03]] {
+            let mesh = LabeledMesh::from_arrays(&pts, Some(&w), &[[0, 1, 2]]).unwrap();
+            let o = circumcenter(&mesh, 0);
+            let power = |i: usize| (pts[i][0] - o[0]).powi(2) + (pts[i][1] - o[1]).powi(2) - w[i];
+            assert!((power(0) - power(1)).abs() < 1e-13 && (power(0) - power(2)).abs() < 1e-13, "{w:?}");
+        }
     }
 }

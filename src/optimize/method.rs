@@ -130,6 +130,9 @@ pub struct MethodResult {
     /// `nsh`: which start the descent took, and the objective of each candidate start.
     pub start: Option<String>,
     pub start_energies: Vec<(String, f64)>,
+    /// `nsh --nsh-start best`: the candidate starts that failed, and why (the descent starts
+    /// from the best of the others).
+    pub failed_starts: Vec<(String, String)>,
     pub reason: Option<StopReason>,
     pub initial_energy: f64,
     pub final_energy: f64,
@@ -155,6 +158,7 @@ pub fn run_method(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut dyn FnMut
                   rows: Vec<IterRow>,
                   start: Option<String>,
                   start_energies: Vec<(String, f64)>,
+                  failed_starts: Vec<(String, String)>,
                   reason: Option<StopReason>|
      -> Result<MethodResult, OptimizeError> {
         Ok(MethodResult {
@@ -165,6 +169,7 @@ pub fn run_method(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut dyn FnMut
             rows,
             start,
             start_energies,
+            failed_starts,
             reason,
             initial_energy,
             wall_s: t0.elapsed().as_secs_f64(),
@@ -174,24 +179,32 @@ pub fn run_method(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut dyn FnMut
         Method::Lloyd | Method::Odt | Method::Laplacian => {
             let kind = o.method.smoother().expect("a smoother method");
             let (out, rows) = smoother(kind, &mut *observe)?;
-            finish(o.method, out, rows, None, Vec::new(), None)
+            finish(o.method, out, rows, None, Vec::new(), Vec::new(), None)
         }
         Method::Hot => {
             let r = optimize_observed(mesh, &o.loop_options(), &mut *observe)?;
             let rows = r.history.iter().map(|h| h.row.clone()).collect();
-            finish(o.method, r.mesh, rows, None, Vec::new(), Some(r.reason))
+            finish(o.method, r.mesh, rows, None, Vec::new(), Vec::new(), Some(r.reason))
         }
         Method::Nsh => {
             let mut rows = Vec::new();
             let mut starts: Vec<(String, LabeledMesh)> = Vec::new();
+            let mut failed_starts = Vec::new();
             if matches!(o.nsh_start, NshStart::Input | NshStart::Best) {
                 starts.push(("input".into(), mesh.clone()));
             }
             for (which, kind) in [(NshStart::Lloyd, Smoother::Lloyd), (NshStart::Odt, Smoother::Odt)] {
                 if o.nsh_start == which || o.nsh_start == NshStart::Best {
-                    let (m, r) = smoother(kind, &mut *observe)?;
-                    rows.extend(r);
-                    starts.push((kind.name().into(), m));
+                    match smoother(kind, &mut *observe) {
+                        Ok((m, r)) => {
+                            rows.extend(r);
+                            starts.push((kind.name().into(), m));
+                        }
+                        // A candidate warm start that fails is one candidate fewer; the input
+                        // is always one. Asked for by name, its failure is the run's.
+                        Err(e) if o.nsh_start == NshStart::Best => failed_starts.push((kind.name().into(), e.to_string())),
+                        Err(e) => return Err(e),
+                    }
                 }
             }
             let mut start_energies = Vec::new();
@@ -209,7 +222,7 @@ pub fn run_method(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut dyn FnMut
             let (name, start) = starts.swap_remove(best);
             let r = optimize_observed(&start, &o.loop_options(), &mut *observe)?;
             rows.extend(r.history.iter().map(|h| h.row.clone()));
-            finish(o.method, r.mesh, rows, Some(name), start_energies, Some(r.reason))
+            finish(o.method, r.mesh, rows, Some(name), start_energies, failed_starts, Some(r.reason))
         }
     }
 }

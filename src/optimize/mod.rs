@@ -323,6 +323,9 @@ pub enum OptimizeError {
     Regular(#[from] RegularError),
     #[error("invalid options: {0}")]
     Options(String),
+    /// A smoother could not go on (its re-triangulation failed).
+    #[error("{0}")]
+    Smoother(String),
     #[error("{0}")]
     Rejected(#[from] retri::Rejected),
 }

@@ -1,6 +1,8 @@
 //! The classical smoothers, Lloyd/CVT and ODT, on the same domain and boundary rules as the
-//! HOT loops: boundary vertices fixed, the domain's boundary edges constrained, Delaunay
-//! (all weights zero) re-triangulation by flips after every iteration.
+//! HOT loops: boundary vertices fixed, the domain's boundary edges constrained, regular
+//! re-triangulation by flips after every iteration. The smoothers move positions only: every
+//! weight is kept, bit for bit (zero weights, the classical case, give Delaunay meshes and
+//! Voronoi cells; others the regular triangulation and power cells, [`super::cells`]).
 //!
 //! One iteration moves every free vertex to its target ([`super::cells`]) at once (Jacobi).
 //! A vertex whose move would fold one of its triangles on the current connectivity has its
@@ -66,7 +68,7 @@ fn folded(mesh: &LabeledMesh, labels: &Labels) -> Vec<usize> {
         .collect()
 }
 
-/// Runs `kind` from `mesh` (made Delaunay in its domain first). `spec` is only measured
+/// Runs `kind` from `mesh` (made regular in its domain first, with its own weights). `spec` is only measured
 /// (logged), never used by the update. `observe` sees every row as it is made.
 pub fn smooth(
     mesh: &LabeledMesh,
@@ -77,10 +79,9 @@ pub fn smooth(
     observe: &mut dyn FnMut(&IterRow),
 ) -> Result<(LabeledMesh, Vec<IterRow>), OptimizeError> {
     let start = Instant::now();
-    let zero = Labels { points: mesh.labels.points.clone(), weights: vec![0.0; mesh.n_vertices()] };
     let (mut current, _) = Retriangulator::Domain
-        .apply(mesh, &zero)
-        .map_err(|e| OptimizeError::Options(format!("the input cannot be made Delaunay in its domain: {e}")))?;
+        .apply(mesh, &mesh.labels)
+        .map_err(|e| OptimizeError::Smoother(format!("{}: the input cannot be made regular in its domain: {e}", kind.name())))?;
     let loops = boundary_loops(&current);
     let ell = super::mean_edge_length(&current);
     let mut rows = Vec::new();
@@ -140,7 +141,7 @@ pub fn smooth(
         let trial = energy::<f64>(&trial_mesh, spec).unwrap_or(f64::NAN);
         let (next, info) = Retriangulator::Domain
             .apply(&current, &labels)
-            .map_err(|e| OptimizeError::Options(format!("{kind:?} iteration {iter}: {e}")))?;
+            .map_err(|e| OptimizeError::Smoother(format!("{} smoothing, iteration {iter}: {e}", kind.name())))?;
         current = next;
         let after = energy::<f64>(&current, spec)?;
         let (lo, hi, inv) = angles(&current);

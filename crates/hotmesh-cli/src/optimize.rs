@@ -134,6 +134,9 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
     };
     let r = run_method(&loaded.mesh, &o, &mut observe).with_context(|| format!("{}: optimizing with {}", a.mesh.display(), a.method.name()))?;
     pb.finish_and_clear();
+    for (name, why) in &r.failed_starts {
+        eprintln!("warning: the {name} warm start failed and was skipped: {why}");
+    }
     super::output::write_atomic(&a.output, |tmp| Ok(save(tmp, &r.mesh, &[])?))?;
     if let Some(p) = &a.log {
         super::output::write_atomic(p, |tmp| Ok(std::fs::write(tmp, to_csv(&r.rows))?))?;
@@ -163,6 +166,7 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
             "evaluated": { "initial": initial, "final": fin, "initial_hot": hot0, "final_hot": hot1 },
             "start": r.start,
             "start_energies": r.start_energies,
+            "failed_starts": r.failed_starts,
             "reason": r.reason,
             "iterations": r.rows.len(),
             "hidden": r.hidden,

@@ -333,3 +333,36 @@ fn sweep_grid_line_and_approach() {
     assert!(said.contains("finite → 7.48708333"), "{said}");
     hotmesh().args(["sweep", "examples/fig51.json", "--vertex", "4", "--line", "1,2,3"]).assert().code(2);
 }
+
+/// Weights are data: every method that does not optimize the weights keeps each of them, bit
+/// for bit (boundary weights included), and its summary compares energies of that one
+/// weighting (issue 27: the smoothers, hence nsh's default warm start, wrote zeros).
+#[test]
+fn optimize_keeps_the_weights_it_does_not_optimize() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = dir.path().join("square.json");
+    json_of(&["generate", "square", "--vertices", "150", "--jitter", "0.2", "--seed", "3", "-o", base.to_str().unwrap(), "--json"]);
+    let mut mesh: Value = serde_json::from_str(&std::fs::read_to_string(&base).unwrap()).unwrap();
+    let n = mesh["points"].as_array().unwrap().len();
+    // Small weights, none zero (a tenth of the squared spacing at most), a few irrational.
+    let weights: Vec<f64> = (0..n).map(|i| 1e-4 * (1.0 + ((i * 37) % 11) as f64 / 11.0) * std::f64::consts::SQRT_2).collect();
+    mesh["weights"] = serde_json::json!(weights);
+    let input = dir.path().join("weighted.json");
+    std::fs::write(&input, serde_json::to_string(&mesh).unwrap()).unwrap();
+    for method in ["nsh", "lloyd", "odt", "laplacian"] {
+        let out = dir.path().join(format!("{method}.json"));
+        let v = json_of(&["optimize", input.to_str().unwrap(), "--method", method, "--iters", "3", "--smooth-iters", "5", "-o", out.to_str().unwrap(), "--json"]);
+        let written: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+        let kept: Vec<f64> = written["weights"].as_array().unwrap().iter().map(|w| w.as_f64().unwrap()).collect();
+        assert_eq!(kept.len(), n, "{method}");
+        for (i, (a, b)) in weights.iter().zip(&kept).enumerate() {
+            assert_eq!(a.to_bits(), b.to_bits(), "{method}: weight {i} was {a:e}, written {b:e}");
+        }
+        // The initial energy is the input's with its weights: re-evaluated, it agrees.
+        let initial = json_of(&["energy", input.to_str().unwrap(), "--json"])["value"].as_f64().unwrap();
+        let reported = v["initial_hot"].as_f64().unwrap();
+        assert!((initial - reported).abs() <= 1e-9 * initial.abs(), "{method}: {initial:e} vs {reported:e}");
+        let fin = json_of(&["energy", out.to_str().unwrap(), "--json"])["value"].as_f64().unwrap();
+        assert!((fin - v["final_hot"].as_f64().unwrap()).abs() <= 1e-9 * fin.abs(), "{method}");
+    }
+}
