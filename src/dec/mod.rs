@@ -50,7 +50,7 @@ pub use poisson::{
 };
 #[cfg(feature = "solver")]
 pub use solver::{Backend, FillOrdering, SpdMatrix, Stage};
-pub use stars::{hodge_stars, HodgeStars};
+pub use stars::{finite_hodge_stars, hodge_stars, HodgeStars};
 pub use meshes::{random_square, refined_domain, renumbered, shuffled, spatially_sorted, Domain};
 pub use summary::StarSummary;
 
@@ -59,6 +59,12 @@ pub use summary::StarSummary;
 pub enum DecError {
     #[error("triangle {triangle} has zero area: its Hodge stars are undefined")]
     ZeroArea { triangle: usize },
+    #[error(
+        "⋆{star} of {} {index} is {value} in f64: the coordinates are too large or too small for \
+         f64 (rescale the mesh towards unit size)",
+        match star { 0 => "vertex", 1 => "edge", _ => "triangle" }
+    )]
+    NotFinite { star: u8, index: usize, value: f64 },
     #[error("the mesh has no interior vertex: the Dirichlet problem has no unknown")]
     NoInterior,
     #[error(

@@ -57,6 +57,19 @@ impl<S: Scalar> HodgeStars<S> {
     }
 }
 
+/// The f64 stars, refused when one is not finite ([`DecError::NotFinite`]): coordinates near
+/// the ends of f64's range (a mesh scaled by 1e120, or by 1e-160) overflow or underflow the
+/// squared lengths, and every number computed from such stars would be NaN.
+pub fn finite_hodge_stars(mesh: &LabeledMesh) -> Result<HodgeStars<f64>, DecError> {
+    let stars = hodge_stars::<f64>(mesh)?;
+    for (star, values) in [(0, &stars.star0), (1, &stars.star1), (2, &stars.star2)] {
+        if let Some(index) = values.iter().position(|v| !v.is_finite()) {
+            return Err(DecError::NotFinite { star, index, value: values[index] });
+        }
+    }
+    Ok(stars)
+}
+
 /// The stars in any scalar: positions and weights are converted with `S::from_f64` (exact for
 /// the exact and MPFR backends). A zero-area triangle is [`DecError::ZeroArea`].
 pub fn hodge_stars<S: Scalar>(mesh: &LabeledMesh) -> Result<HodgeStars<S>, DecError> {

@@ -1,7 +1,7 @@
 //! `poisson`, `dec`, `convergence` and `dec-study`: the DEC commands.
 
 use super::commands::{Session, provenance};
-use hotmesh::dec::{dirichlet_system, hodge_stars, solve_system, Backend, Domain, Manufactured, Stage, StarSummary};
+use hotmesh::dec::{dirichlet_system, finite_hodge_stars, solve_system, Backend, Domain, Manufactured, Stage, StarSummary};
 use hotmesh::study::{producers, refinement_study, RefinementOptions, RefinementReport, WeightUse};
 use hotmesh::io::{Field, FieldLocation};
 use hotmesh::mesh::LabeledMesh;
@@ -86,7 +86,7 @@ pub fn cmd_poisson(session: &Session, a: &PoissonArgs) -> Result<()> {
     let mut stages = Vec::new();
     let loaded = Stage::timed(&mut stages, "load", || session.load_mesh(path))?;
     let m = &loaded.mesh;
-    let stars = Stage::timed(&mut stages, "Hodge stars", || hodge_stars::<f64>(m)).with_context(|| format!("{}: Hodge stars", path.display()))?;
+    let stars = Stage::timed(&mut stages, "Hodge stars", || finite_hodge_stars(m)).with_context(|| format!("{}: Hodge stars", path.display()))?;
     let points = &m.labels.points;
     let sys = Stage::timed(&mut stages, "assembly", || {
         let f: Vec<f64> = points.iter().map(|p| a.problem.f(*p)).collect();
@@ -190,9 +190,10 @@ fn write_stars(path: &Path, m: &LabeledMesh, s: &hotmesh::dec::HodgeStars<f64>, 
 }
 
 pub fn cmd_dec(session: &Session, a: &DecArgs) -> Result<()> {
+    super::output::distinct_outputs(&a.mesh, &[("-o", a.output.as_deref())])?;
     let loaded = session.load_mesh(&a.mesh)?;
     let m = &loaded.mesh;
-    let stars = hodge_stars::<f64>(m).with_context(|| format!("{}: Hodge stars", a.mesh.display()))?;
+    let stars = finite_hodge_stars(m).with_context(|| format!("{}: Hodge stars", a.mesh.display()))?;
     let summary = StarSummary::new(m, &stars);
     if let (true, Some(out)) = (a.stars, &a.output) {
         write_stars(out, m, &stars, &summary, provenance(&loaded))?;

@@ -81,6 +81,7 @@ pub(super) fn cmd_energy(session: &Session, path: &Path,
     per_triangle: Option<&Path>,
     as_json: bool,
 ) -> Result<()> {
+    super::output::distinct_outputs(path, &[("--per-triangle", per_triangle)])?;
     let (obj, text) = energy_report(session, path, args, all, per_triangle)?;
     if as_json {
         println!("{}", serde_json::to_string_pretty(&obj)?);

@@ -116,6 +116,10 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
             a.energy.precision
         );
     }
+    super::output::distinct_outputs(
+        &a.mesh,
+        &[("-o", Some(&a.output)), ("--log", a.log.as_deref()), ("--log-json", a.log_json.as_deref()), ("--plot", a.plot.as_deref())],
+    )?;
     let loaded = session.load_mesh(&a.mesh)?;
     let spec = a.energy.spec();
     let mut o = MethodOptions::new(a.method, spec);

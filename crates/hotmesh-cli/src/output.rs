@@ -15,6 +15,39 @@
 use anyhow::{Context, Result};
 use std::path::{Path, PathBuf};
 
+/// Where `path` resolves to, whether or not it exists yet: the canonical path of a file that
+/// exists, else its canonical directory and its name (a directory that does not exist yet is
+/// taken as written, relative to the current one).
+fn resolved(path: &Path) -> PathBuf {
+    if let Ok(p) = path.canonicalize() {
+        return p;
+    }
+    let parent = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let dir = parent.canonicalize().unwrap_or_else(|_| std::env::current_dir().unwrap_or_default().join(parent));
+    path.file_name().map_or(dir.clone(), |name| dir.join(name))
+}
+
+/// Refuses (exit 2), before anything is written, a command whose outputs would overwrite its
+/// input or one another: `outputs` are the (option, path) pairs the command will write.
+pub fn distinct_outputs(input: &Path, outputs: &[(&str, Option<&Path>)]) -> Result<()> {
+    let input_at = resolved(input);
+    let mut seen: Vec<(&str, PathBuf)> = Vec::new();
+    for &(option, path) in outputs {
+        let Some(path) = path else { continue };
+        let at = resolved(path);
+        // A device (`/dev/stdout`, `/dev/null`) may be named twice: it is written in place.
+        let device = std::fs::metadata(&at).is_ok_and(|m| !m.is_file() && !m.is_dir());
+        if at == input_at && !device {
+            anyhow::bail!("{option} {}: that is the input mesh; choose another file", path.display());
+        }
+        if let Some((other, _)) = seen.iter().find(|(_, p)| *p == at).filter(|_| !device) {
+            anyhow::bail!("{option} {}: {other} writes there too; choose different files", path.display());
+        }
+        seen.push((option, at));
+    }
+    Ok(())
+}
+
 /// Exit code of a refused number ([`hotmesh::energy::Unvouched`]).
 pub const EXIT_UNVOUCHED: u8 = 3;
 /// Exit code of bad input, usage and write errors.

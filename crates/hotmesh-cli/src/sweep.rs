@@ -62,6 +62,7 @@ pub(super) fn cmd_sweep(session: &Session, path: &Path,
     use hotmesh::plot::{curve_plot, CurveOptions, Overlay, Series};
     use hotmesh::landscape::{csv, GridSpec, SweepOptions};
     use hotmesh::plot as lplot;
+    super::output::distinct_outputs(path, &[("-o", Some(output)), ("--plot", plot)])?;
     let loaded = session.load_mesh(path)?;
     let vid = vertex_of(&loaded, v)?;
     anyhow::ensure!((2..=2000).contains(&n), "--n {n}: choose between 2 and 2000");

@@ -398,3 +398,62 @@ fn binary_msh_22_reads_like_its_ascii_twin() {
     let c = json(&run(&["energy", p(&ascii), "--precision", "exact", "--json"]));
     assert_eq!(a["exact"], c["exact"]);
 }
+
+/// Issue 27: `dec` and `poisson` on a square scaled towards the ends of f64's range computed NaN
+/// stars and reported them with exit 0; now non-finite geometry is an input error (exit 2).
+#[test]
+fn dec_refuses_stars_that_overflow() {
+    let dir = tempfile::tempdir().unwrap();
+    for scale in ["1e120", "1e200", "1e-160"] {
+        let s: f64 = scale.parse().unwrap();
+        let mesh = dir.path().join(format!("square_{scale}.json"));
+        let p = |x: f64, y: f64| format!("[{:e},{:e}]", x * s, y * s);
+        std::fs::write(
+            &mesh,
+            format!(
+                r#"{{"points": [{}, {}, {}, {}, {}], "triangles": [[0,1,4],[1,2,4],[2,3,4],[3,0,4]]}}"#,
+                p(0.0, 0.0), p(1.0, 0.0), p(1.0, 1.0), p(0.0, 1.0), p(0.5, 0.5)
+            ),
+        )
+        .unwrap();
+        for command in ["dec", "poisson"] {
+            let r = run(&[command, mesh.to_str().unwrap()]);
+            no_panic(&r);
+            assert_eq!(r.code, Some(2), "{command} at scale {scale}: {} {}", r.stdout, r.stderr);
+            assert!(r.stdout.is_empty(), "{command} at scale {scale} printed: {}", r.stdout);
+            assert!(r.stderr.contains("square_"), "{command}: the message names the file: {}", r.stderr);
+        }
+    }
+}
+
+/// Issue 27: a side output named like the input or like another output destroyed a file. Each
+/// such command is now refused with exit 2 before anything is written, and the mesh is intact.
+#[test]
+fn no_output_overwrites_the_input_or_another_output() {
+    let dir = tempfile::tempdir().unwrap();
+    let m = dir.path().join("m.json");
+    std::fs::copy(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/fig51.json"), &m).unwrap();
+    let original = std::fs::read(&m).unwrap();
+    let ms = m.to_str().unwrap();
+    let x = dir.path().join("x.json");
+    let xs = x.to_str().unwrap();
+    // The input named another way: through its directory and "./".
+    let other_spelling = format!("{}/./m.json", dir.path().display());
+    let cases: Vec<Vec<&str>> = vec![
+        vec!["energy", ms, "--per-triangle", ms],
+        vec!["energy", ms, "--per-triangle", &other_spelling],
+        vec!["sweep", ms, "--vertex", "4", "--line", "0.5,0.5,0.6,0.6", "--n", "4", "-o", ms],
+        vec!["dec", ms, "--stars", "-o", ms],
+        vec!["optimize", ms, "--iters", "1", "-o", xs, "--log", ms],
+        vec!["optimize", ms, "--iters", "1", "-o", xs, "--log", xs],
+        vec!["optimize", ms, "--iters", "1", "-o", ms],
+    ];
+    for args in cases {
+        let r = run(&args);
+        no_panic(&r);
+        assert_eq!(r.code, Some(2), "{args:?}: {}", r.stderr);
+        assert!(r.stderr.contains("choose"), "{args:?}: {}", r.stderr);
+        assert_eq!(std::fs::read(&m).unwrap(), original, "{args:?} changed the input");
+        assert!(!x.exists(), "{args:?} wrote {xs}");
+    }
+}
