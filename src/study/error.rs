@@ -14,6 +14,9 @@ pub enum StudyError {
         #[source]
         source: Box<StudyError>,
     },
+    /// An experiment spec that names what its mesh does not have, or a name that is a path.
+    #[error("{0}")]
+    Spec(String),
     #[error("no experiment named {name:?} (and no such file); bundled: {}", bundled.join(", "))]
     UnknownExperiment { name: String, bundled: Vec<String> },
     #[error(transparent)]

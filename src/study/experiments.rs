@@ -172,6 +172,11 @@ fn mesh(points: &[[f64; 2]], tris: &[[usize; 3]]) -> Option<LabeledMesh> {
 /// Runs an experiment into `out`, telling `progress` how far each sweep is.
 pub fn run_experiment(name_or_path: &str, out: &Path, progress: &Progress) -> Result<ExperimentOutcome> {
     let spec = load_experiment(name_or_path)?;
+    // The name becomes file names inside `out`: a path there would write elsewhere.
+    let plain = !spec.name.is_empty() && spec.name != "." && spec.name != ".." && !spec.name.contains(['/', '\\', '\0']);
+    if !plain {
+        return Err(StudyError::Spec(format!("{name_or_path}: experiment name {:?} must be a plain file name (no '/', '\\', '..')", spec.name)));
+    }
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
     let mut files = Vec::new();
     let mut computed = String::new();
@@ -189,6 +194,18 @@ pub fn run_experiment(name_or_path: &str, out: &Path, progress: &Progress) -> Re
         Setup::VertexGrid { points, weights, triangles, vertex, x, y, nx, ny, connectivity, edge, domain } => {
             let mut m = LabeledMesh::from_arrays(points, weights.as_deref(), triangles)?;
             m.normalize_orientation()?;
+            if !(*vertex < m.n_vertices() && m.topology.triangles().iter().flatten().any(|u| u.index() == *vertex)) {
+                return Err(StudyError::Spec(format!(
+                    "{name_or_path}: \"vertex\": {vertex} is not a vertex of the experiment's triangles ({} points)",
+                    m.n_vertices()
+                )));
+            }
+            if let Some([a, b]) = edge {
+                let (a, b) = ((*a).min(*b), (*a).max(*b));
+                if !m.topology.edges().iter().any(|e| (e[0].index(), e[1].index()) == (a, b)) {
+                    return Err(StudyError::Spec(format!("{name_or_path}: \"edge\": [{a}, {b}] is not an edge of the experiment's triangles")));
+                }
+            }
             let v = VertexId::new(*vertex);
             let grid = GridSpec { x: *x, y: *y, nx: *nx, ny: *ny };
             for &conn in connectivity {

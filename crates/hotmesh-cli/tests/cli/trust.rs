@@ -457,3 +457,31 @@ fn no_output_overwrites_the_input_or_another_output() {
         assert!(!x.exists(), "{args:?} wrote {xs}");
     }
 }
+
+/// Issue 27: an experiment spec naming an edge or a vertex its mesh does not have panicked (once
+/// per grid point for the vertex), and a name with `../` wrote outside `--out`. Each is now an
+/// input error (exit 2) naming the spec, and nothing is written.
+#[test]
+fn experiment_specs_are_checked_before_they_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let base: Value = serde_json::from_str(&std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/experiments/appendix-vs-corrected.json")).unwrap()).unwrap();
+    let out = dir.path().join("out");
+    let variants: Vec<(&str, Box<dyn Fn(&mut Value)>)> = vec![
+        ("edge", Box::new(|v: &mut Value| v["setup"]["edge"] = serde_json::json!([2, 3]))),
+        ("vertex", Box::new(|v: &mut Value| v["setup"]["vertex"] = serde_json::json!(99))),
+        ("name", Box::new(|v: &mut Value| v["name"] = serde_json::json!("../escaped"))),
+    ];
+    for (what, change) in variants {
+        let mut spec = base.clone();
+        spec["setup"]["nx"] = serde_json::json!(4);
+        spec["setup"]["ny"] = serde_json::json!(3);
+        change(&mut spec);
+        let path = dir.path().join(format!("bad_{what}.json"));
+        std::fs::write(&path, serde_json::to_string(&spec).unwrap()).unwrap();
+        let r = run(&["experiment", path.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+        no_panic(&r);
+        assert_eq!(r.code, Some(2), "{what}: {}", r.stderr);
+        assert!(r.stderr.contains(&format!("bad_{what}.json")), "{what}: {}", r.stderr);
+        assert!(!dir.path().join("escaped.csv").exists() && !dir.path().join("escaped_keep.csv").exists());
+    }
+}
