@@ -102,6 +102,10 @@ pub fn dirichlet_system(mesh: &LabeledMesh, stars: &HodgeStars<f64>, f: &[f64], 
     if m == 0 {
         return Err(DecError::NoInterior);
     }
+    // The diagonal is summed here, in edge order (the order the triplets would have summed it
+    // in, so the bits are the same), and only the off-diagonal entries go through the triplets:
+    // a third of the entries to sort.
+    let mut diagonal = vec![0.0f64; m];
     let mut entries = Vec::with_capacity(m + topo.n_edges());
     let mut rhs: Vec<f64> = interior.iter().map(|&v| stars.star0[v] * f[v]).collect();
     for (e, [i, j]) in topo.edges().iter().enumerate() {
@@ -109,20 +113,21 @@ pub fn dirichlet_system(mesh: &LabeledMesh, stars: &HodgeStars<f64>, f: &[f64], 
         match (index[i], index[j]) {
             (usize::MAX, usize::MAX) => {}
             (a, usize::MAX) => {
-                entries.push((a, a, s));
+                diagonal[a] += s;
                 rhs[a] += s * g[j];
             }
             (usize::MAX, c) => {
-                entries.push((c, c, s));
+                diagonal[c] += s;
                 rhs[c] += s * g[i];
             }
             (a, c) => {
-                entries.push((a, a, s));
-                entries.push((c, c, s));
+                diagonal[a] += s;
+                diagonal[c] += s;
                 entries.push((a.max(c), a.min(c), -s));
             }
         }
     }
+    entries.extend(diagonal.iter().enumerate().map(|(k, &d)| (k, k, d)));
     let boundary_values = (0..n).map(|v| if boundary[v] { g[v] } else { 0.0 }).collect();
     let points = interior.iter().map(|&v| mesh.labels.points[v]).collect();
     Ok(DirichletSystem {
