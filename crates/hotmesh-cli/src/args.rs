@@ -64,8 +64,8 @@ pub enum Command {
         /// With --compare: where to write the picture (PNG).
         #[arg(long, value_name = "FILE.png", default_value = "grad_compare.png", requires = "compare")]
         plot: PathBuf,
-        /// With --compare: timing repeats per method (the best is reported).
-        #[arg(long, default_value_t = 3, requires = "compare")]
+        /// With --compare: timing repeats per method (the best is reported; 1 to 1000).
+        #[arg(long, default_value_t = 3, requires = "compare", value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=1000))]
         repeats: usize,
     },
     /// Counts, boundary, orientation and degeneracies of a mesh.

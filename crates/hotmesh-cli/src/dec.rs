@@ -43,14 +43,15 @@ pub struct ConvergenceArgs {
     /// L-shape, log-radius on the holed square.
     #[arg(long, value_enum)]
     pub problem: Option<Manufactured>,
-    /// Number of refinement levels.
-    #[arg(long, default_value_t = 4)]
+    /// Number of refinement levels (2 to 12).
+    #[arg(long, default_value_t = 4, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(2..=12))]
     pub levels: usize,
-    /// Vertices at the coarsest level.
-    #[arg(long, default_value_t = 500)]
+    /// Vertices at the coarsest level (10 to 10,000,000; the finest level, base × factor^(levels−1),
+    /// at most 10,000,000 too).
+    #[arg(long, default_value_t = 500, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(10..=super::generate::MAX_VERTICES as u64))]
     pub base: usize,
-    /// Vertex-count ratio between levels (4 halves h).
-    #[arg(long, default_value_t = 4)]
+    /// Vertex-count ratio between levels (4 halves h; 2 to 16).
+    #[arg(long, default_value_t = 4, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(2..=16))]
     pub factor: usize,
     /// Mesh producers, comma-separated: input (the generated mesh), lloyd, odt, laplacian (the
     /// classical smoothers), hot ([H]'s loop, positions and weights), nsh ([N]'s improvement, positions),
@@ -138,6 +139,21 @@ pub fn cmd_poisson(session: &Session, a: &PoissonArgs) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// The vertex count of each refinement level, `base · factor^k`, refused (exit 2) when the
+/// finest exceeds [`super::generate::MAX_VERTICES`] (checked: no wrap-around).
+fn level_sizes(levels: usize, base: usize, factor: usize) -> Result<Vec<usize>> {
+    let max = super::generate::MAX_VERTICES;
+    (0..levels)
+        .map(|k| {
+            factor
+                .checked_pow(k as u32)
+                .and_then(|p| p.checked_mul(base))
+                .filter(|&n| n <= max)
+                .ok_or_else(|| anyhow::anyhow!("--base {base} × --factor {factor}^{k} is more than {max} vertices at level {}: choose fewer levels or a smaller base", k + 1))
+        })
+        .collect()
 }
 
 fn list(v: &[usize], max: usize) -> String {
@@ -282,7 +298,7 @@ pub fn cmd_convergence(a: &ConvergenceArgs) -> Result<()> {
         bail!("need --levels ≥ 2, --base ≥ 10 and --factor ≥ 2 (got {}, {}, {})", a.levels, a.base, a.factor);
     }
     let problem = a.problem.unwrap_or_else(|| default_problem(a.domain));
-    let levels: Vec<usize> = (0..a.levels).map(|k| a.base * a.factor.pow(k as u32)).collect();
+    let levels = level_sizes(a.levels, a.base, a.factor)?;
     let reports = run_refinement(a, a.domain, problem, &levels)?;
     std::fs::create_dir_all(&a.out).with_context(|| format!("{}: cannot create", a.out.display()))?;
     let mut csv = String::new();
@@ -328,13 +344,14 @@ pub struct DecStudyArgs {
     /// lloyd, odt, laplacian, hot, nsh, nsh-w (see `convergence --help`).
     #[arg(long, value_delimiter = ',', default_value = "input,lloyd,odt,hot,nsh,nsh-w")]
     pub method: Vec<String>,
-    #[arg(long, default_value_t = 3)]
+    /// Number of refinement levels (2 to 12).
+    #[arg(long, default_value_t = 3, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(2..=12))]
     pub levels: usize,
-    /// Vertices at the coarsest level.
-    #[arg(long, default_value_t = 1000)]
+    /// Vertices at the coarsest level (10 to 10,000,000; the finest level at most 10,000,000 too).
+    #[arg(long, default_value_t = 1000, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(10..=super::generate::MAX_VERTICES as u64))]
     pub base: usize,
-    /// Vertex-count ratio between levels.
-    #[arg(long, default_value_t = 4)]
+    /// Vertex-count ratio between levels (2 to 16).
+    #[arg(long, default_value_t = 4, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(2..=16))]
     pub factor: usize,
     /// Optimizer iterations at most.
     #[arg(long, default_value_t = 30)]
@@ -360,7 +377,7 @@ pub fn cmd_dec_study(a: &DecStudyArgs) -> Result<()> {
         domains: a.domains.clone(),
         producers,
         weights: vec![WeightUse::Weighted, WeightUse::Unweighted],
-        levels: (0..a.levels).map(|k| a.base * a.factor.pow(k as u32)).collect(),
+        levels: level_sizes(a.levels, a.base, a.factor)?,
         seed: a.seed,
     };
     let bar = indicatif::ProgressBar::new(0);

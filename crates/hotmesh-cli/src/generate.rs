@@ -51,8 +51,8 @@ pub struct GenerateArgs {
     pub domain: DomainKind,
     /// The polygon file (only for `polygon`; format in --help).
     pub file: Option<PathBuf>,
-    /// About how many vertices (the result is within 5%, usually 1%).
-    #[arg(long, short = 'n')]
+    /// About how many vertices (the result is within 5%, usually 1%; 8 to 10,000,000).
+    #[arg(long, short = 'n', value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(8..=MAX_VERTICES as u64))]
     pub vertices: usize,
     /// Move interior vertices at random by up to F times the mean spacing (0 <= F < 1).
     #[arg(long, default_value_t = 0.0, value_name = "F")]
@@ -66,6 +66,10 @@ pub struct GenerateArgs {
     #[arg(long)]
     pub json: bool,
 }
+
+/// The most vertices a command generates: about 20M triangles, whose mesh, stars and Cholesky
+/// factor fit this project's 24 GB machines with room to spare (1M vertices took 1.1 GB).
+pub const MAX_VERTICES: usize = 10_000_000;
 
 pub fn cmd_generate(a: &GenerateArgs) -> Result<()> {
     let spec = match (a.domain, &a.file) {

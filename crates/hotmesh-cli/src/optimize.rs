@@ -81,7 +81,8 @@ pub struct StudyArgs {
     /// Output folder for report.md, report.json and the energy pictures.
     #[arg(long, default_value = "out/optimize-study")]
     pub out: PathBuf,
-    #[arg(long, default_value_t = 2000)]
+    /// Vertices of each study mesh (8 to 1,000,000: every method runs on every mesh).
+    #[arg(long, default_value_t = 2000, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(8..=1_000_000))]
     pub vertices: usize,
     #[arg(long, default_value_t = 1)]
     pub seed: u64,

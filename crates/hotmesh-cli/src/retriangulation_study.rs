@@ -13,8 +13,8 @@ pub struct RetriangulationStudyArgs {
     /// The 40-point C14 study over `--seeds` random meshes instead (hot's loop, f vs t).
     #[arg(long)]
     pub c14: bool,
-    /// Seeds of the C14 study (1..=N).
-    #[arg(long, default_value_t = 30)]
+    /// Seeds of the C14 study (1..=N; N from 1 to 100,000).
+    #[arg(long, default_value_t = 30, value_parser = clap::value_parser!(u64).range(1..=100_000))]
     pub seeds: u64,
     /// Vertex counts, comma-separated.
     #[arg(long, value_delimiter = ',', default_value = "1000,4000,10000")]

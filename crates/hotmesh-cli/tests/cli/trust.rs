@@ -485,3 +485,35 @@ fn experiment_specs_are_checked_before_they_run() {
         assert!(!dir.path().join("escaped.csv").exists() && !dir.path().join("escaped_keep.csv").exists());
     }
 }
+
+/// Issue 27: absurd sizes ran until killed, and `--base`/`--factor` near 2^64 wrapped. Each is
+/// now refused up front (exit 2, with the limit), before any work.
+#[test]
+fn absurd_sizes_are_refused_up_front() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("o.json");
+    let o = out.to_str().unwrap();
+    let huge = "18446744073709551615";
+    let cases: Vec<Vec<&str>> = vec![
+        vec!["generate", "square", "--vertices", "1000000000", "-o", o],
+        vec!["optimize-study", "--vertices", "1000000000", "--out", o],
+        vec!["retriangulation-study", "--c14", "--seeds", "1000000000"],
+        vec!["convergence", "--levels", "100", "--out", o],
+        vec!["convergence", "--base", "1000000000", "--out", o],
+        vec!["convergence", "--levels", "2", "--base", huge, "--out", o],
+        vec!["convergence", "--factor", huge, "--out", o],
+        // Each argument within its range, their product not.
+        vec!["convergence", "--levels", "12", "--base", "1000", "--factor", "16", "--out", o],
+        vec!["dec-study", "--levels", "100", "--out", o],
+        vec!["grad", "examples/fig51.json", "--compare", "--repeats", "1000000000"],
+    ];
+    for args in cases {
+        let start = std::time::Instant::now();
+        let r = run(&args);
+        no_panic(&r);
+        assert_eq!(r.code, Some(2), "{args:?}: {}", r.stderr);
+        assert!(r.stderr.contains("is not in") || r.stderr.contains("is more than"), "{args:?}: the limit is named: {}", r.stderr);
+        assert!(start.elapsed().as_secs() < 20, "{args:?} ran for {:?} before refusing", start.elapsed());
+        assert!(!out.exists(), "{args:?} wrote its output");
+    }
+}
