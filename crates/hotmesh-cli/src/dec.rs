@@ -315,6 +315,16 @@ pub fn cmd_convergence(a: &ConvergenceArgs) -> Result<()> {
     let title = format!("DEC convergence: {:?} on the {:?} domain", problem, a.domain);
     std::fs::write(a.out.join("report.md"), hotmesh::study::refinement::reports_markdown(&title, &reports, &command))?;
     refinement_plot(&a.out.join("convergence.png"), &title, &reports, &command)?;
+    // No level solved: nothing was measured, and a run that measured nothing has failed (the
+    // report saying why is written first).
+    if reports.iter().all(|r| r.rows.iter().all(|row| row.norms.is_none())) {
+        let why = reports
+            .iter()
+            .flat_map(|r| r.rows.iter().map(move |row| (r, row)))
+            .find_map(|(r, row)| row.error.as_ref().map(|e| format!("{} level {}: {e}", r.method, row.level)))
+            .unwrap_or_else(|| "no level produced a solution".into());
+        bail!("every level failed ({why}); {} says why for each", a.out.join("report.md").display());
+    }
     if a.json {
         println!("{}", serde_json::to_string_pretty(&json!({"reports": reports, "command": command}))?);
     } else {

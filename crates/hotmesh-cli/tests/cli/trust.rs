@@ -517,3 +517,20 @@ fn absurd_sizes_are_refused_up_front() {
         assert!(!out.exists(), "{args:?} wrote its output");
     }
 }
+
+/// Issue 27: `convergence` whose every level failed (log-radius is singular on the L-shape's
+/// re-entrant corner) exited 0 and printed orders of nothing. It now exits 2, saying why, after
+/// writing the report that says why for each level.
+#[test]
+fn convergence_with_no_solved_level_fails() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("conv");
+    let r = run(&["convergence", "--domain", "lshape", "--problem", "log-radius", "--levels", "2", "--base", "200", "--out", out.to_str().unwrap()]);
+    no_panic(&r);
+    assert_eq!(r.code, Some(2), "{}", r.stderr);
+    assert!(r.stderr.contains("every level failed") && r.stdout.is_empty(), "{} {}", r.stdout, r.stderr);
+    assert!(out.join("report.md").exists());
+    // A problem that solves still exits 0.
+    let ok = run(&["convergence", "--levels", "2", "--base", "200", "--out", out.to_str().unwrap()]);
+    assert_eq!(ok.code, Some(0), "{}", ok.stderr);
+}
