@@ -61,9 +61,9 @@ pub enum Command {
         /// meshes. A scrambled vertex numbering is renumbered in Hilbert order first (reported).
         #[arg(long)]
         compare: bool,
-        /// With --compare: where to write the picture (PNG).
-        #[arg(long, value_name = "FILE.png", default_value = "grad_compare.png", requires = "compare")]
-        plot: PathBuf,
+        /// With --compare: where to write the picture (PNG; without it no picture is drawn).
+        #[arg(long, value_name = "FILE.png", requires = "compare")]
+        plot: Option<PathBuf>,
         /// With --compare: timing repeats per method (the best is reported; 1 to 1000).
         #[arg(long, default_value_t = 3, requires = "compare", value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=1000))]
         repeats: usize,

@@ -38,7 +38,7 @@ pub fn run(cli: Cli) -> Result<()> {
             json,
         } => super::energy::cmd_energy(session, &mesh, &energy, all, per_triangle.as_deref(), json),
         Command::Grad { mesh, energy, compare: true, plot, repeats, json, .. } => {
-            super::grad_compare::cmd_grad_compare(session, &mesh, &energy.spec(), repeats, &plot, json)
+            super::grad_compare::cmd_grad_compare(session, &mesh, &energy.spec(), repeats, plot.as_deref(), json)
         }
         Command::Grad {
             mesh,

@@ -13,7 +13,10 @@ use serde_json::json;
 use std::io::IsTerminal;
 use std::path::Path;
 
-pub fn cmd_grad_compare(session: &Session, path: &Path, spec: &EnergySpec, repeats: usize, plot: &Path, as_json: bool) -> Result<()> {
+pub fn cmd_grad_compare(session: &Session, path: &Path, spec: &EnergySpec, repeats: usize, plot: Option<&Path>, as_json: bool) -> Result<()> {
+    if let Some(p) = plot {
+        super::output::distinct_outputs(path, &[("--plot", Some(p))])?;
+    }
     let loaded = session.load_mesh(path)?;
     // A scrambled numbering makes every gather a cache miss; the table should show the methods,
     // not the file's order. Reported below either way.
@@ -34,7 +37,9 @@ pub fn cmd_grad_compare(session: &Session, path: &Path, spec: &EnergySpec, repea
     })
     .with_context(|| format!("{}: comparing gradient methods for {spec}", path.display()))?;
     bar.finish_and_clear();
-    draw(&table, plot, &loaded.source).with_context(|| format!("{}: writing the picture", plot.display()))?;
+    if let Some(plot) = plot {
+        draw(&table, plot, &loaded.source).with_context(|| format!("{}: writing the picture", plot.display()))?;
+    }
     let renumbered = if renumbering.applied {
         format!(
             "vertices renumbered in Hilbert order (index spread {:.3} -> {:.3})",
@@ -49,12 +54,13 @@ pub fn cmd_grad_compare(session: &Session, path: &Path, spec: &EnergySpec, repea
             "hotmesh_version": env!("CARGO_PKG_VERSION"),
             "renumbering": renumbering,
             "table": table,
-            "plot": plot.display().to_string(),
+            "plot": plot.map(|p| p.display().to_string()),
         });
         println!("{}", serde_json::to_string_pretty(&obj)?);
     } else {
         print!("{}", table.to_text());
-        println!("{}; picture: {}", renumbered, plot.display());
+        let picture = plot.map_or(String::new(), |p| format!("; picture: {}", p.display()));
+        println!("{renumbered}{picture}");
     }
     Ok(())
 }

@@ -133,7 +133,7 @@ pub fn write_atomic<T>(path: &Path, write: impl FnOnce(&Path) -> Result<T>) -> R
         Ok(v) => v,
         Err(e) => {
             cleanup();
-            return Err(e);
+            return Err(naming_the_target(e, &temps, &targets));
         }
     };
     for (t, target) in temps.iter().zip(&targets) {
@@ -145,6 +145,20 @@ pub fn write_atomic<T>(path: &Path, write: impl FnOnce(&Path) -> Result<T>) -> R
         }
     }
     Ok(value)
+}
+
+/// The error of a write to temporary files, with each temporary path in its message replaced by
+/// the path the user named (the temporary files are gone by then). A refused number keeps its
+/// type, for its exit code.
+fn naming_the_target(e: anyhow::Error, temps: &[PathBuf], targets: &[PathBuf]) -> anyhow::Error {
+    if e.chain().any(|c| c.is::<hotmesh::energy::Unvouched>()) {
+        return e;
+    }
+    let mut message = format!("{e:#}");
+    for (t, target) in temps.iter().zip(targets) {
+        message = message.replace(&t.display().to_string(), &target.display().to_string());
+    }
+    anyhow::anyhow!(message)
 }
 
 /// Writes text to `path` atomically.

@@ -534,3 +534,33 @@ fn convergence_with_no_solved_level_fails() {
     let ok = run(&["convergence", "--levels", "2", "--base", "200", "--out", out.to_str().unwrap()]);
     assert_eq!(ok.code, Some(0), "{}", ok.stderr);
 }
+
+/// Issue 27: a failed write named the hidden temporary file ("out/.a.hotmesh-13158.xyz:
+/// unknown mesh format"); the message names the user's path.
+#[test]
+fn write_errors_name_the_users_path() {
+    let dir = tempfile::tempdir().unwrap();
+    for name in ["a.xyz", "a.off"] {
+        let target = dir.path().join("out").join(name);
+        let r = run(&["convert", "examples/fig51.json", target.to_str().unwrap()]);
+        no_panic(&r);
+        assert_eq!(r.code, Some(2), "{name}: {}", r.stderr);
+        assert!(r.stderr.contains(&target.display().to_string()), "{name}: {}", r.stderr);
+        assert!(!r.stderr.contains(".hotmesh-"), "{name}: the temporary file is named: {}", r.stderr);
+        assert!(!target.exists());
+    }
+}
+
+/// Issue 27: `grad --compare` wrote grad_compare.png into the current directory unasked; it
+/// draws a picture only where --plot says.
+#[test]
+fn grad_compare_writes_no_file_it_was_not_asked_for() {
+    let dir = tempfile::tempdir().unwrap();
+    let mesh = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/fig51.json"));
+    let out = bin().current_dir(dir.path()).args(["grad", mesh.to_str().unwrap(), "--compare", "--repeats", "1"]).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0, "files were written into the current directory");
+    let picture = dir.path().join("g.png");
+    let out = bin().args(["grad", mesh.to_str().unwrap(), "--compare", "--repeats", "1", "--plot", picture.to_str().unwrap()]).output().unwrap();
+    assert!(out.status.success() && picture.exists(), "{}", String::from_utf8_lossy(&out.stderr));
+}
