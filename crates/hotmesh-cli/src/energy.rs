@@ -144,6 +144,41 @@ fn write_per_triangle(path: &Path, results: &[(&EnergySpec, Evaluated)]) -> Resu
 /// The bundled meshes, relative to the crate root (where the README's commands run).
 pub const BUNDLED: [&str; 2] = ["examples/fig51.json", "examples/hot_fig1/HOT_fig1"];
 
+/// The bundled meshes' files, built into the binary: `report` runs wherever it is started.
+const BUNDLED_FILES: [&[(&str, &str)]; 2] = [
+    &[("fig51.json", include_str!("../../../examples/fig51.json"))],
+    &[
+        ("HOT_fig1_points.txt", include_str!("../../../examples/hot_fig1/HOT_fig1_points.txt")),
+        ("HOT_fig1_weights.txt", include_str!("../../../examples/hot_fig1/HOT_fig1_weights.txt")),
+        ("HOT_fig1_triangles.txt", include_str!("../../../examples/hot_fig1/HOT_fig1_triangles.txt")),
+    ],
+];
+
+/// Loads bundled mesh `k`: from the repository's file when run there (messages then name it),
+/// else from the copy built into the binary, written to a temporary folder for the loader.
+fn load_bundled(session: &Session, k: usize) -> Result<Loaded> {
+    let path = Path::new(BUNDLED[k]);
+    let on_disk = path.exists() || path.with_file_name(format!("{}_points.txt", path.file_name().unwrap_or_default().to_string_lossy())).exists();
+    if on_disk {
+        return session.load_mesh(path);
+    }
+    let dir = std::env::temp_dir().join(format!("hotmesh-report-{}-{k}", std::process::id()));
+    std::fs::create_dir_all(&dir).with_context(|| format!("{}: cannot create", dir.display()))?;
+    let loaded = BUNDLED_FILES[k]
+        .iter()
+        .try_for_each(|(name, text)| std::fs::write(dir.join(name), text).with_context(|| format!("{}: cannot write", dir.join(name).display())))
+        .and_then(|()| Ok(hotmesh::io::load(&dir.join(path.file_name().unwrap_or_default()), &session.load)?));
+    let _ = std::fs::remove_dir_all(&dir);
+    let mut loaded = loaded?;
+    // Its notices name the bundled file, not the temporary folder.
+    let folder = path.parent().map_or(String::new(), |p| p.display().to_string());
+    for w in &loaded.warnings {
+        eprintln!("warning: {}", w.replace(&dir.display().to_string(), &folder));
+    }
+    loaded.source = format!("{} (the copy built into hotmesh)", BUNDLED[k]);
+    Ok(loaded)
+}
+
 pub(super) fn cmd_report(session: &Session, as_json: bool) -> Result<()> {
     let args = EnergyArgs {
         star: Star::Star1,
@@ -153,8 +188,8 @@ pub(super) fn cmd_report(session: &Session, as_json: bool) -> Result<()> {
         precision: Precision::Exact,
     };
     let mut all = Vec::new();
-    for path in BUNDLED {
-        let loaded = session.load_mesh(Path::new(path))?;
+    for (k, path) in BUNDLED.iter().enumerate() {
+        let loaded = load_bundled(session, k)?;
         let mut specs = report_specs(&args);
         specs
             .push(EnergySpec::formula(Star::Star1).normalized(hotmesh::energy::Normalization::Area2));

@@ -564,3 +564,21 @@ fn grad_compare_writes_no_file_it_was_not_asked_for() {
     let out = bin().args(["grad", mesh.to_str().unwrap(), "--compare", "--repeats", "1", "--plot", picture.to_str().unwrap()]).output().unwrap();
     assert!(out.status.success() && picture.exists(), "{}", String::from_utf8_lossy(&out.stderr));
 }
+
+/// Issue 27: `hotmesh report` worked only from the repository root ("examples/fig51.json: cannot
+/// read"); its meshes are built into the binary, and it reports the same values anywhere.
+#[test]
+fn report_runs_outside_the_repository() {
+    let dir = tempfile::tempdir().unwrap();
+    let elsewhere = bin().current_dir(dir.path()).args(["report", "--json"]).output().unwrap();
+    assert!(elsewhere.status.success(), "{}", String::from_utf8_lossy(&elsewhere.stderr));
+    let here = hotmesh().args(["report", "--json"]).output().unwrap();
+    assert!(here.status.success());
+    let values = |out: &[u8]| -> Vec<String> {
+        let v: Value = serde_json::from_slice(out).unwrap();
+        v["energies"].as_array().unwrap().iter().map(|e| format!("{} {}", e["value"], e["exact"])).collect()
+    };
+    assert_eq!(values(&elsewhere.stdout), values(&here.stdout));
+    assert!(!String::from_utf8_lossy(&elsewhere.stderr).contains("hotmesh-report-"), "a notice names the temporary folder");
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+}
