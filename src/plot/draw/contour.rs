@@ -106,7 +106,8 @@ impl Figure for Contour<'_> {
         let (main, foot) = main.split_vertically(opts.size.1.saturating_sub(28));
         let vals = &sweep.values[spec];
         let scale = QuantileScale::new(vals.iter().flatten().copied(), opts.clip_quantile);
-        let (x0, x1, y0, y1) = (sweep.grid.x[0], sweep.grid.x[1], sweep.grid.y[0], sweep.grid.y[1]);
+        let (x0, x1) = super::checked_axis("x", sweep.grid.x[0], sweep.grid.x[1])?;
+        let (y0, y1) = super::checked_axis("y", sweep.grid.y[0], sweep.grid.y[1])?;
         let mut chart = titled(&main, &opts.title, 8, [30, 44])
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(|e| e.to_string())?;

@@ -43,6 +43,8 @@ impl Figure for Curves<'_> {
         };
         let (xmin, xmax) = pad(xmin, xmax);
         let (ymin, ymax) = pad(ymin, ymax);
+        let (xmin, xmax) = super::checked_axis("x", xmin, xmax)?;
+        let (ymin, ymax) = super::checked_axis("y", ymin, ymax)?;
         let xl = if opts.log_x { format!("log10 {}", opts.x_label) } else { opts.x_label.clone() };
         let yl = if opts.log_abs_y { format!("log10 |{}|", opts.y_label) } else { opts.y_label.clone() };
         let mut chart = titled(&main, &opts.title, 10, [40, 80])

@@ -50,6 +50,19 @@ pub fn render(path: &Path, size: (u32, u32), figure: &impl Figure) -> Result<(),
 
 /// The frame every chart shares: its title on top, a margin, and room for the axis labels
 /// (`[x, y]` pixels); the caller picks the coordinates.
+/// Checks an axis range before plotters sees it: both ends finite, the upper above the lower,
+/// and the width a finite number. A range such as
+/// ±1e308, whose width overflows, made plotters' tick search spin for ever.
+pub fn checked_axis(axis: &str, lo: f64, hi: f64) -> Result<(f64, f64), String> {
+    let width = hi - lo;
+    if !(lo.is_finite() && hi.is_finite() && width.is_finite() && width > 0.0) {
+        return Err(format!(
+            "the {axis} axis cannot be drawn from {lo:e} to {hi:e}: its ends must be finite, in order, and no wider than f64 can hold"
+        ));
+    }
+    Ok((lo, hi))
+}
+
 pub fn titled<'a, 'b, DB: DrawingBackend>(area: &'a DrawingArea<DB, Shift>, title: &'b str, margin: u32, label_areas: [u32; 2]) -> ChartBuilder<'a, 'b, DB> {
     let mut builder = ChartBuilder::on(area);
     builder.caption(title, ("sans-serif", 18)).margin(margin).x_label_area_size(label_areas[0]).y_label_area_size(label_areas[1]);

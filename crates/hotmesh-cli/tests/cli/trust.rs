@@ -582,3 +582,17 @@ fn report_runs_outside_the_repository() {
     assert!(!String::from_utf8_lossy(&elsewhere.stderr).contains("hotmesh-report-"), "a notice names the temporary folder");
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
 }
+
+/// Issue 27: a sweep whose grid spans ±1e308 made plotters' tick search spin for ever; the axis
+/// range is checked first (exit 2, naming the picture).
+#[test]
+fn a_plot_axis_that_overflows_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let (csv, png) = (dir.path().join("s.csv"), dir.path().join("s.png"));
+    let start = std::time::Instant::now();
+    let r = run(&["sweep", "examples/fig51.json", "--vertex", "2", "--bounds", "-1e308,1e308,0,1", "--n", "3", "-o", csv.to_str().unwrap(), "--plot", png.to_str().unwrap()]);
+    no_panic(&r);
+    assert_eq!(r.code, Some(2), "{}", r.stderr);
+    assert!(r.stderr.contains("axis cannot be drawn") && r.stderr.contains("s.png"), "{}", r.stderr);
+    assert!(start.elapsed().as_secs() < 30 && !png.exists());
+}
