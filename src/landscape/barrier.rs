@@ -145,6 +145,9 @@ impl PlannedProbe {
 /// starts from; an error when `v` is on the boundary or its kernel has no interior.
 fn interior_patch_and_kernel(mesh: &LabeledMesh, v: VertexId) -> Result<(crate::mesh::Patch, Vec<[Exact; 2]>), LandscapeError> {
     let patch = mesh.patch(v);
+    if patch.triangles.is_empty() {
+        return Err(LandscapeError::Unreferenced(v.index()));
+    }
     if !patch.interior {
         return Err(LandscapeError::NotInterior(v.index()));
     }

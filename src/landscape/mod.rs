@@ -59,6 +59,8 @@ pub enum LandscapeError {
     NoKernel(usize),
     #[error("vertex {0} is on the boundary; barrier analysis needs an interior vertex")]
     NotInterior(usize),
+    #[error("vertex {0} is in no triangle; barrier analysis needs an interior vertex")]
+    Unreferenced(usize),
     #[error("the kernel of vertex {0} is empty or degenerate")]
     EmptyKernel(usize),
     #[error("re-triangulation failed at ({x}, {y}) (coincident or collinear points)")]

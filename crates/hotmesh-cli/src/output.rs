@@ -116,7 +116,7 @@ pub fn write_atomic<T>(path: &Path, write: impl FnOnce(&Path) -> Result<T>) -> R
         anyhow::bail!("{}: not a file name", path.display());
     }
     if std::fs::metadata(path).is_ok_and(|m| !m.is_file()) {
-        return write(path);
+        return write(path).map_err(|e| naming_the_target(e, &[], &[path.to_path_buf()]));
     }
     if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
         std::fs::create_dir_all(parent).with_context(|| format!("{}: cannot create the directory", parent.display()))?;
@@ -157,6 +157,10 @@ fn naming_the_target(e: anyhow::Error, temps: &[PathBuf], targets: &[PathBuf]) -
     let mut message = format!("{e:#}");
     for (t, target) in temps.iter().zip(targets) {
         message = message.replace(&t.display().to_string(), &target.display().to_string());
+    }
+    // A bare system error ("No space left on device") gets the path it was writing.
+    if let Some(target) = targets.first().filter(|t| !message.contains(&t.display().to_string())) {
+        message = format!("{}: cannot write: {message}", target.display());
     }
     anyhow::anyhow!(message)
 }

@@ -596,3 +596,32 @@ fn a_plot_axis_that_overflows_is_refused() {
     assert!(r.stderr.contains("axis cannot be drawn") && r.stderr.contains("s.png"), "{}", r.stderr);
     assert!(start.elapsed().as_secs() < 30 && !png.exists());
 }
+
+/// Issue 27: `--log /dev/full` said "No space left on device" and named no path.
+#[test]
+fn a_failed_side_write_names_its_path() {
+    if !Path::new("/dev/full").exists() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("o.json");
+    let r = run(&["optimize", "examples/fig51.json", "--iters", "1", "--smooth-iters", "2", "-o", out.to_str().unwrap(), "--log", "/dev/full"]);
+    no_panic(&r);
+    assert_eq!(r.code, Some(2), "{}", r.stderr);
+    assert!(r.stderr.contains("/dev/full: cannot write"), "{}", r.stderr);
+}
+
+/// Issue 27: `barrier` on a vertex no triangle uses said it "is on the boundary".
+#[test]
+fn barrier_on_an_unused_vertex_says_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let mesh = dir.path().join("unused.json");
+    std::fs::write(&mesh, r#"{"points": [[0,0],[1,0],[1,1],[0,1],[0.5,0.5],[5,5]], "triangles": [[0,1,4],[1,2,4],[2,3,4],[3,0,4]]}"#).unwrap();
+    let r = run(&["barrier", mesh.to_str().unwrap(), "--vertex", "5"]);
+    no_panic(&r);
+    assert_eq!(r.code, Some(2), "{}", r.stderr);
+    assert!(r.stderr.contains("in no triangle") && !r.stderr.contains("boundary;"), "{}", r.stderr);
+    // A boundary vertex is still called one.
+    let r = run(&["barrier", mesh.to_str().unwrap(), "--vertex", "0"]);
+    assert!(r.code == Some(2) && r.stderr.contains("on the boundary"), "{}", r.stderr);
+}
