@@ -48,6 +48,15 @@ pub enum PolygonError {
     Read { file: String, what: String },
 }
 
+/// At most the first 200 characters of `text`, with "…" when cut: a message quotes the
+/// offending text, not a 3 MB line.
+fn first_chars(text: &str) -> String {
+    match text.char_indices().nth(200) {
+        Some((cut, _)) => format!("{}…", &text[..cut]),
+        None => text.to_string(),
+    }
+}
+
 impl PolygonDomain {
     /// Validates and orients the rings (outer counter-clockwise, holes clockwise).
     pub fn new(outer: Vec<[f64; 2]>, holes: Vec<Vec<[f64; 2]>>) -> Result<Self, PolygonError> {
@@ -60,7 +69,12 @@ impl PolygonDomain {
     /// Reads the file format of the module docs.
     pub fn read(path: &Path) -> Result<Self, PolygonError> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| PolygonError::Read { file: file.clone(), what: e.to_string() })?;
+        // The mesh readers' reading: the input size limit, a byte-order mark dropped.
+        let text = crate::io::read_file(path).map_err(|e| {
+            let message = e.to_string();
+            let what = message.strip_prefix(&format!("{file}: ")).unwrap_or(&message).to_string();
+            PolygonError::Read { file: file.clone(), what }
+        })?;
         Self::parse(&text, &file)
     }
 
@@ -82,13 +96,13 @@ impl PolygonDomain {
             let parse_err = |what: String| PolygonError::Parse { file: file.to_string(), line, what };
             let fields: Vec<&str> = body.split(|c: char| c.is_whitespace() || c == ',').filter(|s| !s.is_empty()).collect();
             if fields.len() != 2 {
-                return Err(parse_err(format!("expected `x y` or `hole`, found {body:?}")));
+                return Err(parse_err(format!("expected `x y` or `hole`, found {:?}", first_chars(body))));
             }
             let mut p = [0.0; 2];
             for (k, f) in fields.iter().enumerate() {
-                let v: f64 = f.parse().map_err(|_| parse_err(format!("{f:?} is not a number")))?;
+                let v: f64 = f.parse().map_err(|_| parse_err(format!("{:?} is not a number", first_chars(f))))?;
                 if !v.is_finite() {
-                    return Err(parse_err(format!("{f:?} is not finite")));
+                    return Err(parse_err(format!("{:?} is not finite", first_chars(f))));
                 }
                 p[k] = v;
             }

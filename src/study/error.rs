@@ -22,6 +22,8 @@ pub enum StudyError {
     #[error(transparent)]
     Io(#[from] std::io::Error),
     #[error(transparent)]
+    Input(#[from] crate::io::IoError),
+    #[error(transparent)]
     Json(#[from] serde_json::Error),
     #[error(transparent)]
     Mesh(#[from] crate::mesh::MeshError),

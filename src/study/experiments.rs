@@ -102,7 +102,8 @@ pub fn load_experiment(name_or_path: &str) -> Result<ExperimentSpec> {
     }
     let p = Path::new(name_or_path);
     if p.exists() {
-        let text = std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
+        // The mesh readers' reading: the input size limit, a byte-order mark dropped.
+        let text = crate::io::read_file(p)?;
         return serde_json::from_str(&text).with_context(|| format!("parsing {}", p.display()));
     }
     Err(StudyError::UnknownExperiment { name: name_or_path.into(), bundled: BUNDLED.iter().map(|(n, _)| n.to_string()).collect() })

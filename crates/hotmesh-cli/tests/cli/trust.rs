@@ -625,3 +625,31 @@ fn barrier_on_an_unused_vertex_says_so() {
     let r = run(&["barrier", mesh.to_str().unwrap(), "--vertex", "0"]);
     assert!(r.code == Some(2) && r.stderr.contains("on the boundary"), "{}", r.stderr);
 }
+
+/// Issue 27: the polygon reader rejected a byte-order mark, echoed a 3 MB offending line in
+/// full, and read `/dev/zero` without limit (as did `experiment`): it now reads as the mesh
+/// readers do.
+#[test]
+fn polygon_and_experiment_files_are_read_like_meshes() {
+    let dir = tempfile::tempdir().unwrap();
+    let bom = dir.path().join("bom.poly");
+    std::fs::write(&bom, b"\xEF\xBB\xBF0 0\n1 0\n1 1\n0 1\n").unwrap();
+    let out = dir.path().join("m.json");
+    let r = run(&["generate", "polygon", bom.to_str().unwrap(), "--vertices", "100", "-o", out.to_str().unwrap()]);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    let long = dir.path().join("long.poly");
+    std::fs::write(&long, format!("0 0\n1 0\n{}\n0 1\n", "x".repeat(3_000_000))).unwrap();
+    let r = run(&["generate", "polygon", long.to_str().unwrap(), "--vertices", "100", "-o", out.to_str().unwrap()]);
+    no_panic(&r);
+    assert_eq!(r.code, Some(2));
+    assert!(r.stderr.len() < 1000 && r.stderr.contains("long.poly:3"), "{} bytes: {}", r.stderr.len(), &r.stderr[..r.stderr.len().min(300)]);
+    if Path::new("/dev/zero").exists() {
+        for args in [vec!["generate", "polygon", "/dev/zero", "--vertices", "100", "-o", out.to_str().unwrap()], vec!["experiment", "/dev/zero", "--out", dir.path().to_str().unwrap()]] {
+            let started = std::time::Instant::now();
+            let out = hotmesh().args(&args).env("HOTMESH_MAX_INPUT_BYTES", "100000").output().unwrap();
+            assert_eq!(out.status.code(), Some(2), "{args:?}");
+            assert!(String::from_utf8_lossy(&out.stderr).contains("HOTMESH_MAX_INPUT_BYTES"), "{args:?}");
+            assert!(started.elapsed().as_secs() < 10);
+        }
+    }
+}
