@@ -109,6 +109,18 @@ pub fn generate(domain: &DomainSpec, n: usize, jitter: f64, seed: u64) -> Result
     // Mean spacing of an equilateral mesh with n vertices: n · (√3/2) h² ≈ area.
     let h = (2.0 * area / (3f64.sqrt() * n.max(1) as f64)).sqrt();
     let poly = domain.polygon(h);
+    // The boundary's share, counted before it is split: a sliver domain (a triangle 1e-15 high)
+    // has a spacing so small that its splitting alone would take gigabytes.
+    let boundary_estimate: f64 = poly
+        .rings()
+        .map(|ring| {
+            let m = ring.len();
+            (0..m).map(|i| (distance(ring[i], ring[(i + 1) % m]) / h).round().max(1.0)).sum::<f64>()
+        })
+        .sum();
+    if !(boundary_estimate * 20.0 <= n as f64 * 19.0) {
+        return Err(GenerateError::TooFew { requested: n, boundary: boundary_estimate.min(usize::MAX as f64) as usize });
+    }
     let (points, constraints) = split_boundary(&poly, h);
     let nb = points.len();
     // Room for at least a few interior vertices per boundary vertex is not needed, but the
@@ -173,6 +185,10 @@ pub fn generate(domain: &DomainSpec, n: usize, jitter: f64, seed: u64) -> Result
     crate::grad::layout::renumber(&mesh, &order).map_err(invalid)
 }
 
+fn distance(a: [f64; 2], b: [f64; 2]) -> f64 {
+    ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt()
+}
+
 /// The rings' vertices, each edge split into equal pieces of length at most about `h`, and
 /// the boundary edges between them.
 fn split_boundary(poly: &PolygonDomain, h: f64) -> (Vec<[f64; 2]>, Vec<[usize; 2]>) {
@@ -183,8 +199,7 @@ fn split_boundary(poly: &PolygonDomain, h: f64) -> (Vec<[f64; 2]>, Vec<[usize; 2
         let m = ring.len();
         for i in 0..m {
             let (a, b) = (ring[i], ring[(i + 1) % m]);
-            let len = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
-            let k = ((len / h).round() as usize).max(1);
+            let k = ((distance(a, b) / h).round() as usize).max(1);
             for j in 0..k {
                 let t = j as f64 / k as f64;
                 // a + t (b − a) keeps a coordinate exact where a and b share it, so axis-

@@ -653,3 +653,18 @@ fn polygon_and_experiment_files_are_read_like_meshes() {
         }
     }
 }
+
+/// Issue 27: `generate polygon` of a triangle 1e-15 high pushed boundary points until 12 GB;
+/// the boundary's share is counted before it is split, and the request refused (exit 2).
+#[test]
+fn a_sliver_polygon_is_refused_before_its_boundary_is_split() {
+    let dir = tempfile::tempdir().unwrap();
+    let poly = dir.path().join("sliver.poly");
+    std::fs::write(&poly, "0 0\n2 0\n1 1e-15\n").unwrap();
+    let started = std::time::Instant::now();
+    let r = run(&["generate", "polygon", poly.to_str().unwrap(), "--vertices", "200", "-o", dir.path().join("m.json").to_str().unwrap()]);
+    no_panic(&r);
+    assert_eq!(r.code, Some(2), "{}", r.stderr);
+    assert!(r.stderr.contains("too few"), "{}", r.stderr);
+    assert!(started.elapsed().as_secs() < 10);
+}
