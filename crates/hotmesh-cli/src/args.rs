@@ -75,8 +75,16 @@ pub enum Command {
         json: bool,
     },
     /// Convert between mesh formats (the output extension picks the format: .json, .node/.ele,
-    /// .msh, .vtu). A .vtu output carries per-triangle ★0/★1/★2 energies and per-vertex weights.
-    Convert { input: PathBuf, output: PathBuf },
+    /// .msh, .obj, .off, .vtu), weights included where the format holds them.
+    Convert {
+        input: PathBuf,
+        output: PathBuf,
+        /// Also write each triangle's ★0/★1/★2 energies (formula family, vouched `auto`
+        /// precision) as cell data, where the format holds it (.json, .msh, .vtu). Off by
+        /// default: a conversion computes nothing it does not write.
+        #[arg(long)]
+        energies: bool,
+    },
     /// Draw the mesh with its power dual overlaid (inverted triangles in red) to SVG or PNG.
     Plot {
         mesh: PathBuf,

@@ -1,4 +1,4 @@
-//! `convert`: between mesh formats, with per-triangle energies where the format holds them.
+//! `convert`: between mesh formats; with `--energies`, per-triangle energies as cell data.
 
 use super::commands::Session;
 use anyhow::Result;
@@ -6,13 +6,15 @@ use hotmesh::energy::{evaluate, EnergySpec, Precision, Star};
 use hotmesh::io::{save, Field};
 use std::path::Path;
 
-pub(super) fn cmd_convert(session: &Session, input: &Path, output: &Path) -> Result<()> {
+pub(super) fn cmd_convert(session: &Session, input: &Path, output: &Path, energies: bool) -> Result<()> {
+    super::output::distinct_outputs(input, &[("the output", Some(output))])?;
     let loaded = session.load_mesh(input)?;
     let m = &loaded.mesh;
-    // Per-triangle energies travel along where the format can hold them, evaluated with `auto`;
-    // where they are undefined (a zero-area triangle) they are left out, with a warning, rather
-    // than written as NaN.
-    let per_triangle: Result<Vec<Vec<f64>>, _> = Star::ALL
+    // Per-triangle energies only when asked (at 1M triangles the `auto` ladder takes minutes),
+    // evaluated with `auto`; where they are undefined (a zero-area triangle) they are left out,
+    // with a warning, rather than written as NaN.
+    let stars = if energies { Star::ALL.to_vec() } else { Vec::new() };
+    let per_triangle: Result<Vec<Vec<f64>>, _> = stars
         .into_iter()
         .map(|s| evaluate(m, &EnergySpec::formula(s), Precision::Auto).map(|e| e.per_triangle))
         .collect();

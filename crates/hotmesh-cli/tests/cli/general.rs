@@ -133,12 +133,18 @@ fn convert_round_trips_and_plot_writes_pictures() {
     }
     let vtu = dir.path().join("m.vtu");
     hotmesh()
-        .args(["convert", "examples/fig51.json"])
+        .args(["convert", "examples/fig51.json", "--energies"])
         .arg(&vtu)
         .assert()
         .success();
     let text = std::fs::read_to_string(&vtu).unwrap();
     assert!(text.contains("energy_star1") && text.contains("weight"));
+    // Without --energies nothing is computed or written but the mesh (OFF holds no fields).
+    let plain = dir.path().join("plain.vtu");
+    hotmesh().args(["convert", "examples/fig51.json"]).arg(&plain).assert().success();
+    let text = std::fs::read_to_string(&plain).unwrap();
+    assert!(!text.contains("energy_star1") && text.contains("weight"));
+    hotmesh().args(["convert", "examples/fig51.json"]).arg(dir.path().join("m.off")).assert().success();
 }
 
 #[test]

@@ -542,7 +542,8 @@ fn write_errors_name_the_users_path() {
     let dir = tempfile::tempdir().unwrap();
     for name in ["a.xyz", "a.off"] {
         let target = dir.path().join("out").join(name);
-        let r = run(&["convert", "examples/fig51.json", target.to_str().unwrap()]);
+        // OFF holds no cell data: asked for the energies, the write fails.
+        let r = run(&["convert", "examples/fig51.json", target.to_str().unwrap(), "--energies"]);
         no_panic(&r);
         assert_eq!(r.code, Some(2), "{name}: {}", r.stderr);
         assert!(r.stderr.contains(&target.display().to_string()), "{name}: {}", r.stderr);
