@@ -123,6 +123,20 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
     )?;
     let loaded = session.load_mesh(&a.mesh)?;
     let spec = a.energy.spec();
+    // The line searches run in f64: where the objective (or a squared edge length) is not a
+    // finite f64, nothing the optimizer printed would mean anything.
+    let start = hotmesh::energy::energy::<f64>(&loaded.mesh, &spec);
+    let squares_finite = loaded.mesh.topology.edges().iter().all(|&[i, j]| {
+        let (p, q) = (loaded.mesh.point(i), loaded.mesh.point(j));
+        ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2)).is_finite()
+    });
+    if !(squares_finite && start.as_ref().is_ok_and(|e| e.is_finite())) {
+        bail!(
+            "{}: {spec} is {} in f64 and the optimizer works in f64: the coordinates are too large or too small (rescale the mesh towards unit size)",
+            a.mesh.display(),
+            start.map_or_else(|e| e.to_string(), |e| format!("{e:e}"))
+        );
+    }
     let mut o = MethodOptions::new(a.method, spec);
     o.iters = a.iters;
     o.smooth.iters = a.smooth_iters;

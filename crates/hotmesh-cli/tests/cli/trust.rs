@@ -669,3 +669,17 @@ fn a_sliver_polygon_is_refused_before_its_boundary_is_split() {
     assert!(r.stderr.contains("too few"), "{}", r.stderr);
     assert!(started.elapsed().as_secs() < 10);
 }
+
+/// Issue 27: `optimize` on a square scaled by 1e200 printed "inf -> inf" and "angles 45.00° to
+/// 45.00°" with exit 0; the f64 optimizer now refuses a mesh whose objective is not finite.
+#[test]
+fn optimize_refuses_a_mesh_beyond_f64() {
+    let dir = tempfile::tempdir().unwrap();
+    let mesh = dir.path().join("huge.json");
+    std::fs::write(&mesh, r#"{"points": [[0,0],[1e200,0],[1e200,1e200],[0,1e200],[5e199,5e199]], "triangles": [[0,1,4],[1,2,4],[2,3,4],[3,0,4]]}"#).unwrap();
+    let out = dir.path().join("o.json");
+    let r = run(&["optimize", mesh.to_str().unwrap(), "--iters", "2", "-o", out.to_str().unwrap()]);
+    no_panic(&r);
+    assert_eq!(r.code, Some(2), "{}", r.stderr);
+    assert!(r.stdout.is_empty() && r.stderr.contains("huge.json") && !out.exists(), "{} {}", r.stdout, r.stderr);
+}
