@@ -145,8 +145,9 @@ impl PolygonDomain {
             .enumerate()
             .flat_map(|(r, ring)| (0..ring.len()).map(move |i| (r, i, ring[i], ring[(i + 1) % ring.len()])))
             .collect();
-        for (x, &(r1, i1, a, b)) in edges.iter().enumerate() {
-            for &(r2, i2, c, d) in &edges[x + 1..] {
+        for (x, y) in candidate_pairs(&edges) {
+            let ((r1, i1, a, b), (r2, i2, c, d)) = (edges[x], edges[y]);
+            {
                 let m = rings[r1].len();
                 let adjacent = r1 == r2 && (i2 == (i1 + 1) % m || i1 == (i2 + 1) % m);
                 let bad = if adjacent {
@@ -203,6 +204,49 @@ fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
     a[0] * b[0] + a[1] * b[1]
 }
 
+/// The pairs `(x, y)`, `x < y`, of edges whose bounding boxes share a cell of a uniform grid over
+/// the polygon (about one edge per cell), in increasing order: every pair that can meet is among
+/// them (two segments that meet share the cell of a common point; the cell of a coordinate is
+/// monotone in it), so checking these in order finds the first bad pair the all-pairs loop
+/// would, in about linear time instead of quadratic (6.3 s at 20k ring vertices).
+fn candidate_pairs(edges: &[(usize, usize, [f64; 2], [f64; 2])]) -> Vec<(usize, usize)> {
+    let n = edges.len();
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for &(_, _, a, b) in edges {
+        for k in 0..2 {
+            lo[k] = lo[k].min(a[k]).min(b[k]);
+            hi[k] = hi[k].max(a[k]).max(b[k]);
+        }
+    }
+    let side = ((n as f64).sqrt().ceil() as usize).clamp(1, 4096);
+    let size = [(hi[0] - lo[0]) / side as f64, (hi[1] - lo[1]) / side as f64];
+    let cell = |v: f64, k: usize| {
+        if !(size[k] > 0.0) {
+            return 0;
+        }
+        (((v - lo[k]) / size[k]).floor().max(0.0) as usize).min(side - 1)
+    };
+    let mut in_cell: Vec<Vec<u32>> = vec![Vec::new(); side * side];
+    for (e, &(_, _, a, b)) in edges.iter().enumerate() {
+        let (x0, x1) = (cell(a[0].min(b[0]), 0), cell(a[0].max(b[0]), 0));
+        let (y0, y1) = (cell(a[1].min(b[1]), 1), cell(a[1].max(b[1]), 1));
+        for cy in y0..=y1 {
+            for cx in x0..=x1 {
+                in_cell[cy * side + cx].push(e as u32);
+            }
+        }
+    }
+    let mut pairs: Vec<(usize, usize)> = Vec::new();
+    for members in &in_cell {
+        for (k, &x) in members.iter().enumerate() {
+            pairs.extend(members[k + 1..].iter().map(|&y| (x.min(y) as usize, x.max(y) as usize)));
+        }
+    }
+    pairs.sort_unstable();
+    pairs.dedup();
+    pairs
+}
+
 /// Shoelace area, positive for counter-clockwise rings.
 pub(crate) fn signed_area(ring: &[[f64; 2]]) -> f64 {
     let m = ring.len();
@@ -232,6 +276,37 @@ pub(crate) fn point_in_ring(p: [f64; 2], ring: &[[f64; 2]]) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_grid_finds_every_pair_of_segments_that_meet() {
+        use rand::{RngExt, SeedableRng};
+        let mut rng = rand::rngs::ChaCha8Rng::seed_from_u64(11);
+        for trial in 0..40 {
+            // Short and long segments, some axis-aligned, some sharing endpoints.
+            let n = 5 + trial * 5;
+            let mut pt = || [rng.random_range(0.0..1.0f64), rng.random_range(0.0..1.0f64)];
+            let mut edges = Vec::new();
+            for i in 0..n {
+                let a = pt();
+                let b = match i % 4 {
+                    0 => [a[0], a[1] + 0.1],
+                    1 => [a[0] + 0.02, a[1] + 0.01],
+                    2 => pt(),
+                    _ => edges.last().map_or(pt(), |e: &(usize, usize, [f64; 2], [f64; 2])| e.2),
+                };
+                edges.push((0, i, a, b));
+            }
+            let candidates: std::collections::HashSet<(usize, usize)> = candidate_pairs(&edges).into_iter().collect();
+            for x in 0..n {
+                for y in x + 1..n {
+                    let ((_, _, a, b), (_, _, c, d)) = (edges[x], edges[y]);
+                    if segments_meet(a, b, c, d) {
+                        assert!(candidates.contains(&(x, y)), "trial {trial}: segments {x} and {y} meet but were not paired");
+                    }
+                }
+            }
+        }
+    }
 
     #[test]
     fn parses_square_with_hole_and_orients_rings() {
