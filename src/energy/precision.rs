@@ -112,7 +112,7 @@ pub const VOUCH_TARGET: f64 = 1e-6;
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[error(
     "{spec} at {precision}: the error bound {bound:.1e} is {relative:.1e} of the value {value:e} \
-     (at most {target:.0e} is vouched for){worst}; rerun with --precision auto or exact"
+     (at most {target:.0e} is vouched for){worst}; {advice}"
 )]
 pub struct Unvouched {
     pub spec: String,
@@ -123,6 +123,9 @@ pub struct Unvouched {
     pub target: f64,
     /// ", worst triangle N (vertices a b c)" or empty.
     pub worst: String,
+    /// What to do: a higher precision, or (when the exact value itself is below f64's range or
+    /// above it) rescaling the mesh.
+    pub advice: String,
 }
 
 impl Evaluated {
@@ -148,6 +151,11 @@ impl Evaluated {
             relative: self.relative_error_bound,
             target: VOUCH_TARGET,
             worst,
+            advice: if self.exact.is_some() {
+                "the exact value is not representable in f64 to that accuracy (it underflows or overflows): rescale the mesh towards unit size".into()
+            } else {
+                "rerun with --precision auto or exact".into()
+            },
         })
     }
 }
@@ -211,11 +219,13 @@ fn rounding_gap(q: &Exact) -> f64 {
     if !f.is_finite() {
         return f64::INFINITY;
     }
-    let gap = (Exact::from_f64(f) - q.clone()).abs_value().to_f64();
-    if gap == 0.0 {
+    let gap = Exact::from_f64(f) - q.clone();
+    // Compared exactly: a gap below f64's range (a value that underflows) rounds to 0 but is not
+    // 0, and its bound is then the smallest subnormal, never 0.
+    if gap == Exact::zero() {
         0.0
     } else {
-        gap * (1.0 + f64::EPSILON) + f64::from_bits(1)
+        gap.abs_value().to_f64() * (1.0 + f64::EPSILON) + f64::from_bits(1)
     }
 }
 

@@ -37,6 +37,7 @@ pub fn grad_finite(grad_x: &[[f64; 2]], grad_w: &[f64], spec: &EnergySpec, path:
             relative: f64::INFINITY,
             target: hotmesh::energy::VOUCH_TARGET,
             worst: format!(", the gradient at vertex {v} is not finite (f64 overflow)"),
+            advice: "rescale the mesh towards unit size".into(),
         })
         .context(path.display().to_string())),
     }

@@ -683,3 +683,26 @@ fn optimize_refuses_a_mesh_beyond_f64() {
     assert_eq!(r.code, Some(2), "{}", r.stderr);
     assert!(r.stdout.is_empty() && r.stderr.contains("huge.json") && !out.exists(), "{} {}", r.stdout, r.stderr);
 }
+
+/// Issue 27: `energy --precision exact` on the square scaled by 1e-160 printed 0.0 with error
+/// bound 0, but the exact value is 1.67e-641: the gap to f64 underflowed. The gap is compared
+/// exactly now; a value that underflows has a nonzero bound, so it is refused (exit 3) rather
+/// than vouched for, and at unit scale the exact value still has bound 0.
+#[test]
+fn an_underflowing_exact_value_is_not_vouched_for() {
+    let dir = tempfile::tempdir().unwrap();
+    let mesh = dir.path().join("tiny.json");
+    std::fs::write(&mesh, r#"{"points": [[0,0],[1e-160,0],[1e-160,1e-160],[0,1e-160],[5e-161,5e-161]], "triangles": [[0,1,4],[1,2,4],[2,3,4],[3,0,4]]}"#).unwrap();
+    let r = run(&["energy", mesh.to_str().unwrap(), "--precision", "exact", "--json"]);
+    no_panic(&r);
+    if r.code == Some(0) {
+        let v: Value = serde_json::from_str(&r.stdout).unwrap();
+        assert!(v["error_bound"].as_f64().unwrap() > 0.0 || v["value"].as_f64().unwrap() != 0.0, "{}", r.stdout);
+    } else {
+        assert_eq!(r.code, Some(3), "{}", r.stderr);
+        assert!(r.stdout.is_empty() && r.stderr.contains("rescale"), "{}", r.stderr);
+    }
+    let unit = run(&["energy", "examples/fig51.json", "--precision", "exact", "--json"]);
+    let v: Value = serde_json::from_str(&unit.stdout).unwrap();
+    assert_eq!(v["error_bound"].as_f64(), Some(0.0));
+}
