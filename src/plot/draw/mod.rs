@@ -34,8 +34,13 @@ pub trait Figure {
 }
 
 /// Draws `figure` into `path` at `size` pixels: the fonts, the parent folder, then SVG for `.svg` and the bitmap
-/// back end (which encodes by the extension, PNG for `.png`) otherwise.
+/// back end for `.png`; any other extension is [`PlotError::UnknownFormat`] (the bitmap back end
+/// would fail with its own debug text).
 pub fn render(path: &Path, size: (u32, u32), figure: &impl Figure) -> Result<(), PlotError> {
+    let extension = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase());
+    if !matches!(extension.as_deref(), Some("svg" | "png")) {
+        return Err(PlotError::UnknownFormat { path: path.to_path_buf() });
+    }
     register_fonts();
     if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
         std::fs::create_dir_all(parent).map_err(|source| PlotError::Io { path: parent.to_path_buf(), source })?;
@@ -48,8 +53,6 @@ pub fn render(path: &Path, size: (u32, u32), figure: &impl Figure) -> Result<(),
     .map_err(|message| PlotError::Draw { path: path.to_path_buf(), message })
 }
 
-/// The frame every chart shares: its title on top, a margin, and room for the axis labels
-/// (`[x, y]` pixels); the caller picks the coordinates.
 /// Checks an axis range before plotters sees it: both ends finite, the upper above the lower,
 /// and the width a finite number. A range such as
 /// ±1e308, whose width overflows, made plotters' tick search spin for ever.
@@ -63,6 +66,8 @@ pub fn checked_axis(axis: &str, lo: f64, hi: f64) -> Result<(f64, f64), String> 
     Ok((lo, hi))
 }
 
+/// The frame every chart shares: its title on top, a margin, and room for the axis labels
+/// (`[x, y]` pixels); the caller picks the coordinates.
 pub fn titled<'a, 'b, DB: DrawingBackend>(area: &'a DrawingArea<DB, Shift>, title: &'b str, margin: u32, label_areas: [u32; 2]) -> ChartBuilder<'a, 'b, DB> {
     let mut builder = ChartBuilder::on(area);
     builder.caption(title, ("sans-serif", 18)).margin(margin).x_label_area_size(label_areas[0]).y_label_area_size(label_areas[1]);

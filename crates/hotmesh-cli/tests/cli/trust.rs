@@ -706,3 +706,15 @@ fn an_underflowing_exact_value_is_not_vouched_for() {
     let v: Value = serde_json::from_str(&unit.stdout).unwrap();
     assert_eq!(v["error_bound"].as_f64(), Some(0.0));
 }
+
+/// Issue 27: `grad --compare --plot noext` printed a Rust debug value (ImageError(Unsupported…));
+/// a picture path without .png or .svg is named and refused.
+#[test]
+fn a_picture_without_a_known_extension_is_refused_plainly() {
+    let dir = tempfile::tempdir().unwrap();
+    let pic = dir.path().join("noext");
+    let r = run(&["grad", "examples/fig51.json", "--compare", "--repeats", "1", "--plot", pic.to_str().unwrap()]);
+    no_panic(&r);
+    assert_eq!(r.code, Some(2), "{}", r.stderr);
+    assert!(r.stderr.contains("expected .svg or .png") && !r.stderr.contains("ImageError"), "{}", r.stderr);
+}
