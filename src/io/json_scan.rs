@@ -215,12 +215,24 @@ impl<'a> Scanner<'a> {
         }
     }
 
+    /// `[v0, v1, ..., v(N-1)` (the closing bracket left to the caller): a point's coordinates or
+    /// a triangle's indices.
+    #[inline(always)]
+    fn items<const N: usize, T: Copy + Default>(&mut self, mut read: impl FnMut(&mut Self) -> Option<T>) -> Option<[T; N]> {
+        self.expect(b'[')?;
+        let mut values = [T::default(); N];
+        for (k, v) in values.iter_mut().enumerate() {
+            if k > 0 {
+                self.expect(b',')?;
+            }
+            *v = read(self)?;
+        }
+        Some(values)
+    }
+
     fn points(&mut self, out: &mut Scanned) -> Option<()> {
         self.array(|s, line| {
-            s.expect(b'[')?;
-            let x = s.float()?;
-            s.expect(b',')?;
-            let y = s.float()?;
+            let [x, y] = s.items(Self::float)?;
             // A third coordinate is read and dropped, as the serde path drops it.
             if s.eat(b',') {
                 s.float()?;
@@ -247,14 +259,9 @@ impl<'a> Scanner<'a> {
 
     fn triangles(&mut self, out: &mut Scanned) -> Option<()> {
         self.array(|s, line| {
-            s.expect(b'[')?;
-            let a = s.index()?;
-            s.expect(b',')?;
-            let b = s.index()?;
-            s.expect(b',')?;
-            let c = s.index()?;
+            let triangle = s.items(Self::index)?;
             s.expect(b']')?;
-            out.triangles.push([a, b, c]);
+            out.triangles.push(triangle);
             out.triangle_lines.push(line);
             Some(())
         })

@@ -405,17 +405,8 @@ fn binary_msh_22_reads_like_its_ascii_twin() {
 fn dec_refuses_stars_that_overflow() {
     let dir = tempfile::tempdir().unwrap();
     for scale in ["1e120", "1e200", "1e-160"] {
-        let s: f64 = scale.parse().unwrap();
         let mesh = dir.path().join(format!("square_{scale}.json"));
-        let p = |x: f64, y: f64| format!("[{:e},{:e}]", x * s, y * s);
-        std::fs::write(
-            &mesh,
-            format!(
-                r#"{{"points": [{}, {}, {}, {}, {}], "triangles": [[0,1,4],[1,2,4],[2,3,4],[3,0,4]]}}"#,
-                p(0.0, 0.0), p(1.0, 0.0), p(1.0, 1.0), p(0.0, 1.0), p(0.5, 0.5)
-            ),
-        )
-        .unwrap();
+        std::fs::write(&mesh, fan_json([0.5, 0.5], scale.parse().unwrap())).unwrap();
         for command in ["dec", "poisson"] {
             let r = run(&[command, mesh.to_str().unwrap()]);
             no_panic(&r);
@@ -676,7 +667,7 @@ fn a_sliver_polygon_is_refused_before_its_boundary_is_split() {
 fn optimize_refuses_a_mesh_beyond_f64() {
     let dir = tempfile::tempdir().unwrap();
     let mesh = dir.path().join("huge.json");
-    std::fs::write(&mesh, r#"{"points": [[0,0],[1e200,0],[1e200,1e200],[0,1e200],[5e199,5e199]], "triangles": [[0,1,4],[1,2,4],[2,3,4],[3,0,4]]}"#).unwrap();
+    std::fs::write(&mesh, fan_json([0.5, 0.5], 1e200)).unwrap();
     let out = dir.path().join("o.json");
     let r = run(&["optimize", mesh.to_str().unwrap(), "--iters", "2", "-o", out.to_str().unwrap()]);
     no_panic(&r);
@@ -692,7 +683,7 @@ fn optimize_refuses_a_mesh_beyond_f64() {
 fn an_underflowing_exact_value_is_not_vouched_for() {
     let dir = tempfile::tempdir().unwrap();
     let mesh = dir.path().join("tiny.json");
-    std::fs::write(&mesh, r#"{"points": [[0,0],[1e-160,0],[1e-160,1e-160],[0,1e-160],[5e-161,5e-161]], "triangles": [[0,1,4],[1,2,4],[2,3,4],[3,0,4]]}"#).unwrap();
+    std::fs::write(&mesh, fan_json([0.5, 0.5], 1e-160)).unwrap();
     let r = run(&["energy", mesh.to_str().unwrap(), "--precision", "exact", "--json"]);
     no_panic(&r);
     if r.code == Some(0) {
