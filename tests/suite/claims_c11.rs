@@ -39,3 +39,54 @@ fn verdict_fails_when_star1_bar_is_bounded_somewhere() {
     e.hexagon.probes[0].approach.verdicts[HEXAGON_COLUMNS[1]].limit = Limit::Finite { value: 1.0, tail: 0.0 };
     assert!(!verdict(&e).pass);
 }
+
+/// The leading coefficient of ★0-bar at a convex corner of interior angle `theta` (both link
+/// edges of length 1), approached at angle `alpha` from one link edge: each of the two
+/// shrinking triangles contributes `−cos 2α / (6 δ sin³α)` (proofs/C11.md), so `δ · ★0-bar`
+/// tends to the sum of the two.
+fn corner_coefficient(alpha: f64, theta: f64) -> f64 {
+    let one = |a: f64| -(2.0 * a).cos() / (6.0 * a.sin().powi(3));
+    one(alpha) + one(theta - alpha)
+}
+
+#[test]
+fn star0_bar_at_a_convex_corner_has_the_sign_of_the_corner_coefficient() {
+    use hotmesh::energy::{energy, EnergySpec, Normalization, Star};
+    use hotmesh::mesh::LabeledMesh;
+    use hotmesh::scalar::{Exact, Scalar};
+    // The regular hexagon fan, weights 0, free centre 6; the corner (1, 0) has interior angle
+    // 120° between its link edges towards vertices 1 and 5.
+    let mut pts: Vec<[f64; 2]> = (0..6).map(|k| {
+        let t = k as f64 * std::f64::consts::FRAC_PI_3;
+        [t.cos(), t.sin()]
+    }).collect();
+    pts.push([0.0, 0.0]);
+    let tris: Vec<[usize; 3]> = (0..6).map(|k| [6, k, (k + 1) % 6]).collect();
+    let theta = 120f64.to_radians();
+    // The coefficient changes sign at α* ≈ 38.22° (and 120° − α*), found by bisection.
+    let (mut lo, mut hi) = (30f64.to_radians(), 45f64.to_radians());
+    assert!(corner_coefficient(lo, theta) < 0.0 && corner_coefficient(hi, theta) > 0.0);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if corner_coefficient(mid, theta) < 0.0 { lo = mid } else { hi = mid }
+    }
+    let star = lo.to_degrees();
+    println!("★0-bar corner coefficient changes sign at α* = {star:.4}°");
+    assert!((38.2..38.25).contains(&star), "α* = {star}");
+    let spec = EnergySpec::formula(Star::Star0).normalized(Normalization::Area2);
+    let bar0 = |alpha_deg: f64, delta: f64| {
+        // From the corner, α measured from its link edge towards vertex 1 (direction 120°).
+        let dir = (120.0 + alpha_deg).to_radians();
+        let mut p = pts.clone();
+        p[6] = [1.0 + delta * dir.cos(), delta * dir.sin()];
+        let m = LabeledMesh::from_arrays(&p, None, &tris).unwrap();
+        energy::<Exact>(&m, &spec).unwrap().to_f64()
+    };
+    for alpha in [20.0, 36.0, star - 1.5, star + 1.5, 40.0, 44.0, 60.0] {
+        let c = corner_coefficient(f64::to_radians(alpha), theta);
+        let (e6, e7) = (bar0(alpha, 1e-6), bar0(alpha, 1e-7));
+        println!("α = {alpha:.2}°: exact ★0-bar {e6:.4e} at δ = 1e-6, δ·E {:.6} at 1e-7, coefficient {c:.6}", 1e-7 * e7);
+        assert_eq!(e6 > 0.0, c > 0.0, "α = {alpha}°: ★0-bar {e6:e} against coefficient {c}");
+        assert!((1e-7 * e7 - c).abs() < 1e-3 * c.abs().max(0.1), "α = {alpha}°: δ·E = {} against {c}", 1e-7 * e7);
+    }
+}

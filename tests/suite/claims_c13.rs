@@ -1,7 +1,8 @@
 //! C13 ([M] §7's conjecture): formula-based HOT-bar ★1 and ★2 keep a barrier with unequal
 //! weights. The adversarial searches look for regular weightings and approach directions where
 //! the energy stays bounded or goes to −∞ at the kernel boundary: at random kernel-boundary
-//! points, and (for ★2, the case proofs/C13.md leaves open) exactly at the roots of `p_ij`.
+//! points, and (for ★2, where the leading term vanishes and proofs/C13.md proves rate 1) exactly at the
+//! roots of `p_ij`.
 //! The searches are the `paper` report's evidence, judged by the same verdict; the verdict must
 //! fail when one ★2 approach is unclear.
 

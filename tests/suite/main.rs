@@ -31,6 +31,7 @@ mod optimize_c15;
 mod optimize_methods;
 mod plot_mesh;
 mod precision_auto;
+mod proofs_index;
 mod regular_domains;
 mod regular_properties;
 mod scalar_laws;

@@ -13,7 +13,7 @@
 use hotmesh::energy::{energy, BoundaryPolicy, EnergySpec, Normalization, Star};
 use hotmesh::mesh::LabeledMesh;
 use hotmesh::predicates::{orient2d, power_test, WPoint};
-use hotmesh::scalar::Exact;
+use hotmesh::scalar::{Exact, Scalar};
 use rand::rngs::ChaCha8Rng;
 use rand::{RngExt, SeedableRng};
 use std::cmp::Ordering;
@@ -140,4 +140,109 @@ fn c15_each_side_of_the_threshold_is_the_triangulation_the_power_test_says() {
         let (big, small) = (diffs[k].1.abs(), diffs[k + 2].1.abs());
         assert!(small * 8.0 <= big, "{diffs:?}");
     }
+}
+
+#[test]
+fn c15_boundary_two_to_one_is_continuous_unnormalized() {
+    // A vertex v on the hull edge ab, at the weight where it hides: the triangles avc, vbc
+    // become abc. The inner edge vc cancels as in a 3-1 flip; the split edge av + vb gives
+    // the terms of ab because each half-edge term is odd in d (proofs/C15.md).
+    let mut rng = ChaCha8Rng::seed_from_u64(152);
+    let (mut cases, mut jumps_area2) = (0, 0);
+    while cases < 40 {
+        let mut pts: Vec<[f64; 2]> = (0..3).map(|_| [dyadic(&mut rng, -24, 24), dyadic(&mut rng, -24, 24)]).collect();
+        if orient2d(pts[0], pts[1], pts[2]) != Ordering::Greater {
+            continue;
+        }
+        let s = rng.random_range(1..8) as f64 / 8.0;
+        pts.push([pts[0][0] + s * (pts[1][0] - pts[0][0]), pts[0][1] + s * (pts[1][1] - pts[0][1])]);
+        assert_eq!(orient2d(pts[0], pts[1], pts[3]), Ordering::Equal, "v is on ab exactly");
+        let c = [dyadic(&mut rng, -16, 16), dyadic(&mut rng, -16, 16)];
+        let w = weights(&pts, c, dyadic(&mut rng, -16, 16));
+        let one = LabeledMesh::from_arrays(&pts, Some(&w), &[[0, 1, 2]]).unwrap();
+        let two = LabeledMesh::from_arrays(&pts, Some(&w), &[[0, 3, 2], [3, 1, 2]]).unwrap();
+        for spec in specs() {
+            assert_eq!(exact(&one, &spec), exact(&two, &spec), "{spec} jumps when a hull-edge vertex hides: {pts:?} {w:?}");
+            let bar = spec.normalized(Normalization::Area2);
+            if exact(&one, &bar) != exact(&two, &bar) {
+                jumps_area2 += 1;
+            }
+        }
+        cases += 1;
+    }
+    assert!(jumps_area2 > 0, "no HOT-bar jump found at a boundary 2-1 event");
+    // The event as a weight threshold: (1,0) on the edge (0,0)-(2,0) of (0,0),(2,0),(1,2), all
+    // other weights 0, hides exactly at w = -1.
+    let pts = vec![[0.0, 0.0], [2.0, 0.0], [1.0, 2.0], [1.0, 0.0]];
+    let at = |w3: f64| {
+        let r = hotmesh::regular::build(&pts, &[0.0, 0.0, 0.0, w3]).unwrap();
+        (r.mesh.n_triangles(), exact(&r.mesh, &EnergySpec::formula(Star::Star1)))
+    };
+    let (visible, hidden) = (at(-1.0 + 1.0 / 1024.0), at(-1.0 - 1.0 / 1024.0));
+    assert_eq!((visible.0, hidden.0), (2, 1), "the vertex hides below w = -1");
+    let two = LabeledMesh::from_arrays(&pts, Some(&[0.0, 0.0, 0.0, -1.0]), &[[0, 3, 2], [3, 1, 2]]).unwrap();
+    let one = LabeledMesh::from_arrays(&pts, Some(&[0.0, 0.0, 0.0, -1.0]), &[[0, 1, 2]]).unwrap();
+    assert_eq!(exact(&two, &EnergySpec::formula(Star::Star1)), exact(&one, &EnergySpec::formula(Star::Star1)));
+    let bar = EnergySpec::formula(Star::Star1).normalized(Normalization::Area2);
+    println!("w = -1: HOT-bar ★1 {} (two triangles) against {} (one)", exact(&two, &bar).to_f64(), exact(&one, &bar).to_f64());
+}
+
+#[test]
+fn c15_every_triangulation_of_five_cocircular_points_agrees() {
+    // Five or more weighted points with one orthocenter: every triangulation of their convex
+    // polygon is regular at the threshold, and any two are joined by 2-2 flips inside it, each
+    // of which keeps the energy. Here all five fans of random dyadic convex pentagons.
+    let mut rng = ChaCha8Rng::seed_from_u64(153);
+    let mut cases = 0;
+    while cases < 20 {
+        let pts: Vec<[f64; 2]> = (0..5).map(|_| [dyadic(&mut rng, -24, 24), dyadic(&mut rng, -24, 24)]).collect();
+        let convex = (0..5).all(|i| (0..5).all(|j| j == i || j == (i + 1) % 5 || orient2d(pts[i], pts[(i + 1) % 5], pts[j]) == Ordering::Greater));
+        if !convex {
+            continue;
+        }
+        let c = [dyadic(&mut rng, -16, 16), dyadic(&mut rng, -16, 16)];
+        let w = weights(&pts, c, dyadic(&mut rng, -16, 16));
+        let fan = |apex: usize| {
+            let tris: Vec<[usize; 3]> = (1..4).map(|k| [apex, (apex + k) % 5, (apex + k + 1) % 5]).collect();
+            LabeledMesh::from_arrays(&pts, Some(&w), &tris).unwrap()
+        };
+        for spec in specs() {
+            let e0 = exact(&fan(0), &spec);
+            for apex in 1..5 {
+                assert_eq!(exact(&fan(apex), &spec), e0, "{spec}: fans 0 and {apex} differ: {pts:?} {w:?}");
+            }
+        }
+        cases += 1;
+    }
+}
+
+#[test]
+fn c15_fails_at_a_change_of_the_convex_hull() {
+    // (1, y) crosses the hull edge (0,0)-(2,0) of the triangle (0,0), (2,0), (1,2), all weights 0.
+    // Below the edge the regular triangulation is two triangles whose energy tends to that at
+    // y = 0; above it the sliver (0,0), (2,0), (1,y) is in it, and ★1 grows like 1/y: E_RT is
+    // not continuous there. The blow-up rate is measured, not assumed.
+    let spec = EnergySpec::formula(Star::Star1);
+    let at = |y: f64| {
+        let pts = vec![[0.0, 0.0], [2.0, 0.0], [1.0, 2.0], [1.0, y]];
+        let r = hotmesh::regular::build(&pts, &[0.0; 4]).unwrap();
+        (r.mesh.n_triangles(), exact(&r.mesh, &spec).to_f64())
+    };
+    let at_zero = at(0.0);
+    assert_eq!(at_zero.0, 2);
+    let mut above = Vec::new();
+    for k in [20, 24, 28] {
+        let y = 2f64.powi(-k);
+        let (below, over) = (at(-y), at(y));
+        assert_eq!((below.0, over.0), (2, 3), "y = ±2^-{k}");
+        // From below: within O(y) of the value at the threshold.
+        assert!((below.1 - at_zero.1).abs() < 64.0 * y, "below: {} against {} at y = 0", below.1, at_zero.1);
+        above.push((y, over.1));
+    }
+    println!("hull change: ★1 {:.7} at y = 0 (and from below); from above {above:?}", at_zero.1);
+    for w in above.windows(2) {
+        let rate = (w[1].1 / w[0].1).ln() / (w[0].0 / w[1].0).ln();
+        assert!((rate - 1.0).abs() < 1e-3, "★1 from above grows like y^-{rate}, not y^-1");
+    }
+    assert!(above[0].1 > 1e5);
 }
