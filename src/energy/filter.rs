@@ -572,7 +572,9 @@ impl Scales {
         // r's size is taken back from it, with the two roundings between.
         let c = g.circumcenter;
         let back = larger((c[0] - x[0][0]).abs(), (c[1] - x[0][1]).abs());
-        let r = back * (1.0 + 2.0 * U) + 2.0 * U * larger(c[0].abs(), c[1].abs());
+        // Computed with 4u where the exact majorant needs u and u/(1 − u): the two roundings of
+        // this expression can take off 2u of it, and the slack covers them (§3.5, Lemma R).
+        let r = back * (1.0 + 4.0 * U) + 4.0 * U * larger(c[0].abs(), c[1].abs());
         // |r| ≤ 2 S m / a always (§3.5); past twice that, the roundings of w(Δ) dominate (a small
         // triangle far from the origin) and the proof's ranges (§6) need r's natural size.
         let inside = guards & (r <= 4.0 * s * m * inv_a);
@@ -804,6 +806,60 @@ mod tests {
         // A third of the draws are beyond the guards on purpose (scales, weights, needles).
         assert!(accepted * 3 > all.len(), "the filter took {accepted} of {} triangles", all.len());
         eprintln!("static filter: {accepted} of {} triangles accepted; the largest error was {worst:.2e} of its bound", all.len());
+    }
+
+    /// Triangles inside the guards but near their edges (κ = m²/a up to 2³⁰, ℓ down to
+    /// 2⁻²⁷ m², ω up to 2²⁰ m²), where [`LOOSE`] sends them to the running bound: the guards,
+    /// not LOOSE, are what the proof assumes, so its bounds must hold there too.
+    #[test]
+    fn the_bounds_hold_at_the_guards_where_loose_rejects() {
+        let mut rng = ChaCha8Rng::seed_from_u64(30);
+        let (mut near, mut loose, mut kinds) = (0, 0, [0usize; 3]);
+        for i in 0..600 {
+            let kind = i % 3;
+            // Just inside each guard, by a random factor in [1, 2): κ ∈ (2²⁹, 2³⁰], ℓ ∈ [2⁻²⁷, 2⁻²⁶) m²,
+            // ω ∈ (2¹⁹, 2²⁰] m² (with an ordinary shape).
+            let f = rng.random_range(1.0..2.0);
+            let (p, wf) = match kind {
+                0 => ([[0.0, 0.0], [1.0, 0.0], [rng.random_range(0.1..0.9), f * 2f64.powi(-30)]], 0.0),
+                1 => {
+                    let s = (f * 2f64.powi(-27)).sqrt();
+                    ([[0.0, 0.0], [1.0, 0.0], [1.0 + s * rng.random_range(-0.5..0.5), s]], 0.0)
+                }
+                _ => ([[0.0, 0.0], [1.0, 0.0], [rng.random_range(0.2..0.8), rng.random_range(0.3..1.0)]], 2f64.powi(20) / f),
+            };
+            let scale = 2f64.powi(rng.random_range(-12..=12));
+            let offset = [rng.random_range(-4.0..4.0) * scale, rng.random_range(-4.0..4.0) * scale];
+            let x = p.map(|q| [q[0] * scale + offset[0], q[1] * scale + offset[1]]);
+            let w: [f64; 3] = std::array::from_fn(|k| if k == 0 || wf == 0.0 { rng.random_range(-0.5..0.5) * scale * scale } else { rng.random_range(-1.0..1.0) * wf * scale * scale });
+            let Ok(local) = LocalTerms::new(&x, &w) else { continue };
+            let scales = Scales::of(&x, &w, &local.geometry);
+            if !scales.inside {
+                continue;
+            }
+            near += 1;
+            kinds[kind] += 1;
+            let bounds = MomentBounds::of(scales, &local.geometry);
+            loose += !bounds.accepted as usize;
+            let exact = LocalTerms::new(&x.map(|p| p.map(Exact::from_f64)), &w.map(Exact::from_f64)).unwrap();
+            for k in 0..3 {
+                let err = exact_error(*local.h_num(k), exact.h_num(k));
+                assert!(err <= scales.eps_h[k], "{x:?} {w:?}: H_{k} errs by {err:e} > {:e}", scales.eps_h[k]);
+            }
+            for spec in specs() {
+                let b = bounds.edge_bounds(&spec);
+                let (values, exact_values) = (local.edge_values(&spec), exact.edge_values(&spec));
+                for k in 0..3 {
+                    let err = exact_error(values[k], &exact_values[k]);
+                    assert!(err <= b[k] / SAFETY, "{x:?} {w:?} {spec}: edge {k} errs by {err:e} > {:e}", b[k] / SAFETY);
+                }
+            }
+        }
+        eprintln!("at the guards: {near} triangles inside ({kinds:?} by κ, ℓ, ω), {loose} of them rejected by LOOSE");
+        // Most of them are inside (the factor f keeps them there up to rounding), and LOOSE takes
+        // the κ and ℓ ones to the running bound: the guards do not decide on their own.
+        assert!(kinds.iter().all(|&k| k >= 150), "{kinds:?}");
+        assert!(loose >= kinds[0] + kinds[1], "LOOSE rejected {loose} of {near}");
     }
 
     #[test]
