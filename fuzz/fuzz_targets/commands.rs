@@ -32,7 +32,14 @@ fuzz_target!(|data: &[u8]| {
             continue;
         }
         let obj = serde_json::to_value(&e).expect("an evaluation serializes");
-        let value = obj["value"].as_f64().expect("a printed value is a number");
+        if let Some(q) = obj["exact"].as_str() {
+            assert_eq!(q, exact.to_fraction_string(), "{precision}: the printed fraction is not the exact value");
+        }
+        // An exact value beyond f64's range prints `value: null`: the fraction above is the value.
+        let Some(value) = obj["value"].as_f64() else {
+            assert!(obj["exact"].is_string() && exact.to_f64().is_infinite(), "{precision}: no value printed: {obj}");
+            continue;
+        };
         let bound = obj["error_bound"].as_f64().expect("a printed value has a finite bound");
         let err = (Exact::from_f64(value) - exact.clone()).abs_value();
         assert!(

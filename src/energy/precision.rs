@@ -77,6 +77,10 @@ pub struct Evaluated {
     pub value: f64,
     /// `"p/q"`, when evaluated exactly.
     pub exact: Option<String>,
+    /// The exact value in decimal, 17 significant digits (within `1e-16` of it, relative), when
+    /// evaluated exactly: it stays readable where `value` cannot hold it (an energy beyond f64's
+    /// range is `value` = ±∞, printed as `null` in JSON; one below it is subnormal or 0).
+    pub decimal: Option<String>,
     /// The precision actually used (for `auto`, the rung it stopped at).
     pub precision: String,
     /// A bound on `|value − E|`, `E` the exact energy of the input as read, plus the final
@@ -133,10 +137,18 @@ impl Evaluated {
     pub fn is_vouched(&self, target: f64) -> bool {
         self.relative_error_bound <= target
     }
+    /// Whether the exact value is known (exact mode, or `auto` on its last rung).
+    pub fn is_exact(&self) -> bool {
+        self.exact.is_some()
+    }
     /// `Ok` when the value is vouched for at [`VOUCH_TARGET`], else the reason, naming the
     /// worst triangle and its vertices.
+    ///
+    /// An exact evaluation always vouches: it prints the exact value (`exact`, `decimal`), and
+    /// `value` with the true distance of its rounding (which is not small, relative, only where
+    /// the value underflows f64; where it overflows, `value` is infinite and bounds nothing).
     pub fn vouch(&self, mesh: &LabeledMesh, spec: &EnergySpec) -> Result<(), Unvouched> {
-        if self.is_vouched(VOUCH_TARGET) {
+        if self.is_vouched(VOUCH_TARGET) || self.is_exact() {
             return Ok(());
         }
         let worst = self.worst_triangle.map_or(String::new(), |t| {
@@ -151,11 +163,7 @@ impl Evaluated {
             relative: self.relative_error_bound,
             target: VOUCH_TARGET,
             worst,
-            advice: if self.exact.is_some() {
-                "the exact value is not representable in f64 to that accuracy (it underflows or overflows): rescale the mesh towards unit size".into()
-            } else {
-                "rerun with --precision auto or exact".into()
-            },
+            advice: "rerun with --precision auto or exact".into(),
         })
     }
 }
@@ -197,6 +205,7 @@ fn report<S: Scalar>(
     Evaluated {
         value,
         exact,
+        decimal: None,
         precision,
         error_bound,
         relative_error_bound: rel,
@@ -235,7 +244,9 @@ fn exact(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<Evaluated, EnergyError
     let (total, per_triangle) = triangle_parts::<Exact, _, _>(&Generic, &mesh.topology, &mesh.labels, spec, true)?;
     let gaps: Vec<f64> = per_triangle.iter().map(rounding_gap).collect();
     let fraction = total.to_fraction_string();
-    Ok(report(&total, &per_triangle, rounding_gap, worst(&gaps), "exact".into(), Some(fraction)))
+    let decimal = rug::Float::with_val(256, total.as_rational()).to_string_radix(10, Some(17));
+    let e = report(&total, &per_triangle, rounding_gap, worst(&gaps), "exact".into(), Some(fraction));
+    Ok(Evaluated { decimal: Some(decimal), ..e })
 }
 
 /// A computation to run in the number type of a [`Precision`] chosen at run time: implement
@@ -345,6 +356,7 @@ fn unbounded(mesh: &LabeledMesh, precision: String, t: usize) -> Evaluated {
     Evaluated {
         value: f64::NAN,
         exact: None,
+        decimal: None,
         precision,
         error_bound: f64::INFINITY,
         relative_error_bound: f64::INFINITY,
@@ -402,8 +414,8 @@ pub fn evaluate_with(
     parts: Parts,
 ) -> Result<Evaluated, EnergyError> {
     let mut e = match precision {
-        Precision::F64 => return f64_run(mesh, spec, parts).map(with_f64_condition),
-        Precision::Mpfr(_) => bounded_at(mesh, spec, precision, Bound::Fast, parts)?,
+        Precision::F64 => return f64_run(mesh, spec, parts).map(with_f64_condition).and_then(|e| zero_proved(mesh, spec, e, parts)),
+        Precision::Mpfr(_) => zero_proved(mesh, spec, bounded_at(mesh, spec, precision, Bound::Fast, parts)?, parts)?,
         Precision::Exact => exact(mesh, spec)?,
         Precision::Auto => {
             let mut condition = f64::NAN;
@@ -422,6 +434,17 @@ pub fn evaluate_with(
     // The condition describes f64 on this input whatever precision was asked.
     e.condition = bounded_at(mesh, spec, Precision::F64, Bound::Tight, Parts::Total)?.relative_error_bound / f64::EPSILON;
     Ok(e.with_parts(parts))
+}
+
+/// A computed 0 has no relative accuracy, so no rounded evaluation can vouch for it: where `e`
+/// is 0 and unvouched, the exact evaluation decides, and an exact 0 is reported as such
+/// (precision `exact`). Otherwise `e` stands, to be vouched for or refused.
+fn zero_proved(mesh: &LabeledMesh, spec: &EnergySpec, e: Evaluated, parts: Parts) -> Result<Evaluated, EnergyError> {
+    if e.value != 0.0 || e.is_vouched(VOUCH_TARGET) {
+        return Ok(e);
+    }
+    let x = exact(mesh, spec)?;
+    Ok(if x.error_bound == 0.0 && x.value == 0.0 { Evaluated { condition: e.condition, ..x }.with_parts(parts) } else { e })
 }
 
 impl Evaluated {

@@ -35,6 +35,7 @@ fn energy_json(loaded: &Loaded, spec: &EnergySpec, e: &Evaluated) -> Value {
     json!({
         "value": e.value,
         "exact": e.exact,
+        "decimal": e.decimal,
         "spec": spec_json(spec),
         "precision": e.precision,
         "triangles": loaded.mesh.n_triangles(),
@@ -49,10 +50,19 @@ fn energy_json(loaded: &Loaded, spec: &EnergySpec, e: &Evaluated) -> Value {
 
 fn energy_text(spec: &EnergySpec, e: &Evaluated) -> String {
     let exact = e.exact.as_ref().map(|q| format!(" (= {q})")).unwrap_or_default();
-    format!(
-        "{spec}  [{}]: {}{exact}\n    error bound {:.1e} (relative {:.1e}); f64 condition {:.3e}\n",
-        e.precision, e.value, e.error_bound, e.relative_error_bound, e.condition
-    )
+    // An exact value that f64 cannot hold (beyond its range, or subnormal and so rounded far off,
+    // relative) is shown in decimal; the fraction is the exact value either way.
+    let value = match &e.decimal {
+        Some(d) if !(e.value.is_normal() || e.error_bound == 0.0) => d.clone(),
+        _ => e.value.to_string(),
+    };
+    let bound = if e.value.is_finite() {
+        format!("error bound {:.1e} (relative {:.1e})", e.error_bound, e.relative_error_bound)
+    } else {
+        "beyond f64's range: the fraction is the value".to_string()
+    };
+    let condition = if e.condition.is_nan() { "f64 condition not computed".to_string() } else { format!("f64 condition {:.3e}", e.condition) };
+    format!("{spec}  [{}]: {value}{exact}\n    {bound}; {condition}\n", e.precision)
 }
 
 /// The energies a report shows: the three formula stars and the theory star 1.

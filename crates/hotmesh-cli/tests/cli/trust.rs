@@ -675,27 +675,69 @@ fn optimize_refuses_a_mesh_beyond_f64() {
     assert!(r.stdout.is_empty() && r.stderr.contains("huge.json") && !out.exists(), "{} {}", r.stdout, r.stderr);
 }
 
-/// Issue 27: `energy --precision exact` on the square scaled by 1e-160 printed 0.0 with error
-/// bound 0, but the exact value is 1.67e-641: the gap to f64 underflowed. The gap is compared
-/// exactly now; a value that underflows has a nonzero bound, so it is refused (exit 3) rather
-/// than vouched for, and at unit scale the exact value still has bound 0.
+/// The exact energy of a mesh file, from the library (the CLI's exact mode is checked against it).
+fn library_exact(path: &Path) -> ::hotmesh::scalar::Exact {
+    let loaded = ::hotmesh::io::load(path, &Default::default()).unwrap();
+    ::hotmesh::energy::energy::<::hotmesh::scalar::Exact>(&loaded.mesh, &::hotmesh::energy::EnergySpec::formula(::hotmesh::energy::Star::Star1)).unwrap()
+}
+
+/// Issue 30: exact mode always vouches. Below f64's range (coordinates scaled by 2^-266 and by
+/// 1e-160) it prints the correctly rounded f64 with the true bound of that rounding (a nonzero
+/// bound: the gap underflows, so it is never 0), and the fraction; beyond it (1e300) the
+/// fraction and the decimal, with `value` null (JSON has no infinity). Every case exits 0, and
+/// the fraction is the library's exact value.
 #[test]
-fn an_underflowing_exact_value_is_not_vouched_for() {
+fn exact_mode_vouches_below_and_beyond_f64s_range() {
+    use ::hotmesh::scalar::{Exact, Scalar};
     let dir = tempfile::tempdir().unwrap();
-    let mesh = dir.path().join("tiny.json");
-    std::fs::write(&mesh, fan_json([0.5, 0.5], 1e-160)).unwrap();
-    let r = run(&["energy", mesh.to_str().unwrap(), "--precision", "exact", "--json"]);
-    no_panic(&r);
-    if r.code == Some(0) {
+    for (name, scale) in [("tiny266", 2f64.powi(-266)), ("tiny160", 1e-160), ("big300", 1e300)] {
+        let mesh = dir.path().join(format!("{name}.json"));
+        std::fs::write(&mesh, fan_json([0.5, 0.5], scale)).unwrap();
+        let r = run(&["energy", mesh.to_str().unwrap(), "--precision", "exact", "--json"]);
+        no_panic(&r);
+        assert_eq!(r.code, Some(0), "{name}: {}", r.stderr);
         let v: Value = serde_json::from_str(&r.stdout).unwrap();
-        assert!(v["error_bound"].as_f64().unwrap() > 0.0 || v["value"].as_f64().unwrap() != 0.0, "{}", r.stdout);
-    } else {
-        assert_eq!(r.code, Some(3), "{}", r.stderr);
-        assert!(r.stdout.is_empty() && r.stderr.contains("rescale"), "{}", r.stderr);
+        let exact = library_exact(&mesh);
+        assert_eq!(v["exact"].as_str(), Some(exact.to_fraction_string().as_str()), "{name}");
+        let decimal: f64 = v["decimal"].as_str().unwrap().parse().unwrap();
+        match v["value"].as_f64() {
+            Some(value) => {
+                let bound = v["error_bound"].as_f64().unwrap();
+                let err = (Exact::from_f64(value) - exact.clone()).abs_value();
+                assert!(err <= Exact::from_f64(bound) && bound > 0.0, "{name}: value {value:e} ± {bound:e}, exact {}", v["decimal"]);
+                assert!(bound <= 2f64.powi(-1073), "{name}: the bound {bound:e} is not that of an underflow");
+            }
+            None => {
+                assert!(v["value"].is_null() && exact.to_f64().is_infinite(), "{name}: {}", r.stdout);
+                // The decimal of 1.67e1199 overflows a parse to f64 too: it says so by its exponent.
+                assert!(decimal.is_infinite() && v["decimal"].as_str().unwrap().ends_with("e1199"), "{name}: {}", v["decimal"]);
+            }
+        }
     }
     let unit = run(&["energy", "examples/fig51.json", "--precision", "exact", "--json"]);
     let v: Value = serde_json::from_str(&unit.stdout).unwrap();
     assert_eq!(v["error_bound"].as_f64(), Some(0.0));
+}
+
+/// Issue 30: an exactly-zero energy (one right triangle under `--boundary interior`: no term
+/// counts) was refused at f64 ("error bound 1.9e-301 is inf of the value 0e0"): a computed 0 has
+/// no relative accuracy, so the exact evaluation decides and an exact 0 is printed as such. A
+/// computed 0 that is not exactly 0 stays refused (the 1e-160 square at f64).
+#[test]
+fn an_exact_zero_is_proved_not_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let right = dir.path().join("right.json");
+    std::fs::write(&right, r#"{"points": [[0, 0], [1, 0], [0, 1]], "triangles": [[0, 1, 2]]}"#).unwrap();
+    for precision in ["f64", "mpfr:128"] {
+        let r = run(&["energy", right.to_str().unwrap(), "--boundary", "interior", "--precision", precision, "--json"]);
+        assert_eq!(r.code, Some(0), "{precision}: {}", r.stderr);
+        let v: Value = serde_json::from_str(&r.stdout).unwrap();
+        assert_eq!((v["value"].as_f64(), v["error_bound"].as_f64(), v["exact"].as_str(), v["precision"].as_str()), (Some(0.0), Some(0.0), Some("0"), Some("exact")), "{precision}");
+    }
+    let tiny = dir.path().join("tiny.json");
+    std::fs::write(&tiny, fan_json([0.5, 0.5], 1e-160)).unwrap();
+    let r = run(&["energy", tiny.to_str().unwrap(), "--precision", "f64"]);
+    assert_eq!(r.code, Some(3), "{}", r.stderr);
 }
 
 /// Issue 27: `grad --compare --plot noext` printed a Rust debug value (ImageError(Unsupported…));
