@@ -21,6 +21,9 @@ if [ -z "$bin" ] || [ ! -x "$bin" ]; then
     echo "check_no_fma: no binary to check (build one first: cargo build --release)" >&2
     exit 2
 fi
+if ! command -v objdump >/dev/null && [ "$(id -u)" = 0 ]; then
+    apt-get install -y binutils >/dev/null || { apt-get update >/dev/null && apt-get install -y binutils >/dev/null; }
+fi
 command -v objdump >/dev/null || { echo "check_no_fma: objdump not found (apt-get install -y binutils)" >&2; exit 2; }
 objdump -d --no-show-raw-insn -C "$bin" | awk '
     /^[0-9a-f]+ <.*>:$/ { fn = $0; kernel = (fn ~ /hotmesh::(energy|geometry)::/); if (kernel) functions++; next }
