@@ -164,6 +164,30 @@ impl<S: Rounding> Bounded<S> {
     }
 }
 
+/// A number that knows how far its f64 rounding may be from the exact value of the expression
+/// that produced it: what a command needs to print only what it can vouch for, one evaluation at
+/// a time (sweeps, landscapes). [`Bounded`] and [`Exact`](crate::scalar::Exact) are.
+pub trait Vouching: Scalar {
+    /// Whether every value of this type is exact (then a computed zero area is an exact one).
+    const EXACT: bool;
+    /// The value rounded to f64, and a rigorous bound on its distance from the exact value
+    /// (infinite where nothing is bounded).
+    fn vouched_f64(&self) -> (f64, f64);
+    /// The value, when it is exactly an f64 (a point that exact predicates may then test).
+    fn as_exact_f64(&self) -> Option<f64>;
+}
+
+impl<S: Rounding> Vouching for Bounded<S> {
+    const EXACT: bool = false;
+    fn vouched_f64(&self) -> (f64, f64) {
+        (self.value.to_f64(), self.f64_error_bound())
+    }
+    fn as_exact_f64(&self) -> Option<f64> {
+        let f = self.value.to_f64();
+        (self.bound.is_zero() && (S::from_f64(f) - self.value.clone()).is_zero()).then_some(f)
+    }
+}
+
 /// `x` nudged up past the rounding of one conversion or addition.
 fn up(x: f64) -> f64 {
     if x.is_nan() {

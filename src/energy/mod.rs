@@ -16,10 +16,10 @@ pub use assemble::{
 };
 // The chunk size is how the crate's passes share one deterministic order, not an interface.
 pub(crate) use assemble::CHUNK;
-pub use bounded::{Bounded, BoundedParts, Rounding};
+pub use bounded::{Bounded, BoundedParts, Rounding, Vouching};
 pub use breakdown::{breakdown, breakdown_with, Breakdown};
 pub use precision::{
-    evaluate, evaluate_with, AtFloatPrecision, AtPrecision, Evaluated, Parts, Precision, Unvouched, AUTO_TARGET, MPFR_BITS,
+    evaluate, evaluate_with, AtFloatPrecision, AtPrecision, Evaluated, Parts, Precision, Unvouched, rounded_up, AUTO_TARGET, MPFR_BITS,
     VOUCH_TARGET,
 };
 pub use sb::sb_energy;

@@ -112,11 +112,32 @@ pub struct Evaluated {
 /// refuses with [`Unvouched`] (the CLI's exit code 3); `auto` escalates instead.
 pub const VOUCH_TARGET: f64 = 1e-6;
 
+/// `x` in scientific notation with `digits` digits after the point, rounded **up**: a bound
+/// printed short must still bound (`format!("{:.1e}")` rounds to nearest, which can print a
+/// bound smaller than the one computed).
+pub fn rounded_up(x: f64, digits: usize) -> String {
+    let mut s = format!("{x:.digits$e}");
+    if !x.is_finite() || x <= 0.0 {
+        return s;
+    }
+    // Each bump adds one unit of the last printed digit; the parse is exact enough to compare
+    // (it is correctly rounded, and the comparison is against the f64 `x` itself).
+    while s.parse::<f64>().is_ok_and(|p| p < x) {
+        let (mantissa, exponent) = s.split_once('e').expect("scientific notation");
+        let (m, e): (f64, i32) = (mantissa.parse().expect("mantissa"), exponent.parse().expect("exponent"));
+        let bumped = (m + 10f64.powi(-(digits as i32))) * 10f64.powi(e);
+        s = format!("{bumped:.digits$e}");
+    }
+    s
+}
+
 /// A value the evaluation cannot vouch for at the precision asked.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[error(
-    "{spec} at {precision}: the error bound {bound:.1e} is {relative:.1e} of the value {value:e} \
-     (at most {target:.0e} is vouched for){worst}; {advice}"
+    "{spec} at {precision}: the error bound {} is {} of the value {value:e} \
+     (at most {target:.0e} is vouched for){worst}; {advice}",
+    rounded_up(*.bound, 1),
+    rounded_up(*.relative, 1)
 )]
 pub struct Unvouched {
     pub spec: String,
@@ -220,6 +241,17 @@ fn report<S: Scalar>(
 /// The report of a bounded run.
 fn reduce<S: Rounding>(parts: BoundedParts<S>, precision: String) -> Evaluated {
     report(&parts.total, &parts.per_triangle, Bounded::f64_error_bound, parts.worst_triangle, precision, None)
+}
+
+impl super::bounded::Vouching for Exact {
+    const EXACT: bool = true;
+    fn vouched_f64(&self) -> (f64, f64) {
+        (self.to_f64(), rounding_gap(self))
+    }
+    fn as_exact_f64(&self) -> Option<f64> {
+        let f = self.to_f64();
+        (f.is_finite() && Exact::from_f64(f) == *self).then_some(f)
+    }
 }
 
 /// `|fl(q) − q|` for the correctly rounded `fl(q)`, rounded up.
@@ -478,4 +510,25 @@ fn f64_run(mesh: &LabeledMesh, spec: &EnergySpec, parts: Parts) -> Result<Evalua
 
 fn with_f64_condition(e: Evaluated) -> Evaluated {
     Evaluated { condition: e.relative_error_bound / f64::EPSILON, ..e }
+}
+
+#[cfg(test)]
+mod rounded_up_tests {
+    use super::rounded_up;
+
+    /// A printed bound is never below the computed one, for values whose nearest 2-digit
+    /// rendering rounds down, up, or carries into the exponent.
+    #[test]
+    fn a_short_bound_never_prints_below_the_bound() {
+        for x in [1.94e-5, 1.96e-5, 9.96e-7, 9.94e-7, 3.504_000_1e-6, 1.0, 2.5e-300, 1e300, f64::MIN_POSITIVE, 4.9e-324] {
+            for digits in [0, 1, 3] {
+                let s = rounded_up(x, digits);
+                assert!(s.parse::<f64>().unwrap() >= x, "{x:e} at {digits} digits printed {s}");
+            }
+        }
+        assert_eq!(rounded_up(1.94e-5, 1), "2.0e-5");
+        assert_eq!(rounded_up(9.96e-7, 1), "1.0e-6");
+        assert_eq!(rounded_up(0.0, 1), "0.0e0");
+        assert_eq!(rounded_up(f64::INFINITY, 1), "inf");
+    }
 }

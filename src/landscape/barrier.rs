@@ -14,7 +14,7 @@ use super::sweep::{approach_sweep, ApproachSpec, ApproachSweep, SweepOptions};
 use super::limits::{classify_approach, Limit};
 use super::polynomial::{barrier_polynomial, q_roots, to_mpfr, BarrierPolynomial, EdgeQuadratic};
 use super::{kernel, Connectivity, LandscapeError, Provenance};
-use crate::energy::{totals_with, EnergySpec, HeightCache, VertexLabels};
+use crate::energy::{totals_with, Bounded, EnergySpec, HeightCache, VertexLabels};
 use crate::mesh::{LabeledMesh, Topology, VertexId};
 use crate::scalar::{Exact, Mpfr256, Real, Scalar};
 use rayon::prelude::*;
@@ -99,7 +99,7 @@ impl BarrierReport {
             };
             s += &format!("| {} | {} | {} |", p.kind, tgt, if p.theorem_finite { "finite" } else { "∞" });
             for v in &p.approach.verdicts {
-                s += &format!(" {} |", v.limit.short());
+                s += &format!(" {} |", v.short());
             }
             s += "\n";
         }
@@ -257,14 +257,15 @@ pub fn barrier_analysis(
             }
         }
     }
-    let sweep_opts = SweepOptions { connectivity: Connectivity::Keep, parallel: false, progress: crate::progress::Progress::silent(), input: opts.input.clone() };
+    let sweep_opts = SweepOptions { connectivity: Connectivity::Keep, parallel: false, input: opts.input.clone(), ..SweepOptions::default() };
     let run = |PlannedProbe { kind, target, lines, q_values, theorem_finite, direction: dir }: &PlannedProbe| {
         let tm = target.mpfr();
         let dist = ((cm[0].clone() - tm[0].clone()).square() + (cm[1].clone() - tm[1].clone()).square()).sqrt_real().to_f64();
         // A power of two, so δ_n = δ_0 2^-n is exact.
         let start = 2f64.powi((dist * opts.start_fraction).log2().floor() as i32);
-        let spec = ApproachSpec { target: tm, direction: dir.clone(), start, ratio: 0.5, steps: opts.steps, weight: None };
-        let approach = approach_sweep::<Mpfr256>(mesh, v, &spec, specs, &sweep_opts)?;
+        // In Bounded<MPFR-256>: the target is taken as exact, and every value carries its bound.
+        let spec = ApproachSpec { target: tm.map(Bounded::exact), direction: dir.clone().map(Bounded::exact), start, ratio: 0.5, steps: opts.steps, weight: None };
+        let approach = approach_sweep::<Bounded<Mpfr256>>(mesh, v, &spec, specs, &sweep_opts)?;
         Ok(BarrierProbe {
             kind: kind.clone(),
             target: approach.target,
@@ -469,7 +470,7 @@ pub fn corner_search(mesh: &LabeledMesh, v: VertexId, spec: &EnergySpec) -> Resu
                     corrected_finite: q_values.iter().all(Exact::is_zero),
                     q_values: q_values.iter().map(Exact::to_fraction_string).collect(),
                     samples,
-                    limit: classify_approach(&deltas, &values).limit,
+                    limit: classify_approach(&deltas, &values, None).limit,
                 });
             }
         }

@@ -1,6 +1,8 @@
 //! CSV output of sweeps. Each file starts with `# ` lines naming what produced it (the
-//! [`Provenance`](super::Provenance)); an undefined value (zero-area triangle) is written as an
-//! empty field, never as NaN.
+//! [`Provenance`](super::Provenance)). Each energy column `energy_i` is followed by
+//! `error_bound_i`, a rigorous bound on its distance from the exact energy there. An undefined
+//! value (a triangle of exactly zero area) is written as two empty fields, never as NaN; a
+//! value the precision could not compute as an empty value with bound `inf`.
 
 use super::sweep::{ApproachSweep, GridSweep, LineSweep};
 use std::fmt::Write as _;
@@ -11,7 +13,15 @@ fn cell(v: Option<f64>) -> String {
 }
 
 fn header(specs: &[String]) -> String {
-    specs.iter().enumerate().map(|(i, _)| format!(",energy_{i}")).collect()
+    specs.iter().enumerate().map(|(i, _)| format!(",energy_{i},error_bound_{i}")).collect()
+}
+
+/// `,value,bound` of spec `s` at point `k` (a sweep without bounds writes empty bounds).
+fn cells(values: &[Vec<Option<f64>>], bounds: &[Vec<Option<f64>>], s: usize, k: usize) -> String {
+    // In full (the shortest text that reads back as the same f64): a bound shortened by rounding
+    // to nearest could print smaller than it is.
+    let bound = bounds.get(s).and_then(|b| b[k]).map_or_else(String::new, |b| format!("{b:e}"));
+    format!(",{},{bound}", cell(values[s][k]))
 }
 
 pub fn grid_csv(s: &GridSweep) -> String {
@@ -21,7 +31,7 @@ pub fn grid_csv(s: &GridSweep) -> String {
         for (i, &x) in s.xs.iter().enumerate() {
             let _ = write!(out, "{x:.17e},{y:.17e}");
             for sp in 0..s.values.len() {
-                let _ = write!(out, ",{}", cell(s.value(sp, i, j)));
+                out += &cells(&s.values, &s.bounds, sp, j * s.grid.nx + i);
             }
             out.push('\n');
         }
@@ -35,8 +45,8 @@ pub fn line_csv(s: &LineSweep) -> String {
     let _ = writeln!(out, "t,x,y{}", header(&s.provenance.specs));
     for (k, (&t, p)) in s.t.iter().zip(&s.points).enumerate() {
         let _ = write!(out, "{t:.17e},{:.17e},{:.17e}", p[0], p[1]);
-        for vals in &s.values {
-            let _ = write!(out, ",{}", cell(vals[k]));
+        for sp in 0..s.values.len() {
+            out += &cells(&s.values, &s.bounds, sp, k);
         }
         out.push('\n');
     }
@@ -54,7 +64,7 @@ pub fn approach_csv(s: &ApproachSweep) -> String {
         let _ = writeln!(
             out,
             "# verdict energy_{i}: {} (log-log slope of |E|: {:.4}, of |ΔE|: {:.4})",
-            v.limit.short(),
+            v.short(),
             v.value_slope,
             v.difference_slope
         );
@@ -62,8 +72,8 @@ pub fn approach_csv(s: &ApproachSweep) -> String {
     let _ = writeln!(out, "delta{}", header(&s.provenance.specs));
     for (k, d) in s.deltas.iter().enumerate() {
         let _ = write!(out, "{d:.17e}");
-        for vals in &s.values {
-            let _ = write!(out, ",{}", cell(vals[k]));
+        for sp in 0..s.values.len() {
+            out += &cells(&s.values, &s.bounds, sp, k);
         }
         out.push('\n');
     }

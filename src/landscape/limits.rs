@@ -28,7 +28,7 @@ impl Limit {
     }
     pub fn short(&self) -> String {
         match self {
-            Limit::Finite { value, tail } => format!("finite → {value:.10e} (±{tail:.1e})"),
+            Limit::Finite { value, tail } => format!("finite → {value:.10e} (extrapolated tail {tail:.1e})"),
             Limit::PlusInfinity { rate } => format!("+∞, ~δ^-{rate:.3}"),
             Limit::MinusInfinity { rate } => format!("−∞, ~δ^-{rate:.3}"),
             Limit::Unclear => "unclear".into(),
@@ -47,27 +47,76 @@ pub struct ApproachVerdict {
     pub difference_slope: f64,
     /// How many of the last points the slopes use.
     pub tail_points: usize,
+    /// Whether every value the verdict rests on is vouched for (its bound within
+    /// [`VOUCH_TARGET`] of it). When not, the limit is [`Limit::Unclear`]: the precision used
+    /// cannot separate the cases.
+    #[serde(default = "yes")]
+    pub vouched: bool,
 }
 
+fn yes() -> bool {
+    true
+}
+
+impl ApproachVerdict {
+    /// The verdict in words, saying when the precision could not decide it.
+    pub fn short(&self) -> String {
+        if self.vouched {
+            self.limit.short()
+        } else {
+            "cannot tell at this precision (the values it would rest on are not vouched for)".into()
+        }
+    }
+}
+
+use crate::energy::VOUCH_TARGET;
 use crate::fit::least_squares_slope as lsq_slope;
 
-/// Classifies a sequence `E(δ_n)` with `δ_n → 0` (decreasing). Uses the last 10 defined values:
+/// Classifies a sequence `E(δ_n)` with `δ_n → 0` (decreasing), given each value's error bound
+/// (`bounds`; `None`: the values are taken as exact). Uses the last 10 defined values:
 ///
+/// - if one of them is not vouched for (bound above [`VOUCH_TARGET`] of it, or a value that
+///   could not be computed), unclear, with [`ApproachVerdict::vouched`] false;
 /// - `ln|E|` against `ln δ` with slope `< -0.5` and a fixed sign: `±∞`, rate `= -slope`;
-/// - otherwise successive differences with log-log slope `> 0.25` (or all zero): finite;
+/// - otherwise successive differences with log-log slope `> 0.25`, or all of them within the
+///   values' bounds (a difference the precision cannot tell from 0 counts as 0): finite;
 /// - otherwise unclear.
-pub fn classify_approach(deltas: &[f64], values: &[Option<f64>]) -> ApproachVerdict {
-    let pts: Vec<(f64, f64)> = deltas.iter().zip(values).filter_map(|(&d, v)| v.map(|v| (d, v))).collect();
+pub fn classify_approach(deltas: &[f64], values: &[Option<f64>], bounds: Option<&[Option<f64>]>) -> ApproachVerdict {
+    let bound_of = |i: usize| bounds.map_or(Some(0.0), |b| b.get(i).copied().flatten());
+    // (δ, value, bound) of every point with a value; a point without one is skipped when the
+    // energy is undefined there, and makes the verdict unvouched when it could not be computed.
+    let mut uncomputed = Vec::new();
+    let mut pts: Vec<(f64, f64, f64)> = Vec::new();
+    for (i, (&d, v)) in deltas.iter().zip(values).enumerate() {
+        match (v, bound_of(i)) {
+            (Some(v), b) => pts.push((d, *v, b.unwrap_or(f64::INFINITY))),
+            (None, Some(_)) => uncomputed.push(d),
+            (None, None) => {}
+        }
+    }
     let k = pts.len().min(10);
     let tail = &pts[pts.len() - k..];
-    let unclear = |vs, ds| ApproachVerdict { limit: Limit::Unclear, value_slope: vs, difference_slope: ds, tail_points: k };
+    let vouched = tail.iter().all(|&(_, v, b)| b == 0.0 || b <= VOUCH_TARGET * v.abs())
+        && tail.first().is_none_or(|first| uncomputed.iter().all(|&d| d > first.0));
+    let unclear = |vs, ds, vouched| ApproachVerdict { limit: Limit::Unclear, value_slope: vs, difference_slope: ds, tail_points: k, vouched };
+    if !vouched {
+        return unclear(f64::NAN, f64::NAN, false);
+    }
     if k < 4 {
-        return unclear(f64::NAN, f64::NAN);
+        return unclear(f64::NAN, f64::NAN, true);
     }
     let lx: Vec<f64> = tail.iter().map(|p| p.0.ln()).collect();
     let nonzero = tail.iter().all(|p| p.1 != 0.0);
     let value_slope = if nonzero { lsq_slope(&lx, &tail.iter().map(|p| p.1.abs().ln()).collect::<Vec<_>>()) } else { f64::NAN };
-    let diffs: Vec<(f64, f64)> = tail.windows(2).map(|w| (w[1].0.ln(), (w[1].1 - w[0].1).abs())).collect();
+    // A difference within the two values' bounds (2× for the subtraction's own rounding) is one
+    // the precision cannot tell from 0.
+    let diffs: Vec<(f64, f64)> = tail
+        .windows(2)
+        .map(|w| {
+            let d = (w[1].1 - w[0].1).abs();
+            (w[1].0.ln(), if d > 2.0 * (w[0].2 + w[1].2) { d } else { 0.0 })
+        })
+        .collect();
     let all_zero = diffs.iter().all(|d| d.1 == 0.0);
     let pos: Vec<&(f64, f64)> = diffs.iter().filter(|d| d.1 > 0.0).collect();
     let difference_slope = if pos.len() >= 2 {
@@ -86,10 +135,11 @@ pub fn classify_approach(deltas: &[f64], values: &[Option<f64>]) -> ApproachVerd
     } else if all_zero || difference_slope > 0.25 {
         let (dl, ratio) = (diffs.last().map_or(0.0, |d| d.1), tail[k - 1].0 / tail[k - 2].0);
         let r = ratio.powf(difference_slope.min(50.0));
-        let tail_err = if all_zero { 0.0 } else { dl * r / (1.0 - r) };
+        // Where the differences vanish within the bounds, the limit is known to about them.
+        let tail_err = if all_zero { tail[k - 1].2 } else { dl * r / (1.0 - r) };
         Limit::Finite { value: last, tail: tail_err }
     } else {
         Limit::Unclear
     };
-    ApproachVerdict { limit, value_slope, difference_slope, tail_points: k }
+    ApproachVerdict { limit, value_slope, difference_slope, tail_points: k, vouched: true }
 }

@@ -18,7 +18,7 @@ pub use limits::{classify_approach, ApproachVerdict, Limit};
 pub use polynomial::{barrier_polynomial, BarrierPolynomial};
 pub use convexity::{convexity_probe, exact_second_difference, ConvexityOptions, ConvexityReport, ConvexityWitness, Lines};
 pub use sweep::{
-    approach_sweep, line_sweep, linspace, sweep_grid, ApproachSpec, ApproachSweep, GridSpec, GridSweep,
+    approach_sweep, is_vouched, line_sweep, linspace, sweep_grid, ApproachSpec, ApproachSweep, Evaluations, GridSpec, GridSweep,
     LineSweep, SweepOptions,
 };
 

@@ -6,9 +6,10 @@
 //! Parallel sweeps collect in grid order, so the output does not depend on the thread count.
 
 use super::{moved_energies_weighted, Connectivity, LandscapeError, Provenance};
-use crate::energy::EnergySpec;
-use crate::mesh::{LabeledMesh, VertexId};
+use crate::energy::{EnergyError, EnergySpec, Vouching};
+use crate::mesh::{LabeledMesh, TriangleId, VertexId};
 use crate::scalar::Scalar;
+use std::sync::Arc;
 use crate::progress::Progress;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -22,11 +23,14 @@ pub struct SweepOptions {
     pub progress: Progress,
     /// Recorded in the provenance.
     pub input: String,
+    /// Evaluate only the points marked `true` (the others are left undefined): a precision
+    /// ladder re-evaluates only what the rung below could not vouch for.
+    pub only: Option<Arc<Vec<bool>>>,
 }
 
 impl Default for SweepOptions {
     fn default() -> Self {
-        SweepOptions { connectivity: Connectivity::Keep, parallel: true, progress: Progress::silent(), input: "mesh".into() }
+        SweepOptions { connectivity: Connectivity::Keep, parallel: true, progress: Progress::silent(), input: "mesh".into(), only: None }
     }
 }
 
@@ -35,6 +39,12 @@ pub fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
     match n {
         0 => vec![],
         1 => vec![a],
+        // `b − a` overflows only for a span beyond f64's range; there the affine combination
+        // (not exact, but finite) takes over, so no grid coordinate is NaN.
+        _ if !(b - a).is_finite() => (0..n).map(|i| {
+            let t = (i as f64) / ((n - 1) as f64);
+            if i == n - 1 { b } else { a * (1.0 - t) + b * t }
+        }).collect(),
         _ => (0..n).map(|i| if i == n - 1 { b } else { a + (b - a) * (i as f64) / ((n - 1) as f64) }).collect(),
     }
 }
@@ -68,8 +78,8 @@ impl GridSpec {
     }
 }
 
-/// Energies over a grid. `values[s][j * nx + i]` is spec `s` at `(xs[i], ys[j])`; `None` where the
-/// energy is undefined (a zero-area triangle, or re-triangulation failed).
+/// Energies over a grid. `values[s][j * nx + i]` is spec `s` at `(xs[i], ys[j])`, `bounds` the
+/// same for the bounds on their errors (see [`Evaluations`]).
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct GridSweep {
     pub provenance: Provenance,
@@ -77,6 +87,8 @@ pub struct GridSweep {
     pub xs: Vec<f64>,
     pub ys: Vec<f64>,
     pub values: Vec<Vec<Option<f64>>>,
+    #[serde(default)]
+    pub bounds: Vec<Vec<Option<f64>>>,
 }
 
 impl GridSweep {
@@ -85,9 +97,72 @@ impl GridSweep {
     }
 }
 
+/// Each spec's value at each point, rounded to f64 (`values[s][i]`), and a rigorous bound on its
+/// distance from the exact energy at that point (`bounds[s][i]`). Both are `None` where the
+/// energy is undefined, exactly: a triangle of zero area (decided by exact predicates, or by the
+/// exact type itself), or no triangulation of the moved points. A value `None` with bound
+/// `Some(∞)` is one the number type could not compute (a zero area that is rounding's, not
+/// exact): a higher precision can.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Evaluations {
+    pub values: Vec<Vec<Option<f64>>>,
+    pub bounds: Vec<Vec<Option<f64>>>,
+}
+
+impl Evaluations {
+    /// The first `(spec, point)` whose value is not vouched for at relative accuracy `target`:
+    /// a bound above `target · |value|`, or a value that could not be computed.
+    pub fn first_unvouched(values: &[Vec<Option<f64>>], bounds: &[Vec<Option<f64>>], target: f64) -> Option<(usize, usize)> {
+        bounds.iter().zip(values).enumerate().find_map(|(s, (bs, vs))| {
+            bs.iter().zip(vs).position(|(b, v)| !is_vouched(*v, *b, target)).map(|i| (s, i))
+        })
+    }
+    /// The points where some spec is not vouched for at `target`.
+    pub fn unvouched_points(values: &[Vec<Option<f64>>], bounds: &[Vec<Option<f64>>], target: f64) -> Vec<bool> {
+        let n = values.first().map_or(0, Vec::len);
+        (0..n).map(|i| bounds.iter().zip(values).any(|(bs, vs)| !is_vouched(vs[i], bs[i], target))).collect()
+    }
+    /// Replaces the points `mask` marks with `other`'s (a re-evaluation at a higher precision).
+    pub fn take_from(values: &mut [Vec<Option<f64>>], bounds: &mut [Vec<Option<f64>>], other_values: &[Vec<Option<f64>>], other_bounds: &[Vec<Option<f64>>], mask: &[bool]) {
+        for s in 0..values.len() {
+            for (i, &m) in mask.iter().enumerate() {
+                if m {
+                    values[s][i] = other_values[s][i];
+                    bounds[s][i] = other_bounds[s][i];
+                }
+            }
+        }
+    }
+}
+
+/// Whether one evaluation is vouched for: undefined (both `None`), or a value within `target`
+/// relative of its bound (a bound of 0 vouches for any value, 0 included).
+pub fn is_vouched(value: Option<f64>, bound: Option<f64>, target: f64) -> bool {
+    match (value, bound) {
+        (None, None) => true,
+        (Some(v), Some(b)) => b == 0.0 || b <= target * v.abs(),
+        _ => false,
+    }
+}
+
+/// Whether the zero area that `triangle` had with `v` at `p` is exact: always in an exact type;
+/// otherwise only where the connectivity is the mesh's own and `p` is exactly an f64 point, which
+/// exact predicates then test.
+fn zero_area_is_exact<S: Vouching>(mesh: &LabeledMesh, v: VertexId, p: &[S; 2], triangle: usize, connectivity: Connectivity) -> bool {
+    if S::EXACT {
+        return true;
+    }
+    let (Some(x), Some(y), Connectivity::Keep) = (p[0].as_exact_f64(), p[1].as_exact_f64(), connectivity) else { return false };
+    if triangle >= mesh.n_triangles() {
+        return false;
+    }
+    let [a, b, c] = mesh.topology.triangle(TriangleId::new(triangle)).map(|u| if u == v { [x, y] } else { mesh.point(u) });
+    crate::predicates::orient2d(a, b, c) == std::cmp::Ordering::Equal
+}
+
 /// Evaluates at many points (with `v`'s weight replaced when `weight` is given), in order,
-/// possibly in parallel.
-fn eval_many<S: Scalar>(
+/// possibly in parallel, with the bound of every value.
+fn eval_many<S: Vouching>(
     mesh: &LabeledMesh,
     v: VertexId,
     points: &[[S; 2]],
@@ -95,22 +170,40 @@ fn eval_many<S: Scalar>(
     specs: &[EnergySpec],
     opts: &SweepOptions,
     msg: &str,
-) -> Vec<Vec<Option<f64>>> {
+) -> Evaluations {
     let pb = &opts.progress;
-    pb.begin(points.len() as u64, msg);
-    let one = |p: &[S; 2]| -> Vec<Option<f64>> {
+    let n = specs.len();
+    let wanted = |i: usize| opts.only.as_ref().is_none_or(|m| m.get(i).copied().unwrap_or(false));
+    pb.begin((0..points.len()).filter(|&i| wanted(i)).count() as u64, msg);
+    let one = |(i, p): (usize, &[S; 2])| -> Vec<(Option<f64>, Option<f64>)> {
+        if !wanted(i) {
+            return vec![(None, None); n];
+        }
+        let unknown = (None, Some(f64::INFINITY));
         let r = match moved_energies_weighted(mesh, v, p, weight, specs, opts.connectivity) {
-            Ok(vals) => vals.iter().map(|x| Some(x.to_f64()).filter(|f| !f.is_nan())).collect(),
-            Err(_) => vec![None; specs.len()],
+            Ok(vals) => vals
+                .iter()
+                .map(|x| {
+                    let (f, b) = x.vouched_f64();
+                    if f.is_nan() { unknown } else { (Some(f), Some(b)) }
+                })
+                .collect(),
+            Err(LandscapeError::Energy(EnergyError::ZeroArea { triangle })) if !zero_area_is_exact(mesh, v, p, triangle, opts.connectivity) => {
+                vec![unknown; n]
+            }
+            Err(_) => vec![(None, None); n],
         };
         pb.advance(1);
         r
     };
-    let rows: Vec<Vec<Option<f64>>> =
-        if opts.parallel { points.par_iter().map(one).collect() } else { points.iter().map(one).collect() };
+    let rows: Vec<Vec<(Option<f64>, Option<f64>)>> =
+        if opts.parallel { points.par_iter().enumerate().map(one).collect() } else { points.iter().enumerate().map(one).collect() };
     pb.end();
     // Transpose to [spec][point].
-    (0..specs.len()).map(|s| rows.iter().map(|r| r[s]).collect()).collect()
+    Evaluations {
+        values: (0..n).map(|s| rows.iter().map(|r| r[s].0).collect()).collect(),
+        bounds: (0..n).map(|s| rows.iter().map(|r| r[s].1).collect()).collect(),
+    }
 }
 
 fn provenance<S: Scalar>(mesh: &LabeledMesh, v: VertexId, specs: &[EnergySpec], opts: &SweepOptions) -> Provenance {
@@ -125,7 +218,7 @@ fn provenance<S: Scalar>(mesh: &LabeledMesh, v: VertexId, specs: &[EnergySpec], 
 }
 
 /// Moves `v` over `grid` (row by row, `y` outer) and evaluates `specs` in `S`.
-pub fn sweep_grid<S: Scalar>(
+pub fn sweep_grid<S: Vouching>(
     mesh: &LabeledMesh,
     v: VertexId,
     grid: &GridSpec,
@@ -139,8 +232,8 @@ pub fn sweep_grid<S: Scalar>(
     let ys = linspace(grid.y[0], grid.y[1], grid.ny);
     let points: Vec<[S; 2]> =
         ys.iter().flat_map(|&y| xs.iter().map(move |&x| [S::from_f64(x), S::from_f64(y)])).collect();
-    let values = eval_many(mesh, v, &points, None, specs, opts, "grid sweep");
-    Ok(GridSweep { provenance: provenance::<S>(mesh, v, specs, opts), grid: grid.clone(), xs, ys, values })
+    let Evaluations { values, bounds } = eval_many(mesh, v, &points, None, specs, opts, "grid sweep");
+    Ok(GridSweep { provenance: provenance::<S>(mesh, v, specs, opts), grid: grid.clone(), xs, ys, values, bounds })
 }
 
 /// Energies along a segment.
@@ -152,12 +245,14 @@ pub struct LineSweep {
     /// The parameter in `[0, 1]`.
     pub t: Vec<f64>,
     pub points: Vec<[f64; 2]>,
-    /// `values[s][i]`.
+    /// `values[s][i]`, and the bounds on their errors (see [`Evaluations`]).
     pub values: Vec<Vec<Option<f64>>>,
+    #[serde(default)]
+    pub bounds: Vec<Vec<Option<f64>>>,
 }
 
 /// Moves `v` along the segment `from → to` in `n` points.
-pub fn line_sweep<S: Scalar>(
+pub fn line_sweep<S: Vouching>(
     mesh: &LabeledMesh,
     v: VertexId,
     from: [f64; 2],
@@ -182,8 +277,8 @@ pub fn line_sweep<S: Scalar>(
         })
         .collect();
     let sp: Vec<[S; 2]> = points.iter().map(|p| p.map(S::from_f64)).collect();
-    let values = eval_many(mesh, v, &sp, None, specs, opts, "line sweep");
-    Ok(LineSweep { provenance: provenance::<S>(mesh, v, specs, opts), from, to, t, points, values })
+    let Evaluations { values, bounds } = eval_many(mesh, v, &sp, None, specs, opts, "line sweep");
+    Ok(LineSweep { provenance: provenance::<S>(mesh, v, specs, opts), from, to, t, points, values, bounds })
 }
 
 /// An approach sequence `target + δ_n · direction`, `δ_n = start · ratio^n`, `n = 0..steps`.
@@ -207,14 +302,17 @@ pub struct ApproachSweep {
     pub target: [f64; 2],
     pub direction: [f64; 2],
     pub deltas: Vec<f64>,
-    /// `values[s][n]`, the energies at `δ_n`, rounded to f64 after an evaluation in `S`.
+    /// `values[s][n]`, the energies at `δ_n`, rounded to f64 after an evaluation in `S`, and
+    /// the bounds on their errors (see [`Evaluations`]).
     pub values: Vec<Vec<Option<f64>>>,
+    #[serde(default)]
+    pub bounds: Vec<Vec<Option<f64>>>,
     pub verdicts: Vec<super::ApproachVerdict>,
 }
 
 /// Moves `v` along the approach sequence (sequentially: each point is cheap; the caller may run
 /// several approaches in parallel) and classifies the limit of every spec.
-pub fn approach_sweep<S: Scalar>(
+pub fn approach_sweep<S: Vouching>(
     mesh: &LabeledMesh,
     v: VertexId,
     approach: &ApproachSpec<S>,
@@ -238,14 +336,15 @@ pub fn approach_sweep<S: Scalar>(
         delta = delta * ratio.clone();
     }
     let seq = SweepOptions { parallel: false, ..opts.clone() };
-    let values = eval_many(mesh, v, &points, approach.weight.as_ref(), specs, &seq, "approach");
-    let verdicts = values.iter().map(|vals| super::classify_approach(&deltas, vals)).collect();
+    let Evaluations { values, bounds } = eval_many(mesh, v, &points, approach.weight.as_ref(), specs, &seq, "approach");
+    let verdicts = values.iter().zip(&bounds).map(|(vals, bs)| super::classify_approach(&deltas, vals, Some(bs))).collect();
     Ok(ApproachSweep {
         provenance: provenance::<S>(mesh, v, specs, opts),
         target: approach.target.clone().map(|x| x.to_f64()),
         direction: approach.direction.clone().map(|x| x.to_f64()),
         deltas,
         values,
+        bounds,
         verdicts,
     })
 }

@@ -24,7 +24,7 @@
 //! Weights are drawn non-negative without loss of generality: the energies depend on weight
 //! differences only (`d_ij = (L² + w_i − w_j) / 2L`), and the solved weight may be negative.
 
-use crate::energy::{EnergySpec, MovedVertex, Normalization, Star};
+use crate::energy::{Bounded, EnergySpec, MovedVertex, Normalization, Star};
 use crate::mesh::kernel_polygon;
 use crate::landscape::barrier::locally_regular_with;
 use crate::landscape::polynomial::EdgeQuadratic;
@@ -171,16 +171,17 @@ pub fn approach(
     direction: [f64; 2],
     scale: f64,
 ) -> Result<ApproachSweep, LandscapeError> {
+    // In Bounded<MPFR-256>: target and weight are taken as exact, every value carries its bound.
     let sequence = ApproachSpec {
-        target: target.clone(),
-        direction: direction.map(Mpfr256::from_f64),
+        target: target.clone().map(Bounded::exact),
+        direction: direction.map(Bounded::from_f64),
         start: DEPTHS.start * scale,
         ratio: DEPTHS.ratio,
         steps: DEPTHS.steps,
-        weight: Some(weight.clone()),
+        weight: Some(Bounded::exact(weight.clone())),
     };
     let opts = SweepOptions { parallel: false, ..SweepOptions::default() };
-    approach_sweep::<Mpfr256>(mesh, vertex, &sequence, std::slice::from_ref(spec), &opts)
+    approach_sweep::<Bounded<Mpfr256>>(mesh, vertex, &sequence, std::slice::from_ref(spec), &opts)
 }
 
 /// Probes one approach and classifies it.
@@ -200,7 +201,7 @@ fn probe(
     // empty one classifies as unclear rather than as a verdict.
     let (deltas, values, verdict) = match sweep {
         Ok(mut s) => (s.deltas, s.values.remove(0), s.verdicts.remove(0)),
-        Err(_) => (Vec::new(), Vec::new(), classify_approach(&[], &[])),
+        Err(_) => (Vec::new(), Vec::new(), classify_approach(&[], &[], None)),
     };
     let mut weights = mesh.labels.weights.clone();
     weights[vertex.index()] = weight.to_f64();

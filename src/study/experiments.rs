@@ -212,12 +212,12 @@ pub fn run_experiment(name_or_path: &str, out: &Path, progress: &Progress) -> Re
             for &conn in connectivity {
                 let mut sw = match edge {
                     Some(e) => edge_grid(&m, v, *e, &grid, &spec.specs, &spec.name),
-                    None => sweep_grid::<f64>(
+                    None => sweep_grid::<crate::energy::Bounded<f64>>(
                         &m,
                         v,
                         &grid,
                         &spec.specs,
-                        &SweepOptions { connectivity: conn, parallel: true, progress: progress.clone(), input: spec.name.clone() },
+                        &SweepOptions { connectivity: conn, parallel: true, progress: progress.clone(), input: spec.name.clone(), only: None },
                     )?,
                 };
                 if let Some(d) = domain {

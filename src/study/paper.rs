@@ -123,7 +123,7 @@ impl Ctx<'_> {
         self.write(name, &serde_json::to_string_pretty(value)?)
     }
     fn sweep_opts(&self, connectivity: Connectivity, input: &str) -> SweepOptions {
-        SweepOptions { connectivity, parallel: true, progress: self.opts.progress.clone(), input: input.into() }
+        SweepOptions { connectivity, parallel: true, progress: self.opts.progress.clone(), input: input.into(), only: None }
     }
 }
 
@@ -274,7 +274,7 @@ fn fig31_files(ctx: &Ctx, e: &fig31::Evidence) -> Result<Vec<String>> {
 fn c7_files(ctx: &Ctx, e: &c7::Evidence) -> Result<Vec<String>> {
     let m = fig51();
     let mut files = vec![ctx.json("c7_convexity.json", &(&e.md.witness, &e.keep.witness))?];
-    let line = line_sweep::<f64>(
+    let line = line_sweep::<crate::energy::Bounded<f64>>(
         &m,
         FIG51_FREE,
         [4.0 + 1.0 / 128.0, 0.0],
@@ -310,9 +310,9 @@ fn c7_files(ctx: &Ctx, e: &c7::Evidence) -> Result<Vec<String>> {
     if let Some(w) = &e.keep.witness {
         ov.marks.push((w.points[1], "non-convexity witness".into()));
     }
-    let sk = sweep_grid::<f64>(&m, FIG51_FREE, &grid, &[F1], &ctx.sweep_opts(Connectivity::Keep, "[M] Figure 5.1 mesh"))?;
+    let sk = sweep_grid::<crate::energy::Bounded<f64>>(&m, FIG51_FREE, &grid, &[F1], &ctx.sweep_opts(Connectivity::Keep, "[M] Figure 5.1 mesh"))?;
     files.extend(contour(ctx, &sk, 0, &ov, "fig51_f12_M", "[M] Fig 5.1 (top right): f_{1,2}(M(x,y))")?);
-    let sd = sweep_grid::<f64>(&m, FIG51_FREE, &grid, &[F1], &ctx.sweep_opts(Connectivity::Delaunay, "[M] Figure 5.1 mesh"))?;
+    let sd = sweep_grid::<crate::energy::Bounded<f64>>(&m, FIG51_FREE, &grid, &[F1], &ctx.sweep_opts(Connectivity::Delaunay, "[M] Figure 5.1 mesh"))?;
     let mut ov_d = Overlay::of_mesh(&m, FIG51_FREE, true);
     ov_d.marks.clear();
     files.extend(contour(ctx, &sd, 0, &ov_d, "fig51_hot1_MD", "[M] Fig 5.1 (bottom right): ★1-HOT(M_D(x,y))")?);
@@ -347,7 +347,7 @@ fn fig52_files(ctx: &Ctx) -> Result<Vec<String>> {
     let tri = fig52::triangle();
     let grid = GridSpec::with_square_cells([-2.0, 2.0], [0.02, 2.0], ctx.opts.grid);
     let specs: Vec<EnergySpec> = Star::ALL.iter().map(|&s| EnergySpec::formula(s)).collect();
-    let sw = sweep_grid::<f64>(&tri, fig52::APEX, &grid, &specs, &ctx.sweep_opts(Connectivity::Keep, "Fig 5.2-like: one triangle on (-1,0)-(1,0)"))?;
+    let sw = sweep_grid::<crate::energy::Bounded<f64>>(&tri, fig52::APEX, &grid, &specs, &ctx.sweep_opts(Connectivity::Keep, "Fig 5.2-like: one triangle on (-1,0)-(1,0)"))?;
     let ov = Overlay { edges: vec![([-1.0, 0.0], [1.0, 0.0])], kernel: vec![], vertex: Some([0.0, 1.0]), marks: vec![] };
     let mut files = Vec::new();
     for s in Star::ALL {
@@ -358,7 +358,7 @@ fn fig52_files(ctx: &Ctx) -> Result<Vec<String>> {
     for (j, &(a, b)) in patch.link_edges.iter().enumerate() {
         let t = LabeledMesh::from_arrays(&[m.point(a), m.point(b), m.point(FIG51_FREE)], None, &[[0, 1, 2]]).expect("valid");
         let g = GridSpec::with_square_cells([3.8, 8.2], [-0.45, 0.45], ctx.opts.grid / 2);
-        let sw = sweep_grid::<f64>(&t, fig52::APEX, &g, &[F1], &ctx.sweep_opts(Connectivity::Keep, "Fig 5.1 patch triangle"))?;
+        let sw = sweep_grid::<crate::energy::Bounded<f64>>(&t, fig52::APEX, &g, &[F1], &ctx.sweep_opts(Connectivity::Keep, "Fig 5.1 patch triangle"))?;
         let mut ov = Overlay::of_mesh(&m, FIG51_FREE, true);
         ov.marks.clear();
         files.extend(contour(ctx, &sw, 0, &ov, &format!("fig52_fig51_triangle{j}"), &format!("f_{j}(x,y) = ★1-HOT(Δ(v{a}, v{b}, (x,y)))"))?);

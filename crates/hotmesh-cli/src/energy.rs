@@ -4,7 +4,7 @@
 
 use super::args::EnergyArgs;
 use super::commands::{Session, provenance, spec_json};
-use hotmesh::energy::{evaluate_with, EnergySpec, Evaluated, Family, Parts, Precision, Star};
+use hotmesh::energy::{evaluate_with, rounded_up, EnergySpec, Evaluated, Family, Parts, Precision, Star};
 use hotmesh::io::Loaded;
 use hotmesh::mesh::LabeledMesh;
 use anyhow::{Context, Result};
@@ -57,7 +57,7 @@ fn energy_text(spec: &EnergySpec, e: &Evaluated) -> String {
         _ => e.value.to_string(),
     };
     let bound = if e.value.is_finite() {
-        format!("error bound {:.1e} (relative {:.1e})", e.error_bound, e.relative_error_bound)
+        format!("error bound {} (relative {})", rounded_up(e.error_bound, 1), rounded_up(e.relative_error_bound, 1))
     } else {
         "beyond f64's range: the fraction is the value".to_string()
     };

@@ -3,7 +3,9 @@
 use super::args::EnergyArgs;
 use super::commands::{Session, vertex_at, vertex_of};
 use anyhow::{Context, Result};
-use hotmesh::energy::EnergySpec;
+use hotmesh::energy::{Bounded, EnergySpec, Precision, Unvouched, Vouching, AUTO_TARGET, VOUCH_TARGET};
+use hotmesh::landscape::SweepOptions;
+use hotmesh::scalar::Exact;
 use std::path::Path;
 
 /// What `hotmesh sweep` moves the vertex over.
@@ -21,7 +23,8 @@ enum SweepOutput {
     Approach(hotmesh::landscape::ApproachSweep),
 }
 
-/// One sweep in the number type of `--precision`.
+/// One sweep, to be run in a number type that bounds its errors (`Bounded<f64>`,
+/// `Bounded<MPFR>`, or exact).
 struct SweepJob<'a> {
     mesh: &'a hotmesh::mesh::LabeledMesh,
     vertex: hotmesh::mesh::VertexId,
@@ -32,9 +35,8 @@ struct SweepJob<'a> {
     opts: hotmesh::landscape::SweepOptions,
 }
 
-impl hotmesh::energy::AtPrecision for SweepJob<'_> {
-    type Output = Result<SweepOutput, hotmesh::landscape::LandscapeError>;
-    fn run<S: hotmesh::scalar::Scalar>(self) -> Self::Output {
+impl SweepJob<'_> {
+    fn run<S: Vouching>(&self) -> Result<SweepOutput, hotmesh::landscape::LandscapeError> {
         use hotmesh::landscape::{approach_sweep, line_sweep, sweep_grid, ApproachSpec};
         let specs = [self.spec];
         Ok(match (self.shape, &self.grid) {
@@ -49,6 +51,102 @@ impl hotmesh::energy::AtPrecision for SweepJob<'_> {
     }
 }
 
+/// `Bounded<S>` for the f64 or MPFR type that [`Precision::dispatch_float`] picks.
+struct InBounded<'a, 'b>(&'a SweepJob<'b>);
+
+impl hotmesh::energy::AtFloatPrecision for InBounded<'_, '_> {
+    type Output = Result<SweepOutput, hotmesh::landscape::LandscapeError>;
+    fn run<S: hotmesh::energy::Rounding>(self) -> Self::Output {
+        self.0.run::<Bounded<S>>()
+    }
+}
+
+impl SweepOutput {
+    fn evaluations(&mut self) -> (&mut Vec<Vec<Option<f64>>>, &mut Vec<Vec<Option<f64>>>) {
+        match self {
+            SweepOutput::Grid(s) => (&mut s.values, &mut s.bounds),
+            SweepOutput::Line(s) => (&mut s.values, &mut s.bounds),
+            SweepOutput::Approach(s) => (&mut s.values, &mut s.bounds),
+        }
+    }
+    fn provenance(&mut self) -> &mut hotmesh::landscape::Provenance {
+        match self {
+            SweepOutput::Grid(s) => &mut s.provenance,
+            SweepOutput::Line(s) => &mut s.provenance,
+            SweepOutput::Approach(s) => &mut s.provenance,
+        }
+    }
+    /// The position of point `i`, for messages.
+    fn point(&self, i: usize) -> String {
+        match self {
+            SweepOutput::Grid(s) => format!("grid point ({}, {})", s.xs[i % s.grid.nx], s.ys[i / s.grid.nx]),
+            SweepOutput::Line(s) => format!("point {i} of the segment, ({}, {})", s.points[i][0], s.points[i][1]),
+            SweepOutput::Approach(s) => format!("step {i} of the approach, δ = {:e}", s.deltas[i]),
+        }
+    }
+}
+
+/// Runs the sweep at `precision`. At f64 and MPFR every value must be vouched for (its bound
+/// within [`VOUCH_TARGET`] of it), or the sweep is refused (exit 3) naming the first point that
+/// is not. `auto` evaluates every point in `Bounded<f64>`, the points it cannot vouch for within
+/// [`AUTO_TARGET`] again in `Bounded<MPFR-256>`, and what is left exactly; `exact` is exact.
+fn run_vouched(job: &SweepJob, precision: Precision) -> Result<SweepOutput> {
+    use hotmesh::landscape::Evaluations;
+    let mut out = match precision {
+        Precision::F64 | Precision::Mpfr(_) => precision.dispatch_float(InBounded(job))?,
+        Precision::Exact => job.run::<Exact>()?,
+        Precision::Auto => {
+            let mut out = job.run::<Bounded<f64>>()?;
+            let total = out.evaluations().0.first().map_or(0, Vec::len);
+            // How many points each rung was asked to re-evaluate (each a subset of the last).
+            let mut climbed = Vec::new();
+            for rung in [Precision::Mpfr(256), Precision::Exact] {
+                let (values, bounds) = out.evaluations();
+                let mask = Evaluations::unvouched_points(values, bounds, AUTO_TARGET);
+                let count = mask.iter().filter(|&&m| m).count();
+                if count == 0 {
+                    break;
+                }
+                let again = SweepJob { opts: SweepOptions { only: Some(std::sync::Arc::new(mask.clone())), ..job.opts.clone() }, grid: job.grid.clone(), ..*job };
+                let mut higher = match rung {
+                    Precision::Exact => again.run::<Exact>()?,
+                    _ => again.run::<Bounded<hotmesh::scalar::Mpfr256>>()?,
+                };
+                let (hv, hb) = higher.evaluations();
+                let (values, bounds) = out.evaluations();
+                Evaluations::take_from(values, bounds, hv, hb, &mask);
+                climbed.push(count);
+            }
+            let at = |k: usize| climbed.get(k).copied().unwrap_or(0);
+            let finals = [("f64", total - at(0)), ("mpfr:256", at(0) - at(1)), ("exact", at(1))];
+            let summary: Vec<String> = finals.iter().filter(|f| f.1 > 0).map(|(p, c)| format!("{p} at {c} points")).collect();
+            out.provenance().precision = format!("auto ({})", summary.join(", "));
+            out
+        }
+    };
+    // The verdict rests on the values finally kept.
+    if let SweepOutput::Approach(s) = &mut out {
+        s.verdicts = s.values.iter().zip(&s.bounds).map(|(v, b)| hotmesh::landscape::classify_approach(&s.deltas, v, Some(b))).collect();
+    }
+    if matches!(precision, Precision::F64 | Precision::Mpfr(_)) {
+        let (values, bounds) = out.evaluations();
+        if let Some((sp, i)) = Evaluations::first_unvouched(values, bounds, VOUCH_TARGET) {
+            let (value, bound) = (values[sp][i].unwrap_or(f64::NAN), bounds[sp][i].unwrap_or(f64::INFINITY));
+            return Err(anyhow::Error::new(Unvouched {
+                spec: job.spec.to_string(),
+                precision: precision.to_string(),
+                value,
+                bound,
+                relative: if bound == 0.0 { 0.0 } else { bound / value.abs() },
+                target: VOUCH_TARGET,
+                worst: format!(", at {}", out.point(i)),
+                advice: "rerun with --precision auto or exact".into(),
+            }));
+        }
+    }
+    Ok(out)
+}
+
 #[allow(clippy::too_many_arguments)]
 pub(super) fn cmd_sweep(session: &Session, path: &Path,
     v: usize,
@@ -60,7 +158,7 @@ pub(super) fn cmd_sweep(session: &Session, path: &Path,
     plot: Option<&Path>,
 ) -> Result<()> {
     use hotmesh::plot::{curve_plot, CurveOptions, Overlay, Series};
-    use hotmesh::landscape::{csv, GridSpec, SweepOptions};
+    use hotmesh::landscape::{csv, GridSpec};
     use hotmesh::plot as lplot;
     super::output::distinct_outputs(path, &[("-o", Some(output)), ("--plot", plot)])?;
     let loaded = session.load_mesh(path)?;
@@ -85,9 +183,9 @@ pub(super) fn cmd_sweep(session: &Session, path: &Path,
         _ => None,
     };
     let spec = args.spec();
-    let opts = SweepOptions { connectivity, parallel: true, progress: crate::progress::terminal(), input: loaded.source.clone() };
+    let opts = SweepOptions { connectivity, parallel: true, progress: crate::progress::terminal(), input: loaded.source.clone(), only: None };
     let job = SweepJob { mesh: &loaded.mesh, vertex: vid, shape: &shape, grid, n, spec, opts };
-    let result = args.precision.dispatch(job).with_context(|| vertex_at(&loaded, v))?;
+    let result = run_vouched(&job, args.precision).with_context(|| vertex_at(&loaded, v))?;
     let text = match &result {
         SweepOutput::Grid(s) => csv::grid_csv(s),
         SweepOutput::Line(s) => csv::line_csv(s),
@@ -99,7 +197,7 @@ pub(super) fn cmd_sweep(session: &Session, path: &Path,
     super::output::write_text(output, &text)?;
     eprintln!("wrote {} ({} precision)", output.display(), args.precision);
     if let SweepOutput::Approach(s) = &result {
-        println!("{spec} toward ({}, {}): {}", s.target[0], s.target[1], s.verdicts[0].limit.short());
+        println!("{spec} toward ({}, {}): {}", s.target[0], s.target[1], s.verdicts[0].short());
     }
     if let Some(p) = plot {
         let title = format!("{spec} over vertex {v}");

@@ -2,7 +2,8 @@
 //! formula family tends to −∞ as the free vertex moves onto σ, the theory term `t_{1,2}(σ)` to +∞.
 
 use super::{Entry, Options, Verdict, F1, T1};
-use crate::energy::{breakdown_with, EnergySpec, MovedVertex};
+use crate::energy::{breakdown_with, Bounded, EnergySpec, MovedVertex, Vouching};
+use crate::scalar::Scalar;
 use crate::landscape::{Connectivity, GridSpec, GridSweep, Provenance};
 use crate::mesh::{LabeledMesh, VertexId};
 use serde::Serialize;
@@ -66,20 +67,22 @@ pub(crate) fn edge_grid(mesh: &LabeledMesh, v: VertexId, edge: [usize; 2], grid:
         })
         .expect("edge exists");
     let pts: Vec<[f64; 2]> = ys.iter().flat_map(|&y| xs.iter().map(move |&x| [x, y])).collect();
-    let rows: Vec<Vec<Option<f64>>> = pts
+    // In Bounded<f64>: every value carries its bound, as the other sweeps' do.
+    let rows: Vec<Vec<Option<(f64, f64)>>> = pts
         .par_iter()
         .map(|p| {
-            let labels = MovedVertex { base: &mesh.labels, vertex: v, point: *p, weight: mesh.weight(v) };
+            let labels = MovedVertex { base: &mesh.labels, vertex: v, point: p.map(Bounded::from_f64), weight: Bounded::from_f64(mesh.weight(v)) };
             specs
                 .iter()
-                .map(|s| breakdown_with::<f64, _>(&mesh.topology, &labels, s).ok().map(|b| b.per_edge[e.index()]))
+                .map(|s| breakdown_with::<Bounded<f64>, _>(&mesh.topology, &labels, s).ok().map(|b| b.per_edge[e.index()].vouched_f64()))
                 .collect()
         })
         .collect();
-    let values = (0..specs.len()).map(|s| rows.iter().map(|r| r[s]).collect()).collect();
-    let mut provenance = Provenance::new::<f64>(input, v, specs, Connectivity::Keep);
+    let values = (0..specs.len()).map(|s| rows.iter().map(|r| r[s].map(|x| x.0)).collect()).collect();
+    let bounds = (0..specs.len()).map(|s| rows.iter().map(|r| r[s].map(|x| x.1)).collect()).collect();
+    let mut provenance = Provenance::new::<Bounded<f64>>(input, v, specs, Connectivity::Keep);
     provenance.notes.push(format!("per-edge contribution of edge {}–{}", edge[0], edge[1]));
-    GridSweep { provenance, grid: grid.clone(), xs, ys, values }
+    GridSweep { provenance, grid: grid.clone(), xs, ys, values, bounds }
 }
 
 /// The last decade of the curve: `(y, value)` for `y ≤ 10 y_min`, in the order sampled (toward σ).

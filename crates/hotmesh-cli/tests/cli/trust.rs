@@ -575,14 +575,19 @@ fn report_runs_outside_the_repository() {
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
 }
 
-/// Issue 27: a sweep whose grid spans ±1e308 made plotters' tick search spin for ever; the axis
-/// range is checked first (exit 2, naming the picture).
+/// Issue 27: a sweep whose grid spans ±1e308 made plotters' tick search spin for ever. At f64
+/// the energies there cannot be vouched for (exit 3); exactly they can, and then the picture's
+/// axis range is checked before plotters sees it (exit 2, naming the picture).
 #[test]
 fn a_plot_axis_that_overflows_is_refused() {
     let dir = tempfile::tempdir().unwrap();
     let (csv, png) = (dir.path().join("s.csv"), dir.path().join("s.png"));
     let start = std::time::Instant::now();
-    let r = run(&["sweep", "examples/fig51.json", "--vertex", "2", "--bounds", "-1e308,1e308,0,1", "--n", "3", "-o", csv.to_str().unwrap(), "--plot", png.to_str().unwrap()]);
+    let sweep = |precision: &str| run(&["sweep", "examples/fig51.json", "--vertex", "2", "--bounds", "-1e308,1e308,0,1", "--n", "3", "--precision", precision, "-o", csv.to_str().unwrap(), "--plot", png.to_str().unwrap()]);
+    let r = sweep("f64");
+    no_panic(&r);
+    assert_eq!(r.code, Some(3), "{}", r.stderr);
+    let r = sweep("exact");
     no_panic(&r);
     assert_eq!(r.code, Some(2), "{}", r.stderr);
     assert!(r.stderr.contains("axis cannot be drawn") && r.stderr.contains("s.png"), "{}", r.stderr);
@@ -750,4 +755,64 @@ fn a_picture_without_a_known_extension_is_refused_plainly() {
     no_panic(&r);
     assert_eq!(r.code, Some(2), "{}", r.stderr);
     assert!(r.stderr.contains("expected .svg or .png") && !r.stderr.contains("ImageError"), "{}", r.stderr);
+}
+
+/// The unit square with one interior vertex (4) at its centre: the issue's `base.json`.
+fn centred_square(dir: &Path) -> PathBuf {
+    let mesh = dir.join("base.json");
+    std::fs::write(&mesh, fan_json([0.5, 0.5], 1.0)).unwrap();
+    mesh
+}
+
+/// Issue 27: `sweep` at f64 printed what it could not vouch for, and a confident wrong verdict:
+/// toward (0.5, 0) from above it said "finite → 2.34375e-1" where the limit is +∞ at rate 1,
+/// and along the segment to (0.5, 1e-13) it printed 0.2343749999999547 where the exact value is
+/// 5.21e10. Now f64 refuses (exit 3, naming the point), and `auto` climbs per point to the
+/// precision that vouches and gets both right.
+#[test]
+fn sweep_vouches_for_every_value_or_refuses() {
+    use ::hotmesh::scalar::{Exact, Scalar};
+    let dir = tempfile::tempdir().unwrap();
+    let mesh = centred_square(dir.path());
+    let csv = dir.path().join("a.csv");
+    let sweep = |shape: &[&str], precision: &str| {
+        let mut args = vec!["sweep", mesh.to_str().unwrap(), "--vertex", "4"];
+        args.extend_from_slice(shape);
+        args.extend_from_slice(&["--precision", precision, "-o", csv.to_str().unwrap()]);
+        run(&args)
+    };
+    let approach = ["--approach", "0.5,0,0,1", "--n", "48"];
+    let r = sweep(&approach, "f64");
+    no_panic(&r);
+    assert_eq!(r.code, Some(3), "{}", r.stderr);
+    assert!(r.stdout.is_empty() && r.stderr.contains("step") && r.stderr.contains("auto"), "{} {}", r.stdout, r.stderr);
+    for precision in ["auto", "exact"] {
+        let r = sweep(&approach, precision);
+        assert_eq!(r.code, Some(0), "{precision}: {}", r.stderr);
+        let rate: f64 = r.stdout.split("δ^-").nth(1).and_then(|t| t.trim().parse().ok()).unwrap_or_else(|| panic!("{precision}: {}", r.stdout));
+        assert!(r.stdout.contains("+∞") && (rate - 1.0).abs() < 0.01, "{precision}: {}", r.stdout);
+    }
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(text.contains("delta,energy_0,error_bound_0"), "{text}");
+    let line = ["--line", "0.5,0.5,0.5,1e-13", "--n", "60"];
+    let r = sweep(&line, "f64");
+    assert_eq!(r.code, Some(3), "{}", r.stderr);
+    let r = sweep(&line, "auto");
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(text.contains("# precision: auto (f64 at"), "{text}");
+    let last: Vec<f64> = text.lines().last().unwrap().split(',').map(|x| x.parse().unwrap()).collect();
+    let loaded = ::hotmesh::io::load(&mesh, &Default::default()).unwrap();
+    let exact = ::hotmesh::landscape::moved_energies::<Exact>(
+        &loaded.mesh,
+        ::hotmesh::mesh::VertexId::new(4),
+        &[0.5, 1e-13].map(Exact::from_f64),
+        &[::hotmesh::energy::EnergySpec::formula(::hotmesh::energy::Star::Star1)],
+        ::hotmesh::landscape::Connectivity::Keep,
+    )
+    .unwrap()
+    .remove(0);
+    let (value, bound) = (last[3], last[4]);
+    assert!((Exact::from_f64(value) - exact.clone()).abs_value() <= Exact::from_f64(bound), "printed {value:e} ± {bound:e}, exact {:e}", exact.to_f64());
+    assert!(value > 5e10, "{value}");
 }
