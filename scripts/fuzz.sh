@@ -18,6 +18,12 @@ if [ "$SECONDS_PER_TARGET" -le 60 ]; then
     export CARGO_PROFILE_RELEASE_OPT_LEVEL=0 CARGO_PROFILE_RELEASE_DEBUG=false
 fi
 cargo fuzz build -s none
+# The `cli` target drives the real binary: the test build that `cargo test` leaves behind, or
+# one built here (the same profile, so a later `cargo test` reuses it).
+export HOTMESH_BIN="${HOTMESH_BIN:-$PWD/../target/debug/hotmesh}"
+if [ ! -x "$HOTMESH_BIN" ]; then
+    (cd .. && cargo build -p hotmesh-cli --profile test)
+fi
 for target in $(cargo fuzz list); do
     echo "fuzz: $target for ${SECONDS_PER_TARGET}s"
     mkdir -p "corpus/$target"

@@ -96,7 +96,7 @@ pub fn classify_approach(deltas: &[f64], values: &[Option<f64>], bounds: Option<
     }
     let k = pts.len().min(10);
     let tail = &pts[pts.len() - k..];
-    let vouched = tail.iter().all(|&(_, v, b)| b == 0.0 || b <= VOUCH_TARGET * v.abs())
+    let vouched = tail.iter().all(|&(_, v, b)| super::sweep::is_vouched(Some(v), Some(b), VOUCH_TARGET))
         && tail.first().is_none_or(|first| uncomputed.iter().all(|&d| d > first.0));
     let unclear = |vs, ds, vouched| ApproachVerdict { limit: Limit::Unclear, value_slope: vs, difference_slope: ds, tail_points: k, vouched };
     if !vouched {

@@ -135,12 +135,14 @@ impl Evaluations {
     }
 }
 
-/// Whether one evaluation is vouched for: undefined (both `None`), or a value within `target`
-/// relative of its bound (a bound of 0 vouches for any value, 0 included).
+/// Whether one evaluation is vouched for: undefined (both `None`), or a finite value whose
+/// finite bound is within `target` of it, relative (a bound of 0 vouches for any value, 0
+/// included; `target = ∞` asks only for finiteness, which is what an exact evaluation needs:
+/// its value is beyond f64's range otherwise).
 pub fn is_vouched(value: Option<f64>, bound: Option<f64>, target: f64) -> bool {
     match (value, bound) {
         (None, None) => true,
-        (Some(v), Some(b)) => b == 0.0 || b <= target * v.abs(),
+        (Some(v), Some(b)) => v.is_finite() && b.is_finite() && (b == 0.0 || target == f64::INFINITY || b <= target * v.abs()),
         _ => false,
     }
 }

@@ -128,9 +128,15 @@ fn run_vouched(job: &SweepJob, precision: Precision) -> Result<SweepOutput> {
     if let SweepOutput::Approach(s) = &mut out {
         s.verdicts = s.values.iter().zip(&s.bounds).map(|(v, b)| hotmesh::landscape::classify_approach(&s.deltas, v, Some(b))).collect();
     }
-    if matches!(precision, Precision::F64 | Precision::Mpfr(_)) {
+    // At f64 and MPFR a value must be vouched for to 1e-6; exactly (and at auto's last rung) a
+    // value is always known, but one beyond f64's range cannot be written.
+    let (target, advice) = match precision {
+        Precision::F64 | Precision::Mpfr(_) => (VOUCH_TARGET, "rerun with --precision auto or exact"),
+        Precision::Auto | Precision::Exact => (f64::INFINITY, "the exact value is beyond f64's range: rescale the mesh towards unit size"),
+    };
+    {
         let (values, bounds) = out.evaluations();
-        if let Some((sp, i)) = Evaluations::first_unvouched(values, bounds, VOUCH_TARGET) {
+        if let Some((sp, i)) = Evaluations::first_unvouched(values, bounds, target) {
             let (value, bound) = (values[sp][i].unwrap_or(f64::NAN), bounds[sp][i].unwrap_or(f64::INFINITY));
             return Err(anyhow::Error::new(Unvouched {
                 spec: job.spec.to_string(),
@@ -140,7 +146,7 @@ fn run_vouched(job: &SweepJob, precision: Precision) -> Result<SweepOutput> {
                 relative: if bound == 0.0 { 0.0 } else { bound / value.abs() },
                 target: VOUCH_TARGET,
                 worst: format!(", at {}", out.point(i)),
-                advice: "rerun with --precision auto or exact".into(),
+                advice: advice.into(),
             }));
         }
     }
