@@ -18,6 +18,15 @@ use crate::landscape::sweep::GridSweep;
 use crate::mesh::LabeledMesh;
 use std::path::Path;
 
+/// Whether a contour map of a sweep over `grid` can be drawn at `path`: its axes are checked as
+/// the drawing checks them, so a command can refuse before it computes the sweep.
+pub fn check_contour_axes(path: &Path, grid: &crate::landscape::GridSpec) -> Result<(), PlotError> {
+    let draw = |message| PlotError::Draw { path: path.to_path_buf(), message };
+    draw::checked_axis("x", grid.x[0], grid.x[1]).map_err(draw)?;
+    draw::checked_axis("y", grid.y[0], grid.y[1]).map_err(draw)?;
+    Ok(())
+}
+
 /// Why a picture could not be drawn or written.
 #[derive(Debug, thiserror::Error)]
 pub enum PlotError {

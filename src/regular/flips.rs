@@ -56,6 +56,14 @@ impl Tds {
     /// only the edges of those triangles are tested at first (the edges a move can have made
     /// non-regular); every edge a flip changes is tested in turn.
     pub(crate) fn flip_all(&mut self, seeds: Option<&[FaceHandle]>) -> Result<(usize, usize), RepairFailure> {
+        let any_bad = self.bad.iter().any(|&b| b);
+        self.flip_with(seeds, any_bad)
+    }
+
+    /// [`Tds::flip_all`], told whether any triangle is marked inverted: a caller that knows
+    /// none is (a vertex being hidden on a valid triangulation) saves the scan of every mark,
+    /// which would make a repair of many small stars quadratic.
+    pub(crate) fn flip_with(&mut self, seeds: Option<&[FaceHandle]>, any_bad: bool) -> Result<(usize, usize), RepairFailure> {
         let mut queue: Vec<(FaceHandle, VertexHandle, VertexHandle)> = Vec::new();
         let budget = 20 * self.tv.len() + 1000;
         let (mut flips, mut removed) = (0usize, 0usize);
@@ -86,7 +94,6 @@ impl Tds {
             }
         }
         // Edges of inverted triangles go last, so they are popped (untangled) first.
-        let any_bad = self.bad.iter().any(|&b| b);
         if any_bad {
             for t in FaceHandle::all(self.tv.len()) {
                 if self.is_bad(t) {

@@ -20,10 +20,14 @@
 //! edges flipped (2-2, or 3-1 hiding a vertex), hidden vertices re-tested. The result equals a
 //! fresh build from the new labels ([`Handle::from_points`]).
 //!
-//! A move that cannot be repaired — a vertex outside the domain, a boundary vertex moved so that
-//! the boundary crosses itself, a fold that flips cannot undo, non-finite labels — returns a
-//! [`RepairFailure`] and leaves the handle exactly as before the call (restored by a rebuild, so
-//! a failure costs about one build; an optimizer's line search treats it as a rejected trial).
+//! A move whose new labels have a constrained regular triangulation is never refused. Flips
+//! from the moved stars repair almost every move; where they cannot (untangling a fold the move
+//! made has no guarantee in general), the triangulation is built afresh from the new labels and
+//! [`MoveReport::path`] says [`RepairPath::Rebuilt`]. Only a move whose labels have no
+//! triangulation in the domain — a vertex outside it, a boundary vertex moved so that the
+//! boundary crosses itself, non-finite labels, an unknown vertex — returns a [`RepairFailure`],
+//! and leaves the handle exactly as before the call (restored by a rebuild; an optimizer's line
+//! search treats it as a rejected trial).
 //!
 //! # Views
 //!
@@ -64,6 +68,26 @@ pub struct MoveReport {
     pub hidden: usize,
     /// Hidden vertices that became visible again (inserted).
     pub revealed: usize,
+    /// How the triangulation was brought up to date.
+    pub path: RepairPath,
+}
+
+/// How a move was repaired.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum RepairPath {
+    /// By flips from the moved vertices' stars (and re-insertion of hidden vertices): the
+    /// fast path, taken by every move that folds no triangle.
+    #[default]
+    Flips,
+    /// The move folded a triangle: each moved vertex was hidden where it was (its weight
+    /// lowered until flips took it out, which always succeeds on a regular triangulation) and
+    /// inserted where it goes. Local, like the flips, and with no untangling to fail.
+    Reinserted,
+    /// The flips could not undo a fold the move made (untangling has no guarantee), so the
+    /// triangulation was built afresh from the new labels: the same result, at the cost of a
+    /// build. [`MoveReport::flips`] etc. then count nothing.
+    Rebuilt,
 }
 
 impl MoveReport {
@@ -183,7 +207,7 @@ impl Handle {
             self.mesh.labels.weights[m.vertex] = m.weight;
             self.tds.pts[m.vertex] = WPoint::new(m.point, m.weight);
         }
-        match self.repair(moves) {
+        match self.repair(moves, &old) {
             Ok(report) => {
                 if report.changed() {
                     self.topology_stale = true;
@@ -191,21 +215,34 @@ impl Handle {
                 self.flips += report.flips;
                 Ok(report)
             }
-            Err(e) => {
-                for m in &old {
-                    self.mesh.labels.points[m.vertex] = m.point;
-                    self.mesh.labels.weights[m.vertex] = m.weight;
-                }
+            Err(_) => {
+                // The repair may have failed on a fold it could not untangle while the new labels
+                // have a triangulation all the same: the fresh build decides.
+                let flips = self.flips;
                 let labels = &self.mesh.labels;
-                let mut back = Self::from_points(&labels.points, &labels.weights, &self.constraints)?;
-                back.flips = self.flips;
-                *self = back;
-                Err(e)
+                match Self::from_points(&labels.points, &labels.weights, &self.constraints) {
+                    Ok(mut fresh) => {
+                        fresh.flips = flips;
+                        *self = fresh;
+                        Ok(MoveReport { moved: moves.len(), path: RepairPath::Rebuilt, ..MoveReport::default() })
+                    }
+                    Err(e) => {
+                        for m in &old {
+                            self.mesh.labels.points[m.vertex] = m.point;
+                            self.mesh.labels.weights[m.vertex] = m.weight;
+                        }
+                        let labels = &self.mesh.labels;
+                        let mut back = Self::from_points(&labels.points, &labels.weights, &self.constraints)?;
+                        back.flips = flips;
+                        *self = back;
+                        Err(e)
+                    }
+                }
             }
         }
     }
 
-    fn repair(&mut self, moves: &[VertexMove]) -> Result<MoveReport, RepairFailure> {
+    fn repair(&mut self, moves: &[VertexMove], old: &[VertexMove]) -> Result<MoveReport, RepairFailure> {
         let n = self.n_vertices();
         for m in moves {
             if self.ring[m.vertex].is_some() {
@@ -234,6 +271,12 @@ impl Handle {
                 }
             }
         }
+        // A fold among interior vertices: nothing was flipped yet, so the triangulation is still
+        // the regular one of the old labels, from which each moved vertex is taken out and put
+        // back (untangling, the alternative, can fail on folds that a valid move makes).
+        if any_bad && moves.iter().all(|m| self.ring[m.vertex].is_none()) {
+            return self.reinsert(moves, old);
+        }
         let (mut untangle_flips, mut pending) = (0, Vec::new());
         if any_bad {
             (untangle_flips, pending) = self.tds.untangle()?;
@@ -244,6 +287,15 @@ impl Handle {
         for v in spatially_sorted(&self.tds, &pending) {
             self.insert_or_fail(v)?;
         }
+        let (hidden, revealed) = self.retest_hidden(removed > 0 || !pending.is_empty())?;
+        Ok(MoveReport { moved: moves.len(), flips: flips + untangle_flips, hidden, revealed, path: RepairPath::Flips })
+    }
+
+    /// Re-tests the vertices hidden before the move (a move can uncover them) and updates the
+    /// hidden list when anything changed (`changed`: the repair hid or inserted vertices).
+    /// Returns (newly hidden, revealed).
+    fn retest_hidden(&mut self, changed: bool) -> Result<(usize, usize), RepairFailure> {
+        let n = self.n_vertices();
         let previously_hidden: Vec<VertexHandle> = self.hidden.iter().map(|&v| VertexHandle::new(v)).collect();
         let mut revealed = 0;
         for v in spatially_sorted(&self.tds, &previously_hidden) {
@@ -251,12 +303,63 @@ impl Handle {
                 revealed += 1;
             }
         }
-        if removed > 0 || revealed > 0 || !pending.is_empty() {
+        if changed || revealed > 0 {
             self.hidden = (0..n).filter(|&v| self.tds.vt[v] == NIL).collect();
         }
-        let hidden_now = self.hidden.len();
-        let newly_hidden = (hidden_now + revealed).saturating_sub(previously_hidden.len());
-        Ok(MoveReport { moved: moves.len(), flips: flips + untangle_flips, hidden: newly_hidden, revealed })
+        Ok(((self.hidden.len() + revealed).saturating_sub(previously_hidden.len()), revealed))
+    }
+
+    /// The move of interior vertices as removal and insertion ([`RepairPath::Reinserted`]):
+    /// with the old labels back in place (the connectivity is still theirs), each moved vertex
+    /// that is visible gets a weight so low that its lifted point is above every neighbour's,
+    /// and the flips from its star hide it (on a regular triangulation a vertex whose lift is
+    /// above the lower hull is always taken out by 2-2 and 3-1 flips); then the new labels are
+    /// set and the moved vertices inserted, in spatial order.
+    fn reinsert(&mut self, moves: &[VertexMove], old: &[VertexMove]) -> Result<MoveReport, RepairFailure> {
+        for m in old {
+            self.tds.pts[m.vertex] = WPoint::new(m.point, m.weight);
+        }
+        self.tds.bad.iter_mut().for_each(|b| *b = false);
+        let mut flips = 0;
+        let mut star = Vec::new();
+        // The moved vertices that were hidden stay so here: the re-test of the hidden ones
+        // (below) inserts them where they now are, if they show.
+        let mut visible = Vec::new();
+        for m in old {
+            let v = VertexHandle::new(m.vertex);
+            star.clear();
+            self.tds.star(v, &mut star);
+            if star.is_empty() {
+                continue;
+            }
+            visible.push(v);
+            // Above the lifted link: |p|² − w_hide ≥ 2 max over the star's vertices of (|q|² + |w_q|) + 1,
+            // more than any of their lifted heights |q|² − w_q, so more than the lower hull at p.
+            let mut top: f64 = 0.0;
+            for &t in &star {
+                for u in self.tds.tv[t.ix()] {
+                    if u != INF {
+                        let q = self.tds.pts[u.ix()];
+                        top = top.max(q.p[0] * q.p[0] + q.p[1] * q.p[1] + q.w.abs());
+                    }
+                }
+            }
+            self.tds.pts[m.vertex] = WPoint::new(m.point, -(2.0 * top + 1.0) * 2.0);
+            let (f, _) = self.tds.flip_with(Some(&star), false)?;
+            flips += f;
+            if self.tds.vt[m.vertex] != NIL {
+                return Err(RepairFailure::untangle([v; 3]));
+            }
+        }
+        for m in moves {
+            self.tds.pts[m.vertex] = WPoint::new(m.point, m.weight);
+        }
+        for v in spatially_sorted(&self.tds, &visible) {
+            self.insert_or_fail(v)?;
+        }
+        let (hidden, revealed) = self.retest_hidden(true)?;
+        self.topology_stale = true;
+        Ok(MoveReport { moved: moves.len(), flips, hidden, revealed, path: RepairPath::Reinserted })
     }
 
     /// Marks finite triangle `t` inverted when it is not counter-clockwise; returns whether.

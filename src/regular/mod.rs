@@ -72,7 +72,7 @@ pub use cdt::{constrained_delaunay, CdtError};
 pub use boundary::{BoundaryMode, BoundaryRule, BoundaryRules};
 pub use check::{check, convex_hull, exposed_hidden, CheckReport};
 pub use failure::RepairFailure;
-pub use handle::{Handle, MoveReport, VertexMove};
+pub use handle::{Handle, MoveReport, RepairPath, VertexMove};
 pub use repair::{repair, RepairMethod, RepairReport};
 pub use spatial::brio_order;
 

@@ -21,6 +21,7 @@ mod energy_reference;
 mod experiments;
 mod fuzz_regressions;
 mod generate;
+mod handle_moves;
 mod gradient_methods;
 mod gradient_properties;
 mod io_errors;

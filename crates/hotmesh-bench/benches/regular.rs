@@ -220,16 +220,26 @@ fn bench_handle(c: &mut Criterion) {
         };
         let all_1pct = moved(1.0, 0.01, 99);
         let some_30pct = moved(0.01, 0.3, 98);
+        // 1% of the vertices by up to a full spacing, kept inside the square: these fold
+        // triangles, which the re-insertion path repairs (issue 28: the flips alone refused some).
+        let mut some_full = moved(0.01, 1.0, 96);
+        for (v, x) in some_full.points.iter_mut().enumerate() {
+            if !h.is_boundary(v) {
+                *x = x.map(|c| c.clamp(0.5 * spacing, 1.0 - 0.5 * spacing));
+            }
+        }
         let tiny = moved(1.0, 1e-7, 97);
         let report = |name: &str, target: &hotmesh::mesh::Labels, h: &mut Handle| {
             // Alternate between the base and the moved labels: every call is one repair.
             let mut flips = 0;
+            let mut path = Default::default();
             let t = time_it(reps, || {
-                flips = h.set_labels(target).unwrap().flips;
+                let r = h.set_labels(target).unwrap();
+                (flips, path) = (r.flips, r.path);
                 h.set_labels(&base).unwrap();
             }) / 2.0;
             eprintln!(
-                "HANDLE n={n} {name}: repair {t:.4}s ({flips} flips) = {:.3}x build ({t_build:.4}s), \
+                "HANDLE n={n} {name}: repair {t:.4}s ({flips} flips, {path:?}) = {:.3}x build ({t_build:.4}s), \
                  {:.3}x handle build ({t_handle_build:.4}s)",
                 t / t_build,
                 t / t_handle_build
@@ -237,6 +247,7 @@ fn bench_handle(c: &mut Criterion) {
         };
         report("every vertex moved 1% of spacing", &all_1pct, &mut h);
         report("1% of vertices moved 30% of spacing", &some_30pct, &mut h);
+        report("1% of vertices moved up to a full spacing", &some_full, &mut h);
         g.bench_with_input(BenchmarkId::new("repair_1pct_all", n), &n, |b, _| {
             b.iter(|| {
                 h.set_labels(&all_1pct).unwrap();

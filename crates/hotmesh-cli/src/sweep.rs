@@ -188,6 +188,13 @@ pub(super) fn cmd_sweep(session: &Session, path: &Path,
         }
         _ => None,
     };
+    // A picture whose axes cannot be drawn is refused before the sweep is computed.
+    if let Some(p) = plot {
+        super::output::picture_extension(p)?;
+        if let Some(g) = &grid {
+            hotmesh::plot::check_contour_axes(p, g)?;
+        }
+    }
     let spec = args.spec();
     let opts = SweepOptions { connectivity, parallel: true, progress: crate::progress::terminal(), input: loaded.source.clone(), only: None };
     let job = SweepJob { mesh: &loaded.mesh, vertex: vid, shape: &shape, grid, n, spec, opts };
@@ -197,9 +204,6 @@ pub(super) fn cmd_sweep(session: &Session, path: &Path,
         SweepOutput::Line(s) => csv::line_csv(s),
         SweepOutput::Approach(s) => csv::approach_csv(s),
     };
-    if let Some(p) = plot {
-        super::output::picture_extension(p)?;
-    }
     super::output::write_text(output, &text)?;
     eprintln!("wrote {} ({} precision)", output.display(), args.precision);
     if let SweepOutput::Approach(s) = &result {

@@ -575,23 +575,22 @@ fn report_runs_outside_the_repository() {
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
 }
 
-/// Issue 27: a sweep whose grid spans ±1e308 made plotters' tick search spin for ever. At f64
-/// the energies there cannot be vouched for (exit 3); exactly they can, and then the picture's
-/// axis range is checked before plotters sees it (exit 2, naming the picture).
+/// Issue 27: a sweep whose grid spans ±1e308 made plotters' tick search spin for ever. The
+/// picture's axis range is checked before anything is computed (exit 2, naming the picture),
+/// at every precision.
 #[test]
 fn a_plot_axis_that_overflows_is_refused() {
     let dir = tempfile::tempdir().unwrap();
     let (csv, png) = (dir.path().join("s.csv"), dir.path().join("s.png"));
     let start = std::time::Instant::now();
     let sweep = |precision: &str| run(&["sweep", "examples/fig51.json", "--vertex", "2", "--bounds", "-1e308,1e308,0,1", "--n", "3", "--precision", precision, "-o", csv.to_str().unwrap(), "--plot", png.to_str().unwrap()]);
-    let r = sweep("f64");
-    no_panic(&r);
-    assert_eq!(r.code, Some(3), "{}", r.stderr);
-    let r = sweep("exact");
-    no_panic(&r);
-    assert_eq!(r.code, Some(2), "{}", r.stderr);
-    assert!(r.stderr.contains("axis cannot be drawn") && r.stderr.contains("s.png"), "{}", r.stderr);
-    assert!(start.elapsed().as_secs() < 30 && !png.exists());
+    for precision in ["f64", "exact"] {
+        let r = sweep(precision);
+        no_panic(&r);
+        assert_eq!(r.code, Some(2), "{precision}: {}", r.stderr);
+        assert!(r.stderr.contains("axis cannot be drawn") && r.stderr.contains("s.png"), "{}", r.stderr);
+    }
+    assert!(start.elapsed().as_secs() < 30 && !png.exists() && !csv.exists());
 }
 
 /// Issue 27: `--log /dev/full` said "No space left on device" and named no path.
