@@ -249,3 +249,38 @@ fn q4_study_runs_and_is_finite() {
     }
     serde_json::to_string(&report).unwrap();
 }
+
+/// Issue 27: `dec`'s counts of ⋆ ≤ 0 are decided with certainty. A square's diagonal has ⋆1 = 0
+/// exactly (its two circumcenters coincide), whatever f64 computes for it; over many scalings
+/// of the square the summary counts the diagonal every time, and its sums carry bounds that
+/// contain the exact area.
+#[test]
+fn star_signs_in_the_summary_are_exact() {
+    use hotmesh::dec::{hodge_stars, StarSummary};
+    use hotmesh::mesh::LabeledMesh;
+    let mut f64_wrong = 0;
+    for k in 1..40 {
+        let s = 0.37 * k as f64 + 0.01;
+        let pts = [[0.0, 0.0], [s, 0.0], [s, s], [0.0, s]];
+        // Rotated by a non-trivial angle, so the coordinates round.
+        let (c, sn) = (0.6f64, 0.8f64);
+        let pts: Vec<[f64; 2]> = pts.iter().map(|p| [c * p[0] - sn * p[1] + 0.1, sn * p[0] + c * p[1] + 0.3]).collect();
+        let m = LabeledMesh::from_arrays(&pts, None, &[[0, 1, 2], [0, 2, 3]]).unwrap();
+        let exact = hodge_stars::<hotmesh::scalar::Exact>(&m).unwrap();
+        let stars = hodge_stars::<f64>(&m).unwrap();
+        let summary = StarSummary::new(&m, &stars);
+        for e in 0..m.topology.n_edges() {
+            let exactly = exact.star1[e].sign() != std::cmp::Ordering::Greater;
+            assert_eq!(summary.nonpositive_star1.contains(&e), exactly, "scale {s}: edge {e}");
+            f64_wrong += ((stars.star1[e] <= 0.0) != exactly) as usize;
+        }
+        let area = hotmesh::scalar::Exact::from_f64(0.0); // the exact doubled areas, summed
+        let area = (0..2).fold(area, |acc, t| {
+            let [a, b, c] = m.topology.triangle(hotmesh::mesh::TriangleId::new(t)).map(|v| m.point(v).map(hotmesh::scalar::Exact::from_f64));
+            acc + ((b[0].clone() - a[0].clone()) * (c[1].clone() - a[1].clone()) - (b[1].clone() - a[1].clone()) * (c[0].clone() - a[0].clone())).abs_value() / hotmesh::scalar::Exact::from_f64(2.0)
+        });
+        let err = (hotmesh::scalar::Exact::from_f64(summary.mesh_area) - area).abs_value().to_f64();
+        assert!(err <= summary.mesh_area_bound, "scale {s}: area error {err:e} > bound {:e}", summary.mesh_area_bound);
+    }
+    println!("f64 alone got the diagonal's sign wrong at {f64_wrong} of 39 scales");
+}

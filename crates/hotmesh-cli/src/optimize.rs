@@ -200,12 +200,12 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
         println!("{}", serde_json::to_string_pretty(&obj)?);
     } else {
         println!(
-            "{} {spec}: {:.10e} -> {:.10e} (relative error estimates {:.1e}, {:.1e}; precision {}) in {} iterations{}",
+            "{} {spec}: {:.10e} -> {:.10e} (relative error bounds {}, {}; precision {}) in {} iterations{}",
             a.method.name(),
             initial.value,
             fin.value,
-            initial.relative_error_estimate,
-            fin.relative_error_estimate,
+            hotmesh::energy::rounded_up(initial.relative_error_bound, 1),
+            hotmesh::energy::rounded_up(fin.relative_error_bound, 1),
             fin.precision,
             r.rows.len(),
             r.start.as_ref().map_or(String::new(), |s| format!(", started from {s}"))
