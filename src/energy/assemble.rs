@@ -30,6 +30,10 @@ pub enum EnergyError {
     FixedMask { got: usize, expected: usize },
     #[error("vertex {vertex}: a coordinate or the weight is not finite")]
     NotFinite { vertex: usize },
+    #[error("the energy is not finite in {precision} (it overflows: rescale the mesh towards unit size, or use mpfr or exact)")]
+    Overflow { precision: &'static str },
+    #[error("mpfr:{bits}: MPFR precisions run from 64 to 4096 bits")]
+    UnsupportedPrecision { bits: u32 },
 }
 
 /// Where the positions and weights come from, in the scalar of the evaluation. The mesh's own
@@ -402,15 +406,21 @@ pub fn totals_with<S: Scalar, L: VertexLabels<S>>(
     Ok(total)
 }
 
-/// One energy of a mesh, in scalar `S`, single-threaded.
+/// One energy of a mesh, in scalar `S`, single-threaded. A total that is not finite in `S`
+/// (f64 overflows on coordinates near 1e77 and beyond) is [`EnergyError::Overflow`], never
+/// `Ok(NaN)` or `Ok(inf)`.
 pub fn energy<S: Scalar>(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<S, EnergyError> {
-    Ok(totals_with(
-        &mesh.topology,
-        &mesh.labels,
-        std::slice::from_ref(spec),
-        false,
-    )?
-    .remove(0))
+    let total: S = totals_with(&mesh.topology, &mesh.labels, std::slice::from_ref(spec), false)?.remove(0);
+    if !total.is_finite_scalar() {
+        // The name of a precision is not 'static in general; the common ones are.
+        let precision = match S::precision_name().as_str() {
+            "f64" => "f64",
+            "exact" => "exact",
+            _ => "this precision",
+        };
+        return Err(EnergyError::Overflow { precision });
+    }
+    Ok(total)
 }
 
 /// The energy of one triangle on its own, in scalar `S`: its vertices in the order given, every

@@ -268,6 +268,9 @@ impl<S: Rounding> Scalar for Bounded<S> {
     fn precision_name() -> String {
         S::precision_name()
     }
+    fn is_finite_scalar(&self) -> bool {
+        self.value.is_finite_value()
+    }
     #[inline(always)]
     fn sign_is_certain(&self) -> bool {
         // Finiteness first: `is_zero` reads a NaN as zero (its sign compares Equal), and a NaN

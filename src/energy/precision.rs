@@ -445,6 +445,12 @@ pub fn evaluate_with(
     precision: Precision,
     parts: Parts,
 ) -> Result<Evaluated, EnergyError> {
+    // As the parser says: a request outside the compiled-in range is refused, not rounded.
+    if let Precision::Mpfr(bits) = precision {
+        if !(MPFR_BITS[0]..=MPFR_BITS[MPFR_BITS.len() - 1]).contains(&bits) {
+            return Err(EnergyError::UnsupportedPrecision { bits });
+        }
+    }
     let mut e = match precision {
         Precision::F64 => return f64_run(mesh, spec, parts).map(with_f64_condition).and_then(|e| zero_proved(mesh, spec, e, parts)),
         Precision::Mpfr(_) => zero_proved(mesh, spec, bounded_at(mesh, spec, precision, Bound::Fast, parts)?, parts)?,

@@ -120,10 +120,23 @@ impl Labels {
 ///
 /// The topology sits behind an `Arc`: moving vertices or changing weights (what sweeps and the
 /// optimizer do) clones only the labels.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, PartialEq)]
 pub struct LabeledMesh {
     pub topology: Arc<Topology>,
     pub labels: Labels,
+}
+
+/// What a mesh is: its points, weights and triangles (not the topology's internal edge and
+/// adjacency tables, which made a 3-vertex proptest failure 135 lines long).
+impl std::fmt::Debug for LabeledMesh {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let triangles: Vec<[usize; 3]> = self.topology.triangles().iter().map(|t| t.map(|v| v.index())).collect();
+        f.debug_struct("LabeledMesh")
+            .field("points", &self.labels.points)
+            .field("weights", &self.labels.weights)
+            .field("triangles", &triangles)
+            .finish()
+    }
 }
 
 impl LabeledMesh {

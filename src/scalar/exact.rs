@@ -51,6 +51,9 @@ impl Scalar for Exact {
     fn precision_name() -> String {
         "exact".into()
     }
+    fn is_finite_scalar(&self) -> bool {
+        true
+    }
     fn from_i64(n: i64) -> Self {
         Exact(Rational::from(n))
     }

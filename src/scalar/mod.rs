@@ -138,6 +138,11 @@ pub trait Scalar:
             Ordering::Greater => Self::one(),
         }
     }
+    /// Whether the value is a finite number (not an overflow or a NaN), in this type's own
+    /// range: MPFR's exponent range and the rationals reach far beyond f64's.
+    fn is_finite_scalar(&self) -> bool {
+        self.to_f64().is_finite()
+    }
     fn abs_value(&self) -> Self {
         if self.sign() == Ordering::Less {
             -self.clone()

@@ -41,6 +41,9 @@ impl<const BITS: u32> Scalar for Mpfr<BITS> {
     fn precision_name() -> String {
         format!("mpfr:{BITS}")
     }
+    fn is_finite_scalar(&self) -> bool {
+        self.0.is_finite()
+    }
 }
 
 impl<const BITS: u32> Real for Mpfr<BITS> {

@@ -208,3 +208,35 @@ proptest! {
         check_every_precision("thin", &m, &spec);
     }
 }
+
+/// Issue 28: `energy::<f64>` on coordinates near 1e200 returned `Ok(NaN)`; it is an overflow
+/// error, while MPFR and exact compute the same energy. `Precision::Mpfr(10)` ran at 64 bits and
+/// `Mpfr(100000)` at 4096, silently; both are errors, as the parser says.
+#[test]
+fn overflow_and_unsupported_precisions_are_errors() {
+    use hotmesh::energy::{energy, evaluate, EnergyError, EnergySpec, Precision, Star};
+    use hotmesh::mesh::LabeledMesh;
+    use hotmesh::scalar::{Exact, Mpfr256, Scalar};
+    let s = 1e200;
+    let pts = [[0.0, 0.0], [s, 0.0], [0.3 * s, 0.8 * s]];
+    let m = LabeledMesh::from_arrays(&pts, None, &[[0, 1, 2]]).unwrap();
+    let spec = EnergySpec::formula(Star::Star1);
+    assert!(matches!(energy::<f64>(&m, &spec), Err(EnergyError::Overflow { .. })), "{:?}", energy::<f64>(&m, &spec));
+    let big = energy::<Mpfr256>(&m, &spec).unwrap();
+    let exact = energy::<Exact>(&m, &spec).unwrap();
+    assert!(big.0.is_finite() && exact.to_f64().is_infinite());
+    for bits in [10, 63, 4097, 100_000] {
+        assert_eq!(evaluate(&m, &spec, Precision::Mpfr(bits)).unwrap_err(), EnergyError::UnsupportedPrecision { bits });
+    }
+    let unit = LabeledMesh::from_arrays(&[[0.0, 0.0], [1.0, 0.0], [0.3, 0.8]], None, &[[0, 1, 2]]).unwrap();
+    assert!(evaluate(&unit, &spec, Precision::Mpfr(64)).is_ok() && evaluate(&unit, &spec, Precision::Mpfr(4096)).is_ok());
+}
+
+/// Issue 28: a mesh's Debug is its points, weights and triangles, not the topology's tables.
+#[test]
+fn a_mesh_debugs_as_its_labels_and_triangles() {
+    let m = hotmesh::mesh::LabeledMesh::from_arrays(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], Some(&[0.0, 0.5, 0.0]), &[[0, 1, 2]]).unwrap();
+    let text = format!("{m:?}");
+    assert_eq!(text, "LabeledMesh { points: [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], weights: [0.0, 0.5, 0.0], triangles: [[0, 1, 2]] }");
+    assert!(format!("{m:#?}").lines().count() < 40);
+}
