@@ -41,17 +41,36 @@ pub fn points(count: Range<usize>) -> impl Strategy<Value = Vec<[f64; 2]>> {
     prop::collection::vec((0u32..=1024, 0u32..=1024), count).prop_map(|v| v.into_iter().map(|(x, y)| [x as f64 / 1024.0, y as f64 / 1024.0]).collect())
 }
 
-/// The Delaunay triangulation of `n` points (`n` in `count`, at least 3) on the lattice of
-/// [`points`], with weights in `[−weight_scale, weight_scale]` on a lattice of
-/// `weight_scale / 64`. Each vertex is one element of one vector, so shrinking drops vertices
-/// and moves the rest toward the origin and zero weight. Point sets with duplicates or no
-/// triangle are discarded, not returned.
-pub fn delaunay_mesh(count: Range<usize>, weight_scale: f64) -> impl Strategy<Value = LabeledMesh> {
+/// `n` lattice points (`n` in `count`, at least 3, on the lattice of [`points`]) with weights in
+/// `[−weight_scale, weight_scale]` on a lattice of `weight_scale / 64`. Each vertex is one
+/// element of one vector, so shrinking drops vertices and moves the rest toward the origin and
+/// zero weight.
+fn weighted_points(count: Range<usize>, weight_scale: f64) -> impl Strategy<Value = (Vec<[f64; 2]>, Vec<f64>)> {
     let count = count.start.max(3)..count.end.max(4);
-    prop::collection::vec((0u32..=1024, 0u32..=1024, -64i32..=64), count).prop_filter_map("duplicate or collinear points", move |v| {
-        let points: Vec<[f64; 2]> = v.iter().map(|&(x, y, _)| [x as f64 / 1024.0, y as f64 / 1024.0]).collect();
-        let weights: Vec<f64> = v.iter().map(|&(_, _, k)| weight_scale * f64::from(k) / 64.0).collect();
-        delaunay(&points, Some(&weights))
+    prop::collection::vec((0u32..=1024, 0u32..=1024, -64i32..=64), count).prop_map(move |v| {
+        let points = v.iter().map(|&(x, y, _)| [x as f64 / 1024.0, y as f64 / 1024.0]).collect();
+        let weights = v.iter().map(|&(_, _, k)| weight_scale * f64::from(k) / 64.0).collect();
+        (points, weights)
+    })
+}
+
+/// The **unweighted** Delaunay triangulation of [`weighted_points`], with the weights attached
+/// afterwards: with nonzero weights it is in general *not* regular (an interior edge can have
+/// `h_k + h_l < 0`), which is what a test of the energies' extrapolation to non-regular meshes
+/// needs. For regular meshes use [`regular_mesh`]. Point sets with duplicates or no triangle are
+/// discarded, not returned.
+pub fn delaunay_mesh(count: Range<usize>, weight_scale: f64) -> impl Strategy<Value = LabeledMesh> {
+    weighted_points(count, weight_scale).prop_filter_map("duplicate or collinear points", |(points, weights)| delaunay(&points, Some(&weights)))
+}
+
+/// The regular (weighted Delaunay) triangulation of [`weighted_points`], built with exact
+/// predicates ([`crate::regular::build`]): every interior edge is locally regular, and a point
+/// whose weight hides it is an unused vertex. Shrinks like [`delaunay_mesh`]. Point sets with no
+/// triangle are discarded.
+pub fn regular_mesh(count: Range<usize>, weight_scale: f64) -> impl Strategy<Value = LabeledMesh> {
+    weighted_points(count, weight_scale).prop_filter_map("collinear points", |(points, weights)| {
+        let r = crate::regular::build(&points, &weights).ok()?;
+        (r.mesh.n_triangles() > 0).then_some(r.mesh)
     })
 }
 

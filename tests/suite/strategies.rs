@@ -5,7 +5,7 @@
 
 use crate::common;
 use hotmesh::energy::{evaluate, Precision};
-use hotmesh::strategies::{delaunay_mesh, energy_spec, thin_triangle_mesh};
+use hotmesh::strategies::{delaunay_mesh, energy_spec, regular_mesh, thin_triangle_mesh};
 use proptest::strategy::{Strategy, ValueTree};
 use proptest::test_runner::{TestCaseError, TestError, TestRunner};
 
@@ -54,4 +54,21 @@ fn generated_meshes_and_specs_are_valid_and_vouched_for() {
         let e = evaluate(&mesh, &spec, Precision::F64).unwrap();
         assert!(e.error_bound.is_finite(), "{spec}: no finite bound");
     }
+}
+
+/// Issue 28: `regular_mesh` gives regular meshes (checked exactly), and `delaunay_mesh`, as its
+/// documentation now says, does not in general once weights are attached: both found here.
+#[test]
+fn regular_mesh_is_regular_and_delaunay_mesh_with_weights_need_not_be() {
+    let mut r = runner();
+    r.run(&regular_mesh(3..40, 0.3), |m| {
+        let c = hotmesh::regular::check(&m);
+        if c.regular { Ok(()) } else { Err(TestCaseError::fail(format!("not regular: {c:?}"))) }
+    })
+    .unwrap();
+    // The weighted Delaunay meshes: some draw is not regular (a witness found by the runner).
+    let found = runner().run(&delaunay_mesh(3..40, 0.3), |m| {
+        if hotmesh::regular::check(&m).regular { Ok(()) } else { Err(TestCaseError::fail("not regular")) }
+    });
+    assert!(matches!(found, Err(TestError::Fail(..))), "every weighted Delaunay mesh drawn was regular: {found:?}");
 }
