@@ -22,9 +22,23 @@ use std::path::Path;
 /// the drawing checks them, so a command can refuse before it computes the sweep.
 pub fn check_contour_axes(path: &Path, grid: &crate::landscape::GridSpec) -> Result<(), PlotError> {
     let draw = |message| PlotError::Draw { path: path.to_path_buf(), message };
-    draw::checked_axis("x", grid.x[0], grid.x[1]).map_err(draw)?;
-    draw::checked_axis("y", grid.y[0], grid.y[1]).map_err(draw)?;
+    checked_axis("x", grid.x[0], grid.x[1]).map_err(draw)?;
+    checked_axis("y", grid.y[0], grid.y[1]).map_err(draw)?;
     Ok(())
+}
+
+// Here, not in `draw`: the check needs no plotters, and commands run it without the feature.
+/// Checks an axis range before plotters sees it: both ends finite, the upper above the lower,
+/// and the width a finite number. A range such as
+/// ±1e308, whose width overflows, made plotters' tick search spin for ever.
+pub fn checked_axis(axis: &str, lo: f64, hi: f64) -> Result<(f64, f64), String> {
+    let width = hi - lo;
+    if !(lo.is_finite() && hi.is_finite() && width.is_finite() && width > 0.0) {
+        return Err(format!(
+            "the {axis} axis cannot be drawn from {lo:e} to {hi:e}: its ends must be finite, in order, and no wider than f64 can hold"
+        ));
+    }
+    Ok((lo, hi))
 }
 
 /// Why a picture could not be drawn or written.

@@ -53,18 +53,7 @@ pub fn render(path: &Path, size: (u32, u32), figure: &impl Figure) -> Result<(),
     .map_err(|message| PlotError::Draw { path: path.to_path_buf(), message })
 }
 
-/// Checks an axis range before plotters sees it: both ends finite, the upper above the lower,
-/// and the width a finite number. A range such as
-/// ±1e308, whose width overflows, made plotters' tick search spin for ever.
-pub fn checked_axis(axis: &str, lo: f64, hi: f64) -> Result<(f64, f64), String> {
-    let width = hi - lo;
-    if !(lo.is_finite() && hi.is_finite() && width.is_finite() && width > 0.0) {
-        return Err(format!(
-            "the {axis} axis cannot be drawn from {lo:e} to {hi:e}: its ends must be finite, in order, and no wider than f64 can hold"
-        ));
-    }
-    Ok((lo, hi))
-}
+pub use super::checked_axis;
 
 /// The frame every chart shares: its title on top, a margin, and room for the axis labels
 /// (`[x, y]` pixels); the caller picks the coordinates.
