@@ -1,0 +1,316 @@
+//! `hotmesh` for Python: the library's meshes, energies with their rigorous error bounds,
+//! gradients, regular triangulations, mesh generation and Hodge stars, with numpy arrays in and
+//! out. The Python package (`python/hotmesh`) re-exports this module (`hotmesh._hotmesh`).
+//!
+//! Every library error becomes a `ValueError` carrying the library's message; a Rust panic is
+//! caught at the boundary and raised as `RuntimeError` (it never unwinds into Python); long
+//! computations release the GIL.
+
+use hotmesh::energy::{evaluate_with, EnergySpec, Evaluated, Parts, Precision};
+use hotmesh::mesh::LabeledMesh;
+use numpy::ndarray::{Array1, Array2};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::prelude::*;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+/// Runs `f` without the GIL and with panics caught: a library error is `ValueError`, a panic
+/// `RuntimeError` (never an unwind across the boundary).
+fn guarded<T: Send, E: std::fmt::Display>(py: Python<'_>, f: impl FnOnce() -> Result<T, E> + Send) -> PyResult<T> {
+    let outcome = py.allow_threads(|| catch_unwind(AssertUnwindSafe(|| f().map_err(|e| e.to_string()))));
+    match outcome {
+        Ok(Ok(v)) => Ok(v),
+        Ok(Err(e)) => Err(PyValueError::new_err(e.to_string())),
+        Err(panic) => {
+            let what = panic.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| panic.downcast_ref::<String>().cloned()).unwrap_or_default();
+            Err(PyRuntimeError::new_err(format!("hotmesh internal error (please report): {what}")))
+        }
+    }
+}
+
+/// A library enum from its serialized name ("1", "formula", "positive-only", "area2", ...).
+fn parse<T: serde::de::DeserializeOwned>(what: &str, name: &str) -> PyResult<T> {
+    serde_json::from_value(serde_json::Value::String(name.to_string())).map_err(|_| PyValueError::new_err(format!("unknown {what} {name:?}")))
+}
+
+/// The energy an argument list names: star (0, 1, 2), family, boundary policy (default: signed
+/// for formula, theory for theory), normalization.
+fn spec_of(star: u8, family: &str, boundary: Option<&str>, normalize: Option<&str>) -> PyResult<EnergySpec> {
+    let star = parse("star", &star.to_string())?;
+    let family: hotmesh::energy::Family = parse("family", family)?;
+    let boundary = match boundary {
+        Some(b) => parse("boundary policy", b)?,
+        None => match family {
+            hotmesh::energy::Family::Formula => hotmesh::energy::BoundaryPolicy::Signed,
+            hotmesh::energy::Family::Theory => hotmesh::energy::BoundaryPolicy::Theory,
+        },
+    };
+    let normalization = parse("normalization", normalize.unwrap_or("none"))?;
+    Ok(EnergySpec { star, family, boundary, normalization })
+}
+
+/// A triangle mesh with weighted vertices: `points` (n, 2) float64, `triangles` (m, 3) integer
+/// vertex indices, `weights` (n,) float64 (zeros when omitted). Triangles are reoriented
+/// counter-clockwise as the library requires.
+#[pyclass(module = "hotmesh", frozen)]
+struct Mesh {
+    inner: LabeledMesh,
+}
+
+#[pymethods]
+impl Mesh {
+    #[new]
+    #[pyo3(signature = (points, triangles, weights=None))]
+    fn new(points: PyReadonlyArray2<'_, f64>, triangles: PyReadonlyArray2<'_, i64>, weights: Option<PyReadonlyArray1<'_, f64>>) -> PyResult<Self> {
+        let p = points.as_array();
+        if p.ncols() != 2 {
+            return Err(PyValueError::new_err(format!("points must have shape (n, 2), not {:?}", p.shape())));
+        }
+        let t = triangles.as_array();
+        if t.ncols() != 3 {
+            return Err(PyValueError::new_err(format!("triangles must have shape (m, 3), not {:?}", t.shape())));
+        }
+        let pts: Vec<[f64; 2]> = p.rows().into_iter().map(|r| [r[0], r[1]]).collect();
+        let mut tris = Vec::with_capacity(t.nrows());
+        for (k, r) in t.rows().into_iter().enumerate() {
+            let mut tri = [0usize; 3];
+            for (slot, &v) in tri.iter_mut().zip(r.iter()) {
+                *slot = usize::try_from(v).ok().filter(|&v| v < pts.len()).ok_or_else(|| {
+                    PyValueError::new_err(format!("triangle {k}: vertex {v} is not in 0..{}", pts.len()))
+                })?;
+            }
+            tris.push(tri);
+        }
+        let w: Option<Vec<f64>> = weights.map(|w| w.as_array().to_vec());
+        if let Some(w) = &w {
+            if w.len() != pts.len() {
+                return Err(PyValueError::new_err(format!("{} weights for {} points", w.len(), pts.len())));
+            }
+        }
+        let mut inner = LabeledMesh::from_arrays(&pts, w.as_deref(), &tris).map_err(|e| PyValueError::new_err(e.to_string()))?;
+        inner.normalize_orientation().map_err(|e| PyValueError::new_err(e.to_string()))?;
+        Ok(Mesh { inner })
+    }
+
+    /// The vertex positions, (n, 2) float64 (a copy).
+    #[getter]
+    fn points<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let p = &self.inner.labels.points;
+        Array2::from_shape_fn((p.len(), 2), |(i, j)| p[i][j]).into_pyarray(py)
+    }
+
+    /// The weights, (n,) float64 (a copy).
+    #[getter]
+    fn weights<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        Array1::from_vec(self.inner.labels.weights.clone()).into_pyarray(py)
+    }
+
+    /// The triangles, (m, 3) int64, counter-clockwise.
+    #[getter]
+    fn triangles<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<i64>> {
+        let t = self.inner.topology.triangles();
+        Array2::from_shape_fn((t.len(), 3), |(i, j)| t[i][j].index() as i64).into_pyarray(py)
+    }
+
+    #[getter]
+    fn n_vertices(&self) -> usize {
+        self.inner.n_vertices()
+    }
+
+    #[getter]
+    fn n_triangles(&self) -> usize {
+        self.inner.n_triangles()
+    }
+
+    fn __repr__(&self) -> String {
+        format!("hotmesh.Mesh({} vertices, {} triangles)", self.inner.n_vertices(), self.inner.n_triangles())
+    }
+
+    /// One energy with a rigorous bound on its error (see `Energy`). `precision` is "f64",
+    /// "mpfr:BITS" (64..4096), "exact" or "auto" (f64, escalating to MPFR-256 and exact until the
+    /// relative bound is within 1e-12). At f64 or MPFR a value whose bound exceeds 1e-6 of it
+    /// raises ValueError rather than being returned.
+    #[pyo3(signature = (star=1, family="formula", boundary=None, normalize=None, precision="f64", per_triangle=false))]
+    #[allow(clippy::too_many_arguments)]
+    fn energy(&self, py: Python<'_>, star: u8, family: &str, boundary: Option<&str>, normalize: Option<&str>, precision: &str, per_triangle: bool) -> PyResult<Energy> {
+        let spec = spec_of(star, family, boundary, normalize)?;
+        let precision: Precision = precision.parse().map_err(PyValueError::new_err)?;
+        let parts = if per_triangle { Parts::PerTriangle } else { Parts::Total };
+        let mesh = &self.inner;
+        let e = guarded(py, || -> Result<Evaluated, String> {
+            let e = evaluate_with(mesh, &spec, precision, parts).map_err(|e| e.to_string())?;
+            e.vouch(mesh, &spec).map_err(|u| u.to_string())?;
+            Ok(e)
+        })?;
+        Ok(Energy { spec: spec.to_string(), e, per_triangle })
+    }
+
+    /// The energy and its gradient, f64: `(value, d_points (n, 2), d_weights (n,))`, with the
+    /// gradient method of `method` ("analytic", "fwd", "reverse", "complex", "fd", "dual",
+    /// "exact"). `wrt`: "positions", "weights" or "all" (the other array is then empty).
+    #[pyo3(signature = (star=1, family="formula", boundary=None, normalize=None, method="analytic", wrt="all"))]
+    #[allow(clippy::too_many_arguments, clippy::type_complexity)]
+    fn gradient<'py>(
+        &self,
+        py: Python<'py>,
+        star: u8,
+        family: &str,
+        boundary: Option<&str>,
+        normalize: Option<&str>,
+        method: &str,
+        wrt: &str,
+    ) -> PyResult<(f64, Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<f64>>)> {
+        let spec = spec_of(star, family, boundary, normalize)?;
+        let method: hotmesh::grad::Method = parse("gradient method", method)?;
+        let wrt: hotmesh::grad::Wrt = parse("wrt", wrt)?;
+        let mesh = &self.inner;
+        let g = guarded(py, || hotmesh::grad::gradient(mesh, &spec, method, wrt, None))?;
+        let dx = Array2::from_shape_fn((g.grad_x.len(), 2), |(i, j)| g.grad_x[i][j]).into_pyarray(py);
+        Ok((g.value, dx, Array1::from_vec(g.grad_w).into_pyarray(py)))
+    }
+
+    /// Whether the mesh is regular, checked with exact predicates: a dict with `regular`,
+    /// `interior_regular`, `hull_ok`, `constrained_regular`, `non_regular_edges`, ...
+    fn check<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let mesh = &self.inner;
+        let report = guarded(py, || Ok::<_, String>(hotmesh::regular::check(mesh)))?;
+        json_to_python(py, &serde_json::to_value(report).map_err(|e| PyValueError::new_err(e.to_string()))?)
+    }
+
+    /// The weighted Hodge stars `(star0 (n,), star1 (edges,), star2 (m,))`, float64, and the
+    /// edges `(edges, 2)` that `star1` is indexed by.
+    #[allow(clippy::type_complexity)]
+    fn stars<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<i64>>)> {
+        let mesh = &self.inner;
+        let s = guarded(py, || hotmesh::dec::finite_hodge_stars(mesh))?;
+        let edges = mesh.topology.edges();
+        let e = Array2::from_shape_fn((edges.len(), 2), |(i, j)| edges[i][j].index() as i64).into_pyarray(py);
+        Ok((Array1::from_vec(s.star0).into_pyarray(py), Array1::from_vec(s.star1).into_pyarray(py), Array1::from_vec(s.star2).into_pyarray(py), e))
+    }
+
+    /// Writes the mesh to `path`, in the format its extension names (.json, .msh, .vtu, .off,
+    /// .obj, .node/.ele).
+    fn save(&self, py: Python<'_>, path: std::path::PathBuf) -> PyResult<()> {
+        let mesh = &self.inner;
+        guarded(py, || hotmesh::io::save(&path, mesh, &[]))
+    }
+}
+
+/// An energy with a rigorous bound: `value` (float), `error_bound` (absolute, the rounding to
+/// float included), `relative_error_bound`, `precision` (the one used; for "auto", the rung it
+/// stopped at), `exact` (a `fractions.Fraction` when evaluated exactly, else None),
+/// `per_triangle` and `per_triangle_bound` (numpy arrays, when asked for).
+#[pyclass(module = "hotmesh", frozen)]
+struct Energy {
+    spec: String,
+    e: Evaluated,
+    per_triangle: bool,
+}
+
+#[pymethods]
+impl Energy {
+    #[getter]
+    fn value(&self) -> f64 {
+        self.e.value
+    }
+    #[getter]
+    fn error_bound(&self) -> f64 {
+        self.e.error_bound
+    }
+    #[getter]
+    fn relative_error_bound(&self) -> f64 {
+        self.e.relative_error_bound
+    }
+    #[getter]
+    fn precision(&self) -> String {
+        self.e.precision.clone()
+    }
+    #[getter]
+    fn spec(&self) -> String {
+        self.spec.clone()
+    }
+    /// The exact value as a `fractions.Fraction` (numerator and denominator handed over as
+    /// bytes: Python's decimal string conversion refuses integers past 4300 digits, which
+    /// exact energies reach).
+    #[getter]
+    fn exact<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyAny>>> {
+        let Some(q) = &self.e.exact else { return Ok(None) };
+        let q = rug::Rational::from_str_radix(q, 10).map_err(|e| PyRuntimeError::new_err(format!("hotmesh internal error: {e}")))?;
+        let int = |z: &rug::Integer| -> PyResult<Bound<'py, PyAny>> {
+            let magnitude = py.get_type::<pyo3::types::PyInt>().call_method1("from_bytes", (z.to_digits::<u8>(rug::integer::Order::Msf), "big"))?;
+            if z.cmp0() == std::cmp::Ordering::Less { magnitude.neg() } else { Ok(magnitude) }
+        };
+        let (n, d) = (int(q.numer())?, int(q.denom())?);
+        Ok(Some(py.import("fractions")?.getattr("Fraction")?.call1((n, d))?))
+    }
+    #[getter]
+    fn per_triangle<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        self.per_triangle.then(|| Array1::from_vec(self.e.per_triangle.clone()).into_pyarray(py))
+    }
+    #[getter]
+    fn per_triangle_bound<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        self.per_triangle.then(|| Array1::from_vec(self.e.per_triangle_bound.clone()).into_pyarray(py))
+    }
+    fn __float__(&self) -> f64 {
+        self.e.value
+    }
+    fn __repr__(&self) -> String {
+        format!("hotmesh.Energy({} = {:e} ± {:e}, {})", self.spec, self.e.value, self.e.error_bound, self.e.precision)
+    }
+}
+
+/// A JSON value as the Python object `json.loads` would give.
+fn json_to_python<'py>(py: Python<'py>, v: &serde_json::Value) -> PyResult<Bound<'py, PyAny>> {
+    py.import("json")?.getattr("loads")?.call1((v.to_string(),))
+}
+
+/// Reads a mesh file (every format the library reads: .json, .msh 2.2/4.1, .vtu, .off, .obj,
+/// Triangle .node/.ele, the reference format). Bad input raises ValueError naming file and line.
+#[pyfunction]
+fn load(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Mesh> {
+    let loaded = guarded(py, || hotmesh::io::load(&path, &Default::default()))?;
+    Ok(Mesh { inner: loaded.mesh })
+}
+
+/// The regular (weighted Delaunay) triangulation of `points` (n, 2) with `weights` (n,), exact
+/// predicates: `(mesh, hidden)`, `hidden` the indices of the points the weights hide (unused
+/// vertices of the mesh).
+#[pyfunction]
+fn regular(py: Python<'_>, points: PyReadonlyArray2<'_, f64>, weights: PyReadonlyArray1<'_, f64>) -> PyResult<(Mesh, Vec<usize>)> {
+    let p = points.as_array();
+    if p.ncols() != 2 {
+        return Err(PyValueError::new_err(format!("points must have shape (n, 2), not {:?}", p.shape())));
+    }
+    let pts: Vec<[f64; 2]> = p.rows().into_iter().map(|r| [r[0], r[1]]).collect();
+    let w = weights.as_array().to_vec();
+    let r = guarded(py, || hotmesh::regular::build(&pts, &w))?;
+    Ok((Mesh { inner: r.mesh }, r.hidden))
+}
+
+/// An initial mesh of `domain` ("square", "disk", "lshape") with about `n` vertices (spade's
+/// constrained Delaunay refinement), interior points jittered by `jitter` of the spacing with
+/// the seeded generator `seed`.
+#[pyfunction]
+#[pyo3(signature = (domain, n, seed=1, jitter=0.0))]
+fn generate(py: Python<'_>, domain: &str, n: usize, seed: u64, jitter: f64) -> PyResult<Mesh> {
+    use hotmesh::generate::DomainSpec;
+    let spec = match domain {
+        "square" => DomainSpec::Square,
+        "disk" => DomainSpec::Disk,
+        "lshape" | "l-shape" => DomainSpec::LShape,
+        other => return Err(PyValueError::new_err(format!("unknown domain {other:?}: expected square, disk or lshape"))),
+    };
+    let mesh = guarded(py, || hotmesh::generate::generate(&spec, n, jitter, seed))?;
+    Ok(Mesh { inner: mesh })
+}
+
+#[pymodule]
+fn _hotmesh(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<Mesh>()?;
+    m.add_class::<Energy>()?;
+    m.add_function(wrap_pyfunction!(load, m)?)?;
+    m.add_function(wrap_pyfunction!(regular, m)?)?;
+    m.add_function(wrap_pyfunction!(generate, m)?)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

@@ -1,0 +1,100 @@
+"""The Python package against the library's own reference values (SPEC §3) and properties:
+exact energies, bounds that hold, gradients against finite differences, regular
+triangulations, stars, files, and errors as exceptions."""
+
+from fractions import Fraction
+
+import numpy as np
+import pytest
+
+import hotmesh
+
+RIGHT = (np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]), np.array([[0, 1, 2]]))
+
+
+def test_right_triangle_reference_values_exactly():
+    m = hotmesh.Mesh(*RIGHT)
+    # SPEC §3: the right triangle's formula energies are 1/12, 1/6, 1/12.
+    for star, expected in [(0, Fraction(1, 12)), (1, Fraction(1, 6)), (2, Fraction(1, 12))]:
+        e = m.energy(star=star, precision="exact")
+        assert e.exact == expected
+        # The float is the correctly rounded value, and the bound is that rounding's distance.
+        assert e.value == float(expected)
+        assert abs(Fraction(e.value) - expected) <= Fraction(e.error_bound) <= Fraction(e.value) * 2**-52
+
+
+def test_f64_value_is_within_its_bound_of_exact():
+    m = hotmesh.generate("square", 300, seed=3, jitter=0.2)
+    for star in (0, 1, 2):
+        f = m.energy(star=star)
+        x = m.energy(star=star, precision="exact").exact
+        assert abs(Fraction(f.value) - x) <= Fraction(f.error_bound)
+        assert f.precision == "f64"
+
+
+def test_per_triangle_parts_sum_to_the_total():
+    m = hotmesh.generate("disk", 200, seed=1)
+    e = m.energy(per_triangle=True)
+    assert e.per_triangle.shape == (m.n_triangles,)
+    assert abs(e.per_triangle.sum() - e.value) <= e.error_bound + e.per_triangle_bound.sum()
+
+
+def test_gradient_matches_central_differences():
+    m = hotmesh.generate("square", 150, seed=2, jitter=0.3)
+    value, dx, dw = m.gradient(method="analytic")
+    v2, dx_exact, dw_exact = m.gradient(method="exact")
+    assert dx.shape == (m.n_vertices, 2) and dw.shape == (m.n_vertices,)
+    assert np.allclose(dx, dx_exact, rtol=1e-9, atol=1e-12)
+    # One coordinate by central differences.
+    p, t, w = m.points, m.triangles, m.weights
+    v = next(i for i in range(m.n_vertices) if abs(dx[i, 0]) > 1e-6)
+    h = 1e-6
+    p1, p2 = p.copy(), p.copy()
+    p1[v, 0] += h
+    p2[v, 0] -= h
+    fd = (hotmesh.Mesh(p1, t, w).energy().value - hotmesh.Mesh(p2, t, w).energy().value) / (2 * h)
+    assert abs(fd - dx[v, 0]) <= 1e-5 * max(1.0, abs(dx[v, 0]))
+
+
+def test_regular_triangulation_hides_heavy_points_and_checks():
+    rng = np.random.default_rng(5)
+    pts = rng.random((200, 2))
+    w = np.zeros(200)
+    w[0] = -1.0  # far below: hidden
+    m, hidden = hotmesh.regular(pts, w)
+    assert 0 in hidden
+    report = m.check()
+    assert report["regular"] is True
+
+
+def test_stars_tile_the_area():
+    m = hotmesh.generate("square", 400, seed=4)
+    s0, s1, s2, edges = m.stars()
+    assert s0.shape == (m.n_vertices,) and s1.shape == (len(edges),) and s2.shape == (m.n_triangles,)
+    assert abs(s0.sum() - 1.0) < 1e-12
+
+
+def test_save_and_load_keep_the_mesh(tmp_path):
+    m = hotmesh.generate("lshape", 150, seed=6)
+    path = tmp_path / "m.json"
+    m.save(path)
+    back = hotmesh.load(path)
+    assert np.array_equal(back.points, m.points) and np.array_equal(back.triangles, m.triangles)
+
+
+def test_errors_are_value_errors_with_the_librarys_message(tmp_path):
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"points": [[0, 0], [1, 0]], "triangles": [[0, 1, 2]]}')
+    with pytest.raises(ValueError, match="bad.json"):
+        hotmesh.load(bad)
+    with pytest.raises(ValueError, match="vertex 7"):
+        hotmesh.Mesh(RIGHT[0], np.array([[0, 1, 7]]))
+    with pytest.raises(ValueError, match="unknown family"):
+        hotmesh.Mesh(*RIGHT).energy(family="nope")
+    with pytest.raises(ValueError, match="mpfr:8"):
+        hotmesh.Mesh(*RIGHT).energy(precision="mpfr:8")
+    # A value f64 cannot vouch for is refused, not returned; auto and exact deliver it.
+    tiny = hotmesh.Mesh(RIGHT[0] * 1e-160, RIGHT[1])
+    with pytest.raises(ValueError, match="rerun"):
+        tiny.energy()
+    assert tiny.energy(precision="exact").exact == Fraction(1, 6) * Fraction(1e-160) ** 4

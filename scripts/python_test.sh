@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# The Python package (crates/hotmesh-py): a virtual environment with maturin, numpy and pytest
+# (from PyPI), the extension built in release mode into it, then its pytest suite.
+#   bash scripts/python_test.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+venv="${HOTMESH_VENV:-target/python-venv}"
+if [ ! -x "$venv/bin/python" ]; then
+    python3 -m venv "$venv"
+fi
+# Without a package index the suite cannot run: say so loudly and stop (CI then shows SKIPPED;
+# a build or test failure below still fails).
+if ! "$venv/bin/python" -m pip install --quiet --upgrade "maturin>=1.5,<2" "numpy>=1.21" "pytest>=7"; then
+    echo "python: SKIPPED: pip could not install maturin, numpy and pytest (no package index reachable)" >&2
+    exit 0
+fi
+(cd crates/hotmesh-py && VIRTUAL_ENV="$PWD/../../$venv" PATH="$PWD/../../$venv/bin:$PATH" maturin develop --release --quiet)
+"$venv/bin/python" -m pytest -q crates/hotmesh-py/tests
