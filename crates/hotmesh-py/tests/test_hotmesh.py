@@ -98,3 +98,20 @@ def test_errors_are_value_errors_with_the_librarys_message(tmp_path):
     with pytest.raises(ValueError, match="rerun"):
         tiny.energy()
     assert tiny.energy(precision="exact").exact == Fraction(1, 6) * Fraction(1e-160) ** 4
+
+
+def test_meshio_round_trip_keeps_points_triangles_and_weights(tmp_path):
+    meshio = pytest.importorskip("meshio")
+    m = hotmesh.generate("disk", 120, seed=7)
+    w = np.linspace(0.0, 1e-3, m.n_vertices)
+    m = hotmesh.Mesh(m.points, m.triangles, w)
+    e = m.energy(per_triangle=True)
+    mm = hotmesh.to_meshio(m, cell_data={"energy": e.per_triangle})
+    path = tmp_path / "m.vtu"
+    mm.write(path)
+    back = hotmesh.from_meshio(meshio.read(path))
+    assert np.array_equal(back.points, m.points) and np.array_equal(back.triangles, m.triangles)
+    assert np.array_equal(back.weights, m.weights)
+    assert back.energy().value == e.value
+    with pytest.raises(ValueError, match="no triangle"):
+        hotmesh.from_meshio(meshio.Mesh(np.zeros((2, 3)), [("line", np.array([[0, 1]]))]))
