@@ -18,13 +18,13 @@ use super::log::IterRow;
 use super::moves::MoveOptions;
 use super::retri::Retriangulator;
 use super::smooth::{smooth, SmoothOptions, Smoother};
-use super::{optimize_observed, FixedVertices, Objective, OptimizeError, OptimizeOptions, StopReason};
+use super::{optimize_until, FixedVertices, Objective, OptimizeError, OptimizeOptions, StopReason};
 use crate::energy::{energy, EnergySpec};
 use crate::mesh::LabeledMesh;
 use serde::Serialize;
 use std::time::Instant;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, serde::Deserialize)]
 #[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Method {
@@ -146,13 +146,31 @@ fn boundary_mask(mesh: &LabeledMesh) -> Vec<bool> {
 
 /// Runs `o.method` on `mesh`; `observe` sees every log row as it is made.
 pub fn run_method(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut dyn FnMut(&IterRow)) -> Result<MethodResult, OptimizeError> {
+    run_method_until(mesh, o, &mut |row| {
+        observe(row);
+        std::ops::ControlFlow::Continue(())
+    })
+}
+
+/// [`run_method`] whose observer may stop the run after any iteration, warm starts included
+/// ([`super::Observer`]): the result is then the mesh reached so far, with
+/// [`StopReason::Interrupted`].
+pub fn run_method_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut super::Observer<'_>) -> Result<MethodResult, OptimizeError> {
     let t0 = Instant::now();
+    // Whether the observer asked to stop: a smoother's run does not say, so it is watched here.
+    let interrupted = std::cell::Cell::new(false);
+    let mut watched = |row: &IterRow| {
+        let flow = observe(row);
+        interrupted.set(interrupted.get() | flow.is_break());
+        flow
+    };
+    let observe: &mut super::Observer<'_> = &mut watched;
     if o.keep_connectivity && o.method != Method::Hot {
         return Err(OptimizeError::Options(format!("{} re-triangulates by definition; only hot can keep the connectivity", o.method.name())));
     }
     let fixed = boundary_mask(mesh);
     let initial_energy = energy::<f64>(mesh, &o.spec)?;
-    let smoother = |kind: Smoother, observe: &mut dyn FnMut(&IterRow)| smooth(mesh, kind, &fixed, &o.spec, &o.smooth, observe);
+    let smoother = |kind: Smoother, observe: &mut super::Observer<'_>| smooth(mesh, kind, &fixed, &o.spec, &o.smooth, observe);
     let finish = |method: Method,
                   out: LabeledMesh,
                   rows: Vec<IterRow>,
@@ -179,10 +197,11 @@ pub fn run_method(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut dyn FnMut
         Method::Lloyd | Method::Odt | Method::Laplacian => {
             let kind = o.method.smoother().expect("a smoother method");
             let (out, rows) = smoother(kind, &mut *observe)?;
-            finish(o.method, out, rows, None, Vec::new(), Vec::new(), None)
+            let reason = interrupted.get().then_some(StopReason::Interrupted);
+            finish(o.method, out, rows, None, Vec::new(), Vec::new(), reason)
         }
         Method::Hot => {
-            let r = optimize_observed(mesh, &o.loop_options(), &mut *observe)?;
+            let r = optimize_until(mesh, &o.loop_options(), &mut *observe)?;
             let rows = r.history.iter().map(|h| h.row.clone()).collect();
             finish(o.method, r.mesh, rows, None, Vec::new(), Vec::new(), Some(r.reason))
         }
@@ -198,6 +217,10 @@ pub fn run_method(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut dyn FnMut
                     match smoother(kind, &mut *observe) {
                         Ok((m, r)) => {
                             rows.extend(r);
+                            if interrupted.get() {
+                                // Stopped in a warm start: its mesh so far is the result.
+                                return finish(o.method, m, rows, Some(kind.name().into()), Vec::new(), failed_starts, Some(StopReason::Interrupted));
+                            }
                             starts.push((kind.name().into(), m));
                         }
                         // A candidate warm start that fails is one candidate fewer; the input
@@ -220,7 +243,7 @@ pub fn run_method(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut dyn FnMut
                 if ok(ei) && (!ok(eb) || ei < eb) { i } else { b }
             });
             let (name, start) = starts.swap_remove(best);
-            let r = optimize_observed(&start, &o.loop_options(), &mut *observe)?;
+            let r = optimize_until(&start, &o.loop_options(), &mut *observe)?;
             rows.extend(r.history.iter().map(|h| h.row.clone()));
             finish(o.method, r.mesh, rows, Some(name), start_energies, failed_starts, Some(r.reason))
         }

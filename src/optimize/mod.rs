@@ -81,7 +81,7 @@ pub mod tri;
 
 pub use line_search::WolfeParams;
 pub use log::IterRow;
-pub use method::{run_method, Method, MethodOptions, MethodResult, NshStart};
+pub use method::{run_method, run_method_until, Method, MethodOptions, MethodResult, NshStart};
 pub use moves::MoveOptions;
 pub use retri::Retriangulator;
 
@@ -287,7 +287,14 @@ pub enum StopReason {
     GradientNorm,
     LineSearchFailed,
     MaxIterations,
+    /// The observer asked to stop (a user's Ctrl-C, through the Python package).
+    Interrupted,
 }
+
+/// What a run calls with every iteration's log row as it is made: `Continue` goes on, `Break`
+/// stops the run after that iteration ([`StopReason::Interrupted`]), its result then being
+/// the mesh reached so far.
+pub type Observer<'a> = dyn FnMut(&IterRow) -> std::ops::ControlFlow<()> + 'a;
 
 impl StopReason {
     pub fn converged(self) -> bool {
@@ -669,6 +676,14 @@ pub fn optimize(mesh: &LabeledMesh, opts: &OptimizeOptions) -> Result<OptimizeRe
 /// [`optimize`], calling `observe` with every iteration's log row as it is made (the CLI
 /// draws its progress bar from it).
 pub fn optimize_observed(mesh: &LabeledMesh, opts: &OptimizeOptions, observe: &mut dyn FnMut(&IterRow)) -> Result<OptimizeResult, OptimizeError> {
+    optimize_until(mesh, opts, &mut |row| {
+        observe(row);
+        std::ops::ControlFlow::Continue(())
+    })
+}
+
+/// [`optimize_observed`] whose observer may stop the run ([`Observer`]).
+pub fn optimize_until(mesh: &LabeledMesh, opts: &OptimizeOptions, observe: &mut Observer<'_>) -> Result<OptimizeResult, OptimizeError> {
     let start = Instant::now();
     if !opts.optimize_positions && !opts.optimize_weights {
         return Err(OptimizeError::Options("neither positions nor weights are optimized".into()));
@@ -741,9 +756,13 @@ pub fn optimize_observed(mesh: &LabeledMesh, opts: &OptimizeOptions, observe: &m
         let stationary = steps.iter().all(|s| s.direction == StepDirection::None && s.evals == 0);
         let stuck = steps.iter().all(|s| s.direction == StepDirection::None);
         let row = iteration_row(iter, &steps, move_report.as_ref(), &current, energy_start, energy_end, ctx.ell, start);
-        observe(&row);
+        let interrupted = observe(&row).is_break();
         let moved_something = move_report.as_ref().is_some_and(|r| r.accepted() > 0);
         history.push(IterationRecord { iter, steps, energy_start, energy_end, moves: move_report, row });
+        if interrupted {
+            reason = StopReason::Interrupted;
+            break;
+        }
         let rel = (energy_start - energy_end).abs() / energy_start.abs().max(f64::MIN_POSITIVE);
         if moved_something {
             continue;

@@ -69,14 +69,15 @@ fn folded(mesh: &LabeledMesh, labels: &Labels) -> Vec<usize> {
 }
 
 /// Runs `kind` from `mesh` (made regular in its domain first, with its own weights). `spec` is only measured
-/// (logged), never used by the update. `observe` sees every row as it is made.
+/// (logged), never used by the update. `observe` sees every row as it is made, and stops the run
+/// after that iteration by returning `Break`.
 pub fn smooth(
     mesh: &LabeledMesh,
     kind: Smoother,
     fixed: &[bool],
     spec: &EnergySpec,
     opts: &SmoothOptions,
-    observe: &mut dyn FnMut(&IterRow),
+    observe: &mut super::Observer<'_>,
 ) -> Result<(LabeledMesh, Vec<IterRow>), OptimizeError> {
     let start = Instant::now();
     let (mut current, _) = Retriangulator::Domain
@@ -162,9 +163,9 @@ pub fn smooth(
             wall_s: start.elapsed().as_secs_f64(),
             ..Default::default()
         };
-        observe(&row);
+        let stop = observe(&row).is_break();
         rows.push(row);
-        if max_move < opts.tol {
+        if stop || max_move < opts.tol {
             break;
         }
     }

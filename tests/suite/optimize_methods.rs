@@ -7,7 +7,7 @@ use hotmesh::energy::{energy, EnergySpec, Star};
 use hotmesh::mesh::LabeledMesh;
 use hotmesh::optimize::line_search::SearchRule;
 use hotmesh::optimize::study_meshes::{study_mesh, StudyMesh};
-use hotmesh::optimize::{optimize, run_method, Method, MethodOptions, NshStart, Objective, StepDirection};
+use hotmesh::optimize::{optimize, run_method, run_method_until, Method, MethodOptions, NshStart, Objective, StepDirection, StopReason};
 use hotmesh::regular::check;
 use hotmesh::testmeshes::random_delaunay;
 
@@ -246,4 +246,26 @@ fn laplacian_smoothing_ends_with_every_free_vertex_at_its_neighbours_mean() {
     assert!(r.rows.len() < 2000, "the smoother did not converge in 2000 iterations");
     assert!(worst < 1e-3, "a free vertex is {worst:.2e} mean edge lengths from its neighbours' mean");
     assert!(r.final_energy < r.initial_energy);
+}
+
+/// An observer that returns `Break` stops every method after that iteration (the Python
+/// package's Ctrl-C): nsh in its warm start and in its descent, hot, and a smoother, each with
+/// `StopReason::Interrupted`, exactly as many rows as the observer saw, and a valid mesh.
+#[test]
+fn an_observer_can_stop_every_method_between_iterations() {
+    let mesh = study_mesh(StudyMesh::RandomSquare, 150, 3).unwrap();
+    for (method, after) in [(Method::Nsh, 2), (Method::Nsh, 7), (Method::Hot, 2), (Method::Lloyd, 3)] {
+        let mut o = small(method);
+        o.nsh_start = NshStart::Lloyd;
+        o.smooth.iters = 5;
+        let mut seen = 0;
+        let r = run_method_until(&mesh, &o, &mut |_| {
+            seen += 1;
+            if seen >= after { std::ops::ControlFlow::Break(()) } else { std::ops::ControlFlow::Continue(()) }
+        })
+        .unwrap();
+        assert_eq!(r.reason, Some(StopReason::Interrupted), "{method:?} after {after}");
+        assert_eq!((seen, r.rows.len()), (after, after), "{method:?}: the run went on after Break");
+        assert!(check(&r.mesh).constrained_regular || method == Method::Hot, "{method:?}: {:?}", check(&r.mesh));
+    }
 }

@@ -188,6 +188,79 @@ impl Mesh {
         Ok((Array1::from_vec(s.star0).into_pyarray(py), Array1::from_vec(s.star1).into_pyarray(py), Array1::from_vec(s.star2).into_pyarray(py), e))
     }
 
+    /// Optimizes the mesh with `method` ("nsh", the default, [N]'s method; "hot", [H]'s loop;
+    /// "lloyd", "odt", "laplacian"), boundary vertices and weights fixed, for the energy named
+    /// as in `energy` (the objective of hot and nsh, the measure of the others). `callback`, if
+    /// given, is called with each iteration's log row (a dict). Ctrl-C stops the run between
+    /// iterations and raises KeyboardInterrupt. Returns `(mesh, summary)`, the summary a dict
+    /// with `initial_energy`, `final_energy`, `reason`, `iterations`, `start`, `wall_s`.
+    #[pyo3(signature = (method="nsh", iters=200, star=1, family="formula", boundary=None, normalize=None, weights=None, callback=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn optimize<'py>(
+        &self,
+        py: Python<'py>,
+        method: &str,
+        iters: usize,
+        star: u8,
+        family: &str,
+        boundary: Option<&str>,
+        normalize: Option<&str>,
+        weights: Option<bool>,
+        callback: Option<Bound<'py, PyAny>>,
+    ) -> PyResult<(Mesh, Bound<'py, PyAny>)> {
+        let spec = spec_of(star, family, boundary, normalize)?;
+        let method: hotmesh::optimize::Method = parse("optimization method", method)?;
+        let mut o = hotmesh::optimize::MethodOptions::new(method, spec);
+        o.iters = iters;
+        if let Some(w) = weights {
+            o.optimize_weights = w;
+        }
+        let callback = callback.map(|c| c.unbind());
+        // The first Python error the observer met (a callback's exception, or Ctrl-C): raised
+        // after the run, which stops at the iteration where it happened.
+        let mut raised: Option<PyErr> = None;
+        let mesh = &self.inner;
+        let result = {
+            let raised = &mut raised;
+            guarded(py, move || {
+                hotmesh::optimize::run_method_until(mesh, &o, &mut |row| {
+                    Python::with_gil(|py| {
+                        let outcome = py.check_signals().and_then(|()| match &callback {
+                            Some(c) => {
+                                let row = serde_json::to_value(row).map_err(|e| PyValueError::new_err(e.to_string()))?;
+                                c.call1(py, (json_to_python(py, &row)?,)).map(|_| ())
+                            }
+                            None => Ok(()),
+                        });
+                        match outcome {
+                            Ok(()) => std::ops::ControlFlow::Continue(()),
+                            Err(e) => {
+                                raised.get_or_insert(e);
+                                std::ops::ControlFlow::Break(())
+                            }
+                        }
+                    })
+                })
+            })
+        };
+        if let Some(e) = raised {
+            return Err(e);
+        }
+        let r = result?;
+        let summary = serde_json::json!({
+            "method": r.method,
+            "initial_energy": r.initial_energy,
+            "final_energy": r.final_energy,
+            "reason": r.reason,
+            "iterations": r.rows.len(),
+            "start": r.start,
+            "failed_starts": r.failed_starts,
+            "hidden": r.hidden,
+            "wall_s": r.wall_s,
+        });
+        Ok((Mesh { inner: r.mesh }, json_to_python(py, &summary)?))
+    }
+
     /// Writes the mesh to `path`, in the format its extension names (.json, .msh, .vtu, .off,
     /// .obj, .node/.ele).
     fn save(&self, py: Python<'_>, path: std::path::PathBuf) -> PyResult<()> {

@@ -115,3 +115,47 @@ def test_meshio_round_trip_keeps_points_triangles_and_weights(tmp_path):
     assert back.energy().value == e.value
     with pytest.raises(ValueError, match="no triangle"):
         hotmesh.from_meshio(meshio.Mesh(np.zeros((2, 3)), [("line", np.array([[0, 1]]))]))
+
+
+def test_optimize_lowers_the_energy_and_reports_every_iteration():
+    m = hotmesh.generate("square", 300, seed=8, jitter=0.3)
+    rows = []
+    out, summary = m.optimize(method="nsh", iters=5, callback=rows.append)
+    assert summary["final_energy"] < summary["initial_energy"]
+    assert len(rows) == summary["iterations"] > 0 and "energy" in rows[0]
+    assert out.n_vertices == m.n_vertices
+    assert np.array_equal(out.weights, m.weights)  # nsh moves positions only by default
+    assert out.check()["constrained_regular"] is True
+
+
+def test_a_callback_exception_stops_the_run_and_propagates():
+    m = hotmesh.generate("square", 300, seed=8, jitter=0.3)
+    seen = []
+
+    def stop_after_two(row):
+        seen.append(row)
+        if len(seen) == 2:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        m.optimize(method="lloyd", iters=50, callback=stop_after_two)
+    assert len(seen) == 2
+
+
+def test_ctrl_c_interrupts_an_optimization_between_iterations():
+    import os
+    import signal
+    import threading
+    import time
+
+    m = hotmesh.generate("square", 3000, seed=9, jitter=0.3)
+    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.monotonic()
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            m.optimize(method="lloyd", iters=100000)
+    finally:
+        timer.cancel()
+    # Stopped at the next iteration, not after 100000 of them.
+    assert time.monotonic() - start < 30
