@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The Python package (crates/hotmesh-py): a virtual environment with maturin, numpy, pytest and meshio
+# The Python package (crates/hotmesh-py): a virtual environment with maturin, numpy, pytest, meshio and scipy
 # (from PyPI), the extension built in release mode into it, then its pytest suite.
 #   bash scripts/python_test.sh
 set -euo pipefail
@@ -10,7 +10,7 @@ if [ ! -x "$venv/bin/python" ]; then
 fi
 # Without a package index the suite cannot run: say so loudly and stop (CI then shows SKIPPED;
 # a build or test failure below still fails).
-if ! "$venv/bin/python" -m pip install --quiet --upgrade "maturin>=1.5,<2" "numpy>=1.21" "pytest>=7" "meshio>=5"; then
+if ! "$venv/bin/python" -m pip install --quiet --upgrade "maturin>=1.5,<2" "numpy>=1.21" "pytest>=7" "meshio>=5" "scipy>=1.8"; then
     echo "python: SKIPPED: pip could not install maturin, numpy and pytest (no package index reachable)" >&2
     exit 0
 fi

@@ -169,6 +169,54 @@ impl Mesh {
         Ok((g.value, dx, Array1::from_vec(g.grad_w).into_pyarray(py)))
     }
 
+    /// The energy's Hessian-vector product `H v` (forward duals over the analytic adjoint, no
+    /// Hessian stored), for `v` laid out as the gradient is flattened: `[x0, y0, x1, y1, ...,
+    /// w0, w1, ...]` for wrt="all" (3n), positions only (2n) or weights only (n).
+    #[pyo3(signature = (v, star=1, family="formula", boundary=None, normalize=None, wrt="all"))]
+    #[allow(clippy::too_many_arguments)]
+    fn hvp<'py>(&self, py: Python<'py>, v: PyReadonlyArray1<'_, f64>, star: u8, family: &str, boundary: Option<&str>, normalize: Option<&str>, wrt: &str) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let spec = spec_of(star, family, boundary, normalize)?;
+        let wrt: hotmesh::grad::Wrt = parse("wrt", wrt)?;
+        let n = self.inner.n_vertices();
+        let expected = if wrt.positions() { 2 * n } else { 0 } + if wrt.weights() { n } else { 0 };
+        let v = v.as_array().to_vec();
+        if v.len() != expected {
+            return Err(PyValueError::new_err(format!("v has {} entries; wrt={wrt:?} on {n} vertices needs {expected}", v.len())));
+        }
+        let mesh = &self.inner;
+        let r = guarded(py, || hotmesh::grad::hvp(mesh, &spec, &v, wrt, None))?;
+        Ok(Array1::from_vec(r.hv).into_pyarray(py))
+    }
+
+    /// The energy's Hessian over all inputs `[x0, y0, ..., w0, ...]` (3n × 3n) as a
+    /// `scipy.sparse.csr_matrix` (scipy must be installed).
+    #[pyo3(signature = (star=1, family="formula", boundary=None, normalize=None))]
+    fn hessian<'py>(&self, py: Python<'py>, star: u8, family: &str, boundary: Option<&str>, normalize: Option<&str>) -> PyResult<Bound<'py, PyAny>> {
+        let spec = spec_of(star, family, boundary, normalize)?;
+        let mesh = &self.inner;
+        let (_, h) = guarded(py, || hotmesh::grad::hessian(mesh, &spec))?;
+        let n = h.n;
+        let indices: Vec<i64> = h.cols.iter().map(|&c| c as i64).collect();
+        let indptr: Vec<i64> = h.row_start.iter().map(|&r| r as i64).collect();
+        let parts = (Array1::from_vec(h.values).into_pyarray(py), Array1::from_vec(indices).into_pyarray(py), Array1::from_vec(indptr).into_pyarray(py));
+        py.import("scipy.sparse")?.getattr("csr_matrix")?.call1((parts, (n, n)))
+    }
+
+    /// DEC's Laplacian `L = d0ᵀ ⋆1 d0` (n × n, with the mesh's weighted ⋆1) as a
+    /// `scipy.sparse.csc_matrix` (scipy must be installed).
+    fn laplacian<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let mesh = &self.inner;
+        let l = guarded(py, || hotmesh::dec::finite_hodge_stars(mesh).map(|s| hotmesh::dec::laplacian(&mesh.topology, &s.star1)))?;
+        let n = l.nrows();
+        let (offsets, rows, values) = l.disassemble();
+        let parts = (
+            Array1::from_vec(values).into_pyarray(py),
+            Array1::from_vec(rows.into_iter().map(|r| r as i64).collect()).into_pyarray(py),
+            Array1::from_vec(offsets.into_iter().map(|o| o as i64).collect()).into_pyarray(py),
+        );
+        py.import("scipy.sparse")?.getattr("csc_matrix")?.call1((parts, (n, n)))
+    }
+
     /// Whether the mesh is regular, checked with exact predicates: a dict with `regular`,
     /// `interior_regular`, `hull_ok`, `constrained_regular`, `non_regular_edges`, ...
     fn check<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {

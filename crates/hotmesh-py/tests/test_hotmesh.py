@@ -159,3 +159,26 @@ def test_ctrl_c_interrupts_an_optimization_between_iterations():
         timer.cancel()
     # Stopped at the next iteration, not after 100000 of them.
     assert time.monotonic() - start < 30
+
+
+def test_hessian_is_symmetric_and_agrees_with_hvp():
+    pytest.importorskip("scipy")
+    m = hotmesh.generate("square", 120, seed=10, jitter=0.3)
+    h = m.hessian()
+    n = m.n_vertices
+    assert h.shape == (3 * n, 3 * n)
+    assert abs(h - h.T).max() <= 1e-9 * abs(h).max()
+    rng = np.random.default_rng(1)
+    v = rng.standard_normal(3 * n)
+    assert np.allclose(h @ v, m.hvp(v), rtol=1e-10, atol=1e-10 * abs(h).max())
+    with pytest.raises(ValueError, match="needs"):
+        m.hvp(v[:5])
+
+
+def test_laplacian_is_symmetric_with_zero_row_sums():
+    pytest.importorskip("scipy")
+    m = hotmesh.generate("disk", 200, seed=11)
+    lap = m.laplacian()
+    assert lap.shape == (m.n_vertices, m.n_vertices)
+    assert abs(lap - lap.T).max() == 0.0
+    assert np.allclose(lap @ np.ones(m.n_vertices), 0.0, atol=1e-12)
