@@ -28,6 +28,42 @@ fn guarded<T: Send, E: std::fmt::Display>(py: Python<'_>, f: impl FnOnce() -> Re
     }
 }
 
+/// `obj` as a float64 numpy array, converted only where that is lossless (floats; integers
+/// below 2^53 in magnitude; booleans are refused), any memory layout.
+fn as_float64<'py>(py: Python<'py>, obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Bound<'py, PyAny>> {
+    let np = py.import("numpy")?;
+    let arr = np.call_method1("asarray", (obj,))?;
+    let kind: String = arr.getattr("dtype")?.getattr("kind")?.extract()?;
+    match kind.as_str() {
+        "f" => np.call_method1("asarray", (arr, np.getattr("float64")?)),
+        "i" | "u" => {
+            let big: bool = np.call_method1("any", (np.call_method1("abs", (&arr,))?.call_method1("__ge__", (1u64 << 53,))?,))?.extract()?;
+            if big {
+                return Err(pyo3::exceptions::PyTypeError::new_err(format!("{what}: integers of 2^53 or more do not convert to float64 exactly")));
+            }
+            arr.call_method1("astype", (np.getattr("float64")?,))
+        }
+        _ => Err(pyo3::exceptions::PyTypeError::new_err(format!("{what} must be numeric, not of dtype {}", arr.getattr("dtype")?))),
+    }
+}
+
+/// `obj` as an int64 numpy array: integers as they are (unsigned ones that fit), floats only
+/// when every one is an integer exactly.
+fn as_int64<'py>(py: Python<'py>, obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Bound<'py, PyAny>> {
+    let np = py.import("numpy")?;
+    let arr = np.call_method1("asarray", (obj,))?;
+    let kind: String = arr.getattr("dtype")?.getattr("kind")?.extract()?;
+    let integral = match kind.as_str() {
+        "i" | "u" => true,
+        "f" => np.call_method1("all", (np.call_method1("equal", (&arr, np.call_method1("trunc", (&arr,))?))?,))?.extract()?,
+        _ => false,
+    };
+    if !integral {
+        return Err(pyo3::exceptions::PyTypeError::new_err(format!("{what} must be integer vertex indices, not of dtype {}", arr.getattr("dtype")?)));
+    }
+    arr.call_method1("astype", (np.getattr("int64")?,))
+}
+
 /// A library enum from its serialized name ("1", "formula", "positive-only", "area2", ...).
 fn parse<T: serde::de::DeserializeOwned>(what: &str, name: &str) -> PyResult<T> {
     serde_json::from_value(serde_json::Value::String(name.to_string())).map_err(|_| PyValueError::new_err(format!("unknown {what} {name:?}")))
@@ -61,7 +97,13 @@ struct Mesh {
 impl Mesh {
     #[new]
     #[pyo3(signature = (points, triangles, weights=None))]
-    fn new(points: PyReadonlyArray2<'_, f64>, triangles: PyReadonlyArray2<'_, i64>, weights: Option<PyReadonlyArray1<'_, f64>>) -> PyResult<Self> {
+    fn new(py: Python<'_>, points: &Bound<'_, PyAny>, triangles: &Bound<'_, PyAny>, weights: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+        let points = as_float64(py, points, "points")?;
+        let points: PyReadonlyArray2<'_, f64> = points.extract().map_err(|_| PyValueError::new_err("points must be a 2-D array of shape (n, 2)"))?;
+        let triangles = as_int64(py, triangles, "triangles")?;
+        let triangles: PyReadonlyArray2<'_, i64> = triangles.extract().map_err(|_| PyValueError::new_err("triangles must be a 2-D array of shape (m, 3)"))?;
+        let weights = weights.map(|w| as_float64(py, w, "weights")).transpose()?;
+        let weights: Option<PyReadonlyArray1<'_, f64>> = weights.map(|w| w.extract()).transpose().map_err(|_| PyValueError::new_err("weights must be a 1-D array of shape (n,)"))?;
         let p = points.as_array();
         if p.ncols() != 2 {
             return Err(PyValueError::new_err(format!("points must have shape (n, 2), not {:?}", p.shape())));

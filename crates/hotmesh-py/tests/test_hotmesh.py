@@ -182,3 +182,65 @@ def test_laplacian_is_symmetric_with_zero_row_sums():
     assert lap.shape == (m.n_vertices, m.n_vertices)
     assert abs(lap - lap.T).max() == 0.0
     assert np.allclose(lap @ np.ones(m.n_vertices), 0.0, atol=1e-12)
+
+
+def test_bad_arrays_are_refused_clearly_and_layouts_do_not_matter():
+    p, t = RIGHT
+    with pytest.raises(ValueError, match="shape"):
+        hotmesh.Mesh(p[:, :1], t)
+    with pytest.raises(ValueError, match="shape"):
+        hotmesh.Mesh(p, t[:, :2])
+    with pytest.raises(TypeError, match="numeric"):
+        hotmesh.Mesh(np.array([["a", "b"]] * 3), t)
+    with pytest.raises(TypeError, match="integer vertex indices"):
+        hotmesh.Mesh(p, t + 0.5)
+    with pytest.raises(ValueError, match="not in 0..3"):
+        hotmesh.Mesh(p, np.array([[0, 1, -1]]))
+    with pytest.raises(ValueError):
+        hotmesh.Mesh(np.array([[0.0, 0.0], [1.0, np.nan], [0.0, 1.0]]), t)
+    with pytest.raises(ValueError, match="weights for"):
+        hotmesh.Mesh(p, t, np.zeros(2))
+    # Lossless conversions are made: integer points, integral float indices.
+    a = hotmesh.Mesh(np.array([[0, 0], [1, 0], [0, 1]]), t.astype(np.float64))
+    assert a.energy(precision="exact").exact == Fraction(1, 6)
+    # Fortran order and strided views give the same mesh as C order.
+    m = hotmesh.generate("square", 200, seed=12, jitter=0.2)
+    pts, tris = m.points, m.triangles
+    wide = np.zeros((len(pts), 4))
+    wide[:, ::2] = pts
+    for q, s in [(np.asfortranarray(pts), np.asfortranarray(tris)), (wide[:, ::2], tris[::1])]:
+        assert not (q.flags.c_contiguous and s.flags.c_contiguous) or q is pts
+        same = hotmesh.Mesh(q, s)
+        assert same.energy().value == m.energy().value
+
+
+def test_results_are_deterministic():
+    m = hotmesh.generate("disk", 400, seed=13, jitter=0.3)
+    a, b = m.gradient(), m.gradient()
+    assert a[0] == b[0] and np.array_equal(a[1], b[1]) and np.array_equal(a[2], b[2])
+    o1, _ = m.optimize(iters=3)
+    o2, _ = m.optimize(iters=3)
+    assert np.array_equal(o1.points, o2.points) and np.array_equal(o1.triangles, o2.triangles)
+
+
+def test_the_gil_is_released_during_a_long_optimization():
+    import threading
+
+    m = hotmesh.generate("square", 3000, seed=14, jitter=0.3)
+    ticks = []
+    done = threading.Event()
+
+    def count():
+        while not done.is_set():
+            ticks.append(1)
+            done.wait(0.01)
+
+    t = threading.Thread(target=count)
+    t.start()
+    try:
+        m.optimize(method="lloyd", iters=40)
+    finally:
+        done.set()
+        t.join()
+    # The counter ran while the optimization held no GIL (about 100 ticks a second).
+    assert len(ticks) >= 5, len(ticks)
