@@ -280,11 +280,12 @@ impl Mesh {
 
     /// Optimizes the mesh with `method` ("nsh", the default, [N]'s method; "hot", [H]'s loop;
     /// "lloyd", "odt", "laplacian"), boundary vertices and weights fixed, for the energy named
-    /// as in `energy` (the objective of hot and nsh, the measure of the others). `callback`, if
+    /// as in `energy` (the objective of hot and nsh, the measure of the others). `iters` is the
+    /// method's iteration count (a smoother's own); `smooth_iters` the length of nsh's warm start. `callback`, if
     /// given, is called with each iteration's log row (a dict). Ctrl-C stops the run between
     /// iterations and raises KeyboardInterrupt. Returns `(mesh, summary)`, the summary a dict
     /// with `initial_energy`, `final_energy`, `reason`, `iterations`, `start`, `wall_s`.
-    #[pyo3(signature = (method="nsh", iters=200, star=1, family="formula", boundary=None, normalize=None, weights=None, callback=None))]
+    #[pyo3(signature = (method="nsh", iters=200, star=1, family="formula", boundary=None, normalize=None, weights=None, callback=None, smooth_iters=None))]
     #[allow(clippy::too_many_arguments)]
     fn optimize<'py>(
         &self,
@@ -297,11 +298,20 @@ impl Mesh {
         normalize: Option<&str>,
         weights: Option<bool>,
         callback: Option<Bound<'py, PyAny>>,
+        smooth_iters: Option<usize>,
     ) -> PyResult<(Mesh, Bound<'py, PyAny>)> {
         let spec = spec_of(star, family, boundary, normalize)?;
         let method: hotmesh::optimize::Method = parse("optimization method", method)?;
         let mut o = hotmesh::optimize::MethodOptions::new(method, spec);
         o.iters = iters;
+        // For a smoother `iters` is its own iteration count; for nsh `smooth_iters` sets the
+        // warm start's (the library's default otherwise).
+        if method.smoother().is_some() {
+            o.smooth.iters = iters;
+        }
+        if let Some(k) = smooth_iters {
+            o.smooth.iters = k;
+        }
         if let Some(w) = weights {
             o.optimize_weights = w;
         }

@@ -1,0 +1,79 @@
+"""hotmesh from Python against the peers a Python user would otherwise pick, in one run, on the
+same meshes: the Hodge stars against meshplex 0.17.1, Lloyd and ODT against optimesh 0.8.7 (the
+last open releases, in ../shared/peers; never a dependency of the project), and the Python call
+overhead of energy and gradient against the same Rust calls timed inside Rust.
+
+    PYTHONPATH=../shared/peers/mp:../shared/peers/om:../shared/peers/stub \\
+        target/python-venv/bin/python crates/hotmesh-py/bench/peers.py [N ...]
+
+Timings are the minimum of a few runs on a shared machine; report ratios from one run."""
+
+import sys
+import time
+
+import numpy as np
+
+import hotmesh
+
+
+def best(f, reps=3):
+    t = float("inf")
+    out = None
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        out = f()
+        t = min(t, time.perf_counter() - t0)
+    return t, out
+
+
+def quality(points, triangles):
+    """Min angle (degrees) and ★1-HOT, measured by hotmesh on the result (zero weights)."""
+    m = hotmesh.Mesh(np.ascontiguousarray(points[:, :2]), np.ascontiguousarray(triangles))
+    p = m.points[m.triangles]
+    angles = []
+    for k in range(3):
+        a, b, c = p[:, k], p[:, (k + 1) % 3], p[:, (k + 2) % 3]
+        u, v = b - a, c - a
+        cos = (u * v).sum(1) / np.linalg.norm(u, axis=1) / np.linalg.norm(v, axis=1)
+        angles.append(np.degrees(np.arccos(np.clip(cos, -1, 1))))
+    return float(np.min(angles)), m.energy(star=1, precision="auto").value
+
+
+def main(sizes):
+    import meshplex
+    import optimesh
+
+    rows = []
+    for n in sizes:
+        m = hotmesh.generate("square", n, seed=1, jitter=0.3)
+        X, C = m.points, m.triangles
+        # Hodge stars: hotmesh's ⋆0, ⋆1, ⋆2 against meshplex's control volumes and ce ratios.
+        t_h, _ = best(lambda: m.stars())
+
+        def mp():
+            mesh = meshplex.MeshTri(X, C)
+            return mesh.control_volumes, mesh.ce_ratios
+
+        t_p, (cv, _) = best(mp)
+        s0 = m.stars()[0]
+        rows.append((n, "Hodge stars", t_h, t_p, f"max |⋆0 − control volume| {np.max(np.abs(np.sort(s0) - np.sort(cv))):.1e}"))
+        for name, ours, theirs, steps in [("Lloyd", "lloyd", "lloyd", 20), ("ODT", "odt", "odt-fixed-point", 20)]:
+            t_h, (out, _) = best(lambda: m.optimize(method=ours, iters=steps), reps=1)
+            t_p, (Xp, Cp) = best(lambda: optimesh.optimize_points_cells(X.copy(), C.copy(), theirs, 0.0, steps), reps=1)
+            qh, qp = quality(out.points, out.triangles), quality(Xp, Cp)
+            rows.append((n, f"{name}, {steps} steps", t_h, t_p, f"min angle {qh[0]:.2f}° vs {qp[0]:.2f}°, ★1-HOT {qh[1]:.6e} vs {qp[1]:.6e}"))
+        # The Python call overhead: the same energy and gradient calls timed inside Rust.
+        t_e, _ = best(lambda: m.energy(), reps=5)
+        t_g, _ = best(lambda: m.gradient(), reps=5)
+        rows.append((n, "energy call (Python)", t_e, float("nan"), ""))
+        rows.append((n, "gradient call (Python)", t_g, float("nan"), ""))
+    print("| n | task | hotmesh (s) | peer (s) | peer / hotmesh | quality |")
+    print("|---|---|---|---|---|---|")
+    for n, task, th, tp, q in rows:
+        ratio = "" if tp != tp else f"{tp / th:.1f}×"
+        peer = "" if tp != tp else f"{tp:.4f}"
+        print(f"| {n} | {task} | {th:.4f} | {peer} | {ratio} | {q} |")
+
+
+if __name__ == "__main__":
+    main([int(a) for a in sys.argv[1:]] or [10000])
