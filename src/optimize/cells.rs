@@ -15,6 +15,7 @@
 //!   circumcenters of the vertex's triangles, `x_v = Σ_T |T| c_T / Σ_T |T|`.
 
 use crate::mesh::LabeledMesh;
+use rayon::prelude::*;
 
 pub type P = [f64; 2];
 
@@ -89,17 +90,21 @@ impl Stars {
                 star[v.index()].push(t);
             }
         }
-        for (v, s) in star.iter_mut().enumerate() {
+        // Each triangle's angle about the vertex is computed once (a comparator that computed
+        // it spent a quarter of a smoother step in atan2), the stars in parallel.
+        star.par_iter_mut().enumerate().for_each(|(v, s)| {
             let c = mesh.labels.points[v];
-            let key = |t: &usize| {
-                let g = tris[*t].iter().fold([0.0, 0.0], |acc, x| {
+            let key = |t: usize| {
+                let g = tris[t].iter().fold([0.0, 0.0], |acc, x| {
                     let p = mesh.point(*x);
                     [acc[0] + p[0], acc[1] + p[1]]
                 });
                 (g[1] / 3.0 - c[1]).atan2(g[0] / 3.0 - c[0])
             };
-            s.sort_by(|a, b| key(a).total_cmp(&key(b)));
-        }
+            let mut keyed: Vec<(f64, usize)> = s.iter().map(|&t| (key(t), t)).collect();
+            keyed.sort_by(|a, b| a.0.total_cmp(&b.0));
+            *s = keyed.into_iter().map(|(_, t)| t).collect();
+        });
         let boundary = mesh.topology.boundary_vertex_mask();
         let mut ring = boundary.clone();
         for _ in 0..2 {

@@ -48,13 +48,15 @@ pub struct IterRow {
 /// Smallest and largest interior angle in degrees, and the number of clockwise or flat
 /// triangles.
 pub fn angles(mesh: &LabeledMesh) -> (f64, f64, usize) {
-    let (mut lo, mut hi, mut bad) = (180.0f64, 0.0f64, 0usize);
-    for tri in mesh.topology.triangles() {
+    use rayon::prelude::*;
+    // In parallel: min, max and a count do not depend on the order of combination, so the
+    // result is the same on any number of threads.
+    let one = |tri: &[crate::mesh::VertexId; 3]| -> (f64, f64, usize) {
         let p = tri.map(|v| mesh.point(v));
         if orient2d(p[0], p[1], p[2]) != Ordering::Greater {
-            bad += 1;
-            continue;
+            return (180.0, 0.0, 1);
         }
+        let (mut lo, mut hi) = (180.0f64, 0.0f64);
         for k in 0..3 {
             let (a, b, c) = (p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
             let (u, v) = ([b[0] - a[0], b[1] - a[1]], [c[0] - a[0], c[1] - a[1]]);
@@ -62,8 +64,14 @@ pub fn angles(mesh: &LabeledMesh) -> (f64, f64, usize) {
             lo = lo.min(ang);
             hi = hi.max(ang);
         }
-    }
-    (lo, hi, bad)
+        (lo, hi, 0)
+    };
+    mesh.topology
+        .triangles()
+        .par_iter()
+        .with_min_len(4096)
+        .map(one)
+        .reduce(|| (180.0, 0.0, 0), |x, y| (x.0.min(y.0), x.1.max(y.1), x.2 + y.2))
 }
 
 pub const CSV_HEADER: &str = "stage,iter,energy,trial,after,flips,collapses,removals,insertions,step_x,step_w,search,grad_norm,max_move,min_angle_deg,max_angle_deg,inverted,hidden,vertices,wall_s";

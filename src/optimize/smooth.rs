@@ -87,8 +87,15 @@ pub fn smooth(
     let ell = super::mean_edge_length(&current);
     let mut rows = Vec::new();
     let free: Vec<usize> = (0..current.n_vertices()).filter(|&v| !fixed[v]).collect();
+    // Each free vertex's slot in `free` (the fold test halves the step of a triangle's vertices).
+    let mut index_of = vec![usize::MAX; current.n_vertices()];
+    for (i, &v) in free.iter().enumerate() {
+        index_of[v] = i;
+    }
+    // The energy at the start of an iteration is the last one's `after`.
+    let mut e_next = energy::<f64>(&current, spec)?;
     for iter in 0..opts.iters {
-        let e0 = energy::<f64>(&current, spec)?;
+        let e0 = e_next;
         let stars = Stars::new(&current);
         let targets: Vec<Option<[f64; 2]>> = free
             .par_iter()
@@ -115,7 +122,6 @@ pub fn smooth(
             }
         };
         place(&mut labels, &scale);
-        let index_of: std::collections::HashMap<usize, usize> = free.iter().enumerate().map(|(i, &v)| (v, i)).collect();
         for round in 0..=30 {
             let bad = folded(&current, &labels);
             if bad.is_empty() {
@@ -123,7 +129,8 @@ pub fn smooth(
             }
             for t in bad {
                 for v in current.topology.triangles()[t] {
-                    if let Some(&i) = index_of.get(&v.index()) {
+                    let i = index_of[v.index()];
+                    if i != usize::MAX {
                         scale[i] = if round == 30 { 0.0 } else { scale[i] * 0.5 };
                     }
                 }
@@ -145,6 +152,7 @@ pub fn smooth(
             .map_err(|e| OptimizeError::Smoother(format!("{} smoothing, iteration {iter}: {e}", kind.name())))?;
         current = next;
         let after = energy::<f64>(&current, spec)?;
+        e_next = after;
         let (lo, hi, inv) = angles(&current);
         let row = IterRow {
             stage: kind.name().into(),
