@@ -6,7 +6,15 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 venv="${HOTMESH_VENV:-target/python-venv}"
 if [ ! -x "$venv/bin/python" ]; then
-    python3 -m venv "$venv"
+    # Debian's python3 has no venv module until python3-venv is installed: install what is
+    # missing (as root), as the other set-up steps do.
+    if ! python3 -m venv "$venv" 2>/dev/null; then
+        rm -rf "$venv"
+        if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
+            apt-get install -y python3 python3-venv >/dev/null 2>&1 || { apt-get update >/dev/null && apt-get install -y python3 python3-venv >/dev/null; }
+        fi
+        python3 -m venv "$venv"
+    fi
 fi
 # Without a package index the suite cannot run: say so loudly and stop (CI then shows SKIPPED;
 # a build or test failure below still fails).
