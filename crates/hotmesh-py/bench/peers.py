@@ -63,11 +63,14 @@ def main(sizes):
             qh, qp = quality(out.points, out.triangles), quality(Xp, Cp)
             rows.append((n, f"{name}, {steps} steps", t_h, t_p, f"min angle {qh[0]:.2f}° vs {qp[0]:.2f}°, ★1-HOT {qh[1]:.6e} vs {qp[1]:.6e}"))
         # The Python call overhead: the same energy and gradient calls timed inside Rust.
-        t_e, _ = best(lambda: m.energy(), reps=5)
-        t_g, _ = best(lambda: m.gradient(), reps=5)
-        rows.append((n, "energy call (Python)", t_e, float("nan"), ""))
-        rows.append((n, "gradient call (Python)", t_g, float("nan"), ""))
+        from hotmesh import _hotmesh
+
+        for call, f in [("energy", lambda: m.energy()), ("gradient", lambda: m.gradient())]:
+            t_py, _ = best(f, reps=7)
+            t_rs = _hotmesh._rust_seconds(m, call, 7)
+            rows.append((n, f"{call} call: Python vs inside Rust", t_py, t_rs, f"overhead {100 * (t_py / t_rs - 1):.1f}%"))
     print("| n | task | hotmesh (s) | peer (s) | peer / hotmesh | quality |")
+    # (For the call rows, 'peer' is the same call timed inside Rust.)
     print("|---|---|---|---|---|---|")
     for n, task, th, tp, q in rows:
         ratio = "" if tp != tp else f"{tp / th:.1f}×"

@@ -477,8 +477,37 @@ fn generate(py: Python<'_>, domain: &str, n: usize, seed: u64, jitter: f64) -> P
     Ok(Mesh { inner: mesh })
 }
 
+/// The best of `reps` timings (seconds) of one library call made inside Rust, with no Python in
+/// the loop: `what` is "energy" (f64, vouched, as `Mesh.energy()` does) or "gradient" (analytic,
+/// as `Mesh.gradient()`). For the call-overhead benchmark (`bench/peers.py`).
+#[pyfunction]
+fn _rust_seconds(py: Python<'_>, mesh: &Mesh, what: &str, reps: usize) -> PyResult<f64> {
+    let spec = EnergySpec::formula(hotmesh::energy::Star::Star1);
+    let m = &mesh.inner;
+    let what = what.to_string();
+    guarded(py, move || -> Result<f64, String> {
+        let mut best = f64::INFINITY;
+        for _ in 0..reps.max(1) {
+            let t = std::time::Instant::now();
+            match what.as_str() {
+                "energy" => {
+                    let e = evaluate_with(m, &spec, Precision::F64, Parts::Total).map_err(|e| e.to_string())?;
+                    e.vouch(m, &spec).map_err(|u| u.to_string())?;
+                }
+                "gradient" => {
+                    hotmesh::grad::gradient(m, &spec, hotmesh::grad::Method::Analytic, hotmesh::grad::Wrt::All, None).map_err(|e| e.to_string())?;
+                }
+                other => return Err(format!("unknown call {other:?}")),
+            }
+            best = best.min(t.elapsed().as_secs_f64());
+        }
+        Ok(best)
+    })
+}
+
 #[pymodule]
 fn _hotmesh(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(_rust_seconds, m)?)?;
     m.add_class::<Mesh>()?;
     m.add_class::<Energy>()?;
     m.add_function(wrap_pyfunction!(load, m)?)?;
