@@ -154,11 +154,13 @@ impl Mesh {
         Array2::from_shape_fn((t.len(), 3), |(i, j)| t[i][j].index() as i64).into_pyarray(py)
     }
 
+    /// The number of vertices (unused ones included).
     #[getter]
     fn n_vertices(&self) -> usize {
         self.inner.n_vertices()
     }
 
+    /// The number of triangles.
     #[getter]
     fn n_triangles(&self) -> usize {
         self.inner.n_triangles()
@@ -257,6 +259,30 @@ impl Mesh {
             Array1::from_vec(offsets.into_iter().map(|o| o as i64).collect()).into_pyarray(py),
         );
         py.import("scipy.sparse")?.getattr("csc_matrix")?.call1((parts, (n, n)))
+    }
+
+    /// Solves DEC's Poisson problem `-Δu = f` (L = d0ᵀ⋆1d0 with the mesh's weighted stars) with
+    /// `u = g` on the boundary vertices; `f` and `g` one value per vertex. Returns `(u, info)`,
+    /// `u` (n,) and `info` a dict with the solver `method`, the relative `residual` (recomputed
+    /// after the solve), `factor_nnz` and `nonpositive_star1` (edges where ⋆1 ≤ 0: CG is used
+    /// when the matrix is not positive definite).
+    fn poisson<'py>(&self, py: Python<'py>, f: PyReadonlyArray1<'_, f64>, g: PyReadonlyArray1<'_, f64>) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyAny>)> {
+        let n = self.inner.n_vertices();
+        let (f, g) = (f.as_array().to_vec(), g.as_array().to_vec());
+        if f.len() != n || g.len() != n {
+            return Err(PyValueError::new_err(format!("f and g need one value per vertex ({n}), got {} and {}", f.len(), g.len())));
+        }
+        let mesh = &self.inner;
+        let s = guarded(py, || hotmesh::dec::finite_hodge_stars(mesh).and_then(|stars| hotmesh::dec::solve_dirichlet(mesh, &stars, &f, &g)))?;
+        let info = serde_json::json!({
+            "method": s.method,
+            "residual": s.residual,
+            "factor_nnz": s.factor_nnz,
+            "cg_iterations": s.cg_iterations,
+            "nonpositive_star1": s.nonpositive_star1,
+            "interior_vertices": s.n_interior,
+        });
+        Ok((Array1::from_vec(s.u).into_pyarray(py), json_to_python(py, &info)?))
     }
 
     /// Whether the mesh is regular, checked with exact predicates: a dict with `regular`,
@@ -382,22 +408,27 @@ struct Energy {
 
 #[pymethods]
 impl Energy {
+    /// The value, rounded to float (correctly rounded from the exact rational when exact).
     #[getter]
     fn value(&self) -> f64 {
         self.e.value
     }
+    /// A rigorous bound on |value − exact energy|, the final rounding included.
     #[getter]
     fn error_bound(&self) -> f64 {
         self.e.error_bound
     }
+    /// error_bound / |value| (0 when the bound is 0).
     #[getter]
     fn relative_error_bound(&self) -> f64 {
         self.e.relative_error_bound
     }
+    /// The precision used ("f64", "mpfr:BITS", "exact"; for "auto", the rung it stopped at).
     #[getter]
     fn precision(&self) -> String {
         self.e.precision.clone()
     }
+    /// The energy evaluated, as the library names it.
     #[getter]
     fn spec(&self) -> String {
         self.spec.clone()

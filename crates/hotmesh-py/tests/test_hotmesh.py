@@ -244,3 +244,17 @@ def test_the_gil_is_released_during_a_long_optimization():
         t.join()
     # The counter ran while the optimization held no GIL (about 100 ticks a second).
     assert len(ticks) >= 5, len(ticks)
+
+
+def test_poisson_recovers_a_linear_solution_exactly_up_to_rounding():
+    # DEC's Laplacian is exact for linear functions at interior vertices (each closed dual cell
+    # gives sum over edges of ⋆1 (x_j − x_i) = 0, whatever the signs of ⋆1): with f = 0 and
+    # g = x + 2y on the boundary, u = x + 2y at every vertex.
+    m = hotmesh.generate("disk", 400, seed=15, jitter=0.2)
+    p = m.points
+    exact = p[:, 0] + 2 * p[:, 1]
+    u, info = m.poisson(np.zeros(m.n_vertices), exact)
+    assert info["residual"] < 1e-10 and isinstance(info["nonpositive_star1"], int)
+    assert np.max(np.abs(u - exact)) < 1e-10
+    with pytest.raises(ValueError, match="one value per vertex"):
+        m.poisson(np.zeros(3), exact)
