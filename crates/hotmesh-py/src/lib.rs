@@ -134,6 +134,21 @@ impl Mesh {
         Ok(Mesh { inner })
     }
 
+    /// A `Mesh` from a `meshio.Mesh` (see `hotmesh.from_meshio`: points with z dropped,
+    /// triangle cells, the point data named `weight` as the weights).
+    #[staticmethod]
+    #[pyo3(signature = (m, weight="weight"))]
+    fn from_meshio<'py>(py: Python<'py>, m: &Bound<'py, PyAny>, weight: &str) -> PyResult<Bound<'py, PyAny>> {
+        py.import("hotmesh")?.getattr("from_meshio")?.call1((m, weight))
+    }
+
+    /// The mesh as a `meshio.Mesh` (see `hotmesh.to_meshio`), with the weights as point data.
+    #[pyo3(signature = (weight="weight", point_data=None, cell_data=None))]
+    fn to_meshio<'py>(slf: &Bound<'py, Self>, weight: &str, point_data: Option<&Bound<'py, PyAny>>, cell_data: Option<&Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyAny>> {
+        let py = slf.py();
+        py.import("hotmesh")?.getattr("to_meshio")?.call1((slf, weight, point_data, cell_data))
+    }
+
     /// The vertex positions, (n, 2) float64 (a copy).
     #[getter]
     fn points<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {

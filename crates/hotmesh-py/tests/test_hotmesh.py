@@ -109,7 +109,8 @@ def test_meshio_round_trip_keeps_points_triangles_and_weights(tmp_path):
     mm = hotmesh.to_meshio(m, cell_data={"energy": e.per_triangle})
     path = tmp_path / "m.vtu"
     mm.write(path)
-    back = hotmesh.from_meshio(meshio.read(path))
+    back = hotmesh.Mesh.from_meshio(meshio.read(path))
+    assert np.array_equal(hotmesh.from_meshio(m.to_meshio()).points, m.points)
     assert np.array_equal(back.points, m.points) and np.array_equal(back.triangles, m.triangles)
     assert np.array_equal(back.weights, m.weights)
     assert back.energy().value == e.value
