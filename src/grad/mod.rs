@@ -132,6 +132,18 @@ pub struct GradientOf<S> {
     pub grad_w: Vec<S>,
 }
 
+/// `xs[new]` moved to `out[order[new]]` (empty stays empty: an excluded part of a gradient).
+fn unpermuted<T>(xs: Vec<T>, order: &[usize]) -> Vec<T> {
+    if xs.is_empty() {
+        return xs;
+    }
+    let mut out: Vec<Option<T>> = (0..xs.len()).map(|_| None).collect();
+    for (new, x) in xs.into_iter().enumerate() {
+        out[order[new]] = Some(x);
+    }
+    out.into_iter().map(|x| x.expect("order is a permutation")).collect()
+}
+
 /// An energy and its gradient in f64.
 pub type Gradient = GradientOf<f64>;
 
@@ -143,6 +155,11 @@ impl<S: Scalar> GradientOf<S> {
             .flat_map(|g| g.iter().cloned())
             .chain(self.grad_w.iter().cloned())
             .collect()
+    }
+    /// The gradient of a renumbered mesh in the original numbering: `order[new] = old` (as
+    /// [`layout::by_first_use`] returns it).
+    pub fn in_numbering(self, order: &[usize]) -> Self {
+        GradientOf { value: self.value, grad_x: unpermuted(self.grad_x, order), grad_w: unpermuted(self.grad_w, order) }
     }
     /// Every number rounded to the nearest f64.
     pub fn to_f64(&self) -> Gradient {

@@ -11,8 +11,15 @@ pub(super) fn cmd_grad(session: &Session, path: &Path, args: &EnergyArgs, wrt: W
     let loaded = session.load_mesh(path)?;
     let spec = args.spec();
     super::guard::grad_precision(&loaded.mesh, &spec, args.precision, method, path)?;
-    let g = gradient(&loaded.mesh, &spec, method, wrt, None)
-        .with_context(|| format!("{}: differentiating {spec}", path.display()))?;
+    // As `energy` does: a scrambled vertex numbering is renumbered in the order the triangles use
+    // the vertices, which keeps every number's bits (each vertex's sum runs over its triangles in
+    // triangle order either way), and the gradient is mapped back to the file's numbering.
+    let local = hotmesh::grad::layout::by_first_use(&loaded.mesh).with_context(|| format!("{}: renumbering", path.display()))?;
+    let g = match &local {
+        None => gradient(&loaded.mesh, &spec, method, wrt, None),
+        Some((mesh, order)) => gradient(mesh, &spec, method, wrt, None).map(|g| g.in_numbering(order)),
+    }
+    .with_context(|| format!("{}: differentiating {spec}", path.display()))?;
     super::guard::grad_finite(&g.grad_x, &g.grad_w, &spec, path)?;
     if as_json {
         let mut obj = json!({

@@ -372,3 +372,33 @@ fn optimize_keeps_the_weights_it_does_not_optimize() {
         assert!((fin - v["final_hot"].as_f64().unwrap()).abs() <= 1e-9 * fin.abs(), "{method}");
     }
 }
+
+/// `grad` renumbers a scrambled vertex numbering internally (as `energy` does) and reports the
+/// gradient in the file's numbering, bit for bit what it gives on the same mesh numbered locally.
+#[test]
+fn grad_on_a_scrambled_numbering_is_the_same_gradient_bit_for_bit() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = dir.path().join("m.json");
+    json_of(&["generate", "square", "--vertices", "3000", "--jitter", "0.3", "--seed", "4", "-o", base.to_str().unwrap(), "--json"]);
+    let mesh: Value = serde_json::from_str(&std::fs::read_to_string(&base).unwrap()).unwrap();
+    let n = mesh["points"].as_array().unwrap().len();
+    // A fixed scramble: v -> (v * 7919) mod n (7919 is prime and does not divide n here).
+    let to = |v: usize| (v * 7919) % n;
+    assert_ne!(n % 7919, 0);
+    let mut points = vec![Value::Null; n];
+    for (v, p) in mesh["points"].as_array().unwrap().iter().enumerate() {
+        points[to(v)] = p.clone();
+    }
+    let tris: Vec<Value> = mesh["triangles"].as_array().unwrap().iter().map(|t| serde_json::json!(t.as_array().unwrap().iter().map(|v| to(v.as_u64().unwrap() as usize)).collect::<Vec<_>>())).collect();
+    let scrambled = dir.path().join("s.json");
+    std::fs::write(&scrambled, serde_json::to_string(&serde_json::json!({"points": points, "triangles": tris})).unwrap()).unwrap();
+    let a = json_of(&["grad", base.to_str().unwrap(), "--json"]);
+    let b = json_of(&["grad", scrambled.to_str().unwrap(), "--json"]);
+    assert_eq!(a["value"].as_f64().unwrap().to_bits(), b["value"].as_f64().unwrap().to_bits());
+    for v in 0..n {
+        for k in 0..2 {
+            let (x, y) = (a["grad_x"][v][k].as_f64().unwrap(), b["grad_x"][to(v)][k].as_f64().unwrap());
+            assert_eq!(x.to_bits(), y.to_bits(), "vertex {v}");
+        }
+    }
+}
