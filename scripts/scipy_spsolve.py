@@ -10,22 +10,12 @@ MMD on AᵀA+A (the better one for SPD matrices), best of 3, and prints the rela
 Timing only: scipy is not a dependency of the build.
 """
 import sys
-import time
 
 import numpy as np
 import scipy
 import scipy.io
 import scipy.sparse.linalg as sla
-
-
-def best(f, reps=3):
-    t = float("inf")
-    out = None
-    for _ in range(reps):
-        t0 = time.perf_counter()
-        out = f()
-        t = min(t, time.perf_counter() - t0)
-    return t, out
+from bench_timing import best  # scripts/ is on the path when run as scripts/scipy_spsolve.py
 
 
 def main(paths):

@@ -9,21 +9,15 @@ overhead of energy and gradient against the same Rust calls timed inside Rust.
 Timings are the minimum of a few runs on a shared machine; report ratios from one run."""
 
 import sys
-import time
+from pathlib import Path
 
 import numpy as np
 
 import hotmesh
 
-
-def best(f, reps=3):
-    t = float("inf")
-    out = None
-    for _ in range(reps):
-        t0 = time.perf_counter()
-        out = f()
-        t = min(t, time.perf_counter() - t0)
-    return t, out
+# The repository's scripts/ holds the timing helper the bench scripts share.
+sys.path.insert(0, str(Path(__file__).resolve().parents[3] / "scripts"))
+from bench_timing import best  # noqa: E402
 
 
 def quality(points, triangles):
