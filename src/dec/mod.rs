@@ -17,11 +17,15 @@
 //! - [`meshes`]: renumberings (shuffled, Z-order) and seeded quality meshes of the square, disk,
 //!   L-shape and holed square (spade's constrained refinement).
 //! - [`summary`]: where stars are ≤ 0, `Σ⋆0` against the area, and what hull slivers do.
+//! - [`dec_error`]: the DEC error of a problem with a known solution as a function of the
+//!   positions and weights, and its adjoint gradient (one factorization, two solves).
 //! - [`norms`]: manufactured solutions, the ⋆0-weighted L2 and max norms, refinement orders.
 
 // `!(x > 0.0)` is deliberate: it is true for NaN too.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+#[cfg(feature = "solver")]
+pub mod dec_error;
 pub mod meshes;
 #[cfg(feature = "solver")]
 pub mod norms;
@@ -42,6 +46,8 @@ pub use norms::{
     Manufactured,
 };
 #[cfg(feature = "solver")]
+pub use dec_error::{dec_error, dec_error_gradient, DecErrorGoal, DecErrorGradient, ErrorNorm};
+#[cfg(feature = "solver")]
 pub use operators::{apply_laplacian, d0, interior_vertices, laplacian};
 #[cfg(feature = "solver")]
 pub use poisson::{
@@ -49,8 +55,8 @@ pub use poisson::{
     SolverMethod,
 };
 #[cfg(feature = "solver")]
-pub use solver::{Backend, FillOrdering, SpdMatrix, Stage};
-pub use stars::{finite_hodge_stars, hodge_stars, HodgeStars};
+pub use solver::{Backend, Factor, FillOrdering, SpdMatrix, Stage};
+pub use stars::{finite_hodge_stars, hodge_stars, triangle_stars, HodgeStars, TriangleStars};
 pub use meshes::{random_square, refined_domain, renumbered, shuffled, spatially_sorted, Domain};
 pub use summary::StarSummary;
 

@@ -7,6 +7,7 @@ use crate::mesh::LabeledMesh;
 use rand::rngs::ChaCha8Rng;
 use rand::{RngExt, SeedableRng};
 use serde::Serialize;
+use num_dual::{Dual2, Dual64, DualNum};
 use std::f64::consts::PI;
 
 /// Known solutions of `-Δu = f`; the Dirichlet data is `u` itself, so any domain works, and
@@ -33,19 +34,36 @@ pub enum Manufactured {
 }
 
 impl Manufactured {
-    pub fn u(self, p: [f64; 2]) -> f64 {
-        let [x, y] = p;
+    /// `u(x, y)`, in any dual number over f64 (f64 itself included): the one definition every
+    /// derivative below comes from.
+    pub fn u_at<D: DualNum<Primitive = f64> + Copy>(self, x: D, y: D) -> D {
         match self {
             Manufactured::Quadratic => x * x + y * y,
-            Manufactured::SinSin => (PI * x).sin() * (PI * y).sin(),
-            Manufactured::Harmonic => (PI * x).sin() * (PI * y).sinh() / PI.sinh(),
+            Manufactured::SinSin => (x * PI).sin() * (y * PI).sin(),
+            Manufactured::Harmonic => (x * PI).sin() * (y * PI).sinh() / PI.sinh(),
             Manufactured::LshapeCorner => {
-                let t = y.atan2(x);
-                let t = if t < 0.0 { t + 2.0 * PI } else { t };
-                (x * x + y * y).powf(1.0 / 3.0) * (2.0 * t / 3.0).sin()
+                (x * x + y * y).powf(1.0 / 3.0) * (polar_angle(x, y) * (2.0 / 3.0)).sin()
             }
-            Manufactured::LogRadius => 0.5 * (x * x + y * y).ln(),
+            Manufactured::LogRadius => (x * x + y * y).ln() * 0.5,
         }
+    }
+
+    /// `f = −Δu = −(u_xx + u_yy)`, from [`Manufactured::u_at`] in second-order dual numbers
+    /// (never typed in by hand), in any dual number over f64.
+    pub fn f_at<D: DualNum<Primitive = f64> + Copy>(self, x: D, y: D) -> D {
+        let (c, one) = (D::zero(), D::one());
+        let uxx = self.u_at(Dual2::new(x, one, c), Dual2::from_re(y)).v2;
+        let uyy = self.u_at(Dual2::from_re(x), Dual2::new(y, one, c)).v2;
+        // Dual2's v2 is the second derivative itself (not half of it).
+        -(uxx + uyy)
+    }
+
+    pub fn u(self, p: [f64; 2]) -> f64 {
+        self.u_at(p[0], p[1])
+    }
+    /// `∇u` (forward dual numbers).
+    pub fn grad_u(self, p: [f64; 2]) -> [f64; 2] {
+        gradient_of(|x, y| self.u_at(x, y), p)
     }
     /// The L2 order the theory predicts on quasi-uniform meshes of the intended domain.
     pub fn expected_l2_order(self) -> f64 {
@@ -56,12 +74,35 @@ impl Manufactured {
     }
     /// `-Δu`.
     pub fn f(self, p: [f64; 2]) -> f64 {
-        match self {
-            Manufactured::Quadratic => -4.0,
-            Manufactured::SinSin => 2.0 * PI * PI * self.u(p),
-            Manufactured::Harmonic | Manufactured::LshapeCorner | Manufactured::LogRadius => 0.0,
-        }
+        self.f_at(p[0], p[1])
     }
+    /// `∇f` (forward dual numbers over the second-order ones: third derivatives of `u`).
+    pub fn grad_f(self, p: [f64; 2]) -> [f64; 2] {
+        gradient_of(|x, y| self.f_at(x, y), p)
+    }
+}
+
+/// The polar angle of `(x, y)` in `[0, 2π)`, in any dual number. num-dual's `atan2` divides by
+/// `x` in its derivatives (NaN on the axis `x = 0`); here the point is first rotated by its own
+/// real part, `(x', y') = (x₀x + y₀y, x₀y − y₀x)`, so that `x' = r₀² > 0` and
+/// `θ = θ₀ + atan(y'/x')` with every derivative finite away from the origin.
+pub fn polar_angle<D: DualNum<Primitive = f64> + Copy>(x: D, y: D) -> D {
+    let (x0, y0) = (x.re(), y.re());
+    let t0 = y0.atan2(x0);
+    let t0 = if t0 < 0.0 { t0 + 2.0 * PI } else { t0 };
+    if x0 == 0.0 && y0 == 0.0 {
+        // The angle is undefined at the origin; its value is taken as 0 (u's factor r^{2/3}
+        // vanishes there anyway) and its derivatives are left to the caller's factors.
+        return D::from(t0);
+    }
+    let (xr, yr) = (x * x0 + y * y0, y * x0 - x * y0);
+    (yr / xr).atan() + t0
+}
+
+/// `∇g(p)` of a function written once for every dual number, by two forward passes.
+fn gradient_of(g: impl Fn(Dual64, Dual64) -> Dual64, p: [f64; 2]) -> [f64; 2] {
+    let (x, y) = (Dual64::from_re(p[0]), Dual64::from_re(p[1]));
+    [g(x.derivative(), y).eps, g(x, y.derivative()).eps]
 }
 
 /// The error `u_h − u` at the vertices of the mesh (vertices no triangle uses, e.g. hidden

@@ -22,7 +22,7 @@
 //! the time of each stage ([`Stage`]).
 
 use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::sparse::linalg::cholesky::{factorize_symbolic_cholesky, SymbolicCholesky, SymmetricOrdering};
+use faer::sparse::linalg::cholesky::{factorize_symbolic_cholesky, LltRef, SymbolicCholesky, SymmetricOrdering};
 use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use faer::perm::PermRef;
 use faer::{Conj, MatMut, Par, Side};
@@ -105,6 +105,35 @@ pub struct RawSolve {
     /// The fill-reducing order, for a faer factorization.
     pub ordering: Option<FillOrdering>,
     pub stages: Vec<Stage>,
+}
+
+/// A numeric Cholesky factorization `P A Pᵀ = L Lᵀ` ([`SpdMatrix::factor`]).
+pub struct Factor {
+    symbolic: SymbolicCholesky<usize>,
+    values: Vec<f64>,
+    pub ordering: FillOrdering,
+    /// Entries of `L`, diagonal included.
+    pub factor_nnz: usize,
+    /// The analysis' and the factorization's stages.
+    pub stages: Vec<Stage>,
+}
+
+impl Factor {
+    /// `A⁻¹ b` by the two triangular solves (sequential: the same bits on any thread count).
+    /// The residual is not checked here.
+    pub fn solve(&self, b: &[f64]) -> Result<Vec<f64>, BackendError> {
+        let n = b.len();
+        let mut x = b.to_vec();
+        let mut mem = MemBuffer::try_new(self.symbolic.solve_in_place_scratch::<f64>(1, Par::Seq))
+            .map_err(|e| BackendError::Other(format!("{e:?}")))?;
+        LltRef::<'_, usize, f64>::new(&self.symbolic, &self.values).solve_in_place_with_conj(
+            Conj::No,
+            MatMut::from_column_major_slice_mut(&mut x, n, 1),
+            Par::Seq,
+            MemStack::new(&mut mem),
+        );
+        Ok(x)
+    }
 }
 
 /// Why a back end gave no answer.
@@ -332,32 +361,36 @@ impl SpdMatrix {
         Ok(self.analyse(self.fill_ordering())?.symbolic)
     }
 
-    fn solve_faer(&self, b: &[f64]) -> Result<RawSolve, BackendError> {
+    /// faer's numeric Cholesky factorization under [`SpdMatrix::fill_ordering`], kept so that
+    /// several right-hand sides (a solve and its adjoint) share one factorization.
+    pub fn factor(&self) -> Result<Factor, BackendError> {
         let other = |e: faer::dyn_stack::mem::AllocError| BackendError::Other(format!("{e:?}"));
         let Analysis { symbolic, ordering, factor_nnz, mut stages } = self.analyse(self.fill_ordering())?;
         let numeric_start = Instant::now();
-        let par = Par::Seq;
         let mut values = vec![0.0f64; symbolic.len_val()];
-        let mut mem = MemBuffer::try_new(symbolic.factorize_numeric_llt_scratch::<f64>(par, Default::default()))
+        let mut mem = MemBuffer::try_new(symbolic.factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default()))
             .map_err(other)?;
-        let llt = symbolic
+        symbolic
             .factorize_numeric_llt(
                 &mut values,
                 self.lower.as_ref(),
                 Side::Lower,
                 Default::default(),
-                par,
+                Par::Seq,
                 MemStack::new(&mut mem),
                 Default::default(),
             )
             // The numeric factorization's only error is a non-positive pivot.
             .map_err(|_| BackendError::NotPositiveDefinite)?;
         stages.push(Stage { name: "numeric factorization", seconds: numeric_start.elapsed().as_secs_f64() });
+        Ok(Factor { symbolic, values, ordering, factor_nnz, stages })
+    }
+
+    fn solve_faer(&self, b: &[f64]) -> Result<RawSolve, BackendError> {
+        let factor = self.factor()?;
         let solve_start = Instant::now();
-        let mut x = b.to_vec();
-        let mut mem = MemBuffer::try_new(symbolic.solve_in_place_scratch::<f64>(1, par)).map_err(other)?;
-        let n = self.n();
-        llt.solve_in_place_with_conj(Conj::No, MatMut::from_column_major_slice_mut(&mut x, n, 1), par, MemStack::new(&mut mem));
+        let x = factor.solve(b)?;
+        let Factor { ordering, factor_nnz, mut stages, .. } = factor;
         stages.push(Stage { name: "triangular solves", seconds: solve_start.elapsed().as_secs_f64() });
         Ok(RawSolve {
             x,

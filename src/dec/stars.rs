@@ -70,6 +70,34 @@ pub fn finite_hodge_stars(mesh: &LabeledMesh) -> Result<HodgeStars<f64>, DecErro
     Ok(stars)
 }
 
+/// One triangle's contributions to the stars, in its local numbering: `star1[k]` to the edge
+/// opposite local vertex `k`, `star0[v]` to local vertex `v`, and `star2 = 1/a(Δ)`. The stars of
+/// a mesh are the sums of these ([`hodge_stars`]); the adjoint gradient of the DEC error
+/// ([`super::dec_error`]) differentiates this same kernel in dual numbers.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TriangleStars<S> {
+    pub star0: [S; 3],
+    pub star1: [S; 3],
+    pub star2: S,
+}
+
+/// The star contributions of the triangle with points `x` and weights `w`.
+pub fn triangle_stars<S: Scalar>(x: &[[S; 2]; 3], w: &[S; 3]) -> Result<TriangleStars<S>, ZeroArea> {
+    let g = triangle_geometry(x, w)?;
+    let quarter = S::from_f64(0.25);
+    let mut star0: [S; 3] = std::array::from_fn(|_| S::zero());
+    let star1: [S; 3] = std::array::from_fn(|k| {
+        let ed = &g.edges[k];
+        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        let h_over_l = ed.h_num.clone() / ed.len2.clone();
+        let q = h_over_l.clone() * quarter.clone();
+        star0[i] = star0[i].clone() + ed.d_num[0].clone() * q.clone();
+        star0[j] = star0[j].clone() + ed.d_num[1].clone() * q;
+        h_over_l
+    });
+    Ok(TriangleStars { star0, star1, star2: S::one() / g.area() })
+}
+
 /// The stars in any scalar: positions and weights are converted with `S::from_f64` (exact for
 /// the exact and MPFR backends). A zero-area triangle is [`DecError::ZeroArea`].
 pub fn hodge_stars<S: Scalar>(mesh: &LabeledMesh) -> Result<HodgeStars<S>, DecError> {
@@ -77,7 +105,6 @@ pub fn hodge_stars<S: Scalar>(mesh: &LabeledMesh) -> Result<HodgeStars<S>, DecEr
     let mut star0 = vec![S::zero(); mesh.n_vertices()];
     let mut star1 = vec![S::zero(); topo.n_edges()];
     let mut star2 = Vec::with_capacity(topo.n_triangles());
-    let quarter = S::from_f64(0.25);
     for t in topo.triangle_ids() {
         let tri = topo.triangle(t);
         let x = tri.map(|v| {
@@ -85,21 +112,16 @@ pub fn hodge_stars<S: Scalar>(mesh: &LabeledMesh) -> Result<HodgeStars<S>, DecEr
             [S::from_f64(p[0]), S::from_f64(p[1])]
         });
         let w = tri.map(|v| S::from_f64(mesh.weight(v)));
-        let g = triangle_geometry(&x, &w).map_err(|ZeroArea| DecError::ZeroArea {
+        let ts = triangle_stars(&x, &w).map_err(|ZeroArea| DecError::ZeroArea {
             triangle: t.index(),
         })?;
         let edges = topo.triangle_edges(t);
-        for (k, ed) in g.edges.iter().enumerate() {
-            let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-            let h_over_l = ed.h_num.clone() / ed.len2.clone();
-            let e = edges[k].index();
-            star1[e] = star1[e].clone() + h_over_l.clone();
-            let q = h_over_l * quarter.clone();
-            let (vi, vj) = (tri[i].index(), tri[j].index());
-            star0[vi] = star0[vi].clone() + ed.d_num[0].clone() * q.clone();
-            star0[vj] = star0[vj].clone() + ed.d_num[1].clone() * q;
+        for k in 0..3 {
+            let (e, v) = (edges[k].index(), tri[k].index());
+            star1[e] = star1[e].clone() + ts.star1[k].clone();
+            star0[v] = star0[v].clone() + ts.star0[k].clone();
         }
-        star2.push(S::one() / g.area());
+        star2.push(ts.star2);
     }
     Ok(HodgeStars {
         star0,

@@ -15,6 +15,7 @@ mod claims_c9;
 mod claims_exact;
 mod claims_fig31;
 mod dec;
+mod dec_error;
 mod dec_problems;
 mod energy_properties;
 mod energy_reference;
