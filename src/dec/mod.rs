@@ -42,7 +42,7 @@ pub mod summary;
 
 #[cfg(feature = "solver")]
 pub use norms::{
-    convergence, error_norms, unit_square_mesh, ConvergenceReport, ConvergenceRow, ErrorNorms,
+    convergence, error_norms, manufactured_error, unit_square_mesh, ConvergenceReport, ConvergenceRow, ErrorNorms,
     Manufactured,
 };
 #[cfg(feature = "solver")]

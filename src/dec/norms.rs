@@ -150,6 +150,14 @@ pub fn error_norms(mesh: &LabeledMesh, stars: &HodgeStars<f64>, u_h: &[f64], pro
     }
 }
 
+/// The error of DEC's Poisson solve of `problem` on `mesh`: the stars (refused when not finite),
+/// the checked solve ([`solve_manufactured`]), the norms.
+pub fn manufactured_error(mesh: &LabeledMesh, problem: Manufactured) -> Result<ErrorNorms, DecError> {
+    let stars = super::stars::finite_hodge_stars(mesh)?;
+    let sol = solve_manufactured(mesh, &stars, problem)?;
+    Ok(error_norms(mesh, &stars, &sol.u, problem))
+}
+
 /// The Delaunay mesh of the `(n+1)²` grid points of the unit square, interior points moved by
 /// up to `jitter` spacings (uniform, ChaCha8 seeded); boundary points stay on the boundary.
 pub fn unit_square_mesh(n: usize, jitter: f64, seed: u64) -> LabeledMesh {

@@ -18,7 +18,7 @@ use super::log::IterRow;
 use super::moves::MoveOptions;
 use super::retri::Retriangulator;
 use super::smooth::{smooth, SmoothOptions, Smoother};
-use super::{optimize_until, FixedVertices, Objective, OptimizeError, OptimizeOptions, StopReason};
+use super::{optimize_until, FixedVertices, Goal, Objective, OptimizeError, OptimizeOptions, StopReason};
 use crate::energy::{energy, EnergySpec};
 use crate::mesh::LabeledMesh;
 use serde::Serialize;
@@ -34,6 +34,11 @@ pub enum Method {
     Odt,
     /// Laplacian smoothing: each interior vertex to the mean of its neighbours.
     Laplacian,
+    /// The DEC error of a problem with a known solution, minimized by nsh's loop (E_RT line
+    /// search, L-BFGS on its adjoint gradient, no connectivity moves) from the best of the
+    /// input, Lloyd's and ODT's results by that error: the DEC-optimal reference at this vertex
+    /// count. Needs [`MethodOptions::goal`].
+    DecError,
 }
 
 impl Method {
@@ -42,13 +47,14 @@ impl Method {
         match self.smoother() {
             Some(s) => s.name(),
             None if self == Method::Hot => "hot",
+            None if self == Method::DecError => "dec-error",
             None => "nsh",
         }
     }
     /// The smoother this method runs, for the smoother-like methods.
     pub fn smoother(self) -> Option<Smoother> {
         match self {
-            Method::Hot | Method::Nsh => None,
+            Method::Hot | Method::Nsh | Method::DecError => None,
             Method::Lloyd => Some(Smoother::Lloyd),
             Method::Odt => Some(Smoother::Odt),
             Method::Laplacian => Some(Smoother::Laplacian),
@@ -81,6 +87,8 @@ pub struct MethodOptions {
     pub moves: MoveOptions,
     /// `hot` only: no re-triangulation (the labeled abstract triangulation moves).
     pub keep_connectivity: bool,
+    /// What `dec-error` minimizes (the other methods ignore it).
+    pub goal: Goal,
 }
 
 impl MethodOptions {
@@ -97,6 +105,7 @@ impl MethodOptions {
             nsh_start: NshStart::Best,
             moves: MoveOptions::default(),
             keep_connectivity: false,
+            goal: Goal::Energy,
         }
     }
 
@@ -112,9 +121,16 @@ impl MethodOptions {
         // The domain re-triangulation rejects folds exactly; the hull test is not the domain.
         o.allow_inversion = false;
         o.confine_to_hull = false;
-        if self.method == Method::Nsh {
-            o.objective = Objective::Regular;
-            o.moves = Some(self.moves);
+        match self.method {
+            Method::Nsh => {
+                o.objective = Objective::Regular;
+                o.moves = Some(self.moves);
+            }
+            Method::DecError => {
+                o.objective = Objective::Regular;
+                o.goal = self.goal;
+            }
+            _ => {}
         }
         o
     }
@@ -205,7 +221,19 @@ pub fn run_method_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut sup
             let rows = r.history.iter().map(|h| h.row.clone()).collect();
             finish(o.method, r.mesh, rows, None, Vec::new(), Vec::new(), Some(r.reason))
         }
-        Method::Nsh => {
+        Method::DecError if o.goal == Goal::Energy => {
+            Err(OptimizeError::Options("dec-error needs a problem with a known solution to minimize the error of".into()))
+        }
+        Method::Nsh | Method::DecError => {
+            let loop_options = o.loop_options();
+            // Candidate starts are ranked by the objective the descent minimizes.
+            let rank = |m: &LabeledMesh| -> Result<f64, OptimizeError> {
+                match loop_options.goal {
+                    Goal::Energy => Ok(energy::<f64>(m, &o.spec)?),
+                    #[cfg(feature = "solver")]
+                    Goal::DecError(goal) => Ok(crate::dec::dec_error(m, &goal)?),
+                }
+            };
             let mut rows = Vec::new();
             let mut starts: Vec<(String, LabeledMesh)> = Vec::new();
             let mut failed_starts = Vec::new();
@@ -232,7 +260,7 @@ pub fn run_method_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut sup
             }
             let mut start_energies = Vec::new();
             for (name, m) in &starts {
-                start_energies.push((name.clone(), energy::<f64>(m, &o.spec)?));
+                start_energies.push((name.clone(), rank(m)?));
             }
             // The lowest positive objective; ties go to the earlier (input first). A negative
             // ★-HOT comes from signed boundary terms of near-flat triangles, not from a better
@@ -243,7 +271,7 @@ pub fn run_method_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut sup
                 if ok(ei) && (!ok(eb) || ei < eb) { i } else { b }
             });
             let (name, start) = starts.swap_remove(best);
-            let r = optimize_until(&start, &o.loop_options(), &mut *observe)?;
+            let r = optimize_until(&start, &loop_options, &mut *observe)?;
             rows.extend(r.history.iter().map(|h| h.row.clone()));
             finish(o.method, r.mesh, rows, Some(name), start_energies, failed_starts, Some(r.reason))
         }

@@ -153,6 +153,20 @@ pub struct OptimizeOptions {
     pub retriangulator: Retriangulator,
     /// \[N\]'s connectivity moves after each iteration (`None`: no moves).
     pub moves: Option<MoveOptions>,
+    /// What is minimized: the energy `spec` (default) or the DEC error of a problem.
+    pub goal: Goal,
+}
+
+/// The function the loop minimizes.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Goal {
+    /// The energy of [`OptimizeOptions::spec`].
+    Energy,
+    /// The DEC error of a problem with a known solution ([`crate::dec::dec_error`]), with its
+    /// adjoint gradient: the reference `dec-error` method, not a mesher (it knows the solution).
+    #[cfg(feature = "solver")]
+    DecError(crate::dec::DecErrorGoal),
 }
 
 /// What the line search sees at a trial point `x + α d`.
@@ -190,6 +204,7 @@ impl OptimizeOptions {
             objective: Objective::Extrapolated,
             retriangulator: Retriangulator::ConvexHull,
             moves: None,
+            goal: Goal::Energy,
         }
     }
 }
@@ -335,6 +350,9 @@ pub enum OptimizeError {
     Smoother(String),
     #[error("{0}")]
     Rejected(#[from] retri::Rejected),
+    #[cfg(feature = "solver")]
+    #[error("DEC error objective: {0}")]
+    Dec(#[from] crate::dec::DecError),
 }
 
 /// Mean edge length: the length scale of steps and of the gradient tolerance.
@@ -386,20 +404,37 @@ impl Ctx<'_> {
             Block::Weights => Wrt::Weights,
         }
     }
-    fn grad(&self, mesh: &LabeledMesh, block: Block) -> Result<(f64, Vec<f64>), EnergyError> {
+    fn grad(&self, mesh: &LabeledMesh, block: Block) -> Result<(f64, Vec<f64>), OptimizeError> {
         let mask = match block {
             Block::Positions => Some(self.fixed.as_slice()),
             Block::Weights => self.weight_fixed.as_deref(),
         };
-        let g: Gradient = gradient(mesh, &self.opts.spec, GradMethod::Analytic, Self::wrt(block), mask)?;
-        let flat = match block {
-            Block::Positions => g.grad_x.iter().flat_map(|p| p.iter().copied()).collect(),
-            Block::Weights => g.grad_w,
+        let (value, grad_x, grad_w) = match self.opts.goal {
+            Goal::Energy => {
+                let g: Gradient = gradient(mesh, &self.opts.spec, GradMethod::Analytic, Self::wrt(block), mask)?;
+                (g.value, g.grad_x, g.grad_w)
+            }
+            #[cfg(feature = "solver")]
+            Goal::DecError(goal) => {
+                let mut g = crate::dec::dec_error_gradient(mesh, &goal, Some(&self.fixed))?;
+                if let Some(m) = &self.weight_fixed {
+                    g.grad_w.iter_mut().zip(m).filter(|(_, f)| **f).for_each(|(d, _)| *d = 0.0);
+                }
+                (g.value, g.grad_x, g.grad_w)
+            }
         };
-        Ok((g.value, flat))
+        let flat = match block {
+            Block::Positions => grad_x.iter().flat_map(|p| p.iter().copied()).collect(),
+            Block::Weights => grad_w,
+        };
+        Ok((value, flat))
     }
-    fn objective(&self, mesh: &LabeledMesh) -> Result<f64, EnergyError> {
-        self.grad(mesh, Block::Weights).map(|(v, _)| v)
+    fn objective(&self, mesh: &LabeledMesh) -> Result<f64, OptimizeError> {
+        match self.opts.goal {
+            Goal::Energy => self.grad(mesh, Block::Weights).map(|(v, _)| v),
+            #[cfg(feature = "solver")]
+            Goal::DecError(goal) => Ok(crate::dec::dec_error(mesh, &goal)?),
+        }
     }
     fn hot(&self, mesh: &LabeledMesh) -> f64 {
         energy::<f64>(mesh, &self.opts.yardstick).unwrap_or(f64::NAN)

@@ -11,7 +11,7 @@
 use crate::optimize::log::angles;
 use crate::optimize::method::{run_method, Method, MethodOptions, NshStart};
 use crate::optimize::study_meshes::{study_mesh, StudyMesh};
-use crate::dec::{error_norms, hodge_stars, solve_manufactured, Manufactured};
+use crate::dec::Manufactured;
 use crate::energy::{evaluate, EnergySpec, Precision, Star};
 use crate::mesh::LabeledMesh;
 use serde::Serialize;
@@ -92,7 +92,7 @@ pub(crate) fn judge(mesh_name: &str, method: &str, m: &LabeledMesh, time_s: f64,
     let (hot2, hot2_rel_err) = eval(Star::Star2);
     let (lo, hi, inverted) = angles(m);
     let rep = crate::regular::check(m);
-    let (l2, l2_abs, max_err) = match hodge_stars::<f64>(m).and_then(|s| solve_manufactured(m, &s, problem).map(|sol| error_norms(m, &s, &sol.u, problem))) {
+    let (l2, l2_abs, max_err) = match crate::dec::norms::manufactured_error(m, problem) {
         Ok(e) => (e.l2, e.l2_abs, e.max),
         Err(_) => (None, f64::NAN, f64::NAN),
     };

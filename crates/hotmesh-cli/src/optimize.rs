@@ -8,7 +8,8 @@ use hotmesh::study::optimize_compare::{run_compare, CompareOptions};
 use hotmesh::optimize::log::to_csv;
 use hotmesh::plot::energy_history;
 use hotmesh::optimize::study_meshes::StudyMesh;
-use hotmesh::optimize::{run_method, IterRow, Method, MethodOptions, NshStart};
+use hotmesh::dec::{manufactured_error, DecErrorGoal, ErrorNorm, Manufactured};
+use hotmesh::optimize::{run_method, Goal, IterRow, Method, MethodOptions, NshStart};
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -30,6 +31,11 @@ Lloyd's and ODT's results (--nsh-start).
   odt    Chen-Xu's optimal Delaunay triangulation update.
   laplacian  Laplacian smoothing: every free vertex to the mean of its neighbours (the oldest \
 smoother, a baseline below Lloyd and ODT).
+  dec-error  The DEC Poisson error of --problem itself (--error-norm: l2, or pN, a smooth \
+surrogate of the max norm), minimized by nsh's loop on its adjoint gradient (one Cholesky \
+factorization, two solves per evaluation), from the best of the input, Lloyd's and ODT's \
+results by that error. A reference, not a mesher: it knows the solution, and answers how good \
+a mesh with this many vertices can be for this problem.
 
 The per-iteration log (--log CSV, --log-json) has E(M), f(M'), E(M''), flips, collapses, \
 removals, insertions, step lengths, gradient norm, min/max angle, inverted, hidden, wall time.")]
@@ -59,6 +65,13 @@ pub struct OptimizeArgs {
     /// re-triangulation). The other methods re-triangulate by definition and refuse it.
     #[arg(long)]
     pub keep_connectivity: bool,
+    /// dec-error: the problem with a known solution whose DEC error is minimized (every
+    /// method: the problem whose error is reported before and after).
+    #[arg(long, value_enum)]
+    pub problem: Option<Manufactured>,
+    /// dec-error: the norm of the error minimized: l2 (⋆0-weighted) or pN, Σ ⋆0 |e|^N.
+    #[arg(long, default_value = "l2")]
+    pub error_norm: ErrorNorm,
     /// Let nsh's moves remove a vertex without re-inserting it, when that lowers the energy.
     #[arg(long)]
     pub allow_count_change: bool,
@@ -146,6 +159,11 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
     }
     o.moves.allow_count_change = a.allow_count_change;
     o.keep_connectivity = a.keep_connectivity;
+    match (a.method, a.problem) {
+        (Method::DecError, None) => bail!("--method dec-error needs --problem: the problem whose DEC error is minimized"),
+        (Method::DecError, Some(problem)) => o.goal = Goal::DecError(DecErrorGoal { problem, norm: a.error_norm }),
+        _ => {}
+    }
     let pb = bar((a.iters + 2 * a.smooth_iters) as u64, a.method.name());
     let mut observe = |r: &IterRow| {
         pb.inc(1);
@@ -173,6 +191,14 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
     let yard = hotmesh::energy::EnergySpec::formula(spec.star).normalized(spec.normalization);
     let (hot0, hot1) = (evaluate(&loaded.mesh, &yard, Precision::Auto)?, evaluate(&r.mesh, &yard, Precision::Auto)?);
     let (lo, hi, inverted) = hotmesh::optimize::log::angles(&r.mesh);
+    // The problem's DEC error before and after (f64 solves whose residual is checked).
+    let dec_errors = match a.problem {
+        Some(problem) => Some((
+            manufactured_error(&loaded.mesh, problem).with_context(|| format!("{}: the DEC error of the input", a.mesh.display()))?,
+            manufactured_error(&r.mesh, problem).context("the DEC error of the optimized mesh")?,
+        )),
+        None => None,
+    };
     if a.json {
         let obj = json!({
             "method": a.method,
@@ -189,6 +215,7 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
             "reason": r.reason,
             "iterations": r.rows.len(),
             "hidden": r.hidden,
+            "dec_error": dec_errors.map(|(i, f)| json!({ "problem": a.problem, "initial": i, "final": f })),
             "inverted": inverted,
             "min_angle_deg": lo,
             "max_angle_deg": hi,
@@ -211,6 +238,17 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
             r.start.as_ref().map_or(String::new(), |s| format!(", started from {s}"))
         );
         println!("angles {lo:.2}° to {hi:.2}°, {inverted} inverted, {} hidden, {:.1} s", r.hidden, r.wall_s);
+        if let (Some((i, f)), Some(problem)) = (dec_errors, a.problem) {
+            let l2 = |e: &hotmesh::dec::ErrorNorms| e.l2.map_or(format!("{:.6e} (|⋆0|-weighted: some ⋆0 ≤ 0)", e.l2_abs), |x| format!("{x:.6e}"));
+            println!(
+                "DEC error of {}: L2 {} -> {}, max {:.6e} -> {:.6e} (f64 solves, residuals checked)",
+                serde_json::to_value(problem)?.as_str().unwrap_or("?"),
+                l2(&i),
+                l2(&f),
+                i.max,
+                f.max
+            );
+        }
         eprintln!("wrote {}", a.output.display());
     }
     Ok(())

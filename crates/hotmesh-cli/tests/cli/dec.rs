@@ -76,3 +76,27 @@ fn convergence_writes_csv_report_and_picture() {
     assert!(std::fs::read_to_string(out.join("report.md")).unwrap().contains("order l2"));
     assert!(std::fs::metadata(out.join("convergence.png")).unwrap().len() > 1000);
 }
+
+/// `optimize --method dec-error` lowers the DEC error it minimizes and reports it before and
+/// after; without `--problem` it refuses with exit 2 and says what is missing.
+#[test]
+fn dec_error_method_lowers_the_error_it_minimizes() {
+    let dir = tempfile::tempdir().unwrap();
+    let (mesh, out) = (dir.path().join("l.json"), dir.path().join("out.json"));
+    ok(&["generate", "lshape", "--vertices", "300", "--seed", "2", "-o", mesh.to_str().unwrap()]);
+    let (m, o) = (mesh.to_str().unwrap(), out.to_str().unwrap());
+    let v: Value = serde_json::from_str(&ok(&[
+        "optimize", m, "-o", o, "--method", "dec-error", "--problem", "lshape-corner", "--iters", "15", "--smooth-iters", "20", "--json",
+    ]))
+    .unwrap();
+    let e = &v["dec_error"];
+    let (before, after) = (e["initial"]["l2"].as_f64().unwrap(), e["final"]["l2"].as_f64().unwrap());
+    assert!(after < 0.8 * before, "L2 {before} -> {after}");
+    assert_eq!(v["inverted"], 0);
+    // The descent starts from the candidate with the lowest error and only goes down.
+    let starts: Vec<f64> = v["start_energies"].as_array().unwrap().iter().map(|p| p[1].as_f64().unwrap()).collect();
+    assert!(after * after <= starts.iter().cloned().fold(f64::INFINITY, f64::min) * (1.0 + 1e-12));
+    let refused = run(&["optimize", m, "-o", o, "--method", "dec-error"]);
+    assert_eq!(refused.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("needs --problem"), "{}", String::from_utf8_lossy(&refused.stderr));
+}
