@@ -265,6 +265,33 @@ pub fn gradient(
     Ok(assemble::into_gradient(value, &sums, wrt))
 }
 
+/// The density-weighted energy `Σ_Δ ρ(c_Δ) E_Δ` (`c_Δ` the centroid) and its gradient: the
+/// analytic kernel and the product rule, `∂(ρE)/∂x_i = ρ ∂E/∂x_i + E ∇ρ(c)/3`. `density`
+/// returns `ρ` and `∇ρ` at a point. This is how the HOT objectives honour a sizing field
+/// ([`crate::optimize::sizing`]): with `ρ = (h_ref/h)⁴` a triangle's energy, which scales like
+/// its size to the fourth, is measured in units of the local target spacing.
+pub fn density_weighted_gradient(
+    mesh: &LabeledMesh,
+    spec: &EnergySpec,
+    density: &(dyn Fn([f64; 2]) -> (f64, [f64; 2]) + Sync),
+    wrt: Wrt,
+    fixed: Option<&[bool]>,
+) -> Result<Gradient, EnergyError> {
+    let (value, sums) = pass::<f64, f64, 3>(mesh, spec, fixed, |_, v, f| {
+        let (e, mut g) = local::analytic(v, spec, f)?;
+        let (rho, d) = density([(v[0] + v[2] + v[4]) / 3.0, (v[1] + v[3] + v[5]) / 3.0]);
+        for gi in g.iter_mut() {
+            *gi *= rho;
+        }
+        for i in 0..3 {
+            g[2 * i] += e * d[0] / 3.0;
+            g[2 * i + 1] += e * d[1] / 3.0;
+        }
+        Ok((rho * e, assemble::slots(&g)))
+    })?;
+    Ok(assemble::into_gradient(value, &sums, wrt))
+}
+
 /// The exact gradient: exact sign factors, exact local gradients, exact sums.
 pub fn exact_gradient(
     mesh: &LabeledMesh,

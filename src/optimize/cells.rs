@@ -14,6 +14,7 @@
 //! - **ODT** (Chen–Xu's optimal Delaunay triangulation): the area-weighted mean of the
 //!   circumcenters of the vertex's triangles, `x_v = Σ_T |T| c_T / Σ_T |T|`.
 
+use super::sizing::SizingField;
 use crate::mesh::LabeledMesh;
 use rayon::prelude::*;
 
@@ -43,6 +44,30 @@ fn moments(poly: &[P]) -> (f64, f64, f64) {
         my += (p[1] + q[1]) * cr;
     }
     (a / 2.0, mx / 6.0, my / 6.0)
+}
+
+/// Mass and first moments `(∫ρ, ∫ρx, ∫ρy)` of a closed polygon under the density `ρ`: the
+/// polygon fanned from its vertex mean into signed triangles, each integrated by its centroid
+/// (exact for constant ρ; the smoothers' densities vary on the scale of many cells). Without a
+/// density, the shoelace moments exactly.
+fn density_moments(poly: &[P], density: Option<&SizingField>) -> (f64, f64, f64) {
+    let Some(field) = density else { return moments(poly) };
+    if poly.is_empty() {
+        return (0.0, 0.0, 0.0);
+    }
+    let k = poly.len() as f64;
+    let m = poly.iter().fold([0.0, 0.0], |a, p| [a[0] + p[0] / k, a[1] + p[1] / k]);
+    let (mut a, mut mx, mut my) = (0.0, 0.0, 0.0);
+    for i in 0..poly.len() {
+        let (p, q) = (poly[i], poly[(i + 1) % poly.len()]);
+        let t = area(m, p, q);
+        let g = [(m[0] + p[0] + q[0]) / 3.0, (m[1] + p[1] + q[1]) / 3.0];
+        let w = t * field.density(g);
+        a += w;
+        mx += w * g[0];
+        my += w * g[1];
+    }
+    (a, mx, my)
 }
 
 /// Sutherland–Hodgman: `subject` clipped by the convex counter-clockwise `clip`.
@@ -154,13 +179,17 @@ fn cell(mesh: &LabeledMesh, stars: &Stars, v: usize) -> Vec<P> {
     stars.star[v].iter().map(|&t| circumcenter(mesh, t)).collect()
 }
 
-/// Lloyd's target for interior vertex `v`: the centroid of its Voronoi cell within the domain.
-pub fn lloyd_target(mesh: &LabeledMesh, stars: &Stars, loops: &[Vec<P>], v: usize) -> Option<P> {
+/// Lloyd's target for interior vertex `v`: the centroid of its Voronoi cell within the domain,
+/// under the sizing field's density `ρ = h⁻⁴` when there is one ([`super::sizing`]).
+pub fn lloyd_target(mesh: &LabeledMesh, stars: &Stars, loops: &[Vec<P>], v: usize, density: Option<&SizingField>) -> Option<P> {
     let poly = cell(mesh, stars, v);
     let (a, mx, my) = if stars.near_boundary[v] {
-        loops.iter().map(|lp| moments(&clip(lp, &poly))).fold((0.0, 0.0, 0.0), |s, m| (s.0 + m.0, s.1 + m.1, s.2 + m.2))
+        loops
+            .iter()
+            .map(|lp| density_moments(&clip(lp, &poly), density))
+            .fold((0.0, 0.0, 0.0), |s, m| (s.0 + m.0, s.1 + m.1, s.2 + m.2))
     } else {
-        moments(&poly)
+        density_moments(&poly, density)
     };
     (a > 0.0 && mx.is_finite() && my.is_finite()).then(|| [mx / a, my / a])
 }
@@ -180,13 +209,17 @@ pub fn laplacian_target(mesh: &LabeledMesh, stars: &Stars, v: usize) -> Option<P
     (n > 0.0 && sx.is_finite() && sy.is_finite()).then(|| [sx / n, sy / n])
 }
 
-/// ODT's target for interior vertex `v`.
-pub fn odt_target(mesh: &LabeledMesh, stars: &Stars, v: usize) -> Option<P> {
+/// ODT's target for interior vertex `v`; with a sizing field, each triangle's area is weighted
+/// by `h⁻³` at its centroid (Chen's density-weighted ODT, with the exponent that keeps the
+/// spacing: `super::sizing`).
+pub fn odt_target(mesh: &LabeledMesh, stars: &Stars, v: usize, density: Option<&SizingField>) -> Option<P> {
     let tris = mesh.topology.triangles();
     let (mut s, mut sx, mut sy) = (0.0, 0.0, 0.0);
     for &t in &stars.star[v] {
         let [a, b, c] = tris[t].map(|x| mesh.point(x));
-        let (ar, cc) = (area(a, b, c), circumcenter(mesh, t));
+        // h⁻³, not Lloyd's h⁻⁴: see the note on ODT in `super::sizing`.
+        let rho = density.map_or(1.0, |f| f.h([(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0]).powi(-3));
+        let (ar, cc) = (area(a, b, c) * rho, circumcenter(mesh, t));
         s += ar;
         sx += ar * cc[0];
         sy += ar * cc[1];

@@ -17,6 +17,7 @@
 use super::log::IterRow;
 use super::moves::MoveOptions;
 use super::retri::Retriangulator;
+use super::sizing::{SharedSizing, SizingField};
 use super::smooth::{smooth, SmoothOptions, Smoother};
 use super::{optimize_until, FixedVertices, Goal, Objective, OptimizeError, OptimizeOptions, StopReason};
 use crate::energy::{energy, EnergySpec};
@@ -186,6 +187,18 @@ pub fn run_method_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut sup
     }
     let fixed = boundary_mask(mesh);
     let initial_energy = energy::<f64>(mesh, &o.spec)?;
+    // The sizing field comes from this input, once, for every stage (warm starts and descent).
+    let field = SizingField::of(mesh, o.smooth.sizing).map(|f| SharedSizing(std::sync::Arc::new(f)));
+    let loop_options = {
+        let mut lo = o.loop_options();
+        if lo.goal == Goal::Energy && field.is_some() {
+            lo.sizing = field.clone();
+            // The moves judge a patch by the plain energy; with a sizing field they would
+            // accept what the weighted objective rejects.
+            lo.moves = None;
+        }
+        lo
+    };
     let smoother = |kind: Smoother, observe: &mut super::Observer<'_>| smooth(mesh, kind, &fixed, &o.spec, &o.smooth, observe);
     let finish = |method: Method,
                   out: LabeledMesh,
@@ -217,7 +230,7 @@ pub fn run_method_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut sup
             finish(o.method, out, rows, None, Vec::new(), Vec::new(), reason)
         }
         Method::Hot => {
-            let r = optimize_until(mesh, &o.loop_options(), &mut *observe)?;
+            let r = optimize_until(mesh, &loop_options, &mut *observe)?;
             let rows = r.history.iter().map(|h| h.row.clone()).collect();
             finish(o.method, r.mesh, rows, None, Vec::new(), Vec::new(), Some(r.reason))
         }
@@ -225,11 +238,16 @@ pub fn run_method_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut sup
             Err(OptimizeError::Options("dec-error needs a problem with a known solution to minimize the error of".into()))
         }
         Method::Nsh | Method::DecError => {
-            let loop_options = o.loop_options();
             // Candidate starts are ranked by the objective the descent minimizes.
             let rank = |m: &LabeledMesh| -> Result<f64, OptimizeError> {
                 match loop_options.goal {
-                    Goal::Energy => Ok(energy::<f64>(m, &o.spec)?),
+                    Goal::Energy => match &loop_options.sizing {
+                        None => Ok(energy::<f64>(m, &o.spec)?),
+                        Some(f) => {
+                            let density = |p: [f64; 2]| f.0.relative_density_and_gradient(p);
+                            Ok(crate::grad::density_weighted_gradient(m, &o.spec, &density, crate::grad::Wrt::Weights, None)?.value)
+                        }
+                    },
                     #[cfg(feature = "solver")]
                     Goal::DecError(goal) => Ok(crate::dec::dec_error(m, &goal)?),
                 }

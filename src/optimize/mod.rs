@@ -69,12 +69,14 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)]
 
 pub mod cells;
+pub mod graded;
 mod lbfgs;
 pub mod line_search;
 pub mod log;
 pub mod method;
 pub mod moves;
 pub mod retri;
+pub mod sizing;
 pub mod smooth;
 pub mod study_meshes;
 pub mod tri;
@@ -155,6 +157,9 @@ pub struct OptimizeOptions {
     pub moves: Option<MoveOptions>,
     /// What is minimized: the energy `spec` (default) or the DEC error of a problem.
     pub goal: Goal,
+    /// A sizing field the energy honours: `Σ_Δ ρ(c_Δ) E_Δ` with `ρ = (h_ref/h)⁴`
+    /// ([`crate::grad::density_weighted_gradient`]); `None`: the plain energy.
+    pub sizing: Option<sizing::SharedSizing>,
 }
 
 /// The function the loop minimizes.
@@ -205,6 +210,7 @@ impl OptimizeOptions {
             retriangulator: Retriangulator::ConvexHull,
             moves: None,
             goal: Goal::Energy,
+            sizing: None,
         }
     }
 }
@@ -411,7 +417,13 @@ impl Ctx<'_> {
         };
         let (value, grad_x, grad_w) = match self.opts.goal {
             Goal::Energy => {
-                let g: Gradient = gradient(mesh, &self.opts.spec, GradMethod::Analytic, Self::wrt(block), mask)?;
+                let g: Gradient = match &self.opts.sizing {
+                    None => gradient(mesh, &self.opts.spec, GradMethod::Analytic, Self::wrt(block), mask)?,
+                    Some(field) => {
+                        let density = |p: [f64; 2]| field.0.relative_density_and_gradient(p);
+                        crate::grad::density_weighted_gradient(mesh, &self.opts.spec, &density, Self::wrt(block), mask)?
+                    }
+                };
                 (g.value, g.grad_x, g.grad_w)
             }
             #[cfg(feature = "solver")]

@@ -13,6 +13,7 @@
 use super::cells::{boundary_loops, laplacian_target, lloyd_target, odt_target, Stars};
 use super::log::{angles, IterRow};
 use super::retri::Retriangulator;
+use super::sizing::{Sizing, SizingField};
 use super::OptimizeError;
 use crate::energy::{energy, EnergySpec};
 use crate::mesh::{LabeledMesh, Labels};
@@ -46,11 +47,13 @@ pub struct SmoothOptions {
     pub iters: usize,
     /// Stop when no vertex moves more than `tol` mean edge lengths.
     pub tol: f64,
+    /// The spacing Lloyd and ODT keep (default: the input's; Laplacian smoothing has none).
+    pub sizing: Sizing,
 }
 
 impl Default for SmoothOptions {
     fn default() -> Self {
-        SmoothOptions { iters: 300, tol: 1e-5 }
+        SmoothOptions { iters: 300, tol: 1e-5, sizing: Sizing::Input }
     }
 }
 
@@ -84,6 +87,9 @@ pub fn smooth(
         .apply(mesh, &mesh.labels)
         .map_err(|e| OptimizeError::Smoother(format!("{}: the input cannot be made regular in its domain: {e}", kind.name())))?;
     let loops = boundary_loops(&current);
+    // The density is fixed from the smoother's input, once: the grading it was given.
+    let field = SizingField::of(mesh, opts.sizing);
+    let density = field.as_ref();
     let ell = super::mean_edge_length(&current);
     let mut rows = Vec::new();
     let free: Vec<usize> = (0..current.n_vertices()).filter(|&v| !fixed[v]).collect();
@@ -104,8 +110,8 @@ pub fn smooth(
                     return None;
                 }
                 match kind {
-                    Smoother::Lloyd => lloyd_target(&current, &stars, &loops, v),
-                    Smoother::Odt => odt_target(&current, &stars, v),
+                    Smoother::Lloyd => lloyd_target(&current, &stars, &loops, v, density),
+                    Smoother::Odt => odt_target(&current, &stars, v, density),
                     Smoother::Laplacian => laplacian_target(&current, &stars, v),
                 }
             })

@@ -31,6 +31,7 @@ mod landscape;
 mod optimize;
 mod optimize_c15;
 mod optimize_methods;
+mod optimize_sizing;
 mod plot_mesh;
 mod precision_auto;
 mod proofs_index;

@@ -34,7 +34,13 @@ square hole:
   3 1
 
 --jitter F moves each interior vertex by a uniform random offset of at most F·h (kept inside its
-star) and re-triangulates; --seed S fixes that randomness (ChaCha8: same seed, same mesh).";
+star) and re-triangulates; --seed S fixes that randomness (ChaCha8: same seed, same mesh).
+
+--grading R (square, disk, lshape) makes a graded mesh instead, as a mesher with a size field
+would: the spacing grows linearly from h0 at the origin (the L-shape's re-entrant corner) to R·h0
+at distance 1 and beyond. Boundary split by the local spacing, interior points by
+variable-radius dart throwing (seeded), constrained Delaunay, then 20 density-weighted Lloyd
+iterations that keep the grading.";
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum DomainKind {
@@ -57,7 +63,10 @@ pub struct GenerateArgs {
     /// Move interior vertices at random by up to F times the mean spacing (0 <= F < 1).
     #[arg(long, default_value_t = 0.0, value_name = "F")]
     pub jitter: f64,
-    /// Seed of the jitter.
+    /// A graded mesh: spacing R times larger at distance 1 from the origin than at it (R ≥ 1).
+    #[arg(long, value_name = "R")]
+    pub grading: Option<f64>,
+    /// Seed of the jitter (and of --grading's points).
     #[arg(long, default_value_t = 0, value_name = "S")]
     pub seed: u64,
     /// The mesh to write (.json, .node/.ele, .msh, .vtu).
@@ -81,7 +90,21 @@ pub fn cmd_generate(a: &GenerateArgs) -> Result<()> {
         (DomainKind::Lshape, None) => DomainSpec::LShape,
     };
     let source = a.file.as_ref().map_or_else(|| spec.name().to_string(), |f| f.display().to_string());
-    let mesh = generate(&spec, a.vertices, a.jitter, a.seed).with_context(|| format!("{source}: generating a mesh"))?;
+    let mesh = match a.grading {
+        None => generate(&spec, a.vertices, a.jitter, a.seed).with_context(|| format!("{source}: generating a mesh"))?,
+        Some(_) if a.jitter != 0.0 => anyhow::bail!("--grading and --jitter: a graded mesh is not jittered (its points are random already)"),
+        Some(r) => {
+            let domain = match a.domain {
+                DomainKind::Square => hotmesh::dec::Domain::Square,
+                DomainKind::Disk => hotmesh::dec::Domain::Disk,
+                DomainKind::Lshape => hotmesh::dec::Domain::Lshape,
+                DomainKind::Polygon => anyhow::bail!("--grading is for square, disk and lshape"),
+            };
+            hotmesh::optimize::graded::graded_domain(domain, a.vertices, r, a.seed)
+                .map_err(anyhow::Error::msg)
+                .with_context(|| format!("{source}: generating a graded mesh"))?
+        }
+    };
     super::output::write_atomic(&a.output, |tmp| Ok(save(tmp, &mesh, &[])?))?;
     let boundary = mesh.topology.boundary_edges().count();
     if a.json {
@@ -93,6 +116,7 @@ pub fn cmd_generate(a: &GenerateArgs) -> Result<()> {
             "triangles": mesh.n_triangles(),
             "boundary_edges": boundary,
             "jitter": a.jitter,
+            "grading": a.grading,
             "seed": a.seed,
             "output": a.output.display().to_string(),
             "hotmesh_version": env!("CARGO_PKG_VERSION"),

@@ -9,6 +9,7 @@ use hotmesh::optimize::log::to_csv;
 use hotmesh::plot::energy_history;
 use hotmesh::optimize::study_meshes::StudyMesh;
 use hotmesh::dec::{manufactured_error, DecErrorGoal, ErrorNorm, Manufactured};
+use hotmesh::optimize::sizing::Sizing;
 use hotmesh::optimize::{run_method, Goal, IterRow, Method, MethodOptions, NshStart};
 use anyhow::{bail, Context, Result};
 use clap::Args;
@@ -54,6 +55,11 @@ pub struct OptimizeArgs {
     /// Most iterations of Lloyd/ODT (also for nsh's warm start).
     #[arg(long, default_value_t = 300)]
     pub smooth_iters: usize,
+    /// The spacing Lloyd and ODT keep (also as nsh's and dec-error's warm starts): input (the
+    /// input's own local spacing, smoothed; a graded mesh stays graded) or uniform (the
+    /// classical methods).
+    #[arg(long, value_enum, default_value = "input")]
+    pub sizing: Sizing,
     /// Where nsh's descent starts.
     #[arg(long, value_enum, default_value = "best")]
     pub nsh_start: NshStart,
@@ -154,6 +160,7 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
     o.iters = a.iters;
     o.smooth.iters = a.smooth_iters;
     o.nsh_start = a.nsh_start;
+    o.smooth.sizing = a.sizing;
     if let Some(w) = a.weights {
         o.optimize_weights = w;
     }

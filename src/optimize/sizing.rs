@@ -1,0 +1,285 @@
+//! Sizing fields: the local mesh spacing `h(x)` a method is asked to keep, and the density
+//! `ρ = h⁻⁴` the smoothers weight their targets with.
+//!
+//! **Why `h⁻⁴`.** In 2D a centroidal Voronoi tessellation with density `ρ` has cells of
+//! diameter `h ∝ ρ^{-1/4}` (Gersho's conjecture, proved in 2D: the cell energy `∫ρ|x − c|²`
+//! per cell scales like `ρ h⁴`, and equidistributing it over a fixed number of cells gives
+//! `ρ h⁴ = const`). The same equidistribution holds for ODT's interpolation error
+//! `∫ρ |u_I − u|` of `u = |x|²`, whose per-triangle value scales like `ρ |T| h²`
+//! (`proofs/sizing.md`). So `ρ = h⁻⁴` asks both for the spacing `h`, up to one global factor
+//! that the fixed vertex count decides.
+//!
+//! **ODT's exponent is 3.** ODT's density-weighted update `x = Σ ρ_Δ|Δ| c_Δ / Σ ρ_Δ|Δ|` is the
+//! exact minimizer of the weighted interpolation error only for constant `ρ` (it drops the
+//! derivatives of `ρ_Δ` with respect to the vertex). Its fixed points balance the first moments
+//! of the vertex's triangles, each pulling with weight `ρ|Δ| ∼ ρh²` at a lever arm `∼ h`, so
+//! they equidistribute `ρh³`: the spacing `h` needs `ρ = h⁻³`. Measured on a graded L-shape
+//! (2,999 vertices, spacing ×6 from the re-entrant corner outwards, 188 vertices within 0.1 of
+//! the corner): ODT keeps 188 with `h⁻³`, 232 with `h⁻⁴`, 155 with `h⁻²`, 82 unweighted;
+//! Lloyd keeps 171 with `h⁻⁴` (105 unweighted).
+//!
+//! **The HOT objectives** weight each triangle's energy by `ρ = (h_ref/h)⁴` at its centroid
+//! ([`crate::grad::density_weighted_gradient`]): a triangle's ★-HOT term scales like its size
+//! to the fourth, so `ρE_Δ` is the energy of the triangle measured in units of the local target
+//! spacing, and the same equidistribution as Lloyd's (`ρh⁴ = const`) keeps `h`.
+//!
+//! **`input`** (the methods' default) is the input mesh's own spacing: at each vertex the mean
+//! length of its edges, smoothed by a few Jacobi passes over the mesh graph (a jittered mesh's
+//! spacing is noisy, and `h⁻⁴` would amplify the noise fourfold), interpolated linearly in the
+//! input's triangles. It is fixed once, from the input: an optimizer never undoes the grading it
+//! was given, and never drifts towards its own.
+
+use crate::mesh::LabeledMesh;
+
+/// What spacing the methods keep.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
+#[serde(rename_all = "kebab-case")]
+pub enum Sizing {
+    /// The input mesh's local spacing, smoothed and interpolated.
+    Input,
+    /// Constant spacing: the classical, unweighted methods.
+    Uniform,
+}
+
+/// Jacobi passes that smooth the input's per-vertex spacing (each averages a vertex with the
+/// mean of its neighbours, half and half): about three rings of averaging.
+const SMOOTHING_PASSES: usize = 8;
+
+/// A spacing field on a background mesh: values at its vertices, linear in its triangles.
+#[derive(Clone, Debug)]
+pub struct SizingField {
+    points: Vec<[f64; 2]>,
+    triangles: Vec<[usize; 3]>,
+    h: Vec<f64>,
+    /// The mean of `h`.
+    h_ref: f64,
+    grid: Grid,
+}
+
+/// Triangles bucketed by the grid cells their bounding boxes touch.
+#[derive(Clone, Debug)]
+struct Grid {
+    lo: [f64; 2],
+    cell: f64,
+    dims: [usize; 2],
+    start: Vec<usize>,
+    items: Vec<usize>,
+}
+
+impl Grid {
+    fn cell_of(&self, p: [f64; 2]) -> [usize; 2] {
+        std::array::from_fn(|k| (((p[k] - self.lo[k]) / self.cell).floor().max(0.0) as usize).min(self.dims[k] - 1))
+    }
+    fn new(points: &[[f64; 2]], triangles: &[[usize; 3]]) -> Grid {
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for p in points {
+            for k in 0..2 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+        let side = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(f64::MIN_POSITIVE);
+        // About one triangle per cell.
+        let k = (triangles.len() as f64).sqrt().ceil().clamp(1.0, 4096.0);
+        let cell = side / k;
+        let dims = [((hi[0] - lo[0]) / cell) as usize + 1, ((hi[1] - lo[1]) / cell) as usize + 1];
+        let mut g = Grid { lo, cell, dims, start: vec![0; dims[0] * dims[1] + 1], items: Vec::new() };
+        let boxes: Vec<([usize; 2], [usize; 2])> = triangles
+            .iter()
+            .map(|t| {
+                let c = t.map(|v| g.cell_of(points[v]));
+                let a = [c.iter().map(|x| x[0]).min().unwrap(), c.iter().map(|x| x[1]).min().unwrap()];
+                let b = [c.iter().map(|x| x[0]).max().unwrap(), c.iter().map(|x| x[1]).max().unwrap()];
+                (a, b)
+            })
+            .collect();
+        for (a, b) in &boxes {
+            for j in a[1]..=b[1] {
+                for i in a[0]..=b[0] {
+                    g.start[j * dims[0] + i + 1] += 1;
+                }
+            }
+        }
+        for c in 0..dims[0] * dims[1] {
+            g.start[c + 1] += g.start[c];
+        }
+        let mut fill = g.start.clone();
+        g.items = vec![0; g.start[dims[0] * dims[1]]];
+        for (t, (a, b)) in boxes.iter().enumerate() {
+            for j in a[1]..=b[1] {
+                for i in a[0]..=b[0] {
+                    let c = j * dims[0] + i;
+                    g.items[fill[c]] = t;
+                    fill[c] += 1;
+                }
+            }
+        }
+        g
+    }
+}
+
+impl SizingField {
+    /// The field of `sizing` for `mesh` (`None` for uniform).
+    pub fn of(mesh: &LabeledMesh, sizing: Sizing) -> Option<SizingField> {
+        match sizing {
+            Sizing::Uniform => None,
+            Sizing::Input => Some(SizingField::input_spacing(mesh)),
+        }
+    }
+
+    /// The smoothed mean edge length at each vertex of `mesh`, interpolated in its triangles.
+    pub fn input_spacing(mesh: &LabeledMesh) -> SizingField {
+        let n = mesh.n_vertices();
+        let (mut sum, mut count) = (vec![0.0; n], vec![0usize; n]);
+        let mut neighbours: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for &[a, b] in mesh.topology.edges() {
+            let (a, b) = (a.index(), b.index());
+            let (p, q) = (mesh.labels.points[a], mesh.labels.points[b]);
+            let l = (p[0] - q[0]).hypot(p[1] - q[1]);
+            for (x, y) in [(a, b), (b, a)] {
+                sum[x] += l;
+                count[x] += 1;
+                neighbours[x].push(y);
+            }
+        }
+        let mut h: Vec<f64> = (0..n).map(|v| if count[v] > 0 { sum[v] / count[v] as f64 } else { 0.0 }).collect();
+        for _ in 0..SMOOTHING_PASSES {
+            h = (0..n)
+                .map(|v| {
+                    let nb = &neighbours[v];
+                    if nb.is_empty() {
+                        return h[v];
+                    }
+                    0.5 * h[v] + 0.5 * nb.iter().map(|&u| h[u]).sum::<f64>() / nb.len() as f64
+                })
+                .collect();
+        }
+        Self::from_values(mesh, h)
+    }
+
+    /// A field with the given spacing at each vertex of `mesh`.
+    pub fn from_values(mesh: &LabeledMesh, h: Vec<f64>) -> SizingField {
+        let points = mesh.labels.points.clone();
+        let triangles: Vec<[usize; 3]> = mesh.topology.triangles().iter().map(|t| t.map(|v| v.index())).collect();
+        let grid = Grid::new(&points, &triangles);
+        let h_ref = h.iter().sum::<f64>() / h.len().max(1) as f64;
+        SizingField { points, triangles, h, h_ref, grid }
+    }
+
+    /// `h(p)`: linear in the background triangle that contains `p`; outside every triangle
+    /// (a point on a curved boundary's chord, rounding), the value of the nearest triangle's
+    /// barycentric coordinates clamped to it.
+    pub fn h(&self, p: [f64; 2]) -> f64 {
+        self.h_and_gradient(p).0
+    }
+
+    /// `h(p)` and `∇h(p)` (constant in each background triangle; zero outside them, where the
+    /// value is clamped).
+    pub fn h_and_gradient(&self, p: [f64; 2]) -> (f64, [f64; 2]) {
+        let g = &self.grid;
+        let c = g.cell_of(p);
+        let cell = c[1] * g.dims[0] + c[0];
+        let bucket = &g.items[g.start[cell]..g.start[cell + 1]];
+        let all: Vec<usize>;
+        let candidates = if bucket.is_empty() {
+            all = (0..self.triangles.len()).collect();
+            &all
+        } else {
+            bucket
+        };
+        let mut best = (f64::NEG_INFINITY, f64::NAN, [0.0; 2]);
+        for &t in candidates {
+            let tri = self.triangles[t];
+            let [a, b, c] = tri.map(|v| self.points[v]);
+            let d = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+            let l1 = ((b[0] - p[0]) * (c[1] - p[1]) - (b[1] - p[1]) * (c[0] - p[0])) / d;
+            let l2 = ((c[0] - p[0]) * (a[1] - p[1]) - (c[1] - p[1]) * (a[0] - p[0])) / d;
+            let l = [l1, l2, 1.0 - l1 - l2];
+            let inside = l.iter().cloned().fold(f64::INFINITY, f64::min);
+            if inside > best.0 {
+                let clamped = l.map(|x| x.max(0.0));
+                let s: f64 = clamped.iter().sum();
+                let value = (0..3).map(|k| clamped[k] * self.h[tri[k]]).sum::<f64>() / s;
+                // ∇λ_k = perp(edge opposite k) / d, so ∇h = Σ h_k ∇λ_k.
+                let grad = if inside >= 0.0 {
+                    let [ha, hb, hc] = tri.map(|v| self.h[v]);
+                    [
+                        (ha * (b[1] - c[1]) + hb * (c[1] - a[1]) + hc * (a[1] - b[1])) / d,
+                        (ha * (c[0] - b[0]) + hb * (a[0] - c[0]) + hc * (b[0] - a[0])) / d,
+                    ]
+                } else {
+                    [0.0; 2]
+                };
+                best = (inside, value, grad);
+                if inside >= 0.0 {
+                    break;
+                }
+            }
+        }
+        (best.1, best.2)
+    }
+
+    /// `ρ(p) = h(p)⁻⁴`.
+    pub fn density(&self, p: [f64; 2]) -> f64 {
+        self.h(p).powi(-4)
+    }
+
+    /// The mean of `h` at the background vertices: the reference spacing of a dimensionless
+    /// density `(h_ref/h)⁴`.
+    pub fn mean_spacing(&self) -> f64 {
+        self.h_ref
+    }
+
+    /// `ρ = (h_ref/h)⁴` and `∇ρ = −4 ρ ∇h / h`, with `h_ref` the mean spacing.
+    pub fn relative_density_and_gradient(&self, p: [f64; 2]) -> (f64, [f64; 2]) {
+        let (h, g) = self.h_and_gradient(p);
+        let rho = (self.mean_spacing() / h).powi(4);
+        (rho, [-4.0 * rho * g[0] / h, -4.0 * rho * g[1] / h])
+    }
+}
+
+/// A shared sizing field in options that are compared and serialized: equal when it is the
+/// same field, serialized as a description.
+#[derive(Clone, Debug)]
+pub struct SharedSizing(pub std::sync::Arc<SizingField>);
+
+impl PartialEq for SharedSizing {
+    fn eq(&self, other: &Self) -> bool {
+        std::sync::Arc::ptr_eq(&self.0, &other.0)
+    }
+}
+
+impl serde::Serialize for SharedSizing {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&format!("the input's spacing on {} vertices", self.0.h.len()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_linear_field_is_reproduced_inside_and_clamped_outside() {
+        let mesh = crate::dec::unit_square_mesh(6, 0.3, 1);
+        let h: Vec<f64> = mesh.labels.points.iter().map(|p| 1.0 + 2.0 * p[0] + 3.0 * p[1]).collect();
+        let f = SizingField::from_values(&mesh, h);
+        for p in [[0.1, 0.2], [0.55, 0.45], [0.99, 0.01], [0.0, 0.0], [1.0, 1.0]] {
+            assert!((f.h(p) - (1.0 + 2.0 * p[0] + 3.0 * p[1])).abs() < 1e-12, "{p:?}");
+        }
+        // Outside the square: the nearest boundary's value.
+        assert!((f.h([1.2, 0.5]) - 4.5).abs() < 1e-12);
+        let (_, g) = f.h_and_gradient([0.3, 0.6]);
+        assert!((g[0] - 2.0).abs() < 1e-12 && (g[1] - 3.0).abs() < 1e-12, "{g:?}");
+    }
+
+    #[test]
+    fn the_input_spacing_of_a_uniform_grid_is_its_spacing() {
+        let mesh = crate::dec::unit_square_mesh(10, 0.0, 1);
+        let f = SizingField::input_spacing(&mesh);
+        // Edges of length 0.1 and diagonals 0.141: the mean at an interior vertex is between.
+        let h = f.h([0.5, 0.5]);
+        assert!(h > 0.1 && h < 0.1415, "{h}");
+    }
+}
