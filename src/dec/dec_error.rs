@@ -122,6 +122,7 @@ fn solved(
     mesh: &LabeledMesh,
     goal: &DecErrorGoal,
 ) -> Result<(Solved, super::DirichletSystem, super::stars::HodgeStars<f64>, super::solver::Factor), DecError> {
+    goal.problem.check_fits(mesh)?;
     let stars = finite_hodge_stars(mesh)?;
     let p = &mesh.labels.points;
     let f: Vec<f64> = p.iter().map(|&q| goal.problem.f(q)).collect();

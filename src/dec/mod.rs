@@ -59,6 +59,8 @@ pub use solver::{Backend, Factor, FillOrdering, SpdMatrix, Stage};
 pub use stars::{finite_hodge_stars, hodge_stars, triangle_stars, HodgeStars, TriangleStars};
 pub use meshes::{random_square, refined_domain, renumbered, shuffled, spatially_sorted, Domain};
 pub use summary::StarSummary;
+#[cfg(feature = "solver")]
+use norms::Manufactured as ManufacturedProblem;
 
 /// What can go wrong in the DEC pipeline.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -85,6 +87,8 @@ pub enum DecError {
     Residual { residual: f64, tol: f64 },
     #[error("the sparse solver failed: {0}")]
     Solver(String),
+    #[error("the problem {problem:?} does not fit this mesh: triangle {triangle}: {why}")]
+    ProblemDoesNotFit { problem: ManufacturedProblem, triangle: usize, why: String },
     #[error("input length {got}, expected {expected} (one value per vertex)")]
     Length { got: usize, expected: usize },
 }

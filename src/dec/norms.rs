@@ -58,6 +58,44 @@ impl Manufactured {
         -(uxx + uyy)
     }
 
+    /// Whether the solution is smooth on the mesh's domain, where DEC's error against it means
+    /// something: `lshape-corner`'s angle jumps across the positive x-axis (its branch cut,
+    /// which the L-shape's cut-out quadrant keeps outside the domain), and `log-radius` is
+    /// infinite at the origin. A triangle that crosses the cut, or that contains the origin
+    /// (for `log-radius`, closed: a vertex there too), is [`DecError::ProblemDoesNotFit`].
+    pub fn check_fits(self, mesh: &LabeledMesh) -> Result<(), DecError> {
+        let refuse = |t: usize, why: &str| {
+            Err(DecError::ProblemDoesNotFit { problem: self, triangle: t, why: why.to_string() })
+        };
+        for (t, tri) in mesh.topology.triangles().iter().enumerate() {
+            let p = tri.map(|v| mesh.labels.points[v.index()]);
+            match self {
+                Manufactured::LshapeCorner => {
+                    for k in 0..3 {
+                        let (a, b) = (p[k], p[(k + 1) % 3]);
+                        if (a[1] < 0.0 && b[1] > 0.0) || (a[1] > 0.0 && b[1] < 0.0) {
+                            let x = a[0] + (b[0] - a[0]) * (0.0 - a[1]) / (b[1] - a[1]);
+                            if x > 0.0 {
+                                return refuse(t, "it crosses the positive x-axis, where the solution's angle jumps from 2π to 0 (the problem is meant for the L-shape (-1,1)² minus [0,1]×[-1,0], re-entrant corner at the origin)");
+                            }
+                        }
+                    }
+                }
+                Manufactured::LogRadius => {
+                    let o = [0.0, 0.0];
+                    let side = |a: [f64; 2], b: [f64; 2]| crate::predicates::orient2d(a, b, o);
+                    let s = [side(p[0], p[1]), side(p[1], p[2]), side(p[2], p[0])];
+                    let ccw = crate::predicates::orient2d(p[0], p[1], p[2]);
+                    if s.iter().all(|x| *x != ccw.reverse()) {
+                        return refuse(t, "it contains the origin, where ln r is infinite (the problem is meant for a domain around a hole at the origin)");
+                    }
+                }
+                _ => {}
+            }
+        }
+        Ok(())
+    }
+
     pub fn u(self, p: [f64; 2]) -> f64 {
         self.u_at(p[0], p[1])
     }
@@ -153,6 +191,7 @@ pub fn error_norms(mesh: &LabeledMesh, stars: &HodgeStars<f64>, u_h: &[f64], pro
 /// The error of DEC's Poisson solve of `problem` on `mesh`: the stars (refused when not finite),
 /// the checked solve ([`solve_manufactured`]), the norms.
 pub fn manufactured_error(mesh: &LabeledMesh, problem: Manufactured) -> Result<ErrorNorms, DecError> {
+    problem.check_fits(mesh)?;
     let stars = super::stars::finite_hodge_stars(mesh)?;
     let sol = solve_manufactured(mesh, &stars, problem)?;
     Ok(error_norms(mesh, &stars, &sol.u, problem))

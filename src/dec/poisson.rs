@@ -194,6 +194,7 @@ pub fn solve_manufactured(
     stars: &HodgeStars<f64>,
     problem: Manufactured,
 ) -> Result<PoissonSolution, DecError> {
+    problem.check_fits(mesh)?;
     let f: Vec<f64> = mesh.labels.points.iter().map(|p| problem.f(*p)).collect();
     let g: Vec<f64> = mesh.labels.points.iter().map(|p| problem.u(*p)).collect();
     solve_dirichlet(mesh, stars, &f, &g)

@@ -87,6 +87,7 @@ pub fn cmd_poisson(session: &Session, a: &PoissonArgs) -> Result<()> {
     let mut stages = Vec::new();
     let loaded = Stage::timed(&mut stages, "load", || session.load_mesh(path))?;
     let m = &loaded.mesh;
+    a.problem.check_fits(m).with_context(|| format!("{}: --problem", path.display()))?;
     let stars = Stage::timed(&mut stages, "Hodge stars", || finite_hodge_stars(m)).with_context(|| format!("{}: Hodge stars", path.display()))?;
     let points = &m.labels.points;
     let sys = Stage::timed(&mut stages, "assembly", || {

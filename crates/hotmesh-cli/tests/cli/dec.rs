@@ -100,3 +100,22 @@ fn dec_error_method_lowers_the_error_it_minimizes() {
     assert_eq!(refused.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&refused.stderr).contains("needs --problem"), "{}", String::from_utf8_lossy(&refused.stderr));
 }
+
+/// `poisson` refuses, with exit 2 and the reason, a problem whose solution is not smooth on the
+/// mesh: the L-shape corner problem on the unit square (its branch cut crosses it) and ln r on
+/// a mesh through the origin. On the domains they are meant for they run.
+#[test]
+fn poisson_refuses_a_problem_that_does_not_fit_the_mesh() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = |n: &str| dir.path().join(n).to_str().unwrap().to_string();
+    ok(&["generate", "disk", "--vertices", "200", "-o", &path("disk.json")]);
+    ok(&["generate", "lshape", "--vertices", "200", "-o", &path("l.json")]);
+    for (mesh, problem, says) in [("disk.json", "lshape-corner", "positive x-axis"), ("disk.json", "log-radius", "origin"), ("l.json", "log-radius", "origin")] {
+        let out = run(&["poisson", &path(mesh), "--problem", problem]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{mesh} {problem}: {err}");
+        assert!(err.contains("does not fit") && err.contains(says), "{mesh} {problem}: {err}");
+    }
+    ok(&["poisson", &path("l.json"), "--problem", "lshape-corner"]);
+    ok(&["poisson", &path("disk.json"), "--problem", "sin-sin"]);
+}
