@@ -1,0 +1,206 @@
+#!/usr/bin/env python3
+"""How good can a mesh with N vertices be for DEC, and how much of that do the proxies reach?
+
+For four domains (square, disk, graded L-shape, square with a hole), each with the problem the
+DEC-error reference is optimized for and a second problem it is not, every method runs from
+the same seeded input: hotmesh's lloyd, odt, hot, nsh (default; cold: --nsh-start input;
+nsh-w: with weights), optimesh 0.8.7's Lloyd, CVT (full) and ODT run to convergence (from
+../shared/peers/, when importable), and `optimize --method dec-error` on the first problem (the
+DEC-optimal reference at this vertex count). Each result is judged by ★1-HOT, its minimum
+angle, and the Poisson L2 and max errors on both problems; for each method, the fraction of the
+input-to-limit L2 gap on the first problem that it closes.
+
+One command, seeded, no network: every run's command line and output is logged.
+
+    python3 scripts/dec_limit_study.py --vertices 2000 --out out/dec-limit-study
+
+Needs a release build (cargo build --release). The picture needs matplotlib, the peer rows
+need numpy and the peers' path (both optional: missing ones are reported, not faked).
+"""
+
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+PEERS = ROOT.parent / "shared" / "peers"
+
+DOMAINS = [
+    # name, generate arguments, problem optimized for, second problem
+    ("square", ["square"], "sin-sin", "harmonic"),
+    ("disk", ["disk"], "sin-sin", "harmonic"),
+    ("graded L", ["lshape", "--grading", "6"], "lshape-corner", "harmonic"),
+    ("holed square", ["polygon", "HOLED"], "log-radius", "harmonic"),
+]
+
+HOLED = "-1 -1\n1 -1\n1 1\n-1 1\nhole\n-0.25 -0.25\n-0.25 0.25\n0.25 0.25\n0.25 -0.25\n"
+
+
+class Runner:
+    def __init__(self, hotmesh, log):
+        self.hotmesh, self.log = hotmesh, log
+
+    def __call__(self, *args, json_out=True):
+        cmd = [str(self.hotmesh), *map(str, args)]
+        t0 = time.perf_counter()
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        dt = time.perf_counter() - t0
+        with open(self.log, "a") as f:
+            f.write(f"$ {' '.join(cmd)}\n# exit {r.returncode}, {dt:.2f} s\n{r.stdout[-4000:]}{r.stderr[-4000:]}\n")
+        if r.returncode != 0:
+            raise RuntimeError(f"{' '.join(cmd)}: exit {r.returncode}: {r.stderr.strip()[-500:]}")
+        return (json.loads(r.stdout) if json_out else r.stdout), dt
+
+
+def peer_run(method, mesh_path, out_path, steps):
+    """optimesh 0.8.7 on the mesh, boundary fixed, to its tolerance or `steps`."""
+    sys.path[:0] = [str(PEERS / p) for p in ("mp", "om", "stub")]
+    import numpy as np
+    import optimesh
+
+    m = json.load(open(mesh_path))
+    X, C = np.array(m["points"], dtype=float), np.array(m["triangles"], dtype=int)
+    t0 = time.perf_counter()
+    Xo, Co = optimesh.optimize_points_cells(X, C, method, 1e-9, steps)
+    dt = time.perf_counter() - t0
+    json.dump({"points": Xo.tolist(), "triangles": Co.tolist()}, open(out_path, "w"))
+    return dt
+
+
+def judge(run, path, problems):
+    e, _ = run("energy", path, "--json")
+    info = {"hot1": e.get("value"), "hot1_rel_err": e.get("relative_error_bound")}
+    m = json.load(open(path))
+    P, T = m["points"], m["triangles"]
+    lo = 180.0
+    for t in T:
+        for k in range(3):
+            a, b, c = P[t[k]], P[t[(k + 1) % 3]], P[t[(k + 2) % 3]]
+            u, v = (b[0] - a[0], b[1] - a[1]), (c[0] - a[0], c[1] - a[1])
+            lo = min(lo, math.degrees(abs(math.atan2(u[0] * v[1] - u[1] * v[0], u[0] * v[0] + u[1] * v[1]))))
+    info["min_angle_deg"] = lo
+    for k, p in enumerate(problems):
+        try:
+            s, _ = run("poisson", path, "--problem", p, "--json")
+            info[f"l2_{k}"], info[f"max_{k}"] = s.get("l2") or s.get("l2_abs"), s.get("max")
+        except RuntimeError as err:
+            info[f"l2_{k}"] = info[f"max_{k}"] = None
+            info[f"error_{k}"] = str(err)
+    return info
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--vertices", type=int, default=2000)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--iters", type=int, default=200)
+    ap.add_argument("--peer-steps", type=int, default=1000)
+    ap.add_argument("--out", default="out/dec-limit-study")
+    ap.add_argument("--hotmesh", default=str(ROOT / "target" / "release" / "hotmesh"))
+    ap.add_argument("--domains", default=",".join(d[0] for d in DOMAINS))
+    a = ap.parse_args()
+    out = Path(a.out)
+    (out / "meshes").mkdir(parents=True, exist_ok=True)
+    log = out / "runs.log"
+    log.write_text(f"# dec_limit_study.py --vertices {a.vertices} --seed {a.seed} --iters {a.iters}\n")
+    run = Runner(a.hotmesh, log)
+    version = run("--version", json_out=False)[0].strip()
+    (out / "holed.poly").write_text(HOLED)
+    rows = []
+    wanted = a.domains.split(",")
+    for name, gen, p0, p1 in [d for d in DOMAINS if d[0] in wanted]:
+        slug = name.replace(" ", "-")
+        inp = out / "meshes" / f"{slug}-input.json"
+        gen = [str(out / "holed.poly") if g == "HOLED" else g for g in gen]
+        run("generate", *gen, "-n", a.vertices, "--seed", a.seed, "-o", inp, json_out=False)
+        methods = [
+            ("input", None),
+            ("lloyd", ["--method", "lloyd"]),
+            ("odt", ["--method", "odt"]),
+            ("hot", ["--method", "hot"]),
+            ("nsh", []),
+            ("nsh cold", ["--nsh-start", "input"]),
+            ("nsh-w", ["--weights", "true"]),
+            ("lloyd uniform", ["--method", "lloyd", "--sizing", "uniform"]),
+            ("dec-error", ["--method", "dec-error", "--problem", p0]),
+        ]
+        results = []
+        for label, extra in methods:
+            path = inp if extra is None else out / "meshes" / f"{slug}-{label.replace(' ', '-')}.json"
+            dt = 0.0
+            if extra is not None:
+                try:
+                    _, dt = run("optimize", inp, "-o", path, "--iters", a.iters, *extra, "--json")
+                except RuntimeError as err:
+                    results.append({"mesh": name, "method": label, "error": str(err)})
+                    continue
+            results.append({"mesh": name, "method": label, "time_s": dt, **judge(run, path, (p0, p1))})
+        for label, method in [("optimesh lloyd", "lloyd"), ("optimesh cvt-full", "cvt-full"), ("optimesh odt", "odt-fixed-point")]:
+            path = out / "meshes" / f"{slug}-{label.replace(' ', '-')}.json"
+            try:
+                dt = peer_run(method, inp, path, a.peer_steps)
+                results.append({"mesh": name, "method": label, "time_s": dt, **judge(run, path, (p0, p1))})
+            except Exception as err:  # noqa: BLE001 - a peer that cannot run is reported, not faked
+                results.append({"mesh": name, "method": label, "error": f"{type(err).__name__}: {err}"})
+        base = next(r for r in results if r["method"] == "input")
+        limit = next((r for r in results if r["method"] == "dec-error" and r.get("l2_0")), None)
+        for r in results:
+            r["problems"] = [p0, p1]
+            if limit and r.get("l2_0") is not None and base["l2_0"] != limit["l2_0"]:
+                r["gap_closed"] = (base["l2_0"] - r["l2_0"]) / (base["l2_0"] - limit["l2_0"])
+        rows += results
+        print(f"{name}: done", file=sys.stderr)
+    report = {"vertices": a.vertices, "seed": a.seed, "iters": a.iters, "peer_steps": a.peer_steps, "hotmesh": version, "rows": rows}
+    (out / "report.json").write_text(json.dumps(report, indent=1))
+    fmt = lambda x, f="{:.3e}": "—" if x is None else f.format(x)  # noqa: E731
+    lines = [
+        f"# DEC-limit study ({version}; {a.vertices} vertices, seed {a.seed}, {a.iters} iterations, peers to 1e-9 or {a.peer_steps} steps)",
+        "",
+        "| mesh | method | ★1-HOT | min angle | L2 (P1) | max (P1) | L2 (P2) | max (P2) | gap closed (L2, P1) | time (s) |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        if "error" in r:
+            lines.append(f"| {r['mesh']} | {r['method']} | failed: {r['error'][:120]} |||||||| |")
+            continue
+        lines.append(
+            f"| {r['mesh']} ({r['problems'][0]}; {r['problems'][1]}) | {r['method']} | {fmt(r['hot1'])} | {r['min_angle_deg']:.1f}° | {fmt(r['l2_0'])} | {fmt(r['max_0'])} | "
+            f"{fmt(r['l2_1'])} | {fmt(r['max_1'])} | {fmt(r.get('gap_closed'), '{:.2f}')} | {r['time_s']:.1f} |"
+        )
+    (out / "report.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        names = [d[0] for d in DOMAINS if d[0] in wanted]
+        fig, axes = plt.subplots(1, len(names), figsize=(4.5 * len(names), 4.2), squeeze=False)
+        for ax, name in zip(axes[0], names):
+            rs = [r for r in rows if r["mesh"] == name and r.get("l2_0") is not None]
+            labels = [r["method"] for r in rs]
+            ax.scatter(range(len(rs)), [r["l2_0"] for r in rs], color="k")
+            lim = [r for r in rs if r["method"] == "dec-error"]
+            if lim:
+                ax.axhline(lim[0]["l2_0"], color="tab:red", ls="--", label="DEC-optimal (dec-error)")
+            ax.axhline(rs[0]["l2_0"], color="tab:gray", ls=":", label="input")
+            ax.set_yscale("log")
+            ax.set_xticks(range(len(rs)), labels, rotation=70, fontsize=7)
+            ax.set_title(f"{name}: {rs[0]['problems'][0]}", fontsize=9)
+            ax.set_ylabel("Poisson L2 error")
+            ax.legend(fontsize=7)
+        fig.suptitle(f"{version}, {a.vertices} vertices, seed {a.seed}", fontsize=8)
+        fig.tight_layout()
+        fig.savefig(out / "dec_limit.png", dpi=120)
+    except ImportError:
+        print("matplotlib is not installed: no picture", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
