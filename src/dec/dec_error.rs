@@ -8,7 +8,9 @@
 //! boundary), the error functional is
 //!
 //! `J(θ) = Σ_{v ∈ I} ⋆0_v φ(e_v)`, `e_v = u_h(v) − u(x_v)`, `φ(e) = e²` (the square of the
-//! ⋆0-weighted L2 norm) or `|e|^p` (a smooth surrogate of the max norm for large `p`),
+//! ⋆0-weighted L2 norm) or `|e|^p` (a smooth surrogate of the max norm for large `p`), or
+//! `J = ∫_Ω (Π u_h − u)²` ([`ErrorNorm::Field`], the reference's default: the nodal norms can be
+//! fitted nearly to zero, see there),
 //!
 //! and `θ` are the positions and weights. With `A = L_II` (symmetric) and the adjoint `λ` solving
 //! `A λ = ∂J/∂u_I = ⋆0 φ'(e)` by the same Cholesky factor,
@@ -29,7 +31,7 @@
 //! Per-triangle derivatives are computed in parallel and summed into the vertices in triangle
 //! order: the same bits on any thread count.
 
-use super::norms::Manufactured;
+use super::norms::{field_derivatives, field_l2_squared, Manufactured};
 use super::poisson::{dirichlet_system, RESIDUAL_TOL};
 use super::solver::BackendError;
 use super::stars::{finite_hodge_stars, triangle_stars};
@@ -47,12 +49,20 @@ pub enum ErrorNorm {
     L2,
     /// `J = Σ ⋆0 |e|^p` (`p ≥ 2`): `J^{1/p}` tends to the max norm as `p` grows.
     Power(u32),
+    /// `J = ∫_Ω (Π u_h − u)²`, `Π u_h` the piecewise-linear interpolant of the nodal values,
+    /// by a degree-5 rule in each triangle ([`super::norms::field_l2_squared`]). Unlike the nodal
+    /// norms it includes the interpolation error of `u`, which no placement of `N` vertices
+    /// removes: the nodal error alone has `N` values against `2N` coordinates and can be driven
+    /// to (nearly) zero, which makes the nodal "limit" a fit, not a mesh quality.
+    Field,
 }
 
 impl ErrorNorm {
-    /// `φ(e)` and `φ'(e)`.
+    /// `φ(e)` and `φ'(e)` of the nodal norms (zero for [`ErrorNorm::Field`], whose error is
+    /// not a sum over the vertices).
     fn phi(self, e: f64) -> (f64, f64) {
         match self {
+            ErrorNorm::Field => (0.0, 0.0),
             ErrorNorm::L2 => (e * e, 2.0 * e),
             ErrorNorm::Power(p) => {
                 let a = e.abs().powi(p as i32 - 1);
@@ -63,13 +73,14 @@ impl ErrorNorm {
     /// The norm from `J`: `J^{1/2}` or `J^{1/p}`.
     pub fn norm_of(self, j: f64) -> f64 {
         match self {
-            ErrorNorm::L2 => j.sqrt(),
+            ErrorNorm::L2 | ErrorNorm::Field => j.sqrt(),
             ErrorNorm::Power(p) => j.powf(1.0 / p as f64),
         }
     }
     pub fn name(self) -> String {
         match self {
             ErrorNorm::L2 => "l2".into(),
+            ErrorNorm::Field => "l2-field".into(),
             ErrorNorm::Power(p) => format!("p{p}"),
         }
     }
@@ -80,9 +91,10 @@ impl std::str::FromStr for ErrorNorm {
     fn from_str(s: &str) -> Result<Self, String> {
         match s {
             "l2" => Ok(ErrorNorm::L2),
+            "l2-field" => Ok(ErrorNorm::Field),
             _ => match s.strip_prefix('p').and_then(|p| p.parse::<u32>().ok()) {
                 Some(p) if (2..=64).contains(&p) => Ok(ErrorNorm::Power(p)),
-                _ => Err(format!("unknown error norm {s:?}: expected l2 or pN with 2 ≤ N ≤ 64 (e.g. p16)")),
+                _ => Err(format!("unknown error norm {s:?}: expected l2, l2-field or pN with 2 ≤ N ≤ 64 (e.g. p16)")),
             },
         }
     }
@@ -145,6 +157,9 @@ fn solved(
         value += stars.star0[v] * goal.norm.phi(e).0;
         errors.push(e);
     }
+    if goal.norm == ErrorNorm::Field {
+        value = field_l2_squared(mesh, &u_full, goal.problem);
+    }
     Ok((Solved { u_full, errors, value, residual }, sys, stars, factor))
 }
 
@@ -169,8 +184,14 @@ pub fn dec_error_gradient(mesh: &LabeledMesh, goal: &DecErrorGoal, fixed: Option
     let (s, sys, stars, factor) = solved(mesh, goal)?;
     let n = mesh.n_vertices();
     let points = &mesh.labels.points;
-    // The adjoint: A λ = ⋆0 φ'(e).
-    let rhs: Vec<f64> = sys.interior.iter().zip(&s.errors).map(|(&v, &e)| stars.star0[v] * goal.norm.phi(e).1).collect();
+    // The field norm's explicit derivatives, per triangle: by the nodal values and by the
+    // positions (the quadrature points and the area move with the vertices).
+    let field = (goal.norm == ErrorNorm::Field).then(|| field_derivatives(mesh, &s.u_full, goal.problem, &mesh.topology.boundary_vertex_mask()));
+    // The adjoint: A λ = ∂J/∂u_I (⋆0 φ'(e) for the nodal norms).
+    let rhs: Vec<f64> = match &field {
+        None => sys.interior.iter().zip(&s.errors).map(|(&v, &e)| stars.star0[v] * goal.norm.phi(e).1).collect(),
+        Some((du, _)) => sys.interior.iter().map(|&v| du[v]).collect(),
+    };
     let lambda = factor.solve(&rhs).map_err(|e| DecError::Solver(e.to_string()))?;
     let adjoint_residual = checked_residual(&sys, &lambda, &rhs)?;
     let mut lambda_full = vec![0.0; n];
@@ -207,6 +228,12 @@ pub fn dec_error_gradient(mesh: &LabeledMesh, goal: &DecErrorGoal, fixed: Option
             grad_x[v][0] += d[2 * i];
             grad_x[v][1] += d[2 * i + 1];
             grad_w[v] += d[6 + i];
+        }
+    }
+    if let Some((_, dx)) = &field {
+        for (g, d) in grad_x.iter_mut().zip(dx) {
+            g[0] += d[0];
+            g[1] += d[1];
         }
     }
     // The problem's data moves with the vertices.

@@ -154,6 +154,9 @@ pub struct ErrorNorms {
     pub l2_abs: f64,
     /// `max_v |e_v|`.
     pub max: f64,
+    /// `sqrt(∫_Ω (Π u_h − u)²)`: the error of the piecewise-linear interpolant of the nodal
+    /// values over the whole domain ([`field_l2_squared`]), interpolation error included.
+    pub l2_field: f64,
     /// Interior vertices with `⋆0 ≤ 0`.
     pub nonpositive_star0_interior: usize,
 }
@@ -184,8 +187,93 @@ pub fn error_norms(mesh: &LabeledMesh, stars: &HodgeStars<f64>, u_h: &[f64], pro
         l2: (bad == 0 && s >= 0.0).then(|| s.sqrt()),
         l2_abs: s_abs.sqrt(),
         max,
+        l2_field: field_l2_squared(mesh, u_h, problem).sqrt(),
         nonpositive_star0_interior: bad,
     }
+}
+
+/// Radon's 7-point rule, exact for degree 5 on a triangle: barycentric coordinates and weights
+/// (summing to 1; multiply by the area).
+fn radon7() -> [([f64; 3], f64); 7] {
+    let s = 15f64.sqrt();
+    let (a, b) = ((6.0 - s) / 21.0, (6.0 + s) / 21.0);
+    let (wa, wb) = ((155.0 - s) / 1200.0, (155.0 + s) / 1200.0);
+    [
+        ([1.0 / 3.0; 3], 9.0 / 40.0),
+        ([a, a, 1.0 - 2.0 * a], wa),
+        ([a, 1.0 - 2.0 * a, a], wa),
+        ([1.0 - 2.0 * a, a, a], wa),
+        ([b, b, 1.0 - 2.0 * b], wb),
+        ([b, 1.0 - 2.0 * b, b], wb),
+        ([1.0 - 2.0 * b, b, b], wb),
+    ]
+}
+
+/// One triangle's `∫ (Π u_h − u)²` and its derivatives by the three nodal values and the
+/// three positions (nodal values held; a boundary vertex's value is `u(x)` and moves with it).
+fn field_triangle(p: [[f64; 2]; 3], u: [f64; 3], problem: Manufactured, boundary: [bool; 3]) -> (f64, [f64; 3], [[f64; 2]; 3]) {
+    let a2 = (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]);
+    let area = 0.5 * a2.abs();
+    let (mut e, mut du, mut dx) = (0.0, [0.0; 3], [[0.0; 2]; 3]);
+    for (l, w) in radon7() {
+        let y = [0, 1].map(|c| l[0] * p[0][c] + l[1] * p[1][c] + l[2] * p[2][c]);
+        let r = l[0] * u[0] + l[1] * u[1] + l[2] * u[2] - problem.u(y);
+        let gu = problem.grad_u(y);
+        e += w * r * r;
+        for k in 0..3 {
+            du[k] += area * w * 2.0 * r * l[k];
+            for c in 0..2 {
+                dx[k][c] -= area * w * 2.0 * r * gu[c] * l[k];
+            }
+        }
+    }
+    // ∂|A|/∂x_k: half of ∂(2A)/∂x_k = (y_{k+1} − y_{k+2}, x_{k+2} − x_{k+1}), with A's sign.
+    let sign = a2.signum();
+    for k in 0..3 {
+        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        dx[k][0] += 0.5 * sign * (p[i][1] - p[j][1]) * e;
+        dx[k][1] += 0.5 * sign * (p[j][0] - p[i][0]) * e;
+        if boundary[k] {
+            let g = problem.grad_u(p[k]);
+            dx[k][0] += du[k] * g[0];
+            dx[k][1] += du[k] * g[1];
+        }
+    }
+    (area * e, du, dx)
+}
+
+/// `∫_Ω (Π u_h − u)²`: the squared L2 norm of the piecewise-linear interpolant's error, Radon's
+/// degree-5 rule in each triangle, summed in triangle order.
+pub fn field_l2_squared(mesh: &LabeledMesh, u_nodal: &[f64], problem: Manufactured) -> f64 {
+    mesh.topology.triangles().iter().map(|t| {
+        let p = t.map(|v| mesh.labels.points[v.index()]);
+        field_triangle(p, t.map(|v| u_nodal[v.index()]), problem, [false; 3]).0
+    }).sum()
+}
+
+/// The derivatives of [`field_l2_squared`] by every nodal value and (explicitly) every
+/// position: per triangle in parallel, summed into the vertices in triangle order.
+pub fn field_derivatives(mesh: &LabeledMesh, u_nodal: &[f64], problem: Manufactured, boundary: &[bool]) -> (Vec<f64>, Vec<[f64; 2]>) {
+    use rayon::prelude::*;
+    let tris = mesh.topology.triangles();
+    let local: Vec<_> = tris
+        .par_iter()
+        .map(|t| {
+            let p = t.map(|v| mesh.labels.points[v.index()]);
+            field_triangle(p, t.map(|v| u_nodal[v.index()]), problem, t.map(|v| boundary[v.index()]))
+        })
+        .collect();
+    let n = mesh.n_vertices();
+    let (mut du, mut dx) = (vec![0.0; n], vec![[0.0; 2]; n]);
+    for (t, (_, a, b)) in tris.iter().zip(&local) {
+        for k in 0..3 {
+            let v = t[k].index();
+            du[v] += a[k];
+            dx[v][0] += b[k][0];
+            dx[v][1] += b[k][1];
+        }
+    }
+    (du, dx)
 }
 
 /// The error of DEC's Poisson solve of `problem` on `mesh`: the stars (refused when not finite),

@@ -151,7 +151,7 @@ fn row(mesh_id: Q4Mesh, variant: Q4Variant, mesh: &LabeledMesh, problem: Manufac
         hidden: mesh.topology.unreferenced_vertices().len(),
         hot1: e(&hot),
         hotbar1: e(&bar),
-        norms: ErrorNorms { l2: None, l2_abs: f64::NAN, max: f64::NAN, nonpositive_star0_interior: 0 },
+        norms: ErrorNorms { l2: None, l2_abs: f64::NAN, max: f64::NAN, l2_field: f64::NAN, nonpositive_star0_interior: 0 },
         solver: SolverMethod::Cholesky,
         residual: f64::NAN,
         nonpositive_star1: 0,

@@ -5,8 +5,8 @@
 //! differences on a 2k-vertex mesh.
 
 use hotmesh::dec::{
-    dec_error, dec_error_gradient, refined_domain, triangle_stars, unit_square_mesh, DecErrorGoal, Domain,
-    ErrorNorm, Manufactured,
+    dec_error, dec_error_gradient, refined_domain, triangle_stars, unit_square_mesh, DecErrorGoal, Domain, ErrorNorm,
+    Manufactured,
 };
 use hotmesh::mesh::LabeledMesh;
 use num_dual::{Dual64, DualNum};
@@ -18,10 +18,12 @@ use rand::{RngExt, SeedableRng};
 fn directional(mesh: &LabeledMesh, goal: &DecErrorGoal, dx: &[[f64; 2]], dw: &[f64]) -> Dual64 {
     let n = mesh.n_vertices();
     let t = Dual64::from_re(0.0).derivative();
-    let p: Vec<[Dual64; 2]> = (0..n).map(|v| {
-        let q = mesh.labels.points[v];
-        [t * dx[v][0] + q[0], t * dx[v][1] + q[1]]
-    }).collect();
+    let p: Vec<[Dual64; 2]> = (0..n)
+        .map(|v| {
+            let q = mesh.labels.points[v];
+            [t * dx[v][0] + q[0], t * dx[v][1] + q[1]]
+        })
+        .collect();
     let w: Vec<Dual64> = (0..n).map(|v| t * dw[v] + mesh.labels.weights[v]).collect();
     let topo = &mesh.topology;
     let mut star0 = vec![Dual64::from_re(0.0); n];
@@ -44,7 +46,10 @@ fn directional(mesh: &LabeledMesh, goal: &DecErrorGoal, dx: &[[f64; 2]], dw: &[f
     let m = interior.len();
     let zero = Dual64::from_re(0.0);
     let mut a = vec![vec![zero; m]; m];
-    let mut b: Vec<Dual64> = interior.iter().map(|&v| star0[v] * goal.problem.f_at(p[v][0], p[v][1])).collect();
+    let mut b: Vec<Dual64> = interior
+        .iter()
+        .map(|&v| star0[v] * goal.problem.f_at(p[v][0], p[v][1]))
+        .collect();
     for (e, [i, j]) in topo.edges().iter().enumerate() {
         let (i, j, s) = (i.index(), j.index(), star1[e]);
         for (x, y) in [(i, j), (j, i)] {
@@ -83,11 +88,43 @@ fn directional(mesh: &LabeledMesh, goal: &DecErrorGoal, dx: &[[f64; 2]], dw: &[f
         u[r] = s / a[r][r];
     }
     let mut j = zero;
+    if goal.norm == ErrorNorm::Field {
+        // ∫ (Π u_h − u)², by the same degree-5 rule written out again, in duals.
+        let mut nodal: Vec<Dual64> = (0..n).map(|v| goal.problem.u_at(p[v][0], p[v][1])).collect();
+        for (k, &v) in interior.iter().enumerate() {
+            nodal[v] = u[k];
+        }
+        let s15 = 15f64.sqrt();
+        let (a, b) = ((6.0 - s15) / 21.0, (6.0 + s15) / 21.0);
+        let (wa, wb) = ((155.0 - s15) / 1200.0, (155.0 + s15) / 1200.0);
+        let rule = [
+            ([1.0 / 3.0; 3], 9.0 / 40.0),
+            ([a, a, 1.0 - 2.0 * a], wa),
+            ([a, 1.0 - 2.0 * a, a], wa),
+            ([1.0 - 2.0 * a, a, a], wa),
+            ([b, b, 1.0 - 2.0 * b], wb),
+            ([b, 1.0 - 2.0 * b, b], wb),
+            ([1.0 - 2.0 * b, b, b], wb),
+        ];
+        for tri in topo.triangles() {
+            let [q0, q1, q2] = tri.map(|v| p[v.index()]);
+            let area2 = (q1[0] - q0[0]) * (q2[1] - q0[1]) - (q1[1] - q0[1]) * (q2[0] - q0[0]);
+            let area = if area2.re < 0.0 { -area2 } else { area2 } * 0.5;
+            for (l, w) in rule {
+                let y = [0, 1].map(|c| q0[c] * l[0] + q1[c] * l[1] + q2[c] * l[2]);
+                let r = nodal[tri[0].index()] * l[0] + nodal[tri[1].index()] * l[1] + nodal[tri[2].index()] * l[2]
+                    - goal.problem.u_at(y[0], y[1]);
+                j += area * r * r * w;
+            }
+        }
+        return j;
+    }
     for (k, &v) in interior.iter().enumerate() {
         let e = u[k] - goal.problem.u_at(p[v][0], p[v][1]);
         let phi = match goal.norm {
             ErrorNorm::L2 => e * e,
             ErrorNorm::Power(q) => (if e.re < 0.0 { -e } else { e }).powi(q as i32),
+            ErrorNorm::Field => unreachable!(),
         };
         j += star0[v] * phi;
     }
@@ -114,7 +151,7 @@ fn adjoint_gradient_equals_the_dual_number_derivative_of_a_dense_solve() {
     for (name, mesh) in &meshes {
         let n = mesh.n_vertices();
         for problem in problems {
-            for norm in [ErrorNorm::L2, ErrorNorm::Power(4)] {
+            for norm in [ErrorNorm::L2, ErrorNorm::Power(4), ErrorNorm::Field] {
                 let goal = DecErrorGoal { problem, norm };
                 let g = dec_error_gradient(mesh, &goal, None).unwrap();
                 let scale = g.grad_x.iter().flatten().chain(&g.grad_w).fold(0.0f64, |a, b| a.max(b.abs()));
@@ -135,7 +172,12 @@ fn adjoint_gradient_equals_the_dual_number_derivative_of_a_dense_solve() {
                             d.eps
                         );
                         if v == 0 && c == 0 {
-                            assert!((d.re - g.value).abs() <= 1e-10 * g.value.abs() + 1e-25, "J: dense {} sparse {}", d.re, g.value);
+                            assert!(
+                                (d.re - g.value).abs() <= 1e-10 * g.value.abs() + 1e-25,
+                                "J: dense {} sparse {}",
+                                d.re,
+                                g.value
+                            );
                         }
                     }
                 }
@@ -148,34 +190,50 @@ fn adjoint_gradient_equals_the_dual_number_derivative_of_a_dense_solve() {
 fn adjoint_gradient_agrees_with_central_differences_on_a_2k_mesh() {
     let mesh = refined_domain(Domain::Lshape, 2000, 5);
     assert!(mesh.n_vertices() > 1500, "{}", mesh.n_vertices());
-    let goal = DecErrorGoal { problem: Manufactured::LshapeCorner, norm: ErrorNorm::L2 };
-    let fixed = mesh.topology.boundary_vertex_mask();
-    let g = dec_error_gradient(&mesh, &goal, Some(&fixed)).unwrap();
-    assert_eq!(g.value, dec_error(&mesh, &goal).unwrap());
-    let free: Vec<usize> = (0..mesh.n_vertices()).filter(|&v| !fixed[v]).collect();
-    let mut rng = ChaCha8Rng::seed_from_u64(11);
-    let ell = (3.0 / mesh.n_vertices() as f64).sqrt();
-    for _ in 0..12 {
-        let v = free[rng.random_range(0..free.len())];
-        for c in 0..3 {
-            // Central differences in x, y (step 1e-6 ℓ) and in the weight (step 1e-6 ℓ²).
-            let (step, adjoint) = if c < 2 { (1e-6 * ell, g.grad_x[v][c]) } else { (1e-6 * ell * ell, g.grad_w[v]) };
-            let at = |s: f64| {
-                let mut m = mesh.clone();
-                if c < 2 {
-                    m.labels.points[v][c] += s;
+    for norm in [ErrorNorm::L2, ErrorNorm::Field] {
+        let goal = DecErrorGoal {
+            problem: Manufactured::LshapeCorner,
+            norm,
+        };
+        let fixed = mesh.topology.boundary_vertex_mask();
+        let g = dec_error_gradient(&mesh, &goal, Some(&fixed)).unwrap();
+        assert_eq!(g.value, dec_error(&mesh, &goal).unwrap());
+        let free: Vec<usize> = (0..mesh.n_vertices()).filter(|&v| !fixed[v]).collect();
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        let ell = (3.0 / mesh.n_vertices() as f64).sqrt();
+        for _ in 0..12 {
+            let v = free[rng.random_range(0..free.len())];
+            for c in 0..3 {
+                // Central differences in x, y (step 1e-6 ℓ) and in the weight (step 1e-6 ℓ²).
+                let (step, adjoint) = if c < 2 {
+                    (1e-6 * ell, g.grad_x[v][c])
                 } else {
-                    m.labels.weights[v] += s;
-                }
-                dec_error(&m, &goal).unwrap()
-            };
-            let fd = (at(step) - at(-step)) / (2.0 * step);
-            let scale = if c < 2 { &g.grad_x.iter().flatten().copied().collect::<Vec<_>>() } else { &g.grad_w };
-            let tol = 1e-5 * scale.iter().fold(0.0f64, |a, b| a.max(b.abs()));
-            assert!((fd - adjoint).abs() <= tol, "vertex {v} component {c}: fd {fd:e} adjoint {adjoint:e}");
+                    (1e-6 * ell * ell, g.grad_w[v])
+                };
+                let at = |s: f64| {
+                    let mut m = mesh.clone();
+                    if c < 2 {
+                        m.labels.points[v][c] += s;
+                    } else {
+                        m.labels.weights[v] += s;
+                    }
+                    dec_error(&m, &goal).unwrap()
+                };
+                let fd = (at(step) - at(-step)) / (2.0 * step);
+                let scale = if c < 2 {
+                    &g.grad_x.iter().flatten().copied().collect::<Vec<_>>()
+                } else {
+                    &g.grad_w
+                };
+                let tol = 1e-5 * scale.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+                assert!(
+                    (fd - adjoint).abs() <= tol,
+                    "vertex {v} component {c}: fd {fd:e} adjoint {adjoint:e}"
+                );
+            }
         }
+        // A fixed vertex has no position gradient; a free one usually does.
+        assert!(fixed.iter().zip(&g.grad_x).all(|(f, d)| !f || *d == [0.0; 2]));
+        assert!(g.grad_x.iter().any(|d| d[0] != 0.0));
     }
-    // A fixed vertex has no position gradient; a free one usually does.
-    assert!(fixed.iter().zip(&g.grad_x).all(|(f, d)| !f || *d == [0.0; 2]));
-    assert!(g.grad_x.iter().any(|d| d[0] != 0.0));
 }

@@ -20,7 +20,11 @@ fn every_method_keeps_the_grading_of_a_graded_l_shape() {
     let r = 0.2;
     let before = near_corner(&input, r);
     // Graded: the disk of radius 0.2 (1/60 of the L's area) holds far more than 1/60 of the vertices.
-    assert!(before as f64 > 4.0 * input.n_vertices() as f64 / 60.0, "{before} of {}", input.n_vertices());
+    assert!(
+        before as f64 > 4.0 * input.n_vertices() as f64 / 60.0,
+        "{before} of {}",
+        input.n_vertices()
+    );
     let run = |method: Method, sizing: Sizing| {
         let mut o = MethodOptions::new(method, EnergySpec::formula(Star::Star1));
         o.iters = 40;

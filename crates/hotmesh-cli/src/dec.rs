@@ -105,6 +105,7 @@ pub fn cmd_poisson(session: &Session, a: &PoissonArgs) -> Result<()> {
             "problem": a.problem,
             "l2": err.l2,
             "l2_abs": err.l2_abs,
+            "l2_field": err.l2_field,
             "max": err.max,
             "solver": format!("{:?}", sol.method),
             "backend": sol.backend,
@@ -124,8 +125,8 @@ pub fn cmd_poisson(session: &Session, a: &PoissonArgs) -> Result<()> {
     } else {
         let l2 = err.l2.map_or("undefined (some interior ⋆0 ≤ 0)".to_string(), |v| format!("{v:.3e}"));
         println!(
-            "{:?} on {} ({} interior vertices): L2 error {l2}, |⋆0|-L2 {:.3e}, max {:.3e}",
-            a.problem, loaded.source, sol.n_interior, err.l2_abs, err.max
+            "{:?} on {} ({} interior vertices): L2 error {l2}, |⋆0|-L2 {:.3e}, max {:.3e}, field L2 (interpolant, over the domain) {:.3e}",
+            a.problem, loaded.source, sol.n_interior, err.l2_abs, err.max, err.l2_field
         );
         let fill = match (sol.factor_nnz, sol.ordering) {
             (Some(nnz), Some(o)) => format!(", nnz(L) {nnz} ({o:?} order)"),

@@ -32,8 +32,9 @@ Lloyd's and ODT's results (--nsh-start).
   odt    Chen-Xu's optimal Delaunay triangulation update.
   laplacian  Laplacian smoothing: every free vertex to the mean of its neighbours (the oldest \
 smoother, a baseline below Lloyd and ODT).
-  dec-error  The DEC Poisson error of --problem itself (--error-norm: l2, or pN, a smooth \
-surrogate of the max norm), minimized by nsh's loop on its adjoint gradient (one Cholesky \
+  dec-error  The DEC Poisson error of --problem itself (--error-norm: l2-field, the default, \
+the L2 error of the interpolated solution over the domain; l2, nodal; pN, a smooth surrogate \
+of the max norm), minimized by nsh's loop on its adjoint gradient (one Cholesky \
 factorization, two solves per evaluation), from the best of the input, Lloyd's and ODT's \
 results by that error. A reference, not a mesher: it knows the solution, and answers how good \
 a mesh with this many vertices can be for this problem.
@@ -75,8 +76,13 @@ pub struct OptimizeArgs {
     /// method: the problem whose error is reported before and after).
     #[arg(long, value_enum)]
     pub problem: Option<Manufactured>,
-    /// dec-error: the norm of the error minimized: l2 (⋆0-weighted) or pN, Σ ⋆0 |e|^N.
-    #[arg(long, default_value = "l2")]
+    /// dec-error: the norm of the error minimized: l2-field (∫ (Π u_h − u)² over the domain,
+    /// Π u_h the piecewise-linear interpolant: interpolation error included), l2 (the
+    /// ⋆0-weighted nodal error) or pN (Σ ⋆0 |e|^N). The nodal norms have one value per vertex
+    /// against two coordinates, so they can be driven nearly to zero by fitting the vertices to
+    /// the problem: a fit, not a limit (2.95e-3 -> 5.3e-5 on a 600-vertex L, whose field error
+    /// is then 1.1e-3, twice the field optimum's 5.6e-4).
+    #[arg(long, default_value = "l2-field")]
     pub error_norm: ErrorNorm,
     /// Let nsh's moves remove a vertex without re-inserting it, when that lowers the energy.
     #[arg(long)]
@@ -248,12 +254,14 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
         if let (Some((i, f)), Some(problem)) = (dec_errors, a.problem) {
             let l2 = |e: &hotmesh::dec::ErrorNorms| e.l2.map_or(format!("{:.6e} (|⋆0|-weighted: some ⋆0 ≤ 0)", e.l2_abs), |x| format!("{x:.6e}"));
             println!(
-                "DEC error of {}: L2 {} -> {}, max {:.6e} -> {:.6e} (f64 solves, residuals checked)",
+                "DEC error of {}: L2 {} -> {}, max {:.6e} -> {:.6e}, field L2 {:.6e} -> {:.6e} (f64 solves, residuals checked)",
                 serde_json::to_value(problem)?.as_str().unwrap_or("?"),
                 l2(&i),
                 l2(&f),
                 i.max,
-                f.max
+                f.max,
+                i.l2_field,
+                f.l2_field
             );
         }
         eprintln!("wrote {}", a.output.display());

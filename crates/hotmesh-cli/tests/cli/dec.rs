@@ -90,7 +90,8 @@ fn dec_error_method_lowers_the_error_it_minimizes() {
     ]))
     .unwrap();
     let e = &v["dec_error"];
-    let (before, after) = (e["initial"]["l2"].as_f64().unwrap(), e["final"]["l2"].as_f64().unwrap());
+    // The default norm is the field L2 (interpolant over the domain).
+    let (before, after) = (e["initial"]["l2_field"].as_f64().unwrap(), e["final"]["l2_field"].as_f64().unwrap());
     assert!(after < 0.8 * before, "L2 {before} -> {after}");
     assert_eq!(v["inverted"], 0);
     // The descent starts from the candidate with the lowest error and only goes down.
