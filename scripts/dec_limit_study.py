@@ -88,8 +88,9 @@ def judge(run, path, problems):
         try:
             s, _ = run("poisson", path, "--problem", p, "--json")
             info[f"l2_{k}"], info[f"max_{k}"] = s.get("l2") or s.get("l2_abs"), s.get("max")
+            info[f"field_{k}"] = s.get("l2_field")
         except RuntimeError as err:
-            info[f"l2_{k}"] = info[f"max_{k}"] = None
+            info[f"l2_{k}"] = info[f"max_{k}"] = info[f"field_{k}"] = None
             info[f"error_{k}"] = str(err)
     return info
 
@@ -128,6 +129,7 @@ def main():
             ("nsh-w", ["--weights", "true"]),
             ("lloyd uniform", ["--method", "lloyd", "--sizing", "uniform"]),
             ("dec-error", ["--method", "dec-error", "--problem", p0]),
+            ("dec-error nodal", ["--method", "dec-error", "--problem", p0, "--error-norm", "l2"]),
         ]
         results = []
         for label, extra in methods:
@@ -148,11 +150,11 @@ def main():
             except Exception as err:  # noqa: BLE001 - a peer that cannot run is reported, not faked
                 results.append({"mesh": name, "method": label, "error": f"{type(err).__name__}: {err}"})
         base = next(r for r in results if r["method"] == "input")
-        limit = next((r for r in results if r["method"] == "dec-error" and r.get("l2_0")), None)
+        limit = next((r for r in results if r["method"] == "dec-error" and r.get("field_0")), None)
         for r in results:
             r["problems"] = [p0, p1]
-            if limit and r.get("l2_0") is not None and base["l2_0"] != limit["l2_0"]:
-                r["gap_closed"] = (base["l2_0"] - r["l2_0"]) / (base["l2_0"] - limit["l2_0"])
+            if limit and r.get("field_0") is not None and base["field_0"] != limit["field_0"]:
+                r["gap_closed"] = (base["field_0"] - r["field_0"]) / (base["field_0"] - limit["field_0"])
         rows += results
         print(f"{name}: done", file=sys.stderr)
     report = {"vertices": a.vertices, "seed": a.seed, "iters": a.iters, "peer_steps": a.peer_steps, "hotmesh": version, "rows": rows}
@@ -161,16 +163,20 @@ def main():
     lines = [
         f"# DEC-limit study ({version}; {a.vertices} vertices, seed {a.seed}, {a.iters} iterations, peers to 1e-9 or {a.peer_steps} steps)",
         "",
-        "| mesh | method | ★1-HOT | min angle | L2 (P1) | max (P1) | L2 (P2) | max (P2) | gap closed (L2, P1) | time (s) |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        "P1 is the problem dec-error is optimized for, P2 the second. L2 and max are nodal (⋆0-weighted); field L2 is the",
+        "interpolated solution's error over the domain (what dec-error minimizes by default). Gap closed: the fraction of",
+        "the input-to-dec-error field-L2 gap on P1 that a method closes.",
+        "",
+        "| mesh | method | ★1-HOT | min angle | L2 (P1) | max (P1) | field L2 (P1) | L2 (P2) | max (P2) | field L2 (P2) | gap closed | time (s) |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         if "error" in r:
-            lines.append(f"| {r['mesh']} | {r['method']} | failed: {r['error'][:120]} |||||||| |")
+            lines.append(f"| {r['mesh']} | {r['method']} | failed: {r['error'][:120]} |||||||||| |")
             continue
         lines.append(
             f"| {r['mesh']} ({r['problems'][0]}; {r['problems'][1]}) | {r['method']} | {fmt(r['hot1'])} | {r['min_angle_deg']:.1f}° | {fmt(r['l2_0'])} | {fmt(r['max_0'])} | "
-            f"{fmt(r['l2_1'])} | {fmt(r['max_1'])} | {fmt(r.get('gap_closed'), '{:.2f}')} | {r['time_s']:.1f} |"
+            f"{fmt(r['field_0'])} | {fmt(r['l2_1'])} | {fmt(r['max_1'])} | {fmt(r['field_1'])} | {fmt(r.get('gap_closed'), '{:.2f}')} | {r['time_s']:.1f} |"
         )
     (out / "report.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
@@ -183,17 +189,18 @@ def main():
         names = [d[0] for d in DOMAINS if d[0] in wanted]
         fig, axes = plt.subplots(1, len(names), figsize=(4.5 * len(names), 4.2), squeeze=False)
         for ax, name in zip(axes[0], names):
-            rs = [r for r in rows if r["mesh"] == name and r.get("l2_0") is not None]
+            rs = [r for r in rows if r["mesh"] == name and r.get("field_0") is not None]
             labels = [r["method"] for r in rs]
-            ax.scatter(range(len(rs)), [r["l2_0"] for r in rs], color="k")
+            ax.scatter(range(len(rs)), [r["field_0"] for r in rs], color="k", label=f"{rs[0]['problems'][0]} (optimized for)")
+            ax.scatter(range(len(rs)), [r["field_1"] for r in rs], color="tab:blue", marker="x", label=f"{rs[0]['problems'][1]} (not)")
             lim = [r for r in rs if r["method"] == "dec-error"]
             if lim:
-                ax.axhline(lim[0]["l2_0"], color="tab:red", ls="--", label="DEC-optimal (dec-error)")
-            ax.axhline(rs[0]["l2_0"], color="tab:gray", ls=":", label="input")
+                ax.axhline(lim[0]["field_0"], color="tab:red", ls="--", label="DEC-optimal (dec-error)")
+            ax.axhline(rs[0]["field_0"], color="tab:gray", ls=":", label="input")
             ax.set_yscale("log")
             ax.set_xticks(range(len(rs)), labels, rotation=70, fontsize=7)
-            ax.set_title(f"{name}: {rs[0]['problems'][0]}", fontsize=9)
-            ax.set_ylabel("Poisson L2 error")
+            ax.set_title(name, fontsize=9)
+            ax.set_ylabel("Poisson field L2 error")
             ax.legend(fontsize=7)
         fig.suptitle(f"{version}, {a.vertices} vertices, seed {a.seed}", fontsize=8)
         fig.tight_layout()

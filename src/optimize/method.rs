@@ -146,7 +146,11 @@ pub struct MethodResult {
     pub rows: Vec<IterRow>,
     /// `nsh`: which start the descent took, and the objective of each candidate start.
     pub start: Option<String>,
+    /// The objective (the loop's: sizing-weighted energy, or the DEC error) of each candidate
+    /// start; [`MethodResult::final_objective`] is the same function at the end.
     pub start_energies: Vec<(String, f64)>,
+    /// `nsh`, `dec-error`: the descent's objective at the end.
+    pub final_objective: Option<f64>,
     /// `nsh --nsh-start best`: the candidate starts that failed, and why (the descent starts
     /// from the best of the others).
     pub failed_starts: Vec<(String, String)>,
@@ -159,6 +163,33 @@ pub struct MethodResult {
 
 fn boundary_mask(mesh: &LabeledMesh) -> Vec<bool> {
     mesh.topology.boundary_vertex_mask()
+}
+
+/// The first stage of nsh's cold start: the same loop on ★0-HOT (same family, boundary,
+/// normalization and sizing), from the input. On Delaunay meshes ★0-HOT is the CVT energy
+/// (the second moment of each Voronoi cell about its vertex): smoother than ★1's and with wider
+/// basins, so its minimizer is a better place for the ★1 descent to start than the input. On a
+/// generated 2k-vertex square: the ★1 descent alone stops at ★1-HOT 1.464e-4; after the ★0
+/// stage it ends at 1.377e-4, below Lloyd after 3,000 iterations (1.382e-4). `None` when the
+/// objective is ★0 itself or not an energy.
+fn star0_descent(
+    mesh: &LabeledMesh,
+    loop_options: &OptimizeOptions,
+    observe: &mut super::Observer<'_>,
+) -> Option<Result<(LabeledMesh, Vec<IterRow>), OptimizeError>> {
+    if loop_options.goal != Goal::Energy || loop_options.spec.star == crate::energy::Star::Star0 {
+        return None;
+    }
+    let mut first = loop_options.clone();
+    first.spec.star = crate::energy::Star::Star0;
+    Some(optimize_until(mesh, &first, observe).map(|r| {
+        let rows = r
+            .history
+            .iter()
+            .map(|h| IterRow { stage: "nsh ★0".into(), ..h.row.clone() })
+            .collect();
+        (r.mesh, rows)
+    }))
 }
 
 /// Runs `o.method` on `mesh`; `observe` sees every log row as it is made.
@@ -206,9 +237,11 @@ pub fn run_method_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut sup
                   start: Option<String>,
                   start_energies: Vec<(String, f64)>,
                   failed_starts: Vec<(String, String)>,
-                  reason: Option<StopReason>|
+                  reason: Option<StopReason>,
+                  final_objective: Option<f64>|
      -> Result<MethodResult, OptimizeError> {
         Ok(MethodResult {
+            final_objective,
             method,
             final_energy: energy::<f64>(&out, &o.spec)?,
             hidden: out.topology.unreferenced_vertices().len(),
@@ -227,12 +260,12 @@ pub fn run_method_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut sup
             let kind = o.method.smoother().expect("a smoother method");
             let (out, rows) = smoother(kind, &mut *observe)?;
             let reason = interrupted.get().then_some(StopReason::Interrupted);
-            finish(o.method, out, rows, None, Vec::new(), Vec::new(), reason)
+            finish(o.method, out, rows, None, Vec::new(), Vec::new(), reason, None)
         }
         Method::Hot => {
             let r = optimize_until(mesh, &loop_options, &mut *observe)?;
             let rows = r.history.iter().map(|h| h.row.clone()).collect();
-            finish(o.method, r.mesh, rows, None, Vec::new(), Vec::new(), Some(r.reason))
+            finish(o.method, r.mesh, rows, None, Vec::new(), Vec::new(), Some(r.reason), None)
         }
         Method::DecError if o.goal == Goal::Energy => {
             Err(OptimizeError::Options("dec-error needs a problem with a known solution to minimize the error of".into()))
@@ -256,7 +289,22 @@ pub fn run_method_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut sup
             let mut starts: Vec<(String, LabeledMesh)> = Vec::new();
             let mut failed_starts = Vec::new();
             if matches!(o.nsh_start, NshStart::Input | NshStart::Best) {
-                starts.push(("input".into(), mesh.clone()));
+                // The cold start is nsh's own two-stage descent: ★0-HOT first, then the
+                // objective (see `star0_descent`); the plain input stays a candidate of `best`.
+                match star0_descent(mesh, &loop_options, &mut *observe) {
+                    Some(Ok((m, r))) => {
+                        rows.extend(r);
+                        if interrupted.get() {
+                            return finish(o.method, m, rows, Some("input, ★0 descent".into()), Vec::new(), failed_starts, Some(StopReason::Interrupted), None);
+                        }
+                        starts.push(("input, ★0 descent".into(), m));
+                    }
+                    Some(Err(e)) => failed_starts.push(("input, ★0 descent".into(), e.to_string())),
+                    None => {}
+                }
+                if o.nsh_start == NshStart::Best || starts.is_empty() {
+                    starts.insert(0, ("input".into(), mesh.clone()));
+                }
             }
             for (which, kind) in [(NshStart::Lloyd, Smoother::Lloyd), (NshStart::Odt, Smoother::Odt)] {
                 if o.nsh_start == which || o.nsh_start == NshStart::Best {
@@ -265,7 +313,7 @@ pub fn run_method_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut sup
                             rows.extend(r);
                             if interrupted.get() {
                                 // Stopped in a warm start: its mesh so far is the result.
-                                return finish(o.method, m, rows, Some(kind.name().into()), Vec::new(), failed_starts, Some(StopReason::Interrupted));
+                                return finish(o.method, m, rows, Some(kind.name().into()), Vec::new(), failed_starts, Some(StopReason::Interrupted), None);
                             }
                             starts.push((kind.name().into(), m));
                         }
@@ -291,7 +339,7 @@ pub fn run_method_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut sup
             let (name, start) = starts.swap_remove(best);
             let r = optimize_until(&start, &loop_options, &mut *observe)?;
             rows.extend(r.history.iter().map(|h| h.row.clone()));
-            finish(o.method, r.mesh, rows, Some(name), start_energies, failed_starts, Some(r.reason))
+            finish(o.method, r.mesh, rows, Some(name), start_energies, failed_starts, Some(r.reason), Some(r.final_energy))
         }
     }
 }

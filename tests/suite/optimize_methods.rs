@@ -159,9 +159,11 @@ fn every_method_keeps_the_domain_and_the_boundary_and_never_folds() {
 fn nsh_with_the_best_start_is_at_most_every_start() {
     let mesh = study_mesh(StudyMesh::JitteredGrid, 150, 9).unwrap();
     let r = run_method(&mesh, &small(Method::Nsh), &mut |_| {}).unwrap();
-    assert_eq!(r.start_energies.len(), 3);
+    // The input, its ★0 descent (nsh's cold start), Lloyd's and ODT's results.
+    assert_eq!(r.start_energies.len(), 4);
+    let fin = r.final_objective.unwrap();
     for (name, e) in &r.start_energies {
-        assert!(r.final_energy <= *e, "final {} above the {name} start {e}", r.final_energy);
+        assert!(fin <= *e, "final {fin} above the {name} start {e}");
     }
     let best = r.start_energies.iter().map(|s| s.1).fold(f64::INFINITY, f64::min);
     let chosen = r.start_energies.iter().find(|s| Some(&s.0) == r.start.as_ref()).unwrap().1;

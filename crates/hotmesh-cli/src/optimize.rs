@@ -224,6 +224,7 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
             "evaluated": { "initial": initial, "final": fin, "initial_hot": hot0, "final_hot": hot1 },
             "start": r.start,
             "start_energies": r.start_energies,
+            "final_objective": r.final_objective,
             "failed_starts": r.failed_starts,
             "reason": r.reason,
             "iterations": r.rows.len(),
