@@ -259,7 +259,14 @@ pub fn run_method_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut sup
         Method::Lloyd | Method::Odt | Method::Laplacian => {
             let kind = o.method.smoother().expect("a smoother method");
             let (out, rows) = smoother(kind, &mut *observe)?;
-            let reason = interrupted.get().then_some(StopReason::Interrupted);
+            // A smoother runs to its move tolerance; where the cap stops it first, it says so.
+            let reason = Some(if interrupted.get() {
+                StopReason::Interrupted
+            } else if rows.last().is_some_and(|r| r.max_move < o.smooth.tol) {
+                StopReason::MoveTolerance
+            } else {
+                StopReason::MaxIterations
+            });
             finish(o.method, out, rows, None, Vec::new(), Vec::new(), reason, None)
         }
         Method::Hot => {

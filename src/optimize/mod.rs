@@ -308,6 +308,8 @@ pub enum StopReason {
     GradientNorm,
     LineSearchFailed,
     MaxIterations,
+    /// A smoother's largest move fell below its tolerance ([`smooth::SmoothOptions::tol`]).
+    MoveTolerance,
     /// The observer asked to stop (a user's Ctrl-C, through the Python package).
     Interrupted,
 }
@@ -319,7 +321,7 @@ pub type Observer<'a> = dyn FnMut(&IterRow) -> std::ops::ControlFlow<()> + 'a;
 
 impl StopReason {
     pub fn converged(self) -> bool {
-        matches!(self, StopReason::RelativeDecrease | StopReason::GradientNorm)
+        matches!(self, StopReason::RelativeDecrease | StopReason::GradientNorm | StopReason::MoveTolerance)
     }
 }
 

@@ -252,6 +252,9 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
             r.start.as_ref().map_or(String::new(), |s| format!(", started from {s}"))
         );
         println!("angles {lo:.2}° to {hi:.2}°, {inverted} inverted, {} hidden, {:.1} s", r.hidden, r.wall_s);
+        if r.reason == Some(hotmesh::optimize::StopReason::MaxIterations) {
+            eprintln!("note: stopped at the iteration cap, not converged (raise --iters / --smooth-iters)");
+        }
         if let (Some((i, f)), Some(problem)) = (dec_errors, a.problem) {
             let l2 = |e: &hotmesh::dec::ErrorNorms| e.l2.map_or(format!("{:.6e} (|⋆0|-weighted: some ⋆0 ≤ 0)", e.l2_abs), |x| format!("{x:.6e}"));
             println!(
