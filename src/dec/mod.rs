@@ -19,6 +19,8 @@
 //! - [`summary`]: where stars are ≤ 0, `Σ⋆0` against the area, and what hull slivers do.
 //! - [`dec_error`]: the DEC error of a problem with a known solution as a function of the
 //!   positions and weights, and its adjoint gradient (one factorization, two solves).
+//! - [`expr`]: a small expression language for exact solutions `u(x, y)`, evaluated in dual
+//!   numbers (`poisson --exact`).
 //! - [`norms`]: manufactured solutions, the ⋆0-weighted L2 and max norms, refinement orders.
 
 // `!(x > 0.0)` is deliberate: it is true for NaN too.
@@ -26,6 +28,8 @@
 
 #[cfg(feature = "solver")]
 pub mod dec_error;
+#[cfg(feature = "solver")]
+pub mod expr;
 pub mod meshes;
 #[cfg(feature = "solver")]
 pub mod norms;
@@ -42,7 +46,7 @@ pub mod summary;
 
 #[cfg(feature = "solver")]
 pub use norms::{
-    convergence, error_norms, manufactured_error, unit_square_mesh, ConvergenceReport, ConvergenceRow, ErrorNorms,
+    convergence, error_norms, manufactured_error, unit_square_mesh, Problem, Solution, ConvergenceReport, ConvergenceRow, ErrorNorms,
     Manufactured,
 };
 #[cfg(feature = "solver")]
@@ -59,8 +63,6 @@ pub use solver::{Backend, Factor, FillOrdering, SpdMatrix, Stage};
 pub use stars::{finite_hodge_stars, hodge_stars, triangle_stars, HodgeStars, TriangleStars};
 pub use meshes::{random_square, refined_domain, renumbered, shuffled, spatially_sorted, Domain};
 pub use summary::StarSummary;
-#[cfg(feature = "solver")]
-use norms::Manufactured as ManufacturedProblem;
 
 /// What can go wrong in the DEC pipeline.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -87,8 +89,8 @@ pub enum DecError {
     Residual { residual: f64, tol: f64 },
     #[error("the sparse solver failed: {0}")]
     Solver(String),
-    #[error("the problem {problem:?} does not fit this mesh: triangle {triangle}: {why}")]
-    ProblemDoesNotFit { problem: ManufacturedProblem, triangle: usize, why: String },
+    #[error("the problem {problem} does not fit this mesh: triangle {triangle}: {why}")]
+    ProblemDoesNotFit { problem: String, triangle: usize, why: String },
     #[error("input length {got}, expected {expected} (one value per vertex)")]
     Length { got: usize, expected: usize },
 }

@@ -48,14 +48,9 @@ impl Manufactured {
         }
     }
 
-    /// `f = −Δu = −(u_xx + u_yy)`, from [`Manufactured::u_at`] in second-order dual numbers
-    /// (never typed in by hand), in any dual number over f64.
+    /// `f = −Δu`, from [`Manufactured::u_at`] in second-order dual numbers ([`Solution::f_at`]).
     pub fn f_at<D: DualNum<Primitive = f64> + Copy>(self, x: D, y: D) -> D {
-        let (c, one) = (D::zero(), D::one());
-        let uxx = self.u_at(Dual2::new(x, one, c), Dual2::from_re(y)).v2;
-        let uyy = self.u_at(Dual2::from_re(x), Dual2::new(y, one, c)).v2;
-        // Dual2's v2 is the second derivative itself (not half of it).
-        -(uxx + uyy)
+        Solution::f_at(&self, x, y)
     }
 
     /// Whether the solution is smooth on the mesh's domain, where DEC's error against it means
@@ -65,7 +60,7 @@ impl Manufactured {
     /// (for `log-radius`, closed: a vertex there too), is [`DecError::ProblemDoesNotFit`].
     pub fn check_fits(self, mesh: &LabeledMesh) -> Result<(), DecError> {
         let refuse = |t: usize, why: &str| {
-            Err(DecError::ProblemDoesNotFit { problem: self, triangle: t, why: why.to_string() })
+            Err(DecError::ProblemDoesNotFit { problem: Solution::describe(&self), triangle: t, why: why.to_string() })
         };
         for (t, tri) in mesh.topology.triangles().iter().enumerate() {
             let p = tri.map(|v| mesh.labels.points[v.index()]);
@@ -101,7 +96,7 @@ impl Manufactured {
     }
     /// `∇u` (forward dual numbers).
     pub fn grad_u(self, p: [f64; 2]) -> [f64; 2] {
-        gradient_of(|x, y| self.u_at(x, y), p)
+        Solution::grad_u(&self, p)
     }
     /// The L2 order the theory predicts on quasi-uniform meshes of the intended domain.
     pub fn expected_l2_order(self) -> f64 {
@@ -112,11 +107,11 @@ impl Manufactured {
     }
     /// `-Δu`.
     pub fn f(self, p: [f64; 2]) -> f64 {
-        self.f_at(p[0], p[1])
+        Solution::f(&self, p)
     }
-    /// `∇f` (forward dual numbers over the second-order ones: third derivatives of `u`).
+    /// `∇f` (third derivatives of `u`).
     pub fn grad_f(self, p: [f64; 2]) -> [f64; 2] {
-        gradient_of(|x, y| self.f_at(x, y), p)
+        Solution::grad_f(&self, p)
     }
 }
 
@@ -135,6 +130,115 @@ pub fn polar_angle<D: DualNum<Primitive = f64> + Copy>(x: D, y: D) -> D {
     }
     let (xr, yr) = (x * x0 + y * y0, y * x0 - x * y0);
     (yr / xr).atan() + t0
+}
+
+/// A known solution `u` of `-Δu = f`, written once for every dual number over f64
+/// ([`Solution::u_at`]); `f` and the gradients come from it by dual numbers. The built-in
+/// problems ([`Manufactured`]) and the user's expressions ([`super::expr::Expr`]) are both.
+pub trait Solution: Sync {
+    fn u_at<D: DualNum<Primitive = f64> + Copy>(&self, x: D, y: D) -> D;
+    /// A name for messages.
+    fn describe(&self) -> String;
+    /// `f = −Δu = −(u_xx + u_yy)` in second-order dual numbers (never typed in by hand).
+    fn f_at<D: DualNum<Primitive = f64> + Copy>(&self, x: D, y: D) -> D {
+        let (c, one) = (D::zero(), D::one());
+        let uxx = self.u_at(Dual2::new(x, one, c), Dual2::from_re(y)).v2;
+        let uyy = self.u_at(Dual2::from_re(x), Dual2::new(y, one, c)).v2;
+        // Dual2's v2 is the second derivative itself (not half of it).
+        -(uxx + uyy)
+    }
+    fn u(&self, p: [f64; 2]) -> f64 {
+        self.u_at(p[0], p[1])
+    }
+    fn f(&self, p: [f64; 2]) -> f64 {
+        self.f_at(p[0], p[1])
+    }
+    /// `∇u` (forward dual numbers).
+    fn grad_u(&self, p: [f64; 2]) -> [f64; 2] {
+        gradient_of(|x, y| self.u_at(x, y), p)
+    }
+    /// `∇f` (forward dual numbers over the second-order ones: third derivatives of `u`).
+    fn grad_f(&self, p: [f64; 2]) -> [f64; 2] {
+        gradient_of(|x, y| self.f_at(x, y), p)
+    }
+    /// Whether the solution is smooth where the mesh needs it: by default, `u` finite at every
+    /// vertex and `f` at every vertex a triangle uses ([`DecError::ProblemDoesNotFit`]).
+    fn check_fits(&self, mesh: &LabeledMesh) -> Result<(), DecError> {
+        for (t, tri) in mesh.topology.triangles().iter().enumerate() {
+            for v in tri {
+                let p = mesh.labels.points[v.index()];
+                if !(self.u(p).is_finite() && self.f(p).is_finite()) {
+                    return Err(DecError::ProblemDoesNotFit {
+                        problem: self.describe(),
+                        triangle: t,
+                        why: format!("u or −Δu is not finite at its vertex ({}, {})", p[0], p[1]),
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+impl<T: Solution> Solution for &T {
+    fn u_at<D: DualNum<Primitive = f64> + Copy>(&self, x: D, y: D) -> D {
+        (**self).u_at(x, y)
+    }
+    fn describe(&self) -> String {
+        (**self).describe()
+    }
+    fn check_fits(&self, mesh: &LabeledMesh) -> Result<(), DecError> {
+        (**self).check_fits(mesh)
+    }
+}
+
+impl Solution for Manufactured {
+    fn u_at<D: DualNum<Primitive = f64> + Copy>(&self, x: D, y: D) -> D {
+        Manufactured::u_at(*self, x, y)
+    }
+    fn describe(&self) -> String {
+        serde_json::to_value(self).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_else(|| format!("{self:?}"))
+    }
+    fn check_fits(&self, mesh: &LabeledMesh) -> Result<(), DecError> {
+        Manufactured::check_fits(*self, mesh)
+    }
+}
+
+impl Solution for super::expr::Expr {
+    fn u_at<D: DualNum<Primitive = f64> + Copy>(&self, x: D, y: D) -> D {
+        self.at(x, y)
+    }
+    fn describe(&self) -> String {
+        format!("u = {self}")
+    }
+}
+
+/// A built-in problem or the user's expression: what `poisson` solves.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Problem {
+    Builtin(Manufactured),
+    Expr(super::expr::Expr),
+}
+
+impl Solution for Problem {
+    fn u_at<D: DualNum<Primitive = f64> + Copy>(&self, x: D, y: D) -> D {
+        match self {
+            Problem::Builtin(m) => m.u_at(x, y),
+            Problem::Expr(e) => e.at(x, y),
+        }
+    }
+    fn describe(&self) -> String {
+        match self {
+            Problem::Builtin(m) => Solution::describe(m),
+            Problem::Expr(e) => Solution::describe(e),
+        }
+    }
+    fn check_fits(&self, mesh: &LabeledMesh) -> Result<(), DecError> {
+        match self {
+            Problem::Builtin(m) => Solution::check_fits(m, mesh),
+            Problem::Expr(e) => Solution::check_fits(e, mesh),
+        }
+    }
 }
 
 /// `∇g(p)` of a function written once for every dual number, by two forward passes.
@@ -161,7 +265,7 @@ pub struct ErrorNorms {
     pub nonpositive_star0_interior: usize,
 }
 
-pub fn error_norms(mesh: &LabeledMesh, stars: &HodgeStars<f64>, u_h: &[f64], problem: Manufactured) -> ErrorNorms {
+pub fn error_norms(mesh: &LabeledMesh, stars: &HodgeStars<f64>, u_h: &[f64], problem: impl Solution) -> ErrorNorms {
     let boundary = mesh.topology.boundary_vertex_mask();
     let mut referenced = vec![false; mesh.n_vertices()];
     for tri in mesh.topology.triangles() {
@@ -211,7 +315,7 @@ fn radon7() -> [([f64; 3], f64); 7] {
 
 /// One triangle's `∫ (Π u_h − u)²` and its derivatives by the three nodal values and the
 /// three positions (nodal values held; a boundary vertex's value is `u(x)` and moves with it).
-fn field_triangle(p: [[f64; 2]; 3], u: [f64; 3], problem: Manufactured, boundary: [bool; 3]) -> (f64, [f64; 3], [[f64; 2]; 3]) {
+fn field_triangle(p: [[f64; 2]; 3], u: [f64; 3], problem: &impl Solution, boundary: [bool; 3]) -> (f64, [f64; 3], [[f64; 2]; 3]) {
     let a2 = (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]);
     let area = 0.5 * a2.abs();
     let (mut e, mut du, mut dx) = (0.0, [0.0; 3], [[0.0; 2]; 3]);
@@ -244,23 +348,23 @@ fn field_triangle(p: [[f64; 2]; 3], u: [f64; 3], problem: Manufactured, boundary
 
 /// `∫_Ω (Π u_h − u)²`: the squared L2 norm of the piecewise-linear interpolant's error, Radon's
 /// degree-5 rule in each triangle, summed in triangle order.
-pub fn field_l2_squared(mesh: &LabeledMesh, u_nodal: &[f64], problem: Manufactured) -> f64 {
+pub fn field_l2_squared(mesh: &LabeledMesh, u_nodal: &[f64], problem: impl Solution) -> f64 {
     mesh.topology.triangles().iter().map(|t| {
         let p = t.map(|v| mesh.labels.points[v.index()]);
-        field_triangle(p, t.map(|v| u_nodal[v.index()]), problem, [false; 3]).0
+        field_triangle(p, t.map(|v| u_nodal[v.index()]), &problem, [false; 3]).0
     }).sum()
 }
 
 /// The derivatives of [`field_l2_squared`] by every nodal value and (explicitly) every
 /// position: per triangle in parallel, summed into the vertices in triangle order.
-pub fn field_derivatives(mesh: &LabeledMesh, u_nodal: &[f64], problem: Manufactured, boundary: &[bool]) -> (Vec<f64>, Vec<[f64; 2]>) {
+pub fn field_derivatives(mesh: &LabeledMesh, u_nodal: &[f64], problem: impl Solution, boundary: &[bool]) -> (Vec<f64>, Vec<[f64; 2]>) {
     use rayon::prelude::*;
     let tris = mesh.topology.triangles();
     let local: Vec<_> = tris
         .par_iter()
         .map(|t| {
             let p = t.map(|v| mesh.labels.points[v.index()]);
-            field_triangle(p, t.map(|v| u_nodal[v.index()]), problem, t.map(|v| boundary[v.index()]))
+            field_triangle(p, t.map(|v| u_nodal[v.index()]), &problem, t.map(|v| boundary[v.index()]))
         })
         .collect();
     let n = mesh.n_vertices();
@@ -278,11 +382,11 @@ pub fn field_derivatives(mesh: &LabeledMesh, u_nodal: &[f64], problem: Manufactu
 
 /// The error of DEC's Poisson solve of `problem` on `mesh`: the stars (refused when not finite),
 /// the checked solve ([`solve_manufactured`]), the norms.
-pub fn manufactured_error(mesh: &LabeledMesh, problem: Manufactured) -> Result<ErrorNorms, DecError> {
+pub fn manufactured_error(mesh: &LabeledMesh, problem: impl Solution) -> Result<ErrorNorms, DecError> {
     problem.check_fits(mesh)?;
     let stars = super::stars::finite_hodge_stars(mesh)?;
-    let sol = solve_manufactured(mesh, &stars, problem)?;
-    Ok(error_norms(mesh, &stars, &sol.u, problem))
+    let sol = solve_manufactured(mesh, &stars, &problem)?;
+    Ok(error_norms(mesh, &stars, &sol.u, &problem))
 }
 
 /// The Delaunay mesh of the `(n+1)²` grid points of the unit square, interior points moved by

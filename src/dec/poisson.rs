@@ -12,7 +12,7 @@
 //! ([`DecError::NotPositiveDefinite`] or [`DecError::Residual`]). Every answer carries its
 //! residual.
 
-use super::norms::Manufactured;
+use super::norms::Solution;
 use super::stars::HodgeStars;
 use super::DecError;
 use crate::mesh::LabeledMesh;
@@ -192,7 +192,7 @@ pub fn solve_dirichlet(mesh: &LabeledMesh, stars: &HodgeStars<f64>, f: &[f64], g
 pub fn solve_manufactured(
     mesh: &LabeledMesh,
     stars: &HodgeStars<f64>,
-    problem: Manufactured,
+    problem: impl Solution,
 ) -> Result<PoissonSolution, DecError> {
     problem.check_fits(mesh)?;
     let f: Vec<f64> = mesh.labels.points.iter().map(|p| problem.f(*p)).collect();

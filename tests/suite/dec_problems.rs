@@ -216,3 +216,28 @@ fn hull_slivers_are_explained() {
     println!("refined square: {} boundary ⋆1 ≤ 0, Σ|⋆0|/area = {}", sq.nonpositive_star1_boundary, sq.star0_abs_sum / sq.mesh_area);
     assert_eq!(sq.max_outside_distance, 0.0);
 }
+
+/// The built-in problems written in the expression language give the same `u` and the same
+/// `f = −Δu` (both from dual numbers, one through the parser): the expression path computes what
+/// the named problems do.
+#[test]
+fn builtin_problems_written_as_expressions_agree() {
+    use hotmesh::dec::expr::Expr;
+    use hotmesh::dec::{Manufactured, Solution};
+    let cases = [
+        (Manufactured::Quadratic, "x^2 + y^2"),
+        (Manufactured::SinSin, "sin(pi*x) * sin(pi*y)"),
+        (Manufactured::Harmonic, "sin(pi*x) * sinh(pi*y) / sinh(pi)"),
+        (Manufactured::LshapeCorner, "r^(2/3) * sin(2*theta/3)"),
+        (Manufactured::LogRadius, "log(r)"),
+    ];
+    for (m, text) in cases {
+        let e: Expr = text.parse().unwrap();
+        for p in [[0.3, 0.7], [-0.45, 0.2], [-0.6, -0.35], [0.8, 0.05]] {
+            let (u0, u1) = (Solution::u(&m, p), e.u(p));
+            let (f0, f1) = (Solution::f(&m, p), e.f(p));
+            assert!((u0 - u1).abs() <= 1e-14 * (1.0 + u0.abs()), "{text} at {p:?}: u {u0} vs {u1}");
+            assert!((f0 - f1).abs() <= 1e-11 * (1.0 + f0.abs()), "{text} at {p:?}: f {f0} vs {f1}");
+        }
+    }
+}

@@ -1,7 +1,8 @@
 //! `poisson`, `dec`, `convergence` and `dec-study`: the DEC commands.
 
 use super::commands::{Session, provenance};
-use hotmesh::dec::{dirichlet_system, finite_hodge_stars, solve_system, Backend, Domain, Manufactured, Stage, StarSummary};
+use hotmesh::dec::expr::Expr;
+use hotmesh::dec::{dirichlet_system, finite_hodge_stars, solve_system, Backend, Domain, Manufactured, Problem, Solution, Stage, StarSummary};
 use hotmesh::study::{producers, refinement_study, RefinementOptions, RefinementReport, WeightUse};
 use hotmesh::io::{Field, FieldLocation};
 use hotmesh::mesh::LabeledMesh;
@@ -16,6 +17,12 @@ pub struct PoissonArgs {
     pub mesh: PathBuf,
     #[arg(long, value_enum, default_value = "sin-sin")]
     pub problem: Manufactured,
+    /// Your own exact solution u(x, y) instead of --problem, e.g. "exp(x)*sin(y)" or
+    /// "r^(2/3)*sin(2*theta/3)": + - * / ^, parentheses, x, y, r, theta (in [0, 2π)), pi, e,
+    /// sin cos tan exp log sqrt sinh cosh tanh atan abs pow(a, b). f = −Δu is derived from it
+    /// by second-order dual numbers; the Dirichlet data is u on the boundary.
+    #[arg(long, value_name = "EXPR", conflicts_with = "problem")]
+    pub exact: Option<String>,
     #[arg(long)]
     pub json: bool,
 }
@@ -87,22 +94,26 @@ pub fn cmd_poisson(session: &Session, a: &PoissonArgs) -> Result<()> {
     let mut stages = Vec::new();
     let loaded = Stage::timed(&mut stages, "load", || session.load_mesh(path))?;
     let m = &loaded.mesh;
-    a.problem.check_fits(m).with_context(|| format!("{}: --problem", path.display()))?;
+    let problem = match &a.exact {
+        Some(e) => Problem::Expr(e.parse::<Expr>().map_err(anyhow::Error::msg).context("--exact")?),
+        None => Problem::Builtin(a.problem),
+    };
+    problem.check_fits(m).with_context(|| format!("{}: {}", path.display(), if a.exact.is_some() { "--exact" } else { "--problem" }))?;
     let stars = Stage::timed(&mut stages, "Hodge stars", || finite_hodge_stars(m)).with_context(|| format!("{}: Hodge stars", path.display()))?;
     let points = &m.labels.points;
     let sys = Stage::timed(&mut stages, "assembly", || {
-        let f: Vec<f64> = points.iter().map(|p| a.problem.f(*p)).collect();
-        let g: Vec<f64> = points.iter().map(|p| a.problem.u(*p)).collect();
+        let f: Vec<f64> = points.iter().map(|p| problem.f(*p)).collect();
+        let g: Vec<f64> = points.iter().map(|p| problem.u(*p)).collect();
         dirichlet_system(m, &stars, &f, &g)
     })
     .with_context(|| format!("{}: Poisson assembly", path.display()))?;
     let sol = solve_system(&sys, Backend::FaerLlt).with_context(|| format!("{}: Poisson solve", path.display()))?;
     stages.extend(sol.stages.iter().cloned());
-    let err = Stage::timed(&mut stages, "error norms", || hotmesh::dec::error_norms(m, &stars, &sol.u, a.problem));
+    let err = Stage::timed(&mut stages, "error norms", || hotmesh::dec::error_norms(m, &stars, &sol.u, &problem));
     let summary = StarSummary::new(m, &stars);
     if a.json {
         let obj = json!({
-            "problem": a.problem,
+            "problem": problem.describe(),
             "l2": err.l2,
             "l2_abs": err.l2_abs,
             "l2_field": err.l2_field,
@@ -125,8 +136,8 @@ pub fn cmd_poisson(session: &Session, a: &PoissonArgs) -> Result<()> {
     } else {
         let l2 = err.l2.map_or("undefined (some interior ⋆0 ≤ 0)".to_string(), |v| format!("{v:.3e}"));
         println!(
-            "{:?} on {} ({} interior vertices): L2 error {l2}, |⋆0|-L2 {:.3e}, max {:.3e}, field L2 (interpolant, over the domain) {:.3e}",
-            a.problem, loaded.source, sol.n_interior, err.l2_abs, err.max, err.l2_field
+            "{} on {} ({} interior vertices): L2 error {l2}, |⋆0|-L2 {:.3e}, max {:.3e}, field L2 (interpolant, over the domain) {:.3e}",
+            problem.describe(), loaded.source, sol.n_interior, err.l2_abs, err.max, err.l2_field
         );
         let fill = match (sol.factor_nnz, sol.ordering) {
             (Some(nnz), Some(o)) => format!(", nnz(L) {nnz} ({o:?} order)"),

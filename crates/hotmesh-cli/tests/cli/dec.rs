@@ -120,3 +120,23 @@ fn poisson_refuses_a_problem_that_does_not_fit_the_mesh() {
     ok(&["poisson", &path("l.json"), "--problem", "lshape-corner"]);
     ok(&["poisson", &path("disk.json"), "--problem", "sin-sin"]);
 }
+
+/// `poisson --exact EXPR`: f = −Δu from the expression (dual numbers); DEC reproduces the
+/// quadratic exactly on a Delaunay mesh, a smooth u converges; a bad expression exits 2 naming
+/// the column.
+#[test]
+fn poisson_solves_a_users_exact_solution() {
+    let dir = tempfile::tempdir().unwrap();
+    let mesh = dir.path().join("sq.json");
+    let m = mesh.to_str().unwrap();
+    ok(&["generate", "square", "--vertices", "400", "-o", m]);
+    let quad: Value = serde_json::from_str(&ok(&["poisson", m, "--exact", "x^2 + y^2", "--json"])).unwrap();
+    assert!(quad["max"].as_f64().unwrap() < 1e-12, "{}", quad["max"]);
+    assert_eq!(quad["problem"], "u = x^2 + y^2");
+    let smooth: Value = serde_json::from_str(&ok(&["poisson", m, "--exact", "exp(x) * cos(2*y)", "--json"])).unwrap();
+    let err = smooth["max"].as_f64().unwrap();
+    assert!(err > 0.0 && err < 1e-2, "{err}");
+    let bad = run(&["poisson", m, "--exact", "sin(x"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("column 6: expected ')'"), "{}", String::from_utf8_lossy(&bad.stderr));
+}

@@ -1,0 +1,309 @@
+//! A small expression language for exact solutions `u(x, y)` (`poisson --exact "EXPR"`),
+//! evaluated in any dual number over f64, so that `f = −Δu` comes from second-order duals and
+//! never from a hand derivation ([`super::norms::Solution`]).
+//!
+//! Grammar (usual precedence; `^` binds tighter than unary minus and is right-associative):
+//!
+//! ```text
+//! expr   := term (('+' | '-') term)*
+//! term   := unary (('*' | '/') unary)*
+//! unary  := '-' unary | power
+//! power  := atom ('^' unary)?
+//! atom   := number | 'x' | 'y' | 'r' | 'theta' | 'pi' | 'e' | name '(' expr (',' expr)? ')' | '(' expr ')'
+//! ```
+//!
+//! Functions: `sin cos tan exp log sqrt sinh cosh tanh atan abs` and `pow(a, b)`. `r = √(x²+y²)`,
+//! `theta` the polar angle in `[0, 2π)` ([`super::norms::polar_angle`]). `a^b` with a constant
+//! integer `b` is an integer power (defined for negative `a`); otherwise `exp(b·log a)`.
+
+use num_dual::DualNum;
+use std::f64::consts::PI;
+
+#[derive(Clone, Debug, PartialEq)]
+enum Node {
+    Num(f64),
+    X,
+    Y,
+    R,
+    Theta,
+    Neg(Box<Node>),
+    Bin(char, Box<Node>, Box<Node>),
+    Call(&'static str, Vec<Node>),
+}
+
+/// A parsed expression in `x`, `y` (and `r`, `theta`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Expr {
+    source: String,
+    root: Node,
+}
+
+const FUNCTIONS: [(&str, usize); 12] = [
+    ("sin", 1),
+    ("cos", 1),
+    ("tan", 1),
+    ("exp", 1),
+    ("log", 1),
+    ("sqrt", 1),
+    ("sinh", 1),
+    ("cosh", 1),
+    ("tanh", 1),
+    ("atan", 1),
+    ("abs", 1),
+    ("pow", 2),
+];
+
+struct Parser<'a> {
+    s: &'a [u8],
+    at: usize,
+}
+
+impl Parser<'_> {
+    fn skip(&mut self) {
+        while self.s.get(self.at).is_some_and(|c| c.is_ascii_whitespace()) {
+            self.at += 1;
+        }
+    }
+    fn peek(&mut self) -> Option<u8> {
+        self.skip();
+        self.s.get(self.at).copied()
+    }
+    fn eat(&mut self, c: u8) -> bool {
+        if self.peek() == Some(c) {
+            self.at += 1;
+            true
+        } else {
+            false
+        }
+    }
+    fn error<T>(&self, what: &str) -> Result<T, String> {
+        Err(format!("column {}: {what}", self.at + 1))
+    }
+    fn expr(&mut self) -> Result<Node, String> {
+        let mut left = self.term()?;
+        loop {
+            let op = match self.peek() {
+                Some(b'+') => '+',
+                Some(b'-') => '-',
+                _ => return Ok(left),
+            };
+            self.at += 1;
+            left = Node::Bin(op, Box::new(left), Box::new(self.term()?));
+        }
+    }
+    fn term(&mut self) -> Result<Node, String> {
+        let mut left = self.unary()?;
+        loop {
+            let op = match self.peek() {
+                Some(b'*') => '*',
+                Some(b'/') => '/',
+                _ => return Ok(left),
+            };
+            self.at += 1;
+            left = Node::Bin(op, Box::new(left), Box::new(self.unary()?));
+        }
+    }
+    fn unary(&mut self) -> Result<Node, String> {
+        if self.eat(b'-') {
+            return Ok(Node::Neg(Box::new(self.unary()?)));
+        }
+        let base = self.atom()?;
+        if self.eat(b'^') {
+            return Ok(Node::Bin('^', Box::new(base), Box::new(self.unary()?)));
+        }
+        Ok(base)
+    }
+    fn atom(&mut self) -> Result<Node, String> {
+        match self.peek() {
+            None => self.error("unexpected end of the expression"),
+            Some(b'(') => {
+                self.at += 1;
+                let e = self.expr()?;
+                if !self.eat(b')') {
+                    return self.error("expected ')'");
+                }
+                Ok(e)
+            }
+            Some(c) if c.is_ascii_digit() || c == b'.' => {
+                let start = self.at;
+                while self.s.get(self.at).is_some_and(|c| c.is_ascii_digit() || *c == b'.') {
+                    self.at += 1;
+                }
+                // An exponent: 1e-3, 2.5E+4.
+                if self.s.get(self.at).is_some_and(|c| *c == b'e' || *c == b'E')
+                    && self.s.get(self.at + 1).is_some_and(|c| c.is_ascii_digit() || *c == b'-' || *c == b'+')
+                {
+                    self.at += 2;
+                    while self.s.get(self.at).is_some_and(|c| c.is_ascii_digit()) {
+                        self.at += 1;
+                    }
+                }
+                let text = std::str::from_utf8(&self.s[start..self.at]).unwrap_or("");
+                match text.parse::<f64>() {
+                    Ok(v) => Ok(Node::Num(v)),
+                    Err(_) => {
+                        self.at = start;
+                        self.error(&format!("{text:?} is not a number"))
+                    }
+                }
+            }
+            Some(c) if c.is_ascii_alphabetic() => {
+                let start = self.at;
+                while self.s.get(self.at).is_some_and(|c| c.is_ascii_alphanumeric() || *c == b'_') {
+                    self.at += 1;
+                }
+                let name = std::str::from_utf8(&self.s[start..self.at]).unwrap_or("");
+                match name {
+                    "x" => return Ok(Node::X),
+                    "y" => return Ok(Node::Y),
+                    "r" => return Ok(Node::R),
+                    "theta" => return Ok(Node::Theta),
+                    "pi" => return Ok(Node::Num(PI)),
+                    "e" => return Ok(Node::Num(std::f64::consts::E)),
+                    _ => {}
+                }
+                let Some(&(f, arity)) = FUNCTIONS.iter().find(|(f, _)| *f == name) else {
+                    self.at = start;
+                    return self.error(&format!(
+                        "unknown name {name:?} (variables x, y, r, theta; constants pi, e; functions {})",
+                        FUNCTIONS.iter().map(|f| f.0).collect::<Vec<_>>().join(", ")
+                    ));
+                };
+                if !self.eat(b'(') {
+                    return self.error(&format!("expected '(' after {f}"));
+                }
+                let mut args = vec![self.expr()?];
+                while self.eat(b',') {
+                    args.push(self.expr()?);
+                }
+                if !self.eat(b')') {
+                    return self.error("expected ')'");
+                }
+                if args.len() != arity {
+                    return self.error(&format!("{f} takes {arity} argument(s), got {}", args.len()));
+                }
+                Ok(Node::Call(f, args))
+            }
+            Some(c) => self.error(&format!("unexpected {:?}", c as char)),
+        }
+    }
+}
+
+impl std::str::FromStr for Expr {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Expr, String> {
+        let mut p = Parser { s: s.as_bytes(), at: 0 };
+        let root = p.expr().map_err(|e| format!("{s:?}: {e}"))?;
+        if p.peek().is_some() {
+            return Err(format!("{s:?}: column {}: unexpected {:?} after the expression", p.at + 1, p.s[p.at] as char));
+        }
+        Ok(Expr { source: s.to_string(), root })
+    }
+}
+
+impl std::fmt::Display for Expr {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.source)
+    }
+}
+
+fn eval<D: DualNum<Primitive = f64> + Copy>(n: &Node, x: D, y: D) -> D {
+    match n {
+        Node::Num(v) => D::from(*v),
+        Node::X => x,
+        Node::Y => y,
+        Node::R => (x * x + y * y).sqrt(),
+        Node::Theta => super::norms::polar_angle(x, y),
+        Node::Neg(a) => -eval(a, x, y),
+        Node::Bin(op, a, b) => {
+            let u = eval(a, x, y);
+            match (op, &**b) {
+                ('^', Node::Num(k)) if k.fract() == 0.0 && k.abs() <= 64.0 => u.powi(*k as i32),
+                ('^', b) => (eval(b, x, y) * u.ln()).exp(),
+                (op, b) => {
+                    let v = eval(b, x, y);
+                    match op {
+                        '+' => u + v,
+                        '-' => u - v,
+                        '*' => u * v,
+                        _ => u / v,
+                    }
+                }
+            }
+        }
+        Node::Call(f, args) => {
+            let a = eval(&args[0], x, y);
+            match *f {
+                "sin" => a.sin(),
+                "cos" => a.cos(),
+                "tan" => a.tan(),
+                "exp" => a.exp(),
+                "log" => a.ln(),
+                "sqrt" => a.sqrt(),
+                "sinh" => a.sinh(),
+                "cosh" => a.cosh(),
+                "tanh" => a.tanh(),
+                "atan" => a.atan(),
+                "abs" => {
+                    if a.re() < 0.0 {
+                        -a
+                    } else {
+                        a
+                    }
+                }
+                // pow: an integer power where the exponent is a constant integer, as for `^`.
+                _ => match &args[1] {
+                    Node::Num(k) if k.fract() == 0.0 && k.abs() <= 64.0 => a.powi(*k as i32),
+                    b => (eval(b, x, y) * a.ln()).exp(),
+                },
+            }
+        }
+    }
+}
+
+impl Expr {
+    /// The expression at `(x, y)` in any dual number over f64.
+    pub fn at<D: DualNum<Primitive = f64> + Copy>(&self, x: D, y: D) -> D {
+        eval(&self.root, x, y)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn at(s: &str, x: f64, y: f64) -> f64 {
+        s.parse::<Expr>().unwrap().at(x, y)
+    }
+
+    #[test]
+    fn precedence_and_functions() {
+        assert_eq!(at("1 + 2 * 3", 0.0, 0.0), 7.0);
+        assert_eq!(at("-2^2", 0.0, 0.0), -4.0);
+        assert!((at("2^3^2", 0.0, 0.0) - 512.0).abs() < 1e-12); // right-associative: 2^(3^2)
+        assert_eq!(at("(1 + 2) * 3 - 4 / 2", 0.0, 0.0), 7.0);
+        assert_eq!(at("x^2 + y^2", 3.0, 4.0), 25.0);
+        assert_eq!(at("r", 3.0, 4.0), 5.0);
+        assert_eq!(at("pow(x, 2)", -3.0, 0.0), 9.0);
+        assert!((at("pow(x, 0.5)", 4.0, 0.0) - 2.0).abs() < 1e-15);
+        assert!((at("sin(pi*x)*sinh(pi*y)/sinh(pi)", 0.5, 1.0) - 1.0).abs() < 1e-15);
+        assert!((at("theta", 1.0, -1e-9) - 2.0 * PI).abs() < 1e-8 && (at("theta", -1.0, 0.0) - PI).abs() < 1e-15);
+        assert_eq!(at("1.5e-3 * 2E+2", 0.0, 0.0), 0.3);
+        assert_eq!(at("abs(x - 5)", 2.0, 0.0), 3.0);
+    }
+
+    #[test]
+    fn errors_name_the_column() {
+        for (s, says) in [
+            ("sin(x", "column 6: expected ')'"),
+            ("foo(x)", "column 1: unknown name \"foo\""),
+            ("x +", "unexpected end"),
+            ("pow(x)", "pow takes 2 argument(s), got 1"),
+            ("x y", "column 3: unexpected 'y'"),
+            ("1..2", "\"1..2\" is not a number"),
+        ] {
+            let e = s.parse::<Expr>().unwrap_err();
+            assert!(e.contains(says), "{s}: {e}");
+        }
+    }
+}
