@@ -182,13 +182,26 @@ fn star0_descent(
     }
     let mut first = loop_options.clone();
     first.spec.star = crate::energy::Star::Star0;
-    Some(optimize_until(mesh, &first, observe).map(|r| {
+    // The boundary terms only where they are positive: with the signed policy, ★0-HOT is
+    // unbounded below on an L-shape (a boundary triangle flattens: −1.7e8 after 55 iterations on
+    // a graded 2k L, minimum angle 2e-9°), and the stage would hand the ★1 descent a wreck.
+    first.spec.boundary = crate::energy::BoundaryPolicy::PositiveOnly;
+    Some(optimize_until(mesh, &first, observe).and_then(|r| {
+        // The stage is only a start: kept when the objective there is positive and no higher
+        // than at the input, which bounds what it can cost.
+        let objective = |m: &LabeledMesh| super::objective_value(loop_options, m);
+        let (at_input, at_stage) = (objective(mesh)?, objective(&r.mesh)?);
+        if !(at_stage > 0.0 && at_stage <= at_input) {
+            return Err(OptimizeError::Smoother(format!(
+                "the ★0 stage ended at objective {at_stage:e}, not in (0, {at_input:e}] (the input's): skipped"
+            )));
+        }
         let rows = r
             .history
             .iter()
             .map(|h| IterRow { stage: "nsh ★0".into(), ..h.row.clone() })
             .collect();
-        (r.mesh, rows)
+        Ok((r.mesh, rows))
     }))
 }
 
@@ -279,19 +292,7 @@ pub fn run_method_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut sup
         }
         Method::Nsh | Method::DecError => {
             // Candidate starts are ranked by the objective the descent minimizes.
-            let rank = |m: &LabeledMesh| -> Result<f64, OptimizeError> {
-                match loop_options.goal {
-                    Goal::Energy => match &loop_options.sizing {
-                        None => Ok(energy::<f64>(m, &o.spec)?),
-                        Some(f) => {
-                            let density = |p: [f64; 2]| f.0.relative_density_and_gradient(p);
-                            Ok(crate::grad::density_weighted_gradient(m, &o.spec, &density, crate::grad::Wrt::Weights, None)?.value)
-                        }
-                    },
-                    #[cfg(feature = "solver")]
-                    Goal::DecError(goal) => Ok(crate::dec::dec_error(m, &goal)?),
-                }
-            };
+            let rank = |m: &LabeledMesh| super::objective_value(&loop_options, m);
             let mut rows = Vec::new();
             let mut starts: Vec<(String, LabeledMesh)> = Vec::new();
             let mut failed_starts = Vec::new();

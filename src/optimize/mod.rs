@@ -395,6 +395,22 @@ pub(crate) fn strictly_inside(hull: &[[f64; 2]], p: [f64; 2]) -> bool {
     hull.len() >= 3 && (0..hull.len()).all(|i| orient2d(hull[i], hull[(i + 1) % hull.len()], p) == Ordering::Greater)
 }
 
+/// The loop's objective at `mesh`: the energy of `opts.spec` (weighted by the sizing field when
+/// there is one) or the DEC error.
+pub(crate) fn objective_value(opts: &OptimizeOptions, mesh: &LabeledMesh) -> Result<f64, OptimizeError> {
+    match (&opts.goal, &opts.sizing) {
+        // The value of the gradient pass (not `energy`'s own kernel), so that it is the very
+        // number the line search compares.
+        (Goal::Energy, None) => Ok(gradient(mesh, &opts.spec, GradMethod::Analytic, Wrt::Weights, None)?.value),
+        (Goal::Energy, Some(field)) => {
+            let density = |p: [f64; 2]| field.0.relative_density_and_gradient(p);
+            Ok(crate::grad::density_weighted_gradient(mesh, &opts.spec, &density, Wrt::Weights, None)?.value)
+        }
+        #[cfg(feature = "solver")]
+        (Goal::DecError(goal), _) => Ok(crate::dec::dec_error(mesh, goal)?),
+    }
+}
+
 struct Ctx<'a> {
     opts: &'a OptimizeOptions,
     fixed: Vec<bool>,
@@ -444,11 +460,7 @@ impl Ctx<'_> {
         Ok((value, flat))
     }
     fn objective(&self, mesh: &LabeledMesh) -> Result<f64, OptimizeError> {
-        match self.opts.goal {
-            Goal::Energy => self.grad(mesh, Block::Weights).map(|(v, _)| v),
-            #[cfg(feature = "solver")]
-            Goal::DecError(goal) => Ok(crate::dec::dec_error(mesh, &goal)?),
-        }
+        objective_value(self.opts, mesh)
     }
     fn hot(&self, mesh: &LabeledMesh) -> f64 {
         energy::<f64>(mesh, &self.opts.yardstick).unwrap_or(f64::NAN)
