@@ -79,29 +79,20 @@ impl Parser<'_> {
     fn error<T>(&self, what: &str) -> Result<T, String> {
         Err(format!("column {}: {what}", self.at + 1))
     }
-    fn expr(&mut self) -> Result<Node, String> {
-        let mut left = self.term()?;
-        loop {
-            let op = match self.peek() {
-                Some(b'+') => '+',
-                Some(b'-') => '-',
-                _ => return Ok(left),
-            };
+    /// A left-associative chain of `next`s joined by the operators in `ops`.
+    fn chain(&mut self, ops: &[u8], next: fn(&mut Self) -> Result<Node, String>) -> Result<Node, String> {
+        let mut left = next(self)?;
+        while let Some(op) = self.peek().filter(|c| ops.contains(c)) {
             self.at += 1;
-            left = Node::Bin(op, Box::new(left), Box::new(self.term()?));
+            left = Node::Bin(op as char, Box::new(left), Box::new(next(self)?));
         }
+        Ok(left)
+    }
+    fn expr(&mut self) -> Result<Node, String> {
+        self.chain(b"+-", Self::term)
     }
     fn term(&mut self) -> Result<Node, String> {
-        let mut left = self.unary()?;
-        loop {
-            let op = match self.peek() {
-                Some(b'*') => '*',
-                Some(b'/') => '/',
-                _ => return Ok(left),
-            };
-            self.at += 1;
-            left = Node::Bin(op, Box::new(left), Box::new(self.unary()?));
-        }
+        self.chain(b"*/", Self::unary)
     }
     fn unary(&mut self) -> Result<Node, String> {
         if self.eat(b'-') {

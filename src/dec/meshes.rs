@@ -115,6 +115,36 @@ impl Domain {
     }
 }
 
+/// The mesh of a refined constrained Delaunay triangulation: its inner faces less the ones the
+/// refinement excluded (outside the constraints), counter-clockwise, vertices numbered by first
+/// use.
+pub fn refined_mesh(
+    cdt: &spade::ConstrainedDelaunayTriangulation<spade::Point2<f64>>,
+    refinement: &spade::RefinementResult,
+) -> Result<LabeledMesh, String> {
+    use spade::Triangulation;
+    let excluded: std::collections::HashSet<_> = refinement.excluded_faces.iter().copied().collect();
+    let mut id = vec![usize::MAX; cdt.num_vertices()];
+    let (mut pts, mut tris) = (Vec::new(), Vec::new());
+    for f in cdt.inner_faces() {
+        if excluded.contains(&f.fix()) {
+            continue;
+        }
+        tris.push(f.vertices().map(|v| {
+            let k = v.fix().index();
+            if id[k] == usize::MAX {
+                id[k] = pts.len();
+                let p = v.position();
+                pts.push([p.x, p.y]);
+            }
+            id[k]
+        }));
+    }
+    let mut m = LabeledMesh::from_arrays(&pts, None, &tris).map_err(|e| e.to_string())?;
+    m.normalize_orientation().map_err(|e| e.to_string())?;
+    Ok(m)
+}
+
 /// A quality mesh of `domain` with about `n` vertices: spade's constrained Delaunay
 /// refinement (angles ≥ 30° away from constraints, triangle areas ≤ about `2·area/n`), the
 /// vertices then numbered randomly (ChaCha8, `seed`), as an unstructured mesher would leave
@@ -136,25 +166,6 @@ pub fn refined_domain(domain: Domain, n: usize, seed: u64) -> LabeledMesh {
         .exclude_outer_faces(true)
         .with_max_additional_vertices(4 * n + 1000);
     let res = cdt.refine(params);
-    let excluded: std::collections::HashSet<_> = res.excluded_faces.iter().copied().collect();
-    let mut id = vec![usize::MAX; cdt.num_vertices()];
-    let mut pts = Vec::new();
-    let mut tris = Vec::new();
-    for f in cdt.inner_faces() {
-        if excluded.contains(&f.fix()) {
-            continue;
-        }
-        tris.push(f.vertices().map(|v| {
-            let k = v.fix().index();
-            if id[k] == usize::MAX {
-                id[k] = pts.len();
-                let p = v.position();
-                pts.push([p.x, p.y]);
-            }
-            id[k]
-        }));
-    }
-    let mut m = LabeledMesh::from_arrays(&pts, None, &tris).expect("spade's refinement is a valid mesh");
-    m.normalize_orientation().expect("no zero-area triangle");
+    let m = refined_mesh(&cdt, &res).expect("spade's refinement is a valid mesh");
     shuffled(&m, seed)
 }

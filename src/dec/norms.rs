@@ -298,7 +298,7 @@ pub fn error_norms(mesh: &LabeledMesh, stars: &HodgeStars<f64>, u_h: &[f64], pro
 
 /// Radon's 7-point rule, exact for degree 5 on a triangle: barycentric coordinates and weights
 /// (summing to 1; multiply by the area).
-fn radon7() -> [([f64; 3], f64); 7] {
+pub fn radon7() -> [([f64; 3], f64); 7] {
     let s = 15f64.sqrt();
     let (a, b) = ((6.0 - s) / 21.0, (6.0 + s) / 21.0);
     let (wa, wb) = ((155.0 - s) / 1200.0, (155.0 + s) / 1200.0);

@@ -131,26 +131,7 @@ fn darted(domain: Domain, h0: f64, ratio: f64, seed: u64) -> Result<LabeledMesh,
         cdt.insert(Point2::new(p[0], p[1])).map_err(|e| format!("{e:?}"))?;
     }
     let res = cdt.refine(RefinementParameters::<f64>::new().exclude_outer_faces(true).with_max_additional_vertices(0));
-    let excluded: std::collections::HashSet<_> = res.excluded_faces.iter().copied().collect();
-    let mut id = vec![usize::MAX; cdt.num_vertices()];
-    let (mut pts, mut tris) = (Vec::new(), Vec::new());
-    for f in cdt.inner_faces() {
-        if excluded.contains(&f.fix()) {
-            continue;
-        }
-        tris.push(f.vertices().map(|v| {
-            let k = v.fix().index();
-            if id[k] == usize::MAX {
-                id[k] = pts.len();
-                let p = v.position();
-                pts.push([p.x, p.y]);
-            }
-            id[k]
-        }));
-    }
-    let mut m = LabeledMesh::from_arrays(&pts, None, &tris).map_err(|e| e.to_string())?;
-    m.normalize_orientation().map_err(|e| e.to_string())?;
-    Ok(m)
+    crate::dec::meshes::refined_mesh(&cdt, &res)
 }
 
 /// A mesh of `domain` with about `n` vertices whose spacing grows `ratio`-fold from the origin

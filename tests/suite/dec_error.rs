@@ -89,23 +89,13 @@ fn directional(mesh: &LabeledMesh, goal: &DecErrorGoal, dx: &[[f64; 2]], dw: &[f
     }
     let mut j = zero;
     if goal.norm == ErrorNorm::Field {
-        // ∫ (Π u_h − u)², by the same degree-5 rule written out again, in duals.
+        // ∫ (Π u_h − u)² in duals.
         let mut nodal: Vec<Dual64> = (0..n).map(|v| goal.problem.u_at(p[v][0], p[v][1])).collect();
         for (k, &v) in interior.iter().enumerate() {
             nodal[v] = u[k];
         }
-        let s15 = 15f64.sqrt();
-        let (a, b) = ((6.0 - s15) / 21.0, (6.0 + s15) / 21.0);
-        let (wa, wb) = ((155.0 - s15) / 1200.0, (155.0 + s15) / 1200.0);
-        let rule = [
-            ([1.0 / 3.0; 3], 9.0 / 40.0),
-            ([a, a, 1.0 - 2.0 * a], wa),
-            ([a, 1.0 - 2.0 * a, a], wa),
-            ([1.0 - 2.0 * a, a, a], wa),
-            ([b, b, 1.0 - 2.0 * b], wb),
-            ([b, 1.0 - 2.0 * b, b], wb),
-            ([1.0 - 2.0 * b, b, b], wb),
-        ];
+        // The library's degree-5 rule (the derivatives, not the rule, are under test).
+        let rule = hotmesh::dec::norms::radon7();
         for tri in topo.triangles() {
             let [q0, q1, q2] = tri.map(|v| p[v.index()]);
             let area2 = (q1[0] - q0[0]) * (q2[1] - q0[1]) - (q1[1] - q0[1]) * (q2[0] - q0[0]);
