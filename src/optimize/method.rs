@@ -165,6 +165,17 @@ fn boundary_mask(mesh: &LabeledMesh) -> Vec<bool> {
     mesh.topology.boundary_vertex_mask()
 }
 
+/// A descent that took a positive energy to zero or below did not find a better mesh: with the
+/// signed boundary policy the boundary terms of a flattening boundary triangle are unbounded
+/// below (★0-HOT on an L-shape: −2.5e3 after 40 iterations, a 5e-9° triangle). Such a run is
+/// refused rather than written.
+fn refuse_runaway(opts: &OptimizeOptions, initial: f64, last: f64) -> Result<(), OptimizeError> {
+    if opts.goal == Goal::Energy && initial > 0.0 && !(last > 0.0) {
+        return Err(OptimizeError::Runaway { initial, last, spec: opts.spec.to_string() });
+    }
+    Ok(())
+}
+
 /// The first stage of nsh's cold start: the same loop on ★0-HOT (same family, boundary,
 /// normalization and sizing), from the input. On Delaunay meshes ★0-HOT is the CVT energy
 /// (the second moment of each Voronoi cell about its vertex): smoother than ★1's and with wider
@@ -284,6 +295,7 @@ pub fn run_method_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut sup
         }
         Method::Hot => {
             let r = optimize_until(mesh, &loop_options, &mut *observe)?;
+            refuse_runaway(&loop_options, r.initial_energy, r.final_energy)?;
             let rows = r.history.iter().map(|h| h.row.clone()).collect();
             finish(o.method, r.mesh, rows, None, Vec::new(), Vec::new(), Some(r.reason), None)
         }
@@ -346,6 +358,7 @@ pub fn run_method_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut sup
             });
             let (name, start) = starts.swap_remove(best);
             let r = optimize_until(&start, &loop_options, &mut *observe)?;
+            refuse_runaway(&loop_options, r.initial_energy, r.final_energy)?;
             rows.extend(r.history.iter().map(|h| h.row.clone()));
             finish(o.method, r.mesh, rows, Some(name), start_energies, failed_starts, Some(r.reason), Some(r.final_energy))
         }

@@ -358,6 +358,12 @@ pub enum OptimizeError {
     Smoother(String),
     #[error("{0}")]
     Rejected(#[from] retri::Rejected),
+    #[error(
+        "{spec} went from {initial:e} to {last:e}: the descent ran the energy to zero or below, which \
+         the signed boundary terms of a flattening boundary triangle allow on non-convex domains; \
+         the mesh it reached is degenerate and was not written (use --boundary positive-only or interior)"
+    )]
+    Runaway { initial: f64, last: f64, spec: String },
     #[cfg(feature = "solver")]
     #[error("DEC error objective: {0}")]
     Dec(#[from] crate::dec::DecError),

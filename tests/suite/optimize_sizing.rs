@@ -49,19 +49,21 @@ fn every_method_keeps_the_grading_of_a_graded_l_shape() {
 /// nsh's cold start (a ★0 stage, then ★1) never wrecks a mesh. With the signed boundary policy
 /// ★0-HOT is unbounded below on an L-shape — on this graded L, 40 iterations of it reach about
 /// −2.5e3 with a 5e-9° triangle — so the stage uses the positive-only policy and is kept only
-/// when the ★1 objective there is positive and no higher than at the input.
+/// when the ★1 objective there is positive and no higher than at the input; and a descent that
+/// runs a positive energy to zero or below is refused (`OptimizeError::Runaway`).
 #[test]
 fn nsh_cold_start_on_a_graded_l_ends_below_its_input_with_sound_triangles() {
     let input = graded_domain(Domain::Lshape, 1200, 6.0, 3).unwrap();
-    let signed_star0 = {
-        let mut o = MethodOptions::new(Method::Nsh, EnergySpec::formula(Star::Star0));
-        o.iters = 40;
-        o.nsh_start = hotmesh::optimize::NshStart::Input;
-        o.smooth.sizing = Sizing::Uniform;
-        run_method(&input, &o, &mut |_| {}).unwrap()
-    };
-    // The witness that the guard is needed: signed ★0 runs away (or at least goes negative).
-    assert!(signed_star0.final_energy < 0.0, "signed ★0 ended at {}", signed_star0.final_energy);
+    // The witness that a guard is needed: a plain descent of signed ★0 runs the energy below
+    // zero, and the run is refused instead of written.
+    let mut o = MethodOptions::new(Method::Nsh, EnergySpec::formula(Star::Star0));
+    o.iters = 40;
+    o.nsh_start = hotmesh::optimize::NshStart::Input;
+    o.smooth.sizing = Sizing::Uniform;
+    match run_method(&input, &o, &mut |_| {}) {
+        Err(hotmesh::optimize::OptimizeError::Runaway { initial, last, .. }) => assert!(initial > 0.0 && last <= 0.0),
+        other => panic!("signed ★0 on a graded L: expected a refused runaway, got {:?}", other.map(|r| r.final_energy)),
+    }
     for sizing in [Sizing::Uniform, Sizing::Input] {
         let mut o = MethodOptions::new(Method::Nsh, EnergySpec::formula(Star::Star1));
         o.iters = 60;
