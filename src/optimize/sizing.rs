@@ -32,14 +32,17 @@
 use crate::mesh::LabeledMesh;
 
 /// What spacing the methods keep.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Sizing {
     /// The input mesh's local spacing, smoothed and interpolated.
     Input,
     /// Constant spacing: the classical, unweighted methods.
     Uniform,
+    /// The spacing at each vertex of the input (positive and finite; a function of position is
+    /// sampled there by the caller, e.g. `optimize --sizing "0.01 + 0.05*r"`), linear in the
+    /// input's triangles.
+    Values(Vec<f64>),
 }
 
 /// Jacobi passes that smooth the input's per-vertex spacing (each averages a vertex with the
@@ -120,11 +123,19 @@ impl Grid {
 }
 
 impl SizingField {
-    /// The field of `sizing` for `mesh` (`None` for uniform).
-    pub fn of(mesh: &LabeledMesh, sizing: Sizing) -> Option<SizingField> {
+    /// The field of `sizing` for `mesh` (`None` for uniform). Values that are not one positive
+    /// finite number per vertex are an error naming the first bad one.
+    pub fn of(mesh: &LabeledMesh, sizing: &Sizing) -> Result<Option<SizingField>, String> {
         match sizing {
-            Sizing::Uniform => None,
-            Sizing::Input => Some(SizingField::input_spacing(mesh)),
+            Sizing::Uniform => Ok(None),
+            Sizing::Input => Ok(Some(SizingField::input_spacing(mesh))),
+            Sizing::Values(h) if h.len() != mesh.n_vertices() => {
+                Err(format!("the sizing has {} values for {} vertices", h.len(), mesh.n_vertices()))
+            }
+            Sizing::Values(h) => match h.iter().position(|x| !(x.is_finite() && *x > 0.0)) {
+                Some(v) => Err(format!("the sizing at vertex {v} is {}: a spacing must be positive and finite", h[v])),
+                None => Ok(Some(SizingField::from_values(mesh, h.clone()))),
+            },
         }
     }
 

@@ -42,7 +42,7 @@ impl Smoother {
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct SmoothOptions {
     pub iters: usize,
     /// Stop when no vertex moves more than `tol` mean edge lengths.
@@ -88,7 +88,7 @@ pub fn smooth(
         .map_err(|e| OptimizeError::Smoother(format!("{}: the input cannot be made regular in its domain: {e}", kind.name())))?;
     let loops = boundary_loops(&current);
     // The density is fixed from the smoother's input, once: the grading it was given.
-    let field = SizingField::of(mesh, opts.sizing);
+    let field = SizingField::of(mesh, &opts.sizing).map_err(|e| OptimizeError::Options(format!("{}: {e}", kind.name())))?;
     let density = field.as_ref();
     let ell = super::mean_edge_length(&current);
     let mut rows = Vec::new();

@@ -68,7 +68,7 @@ fn nsh_cold_start_on_a_graded_l_ends_below_its_input_with_sound_triangles() {
         let mut o = MethodOptions::new(Method::Nsh, EnergySpec::formula(Star::Star1));
         o.iters = 60;
         o.nsh_start = hotmesh::optimize::NshStart::Input;
-        o.smooth.sizing = sizing;
+        o.smooth.sizing = sizing.clone();
         let r = run_method(&input, &o, &mut |_| {}).unwrap();
         let (lo, _, inverted) = hotmesh::optimize::log::angles(&r.mesh);
         assert!(r.final_energy > 0.0 && r.final_energy < r.initial_energy, "{sizing:?}: {} -> {}", r.initial_energy, r.final_energy);

@@ -56,11 +56,13 @@ pub struct OptimizeArgs {
     /// Most iterations of Lloyd/ODT (also for nsh's warm start).
     #[arg(long, default_value_t = 300)]
     pub smooth_iters: usize,
-    /// The spacing Lloyd and ODT keep (also as nsh's and dec-error's warm starts): input (the
-    /// input's own local spacing, smoothed; a graded mesh stays graded) or uniform (the
-    /// classical methods).
-    #[arg(long, value_enum, default_value = "input")]
-    pub sizing: Sizing,
+    /// The spacing every method keeps (Lloyd, ODT, hot, nsh, and the warm starts): input (the
+    /// input's own local spacing, smoothed; a graded mesh stays graded), uniform (the classical
+    /// methods), a FILE with one spacing per input vertex (one number a line, in vertex order),
+    /// or an expression in x, y, r, theta (the language of poisson --exact), e.g.
+    /// "0.01 + 0.05*r", evaluated at the input's vertices.
+    #[arg(long, default_value = "input", value_name = "input|uniform|FILE|EXPR")]
+    pub sizing: String,
     /// Where nsh's descent starts.
     #[arg(long, value_enum, default_value = "best")]
     pub nsh_start: NshStart,
@@ -125,6 +127,48 @@ pub struct StudyArgs {
     pub json: bool,
 }
 
+/// `--sizing`: a keyword, a file of per-vertex spacings, or an expression sampled at the
+/// vertices. Every value must be a positive finite spacing (checked here, with the line or the
+/// vertex named, and again by the library).
+fn sizing_of(arg: &str, mesh: &hotmesh::mesh::LabeledMesh) -> Result<Sizing> {
+    let n = mesh.n_vertices();
+    let values: Vec<f64> = match arg {
+        "input" => return Ok(Sizing::Input),
+        "uniform" => return Ok(Sizing::Uniform),
+        path if std::path::Path::new(path).is_file() => {
+            let text = std::fs::read_to_string(path).with_context(|| format!("--sizing {path}"))?;
+            let mut v = Vec::with_capacity(n);
+            for (i, line) in text.lines().enumerate() {
+                let t = line.trim();
+                if t.is_empty() || t.starts_with('#') {
+                    continue;
+                }
+                let x: f64 = t.parse().map_err(|_| anyhow::anyhow!("{path}:{}: {t:?} is not a number", i + 1))?;
+                if !(x.is_finite() && x > 0.0) {
+                    bail!("{path}:{}: the spacing {x} is not positive and finite", i + 1);
+                }
+                v.push(x);
+            }
+            if v.len() != n {
+                bail!("{path}: {} spacings for a mesh of {n} vertices (one per vertex, in order)", v.len());
+            }
+            v
+        }
+        expr => {
+            let e: hotmesh::dec::expr::Expr = expr
+                .parse()
+                .map_err(|m: String| anyhow::anyhow!("--sizing: not input, uniform or a file, and not an expression: {m}"))?;
+            let v: Vec<f64> = mesh.labels.points.iter().map(|p| e.at(p[0], p[1])).collect();
+            if let Some(k) = v.iter().position(|x| !(x.is_finite() && *x > 0.0)) {
+                let p = mesh.labels.points[k];
+                bail!("--sizing {expr}: the spacing at vertex {k} ({}, {}) is {}: it must be positive and finite", p[0], p[1], v[k]);
+            }
+            v
+        }
+    };
+    Ok(Sizing::Values(values))
+}
+
 fn bar(len: u64, msg: &str) -> ProgressBar {
     if !std::io::stderr().is_terminal() {
         return ProgressBar::hidden();
@@ -166,7 +210,7 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
     o.iters = a.iters;
     o.smooth.iters = a.smooth_iters;
     o.nsh_start = a.nsh_start;
-    o.smooth.sizing = a.sizing;
+    o.smooth.sizing = sizing_of(&a.sizing, &loaded.mesh)?;
     if let Some(w) = a.weights {
         o.optimize_weights = w;
     }

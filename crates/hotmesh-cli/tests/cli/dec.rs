@@ -140,3 +140,34 @@ fn poisson_solves_a_users_exact_solution() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("column 6: expected ')'"), "{}", String::from_utf8_lossy(&bad.stderr));
 }
+
+/// `optimize --sizing EXPR|FILE`: a spacing that grows from the corner makes Lloyd gather
+/// vertices there (the uniform sizing does not); a file of spacings is read one per vertex; a
+/// wrong count or a non-positive spacing exits 2 naming the file line or the vertex.
+#[test]
+fn optimize_takes_a_sizing_expression_or_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = |n: &str| dir.path().join(n).to_str().unwrap().to_string();
+    ok(&["generate", "lshape", "--vertices", "800", "--seed", "1", "-o", &path("l.json")]);
+    let near = |file: &str| -> usize {
+        let v: Value = serde_json::from_str(&std::fs::read_to_string(file).unwrap()).unwrap();
+        v["points"].as_array().unwrap().iter().filter(|p| p[0].as_f64().unwrap().hypot(p[1].as_f64().unwrap()) < 0.3).count()
+    };
+    let lloyd = |sizing: &str, out: &str| ok(&["optimize", &path("l.json"), "-o", &path(out), "--method", "lloyd", "--smooth-iters", "60", "--sizing", sizing]);
+    lloyd("uniform", "u.json");
+    lloyd("0.02 + 0.08*r", "g.json");
+    let (uniform, graded) = (near(&path("u.json")), near(&path("g.json")));
+    assert!(graded as f64 > 1.3 * uniform as f64, "within 0.3 of the corner: uniform {uniform}, graded {graded}");
+    // The same spacing from a file gives the same mesh.
+    let mesh: Value = serde_json::from_str(&std::fs::read_to_string(path("l.json")).unwrap()).unwrap();
+    let h: String = mesh["points"].as_array().unwrap().iter().map(|p| format!("{:e}\n", 0.02 + 0.08 * p[0].as_f64().unwrap().hypot(p[1].as_f64().unwrap()))).collect();
+    std::fs::write(path("h.txt"), &h).unwrap();
+    lloyd(&path("h.txt"), "f.json");
+    assert_eq!(near(&path("f.json")), graded);
+    std::fs::write(path("short.txt"), "0.1\n0.1\n").unwrap();
+    for (sizing, says) in [(path("short.txt"), "2 spacings for a mesh of".to_string()), ("x".to_string(), "must be positive".to_string())] {
+        let out = run(&["optimize", &path("l.json"), "-o", &path("bad.json"), "--method", "lloyd", "--sizing", &sizing]);
+        assert_eq!(out.status.code(), Some(2), "{sizing}");
+        assert!(String::from_utf8_lossy(&out.stderr).contains(&says), "{sizing}: {}", String::from_utf8_lossy(&out.stderr));
+    }
+}
