@@ -15,6 +15,14 @@ fn ok(args: &[&str]) -> String {
     String::from_utf8(out.stdout).unwrap()
 }
 
+/// Runs `args`, which must fail on the user's input: exit 2 and a message containing `says`.
+fn fails_with(args: &[&str], says: &str) {
+    let out = run(args);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    assert!(err.contains(says), "{args:?}: expected {says:?} in: {err}");
+}
+
 const MESH: &str = "examples/hot_fig1/HOT_fig1";
 
 #[test]
@@ -97,9 +105,7 @@ fn dec_error_method_lowers_the_error_it_minimizes() {
     // The descent starts from the candidate with the lowest error and only goes down.
     let starts: Vec<f64> = v["start_energies"].as_array().unwrap().iter().map(|p| p[1].as_f64().unwrap()).collect();
     assert!(after * after <= starts.iter().cloned().fold(f64::INFINITY, f64::min) * (1.0 + 1e-12));
-    let refused = run(&["optimize", m, "-o", o, "--method", "dec-error"]);
-    assert_eq!(refused.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&refused.stderr).contains("needs --problem"), "{}", String::from_utf8_lossy(&refused.stderr));
+    fails_with(&["optimize", m, "-o", o, "--method", "dec-error"], "needs --problem");
 }
 
 /// `poisson` refuses, with exit 2 and the reason, a problem whose solution is not smooth on the
@@ -112,10 +118,8 @@ fn poisson_refuses_a_problem_that_does_not_fit_the_mesh() {
     ok(&["generate", "disk", "--vertices", "200", "-o", &path("disk.json")]);
     ok(&["generate", "lshape", "--vertices", "200", "-o", &path("l.json")]);
     for (mesh, problem, says) in [("disk.json", "lshape-corner", "positive x-axis"), ("disk.json", "log-radius", "origin"), ("l.json", "log-radius", "origin")] {
-        let out = run(&["poisson", &path(mesh), "--problem", problem]);
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{mesh} {problem}: {err}");
-        assert!(err.contains("does not fit") && err.contains(says), "{mesh} {problem}: {err}");
+        fails_with(&["poisson", &path(mesh), "--problem", problem], "does not fit");
+        fails_with(&["poisson", &path(mesh), "--problem", problem], says);
     }
     ok(&["poisson", &path("l.json"), "--problem", "lshape-corner"]);
     ok(&["poisson", &path("disk.json"), "--problem", "sin-sin"]);
@@ -136,9 +140,7 @@ fn poisson_solves_a_users_exact_solution() {
     let smooth: Value = serde_json::from_str(&ok(&["poisson", m, "--exact", "exp(x) * cos(2*y)", "--json"])).unwrap();
     let err = smooth["max"].as_f64().unwrap();
     assert!(err > 0.0 && err < 1e-2, "{err}");
-    let bad = run(&["poisson", m, "--exact", "sin(x"]);
-    assert_eq!(bad.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&bad.stderr).contains("column 6: expected ')'"), "{}", String::from_utf8_lossy(&bad.stderr));
+    fails_with(&["poisson", m, "--exact", "sin(x"], "column 6: expected ')'");
 }
 
 /// `optimize --sizing EXPR|FILE`: a spacing that grows from the corner makes Lloyd gather
@@ -165,9 +167,7 @@ fn optimize_takes_a_sizing_expression_or_file() {
     lloyd(&path("h.txt"), "f.json");
     assert_eq!(near(&path("f.json")), graded);
     std::fs::write(path("short.txt"), "0.1\n0.1\n").unwrap();
-    for (sizing, says) in [(path("short.txt"), "2 spacings for a mesh of".to_string()), ("x".to_string(), "must be positive".to_string())] {
-        let out = run(&["optimize", &path("l.json"), "-o", &path("bad.json"), "--method", "lloyd", "--sizing", &sizing]);
-        assert_eq!(out.status.code(), Some(2), "{sizing}");
-        assert!(String::from_utf8_lossy(&out.stderr).contains(&says), "{sizing}: {}", String::from_utf8_lossy(&out.stderr));
+    for (sizing, says) in [(path("short.txt"), "2 spacings for a mesh of"), ("x".to_string(), "must be positive")] {
+        fails_with(&["optimize", &path("l.json"), "-o", &path("bad.json"), "--method", "lloyd", "--sizing", &sizing], says);
     }
 }
