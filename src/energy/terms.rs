@@ -6,7 +6,7 @@
 //! the triangle's area (for the normalization).
 
 use super::spec::{EnergySpec, Normalization, Star};
-use crate::geometry::{triangle_geometry, TriangleGeometry, ZeroArea};
+use crate::geometry::{triangle_geometry, EdgeData, TriangleGeometry, ZeroArea};
 use crate::scalar::Scalar;
 
 /// `Σ d³h` and `Σ d h³` over the two half-edges of one edge of one triangle:
@@ -18,6 +18,17 @@ pub struct EdgeMoments<S> {
 }
 
 impl<S: Scalar> EdgeMoments<S> {
+    /// The moments of one edge's data.
+    #[inline(always)]
+    pub fn of(e: &EdgeData<S>) -> Self {
+        let l4 = e.len2.square();
+        let d3 = e.d_num[0].cube() + e.d_num[1].cube();
+        EdgeMoments {
+            d3h: e.h_num.clone() * d3 / (S::from_f64(8.0) * l4),
+            dh3: e.h_num.cube() / e.len2.clone(),
+        }
+    }
+
     /// The star-`p` energy of this edge in this triangle, `E_p(σ, Δ)`.
     #[inline(always)]
     pub fn star_term(&self, star: Star) -> S {
@@ -48,15 +59,10 @@ impl<S: Scalar> LocalTerms<S> {
     #[inline(always)]
     pub fn new(x: &[[S; 2]; 3], w: &[S; 3]) -> Result<Self, ZeroArea> {
         let geometry = triangle_geometry(x, w)?;
-        let moments = std::array::from_fn(|k| {
-            let e = &geometry.edges[k];
-            let l4 = e.len2.square();
-            let d3 = e.d_num[0].cube() + e.d_num[1].cube();
-            EdgeMoments {
-                d3h: e.h_num.clone() * d3 / (S::from_f64(8.0) * l4),
-                dh3: e.h_num.cube() / e.len2.clone(),
-            }
-        });
+        // An array literal of an inlined function builds the moments in place (see
+        // `triangle_geometry`).
+        let e = &geometry.edges;
+        let moments = [EdgeMoments::of(&e[0]), EdgeMoments::of(&e[1]), EdgeMoments::of(&e[2])];
         Ok(LocalTerms { geometry, moments })
     }
 

@@ -113,25 +113,34 @@ pub fn triangle_geometry<S: Scalar>(
     ];
     // Positions relative to x_0 keep the edge vectors and `c - x_i` small and well scaled.
     let rel: [[S; 2]; 3] = [[S::zero(), S::zero()], e1, e2];
-    let edges = std::array::from_fn(|k| {
-        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-        let u = sub(&rel[j], &rel[i]);
-        let s = sub(&r, &rel[i]);
-        let len2 = norm2(&u);
-        let dw = w[i].clone() - w[j].clone();
-        let h = cross(&u, &s);
-        let h_num = if orientation == Ordering::Less { -h } else { h };
-        EdgeData {
-            d_num: [len2.clone() + dw.clone(), len2.clone() - dw],
-            len2,
-            h_num,
-        }
-    });
+    // An array literal of an inlined function, not `std::array::from_fn` of a closure: the
+    // edges are built in place (a closure call moves each, 320 bytes for a 9-tangent forward
+    // dual), and inside a caller compiled for AVX2 (a closure is compiled apart, without it).
+    let flip = orientation == Ordering::Less;
+    let edges = [edge_data(0, &rel, &r, w, flip), edge_data(1, &rel, &r, w, flip), edge_data(2, &rel, &r, w, flip)];
     Ok(TriangleGeometry {
         doubled_signed_area: a,
         circumcenter,
         edges,
     })
+}
+
+/// Edge `k` of a triangle with vertices `rel` (relative to `x_0`), weights `w` and circumcenter
+/// `r` (relative to `x_0`); `flip` for a clockwise triangle.
+#[inline(always)]
+fn edge_data<S: Scalar>(k: usize, rel: &[[S; 2]; 3], r: &[S; 2], w: &[S; 3], flip: bool) -> EdgeData<S> {
+    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+    let u = sub(&rel[j], &rel[i]);
+    let s = sub(r, &rel[i]);
+    let len2 = norm2(&u);
+    let dw = w[i].clone() - w[j].clone();
+    let h = cross(&u, &s);
+    let h_num = if flip { -h } else { h };
+    EdgeData {
+        d_num: [len2.clone() + dw.clone(), len2.clone() - dw],
+        len2,
+        h_num,
+    }
 }
 
 #[cfg(test)]

@@ -36,13 +36,28 @@ fn add_into<S: Scalar, const K: usize>(acc: &mut [S; K], v: &[S; K]) {
     }
 }
 
+/// How many triangles one call of a batch kernel gets: enough for a batched method to fill its
+/// lanes, few enough that the results stay in cache until they are summed.
+pub(super) const BATCH: usize = 256;
+
+/// One triangle's value and, for each of its 3 slots, `K` numbers.
+pub(super) type LocalResult<S, const K: usize> = Result<(S, [[S; K]; 3]), ZeroArea>;
+
+/// A per-triangle kernel as a batch kernel.
+pub(super) fn per_triangle<S, const K: usize>(
+    kernel: impl Fn(TriangleId) -> LocalResult<S, K> + Sync,
+) -> impl Fn(std::ops::Range<usize>, &mut Vec<LocalResult<S, K>>) + Sync {
+    move |range, out| out.extend(range.map(|t| kernel(TriangleId::new(t))))
+}
+
 /// The energy value (summed per chunk, chunks in order) and, per vertex, the sum of the `K`
-/// numbers every incident triangle's `kernel` gives for it. `kernel(t)` returns the value and,
-/// for each of its 3 slots, `K` numbers. Vertices with `fixed[v]` get zeros.
+/// numbers every incident triangle's kernel gives for it. `kernel(range, out)` appends the
+/// results of triangles `range` (at most [`BATCH`] of them) to `out`, in order ([`per_triangle`]
+/// makes one from a per-triangle kernel). Vertices with `fixed[v]` get zeros.
 pub(super) fn assemble<S, const K: usize>(
     mesh: &LabeledMesh,
     fixed: Option<&[bool]>,
-    kernel: impl Fn(TriangleId) -> Result<(S, [[S; K]; 3]), ZeroArea> + Sync,
+    kernel: impl Fn(std::ops::Range<usize>, &mut Vec<LocalResult<S, K>>) + Sync,
 ) -> Result<(S, Vec<[S; K]>), EnergyError>
 where
     S: Scalar,
@@ -57,28 +72,29 @@ where
             let tris = &topo.triangles()[range.clone()];
             let lo = tris.iter().flatten().map(|v| v.index()).min().unwrap_or(0);
             let hi = tris.iter().flatten().map(|v| v.index()).max().unwrap_or(0);
-            let run = |t: usize| kernel(TriangleId::new(t)).map_err(|_| EnergyError::ZeroArea { triangle: t });
+            let windowed = hi - lo < WINDOW_SLACK * 3 * range.len();
             let mut value = S::zero();
-            if hi - lo < WINDOW_SLACK * 3 * range.len() {
-                let mut sums = vec![zero(); hi + 1 - lo];
-                for (t, tri) in range.zip(tris) {
-                    let (v, slots) = run(t)?;
+            let mut sums = if windowed { vec![zero(); hi + 1 - lo] } else { Vec::new() };
+            let mut locals = Vec::with_capacity(if windowed { 0 } else { range.len() });
+            let mut batch = Vec::with_capacity(BATCH);
+            for start in range.clone().step_by(BATCH) {
+                let sub = start..(start + BATCH).min(range.end);
+                batch.clear();
+                kernel(sub.clone(), &mut batch);
+                for (t, result) in sub.zip(batch.drain(..)) {
+                    let (v, slots) = result.map_err(|_| EnergyError::ZeroArea { triangle: t })?;
                     value = value + v;
-                    for (vertex, s) in tri.iter().zip(&slots) {
-                        add_into(&mut sums[vertex.index() - lo], s);
+                    if windowed {
+                        for (vertex, s) in tris[t - range.start].iter().zip(&slots) {
+                            add_into(&mut sums[vertex.index() - lo], s);
+                        }
+                    } else {
+                        locals.push(slots);
                     }
                 }
-                Ok((value, Part::Window { lo, sums }))
-            } else {
-                let start = range.start;
-                let mut locals = Vec::with_capacity(range.len());
-                for t in range {
-                    let (v, slots) = run(t)?;
-                    value = value + v;
-                    locals.push(slots);
-                }
-                Ok((value, Part::Raw { start, locals }))
             }
+            let part = if windowed { Part::Window { lo, sums } } else { Part::Raw { start: range.start, locals } };
+            Ok((value, part))
         })
         .collect();
     let mut value = S::zero();

@@ -4,9 +4,13 @@
 //! `hotmesh grad MESH --compare` prints it; tests/suite/gradient_methods.rs asserts the bounds.
 //!
 //! Errors are measured against [`super::exact_gradient`] (exact sign factors, exact sums, one
-//! rounding), normwise: `‖g − g_exact‖∞ / ‖g_exact‖∞` over positions and weights together.
+//! rounding), normwise: `‖g − g_exact‖∞ / ‖g_exact‖∞` over positions and weights together. The
+//! exact reference is computed once. On a large mesh it is the slowest part by far (about a
+//! millisecond a triangle), so [`Reference::auto`] samples it there: the local errors of every
+//! method are then measured on the sampled triangles, and no global error is claimed.
 
-use super::{assemble, local, local_results, Method, Wrt};
+use super::{assemble, local, local_results_at, Method, Wrt};
+use rayon::prelude::*;
 use crate::energy::{energy_par, EnergyError, EnergySpec};
 use crate::scalar::Scalar;
 use serde::Serialize;
@@ -53,9 +57,71 @@ pub struct Row {
     /// What `max_relative_error` must stay within: the local budgets ([`local_budget`]) times
     /// each triangle's largest partial, plus the f64 summation, scattered like the gradient.
     pub error_budget: Option<f64>,
-    /// The largest local relative error over triangles, and that triangle's shape factor.
+    /// The largest local relative error over the reference's triangles, and that triangle's
+    /// shape factor.
     pub worst_local_error: Option<f64>,
     pub worst_triangle_shape: Option<f64>,
+    /// The largest ratio of a triangle's local error to its local budget ([`local_budget`]) over
+    /// the reference's triangles: at most 1 when every one is within its budget. The local budget
+    /// is the documented accuracy, not a proven bound: on a generated 59k-triangle square the
+    /// analytic and forward kernels reach 1.03 and 1.01 on one near-equilateral triangle.
+    pub worst_budget_ratio: Option<f64>,
+}
+
+impl Row {
+    fn timing_only(method: &str, seconds: f64, energy_seconds: f64) -> Self {
+        Row {
+            method: method.into(),
+            seconds,
+            relative_time: seconds / energy_seconds,
+            max_relative_error: None,
+            error_budget: None,
+            worst_local_error: None,
+            worst_triangle_shape: None,
+            worst_budget_ratio: None,
+        }
+    }
+}
+
+/// What the errors are measured against.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Reference {
+    /// The exact gradient of the whole mesh: global errors and every triangle's local one.
+    Full,
+    /// The exact local gradients of this many triangles, evenly spread over the mesh (all of them
+    /// if the mesh has fewer): local errors on those, no global error. [`Method::Exact`]'s row is
+    /// left out (timing it would be the full exact pass this avoids).
+    Sample(usize),
+    /// No exact reference: timings only, and no exact row.
+    None,
+}
+
+impl Reference {
+    /// Up to this many triangles, [`Reference::auto`] computes the full exact gradient (about
+    /// 20 s on two cores).
+    pub const FULL_UP_TO: usize = 20_000;
+    /// How many triangles [`Reference::auto`] samples above [`Reference::FULL_UP_TO`].
+    pub const SAMPLE: usize = 10_000;
+
+    /// The full reference up to [`Reference::FULL_UP_TO`] triangles, else a sample of
+    /// [`Reference::SAMPLE`].
+    pub fn auto(n_triangles: usize) -> Self {
+        if n_triangles <= Self::FULL_UP_TO {
+            Reference::Full
+        } else {
+            Reference::Sample(Self::SAMPLE)
+        }
+    }
+
+    /// The triangles the reference is computed on.
+    fn triangles(self, n_triangles: usize) -> Vec<usize> {
+        match self {
+            Reference::Sample(k) if k < n_triangles => (0..k).map(|i| i * n_triangles / k).collect(),
+            Reference::Full | Reference::Sample(_) => (0..n_triangles).collect(),
+            Reference::None => Vec::new(),
+        }
+    }
 }
 
 /// The table.
@@ -70,6 +136,11 @@ pub struct Table {
     pub max_shape: f64,
     pub threads: usize,
     pub repeats: usize,
+    /// What the errors were measured against, and on how many triangles.
+    pub reference: Reference,
+    pub reference_triangles: usize,
+    /// The exact reference's wall time, seconds (once).
+    pub reference_seconds: f64,
     pub rows: Vec<Row>,
 }
 
@@ -81,11 +152,13 @@ pub struct Options {
     pub repeats: usize,
     /// Also time a Hessian-vector product and the full Hessian assembly.
     pub second_derivatives: bool,
+    /// The exact reference; `None` here picks [`Reference::auto`] for the mesh.
+    pub reference: Option<Reference>,
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Options { methods: Method::ALL.to_vec(), repeats: 3, second_derivatives: true }
+        Options { methods: Method::ALL.to_vec(), repeats: 3, second_derivatives: true, reference: None }
     }
 }
 
@@ -112,27 +185,38 @@ pub fn compare(
     opts: &Options,
     progress: &mut dyn FnMut(&str, usize, usize),
 ) -> Result<Table, EnergyError> {
-    let steps = 2 + opts.methods.len() + if opts.second_derivatives { 2 } else { 0 };
+    let reference = opts.reference.unwrap_or_else(|| Reference::auto(mesh.n_triangles()));
+    let sample = reference.triangles(mesh.n_triangles());
+    let full = reference == Reference::Full || sample.len() == mesh.n_triangles();
+    // The exact row is the reference itself: it is timed by computing the reference, once.
+    let methods: Vec<Method> = opts.methods.iter().copied().filter(|&m| m != Method::Exact || full).collect();
+    let steps = 2 + methods.len() + if opts.second_derivatives { 2 } else { 0 };
     let mut step = 0;
     let mut tell = |what: &str| {
         progress(what, step, steps);
         step += 1;
     };
-    tell("exact gradient");
-    let exact_locals = local_results::<crate::scalar::Exact, _>(mesh, spec, |_, v, f| {
+    tell("exact reference");
+    let start = Instant::now();
+    let exact_locals = local_results_at::<crate::scalar::Exact, _>(mesh, spec, sample.par_iter().copied(), |_, v, f| {
         let (value, g) = local::exact(v, spec, f)?;
         Ok((value, g, shape_factor(v)))
     })?;
     let rounded: Vec<(f64, local::Inputs)> =
         exact_locals.iter().map(|(_, g, s)| (*s, g.each_ref().map(Scalar::to_f64))).collect();
     // Summed exactly, rounded once: `exact_gradient`, from the locals already computed.
-    let (value, sums) = assemble::assemble(mesh, None, |t| {
-        let (value, g, _) = &exact_locals[t.index()];
-        Ok((value.clone(), assemble::slots(g)))
-    })?;
-    let exact = assemble::into_gradient(value, &sums, Wrt::All).to_f64().flat();
+    let exact = if full {
+        let (value, sums) = assemble::assemble(mesh, None, assemble::per_triangle(|t| {
+            let (value, g, _) = &exact_locals[t.index()];
+            Ok((value.clone(), assemble::slots(g)))
+        }))?;
+        Some(assemble::into_gradient(value, &sums, Wrt::All).to_f64().flat())
+    } else {
+        None
+    };
+    let reference_seconds = start.elapsed().as_secs_f64();
     drop(exact_locals);
-    let exact_norm = inf_norm(&exact).max(f64::MIN_POSITIVE);
+    let exact_norm = exact.as_deref().map_or(0.0, inf_norm).max(f64::MIN_POSITIVE);
     let valence = {
         let mut count = vec![0usize; mesh.n_vertices()];
         for tri in mesh.topology.triangles() {
@@ -145,34 +229,55 @@ pub fn compare(
     tell("energy");
     let (energy_seconds, _) = best_time(opts.repeats, || energy_par::<f64>(mesh, spec))?;
     let mut rows = Vec::new();
-    for &method in &opts.methods {
+    for &method in &methods {
         tell(method.name());
+        if method == Method::Exact {
+            // The reference itself: its time is the reference pass's, and its error against
+            // itself is not a measurement.
+            rows.push(Row::timing_only(method.name(), reference_seconds, energy_seconds));
+            continue;
+        }
         let (seconds, g) = best_time(opts.repeats, || super::gradient(mesh, spec, method, Wrt::All, None))?;
-        let err = g.flat().iter().zip(&exact).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / exact_norm;
-        // Local errors and budgets, from the same kernel on each triangle.
+        // Local errors and budgets, from the same kernel on each reference triangle.
         let kernel = method.kernel();
-        let locals = local_results::<f64, _>(mesh, spec, |_, v, f| kernel(v, spec, f))?;
+        let locals = local_results_at::<f64, _>(mesh, spec, sample.par_iter().copied(), |_, v, f| kernel(v, spec, f))?;
         let mut worst = (0.0f64, f64::NAN);
-        let budgets = locals.iter().zip(&rounded).map(|((_, got), (shape, want))| {
-            let scale = inf_norm(want);
-            let e = got.iter().zip(want).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / scale.max(f64::MIN_POSITIVE);
-            if scale > 0.0 && e >= worst.0 {
-                worst = (e, *shape);
+        let mut worst_ratio = 0.0f64;
+        let budgets: Vec<f64> = locals
+            .iter()
+            .zip(&rounded)
+            .map(|((_, got), (shape, want))| {
+                let scale = inf_norm(want);
+                let e = got.iter().zip(want).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / scale.max(f64::MIN_POSITIVE);
+                if scale > 0.0 && e >= worst.0 {
+                    worst = (e, *shape);
+                }
+                if scale > 0.0 {
+                    worst_ratio = worst_ratio.max(e / local_budget(method, *shape));
+                }
+                (local_budget(method, *shape) + valence * f64::EPSILON) * scale
+            })
+            .collect();
+        let (err, budget) = match &exact {
+            Some(exact) => {
+                let err = g.flat().iter().zip(exact).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / exact_norm;
+                let (_, bound) =
+                    assemble::assemble(mesh, None, assemble::per_triangle(|t| Ok((0.0, [[budgets[t.index()]; 3]; 3]))))?;
+                let bound: Vec<f64> = bound.into_iter().flatten().collect();
+                (Some(err), Some((inf_norm(&bound) + f64::EPSILON * exact_norm) / exact_norm))
             }
-            (local_budget(method, *shape) + valence * f64::EPSILON) * scale
-        });
-        let budgets: Vec<f64> = budgets.collect();
-        let (_, bound) = assemble::assemble(mesh, None, |t| Ok((0.0, [[budgets[t.index()]; 3]; 3])))?;
-        let bound: Vec<f64> = bound.into_iter().flatten().collect();
-        let budget = (inf_norm(&bound) + f64::EPSILON * exact_norm) / exact_norm;
+            None => (None, None),
+        };
+        let measured = !sample.is_empty();
         rows.push(Row {
             method: method.name().into(),
             seconds,
             relative_time: seconds / energy_seconds,
-            max_relative_error: Some(err),
-            error_budget: Some(budget),
-            worst_local_error: Some(worst.0),
-            worst_triangle_shape: Some(worst.1),
+            max_relative_error: err,
+            error_budget: budget,
+            worst_local_error: measured.then_some(worst.0),
+            worst_triangle_shape: measured.then_some(worst.1),
+            worst_budget_ratio: measured.then_some(worst_ratio),
         });
     }
     if opts.second_derivatives {
@@ -182,15 +287,7 @@ pub fn compare(
         tell("hessian");
         let (hessian_seconds, _) = best_time(opts.repeats, || super::hessian(mesh, spec))?;
         for (name, seconds) in [("hvp", hvp_seconds), ("hessian", hessian_seconds)] {
-            rows.push(Row {
-                method: name.into(),
-                seconds,
-                relative_time: seconds / energy_seconds,
-                max_relative_error: None,
-                error_budget: None,
-                worst_local_error: None,
-                worst_triangle_shape: None,
-            });
+            rows.push(Row::timing_only(name, seconds, energy_seconds));
         }
     }
     let max_shape = rounded.iter().map(|(s, _)| *s).fold(0.0, f64::max);
@@ -202,6 +299,9 @@ pub fn compare(
         max_shape,
         threads: rayon::current_num_threads(),
         repeats: opts.repeats,
+        reference,
+        reference_triangles: sample.len(),
+        reference_seconds,
         rows,
     })
 }
@@ -213,21 +313,32 @@ impl Table {
             "{}: {} vertices, {} triangles, worst shape ℓ²/2A {:.3e}; one energy evaluation {:.3e} s (best of {}, {} threads)\n",
             self.spec, self.n_vertices, self.n_triangles, self.max_shape, self.energy_seconds, self.repeats, self.threads
         );
+        out += &match self.reference {
+            Reference::None => "no exact reference: timings only\n".to_string(),
+            _ if self.reference_triangles == self.n_triangles => {
+                format!("errors against the exact gradient (computed once, {:.3e} s; the exact row's time)\n", self.reference_seconds)
+            }
+            _ => format!(
+                "local errors against the exact gradients of {} of the {} triangles, evenly spread ({:.3e} s); no global error, no exact row\n",
+                self.reference_triangles, self.n_triangles, self.reference_seconds
+            ),
+        };
         out += &format!(
-            "{:<9} {:>11} {:>10} {:>12} {:>12} {:>12} {:>12}\n",
-            "method", "seconds", "× energy", "max rel err", "budget", "worst local", "its shape"
+            "{:<9} {:>11} {:>10} {:>12} {:>12} {:>12} {:>12} {:>12}\n",
+            "method", "seconds", "× energy", "max rel err", "budget", "worst local", "its shape", "local/budget"
         );
         let opt = |x: Option<f64>| x.map_or_else(|| "—".to_string(), |v| format!("{v:.2e}"));
         for r in &self.rows {
             out += &format!(
-                "{:<9} {:>11.3e} {:>10.2} {:>12} {:>12} {:>12} {:>12}\n",
+                "{:<9} {:>11.3e} {:>10.2} {:>12} {:>12} {:>12} {:>12} {:>12}\n",
                 r.method,
                 r.seconds,
                 r.relative_time,
                 opt(r.max_relative_error),
                 opt(r.error_budget),
                 opt(r.worst_local_error),
-                opt(r.worst_triangle_shape)
+                opt(r.worst_triangle_shape),
+                opt(r.worst_budget_ratio)
             );
         }
         out

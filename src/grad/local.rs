@@ -34,7 +34,9 @@ pub fn pack(x: &[[f64; 2]; 3], w: &[f64; 3]) -> Inputs {
 }
 
 /// The value of one triangle's contribution, generic: every method below is this function
-/// evaluated in another number type (or differentiated by hand, for `analytic`).
+/// evaluated in another number type (or differentiated by hand, for `analytic`). Inlined, so
+/// that a caller compiled for wider vectors (AVX2) runs all of it that wide.
+#[inline(always)]
 pub fn local_value<S: Scalar>(
     v: &[S; 9],
     spec: &EnergySpec,
@@ -142,8 +144,27 @@ pub fn analytic(
     super::adjoint::adjoint(v, spec, factors)
 }
 
-/// Value and gradient through the project's own forward dual `Fwd<f64, 9>`.
+
+/// Value and gradient through the project's own forward dual `Fwd<f64, 9>`. On x86-64 with AVX2
+/// (detected at run time) the 9 tangents run four lanes wide, else in the baseline's two: the
+/// same operations in the same order, so the same bits.
 pub fn fwd(v: &Inputs, spec: &EnergySpec, factors: [i8; 3]) -> Result<(f64, Inputs), ZeroArea> {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: `fwd_avx2` needs only AVX2, which the CPU has (checked just above).
+        return unsafe { fwd_avx2(v, spec, factors) };
+    }
+    fwd_baseline(v, spec, factors)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn fwd_avx2(v: &Inputs, spec: &EnergySpec, factors: [i8; 3]) -> Result<(f64, Inputs), ZeroArea> {
+    fwd_baseline(v, spec, factors)
+}
+
+#[inline(always)]
+fn fwd_baseline(v: &Inputs, spec: &EnergySpec, factors: [i8; 3]) -> Result<(f64, Inputs), ZeroArea> {
     let d: [Fwd<f64, 9>; 9] = std::array::from_fn(|i| Fwd::variable(v[i], i));
     let r = local_value(&d, spec, factors)?;
     Ok((r.re, r.eps))

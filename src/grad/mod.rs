@@ -31,6 +31,7 @@ mod assemble;
 pub mod compare;
 pub mod layout;
 pub mod local;
+pub mod reverse;
 mod sparse;
 
 pub use adjoint::adjoint;
@@ -51,7 +52,8 @@ pub enum Method {
     Analytic,
     /// The project's forward dual `Fwd<f64, 9>` through the generic energy code ([`local::fwd`]).
     Fwd,
-    /// Reverse mode: a tape per triangle through the generic energy code ([`local::reverse`]).
+    /// Reverse mode through the generic energy code: recorded once per sign pattern, replayed
+    /// over lanes of triangles ([`reverse`]; per triangle, [`local::reverse`]).
     Reverse,
     /// Complex step, `Im f(x + ih)/h` with h = 1e-200, 9 evaluations ([`local::complex_step`]).
     Complex,
@@ -214,10 +216,18 @@ fn local_results<H: Scalar, R: Send>(
     spec: &EnergySpec,
     kernel: impl Fn(TriangleId, &local::Inputs, [i8; 3]) -> Result<R, crate::geometry::ZeroArea> + Sync,
 ) -> Result<Vec<R>, EnergyError> {
+    local_results_at::<H, R>(mesh, spec, (0..mesh.n_triangles()).into_par_iter().with_min_len(1024), kernel)
+}
+
+/// [`local_results`] on the triangles `triangles` only, in their order.
+fn local_results_at<H: Scalar, R: Send>(
+    mesh: &LabeledMesh,
+    spec: &EnergySpec,
+    triangles: impl IndexedParallelIterator<Item = usize>,
+    kernel: impl Fn(TriangleId, &local::Inputs, [i8; 3]) -> Result<R, crate::geometry::ZeroArea> + Sync,
+) -> Result<Vec<R>, EnergyError> {
     let heights = heights_for::<H>(mesh, spec)?;
-    (0..mesh.n_triangles())
-        .into_par_iter()
-        .with_min_len(1024)
+    triangles
         .map(|t| {
             let t = TriangleId::new(t);
             let (f, v) = local_problem(mesh, spec, heights.as_ref(), t);
@@ -234,14 +244,12 @@ fn pass<H: Scalar, S: Scalar, const K: usize>(
     fixed: Option<&[bool]>,
     kernel: impl Fn(TriangleId, &local::Inputs, [i8; 3]) -> Result<(S, [[S; K]; 3]), crate::geometry::ZeroArea> + Sync,
 ) -> Result<(S, Vec<[S; K]>), EnergyError> {
-    if let Some(mask) = fixed.filter(|m| m.len() != mesh.n_vertices()) {
-        return Err(EnergyError::FixedMask { got: mask.len(), expected: mesh.n_vertices() });
-    }
+    check_fixed(mesh, fixed)?;
     let heights = heights_for::<H>(mesh, spec)?;
-    assemble::assemble(mesh, fixed, |t| {
+    assemble::assemble(mesh, fixed, assemble::per_triangle(|t| {
         let (f, v) = local_problem(mesh, spec, heights.as_ref(), t);
         kernel(t, &v, f)
-    })
+    }))
 }
 
 /// The energy and its gradient by `method`. `fixed[v]` (if given) zeroes vertex `v`'s entries.
@@ -258,11 +266,40 @@ pub fn gradient(
     if method == Method::Exact {
         return Ok(exact_gradient(mesh, spec, wrt, fixed)?.to_f64());
     }
-    let kernel = method.kernel();
-    let (value, sums) = pass::<f64, f64, 3>(mesh, spec, fixed, |_, v, f| {
-        kernel(v, spec, f).map(|(value, g)| (value, assemble::slots(&g)))
-    })?;
+    let (value, sums) = if method == Method::Reverse {
+        reverse_pass(mesh, spec, fixed)?
+    } else {
+        let kernel = method.kernel();
+        pass::<f64, f64, 3>(mesh, spec, fixed, |_, v, f| {
+            kernel(v, spec, f).map(|(value, g)| (value, assemble::slots(&g)))
+        })?
+    };
     Ok(assemble::into_gradient(value, &sums, wrt))
+}
+
+/// [`pass`] for reverse mode: each batch of triangles replayed over lanes
+/// ([`reverse::reverse_batch`]) instead of one recording per triangle.
+fn reverse_pass(
+    mesh: &LabeledMesh,
+    spec: &EnergySpec,
+    fixed: Option<&[bool]>,
+) -> Result<(f64, Vec<[f64; 3]>), EnergyError> {
+    check_fixed(mesh, fixed)?;
+    let heights = heights_for::<f64>(mesh, spec)?;
+    assemble::assemble(mesh, fixed, |range, out| {
+        let problems: Vec<_> =
+            range.map(|t| local_problem(mesh, spec, heights.as_ref(), TriangleId::new(t))).collect();
+        out.extend(
+            reverse::reverse_batch(&problems, spec).into_iter().map(|r| r.map(|(value, g)| (value, assemble::slots(&g)))),
+        );
+    })
+}
+
+fn check_fixed(mesh: &LabeledMesh, fixed: Option<&[bool]>) -> Result<(), EnergyError> {
+    match fixed.filter(|m| m.len() != mesh.n_vertices()) {
+        Some(mask) => Err(EnergyError::FixedMask { got: mask.len(), expected: mesh.n_vertices() }),
+        None => Ok(()),
+    }
 }
 
 /// The density-weighted energy `Σ_Δ ρ(c_Δ) E_Δ` (`c_Δ` the centroid) and its gradient: the
@@ -386,10 +423,10 @@ pub fn hessian(
         }
     }
     // The gradient, summed as `gradient` sums it.
-    let (value, sums) = assemble::assemble(mesh, None, |t| {
+    let (value, sums) = assemble::assemble(mesh, None, assemble::per_triangle(|t| {
         let (value, g, _) = &locals[t.index()];
         Ok((*value, assemble::slots(g)))
-    })?;
+    }))?;
     Ok((assemble::into_gradient(value, &sums, Wrt::All), h))
 }
 

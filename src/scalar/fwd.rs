@@ -40,26 +40,30 @@ impl<S: Scalar, const N: usize> Fwd<S, N> {
     }
 }
 
+/// `a[i] = f(a[i], b[i])` for every tangent, in place: a plain loop over the lanes.
+#[inline(always)]
+fn zip_in_place<S: Clone, const N: usize>(a: &mut [S; N], b: &[S; N], f: impl Fn(&S, &S) -> S) {
+    for (x, y) in a.iter_mut().zip(b) {
+        *x = f(x, y);
+    }
+}
+
 impl<S: Scalar, const N: usize> Add for Fwd<S, N> {
     type Output = Self;
     #[inline(always)]
     fn add(self, r: Self) -> Self {
-        let eps = std::array::from_fn(|i| self.eps[i].clone() + r.eps[i].clone());
-        Fwd {
-            re: self.re + r.re,
-            eps,
-        }
+        let Fwd { re, mut eps } = self;
+        zip_in_place(&mut eps, &r.eps, |a, b| a.clone() + b.clone());
+        Fwd { re: re + r.re, eps }
     }
 }
 impl<S: Scalar, const N: usize> Sub for Fwd<S, N> {
     type Output = Self;
     #[inline(always)]
     fn sub(self, r: Self) -> Self {
-        let eps = std::array::from_fn(|i| self.eps[i].clone() - r.eps[i].clone());
-        Fwd {
-            re: self.re - r.re,
-            eps,
-        }
+        let Fwd { re, mut eps } = self;
+        zip_in_place(&mut eps, &r.eps, |a, b| a.clone() - b.clone());
+        Fwd { re: re - r.re, eps }
     }
 }
 impl<S: Scalar, const N: usize> Mul for Fwd<S, N> {
@@ -69,13 +73,9 @@ impl<S: Scalar, const N: usize> Mul for Fwd<S, N> {
     #[inline(always)]
     fn mul(self, r: Self) -> Self {
         // (a + a'ε)(b + b'ε) = ab + (a'b + ab')ε
-        let eps = std::array::from_fn(|i| {
-            self.eps[i].clone() * r.re.clone() + self.re.clone() * r.eps[i].clone()
-        });
-        Fwd {
-            re: self.re * r.re,
-            eps,
-        }
+        let Fwd { re, mut eps } = self;
+        zip_in_place(&mut eps, &r.eps, |a, b| a.clone() * r.re.clone() + re.clone() * b.clone());
+        Fwd { re: re * r.re, eps }
     }
 }
 impl<S: Scalar, const N: usize> Div for Fwd<S, N> {
@@ -88,9 +88,8 @@ impl<S: Scalar, const N: usize> Div for Fwd<S, N> {
         // plain scalar computes it, so the real part has the same bits as the scalar evaluation.
         let q = self.re / r.re.clone();
         let inv = S::one() / r.re;
-        let eps = std::array::from_fn(|i| {
-            (self.eps[i].clone() - q.clone() * r.eps[i].clone()) * inv.clone()
-        });
+        let mut eps = self.eps;
+        zip_in_place(&mut eps, &r.eps, |a, b| (a.clone() - q.clone() * b.clone()) * inv.clone());
         Fwd { re: q, eps }
     }
 }

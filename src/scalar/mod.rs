@@ -62,12 +62,14 @@ mod exact;
 mod fwd;
 mod mpfr;
 mod rev;
+mod tape;
 
 pub use complex::Complex;
 pub use exact::Exact;
 pub use fwd::Fwd;
 pub use mpfr::{Mpfr, Mpfr256};
 pub use rev::Rev;
+pub use tape::{LaneResults, Replay, Trace};
 
 use num_dual::DualNum;
 use std::cmp::Ordering;

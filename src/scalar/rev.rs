@@ -1,45 +1,61 @@
-//! Reverse mode: a small tape over `f64`, one recording per call of [`Rev::gradient`].
+//! Reverse mode: a recording of one run of a generic function, compiled into a
+//! [`Trace`] and replayed forward and backward ([`super::tape`]).
 //!
-//! The cheap-gradient principle: one forward sweep records every elementary operation with its
-//! two local partials, one backward sweep over the record accumulates the adjoints, and the
-//! whole gradient costs a small constant times one evaluation, whatever the number of inputs.
-//! For a triangle (9 inputs, 1 output) that beats carrying 9 forward lanes.
+//! The cheap-gradient principle: one forward sweep records every elementary operation, one
+//! backward sweep accumulates the adjoints, and the whole gradient costs a small constant times
+//! one evaluation, whatever the number of inputs. For a triangle (9 inputs, 1 output) that beats
+//! carrying 9 forward lanes.
 //!
-//! The tape lives in a thread-local buffer, so [`Rev`] is a plain `Copy` pair `(value, node)`
+//! The record lives in a thread-local buffer, so [`Rev`] is a plain `Copy` pair `(value, node)`
 //! that satisfies [`Scalar`] and runs through the same generic energy code as every other
-//! backend. A recording starts at the tape's current end and truncates back to it, so
-//! recordings nest and each thread of a parallel pass has its own tape: the result is a function
-//! of the inputs only, with the same bits on any number of threads.
+//! backend. A recording starts at the buffer's current end and truncates back to it, so
+//! recordings nest and each thread of a parallel pass has its own: the result is a function of
+//! the inputs only, with the same bits on any number of threads.
+//!
+//! [`Rev::gradient`] records and replays at one point. [`Rev::trace`] hands out the compiled
+//! trace, which [`super::Replay`] runs at many points with the same sign decisions, `L` at a
+//! time: that is how [`crate::grad::Method::Reverse`] differentiates a mesh, recording once per
+//! sign pattern, not once per triangle.
 //!
 //! A [`Rev`] value means something only inside the closure that [`Rev::gradient`] runs, on that
 //! thread; it must not escape it (the energy code never stores one).
 
+use super::tape::{sign_of, Instr, Op, Replay, Trace};
 use super::{Real, Scalar};
 use std::cell::RefCell;
 use std::cmp::Ordering;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
-/// The node index of a constant: it has no adjoint and records nothing.
+/// The node index of a constant that is not recorded (yet): it has no adjoint.
 const CONST: u32 = u32::MAX;
 
-/// One recorded operation: up to two parents and `∂(this)/∂(parent)`.
-#[derive(Clone, Copy)]
-struct Node {
-    parents: [u32; 2],
-    partials: [f64; 2],
-}
-
 #[derive(Default)]
-struct Tape {
-    nodes: Vec<Node>,
-    adjoints: Vec<f64>,
+struct Recorder {
+    instrs: Vec<Instr>,
+    values: Vec<f64>,
+    /// Every sign the code asked for: `(node, sign)`.
+    guards: Vec<(u32, Ordering)>,
+    /// How many times a value was read as an `f64`: code may branch on what it read.
+    value_reads: usize,
 }
 
 thread_local! {
-    static TAPE: RefCell<Tape> = const { RefCell::new(Tape { nodes: Vec::new(), adjoints: Vec::new() }) };
+    static RECORDER: RefCell<Recorder> = RefCell::new(Recorder::default());
+    static REPLAY: RefCell<Replay<1>> = RefCell::new(Replay::default());
 }
 
-/// A value on the current thread's tape (or a constant).
+fn push(op: Op, a: u32, b: u32, value: f64) -> u32 {
+    RECORDER.with(|r| {
+        let r = &mut *r.borrow_mut();
+        let i = r.instrs.len();
+        assert!(i < CONST as usize, "reverse-mode tape overflow");
+        r.instrs.push(Instr { op, a, b });
+        r.values.push(value);
+        i as u32
+    })
+}
+
+/// A value on the current thread's record (or a constant).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Rev {
     value: f64,
@@ -52,80 +68,88 @@ impl Rev {
         Rev { value, node: CONST }
     }
 
-    /// Records `value` with parents `a`, `b` (either may be a constant, which is dropped).
+    /// The node of this value, recording a constant where it meets a variable.
+    fn node(self) -> u32 {
+        if self.node == CONST {
+            push(Op::Const, 0, 0, self.value)
+        } else {
+            self.node
+        }
+    }
+
+    /// `op(self)` with value `value`; constants fold.
     #[inline(always)]
-    fn record(value: f64, a: (u32, f64), b: (u32, f64)) -> Self {
-        let node = match (a.0 == CONST, b.0 == CONST) {
-            (true, true) => return Rev::constant(value),
-            (false, true) => push(Node { parents: [a.0, CONST], partials: [a.1, 0.0] }),
-            (true, false) => push(Node { parents: [b.0, CONST], partials: [b.1, 0.0] }),
-            (false, false) => push(Node { parents: [a.0, b.0], partials: [a.1, b.1] }),
-        };
-        Rev { value, node }
+    fn unary(self, op: Op, value: f64) -> Self {
+        if self.node == CONST {
+            return Rev::constant(value);
+        }
+        Rev { value, node: push(op, self.node, 0, value) }
+    }
+
+    /// `op(self, r)` with value `value`; constants fold.
+    #[inline(always)]
+    fn binary(self, op: Op, r: Self, value: f64) -> Self {
+        if self.node == CONST && r.node == CONST {
+            return Rev::constant(value);
+        }
+        Rev { value, node: push(op, self.node(), r.node(), value) }
     }
 
     pub fn value(&self) -> f64 {
+        RECORDER.with(|r| r.borrow_mut().value_reads += 1);
         self.value
     }
 
-    /// `f(x)` and `∇f(x)` by one recording and one backward sweep. `f` may fail (a zero-area
-    /// triangle); the tape is restored either way.
+    /// `f(x)` and the compiled trace of that run, which [`Replay`] evaluates and differentiates
+    /// at `x` and, if [`Trace::replayable`], wherever the guards hold. `f` may fail (a zero-area
+    /// triangle); the record is restored either way.
+    pub fn trace<const N: usize, E>(
+        x: &[f64; N],
+        f: impl FnOnce(&[Rev; N]) -> Result<Rev, E>,
+    ) -> Result<(f64, Trace<N>), E> {
+        let (start, reads, first_guard) =
+            RECORDER.with(|r| {
+                let r = r.borrow();
+                (r.instrs.len(), r.value_reads, r.guards.len())
+            });
+        let vars: [Rev; N] = std::array::from_fn(|i| Rev { value: x[i], node: push(Op::Input, 0, 0, x[i]) });
+        let out = f(&vars).map(|y| (y.value, y.node()));
+        RECORDER.with(|r| {
+            let r = &mut *r.borrow_mut();
+            let result = out.map(|(value, output)| {
+                let trace = Trace::compile(
+                    &r.instrs[start..],
+                    &r.values[start..],
+                    start as u32,
+                    &r.guards[first_guard..],
+                    output,
+                    r.value_reads == reads,
+                );
+                (value, trace)
+            });
+            r.instrs.truncate(start);
+            r.values.truncate(start);
+            r.guards.truncate(first_guard);
+            result
+        })
+    }
+
+    /// `f(x)` and `∇f(x)` by one recording and one replay (forward and backward sweep).
     pub fn gradient<const N: usize, E>(
         x: &[f64; N],
         f: impl FnOnce(&[Rev; N]) -> Result<Rev, E>,
     ) -> Result<(f64, [f64; N]), E> {
-        let start = TAPE.with(|t| t.borrow().nodes.len());
-        let vars: [Rev; N] = std::array::from_fn(|i| Rev {
-            value: x[i],
-            node: push(Node { parents: [CONST; 2], partials: [0.0; 2] }),
-        });
-        let out = f(&vars);
-        TAPE.with(|t| {
-            let tape = &mut *t.borrow_mut();
-            let result = out.map(|y| {
-                let mut grad = [0.0; N];
-                if y.node != CONST {
-                    backward(tape, start, y.node as usize);
-                    for (g, v) in grad.iter_mut().zip(&vars) {
-                        *g = tape.adjoints[v.node as usize - start];
-                    }
+        let (_, trace) = Self::trace(x, f)?;
+        Ok(REPLAY.with(|replay| {
+            let replay = &mut *replay.borrow_mut();
+            let r = replay.gradient(&trace, |inputs| {
+                for (lane, xi) in inputs.iter_mut().zip(x) {
+                    *lane = [*xi];
                 }
-                (y.value, grad)
             });
-            tape.nodes.truncate(start);
-            result
-        })
-    }
-}
-
-#[inline(always)]
-fn push(node: Node) -> u32 {
-    TAPE.with(|t| {
-        let nodes = &mut t.borrow_mut().nodes;
-        let i = nodes.len();
-        assert!(i < CONST as usize, "reverse-mode tape overflow");
-        nodes.push(node);
-        i as u32
-    })
-}
-
-/// Adjoints of nodes `start..=out` for output `out`, in `tape.adjoints[node - start]`.
-fn backward(tape: &mut Tape, start: usize, out: usize) {
-    let Tape { nodes, adjoints } = tape;
-    adjoints.clear();
-    adjoints.resize(out + 1 - start, 0.0);
-    adjoints[out - start] = 1.0;
-    for i in (start..=out).rev() {
-        let a = adjoints[i - start];
-        if a == 0.0 {
-            continue;
-        }
-        let n = nodes[i];
-        for (p, d) in n.parents.into_iter().zip(n.partials) {
-            if p != CONST {
-                adjoints[p as usize - start] += d * a;
-            }
-        }
+            debug_assert!(r.valid(0), "a trace holds where it was recorded");
+            (r.value(0), r.gradient(0))
+        }))
     }
 }
 
@@ -133,37 +157,35 @@ impl Add for Rev {
     type Output = Self;
     #[inline(always)]
     fn add(self, r: Self) -> Self {
-        Rev::record(self.value + r.value, (self.node, 1.0), (r.node, 1.0))
+        self.binary(Op::Add, r, self.value + r.value)
     }
 }
 impl Sub for Rev {
     type Output = Self;
     #[inline(always)]
     fn sub(self, r: Self) -> Self {
-        Rev::record(self.value - r.value, (self.node, 1.0), (r.node, -1.0))
+        self.binary(Op::Sub, r, self.value - r.value)
     }
 }
 impl Mul for Rev {
     type Output = Self;
     #[inline(always)]
     fn mul(self, r: Self) -> Self {
-        Rev::record(self.value * r.value, (self.node, r.value), (r.node, self.value))
+        self.binary(Op::Mul, r, self.value * r.value)
     }
 }
 impl Div for Rev {
     type Output = Self;
     #[inline(always)]
     fn div(self, r: Self) -> Self {
-        let q = self.value / r.value;
-        let inv = 1.0 / r.value;
-        Rev::record(q, (self.node, inv), (r.node, -q * inv))
+        self.binary(Op::Div, r, self.value / r.value)
     }
 }
 impl Neg for Rev {
     type Output = Self;
     #[inline(always)]
     fn neg(self) -> Self {
-        Rev::record(-self.value, (self.node, -1.0), (CONST, 0.0))
+        self.unary(Op::Neg, -self.value)
     }
 }
 
@@ -174,11 +196,16 @@ impl Scalar for Rev {
     }
     #[inline(always)]
     fn to_f64(&self) -> f64 {
-        self.value
+        self.value()
     }
+    /// Recorded as a guard of the trace: the code may branch on it.
     #[inline(always)]
     fn sign(&self) -> Ordering {
-        self.value.partial_cmp(&0.0).unwrap_or(Ordering::Equal)
+        let s = sign_of(self.value);
+        if self.node != CONST {
+            RECORDER.with(|r| r.borrow_mut().guards.push((self.node, s)));
+        }
+        s
     }
     fn precision_name() -> String {
         "reverse".into()
@@ -186,15 +213,14 @@ impl Scalar for Rev {
     /// One node instead of a product of two equal parents.
     #[inline(always)]
     fn square(&self) -> Self {
-        Rev::record(self.value * self.value, (self.node, 2.0 * self.value), (CONST, 0.0))
+        self.unary(Op::Square, self.value * self.value)
     }
 }
 
 impl Real for Rev {
     #[inline(always)]
     fn sqrt_real(&self) -> Self {
-        let r = self.value.sqrt();
-        Rev::record(r, (self.node, 0.5 / r), (CONST, 0.0))
+        self.unary(Op::Sqrt, self.value.sqrt())
     }
 }
 
@@ -223,13 +249,13 @@ mod tests {
         })
         .unwrap();
         assert_eq!(outer, [2.0 * 1.5 * 48.0]);
-        assert_eq!(TAPE.with(|t| t.borrow().nodes.len()), 0);
+        assert_eq!(RECORDER.with(|r| r.borrow().instrs.len()), 0);
         let failed: Result<(f64, [f64; 1]), &str> = Rev::gradient(&[1.0], |[x]| {
             let _ = *x * *x;
             Err("no")
         });
         assert!(failed.is_err());
-        assert_eq!(TAPE.with(|t| t.borrow().nodes.len()), 0);
+        assert_eq!(RECORDER.with(|r| r.borrow().instrs.len()), 0);
     }
 
     #[test]

@@ -53,13 +53,15 @@ proptest! {
     #[test]
     fn every_method_within_its_budget_of_the_exact_gradient(seed in 0u64..1_000_000, n in 3usize..16, spec in spec_strategy(), inverted in any::<bool>()) {
         let mesh = if inverted { random_abstract(seed, n, 0.15, 0.02) } else { random_delaunay(seed, n, 0.01).unwrap() };
-        let opts = Options { methods: Method::ALL.to_vec(), repeats: 1, second_derivatives: false };
+        let opts = Options { methods: Method::ALL.to_vec(), repeats: 1, second_derivatives: false, reference: None };
         let table = compare(&mesh, &spec, &opts, &mut |_, _, _| {}).unwrap();
-        for row in &table.rows {
+        for row in table.rows.iter().filter(|r| r.method != "exact") {
             let (err, budget) = (row.max_relative_error.unwrap(), row.error_budget.unwrap());
             prop_assert!(err <= budget, "{} {}: error {:e} > budget {:e} (worst shape {:e})", spec, row.method, err, budget, table.max_shape);
         }
-        prop_assert_eq!(table.rows.iter().find(|r| r.method == "exact").unwrap().max_relative_error, Some(0.0));
+        // The exact row is the reference, timed once, with no error claimed against itself.
+        let exact = table.rows.iter().find(|r| r.method == "exact").unwrap();
+        prop_assert_eq!((exact.seconds, exact.max_relative_error), (table.reference_seconds, None));
     }
 
     /// Per triangle, every sign pattern (the theory family's included): each f64 kernel within

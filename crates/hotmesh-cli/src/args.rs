@@ -57,10 +57,17 @@ pub enum Command {
         /// Instead of one gradient: a table of every method (time over one energy evaluation,
         /// max relative error against the exact gradient and its bound, the shape ℓ²/2A of the
         /// triangle where the method is worst), Hessian-vector product and Hessian timings, and
-        /// an accuracy-against-cost picture (--plot). Computes the exact gradient: slow on big
-        /// meshes. A scrambled vertex numbering is renumbered in Hilbert order first (reported).
+        /// an accuracy-against-cost picture (--plot). The exact reference costs about a
+        /// millisecond a triangle: see --reference. A scrambled vertex numbering is renumbered in
+        /// Hilbert order first (reported).
         #[arg(long)]
         compare: bool,
+        /// With --compare: what errors are measured against. `auto` (the default): the full exact
+        /// gradient up to 20,000 triangles, else `sample:10000`; `full`: the exact gradient of
+        /// the whole mesh (global and local errors); `sample:N`: the exact local gradients of N
+        /// evenly spread triangles (local errors only, no exact row); `none`: timings only.
+        #[arg(long, default_value = "auto", requires = "compare", value_parser = parse_reference)]
+        reference: ReferenceArg,
         /// With --compare: where to write the picture (PNG; without it no picture is drawn).
         #[arg(long, value_name = "FILE.png", requires = "compare")]
         plot: Option<PathBuf>,
@@ -271,4 +278,22 @@ fn four_numbers(s: &str) -> Result<[f64; 4], String> {
         .map(|t| t.trim().parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| format!("{t:?} is not a finite number")))
         .collect::<Result<_, _>>()?;
     v.try_into().map_err(|v: Vec<f64>| format!("expected 4 comma-separated numbers, got {}", v.len()))
+}
+
+/// `grad --compare --reference`: a reference, or `None` for the library's choice by mesh size.
+#[derive(Clone, Copy, Debug)]
+pub struct ReferenceArg(pub Option<hotmesh::grad::compare::Reference>);
+
+/// `auto`, `full`, `sample:N` (N ≥ 1) or `none`, for `grad --compare --reference`.
+fn parse_reference(s: &str) -> Result<ReferenceArg, String> {
+    use hotmesh::grad::compare::Reference;
+    match s {
+        "auto" => Ok(ReferenceArg(None)),
+        "full" => Ok(ReferenceArg(Some(Reference::Full))),
+        "none" => Ok(ReferenceArg(Some(Reference::None))),
+        _ => match s.strip_prefix("sample:").map(str::parse::<usize>) {
+            Some(Ok(n)) if n >= 1 => Ok(ReferenceArg(Some(Reference::Sample(n)))),
+            _ => Err(format!("'{s}': expected auto, full, none or sample:N with N a positive integer")),
+        },
+    }
 }

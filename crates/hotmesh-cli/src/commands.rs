@@ -37,8 +37,8 @@ pub fn run(cli: Cli) -> Result<()> {
             per_triangle,
             json,
         } => super::energy::cmd_energy(session, &mesh, &energy, all, per_triangle.as_deref(), json),
-        Command::Grad { mesh, energy, compare: true, plot, repeats, json, .. } => {
-            super::grad_compare::cmd_grad_compare(session, &mesh, &energy.spec(), repeats, plot.as_deref(), json)
+        Command::Grad { mesh, energy, compare: true, plot, repeats, reference, json, .. } => {
+            super::grad_compare::cmd_grad_compare(session, &mesh, &energy.spec(), repeats, reference.0, plot.as_deref(), json)
         }
         Command::Grad {
             mesh,

@@ -5,6 +5,7 @@ use super::commands::{Session, provenance, spec_json};
 use anyhow::{Context, Result};
 use hotmesh::grad::{gradient, Method, Wrt};
 use serde_json::json;
+use std::io::Write;
 use std::path::Path;
 
 pub(super) fn cmd_grad(session: &Session, path: &Path, args: &EnergyArgs, wrt: Wrt, method: Method, as_json: bool) -> Result<()> {
@@ -35,7 +36,9 @@ pub(super) fn cmd_grad(session: &Session, path: &Path, args: &EnergyArgs, wrt: W
         }
         println!("{}", serde_json::to_string_pretty(&obj)?);
     } else {
-        println!("{spec}: {} (gradient by {method:?})", g.value);
+        // One buffered write for the whole table, not one per vertex.
+        let mut out = std::io::BufWriter::new(std::io::stdout().lock());
+        writeln!(out, "{spec}: {} (gradient by {method:?})", g.value)?;
         for v in 0..loaded.mesh.n_vertices() {
             let gx = g
                 .grad_x
@@ -47,8 +50,9 @@ pub(super) fn cmd_grad(session: &Session, path: &Path, args: &EnergyArgs, wrt: W
                 .get(v)
                 .map(|g| format!("  d/dw {g:+.6e}"))
                 .unwrap_or_default();
-            println!("vertex {v:>5}{gx}{gw}");
+            writeln!(out, "vertex {v:>5}{gx}{gw}")?;
         }
+        out.flush()?;
     }
     Ok(())
 }

@@ -4,7 +4,7 @@
 
 use super::commands::Session;
 use hotmesh::energy::EnergySpec;
-use hotmesh::grad::compare::{compare, Options, Table};
+use hotmesh::grad::compare::{compare, Options, Reference, Table};
 use hotmesh::grad::layout::renumber_if_scrambled;
 use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -13,7 +13,15 @@ use serde_json::json;
 use std::io::IsTerminal;
 use std::path::Path;
 
-pub fn cmd_grad_compare(session: &Session, path: &Path, spec: &EnergySpec, repeats: usize, plot: Option<&Path>, as_json: bool) -> Result<()> {
+pub fn cmd_grad_compare(
+    session: &Session,
+    path: &Path,
+    spec: &EnergySpec,
+    repeats: usize,
+    reference: Option<Reference>,
+    plot: Option<&Path>,
+    as_json: bool,
+) -> Result<()> {
     if let Some(p) = plot {
         super::output::distinct_outputs(path, &[("--plot", Some(p))])?;
     }
@@ -29,7 +37,7 @@ pub fn cmd_grad_compare(session: &Session, path: &Path, spec: &EnergySpec, repea
     } else {
         ProgressBar::hidden()
     };
-    let opts = Options { repeats, ..Options::default() };
+    let opts = Options { repeats, reference, ..Options::default() };
     let table = compare(&mesh, spec, &opts, &mut |what, step, of| {
         bar.set_length(of as u64);
         bar.set_position(step as u64);

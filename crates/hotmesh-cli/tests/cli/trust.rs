@@ -815,3 +815,40 @@ fn sweep_vouches_for_every_value_or_refuses() {
     assert!((Exact::from_f64(value) - exact.clone()).abs_value() <= Exact::from_f64(bound), "printed {value:e} ± {bound:e}, exact {:e}", exact.to_f64());
     assert!(value > 5e10, "{value}");
 }
+
+/// Issue 31: `grad --compare` computed the exact gradient several times (150 s a pass at 100k
+/// triangles) with no way to skip it. The reference is computed once: in full (the exact row is
+/// that pass, with no error claimed against itself), on an even sample (local errors only, no
+/// global error and no exact row), or not at all.
+#[test]
+fn grad_compare_computes_the_exact_reference_once_in_full_sampled_or_not_at_all() {
+    let table = |reference: &str| -> Value {
+        let r = run(&["grad", "examples/fig51.json", "--compare", "--repeats", "1", "--reference", reference, "--json"]);
+        assert_eq!(r.code, Some(0), "{reference}: {}", r.stderr);
+        serde_json::from_str::<Value>(&r.stdout).unwrap()["table"].clone()
+    };
+    let row = |t: &Value, method: &str| t["rows"].as_array().unwrap().iter().find(|r| r["method"] == method).cloned();
+    let full = table("full");
+    let n = full["n_triangles"].as_u64().unwrap();
+    assert_eq!(full["reference_triangles"].as_u64(), Some(n));
+    let exact = row(&full, "exact").expect("an exact row with the full reference");
+    assert_eq!(exact["seconds"], full["reference_seconds"]);
+    assert!(exact["max_relative_error"].is_null());
+    assert!(row(&full, "reverse").unwrap()["max_relative_error"].as_f64().unwrap() <= row(&full, "reverse").unwrap()["error_budget"].as_f64().unwrap());
+
+    let sampled = table("sample:2");
+    assert_eq!(sampled["reference_triangles"].as_u64(), Some(2));
+    assert!(row(&sampled, "exact").is_none(), "no exact row on a sample");
+    let reverse = row(&sampled, "reverse").unwrap();
+    assert!(reverse["max_relative_error"].is_null() && reverse["worst_local_error"].as_f64().is_some());
+
+    let none = table("none");
+    assert_eq!(none["reference_triangles"].as_u64(), Some(0));
+    assert!(row(&none, "reverse").unwrap()["worst_local_error"].is_null());
+
+    for bad in ["sample:0", "sample:x", "half"] {
+        let r = run(&["grad", "examples/fig51.json", "--compare", "--reference", bad]);
+        assert_eq!(r.code, Some(2), "{bad}: {}", r.stderr);
+        assert!(r.stderr.contains("expected auto, full, none or sample:N"), "{bad}: {}", r.stderr);
+    }
+}
