@@ -67,6 +67,7 @@ pub use num_dual;
 pub use rand;
 pub use rug;
 
+mod avx2;
 pub mod dec;
 pub mod energy;
 pub mod fit;

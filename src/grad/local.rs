@@ -5,6 +5,7 @@
 //! the assembly (they are locally constant: the theory family's `sgn(h_k + h_l)` only changes
 //! where the edge term vanishes, so the total is continuous there, with a kink).
 
+use crate::avx2::with_avx2;
 use crate::energy::{apply_sign, EnergySpec, LocalTerms};
 use crate::geometry::ZeroArea;
 use crate::scalar::{Complex, Exact, Fwd, Rev, Scalar};
@@ -145,29 +146,14 @@ pub fn analytic(
 }
 
 
-/// Value and gradient through the project's own forward dual `Fwd<f64, 9>`. On x86-64 with AVX2
-/// (detected at run time) the 9 tangents run four lanes wide, else in the baseline's two: the
-/// same operations in the same order, so the same bits.
-pub fn fwd(v: &Inputs, spec: &EnergySpec, factors: [i8; 3]) -> Result<(f64, Inputs), ZeroArea> {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: `fwd_avx2` needs only AVX2, which the CPU has (checked just above).
-        return unsafe { fwd_avx2(v, spec, factors) };
+with_avx2! {
+    /// Value and gradient through the project's own forward dual `Fwd<f64, 9>`, its 9 tangents
+    /// four lanes wide where the CPU has AVX2 ([`crate::avx2`]).
+    pub fn fwd(v: &Inputs, spec: &EnergySpec, factors: [i8; 3]) -> Result<(f64, Inputs), ZeroArea> {
+        let d: [Fwd<f64, 9>; 9] = std::array::from_fn(|i| Fwd::variable(v[i], i));
+        let r = local_value(&d, spec, factors)?;
+        Ok((r.re, r.eps))
     }
-    fwd_baseline(v, spec, factors)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn fwd_avx2(v: &Inputs, spec: &EnergySpec, factors: [i8; 3]) -> Result<(f64, Inputs), ZeroArea> {
-    fwd_baseline(v, spec, factors)
-}
-
-#[inline(always)]
-fn fwd_baseline(v: &Inputs, spec: &EnergySpec, factors: [i8; 3]) -> Result<(f64, Inputs), ZeroArea> {
-    let d: [Fwd<f64, 9>; 9] = std::array::from_fn(|i| Fwd::variable(v[i], i));
-    let r = local_value(&d, spec, factors)?;
-    Ok((r.re, r.eps))
 }
 
 /// Value and gradient by reverse mode: one recording of [`local_value`] on the tape, one

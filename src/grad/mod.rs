@@ -27,6 +27,7 @@
 //! ```
 
 mod adjoint;
+pub mod lanes;
 mod assemble;
 pub mod compare;
 pub mod layout;
@@ -48,7 +49,8 @@ use serde::{Deserialize, Serialize};
 #[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Method {
-    /// The hand-derived adjoint ([`local::analytic`]).
+    /// The hand-derived adjoint ([`local::analytic`]), over a mesh run in lanes of four
+    /// triangles ([`lanes`]).
     Analytic,
     /// The project's forward dual `Fwd<f64, 9>` through the generic energy code ([`local::fwd`]).
     Fwd,
@@ -209,17 +211,8 @@ pub(crate) fn prepare(
     Ok(mesh.topology.triangle_ids().map(|t| local_problem(mesh, spec, heights.as_ref(), t)).unzip())
 }
 
-/// `kernel` on every triangle, in parallel, in triangle order (for callers that need each
+/// `kernel` on the triangles `triangles`, in parallel, in their order (for callers that need each
 /// triangle's result, not only the sums). Heights (for the sign factors) are in scalar `H`.
-fn local_results<H: Scalar, R: Send>(
-    mesh: &LabeledMesh,
-    spec: &EnergySpec,
-    kernel: impl Fn(TriangleId, &local::Inputs, [i8; 3]) -> Result<R, crate::geometry::ZeroArea> + Sync,
-) -> Result<Vec<R>, EnergyError> {
-    local_results_at::<H, R>(mesh, spec, (0..mesh.n_triangles()).into_par_iter().with_min_len(1024), kernel)
-}
-
-/// [`local_results`] on the triangles `triangles` only, in their order.
 fn local_results_at<H: Scalar, R: Send>(
     mesh: &LabeledMesh,
     spec: &EnergySpec,
@@ -266,8 +259,8 @@ pub fn gradient(
     if method == Method::Exact {
         return Ok(exact_gradient(mesh, spec, wrt, fixed)?.to_f64());
     }
-    let (value, sums) = if method == Method::Reverse {
-        reverse_pass(mesh, spec, fixed)?
+    let (value, sums) = if matches!(method, Method::Reverse | Method::Analytic) {
+        batched_gradient(mesh, spec, method, fixed)?
     } else {
         let kernel = method.kernel();
         pass::<f64, f64, 3>(mesh, spec, fixed, |_, v, f| {
@@ -277,21 +270,51 @@ pub fn gradient(
     Ok(assemble::into_gradient(value, &sums, wrt))
 }
 
-/// [`pass`] for reverse mode: each batch of triangles replayed over lanes
-/// ([`reverse::reverse_batch`]) instead of one recording per triangle.
-fn reverse_pass(
+/// [`pass`] for kernels that take a batch of triangles at once: `batch` gets each triangle's
+/// number, sign factors and inputs, and returns the results in the same order.
+fn batched_pass<const K: usize>(
     mesh: &LabeledMesh,
     spec: &EnergySpec,
     fixed: Option<&[bool]>,
-) -> Result<(f64, Vec<[f64; 3]>), EnergyError> {
+    batch: impl Fn(&[(TriangleId, [i8; 3], local::Inputs)]) -> Vec<assemble::LocalResult<f64, K>> + Sync,
+) -> Result<(f64, Vec<[f64; K]>), EnergyError> {
     check_fixed(mesh, fixed)?;
     let heights = heights_for::<f64>(mesh, spec)?;
     assemble::assemble(mesh, fixed, |range, out| {
-        let problems: Vec<_> =
-            range.map(|t| local_problem(mesh, spec, heights.as_ref(), TriangleId::new(t))).collect();
-        out.extend(
-            reverse::reverse_batch(&problems, spec).into_iter().map(|r| r.map(|(value, g)| (value, assemble::slots(&g)))),
-        );
+        let problems: Vec<_> = range
+            .map(|t| {
+                let t = TriangleId::new(t);
+                let (f, v) = local_problem(mesh, spec, heights.as_ref(), t);
+                (t, f, v)
+            })
+            .collect();
+        out.extend(batch(&problems));
+    })
+}
+
+/// The energy and gradient sums by a batched method: reverse mode replayed over lanes
+/// ([`reverse::reverse_batch`]), the analytic adjoint in lanes ([`lanes::analytic`]).
+fn batched_gradient(
+    mesh: &LabeledMesh,
+    spec: &EnergySpec,
+    method: Method,
+    fixed: Option<&[bool]>,
+) -> Result<(f64, Vec<[f64; 3]>), EnergyError> {
+    let slots = |r: Result<(f64, local::Inputs), crate::geometry::ZeroArea>| r.map(|(value, g)| (value, assemble::slots(&g)));
+    batched_pass(mesh, spec, fixed, |problems| match method {
+        Method::Reverse => {
+            let problems: Vec<_> = problems.iter().map(|&(_, f, v)| (f, v)).collect();
+            reverse::reverse_batch(&problems, spec).into_iter().map(slots).collect()
+        }
+        _ => lanes::batched(
+            problems,
+            |p| p.1,
+            |l, f| lanes::analytic(&l.map(|p| &p.2), spec, f),
+            |p| local::analytic(&p.2, spec, p.1),
+        )
+        .into_iter()
+        .map(slots)
+        .collect(),
     })
 }
 
@@ -382,10 +405,24 @@ pub fn hvp(
     let n = mesh.n_vertices();
     let expected = if wrt.positions() { 2 * n } else { 0 } + if wrt.weights() { n } else { 0 };
     assert_eq!(direction.len(), expected, "hvp: the direction has the wrong length for {wrt:?}");
-    let (value, sums) = pass::<f64, f64, 6>(mesh, spec, fixed, |t, v, f| {
-        let (value, g, hv) = local::hvp(v, &gather_direction(mesh, wrt, direction, t), spec, f)?;
-        let (g, hv) = (assemble::slots(&g), assemble::slots(&hv));
-        Ok((value, std::array::from_fn(|s| [g[s][0], g[s][1], g[s][2], hv[s][0], hv[s][1], hv[s][2]])))
+    let six = |r: Result<(f64, local::Inputs, local::Inputs), crate::geometry::ZeroArea>| {
+        r.map(|(value, g, hv)| {
+            let (g, hv) = (assemble::slots(&g), assemble::slots(&hv));
+            (value, std::array::from_fn(|s| [g[s][0], g[s][1], g[s][2], hv[s][0], hv[s][1], hv[s][2]]))
+        })
+    };
+    let (value, sums) = batched_pass::<6>(mesh, spec, fixed, |problems| {
+        let problems: Vec<([i8; 3], (local::Inputs, local::Inputs))> =
+            problems.iter().map(|&(t, f, v)| (f, (v, gather_direction(mesh, wrt, direction, t)))).collect();
+        lanes::batched(
+            &problems,
+            |p| p.0,
+            |l, f| lanes::hvp(&l.map(|p| &p.1), spec, f),
+            |p| local::hvp(&p.1 .0, &p.1 .1, spec, p.0),
+        )
+        .into_iter()
+        .map(six)
+        .collect()
     })?;
     let grad: Vec<[f64; 3]> = sums.iter().map(|s| [s[0], s[1], s[2]]).collect();
     let hv: Vec<[f64; 3]> = sums.iter().map(|s| [s[3], s[4], s[5]]).collect();
@@ -397,31 +434,29 @@ pub fn hvp(
 
 /// The global Hessian over all inputs, ordered `[x_0, y_0, …, x_{n-1}, y_{n-1}, w_0, …, w_{n-1}]`,
 /// assembled from the 9×9 local Hessians of forward duals over the analytic adjoint, into the
-/// sparsity pattern of the vertex adjacency (no triplet sort). Entries are summed in triangle
-/// order: the same bits on any number of threads.
+/// sparsity pattern of the vertex adjacency (no triplet sort), in parallel over vertices
+/// ([`CsrMatrix::add_triangle_blocks`]). Entries are summed in triangle order: the same bits on
+/// any number of threads.
 pub fn hessian(
     mesh: &LabeledMesh,
     spec: &EnergySpec,
 ) -> Result<(Gradient, CsrMatrix), EnergyError> {
-    let locals = local_results::<f64, _>(mesh, spec, |_, v, f| local::hessian(v, spec, f))?;
-    let n = mesh.n_vertices();
-    let global_index = |tri: &[crate::mesh::VertexId; 3], i: usize| -> usize {
-        if i < 6 {
-            2 * tri[i / 2].index() + i % 2
-        } else {
-            2 * n + tri[i - 6].index()
-        }
-    };
-    let mut h = CsrMatrix::vertex_pattern(n, mesh.topology.triangles());
-    for (t, (_, _, local_h)) in locals.iter().enumerate() {
-        let tri = mesh.topology.triangle(TriangleId::new(t));
-        for (i, row) in local_h.iter().enumerate() {
-            let gi = global_index(&tri, i);
-            for (j, &value) in row.iter().enumerate() {
-                h.add(gi, global_index(&tri, j), value);
-            }
-        }
-    }
+    // The local Hessians, in lanes of triangles, in parallel chunks (in triangle order).
+    let (factors, inputs) = prepare(mesh, spec)?;
+    let problems: Vec<([i8; 3], local::Inputs)> = factors.into_iter().zip(inputs).collect();
+    let locals: Vec<_> = problems
+        .par_chunks(assemble::BATCH)
+        .flat_map_iter(|chunk| {
+            lanes::batched(chunk, |p| p.0, |l, f| lanes::hessian(&l.map(|p| &p.1), spec, f), |p| local::hessian(&p.1, spec, p.0))
+        })
+        .collect();
+    let locals: Vec<_> = locals
+        .into_iter()
+        .enumerate()
+        .map(|(t, r)| r.map_err(|_| EnergyError::ZeroArea { triangle: t }))
+        .collect::<Result<_, _>>()?;
+    let mut h = CsrMatrix::vertex_pattern(mesh.n_vertices(), mesh.topology.triangles());
+    h.add_triangle_blocks(mesh.topology.triangles(), |t| &locals[t].2);
     // The gradient, summed as `gradient` sums it.
     let (value, sums) = assemble::assemble(mesh, None, assemble::per_triangle(|t| {
         let (value, g, _) = &locals[t.index()];
@@ -477,4 +512,26 @@ pub fn global_finite_difference(
         grad_w: partials.iter().map(|p| p[2]).collect(),
     };
     Ok(g)
+}
+
+/// Test inputs for the batched kernels: triangles of both orientations, the sign patterns
+/// `[1, 1, 1]`, `[1, -1, 0]` and `[0, 1, -1]` in turn, and every `flat_every`-th one of zero area
+/// (`x2` on the line through `x0` and `x1`), from a fixed linear congruential sequence.
+#[cfg(test)]
+pub(crate) fn mixed_problems(seed: u64, n: usize, flat_every: usize) -> Vec<([i8; 3], local::Inputs)> {
+    let mut state = seed;
+    let mut next = || {
+        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    (0..n)
+        .map(|k| {
+            let mut v: local::Inputs = std::array::from_fn(|i| if i < 6 { next() } else { 0.01 * next() });
+            if k % flat_every == 0 {
+                v[4] = 2.0 * v[2] - v[0];
+                v[5] = 2.0 * v[3] - v[1];
+            }
+            ([[1, 1, 1], [1, -1, 0], [0, 1, -1]][k % 3], v)
+        })
+        .collect()
 }

@@ -111,25 +111,8 @@ mod tests {
     use super::*;
     use crate::energy::{Family, Normalization, Star};
 
-    /// Triangles of both orientations, every sign-factor pattern, and zero-area ones, shuffled.
     fn problems() -> Vec<([i8; 3], Inputs)> {
-        let mut state = 12345u64;
-        let mut next = || {
-            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
-        (0..300)
-            .map(|k| {
-                let mut v: Inputs = std::array::from_fn(|i| if i < 6 { next() } else { 0.01 * next() });
-                if k % 37 == 0 {
-                    // x2 on the line through x0 and x1.
-                    v[4] = 2.0 * v[2] - v[0];
-                    v[5] = 2.0 * v[3] - v[1];
-                }
-                let factors = [[1, 1, 1], [1, -1, 0], [0, 1, -1]][k % 3];
-                (factors, v)
-            })
-            .collect()
+        crate::grad::mixed_problems(12345, 300, 37)
     }
 
     #[test]

@@ -60,6 +60,7 @@
 mod complex;
 mod exact;
 mod fwd;
+mod lanes;
 mod mpfr;
 mod rev;
 mod tape;
@@ -67,6 +68,7 @@ mod tape;
 pub use complex::Complex;
 pub use exact::Exact;
 pub use fwd::Fwd;
+pub use lanes::Lanes;
 pub use mpfr::{Mpfr, Mpfr256};
 pub use rev::Rev;
 pub use tape::{LaneResults, Replay, Trace};

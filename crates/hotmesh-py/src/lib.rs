@@ -524,14 +524,22 @@ fn generate(py: Python<'_>, domain: &str, n: usize, seed: u64, jitter: f64) -> P
 }
 
 /// The best of `reps` timings (seconds) of one library call made inside Rust, with no Python in
-/// the loop: `what` is "energy" (f64, vouched, as `Mesh.energy()` does) or "gradient" (analytic,
-/// as `Mesh.gradient()`). For the call-overhead benchmark (`bench/peers.py`).
+/// the loop, for ★1-HOT (formula family, signed boundary): `what` is "energy" (f64, vouched, as
+/// `Mesh.energy()` does), "energy-bare" (the f64 pass alone, as the gradient bench's
+/// energy-only), "gradient" (analytic, as `Mesh.gradient()`), "gradient:METHOD" (any method's
+/// name) or "hvp" (positions and weights, along a fixed direction). For the call-overhead
+/// benchmark (`bench/peers.py`) and the side-by-side with JAX (`scripts/jax_compare.py`).
 #[pyfunction]
 fn _rust_seconds(py: Python<'_>, mesh: &Mesh, what: &str, reps: usize) -> PyResult<f64> {
     let spec = EnergySpec::formula(hotmesh::energy::Star::Star1);
     let m = &mesh.inner;
-    let what = what.to_string();
+    // "gradient:METHOD" is "gradient" by that method.
+    let (what, method) = match what.strip_prefix("gradient:") {
+        Some(name) => ("gradient".to_string(), parse::<hotmesh::grad::Method>("gradient method", name)?),
+        None => (what.to_string(), hotmesh::grad::Method::Analytic),
+    };
     guarded(py, move || -> Result<f64, String> {
+        let direction: Vec<f64> = (0..3 * m.n_vertices()).map(|i| ((i % 7) as f64 - 3.0) / 3.0).collect();
         let mut best = f64::INFINITY;
         for _ in 0..reps.max(1) {
             let t = std::time::Instant::now();
@@ -540,8 +548,14 @@ fn _rust_seconds(py: Python<'_>, mesh: &Mesh, what: &str, reps: usize) -> PyResu
                     let e = evaluate_with(m, &spec, Precision::F64, Parts::Total).map_err(|e| e.to_string())?;
                     e.vouch(m, &spec).map_err(|u| u.to_string())?;
                 }
+                "energy-bare" => {
+                    hotmesh::energy::energy_par::<f64>(m, &spec).map_err(|e| e.to_string())?;
+                }
+                "hvp" => {
+                    hotmesh::grad::hvp(m, &spec, &direction, hotmesh::grad::Wrt::All, None).map_err(|e| e.to_string())?;
+                }
                 "gradient" => {
-                    hotmesh::grad::gradient(m, &spec, hotmesh::grad::Method::Analytic, hotmesh::grad::Wrt::All, None).map_err(|e| e.to_string())?;
+                    hotmesh::grad::gradient(m, &spec, method, hotmesh::grad::Wrt::All, None).map_err(|e| e.to_string())?;
                 }
                 other => return Err(format!("unknown call {other:?}")),
             }

@@ -1,0 +1,167 @@
+//! The hand-derived adjoint and the forward duals over it, run over lanes of triangles.
+//!
+//! [`super::adjoint::adjoint`] is generic over [`Scalar`], so [`Lanes<LANES>`] runs it for
+//! [`LANES`] triangles at once: one vector operation where the per-triangle kernel does one scalar
+//! operation, and the same bits per lane. Triangles are grouped by their sign factors (the code
+//! path they select); a batch whose lanes disagree on a sign the code reads (an orientation, a
+//! zero area) is redone one triangle at a time. On x86-64 with AVX2 (detected at run time) the
+//! lanes run four wide.
+
+use super::adjoint::adjoint;
+use super::local::Inputs;
+use crate::energy::EnergySpec;
+use crate::geometry::ZeroArea;
+use crate::avx2::with_avx2;
+use crate::scalar::{Fwd, Lanes, Scalar};
+
+/// Triangles per batch: the width of every vector operation.
+pub const LANES: usize = 4;
+
+type L = Lanes<LANES>;
+
+/// A triangle's value, gradient and 9×9 Hessian.
+pub type LocalHessian = (f64, Inputs, [[f64; 9]; 9]);
+
+/// `kernel` over the problems, [`LANES`] at a time among those with equal sign factors (`key`),
+/// `one` for the lanes of a batch that `kernel` gives up on (`None`). Results in order.
+pub(super) fn batched<P, R>(
+    problems: &[P],
+    key: impl Fn(&P) -> [i8; 3],
+    kernel: impl Fn(&[&P; LANES], [i8; 3]) -> Option<[R; LANES]>,
+    one: impl Fn(&P) -> Result<R, ZeroArea>,
+) -> Vec<Result<R, ZeroArea>> {
+    let mut groups: Vec<([i8; 3], Vec<usize>)> = Vec::new();
+    for (i, p) in problems.iter().enumerate() {
+        let k = key(p);
+        match groups.iter_mut().find(|(g, _)| *g == k) {
+            Some((_, members)) => members.push(i),
+            None => groups.push((k, vec![i])),
+        }
+    }
+    let mut results: Vec<Option<Result<R, ZeroArea>>> = problems.iter().map(|_| None).collect();
+    for (k, members) in &groups {
+        for batch in members.chunks(LANES) {
+            // Short batches repeat their first triangle in the spare lanes.
+            let lanes: [&P; LANES] = std::array::from_fn(|l| &problems[batch.get(l).copied().unwrap_or(batch[0])]);
+            match kernel(&lanes, *k) {
+                Some(out) => {
+                    for (&i, r) in batch.iter().zip(out) {
+                        results[i] = Some(Ok(r));
+                    }
+                }
+                None => {
+                    for &i in batch {
+                        results[i] = Some(one(&problems[i]));
+                    }
+                }
+            }
+        }
+    }
+    results.into_iter().map(|r| r.expect("every problem has a result")).collect()
+}
+
+/// Input `i` of every lane, as a lane value.
+#[inline(always)]
+fn gather(lanes: &[&Inputs; LANES], i: usize) -> L {
+    Lanes(std::array::from_fn(|l| lanes[l][i]))
+}
+
+/// The adjoint in lane type `S`, or `None` where the lanes diverged or the triangle has no area.
+#[inline(always)]
+fn adjoint_in_lanes<S: Scalar>(x: &[S; 9], spec: &EnergySpec, factors: [i8; 3]) -> Option<(S, [S; 9])> {
+    let watch = L::watch();
+    let r = adjoint(x, spec, factors);
+    if watch.diverged() {
+        return None;
+    }
+    r.ok()
+}
+
+with_avx2! {
+    /// Value and gradient of [`LANES`] triangles: the analytic adjoint in lanes.
+    pub fn analytic(lanes: &[&Inputs; LANES], spec: &EnergySpec, factors: [i8; 3]) -> Option<[(f64, Inputs); LANES]> {
+        let x: [L; 9] = std::array::from_fn(|i| gather(lanes, i));
+        let (value, g) = adjoint_in_lanes(&x, spec, factors)?;
+        Some(std::array::from_fn(|l| (value.0[l], g.map(|gi| gi.0[l]))))
+    }
+}
+
+with_avx2! {
+    /// Value, gradient and `H d` of [`LANES`] triangles (`(inputs, direction)` each): forward
+    /// duals over the adjoint, in lanes.
+    pub fn hvp(lanes: &[&(Inputs, Inputs); LANES], spec: &EnergySpec, factors: [i8; 3]) -> Option<[(f64, Inputs, Inputs); LANES]> {
+        let x: [Fwd<L, 1>; 9] = std::array::from_fn(|i| Fwd {
+            re: Lanes(std::array::from_fn(|l| lanes[l].0[i])),
+            eps: [Lanes(std::array::from_fn(|l| lanes[l].1[i]))],
+        });
+        let (value, g) = adjoint_in_lanes(&x, spec, factors)?;
+        Some(std::array::from_fn(|l| (value.re.0[l], g.map(|gi| gi.re.0[l]), g.map(|gi| gi.eps[0].0[l]))))
+    }
+}
+
+with_avx2! {
+    /// Value, gradient and 9×9 Hessian of [`LANES`] triangles: `Fwd<Lanes, 9>` over the adjoint.
+    pub fn hessian(lanes: &[&Inputs; LANES], spec: &EnergySpec, factors: [i8; 3]) -> Option<[LocalHessian; LANES]> {
+        let x: [Fwd<L, 9>; 9] = std::array::from_fn(|i| {
+            let mut v = Fwd::constant(gather(lanes, i));
+            v.eps[i] = L::one();
+            v
+        });
+        let (value, g) = adjoint_in_lanes(&x, spec, factors)?;
+        Some(std::array::from_fn(|l| (value.re.0[l], g.map(|gi| gi.re.0[l]), g.map(|gi| gi.eps.map(|e| e.0[l])))))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::energy::{Family, Normalization, Star};
+    use crate::grad::local;
+
+    fn problems() -> Vec<([i8; 3], Inputs)> {
+        crate::grad::mixed_problems(99, 203, 29)
+    }
+
+    fn bits<const N: usize>(x: &[f64; N]) -> [u64; N] {
+        x.map(f64::to_bits)
+    }
+
+    #[test]
+    fn lanes_have_the_bits_of_one_triangle_at_a_time() {
+        let problems = problems();
+        let spec_area = EnergySpec { normalization: Normalization::Area2, family: Family::Theory, ..EnergySpec::formula(Star::Star0) };
+        for spec in [EnergySpec::formula(Star::Star1), spec_area] {
+            let per = |p: &([i8; 3], Inputs)| local::analytic(&p.1, &spec, p.0);
+            let got = batched(&problems, |p| p.0, |l, f| analytic(&l.map(|p| &p.1), &spec, f), per);
+            let with_directions: Vec<([i8; 3], (Inputs, Inputs))> =
+                problems.iter().enumerate().map(|(k, p)| (p.0, (p.1, std::array::from_fn(|i| ((k + i) % 5) as f64 - 2.0)))).collect();
+            let hvp_one = |p: &([i8; 3], (Inputs, Inputs))| local::hvp(&p.1 .0, &p.1 .1, &spec, p.0);
+            let hv = batched(&with_directions, |p| p.0, |l, f| hvp(&l.map(|p| &p.1), &spec, f), hvp_one);
+            let hs = batched(&problems, |p| p.0, |l, f| hessian(&l.map(|p| &p.1), &spec, f), |p| local::hessian(&p.1, &spec, p.0));
+            let mut errors = 0;
+            for (k, p) in problems.iter().enumerate() {
+                match (&got[k], per(p)) {
+                    (Ok((v, g)), Ok((wv, wg))) => assert!(v.to_bits() == wv.to_bits() && bits(g) == bits(&wg), "{spec} triangle {k}"),
+                    (Err(_), Err(_)) => errors += 1,
+                    (a, b) => panic!("{spec} triangle {k}: {a:?} against {b:?}"),
+                }
+                match (&hv[k], hvp_one(&with_directions[k])) {
+                    (Ok((v, g, h)), Ok((wv, wg, wh))) => {
+                        assert!(v.to_bits() == wv.to_bits() && bits(g) == bits(&wg) && bits(h) == bits(&wh), "{spec} triangle {k}: hvp");
+                    }
+                    (Err(_), Err(_)) => {}
+                    (a, b) => panic!("{spec} triangle {k}: {:?} against {:?}", a.is_ok(), b.is_ok()),
+                }
+                match (&hs[k], local::hessian(&p.1, &spec, p.0)) {
+                    (Ok((v, _, h)), Ok((wv, _, wh))) => {
+                        assert_eq!(v.to_bits(), wv.to_bits());
+                        assert!(h.iter().zip(&wh).all(|(a, b)| bits(a) == bits(b)), "{spec} triangle {k}: Hessian");
+                    }
+                    (Err(_), Err(_)) => {}
+                    (a, b) => panic!("{spec} triangle {k}: {:?} against {:?}", a.is_ok(), b.is_ok()),
+                }
+            }
+            assert!(errors >= 5, "zero-area triangles were exercised");
+        }
+    }
+}
