@@ -138,14 +138,14 @@ def child(args):
             "jax grad": timed(lambda: grad_jit(x, w)),
             "jax value_and_grad": timed(lambda: vg_jit(x, w)),
             "jax hvp (jvp of grad)": timed(lambda: hvp_jit(x, w, vx, vw)),
-            "hotmesh energy": hotmesh._rust_seconds(mesh, "energy-bare", args.repeats),
-            "hotmesh energy with its bound": hotmesh._rust_seconds(mesh, "energy", args.repeats),
+            "hotmesh energy": hotmesh._hotmesh._rust_seconds(mesh, "energy-bare", args.repeats),
+            "hotmesh energy with its bound": hotmesh._hotmesh._rust_seconds(mesh, "energy", args.repeats),
         }
         for method in HOTMESH_METHODS:
             if method == "fd" and m > 300_000:
                 continue
-            rows[f"hotmesh {method}"] = hotmesh._rust_seconds(mesh, f"gradient:{method}", args.repeats)
-        rows["hotmesh hvp"] = hotmesh._rust_seconds(mesh, "hvp", args.repeats)
+            rows[f"hotmesh {method}"] = hotmesh._hotmesh._rust_seconds(mesh, f"gradient:{method}", args.repeats)
+        rows["hotmesh hvp"] = hotmesh._hotmesh._rust_seconds(mesh, "hvp", args.repeats)
         out["sizes"].append({"triangles": m, "vertices": mesh.n_vertices, "checks": checks, "seconds": rows})
     print(json.dumps(out))
     return 0
