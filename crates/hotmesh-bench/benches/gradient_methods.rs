@@ -14,6 +14,7 @@ use hotmesh::energy::{energy_par, EnergySpec, Star};
 use hotmesh::grad::layout::{hilbert_order, renumber};
 use hotmesh::grad::{compare, global_finite_difference, gradient, hessian, hvp, Method, Wrt};
 use hotmesh::mesh::LabeledMesh;
+use hotmesh::scalar::Complex;
 use hotmesh::testmeshes::jittered_grid;
 use std::hint::black_box;
 
@@ -52,6 +53,10 @@ fn bench_mesh(g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::Wall
     let id = |what: &str| BenchmarkId::new(format!("{label}{what}"), n);
     g.throughput(Throughput::Elements(n as u64));
     g.bench_with_input(id("energy_only"), mesh, |b, m| b.iter(|| energy_par::<f64>(m, black_box(&spec)).unwrap()));
+    if full {
+        // The complex step's own limit is 9 of these (one per input direction).
+        g.bench_with_input(id("complex_energy_only"), mesh, |b, m| b.iter(|| energy_par::<Complex>(m, black_box(&spec)).unwrap()));
+    }
     let methods: &[Method] = if full { &Method::ALL } else { &[Method::Analytic, Method::Fwd, Method::Reverse] };
     for &method in methods {
         let skip = (method == Method::Fd && n > 200_000) || (method == Method::Exact && n > 2_000);
@@ -119,10 +124,21 @@ fn main() {
         }
     }
     ratios::print_ratios(
-        "time relative to energy-only at the same size (goals at 100k and 1M: analytic ≤ 3, fwd ≤ 10, reverse ≤ 6, complex ≤ 12, hvp ≤ 8, hessian ≤ 300)",
+        "time relative to energy-only at the same size (goals at 100k and 1M: analytic ≤ 3, fwd ≤ 8, reverse ≤ 5, hvp ≤ 6, hessian ≤ 60)",
         &times,
         &pairs,
     );
+    // The two methods judged against their own limits: complex step against 9 complex energy
+    // evaluations, fourth-order differences against 36 f64 ones (4 per input; the value itself is
+    // one more), goal within 1.2 of each.
+    println!("\nagainst their own limits (goal ≤ 1.2)");
+    for id in times.keys().filter(|id| id.starts_with("gradient_methods/complex/") || id.starts_with("gradient_methods/fd/")) {
+        let n = id.rsplit('/').next().unwrap_or("");
+        let (base, k) = if id.contains("/complex/") { ("complex_energy_only", 9.0) } else { ("energy_only", 37.0) };
+        if let (Some(t), Some(b)) = (times.get(id), times.get(&format!("gradient_methods/{base}/{n}"))) {
+            println!("  {id:<44} / ({k} × {base}) = {:>6.2}", t / (k * b));
+        }
+    }
     // The accuracy table, where the exact gradient is affordable.
     let opts = compare::Options { repeats: 3, ..compare::Options::default() };
     let mut quiet = |_: &str, _: usize, _: usize| {};
