@@ -410,7 +410,12 @@ pub fn totals_with<S: Scalar, L: VertexLabels<S>>(
 /// (f64 overflows on coordinates near 1e77 and beyond) is [`EnergyError::Overflow`], never
 /// `Ok(NaN)` or `Ok(inf)`.
 pub fn energy<S: Scalar>(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<S, EnergyError> {
-    let total: S = totals_with(&mesh.topology, &mesh.labels, std::slice::from_ref(spec), false)?.remove(0);
+    one_energy(mesh, spec, false)
+}
+
+/// [`energy`] on one thread or on rayon's pool (the same bits either way).
+fn one_energy<S: Scalar>(mesh: &LabeledMesh, spec: &EnergySpec, parallel: bool) -> Result<S, EnergyError> {
+    let total: S = totals_with(&mesh.topology, &mesh.labels, std::slice::from_ref(spec), parallel)?.remove(0);
     if !total.is_finite_scalar() {
         // The name of a precision is not 'static in general; the common ones are.
         let precision = match S::precision_name().as_str() {
@@ -444,15 +449,10 @@ pub fn triangle_energy<S: Scalar>(points: [[f64; 2]; 3], weights: [f64; 3], spec
     energy(&mesh, spec)
 }
 
-/// The same value as [`energy`], bit for bit, computed on rayon's thread pool.
+/// The same value as [`energy`], bit for bit (and the same error on overflow), computed on
+/// rayon's thread pool.
 pub fn energy_par<S: Scalar>(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<S, EnergyError> {
-    Ok(totals_with(
-        &mesh.topology,
-        &mesh.labels,
-        std::slice::from_ref(spec),
-        true,
-    )?
-    .remove(0))
+    one_energy(mesh, spec, true)
 }
 
 /// Several energies in one pass (the geometry of each triangle is computed once).

@@ -1,20 +1,20 @@
 //! The geometry of the classical smoothers: (weighted) circumcenters, vertex stars in cyclic
-//! order, the domain's boundary loops, and the two update targets. The weights are the mesh's
+//! order, the domain's boundary, and the update targets. The weights are the mesh's
 //! own, held fixed: with zero weights the cells are Voronoi cells and the triangulation
 //! Delaunay, as in the classical methods; with weights, power cells of the regular
 //! triangulation (the smoothers move positions only and keep every weight).
 //!
 //! - **Lloyd / CVT**: the centroid of the vertex's (power) cell restricted to the domain. On a
 //!   regular mesh the cell of an interior vertex is the polygon of the weighted circumcenters of
-//!   its triangles, in cyclic order. Cells of vertices within two rings of the boundary are
-//!   clipped to the domain (Sutherland–Hodgman, with the convex cell as the clipper and each
-//!   boundary loop as the subject, which may be non-convex; holes have negative area and
-//!   subtract). Deeper cells are taken whole: their circumcenters lie inside the domain on any
-//!   mesh whose boundary triangles are not degenerate.
+//!   its triangles, in cyclic order. A cell that holds its vertex and meets no boundary edge
+//!   (found through a grid of the boundary edges, [`DomainBoundary`]) lies in the domain and is
+//!   taken whole; any other is clipped by the mesh triangles it meets (Sutherland–Hodgman with
+//!   the convex cell as the clipper), so non-convex domains and holes need nothing special.
 //! - **ODT** (Chen–Xu's optimal Delaunay triangulation): the area-weighted mean of the
 //!   circumcenters of the vertex's triangles, `x_v = Σ_T |T| c_T / Σ_T |T|`.
 
 use super::sizing::SizingField;
+use crate::geometry::grid::{bounding_box, BoxGrid};
 use crate::mesh::LabeledMesh;
 use rayon::prelude::*;
 
@@ -46,23 +46,38 @@ fn moments(poly: &[P]) -> (f64, f64, f64) {
     (a / 2.0, mx / 6.0, my / 6.0)
 }
 
+/// The density of a polygon's moments: a sizing field's `ρ = h⁻⁴`, looked up at the corners
+/// or given there (as `h`).
+#[derive(Clone, Copy)]
+enum Density<'a> {
+    Field(&'a SizingField),
+    Corners(&'a SizingField, &'a [f64]),
+}
+
 /// Mass and first moments `(∫ρ, ∫ρx, ∫ρy)` of a closed polygon under the density `ρ`: the
-/// polygon fanned from its vertex mean into signed triangles, each integrated by its centroid
-/// (exact for constant ρ; the smoothers' densities vary on the scale of many cells). Without a
-/// density, the shoelace moments exactly.
-fn density_moments(poly: &[P], density: Option<&SizingField>) -> (f64, f64, f64) {
-    let Some(field) = density else { return moments(poly) };
+/// polygon fanned from its vertex mean into signed triangles, each of mass its area times the
+/// mean of its corners' densities, at its centroid (exact for constant ρ, second order for
+/// smooth ρ: the smoothers' densities vary on the scale of many cells, and a cell's corners are
+/// triangle circumcenters whose density is computed once per triangle). Without a density, the
+/// shoelace moments exactly.
+fn density_moments(poly: &[P], density: Option<Density<'_>>) -> (f64, f64, f64) {
+    let Some(density) = density else { return moments(poly) };
     if poly.is_empty() {
         return (0.0, 0.0, 0.0);
     }
     let k = poly.len() as f64;
     let m = poly.iter().fold([0.0, 0.0], |a, p| [a[0] + p[0] / k, a[1] + p[1] / k]);
+    let (field, rho): (_, Vec<f64>) = match density {
+        Density::Field(f) => (f, poly.iter().map(|&p| f.density(p)).collect()),
+        Density::Corners(f, h) => (f, h.iter().map(|h| h.powi(-4)).collect()),
+    };
+    let rho_m = field.density(m);
     let (mut a, mut mx, mut my) = (0.0, 0.0, 0.0);
     for i in 0..poly.len() {
-        let (p, q) = (poly[i], poly[(i + 1) % poly.len()]);
-        let t = area(m, p, q);
-        let g = [(m[0] + p[0] + q[0]) / 3.0, (m[1] + p[1] + q[1]) / 3.0];
-        let w = t * field.density(g);
+        let j = (i + 1) % poly.len();
+        let (p, q) = (poly[i], poly[j]);
+        let w = area(m, p, q) * (rho_m + rho[i] + rho[j]) / 3.0;
+        let g = centroid([m, p, q]);
         a += w;
         mx += w * g[0];
         my += w * g[1];
@@ -95,101 +110,201 @@ fn clip(subject: &[P], clip: &[P]) -> Vec<P> {
     out
 }
 
-/// The mesh's static view for the smoothers: stars in cyclic order, boundary loops, and which
-/// vertices are near the boundary. The connectivity changes between iterations, so this is
-/// rebuilt each time (linear).
+/// The mesh's view for the smoothers: each vertex's star in counter-clockwise order, each
+/// triangle's weighted circumcenter, and the spacing at each triangle's sample point. The
+/// connectivity changes between iterations, so this is rebuilt each time (linear, parallel).
 pub struct Stars {
-    /// Triangle indices around each vertex, counter-clockwise.
-    pub star: Vec<Vec<usize>>,
-    /// Within two rings of a boundary vertex.
-    pub near_boundary: Vec<bool>,
+    /// Vertex `v`'s triangles are `items[offsets[v]..offsets[v + 1]]`.
+    offsets: Vec<usize>,
+    items: Vec<u32>,
+    /// The weighted circumcenter of each triangle (NaN at zero area).
+    pub circumcenters: Vec<P>,
+    /// With a sizing field, `h` at each triangle's sample point ([`Sample`]); else empty.
+    pub h: Vec<f64>,
+}
+
+/// Where a smoother samples the sizing field once per triangle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Sample {
+    /// Lloyd: the cell's corners (the density of a piece of cell is the mean of its corners').
+    Circumcenter,
+    /// ODT: the triangle's centroid.
+    Centroid,
 }
 
 impl Stars {
-    pub fn new(mesh: &LabeledMesh) -> Self {
+    pub fn new(mesh: &LabeledMesh, field: Option<(&SizingField, Sample)>) -> Self {
         let n = mesh.n_vertices();
-        let tris = mesh.topology.triangles();
-        let mut star: Vec<Vec<usize>> = vec![Vec::new(); n];
+        let topo = &mesh.topology;
+        let tris = topo.triangles();
+        // One triangle of each vertex, its local index there, and the star's size.
+        let mut first = vec![(u32::MAX, 0u8); n];
+        let mut count = vec![0usize; n];
         for (t, tri) in tris.iter().enumerate() {
-            for v in tri {
-                star[v.index()].push(t);
+            for (k, v) in tri.iter().enumerate() {
+                first[v.index()] = (t as u32, k as u8);
+                count[v.index()] += 1;
             }
         }
-        // Each triangle's angle about the vertex is computed once (a comparator that computed
-        // it spent a quarter of a smoother step in atan2), the stars in parallel.
-        star.par_iter_mut().enumerate().for_each(|(v, s)| {
-            let c = mesh.labels.points[v];
-            let key = |t: usize| {
-                let g = tris[t].iter().fold([0.0, 0.0], |acc, x| {
-                    let p = mesh.point(*x);
-                    [acc[0] + p[0], acc[1] + p[1]]
-                });
-                (g[1] / 3.0 - c[1]).atan2(g[0] / 3.0 - c[0])
-            };
-            let mut keyed: Vec<(f64, usize)> = s.iter().map(|&t| (key(t), t)).collect();
-            keyed.sort_by(|a, b| a.0.total_cmp(&b.0));
-            *s = keyed.into_iter().map(|(_, t)| t).collect();
-        });
-        let boundary = mesh.topology.boundary_vertex_mask();
-        let mut ring = boundary.clone();
-        for _ in 0..2 {
-            let mut next = ring.clone();
-            for tri in tris {
-                if tri.iter().any(|v| ring[v.index()]) {
-                    for v in tri {
-                        next[v.index()] = true;
-                    }
+        let mut offsets = Vec::with_capacity(n + 1);
+        offsets.push(0);
+        for c in &count {
+            offsets.push(offsets.last().unwrap() + c);
+        }
+        let mut items = vec![0u32; offsets[n]];
+        // The star in cyclic order by rotation through the neighbours (no angles, no sort):
+        // in a counter-clockwise triangle `(v, a, b)` the next triangle counter-clockwise
+        // about `v` is across the edge `v b`, opposite `a`; clockwise, across `v a`. A boundary
+        // vertex's star starts at the triangle with no clockwise neighbour.
+        let mut slices: Vec<&mut [u32]> = Vec::with_capacity(n);
+        let mut rest = items.as_mut_slice();
+        for c in &count {
+            let (head, tail) = rest.split_at_mut(*c);
+            slices.push(head);
+            rest = tail;
+        }
+        slices.into_par_iter().with_min_len(256).enumerate().for_each(|(v, out)| {
+            if out.is_empty() {
+                return;
+            }
+            let (mut t, mut k) = (crate::mesh::TriangleId::new(first[v].0 as usize), first[v].1 as usize);
+            let start = t;
+            for _ in 0..out.len() {
+                match topo.twin(t, (k + 2) % 3) {
+                    Some(s) if s.triangle != start => (t, k) = (s.triangle, (s.opposite as usize + 2) % 3),
+                    _ => break,
                 }
             }
-            ring = next;
-        }
-        Stars { star, near_boundary: ring }
+            for slot in out.iter_mut() {
+                *slot = t.index() as u32;
+                match topo.twin(t, (k + 1) % 3) {
+                    Some(s) => (t, k) = (s.triangle, (s.opposite as usize + 1) % 3),
+                    None => break,
+                }
+            }
+        });
+        let circumcenters: Vec<P> = (0..tris.len()).into_par_iter().with_min_len(1024).map(|t| circumcenter(mesh, t)).collect();
+        let h = match field {
+            None => Vec::new(),
+            Some((f, sample)) => (0..tris.len())
+                .into_par_iter()
+                .with_min_len(1024)
+                .map(|t| match sample {
+                    Sample::Circumcenter => f.h(circumcenters[t]),
+                    Sample::Centroid => f.h(centroid(tris[t].map(|x| mesh.point(x)))),
+                })
+                .collect(),
+        };
+        Stars { offsets, items, circumcenters, h }
+    }
+
+    /// Vertex `v`'s triangles, counter-clockwise.
+    pub fn star(&self, v: usize) -> &[u32] {
+        &self.items[self.offsets[v]..self.offsets[v + 1]]
     }
 }
 
-/// The boundary loops of the domain (the union of the mesh's triangles): the outer boundary
-/// counter-clockwise, holes clockwise.
-pub fn boundary_loops(mesh: &LabeledMesh) -> Vec<Vec<P>> {
-    let topo = &mesh.topology;
-    let mut next = std::collections::BTreeMap::new();
-    for t in topo.triangle_ids() {
-        let tri = topo.triangle(t);
-        for k in 0..3 {
-            if topo.twin(t, k).is_none() {
-                next.insert(tri[(k + 1) % 3].index(), tri[(k + 2) % 3].index());
-            }
-        }
+fn centroid([a, b, c]: [P; 3]) -> P {
+    [(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0]
+}
+
+/// The domain's boundary edges (the smoothers keep every boundary vertex fixed, so this is
+/// built once), bucketed for "does this cell reach the boundary".
+pub struct DomainBoundary {
+    edges: Vec<[P; 2]>,
+    grid: BoxGrid,
+}
+
+impl DomainBoundary {
+    pub fn of(mesh: &LabeledMesh) -> Self {
+        let edges: Vec<[P; 2]> = mesh.topology.boundary_vertex_pairs().iter().map(|e| e.map(|v| mesh.labels.points[v])).collect();
+        let boxes: Vec<_> = edges.iter().map(|e| bounding_box(e)).collect();
+        // The boundary is a curve: about four edges per cell along it.
+        let grid = BoxGrid::new(&boxes, (edges.len() / 4).max(1));
+        DomainBoundary { edges, grid }
     }
-    let mut loops = Vec::new();
-    loop {
-        let Some(start) = next.keys().next().copied() else { break };
-        let mut lp = Vec::new();
-        let mut v = start;
-        while let Some(w) = next.remove(&v) {
-            lp.push(mesh.labels.points[v]);
-            v = w;
-        }
-        loops.push(lp);
+
+    /// Whether some boundary edge meets the convex counter-clockwise polygon `poly`
+    /// (touching counts: the caller then clips, which is right either way).
+    fn meets(&self, poly: &[P]) -> bool {
+        self.grid.any_near(bounding_box(poly), |e| segment_meets_convex(self.edges[e], poly))
     }
-    loops
+}
+
+/// The side of `p` from the directed line `a → b` (positive on the left).
+fn side(a: P, b: P, p: P) -> f64 {
+    (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])
+}
+
+/// Separating axes: the segment misses the convex polygon iff both its ends are strictly
+/// outside one of the polygon's edges, or the whole polygon is strictly on one side of it.
+fn segment_meets_convex([p, q]: [P; 2], poly: &[P]) -> bool {
+    let outside_an_edge = (0..poly.len()).any(|i| {
+        let (a, b) = (poly[i], poly[(i + 1) % poly.len()]);
+        side(a, b, p) < 0.0 && side(a, b, q) < 0.0
+    });
+    let sides = || poly.iter().map(|&c| side(p, q, c));
+    !(outside_an_edge || sides().all(|s| s > 0.0) || sides().all(|s| s < 0.0))
+}
+
+/// Whether `p` is inside or on the convex counter-clockwise polygon `poly`.
+fn inside_convex(p: P, poly: &[P]) -> bool {
+    (0..poly.len()).all(|i| side(poly[i], poly[(i + 1) % poly.len()], p) >= 0.0)
 }
 
 /// The weighted circumcenters of vertex `v`'s triangles, in its star's order.
-fn cell(mesh: &LabeledMesh, stars: &Stars, v: usize) -> Vec<P> {
-    stars.star[v].iter().map(|&t| circumcenter(mesh, t)).collect()
+fn cell(stars: &Stars, v: usize) -> Vec<P> {
+    stars.star(v).iter().map(|&t| stars.circumcenters[t as usize]).collect()
+}
+
+/// Mass and first moments of the part of the convex cell `poly` of vertex `v` inside the
+/// domain: the cell clipped by each mesh triangle it meets, found by a walk through the
+/// neighbours from `v`'s star (the triangles tile the domain, so the pieces do too, holes
+/// included). A cell that reaches across a notch of the domain keeps only the part connected
+/// to `v`'s star through the mesh.
+fn clipped_moments(mesh: &LabeledMesh, stars: &Stars, v: usize, poly: &[P], density: Option<&SizingField>) -> (f64, f64, f64) {
+    let topo = &mesh.topology;
+    let bb = bounding_box(poly);
+    let mut seen: Vec<u32> = stars.star(v).to_vec();
+    let mut sum = (0.0, 0.0, 0.0);
+    let mut next = 0;
+    while next < seen.len() {
+        let t = crate::mesh::TriangleId::new(seen[next] as usize);
+        next += 1;
+        let tri = topo.triangle(t).map(|x| mesh.point(x));
+        let tb = bounding_box(&tri);
+        if tb.0[0] > bb.1[0] || tb.0[1] > bb.1[1] || tb.1[0] < bb.0[0] || tb.1[1] < bb.0[1] {
+            continue;
+        }
+        let piece = clip(&tri, poly);
+        if piece.len() < 3 {
+            continue;
+        }
+        let m = density_moments(&piece, density.map(Density::Field));
+        sum = (sum.0 + m.0, sum.1 + m.1, sum.2 + m.2);
+        for k in 0..3 {
+            if let Some(s) = topo.twin(t, k) {
+                let u = s.triangle.index() as u32;
+                if !seen.contains(&u) {
+                    seen.push(u);
+                }
+            }
+        }
+    }
+    sum
 }
 
 /// Lloyd's target for interior vertex `v`: the centroid of its Voronoi cell within the domain,
-/// under the sizing field's density `ρ = h⁻⁴` when there is one ([`super::sizing`]).
-pub fn lloyd_target(mesh: &LabeledMesh, stars: &Stars, loops: &[Vec<P>], v: usize, density: Option<&SizingField>) -> Option<P> {
-    let poly = cell(mesh, stars, v);
-    let (a, mx, my) = if stars.near_boundary[v] {
-        loops
-            .iter()
-            .map(|lp| density_moments(&clip(lp, &poly), density))
-            .fold((0.0, 0.0, 0.0), |s, m| (s.0 + m.0, s.1 + m.1, s.2 + m.2))
+/// under the sizing field's density `ρ = h⁻⁴` when there is one ([`super::sizing`]). A cell
+/// that meets no boundary edge and holds `v` lies inside the domain and is taken whole; any
+/// other is clipped to the domain.
+pub fn lloyd_target(mesh: &LabeledMesh, stars: &Stars, boundary: &DomainBoundary, v: usize, density: Option<&SizingField>) -> Option<P> {
+    let poly = cell(stars, v);
+    let (a, mx, my) = if inside_convex(mesh.labels.points[v], &poly) && !boundary.meets(&poly) {
+        let corner_h: Option<Vec<f64>> = density.map(|_| stars.star(v).iter().map(|&t| stars.h[t as usize]).collect());
+        density_moments(&poly, density.zip(corner_h.as_deref()).map(|(f, h)| Density::Corners(f, h)))
     } else {
-        density_moments(&poly, density)
+        clipped_moments(mesh, stars, v, &poly, density)
     };
     (a > 0.0 && mx.is_finite() && my.is_finite()).then(|| [mx / a, my / a])
 }
@@ -198,7 +313,7 @@ pub fn lloyd_target(mesh: &LabeledMesh, stars: &Stars, loops: &[Vec<P>], v: usiz
 /// counted once, however many of `v`'s triangles it is in).
 pub fn laplacian_target(mesh: &LabeledMesh, stars: &Stars, v: usize) -> Option<P> {
     let tris = mesh.topology.triangles();
-    let mut neighbours: Vec<usize> = stars.star[v].iter().flat_map(|&t| tris[t].map(|x| x.index())).filter(|&u| u != v).collect();
+    let mut neighbours: Vec<usize> = stars.star(v).iter().flat_map(|&t| tris[t as usize].map(|x| x.index())).filter(|&u| u != v).collect();
     neighbours.sort_unstable();
     neighbours.dedup();
     let n = neighbours.len() as f64;
@@ -209,17 +324,18 @@ pub fn laplacian_target(mesh: &LabeledMesh, stars: &Stars, v: usize) -> Option<P
     (n > 0.0 && sx.is_finite() && sy.is_finite()).then(|| [sx / n, sy / n])
 }
 
-/// ODT's target for interior vertex `v`; with a sizing field, each triangle's area is weighted
-/// by `h⁻³` at its centroid (Chen's density-weighted ODT, with the exponent that keeps the
-/// spacing: `super::sizing`).
-pub fn odt_target(mesh: &LabeledMesh, stars: &Stars, v: usize, density: Option<&SizingField>) -> Option<P> {
+/// ODT's target for interior vertex `v`; with a sizing field (`stars` built with
+/// [`Sample::Centroid`]), each triangle's area is weighted by `h⁻³` at its centroid (Chen's
+/// density-weighted ODT, with the exponent that keeps the spacing: `super::sizing`).
+pub fn odt_target(mesh: &LabeledMesh, stars: &Stars, v: usize) -> Option<P> {
     let tris = mesh.topology.triangles();
     let (mut s, mut sx, mut sy) = (0.0, 0.0, 0.0);
-    for &t in &stars.star[v] {
+    for &t in stars.star(v) {
+        let t = t as usize;
         let [a, b, c] = tris[t].map(|x| mesh.point(x));
-        // h⁻³, not Lloyd's h⁻⁴: see the note on ODT in `super::sizing`.
-        let rho = density.map_or(1.0, |f| f.h([(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0]).powi(-3));
-        let (ar, cc) = (area(a, b, c) * rho, circumcenter(mesh, t));
+        // h⁻³ at the centroid, not Lloyd's h⁻⁴: see the note on ODT in `super::sizing`.
+        let rho = stars.h.get(t).map_or(1.0, |h| h.powi(-3));
+        let (ar, cc) = (area(a, b, c) * rho, stars.circumcenters[t]);
         s += ar;
         sx += ar * cc[0];
         sy += ar * cc[1];
@@ -240,6 +356,78 @@ mod tests {
         assert!((a - 0.75).abs() < 1e-15, "{a}");
         // Centroid of three unit quarter-squares at (0.75,0.75), (1.25,0.75), (0.75,1.25).
         assert!((mx / a - 2.75 / 3.0).abs() < 1e-14 && (my / a - 2.75 / 3.0).abs() < 1e-14);
+    }
+
+    /// The star of every vertex, found by rotation, is its triangles in counter-clockwise fan
+    /// order: each next triangle shares the edge from the vertex to the last corner of the one
+    /// before. On a jittered square and on an L-shape (a re-entrant corner).
+    #[test]
+    fn stars_are_counter_clockwise_fans() {
+        let lshape = crate::generate::generate(&crate::generate::DomainSpec::LShape, 400, 0.3, 2).unwrap();
+        for mesh in [crate::dec::unit_square_mesh(7, 0.3, 1), lshape] {
+            let stars = Stars::new(&mesh, None);
+            let tris = mesh.topology.triangles();
+            for v in 0..mesh.n_vertices() {
+                let star = stars.star(v);
+                let mut expected: Vec<u32> = (0..tris.len() as u32).filter(|&t| tris[t as usize].iter().any(|x| x.index() == v)).collect();
+                let mut got = star.to_vec();
+                expected.sort();
+                got.sort();
+                assert_eq!(got, expected, "vertex {v}: the star's triangles");
+                let after_v = |t: u32| {
+                    let tri = tris[t as usize].map(|x| x.index());
+                    let k = tri.iter().position(|&x| x == v).unwrap();
+                    (tri[(k + 1) % 3], tri[(k + 2) % 3])
+                };
+                for w in star.windows(2) {
+                    assert_eq!(after_v(w[0]).1, after_v(w[1]).0, "vertex {v}: {} then {} is not a counter-clockwise step", w[0], w[1]);
+                }
+            }
+        }
+    }
+
+    /// Every interior cell of an L-shape clipped by the mesh's triangles has the area of the
+    /// cell within the L computed independently (the L's outline clipped by the cell), and a
+    /// cell that meets no boundary edge is the cell itself.
+    #[test]
+    fn cells_clipped_by_the_mesh_are_cells_within_the_domain() {
+        let generated = crate::generate::generate(&crate::generate::DomainSpec::LShape, 600, 0.3, 3).unwrap();
+        // A quality mesh has every circumcenter inside: push the interior corner of a few
+        // boundary triangles to just inside their boundary edge, so that those triangles turn
+        // obtuse and the cells of their corners reach outside the domain.
+        let on_boundary = generated.topology.boundary_vertex_mask();
+        let mut labels = generated.labels.clone();
+        let mut moved = vec![false; generated.n_vertices()];
+        for tri in generated.topology.triangles().iter().step_by(7) {
+            let t = tri.map(|x| x.index());
+            let Some(k) = (0..3).find(|&k| !on_boundary[t[k]] && on_boundary[t[(k + 1) % 3]] && on_boundary[t[(k + 2) % 3]]) else { continue };
+            let (v, a, b) = (t[k], labels.points[t[(k + 1) % 3]], labels.points[t[(k + 2) % 3]]);
+            if std::mem::replace(&mut moved[v], true) {
+                continue;
+            }
+            // The triangle is counter-clockwise, so the domain is to the left of b → a.
+            let (m, n) = ([(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0], [b[1] - a[1], a[0] - b[0]]);
+            labels.points[v] = [m[0] - 0.1 * n[0], m[1] - 0.1 * n[1]];
+        }
+        let (mesh, _) = super::super::retri::Retriangulator::Domain.apply(&generated, &labels).unwrap();
+        let stars = Stars::new(&mesh, None);
+        let boundary = DomainBoundary::of(&mesh);
+        let outline = vec![[-1.0, -1.0], [0.0, -1.0], [0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [-1.0, 1.0]];
+        let interior: Vec<usize> = (0..mesh.n_vertices()).filter(|&v| !mesh.topology.boundary_vertex_mask()[v]).collect();
+        let (mut whole, mut crossing) = (0, 0);
+        for &v in &interior {
+            let poly = cell(&stars, v);
+            let clipped = clipped_moments(&mesh, &stars, v, &poly, None);
+            let inside = moments(&clip(&outline, &poly));
+            assert!((clipped.0 - inside.0).abs() <= 1e-12 * inside.0.abs().max(1e-300), "vertex {v}: clipped area {} against {}", clipped.0, inside.0);
+            if boundary.meets(&poly) {
+                crossing += 1;
+            } else {
+                whole += 1;
+                assert!((clipped.0 - moments(&poly).0).abs() <= 1e-12 * clipped.0, "vertex {v}: an inside cell changed by clipping");
+            }
+        }
+        assert!(whole > 100 && crossing > 0, "{whole} whole cells, {crossing} crossing");
     }
 
     #[test]

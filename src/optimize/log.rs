@@ -49,29 +49,49 @@ pub struct IterRow {
 /// triangles.
 pub fn angles(mesh: &LabeledMesh) -> (f64, f64, usize) {
     use rayon::prelude::*;
-    // In parallel: min, max and a count do not depend on the order of combination, so the
-    // result is the same on any number of threads.
-    let one = |tri: &[crate::mesh::VertexId; 3]| -> (f64, f64, usize) {
+    // A corner `(cross, dot)` of a counter-clockwise triangle has the angle
+    // `atan2(cross, dot)`, decreasing in `cot = dot / cross`: the extremes are found by
+    // comparing cotangents (a division, not an atan2, per corner) and only the two winners go
+    // through atan2. Ties are broken by the corner's own numbers, so the winner, like the
+    // count, is the same on any number of threads.
+    #[derive(Clone, Copy)]
+    struct Corner {
+        cot: f64,
+        cross: f64,
+        dot: f64,
+    }
+    let order = |x: &Corner, y: &Corner| x.cot.total_cmp(&y.cot).then(x.cross.total_cmp(&y.cross)).then(x.dot.total_cmp(&y.dot));
+    let sharper = |x: Corner, y: Corner| if order(&x, &y).is_ge() { x } else { y };
+    let blunter = |x: Corner, y: Corner| if order(&x, &y).is_le() { x } else { y };
+    let none = (None::<Corner>, None::<Corner>, 0usize);
+    let one = |tri: &[crate::mesh::VertexId; 3]| {
         let p = tri.map(|v| mesh.point(v));
         if orient2d(p[0], p[1], p[2]) != Ordering::Greater {
-            return (180.0, 0.0, 1);
+            return (None, None, 1);
         }
-        let (mut lo, mut hi) = (180.0f64, 0.0f64);
-        for k in 0..3 {
+        let corner = |k: usize| {
             let (a, b, c) = (p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
             let (u, v) = ([b[0] - a[0], b[1] - a[1]], [c[0] - a[0], c[1] - a[1]]);
-            let ang = (u[0] * v[1] - u[1] * v[0]).atan2(u[0] * v[0] + u[1] * v[1]).to_degrees();
-            lo = lo.min(ang);
-            hi = hi.max(ang);
-        }
-        (lo, hi, 0)
+            let (cross, dot) = (u[0] * v[1] - u[1] * v[0], u[0] * v[0] + u[1] * v[1]);
+            Corner { cot: dot / cross, cross, dot }
+        };
+        let c = [corner(0), corner(1), corner(2)];
+        (Some(sharper(sharper(c[0], c[1]), c[2])), Some(blunter(blunter(c[0], c[1]), c[2])), 0)
     };
-    mesh.topology
+    let pick = |f: &dyn Fn(Corner, Corner) -> Corner, x: Option<Corner>, y: Option<Corner>| match (x, y) {
+        (Some(x), Some(y)) => Some(f(x, y)),
+        (x, None) => x,
+        (None, y) => y,
+    };
+    let (lo, hi, inverted) = mesh
+        .topology
         .triangles()
         .par_iter()
         .with_min_len(4096)
         .map(one)
-        .reduce(|| (180.0, 0.0, 0), |x, y| (x.0.min(y.0), x.1.max(y.1), x.2 + y.2))
+        .reduce(|| none, |x, y| (pick(&sharper, x.0, y.0), pick(&blunter, x.1, y.1), x.2 + y.2));
+    let degrees = |c: Option<Corner>, empty: f64| c.map_or(empty, |c| c.cross.atan2(c.dot).to_degrees());
+    (degrees(lo, 180.0), degrees(hi, 0.0), inverted)
 }
 
 pub const CSV_HEADER: &str = "stage,iter,energy,trial,after,flips,collapses,removals,insertions,step_x,step_w,search,grad_norm,max_move,min_angle_deg,max_angle_deg,inverted,hidden,vertices,wall_s";

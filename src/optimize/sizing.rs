@@ -16,7 +16,9 @@
 //! they equidistribute `ρh³`: the spacing `h` needs `ρ = h⁻³`. Measured on a graded L-shape
 //! (2,999 vertices, spacing ×6 from the re-entrant corner outwards, 188 vertices within 0.1 of
 //! the corner): ODT keeps 188 with `h⁻³`, 232 with `h⁻⁴`, 155 with `h⁻²`, 82 unweighted;
-//! Lloyd keeps 171 with `h⁻⁴` (105 unweighted).
+//! Lloyd keeps 171 with `h⁻⁴` (105 unweighted). Since the smoothers sample the field once per
+//! triangle (at circumcenters for Lloyd, centroids for ODT): ODT 187, Lloyd 170, unweighted
+//! Lloyd 106 (`generate lshape --vertices 3000 --grading 6 --seed 1`, 300 iterations).
 //!
 //! **The HOT objectives** weight each triangle's energy by `ρ = (h_ref/h)⁴` at its centroid
 //! ([`crate::grad::density_weighted_gradient`]): a triangle's ★-HOT term scales like its size
@@ -29,6 +31,7 @@
 //! input's triangles. It is fixed once, from the input: an optimizer never undoes the grading it
 //! was given, and never drifts towards its own.
 
+use crate::geometry::grid::{bounding_box, BoxGrid};
 use crate::mesh::LabeledMesh;
 
 /// What spacing the methods keep.
@@ -57,69 +60,7 @@ pub struct SizingField {
     h: Vec<f64>,
     /// The mean of `h`.
     h_ref: f64,
-    grid: Grid,
-}
-
-/// Triangles bucketed by the grid cells their bounding boxes touch.
-#[derive(Clone, Debug)]
-struct Grid {
-    lo: [f64; 2],
-    cell: f64,
-    dims: [usize; 2],
-    start: Vec<usize>,
-    items: Vec<usize>,
-}
-
-impl Grid {
-    fn cell_of(&self, p: [f64; 2]) -> [usize; 2] {
-        std::array::from_fn(|k| (((p[k] - self.lo[k]) / self.cell).floor().max(0.0) as usize).min(self.dims[k] - 1))
-    }
-    fn new(points: &[[f64; 2]], triangles: &[[usize; 3]]) -> Grid {
-        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-        for p in points {
-            for k in 0..2 {
-                lo[k] = lo[k].min(p[k]);
-                hi[k] = hi[k].max(p[k]);
-            }
-        }
-        let side = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(f64::MIN_POSITIVE);
-        // About one triangle per cell.
-        let k = (triangles.len() as f64).sqrt().ceil().clamp(1.0, 4096.0);
-        let cell = side / k;
-        let dims = [((hi[0] - lo[0]) / cell) as usize + 1, ((hi[1] - lo[1]) / cell) as usize + 1];
-        let mut g = Grid { lo, cell, dims, start: vec![0; dims[0] * dims[1] + 1], items: Vec::new() };
-        let boxes: Vec<([usize; 2], [usize; 2])> = triangles
-            .iter()
-            .map(|t| {
-                let c = t.map(|v| g.cell_of(points[v]));
-                let a = [c.iter().map(|x| x[0]).min().unwrap(), c.iter().map(|x| x[1]).min().unwrap()];
-                let b = [c.iter().map(|x| x[0]).max().unwrap(), c.iter().map(|x| x[1]).max().unwrap()];
-                (a, b)
-            })
-            .collect();
-        for (a, b) in &boxes {
-            for j in a[1]..=b[1] {
-                for i in a[0]..=b[0] {
-                    g.start[j * dims[0] + i + 1] += 1;
-                }
-            }
-        }
-        for c in 0..dims[0] * dims[1] {
-            g.start[c + 1] += g.start[c];
-        }
-        let mut fill = g.start.clone();
-        g.items = vec![0; g.start[dims[0] * dims[1]]];
-        for (t, (a, b)) in boxes.iter().enumerate() {
-            for j in a[1]..=b[1] {
-                for i in a[0]..=b[0] {
-                    let c = j * dims[0] + i;
-                    g.items[fill[c]] = t;
-                    fill[c] += 1;
-                }
-            }
-        }
-        g
-    }
+    grid: BoxGrid,
 }
 
 impl SizingField {
@@ -173,7 +114,9 @@ impl SizingField {
     pub fn from_values(mesh: &LabeledMesh, h: Vec<f64>) -> SizingField {
         let points = mesh.labels.points.clone();
         let triangles: Vec<[usize; 3]> = mesh.topology.triangles().iter().map(|t| t.map(|v| v.index())).collect();
-        let grid = Grid::new(&points, &triangles);
+        let boxes: Vec<_> = triangles.iter().map(|t| bounding_box(&t.map(|v| points[v]))).collect();
+        // About one triangle per cell.
+        let grid = BoxGrid::new(&boxes, (triangles.len() as f64).sqrt().ceil() as usize);
         let h_ref = h.iter().sum::<f64>() / h.len().max(1) as f64;
         SizingField { points, triangles, h, h_ref, grid }
     }
@@ -188,20 +131,17 @@ impl SizingField {
     /// `h(p)` and `∇h(p)` (constant in each background triangle; zero outside them, where the
     /// value is clamped).
     pub fn h_and_gradient(&self, p: [f64; 2]) -> (f64, [f64; 2]) {
-        let g = &self.grid;
-        let c = g.cell_of(p);
-        let cell = c[1] * g.dims[0] + c[0];
-        let bucket = &g.items[g.start[cell]..g.start[cell + 1]];
-        let all: Vec<usize>;
+        let bucket = self.grid.at(p);
+        let all: Vec<u32>;
         let candidates = if bucket.is_empty() {
-            all = (0..self.triangles.len()).collect();
+            all = (0..self.triangles.len() as u32).collect();
             &all
         } else {
             bucket
         };
         let mut best = (f64::NEG_INFINITY, f64::NAN, [0.0; 2]);
         for &t in candidates {
-            let tri = self.triangles[t];
+            let tri = self.triangles[t as usize];
             let [a, b, c] = tri.map(|v| self.points[v]);
             let d = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
             let l1 = ((b[0] - p[0]) * (c[1] - p[1]) - (b[1] - p[1]) * (c[0] - p[0])) / d;

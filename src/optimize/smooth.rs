@@ -10,12 +10,12 @@
 //! never produce an inverted mesh. They stop when the largest move is below `tol` mean edge
 //! lengths, or after `iters` iterations.
 
-use super::cells::{boundary_loops, laplacian_target, lloyd_target, odt_target, Stars};
+use super::cells::{laplacian_target, lloyd_target, odt_target, DomainBoundary, Sample, Stars};
 use super::log::{angles, IterRow};
 use super::retri::Retriangulator;
 use super::sizing::{Sizing, SizingField};
 use super::OptimizeError;
-use crate::energy::{energy, EnergySpec};
+use crate::energy::{energy_par, EnergySpec};
 use crate::mesh::{LabeledMesh, Labels};
 use crate::predicates::orient2d;
 use rayon::prelude::*;
@@ -61,7 +61,8 @@ impl Default for SmoothOptions {
 fn folded(mesh: &LabeledMesh, labels: &Labels) -> Vec<usize> {
     mesh.topology
         .triangles()
-        .iter()
+        .par_iter()
+        .with_min_len(4096)
         .enumerate()
         .filter(|(_, t)| {
             let [a, b, c] = t.map(|v| labels.points[v.index()]);
@@ -86,7 +87,7 @@ pub fn smooth(
     let (mut current, _) = Retriangulator::Domain
         .apply(mesh, &mesh.labels)
         .map_err(|e| OptimizeError::Smoother(format!("{}: the input cannot be made regular in its domain: {e}", kind.name())))?;
-    let loops = boundary_loops(&current);
+    let boundary = DomainBoundary::of(&current);
     // The density is fixed from the smoother's input, once: the grading it was given.
     let field = SizingField::of(mesh, &opts.sizing).map_err(|e| OptimizeError::Options(format!("{}: {e}", kind.name())))?;
     let density = field.as_ref();
@@ -99,19 +100,25 @@ pub fn smooth(
         index_of[v] = i;
     }
     // The energy at the start of an iteration is the last one's `after`.
-    let mut e_next = energy::<f64>(&current, spec)?;
+    let mut e_next = energy_par::<f64>(&current, spec)?;
     for iter in 0..opts.iters {
         let e0 = e_next;
-        let stars = Stars::new(&current);
+        let sample = match kind {
+            Smoother::Lloyd => Some(Sample::Circumcenter),
+            Smoother::Odt => Some(Sample::Centroid),
+            Smoother::Laplacian => None,
+        };
+        let stars = Stars::new(&current, density.zip(sample));
         let targets: Vec<Option<[f64; 2]>> = free
             .par_iter()
+            .with_min_len(256)
             .map(|&v| {
-                if stars.star[v].is_empty() {
+                if stars.star(v).is_empty() {
                     return None;
                 }
                 match kind {
-                    Smoother::Lloyd => lloyd_target(&current, &stars, &loops, v, density),
-                    Smoother::Odt => odt_target(&current, &stars, v, density),
+                    Smoother::Lloyd => lloyd_target(&current, &stars, &boundary, v, density),
+                    Smoother::Odt => odt_target(&current, &stars, v),
                     Smoother::Laplacian => laplacian_target(&current, &stars, v),
                 }
             })
@@ -143,21 +150,25 @@ pub fn smooth(
             }
             place(&mut labels, &scale);
         }
+        // The largest squared move, one square root at the end (hypot per vertex cost as much
+        // as the fold test).
         let max_move = free
             .iter()
             .map(|&v| {
                 let (p, q) = (old.points[v], labels.points[v]);
-                (p[0] - q[0]).hypot(p[1] - q[1])
+                (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2)
             })
             .fold(0.0, f64::max)
+            .sqrt()
             / ell;
         let trial_mesh = LabeledMesh { topology: current.topology.clone(), labels: labels.clone() };
-        let trial = energy::<f64>(&trial_mesh, spec).unwrap_or(f64::NAN);
+        let trial = energy_par::<f64>(&trial_mesh, spec).unwrap_or(f64::NAN);
         let (next, info) = Retriangulator::Domain
             .apply(&current, &labels)
             .map_err(|e| OptimizeError::Smoother(format!("{} smoothing, iteration {iter}: {e}", kind.name())))?;
         current = next;
-        let after = energy::<f64>(&current, spec)?;
+        // Without a flip the re-triangulated mesh is the trial mesh: its energy is the trial's.
+        let after = if info.flips == 0 && trial.is_finite() { trial } else { energy_par::<f64>(&current, spec)? };
         e_next = after;
         let (lo, hi, inv) = angles(&current);
         let row = IterRow {

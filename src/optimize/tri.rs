@@ -12,6 +12,7 @@
 
 use crate::mesh::{LabeledMesh, Labels, Topology, VertexId};
 use crate::predicates::{orient2d, power_test, WPoint};
+use rayon::prelude::*;
 use std::cmp::Ordering;
 
 const NONE: u32 = u32::MAX;
@@ -67,9 +68,10 @@ fn orient(l: &Labels, a: u32, b: u32, c: u32) -> Ordering {
 impl FlipMesh {
     pub fn from_topology(topo: &Topology) -> Self {
         let tri: Vec<[u32; 3]> = topo.triangles().iter().map(|t| t.map(|v| v.0)).collect();
-        let nb = topo
-            .triangle_ids()
-            .map(|t| std::array::from_fn(|k| topo.twin(t, k).map_or(NONE, |s| s.triangle.0)))
+        let nb = (0..topo.n_triangles())
+            .into_par_iter()
+            .with_min_len(4096)
+            .map(|t| std::array::from_fn(|k| topo.twin(crate::mesh::TriangleId::new(t), k).map_or(NONE, |s| s.triangle.0)))
             .collect();
         let mut vt = vec![NONE; topo.n_vertices()];
         for (t, tv) in tri.iter().enumerate() {
@@ -124,7 +126,8 @@ impl FlipMesh {
             live.push(t);
         }
         let neighbors: Vec<[Option<(u32, u8)>; 3]> = live
-            .iter()
+            .par_iter()
+            .with_min_len(4096)
             .map(|&t| {
                 std::array::from_fn(|k| {
                     let u = self.nb[t as usize][k];
@@ -209,9 +212,11 @@ impl FlipMesh {
             let [a, b, c] = self.tri[t as usize];
             orient(l, a, b, c) != Ordering::Greater
         };
+        // The whole-mesh scans run in parallel: their results (a flag, and edges collected in
+        // order) do not depend on the thread count.
         let folded = match seeds {
             Some(s) => s.iter().any(|&t| !self.dead[t as usize] && inverted(t)),
-            None => self.live().any(inverted),
+            None => (0..self.tri.len() as u32).into_par_iter().with_min_len(4096).any(|t| !self.dead[t as usize] && inverted(t)),
         };
         if folded {
             return Err(Stuck::Inverted);
@@ -220,9 +225,11 @@ impl FlipMesh {
             Some(s) => s.iter().flat_map(|&t| (0..3).map(move |k| (t, k))).collect(),
             // Every interior edge once (from its lower-numbered side), and only those that fail
             // the test: a whole-mesh sweep on a nearly regular mesh pushes almost nothing.
-            None => self
-                .live()
-                .flat_map(|t| (0..3).map(move |k| (t, k)))
+            None => (0..self.tri.len() as u32)
+                .into_par_iter()
+                .with_min_len(4096)
+                .filter(|&t| !self.dead[t as usize])
+                .flat_map_iter(|t| (0..3).map(move |k| (t, k)))
                 .filter(|&(t, k)| self.nb[t as usize][k] > t && self.nb[t as usize][k] != NONE && self.non_regular(l, t, k))
                 .collect(),
         };

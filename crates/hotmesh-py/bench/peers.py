@@ -6,7 +6,8 @@ overhead of energy and gradient against the same Rust calls timed inside Rust.
     PYTHONPATH=../shared/peers/mp:../shared/peers/om:../shared/peers/stub \\
         target/python-venv/bin/python crates/hotmesh-py/bench/peers.py [N ...]
 
-Timings are the minimum of a few runs on a shared machine; report ratios from one run."""
+Timings are the minimum of a few runs (three for the smoothers) on a shared machine; report
+ratios from one run."""
 
 import sys
 from pathlib import Path
@@ -33,7 +34,7 @@ def quality(points, triangles):
     return float(np.min(angles)), m.energy(star=1, precision="auto").value
 
 
-def main(sizes):
+def main(sizes, reps=3):
     import meshplex
     import optimesh
 
@@ -51,11 +52,15 @@ def main(sizes):
         t_p, (cv, _) = best(mp)
         s0 = m.stars()[0]
         rows.append((n, "Hodge stars", t_h, t_p, f"max |⋆0 − control volume| {np.max(np.abs(np.sort(s0) - np.sort(cv))):.1e}"))
+        # optimesh's smoothers are the classical, unweighted ones: hotmesh's with uniform sizing
+        # run the same algorithm (the like-for-like row); its default keeps the input's spacing.
         for name, ours, theirs, steps in [("Lloyd", "lloyd", "lloyd", 20), ("ODT", "odt", "odt-fixed-point", 20)]:
-            t_h, (out, _) = best(lambda: m.optimize(method=ours, iters=steps), reps=1)
-            t_p, (Xp, Cp) = best(lambda: optimesh.optimize_points_cells(X.copy(), C.copy(), theirs, 0.0, steps), reps=1)
-            qh, qp = quality(out.points, out.triangles), quality(Xp, Cp)
-            rows.append((n, f"{name}, {steps} steps", t_h, t_p, f"min angle {qh[0]:.2f}° vs {qp[0]:.2f}°, ★1-HOT {qh[1]:.6e} vs {qp[1]:.6e}"))
+            t_p, (Xp, Cp) = best(lambda: optimesh.optimize_points_cells(X.copy(), C.copy(), theirs, 0.0, steps), reps=reps)
+            qp = quality(Xp, Cp)
+            for sizing in ["uniform", "input"]:
+                t_h, (out, _) = best(lambda: m.optimize(method=ours, iters=steps, sizing=sizing), reps=reps)
+                qh = quality(out.points, out.triangles)
+                rows.append((n, f"{name}, {steps} steps, sizing {sizing}", t_h, t_p, f"min angle {qh[0]:.2f}° vs {qp[0]:.2f}°, ★1-HOT {qh[1]:.6e} vs {qp[1]:.6e}"))
         # The Python call overhead: the same energy and gradient calls timed inside Rust.
         from hotmesh import _hotmesh
 

@@ -61,7 +61,19 @@ fn as_int64<'py>(py: Python<'py>, obj: &Bound<'py, PyAny>, what: &str) -> PyResu
     if !integral {
         return Err(pyo3::exceptions::PyTypeError::new_err(format!("{what} must be integer vertex indices, not of dtype {}", arr.getattr("dtype")?)));
     }
-    arr.call_method1("astype", (np.getattr("int64")?,))
+    // `asarray`, not `astype`: an int64 array is borrowed as it is, never copied.
+    np.call_method1("asarray", (arr, np.getattr("int64")?))
+}
+
+/// A float64 vector of length `n` from any array-like (converted where lossless).
+fn float_vector(py: Python<'_>, what: &str, obj: &Bound<'_, PyAny>, n: usize) -> PyResult<Vec<f64>> {
+    let arr = as_float64(py, obj, what)?;
+    let arr: PyReadonlyArray1<'_, f64> = arr.extract().map_err(|_| PyValueError::new_err(format!("{what} must be a 1-D array of shape (n,)")))?;
+    let v = arr.as_array().to_vec();
+    if v.len() != n {
+        return Err(PyValueError::new_err(format!("{what} needs one value per vertex ({n}), got {}", v.len())));
+    }
+    Ok(v)
 }
 
 /// A library enum from its serialized name ("1", "formula", "positive-only", "area2", ...).
@@ -112,24 +124,36 @@ impl Mesh {
         if t.ncols() != 3 {
             return Err(PyValueError::new_err(format!("triangles must have shape (m, 3), not {:?}", t.shape())));
         }
-        let pts: Vec<[f64; 2]> = p.rows().into_iter().map(|r| [r[0], r[1]]).collect();
-        let mut tris = Vec::with_capacity(t.nrows());
-        for (k, r) in t.rows().into_iter().enumerate() {
-            let mut tri = [0usize; 3];
-            for (slot, &v) in tri.iter_mut().zip(r.iter()) {
-                *slot = usize::try_from(v).ok().filter(|&v| v < pts.len()).ok_or_else(|| {
-                    PyValueError::new_err(format!("triangle {k}: vertex {v} is not in 0..{}", pts.len()))
-                })?;
-            }
-            tris.push(tri);
-        }
+        // The borrowed arrays are read once, into the mesh's own storage: row by row from a
+        // C-contiguous buffer (the common case), through ndarray's strides otherwise.
+        let pts: Vec<[f64; 2]> = match p.as_slice() {
+            Some(flat) => flat.chunks_exact(2).map(|r| [r[0], r[1]]).collect(),
+            None => p.rows().into_iter().map(|r| [r[0], r[1]]).collect(),
+        };
+        let index = |k: usize, v: i64| {
+            usize::try_from(v)
+                .ok()
+                .filter(|&v| v < pts.len())
+                .ok_or_else(|| PyValueError::new_err(format!("triangle {k}: vertex {v} is not in 0..{}", pts.len())))
+        };
+        let row = |(k, r): (usize, [i64; 3])| -> PyResult<[usize; 3]> { Ok([index(k, r[0])?, index(k, r[1])?, index(k, r[2])?]) };
+        let tris: Vec<[usize; 3]> = match t.as_slice() {
+            Some(flat) => flat.chunks_exact(3).map(|r| [r[0], r[1], r[2]]).enumerate().map(row).collect::<PyResult<_>>()?,
+            None => t.rows().into_iter().map(|r| [r[0], r[1], r[2]]).enumerate().map(row).collect::<PyResult<_>>()?,
+        };
         let w: Option<Vec<f64>> = weights.map(|w| w.as_array().to_vec());
         if let Some(w) = &w {
             if w.len() != pts.len() {
                 return Err(PyValueError::new_err(format!("{} weights for {} points", w.len(), pts.len())));
             }
         }
-        let mut inner = LabeledMesh::from_arrays(&pts, w.as_deref(), &tris).map_err(|e| PyValueError::new_err(e.to_string()))?;
+        // The owned constructors: the vectors read from Python become the mesh's storage, with
+        // no second copy.
+        let n = pts.len();
+        let err = |e: hotmesh::mesh::MeshError| PyValueError::new_err(e.to_string());
+        let labels = hotmesh::mesh::Labels::new(pts, w.unwrap_or_else(|| vec![0.0; n])).map_err(err)?;
+        let topology = hotmesh::mesh::Topology::from_indices(n, &tris).map_err(err)?;
+        let mut inner = LabeledMesh::new(topology, labels).map_err(err)?;
         inner.normalize_orientation().map_err(|e| PyValueError::new_err(e.to_string()))?;
         Ok(Mesh { inner })
     }
@@ -324,9 +348,12 @@ impl Mesh {
     /// as in `energy` (the objective of hot and nsh, the measure of the others). `iters` is the
     /// method's iteration count (a smoother's own); `smooth_iters` the length of nsh's warm start. `callback`, if
     /// given, is called with each iteration's log row (a dict). Ctrl-C stops the run between
-    /// iterations and raises KeyboardInterrupt. Returns `(mesh, summary)`, the summary a dict
-    /// with `initial_energy`, `final_energy`, `reason`, `iterations`, `start`, `wall_s`.
-    #[pyo3(signature = (method="nsh", iters=200, star=1, family="formula", boundary=None, normalize=None, weights=None, callback=None, smooth_iters=None))]
+    /// iterations and raises KeyboardInterrupt. `sizing` is the spacing the methods keep:
+    /// "input" (the default: the input mesh's own, smoothed), "uniform" (the classical,
+    /// unweighted methods, as optimesh runs them), or one positive spacing per vertex (float64
+    /// array). Returns `(mesh, summary)`, the summary a dict with `initial_energy`,
+    /// `final_energy`, `reason`, `iterations`, `start`, `wall_s`.
+    #[pyo3(signature = (method="nsh", iters=200, star=1, family="formula", boundary=None, normalize=None, weights=None, callback=None, smooth_iters=None, sizing=None))]
     #[allow(clippy::too_many_arguments)]
     fn optimize<'py>(
         &self,
@@ -340,8 +367,16 @@ impl Mesh {
         weights: Option<bool>,
         callback: Option<Bound<'py, PyAny>>,
         smooth_iters: Option<usize>,
+        sizing: Option<Bound<'py, PyAny>>,
     ) -> PyResult<(Mesh, Bound<'py, PyAny>)> {
         let spec = spec_of(star, family, boundary, normalize)?;
+        let sizing = match sizing {
+            None => hotmesh::optimize::sizing::Sizing::Input,
+            Some(s) => match s.extract::<String>() {
+                Ok(name) => parse("sizing", &name)?,
+                Err(_) => hotmesh::optimize::sizing::Sizing::Values(float_vector(py, "sizing", &s, self.inner.n_vertices())?),
+            },
+        };
         let method: hotmesh::optimize::Method = parse("optimization method", method)?;
         let mut o = hotmesh::optimize::MethodOptions::new(method, spec);
         o.iters = iters;
@@ -353,6 +388,7 @@ impl Mesh {
         if let Some(k) = smooth_iters {
             o.smooth.iters = k;
         }
+        o.smooth.sizing = sizing;
         if let Some(w) = weights {
             o.optimize_weights = w;
         }

@@ -129,6 +129,25 @@ def test_optimize_lowers_the_energy_and_reports_every_iteration():
     assert out.check()["constrained_regular"] is True
 
 
+def test_optimize_keeps_the_sizing_it_is_given():
+    m = hotmesh.generate("square", 300, seed=8, jitter=0.3)
+    # Uniform sizing is the classical Lloyd; the input's spacing and an explicit one equal to a
+    # constant give other (density-weighted) targets.
+    uniform, _ = m.optimize(method="lloyd", iters=5, sizing="uniform")
+    default, _ = m.optimize(method="lloyd", iters=5)
+    graded, _ = m.optimize(method="lloyd", iters=5, sizing=0.02 + 0.2 * m.points[:, 0])
+    assert not np.array_equal(uniform.points, default.points)
+    assert not np.array_equal(uniform.points, graded.points)
+    # Grading towards x = 0 pulls vertices there: more of them left of the middle.
+    assert (graded.points[:, 0] < 0.5).sum() > (uniform.points[:, 0] < 0.5).sum()
+    with pytest.raises(ValueError, match="sizing"):
+        m.optimize(method="lloyd", iters=2, sizing=np.ones(3))
+    with pytest.raises(ValueError, match="positive"):
+        m.optimize(method="lloyd", iters=2, sizing=np.zeros(m.n_vertices))
+    with pytest.raises(ValueError, match="unknown sizing"):
+        m.optimize(method="lloyd", iters=2, sizing="coarse")
+
+
 def test_a_callback_exception_stops_the_run_and_propagates():
     m = hotmesh.generate("square", 300, seed=8, jitter=0.3)
     seen = []
