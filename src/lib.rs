@@ -66,6 +66,19 @@
 pub use num_dual;
 pub use rand;
 pub use rug;
+/// `nalgebra`: the vectors inside `num_dual`'s `DualSVec64` scalars; `nalgebra_sparse` and `faer` (with the `solver`
+/// feature): what [`dec::d0`], [`dec::laplacian`] and [`dec::solver::SpdMatrix`] return;
+/// `proptest` (with the `proptest` feature): what [`strategies`] build.
+pub use nalgebra;
+#[cfg(feature = "solver")]
+pub use faer;
+#[cfg(feature = "solver")]
+pub use nalgebra_sparse;
+#[cfg(feature = "proptest")]
+pub use proptest;
+
+mod error;
+pub use error::{Error, Failure};
 
 mod avx2;
 pub mod dec;

@@ -142,6 +142,7 @@ pub fn random_abstract(seed: u64, n: usize, jitter: f64, weight_scale: f64) -> L
 
 /// Why a test mesh could not be made from its parameters.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum TestMeshError {
     #[error("{name} = {value}: {why}")]
     Parameter { name: &'static str, value: f64, why: &'static str },

@@ -66,6 +66,7 @@ pub use summary::StarSummary;
 
 /// What can go wrong in the DEC pipeline.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum DecError {
     #[error("triangle {triangle} has zero area: its Hodge stars are undefined")]
     ZeroArea { triangle: usize },

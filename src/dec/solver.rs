@@ -138,6 +138,7 @@ impl Factor {
 
 /// Why a back end gave no answer.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum BackendError {
     #[error("Cholesky met a non-positive pivot: the matrix is not (numerically) positive definite")]
     NotPositiveDefinite,

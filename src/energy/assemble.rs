@@ -21,6 +21,7 @@ use std::ops::Range;
 pub const CHUNK: usize = 4096;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
 pub enum EnergyError {
     #[error("triangle {triangle} has zero area: its energy is undefined")]
     ZeroArea { triangle: usize },

@@ -84,6 +84,7 @@ impl DomainSpec {
 
 /// Why a mesh could not be generated.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum GenerateError {
     #[error("{requested} vertices are too few: the boundary alone needs about {boundary}")]
     TooFew { requested: usize, boundary: usize },

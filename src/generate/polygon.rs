@@ -39,6 +39,7 @@ pub struct PolygonDomain {
 /// Why a polygon is not a valid domain. `line` is the 1-based line of the file (0 when the
 /// polygon was not read from a file).
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum PolygonError {
     #[error("{file}:{line}: {what}")]
     Parse { file: String, line: usize, what: String },

@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 
 /// Why a mesh file could not be read or written.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum IoError {
     /// The file could not be opened, read or written. (`cause` is not a `source`: it is part of
     /// this message, so an error chain does not print it twice.)
@@ -100,6 +101,7 @@ impl fmt::Display for IndexBase {
 
 /// What was wrong at the line of a [`ParseError`].
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum ParseErrorKind {
     #[error("expected {expected}, found {}", short(.found))]
     Malformed { expected: String, found: String },

@@ -52,6 +52,7 @@ impl std::fmt::Display for Connectivity {
 
 /// Why a landscape computation failed.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum LandscapeError {
     #[error("vertex {0} is not in the mesh")]
     NoSuchVertex(usize),

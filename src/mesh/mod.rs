@@ -21,6 +21,7 @@ use std::sync::Arc;
 
 /// Why a mesh is not a valid labeled abstract triangulation.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum MeshError {
     #[error("triangle {triangle}: vertex index {index} (slot {slot}) is out of range; the mesh has {n_vertices} vertices")]
     IndexOutOfRange {

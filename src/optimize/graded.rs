@@ -136,9 +136,9 @@ fn darted(domain: Domain, h0: f64, ratio: f64, seed: u64) -> Result<LabeledMesh,
 
 /// A mesh of `domain` with about `n` vertices whose spacing grows `ratio`-fold from the origin
 /// to distance 1 (see the module docs).
-pub fn graded_domain(domain: Domain, n: usize, ratio: f64, seed: u64) -> Result<LabeledMesh, String> {
+pub fn graded_domain(domain: Domain, n: usize, ratio: f64, seed: u64) -> Result<LabeledMesh, crate::Failure> {
     if !(ratio >= 1.0 && ratio.is_finite()) || n < 16 {
-        return Err(format!("graded mesh: need ratio ≥ 1 and n ≥ 16 (got {ratio}, {n})"));
+        return Err(format!("graded mesh: need ratio ≥ 1 and n ≥ 16 (got {ratio}, {n})").into());
     }
     let mut h0 = (domain.area() / n as f64).sqrt() / ratio.sqrt();
     let mut mesh = darted(domain, h0, ratio, seed)?;

@@ -243,7 +243,7 @@ pub fn run_method_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut sup
     let fixed = boundary_mask(mesh);
     let initial_energy = energy::<f64>(mesh, &o.spec)?;
     // The sizing field comes from this input, once, for every stage (warm starts and descent).
-    let field = SizingField::of(mesh, &o.smooth.sizing).map_err(OptimizeError::Options)?.map(|f| SharedSizing(std::sync::Arc::new(f)));
+    let field = SizingField::of(mesh, &o.smooth.sizing).map_err(|e| OptimizeError::Options(e.0))?.map(|f| SharedSizing(std::sync::Arc::new(f)));
     let loop_options = {
         let mut lo = o.loop_options();
         if lo.goal == Goal::Energy && field.is_some() {

@@ -346,6 +346,7 @@ pub struct OptimizeResult {
 }
 
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum OptimizeError {
     #[error("energy: {0}")]
     Energy(#[from] EnergyError),

@@ -38,6 +38,7 @@ pub struct Retriangulated {
 }
 
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum Rejected {
     #[error("the trial labels cannot be triangulated in the domain: {0:?}")]
     Stuck(Stuck),

@@ -66,15 +66,15 @@ pub struct SizingField {
 impl SizingField {
     /// The field of `sizing` for `mesh` (`None` for uniform). Values that are not one positive
     /// finite number per vertex are an error naming the first bad one.
-    pub fn of(mesh: &LabeledMesh, sizing: &Sizing) -> Result<Option<SizingField>, String> {
+    pub fn of(mesh: &LabeledMesh, sizing: &Sizing) -> Result<Option<SizingField>, crate::Failure> {
         match sizing {
             Sizing::Uniform => Ok(None),
             Sizing::Input => Ok(Some(SizingField::input_spacing(mesh))),
             Sizing::Values(h) if h.len() != mesh.n_vertices() => {
-                Err(format!("the sizing has {} values for {} vertices", h.len(), mesh.n_vertices()))
+                Err(format!("the sizing has {} values for {} vertices", h.len(), mesh.n_vertices()).into())
             }
             Sizing::Values(h) => match h.iter().position(|x| !(x.is_finite() && *x > 0.0)) {
-                Some(v) => Err(format!("the sizing at vertex {v} is {}: a spacing must be positive and finite", h[v])),
+                Some(v) => Err(format!("the sizing at vertex {v} is {}: a spacing must be positive and finite", h[v]).into()),
                 None => Ok(Some(SizingField::from_values(mesh, h.clone()))),
             },
         }

@@ -62,7 +62,7 @@ fn jittered_points(k: usize, jitter: f64, rng: &mut ChaCha8Rng, keep: impl Fn([f
 }
 
 /// The mesh of `kind` with about `n` vertices, from `seed`.
-pub fn study_mesh(kind: StudyMesh, n: usize, seed: u64) -> Result<LabeledMesh, String> {
+pub fn study_mesh(kind: StudyMesh, n: usize, seed: u64) -> Result<LabeledMesh, crate::Failure> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let pts = match kind {
         StudyMesh::JitteredGrid => {
@@ -101,7 +101,7 @@ pub fn study_mesh(kind: StudyMesh, n: usize, seed: u64) -> Result<LabeledMesh, S
     };
     let r = build_delaunay(&pts).map_err(|e| e.to_string())?;
     if !r.hidden.is_empty() {
-        return Err(format!("{} points hidden in a Delaunay triangulation", r.hidden.len()));
+        return Err(format!("{} points hidden in a Delaunay triangulation", r.hidden.len()).into());
     }
     if kind != StudyMesh::LShape {
         return Ok(r.mesh);
@@ -120,7 +120,7 @@ pub fn study_mesh(kind: StudyMesh, n: usize, seed: u64) -> Result<LabeledMesh, S
     let l = LabeledMesh::from_arrays(&pts, None, &tris).map_err(|e| e.to_string())?;
     let area: f64 = l.topology.triangle_ids().map(|t| 0.5 * l.doubled_signed_area(t)).sum();
     if (area - 0.75).abs() > 1e-9 {
-        return Err(format!("the L-shape's triangles cover area {area}, not 3/4"));
+        return Err(format!("the L-shape's triangles cover area {area}, not 3/4").into());
     }
     Ok(l)
 }

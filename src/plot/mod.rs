@@ -31,7 +31,7 @@ pub fn check_contour_axes(path: &Path, grid: &crate::landscape::GridSpec) -> Res
 /// Checks an axis range before plotters sees it: both ends finite, the upper above the lower,
 /// and the width a finite number. A range such as
 /// ±1e308, whose width overflows, made plotters' tick search spin for ever.
-pub fn checked_axis(axis: &str, lo: f64, hi: f64) -> Result<(f64, f64), String> {
+pub(crate) fn checked_axis(axis: &str, lo: f64, hi: f64) -> Result<(f64, f64), String> {
     let width = hi - lo;
     if !(lo.is_finite() && hi.is_finite() && width.is_finite() && width > 0.0) {
         return Err(format!(
@@ -43,6 +43,7 @@ pub fn checked_axis(axis: &str, lo: f64, hi: f64) -> Result<(f64, f64), String> 
 
 /// Why a picture could not be drawn or written.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum PlotError {
     #[error("{}: unknown picture format (expected .svg or .png)", path.display())]
     UnknownFormat { path: std::path::PathBuf },

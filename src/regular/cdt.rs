@@ -9,6 +9,7 @@ use spade::{ConstrainedDelaunayTriangulation, Point2, Triangulation};
 
 /// Why a constrained Delaunay triangulation of the input could not be made.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum CdtError {
     #[error("point {index} is not finite or too large for spade ({what})")]
     Point { index: usize, what: String },

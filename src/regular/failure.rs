@@ -5,6 +5,7 @@
 use super::cdt::CdtError;
 
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum RepairFailure {
     #[error("the mesh has no triangles")]
     Empty,

@@ -83,6 +83,7 @@ use tds::{Tds, VertexHandle, NIL};
 
 /// Why a regular triangulation could not be built.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum RegularError {
     #[error("{got} weights for {expected} points")]
     WeightCount { got: usize, expected: usize },
@@ -293,11 +294,11 @@ pub(crate) fn hidden_collinear(points: &[[f64; 2]], weights: &[f64]) -> Vec<usiz
 /// For fuzz targets and property tests: builds the regular triangulation of the given
 /// (possibly garbage) input and verifies every invariant by exact tests. Returns a
 /// description of the first violation. Never panics on any input.
-pub fn fuzz_build(points: &[[f64; 2]], weights: &[f64]) -> Result<(), String> {
+pub fn fuzz_build(points: &[[f64; 2]], weights: &[f64]) -> Result<(), crate::Failure> {
     let r = match build(points, weights) {
         Ok(r) => r,
         Err(RegularError::NotFinite { .. } | RegularError::WeightCount { .. }) => return Ok(()),
-        Err(e) => return Err(format!("build failed on finite input: {e}")),
+        Err(e) => return Err(format!("build failed on finite input: {e}").into()),
     };
     verify(&r)
 }
@@ -306,19 +307,19 @@ pub fn fuzz_build(points: &[[f64; 2]], weights: &[f64]) -> Result<(), String> {
 /// inverted triangle, every interior edge locally regular), every hidden point is truly
 /// hidden, and the hidden list is exactly the unreferenced vertices (for collinear input,
 /// exactly the points hidden in the one-dimensional regular triangulation).
-pub fn verify(r: &RegularTriangulation) -> Result<(), String> {
+pub fn verify(r: &RegularTriangulation) -> Result<(), crate::Failure> {
     let rep = check(&r.mesh);
     if !rep.hull_ok {
         return Err("boundary is not the convex hull".into());
     }
     if !rep.inverted_triangles.is_empty() {
-        return Err(format!("inverted triangles {:?}", rep.inverted_triangles));
+        return Err(format!("inverted triangles {:?}", rep.inverted_triangles).into());
     }
     if !rep.non_regular_edges.is_empty() {
-        return Err(format!("non-regular edges {:?}", rep.non_regular_edges));
+        return Err(format!("non-regular edges {:?}", rep.non_regular_edges).into());
     }
     if !rep.exposed_hidden.is_empty() {
-        return Err(format!("hidden points below the lower hull: {:?}", rep.exposed_hidden));
+        return Err(format!("hidden points below the lower hull: {:?}", rep.exposed_hidden).into());
     }
     let unref: Vec<usize> = if r.mesh.n_triangles() == 0 {
         hidden_collinear(&r.mesh.labels.points, &r.mesh.labels.weights)
@@ -326,10 +327,10 @@ pub fn verify(r: &RegularTriangulation) -> Result<(), String> {
         r.mesh.topology.unreferenced_vertices().iter().map(|v| v.index()).collect()
     };
     if unref != r.hidden {
-        return Err(format!("hidden list {:?} differs from unreferenced vertices {:?}", r.hidden, unref));
+        return Err(format!("hidden list {:?} differs from unreferenced vertices {:?}", r.hidden, unref).into());
     }
     if r.mesh.n_triangles() > 0 && r.mesh.topology.euler_characteristic() != 1 {
-        return Err(format!("Euler characteristic {}", r.mesh.topology.euler_characteristic()));
+        return Err(format!("Euler characteristic {}", r.mesh.topology.euler_characteristic()).into());
     }
     Ok(())
 }

@@ -6,6 +6,7 @@ use std::error::Error;
 
 /// A study's failure.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum StudyError {
     /// A step, named, and why it failed (printed as the chain `what: why`).
     #[error("{what}")]

@@ -119,7 +119,7 @@ pub(crate) fn judge(mesh_name: &str, method: &str, m: &LabeledMesh, time_s: f64,
 }
 
 /// Runs the study. `progress(mesh, method)` is called before each run.
-pub fn run_compare(o: &CompareOptions, progress: &mut dyn FnMut(&str, &str)) -> Result<CompareReport, String> {
+pub fn run_compare(o: &CompareOptions, progress: &mut dyn FnMut(&str, &str)) -> Result<CompareReport, crate::Failure> {
     let mut rows = Vec::new();
     let mut goals = Vec::new();
     let spec = EnergySpec::formula(Star::Star1);

@@ -34,7 +34,7 @@ fn method_producer(name: &str, method: Method, weights: bool, iters: usize) -> P
 }
 
 /// The producer called `name` (one of [`METHODS`]); `iters` bounds an optimizer's iterations.
-pub fn producer(name: &str, iters: usize) -> Result<Producer, String> {
+pub fn producer(name: &str, iters: usize) -> Result<Producer, crate::Failure> {
     match name {
         "input" => Ok(Producer::input()),
         "lloyd" => Ok(method_producer(name, Method::Lloyd, false, iters)),
@@ -43,6 +43,6 @@ pub fn producer(name: &str, iters: usize) -> Result<Producer, String> {
         "hot" => Ok(method_producer(name, Method::Hot, true, iters)),
         "nsh" => Ok(method_producer(name, Method::Nsh, false, iters)),
         "nsh-w" => Ok(method_producer(name, Method::Nsh, true, iters)),
-        other => Err(format!("unknown method {other:?}; known: {}", METHODS.join(", "))),
+        other => Err(format!("unknown method {other:?}; known: {}", METHODS.join(", ")).into()),
     }
 }

@@ -160,7 +160,7 @@ fn distinct(values: &[f64], tol: f64) -> usize {
 }
 
 /// Runs the study (see the module docs).
-pub fn run_retriangulation_study(o: &RetriangulationOptions) -> Result<RetriangulationReport, String> {
+pub fn run_retriangulation_study(o: &RetriangulationOptions) -> Result<RetriangulationReport, crate::Failure> {
     let start = Instant::now();
     let families = |m: Method| -> Vec<(&'static str, EnergySpec)> {
         // A smoother is driven by no energy, so it runs once; the HOT methods run on each family.

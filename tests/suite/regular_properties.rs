@@ -54,7 +54,7 @@ fn assert_regular(points: &[[f64; 2]], weights: &[f64], r: &RegularTriangulation
     prop_assert!(rep.hull_ok, "boundary is not the convex hull");
     prop_assert!(rep.non_regular_edges.is_empty(), "non-regular {:?}", rep.non_regular_edges);
     prop_assert!(rep.regular, "{rep:?}");
-    regular::verify(r).map_err(TestCaseError::fail)?;
+    regular::verify(r).map_err(|e| TestCaseError::fail(e.0))?;
     let tris = r.triangles();
     let hull = regular::convex_hull(points);
     if hull.len() >= 3 {
@@ -319,7 +319,7 @@ proptest! {
     fn fuzz_entry_never_fails(data in prop::collection::vec(prop::num::f64::ANY, 0..60)) {
         let pts: Vec<[f64; 2]> = data.chunks_exact(3).map(|c| [c[0], c[1]]).collect();
         let w: Vec<f64> = data.chunks_exact(3).map(|c| c[2]).collect();
-        regular::fuzz_build(&pts, &w).map_err(TestCaseError::fail)?;
+        regular::fuzz_build(&pts, &w).map_err(|e| TestCaseError::fail(e.0))?;
     }
 }
 

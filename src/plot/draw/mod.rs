@@ -53,7 +53,7 @@ pub fn render(path: &Path, size: (u32, u32), figure: &impl Figure) -> Result<(),
     .map_err(|message| PlotError::Draw { path: path.to_path_buf(), message })
 }
 
-pub use super::checked_axis;
+pub(crate) use super::checked_axis;
 
 /// The frame every chart shares: its title on top, a margin, and room for the axis labels
 /// (`[x, y]` pixels); the caller picks the coordinates.
