@@ -68,7 +68,7 @@ pub use rand;
 pub use rug;
 /// `nalgebra`: the vectors inside `num_dual`'s `DualSVec64` scalars; `nalgebra_sparse` and `faer` (with the `solver`
 /// feature): what [`dec::d0`], [`dec::laplacian`] and [`dec::solver::SpdMatrix`] return;
-/// `proptest` (with the `proptest` feature): what [`strategies`] build.
+/// `proptest` (with the `proptest` feature): what `strategies` build.
 pub use nalgebra;
 #[cfg(feature = "solver")]
 pub use faer;

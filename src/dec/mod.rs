@@ -68,30 +68,67 @@ pub use summary::StarSummary;
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum DecError {
+    /// A triangle of zero area (its circumcenter, and so its stars, undefined).
     #[error("triangle {triangle} has zero area: its Hodge stars are undefined")]
-    ZeroArea { triangle: usize },
+    ZeroArea {
+        /// The triangle.
+        triangle: usize,
+    },
+    /// A star that is not finite in f64 (coordinates far from unit size).
     #[error(
         "⋆{star} of {} {index} is {value} in f64: the coordinates are too large or too small for \
          f64 (rescale the mesh towards unit size)",
         match star { 0 => "vertex", 1 => "edge", _ => "triangle" }
     )]
-    NotFinite { star: u8, index: usize, value: f64 },
+    NotFinite {
+        /// 0, 1 or 2.
+        star: u8,
+        /// The vertex, edge or triangle.
+        index: usize,
+        /// The value computed.
+        value: f64,
+    },
+    /// A Dirichlet problem without unknowns.
     #[error("the mesh has no interior vertex: the Dirichlet problem has no unknown")]
     NoInterior,
+    /// A Laplacian with non-positive ⋆1 on which conjugate gradients did not converge.
     #[error(
         "the Laplacian is not positive definite ({nonpositive_star1} edges with ⋆1 ≤ 0) and \
          conjugate gradients reached only a relative residual of {residual:e}"
     )]
     NotPositiveDefinite {
+        /// Edges with ⋆1 ≤ 0.
         nonpositive_star1: usize,
+        /// The relative residual CG reached.
         residual: f64,
     },
+    /// A solve whose recomputed residual is above the tolerance.
     #[error("the solve finished with relative residual {residual:e} (> {tol:e})")]
-    Residual { residual: f64, tol: f64 },
+    Residual {
+        /// `‖A u − b‖ / ‖b‖`.
+        residual: f64,
+        /// The tolerance.
+        tol: f64,
+    },
+    /// The sparse solver's own failure (its message).
     #[error("the sparse solver failed: {0}")]
     Solver(String),
+    /// A known solution that cannot be evaluated on this mesh (e.g. a singularity at a vertex).
     #[error("the problem {problem} does not fit this mesh: triangle {triangle}: {why}")]
-    ProblemDoesNotFit { problem: String, triangle: usize, why: String },
+    ProblemDoesNotFit {
+        /// The problem's name.
+        problem: String,
+        /// A triangle where it fails.
+        triangle: usize,
+        /// Why.
+        why: String,
+    },
+    /// A per-vertex input of the wrong length.
     #[error("input length {got}, expected {expected} (one value per vertex)")]
-    Length { got: usize, expected: usize },
+    Length {
+        /// Its length.
+        got: usize,
+        /// The number of vertices.
+        expected: usize,
+    },
 }

@@ -20,27 +20,53 @@ use std::ops::Range;
 /// Triangles per chunk of the deterministic reduction.
 pub const CHUNK: usize = 4096;
 
+/// Why an energy (or its gradient) could not be evaluated.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
 #[non_exhaustive]
 pub enum EnergyError {
+    /// A triangle of zero area (its circumcenter, and so its energy, is undefined).
     #[error("triangle {triangle} has zero area: its energy is undefined")]
-    ZeroArea { triangle: usize },
+    ZeroArea {
+        /// The triangle.
+        triangle: usize,
+    },
+    /// The Sb energy with an odd distance power (not rational, so not exact).
     #[error("the Sb energy needs an even distance power (got {0}) to stay rational")]
     OddSbPower(u32),
+    /// A fixed-vertex mask whose length is not the number of vertices.
     #[error("the fixed-vertex mask has {got} entries for {expected} vertices")]
-    FixedMask { got: usize, expected: usize },
+    FixedMask {
+        /// Its length.
+        got: usize,
+        /// The number of vertices.
+        expected: usize,
+    },
+    /// A coordinate or weight that is NaN or infinite.
     #[error("vertex {vertex}: a coordinate or the weight is not finite")]
-    NotFinite { vertex: usize },
+    NotFinite {
+        /// The vertex.
+        vertex: usize,
+    },
+    /// The total is not finite in the precision used.
     #[error("the energy is not finite in {precision} (it overflows: rescale the mesh towards unit size, or use mpfr or exact)")]
-    Overflow { precision: &'static str },
+    Overflow {
+        /// "f64", "exact" or "this precision".
+        precision: &'static str,
+    },
+    /// An MPFR precision outside 64..=4096 bits.
     #[error("mpfr:{bits}: MPFR precisions run from 64 to 4096 bits")]
-    UnsupportedPrecision { bits: u32 },
+    UnsupportedPrecision {
+        /// The bits asked for.
+        bits: u32,
+    },
 }
 
 /// Where the positions and weights come from, in the scalar of the evaluation. The mesh's own
 /// f64 labels are one source; a sweep that moves one vertex in MPFR is another.
 pub trait VertexLabels<S>: Sync {
+    /// Vertex `v`'s position in `S`.
     fn point(&self, v: VertexId) -> [S; 2];
+    /// Vertex `v`'s weight in `S`.
     fn weight(&self, v: VertexId) -> S;
 }
 
@@ -58,9 +84,13 @@ impl<S: Scalar> VertexLabels<S> for Labels {
 /// The mesh's labels with one vertex replaced, in any scalar (e.g. an MPFR position on an
 /// approach sequence that f64 cannot represent).
 pub struct MovedVertex<'a, S> {
+    /// Every other vertex's labels.
     pub base: &'a Labels,
+    /// The vertex replaced.
     pub vertex: VertexId,
+    /// Its position.
     pub point: [S; 2],
+    /// Its weight.
     pub weight: S,
 }
 
@@ -241,6 +271,7 @@ pub struct HeightCache<S> {
 }
 
 impl<S: Scalar> HeightCache<S> {
+    /// Every triangle's three heights, computed once (in parallel when asked: the same values).
     pub fn build<L: VertexLabels<S>>(
         topo: &Topology,
         labels: &L,
@@ -268,6 +299,7 @@ impl<S: Scalar> HeightCache<S> {
         }
         Ok(HeightCache { h })
     }
+    /// The height of edge `k` of triangle `t`.
     pub fn get(&self, t: TriangleId, k: usize) -> &S {
         &self.h[t.index()][k]
     }

@@ -16,8 +16,11 @@ pub const MPFR_BITS: [u32; 9] = [64, 128, 192, 256, 384, 512, 1024, 2048, 4096];
 /// The number type an evaluation runs in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Precision {
+    /// IEEE double, with the static filter's bound (the running bound where it does not apply).
     F64,
+    /// MPFR with this many bits (64..=4096), with the running bound.
     Mpfr(u32),
+    /// Exact rationals: no error but the final rounding to f64.
     Exact,
     /// f64, escalating to MPFR-256 and then exact until the rigorous relative error bound is
     /// within [`AUTO_TARGET`].
@@ -140,11 +143,17 @@ pub fn rounded_up(x: f64, digits: usize) -> String {
     rounded_up(*.relative, 1)
 )]
 pub struct Unvouched {
+    /// The energy, as its name prints.
     pub spec: String,
+    /// The precision that could not vouch.
     pub precision: String,
+    /// The value it computed.
     pub value: f64,
+    /// Its absolute error bound.
     pub bound: f64,
+    /// Its relative error bound.
     pub relative: f64,
+    /// The relative bound a vouched value needs.
     pub target: f64,
     /// ", worst triangle N (vertices a b c)" or empty.
     pub worst: String,
@@ -284,14 +293,18 @@ fn exact(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<Evaluated, EnergyError
 /// A computation to run in the number type of a [`Precision`] chosen at run time: implement
 /// `run` once, generically, and [`Precision::dispatch`] picks the type.
 pub trait AtPrecision {
+    /// What the computation returns.
     type Output;
+    /// The computation in the scalar `S`.
     fn run<S: Scalar>(self) -> Self::Output;
 }
 
 /// A computation that needs a floating type whose rounding [`Bounded`] can bound (f64 or MPFR):
 /// [`Precision::dispatch_float`] picks it.
 pub trait AtFloatPrecision {
+    /// What the computation returns.
     type Output;
+    /// The computation in the floating type `S`.
     fn run<S: Rounding>(self) -> Self::Output;
 }
 

@@ -9,16 +9,20 @@ use std::fmt;
 pub enum Star {
     #[serde(rename = "0")]
     #[cfg_attr(feature = "clap", value(name = "0"))]
+    /// ★0: the primal 0-forms' star (vertex control volumes).
     Star0,
     #[serde(rename = "1")]
     #[cfg_attr(feature = "clap", value(name = "1"))]
+    /// ★1: the edges' star (dual edge over primal edge), the one DEC's Laplacian uses.
     Star1,
     #[serde(rename = "2")]
     #[cfg_attr(feature = "clap", value(name = "2"))]
+    /// ★2: the triangles' star.
     Star2,
 }
 
 impl Star {
+    /// Every star, in order.
     pub const ALL: [Star; 3] = [Star::Star0, Star::Star1, Star::Star2];
 
     /// The half-edge term is `(c_p d³h + c_q d h³) / 12` (SPEC §3):
@@ -31,6 +35,7 @@ impl Star {
             Star::Star2 => (1, 3),
         }
     }
+    /// 0, 1 or 2.
     pub const fn index(self) -> usize {
         match self {
             Star::Star0 => 0,
@@ -74,6 +79,7 @@ pub enum BoundaryPolicy {
 #[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Normalization {
+    /// The contribution as it is (\[H\]'s energies).
     None,
     /// `a(Δ)`.
     Area,
@@ -82,14 +88,17 @@ pub enum Normalization {
 }
 
 impl Family {
+    /// Every family.
     pub const ALL: [Family; 2] = [Family::Formula, Family::Theory];
 }
 
 impl BoundaryPolicy {
+    /// Every boundary policy.
     pub const ALL: [BoundaryPolicy; 4] = [BoundaryPolicy::Signed, BoundaryPolicy::Theory, BoundaryPolicy::PositiveOnly, BoundaryPolicy::Interior];
 }
 
 impl Normalization {
+    /// Every normalization.
     pub const ALL: [Normalization; 3] = [Normalization::None, Normalization::Area, Normalization::Area2];
 
     /// The power of the area a contribution is divided by (0, 1 or 2): the normalizer is
@@ -118,9 +127,13 @@ impl Normalization {
 /// One HOT-type energy.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub struct EnergySpec {
+    /// Which Hodge star's error it bounds.
     pub star: Star,
+    /// \[H\]'s formula or \[M\]'s theory terms (SPEC §3).
     pub family: Family,
+    /// What boundary edges contribute.
     pub boundary: BoundaryPolicy,
+    /// What each triangle's contribution is divided by.
     pub normalization: Normalization,
 }
 
@@ -143,12 +156,14 @@ impl EnergySpec {
             normalization: Normalization::None,
         }
     }
+    /// The same energy with another normalization.
     pub const fn normalized(self, normalization: Normalization) -> Self {
         EnergySpec {
             normalization,
             ..self
         }
     }
+    /// The same energy with another boundary policy.
     pub const fn with_boundary(self, boundary: BoundaryPolicy) -> Self {
         EnergySpec { boundary, ..self }
     }
@@ -188,6 +203,8 @@ impl fmt::Display for EnergySpec {
 /// `dist_power` must be even so that the energy stays rational (exact backend).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub struct SbSpec {
+    /// The power of each triangle's area.
     pub area_power: i32,
+    /// The (even) power of the circumcenter's distance from the centroid.
     pub dist_power: u32,
 }

@@ -23,49 +23,90 @@ use std::sync::Arc;
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum MeshError {
+    /// A triangle names a vertex the mesh does not have.
     #[error("triangle {triangle}: vertex index {index} (slot {slot}) is out of range; the mesh has {n_vertices} vertices")]
     IndexOutOfRange {
+        /// The triangle.
         triangle: usize,
+        /// Which of its three corners (0, 1, 2).
         slot: usize,
+        /// The index given.
         index: usize,
+        /// The number of vertices.
         n_vertices: usize,
     },
+    /// A triangle with a vertex twice.
     #[error("triangle {triangle} repeats a vertex: {vertices:?}")]
     RepeatedVertex {
+        /// The triangle.
         triangle: usize,
+        /// Its vertices.
         vertices: [usize; 3],
     },
+    /// An edge of three or more triangles.
     #[error("edge {edge:?} is shared by more than two triangles (at least {triangles:?})")]
     NonManifoldEdge {
+        /// The edge's vertices.
         edge: [usize; 2],
+        /// Three triangles on it.
         triangles: [usize; 3],
     },
+    /// A triangle listed twice.
     #[error("triangle {triangle} repeats triangle {first} (the same three vertices)")]
-    DuplicateTriangle { triangle: usize, first: usize },
+    DuplicateTriangle {
+        /// The repeat.
+        triangle: usize,
+        /// The first listing.
+        first: usize,
+    },
+    /// Two fans of triangles that meet only at a vertex.
     #[error("vertex {vertex} is a bow-tie: triangles {triangles:?} meet only there (its neighbourhood is not a disk)")]
-    BowTie { vertex: usize, triangles: [usize; 2] },
+    BowTie {
+        /// The vertex.
+        vertex: usize,
+        /// A triangle of each fan.
+        triangles: [usize; 2],
+    },
+    /// Labels whose count is not the number of vertices.
     #[error("{what} has {got} entries, expected {expected} (one per vertex)")]
     LabelCount {
+        /// "points" or "weights".
         what: &'static str,
+        /// Their number.
         got: usize,
+        /// The number of vertices.
         expected: usize,
     },
+    /// A coordinate or weight that is NaN or infinite.
     #[error("vertex {vertex}: {what} is not finite ({value})")]
     NotFinite {
+        /// The vertex.
         vertex: usize,
+        /// "a coordinate" or "the weight".
         what: &'static str,
+        /// The value.
         value: f64,
     },
+    /// A triangle of zero area where the operation needs a positive one.
     #[error("triangle {triangle} has zero area")]
-    ZeroArea { triangle: usize },
+    ZeroArea {
+        /// The triangle.
+        triangle: usize,
+    },
+    /// No orientation of the triangles agrees across every edge.
     #[error("the triangles cannot be oriented consistently (a Möbius-like strip around triangle {triangle})")]
-    NonOrientable { triangle: usize },
+    NonOrientable {
+        /// A triangle on the strip.
+        triangle: usize,
+    },
 }
 
 /// Positions and weights, one per vertex.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct Labels {
+    /// The position of each vertex.
     pub points: Vec<[f64; 2]>,
+    /// The weight of each vertex (the squared radius of its power circle; 0: Delaunay/Voronoi).
     pub weights: Vec<f64>,
 }
 
@@ -109,9 +150,11 @@ impl Labels {
             weights: vec![0.0; n],
         }
     }
+    /// The number of vertices labeled.
     pub fn len(&self) -> usize {
         self.points.len()
     }
+    /// Whether no vertex is labeled.
     pub fn is_empty(&self) -> bool {
         self.points.is_empty()
     }
@@ -123,7 +166,10 @@ impl Labels {
 /// optimizer do) clones only the labels.
 #[derive(Clone, PartialEq)]
 pub struct LabeledMesh {
+    /// The abstract triangulation, shared between labelings (an optimizer's trial points share
+    /// their mesh's).
     pub topology: Arc<Topology>,
+    /// Positions and weights.
     pub labels: Labels,
 }
 
@@ -141,10 +187,12 @@ impl std::fmt::Debug for LabeledMesh {
 }
 
 impl LabeledMesh {
+    /// A mesh of `topology` labeled by `labels` (one label per vertex, or [`MeshError::LabelCount`]).
     pub fn new(topology: Topology, labels: Labels) -> Result<Self, MeshError> {
         Self::with_shared_topology(Arc::new(topology), labels)
     }
 
+    /// [`LabeledMesh::new`] on a topology already shared (no copy of it).
     pub fn with_shared_topology(
         topology: Arc<Topology>,
         labels: Labels,
@@ -171,15 +219,19 @@ impl LabeledMesh {
         Self::new(topology, labels)
     }
 
+    /// The number of vertices (unreferenced ones included).
     pub fn n_vertices(&self) -> usize {
         self.topology.n_vertices()
     }
+    /// The number of triangles.
     pub fn n_triangles(&self) -> usize {
         self.topology.n_triangles()
     }
+    /// Vertex `v`'s position.
     pub fn point(&self, v: VertexId) -> [f64; 2] {
         self.labels.points[v.index()]
     }
+    /// Vertex `v`'s weight.
     pub fn weight(&self, v: VertexId) -> f64 {
         self.labels.weights[v.index()]
     }

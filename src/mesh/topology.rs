@@ -8,7 +8,9 @@ use std::collections::HashMap;
 /// edge in it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct EdgeSide {
+    /// The triangle on this side.
     pub triangle: TriangleId,
+    /// Its local vertex (0, 1, 2) opposite the edge.
     pub opposite: u8,
 }
 
@@ -348,33 +350,44 @@ impl Topology {
         )
     }
 
+    /// The number of vertices (unreferenced ones included).
     pub fn n_vertices(&self) -> usize {
         self.n_vertices
     }
+    /// The number of triangles.
     pub fn n_triangles(&self) -> usize {
         self.triangles.len()
     }
+    /// The number of edges.
     pub fn n_edges(&self) -> usize {
         self.edges.len()
     }
+    /// Every triangle's vertices, counter-clockwise once the mesh is oriented.
     pub fn triangles(&self) -> &[[VertexId; 3]] {
         &self.triangles
     }
+    /// Triangle `t`'s vertices.
     pub fn triangle(&self, t: TriangleId) -> [VertexId; 3] {
         self.triangles[t.index()]
     }
+    /// Every edge's vertices, the smaller first, numbered in the order their first triangle
+    /// lists them.
     pub fn edges(&self) -> &[[VertexId; 2]] {
         &self.edges
     }
+    /// Edge `e`'s vertices.
     pub fn edge(&self, e: EdgeId) -> [VertexId; 2] {
         self.edges[e.index()]
     }
+    /// Triangle `t`'s edges, edge `k` opposite its vertex `k`.
     pub fn triangle_edges(&self, t: TriangleId) -> [EdgeId; 3] {
         self.triangle_edges[t.index()]
     }
+    /// Edge `e`'s one or two sides (the second `None` on the boundary).
     pub fn edge_sides(&self, e: EdgeId) -> [Option<EdgeSide>; 2] {
         self.edge_sides[e.index()]
     }
+    /// Whether edge `e` has one triangle only.
     pub fn is_boundary_edge(&self, e: EdgeId) -> bool {
         self.edge_sides[e.index()][1].is_none()
     }
@@ -389,12 +402,15 @@ impl Topology {
             Some(a)
         }
     }
+    /// Every triangle's id, in order.
     pub fn triangle_ids(&self) -> impl Iterator<Item = TriangleId> + '_ {
         (0..self.triangles.len()).map(TriangleId::new)
     }
+    /// Every edge's id, in order.
     pub fn edge_ids(&self) -> impl Iterator<Item = EdgeId> + '_ {
         (0..self.edges.len()).map(EdgeId::new)
     }
+    /// The boundary edges, in order.
     pub fn boundary_edges(&self) -> impl Iterator<Item = EdgeId> + '_ {
         self.edge_ids().filter(|&e| self.is_boundary_edge(e))
     }

@@ -25,13 +25,18 @@ use crate::mesh::LabeledMesh;
 use serde::Serialize;
 use std::time::Instant;
 
+/// What `hotmesh optimize --method` runs (see the module page).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, serde::Deserialize)]
 #[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Method {
+    /// \[H\]'s loop: L-BFGS on the extrapolated energy, re-triangulating after each step.
     Hot,
+    /// \[N\]'s method (the default): the line search on E_RT, connectivity moves, from the best warm start.
     Nsh,
+    /// Lloyd / CVT: each vertex to its cell's centroid.
     Lloyd,
+    /// Chen–Xu's optimal Delaunay triangulation: each vertex to the area-weighted mean of its triangles' circumcenters.
     Odt,
     /// Laplacian smoothing: each interior vertex to the mean of its neighbours.
     Laplacian,
@@ -43,7 +48,9 @@ pub enum Method {
 }
 
 impl Method {
+    /// Every method but `dec-error` (which needs a problem).
     pub const ALL: [Method; 5] = [Method::Hot, Method::Nsh, Method::Lloyd, Method::Odt, Method::Laplacian];
+    /// The name in logs, reports and `--method`.
     pub fn name(self) -> &'static str {
         match self.smoother() {
             Some(s) => s.name(),
@@ -68,23 +75,32 @@ impl Method {
 #[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum NshStart {
+    /// From the input mesh.
     Input,
+    /// From Lloyd's result.
     Lloyd,
+    /// From ODT's result.
     Odt,
     /// The lowest objective among the input, Lloyd's and ODT's results.
     Best,
 }
 
+/// What a method runs with: the method, its objective, iteration counts and options.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct MethodOptions {
+    /// The method.
     pub method: Method,
     /// The objective of `hot` and `nsh`; what every method's log reports.
     pub spec: EnergySpec,
     /// Iterations of `hot`/`nsh`.
     pub iters: usize,
+    /// The smoothers' options (and nsh's warm starts').
     pub smooth: SmoothOptions,
+    /// Whether hot and nsh move the weights too (boundary weights stay).
     pub optimize_weights: bool,
+    /// Where nsh's descent starts.
     pub nsh_start: NshStart,
+    /// nsh's connectivity moves.
     pub moves: MoveOptions,
     /// `hot` only: no re-triangulation (the labeled abstract triangulation moves).
     pub keep_connectivity: bool,
@@ -93,6 +109,7 @@ pub struct MethodOptions {
 }
 
 impl MethodOptions {
+    /// The defaults of `method` for the energy `spec`.
     pub fn new(method: Method, spec: EnergySpec) -> Self {
         MethodOptions {
             method,
@@ -137,9 +154,12 @@ impl MethodOptions {
     }
 }
 
+/// What a method returns.
 #[derive(Clone, Debug, Serialize)]
 pub struct MethodResult {
+    /// The method that ran.
     pub method: Method,
+    /// The optimized mesh.
     #[serde(skip)]
     pub mesh: LabeledMesh,
     /// Every iteration, the warm start's included (its rows carry the smoother's stage).
@@ -154,10 +174,15 @@ pub struct MethodResult {
     /// `nsh --nsh-start best`: the candidate starts that failed, and why (the descent starts
     /// from the best of the others).
     pub failed_starts: Vec<(String, String)>,
+    /// Why the last stage stopped.
     pub reason: Option<StopReason>,
+    /// The energy of the input.
     pub initial_energy: f64,
+    /// The energy of the result.
     pub final_energy: f64,
+    /// Hidden vertices of the result.
     pub hidden: usize,
+    /// Wall time of the run, in seconds.
     pub wall_s: f64,
 }
 

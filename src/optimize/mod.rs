@@ -102,10 +102,14 @@ use std::cmp::Ordering;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Direction {
+    /// Along minus the gradient.
     SteepestDescent,
     /// L-BFGS with this many curvature pairs, restarted after every re-triangulation that
     /// changes the connectivity.
-    Lbfgs { memory: usize },
+    Lbfgs {
+        /// The number of curvature pairs kept.
+        memory: usize,
+    },
 }
 
 /// Which vertices keep their positions.
@@ -128,11 +132,15 @@ pub struct OptimizeOptions {
     /// The energy every record also reports on M, M', M'': by default ★-HOT as \[H\] computes
     /// it (formula, signed boundary) with the same star and normalization.
     pub yardstick: EnergySpec,
+    /// Which vertices stay where they are.
     pub fixed: FixedVertices,
+    /// Whether the positions move.
     pub optimize_positions: bool,
+    /// Whether the weights move.
     pub optimize_weights: bool,
     /// Also keep the weights of fixed vertices.
     pub fix_boundary_weights: bool,
+    /// The iteration cap.
     pub max_iters: usize,
     /// Relative energy change per iteration below which the loop has converged.
     pub tol: f64,
@@ -140,6 +148,7 @@ pub struct OptimizeOptions {
     pub gtol: f64,
     /// Re-triangulate (regular::repair) after every step. `false` keeps the connectivity.
     pub retriangulate: bool,
+    /// How the descent direction is chosen.
     pub direction: Direction,
     /// `c1`, `c2`, evaluation budget (`alpha_max` is set per search from `max_displacement`).
     pub wolfe: WolfeParams,
@@ -189,6 +198,7 @@ pub enum Objective {
 }
 
 impl OptimizeOptions {
+    /// The defaults for the energy `spec`: L-BFGS, positions then weights, boundary fixed.
     pub fn new(spec: EnergySpec) -> Self {
         OptimizeOptions {
             spec,
@@ -225,7 +235,9 @@ impl Default for OptimizeOptions {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Block {
+    /// The positions of the free vertices.
     Positions,
+    /// The weights of the free vertices.
     Weights,
 }
 
@@ -233,7 +245,9 @@ pub enum Block {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum StepDirection {
+    /// Along minus the gradient.
     SteepestDescent,
+    /// L-BFGS.
     Lbfgs,
     /// No step: the block is stationary (`gtol`) or no step with sufficient decrease exists.
     None,
@@ -242,6 +256,7 @@ pub enum StepDirection {
 /// One line search and the re-triangulation after it.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct StepRecord {
+    /// Which block of variables the step moved.
     pub block: Block,
     /// The objective on M (the current mesh): `φ(0)`.
     pub energy_before: f64,
@@ -252,7 +267,9 @@ pub struct StepRecord {
     pub energy_after: f64,
     /// The yardstick ★-HOT on M, M' (`f(M')`), M''.
     pub hot_before: f64,
+    /// See `hot_before`.
     pub hot_trial: f64,
+    /// See `hot_before`.
     pub hot_after: f64,
     /// The accepted step `α` (0 when no step was taken).
     pub step: f64,
@@ -264,6 +281,7 @@ pub struct StepRecord {
     pub grad_norm: f64,
     /// The largest vertex move (positions) or weight change (weights) of the step.
     pub max_change: f64,
+    /// How its direction was chosen.
     pub direction: StepDirection,
     /// Energy+gradient evaluations of the line search(es).
     pub evals: usize,
@@ -289,10 +307,13 @@ pub struct StepRecord {
 /// One iteration of the loop: a position step, then (optionally) a weight step.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct IterationRecord {
+    /// The iteration, from 0.
     pub iter: usize,
+    /// Its position step and, if any, its weight step.
     pub steps: Vec<StepRecord>,
     /// The objective at the start and at the end of the iteration.
     pub energy_start: f64,
+    /// See `energy_start`.
     pub energy_end: f64,
     /// The connectivity moves after the steps (`None` when moves are off).
     pub moves: Option<moves::MoveReport>,
@@ -304,9 +325,13 @@ pub struct IterationRecord {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum StopReason {
+    /// The objective decreased by less than `ftol` relatively.
     RelativeDecrease,
+    /// The gradient norm fell below `gtol`.
     GradientNorm,
+    /// No step of sufficient decrease exists along the direction.
     LineSearchFailed,
+    /// The iteration cap was reached.
     MaxIterations,
     /// A smoother's largest move fell below its tolerance ([`smooth::SmoothOptions::tol`]).
     MoveTolerance,
@@ -320,24 +345,32 @@ pub enum StopReason {
 pub type Observer<'a> = dyn FnMut(&IterRow) -> std::ops::ControlFlow<()> + 'a;
 
 impl StopReason {
+    /// Whether the stop is a convergence (decrease or gradient test), not a cap or a failure.
     pub fn converged(self) -> bool {
         matches!(self, StopReason::RelativeDecrease | StopReason::GradientNorm | StopReason::MoveTolerance)
     }
 }
 
+/// What a run of the loop returns: the mesh, every iteration and why it stopped.
 #[derive(Clone, Debug)]
 pub struct OptimizeResult {
     /// The final mesh (regular unless `retriangulate` is off).
     pub mesh: LabeledMesh,
+    /// Every iteration.
     pub history: Vec<IterationRecord>,
+    /// Whether `reason` is a convergence.
     pub converged: bool,
+    /// Why the loop stopped.
     pub reason: StopReason,
     /// The repair that made the input regular before the first step.
     pub initial_repair: Option<RepairReport>,
     /// The objective and yardstick of the starting (repaired) mesh and of the final one.
     pub initial_energy: f64,
+    /// The objective at the end.
     pub final_energy: f64,
+    /// The yardstick ★-HOT at the start.
     pub initial_hot: f64,
+    /// The yardstick ★-HOT at the end.
     pub final_hot: f64,
     /// Which vertices were fixed.
     pub fixed: Vec<bool>,
@@ -345,18 +378,23 @@ pub struct OptimizeResult {
     pub hidden: Vec<usize>,
 }
 
+/// Why an optimization could not run or was refused.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum OptimizeError {
+    /// An energy or gradient evaluation failed.
     #[error("energy: {0}")]
     Energy(#[from] EnergyError),
+    /// A regular triangulation failed.
     #[error("regular triangulation: {0}")]
     Regular(#[from] RegularError),
+    /// Options that do not fit together, or do not fit the mesh (in words).
     #[error("invalid options: {0}")]
     Options(String),
     /// A smoother could not go on (its re-triangulation failed).
     #[error("{0}")]
     Smoother(String),
+    /// A re-triangulation rejected the result.
     #[error("{0}")]
     Rejected(#[from] retri::Rejected),
     #[error(
@@ -364,7 +402,16 @@ pub enum OptimizeError {
          the signed boundary terms of a flattening boundary triangle allow on non-convex domains; \
          the mesh it reached is degenerate and was not written (use --boundary positive-only or interior)"
     )]
-    Runaway { initial: f64, last: f64, spec: String },
+    /// A descent took a positive energy to zero or below (a signed boundary term ran away): refused, not written.
+    Runaway {
+        /// The energy at the start.
+        initial: f64,
+        /// The last energy reached.
+        last: f64,
+        /// The energy's name.
+        spec: String,
+    },
+    /// A DEC solve of the dec-error objective failed.
     #[cfg(feature = "solver")]
     #[error("DEC error objective: {0}")]
     Dec(#[from] crate::dec::DecError),
