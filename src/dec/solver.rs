@@ -58,7 +58,9 @@ pub enum FillOrdering {
 /// one part of a solve's report that differs between runs.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Stage {
+    /// "ordering", "symbolic", "numeric", "solve", ...
     pub name: &'static str,
+    /// Its wall time.
     pub seconds: f64,
 }
 
@@ -74,10 +76,13 @@ impl Stage {
 
 /// A symbolic factorization and what it cost.
 pub struct Analysis {
+    /// faer's symbolic factorization (with the permutation it uses).
     pub symbolic: SymbolicCholesky<usize>,
+    /// The fill-reducing order it was made with.
     pub ordering: FillOrdering,
     /// Entries of `L`, diagonal included (not faer's padded buffer length).
     pub factor_nnz: usize,
+    /// The ordering's and the analysis' stages.
     pub stages: Vec<Stage>,
 }
 
@@ -97,6 +102,7 @@ pub enum Backend {
 /// A solve's raw output (its residual is checked by the caller).
 #[derive(Clone, Debug, PartialEq)]
 pub struct RawSolve {
+    /// The solution.
     pub x: Vec<f64>,
     /// CG iterations (`None` for a factorization).
     pub iterations: Option<usize>,
@@ -104,6 +110,7 @@ pub struct RawSolve {
     pub factor_nnz: Option<usize>,
     /// The fill-reducing order, for a faer factorization.
     pub ordering: Option<FillOrdering>,
+    /// The solve's stages.
     pub stages: Vec<Stage>,
 }
 
@@ -111,6 +118,7 @@ pub struct RawSolve {
 pub struct Factor {
     symbolic: SymbolicCholesky<usize>,
     values: Vec<f64>,
+    /// The fill-reducing order used.
     pub ordering: FillOrdering,
     /// Entries of `L`, diagonal included.
     pub factor_nnz: usize,
@@ -140,8 +148,10 @@ impl Factor {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum BackendError {
+    /// A non-positive pivot: the matrix is not (numerically) positive definite.
     #[error("Cholesky met a non-positive pivot: the matrix is not (numerically) positive definite")]
     NotPositiveDefinite,
+    /// Any other failure of the back end (its message).
     #[error("the sparse solver failed: {0}")]
     Other(String),
 }
@@ -213,6 +223,7 @@ impl SpdMatrix {
         Graph::from_lower(self.n(), self.lower.col_ptr(), self.lower.row_idx())
     }
 
+    /// The order of the matrix.
     pub fn n(&self) -> usize {
         self.lower.nrows()
     }
@@ -244,6 +255,7 @@ impl SpdMatrix {
         y
     }
 
+    /// Its diagonal.
     pub fn diagonal(&self) -> Vec<f64> {
         let mut d = vec![0.0; self.n()];
         self.for_each_lower(|r, c, v| {

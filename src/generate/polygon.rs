@@ -41,12 +41,36 @@ pub struct PolygonDomain {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum PolygonError {
+    /// A line that is not a vertex, a `hole` marker or a comment.
     #[error("{file}:{line}: {what}")]
-    Parse { file: String, line: usize, what: String },
+    Parse {
+        /// The file.
+        file: String,
+        /// The 1-based line.
+        line: usize,
+        /// What is wrong (quoted to 200 characters).
+        what: String,
+    },
+    /// A ring that is not a simple polygon, or a hole outside the outer ring or touching another.
     #[error("{file}:{line}: ring {ring} {what}")]
-    Ring { file: String, line: usize, ring: usize, what: String },
+    Ring {
+        /// The file.
+        file: String,
+        /// The line where the ring starts.
+        line: usize,
+        /// The ring (0: the outer boundary).
+        ring: usize,
+        /// What is wrong with it.
+        what: String,
+    },
+    /// The file could not be read.
     #[error("{file}: cannot read: {what}")]
-    Read { file: String, what: String },
+    Read {
+        /// The file.
+        file: String,
+        /// The operating system's error.
+        what: String,
+    },
 }
 
 /// At most the first 200 characters of `text`, with "…" when cut: a message quotes the

@@ -17,7 +17,9 @@ use serde::{Deserialize, Serialize};
 /// How a sweep runs.
 #[derive(Clone, Debug)]
 pub struct SweepOptions {
+    /// The connectivity each moved position is evaluated with (the mesh's own, or re-triangulated).
     pub connectivity: Connectivity,
+    /// Whether the points are evaluated in parallel (the same values either way).
     pub parallel: bool,
     /// Told one step per evaluated point (silent by default).
     pub progress: Progress,
@@ -52,9 +54,13 @@ pub fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
 /// A rectangular grid of positions.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct GridSpec {
+    /// The x range `[lo, hi]`.
     pub x: [f64; 2],
+    /// The y range `[lo, hi]`.
     pub y: [f64; 2],
+    /// Points along x.
     pub nx: usize,
+    /// Points along y.
     pub ny: usize,
 }
 
@@ -82,16 +88,23 @@ impl GridSpec {
 /// same for the bounds on their errors (see [`Evaluations`]).
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct GridSweep {
+    /// What produced the sweep.
     pub provenance: Provenance,
+    /// The grid.
     pub grid: GridSpec,
+    /// The x of each column.
     pub xs: Vec<f64>,
+    /// The y of each row.
     pub ys: Vec<f64>,
+    /// `values[s][j * nx + i]`, spec `s` at `(xs[i], ys[j])`.
     pub values: Vec<Vec<Option<f64>>>,
+    /// The bounds on their errors, in the same layout.
     #[serde(default)]
     pub bounds: Vec<Vec<Option<f64>>>,
 }
 
 impl GridSweep {
+    /// Spec `spec`'s value at `(xs[i], ys[j])`.
     pub fn value(&self, spec: usize, i: usize, j: usize) -> Option<f64> {
         self.values[spec][j * self.grid.nx + i]
     }
@@ -105,7 +118,9 @@ impl GridSweep {
 /// exact): a higher precision can.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Evaluations {
+    /// `values[s][i]`.
     pub values: Vec<Vec<Option<f64>>>,
+    /// `bounds[s][i]`.
     pub bounds: Vec<Vec<Option<f64>>>,
 }
 
@@ -241,14 +256,19 @@ pub fn sweep_grid<S: Vouching>(
 /// Energies along a segment.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct LineSweep {
+    /// What produced the sweep.
     pub provenance: Provenance,
+    /// The segment's start.
     pub from: [f64; 2],
+    /// Its end.
     pub to: [f64; 2],
     /// The parameter in `[0, 1]`.
     pub t: Vec<f64>,
+    /// The position at each `t`.
     pub points: Vec<[f64; 2]>,
     /// `values[s][i]`, and the bounds on their errors (see [`Evaluations`]).
     pub values: Vec<Vec<Option<f64>>>,
+    /// The bounds on their errors.
     #[serde(default)]
     pub bounds: Vec<Vec<Option<f64>>>,
 }
@@ -287,11 +307,15 @@ pub fn line_sweep<S: Vouching>(
 /// Target and direction are in `S`, so a target such as `16/3` need not be rounded to f64.
 #[derive(Clone, Debug)]
 pub struct ApproachSpec<S> {
+    /// The point approached.
     pub target: [S; 2],
     /// Need not be a unit vector; `δ` is measured in units of its length.
     pub direction: [S; 2],
+    /// `δ_0`.
     pub start: f64,
+    /// `δ_{n+1} / δ_n`.
     pub ratio: f64,
+    /// The number of points.
     pub steps: usize,
     /// The moving vertex's weight all along (`None`: the mesh's own).
     pub weight: Option<S>,
@@ -300,15 +324,21 @@ pub struct ApproachSpec<S> {
 /// Energies along an approach sequence, with the verdict per spec.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct ApproachSweep {
+    /// What produced the sweep.
     pub provenance: Provenance,
+    /// The point approached.
     pub target: [f64; 2],
+    /// The direction of approach.
     pub direction: [f64; 2],
+    /// `δ_n` at each point.
     pub deltas: Vec<f64>,
     /// `values[s][n]`, the energies at `δ_n`, rounded to f64 after an evaluation in `S`, and
     /// the bounds on their errors (see [`Evaluations`]).
     pub values: Vec<Vec<Option<f64>>>,
+    /// The bounds on their errors.
     #[serde(default)]
     pub bounds: Vec<Vec<Option<f64>>>,
+    /// The limit verdict of each spec.
     pub verdicts: Vec<super::ApproachVerdict>,
 }
 

@@ -11,16 +11,43 @@ use spade::{ConstrainedDelaunayTriangulation, Point2, Triangulation};
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum CdtError {
+    /// A point spade cannot take.
     #[error("point {index} is not finite or too large for spade ({what})")]
-    Point { index: usize, what: String },
+    Point {
+        /// The point.
+        index: usize,
+        /// Why.
+        what: String,
+    },
+    /// Two points at one position.
     #[error("points {a} and {b} are at the same position")]
-    Duplicate { a: usize, b: usize },
+    Duplicate {
+        /// The first point.
+        a: usize,
+        /// The second.
+        b: usize,
+    },
+    /// A constraint naming a point that does not exist.
     #[error("constraint edge {edge:?} refers to a point that does not exist ({n} points)")]
-    Index { edge: [usize; 2], n: usize },
+    Index {
+        /// The constraint.
+        edge: [usize; 2],
+        /// The number of points.
+        n: usize,
+    },
+    /// Constraint edges that cross or overlap.
     #[error("constraint edges cross or overlap (at edge {edge:?})")]
-    Crossing { edge: [usize; 2] },
+    Crossing {
+        /// One of them.
+        edge: [usize; 2],
+    },
+    /// A constraint edge through another point.
     #[error("constraint edge {edge:?} passes through another point")]
-    Split { edge: [usize; 2] },
+    Split {
+        /// The constraint.
+        edge: [usize; 2],
+    },
+    /// No triangle: every point on one line.
     #[error("all points are collinear")]
     Collinear,
 }
