@@ -83,19 +83,8 @@ fn main() -> Result<(), Error> {
     let mut fresh_points = points.clone();
     fresh_points[interior] = moved;
     let fresh = Handle::from_points(&fresh_points, &weights, &built.mesh.topology.boundary_vertex_pairs())?;
-    let sorted = |h: &Handle| {
-        // Each triangle from its smallest vertex (the orientation kept), then the list sorted.
-        let mut t: Vec<[usize; 3]> = h
-            .triangles()
-            .map(|t| {
-                let k = (0..3).min_by_key(|&k| t[k]).unwrap();
-                [t[k], t[(k + 1) % 3], t[(k + 2) % 3]]
-            })
-            .collect();
-        t.sort_unstable();
-        t
-    };
-    check(sorted(&handle) == sorted(&fresh), || "the repaired handle differs from a fresh build".into())?;
+    let canonical = |h: &Handle| hotmesh::mesh::canonical_triangles(h.triangles());
+    check(canonical(&handle) == canonical(&fresh), || "the repaired handle differs from a fresh build".into())?;
     println!("4. moved vertex {interior}: {} flips ({:?}), equal to a fresh build", report.flips, report.path);
 
     // 5. Generate, optimize (nsh, [N]'s method, from its default start), solve -Δu = 0 with

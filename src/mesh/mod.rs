@@ -17,6 +17,21 @@ pub use orientation::OrientationReport;
 pub use patch::Patch;
 pub use topology::{edge_endpoints, EdgeSide, Topology};
 
+/// Triangles in a canonical form: each from its smallest vertex (the orientation kept), the
+/// list sorted. Two triangulations of the same labels are the same iff their canonical forms
+/// are equal, whatever order and rotation each lists its triangles in.
+pub fn canonical_triangles(triangles: impl IntoIterator<Item = [usize; 3]>) -> Vec<[usize; 3]> {
+    let mut v: Vec<[usize; 3]> = triangles
+        .into_iter()
+        .map(|t| {
+            let m = (0..3).min_by_key(|&i| t[i]).unwrap_or(0);
+            [t[m], t[(m + 1) % 3], t[(m + 2) % 3]]
+        })
+        .collect();
+    v.sort_unstable();
+    v
+}
+
 use std::sync::Arc;
 
 /// Why a mesh is not a valid labeled abstract triangulation.

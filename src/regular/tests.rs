@@ -88,18 +88,7 @@ fn repair_after_small_moves() {
     }
     let (rep_mesh, rep) = repair(&moved).unwrap();
     let fresh = build(&moved.labels.points, &moved.labels.weights).unwrap();
-    let norm = |t: &RegularTriangulation| {
-        let mut v: Vec<[usize; 3]> = t
-            .triangles()
-            .into_iter()
-            .map(|t| {
-                let m = (0..3).min_by_key(|&i| t[i]).unwrap();
-                [t[m], t[(m + 1) % 3], t[(m + 2) % 3]]
-            })
-            .collect();
-        v.sort_unstable();
-        v
-    };
+    let norm = |t: &RegularTriangulation| crate::mesh::canonical_triangles(t.triangles());
     assert_eq!(norm(&rep_mesh), norm(&fresh), "{rep:?}");
     assert_eq!(rep_mesh.hidden, fresh.hidden);
     assert_eq!(rep.method, RepairMethod::Flips, "{rep:?}");

@@ -36,15 +36,7 @@ fn doubled_area(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> Rational {
 
 /// Triangles with the smallest index first, sorted: a canonical form.
 fn canon(tris: &[[usize; 3]]) -> Vec<[usize; 3]> {
-    let mut v: Vec<[usize; 3]> = tris
-        .iter()
-        .map(|t| {
-            let m = (0..3).min_by_key(|&i| t[i]).unwrap();
-            [t[m], t[(m + 1) % 3], t[(m + 2) % 3]]
-        })
-        .collect();
-    v.sort_unstable();
-    v
+    hotmesh::mesh::canonical_triangles(tris.iter().copied())
 }
 
 /// Properties 1–3 on one build result.
