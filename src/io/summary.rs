@@ -8,12 +8,19 @@ use serde::Serialize;
 /// Counts, boundary, orientation and degeneracies of a loaded mesh.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct MeshInfo {
+    /// The path the mesh was read from.
     pub input: String,
+    /// Its format.
     pub format: Format,
+    /// Vertices (unreferenced ones included).
     pub vertices: usize,
+    /// Triangles.
     pub triangles: usize,
+    /// Edges.
     pub edges: usize,
+    /// Edges of one triangle.
     pub boundary_edges: usize,
+    /// `V − E + F` over the referenced vertices (1 for a disk).
     pub euler_characteristic: i64,
     /// Connected components of the orientation (one per piece of the mesh).
     pub orientation_components: usize,
@@ -21,32 +28,44 @@ pub struct MeshInfo {
     pub flipped_on_load: usize,
     /// Triangles clockwise after normalization (inverted relative to their component).
     pub inverted_triangles: Vec<usize>,
+    /// Triangles of zero area (exactly, by orientation predicates).
     pub zero_area_triangles: Vec<usize>,
+    /// Vertices no triangle uses.
     pub unreferenced_vertices: Vec<usize>,
+    /// The range of the weights.
     pub weights: WeightRange,
 }
 
 /// The range of the weights (`min > max` for a mesh with no vertex).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct WeightRange {
+    /// The smallest weight.
     pub min: f64,
+    /// The largest.
     pub max: f64,
+    /// Whether every weight is 0 (a Delaunay mesh's labels).
     pub all_zero: bool,
 }
 
 /// What produced an output from this input: recorded in every JSON object the CLI writes.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct InputProvenance {
+    /// The version of the program that wrote the output.
     pub hotmesh_version: &'static str,
+    /// The input's path.
     pub input: String,
+    /// What loading did to the orientation.
     pub orientation: OrientationCounts,
 }
 
 /// How many triangles load flipped, found inverted, found of zero area.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct OrientationCounts {
+    /// Triangles reversed to counter-clockwise on load.
     pub flipped: usize,
+    /// Triangles inverted relative to their component.
     pub inverted: usize,
+    /// Triangles of zero area.
     pub degenerate: usize,
 }
 

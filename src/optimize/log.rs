@@ -15,6 +15,7 @@ pub struct IterRow {
     /// The stage that made the row: "hot", "nsh", "lloyd", "odt" (nsh's warm start is logged
     /// under the smoother's name).
     pub stage: String,
+    /// The iteration within its stage, from 0.
     pub iter: usize,
     /// `E(M)`: the objective at the start of the iteration.
     pub energy: f64,
@@ -22,12 +23,17 @@ pub struct IterRow {
     pub trial: f64,
     /// `E(M'')`: the objective at the end of the iteration.
     pub after: f64,
+    /// Edge flips of the re-triangulation.
     pub flips: usize,
+    /// nsh's edge collapses (vertex moved and re-inserted).
     pub collapses: usize,
+    /// Vertices removed (only when the count may change).
     pub removals: usize,
+    /// Vertices inserted.
     pub insertions: usize,
     /// Accepted step lengths of the position and weight line searches (0: no step).
     pub step_x: f64,
+    /// See `step_x`.
     pub step_w: f64,
     /// Which line-search rule accepted the position step: "strong-wolfe", "armijo", "none",
     /// or "smoother" (Lloyd/ODT take no line search).
@@ -36,10 +42,15 @@ pub struct IterRow {
     pub grad_norm: f64,
     /// Largest vertex move of the iteration, in mean edge lengths.
     pub max_move: f64,
+    /// The smallest angle of the mesh after the iteration, in degrees.
     pub min_angle_deg: f64,
+    /// The largest.
     pub max_angle_deg: f64,
+    /// Clockwise or flat triangles after it.
     pub inverted: usize,
+    /// Hidden (unreferenced) vertices after it.
     pub hidden: usize,
+    /// The vertex count after it.
     pub vertices: usize,
     /// Seconds since the method started.
     pub wall_s: f64,
@@ -94,8 +105,10 @@ pub fn angles(mesh: &LabeledMesh) -> (f64, f64, usize) {
     (degrees(lo, 180.0), degrees(hi, 0.0), inverted)
 }
 
+/// The columns of [`to_csv`].
 pub const CSV_HEADER: &str = "stage,iter,energy,trial,after,flips,collapses,removals,insertions,step_x,step_w,search,grad_norm,max_move,min_angle_deg,max_angle_deg,inverted,hidden,vertices,wall_s";
 
+/// The rows as CSV with [`CSV_HEADER`], numbers in full precision.
 pub fn to_csv(rows: &[IterRow]) -> String {
     let mut s = String::from(CSV_HEADER);
     s.push('\n');

@@ -29,14 +29,20 @@ use crate::energy::{breakdown, energy, evaluate, EnergySpec, Precision};
 use crate::mesh::{LabeledMesh, Labels};
 use serde::Serialize;
 
+/// nsh's connectivity moves after each iteration.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct MoveOptions {
+    /// An edge shorter than this times the local spacing (the mean length of the edges at its
+    /// endpoints) makes its free endpoint a collapse candidate.
     pub collapse_ratio: f64,
+    /// A vertex whose `⋆0` is below this times the interior vertices' mean `⋆0` (or negative)
+    /// is a near-hidden candidate.
     pub hidden_ratio: f64,
     /// Most candidates tried per iteration (the most severe first).
     pub max_per_iter: usize,
     /// Insertion sites tried per candidate.
     pub targets: usize,
+    /// Whether a move may change the vertex count (default: no, the count is kept).
     pub allow_count_change: bool,
 }
 
@@ -46,32 +52,47 @@ impl Default for MoveOptions {
     }
 }
 
+/// Why a vertex was a candidate.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Why {
+    /// An edge the optimization is collapsing.
     Collapse,
+    /// A nearly empty power cell.
     NearHidden,
 }
 
+/// One move tried.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct MoveAttempt {
+    /// The vertex.
     pub vertex: usize,
+    /// Why it was tried.
     pub why: Why,
     /// Whether the vertex was re-inserted (false: removed only, `allow_count_change`).
     pub reinserted: bool,
+    /// The objective before.
     pub energy_before: f64,
     /// `NaN` when the move had no valid configuration.
     pub energy_after: f64,
+    /// Whether the move lowered the objective and was kept.
     pub accepted: bool,
 }
 
+/// What an iteration's moves did.
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct MoveReport {
+    /// Collapses accepted.
     pub collapses: usize,
+    /// Removals accepted.
     pub removals: usize,
+    /// Insertions accepted.
     pub insertions: usize,
+    /// The objective before the moves.
     pub energy_before: f64,
+    /// After them.
     pub energy_after: f64,
+    /// Every move tried.
     pub attempts: Vec<MoveAttempt>,
 }
 
