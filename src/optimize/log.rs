@@ -25,7 +25,7 @@ pub struct IterRow {
     pub after: f64,
     /// Edge flips of the re-triangulation.
     pub flips: usize,
-    /// nsh's edge collapses (vertex moved and re-inserted).
+    /// nsh's collapse moves accepted (a vertex removed and re-inserted elsewhere).
     pub collapses: usize,
     /// Vertices removed (only when the count may change).
     pub removals: usize,
