@@ -54,18 +54,30 @@ impl std::fmt::Display for Connectivity {
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum LandscapeError {
+    /// A vertex index out of range.
     #[error("vertex {0} is not in the mesh")]
     NoSuchVertex(usize),
+    /// A vertex whose link is not a single cycle or path.
     #[error("vertex {0}: its link is not a single cycle or path, so it has no kernel")]
     NoKernel(usize),
+    /// A boundary vertex where an interior one is needed.
     #[error("vertex {0} is on the boundary; barrier analysis needs an interior vertex")]
     NotInterior(usize),
+    /// A vertex no triangle uses.
     #[error("vertex {0} is in no triangle; barrier analysis needs an interior vertex")]
     Unreferenced(usize),
+    /// A kernel that is empty or degenerate.
     #[error("the kernel of vertex {0} is empty or degenerate")]
     EmptyKernel(usize),
+    /// No triangulation of the moved points (coincident or collinear).
     #[error("re-triangulation failed at ({x}, {y}) (coincident or collinear points)")]
-    Retriangulation { x: f64, y: f64 },
+    Retriangulation {
+        /// The x of the moved vertex.
+        x: f64,
+        /// Its y.
+        y: f64,
+    },
+    /// An energy evaluation failed.
     #[error(transparent)]
     Energy(#[from] EnergyError),
 }
@@ -73,22 +85,28 @@ pub enum LandscapeError {
 /// What produced an output: recorded in every CSV header, JSON file and picture caption.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Provenance {
+    /// The version of the program that produced it.
     pub hotmesh_version: String,
     /// `Display` of each spec, and the spec itself.
     pub specs: Vec<String>,
+    /// The specs themselves.
     pub spec_values: Vec<EnergySpec>,
     /// `f64`, `mpfr:256`, `exact`.
     pub precision: String,
+    /// The connectivity the moved vertex was evaluated with.
     pub connectivity: Connectivity,
+    /// The vertex moved.
     pub vertex: usize,
     /// What the mesh was (a file, or the name of a built-in mesh).
     pub input: String,
+    /// The seed of any randomness (None: none used).
     pub seed: Option<u64>,
     /// Anything else worth knowing (e.g. "Delaunay ignores the unequal weights").
     pub notes: Vec<String>,
 }
 
 impl Provenance {
+    /// The provenance of a sweep of `vertex` of `input` in the scalar `S`, for `specs`.
     pub fn new<S: Scalar>(input: &str, vertex: VertexId, specs: &[EnergySpec], connectivity: Connectivity) -> Self {
         Provenance {
             hotmesh_version: env!("CARGO_PKG_VERSION").to_string(),

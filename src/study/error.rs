@@ -11,27 +11,42 @@ pub enum StudyError {
     /// A step, named, and why it failed (printed as the chain `what: why`).
     #[error("{what}")]
     Step {
+        /// The step.
         what: String,
+        /// Why it failed.
         #[source]
         source: Box<StudyError>,
     },
     /// An experiment spec that names what its mesh does not have, or a name that is a path.
     #[error("{0}")]
     Spec(String),
+    /// An experiment name that is neither bundled nor a file.
     #[error("no experiment named {name:?} (and no such file); bundled: {}", bundled.join(", "))]
-    UnknownExperiment { name: String, bundled: Vec<String> },
+    UnknownExperiment {
+        /// The name given.
+        name: String,
+        /// The bundled experiments' names.
+        bundled: Vec<String>,
+    },
+    /// Reading or writing a study's files.
     #[error(transparent)]
     Io(#[from] std::io::Error),
+    /// A mesh file.
     #[error(transparent)]
     Input(#[from] crate::io::IoError),
+    /// A JSON spec or report.
     #[error(transparent)]
     Json(#[from] serde_json::Error),
+    /// A mesh built from arrays.
     #[error(transparent)]
     Mesh(#[from] crate::mesh::MeshError),
+    /// An energy evaluation.
     #[error(transparent)]
     Energy(#[from] crate::energy::EnergyError),
+    /// A sweep or barrier analysis.
     #[error(transparent)]
     Landscape(#[from] crate::landscape::LandscapeError),
+    /// A picture.
     #[error(transparent)]
     Plot(#[from] crate::plot::PlotError),
 }
@@ -48,7 +63,9 @@ pub type Result<T, E = StudyError> = std::result::Result<T, E>;
 
 /// Names the step that failed (the studies' counterpart of anyhow's `Context`).
 pub trait Context<T> {
+    /// The error, as the step `what` that failed.
     fn context(self, what: &str) -> Result<T>;
+    /// [`Context::context`] with the name computed only on failure.
     fn with_context(self, what: impl FnOnce() -> String) -> Result<T>;
 }
 
