@@ -7,6 +7,7 @@ use crate::mesh::{LabeledMesh, VertexId};
 /// What to draw over a contour map.
 #[derive(Clone, Debug, Default)]
 pub struct Overlay {
+    /// Mesh edges to draw, as segments.
     pub edges: Vec<([f64; 2], [f64; 2])>,
     /// A closed polygon (the kernel), drawn as a dashed-looking thick outline.
     pub kernel: Vec<[f64; 2]>,
@@ -38,6 +39,7 @@ impl Overlay {
 /// Options of [`contour_map`](super::contour_map).
 #[derive(Clone, Debug)]
 pub struct ContourOptions {
+    /// The title above the map.
     pub title: String,
     /// Number of isolines.
     pub levels: usize,
@@ -56,23 +58,32 @@ impl Default for ContourOptions {
 /// One curve of a [`curve_plot`](super::curve_plot).
 #[derive(Clone, Debug)]
 pub struct Series {
+    /// The legend entry.
     pub label: String,
+    /// The abscissae.
     pub x: Vec<f64>,
+    /// The ordinates (None: no value there, a gap in the curve).
     pub y: Vec<Option<f64>>,
 }
 
 /// Options of [`curve_plot`](super::curve_plot).
 #[derive(Clone, Debug)]
 pub struct CurveOptions {
+    /// The title above the plot.
     pub title: String,
+    /// The x axis label.
     pub x_label: String,
+    /// The y axis label.
     pub y_label: String,
+    /// A logarithmic x axis.
     pub log_x: bool,
     /// Plot `log10 |y|` (for blow-up curves).
     pub log_abs_y: bool,
+    /// Picture size in pixels.
     pub size: (u32, u32),
     /// Points to mark (a witness), with labels.
     pub marks: Vec<([f64; 2], String)>,
+    /// A line of provenance under the plot.
     pub caption: String,
 }
 
@@ -96,6 +107,7 @@ impl Default for CurveOptions {
 pub struct MeshPlotOptions {
     /// Picture size in pixels.
     pub width: u32,
+    /// See `width`.
     pub height: u32,
     /// The margin around the fitted bounds, as a fraction of their larger side.
     pub margin: f64,
@@ -121,17 +133,24 @@ impl Default for MeshPlotOptions {
 /// One labelled point of a [`scatter_plot`](super::scatter_plot).
 #[derive(Clone, Debug)]
 pub struct LabeledPoint {
+    /// The label drawn beside the dot.
     pub label: String,
+    /// Its x.
     pub x: f64,
+    /// Its y.
     pub y: f64,
 }
 
 /// Options of [`scatter_plot`](super::scatter_plot): log-log axes, one labelled dot per point.
 #[derive(Clone, Debug)]
 pub struct ScatterOptions {
+    /// The title above the plot.
     pub title: String,
+    /// The x axis label.
     pub x_label: String,
+    /// The y axis label.
     pub y_label: String,
+    /// Picture size in pixels.
     pub size: (u32, u32),
 }
 
