@@ -105,9 +105,9 @@ impl Default for CurveOptions {
 /// What to draw.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MeshPlotOptions {
-    /// Picture size in pixels.
+    /// Picture width in pixels.
     pub width: u32,
-    /// See `width`.
+    /// Picture height in pixels.
     pub height: u32,
     /// The margin around the fitted bounds, as a fraction of their larger side.
     pub margin: f64,
