@@ -86,12 +86,26 @@ impl DomainSpec {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum GenerateError {
+    /// A vertex count below what the boundary alone needs.
     #[error("{requested} vertices are too few: the boundary alone needs about {boundary}")]
-    TooFew { requested: usize, boundary: usize },
+    TooFew {
+        /// The count asked for.
+        requested: usize,
+        /// About how many the boundary needs.
+        boundary: usize,
+    },
+    /// A jitter outside `[0, 1)`.
     #[error("jitter must be finite and in [0, 1), got {0}")]
     Jitter(f64),
+    /// The refinement could not come within 5% of the count.
     #[error("the refinement got {got} vertices, not within 5% of the {requested} requested")]
-    Missed { requested: usize, got: usize },
+    Missed {
+        /// The count asked for.
+        requested: usize,
+        /// The count it reached.
+        got: usize,
+    },
+    /// The domain's constrained triangulation failed.
     #[error("the domain cannot be triangulated: {0}")]
     Cdt(#[from] CdtError),
 }

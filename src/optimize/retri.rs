@@ -16,6 +16,7 @@ use crate::mesh::{LabeledMesh, Labels};
 use crate::regular::{repair, RepairReport};
 use serde::Serialize;
 
+/// How a method re-triangulates moved labels (see the module page).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
@@ -29,19 +30,24 @@ pub enum Retriangulator {
 /// What one re-triangulation did.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Retriangulated {
+    /// The flips it made.
     pub flips: usize,
     /// Hidden vertices of the result (only `ConvexHull` hides any).
     pub hidden: usize,
+    /// Whether the triangles changed.
     pub changed: bool,
     /// The `regular::repair` report (only with `ConvexHull`).
     pub repair: Option<RepairReport>,
 }
 
+/// Why a re-triangulation rejected the moved labels.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum Rejected {
+    /// Flips cannot make the labels regular in the domain (a fold, or a non-convex quadrilateral).
     #[error("the trial labels cannot be triangulated in the domain: {0:?}")]
     Stuck(Stuck),
+    /// `regular::repair` failed (its message).
     #[error("regular triangulation: {0}")]
     Regular(String),
 }

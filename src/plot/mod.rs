@@ -45,23 +45,38 @@ pub(crate) fn checked_axis(axis: &str, lo: f64, hi: f64) -> Result<(f64, f64), S
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum PlotError {
+    /// An extension other than .svg or .png.
     #[error("{}: unknown picture format (expected .svg or .png)", path.display())]
-    UnknownFormat { path: std::path::PathBuf },
+    UnknownFormat {
+        /// The picture's path.
+        path: std::path::PathBuf,
+    },
+    /// The drawing library failed.
     #[error("{}: cannot draw: {message}", path.display())]
     Draw {
+        /// The picture's path.
         path: std::path::PathBuf,
+        /// Its message.
         message: String,
     },
+    /// The picture could not be written.
     #[error("{}: cannot write: {source}", path.display())]
     Io {
+        /// The picture's path.
         path: std::path::PathBuf,
+        /// The operating system's error.
         #[source]
         source: std::io::Error,
     },
+    /// A mesh without vertices.
     #[error("nothing to draw: the mesh has no vertices")]
     Empty,
+    /// The crate was built without the `plot` feature.
     #[error("{}: hotmesh was built without its `plot` feature, so it draws no pictures", path.display())]
-    NotBuilt { path: std::path::PathBuf },
+    NotBuilt {
+        /// The picture's path.
+        path: std::path::PathBuf,
+    },
 }
 
 /// Whether this build draws pictures (the `plot` feature).

@@ -85,12 +85,28 @@ use tds::{Tds, VertexHandle, NIL};
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum RegularError {
+    /// Not one weight per point.
     #[error("{got} weights for {expected} points")]
-    WeightCount { got: usize, expected: usize },
+    WeightCount {
+        /// Weights given.
+        got: usize,
+        /// Points given.
+        expected: usize,
+    },
+    /// A coordinate or weight that is NaN or infinite.
     #[error("point {index}: {what} is not finite ({value})")]
-    NotFinite { index: usize, what: &'static str, value: f64 },
+    NotFinite {
+        /// The point.
+        index: usize,
+        /// "a coordinate" or "the weight".
+        what: &'static str,
+        /// The value.
+        value: f64,
+    },
+    /// More points than the triangulation's 32-bit indices hold.
     #[error("too many points ({0}); at most 2^32 - 2 are supported")]
     TooMany(usize),
+    /// The result is not a valid mesh (a bug if it happens; reported, not hidden).
     #[error(transparent)]
     Mesh(#[from] MeshError),
 }
