@@ -24,6 +24,7 @@ pub const RESIDUAL_TOL: f64 = 1e-10;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
+/// How a Poisson system was solved.
 pub enum SolverMethod {
     /// A sparse Cholesky factorization (faer, nested-dissection order, by default).
     Cholesky,
@@ -31,15 +32,18 @@ pub enum SolverMethod {
     ConjugateGradient,
 }
 
+/// A Dirichlet Poisson solve's solution and what it took.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct PoissonSolution {
     /// One value per vertex: `g` on the boundary, the solve inside.
     pub u: Vec<f64>,
+    /// Cholesky, or CG where Cholesky found the system not positive definite.
     pub method: SolverMethod,
     /// The back end that produced `u`.
     pub backend: Backend,
     /// `‖A u_I − b‖₂ / ‖b‖₂` (absolute when `b = 0`), recomputed after the solve.
     pub residual: f64,
+    /// CG's iterations, when CG ran.
     pub cg_iterations: Option<usize>,
     /// Entries of the Cholesky factor `L`, diagonal included (its fill), when one was computed.
     pub factor_nnz: Option<usize>,
@@ -47,6 +51,7 @@ pub struct PoissonSolution {
     pub ordering: Option<FillOrdering>,
     /// Edges with `⋆1 ≤ 0`.
     pub nonpositive_star1: usize,
+    /// The unknowns: interior vertices.
     pub n_interior: usize,
     /// The solve's stages and their wall times (the residual check last).
     pub stages: Vec<Stage>,
@@ -55,7 +60,9 @@ pub struct PoissonSolution {
 /// The assembled Dirichlet system `A u_I = b` on the interior vertices.
 #[derive(Clone, Debug)]
 pub struct DirichletSystem {
+    /// `A`: the Laplacian's interior rows and columns.
     pub matrix: SpdMatrix,
+    /// `b`: the source, minus the boundary values' contribution.
     pub rhs: Vec<f64>,
     /// `interior[k]`: the vertex of unknown `k` (increasing vertex ids).
     pub interior: Vec<usize>,

@@ -37,12 +37,15 @@ pub struct HodgeStars<S> {
 }
 
 impl<S: Scalar> HodgeStars<S> {
+    /// `⋆0` of vertex `v`: its (signed) power-cell area.
     pub fn star0(&self, v: VertexId) -> &S {
         &self.star0[v.index()]
     }
+    /// `⋆1` of edge `e`: its dual edge's signed length over its length.
     pub fn star1(&self, e: EdgeId) -> &S {
         &self.star1[e.index()]
     }
+    /// `⋆2` of triangle `t`: one over its area.
     pub fn star2(&self, t: TriangleId) -> &S {
         &self.star2[t.index()]
     }
@@ -76,8 +79,11 @@ pub fn finite_hodge_stars(mesh: &LabeledMesh) -> Result<HodgeStars<f64>, DecErro
 /// ([`super::dec_error`]) differentiates this same kernel in dual numbers.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TriangleStars<S> {
+    /// Each corner's share of its vertex's `⋆0`.
     pub star0: [S; 3],
+    /// Each edge's share of its `⋆1` (edge `k` opposite corner `k`).
     pub star1: [S; 3],
+    /// `⋆2`: one over the area.
     pub star2: S,
 }
 

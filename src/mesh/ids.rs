@@ -9,12 +9,16 @@ macro_rules! id_type {
         pub struct $name(pub u32);
 
         impl $name {
+            /// The index as a `usize`, for slices.
             #[inline(always)]
             pub fn index(self) -> usize {
                 self.0 as usize
             }
+            /// The id of index `i` (below 2³²: the constructors of meshes and triangulations
+            /// refuse more).
             #[inline(always)]
             pub fn new(i: usize) -> Self {
+                debug_assert!(i <= u32::MAX as usize, "an index beyond 32 bits");
                 $name(i as u32)
             }
         }

@@ -102,16 +102,20 @@ pub trait Scalar:
     /// A short name for reports: `f64`, `mpfr:256`, `exact`, `dual`.
     fn precision_name() -> String;
 
+    /// `0`.
     fn zero() -> Self {
         Self::from_f64(0.0)
     }
+    /// `1`.
     fn one() -> Self {
         Self::from_f64(1.0)
     }
+    /// A small integer (the formulas' coefficients), exactly.
     fn from_i64(n: i64) -> Self {
         // Every integer we use (small coefficients) is exact in f64.
         Self::from_f64(n as f64)
     }
+    /// Whether [`Scalar::sign`] says zero.
     fn is_zero(&self) -> bool {
         self.sign() == Ordering::Equal
     }
@@ -131,6 +135,7 @@ pub trait Scalar:
     fn square(&self) -> Self {
         self.clone() * self.clone()
     }
+    /// `x * x * x`.
     fn cube(&self) -> Self {
         self.square() * self.clone()
     }
@@ -147,6 +152,7 @@ pub trait Scalar:
     fn is_finite_scalar(&self) -> bool {
         self.to_f64().is_finite()
     }
+    /// `|x|`, through [`Scalar::sign`] (so exact types stay exact).
     fn abs_value(&self) -> Self {
         if self.sign() == Ordering::Less {
             -self.clone()
@@ -178,6 +184,7 @@ pub trait Scalar:
 
 /// Scalars with a square root (everything but [`Exact`]).
 pub trait Real: Scalar {
+    /// `√x`, rounded as the type rounds.
     fn sqrt_real(&self) -> Self;
 }
 
