@@ -70,6 +70,7 @@ pub enum Method {
 }
 
 impl Method {
+    /// Every method (num-dual's `Dual`, the reference, last).
     pub const ALL: [Method; 7] = [
         Method::Analytic,
         Method::Fwd,
@@ -94,6 +95,7 @@ impl Method {
         }
     }
 
+    /// The name in reports and `--method`.
     pub fn name(self) -> &'static str {
         match self {
             Method::Analytic => "analytic",
@@ -112,15 +114,20 @@ impl Method {
 #[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Wrt {
+    /// The vertex positions.
     Positions,
+    /// The vertex weights.
     Weights,
+    /// Both.
     All,
 }
 
 impl Wrt {
+    /// Whether the positions are included.
     pub fn positions(self) -> bool {
         matches!(self, Wrt::Positions | Wrt::All)
     }
+    /// Whether the weights are included.
     pub fn weights(self) -> bool {
         matches!(self, Wrt::Weights | Wrt::All)
     }
@@ -129,6 +136,7 @@ impl Wrt {
 /// An energy and its gradient, per vertex, in scalar `S`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct GradientOf<S> {
+    /// The energy.
     pub value: S,
     /// `∂E/∂(x_v, y_v)`; zero for fixed vertices, empty when positions are excluded.
     pub grad_x: Vec<[S; 2]>,
@@ -386,6 +394,7 @@ fn gather_direction(mesh: &LabeledMesh, wrt: Wrt, direction: &[f64], t: Triangle
 /// A gradient and a Hessian-vector product at the same point.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct HessianVectorProduct {
+    /// The energy and its gradient.
     pub gradient: Gradient,
     /// `H d`, laid out like [`Gradient::flat`] for the `wrt` given.
     pub hv: Vec<f64>,

@@ -72,13 +72,16 @@ impl Default for LoadOptions {
 /// A loaded mesh, what normalization changed, and the notices collected while reading.
 #[derive(Clone, Debug)]
 pub struct Loaded {
+    /// The mesh, oriented counter-clockwise.
     pub mesh: LabeledMesh,
+    /// What orienting it changed.
     pub orientation: OrientationReport,
     /// Notices: ignored elements, fanned polygons, zero-area triangles, unused vertices, flips.
     /// Each starts with `path:line: ` where a line is known.
     pub warnings: Vec<String>,
     /// What was read, e.g. `reference format: HOT_fig1_{points,weights,triangles}.txt`.
     pub source: String,
+    /// The format it was read as.
     pub format: Format,
     /// Where each triangle and vertex was read, for messages about them after loading.
     pub locations: Locations,
@@ -150,11 +153,15 @@ pub fn load_points(path: impl AsRef<Path>, options: &LoadOptions) -> Result<(Vec
 /// A named per-vertex or per-triangle array for writers that carry fields.
 #[derive(Clone, Copy, Debug)]
 pub struct Field<'a> {
+    /// Its name in the file.
     pub name: &'a str,
+    /// Per vertex or per triangle.
     pub location: FieldLocation,
+    /// One value per vertex or triangle.
     pub values: &'a [f64],
 }
 
+/// Whether a field has one value per vertex or per triangle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FieldLocation {
     /// One value per vertex.
@@ -164,6 +171,7 @@ pub enum FieldLocation {
 }
 
 impl<'a> Field<'a> {
+    /// A per-vertex field.
     pub fn point(name: &'a str, values: &'a [f64]) -> Self {
         Field {
             name,
@@ -171,6 +179,7 @@ impl<'a> Field<'a> {
             values,
         }
     }
+    /// A per-triangle field.
     pub fn cell(name: &'a str, values: &'a [f64]) -> Self {
         Field {
             name,

@@ -25,9 +25,13 @@ use std::time::Instant;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
+/// A classical smoother (see the module page).
 pub enum Smoother {
+    /// Each vertex to its cell's centroid.
     Lloyd,
+    /// Each vertex to the area-weighted mean of its triangles' circumcenters.
     Odt,
+    /// Each vertex to the mean of its neighbours.
     Laplacian,
 }
 
@@ -42,8 +46,10 @@ impl Smoother {
     }
 }
 
+/// How long a smoother runs and what spacing it keeps.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct SmoothOptions {
+    /// The iteration cap.
     pub iters: usize,
     /// Stop when no vertex moves more than `tol` mean edge lengths.
     pub tol: f64,
