@@ -28,7 +28,9 @@ pub struct BarrierOptions {
     pub steps: usize,
     /// `δ_0` as a fraction of the distance from the target to the kernel's centroid.
     pub start_fraction: f64,
+    /// Whether the approach sequences run in parallel (the same values either way).
     pub parallel: bool,
+    /// The input's name, for the provenance.
     pub input: String,
 }
 
@@ -43,6 +45,7 @@ impl Default for BarrierOptions {
 pub struct BarrierProbe {
     /// `kernel vertex`, `kernel edge midpoint`, `root of p_ij`.
     pub kind: String,
+    /// The probed point.
     pub target: [f64; 2],
     /// Exact coordinates where the target is rational.
     pub target_exact: Option<[String; 2]>,
@@ -52,16 +55,22 @@ pub struct BarrierProbe {
     pub q_values: Vec<f64>,
     /// Thm 6.2's prediction for `t`: finite iff every `q` above vanishes.
     pub theorem_finite: bool,
+    /// The measured approach to the target.
     pub approach: ApproachSweep,
 }
 
 /// Everything [`barrier_analysis`] found.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct BarrierReport {
+    /// What produced it.
     pub provenance: Provenance,
+    /// The kernel's corners, exactly (fractions).
     pub kernel_exact: Vec<[String; 2]>,
+    /// The same corners in f64.
     pub kernel: Vec<[f64; 2]>,
+    /// `p_ij` of each link edge.
     pub polynomials: Vec<BarrierPolynomial>,
+    /// Every probed point and its approach.
     pub probes: Vec<BarrierProbe>,
 }
 
@@ -338,6 +347,7 @@ impl VertexLabels<Exact> for ExactLabels {
 pub struct CornerCase {
     /// The corner, exactly and as f64.
     pub corner: [String; 2],
+    /// See `corner`.
     pub corner_f64: [f64; 2],
     /// The link edges `(i, j)` whose line holds the corner (at least two at a corner).
     pub lines: Vec<(usize, usize)>,
@@ -348,6 +358,7 @@ pub struct CornerCase {
     pub normal: [String; 2],
     /// Which weights the search solved for, and the resulting weights (exact fractions).
     pub weighting: String,
+    /// See `weighting`.
     pub weights: Vec<String>,
     /// Every interior edge locally regular at the vertex's own position (exactly).
     pub regular: bool,

@@ -24,15 +24,20 @@ pub enum Lines {
     Uniform(usize),
 }
 
+/// How a convexity probe samples.
 #[derive(Clone, Debug)]
 pub struct ConvexityOptions {
+    /// Which lines through the center it samples.
     pub lines: Lines,
     /// Each line is sampled on `[-half_length, half_length]` (in units of the direction).
     pub half_length: f64,
     /// About this many samples per line (rounded so the step is a power of two).
     pub samples: usize,
+    /// The connectivity each sample is evaluated with.
     pub connectivity: Connectivity,
+    /// Whether the samples are evaluated in parallel (the same values either way).
     pub parallel: bool,
+    /// The input's name, for the provenance.
     pub input: String,
     /// Only sample strictly inside this convex polygon (counter-clockwise), e.g. the kernel, so
     /// that a second difference never straddles a barrier.
@@ -58,12 +63,17 @@ impl Default for ConvexityOptions {
 pub struct ConvexityWitness {
     /// `P - h u`, `P`, `P + h u` (exact f64 values).
     pub points: [[f64; 2]; 3],
+    /// `u`.
     pub direction: [f64; 2],
+    /// `h`.
     pub step: f64,
+    /// The energies at the three points, in f64.
     pub values_f64: [f64; 3],
+    /// Their second difference in f64.
     pub second_difference_f64: f64,
     /// `E(P-hu) - 2E(P) + E(P+hu)` in exact rational arithmetic, as a fraction.
     pub second_difference_exact: String,
+    /// The exact second difference rounded to f64.
     pub second_difference_exact_f64: f64,
     /// Whether the exact second difference is negative (the witness is confirmed).
     pub confirmed: bool,
@@ -72,8 +82,11 @@ pub struct ConvexityWitness {
 /// The result of a probe: the samples (for plotting) and the best confirmed witness.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct ConvexityReport {
+    /// What produced it.
     pub provenance: Provenance,
+    /// The point the lines go through.
     pub center: [f64; 2],
+    /// Each line's direction.
     pub directions: Vec<[f64; 2]>,
     /// `t` values of the samples (the same on every line).
     pub t: Vec<f64>,
@@ -81,6 +94,7 @@ pub struct ConvexityReport {
     pub values: Vec<Vec<Option<f64>>>,
     /// How many f64 second differences were negative beyond rounding.
     pub negative_candidates: usize,
+    /// The best witness the exact check confirmed, if any.
     pub witness: Option<ConvexityWitness>,
 }
 

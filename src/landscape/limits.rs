@@ -8,24 +8,40 @@ use serde::{Deserialize, Serialize};
 #[serde(tag = "kind", rename_all = "kebab-case")]
 pub enum Limit {
     /// Converges; `value` is the last value, `tail` an estimate of `|value - limit|`.
-    Finite { value: f64, tail: f64 },
+    Finite {
+        /// The last value.
+        value: f64,
+        /// The estimate of its distance from the limit (an estimate, not a bound).
+        tail: f64,
+    },
     /// `|E| ~ δ^-rate → ∞` with a fixed sign.
-    PlusInfinity { rate: f64 },
-    MinusInfinity { rate: f64 },
+    PlusInfinity {
+        /// The fitted rate.
+        rate: f64,
+    },
+    /// `E ~ −δ^-rate → −∞`.
+    MinusInfinity {
+        /// The fitted rate.
+        rate: f64,
+    },
     /// Neither test was conclusive (e.g. a logarithmic divergence, or too few defined values).
     Unclear,
 }
 
 impl Limit {
+    /// Whether the verdict is a finite limit.
     pub fn is_finite(&self) -> bool {
         matches!(self, Limit::Finite { .. })
     }
+    /// Whether it is +∞.
     pub fn is_plus_infinity(&self) -> bool {
         matches!(self, Limit::PlusInfinity { .. })
     }
+    /// Whether it is −∞.
     pub fn is_minus_infinity(&self) -> bool {
         matches!(self, Limit::MinusInfinity { .. })
     }
+    /// One line for reports.
     pub fn short(&self) -> String {
         match self {
             Limit::Finite { value, tail } => format!("finite → {value:.10e} (extrapolated tail {tail:.1e})"),
@@ -39,6 +55,7 @@ impl Limit {
 /// The verdict on one approach sequence, with the measurements it rests on.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ApproachVerdict {
+    /// The verdict.
     pub limit: Limit,
     /// Least-squares slope of `ln|E|` against `ln δ` over the tail.
     pub value_slope: f64,
