@@ -91,6 +91,7 @@ impl Manufactured {
         Ok(())
     }
 
+    /// The solution at `p`.
     pub fn u(self, p: [f64; 2]) -> f64 {
         self.u_at(p[0], p[1])
     }
@@ -136,6 +137,7 @@ pub fn polar_angle<D: DualNum<Primitive = f64> + Copy>(x: D, y: D) -> D {
 /// ([`Solution::u_at`]); `f` and the gradients come from it by dual numbers. The built-in
 /// problems ([`Manufactured`]) and the user's expressions ([`super::expr::Expr`]) are both.
 pub trait Solution: Sync {
+    /// `u(x, y)` in any dual number over f64 (so its derivatives come for free).
     fn u_at<D: DualNum<Primitive = f64> + Copy>(&self, x: D, y: D) -> D;
     /// A name for messages.
     fn describe(&self) -> String;
@@ -147,9 +149,11 @@ pub trait Solution: Sync {
         // Dual2's v2 is the second derivative itself (not half of it).
         -(uxx + uyy)
     }
+    /// `u` at `p`, in f64.
     fn u(&self, p: [f64; 2]) -> f64 {
         self.u_at(p[0], p[1])
     }
+    /// `f = −Δu` at `p`, in f64.
     fn f(&self, p: [f64; 2]) -> f64 {
         self.f_at(p[0], p[1])
     }
@@ -216,7 +220,9 @@ impl Solution for super::expr::Expr {
 /// A built-in problem or the user's expression: what `poisson` solves.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Problem {
+    /// One of the built-in manufactured solutions.
     Builtin(Manufactured),
+    /// The user's expression for `u`.
     Expr(super::expr::Expr),
 }
 
@@ -265,6 +271,8 @@ pub struct ErrorNorms {
     pub nonpositive_star0_interior: usize,
 }
 
+/// The error `e_v = u_h(v) − u(v)` of the DEC solution `u_h` against `problem`'s `u`, in the
+/// norms of [`ErrorNorms`].
 pub fn error_norms(mesh: &LabeledMesh, stars: &HodgeStars<f64>, u_h: &[f64], problem: impl Solution) -> ErrorNorms {
     let boundary = mesh.topology.boundary_vertex_mask();
     let mut referenced = vec![false; mesh.n_vertices()];
@@ -408,23 +416,33 @@ pub fn unit_square_mesh(n: usize, jitter: f64, seed: u64) -> LabeledMesh {
     crate::testmeshes::delaunay(&pts, None).expect("grid points triangulate")
 }
 
+/// One level of a convergence study.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct ConvergenceRow {
+    /// Grid cells per side.
     pub n: usize,
     /// `1/n`.
     pub h: f64,
+    /// The mesh's vertices.
     pub n_vertices: usize,
+    /// The errors at this level.
     pub norms: ErrorNorms,
 }
 
+/// A convergence study: the errors level by level and the fitted orders.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ConvergenceReport {
+    /// The problem solved.
     pub problem: Manufactured,
+    /// The grids' jitter.
     pub jitter: f64,
+    /// The jitter's seed.
     pub seed: u64,
+    /// Every level.
     pub rows: Vec<ConvergenceRow>,
     /// Least-squares slope of `log(error)` against `log(h)`.
     pub order_l2: f64,
+    /// The same for the max error.
     pub order_max: f64,
 }
 

@@ -17,28 +17,38 @@ use crate::mesh::LabeledMesh;
 use crate::scalar::{Exact, Scalar};
 use serde::Serialize;
 
+/// What `hotmesh dec` reports of a mesh's Hodge stars: sums with rigorous bounds and the
+/// non-positive stars, decided exactly.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct StarSummary {
+    /// Vertices.
     pub n_vertices: usize,
+    /// Edges.
     pub n_edges: usize,
+    /// Triangles.
     pub n_triangles: usize,
     /// `Σ_v ⋆0(v)` (sum in vertex order) and a rigorous bound on its error.
     pub star0_sum: f64,
+    /// See `star0_sum`.
     pub star0_sum_bound: f64,
     /// `Σ_v |⋆0(v)|`, and its bound.
     pub star0_abs_sum: f64,
+    /// See `star0_abs_sum`.
     pub star0_abs_sum_bound: f64,
     /// `Σ_Δ |a(Δ)|`, the area the mesh covers when it is not inverted, and its bound.
     pub mesh_area: f64,
+    /// See `mesh_area`.
     pub mesh_area_bound: f64,
     /// How many stars' signs the f64 running bound could not decide, so that the exact stars
     /// decided them (the lists below are exact either way).
     pub signs_decided_exactly: usize,
     /// Vertices used by a triangle with `⋆0 ≤ 0`, and how many of them are interior.
     pub nonpositive_star0: Vec<usize>,
+    /// See `nonpositive_star0`.
     pub nonpositive_star0_interior: usize,
     /// Edges with `⋆1 ≤ 0`, and how many of them are on the boundary.
     pub nonpositive_star1: Vec<usize>,
+    /// See `nonpositive_star1`.
     pub nonpositive_star1_boundary: usize,
     /// Triangles with `⋆2 ≤ 0` (inverted: `⋆2 = 1/a` with the signed area).
     pub nonpositive_star2: Vec<usize>,

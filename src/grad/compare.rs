@@ -60,6 +60,7 @@ pub struct Row {
     /// The largest local relative error over the reference's triangles, and that triangle's
     /// shape factor.
     pub worst_local_error: Option<f64>,
+    /// See `worst_local_error`.
     pub worst_triangle_shape: Option<f64>,
     /// The largest ratio of a triangle's local error to its local budget ([`local_budget`]) over
     /// the reference's triangles: at most 1 when every one is within its budget. The local budget
@@ -127,26 +128,34 @@ impl Reference {
 /// The table.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Table {
+    /// The energy differentiated.
     pub spec: String,
+    /// The mesh's vertices.
     pub n_vertices: usize,
+    /// Its triangles.
     pub n_triangles: usize,
     /// One energy evaluation (f64, parallel), best of the repeats, seconds.
     pub energy_seconds: f64,
     /// The largest shape factor over the mesh.
     pub max_shape: f64,
+    /// rayon's threads during the timings.
     pub threads: usize,
+    /// Timing repeats per method.
     pub repeats: usize,
     /// What the errors were measured against, and on how many triangles.
     pub reference: Reference,
+    /// See `reference`.
     pub reference_triangles: usize,
     /// The exact reference's wall time, seconds (once).
     pub reference_seconds: f64,
+    /// One row per method.
     pub rows: Vec<Row>,
 }
 
 /// What to compare.
 #[derive(Clone, Debug)]
 pub struct Options {
+    /// The methods compared, in the table's order.
     pub methods: Vec<Method>,
     /// Timing repeats per method (the best is reported).
     pub repeats: usize,

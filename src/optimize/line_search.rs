@@ -64,6 +64,7 @@ pub enum SearchRule {
 }
 
 impl SearchRule {
+    /// The name in logs.
     pub fn name(self) -> &'static str {
         match self {
             SearchRule::None => "none",
@@ -76,19 +77,26 @@ impl SearchRule {
 
 /// One evaluated point of the line: `φ(α)`, `φ'(α)` and whatever the caller wants back.
 pub struct Point<T> {
+    /// The step `α`.
     pub alpha: f64,
+    /// `φ(α)`.
     pub value: f64,
+    /// `φ'(α)`.
     pub deriv: f64,
+    /// What the caller's evaluation returned with it (e.g. the trial mesh).
     pub payload: T,
 }
 
 /// What [`strong_wolfe`] found. `point` is `None` when no step with sufficient decrease was
 /// found.
 pub struct Outcome<T> {
+    /// The accepted point.
     pub point: Option<Point<T>>,
+    /// Evaluations spent.
     pub evals: usize,
     /// Both strong Wolfe conditions hold at `point`.
     pub strong_wolfe: bool,
+    /// The rule that accepted the point.
     pub rule: SearchRule,
 }
 
