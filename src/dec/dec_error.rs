@@ -77,6 +77,7 @@ impl ErrorNorm {
             ErrorNorm::Power(p) => j.powf(1.0 / p as f64),
         }
     }
+    /// The name in reports and `--goal`.
     pub fn name(self) -> String {
         match self {
             ErrorNorm::L2 => "l2".into(),
@@ -103,7 +104,9 @@ impl std::str::FromStr for ErrorNorm {
 /// The DEC error of one problem in one norm: what `dec-error` minimizes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 pub struct DecErrorGoal {
+    /// The problem with a known solution.
     pub problem: Manufactured,
+    /// The norm of its error.
     pub norm: ErrorNorm,
 }
 

@@ -51,6 +51,7 @@ impl Graph {
         Graph { start, adjacent }
     }
 
+    /// The number of rows and columns.
     pub fn n(&self) -> usize {
         self.start.len() - 1
     }

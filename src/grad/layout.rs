@@ -41,6 +41,7 @@ pub struct Renumbering {
     pub applied: bool,
     /// [`index_spread`] of the input and of the result.
     pub spread_before: f64,
+    /// See `spread_before`.
     pub spread_after: f64,
     /// `order[new] = old` when applied (new vertex `i` is input vertex `order[i]`).
     #[serde(skip)]

@@ -17,6 +17,7 @@ pub type Inputs = [f64; 9];
 /// A gradient method on one triangle: inputs and sign factors to value and 9 partials.
 pub type Kernel = fn(&Inputs, &EnergySpec, [i8; 3]) -> Result<(f64, Inputs), ZeroArea>;
 
+/// A local kernel's 9 inputs as 3 positions and 3 weights.
 pub fn unpack<S: Scalar>(v: &[S; 9]) -> ([[S; 2]; 3], [S; 3]) {
     (
         [
@@ -28,6 +29,7 @@ pub fn unpack<S: Scalar>(v: &[S; 9]) -> ([[S; 2]; 3], [S; 3]) {
     )
 }
 
+/// 3 positions and 3 weights as a local kernel's 9 inputs (the order of `unpack`).
 pub fn pack(x: &[[f64; 2]; 3], w: &[f64; 3]) -> Inputs {
     [
         x[0][0], x[0][1], x[1][0], x[1][1], x[2][0], x[2][1], w[0], w[1], w[2],

@@ -22,7 +22,9 @@ use std::cmp::Ordering;
 pub struct BarrierPolynomial {
     /// The link edge `(i, j)` as the patch orients it.
     pub link_edge: (usize, usize),
+    /// The edge's first vertex, `x_i`.
     pub a: [f64; 2],
+    /// Its second, `x_j`.
     pub b: [f64; 2],
     /// `w_i, w_j, w_k`.
     pub weights: [f64; 3],

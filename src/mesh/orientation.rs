@@ -13,6 +13,7 @@ pub struct OrientationReport {
     pub inverted: Vec<TriangleId>,
     /// Triangles of zero area (their orientation is undefined; left as they were).
     pub degenerate: Vec<TriangleId>,
+    /// Connected components of the orientation (one per piece of the mesh).
     pub components: usize,
 }
 

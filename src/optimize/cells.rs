@@ -18,6 +18,7 @@ use crate::geometry::grid::{bounding_box, BoxGrid};
 use crate::mesh::LabeledMesh;
 use rayon::prelude::*;
 
+/// A point.
 pub type P = [f64; 2];
 
 /// The weighted circumcenter of triangle `t` (the crate's one formula,
@@ -133,6 +134,7 @@ pub enum Sample {
 }
 
 impl Stars {
+    /// The view of `mesh`, with the spacing sampled once per triangle where a field is given.
     pub fn new(mesh: &LabeledMesh, field: Option<(&SizingField, Sample)>) -> Self {
         let n = mesh.n_vertices();
         let topo = &mesh.topology;
@@ -216,6 +218,7 @@ pub struct DomainBoundary {
 }
 
 impl DomainBoundary {
+    /// The boundary of `mesh`'s domain.
     pub fn of(mesh: &LabeledMesh) -> Self {
         let edges: Vec<[P; 2]> = mesh.topology.boundary_vertex_pairs().iter().map(|e| e.map(|v| mesh.labels.points[v])).collect();
         let boxes: Vec<_> = edges.iter().map(|e| bounding_box(e)).collect();

@@ -111,6 +111,7 @@ impl FlipMesh {
         self.nb[t as usize].into_iter().filter(move |&u| live && u != NONE)
     }
 
+    /// Triangle slots, dead ones included.
     pub fn n_slots(&self) -> usize {
         self.tri.len()
     }
@@ -140,6 +141,7 @@ impl FlipMesh {
         Topology::from_adjacency_unchecked(self.n_vertices, triangles, &neighbors)
     }
 
+    /// The live triangles and `labels` as a mesh.
     pub fn to_mesh(&self, labels: &Labels) -> LabeledMesh {
         LabeledMesh { topology: std::sync::Arc::new(self.topology()), labels: labels.clone() }
     }
@@ -155,6 +157,7 @@ impl FlipMesh {
         (0..self.tri.len() as u32).filter(|&t| !self.dead[t as usize])
     }
 
+    /// Whether some live triangle is clockwise or flat under `l`.
     pub fn any_inverted(&self, l: &Labels) -> bool {
         self.live().any(|t| {
             let [a, b, c] = self.tri[t as usize];
@@ -411,6 +414,7 @@ impl FlipMesh {
         Ok(flips)
     }
 
+    /// Whether some live triangle uses `v`.
     pub fn vertex_used(&self, v: VertexId) -> bool {
         self.vt[v.index()] != NONE
     }

@@ -42,8 +42,10 @@ pub enum RepairMethod {
     Rebuild,
 }
 
+/// What a repair did, and how.
 #[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
 pub struct RepairReport {
+    /// Flips, or a rebuild.
     pub method: RepairMethod,
     /// 2-2 flips done (0 for a rebuild).
     pub flips: usize,
@@ -57,6 +59,7 @@ pub struct RepairReport {
     /// Of the 2-2 flips, those the untangle step made; and the vertices it took out and put
     /// back.
     pub untangle_flips: usize,
+    /// See `untangle_flips`.
     pub untangle_reinserted: usize,
     /// Why flips did not suffice, for a rebuild.
     pub reason: Option<String>,
