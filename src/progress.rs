@@ -41,18 +41,21 @@ impl Progress {
         self.0.is_some()
     }
 
+    /// Starts a bar of `total` steps named `label`.
     pub fn begin(&self, total: u64, label: &str) {
         if let Some(s) = &self.0 {
             s.begin(total, label);
         }
     }
 
+    /// Advances the bar by `steps`.
     pub fn advance(&self, steps: u64) {
         if let Some(s) = &self.0 {
             s.advance(steps);
         }
     }
 
+    /// Renames the bar.
     pub fn relabel(&self, label: &str) {
         if let Some(s) = &self.0 {
             s.relabel(label);
@@ -66,6 +69,7 @@ impl Progress {
         }
     }
 
+    /// Ends the bar.
     pub fn end(&self) {
         if let Some(s) = &self.0 {
             s.end();

@@ -72,11 +72,14 @@ use std::cmp::Ordering;
 /// A weighted point: position and weight. Its lifted height is `x² + y² − w`.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct WPoint {
+    /// The position.
     pub p: [f64; 2],
+    /// The weight.
     pub w: f64,
 }
 
 impl WPoint {
+    /// The weighted point `(p, w)`.
     pub fn new(p: [f64; 2], w: f64) -> Self {
         WPoint { p, w }
     }

@@ -29,9 +29,17 @@ pub enum BoundaryRule {
     /// Not on the boundary: free.
     Interior,
     /// Stays at `at`.
-    Fixed { at: [f64; 2] },
+    Fixed {
+        /// Its position.
+        at: [f64; 2],
+    },
     /// Moves along the segment `from`–`to` (two corners).
-    Slide { from: [f64; 2], to: [f64; 2] },
+    Slide {
+        /// One end.
+        from: [f64; 2],
+        /// The other.
+        to: [f64; 2],
+    },
 }
 
 /// The rule of every vertex of a mesh.
@@ -106,10 +114,12 @@ impl BoundaryRules {
         BoundaryRules { rules }
     }
 
+    /// Vertex `v`'s rule.
     pub fn rule(&self, v: usize) -> BoundaryRule {
         self.rules[v]
     }
 
+    /// Every vertex's rule, by vertex.
     pub fn rules(&self) -> &[BoundaryRule] {
         &self.rules
     }

@@ -52,8 +52,11 @@ use std::sync::Arc;
 /// One vertex's new position and weight.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct VertexMove {
+    /// The vertex moved.
     pub vertex: usize,
+    /// Its new position.
     pub point: [f64; 2],
+    /// Its new weight.
     pub weight: f64,
 }
 
@@ -460,6 +463,7 @@ impl Handle {
         self.ring.get(v).is_some_and(|r| r.is_some())
     }
 
+    /// The number of vertices (hidden ones included).
     pub fn n_vertices(&self) -> usize {
         self.mesh.labels.points.len()
     }

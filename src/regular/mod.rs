@@ -106,7 +106,7 @@ pub enum RegularError {
     /// More points than the triangulation's 32-bit indices hold.
     #[error("too many points ({0}); at most 2^32 - 2 are supported")]
     TooMany(usize),
-    /// The result is not a valid mesh (a bug if it happens; reported, not hidden).
+    /// Building the result as a mesh failed (the mesh error says why).
     #[error(transparent)]
     Mesh(#[from] MeshError),
 }
