@@ -1,11 +1,16 @@
 //! A minimal compressed-sparse-row matrix: what Hessian assembly needs (sum duplicates, multiply,
 //! read entries). A linear solver is not needed by anything here yet.
 
+/// A square sparse matrix in compressed rows (the Hessian's layout).
 #[derive(Clone, Debug, PartialEq)]
 pub struct CsrMatrix {
+    /// Rows (and columns).
     pub n: usize,
+    /// Row `r`'s entries are `row_start[r]..row_start[r + 1]`.
     pub row_start: Vec<usize>,
+    /// Each entry's column, increasing within a row.
     pub cols: Vec<usize>,
+    /// Each entry's value.
     pub values: Vec<f64>,
 }
 
@@ -156,12 +161,14 @@ impl CsrMatrix {
             .expect("entry in the sparsity pattern");
         self.values[row.start + i] += v;
     }
+    /// Entry `(r, c)` (0 where none is stored).
     pub fn get(&self, r: usize, c: usize) -> f64 {
         let row = self.row_start[r]..self.row_start[r + 1];
         self.cols[row.clone()]
             .binary_search(&c)
             .map_or(0.0, |i| self.values[row.start + i])
     }
+    /// `A x`.
     pub fn mul_vec(&self, x: &[f64]) -> Vec<f64> {
         (0..self.n)
             .map(|r| {
@@ -171,6 +178,7 @@ impl CsrMatrix {
             })
             .collect()
     }
+    /// Stored entries.
     pub fn nnz(&self) -> usize {
         self.values.len()
     }

@@ -10,6 +10,7 @@ use std::path::Path;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Format {
+    /// hotmesh's JSON `{points, weights, triangles}`.
     Json,
     /// The reference program's `PREFIX_{points,weights,triangles}.txt`.
     Reference,
@@ -17,7 +18,9 @@ pub enum Format {
     Triangle,
     /// Gmsh `.msh`, version 2.2 or 4.1, ASCII.
     Gmsh,
+    /// Wavefront `.obj` (vertices and faces).
     Obj,
+    /// `.off` (Object File Format).
     Off,
     /// VTK XML unstructured grid (write only).
     Vtu,
@@ -64,10 +67,12 @@ pub type Writer = fn(&Path, &LabeledMesh, &[Field]) -> Result<(), IoError>;
 
 /// One row of the format table.
 pub struct FormatInfo {
+    /// The format.
     pub format: Format,
     /// Lower-case extensions without the dot; the first is the one a writer is named by.
     pub extensions: &'static [&'static str],
     pub(crate) reader: Reader,
+    /// Its writer, when it can be written.
     pub writer: Option<Writer>,
 }
 

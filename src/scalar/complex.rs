@@ -17,9 +17,12 @@ use super::{Real, Scalar};
 use std::cmp::Ordering;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
+/// A complex number for the complex-step derivative: `re + i im`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Complex {
+    /// The real part.
     pub re: f64,
+    /// The imaginary part.
     pub im: f64,
 }
 
@@ -27,6 +30,7 @@ impl Complex {
     /// The complex step used by [`crate::grad::Method::Complex`].
     pub const STEP: f64 = 1e-200;
 
+    /// `re + i im`.
     pub const fn new(re: f64, im: f64) -> Self {
         Complex { re, im }
     }

@@ -14,13 +14,17 @@ use super::{Real, Scalar};
 use std::cmp::Ordering;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
+/// A forward dual number: a value and `N` derivative components, over any scalar `S`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Fwd<S, const N: usize> {
+    /// The value.
     pub re: S,
+    /// The derivatives along the `N` seeded directions.
     pub eps: [S; N],
 }
 
 impl<S: Scalar, const N: usize> Fwd<S, N> {
+    /// A constant: every derivative zero.
     #[inline(always)]
     pub fn constant(re: S) -> Self {
         Fwd {
