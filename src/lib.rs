@@ -59,6 +59,11 @@
 //! # Ok::<(), hotmesh::energy::EnergyError>(())
 //! ```
 
+
+// Every public item says what it is (the count was driven to zero; now it stays there), and
+// every intra-doc link resolves.
+#![deny(missing_docs)]
+#![deny(rustdoc::broken_intra_doc_links, rustdoc::private_intra_doc_links)]
 /// The crates whose types appear in this crate's signatures, re-exported so that a user's code
 /// names exactly the versions this crate was built with: `num_dual` (its dual numbers are
 /// [`scalar::Scalar`]s), `rug` (behind [`scalar::Mpfr`] and [`scalar::Exact`]) and `rand` (the

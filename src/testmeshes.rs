@@ -144,8 +144,17 @@ pub fn random_abstract(seed: u64, n: usize, jitter: f64, weight_scale: f64) -> L
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum TestMeshError {
+    /// A parameter outside its range.
     #[error("{name} = {value}: {why}")]
-    Parameter { name: &'static str, value: f64, why: &'static str },
+    Parameter {
+        /// The parameter's name.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+        /// What it must be.
+        why: &'static str,
+    },
+    /// The vertices and triangles do not make a valid mesh.
     #[error(transparent)]
     Mesh(#[from] MeshError),
 }
@@ -207,6 +216,7 @@ pub enum Thin {
 }
 
 impl Thin {
+    /// The three kinds, in the order the suites sweep them.
     pub const ALL: [Thin; 3] = [Thin::Cap, Thin::Needle, Thin::Sliver];
 }
 

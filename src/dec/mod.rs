@@ -17,7 +17,7 @@
 //! - [`meshes`]: renumberings (shuffled, Z-order) and seeded quality meshes of the square, disk,
 //!   L-shape and holed square (spade's constrained refinement).
 //! - [`summary`]: where stars are ≤ 0, `Σ⋆0` against the area, and what hull slivers do.
-//! - [`dec_error`]: the DEC error of a problem with a known solution as a function of the
+//! - [`dec_error`](mod@dec_error): the DEC error of a problem with a known solution as a function of the
 //!   positions and weights, and its adjoint gradient (one factorization, two solves).
 //! - [`expr`]: a small expression language for exact solutions `u(x, y)`, evaluated in dual
 //!   numbers (`poisson --exact`).

@@ -3,8 +3,8 @@
 //!
 //! [`nested_dissection`] is geometric: a part is split at the median of its longer extent, and
 //! the separator is the smallest set of vertices within a few hops of that line whose removal
-//! disconnects the two sides (a minimum vertex cut, [`BAND`]); each side is ordered the same way
-//! before the separator, which comes last, down to parts of [`LEAF`] vertices, which faer's
+//! disconnects the two sides (a minimum vertex cut, `BAND`); each side is ordered the same way
+//! before the separator, which comes last, down to parts of `LEAF` vertices, which faer's
 //! minimum degree orders. On a planar mesh the separators are short (under √n vertices), and
 //! letting them follow the mesh's longer edges rather than the straight line is what brings the
 //! fill to a graph partitioner's: on the 1M-vertex DEC matrix of `examples/dec_scale.rs`,

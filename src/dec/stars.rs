@@ -76,7 +76,7 @@ pub fn finite_hodge_stars(mesh: &LabeledMesh) -> Result<HodgeStars<f64>, DecErro
 /// One triangle's contributions to the stars, in its local numbering: `star1[k]` to the edge
 /// opposite local vertex `k`, `star0[v]` to local vertex `v`, and `star2 = 1/a(Δ)`. The stars of
 /// a mesh are the sums of these ([`hodge_stars`]); the adjoint gradient of the DEC error
-/// ([`super::dec_error`]) differentiates this same kernel in dual numbers.
+/// ([`super::dec_error()`]) differentiates this same kernel in dual numbers.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TriangleStars<S> {
     /// Each corner's share of its vertex's `⋆0`.

@@ -33,7 +33,9 @@ pub trait Rounding: Scalar + PartialOrd {
     /// above the smallest subnormal, so that what underflow loses in the bound's own arithmetic
     /// stays covered; zero for MPFR (its exponent range is beyond any input's reach).
     fn floor() -> Self;
+    /// `+∞` in this type (the bound of what cannot be bounded).
     fn infinity() -> Self;
+    /// Whether the value is finite (neither infinite nor NaN).
     fn is_finite_value(&self) -> bool;
     /// `|self|`.
     fn magnitude(&self) -> Self;
@@ -50,6 +52,7 @@ pub trait Rounding: Scalar + PartialOrd {
 /// A bounded evaluation's total, its worst triangle, and (when asked for) each triangle's part.
 #[derive(Clone, Debug)]
 pub struct BoundedParts<S> {
+    /// The total and a rigorous bound on its error.
     pub total: Bounded<S>,
     /// Each triangle's part, in triangle order; empty when not asked for.
     pub per_triangle: Vec<Bounded<S>>,
@@ -125,7 +128,9 @@ impl<const BITS: u32> Rounding for Mpfr<BITS> {
 /// in exact arithmetic on the same inputs.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Bounded<S> {
+    /// The computed value.
     pub value: S,
+    /// A bound on `|value − exact|`.
     pub bound: S,
 }
 

@@ -9,7 +9,9 @@ use std::ops::Range;
 /// An energy with its parts.
 #[derive(Clone, Debug)]
 pub struct Breakdown<S> {
+    /// The energy broken down.
     pub spec: EnergySpec,
+    /// Its total over the mesh.
     pub total: S,
     /// Each triangle's signed contribution; they sum to `total`.
     pub per_triangle: Vec<S>,

@@ -13,7 +13,9 @@ use crate::scalar::Scalar;
 /// `Σ d³h = H (D_ij³ + D_ji³) / (8 L⁴)` and `Σ d h³ = H³ / L²` (SPEC §2, rational form).
 #[derive(Clone, Debug, PartialEq)]
 pub struct EdgeMoments<S> {
+    /// `Σ d³h` over the edge's two half-edges.
     pub d3h: S,
+    /// `Σ d h³` over the edge's two half-edges.
     pub dh3: S,
 }
 
@@ -51,11 +53,14 @@ impl<S: Scalar> EdgeMoments<S> {
 /// The per-edge data of one triangle that every family is assembled from.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LocalTerms<S> {
+    /// The triangle's area, weighted circumcenter and edges.
     pub geometry: TriangleGeometry<S>,
+    /// The moments of edge `k`, opposite local vertex `k`.
     pub moments: [EdgeMoments<S>; 3],
 }
 
 impl<S: Scalar> LocalTerms<S> {
+    /// The terms of the triangle with corners `x` and weights `w`; [`ZeroArea`] when it is flat.
     #[inline(always)]
     pub fn new(x: &[[S; 2]; 3], w: &[S; 3]) -> Result<Self, ZeroArea> {
         let geometry = triangle_geometry(x, w)?;

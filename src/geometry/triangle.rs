@@ -60,6 +60,7 @@ impl<S: Real> EdgeData<S> {
     }
 }
 
+/// A triangle's geometry in scalar `S`, computed once and shared by every energy term.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TriangleGeometry<S> {
     /// `A`: twice the signed area (positive when counter-clockwise).
@@ -75,6 +76,7 @@ impl<S: Scalar> TriangleGeometry<S> {
     pub fn area(&self) -> S {
         self.doubled_signed_area.abs_value() / S::from_f64(2.0)
     }
+    /// The orientation: `Greater` counter-clockwise, `Less` clockwise, `Equal` flat (the sign of the computed area, not an exact predicate).
     pub fn orientation(&self) -> Ordering {
         self.doubled_signed_area.sign()
     }

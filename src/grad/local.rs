@@ -150,7 +150,7 @@ pub fn analytic(
 
 with_avx2! {
     /// Value and gradient through the project's own forward dual `Fwd<f64, 9>`, its 9 tangents
-    /// four lanes wide where the CPU has AVX2 ([`crate::avx2`]).
+    /// four lanes wide where the CPU has AVX2 (`crate::avx2`).
     pub fn fwd(v: &Inputs, spec: &EnergySpec, factors: [i8; 3]) -> Result<(f64, Inputs), ZeroArea> {
         let d: [Fwd<f64, 9>; 9] = std::array::from_fn(|i| Fwd::variable(v[i], i));
         let r = local_value(&d, spec, factors)?;

@@ -9,7 +9,7 @@
 //! exactly the operations its own recording would have, so its result has the same bits in any
 //! batch, on any thread.
 //!
-//! The traces are kept per thread across calls, at most [`MAX_TRACES`] of them.
+//! The traces are kept per thread across calls, at most `MAX_TRACES` of them.
 
 use super::local::{self, Inputs};
 use crate::energy::EnergySpec;

@@ -24,6 +24,7 @@ fn cells(values: &[Vec<Option<f64>>], bounds: &[Vec<Option<f64>>], s: usize, k: 
     format!(",{},{bound}", cell(values[s][k]))
 }
 
+/// A grid sweep as CSV: its provenance as `#` comments, then one row per grid point (`x,y`, then each energy's value and bound; an empty cell where it is undefined).
 pub fn grid_csv(s: &GridSweep) -> String {
     let mut out = s.provenance.lines("# ");
     let _ = writeln!(out, "x,y{}", header(&s.provenance.specs));
@@ -39,6 +40,7 @@ pub fn grid_csv(s: &GridSweep) -> String {
     out
 }
 
+/// A line sweep as CSV: provenance comments, then one row per parameter `t` with the point and each energy's value and bound.
 pub fn line_csv(s: &LineSweep) -> String {
     let mut out = s.provenance.lines("# ");
     let _ = writeln!(out, "# segment: ({}, {}) -> ({}, {})", s.from[0], s.from[1], s.to[0], s.to[1]);
@@ -53,6 +55,7 @@ pub fn line_csv(s: &LineSweep) -> String {
     out
 }
 
+/// An approach sweep as CSV: provenance comments, then one row per distance `δ` with the point and each energy's value and bound.
 pub fn approach_csv(s: &ApproachSweep) -> String {
     let mut out = s.provenance.lines("# ");
     let _ = writeln!(

@@ -7,6 +7,7 @@ use std::cmp::Ordering;
 /// A convex polygon, counter-clockwise, with collinear and repeated vertices removed.
 #[derive(Clone, Debug, PartialEq)]
 pub struct KernelPolygon<S> {
+    /// The corners, counter-clockwise.
     pub vertices: Vec<[S; 2]>,
 }
 

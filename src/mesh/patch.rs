@@ -5,7 +5,9 @@ use super::{LabeledMesh, TriangleId, VertexId};
 /// The triangles around a vertex and the link edges opposite it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Patch {
+    /// The vertex whose patch this is.
     pub center: VertexId,
+    /// The triangles that have `center` as a corner.
     pub triangles: Vec<TriangleId>,
     /// Link edges `(a, b)`, oriented so that `(center, a, b)` follows the triangle's order.
     pub link_edges: Vec<(VertexId, VertexId)>,

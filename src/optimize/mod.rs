@@ -177,7 +177,7 @@ pub struct OptimizeOptions {
 pub enum Goal {
     /// The energy of [`OptimizeOptions::spec`].
     Energy,
-    /// The DEC error of a problem with a known solution ([`crate::dec::dec_error`]), with its
+    /// The DEC error of a problem with a known solution ([`crate::dec::dec_error()`]), with its
     /// adjoint gradient: the reference `dec-error` method, not a mesher (it knows the solution).
     #[cfg(feature = "solver")]
     DecError(crate::dec::DecErrorGoal),

@@ -14,6 +14,7 @@ use rand::rngs::ChaCha8Rng;
 use rand::{RngExt, SeedableRng};
 use serde::Serialize;
 
+/// The meshes the optimizer studies run on, generated at any size from a seed ([`study_mesh`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
@@ -27,7 +28,9 @@ pub enum StudyMesh {
 }
 
 impl StudyMesh {
+    /// Every study mesh, in the reports' order.
     pub const ALL: [StudyMesh; 3] = [StudyMesh::JitteredGrid, StudyMesh::RandomSquare, StudyMesh::LShape];
+    /// The name the reports print.
     pub fn name(self) -> &'static str {
         match self {
             StudyMesh::JitteredGrid => "jittered grid",

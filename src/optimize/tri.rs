@@ -30,8 +30,10 @@ pub enum Stuck {
     Invalid,
 }
 
+/// A triangulation that edge flips edit in place: triangles with their neighbours across each edge, and a live triangle per vertex. The smoothers and the flip repair work on it between conversions to and from [`Topology`].
 #[derive(Clone, Debug)]
 pub struct FlipMesh {
+    /// `tri[t]`: triangle `t`'s vertices, counter-clockwise (a flipped-away slot stays, marked dead).
     pub tri: Vec<[u32; 3]>,
     /// `nb[t][k]`: the triangle across the edge opposite local vertex `k`, or `NONE` (boundary).
     nb: Vec<[u32; 3]>,
@@ -66,6 +68,7 @@ fn orient(l: &Labels, a: u32, b: u32, c: u32) -> Ordering {
 }
 
 impl FlipMesh {
+    /// The flip mesh of `topo`'s triangles, with neighbours found from its edges.
     pub fn from_topology(topo: &Topology) -> Self {
         let tri: Vec<[u32; 3]> = topo.triangles().iter().map(|t| t.map(|v| v.0)).collect();
         let nb = (0..topo.n_triangles())

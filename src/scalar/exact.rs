@@ -20,6 +20,7 @@ impl Exact {
     pub fn to_fraction_string(&self) -> String {
         self.0.to_string()
     }
+    /// The rational itself.
     pub fn as_rational(&self) -> &Rational {
         &self.0
     }

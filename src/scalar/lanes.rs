@@ -39,7 +39,7 @@ impl<const L: usize> Lanes<L> {
         Lanes(out)
     }
 
-    /// Clears the divergence mark and returns what it was (for [`Watch::diverged`]): call it
+    /// Clears the divergence mark and returns what it was (for `Watch::diverged`): call it
     /// before running the generic code in lanes. Not a closure-taking wrapper, so that the code
     /// between the two calls is compiled inline with its caller (and its vector width).
     #[inline(always)]

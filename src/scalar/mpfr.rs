@@ -15,6 +15,7 @@ pub type Mpfr256 = Mpfr<256>;
 newtype_ops!(Mpfr<const BITS: u32>);
 
 impl<const BITS: u32> Mpfr<BITS> {
+    /// The MPFR float itself.
     pub fn inner(&self) -> &Float {
         &self.0
     }

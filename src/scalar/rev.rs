@@ -95,6 +95,7 @@ impl Rev {
         Rev { value, node: push(op, self.node(), r.node(), value) }
     }
 
+    /// The value of this node (counted: reading values inside a recording is what the tape's statistics report).
     pub fn value(&self) -> f64 {
         RECORDER.with(|r| r.borrow_mut().value_reads += 1);
         self.value

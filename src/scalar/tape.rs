@@ -168,9 +168,11 @@ pub struct LaneResults<'a, const L: usize, const N: usize> {
 }
 
 impl<const L: usize, const N: usize> LaneResults<'_, L, N> {
+    /// The output's value in `lane`.
     pub fn value(&self, lane: usize) -> f64 {
         self.replay.values[self.trace.output as usize][lane]
     }
+    /// The gradient of the output with respect to the `N` inputs, in `lane`.
     pub fn gradient(&self, lane: usize) -> [f64; N] {
         std::array::from_fn(|i| self.replay.adjoints[i][lane])
     }

@@ -64,6 +64,7 @@ impl Verdict {
 pub struct Probe {
     /// The weights of the patch; the free vertex's is `free_weight` (exact, as a fraction).
     pub weights: Vec<f64>,
+    /// The free vertex's weight, exactly (`p/q`).
     pub free_weight: String,
     /// The kernel-boundary point approached.
     pub target: [f64; 2],
@@ -73,23 +74,32 @@ pub struct Probe {
     pub samples: Vec<(f64, f64)>,
     /// Least-squares slope of `log|E|` against `log distance` over the tail.
     pub slope: f64,
+    /// How the energy behaves along the approach.
     pub verdict: Verdict,
 }
 
 /// What was searched and what was found, per energy.
 #[derive(Clone, Debug, Serialize)]
 pub struct SearchReport {
+    /// The energy searched.
     pub spec: EnergySpec,
     /// `"random kernel-boundary targets"` or `"roots of p_ij (solved free weight)"`.
     pub strategy: String,
+    /// The seed of the weightings.
     pub seed: u64,
     /// Weightings drawn, and how many of them were regular (the others are skipped).
     pub drawn: usize,
+    /// Of those, the regular ones (the others are skipped).
     pub regular: usize,
+    /// Approaches probed.
     pub approaches: usize,
+    /// Of those, energies that blew up to +∞ (a barrier).
     pub barrier: usize,
+    /// Energies that blew up to −∞ (a counterexample).
     pub negative_blowup: usize,
+    /// Energies that stayed bounded (a counterexample).
     pub bounded: usize,
+    /// Approaches whose tail fit no verdict.
     pub unclear: usize,
     /// The range of blow-up rates `−slope` seen on barrier approaches.
     pub barrier_rates: Option<(f64, f64)>,
@@ -115,6 +125,7 @@ impl SearchReport {
         }
     }
 
+    /// The approaches that contradict the conjecture: a negative blow-up or a bounded energy.
     pub fn counterexamples(&self) -> usize {
         self.negative_blowup + self.bounded
     }
@@ -154,8 +165,11 @@ pub const DEPTHS: ApproachDepths = ApproachDepths { start: 1e-2, ratio: 0.1, ste
 /// A geometric schedule of approach distances: `start · ratio^n`, `n = 0..steps`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ApproachDepths {
+    /// The first distance.
     pub start: f64,
+    /// The factor from one distance to the next.
     pub ratio: f64,
+    /// How many distances.
     pub steps: usize,
 }
 

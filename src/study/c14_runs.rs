@@ -33,22 +33,32 @@ use std::fmt::Write;
 /// perturbations of 0.1 mean edge lengths.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct C14StudyOptions {
+    /// The seeds of the random meshes, one optimization pair per seed.
     pub seeds: Vec<u64>,
+    /// Points per mesh (the hull's vertices are the fixed boundary).
     pub n_points: usize,
+    /// The star both families optimize.
     pub star: Star,
+    /// The normalization of both objectives.
     pub normalization: Normalization,
+    /// Optimize the weights as well as the positions.
     pub optimize_weights: bool,
     /// Keep the weights of the (fixed) boundary vertices. Default on: with free boundary
     /// weights the formula family with the signed boundary drifts to large negative ★-HOT
     /// (hull edges with negative `h` count negatively, C5), e.g. −1e20 on seed 16.
     pub fix_boundary_weights: bool,
+    /// The optimizer's iteration cap per run.
     pub max_iters: usize,
+    /// The optimizer's relative stopping tolerance.
     pub tol: f64,
     /// Question 3: how many of the seeds, how many perturbed starts each, how far (in mean
     /// edge lengths) each free vertex is moved, and when two final energies count as distinct.
     pub q3_seeds: usize,
+    /// Perturbed starts per Question 3 seed.
     pub q3_perturbations: usize,
+    /// How far each free vertex is moved, in mean edge lengths.
     pub q3_magnitude: f64,
+    /// Relative difference above which two final energies count as distinct minima.
     pub distinct_tol: f64,
     /// Told one step per optimization run (silent by default).
     #[serde(skip)]
@@ -79,11 +89,15 @@ impl Default for C14StudyOptions {
 /// (relative to `|reference|`).
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct Comparison {
+    /// Cases compared.
     pub compared: usize,
+    /// Cases where the energy after re-triangulation exceeded the reference.
     pub raised: usize,
+    /// Cases where it did not.
     pub not_raised: usize,
     /// Mean and max of `(after − reference) / |reference|` over the raised cases (0 if none).
     pub mean_relative_increase: f64,
+    /// The largest such increase.
     pub max_relative_increase: f64,
     /// Where the largest increase happened: `(seed, iteration)`.
     pub max_at: Option<(u64, usize)>,
@@ -97,6 +111,7 @@ pub struct Comparison {
 }
 
 impl Comparison {
+    /// The fraction of compared cases that were raised (0 when none was compared).
     pub fn fraction(&self) -> f64 {
         if self.compared == 0 {
             0.0
@@ -126,36 +141,52 @@ impl Comparison {
 /// One optimizer run, summarized.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct RunSummary {
+    /// The seed of the mesh.
     pub seed: u64,
+    /// Vertices of the mesh.
     pub n_vertices: usize,
+    /// Vertices the optimizer moves (the interior ones).
     pub n_free: usize,
+    /// Iterations run.
     pub iterations: usize,
+    /// Why the run stopped.
     pub reason: StopReason,
+    /// ★-HOT (formula, signed boundary) of the start.
     pub initial_hot: f64,
+    /// ★-HOT of the final mesh.
     pub final_hot: f64,
+    /// The run's own objective on the final mesh.
     pub final_objective: f64,
     /// Steps whose M' was not regular, and the 2-2 flips and rebuilds spent on them.
     pub nonregular_steps: usize,
+    /// 2-2 flips spent on those steps.
     pub flips: usize,
+    /// Full rebuilds spent on those steps.
     pub rebuilds: usize,
+    /// Vertices hidden (not in the regular triangulation) in the final mesh.
     pub hidden_final: usize,
 }
 
 /// Every step of every run of one family.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct FamilyStats {
+    /// The objective this family's runs minimize.
     pub spec: EnergySpec,
     /// Steps taken (line searches that moved), and those whose M' was not regular.
     pub steps: usize,
+    /// Steps whose M' was not regular.
     pub nonregular_steps: usize,
     /// Objective(M'') vs objective(M') and vs objective(M).
     pub vs_extrapolated: Comparison,
+    /// Objective(M'') against objective(M), the previous iterate.
     pub vs_previous: Comparison,
     /// ★-HOT(M'') vs f(M') and vs ★-HOT(M).
     pub hot_vs_extrapolated: Comparison,
+    /// ★-HOT(M'') against ★-HOT(M).
     pub hot_vs_previous: Comparison,
     /// Steps whose M' had inverted triangles.
     pub inverted_trials: usize,
+    /// Each run, summarized.
     pub runs: Vec<RunSummary>,
 }
 
@@ -208,7 +239,9 @@ impl FamilyStats {
 pub struct FinalComparison {
     /// `(seed, ★-HOT of the f-run's final mesh, ★-HOT of the t-run's final mesh)`.
     pub per_seed: Vec<(u64, f64, f64)>,
+    /// Seeds whose f-run ends lower.
     pub f_better: usize,
+    /// Seeds whose t-run ends lower.
     pub t_better: usize,
     /// Relative difference ≤ 1e-9.
     pub ties: usize,
@@ -217,38 +250,53 @@ pub struct FinalComparison {
     /// The same finals judged by the theory energy `t` (theory boundary), which is ≥ 0 (C4):
     /// `(seed, t of the f-run's final mesh, t of the t-run's final mesh)`, and who is lower.
     pub per_seed_t: Vec<(u64, f64, f64)>,
+    /// Seeds whose f-run ends lower by `t`.
     pub f_better_by_t: usize,
+    /// Seeds whose t-run ends lower by `t`.
     pub t_better_by_t: usize,
     /// Mean relative decrease from the common start, per family.
     pub mean_decrease_f: f64,
+    /// Mean relative decrease of the t-runs.
     pub mean_decrease_t: f64,
 }
 
 /// Question 3 for one seed.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct MinimaStudy {
+    /// The seed.
     pub seed: u64,
+    /// The energy optimized.
     pub spec: EnergySpec,
     /// ★-HOT of each perturbed start's final mesh, in perturbation order.
     pub final_hot: Vec<f64>,
     /// Distinct values (clusters of sorted values with relative gaps > `distinct_tol`).
     pub distinct: usize,
+    /// The lowest final ★-HOT.
     pub min: f64,
+    /// The highest final ★-HOT.
     pub max: f64,
     /// `(max − min) / |min|`.
     pub relative_spread: f64,
+    /// Runs that converged (stopped by tolerance, not by the iteration cap).
     pub converged: usize,
     /// Distinct values among the converged runs only.
     pub distinct_converged: usize,
 }
 
+/// What [`run_c14_study`] found: each family's steps and runs, Question 1's comparison of their final meshes, and Question 3's minima.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct C14Report {
+    /// The options it ran with.
     pub options: C14StudyOptions,
+    /// The seeds run.
     pub seeds: Vec<u64>,
+    /// The runs driven by the formula extrapolation `f`.
     pub formula: FamilyStats,
+    /// The runs driven by the theory extrapolation `t`.
     pub theory: FamilyStats,
+    /// Question 1: the two families' final meshes compared.
     pub comparison: FinalComparison,
+    /// Question 3: the minima found from perturbed starts.
     pub minima: Vec<MinimaStudy>,
 }
 
@@ -412,6 +460,7 @@ fn local_minima(seed: u64, spec: EnergySpec, o: &C14StudyOptions, bar: &Progress
 }
 
 impl C14Report {
+    /// The report as Markdown: a table per family, then Questions 1 and 3.
     pub fn to_markdown(&self) -> String {
         let o = &self.options;
         let mut s = String::new();

@@ -25,15 +25,24 @@ use std::path::Path;
 pub enum Setup {
     /// Move one vertex of a mesh over a grid.
     VertexGrid {
+        /// The mesh's points.
         points: Vec<[f64; 2]>,
+        /// Its weights (all 0 when absent).
         #[serde(default)]
         weights: Option<Vec<f64>>,
+        /// Its triangles.
         triangles: Vec<[usize; 3]>,
+        /// The vertex that moves.
         vertex: usize,
+        /// The grid's `x` range.
         x: [f64; 2],
+        /// The grid's `y` range.
         y: [f64; 2],
+        /// Grid points along `x`.
         nx: usize,
+        /// Grid points along `y`.
         ny: usize,
+        /// The connectivities evaluated at each grid point (the mesh's own, or the regular one of the moved points).
         connectivity: Vec<Connectivity>,
         /// Report this edge's contribution instead of the total.
         #[serde(default)]
@@ -43,30 +52,65 @@ pub enum Setup {
         domain: Option<Vec<[f64; 2]>>,
     },
     /// Apex angle θ of an isosceles triangle inscribed in the unit circle.
-    IsoscelesCollapse { from: f64, to: f64, n: usize },
+    IsoscelesCollapse {
+        /// The first value of the parameter.
+        from: f64,
+        /// The last value.
+        to: f64,
+        /// Values, evenly spaced from `from` to `to`.
+        n: usize,
+    },
     /// Half-length of the inner edge of a six-triangle patch.
-    EdgeCollapse { from: f64, to: f64, n: usize },
+    EdgeCollapse {
+        /// The first value of the parameter.
+        from: f64,
+        /// The last value.
+        to: f64,
+        /// Values, evenly spaced from `from` to `to`.
+        n: usize,
+    },
     /// Height h of the free vertex, Delaunay pair vs flipped pair.
-    DtVsFlipped { from: f64, to: f64, n: usize },
+    DtVsFlipped {
+        /// The first value of the parameter.
+        from: f64,
+        /// The last value.
+        to: f64,
+        /// Values, evenly spaced from `from` to `to`.
+        n: usize,
+    },
     /// Random 4-point configurations: how often the Delaunay energy exceeds the flipped one.
-    DtCount { samples: usize, seed: u64 },
+    DtCount {
+        /// Configurations drawn.
+        samples: usize,
+        /// The seed of the draw.
+        seed: u64,
+    },
 }
 
+/// A bundled or user experiment, as read from its JSON file.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct ExperimentSpec {
+    /// Its name (the output files are named after it).
     pub name: String,
+    /// Its title, for the summary.
     pub title: String,
+    /// What it shows.
     pub description: String,
+    /// The energies evaluated.
     pub specs: Vec<EnergySpec>,
+    /// What it varies.
     pub setup: Setup,
     /// What differs from the original program's run, and why.
     #[serde(default)]
     pub differences: Vec<String>,
 }
 
+/// What [`run_experiment`] wrote.
 #[derive(Clone, Debug, Serialize)]
 pub struct ExperimentOutcome {
+    /// The experiment's name.
     pub name: String,
+    /// The files written.
     pub files: Vec<String>,
     /// Markdown.
     pub summary: String,

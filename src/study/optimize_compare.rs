@@ -18,14 +18,20 @@ use serde::Serialize;
 use std::fmt::Write;
 use std::time::Instant;
 
+/// What [`run_compare`] runs: the meshes, their size, the iteration counts and the Poisson problem that judges them.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct CompareOptions {
+    /// The study meshes, each generated once and handed to every method.
     pub meshes: Vec<StudyMesh>,
+    /// Vertices per mesh (about; the generator rounds).
     pub vertices: usize,
+    /// The seed of the meshes.
     pub seed: u64,
     /// Iterations of `hot` and `nsh`.
     pub iters: usize,
+    /// Iterations of `lloyd` and `odt`.
     pub smooth_iters: usize,
+    /// The manufactured Poisson problem whose DEC error judges each mesh.
     pub problem: Manufactured,
     /// Whether hot and nsh also optimize the (interior) weights; `None`: each method's
     /// default (hot: yes, nsh: no).
@@ -38,50 +44,82 @@ impl Default for CompareOptions {
     }
 }
 
+/// One method's final mesh, judged.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct CompareRow {
+    /// The study mesh's name.
     pub mesh: String,
+    /// The method (`input` for the unoptimized mesh).
     pub method: String,
+    /// Vertices of the final mesh.
     pub vertices: usize,
+    /// ★1-HOT (formula, signed boundary), by the `auto` ladder.
     pub hot1: f64,
+    /// `hot1`'s rigorous relative error bound.
     pub hot1_rel_err: f64,
+    /// ★2-HOT, likewise.
     pub hot2: f64,
+    /// `hot2`'s rigorous relative error bound.
     pub hot2_rel_err: f64,
+    /// The smallest angle, in degrees.
     pub min_angle_deg: f64,
+    /// The largest angle, in degrees.
     pub max_angle_deg: f64,
+    /// Inverted triangles.
     pub inverted: usize,
+    /// Vertices hidden (in no triangle).
     pub hidden: usize,
     /// Every interior edge locally regular (constrained regular triangulation).
     pub regular: bool,
     /// `⋆0`-weighted L2 error; `None` when some interior `⋆0 ≤ 0`.
     pub l2: Option<f64>,
+    /// The L2 error weighted by `|⋆0|`, always defined.
     pub l2_abs: f64,
+    /// The max error over vertices.
     pub max_err: f64,
+    /// Wall time of the method, in seconds.
     pub time_s: f64,
+    /// Iterations the method ran.
     pub iterations: usize,
     /// `nsh`: the warm start the descent took.
     pub start: Option<String>,
 }
 
+/// The goals for one mesh, computed from its rows: `nsh` against `lloyd` and `odt`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct GoalCheck {
+    /// The study mesh's name.
     pub mesh: String,
+    /// `nsh`'s ★1-HOT is below `lloyd`'s.
     pub below_lloyd: bool,
+    /// `nsh`'s ★1-HOT is below `odt`'s.
     pub below_odt: bool,
+    /// `nsh`'s ⋆0-weighted L2 error over `lloyd`'s (`None` when either is undefined).
     pub l2_ratio_to_lloyd: Option<f64>,
+    /// That ratio is at most 1.05.
     pub l2_ok: bool,
+    /// `nsh`'s mesh is constrained regular.
     pub regular: bool,
+    /// `nsh`'s mesh has no inverted triangle.
     pub no_inverted: bool,
+    /// `nsh`'s ★1- and ★2-HOT are positive.
     pub positive: bool,
+    /// `nsh`'s mesh hides no vertex.
     pub no_hidden: bool,
+    /// Every goal above is met.
     pub met: bool,
 }
 
+/// What [`run_compare`] found: every row and the goal checks.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct CompareReport {
+    /// The options it ran with.
     pub options: CompareOptions,
+    /// Every method on every mesh, the input included.
     pub rows: Vec<CompareRow>,
+    /// The goals, one per mesh.
     pub goals: Vec<GoalCheck>,
+    /// The crate version that produced it.
     pub version: String,
 }
 
@@ -179,6 +217,7 @@ fn opt(x: Option<f64>) -> String {
 }
 
 impl CompareReport {
+    /// The report as Markdown: one table of every row, then the goals.
     pub fn to_markdown(&self) -> String {
         let o = &self.options;
         let mut s = String::new();

@@ -47,28 +47,39 @@ impl PaperOptions {
 /// One claim's outcome.
 #[derive(Clone, Debug, Serialize)]
 pub struct ClaimOutcome {
+    /// The claim's id.
     pub id: String,
+    /// The claim as \[M\] states it.
     pub statement: String,
     /// Markdown: what was computed.
     pub computed: String,
+    /// Whether the recomputation confirms it.
     pub pass: bool,
     /// What failed, when `pass` is false.
     pub reasons: Vec<String>,
+    /// The files drawn for it, relative to the output folder.
     pub files: Vec<String>,
 }
 
+/// What [`run_paper`] did: every claim's outcome and where the files are.
 #[derive(Clone, Debug, Serialize)]
 pub struct PaperReport {
+    /// The output folder.
     pub out: PathBuf,
+    /// Every claim, in the report's order.
     pub claims: Vec<ClaimOutcome>,
+    /// Wall time, in seconds.
     pub seconds: f64,
+    /// The crate version that produced it.
     pub hotmesh_version: String,
 }
 
 impl PaperReport {
+    /// Whether every claim passed.
     pub fn all_pass(&self) -> bool {
         self.claims.iter().all(|c| c.pass)
     }
+    /// The report as Markdown: a summary table, then each claim's section.
     pub fn to_markdown(&self) -> String {
         let mut s = String::new();
         let _ = writeln!(s, "# [M]'s computational claims, recomputed\n");

@@ -24,10 +24,10 @@ fn method_producer(name: &str, method: Method, weights: bool, iters: usize) -> P
         let mut o = MethodOptions::new(method, EnergySpec::formula(Star::Star1));
         o.iters = iters;
         o.optimize_weights = weights;
-        let r = run_method(m, &o, &mut |_| {}).map_err(|e| e.to_string())?;
+        let r = run_method(m, &o, &mut |_| {})?;
         let (a0, a1) = (area(m), area(&r.mesh));
         if (a1 - a0).abs() > 1e-9 * a0 {
-            return Err(format!("the {label} mesh covers area {a1} instead of {a0}: the domain changed"));
+            return Err(crate::Error::from(crate::Failure(format!("the {label} mesh covers area {a1} instead of {a0}: the domain changed"))));
         }
         Ok(r.mesh)
     })

@@ -10,13 +10,18 @@ use super::refinement::{refinement_study, Producer, RefinementOptions, Refinemen
 use serde::Serialize;
 use std::fmt::Write as _;
 
+/// What [`run_q4_refinement`] runs: domains × producers × weight uses, each a refinement study.
 #[derive(Clone, Debug)]
 pub struct Q4RefinementOptions {
+    /// The domains, each with its problem ([`q4_problem`]).
     pub domains: Vec<Domain>,
+    /// The mesh producers (the input among them, as the reference).
     pub producers: Vec<Producer>,
+    /// The weight uses each produced mesh is judged with.
     pub weights: Vec<WeightUse>,
     /// Target vertex counts, coarse to fine.
     pub levels: Vec<usize>,
+    /// The seed of the first level's mesh.
     pub seed: u64,
 }
 
@@ -32,20 +37,30 @@ pub fn q4_problem(d: Domain) -> Manufactured {
 /// One method against the input on one domain, at the finest level both solved.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Q4Comparison {
+    /// The domain.
     pub domain: Domain,
+    /// The method (producer) compared.
     pub method: String,
+    /// The weight use of its solves.
     pub weights: WeightUse,
+    /// Vertices at the level compared.
     pub vertices: usize,
     /// error(method) / error(input, weighted), at the finest common level.
     pub l2_ratio: f64,
+    /// The same ratio of max errors.
     pub max_ratio: f64,
+    /// The method's fitted L2 order.
     pub order_l2: Option<f64>,
+    /// The method's fitted max-error order.
     pub order_max: Option<f64>,
 }
 
+/// What [`run_q4_refinement`] found: every refinement study and the comparisons with the input.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Q4RefinementReport {
+    /// Every refinement study, domain by domain.
     pub reports: Vec<RefinementReport>,
+    /// Every method against the input.
     pub comparisons: Vec<Q4Comparison>,
     /// Methods that failed on some level, with the first reason.
     pub failures: Vec<String>,
@@ -157,6 +172,7 @@ impl Q4RefinementReport {
         s
     }
 
+    /// The report as Markdown: every refinement study, then the comparisons with the input and what they say; `command` is the command line that produced it, as [`super::refinement::reports_markdown`] prints it.
     pub fn to_markdown(&self, command: &str) -> String {
         let mut s = super::refinement::reports_markdown("[M] §8 Q4: DEC accuracy on optimized meshes, under refinement", &self.reports, command);
         s += "\n## Against the input mesh (finest common level)\n\n| domain | method | weights | V | l2 ratio | max ratio | order l2 | order max |\n|---|---|---|---:|---:|---:|---:|---:|\n";

@@ -26,13 +26,28 @@ use std::fmt::Write;
 #[serde(rename_all = "kebab-case")]
 pub enum Q4Mesh {
     /// [`unit_square_mesh`]`(n, jitter, seed)`.
-    JitteredGrid { n: usize, jitter: f64, seed: u64 },
+    JitteredGrid {
+        /// Grid cells per side.
+        n: usize,
+        /// How far interior points move, in grid spacings.
+        jitter: f64,
+        /// The seed of the jitter.
+        seed: u64,
+    },
     /// Delaunay of the corners, `side` evenly spaced points inside each side, and `interior`
     /// uniform points (ChaCha8, `seed`).
-    RandomDelaunay { interior: usize, side: usize, seed: u64 },
+    RandomDelaunay {
+        /// Uniform interior points.
+        interior: usize,
+        /// Evenly spaced points inside each side.
+        side: usize,
+        /// The seed of the interior points.
+        seed: u64,
+    },
 }
 
 impl Q4Mesh {
+    /// The mesh, built (the same mesh for the same variant: every input is seeded).
     pub fn build(self) -> LabeledMesh {
         match self {
             Q4Mesh::JitteredGrid { n, jitter, seed } => unit_square_mesh(n, jitter, seed),
@@ -69,9 +84,12 @@ impl Q4Mesh {
     }
 }
 
+/// What [`run_q4_study`] runs.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Q4Options {
+    /// The initial meshes, one case each.
     pub meshes: Vec<Q4Mesh>,
+    /// The manufactured Poisson problem solved on every mesh.
     pub problem: Manufactured,
     /// Optimizer iterations (each: a positions step and a weights step).
     pub max_iters: usize,
@@ -98,6 +116,7 @@ impl Default for Q4Options {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Q4Variant {
+    /// The initial mesh, unoptimized.
     Initial,
     /// Optimized for `f_{1,2}` (★1-HOT).
     Hot1,
@@ -105,11 +124,16 @@ pub enum Q4Variant {
     HotBar1,
 }
 
+/// One mesh of one case: its energies and the DEC error on it.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Q4Row {
+    /// The case's initial mesh.
     pub mesh: Q4Mesh,
+    /// Which of the case's meshes this is.
     pub variant: Q4Variant,
+    /// Vertices.
     pub n_vertices: usize,
+    /// Triangles.
     pub n_triangles: usize,
     /// Vertices the regular triangulation hides.
     pub hidden: usize,
@@ -117,24 +141,36 @@ pub struct Q4Row {
     pub hot1: f64,
     /// HOT-bar ★1 (`f_{1,2}/a²`) of this mesh.
     pub hotbar1: f64,
+    /// The DEC solution's error norms against the known solution.
     pub norms: ErrorNorms,
+    /// The solver that solved it.
     pub solver: SolverMethod,
+    /// The solve's relative residual.
     pub residual: f64,
+    /// Edges with `⋆1 ≤ 0` (or NaN).
     pub nonpositive_star1: usize,
+    /// The smallest weight.
     pub min_weight: f64,
+    /// The largest weight.
     pub max_weight: f64,
     /// Optimizer iterations run and whether it converged (`None` for the initial mesh).
     pub iterations: Option<usize>,
+    /// Whether the optimizer converged (`None` for the initial mesh).
     pub converged: Option<bool>,
     /// Why the row has no solution (a typed solver or energy error), if it has none.
     pub error: Option<String>,
 }
 
+/// What [`run_q4_study`] found: three rows per case.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Q4Report {
+    /// The options it ran with.
     pub options: Q4Options,
+    /// The ★1-HOT spec, as printed.
     pub hot1_spec: String,
+    /// The HOT-bar ★1 spec, as printed.
     pub hotbar1_spec: String,
+    /// Every row, case by case.
     pub rows: Vec<Q4Row>,
 }
 
@@ -209,6 +245,7 @@ pub fn run_q4_study(opts: &Q4Options) -> Q4Report {
 }
 
 impl Q4Report {
+    /// The report as Markdown: one table of every row.
     pub fn to_markdown(&self) -> String {
         let mut s = String::new();
         let _ = writeln!(

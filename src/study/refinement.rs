@@ -20,11 +20,29 @@ use std::fmt::Write as _;
 use std::sync::Arc;
 
 /// A named mesh transformation: `Ok(mesh)` to judge, `Err(why)` when it cannot run.
-pub type ProducerFn = dyn Fn(&LabeledMesh) -> Result<LabeledMesh, String> + Send + Sync;
+pub type ProducerFn = dyn Fn(&LabeledMesh) -> Result<LabeledMesh, crate::Error> + Send + Sync;
 
+/// A mesh producer: a name, and the transformation from a generated mesh to the mesh a
+/// refinement study judges.
+///
+/// ```
+/// use hotmesh::study::Producer;
+/// use hotmesh::Failure;
+/// // A producer that refuses large meshes, and otherwise judges the mesh as generated.
+/// let small_only = Producer::new("small-only", |m| {
+///     if m.n_vertices() > 10 {
+///         return Err(Failure(format!("{} vertices: at most 10", m.n_vertices())));
+///     }
+///     Ok(m.clone())
+/// });
+/// assert!((small_only.run)(&hotmesh::testmeshes::fig51()).is_ok());
+/// assert!((small_only.run)(&hotmesh::dec::unit_square_mesh(8, 0.0, 1)).is_err());
+/// ```
 #[derive(Clone)]
 pub struct Producer {
+    /// The name the reports print.
     pub name: String,
+    /// The transformation.
     pub run: Arc<ProducerFn>,
 }
 
@@ -35,15 +53,17 @@ impl std::fmt::Debug for Producer {
 }
 
 impl Producer {
-    pub fn new(name: &str, run: impl Fn(&LabeledMesh) -> Result<LabeledMesh, String> + Send + Sync + 'static) -> Self {
+    /// The producer `name` running `run`, whose error is any of the crate's (or a
+    /// [`crate::Failure`] worded by the caller).
+    pub fn new<E: Into<crate::Error>>(name: &str, run: impl Fn(&LabeledMesh) -> Result<LabeledMesh, E> + Send + Sync + 'static) -> Self {
         Producer {
             name: name.to_string(),
-            run: Arc::new(run),
+            run: Arc::new(move |m| run(m).map_err(Into::into)),
         }
     }
     /// The generated mesh itself.
     pub fn input() -> Self {
-        Producer::new("input", |m| Ok(m.clone()))
+        Producer::new("input", |m| Ok::<_, crate::Error>(m.clone()))
     }
 }
 
@@ -51,21 +71,30 @@ impl Producer {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum WeightUse {
+    /// The mesh's own weights.
     Weighted,
+    /// Every weight set to zero.
     Unweighted,
 }
 
+/// One level of a refinement study: the mesh's size and the DEC error on it.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct LevelRow {
+    /// The level, from 0 (coarsest).
     pub level: usize,
     /// Vertices asked of the generator.
     pub target_vertices: usize,
     /// Vertices a triangle uses.
     pub vertices: usize,
+    /// `sqrt(area / vertices)`.
     pub h: f64,
+    /// The error norms (`None` when the level did not solve).
     pub norms: Option<ErrorNorms>,
+    /// The solver that solved it.
     pub solver: Option<SolverMethod>,
+    /// The solve's relative residual.
     pub residual: Option<f64>,
+    /// Edges with `⋆1 ≤ 0` (or NaN).
     pub nonpositive_star1: usize,
     /// `Σ|⋆0| / area` (1 when every cell is positive).
     pub star0_abs_over_area: f64,
@@ -73,17 +102,25 @@ pub struct LevelRow {
     pub error: Option<String>,
 }
 
+/// One refinement study: every level's row and the fitted orders, for one producer and one weight use.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct RefinementReport {
+    /// The domain refined.
     pub domain: Domain,
+    /// The manufactured problem solved.
     pub problem: Manufactured,
+    /// The producer's name.
     pub method: String,
+    /// Whether the solves used the mesh's weights.
     pub weights: WeightUse,
+    /// The seed of the first level's mesh (level `k` uses `seed + k`).
     pub seed: u64,
+    /// The levels, coarse to fine.
     pub rows: Vec<LevelRow>,
     /// Least-squares slopes of `log error` against `log h` over the levels that solved (at
     /// least two), `|⋆0|`-weighted L2 and max.
     pub order_l2: Option<f64>,
+    /// The same slope of the max error.
     pub order_max: Option<f64>,
     /// What the theory predicts for the L2 order on quasi-uniform meshes.
     pub expected_l2_order: f64,
@@ -129,10 +166,13 @@ pub fn judge(mesh: &LabeledMesh, problem: Manufactured, level: usize, target: us
 /// The options of a refinement study.
 #[derive(Clone, Debug)]
 pub struct RefinementOptions {
+    /// The domain refined.
     pub domain: Domain,
+    /// The manufactured problem solved.
     pub problem: Manufactured,
     /// Target vertex counts, coarse to fine.
     pub levels: Vec<usize>,
+    /// The seed of the first level's mesh (level `k` uses `seed + k`).
     pub seed: u64,
     /// The weight uses to judge each produced mesh with (one report each).
     pub weights: Vec<WeightUse>,
@@ -212,6 +252,7 @@ impl RefinementReport {
         s
     }
 
+    /// Level `r` as one CSV row, in [`RefinementReport::to_csv`]'s columns.
     pub fn csv_row(&self, r: &LevelRow) -> String {
         let opt = |v: Option<f64>| v.map_or(String::new(), |v| format!("{v:e}"));
         format!(

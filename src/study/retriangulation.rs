@@ -31,17 +31,26 @@ use serde::Serialize;
 use std::fmt::Write as _;
 use std::time::Instant;
 
+/// What `run_retriangulation_study` runs: meshes × sizes × methods, each from the input and from perturbed copies.
 #[derive(Clone, Debug, Serialize)]
 pub struct RetriangulationOptions {
+    /// The study meshes.
     pub meshes: Vec<StudyMesh>,
+    /// Vertex counts of each mesh.
     pub sizes: Vec<usize>,
+    /// The methods of `optimize --method` that run.
     pub methods: Vec<Method>,
     /// Iterations of `hot`/`nsh`, and of the smoothers.
     pub iters: usize,
+    /// Perturbed copies of each input (Q3).
     pub perturbations: usize,
+    /// How far each free vertex moves in a copy, in mean edge lengths.
     pub magnitude: f64,
+    /// Relative gap above which two final energies count as distinct minima.
     pub distinct_tol: f64,
+    /// The seed of the meshes and the perturbations.
     pub seed: u64,
+    /// The manufactured Poisson problem that judges each final mesh.
     pub problem: Manufactured,
     /// Told one step per optimizer run (silent by default).
     #[serde(skip)]
@@ -68,8 +77,11 @@ impl Default for RetriangulationOptions {
 /// One optimizer run: what its log says about Q1 and how its final mesh is judged.
 #[derive(Clone, Debug, Serialize)]
 pub struct RunRow {
+    /// The study mesh's name.
     pub mesh: String,
+    /// Vertices of the mesh.
     pub vertices: usize,
+    /// The method.
     pub method: String,
     /// The family that drove the run: "f" (formula) or "t" (theory); "-" for the smoothers.
     pub driven_by: String,
@@ -81,20 +93,30 @@ pub struct RunRow {
     pub raised: usize,
     /// … and where `E(M'') < f(M')`.
     pub lowered: usize,
+    /// The final mesh, judged as `optimize-study` judges it.
     pub judged: CompareRow,
 }
 
 /// Q3 for one (mesh, size, method): the final states of every start.
 #[derive(Clone, Debug, Serialize)]
 pub struct MinimaRow {
+    /// The study mesh's name.
     pub mesh: String,
+    /// Vertices of the mesh.
     pub vertices: usize,
+    /// The method.
     pub method: String,
+    /// Starts run (the input and its perturbed copies).
     pub starts: usize,
+    /// Distinct final energies among them.
     pub distinct: usize,
+    /// The lowest final ★1-HOT.
     pub hot1_min: f64,
+    /// The highest final ★1-HOT.
     pub hot1_max: f64,
+    /// The lowest final Poisson L2 error.
     pub l2_min: f64,
+    /// The highest final Poisson L2 error.
     pub l2_max: f64,
 }
 
@@ -109,12 +131,18 @@ impl MinimaRow {
     }
 }
 
+/// What `run_retriangulation_study` found: every run and the Q3 minima.
 #[derive(Clone, Debug, Serialize)]
 pub struct RetriangulationReport {
+    /// The options it ran with.
     pub options: RetriangulationOptions,
+    /// Every run.
     pub runs: Vec<RunRow>,
+    /// Q3, one row per (mesh, size, method).
     pub minima: Vec<MinimaRow>,
+    /// The crate version that produced it.
     pub version: String,
+    /// Wall time of the whole study, in seconds.
     pub wall_s: f64,
 }
 

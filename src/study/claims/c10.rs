@@ -9,6 +9,7 @@ use crate::mesh::{LabeledMesh, VertexId};
 use crate::testmeshes::{fig51, FIG51_FREE};
 use serde::Serialize;
 
+/// The claim as \[M\] states it.
 pub const STATEMENT: &str = "[M] Thm 6.2 with unequal weights: as y → 0, t(M(c,y)) → ∞ iff p_ij(c) ≠ 0 for some opposite edge on \
                              the axis; report the blow-up rate. **Correction to [M]:** false as stated at kernel corners; the limit \
                              is finite iff p_e(c) = 0 for *every* link edge e whose line contains c (c not a link vertex, \
@@ -42,6 +43,7 @@ pub fn mesh() -> LabeledMesh {
 /// The free vertex of [`mesh`].
 pub const FREE: VertexId = VertexId(6);
 
+/// What the recomputation found: the evidence the verdict is drawn from.
 #[derive(Clone, Debug, Serialize)]
 pub struct Evidence {
     /// Barrier analysis of the hexagon fan, `t_{1,2}` and `f_{1,2}`.
@@ -52,12 +54,15 @@ pub struct Evidence {
     pub corners: Vec<CornerCase>,
 }
 
+/// The claim's entry in the registry.
 pub static CLAIM: Entry<Evidence> = Entry { id: "C10", statement: STATEMENT, evidence, verdict, markdown };
 
+/// Computes the evidence.
 pub fn evidence(opts: &Options) -> Evidence {
     analysis(opts.approach_steps)
 }
 
+/// The analysis with `steps` approach distances per direction.
 pub fn analysis(steps: usize) -> Evidence {
     Evidence {
         hexagon: barriers(steps),
@@ -77,6 +82,7 @@ pub fn counterexamples(corners: &[CornerCase]) -> Vec<&CornerCase> {
     corners.iter().filter(|c| c.refutes_statement() && c.regular).collect()
 }
 
+/// Judges the evidence: whether it confirms the claim, and what failed if not.
 pub fn verdict(e: &Evidence) -> Verdict {
     let mut v = Verdict::new();
     let r = &e.hexagon;
@@ -106,6 +112,7 @@ pub fn verdict(e: &Evidence) -> Verdict {
     v
 }
 
+/// The report's section: what was computed, in Markdown.
 pub fn markdown(e: &Evidence, _: &Options) -> String {
     let c10 = &e.hexagon;
     let corners = &e.corners;

@@ -7,6 +7,7 @@ use crate::energy::Star;
 use crate::landscape::{barrier_analysis, BarrierOptions, BarrierProbe, BarrierReport};
 use serde::Serialize;
 
+/// The claim as \[M\] states it.
 pub const STATEMENT: &str = "[M] §7: with equal weights, HOT-bar ★1 and ★2 have barriers (→ +∞ everywhere on the kernel boundary); \
                              ★0-bar tends to −∞ there. **Correction to [M]:** the ★0-bar half is false at convex corners of the \
                              kernel (proved inside kernel edges, proofs/C11.md). PASS means: ★1-bar, ★2-bar → +∞ at every probe, \
@@ -18,6 +19,7 @@ pub const FIG51_COLUMNS: [usize; 3] = [2, 3, 4];
 /// ... and in [`hexagon`].
 pub const HEXAGON_COLUMNS: [usize; 3] = [0, 1, 2];
 
+/// What the recomputation found: the evidence the verdict is drawn from.
 #[derive(Clone, Debug, Serialize)]
 pub struct Evidence {
     /// The Figure 5.1 mesh (C9's analysis: `f`, `t`, then the three HOT-bar columns).
@@ -26,12 +28,15 @@ pub struct Evidence {
     pub hexagon: BarrierReport,
 }
 
+/// The claim's entry in the registry.
 pub static CLAIM: Entry<Evidence> = Entry { id: "C11", statement: STATEMENT, evidence, verdict, markdown };
 
+/// Computes the evidence.
 pub fn evidence(opts: &Options) -> Evidence {
     analysis(opts.approach_steps)
 }
 
+/// The analysis with `steps` approach distances per direction.
 pub fn analysis(steps: usize) -> Evidence {
     Evidence { fig51: super::c9::fig51_barriers(steps), hexagon: hexagon(steps) }
 }
@@ -64,6 +69,7 @@ pub fn corner_plus(e: &Evidence) -> Vec<(&'static str, &BarrierProbe)> {
         .collect()
 }
 
+/// Judges the evidence: whether it confirms the claim, and what failed if not.
 pub fn verdict(e: &Evidence) -> Verdict {
     let mut v = Verdict::new();
     for (name, r, [bar0, bar1, bar2]) in meshes(e) {
@@ -85,6 +91,7 @@ pub fn verdict(e: &Evidence) -> Verdict {
     v
 }
 
+/// The report's section: what was computed, in Markdown.
 pub fn markdown(e: &Evidence, _: &Options) -> String {
     let [b0, b1, b2] = FIG51_COLUMNS;
     let corners: Vec<String> = corner_plus(e)

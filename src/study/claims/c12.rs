@@ -7,11 +7,15 @@ use crate::scalar::{Exact, Scalar};
 use crate::testmeshes::random_abstract;
 use serde::Serialize;
 
+/// The claim as \[M\] states it.
 pub const STATEMENT: &str = "HOT-bar is invariant under x → s·x, w → s²·w; HOT scales by s⁴.";
 
+/// What the recomputation found: the evidence the verdict is drawn from.
 #[derive(Clone, Debug, Serialize)]
 pub struct Evidence {
+    /// Meshes checked.
     pub meshes: usize,
+    /// The scale `s`, exactly.
     pub scale: String,
     /// Every HOT-bar energy unchanged, exactly.
     pub bar_invariant: bool,
@@ -19,8 +23,10 @@ pub struct Evidence {
     pub hot_scales_s4: bool,
 }
 
+/// The claim's entry in the registry.
 pub static CLAIM: Entry<Evidence> = Entry { id: "C12", statement: STATEMENT, evidence, verdict, markdown };
 
+/// Computes the evidence.
 pub fn evidence(opts: &Options) -> Evidence {
     scaling(0..opts.random_meshes.min(20), 3, 2)
 }
@@ -28,7 +34,9 @@ pub fn evidence(opts: &Options) -> Evidence {
 /// The labels of a mesh scaled exactly: `x → s x`, `w → s² w`, in exact arithmetic (what
 /// C12's scaling law is checked on; the energy property tests use it too).
 pub struct Scaled<'a> {
+    /// The labels scaled.
     pub base: &'a Labels,
+    /// The scale `s`.
     pub s: Exact,
 }
 
@@ -71,6 +79,7 @@ pub fn scaling(seeds: std::ops::Range<u64>, num: i64, den: i64) -> Evidence {
     Evidence { meshes, scale: format!("{num}/{den}"), bar_invariant: bar_ok, hot_scales_s4: hot_ok }
 }
 
+/// Judges the evidence: whether it confirms the claim, and what failed if not.
 pub fn verdict(e: &Evidence) -> Verdict {
     let mut v = Verdict::new();
     v.require(e.meshes > 0, || "no meshes were checked".into());
@@ -79,6 +88,7 @@ pub fn verdict(e: &Evidence) -> Verdict {
     v
 }
 
+/// The report's section: what was computed, in Markdown.
 pub fn markdown(e: &Evidence, _: &Options) -> String {
     format!(
         "Exact arithmetic, s = {}, {} random labeled abstract triangulations, all stars, formula and theory families: \

@@ -8,6 +8,7 @@ use crate::energy::Star;
 use crate::mesh::VertexId;
 use serde::Serialize;
 
+/// The claim as \[M\] states it.
 pub const STATEMENT: &str = "[M] §7 conjecture: formula-based HOT-bar ★1 and ★2 keep a barrier with unequal weights. \
                              Settled here: refuted for ★1 (the search finds regular weightings where ★1-bar → −∞); proved for ★2 \
                              (proofs/C13.md: ★2-bar ≥ L²/(36a) for any weights). PASS means the ★1 counterexample is found and \
@@ -27,14 +28,19 @@ pub const STAR2_RANDOM_MIN_RATE: f64 = 2.5;
 /// ★2 exactly at the roots of `p`: rate 1 (the circumcenter stays bounded, ★2 energy Θ(a), / a²).
 pub const STAR2_ROOT_RATES: (f64, f64) = (0.85, 1.05);
 
+/// What the recomputation found: the evidence the verdict is drawn from.
 #[derive(Clone, Debug, Serialize)]
 pub struct Evidence {
+    /// The search on ★1.
     pub star1: SearchReport,
+    /// The searches on ★2, one per strategy.
     pub star2: Vec<SearchReport>,
 }
 
+/// The claim's entry in the registry.
 pub static CLAIM: Entry<Evidence> = Entry { id: "C13", statement: STATEMENT, evidence, verdict, markdown };
 
+/// Computes the evidence.
 pub fn evidence(_: &Options) -> Evidence {
     searches()
 }
@@ -62,6 +68,7 @@ fn counts(r: &SearchReport) -> String {
     format!("{} approaches: {} barrier, {} → −∞, {} bounded, {} unclear", r.approaches, r.barrier, r.negative_blowup, r.bounded, r.unclear)
 }
 
+/// Judges the evidence: whether it confirms the claim, and what failed if not.
 pub fn verdict(e: &Evidence) -> Verdict {
     let mut v = Verdict::new();
     let s1 = &e.star1;
@@ -97,6 +104,7 @@ pub fn verdict(e: &Evidence) -> Verdict {
     v
 }
 
+/// The report's section: what was computed, in Markdown.
 pub fn markdown(e: &Evidence, _: &Options) -> String {
     let line = |r: &SearchReport| {
         let rates = r.barrier_rates.map_or(String::new(), |(lo, hi)| format!(" (rates {lo:.2}–{hi:.2})"));

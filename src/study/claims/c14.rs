@@ -7,6 +7,7 @@ use crate::mesh::LabeledMesh;
 use crate::testmeshes::delaunay;
 use serde::Serialize;
 
+/// The claim as \[M\] states it.
 pub const STATEMENT: &str = "[M] §4, example 1 of Fig. 4.1: for i = 1, 2, ★i-HOT(M'') < f_{i,2}(M'); for i = 0, f_0(M') < \
                              ★0-HOT(M'') < ★0-HOT(M). (The statistical part over optimizer runs is not computed here.)";
 
@@ -16,9 +17,11 @@ pub const STATEMENT: &str = "[M] §4, example 1 of Fig. 4.1: for i = 1, 2, ★i-
 /// Delaunay).
 #[derive(Clone, Debug, Serialize)]
 pub struct Evidence {
+    /// The heights `h` of the moving vertex.
     pub h: Vec<f64>,
     /// `[star][h]`: `f_p(M')`, `★p-HOT(M'')`.
     pub f_m_prime: Vec<Vec<f64>>,
+    /// `[star][h]`: ★p-HOT(M''), the energy after re-triangulation.
     pub hot_m_second: Vec<Vec<f64>>,
     /// `★p-HOT(M)` at `h = 1`.
     pub hot_m: Vec<f64>,
@@ -30,8 +33,10 @@ pub struct Evidence {
     pub m_second_has_kl: bool,
 }
 
+/// The claim's entry in the registry.
 pub static CLAIM: Entry<Evidence> = Entry { id: "C14", statement: STATEMENT, evidence, verdict, markdown };
 
+/// Computes the evidence.
 pub fn evidence(_: &Options) -> Evidence {
     heights(99)
 }
@@ -75,6 +80,7 @@ pub fn heights(n: usize) -> Evidence {
     }
 }
 
+/// Judges the evidence: whether it confirms the claim, and what failed if not.
 pub fn verdict(e: &Evidence) -> Verdict {
     let mut v = Verdict::new();
     let n = e.h.len();
@@ -88,6 +94,7 @@ pub fn verdict(e: &Evidence) -> Verdict {
     v
 }
 
+/// The report's section: what was computed, in Markdown.
 pub fn markdown(e: &Evidence, _: &Options) -> String {
     let n = e.h.len();
     format!(

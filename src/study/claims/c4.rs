@@ -6,20 +6,28 @@ use crate::scalar::{Exact, Scalar};
 use crate::testmeshes::random_abstract;
 use serde::Serialize;
 
+/// The claim as \[M\] states it.
 pub const STATEMENT: &str = "t_{1,2} ≥ 0 for every labeled abstract triangulation.";
 
+/// What the recomputation found: the evidence the verdict is drawn from.
 #[derive(Clone, Debug, Serialize)]
 pub struct Evidence {
+    /// Random labeled abstract triangulations evaluated.
     pub meshes: usize,
+    /// Their seeds.
     pub seeds: std::ops::Range<u64>,
     /// The smallest exact `t_{1,2}` seen (as f64) and its seed.
     pub min_value: f64,
+    /// The seed of the smallest.
     pub min_seed: u64,
+    /// Meshes where `t_{1,2} < 0`, exactly (the claim says none).
     pub negatives: usize,
 }
 
+/// The claim's entry in the registry.
 pub static CLAIM: Entry<Evidence> = Entry { id: "C4", statement: STATEMENT, evidence, verdict, markdown };
 
+/// Computes the evidence.
 pub fn evidence(opts: &Options) -> Evidence {
     search(0..opts.random_meshes)
 }
@@ -44,6 +52,7 @@ pub fn search(seeds: std::ops::Range<u64>) -> Evidence {
     Evidence { meshes: (seeds.end - seeds.start) as usize, seeds, min_value, min_seed, negatives }
 }
 
+/// Judges the evidence: whether it confirms the claim, and what failed if not.
 pub fn verdict(e: &Evidence) -> Verdict {
     let mut v = Verdict::new();
     v.require(e.meshes > 0, || "no meshes were checked".into());
@@ -51,6 +60,7 @@ pub fn verdict(e: &Evidence) -> Verdict {
     v
 }
 
+/// The report's section: what was computed, in Markdown.
 pub fn markdown(e: &Evidence, _: &Options) -> String {
     format!(
         "Exact t_{{1,2}} on {} seeded random labeled abstract triangulations (7 points, jitter 0.35 so triangles \

@@ -8,29 +8,39 @@ use crate::scalar::{Exact, Scalar};
 use crate::testmeshes::{fig51, random_delaunay_unweighted};
 use serde::Serialize;
 
+/// The claim as \[M\] states it.
 pub const STATEMENT: &str = "On a regular triangulation f_{1,2} and t_{1,2} agree edge by edge on interior edges; on a boundary \
                              edge iff its h ≥ 0. On the Figure 5.1 mesh f_1 = 8187/8, t_1 = 1258787/8.";
 
 /// \[M\]'s values on the Figure 5.1 mesh (SPEC §4 C5 states them exactly).
 pub const FIG51_F1: &str = "8187/8";
+/// \[M\]'s `t_{1,2}` of the Figure 5.1 mesh.
 pub const FIG51_T1: &str = "1258787/8";
 
+/// What the recomputation found: the evidence the verdict is drawn from.
 #[derive(Clone, Debug, Serialize)]
 pub struct Evidence {
+    /// `f_{1,2}` of the Figure 5.1 mesh, exactly.
     pub f1_fig51: String,
+    /// `t_{1,2}` of the Figure 5.1 mesh, exactly.
     pub t1_fig51: String,
     /// Boundary edges of the Figure 5.1 mesh where `f` and `t` differ, and whether each has `h < 0`.
     pub fig51_boundary_disagreements: Vec<(usize, usize, bool)>,
+    /// Interior edges of the Figure 5.1 mesh where `f` and `t` differ (the claim says none).
     pub fig51_interior_disagreements: usize,
     /// Over random Delaunay meshes (weights 0): interior edges where f ≠ t; boundary edges where
     /// (f = t) ≠ (h ≥ 0).
     pub random_meshes: usize,
+    /// Interior edges where `f ≠ t` over the random meshes (the claim says none).
     pub random_interior_disagreements: usize,
+    /// Boundary edges where `(f = t) ≠ (h ≥ 0)` over the random meshes (the claim says none).
     pub random_boundary_mismatches: usize,
 }
 
+/// The claim's entry in the registry.
 pub static CLAIM: Entry<Evidence> = Entry { id: "C5", statement: STATEMENT, evidence, verdict, markdown };
 
+/// Computes the evidence.
 pub fn evidence(opts: &Options) -> Evidence {
     agreement(opts.random_meshes.min(30))
 }
@@ -90,6 +100,7 @@ pub fn agreement(random: u64) -> Evidence {
     }
 }
 
+/// Judges the evidence: whether it confirms the claim, and what failed if not.
 pub fn verdict(e: &Evidence) -> Verdict {
     let mut v = Verdict::new();
     v.require(e.f1_fig51 == FIG51_F1, || format!("Figure 5.1: f_1 = {}, not {FIG51_F1}", e.f1_fig51));
@@ -103,6 +114,7 @@ pub fn verdict(e: &Evidence) -> Verdict {
     v
 }
 
+/// The report's section: what was computed, in Markdown.
 pub fn markdown(e: &Evidence, _: &Options) -> String {
     format!(
         "Figure 5.1 mesh, exact: f_1 = {}, t_1 = {}; interior edges where they differ: {}; boundary edges where they \

@@ -7,25 +7,36 @@ use crate::scalar::{Exact, Scalar};
 use crate::testmeshes::random_abstract;
 use serde::Serialize;
 
+/// The claim as \[M\] states it.
 pub const STATEMENT: &str = "f_{1,2} is negative on some non-regular labeled triangulations ([M] Fig. 3.1).";
 
+/// What the recomputation found: the evidence the verdict is drawn from.
 #[derive(Clone, Debug, Serialize)]
 pub struct Evidence {
+    /// Random labeled triangulations tried.
     pub searched: usize,
+    /// Of those, with `f_{1,2} < 0` exactly.
     pub found: usize,
     /// The first witness: its seed, its exact `f_{1,2}`, and its points and triangles.
     pub seed: Option<u64>,
+    /// The witness's `f_{1,2}`, exactly.
     pub f1_exact: Option<String>,
+    /// The witness's `f_{1,2}`, as f64.
     pub f1: Option<f64>,
+    /// The witness's points.
     pub points: Vec<[f64; 2]>,
+    /// The witness's triangles.
     pub triangles: Vec<[usize; 3]>,
+    /// The witness's weights.
     pub weights: Vec<f64>,
     /// Whether the witness is a regular triangulation (it must not be: `f = t ≥ 0` there).
     pub locally_regular: bool,
 }
 
+/// The claim's entry in the registry.
 pub static CLAIM: Entry<Evidence> = Entry { id: "C6", statement: STATEMENT, evidence, verdict, markdown };
 
+/// Computes the evidence.
 pub fn evidence(opts: &Options) -> Evidence {
     search(0..(opts.random_meshes * 4), 0.3)
 }
@@ -60,6 +71,7 @@ pub fn search(seeds: std::ops::Range<u64>, weight_scale: f64) -> Evidence {
     res
 }
 
+/// Judges the evidence: whether it confirms the claim, and what failed if not.
 pub fn verdict(e: &Evidence) -> Verdict {
     let mut v = Verdict::new();
     v.require(e.found > 0 && e.seed.is_some(), || format!("no f_{{1,2}} < 0 among {} meshes searched", e.searched));
@@ -67,6 +79,7 @@ pub fn verdict(e: &Evidence) -> Verdict {
     v
 }
 
+/// The report's section: what was computed, in Markdown.
 pub fn markdown(e: &Evidence, _: &Options) -> String {
     format!(
         "With equal weights each triangle's E_1(Δ) is a positive integral, so a negative *total* needs unequal \

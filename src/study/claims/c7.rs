@@ -6,6 +6,7 @@ use crate::landscape::{convexity_probe, Connectivity, ConvexityOptions, Convexit
 use crate::testmeshes::{fig51, FIG51_FREE};
 use serde::Serialize;
 
+/// The claim as \[M\] states it.
 pub const STATEMENT: &str = "[M] Thm 5.1: on the Figure 5.1 mesh, h ↦ ★1-HOT(M_D(h, 0)) for h in (4, 8) is not convex (and \
                              f_{1,2}(M(x,y)) is not convex). ★1-HOT of a Delaunay mesh is evaluated with [H]'s signed formulas \
                              (f_{1,2}, boundary signed).";
@@ -13,6 +14,7 @@ pub const STATEMENT: &str = "[M] Thm 5.1: on the Figure 5.1 mesh, h ↦ ★1-HOT
 /// The centre of the lines probed inside the kernel.
 pub const KEEP_CENTER: [f64; 2] = [5.75, 0.0];
 
+/// What the recomputation found: the evidence the verdict is drawn from.
 #[derive(Clone, Debug, Serialize)]
 pub struct Evidence {
     /// `h ↦ ★1-HOT(M_D(h, 0))`.
@@ -23,8 +25,10 @@ pub struct Evidence {
     pub kernel: Vec<[f64; 2]>,
 }
 
+/// The claim's entry in the registry.
 pub static CLAIM: Entry<Evidence> = Entry { id: "C7", statement: STATEMENT, evidence, verdict, markdown };
 
+/// Computes the evidence.
 pub fn evidence(_: &Options) -> Evidence {
     probes(513, 24, 129)
 }
@@ -89,6 +93,7 @@ fn witness<'a>(v: &mut Verdict, name: &str, r: &'a ConvexityReport) -> Option<&'
     Some(w)
 }
 
+/// Judges the evidence: whether it confirms the claim, and what failed if not.
 pub fn verdict(e: &Evidence) -> Verdict {
     let mut v = Verdict::new();
     if let Some(w) = witness(&mut v, "★1-HOT(M_D(h, 0))", &e.md) {
@@ -113,6 +118,7 @@ fn describe(r: &ConvexityReport) -> String {
     }
 }
 
+/// The report's section: what was computed, in Markdown.
 pub fn markdown(e: &Evidence, _: &Options) -> String {
     format!(
         "Witness found by searching second differences on a dyadic grid of h in (4, 8), confirmed in exact \

@@ -5,10 +5,13 @@ use crate::landscape::kernel_report;
 use crate::testmeshes::{fig51, FIG51_FREE};
 use serde::Serialize;
 
+/// The claim as \[M\] states it.
 pub const STATEMENT: &str = "The kernel of vertex (6,0) in the Figure 5.1 mesh is (4,0), (16/3,-1/3), (8,0), (16/3,1/3).";
 
+/// What the recomputation found: the evidence the verdict is drawn from.
 #[derive(Clone, Debug, Serialize)]
 pub struct Evidence {
+    /// The kernel's corners as computed, exactly (`p/q`).
     pub kernel_exact: Vec<[String; 2]>,
     /// SPEC's kernel.
     pub expected: Vec<[String; 2]>,
@@ -16,12 +19,15 @@ pub struct Evidence {
     pub equal: bool,
 }
 
+/// The claim's entry in the registry.
 pub static CLAIM: Entry<Evidence> = Entry { id: "C8", statement: STATEMENT, evidence, verdict, markdown };
 
+/// Computes the evidence.
 pub fn evidence(_: &Options) -> Evidence {
     kernel()
 }
 
+/// The kernel of the Figure 5.1 mesh's free vertex, computed exactly and compared with SPEC's.
 pub fn kernel() -> Evidence {
     let (exact, _) = kernel_report(&fig51(), FIG51_FREE).expect("kernel");
     let expected: Vec<[String; 2]> =
@@ -31,12 +37,14 @@ pub fn kernel() -> Evidence {
     Evidence { kernel_exact: exact, expected, equal }
 }
 
+/// Judges the evidence: whether it confirms the claim, and what failed if not.
 pub fn verdict(e: &Evidence) -> Verdict {
     let mut v = Verdict::new();
     v.require(e.equal, || format!("kernel {:?}, expected {:?} (cyclically)", e.kernel_exact, e.expected));
     v
 }
 
+/// The report's section: what was computed, in Markdown.
 pub fn markdown(e: &Evidence, _: &Options) -> String {
     format!(
         "Exact kernel (rational clipping of the patch by its link half-planes): {}.",

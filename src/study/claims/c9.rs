@@ -6,6 +6,7 @@ use crate::energy::Star;
 use crate::landscape::{barrier_analysis, BarrierOptions, BarrierProbe, BarrierReport, Limit};
 use crate::testmeshes::{fig51, FIG51_FREE};
 
+/// The claim as \[M\] states it.
 pub const STATEMENT: &str = "[M] Thm 6.1: from inside the kernel, f_{1,2}(M(x,y)) tends to a finite value toward (4,0) or (8,0), \
                              and to +∞ toward every other boundary point of the kernel.";
 
@@ -21,10 +22,13 @@ pub const FINITE_TAIL: f64 = 1e-6;
 /// The slowest blow-up accepted as +∞ (proofs: rate 1 at least).
 pub const MIN_RATE: f64 = 0.9;
 
+/// The barrier analysis of the Figure 5.1 mesh.
 pub type Evidence = BarrierReport;
 
+/// The claim's entry in the registry.
 pub static CLAIM: Entry<Evidence> = Entry { id: "C9", statement: STATEMENT, evidence, verdict, markdown };
 
+/// Computes the evidence.
 pub fn evidence(opts: &Options) -> Evidence {
     fig51_barriers(opts.approach_steps)
 }
@@ -45,6 +49,7 @@ fn at_link_vertex(p: &BarrierProbe) -> bool {
     p.target_exact.as_ref().is_some_and(|e| LINK_VERTICES.iter().any(|l| e[0] == l[0] && e[1] == l[1]))
 }
 
+/// Judges the evidence: whether it confirms the claim, and what failed if not.
 pub fn verdict(r: &Evidence) -> Verdict {
     let mut v = Verdict::new();
     let mut finite = 0;
@@ -92,6 +97,7 @@ pub fn verdict(r: &Evidence) -> Verdict {
     v
 }
 
+/// The report's section: what was computed, in Markdown.
 pub fn markdown(r: &Evidence, opts: &Options) -> String {
     format!(
         "Approach sequences in MPFR-256, δ halving {} times, toward every kernel vertex, kernel-edge midpoint and root \

@@ -8,6 +8,7 @@ use crate::landscape::{Connectivity, GridSpec, GridSweep, Provenance};
 use crate::mesh::{LabeledMesh, VertexId};
 use serde::Serialize;
 
+/// The claim as \[M\] states it.
 pub const STATEMENT: &str = "(Picture.) The formula-based f_{1,2}(σ) → −∞ as the free vertex moves toward σ, while the \
                              theory-based t_{1,2}(σ) → +∞.";
 
@@ -17,6 +18,7 @@ pub const FREE: VertexId = VertexId(2);
 pub const EDGE: [usize; 2] = [0, 1];
 /// Samples of the curve along x = 0, from y = 2 down to [`Y_MIN`].
 pub const SAMPLES: usize = 400;
+/// The lowest height sampled.
 pub const Y_MIN: f64 = 0.005;
 
 /// The divergence judged over the last decade of heights, `y ≤ 10 Y_MIN`: it must hold at at
@@ -36,16 +38,21 @@ pub fn mesh() -> LabeledMesh {
 pub struct Evidence {
     /// Heights, descending.
     pub y: Vec<f64>,
+    /// `f_{1,2}(σ)` at each height (`None` where undefined).
     pub f: Vec<Option<f64>>,
+    /// `t_{1,2}(σ)` at each height (`None` where undefined).
     pub t: Vec<Option<f64>>,
 }
 
+/// The claim's entry in the registry.
 pub static CLAIM: Entry<Evidence> = Entry { id: "Fig 3.1", statement: STATEMENT, evidence, verdict, markdown };
 
+/// Computes the evidence.
 pub fn evidence(_: &Options) -> Evidence {
     curve(SAMPLES)
 }
 
+/// The curve sampled at `samples` heights.
 pub fn curve(samples: usize) -> Evidence {
     let line = edge_grid(&mesh(), FREE, EDGE, &GridSpec { x: [0.0, 0.0], y: [2.0, Y_MIN], nx: 1, ny: samples }, &[F1, T1], "");
     let mut values = line.values.into_iter();
@@ -113,6 +120,7 @@ fn diverges(v: &mut Verdict, name: &str, y: &[f64], values: &[Option<f64>], sign
     v.require(rate > MIN_RATE, || format!("{name}: |E| grows like y^-{rate:.3} over the last decade, need rate > {MIN_RATE}"));
 }
 
+/// Judges the evidence: whether it confirms the claim, and what failed if not.
 pub fn verdict(e: &Evidence) -> Verdict {
     let mut v = Verdict::new();
     diverges(&mut v, "f_{1,2}(σ)", &e.y, &e.f, -1.0);
@@ -123,6 +131,7 @@ pub fn verdict(e: &Evidence) -> Verdict {
     v
 }
 
+/// The report's section: what was computed, in Markdown.
 pub fn markdown(e: &Evidence, _: &Options) -> String {
     let last = |vals: &[Option<f64>]| vals.iter().rev().flatten().next().copied().unwrap_or(f64::NAN);
     let rate = |vals: &[Option<f64>]| {

@@ -8,11 +8,13 @@ use crate::energy::{energy, EnergySpec, Star};
 use crate::mesh::{LabeledMesh, VertexId};
 use serde::Serialize;
 
+/// The claim as \[M\] states it.
 pub const STATEMENT: &str = "Per-triangle energies f_j have non-convex contours (pictures); on a single triangle over \
                              (-1,0)-(1,0) the energy blows up toward the x-axis except at (±1, 0).";
 
 /// The apex heights compared: `|f(x, Y_NEAR)| / |f(x, Y_FAR)|`.
 pub const Y_NEAR: f64 = 1e-6;
+/// The far height.
 pub const Y_FAR: f64 = 1e-2;
 /// Over the midpoint the ratio must exceed this (a blow-up over four decades of y) ...
 pub const MIN_BLOWUP: f64 = 1e3;
@@ -23,16 +25,20 @@ pub const MAX_ENDPOINT_GROWTH: f64 = 1.0;
 pub fn triangle() -> LabeledMesh {
     LabeledMesh::from_arrays(&[[-1.0, 0.0], [1.0, 0.0], [0.0, 1.0]], None, &[[0, 1, 2]]).expect("valid")
 }
+/// The apex, the vertex that moves.
 pub const APEX: VertexId = VertexId(2);
 
 /// Per star: `(star index, ratio over the midpoint x = 0, ratio over the endpoint x = 1)`.
 #[derive(Clone, Debug, Serialize)]
 pub struct Evidence {
+    /// `(star index, ratio over the midpoint, ratio over the endpoint)`, one per star.
     pub ratios: Vec<(usize, f64, f64)>,
 }
 
+/// The claim's entry in the registry.
 pub static CLAIM: Entry<Evidence> = Entry { id: "Fig 5.2", statement: STATEMENT, evidence, verdict, markdown };
 
+/// Computes the evidence.
 pub fn evidence(_: &Options) -> Evidence {
     let tri = triangle();
     let at = |x: f64, y: f64, s: Star| -> f64 {
@@ -45,6 +51,7 @@ pub fn evidence(_: &Options) -> Evidence {
     Evidence { ratios }
 }
 
+/// Judges the evidence: whether it confirms the claim, and what failed if not.
 pub fn verdict(e: &Evidence) -> Verdict {
     let mut v = Verdict::new();
     v.require(e.ratios.len() == Star::ALL.len(), || format!("{} stars computed, expected {}", e.ratios.len(), Star::ALL.len()));
@@ -55,6 +62,7 @@ pub fn verdict(e: &Evidence) -> Verdict {
     v
 }
 
+/// The report's section: what was computed, in Markdown.
 pub fn markdown(e: &Evidence, _: &Options) -> String {
     let computed = e
         .ratios

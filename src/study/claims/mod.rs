@@ -62,7 +62,9 @@ impl Options {
 /// A claim's judgement: `pass`, and what failed when it does not.
 #[derive(Clone, Debug, Serialize)]
 pub struct Verdict {
+    /// Whether every condition held.
     pub pass: bool,
+    /// What failed, one line per failed condition.
     pub reasons: Vec<String>,
 }
 
@@ -83,6 +85,7 @@ impl Verdict {
             self.fail(why());
         }
     }
+    /// Records a failed condition.
     pub fn fail(&mut self, reason: String) {
         self.pass = false;
         self.reasons.push(reason);
@@ -92,10 +95,15 @@ impl Verdict {
 /// A claim judged: the statement, the verdict, the report's Markdown, and the evidence itself
 /// (for the pictures and files the `paper` command draws from it).
 pub struct Judged {
+    /// The claim's id (`C1`…`C14`, `F1`, …).
     pub id: &'static str,
+    /// The claim as \[M\] states it.
     pub statement: &'static str,
+    /// Its judgement.
     pub verdict: Verdict,
+    /// The report's section for it.
     pub markdown: String,
+    /// The evidence computed (the claim's own `Evidence` type).
     pub evidence: Box<dyn Any + Send>,
 }
 
@@ -108,7 +116,9 @@ impl Judged {
 
 /// One claim of the registry.
 pub trait Claim: Sync {
+    /// The claim's id.
     fn id(&self) -> &'static str;
+    /// The claim as \[M\] states it.
     fn statement(&self) -> &'static str;
     /// Computes the evidence, judges it and renders it.
     fn judge(&self, opts: &Options) -> Judged;
@@ -116,10 +126,15 @@ pub trait Claim: Sync {
 
 /// A claim as its module defines it: the four functions over its own `Evidence` type.
 pub struct Entry<E> {
+    /// The claim's id.
     pub id: &'static str,
+    /// The claim as \[M\] states it.
     pub statement: &'static str,
+    /// Computes the evidence.
     pub evidence: fn(&Options) -> E,
+    /// Judges it.
     pub verdict: fn(&E) -> Verdict,
+    /// Renders it as the report's section.
     pub markdown: fn(&E, &Options) -> String,
 }
 
