@@ -1,6 +1,6 @@
 //! hotmesh: HOT-type energies of meshes for Discrete Exterior Calculus, in every precision.
 //!
-//! The reference for every formula is SPEC.md; the command line is the separate `hotmesh-cli`
+//! The reference for every formula is SPEC.md ([`docs::spec`], with the proofs in [`docs::proofs`]); the command line is the separate `hotmesh-cli`
 //! crate (binary `hotmesh`), which only parses, calls this library and prints.
 //!
 //! # Modules, in the direction data flows
@@ -31,6 +31,24 @@
 //!   triangles and energies that shrink, for property suites of one's own.
 //! - [`plot`] (SVG/PNG pictures) and [`progress`] (how long computations report how far they
 //!   are, silent unless the caller listens).
+//!
+//! # Cargo features
+//!
+//! | feature | default | what it adds |
+//! |---|---|---|
+//! | `plot` | on | [`plot`]'s SVG and PNG pictures (plotters, with an embedded font: no system libraries). Without it the entry points refuse with [`plot::PlotError::NotBuilt`]. |
+//! | `solver` | on | DEC's Laplacian and Poisson solves ([`dec::poisson`], [`dec::solver`], on faer's sparse Cholesky) and [`study`], which is built on them. Without it [`dec`] keeps its Hodge stars. |
+//! | `proptest` | off | `strategies`: proptest strategies of meshes, regular meshes, weightings, thin triangles and energies that shrink, for one's own property suites; re-exports `proptest`. |
+//! | `clap` | off | `clap::ValueEnum` on the enums a command line parses (the `hotmesh` CLI turns it on). |
+//!
+//! MPFR and exact rationals are always built (rug, with its bundled GMP and MPFR: the first
+//! build needs `m4` and takes a few minutes, then it is cached).
+//!
+//! # Reference documents
+//!
+//! [`docs::spec`] is SPEC.md, the specification every formula, sign convention and claim comes
+//! from; [`docs::proofs`] holds the proofs. The papers are cited as \[M\], \[H\], \[G\] and
+//! \[N\], as SPEC does.
 //!
 //! # Example
 //!
@@ -87,6 +105,7 @@ pub use error::{Error, Failure};
 
 mod avx2;
 pub mod dec;
+pub mod docs;
 pub mod energy;
 pub mod fit;
 pub mod generate;

@@ -1,4 +1,4 @@
-//! Meshes every test, benchmark and study shares: the paper's examples, SPEC's reference
+//! Meshes every test, benchmark and study shares: the paper's examples, [SPEC](crate::docs::spec)'s reference
 //! triangles, and seeded random generators (Delaunay, weighted, inverted, and thin: caps,
 //! needles, slivers).
 //!

@@ -1,4 +1,4 @@
-//! Discrete Exterior Calculus on weighted meshes (SPEC §7, \[G\], \[H\]): the diagonal Hodge
+//! Discrete Exterior Calculus on weighted meshes ([SPEC §7](crate::docs::spec), \[G\], \[H\]): the diagonal Hodge
 //! stars, `d0`, the weighted Laplacian `L = d0ᵀ ⋆1 d0`, a Dirichlet Poisson solver, error norms
 //! against known solutions and convergence orders. The studies that run optimizers on the
 //! meshes (refinement over mesh producers, \[M\] §8 Q4) are in [`crate::study`], above both.

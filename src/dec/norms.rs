@@ -1,4 +1,4 @@
-//! Known solutions, error norms and convergence orders (SPEC §7, "judging a mesh").
+//! Known solutions, error norms and convergence orders ([SPEC §7](crate::docs::spec), "judging a mesh").
 
 use super::poisson::solve_manufactured;
 use super::stars::{hodge_stars, HodgeStars};

@@ -1,4 +1,4 @@
-//! The weighted primal–dual diagonal Hodge stars of SPEC §7 (\[G\], \[H\]).
+//! The weighted primal–dual diagonal Hodge stars of [SPEC §7](crate::docs::spec) (\[G\], \[H\]).
 //!
 //! Per triangle, from [`triangle_geometry`] (edge `k` opposite local vertex `k`, from local
 //! `i = k+1` to `j = k+2`, `d_ij = D_ij/(2L)`, `h_k = H_k/L`):

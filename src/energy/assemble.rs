@@ -209,7 +209,7 @@ impl<S: Scalar, L: VertexLabels<S>> LocalKernel<S, L> for Generic {
 
 /// Whether an edge term counts with +1, −1 or 0. `own_h` is this triangle's `H` for the edge,
 /// `twin_h` the other triangle's (`None` on the boundary). This function *is* the definition of
-/// the families and boundary policies (SPEC §3):
+/// the families and boundary policies ([SPEC §3](crate::docs::spec)):
 ///
 /// - interior edge, formula family: +1;
 /// - interior edge, theory family: `sgn(H_k + H_l)` (both share `L`, so this is `sgn(h_k + h_l)`);

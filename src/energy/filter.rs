@@ -5,7 +5,7 @@
 //! times the kernel. Here the kernel runs in plain f64 (the same generic code, so the same bits)
 //! and each edge gets its error bound from a handful of magnitudes: the largest coordinate
 //! difference `m`, the largest weight `ω`, the doubled area `a`, the size of the circumcenter
-//! from `x_0`, and the edge's `L²`, `D` and `H`. `proofs/static_filter.md` derives every
+//! from `x_0`, and the edge's `L²`, `D` and `H`. [`proofs/static_filter.md`](crate::docs::proofs::static_filter) derives every
 //! constant below from the standard model of floating-point arithmetic, operation by operation in
 //! the order the kernel computes; the bounds hold for the values the kernel returns, whatever the
 //! inputs, as long as the triangle passes the guards of [`Scales::of`].
@@ -509,7 +509,7 @@ fn smaller(a: f64, b: f64) -> f64 {
     if a < b { a } else { b }
 }
 
-/// The magnitudes of one triangle and the error bounds of its geometry (proofs/static_filter.md,
+/// The magnitudes of one triangle and the error bounds of its geometry ([proofs/static_filter.md](crate::docs::proofs::static_filter),
 /// §2–§3). Every bound is on `|computed − exact|`, exact meaning the same expression evaluated
 /// exactly on the same f64 inputs.
 #[derive(Clone, Copy, Debug)]
@@ -592,7 +592,7 @@ impl Scales {
 }
 
 /// Majorants and error bounds of one triangle's moments `Σ d³h` and `Σ d h³`, edge by edge
-/// (proofs/static_filter.md, §4): from them [`MomentBounds::edge_bounds`] bounds the edge values
+/// ([proofs/static_filter.md](crate::docs::proofs::static_filter), §4): from them [`MomentBounds::edge_bounds`] bounds the edge values
 /// under any star and normalization.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct MomentBounds {

@@ -1,5 +1,5 @@
 //! HOT-type energies: one generic evaluation path for every star, family, boundary policy and
-//! normalization (SPEC §3).
+//! normalization ([SPEC §3](crate::docs::spec)).
 
 mod assemble;
 mod bounded;

@@ -87,7 +87,7 @@ pub struct Evaluated {
     /// The precision actually used (for `auto`, the rung it stopped at).
     pub precision: String,
     /// A bound on `|value − E|`, `E` the exact energy of the input as read, plus the final
-    /// rounding to f64: at `f64`, the static filter's bound (proofs/static_filter.md), with the
+    /// rounding to f64: at `f64`, the static filter's bound ([proofs/static_filter.md](crate::docs::proofs::static_filter)), with the
     /// running bound of [`Bounded`] on the triangles the filter does not take; at MPFR and at
     /// `auto`'s rungs, the running bound throughout. Infinite where the evaluation could not bound
     /// its error (overflow, a divisor or sign it cannot resolve).

@@ -25,7 +25,7 @@ impl Star {
     /// Every star, in order.
     pub const ALL: [Star; 3] = [Star::Star0, Star::Star1, Star::Star2];
 
-    /// The half-edge term is `(c_p d³h + c_q d h³) / 12` (SPEC §3):
+    /// The half-edge term is `(c_p d³h + c_q d h³) / 12` ([SPEC §3](crate::docs::spec)):
     /// ★0 = d³h/4 + dh³/12, ★1 = (d³h + dh³)/3, ★2 = d³h/12 + dh³/4.
     /// Kept as integers over 12 so the exact backend stays exact.
     pub const fn twelfths(self) -> (i64, i64) {
@@ -53,7 +53,7 @@ pub enum Family {
     /// `f_{p,2}`: the \[H\] appendix formulas summed as they stand.
     Formula,
     /// `t_{p,2}`: each edge's terms times `sgn(Σ_{Δ∋σ} h_Δ(σ))` (\[M\] (3.1)/(3.2)). For stars 0 and
-    /// 2 this is an extension by definition (proofs/theory_family.md).
+    /// 2 this is an extension by definition ([proofs/theory_family.md](crate::docs::proofs::theory_family)).
     Theory,
 }
 
@@ -129,7 +129,7 @@ impl Normalization {
 pub struct EnergySpec {
     /// Which Hodge star's error it bounds.
     pub star: Star,
-    /// \[H\]'s formula or \[M\]'s theory terms (SPEC §3).
+    /// \[H\]'s formula or \[M\]'s theory terms ([SPEC §3](crate::docs::spec)).
     pub family: Family,
     /// What boundary edges contribute.
     pub boundary: BoundaryPolicy,

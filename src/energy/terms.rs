@@ -10,7 +10,7 @@ use crate::geometry::{triangle_geometry, EdgeData, TriangleGeometry, ZeroArea};
 use crate::scalar::Scalar;
 
 /// `Σ d³h` and `Σ d h³` over the two half-edges of one edge of one triangle:
-/// `Σ d³h = H (D_ij³ + D_ji³) / (8 L⁴)` and `Σ d h³ = H³ / L²` (SPEC §2, rational form).
+/// `Σ d³h = H (D_ij³ + D_ji³) / (8 L⁴)` and `Σ d h³ = H³ / L²` ([SPEC §2](crate::docs::spec), rational form).
 #[derive(Clone, Debug, PartialEq)]
 pub struct EdgeMoments<S> {
     /// `Σ d³h` over the edge's two half-edges.

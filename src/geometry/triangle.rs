@@ -1,4 +1,4 @@
-//! The weighted circumcenter and the rational quantities of SPEC §2.
+//! The weighted circumcenter and the rational quantities of [SPEC §2](crate::docs::spec).
 //!
 //! For edge `e_ij` (opposite `x_k`) with `u = x_j - x_i` and `L² = |u|²`:
 //!

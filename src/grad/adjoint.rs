@@ -1,6 +1,6 @@
 //! The hand-derived gradient of one triangle's contribution: the forward computation of
 //! [`crate::geometry::triangle_geometry`] and [`crate::energy::LocalTerms::new`], then its adjoint
-//! written out step by step (proofs/gradient.md).
+//! written out step by step ([proofs/gradient.md](crate::docs::proofs::gradient)).
 //!
 //! Generic over [`Scalar`], once: in `f64` it is the analytic method; in [`crate::scalar::Exact`]
 //! it must equal the exact forward-mode gradient to the last bit (tests/suite/gradient_methods.rs);

@@ -1,4 +1,4 @@
-//! Gradients and Hessians of every energy, with respect to positions and weights (SPEC §5),
+//! Gradients and Hessians of every energy, with respect to positions and weights ([SPEC §5](crate::docs::spec)),
 //! by seven methods behind one [`Method`]: hand-derived, the project's forward dual, reverse
 //! mode, complex step, finite differences, exact forward duals, and num-dual as the reference.
 //!

@@ -11,7 +11,7 @@
 //! | `.off` | yes | yes (unweighted meshes) | z ignored (written 0), polygons fanned |
 //! | VTK `.vtu` (ASCII XML) | no | yes | point and cell fields |
 //!
-//! [`load`] detects the format, normalizes the orientation (SPEC §8: the reference example is
+//! [`load`] detects the format, normalizes the orientation ([SPEC §8](crate::docs::spec): the reference example is
 //! clockwise) and collects notices in [`Loaded::warnings`]; [`load_from`] and [`load_str`] read
 //! a single-file format from any reader or string. [`save`] dispatches on the extension. The
 //! table of formats is [`FORMATS`] (`format.rs`); errors are in `error.rs`, the validation of

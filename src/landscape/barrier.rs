@@ -302,7 +302,7 @@ pub fn barrier_analysis(
 
 // ---------------------------------------------------------------- C10 at kernel corners
 
-/// Whether every interior edge is locally regular (`h_k + h_l ≥ 0`, exactly; proofs/C5.md) for
+/// Whether every interior edge is locally regular (`h_k + h_l ≥ 0`, exactly; [proofs/C5.md](crate::docs::proofs::c5)) for
 /// any labels. With an embedded mesh whose boundary is its convex hull this makes it regular.
 pub fn locally_regular_with<L: VertexLabels<Exact>>(topo: &Topology, labels: &L) -> bool {
     let Ok(h) = HeightCache::<Exact>::build(topo, labels, false) else { return false };

@@ -2,7 +2,7 @@
 //! target (geometric steps, so limits and blow-up rates can be read off).
 //!
 //! Grid and line coordinates are computed as `a + i (b - a) / (n - 1)`, never by accumulating a
-//! step (the reference program's loops accumulated, so its "0" came out as 7.5e-16, SPEC §9).
+//! step (the reference program's loops accumulated, so its "0" came out as 7.5e-16, [SPEC §9](crate::docs::spec)).
 //! Parallel sweeps collect in grid order, so the output does not depend on the thread count.
 
 use super::{moved_energies_weighted, Connectivity, LandscapeError, Provenance};

@@ -1,7 +1,7 @@
 //! Labeled abstract triangulations: a [`Topology`] plus [`Labels`] (positions and weights).
 //!
 //! The connectivity is data, not derived from positions: once a vertex moves, triangles may be
-//! inverted or overlap, and every energy is still defined (SPEC §1).
+//! inverted or overlap, and every energy is still defined ([SPEC §1](crate::docs::spec)).
 
 mod hilbert;
 mod ids;

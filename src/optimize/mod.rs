@@ -1,4 +1,4 @@
-//! The \[H\]/\[M\] mesh optimization loop (SPEC §6, \[M\] §2), \[N\]'s `nsh` and the classical
+//! The \[H\]/\[M\] mesh optimization loop ([SPEC §6](crate::docs::spec), \[M\] §2), \[N\]'s `nsh` and the classical
 //! smoothers, behind [`run_method`]:
 //!
 //! ```
@@ -780,7 +780,7 @@ fn fixed_mask(opts: &OptimizeOptions, mesh: &LabeledMesh, current: &LabeledMesh)
     })
 }
 
-/// Runs the optimization loop of SPEC §6 on `mesh` (see the module docs for every choice).
+/// Runs the optimization loop of [SPEC §6](crate::docs::spec) on `mesh` (see the module docs for every choice).
 ///
 /// With `retriangulate` on, the input is first made regular, and every step ends on a
 /// regular triangulation. Same input and options give the same bits.

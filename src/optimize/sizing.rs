@@ -6,7 +6,7 @@
 //! per cell scales like `ρ h⁴`, and equidistributing it over a fixed number of cells gives
 //! `ρ h⁴ = const`). The same equidistribution holds for ODT's interpolation error
 //! `∫ρ |u_I − u|` of `u = |x|²`, whose per-triangle value scales like `ρ |T| h²`
-//! (`proofs/sizing.md`). So `ρ = h⁻⁴` asks both for the spacing `h`, up to one global factor
+//! ([`proofs/sizing.md`](crate::docs::proofs::sizing)). So `ρ = h⁻⁴` asks both for the spacing `h`, up to one global factor
 //! that the fixed vertex count decides.
 //!
 //! **ODT's exponent is 3.** ODT's density-weighted update `x = Σ ρ_Δ|Δ| c_Δ / Σ ρ_Δ|Δ|` is the

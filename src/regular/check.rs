@@ -1,5 +1,5 @@
 //! Exact verification of a labeled mesh against the definition of a regular triangulation
-//! (SPEC §1): every interior edge locally regular, no inverted triangle, and the boundary is
+//! ([SPEC §1](crate::docs::spec)): every interior edge locally regular, no inverted triangle, and the boundary is
 //! the convex hull of the points. The first two alone (with hidden vertices truly hidden) make
 //! the mesh the *constrained* regular triangulation of its own boundary, which is what a mesh
 //! of a non-convex domain (an L-shape, a domain with holes) should be.

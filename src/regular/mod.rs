@@ -47,7 +47,7 @@
 //!   are hidden.
 //! - **Cocircular / equal-power configurations** (integer grids, points on one circle): the
 //!   output is the regular triangulation of the perturbed points. Every edge of it is locally
-//!   regular in the unperturbed, non-strict sense of SPEC §1.
+//!   regular in the unperturbed, non-strict sense of [SPEC §1](crate::docs::spec).
 //! - **A point exactly on the lower hull** (on the plane of the triangle it falls in): kept
 //!   iff the perturbation puts it below, i.e. roughly iff its index is the smallest involved.
 //! - **Collinear points on the hull** are vertices (and split hull edges) unless hidden by

@@ -7,7 +7,7 @@
 //! - [`Mpfr<BITS>`]: an MPFR float whose precision is part of its type, so a temporary can never
 //!   silently fall back to a lower precision;
 //! - [`Exact`]: an exact rational. The energies are rational functions of the inputs
-//!   (SPEC §2), so this backend is the ground truth.
+//!   ([SPEC §2](crate::docs::spec)), so this backend is the ground truth.
 //! - [`Fwd<S, N>`]: a forward-mode dual number over *any* scalar, for gradients in MPFR or exact
 //!   arithmetic (num-dual's types need a `num_traits::Float` inner type), and over `f64` the
 //!   project's own fast forward mode (`Copy`, no `Option`, no heap);

@@ -1,5 +1,5 @@
 //! An adversarial search for \[M\] §7's conjecture (claim C13, refuted for ★1 and proved for
-//! ★2 under the `signed` policy in proofs/C13.md; the search is the computational evidence): does the formula-based
+//! ★2 under the `signed` policy in [proofs/C13.md](crate::docs::proofs::c13); the search is the computational evidence): does the formula-based
 //! HOT-bar energy (★1, ★2) keep a barrier when the weights are unequal?
 //!
 //! A barrier means `E(M(x)) → +∞` as the free vertex `x` approaches any point of its kernel's
@@ -8,7 +8,7 @@
 //! - [`search`] draws regular weightings of a vertex patch, a target on the kernel boundary (a
 //!   kernel vertex or a random edge point) and an approach direction up to 75° off the inward
 //!   normal;
-//! - [`search_p_roots`] attacks the case where a counterexample would have to be (proofs/C13.md
+//! - [`search_p_roots`] attacks the case where a counterexample would have to be ([proofs/C13.md](crate::docs::proofs::c13)
 //!   proves ★2-bar ≥ L²/(36a) there too, with rate 1). Along an approach to a
 //!   point `c` of a link edge, HOT-bar's leading term is `∝ p_ij(c)^k / δ³`, so a counterexample
 //!   for ★2 can only sit where `p_ij(c) = 0`. The search picks a rational point `c` on a link
@@ -153,7 +153,7 @@ impl SearchReport {
     }
 }
 
-/// Whether every interior edge is locally regular (`h_k + h_l ≥ 0`, exactly; proofs/C5.md) —
+/// Whether every interior edge is locally regular (`h_k + h_l ≥ 0`, exactly; [proofs/C5.md](crate::docs::proofs::c5)) —
 /// with a convex boundary this makes the mesh regular for its weights.
 pub fn locally_regular(mesh: &LabeledMesh) -> bool {
     locally_regular_with(&mesh.topology, &mesh.labels)
@@ -282,7 +282,7 @@ pub fn search(mesh: &LabeledMesh, vertex: VertexId, star: Star, draws: usize, ta
     report
 }
 
-/// The roots of `p` (the ★2 case where the leading term vanishes; proofs/C13.md proves the
+/// The roots of `p` (the ★2 case where the leading term vanishes; [proofs/C13.md](crate::docs::proofs::c13) proves the
 /// barrier there, rate 1): for `draws` random link weightings (uniform in `[0, max_weight)`), a
 /// random link edge `(i, j)` and a rational `τ = k/64` in `(0, 1)`, solves exactly for the free
 /// vertex's weight that makes `p_ij` vanish at `c = x_i + τ (x_j − x_i)`, keeps the weighting if

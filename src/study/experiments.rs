@@ -1,4 +1,4 @@
-//! The reference program's experiments (SPEC §9) as bundled JSON specs
+//! The reference program's experiments ([SPEC §9](crate::docs::spec)) as bundled JSON specs
 //! (`examples/experiments/*.json`, compiled in), run by `experiment NAME` or from a file.
 //!
 //! Each run writes `OUT/summary.md` (what was computed, the spec, and what differs from the

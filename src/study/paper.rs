@@ -1,4 +1,4 @@
-//! `paper --out DIR`: every computational claim of SPEC §4 (C4–C14, Figures 3.1 and 5.2),
+//! `paper --out DIR`: every computational claim of [SPEC §4](crate::docs::spec) (C4–C14, Figures 3.1 and 5.2),
 //! recomputed into `DIR/report.md` (statement, what was computed, PASS/FAIL and why),
 //! `DIR/report.json`, CSVs and pictures, including the \[M\] Figure 5.1 set.
 //!

@@ -1,6 +1,6 @@
 //! C10 (\[M\] Thm 6.2) with unequal weights: `t_{1,2}(M(c, y))` has a finite limit as `y → 0` iff
 //! `p_ij(c) = 0`; and the corner search that refutes the statement as written at kernel corners
-//! and confirms the corrected one (proofs/C10.md).
+//! and confirms the corrected one ([proofs/C10.md](crate::docs::proofs::c10)).
 
 use super::{locally_regular, rates, target, Entry, Options, Verdict, F1, T1};
 use crate::landscape::barrier::{corner_search, CornerCase};
@@ -19,7 +19,7 @@ pub const STATEMENT: &str = "[M] Thm 6.2 with unequal weights: as y → 0, t(M(c
 
 /// Column of `t_{1,2}` in [`barriers`].
 pub const T_COLUMN: usize = 0;
-/// `t` blows up like `δ⁻³` where `p ≠ 0` (proofs/C10.md) ...
+/// `t` blows up like `δ⁻³` where `p ≠ 0` ([proofs/C10.md](crate::docs::proofs::c10)) ...
 pub const RATE: f64 = 3.0;
 /// ... measured within this along the hexagon's approach sequences,
 pub const RATE_TOLERANCE: f64 = 0.05;

@@ -1,5 +1,5 @@
 //! C11 (\[M\] §7): with equal weights HOT-bar ★1 and ★2 blow up everywhere on the kernel boundary;
-//! ★0-bar goes to −∞ inside the kernel edges, and (the correction, proofs/C11.md) not at every
+//! ★0-bar goes to −∞ inside the kernel edges, and (the correction, [proofs/C11.md](crate::docs::proofs::c11)) not at every
 //! convex corner.
 
 use super::{hot_bar, rates, Entry, Options, Verdict};

@@ -1,6 +1,6 @@
 //! C13 (\[M\] §7's conjecture): formula-based HOT-bar ★1 and ★2 keep a barrier with unequal
 //! weights. The adversarial searches of `barrier_search`: refuted for ★1, and for ★2 (proved,
-//! proofs/C13.md) no counterexample, including exactly at the roots of `p_ij`.
+//! [proofs/C13.md](crate::docs::proofs::c13)) no counterexample, including exactly at the roots of `p_ij`.
 
 use super::{Entry, Options, Verdict};
 use crate::study::barrier_search::{self, convex_fan, hexagon_fan, search, search_p_roots, SearchReport};
@@ -15,7 +15,7 @@ pub const STATEMENT: &str = "[M] §7 conjecture: formula-based HOT-bar ★1 and 
                              the ★2 searches, including exactly at the roots of p_ij where the δ⁻³ term vanishes, classify every \
                              approach as a barrier (an unclear approach fails), at the rates the proof predicts.";
 
-/// The ★1 witness blows up at least like `δ⁻³` (proofs/C13.md: δ⁻³ at a kernel-edge point,
+/// The ★1 witness blows up at least like `δ⁻³` ([proofs/C13.md](crate::docs::proofs::c13): δ⁻³ at a kernel-edge point,
 /// faster at a kernel vertex): its log-log slope is below this ...
 pub const STAR1_MAX_SLOPE: f64 = -2.9;
 /// ... and the family of ★1 counterexamples is large, not one lucky draw.

@@ -1,5 +1,5 @@
 //! C14 (\[M\] §4, Fig. 4.1 example 1): re-triangulation vs the extrapolated energy on the four-point
-//! configuration (SPEC §9 "DT vs non-DT").
+//! configuration ([SPEC §9](crate::docs::spec) "DT vs non-DT").
 
 use super::{Entry, Options, Verdict};
 use crate::energy::{energy, EnergySpec, Star};

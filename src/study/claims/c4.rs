@@ -1,4 +1,4 @@
-//! C4: `t_{1,2} ≥ 0` on every labeled abstract triangulation (the proof is in proofs/).
+//! C4: `t_{1,2} ≥ 0` on every labeled abstract triangulation (the proof is in [proofs/](crate::docs::proofs)).
 
 use super::{Entry, Options, Verdict, T1};
 use crate::energy::energy;

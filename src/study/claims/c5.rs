@@ -12,7 +12,7 @@ use serde::Serialize;
 pub const STATEMENT: &str = "On a regular triangulation f_{1,2} and t_{1,2} agree edge by edge on interior edges; on a boundary \
                              edge iff its h ≥ 0. On the Figure 5.1 mesh f_1 = 8187/8, t_1 = 1258787/8.";
 
-/// \[M\]'s values on the Figure 5.1 mesh (SPEC §4 C5 states them exactly).
+/// \[M\]'s values on the Figure 5.1 mesh ([SPEC §4](crate::docs::spec) C5 states them exactly).
 pub const FIG51_F1: &str = "8187/8";
 /// \[M\]'s `t_{1,2}` of the Figure 5.1 mesh.
 pub const FIG51_T1: &str = "1258787/8";

@@ -13,7 +13,7 @@ pub const STATEMENT: &str = "The kernel of vertex (6,0) in the Figure 5.1 mesh i
 pub struct Evidence {
     /// The kernel's corners as computed, exactly (`p/q`).
     pub kernel_exact: Vec<[String; 2]>,
-    /// SPEC's kernel.
+    /// [SPEC](crate::docs::spec)'s kernel.
     pub expected: Vec<[String; 2]>,
     /// Equal as cyclic sequences of exact points.
     pub equal: bool,
@@ -27,7 +27,7 @@ pub fn evidence(_: &Options) -> Evidence {
     kernel()
 }
 
-/// The kernel of the Figure 5.1 mesh's free vertex, computed exactly and compared with SPEC's.
+/// The kernel of the Figure 5.1 mesh's free vertex, computed exactly and compared with [SPEC](crate::docs::spec)'s.
 pub fn kernel() -> Evidence {
     let (exact, _) = kernel_report(&fig51(), FIG51_FREE).expect("kernel");
     let expected: Vec<[String; 2]> =

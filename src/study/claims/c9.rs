@@ -19,7 +19,7 @@ pub const LINK_VERTICES: [[&str; 2]; 2] = [["4", "0"], ["8", "0"]];
 pub const DIRECTIONS_PER_VERTEX: usize = 3;
 /// A finite limit's estimated error, relative to its value.
 pub const FINITE_TAIL: f64 = 1e-6;
-/// The slowest blow-up accepted as +∞ (proofs: rate 1 at least).
+/// The slowest blow-up accepted as +∞ ([proofs/C9.md](crate::docs::proofs::c9): rate 1 at least).
 pub const MIN_RATE: f64 = 0.9;
 
 /// The barrier analysis of the Figure 5.1 mesh.

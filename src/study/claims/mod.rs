@@ -1,4 +1,4 @@
-//! The computational claims of SPEC §4, one module per claim, and their registry.
+//! The computational claims of [SPEC §4](crate::docs::spec), one module per claim, and their registry.
 //!
 //! Each module holds the claim's statement, `evidence(opts)` (computes the evidence and returns
 //! it as data), `verdict(&evidence)` (the one criterion the claim is judged by, with the reasons
