@@ -11,7 +11,7 @@
 //! 6. A property test over the crate's proptest strategies.
 
 use hotmesh::energy::{evaluate, EnergySpec, Precision, Star};
-use hotmesh::grad::{gradient, Method, Wrt};
+use hotmesh::grad::{gradient, GradientMethod, Wrt};
 use hotmesh::num_dual::Dual64;
 use hotmesh::regular::{build, Handle, VertexMove};
 use hotmesh::scalar::Scalar;
@@ -38,7 +38,7 @@ fn main() -> Result<(), Error> {
     let spec = EnergySpec::formula(Star::Star1);
 
     // 1. One energy, three precisions; each value is within its bound of the exact one.
-    let mesh = hotmesh::generate::generate(&hotmesh::generate::DomainSpec::Square, 200, 0.3, 7)?;
+    let mesh = hotmesh::generate::generate(&hotmesh::generate::Domain::Square.into(), 200, 0.3, 7)?;
     let exact = evaluate(&mesh, &spec, Precision::Exact)?;
     for precision in [Precision::F64, Precision::Mpfr(256)] {
         let e = evaluate(&mesh, &spec, precision)?;
@@ -65,8 +65,8 @@ fn main() -> Result<(), Error> {
     println!("2. d(power radius)/dx0 = {derivative:.12} (dual), {central:.12} (central difference)");
 
     // 3. Two gradient methods on the same mesh agree to rounding.
-    let analytic = gradient(&mesh, &spec, Method::Analytic, Wrt::All, None)?;
-    let reverse = gradient(&mesh, &spec, Method::Reverse, Wrt::All, None)?;
+    let analytic = gradient(&mesh, &spec, GradientMethod::Analytic, Wrt::All, None)?;
+    let reverse = gradient(&mesh, &spec, GradientMethod::Reverse, Wrt::All, None)?;
     let scale = analytic.grad_x.iter().flatten().fold(0.0f64, |m, g| m.max(g.abs()));
     let worst = analytic.grad_x.iter().flatten().zip(reverse.grad_x.iter().flatten()).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
     check(worst <= 1e-10 * scale, || format!("analytic and reverse differ by {worst:e} (scale {scale:e})"))?;
@@ -89,11 +89,11 @@ fn main() -> Result<(), Error> {
 
     // 5. Generate, optimize (nsh, [N]'s method, from its default start), solve -Δu = 0 with
     //    u = x² − y² on the boundary: DEC's error at the vertices is small.
-    let square = hotmesh::generate::generate(&hotmesh::generate::DomainSpec::Square, 400, 0.3, 1)?;
+    let square = hotmesh::generate::generate(&hotmesh::generate::Domain::Square.into(), 400, 0.3, 1)?;
     let mut options = hotmesh::optimize::MethodOptions::new(hotmesh::optimize::Method::Nsh, spec);
     options.iters = 20;
     options.smooth.iters = 20;
-    let optimized = hotmesh::optimize::run_method(&square, &options, &mut |_| {})?;
+    let optimized = hotmesh::optimize::optimize(&square, &options, &mut |_| {})?;
     check(optimized.final_energy <= optimized.initial_energy, || "optimizing raised the energy".into())?;
     let solution = |p: &[f64; 2]| p[0] * p[0] - p[1] * p[1];
     let m = &optimized.mesh;

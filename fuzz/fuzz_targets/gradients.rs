@@ -7,7 +7,7 @@
 //! match the forward-over-analytic Hessian.
 #![no_main]
 use hotmesh::energy::{Bounded, EnergySpec, Normalization, Star};
-use hotmesh::grad::{adjoint, local, Method};
+use hotmesh::grad::{adjoint, local, GradientMethod};
 use hotmesh::scalar::{Exact, Scalar as _};
 use libfuzzer_sys::fuzz_target;
 
@@ -45,7 +45,7 @@ fuzz_target!(|data: &[u8]| {
             }
         }
         let du = local::dual(&v, &spec, factors);
-        for method in [Method::Analytic, Method::Fwd, Method::Reverse, Method::Complex] {
+        for method in [GradientMethod::Analytic, GradientMethod::Fwd, GradientMethod::Reverse, GradientMethod::Complex] {
             check(method, method.kernel()(&v, &spec, factors), &du, &x, &w, &spec, factors, &mesh);
         }
     }
@@ -53,7 +53,7 @@ fuzz_target!(|data: &[u8]| {
 
 #[allow(clippy::too_many_arguments)]
 fn check(
-    method: Method,
+    method: GradientMethod,
     an: Result<(f64, local::Inputs), hotmesh::geometry::ZeroArea>,
     du: &Result<(f64, local::Inputs), hotmesh::geometry::ZeroArea>,
     x: &[[f64; 2]; 3],

@@ -68,52 +68,9 @@ pub fn random_square(n: usize, seed: u64) -> LabeledMesh {
     crate::testmeshes::delaunay(&pts, None).expect("random points triangulate")
 }
 
-/// The domains of the DEC problems with known solutions.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
-#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
-#[serde(rename_all = "kebab-case")]
-pub enum Domain {
-    /// The unit square `[0, 1]²`.
-    Square,
-    /// The unit disk (a 64-gon at the coarsest level, finer with the mesh).
-    Disk,
-    /// `(-1, 1)² \ [0, 1] × [-1, 0]`: re-entrant corner of angle 3π/2 at the origin.
-    Lshape,
-    /// `(-1, 1)² \ [-¼, ¼]²`: a square with a square hole (not simply connected).
-    Holed,
-}
-
-impl Domain {
-    /// The boundary loops (outer first, then holes), counter-clockwise for the outer loop.
-    /// The disk's polygon has about `π/h` sides for a mesh spacing `h`.
-    pub fn loops(self, h: f64) -> Vec<Vec<[f64; 2]>> {
-        let sq = |a: f64, b: f64| vec![[a, a], [b, a], [b, b], [a, b]];
-        match self {
-            Domain::Square => vec![sq(0.0, 1.0)],
-            Domain::Disk => {
-                let k = ((2.0 * std::f64::consts::PI / h).ceil() as usize).max(64);
-                vec![(0..k)
-                    .map(|i| {
-                        let t = 2.0 * std::f64::consts::PI * i as f64 / k as f64;
-                        [t.cos(), t.sin()]
-                    })
-                    .collect()]
-            }
-            Domain::Lshape => vec![vec![[-1.0, -1.0], [0.0, -1.0], [0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [-1.0, 1.0]]],
-            Domain::Holed => vec![sq(-1.0, 1.0), sq(-0.25, 0.25)],
-        }
-    }
-
-    /// The area of the continuous domain (the disk's is π; its polygon's is a little less).
-    pub fn area(self) -> f64 {
-        match self {
-            Domain::Square => 1.0,
-            Domain::Disk => std::f64::consts::PI,
-            Domain::Lshape => 3.0,
-            Domain::Holed => 4.0 - 0.25,
-        }
-    }
-}
+/// The domains of the DEC problems with known solutions: the crate's one list of named
+/// domains, the same shapes [`crate::generate::generate`] meshes.
+pub use crate::generate::Domain;
 
 /// The mesh of a refined constrained Delaunay triangulation: its inner faces less the ones the
 /// refinement excluded (outside the constraints), counter-clockwise, vertices numbered by first
@@ -154,7 +111,7 @@ pub fn refined_domain(domain: Domain, n: usize, seed: u64) -> LabeledMesh {
     let area = domain.area();
     let h = (area / n.max(4) as f64).sqrt();
     let mut cdt = ConstrainedDelaunayTriangulation::<Point2<f64>>::new();
-    for lp in domain.loops(h) {
+    for lp in domain.study_rings(h) {
         for k in 0..lp.len() {
             let (a, b) = (lp[k], lp[(k + 1) % lp.len()]);
             cdt.add_constraint_edge(Point2::new(a[0], a[1]), Point2::new(b[0], b[1])).expect("finite points");

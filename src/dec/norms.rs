@@ -28,7 +28,9 @@ pub enum Manufactured {
     /// L-shape (re-entrant corner at the origin, the cut-out quadrant `θ ∈ (3π/2, 2π)`).
     /// `∇u ~ r^{-1/3}` is not square-integrable to second order, and on quasi-uniform meshes
     /// the L2 error converges at order `2·(2/3) = 4/3` in `h`, not 2.
-    LshapeCorner,
+    #[serde(rename = "lshape-corner")]
+    #[cfg_attr(feature = "clap", value(name = "lshape-corner"))]
+    LShapeCorner,
     /// `u = ln r`, harmonic away from the origin: for the square with a hole around it.
     LogRadius,
 }
@@ -41,7 +43,7 @@ impl Manufactured {
             Manufactured::Quadratic => x * x + y * y,
             Manufactured::SinSin => (x * PI).sin() * (y * PI).sin(),
             Manufactured::Harmonic => (x * PI).sin() * (y * PI).sinh() / PI.sinh(),
-            Manufactured::LshapeCorner => {
+            Manufactured::LShapeCorner => {
                 (x * x + y * y).powf(1.0 / 3.0) * (polar_angle(x, y) * (2.0 / 3.0)).sin()
             }
             Manufactured::LogRadius => (x * x + y * y).ln() * 0.5,
@@ -65,7 +67,7 @@ impl Manufactured {
         for (t, tri) in mesh.topology.triangles().iter().enumerate() {
             let p = tri.map(|v| mesh.labels.points[v.index()]);
             match self {
-                Manufactured::LshapeCorner => {
+                Manufactured::LShapeCorner => {
                     for k in 0..3 {
                         let (a, b) = (p[k], p[(k + 1) % 3]);
                         if (a[1] < 0.0 && b[1] > 0.0) || (a[1] > 0.0 && b[1] < 0.0) {
@@ -102,7 +104,7 @@ impl Manufactured {
     /// The L2 order the theory predicts on quasi-uniform meshes of the intended domain.
     pub fn expected_l2_order(self) -> f64 {
         match self {
-            Manufactured::LshapeCorner => 4.0 / 3.0,
+            Manufactured::LShapeCorner => 4.0 / 3.0,
             _ => 2.0,
         }
     }

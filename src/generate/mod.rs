@@ -10,8 +10,10 @@
 //! (constrained Delaunay again), so every output is a valid constrained Delaunay mesh whose
 //! boundary edges are exactly the domain's boundary segments.
 
+mod domain;
 pub mod polygon;
 
+pub use domain::Domain;
 pub use polygon::{PolygonDomain, PolygonError};
 
 use crate::mesh::LabeledMesh;
@@ -23,26 +25,32 @@ use rand::{RngExt, SeedableRng};
 use spade::{RefinementParameters, Triangulation};
 use std::cmp::Ordering;
 
-/// The domain to mesh.
+/// What [`generate`] meshes: a named [`Domain`] or any polygon with holes.
 #[derive(Clone, Debug, PartialEq)]
 pub enum DomainSpec {
-    /// `[0, 1]²`.
-    Square,
-    /// The unit disk around the origin (its boundary a regular polygon of spacing `h`).
-    Disk,
-    /// `[−1, 1]²` minus `[0, 1] × [−1, 0]`: a re-entrant corner at the origin.
-    LShape,
+    /// One of the named domains.
+    Named(Domain),
     /// Any polygon with holes.
     Polygon(PolygonDomain),
+}
+
+impl From<Domain> for DomainSpec {
+    fn from(d: Domain) -> Self {
+        DomainSpec::Named(d)
+    }
+}
+
+impl From<PolygonDomain> for DomainSpec {
+    fn from(p: PolygonDomain) -> Self {
+        DomainSpec::Polygon(p)
+    }
 }
 
 impl DomainSpec {
     /// A short name, for reports.
     pub fn name(&self) -> &'static str {
         match self {
-            DomainSpec::Square => "square",
-            DomainSpec::Disk => "disk",
-            DomainSpec::LShape => "lshape",
+            DomainSpec::Named(d) => d.name(),
             DomainSpec::Polygon(_) => "polygon",
         }
     }
@@ -50,9 +58,7 @@ impl DomainSpec {
     /// Area of the domain (of the disk itself, not of its inscribed polygon).
     pub fn area(&self) -> f64 {
         match self {
-            DomainSpec::Square => 1.0,
-            DomainSpec::Disk => std::f64::consts::PI,
-            DomainSpec::LShape => 3.0,
+            DomainSpec::Named(d) => d.area(),
             DomainSpec::Polygon(p) => p.area(),
         }
     }
@@ -60,23 +66,8 @@ impl DomainSpec {
     /// The polygon that is meshed (for the disk: the inscribed regular polygon with edges of
     /// about `h`).
     pub fn polygon(&self, h: f64) -> PolygonDomain {
-        let ring = |v: &[[f64; 2]]| v.to_vec();
         match self {
-            DomainSpec::Square => PolygonDomain { outer: ring(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]), holes: vec![] },
-            DomainSpec::LShape => PolygonDomain {
-                outer: ring(&[[-1.0, -1.0], [0.0, -1.0], [0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [-1.0, 1.0]]),
-                holes: vec![],
-            },
-            DomainSpec::Disk => {
-                let m = ((std::f64::consts::TAU / h).round() as usize).max(8);
-                let outer = (0..m)
-                    .map(|i| {
-                        let t = std::f64::consts::TAU * i as f64 / m as f64;
-                        [t.cos(), t.sin()]
-                    })
-                    .collect();
-                PolygonDomain { outer, holes: vec![] }
-            }
+            DomainSpec::Named(d) => d.polygon(h),
             DomainSpec::Polygon(p) => p.clone(),
         }
     }

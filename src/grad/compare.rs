@@ -9,7 +9,7 @@
 //! millisecond a triangle), so [`Reference::auto`] samples it there: the local errors of every
 //! method are then measured on the sampled triangles, and no global error is claimed.
 
-use super::{assemble, local, local_results_at, Method, Wrt};
+use super::{assemble, local, local_results_at, GradientMethod, Wrt};
 use rayon::prelude::*;
 use crate::energy::{energy_par, EnergyError, EnergySpec};
 use crate::scalar::Scalar;
@@ -34,11 +34,11 @@ pub fn shape_factor(v: &local::Inputs) -> f64 {
 /// - Finite differences add their truncation, and divide the rounding of the values by a step
 ///   `ε^{1/5}` times the smallest altitude: `1e-6 + 256 ε shape² / ε^{1/5}`.
 /// - Exact: correctly rounded, `ε/2`.
-pub fn local_budget(method: Method, shape: f64) -> f64 {
+pub fn local_budget(method: GradientMethod, shape: f64) -> f64 {
     let rounding = 256.0 * f64::EPSILON * shape * shape;
     match method {
-        Method::Exact => 0.5 * f64::EPSILON,
-        Method::Fd => 1e-6 + rounding / f64::EPSILON.powf(0.2),
+        GradientMethod::Exact => 0.5 * f64::EPSILON,
+        GradientMethod::Fd => 1e-6 + rounding / f64::EPSILON.powf(0.2),
         _ => rounding,
     }
 }
@@ -46,7 +46,7 @@ pub fn local_budget(method: Method, shape: f64) -> f64 {
 /// One method's row.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Row {
-    /// The method's name ([`Method::name`], or `hvp` / `hessian`).
+    /// The method's name ([`GradientMethod::name`], or `hvp` / `hessian`).
     pub method: String,
     /// Best wall time of the repeats, seconds.
     pub seconds: f64,
@@ -91,7 +91,7 @@ pub enum Reference {
     /// The exact gradient of the whole mesh: global errors and every triangle's local one.
     Full,
     /// The exact local gradients of this many triangles, evenly spread over the mesh (all of them
-    /// if the mesh has fewer): local errors on those, no global error. [`Method::Exact`]'s row is
+    /// if the mesh has fewer): local errors on those, no global error. [`GradientMethod::Exact`]'s row is
     /// left out (timing it would be the full exact pass this avoids).
     Sample(usize),
     /// No exact reference: timings only, and no exact row.
@@ -156,7 +156,7 @@ pub struct Table {
 #[derive(Clone, Debug)]
 pub struct Options {
     /// The methods compared, in the table's order.
-    pub methods: Vec<Method>,
+    pub methods: Vec<GradientMethod>,
     /// Timing repeats per method (the best is reported).
     pub repeats: usize,
     /// Also time a Hessian-vector product and the full Hessian assembly.
@@ -167,7 +167,7 @@ pub struct Options {
 
 impl Default for Options {
     fn default() -> Self {
-        Options { methods: Method::ALL.to_vec(), repeats: 3, second_derivatives: true, reference: None }
+        Options { methods: GradientMethod::ALL.to_vec(), repeats: 3, second_derivatives: true, reference: None }
     }
 }
 
@@ -198,7 +198,7 @@ pub fn compare(
     let sample = reference.triangles(mesh.n_triangles());
     let full = reference == Reference::Full || sample.len() == mesh.n_triangles();
     // The exact row is the reference itself: it is timed by computing the reference, once.
-    let methods: Vec<Method> = opts.methods.iter().copied().filter(|&m| m != Method::Exact || full).collect();
+    let methods: Vec<GradientMethod> = opts.methods.iter().copied().filter(|&m| m != GradientMethod::Exact || full).collect();
     let steps = 2 + methods.len() + if opts.second_derivatives { 2 } else { 0 };
     let mut step = 0;
     let mut tell = |what: &str| {
@@ -240,7 +240,7 @@ pub fn compare(
     let mut rows = Vec::new();
     for &method in &methods {
         tell(method.name());
-        if method == Method::Exact {
+        if method == GradientMethod::Exact {
             // The reference itself: its time is the reference pass's, and its error against
             // itself is not a measurement.
             rows.push(Row::timing_only(method.name(), reference_seconds, energy_seconds));

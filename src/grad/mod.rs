@@ -1,5 +1,5 @@
 //! Gradients and Hessians of every energy, with respect to positions and weights ([SPEC §5](crate::docs::spec)),
-//! by seven methods behind one [`Method`]: hand-derived, the project's forward dual, reverse
+//! by seven methods behind one [`GradientMethod`]: hand-derived, the project's forward dual, reverse
 //! mode, complex step, finite differences, exact forward duals, and num-dual as the reference.
 //!
 //! Each method is a local kernel on a triangle's 9 inputs ([`local`]); one deterministic scatter
@@ -13,12 +13,12 @@
 //!
 //! ```
 //! use hotmesh::energy::{EnergySpec, Star};
-//! use hotmesh::grad::{gradient, Method, Wrt};
+//! use hotmesh::grad::{gradient, GradientMethod, Wrt};
 //!
 //! let mesh = hotmesh::testmeshes::fig51();
 //! let spec = EnergySpec::formula(Star::Star1);
-//! let fast = gradient(&mesh, &spec, Method::Analytic, Wrt::All, None)?;
-//! let exact = gradient(&mesh, &spec, Method::Exact, Wrt::All, None)?;
+//! let fast = gradient(&mesh, &spec, GradientMethod::Analytic, Wrt::All, None)?;
+//! let exact = gradient(&mesh, &spec, GradientMethod::Exact, Wrt::All, None)?;
 //! let scale = exact.grad_x.iter().flatten().chain(&exact.grad_w).fold(0.0f64, |m, g| m.max(g.abs()));
 //! for (a, b) in fast.grad_x.iter().flatten().chain(&fast.grad_w).zip(exact.grad_x.iter().flatten().chain(&exact.grad_w)) {
 //!     assert!((a - b).abs() <= 1e-12 * scale);
@@ -48,7 +48,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
-pub enum Method {
+pub enum GradientMethod {
     /// The hand-derived adjoint ([`local::analytic`]), over a mesh run in lanes of four
     /// triangles ([`lanes`]).
     Analytic,
@@ -69,42 +69,42 @@ pub enum Method {
     Dual,
 }
 
-impl Method {
+impl GradientMethod {
     /// Every method (num-dual's `Dual`, the reference, last).
-    pub const ALL: [Method; 7] = [
-        Method::Analytic,
-        Method::Fwd,
-        Method::Reverse,
-        Method::Complex,
-        Method::Fd,
-        Method::Exact,
-        Method::Dual,
+    pub const ALL: [GradientMethod; 7] = [
+        GradientMethod::Analytic,
+        GradientMethod::Fwd,
+        GradientMethod::Reverse,
+        GradientMethod::Complex,
+        GradientMethod::Fd,
+        GradientMethod::Exact,
+        GradientMethod::Dual,
     ];
 
-    /// The f64 local kernel (for [`Method::Exact`], the exact kernel rounded per triangle; the
+    /// The f64 local kernel (for [`GradientMethod::Exact`], the exact kernel rounded per triangle; the
     /// global exact gradient sums before rounding).
     pub fn kernel(self) -> local::Kernel {
         match self {
-            Method::Analytic => local::analytic,
-            Method::Fwd => local::fwd,
-            Method::Reverse => local::reverse,
-            Method::Complex => local::complex_step,
-            Method::Fd => local::finite_difference,
-            Method::Exact => local::exact_rounded,
-            Method::Dual => local::dual,
+            GradientMethod::Analytic => local::analytic,
+            GradientMethod::Fwd => local::fwd,
+            GradientMethod::Reverse => local::reverse,
+            GradientMethod::Complex => local::complex_step,
+            GradientMethod::Fd => local::finite_difference,
+            GradientMethod::Exact => local::exact_rounded,
+            GradientMethod::Dual => local::dual,
         }
     }
 
     /// The name in reports and `--method`.
     pub fn name(self) -> &'static str {
         match self {
-            Method::Analytic => "analytic",
-            Method::Fwd => "fwd",
-            Method::Reverse => "reverse",
-            Method::Complex => "complex",
-            Method::Fd => "fd",
-            Method::Exact => "exact",
-            Method::Dual => "dual",
+            GradientMethod::Analytic => "analytic",
+            GradientMethod::Fwd => "fwd",
+            GradientMethod::Reverse => "reverse",
+            GradientMethod::Complex => "complex",
+            GradientMethod::Fd => "fd",
+            GradientMethod::Exact => "exact",
+            GradientMethod::Dual => "dual",
         }
     }
 }
@@ -255,19 +255,19 @@ fn pass<H: Scalar, S: Scalar, const K: usize>(
 
 /// The energy and its gradient by `method`. `fixed[v]` (if given) zeroes vertex `v`'s entries.
 ///
-/// The same bits on any number of threads (the kernels' results are summed in a fixed order). [`Method::Exact`] takes its sign
+/// The same bits on any number of threads (the kernels' results are summed in a fixed order). [`GradientMethod::Exact`] takes its sign
 /// factors from exact heights and sums exactly, then rounds each number once.
 pub fn gradient(
     mesh: &LabeledMesh,
     spec: &EnergySpec,
-    method: Method,
+    method: GradientMethod,
     wrt: Wrt,
     fixed: Option<&[bool]>,
 ) -> Result<Gradient, EnergyError> {
-    if method == Method::Exact {
+    if method == GradientMethod::Exact {
         return Ok(exact_gradient(mesh, spec, wrt, fixed)?.to_f64());
     }
-    let (value, sums) = if matches!(method, Method::Reverse | Method::Analytic) {
+    let (value, sums) = if matches!(method, GradientMethod::Reverse | GradientMethod::Analytic) {
         batched_gradient(mesh, spec, method, fixed)?
     } else {
         let kernel = method.kernel();
@@ -305,12 +305,12 @@ fn batched_pass<const K: usize>(
 fn batched_gradient(
     mesh: &LabeledMesh,
     spec: &EnergySpec,
-    method: Method,
+    method: GradientMethod,
     fixed: Option<&[bool]>,
 ) -> Result<(f64, Vec<[f64; 3]>), EnergyError> {
     let slots = |r: Result<(f64, local::Inputs), crate::geometry::ZeroArea>| r.map(|(value, g)| (value, assemble::slots(&g)));
     batched_pass(mesh, spec, fixed, |problems| match method {
-        Method::Reverse => {
+        GradientMethod::Reverse => {
             let problems: Vec<_> = problems.iter().map(|&(_, f, v)| (f, v)).collect();
             reverse::reverse_batch(&problems, spec).into_iter().map(slots).collect()
         }

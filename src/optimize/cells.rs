@@ -366,7 +366,7 @@ mod tests {
     /// before. On a jittered square and on an L-shape (a re-entrant corner).
     #[test]
     fn stars_are_counter_clockwise_fans() {
-        let lshape = crate::generate::generate(&crate::generate::DomainSpec::LShape, 400, 0.3, 2).unwrap();
+        let lshape = crate::generate::generate(&crate::generate::Domain::LShape.into(), 400, 0.3, 2).unwrap();
         for mesh in [crate::dec::unit_square_mesh(7, 0.3, 1), lshape] {
             let stars = Stars::new(&mesh, None);
             let tris = mesh.topology.triangles();
@@ -394,7 +394,7 @@ mod tests {
     /// cell that meets no boundary edge is the cell itself.
     #[test]
     fn cells_clipped_by_the_mesh_are_cells_within_the_domain() {
-        let generated = crate::generate::generate(&crate::generate::DomainSpec::LShape, 600, 0.3, 3).unwrap();
+        let generated = crate::generate::generate(&crate::generate::Domain::LShape.into(), 600, 0.3, 3).unwrap();
         // A quality mesh has every circumcenter inside: push the interior corner of a few
         // boundary triangles to just inside their boundary edge, so that those triangles turn
         // obtuse and the cells of their corners reach outside the domain.

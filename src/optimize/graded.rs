@@ -72,7 +72,7 @@ impl Darts {
 fn darted(domain: Domain, h0: f64, ratio: f64, seed: u64) -> Result<LabeledMesh, String> {
     use spade::{ConstrainedDelaunayTriangulation, Point2, RefinementParameters, Triangulation};
     let h = |p: P| h0 * (1.0 + (ratio - 1.0) * p[0].hypot(p[1]).min(1.0));
-    let coarse = domain.loops(h0 * ratio);
+    let coarse = domain.study_rings(h0 * ratio);
     let mut loops = Vec::new();
     for lp in &coarse {
         let mut out = Vec::new();

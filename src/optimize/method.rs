@@ -19,7 +19,7 @@ use super::moves::MoveOptions;
 use super::retri::Retriangulator;
 use super::sizing::{SharedSizing, SizingField};
 use super::smooth::{smooth, SmoothOptions, Smoother};
-use super::{optimize_until, FixedVertices, Goal, Objective, OptimizeError, OptimizeOptions, StopReason};
+use super::{hot_loop_until, FixedVertices, Goal, Objective, OptimizeError, HotLoopOptions, StopReason};
 use crate::energy::{energy, EnergySpec};
 use crate::mesh::LabeledMesh;
 use serde::Serialize;
@@ -128,8 +128,8 @@ impl MethodOptions {
     }
 
     /// The loop options of `hot` and `nsh`.
-    pub fn loop_options(&self) -> OptimizeOptions {
-        let mut o = OptimizeOptions::new(self.spec);
+    pub fn loop_options(&self) -> HotLoopOptions {
+        let mut o = HotLoopOptions::new(self.spec);
         o.max_iters = self.iters;
         o.optimize_weights = self.optimize_weights;
         o.fixed = FixedVertices::Boundary;
@@ -194,7 +194,7 @@ fn boundary_mask(mesh: &LabeledMesh) -> Vec<bool> {
 /// signed boundary policy the boundary terms of a flattening boundary triangle are unbounded
 /// below (★0-HOT on an L-shape: −2.5e3 after 40 iterations, a 5e-9° triangle). Such a run is
 /// refused rather than written.
-fn refuse_runaway(opts: &OptimizeOptions, initial: f64, last: f64) -> Result<(), OptimizeError> {
+fn refuse_runaway(opts: &HotLoopOptions, initial: f64, last: f64) -> Result<(), OptimizeError> {
     if opts.goal == Goal::Energy && initial > 0.0 && !(last > 0.0) {
         return Err(OptimizeError::Runaway { initial, last, spec: opts.spec.to_string() });
     }
@@ -210,7 +210,7 @@ fn refuse_runaway(opts: &OptimizeOptions, initial: f64, last: f64) -> Result<(),
 /// objective is ★0 itself or not an energy.
 fn star0_descent(
     mesh: &LabeledMesh,
-    loop_options: &OptimizeOptions,
+    loop_options: &HotLoopOptions,
     observe: &mut super::Observer<'_>,
 ) -> Option<Result<(LabeledMesh, Vec<IterRow>), OptimizeError>> {
     if loop_options.goal != Goal::Energy || loop_options.spec.star == crate::energy::Star::Star0 {
@@ -222,7 +222,7 @@ fn star0_descent(
     // unbounded below on an L-shape (a boundary triangle flattens: −1.7e8 after 55 iterations on
     // a graded 2k L, minimum angle 2e-9°), and the stage would hand the ★1 descent a wreck.
     first.spec.boundary = crate::energy::BoundaryPolicy::PositiveOnly;
-    Some(optimize_until(mesh, &first, observe).and_then(|r| {
+    Some(hot_loop_until(mesh, &first, observe).and_then(|r| {
         // The stage is only a start: kept when the objective there is positive and no higher
         // than at the input, which bounds what it can cost.
         let objective = |m: &LabeledMesh| super::objective_value(loop_options, m);
@@ -242,17 +242,17 @@ fn star0_descent(
 }
 
 /// Runs `o.method` on `mesh`; `observe` sees every log row as it is made.
-pub fn run_method(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut dyn FnMut(&IterRow)) -> Result<MethodResult, OptimizeError> {
-    run_method_until(mesh, o, &mut |row| {
+pub fn optimize(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut dyn FnMut(&IterRow)) -> Result<MethodResult, OptimizeError> {
+    optimize_until(mesh, o, &mut |row| {
         observe(row);
         std::ops::ControlFlow::Continue(())
     })
 }
 
-/// [`run_method`] whose observer may stop the run after any iteration, warm starts included
+/// [`optimize`] whose observer may stop the run after any iteration, warm starts included
 /// ([`super::Observer`]): the result is then the mesh reached so far, with
 /// [`StopReason::Interrupted`].
-pub fn run_method_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut super::Observer<'_>) -> Result<MethodResult, OptimizeError> {
+pub fn optimize_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut super::Observer<'_>) -> Result<MethodResult, OptimizeError> {
     let t0 = Instant::now();
     // Whether the observer asked to stop: a smoother's run does not say, so it is watched here.
     let interrupted = std::cell::Cell::new(false);
@@ -319,7 +319,7 @@ pub fn run_method_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut sup
             finish(o.method, out, rows, None, Vec::new(), Vec::new(), reason, None)
         }
         Method::Hot => {
-            let r = optimize_until(mesh, &loop_options, &mut *observe)?;
+            let r = hot_loop_until(mesh, &loop_options, &mut *observe)?;
             refuse_runaway(&loop_options, r.initial_energy, r.final_energy)?;
             let rows = r.history.iter().map(|h| h.row.clone()).collect();
             finish(o.method, r.mesh, rows, None, Vec::new(), Vec::new(), Some(r.reason), None)
@@ -382,7 +382,7 @@ pub fn run_method_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut sup
                 if ok(ei) && (!ok(eb) || ei < eb) { i } else { b }
             });
             let (name, start) = starts.swap_remove(best);
-            let r = optimize_until(&start, &loop_options, &mut *observe)?;
+            let r = hot_loop_until(&start, &loop_options, &mut *observe)?;
             refuse_runaway(&loop_options, r.initial_energy, r.final_energy)?;
             rows.extend(r.history.iter().map(|h| h.row.clone()));
             finish(o.method, r.mesh, rows, Some(name), start_energies, failed_starts, Some(r.reason), Some(r.final_energy))

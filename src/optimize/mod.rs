@@ -1,21 +1,21 @@
 //! The \[H\]/\[M\] mesh optimization loop ([SPEC §6](crate::docs::spec), \[M\] §2), \[N\]'s `nsh` and the classical
-//! smoothers, behind [`run_method`]:
+//! smoothers, behind [`optimize`]:
 //!
 //! ```
 //! use hotmesh::energy::{EnergySpec, Star};
 //! use hotmesh::optimize::study_meshes::{study_mesh, StudyMesh};
-//! use hotmesh::optimize::{run_method, Method, MethodOptions};
+//! use hotmesh::optimize::{optimize, Method, MethodOptions};
 //!
 //! let mesh = study_mesh(StudyMesh::JitteredGrid, 80, 1).expect("a generated mesh");
 //! let mut options = MethodOptions::new(Method::Nsh, EnergySpec::formula(Star::Star1));
 //! options.iters = 5;
-//! let result = run_method(&mesh, &options, &mut |_row| {})?;
+//! let result = optimize(&mesh, &options, &mut |_row| {})?;
 //! assert!(result.final_energy < result.initial_energy);
 //! println!("nsh from the {:?} start: {} -> {}", result.start, result.initial_energy, result.final_energy);
 //! # Ok::<(), hotmesh::optimize::OptimizeError>(())
 //! ```
 //!
-//! The loop:
+//! The loop, [`hot_loop`] (what the `hot` method runs):
 //!
 //! ```text
 //! repeat
@@ -25,7 +25,7 @@
 //! until converged
 //! ```
 //!
-//! # Choices (documented, all in [`OptimizeOptions`])
+//! # Choices (documented, all in [`HotLoopOptions`])
 //!
 //! - **Direction.** L-BFGS (memory 7, Nocedal–Wright Alg. 7.4), one memory per block
 //!   (positions, weights). Both memories are **cleared whenever re-triangulation changes the
@@ -83,12 +83,12 @@ pub mod tri;
 
 pub use line_search::WolfeParams;
 pub use log::IterRow;
-pub use method::{run_method, run_method_until, Method, MethodOptions, MethodResult, NshStart};
+pub use method::{optimize, optimize_until, Method, MethodOptions, MethodResult, NshStart};
 pub use moves::MoveOptions;
 pub use retri::Retriangulator;
 
 use crate::energy::{energy, EnergyError, EnergySpec};
-use crate::grad::{gradient, Gradient, Method as GradMethod, Wrt};
+use crate::grad::{gradient, Gradient, GradientMethod, Wrt};
 use crate::mesh::{LabeledMesh, Labels, VertexId};
 use crate::predicates::orient2d;
 use crate::regular::{convex_hull, repair, RegularError, RepairReport};
@@ -124,9 +124,9 @@ pub enum FixedVertices {
     Mask(Vec<bool>),
 }
 
-/// What [`optimize`] does. [`OptimizeOptions::new`] gives the documented defaults.
+/// What [`hot_loop`] does. [`HotLoopOptions::new`] gives the documented defaults.
 #[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct OptimizeOptions {
+pub struct HotLoopOptions {
     /// The energy minimized (star, family f or t, boundary policy, normalization).
     pub spec: EnergySpec,
     /// The energy every record also reports on M, M', M'': by default ★-HOT as \[H\] computes
@@ -175,7 +175,7 @@ pub struct OptimizeOptions {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Goal {
-    /// The energy of [`OptimizeOptions::spec`].
+    /// The energy of [`HotLoopOptions::spec`].
     Energy,
     /// The DEC error of a problem with a known solution ([`crate::dec::dec_error()`]), with its
     /// adjoint gradient: the reference `dec-error` method, not a mesher (it knows the solution).
@@ -197,10 +197,10 @@ pub enum Objective {
     Regular,
 }
 
-impl OptimizeOptions {
+impl HotLoopOptions {
     /// The defaults for the energy `spec`: L-BFGS, positions then weights, boundary fixed.
     pub fn new(spec: EnergySpec) -> Self {
-        OptimizeOptions {
+        HotLoopOptions {
             spec,
             yardstick: EnergySpec::formula(spec.star).normalized(spec.normalization),
             fixed: FixedVertices::Boundary,
@@ -225,7 +225,7 @@ impl OptimizeOptions {
     }
 }
 
-impl Default for OptimizeOptions {
+impl Default for HotLoopOptions {
     fn default() -> Self {
         Self::new(EnergySpec::formula(crate::energy::Star::Star1))
     }
@@ -353,7 +353,7 @@ impl StopReason {
 
 /// What a run of the loop returns: the mesh, every iteration and why it stopped.
 #[derive(Clone, Debug)]
-pub struct OptimizeResult {
+pub struct HotLoopResult {
     /// The final mesh (regular unless `retriangulate` is off).
     pub mesh: LabeledMesh,
     /// Every iteration.
@@ -451,11 +451,11 @@ pub(crate) fn strictly_inside(hull: &[[f64; 2]], p: [f64; 2]) -> bool {
 
 /// The loop's objective at `mesh`: the energy of `opts.spec` (weighted by the sizing field when
 /// there is one) or the DEC error.
-pub(crate) fn objective_value(opts: &OptimizeOptions, mesh: &LabeledMesh) -> Result<f64, OptimizeError> {
+pub(crate) fn objective_value(opts: &HotLoopOptions, mesh: &LabeledMesh) -> Result<f64, OptimizeError> {
     match (&opts.goal, &opts.sizing) {
         // The value of the gradient pass (not `energy`'s own kernel), so that it is the very
         // number the line search compares.
-        (Goal::Energy, None) => Ok(gradient(mesh, &opts.spec, GradMethod::Analytic, Wrt::Weights, None)?.value),
+        (Goal::Energy, None) => Ok(gradient(mesh, &opts.spec, GradientMethod::Analytic, Wrt::Weights, None)?.value),
         (Goal::Energy, Some(field)) => {
             let density = |p: [f64; 2]| field.0.relative_density_and_gradient(p);
             Ok(crate::grad::density_weighted_gradient(mesh, &opts.spec, &density, Wrt::Weights, None)?.value)
@@ -466,7 +466,7 @@ pub(crate) fn objective_value(opts: &OptimizeOptions, mesh: &LabeledMesh) -> Res
 }
 
 struct Ctx<'a> {
-    opts: &'a OptimizeOptions,
+    opts: &'a HotLoopOptions,
     fixed: Vec<bool>,
     weight_fixed: Option<Vec<bool>>,
     /// Vertices that must stay strictly inside `hull`.
@@ -490,7 +490,7 @@ impl Ctx<'_> {
         let (value, grad_x, grad_w) = match self.opts.goal {
             Goal::Energy => {
                 let g: Gradient = match &self.opts.sizing {
-                    None => gradient(mesh, &self.opts.spec, GradMethod::Analytic, Self::wrt(block), mask)?,
+                    None => gradient(mesh, &self.opts.spec, GradientMethod::Analytic, Self::wrt(block), mask)?,
                     Some(field) => {
                         let density = |p: [f64; 2]| field.0.relative_density_and_gradient(p);
                         crate::grad::density_weighted_gradient(mesh, &self.opts.spec, &density, Self::wrt(block), mask)?
@@ -765,7 +765,7 @@ fn s_labels(x0: &[f64], d: &[f64], alpha: f64) -> Vec<f64> {
 }
 
 /// The fixed-vertex mask of `opts.fixed` for `mesh` and its starting triangulation.
-fn fixed_mask(opts: &OptimizeOptions, mesh: &LabeledMesh, current: &LabeledMesh) -> Result<Vec<bool>, OptimizeError> {
+fn fixed_mask(opts: &HotLoopOptions, mesh: &LabeledMesh, current: &LabeledMesh) -> Result<Vec<bool>, OptimizeError> {
     let n = mesh.n_vertices();
     Ok(match &opts.fixed {
         FixedVertices::Boundary => {
@@ -784,21 +784,21 @@ fn fixed_mask(opts: &OptimizeOptions, mesh: &LabeledMesh, current: &LabeledMesh)
 ///
 /// With `retriangulate` on, the input is first made regular, and every step ends on a
 /// regular triangulation. Same input and options give the same bits.
-pub fn optimize(mesh: &LabeledMesh, opts: &OptimizeOptions) -> Result<OptimizeResult, OptimizeError> {
-    optimize_observed(mesh, opts, &mut |_| {})
+pub fn hot_loop(mesh: &LabeledMesh, opts: &HotLoopOptions) -> Result<HotLoopResult, OptimizeError> {
+    hot_loop_observed(mesh, opts, &mut |_| {})
 }
 
-/// [`optimize`], calling `observe` with every iteration's log row as it is made (the CLI
+/// [`hot_loop`], calling `observe` with every iteration's log row as it is made (the CLI
 /// draws its progress bar from it).
-pub fn optimize_observed(mesh: &LabeledMesh, opts: &OptimizeOptions, observe: &mut dyn FnMut(&IterRow)) -> Result<OptimizeResult, OptimizeError> {
-    optimize_until(mesh, opts, &mut |row| {
+pub fn hot_loop_observed(mesh: &LabeledMesh, opts: &HotLoopOptions, observe: &mut dyn FnMut(&IterRow)) -> Result<HotLoopResult, OptimizeError> {
+    hot_loop_until(mesh, opts, &mut |row| {
         observe(row);
         std::ops::ControlFlow::Continue(())
     })
 }
 
-/// [`optimize_observed`] whose observer may stop the run ([`Observer`]).
-pub fn optimize_until(mesh: &LabeledMesh, opts: &OptimizeOptions, observe: &mut Observer<'_>) -> Result<OptimizeResult, OptimizeError> {
+/// [`hot_loop_observed`] whose observer may stop the run ([`Observer`]).
+pub fn hot_loop_until(mesh: &LabeledMesh, opts: &HotLoopOptions, observe: &mut Observer<'_>) -> Result<HotLoopResult, OptimizeError> {
     let start = Instant::now();
     if !opts.optimize_positions && !opts.optimize_weights {
         return Err(OptimizeError::Options("neither positions nor weights are optimized".into()));
@@ -898,7 +898,7 @@ pub fn optimize_until(mesh: &LabeledMesh, opts: &OptimizeOptions, observe: &mut 
     let final_energy = ctx.objective(&current)?;
     let final_hot = ctx.hot(&current);
     let hidden = current.topology.unreferenced_vertices().iter().map(|v: &VertexId| v.index()).collect();
-    Ok(OptimizeResult {
+    Ok(HotLoopResult {
         mesh: current,
         history,
         converged: reason.converged(),

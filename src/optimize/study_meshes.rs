@@ -23,19 +23,22 @@ pub enum StudyMesh {
     JitteredGrid,
     /// Evenly spaced boundary points and uniform random interior points.
     RandomSquare,
-    /// A jittered grid on the L-shape `[0,1]² \ (½,1]²`.
-    LShape,
+    /// A jittered grid on the unit L-shape `[0,1]² \ (½,1]²`: the unit square less its
+    /// upper-right quarter. Not [`crate::generate::Domain::LShape`], which is `(-1,1)²` less
+    /// its lower-right quarter.
+    #[cfg_attr(feature = "clap", value(alias = "l-shape"))]
+    UnitLShape,
 }
 
 impl StudyMesh {
     /// Every study mesh, in the reports' order.
-    pub const ALL: [StudyMesh; 3] = [StudyMesh::JitteredGrid, StudyMesh::RandomSquare, StudyMesh::LShape];
+    pub const ALL: [StudyMesh; 3] = [StudyMesh::JitteredGrid, StudyMesh::RandomSquare, StudyMesh::UnitLShape];
     /// The name the reports print.
     pub fn name(self) -> &'static str {
         match self {
             StudyMesh::JitteredGrid => "jittered grid",
             StudyMesh::RandomSquare => "random Delaunay square",
-            StudyMesh::LShape => "L-shape",
+            StudyMesh::UnitLShape => "unit L-shape",
         }
     }
 }
@@ -89,7 +92,7 @@ pub fn study_mesh(kind: StudyMesh, n: usize, seed: u64) -> Result<LabeledMesh, c
             }
             pts
         }
-        StudyMesh::LShape => {
+        StudyMesh::UnitLShape => {
             // (k+1)² · ¾ ≈ n points; k even so that ½ is a grid line.
             let k = (((n as f64 / 0.75).sqrt() - 1.0).round() as usize / 2 * 2).max(4);
             let half = k / 2;
@@ -106,7 +109,7 @@ pub fn study_mesh(kind: StudyMesh, n: usize, seed: u64) -> Result<LabeledMesh, c
     if !r.hidden.is_empty() {
         return Err(format!("{} points hidden in a Delaunay triangulation", r.hidden.len()).into());
     }
-    if kind != StudyMesh::LShape {
+    if kind != StudyMesh::UnitLShape {
         return Ok(r.mesh);
     }
     let mesh = r.mesh;

@@ -1,5 +1,5 @@
 //! Complex numbers over `f64`, for the complex-step derivative
-//! `f'(x) ≈ Im f(x + i h) / h` ([`crate::grad::Method::Complex`]).
+//! `f'(x) ≈ Im f(x + i h) / h` ([`crate::grad::GradientMethod::Complex`]).
 //!
 //! With `h = 1e-200` the step is far below any rounding of the real part, and no difference is
 //! taken, so there is no subtractive cancellation: on a smooth branch the derivative is as
@@ -27,7 +27,7 @@ pub struct Complex {
 }
 
 impl Complex {
-    /// The complex step used by [`crate::grad::Method::Complex`].
+    /// The complex step used by [`crate::grad::GradientMethod::Complex`].
     pub const STEP: f64 = 1e-200;
 
     /// `re + i im`.

@@ -5,7 +5,7 @@
 //! yields gradients in MPFR or exact arithmetic: the reference that f64 gradients are measured
 //! against on ill-conditioned triangles.
 //!
-//! Over `f64` it is also the fast forward mode of [`crate::grad::Method::Fwd`]: a plain
+//! Over `f64` it is also the fast forward mode of [`crate::grad::GradientMethod::Fwd`]: a plain
 //! `{ re, [f64; N] }` with no `Option` and no heap, `Copy`, so a clone is a register move and the
 //! 9 derivative lanes vectorize. Quotients and square roots take one reciprocal and multiply the
 //! lanes by it rather than dividing each lane.

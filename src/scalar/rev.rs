@@ -14,7 +14,7 @@
 //!
 //! [`Rev::gradient`] records and replays at one point. [`Rev::trace`] hands out the compiled
 //! trace, which [`super::Replay`] runs at many points with the same sign decisions, `L` at a
-//! time: that is how [`crate::grad::Method::Reverse`] differentiates a mesh, recording once per
+//! time: that is how [`crate::grad::GradientMethod::Reverse`] differentiates a mesh, recording once per
 //! sign pattern, not once per triangle.
 //!
 //! A [`Rev`] value means something only inside the closure that [`Rev::gradient`] runs, on that

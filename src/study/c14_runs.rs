@@ -18,7 +18,7 @@
 //!
 //! The study is a measurement: nothing here asserts what it finds.
 
-use crate::optimize::{optimize, IterationRecord, OptimizeOptions, StopReason};
+use crate::optimize::{hot_loop, IterationRecord, HotLoopOptions, StopReason};
 use crate::energy::{EnergySpec, Normalization, Star};
 use crate::regular::convex_hull;
 use crate::testmeshes::random_delaunay_unweighted;
@@ -300,8 +300,8 @@ pub struct C14Report {
     pub minima: Vec<MinimaStudy>,
 }
 
-fn run_options(spec: EnergySpec, o: &C14StudyOptions) -> OptimizeOptions {
-    let mut opts = OptimizeOptions::new(spec);
+fn run_options(spec: EnergySpec, o: &C14StudyOptions) -> HotLoopOptions {
+    let mut opts = HotLoopOptions::new(spec);
     opts.max_iters = o.max_iters;
     opts.tol = o.tol;
     opts.optimize_weights = o.optimize_weights;
@@ -326,7 +326,7 @@ pub fn run_c14_study(o: &C14StudyOptions) -> C14Report {
         let mut finals_t = [f64::NAN; 2];
         for (k, (stats, spec)) in [(&mut formula, f_spec), (&mut theory, t_spec)].into_iter().enumerate() {
             bar.relabel(&format!("seed {seed} {spec}"));
-            match optimize(&mesh, &run_options(spec, o)) {
+            match hot_loop(&mesh, &run_options(spec, o)) {
                 Ok(r) => {
                     let (nonregular_steps, flips, rebuilds) = stats.add_history(seed, &r.history);
                     finals[k] = r.final_hot;
@@ -428,7 +428,7 @@ fn local_minima(seed: u64, spec: EnergySpec, o: &C14StudyOptions, bar: &Progress
                 }
             }
         }
-        match optimize(&m, &opts) {
+        match hot_loop(&m, &opts) {
             Ok(res) => {
                 converged += usize::from(res.converged);
                 if res.converged {

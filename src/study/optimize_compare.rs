@@ -9,7 +9,7 @@
 //! The goal checks of the report are computed from the rows, never typed in.
 
 use crate::optimize::log::angles;
-use crate::optimize::method::{run_method, Method, MethodOptions, NshStart};
+use crate::optimize::method::{optimize, Method, MethodOptions, NshStart};
 use crate::optimize::study_meshes::{study_mesh, StudyMesh};
 use crate::dec::Manufactured;
 use crate::energy::{evaluate, EnergySpec, Precision, Star};
@@ -183,7 +183,7 @@ pub fn run_compare(o: &CompareOptions, progress: &mut dyn FnMut(&str, &str)) -> 
                 mo.optimize_weights = w;
             }
             let t = Instant::now();
-            let r = run_method(&input, &mo, &mut |_| {}).map_err(|e| format!("{name}, {label}: {e}"))?;
+            let r = optimize(&input, &mo, &mut |_| {}).map_err(|e| format!("{name}, {label}: {e}"))?;
             let time = t.elapsed().as_secs_f64();
             rows.push(judge(name, label, &r.mesh, time, r.rows.len(), r.start.clone(), o.problem));
         }

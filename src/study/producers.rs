@@ -7,7 +7,7 @@
 use super::refinement::Producer;
 use crate::energy::{EnergySpec, Star};
 use crate::mesh::LabeledMesh;
-use crate::optimize::{run_method, Method, MethodOptions};
+use crate::optimize::{optimize, Method, MethodOptions};
 
 /// The names [`producer`] accepts. `nsh-w` is `nsh` descending in the weights too.
 pub const METHODS: &[&str] = &["input", "lloyd", "odt", "laplacian", "hot", "nsh", "nsh-w"];
@@ -24,7 +24,7 @@ fn method_producer(name: &str, method: Method, weights: bool, iters: usize) -> P
         let mut o = MethodOptions::new(method, EnergySpec::formula(Star::Star1));
         o.iters = iters;
         o.optimize_weights = weights;
-        let r = run_method(m, &o, &mut |_| {})?;
+        let r = optimize(m, &o, &mut |_| {})?;
         let (a0, a1) = (area(m), area(&r.mesh));
         if (a1 - a0).abs() > 1e-9 * a0 {
             return Err(crate::Error::from(crate::Failure(format!("the {label} mesh covers area {a1} instead of {a0}: the domain changed"))));

@@ -28,7 +28,7 @@ pub struct Q4RefinementOptions {
 /// The problem of each domain: sin-sin where it is smooth, the corner singularity on the L.
 pub fn q4_problem(d: Domain) -> Manufactured {
     match d {
-        Domain::Lshape => Manufactured::LshapeCorner,
+        Domain::LShape => Manufactured::LShapeCorner,
         Domain::Holed => Manufactured::LogRadius,
         _ => Manufactured::SinSin,
     }

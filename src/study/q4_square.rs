@@ -15,7 +15,7 @@ use crate::dec::poisson::{solve_manufactured, SolverMethod};
 use crate::dec::stars::hodge_stars;
 use crate::energy::{energy, EnergySpec, Normalization, Star};
 use crate::mesh::LabeledMesh;
-use crate::optimize::{optimize, OptimizeOptions};
+use crate::optimize::{hot_loop, HotLoopOptions};
 use rand::rngs::ChaCha8Rng;
 use rand::{RngExt, SeedableRng};
 use serde::Serialize;
@@ -218,9 +218,9 @@ pub fn run_q4_study(opts: &Q4Options) -> Q4Report {
         let mesh = m.build();
         rows.push(row(m, Q4Variant::Initial, &mesh, opts.problem, None));
         for (variant, spec) in [(Q4Variant::Hot1, hot), (Q4Variant::HotBar1, bar)] {
-            let mut o = OptimizeOptions::new(spec);
+            let mut o = HotLoopOptions::new(spec);
             o.max_iters = opts.max_iters;
-            match optimize(&mesh, &o) {
+            match hot_loop(&mesh, &o) {
                 Ok(res) => rows.push(row(
                     m,
                     variant,

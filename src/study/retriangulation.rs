@@ -23,7 +23,7 @@ use crate::dec::Manufactured;
 use crate::energy::{EnergySpec, Star};
 use crate::mesh::{LabeledMesh, Labels};
 use crate::optimize::study_meshes::{study_mesh, StudyMesh};
-use crate::optimize::{run_method, IterRow, Method, MethodOptions, Retriangulator};
+use crate::optimize::{optimize, IterRow, Method, MethodOptions, Retriangulator};
 use crate::progress::Progress;
 use rand::rngs::ChaCha8Rng;
 use rand::{RngExt, SeedableRng};
@@ -60,7 +60,7 @@ pub struct RetriangulationOptions {
 impl Default for RetriangulationOptions {
     fn default() -> Self {
         RetriangulationOptions {
-            meshes: vec![StudyMesh::JitteredGrid, StudyMesh::RandomSquare, StudyMesh::LShape],
+            meshes: vec![StudyMesh::JitteredGrid, StudyMesh::RandomSquare, StudyMesh::UnitLShape],
             sizes: vec![1000, 4000, 10000],
             methods: Method::ALL.to_vec(),
             iters: 20,
@@ -215,7 +215,7 @@ pub fn run_retriangulation_study(o: &RetriangulationOptions) -> Result<Retriangu
                     mo.iters = o.iters;
                     mo.smooth.iters = o.iters;
                     let t0 = Instant::now();
-                    let r = run_method(mesh, &mo, &mut |_| {}).map_err(|e| format!("{} {n} {}: {e}", kind.name(), method.name()))?;
+                    let r = optimize(mesh, &mo, &mut |_| {}).map_err(|e| format!("{} {n} {}: {e}", kind.name(), method.name()))?;
                     let time = t0.elapsed().as_secs_f64();
                     let (flipping_iterations, raised, lowered) = q1_counts(&r.rows, method);
                     let judged = judge(kind.name(), method.name(), &r.mesh, time, r.rows.len(), r.start.clone(), o.problem);

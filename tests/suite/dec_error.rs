@@ -178,11 +178,11 @@ fn adjoint_gradient_equals_the_dual_number_derivative_of_a_dense_solve() {
 
 #[test]
 fn adjoint_gradient_agrees_with_central_differences_on_a_2k_mesh() {
-    let mesh = refined_domain(Domain::Lshape, 2000, 5);
+    let mesh = refined_domain(Domain::LShape, 2000, 5);
     assert!(mesh.n_vertices() > 1500, "{}", mesh.n_vertices());
     for norm in [ErrorNorm::L2, ErrorNorm::Field] {
         let goal = DecErrorGoal {
-            problem: Manufactured::LshapeCorner,
+            problem: Manufactured::LShapeCorner,
             norm,
         };
         let fixed = mesh.topology.boundary_vertex_mask();

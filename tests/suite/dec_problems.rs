@@ -90,7 +90,7 @@ fn sin_sin_is_second_order_on_generated_random_order_meshes() {
 
 #[test]
 fn lshape_corner_singularity_converges_at_its_reduced_order() {
-    let r = study(Domain::Lshape, Manufactured::LshapeCorner, levels(400, 3));
+    let r = study(Domain::LShape, Manufactured::LShapeCorner, levels(400, 3));
     let o = r.order_l2.unwrap();
     assert!((o - 4.0 / 3.0).abs() <= 0.15, "order {o}, theory 4/3");
     // The max error sits at the corner and converges more slowly still (about h^{2/3}).
@@ -228,7 +228,7 @@ fn builtin_problems_written_as_expressions_agree() {
         (Manufactured::Quadratic, "x^2 + y^2"),
         (Manufactured::SinSin, "sin(pi*x) * sin(pi*y)"),
         (Manufactured::Harmonic, "sin(pi*x) * sinh(pi*y) / sinh(pi)"),
-        (Manufactured::LshapeCorner, "r^(2/3) * sin(2*theta/3)"),
+        (Manufactured::LShapeCorner, "r^(2/3) * sin(2*theta/3)"),
         (Manufactured::LogRadius, "log(r)"),
     ];
     for (m, text) in cases {

@@ -3,7 +3,7 @@
 
 use crate::common;
 
-use hotmesh::generate::{generate, DomainSpec, GenerateError, PolygonDomain};
+use hotmesh::generate::{generate, Domain, DomainSpec, GenerateError, PolygonDomain};
 use hotmesh::mesh::LabeledMesh;
 use hotmesh::predicates::orient2d;
 use std::cmp::Ordering;
@@ -15,7 +15,7 @@ fn square_with_hole() -> DomainSpec {
 
 fn all_domains() -> Vec<(DomainSpec, usize)> {
     // (domain, number of holes)
-    vec![(DomainSpec::Square, 0), (DomainSpec::Disk, 0), (DomainSpec::LShape, 0), (square_with_hole(), 1)]
+    vec![(DomainSpec::Named(Domain::Square), 0), (DomainSpec::Named(Domain::Disk), 0), (DomainSpec::Named(Domain::LShape), 0), (square_with_hole(), 1)]
 }
 
 fn triangle_area(m: &LabeledMesh, t: [usize; 3]) -> f64 {
@@ -50,7 +50,7 @@ fn all_four_domains_are_valid_with_the_requested_count() {
         let polygon_area = spec.polygon(h).area();
         for (n, jitter) in [(600, 0.0), (600, 0.4), (150, 0.2)] {
             let m = generate(&spec, n, jitter, 7).unwrap();
-            let pa = if matches!(spec, DomainSpec::Disk) {
+            let pa = if matches!(spec, DomainSpec::Named(Domain::Disk)) {
                 spec.polygon((2.0 * spec.area() / (3f64.sqrt() * n as f64)).sqrt()).area()
             } else {
                 polygon_area
@@ -73,7 +73,7 @@ fn larger_counts_stay_within_5_percent() {
 fn boundary_is_the_domain_boundary() {
     // L-shape: every boundary edge lies on one of the six sides, and the re-entrant corner
     // (0, 0) is a vertex.
-    let m = generate(&DomainSpec::LShape, 800, 0.3, 3).unwrap();
+    let m = generate(&DomainSpec::Named(Domain::LShape), 800, 0.3, 3).unwrap();
     let on_side = |p: [f64; 2]| {
         let (x, y) = (p[0], p[1]);
         (x == -1.0 || y == 1.0) && x.abs() <= 1.0 && y.abs() <= 1.0
@@ -95,16 +95,16 @@ fn boundary_is_the_domain_boundary() {
 
 #[test]
 fn seeds_name_meshes() {
-    let a = generate(&DomainSpec::Square, 300, 0.3, 5).unwrap();
-    let b = generate(&DomainSpec::Square, 300, 0.3, 5).unwrap();
-    let c = generate(&DomainSpec::Square, 300, 0.3, 6).unwrap();
+    let a = generate(&DomainSpec::Named(Domain::Square), 300, 0.3, 5).unwrap();
+    let b = generate(&DomainSpec::Named(Domain::Square), 300, 0.3, 5).unwrap();
+    let c = generate(&DomainSpec::Named(Domain::Square), 300, 0.3, 6).unwrap();
     assert_eq!(a, b);
     assert_ne!(a.labels.points, c.labels.points);
 }
 
 #[test]
 fn bad_requests_are_errors() {
-    assert!(matches!(generate(&DomainSpec::Square, 5, 0.0, 0), Err(GenerateError::TooFew { .. })));
-    assert!(matches!(generate(&DomainSpec::Square, 100, 1.5, 0), Err(GenerateError::Jitter(_))));
-    assert!(matches!(generate(&DomainSpec::Square, 100, f64::NAN, 0), Err(GenerateError::Jitter(_))));
+    assert!(matches!(generate(&DomainSpec::Named(Domain::Square), 5, 0.0, 0), Err(GenerateError::TooFew { .. })));
+    assert!(matches!(generate(&DomainSpec::Named(Domain::Square), 100, 1.5, 0), Err(GenerateError::Jitter(_))));
+    assert!(matches!(generate(&DomainSpec::Named(Domain::Square), 100, f64::NAN, 0), Err(GenerateError::Jitter(_))));
 }

@@ -10,7 +10,7 @@ use crate::common::spec_strategy;
 use hotmesh::energy::{BoundaryPolicy, EnergySpec, Normalization, Star};
 use hotmesh::grad::compare::{compare, local_budget, shape_factor, Options};
 use hotmesh::grad::layout::{hilbert_order, renumber};
-use hotmesh::grad::{adjoint, gradient, hessian, hvp, local, Method, Wrt};
+use hotmesh::grad::{adjoint, gradient, hessian, hvp, local, GradientMethod, Wrt};
 use hotmesh::mesh::LabeledMesh;
 use hotmesh::scalar::{Exact, Scalar};
 use hotmesh::testmeshes::{jittered_grid, random_abstract, random_delaunay, thin_mesh, Thin};
@@ -43,7 +43,7 @@ fn local_error(got: &local::Inputs, want: &[Exact; 9]) -> f64 {
     inf_norm(&diff) / inf_norm(&want).max(f64::MIN_POSITIVE)
 }
 
-const F64_METHODS: [Method; 6] = [Method::Analytic, Method::Fwd, Method::Reverse, Method::Complex, Method::Fd, Method::Dual];
+const F64_METHODS: [GradientMethod; 6] = [GradientMethod::Analytic, GradientMethod::Fwd, GradientMethod::Reverse, GradientMethod::Complex, GradientMethod::Fd, GradientMethod::Dual];
 
 proptest! {
     #![proptest_config(common::config(24))]
@@ -53,7 +53,7 @@ proptest! {
     #[test]
     fn every_method_within_its_budget_of_the_exact_gradient(seed in 0u64..1_000_000, n in 3usize..16, spec in spec_strategy(), inverted in any::<bool>()) {
         let mesh = if inverted { random_abstract(seed, n, 0.15, 0.02) } else { random_delaunay(seed, n, 0.01).unwrap() };
-        let opts = Options { methods: Method::ALL.to_vec(), repeats: 1, second_derivatives: false, reference: None };
+        let opts = Options { methods: GradientMethod::ALL.to_vec(), repeats: 1, second_derivatives: false, reference: None };
         let table = compare(&mesh, &spec, &opts, &mut |_, _, _| {}).unwrap();
         for row in table.rows.iter().filter(|r| r.method != "exact") {
             let (err, budget) = (row.max_relative_error.unwrap(), row.error_budget.unwrap());
@@ -94,7 +94,7 @@ proptest! {
         for v in triangle_inputs(&mesh) {
             let Ok((_, want)) = local::exact(&v, &spec, [1, -1, 1]) else { continue };
             let Ok((_, got)) = local::complex_step(&v, &spec, [1, -1, 1]) else { continue };
-            let (err, budget) = (local_error(&got, &want), local_budget(Method::Complex, shape_factor(&v)));
+            let (err, budget) = (local_error(&got, &want), local_budget(GradientMethod::Complex, shape_factor(&v)));
             prop_assert!(err <= budget, "{:?} δ=1e{}: {:e} > {:e}", Thin::ALL[kind], log_delta, err, budget);
         }
     }
@@ -115,7 +115,7 @@ fn complex_step_on_good_triangles_is_as_accurate_as_the_formulas() {
                 let (_, got) = local::complex_step(&v, &spec, [1, 1, 1]).unwrap();
                 let (_, an) = local::analytic(&v, &spec, [1, 1, 1]).unwrap();
                 let err = local_error(&got, &want);
-                assert!(err <= local_budget(Method::Complex, shape_factor(&v)), "{spec}: {err:e}");
+                assert!(err <= local_budget(GradientMethod::Complex, shape_factor(&v)), "{spec}: {err:e}");
                 worst_complex = worst_complex.max(err / f64::EPSILON);
                 worst_analytic = worst_analytic.max(local_error(&an, &want) / f64::EPSILON);
             }
@@ -135,7 +135,7 @@ fn same_bits_on_one_and_many_threads() {
     let run = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
         pool.install(|| {
-            let grads: Vec<Vec<f64>> = [Method::Analytic, Method::Fwd, Method::Reverse, Method::Complex, Method::Dual]
+            let grads: Vec<Vec<f64>> = [GradientMethod::Analytic, GradientMethod::Fwd, GradientMethod::Reverse, GradientMethod::Complex, GradientMethod::Dual]
                 .iter()
                 .map(|&m| {
                     let g = gradient(&mesh, &spec, m, Wrt::All, None).unwrap();
@@ -173,7 +173,7 @@ fn hessian_vector_products_match_the_assembled_hessian() {
         let scale = inf_norm(&want).max(f64::MIN_POSITIVE);
         let diff: Vec<f64> = product.hv.iter().zip(&want).map(|(a, b)| a - b).collect();
         assert!(inf_norm(&diff) <= 1e-12 * scale, "{spec}: hvp off H d by {:e}", inf_norm(&diff) / scale);
-        let analytic = gradient(&mesh, &spec, Method::Analytic, Wrt::All, None).unwrap();
+        let analytic = gradient(&mesh, &spec, GradientMethod::Analytic, Wrt::All, None).unwrap();
         let gdiff: Vec<f64> = g.flat().iter().zip(analytic.flat()).map(|(a, b)| a - b).collect();
         assert!(inf_norm(&gdiff) <= 1e-13 * inf_norm(&analytic.flat()));
         assert_eq!(product.gradient, analytic);
@@ -210,8 +210,8 @@ fn renumbered_mesh_has_the_permuted_gradient() {
     let order = hilbert_order(&mesh.labels.points);
     let renumbered = renumber(&mesh, &order).unwrap();
     let spec = EnergySpec::theory(Star::Star0);
-    let a = gradient(&mesh, &spec, Method::Reverse, Wrt::All, None).unwrap();
-    let b = gradient(&renumbered, &spec, Method::Reverse, Wrt::All, None).unwrap();
+    let a = gradient(&mesh, &spec, GradientMethod::Reverse, Wrt::All, None).unwrap();
+    let b = gradient(&renumbered, &spec, GradientMethod::Reverse, Wrt::All, None).unwrap();
     let scale = inf_norm(&a.flat());
     for (new, &old) in order.iter().enumerate() {
         for c in 0..2 {

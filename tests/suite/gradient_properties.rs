@@ -6,7 +6,7 @@ use crate::common;
 use hotmesh::energy::{
     totals_with, BoundaryPolicy, EnergySpec, Family, Normalization, Star, VertexLabels,
 };
-use hotmesh::grad::{global_finite_difference, gradient, hessian, local, Method, Wrt};
+use hotmesh::grad::{global_finite_difference, gradient, hessian, local, GradientMethod, Wrt};
 use hotmesh::mesh::{Labels, VertexId};
 use hotmesh::scalar::{Exact, Fwd, Mpfr256, Scalar};
 use hotmesh::testmeshes::{random_abstract, random_delaunay};
@@ -65,9 +65,9 @@ proptest! {
     #[test]
     fn analytic_dual_and_fd_agree(seed in 0u64..1_000_000, n in 3usize..20, spec in spec_strategy(), inverted in any::<bool>()) {
         let mesh = if inverted { random_abstract(seed, n, 0.15, 0.02) } else { random_delaunay(seed, n, 0.01).unwrap() };
-        let dual = gradient(&mesh, &spec, Method::Dual, Wrt::All, None).unwrap();
-        let analytic = gradient(&mesh, &spec, Method::Analytic, Wrt::All, None).unwrap();
-        let fd = gradient(&mesh, &spec, Method::Fd, Wrt::All, None).unwrap();
+        let dual = gradient(&mesh, &spec, GradientMethod::Dual, Wrt::All, None).unwrap();
+        let analytic = gradient(&mesh, &spec, GradientMethod::Analytic, Wrt::All, None).unwrap();
+        let fd = gradient(&mesh, &spec, GradientMethod::Fd, Wrt::All, None).unwrap();
         let scale = norm(&dual.flat()).max(1e-300);
         let budget = conditioning_budget(&mesh, &spec);
         let e_an = max_abs_diff(&analytic.flat(), &dual.flat());
@@ -86,7 +86,7 @@ proptest! {
         let mesh = random_abstract(seed, n, 0.1, 0.02);
         let (g, h) = hessian(&mesh, &spec).unwrap();
         let nv = mesh.n_vertices();
-        let dual = gradient(&mesh, &spec, Method::Dual, Wrt::All, None).unwrap();
+        let dual = gradient(&mesh, &spec, GradientMethod::Dual, Wrt::All, None).unwrap();
         prop_assert!(max_abs_diff(&g.flat(), &dual.flat()) <= 1e-10 * norm(&dual.flat()).max(1e-300) + conditioning_budget(&mesh, &spec));
         let hmax = h.values.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(1e-300);
         // Symmetric to rounding, which a sliver amplifies by its shape² (as for the gradient).
@@ -165,7 +165,7 @@ fn fd_columns_of_the_hessian(mesh: &hotmesh::mesh::LabeledMesh, spec: &EnergySpe
             plus.labels.weights[c - 2 * nv] += step;
             minus.labels.weights[c - 2 * nv] -= step;
         }
-        let (Ok(gp), Ok(gm)) = (gradient(&plus, spec, Method::Dual, Wrt::All, None), gradient(&minus, spec, Method::Dual, Wrt::All, None)) else {
+        let (Ok(gp), Ok(gm)) = (gradient(&plus, spec, GradientMethod::Dual, Wrt::All, None), gradient(&minus, spec, GradientMethod::Dual, Wrt::All, None)) else {
             continue;
         };
         for (r, (a, b)) in gp.flat().iter().zip(gm.flat()).enumerate() {
@@ -205,13 +205,13 @@ fn fixed_vertices_get_zero_gradient_and_wrt_selects_blocks() {
     let mut fixed = vec![false; mesh.n_vertices()];
     fixed[0] = true;
     fixed[3] = true;
-    let g = gradient(&mesh, &spec, Method::Analytic, Wrt::All, Some(&fixed)).unwrap();
+    let g = gradient(&mesh, &spec, GradientMethod::Analytic, Wrt::All, Some(&fixed)).unwrap();
     assert_eq!(g.grad_x[0], [0.0, 0.0]);
     assert_eq!(g.grad_w[3], 0.0);
     assert!(g.grad_x[1] != [0.0, 0.0]);
-    let p = gradient(&mesh, &spec, Method::Analytic, Wrt::Positions, None).unwrap();
+    let p = gradient(&mesh, &spec, GradientMethod::Analytic, Wrt::Positions, None).unwrap();
     assert!(p.grad_w.is_empty() && p.grad_x.len() == mesh.n_vertices());
-    let w = gradient(&mesh, &spec, Method::Analytic, Wrt::Weights, None).unwrap();
+    let w = gradient(&mesh, &spec, GradientMethod::Analytic, Wrt::Weights, None).unwrap();
     assert!(w.grad_x.is_empty() && w.grad_w.len() == mesh.n_vertices());
 }
 
@@ -222,7 +222,7 @@ fn global_fd_baseline_agrees_with_dual() {
         EnergySpec::formula(Star::Star0),
         EnergySpec::theory(Star::Star1).normalized(Normalization::Area2),
     ] {
-        let dual = gradient(&mesh, &spec, Method::Dual, Wrt::All, None).unwrap();
+        let dual = gradient(&mesh, &spec, GradientMethod::Dual, Wrt::All, None).unwrap();
         let gfd = global_finite_difference(&mesh, &spec).unwrap();
         assert!(max_abs_diff(&gfd.flat(), &dual.flat()) <= 1e-6 * norm(&dual.flat()));
     }

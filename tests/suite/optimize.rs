@@ -3,12 +3,12 @@
 
 use crate::common;
 use hotmesh::energy::{energy, EnergySpec, Normalization, Star};
-use hotmesh::optimize::{optimize, Direction, OptimizeOptions, OptimizeResult, StepDirection};
+use hotmesh::optimize::{hot_loop, Direction, HotLoopOptions, HotLoopResult, StepDirection};
 use hotmesh::study::{run_c14_study, C14StudyOptions};
 use hotmesh::regular::check;
 use hotmesh::testmeshes::{jittered_grid, random_delaunay};
 
-fn assert_wolfe_history(r: &OptimizeResult, opts: &OptimizeOptions) {
+fn assert_wolfe_history(r: &HotLoopResult, opts: &HotLoopOptions) {
     let c1 = opts.wolfe.c1;
     let mut moved = 0;
     for it in &r.history {
@@ -32,19 +32,19 @@ fn assert_wolfe_history(r: &OptimizeResult, opts: &OptimizeOptions) {
 fn wolfe_decrease_and_regular_after_every_rebuild() {
     for (seed, spec) in [(1u64, EnergySpec::formula(Star::Star1)), (2, EnergySpec::theory(Star::Star1))] {
         let mesh = random_delaunay(seed, 30, 0.0).unwrap();
-        let mut opts = OptimizeOptions::new(spec);
+        let mut opts = HotLoopOptions::new(spec);
         opts.max_iters = 15;
         // Check every intermediate mesh: run one iteration at a time from the last result.
         let mut current = mesh.clone();
         for _ in 0..opts.max_iters {
             let mut one = opts.clone();
             one.max_iters = 1;
-            let r = optimize(&current, &one).unwrap();
+            let r = hot_loop(&current, &one).unwrap();
             let rep = check(&r.mesh);
             assert!(rep.regular, "seed {seed}: not regular after rebuild: {rep:?}");
             current = r.mesh;
         }
-        let r = optimize(&mesh, &opts).unwrap();
+        let r = hot_loop(&mesh, &opts).unwrap();
         assert_wolfe_history(&r, &opts);
         assert!(check(&r.mesh).regular);
         println!(
@@ -61,14 +61,14 @@ fn wolfe_decrease_and_regular_after_every_rebuild() {
 #[test]
 fn steepest_descent_and_no_rebuild_keep_wolfe() {
     let mesh = random_delaunay(3, 25, 0.0).unwrap();
-    let mut opts = OptimizeOptions::new(EnergySpec::formula(Star::Star1));
+    let mut opts = HotLoopOptions::new(EnergySpec::formula(Star::Star1));
     opts.direction = Direction::SteepestDescent;
     opts.max_iters = 10;
-    let r = optimize(&mesh, &opts).unwrap();
+    let r = hot_loop(&mesh, &opts).unwrap();
     assert_wolfe_history(&r, &opts);
     opts.retriangulate = false;
     opts.direction = Direction::Lbfgs { memory: 5 };
-    let r = optimize(&mesh, &opts).unwrap();
+    let r = hot_loop(&mesh, &opts).unwrap();
     assert_wolfe_history(&r, &opts);
     assert_eq!(r.mesh.topology.triangles(), mesh.topology.triangles(), "no-rebuild mode keeps connectivity");
     for it in &r.history {
@@ -82,28 +82,28 @@ fn steepest_descent_and_no_rebuild_keep_wolfe() {
 #[test]
 fn deterministic_bits() {
     let mesh = random_delaunay(7, 30, 0.0).unwrap();
-    let mut opts = OptimizeOptions::new(EnergySpec::formula(Star::Star1));
+    let mut opts = HotLoopOptions::new(EnergySpec::formula(Star::Star1));
     opts.max_iters = 10;
-    let a = optimize(&mesh, &opts).unwrap();
-    let b = optimize(&mesh, &opts).unwrap();
+    let a = hot_loop(&mesh, &opts).unwrap();
+    let b = hot_loop(&mesh, &opts).unwrap();
     assert_eq!(a.mesh, b.mesh);
-    let bits = |r: &OptimizeResult| -> Vec<u64> {
+    let bits = |r: &HotLoopResult| -> Vec<u64> {
         r.mesh.labels.points.iter().flat_map(|p| p.map(f64::to_bits)).chain(r.mesh.labels.weights.iter().map(|w| w.to_bits())).collect()
     };
     assert_eq!(bits(&a), bits(&b));
     assert_eq!(a.history, b.history);
     // And on a one-thread pool.
     let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
-    let c = pool.install(|| optimize(&mesh, &opts).unwrap());
+    let c = pool.install(|| hot_loop(&mesh, &opts).unwrap());
     assert_eq!(bits(&a), bits(&c));
 }
 
 #[test]
 fn fixed_vertices_do_not_move() {
     let mesh = random_delaunay(11, 30, 0.0).unwrap();
-    let mut opts = OptimizeOptions::new(EnergySpec::theory(Star::Star1));
+    let mut opts = HotLoopOptions::new(EnergySpec::theory(Star::Star1));
     opts.max_iters = 10;
-    let r = optimize(&mesh, &opts).unwrap();
+    let r = hot_loop(&mesh, &opts).unwrap();
     let mut n_fixed = 0;
     for e in mesh.topology.boundary_edges() {
         for v in mesh.topology.edge(e) {
@@ -126,9 +126,9 @@ fn fixed_vertices_do_not_move() {
 fn jittered_grid_energy_goes_down() {
     let mesh = jittered_grid(5, 6, 6, 0.3, 0.0);
     for spec in [EnergySpec::formula(Star::Star1), EnergySpec::formula(Star::Star1).normalized(Normalization::Area2)] {
-        let mut opts = OptimizeOptions::new(spec);
+        let mut opts = HotLoopOptions::new(spec);
         opts.max_iters = 30;
-        let r = optimize(&mesh, &opts).unwrap();
+        let r = hot_loop(&mesh, &opts).unwrap();
         let start = energy::<f64>(&hotmesh::regular::repair(&mesh).unwrap().0.mesh, &spec).unwrap();
         println!("jittered grid {spec}: {start} -> {} ({:?}, {} iterations)", r.final_energy, r.reason, r.history.len());
         assert!(r.final_energy < start, "{spec}: {} !< {start}", r.final_energy);

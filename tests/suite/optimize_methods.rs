@@ -7,7 +7,7 @@ use hotmesh::energy::{energy, EnergySpec, Star};
 use hotmesh::mesh::LabeledMesh;
 use hotmesh::optimize::line_search::SearchRule;
 use hotmesh::optimize::study_meshes::{study_mesh, StudyMesh};
-use hotmesh::optimize::{optimize, run_method, run_method_until, Method, MethodOptions, NshStart, Objective, StepDirection, StopReason};
+use hotmesh::optimize::{hot_loop, optimize, optimize_until, Method, MethodOptions, NshStart, Objective, StepDirection, StopReason};
 use hotmesh::regular::check;
 use hotmesh::testmeshes::random_delaunay;
 
@@ -33,7 +33,7 @@ fn every_accepted_nsh_step_satisfies_its_logged_line_search_conditions() {
     let mut o = small(Method::Nsh);
     o.nsh_start = NshStart::Input;
     let lo = o.loop_options();
-    let r = optimize(&mesh, &lo).unwrap();
+    let r = hot_loop(&mesh, &lo).unwrap();
     let (c1, c2) = (lo.wolfe.c1, lo.wolfe.c2);
     let mut moved = 0;
     let mut crossed = 0;
@@ -108,7 +108,7 @@ fn nsh_defaults_on_uniform_random_points_end_positive_with_nothing_hidden() {
     // The Delaunay mesh of uniform random points has sliver hull triangles; with free boundary
     // weights the old loop ran to a negative energy with hidden vertices.
     let mesh = random_delaunay(2, 300, 0.0).unwrap();
-    let r = run_method(&mesh, &small(Method::Nsh), &mut |_| {}).unwrap();
+    let r = optimize(&mesh, &small(Method::Nsh), &mut |_| {}).unwrap();
     // The objective (★1) and ★2 end positive. ★0 is not asserted: it is printed for the input
     // and the result, since the fixed hull vertices keep the input's sliver hull triangles.
     for star in Star::ALL {
@@ -127,14 +127,14 @@ fn nsh_defaults_on_uniform_random_points_end_positive_with_nothing_hidden() {
 
 #[test]
 fn every_method_keeps_the_domain_and_the_boundary_and_never_folds() {
-    for kind in [StudyMesh::LShape, StudyMesh::JitteredGrid] {
+    for kind in [StudyMesh::UnitLShape, StudyMesh::JitteredGrid] {
         let mesh = study_mesh(kind, 200, 7).unwrap();
         let area = boundary_area(&mesh);
         let boundary = mesh.topology.boundary_vertex_mask();
         let spec = EnergySpec::formula(Star::Star1);
         let e_in = energy::<f64>(&mesh, &spec).unwrap();
         for method in Method::ALL {
-            let r = run_method(&mesh, &small(method), &mut |_| {}).unwrap();
+            let r = optimize(&mesh, &small(method), &mut |_| {}).unwrap();
             let m = &r.mesh;
             assert!((boundary_area(m) - area).abs() < 1e-12, "{kind:?} {method:?}: the domain changed");
             assert!(constrained_regular(m), "{kind:?} {method:?}");
@@ -158,7 +158,7 @@ fn every_method_keeps_the_domain_and_the_boundary_and_never_folds() {
 #[test]
 fn nsh_with_the_best_start_is_at_most_every_start() {
     let mesh = study_mesh(StudyMesh::JitteredGrid, 150, 9).unwrap();
-    let r = run_method(&mesh, &small(Method::Nsh), &mut |_| {}).unwrap();
+    let r = optimize(&mesh, &small(Method::Nsh), &mut |_| {}).unwrap();
     // The input, its ★0 descent (nsh's cold start), Lloyd's and ODT's results.
     assert_eq!(r.start_energies.len(), 4);
     let fin = r.final_objective.unwrap();
@@ -177,8 +177,8 @@ fn methods_are_deterministic_on_any_thread_count() {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
     for method in [Method::Nsh, Method::Lloyd] {
         let o = small(method);
-        let a = run_method(&mesh, &o, &mut |_| {}).unwrap();
-        let b = pool.install(|| run_method(&mesh, &o, &mut |_| {}).unwrap());
+        let a = optimize(&mesh, &o, &mut |_| {}).unwrap();
+        let b = pool.install(|| optimize(&mesh, &o, &mut |_| {}).unwrap());
         assert_eq!(bits(&a.mesh), bits(&b.mesh), "{method:?}");
         assert_eq!(a.mesh.topology.triangles(), b.mesh.topology.triangles());
     }
@@ -188,7 +188,7 @@ fn methods_are_deterministic_on_any_thread_count() {
 fn the_retriangulation_study_counts_what_the_logs_say() {
     use hotmesh::study::retriangulation::{run_retriangulation_study, RetriangulationOptions};
     let o = RetriangulationOptions {
-        meshes: vec![StudyMesh::LShape],
+        meshes: vec![StudyMesh::UnitLShape],
         sizes: vec![150],
         methods: vec![Method::Hot, Method::Lloyd],
         iters: 4,
@@ -228,7 +228,7 @@ fn laplacian_smoothing_ends_with_every_free_vertex_at_its_neighbours_mean() {
     let mesh = study_mesh(StudyMesh::JitteredGrid, 200, 3).unwrap();
     let mut o = MethodOptions::new(Method::Laplacian, EnergySpec::formula(Star::Star1));
     o.smooth.iters = 2000;
-    let r = run_method(&mesh, &o, &mut |_| {}).unwrap();
+    let r = optimize(&mesh, &o, &mut |_| {}).unwrap();
     let m = &r.mesh;
     let h = m.topology.edge_ids().map(|e| {
         let [a, b] = m.topology.edge(e).map(|x| m.point(x));
@@ -261,7 +261,7 @@ fn an_observer_can_stop_every_method_between_iterations() {
         o.nsh_start = NshStart::Lloyd;
         o.smooth.iters = 5;
         let mut seen = 0;
-        let r = run_method_until(&mesh, &o, &mut |_| {
+        let r = optimize_until(&mesh, &o, &mut |_| {
             seen += 1;
             if seen >= after { std::ops::ControlFlow::Break(()) } else { std::ops::ControlFlow::Continue(()) }
         })

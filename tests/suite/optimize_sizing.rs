@@ -7,7 +7,7 @@ use hotmesh::energy::{EnergySpec, Star};
 use hotmesh::mesh::LabeledMesh;
 use hotmesh::optimize::graded::graded_domain;
 use hotmesh::optimize::sizing::Sizing;
-use hotmesh::optimize::{run_method, Method, MethodOptions};
+use hotmesh::optimize::{optimize, Method, MethodOptions};
 
 fn near_corner(m: &LabeledMesh, r: f64) -> usize {
     m.labels.points.iter().filter(|p| p[0].hypot(p[1]) < r).count()
@@ -15,7 +15,7 @@ fn near_corner(m: &LabeledMesh, r: f64) -> usize {
 
 #[test]
 fn every_method_keeps_the_grading_of_a_graded_l_shape() {
-    let input = graded_domain(Domain::Lshape, 1200, 6.0, 3).unwrap();
+    let input = graded_domain(Domain::LShape, 1200, 6.0, 3).unwrap();
     assert!((1100..1300).contains(&input.n_vertices()), "{}", input.n_vertices());
     let r = 0.2;
     let before = near_corner(&input, r);
@@ -30,7 +30,7 @@ fn every_method_keeps_the_grading_of_a_graded_l_shape() {
         o.iters = 40;
         o.smooth.iters = 80;
         o.smooth.sizing = sizing;
-        let out = run_method(&input, &o, &mut |_| {}).unwrap();
+        let out = optimize(&input, &o, &mut |_| {}).unwrap();
         assert_eq!(out.mesh.n_vertices(), input.n_vertices());
         near_corner(&out.mesh, r)
     };
@@ -53,14 +53,14 @@ fn every_method_keeps_the_grading_of_a_graded_l_shape() {
 /// runs a positive energy to zero or below is refused (`OptimizeError::Runaway`).
 #[test]
 fn nsh_cold_start_on_a_graded_l_ends_below_its_input_with_sound_triangles() {
-    let input = graded_domain(Domain::Lshape, 1200, 6.0, 3).unwrap();
+    let input = graded_domain(Domain::LShape, 1200, 6.0, 3).unwrap();
     // The witness that a guard is needed: a plain descent of signed ★0 runs the energy below
     // zero, and the run is refused instead of written.
     let mut o = MethodOptions::new(Method::Nsh, EnergySpec::formula(Star::Star0));
     o.iters = 40;
     o.nsh_start = hotmesh::optimize::NshStart::Input;
     o.smooth.sizing = Sizing::Uniform;
-    match run_method(&input, &o, &mut |_| {}) {
+    match optimize(&input, &o, &mut |_| {}) {
         Err(hotmesh::optimize::OptimizeError::Runaway { initial, last, .. }) => assert!(initial > 0.0 && last <= 0.0),
         other => panic!("signed ★0 on a graded L: expected a refused runaway, got {:?}", other.map(|r| r.final_energy)),
     }
@@ -69,7 +69,7 @@ fn nsh_cold_start_on_a_graded_l_ends_below_its_input_with_sound_triangles() {
         o.iters = 60;
         o.nsh_start = hotmesh::optimize::NshStart::Input;
         o.smooth.sizing = sizing.clone();
-        let r = run_method(&input, &o, &mut |_| {}).unwrap();
+        let r = optimize(&input, &o, &mut |_| {}).unwrap();
         let (lo, _, inverted) = hotmesh::optimize::log::angles(&r.mesh);
         assert!(r.final_energy > 0.0 && r.final_energy < r.initial_energy, "{sizing:?}: {} -> {}", r.initial_energy, r.final_energy);
         assert!(lo > 5.0 && inverted == 0, "{sizing:?}: min angle {lo}°, {inverted} inverted");

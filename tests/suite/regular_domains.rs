@@ -3,7 +3,7 @@
 
 use crate::common;
 
-use hotmesh::generate::{generate, DomainSpec, PolygonDomain};
+use hotmesh::generate::{generate, Domain, DomainSpec, PolygonDomain};
 use hotmesh::mesh::{LabeledMesh, Labels};
 use hotmesh::regular::{
     check, constrained_delaunay, BoundaryMode, BoundaryRule, BoundaryRules, Handle, RepairFailure, VertexMove,
@@ -65,7 +65,7 @@ fn fresh(h: &Handle) -> Handle {
 
 #[test]
 fn l_shape_and_hole_every_interior_edge_regular_every_boundary_edge_present() {
-    for spec in [DomainSpec::LShape, square_with_hole()] {
+    for spec in [DomainSpec::Named(Domain::LShape), square_with_hole()] {
         let m = weighted(&spec, 400, 1);
         let mut h = Handle::from_mesh(&m).unwrap();
         let out = h.mesh().clone();
@@ -81,7 +81,7 @@ fn l_shape_and_hole_every_interior_edge_regular_every_boundary_edge_present() {
 
 #[test]
 fn at_zero_weights_it_is_spades_constrained_delaunay() {
-    for spec in [DomainSpec::LShape, square_with_hole()] {
+    for spec in [DomainSpec::Named(Domain::LShape), square_with_hole()] {
         let m = generate(&spec, 500, 0.3, 2).unwrap();
         let cons = constraints_of(&m);
         let cdt = tri_set(constrained_delaunay(&m.labels.points, &cons).unwrap());
@@ -100,7 +100,7 @@ fn at_zero_weights_it_is_spades_constrained_delaunay() {
 
 #[test]
 fn check_reports_interior_regularity_apart_from_the_hull() {
-    let m = generate(&DomainSpec::LShape, 300, 0.3, 4).unwrap();
+    let m = generate(&DomainSpec::Named(Domain::LShape), 300, 0.3, 4).unwrap();
     let rep = check(&m);
     assert!(!rep.regular && !rep.hull_ok);
     assert!(rep.interior_regular && rep.constrained_regular && rep.non_regular_edges.is_empty());
@@ -111,7 +111,7 @@ fn check_reports_interior_regularity_apart_from_the_hull() {
 #[test]
 fn handle_after_random_moves_equals_a_fresh_build() {
     let steps = common::scaled(40) as usize;
-    for (spec, seed) in [(DomainSpec::LShape, 5u64), (square_with_hole(), 6), (DomainSpec::Disk, 7)] {
+    for (spec, seed) in [(DomainSpec::Named(Domain::LShape), 5u64), (square_with_hole(), 6), (DomainSpec::Named(Domain::Disk), 7)] {
         let m = weighted(&spec, 300, seed);
         let mut h = Handle::from_mesh(&m).unwrap();
         let spacing = (spec.area() / 300.0).sqrt();
@@ -162,7 +162,7 @@ fn handle_after_random_moves_equals_a_fresh_build() {
 
 #[test]
 fn moves_out_of_the_domain_are_typed_errors_and_change_nothing() {
-    let m = weighted(&DomainSpec::LShape, 300, 8);
+    let m = weighted(&DomainSpec::Named(Domain::LShape), 300, 8);
     let mut h = Handle::from_mesh(&m).unwrap();
     let before = tri_set(h.triangles());
     let v = (0..h.n_vertices()).find(|&v| !h.is_boundary(v)).unwrap();
@@ -182,7 +182,7 @@ fn moves_out_of_the_domain_are_typed_errors_and_change_nothing() {
 
 #[test]
 fn a_move_that_flips_nothing_keeps_the_topology() {
-    let m = weighted(&DomainSpec::Square, 400, 9);
+    let m = weighted(&DomainSpec::Named(Domain::Square), 400, 9);
     let mut h = Handle::from_mesh(&m).unwrap();
     let t0 = Arc::clone(&h.mesh().topology);
     let mut labels = h.labels().clone();
@@ -199,7 +199,7 @@ fn a_move_that_flips_nothing_keeps_the_topology() {
 
 #[test]
 fn boundary_rules_fix_corners_and_slide_along_segments() {
-    let m = generate(&DomainSpec::LShape, 400, 0.3, 10).unwrap();
+    let m = generate(&DomainSpec::Named(Domain::LShape), 400, 0.3, 10).unwrap();
     let fixed = BoundaryRules::classify(&m, BoundaryMode::Fixed);
     let slide = BoundaryRules::classify(&m, BoundaryMode::Slide);
     let b: BTreeSet<usize> = boundary_edges(&m).into_iter().flatten().collect();
@@ -251,7 +251,7 @@ fn boundary_rules_fix_corners_and_slide_along_segments() {
 
 #[test]
 fn sliding_boundary_vertices_are_repaired_like_a_fresh_build() {
-    let m = weighted(&DomainSpec::LShape, 300, 12);
+    let m = weighted(&DomainSpec::Named(Domain::LShape), 300, 12);
     let rules = BoundaryRules::classify(&m, BoundaryMode::Slide);
     let mut h = Handle::from_mesh(&m).unwrap();
     let spacing = (3.0f64 / 300.0).sqrt();

@@ -12,7 +12,7 @@
 use criterion::{criterion_group, BenchmarkId, Criterion, Throughput};
 use hotmesh::energy::{energy_par, EnergySpec, Star};
 use hotmesh::grad::layout::{hilbert_order, renumber};
-use hotmesh::grad::{compare, global_finite_difference, gradient, hessian, hvp, Method, Wrt};
+use hotmesh::grad::{compare, global_finite_difference, gradient, hessian, hvp, GradientMethod, Wrt};
 use hotmesh::mesh::LabeledMesh;
 use hotmesh::scalar::Complex;
 use hotmesh::testmeshes::jittered_grid;
@@ -57,9 +57,9 @@ fn bench_mesh(g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::Wall
         // The complex step's own limit is 9 of these (one per input direction).
         g.bench_with_input(id("complex_energy_only"), mesh, |b, m| b.iter(|| energy_par::<Complex>(m, black_box(&spec)).unwrap()));
     }
-    let methods: &[Method] = if full { &Method::ALL } else { &[Method::Analytic, Method::Fwd, Method::Reverse] };
+    let methods: &[GradientMethod] = if full { &GradientMethod::ALL } else { &[GradientMethod::Analytic, GradientMethod::Fwd, GradientMethod::Reverse] };
     for &method in methods {
-        let skip = (method == Method::Fd && n > 200_000) || (method == Method::Exact && n > 2_000);
+        let skip = (method == GradientMethod::Fd && n > 200_000) || (method == GradientMethod::Exact && n > 2_000);
         if skip {
             continue;
         }

@@ -13,10 +13,10 @@ mod ratios;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use hotmesh::energy::{EnergySpec, Star};
-use hotmesh::grad::{gradient, Method as GradMethod, Wrt};
+use hotmesh::grad::{gradient, GradientMethod, Wrt};
 use hotmesh::mesh::Labels;
 use hotmesh::optimize::study_meshes::{study_mesh, StudyMesh};
-use hotmesh::optimize::{moves, optimize, Method, MethodOptions, Retriangulator};
+use hotmesh::optimize::{moves, hot_loop, Method, MethodOptions, Retriangulator};
 use std::time::Duration;
 
 fn sizes() -> Vec<usize> {
@@ -45,13 +45,13 @@ fn bench(c: &mut Criterion) {
         }
         let moved = Labels { points: moved.points, weights: moved.weights };
         g.bench_with_input(BenchmarkId::new("gradient", n), &n, |b, _| {
-            b.iter(|| gradient(&mesh, &spec, GradMethod::Analytic, Wrt::Positions, Some(&fixed)).unwrap())
+            b.iter(|| gradient(&mesh, &spec, GradientMethod::Analytic, Wrt::Positions, Some(&fixed)).unwrap())
         });
         g.bench_with_input(BenchmarkId::new("retriangulate", n), &n, |b, _| b.iter(|| Retriangulator::Domain.apply(&mesh, &moved).unwrap()));
         g.bench_with_input(BenchmarkId::new("trial", n), &n, |b, _| {
             b.iter(|| {
                 let (m, _) = Retriangulator::Domain.apply(&mesh, &moved).unwrap();
-                gradient(&m, &spec, GradMethod::Analytic, Wrt::Positions, Some(&fixed)).unwrap()
+                gradient(&m, &spec, GradientMethod::Analytic, Wrt::Positions, Some(&fixed)).unwrap()
             })
         });
         let mo = moves::MoveOptions::default();
@@ -60,7 +60,7 @@ fn bench(c: &mut Criterion) {
         });
         let mut o = MethodOptions::new(Method::Nsh, spec).loop_options();
         o.max_iters = 1;
-        g.bench_with_input(BenchmarkId::new("iteration", n), &n, |b, _| b.iter(|| optimize(&mesh, &o).unwrap()));
+        g.bench_with_input(BenchmarkId::new("iteration", n), &n, |b, _| b.iter(|| hot_loop(&mesh, &o).unwrap()));
     }
     g.finish();
 }

@@ -1,7 +1,7 @@
 //! Argument definitions (clap derive).
 
 use hotmesh::energy::{BoundaryPolicy, EnergySpec, Family, Normalization, Precision, Star};
-use hotmesh::grad::{Method, Wrt};
+use hotmesh::grad::{GradientMethod, Wrt};
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
 
@@ -50,7 +50,7 @@ pub enum Command {
         /// tape), complex (complex step), fd (finite differences), exact (exact rationals, the
         /// ground truth; slow) or dual (num-dual's forward dual, the reference).
         #[arg(long, value_enum, default_value = "analytic")]
-        method: Method,
+        method: GradientMethod,
         /// Print JSON: value, grad_x ([[gx, gy], ...]), grad_w ([...]).
         #[arg(long)]
         json: bool,

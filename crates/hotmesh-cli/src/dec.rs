@@ -83,7 +83,7 @@ pub struct ConvergenceArgs {
 fn default_problem(d: Domain) -> Manufactured {
     match d {
         Domain::Square | Domain::Disk => Manufactured::SinSin,
-        Domain::Lshape => Manufactured::LshapeCorner,
+        Domain::LShape => Manufactured::LShapeCorner,
         Domain::Holed => Manufactured::LogRadius,
     }
 }

@@ -1,6 +1,6 @@
 //! `generate`: initial meshes of real domains.
 
-use hotmesh::generate::{generate, DomainSpec, PolygonDomain};
+use hotmesh::generate::{generate, Domain, DomainSpec, PolygonDomain};
 use hotmesh::io::save;
 use anyhow::{Context, Result};
 use serde_json::json;
@@ -15,7 +15,8 @@ Every output is a constrained Delaunay triangulation (zero weights) whose bounda
 exactly the domain's boundary.
 
 Domains: square [0,1]²; disk (unit disk, boundary a regular polygon of spacing h); lshape
-[-1,1]² minus [0,1]×[-1,0] (re-entrant corner at the origin); polygon FILE.
+[-1,1]² minus [0,1]×[-1,0] (re-entrant corner at the origin); holed [-1,1]² minus [-¼,¼]²;
+polygon FILE. The named domains are the same shapes as `convergence --domain`.
 
 Polygon FILE format: one vertex `x y` per line (spaces, tabs or a comma); the first ring is the
 outer boundary; a line `hole` starts a new ring, a hole; blank lines and text after `#` are
@@ -36,18 +37,35 @@ square hole:
 --jitter F moves each interior vertex by a uniform random offset of at most F·h (kept inside its
 star) and re-triangulates; --seed S fixes that randomness (ChaCha8: same seed, same mesh).
 
---grading R (square, disk, lshape) makes a graded mesh instead, as a mesher with a size field
+--grading R (the named domains) makes a graded mesh instead, as a mesher with a size field
 would: the spacing grows linearly from h0 at the origin (the L-shape's re-entrant corner) to R·h0
 at distance 1 and beyond. Boundary split by the local spacing, interior points by
 variable-radius dart throwing (seeded), constrained Delaunay, then 20 density-weighted Lloyd
 iterations that keep the grading.";
 
+/// What `generate` meshes: a named domain (the same shapes as `convergence --domain`), or a
+/// polygon file.
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum DomainKind {
     Square,
     Disk,
-    Lshape,
+    #[value(name = "lshape", alias = "l-shape")]
+    LShape,
+    Holed,
     Polygon,
+}
+
+impl DomainKind {
+    /// The named domain, or `None` for `polygon`.
+    fn named(self) -> Option<Domain> {
+        match self {
+            DomainKind::Square => Some(Domain::Square),
+            DomainKind::Disk => Some(Domain::Disk),
+            DomainKind::LShape => Some(Domain::LShape),
+            DomainKind::Holed => Some(Domain::Holed),
+            DomainKind::Polygon => None,
+        }
+    }
 }
 
 #[derive(clap::Args, Debug)]
@@ -81,24 +99,19 @@ pub struct GenerateArgs {
 pub const MAX_VERTICES: usize = 10_000_000;
 
 pub fn cmd_generate(a: &GenerateArgs) -> Result<()> {
-    let spec = match (a.domain, &a.file) {
-        (DomainKind::Polygon, Some(f)) => DomainSpec::Polygon(PolygonDomain::read(f)?),
-        (DomainKind::Polygon, None) => anyhow::bail!("`generate polygon` needs a polygon FILE (format: hotmesh generate --help)"),
-        (_, Some(f)) => anyhow::bail!("{}: a FILE is only read for `polygon`", f.display()),
-        (DomainKind::Square, None) => DomainSpec::Square,
-        (DomainKind::Disk, None) => DomainSpec::Disk,
-        (DomainKind::Lshape, None) => DomainSpec::LShape,
+    let spec = match (a.domain.named(), &a.file) {
+        (None, Some(f)) => DomainSpec::Polygon(PolygonDomain::read(f)?),
+        (None, None) => anyhow::bail!("`generate polygon` needs a polygon FILE (format: hotmesh generate --help)"),
+        (Some(_), Some(f)) => anyhow::bail!("{}: a FILE is only read for `polygon`", f.display()),
+        (Some(d), None) => DomainSpec::Named(d),
     };
     let source = a.file.as_ref().map_or_else(|| spec.name().to_string(), |f| f.display().to_string());
     let mesh = match a.grading {
         None => generate(&spec, a.vertices, a.jitter, a.seed).with_context(|| format!("{source}: generating a mesh"))?,
         Some(_) if a.jitter != 0.0 => anyhow::bail!("--grading and --jitter: a graded mesh is not jittered (its points are random already)"),
         Some(r) => {
-            let domain = match a.domain {
-                DomainKind::Square => hotmesh::dec::Domain::Square,
-                DomainKind::Disk => hotmesh::dec::Domain::Disk,
-                DomainKind::Lshape => hotmesh::dec::Domain::Lshape,
-                DomainKind::Polygon => anyhow::bail!("--grading is for square, disk and lshape"),
+            let Some(domain) = a.domain.named() else {
+                anyhow::bail!("--grading is for the named domains (square, disk, lshape, holed)");
             };
             hotmesh::optimize::graded::graded_domain(domain, a.vertices, r, a.seed)
                 .map_err(anyhow::Error::msg)

@@ -3,12 +3,12 @@
 use super::args::EnergyArgs;
 use super::commands::{Session, provenance, spec_json};
 use anyhow::{Context, Result};
-use hotmesh::grad::{gradient, Method, Wrt};
+use hotmesh::grad::{gradient, GradientMethod, Wrt};
 use serde_json::json;
 use std::io::Write;
 use std::path::Path;
 
-pub(super) fn cmd_grad(session: &Session, path: &Path, args: &EnergyArgs, wrt: Wrt, method: Method, as_json: bool) -> Result<()> {
+pub(super) fn cmd_grad(session: &Session, path: &Path, args: &EnergyArgs, wrt: Wrt, method: GradientMethod, as_json: bool) -> Result<()> {
     let loaded = session.load_mesh(path)?;
     let spec = args.spec();
     super::guard::grad_precision(&loaded.mesh, &spec, args.precision, method, path)?;

@@ -9,9 +9,9 @@ use std::path::Path;
 /// Refuses a precision `grad` cannot honour (it computes in f64; `auto` means "f64 where it can
 /// be vouched for"), and refuses (exit 3) where the f64 energy itself is not vouched for: its
 /// derivatives lose at least as many digits as it does.
-pub fn grad_precision(mesh: &LabeledMesh, spec: &EnergySpec, precision: Precision, method: hotmesh::grad::Method, path: &Path) -> Result<()> {
+pub fn grad_precision(mesh: &LabeledMesh, spec: &EnergySpec, precision: Precision, method: hotmesh::grad::GradientMethod, path: &Path) -> Result<()> {
     // The exact method differentiates in rationals: nothing of f64's to vouch for.
-    if method == hotmesh::grad::Method::Exact {
+    if method == hotmesh::grad::GradientMethod::Exact {
         return Ok(());
     }
     anyhow::ensure!(

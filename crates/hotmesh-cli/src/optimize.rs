@@ -10,7 +10,7 @@ use hotmesh::plot::energy_history;
 use hotmesh::optimize::study_meshes::StudyMesh;
 use hotmesh::dec::{manufactured_error, DecErrorGoal, ErrorNorm, Manufactured};
 use hotmesh::optimize::sizing::Sizing;
-use hotmesh::optimize::{run_method, Goal, IterRow, Method, MethodOptions, NshStart};
+use hotmesh::optimize::{optimize, Goal, IterRow, Method, MethodOptions, NshStart};
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -226,7 +226,7 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
         pb.inc(1);
         pb.set_message(format!("{} iter {} E = {:.6e}", r.stage, r.iter, r.after));
     };
-    let r = run_method(&loaded.mesh, &o, &mut observe).with_context(|| format!("{}: optimizing with {}", a.mesh.display(), a.method.name()))?;
+    let r = optimize(&loaded.mesh, &o, &mut observe).with_context(|| format!("{}: optimizing with {}", a.mesh.display(), a.method.name()))?;
     pb.finish_and_clear();
     for (name, why) in &r.failed_starts {
         eprintln!("warning: the {name} warm start failed and was skipped: {why}");

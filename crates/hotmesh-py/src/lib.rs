@@ -244,7 +244,7 @@ impl Mesh {
         wrt: &str,
     ) -> PyResult<(f64, Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<f64>>)> {
         let spec = spec_of(star, family, boundary, normalize)?;
-        let method: hotmesh::grad::Method = parse("gradient method", method)?;
+        let method: hotmesh::grad::GradientMethod = parse("gradient method", method)?;
         let wrt: hotmesh::grad::Wrt = parse("wrt", wrt)?;
         let mesh = &self.inner;
         let g = guarded(py, || hotmesh::grad::gradient(mesh, &spec, method, wrt, None))?;
@@ -400,7 +400,7 @@ impl Mesh {
         let result = {
             let raised = &mut raised;
             guarded(py, move || {
-                hotmesh::optimize::run_method_until(mesh, &o, &mut |row| {
+                hotmesh::optimize::optimize_until(mesh, &o, &mut |row| {
                     Python::with_gil(|py| {
                         let outcome = py.check_signals().and_then(|()| match &callback {
                             Some(c) => {
@@ -542,19 +542,19 @@ fn regular(py: Python<'_>, points: PyReadonlyArray2<'_, f64>, weights: PyReadonl
     Ok((Mesh { inner: r.mesh }, r.hidden))
 }
 
-/// An initial mesh of `domain` ("square", "disk", "lshape") with about `n` vertices (spade's
+/// An initial mesh of `domain` ("square", "disk", "lshape", "holed") with about `n` vertices (spade's
 /// constrained Delaunay refinement), interior points jittered by `jitter` of the spacing with
 /// the seeded generator `seed`.
 #[pyfunction]
 #[pyo3(signature = (domain, n, seed=1, jitter=0.0))]
 fn generate(py: Python<'_>, domain: &str, n: usize, seed: u64, jitter: f64) -> PyResult<Mesh> {
-    use hotmesh::generate::DomainSpec;
-    let spec = match domain {
-        "square" => DomainSpec::Square,
-        "disk" => DomainSpec::Disk,
-        "lshape" | "l-shape" => DomainSpec::LShape,
-        other => return Err(PyValueError::new_err(format!("unknown domain {other:?}: expected square, disk or lshape"))),
+    use hotmesh::generate::{Domain, DomainSpec};
+    let named = Domain::ALL.into_iter().find(|d| d.name() == domain || (domain == "l-shape" && *d == Domain::LShape));
+    let Some(named) = named else {
+        let known: Vec<&str> = Domain::ALL.iter().map(|d| d.name()).collect();
+        return Err(PyValueError::new_err(format!("unknown domain {domain:?}: expected {}", known.join(", "))));
     };
+    let spec = DomainSpec::Named(named);
     let mesh = guarded(py, || hotmesh::generate::generate(&spec, n, jitter, seed))?;
     Ok(Mesh { inner: mesh })
 }
@@ -571,8 +571,8 @@ fn _rust_seconds(py: Python<'_>, mesh: &Mesh, what: &str, reps: usize) -> PyResu
     let m = &mesh.inner;
     // "gradient:METHOD" is "gradient" by that method.
     let (what, method) = match what.strip_prefix("gradient:") {
-        Some(name) => ("gradient".to_string(), parse::<hotmesh::grad::Method>("gradient method", name)?),
-        None => (what.to_string(), hotmesh::grad::Method::Analytic),
+        Some(name) => ("gradient".to_string(), parse::<hotmesh::grad::GradientMethod>("gradient method", name)?),
+        None => (what.to_string(), hotmesh::grad::GradientMethod::Analytic),
     };
     guarded(py, move || -> Result<f64, String> {
         let direction: Vec<f64> = (0..3 * m.n_vertices()).map(|i| ((i % 7) as f64 - 3.0) / 3.0).collect();
