@@ -22,6 +22,19 @@
 //! - [`expr`]: a small expression language for exact solutions `u(x, y)`, evaluated in dual
 //!   numbers (`poisson --exact`).
 //! - [`norms`]: manufactured solutions, the ⋆0-weighted L2 and max norms, refinement orders.
+//!
+//! ```
+//! use hotmesh::dec::{finite_hodge_stars, solve_manufactured, error_norms, Manufactured};
+//! use hotmesh::generate::{generate, Domain};
+//!
+//! // A quality mesh of the unit square; the DEC Poisson solve of sin(πx) sin(πy) on it.
+//! let mesh = generate(&Domain::Square.into(), 400, 0.0, 1)?;
+//! let stars = finite_hodge_stars(&mesh)?;
+//! let solution = solve_manufactured(&mesh, &stars, Manufactured::SinSin)?;
+//! let norms = error_norms(&mesh, &stars, &solution.u, Manufactured::SinSin);
+//! assert!(norms.max < 1e-2 && solution.residual < 1e-10);
+//! # Ok::<(), hotmesh::Error>(())
+//! ```
 
 // `!(x > 0.0)` is deliberate: it is true for NaN too.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]

@@ -196,6 +196,16 @@ pub fn solve_dirichlet(mesh: &LabeledMesh, stars: &HodgeStars<f64>, f: &[f64], g
 }
 
 /// Solves `-Δu = f` with `u` = the manufactured solution on the boundary.
+///
+/// ```
+/// use hotmesh::dec::{finite_hodge_stars, solve_manufactured, Manufactured};
+/// // The corner singularity r^(2/3) sin(2θ/3) on the L-shape it is meant for.
+/// let mesh = hotmesh::dec::refined_domain(hotmesh::generate::Domain::LShape, 500, 1);
+/// let stars = finite_hodge_stars(&mesh)?;
+/// let u_h = solve_manufactured(&mesh, &stars, Manufactured::LShapeCorner)?.u;
+/// assert_eq!(u_h.len(), mesh.n_vertices());
+/// # Ok::<(), hotmesh::Error>(())
+/// ```
 pub fn solve_manufactured(
     mesh: &LabeledMesh,
     stars: &HodgeStars<f64>,

@@ -442,6 +442,18 @@ pub fn totals_with<S: Scalar, L: VertexLabels<S>>(
 /// One energy of a mesh, in scalar `S`, single-threaded. A total that is not finite in `S`
 /// (f64 overflows on coordinates near 1e77 and beyond) is [`EnergyError::Overflow`], never
 /// `Ok(NaN)` or `Ok(inf)`.
+///
+/// ```
+/// use hotmesh::energy::{energy, EnergySpec, Star};
+/// use hotmesh::scalar::{Exact, Mpfr, Scalar};
+/// let mesh = hotmesh::testmeshes::fig51();
+/// let spec = EnergySpec::formula(Star::Star1);
+/// let exact: Exact = energy(&mesh, &spec)?;
+/// let wide: Mpfr<128> = energy(&mesh, &spec)?;
+/// assert_eq!(exact.to_fraction_string(), "8187/8"); // [M]'s value (SPEC §4, C5)
+/// assert_eq!(wide.to_f64(), 8187.0 / 8.0);
+/// # Ok::<(), hotmesh::energy::EnergyError>(())
+/// ```
 pub fn energy<S: Scalar>(mesh: &LabeledMesh, spec: &EnergySpec) -> Result<S, EnergyError> {
     one_energy(mesh, spec, false)
 }

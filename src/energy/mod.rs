@@ -1,5 +1,18 @@
 //! HOT-type energies: one generic evaluation path for every star, family, boundary policy and
 //! normalization ([SPEC §3](crate::docs::spec)).
+//!
+//! ```
+//! use hotmesh::energy::{energy, evaluate, EnergySpec, Normalization, Precision, Star};
+//! use hotmesh::scalar::{Exact, Scalar};
+//!
+//! let mesh = hotmesh::testmeshes::fig51();
+//! // ★2-HOT-bar: the formula family, normalized by the squared area.
+//! let spec = EnergySpec::formula(Star::Star2).normalized(Normalization::Area2);
+//! let exact: Exact = energy(&mesh, &spec)?;
+//! let f64_run = evaluate(&mesh, &spec, Precision::F64)?;
+//! assert!((f64_run.value - exact.to_f64()).abs() <= f64_run.error_bound);
+//! # Ok::<(), hotmesh::energy::EnergyError>(())
+//! ```
 
 mod assemble;
 mod bounded;

@@ -442,6 +442,17 @@ pub enum Parts {
 /// [`AUTO_TARGET`]; the other precisions report their bound (`f64` the static filter's, the
 /// cheaper and a few times looser), and [`Evaluated::vouch`] says whether it is tight enough to
 /// print.
+///
+/// ```
+/// use hotmesh::energy::{evaluate, EnergySpec, Precision, Star};
+/// let mesh = hotmesh::testmeshes::random_delaunay(7, 50, 1e-3)?;
+/// let spec = EnergySpec::formula(Star::Star1);
+/// let e = evaluate(&mesh, &spec, Precision::Auto)?;
+/// // `auto` stops at the first rung whose rigorous bound meets its target.
+/// assert!(e.relative_error_bound <= hotmesh::energy::AUTO_TARGET);
+/// assert_eq!(e.per_triangle.len(), mesh.n_triangles());
+/// # Ok::<(), hotmesh::Error>(())
+/// ```
 pub fn evaluate(
     mesh: &LabeledMesh,
     spec: &EnergySpec,

@@ -9,6 +9,20 @@
 //! the same mesh everywhere), keeping it inside its star, and the result is re-triangulated
 //! (constrained Delaunay again), so every output is a valid constrained Delaunay mesh whose
 //! boundary edges are exactly the domain's boundary segments.
+//!
+//! ```
+//! use hotmesh::generate::{generate, Domain, DomainSpec, PolygonDomain};
+//!
+//! // The L-shape, and a polygon of one's own: a triangle with a triangular hole.
+//! let l = generate(&Domain::LShape.into(), 500, 0.3, 1)?;
+//! let outer = vec![[0.0, 0.0], [4.0, 0.0], [2.0, 3.0]];
+//! let hole = vec![[1.5, 0.5], [2.5, 0.5], [2.0, 1.5]];
+//! let holed = generate(&DomainSpec::Polygon(PolygonDomain::new(outer, vec![hole])?), 300, 0.0, 1)?;
+//! for m in [&l, &holed] {
+//!     assert!(m.n_vertices().abs_diff(if m.n_vertices() > 400 { 500 } else { 300 }) <= 25);
+//! }
+//! # Ok::<(), hotmesh::Error>(())
+//! ```
 
 mod domain;
 pub mod polygon;
@@ -107,6 +121,15 @@ pub enum GenerateError {
 /// counter-clockwise, boundary edges = the domain's boundary split
 /// into segments of about the mean spacing. `jitter` (in `[0, 1)`, a fraction of the mean
 /// spacing) displaces interior vertices at random; `seed` fixes that randomness.
+///
+/// ```
+/// use hotmesh::generate::{generate, Domain};
+/// let a = generate(&Domain::Disk.into(), 1000, 0.2, 42)?;
+/// let b = generate(&Domain::Disk.into(), 1000, 0.2, 42)?;
+/// assert_eq!(a, b); // a seed names the same mesh
+/// assert!(a.n_vertices().abs_diff(1000) <= 50);
+/// # Ok::<(), hotmesh::generate::GenerateError>(())
+/// ```
 pub fn generate(domain: &DomainSpec, n: usize, jitter: f64, seed: u64) -> Result<LabeledMesh, GenerateError> {
     if !(jitter.is_finite() && (0.0..1.0).contains(&jitter)) {
         return Err(GenerateError::Jitter(jitter));

@@ -121,6 +121,15 @@ pub(crate) fn read_raw(path: &Path, options: &LoadOptions, points_only: bool) ->
 /// Writes a mesh, choosing the format from the extension: `.json`, `.node` or `.ele` (writes
 /// both), `.msh` (4.1), `.vtu`. Weights always go along; `fields` go where the format can hold
 /// them (all of them in JSON, `.vtu` and `.msh`; as attributes in `.node`/`.ele`).
+///
+/// ```
+/// let mesh = hotmesh::testmeshes::fig51();
+/// let path = std::env::temp_dir().join(format!("hotmesh-save-doc-{}.json", std::process::id()));
+/// hotmesh::io::save(&path, &mesh, &[])?;
+/// // An extension no format has is refused before anything is written.
+/// assert!(hotmesh::io::save(path.with_extension("xyz"), &mesh, &[]).is_err());
+/// # Ok::<(), hotmesh::io::IoError>(())
+/// ```
 pub fn save(path: impl AsRef<Path>, mesh: &LabeledMesh, fields: &[Field]) -> Result<(), IoError> {
     let path = path.as_ref();
     check_fields(path, mesh, fields)?;

@@ -16,6 +16,26 @@
 //! a single-file format from any reader or string. [`save`] dispatches on the extension. The
 //! table of formats is [`FORMATS`] (`format.rs`); errors are in `error.rs`, the validation of
 //! what a reader produced in `raw.rs`.
+//!
+//! ```
+//! use hotmesh::io::{load, save, LoadOptions};
+//!
+//! let mesh = hotmesh::testmeshes::fig51();
+//! let dir = std::env::temp_dir().join(format!("hotmesh-io-doc-{}", std::process::id()));
+//! std::fs::create_dir_all(&dir)?;
+//! for name in ["fig51.json", "fig51.msh", "fig51.node"] {
+//!     let path = dir.join(name);
+//!     save(&path, &mesh, &[])?;
+//!     let back = load(&path, &LoadOptions::default())?;
+//!     assert_eq!(back.mesh.n_triangles(), mesh.n_triangles());
+//! }
+//! // Bad input is a typed error naming the file and line, never a panic.
+//! std::fs::write(dir.join("bad.json"), "{\"points\": [[0, 0], [1]]}")?;
+//! let err = load(dir.join("bad.json"), &LoadOptions::default()).unwrap_err();
+//! assert!(err.to_string().contains("bad.json"));
+//! std::fs::remove_dir_all(&dir)?;
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 mod error;
 mod format;
@@ -111,6 +131,16 @@ impl Locations {
 }
 
 /// Reads a mesh, detecting its format.
+///
+/// ```
+/// use hotmesh::io::{load, LoadOptions};
+/// let path = std::env::temp_dir().join(format!("hotmesh-load-doc-{}.node", std::process::id()));
+/// hotmesh::io::save(&path, &hotmesh::testmeshes::fig51(), &[])?; // Triangle's .node/.ele pair
+/// let loaded = load(&path, &LoadOptions::default())?;
+/// assert_eq!(loaded.mesh.n_vertices(), hotmesh::testmeshes::fig51().n_vertices());
+/// println!("{}: {} warnings", loaded.source, loaded.warnings.len());
+/// # Ok::<(), hotmesh::Error>(())
+/// ```
 pub fn load(path: impl AsRef<Path>, options: &LoadOptions) -> Result<Loaded, IoError> {
     let (raw, format) = read_raw(path.as_ref(), options, false)?;
     raw.finish(format, options)
