@@ -1,5 +1,11 @@
 //! Least-squares fits shared by the convergence orders (`dec`) and the blow-up rates of the
 //! barrier analysis (`landscape`).
+//!
+//! ```
+//! // Errors 4, 1, 1/4 at h = 1, 1/2, 1/4: second order.
+//! let order = hotmesh::fit::loglog_slope(&[1.0, 0.5, 0.25], &[4.0, 1.0, 0.25]);
+//! assert!((order - 2.0).abs() < 1e-12);
+//! ```
 
 /// The least-squares slope of `ys` against `xs`; NaN with fewer than two points (or when all
 /// `xs` are equal).

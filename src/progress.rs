@@ -3,6 +3,24 @@
 //! CLI draws indicatif bars; tests and library callers leave it silent, the default).
 //!
 //! The handle is `Sync` and takes `&self`, because sweeps advance it from rayon's threads.
+//!
+//! ```
+//! use hotmesh::progress::{Progress, ProgressSink};
+//! use std::sync::{atomic::{AtomicU64, Ordering}, Arc};
+//! /// Counts the steps a computation reports.
+//! struct Counter(AtomicU64);
+//! impl ProgressSink for Counter {
+//!     fn advance(&self, steps: u64) {
+//!         self.0.fetch_add(steps, Ordering::Relaxed);
+//!     }
+//! }
+//! let counter = Arc::new(Counter(AtomicU64::new(0)));
+//! let progress = Progress::to(counter.clone());
+//! progress.begin(3, "three steps");
+//! (0..3).for_each(|_| progress.advance(1));
+//! progress.end();
+//! assert_eq!(counter.0.load(Ordering::Relaxed), 3);
+//! ```
 
 use std::sync::Arc;
 

@@ -4,6 +4,16 @@
 //!
 //! Random meshes take an explicit seed and use ChaCha8, whose stream is fixed across platforms
 //! and versions, so a seed names the same mesh everywhere.
+//!
+//! ```
+//! use hotmesh::testmeshes::{fig51, random_delaunay, thin_mesh, Thin};
+//! assert_eq!(fig51().n_vertices(), 5); // [M] Figure 5.1: five points, vertex 4 the free one
+//! let a = random_delaunay(11, 100, 1e-3)?;
+//! assert_eq!(a, random_delaunay(11, 100, 1e-3)?); // the seed names the mesh
+//! let needles = thin_mesh(1, Thin::Needle, 1e-8, 0.0)?;
+//! assert!(needles.n_triangles() > 0);
+//! # Ok::<(), hotmesh::testmeshes::TestMeshError>(())
+//! ```
 
 use crate::mesh::{LabeledMesh, MeshError, VertexId};
 use rand::rngs::ChaCha8Rng;

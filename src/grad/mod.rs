@@ -257,6 +257,19 @@ fn pass<H: Scalar, S: Scalar, const K: usize>(
 ///
 /// The same bits on any number of threads (the kernels' results are summed in a fixed order). [`GradientMethod::Exact`] takes its sign
 /// factors from exact heights and sums exactly, then rounds each number once.
+///
+/// ```
+/// use hotmesh::energy::{EnergySpec, Star};
+/// use hotmesh::grad::{gradient, GradientMethod, Wrt};
+/// let mesh = hotmesh::testmeshes::random_delaunay(3, 40, 1e-3)?;
+/// let spec = EnergySpec::formula(Star::Star1);
+/// // The boundary fixed: its vertices' entries are zero.
+/// let fixed = mesh.topology.boundary_vertex_mask();
+/// let g = gradient(&mesh, &spec, GradientMethod::Analytic, Wrt::Positions, Some(&fixed))?;
+/// assert!(g.grad_w.is_empty() && g.grad_x.len() == mesh.n_vertices());
+/// assert!(fixed.iter().zip(&g.grad_x).all(|(&f, d)| !f || *d == [0.0, 0.0]));
+/// # Ok::<(), hotmesh::Error>(())
+/// ```
 pub fn gradient(
     mesh: &LabeledMesh,
     spec: &EnergySpec,

@@ -5,6 +5,18 @@
 //! of [`EnergySpec`]s there, in any [`Scalar`], either keeping the connectivity (`M(x, y)`) or
 //! re-triangulating (`M_D(x, y)`, see [`Connectivity`]). Results carry a [`Provenance`] that names
 //! what produced them.
+//!
+//! ```
+//! use hotmesh::energy::{EnergySpec, Star};
+//! use hotmesh::landscape::{line_sweep, SweepOptions};
+//! use hotmesh::testmeshes::{fig51, FIG51_FREE};
+//! // [M] Figure 5.1's free vertex moved along a segment, in exact arithmetic, each value rounded
+//! // once to f64 with its bound.
+//! let sweep = line_sweep::<hotmesh::scalar::Exact>(&fig51(), FIG51_FREE, [5.0, 0.0], [7.0, 0.0], 5, &[EnergySpec::formula(Star::Star1)], &SweepOptions::default())?;
+//! assert_eq!(sweep.values[0].len(), 5);
+//! assert!(sweep.values[0].iter().all(|v| v.is_some()));
+//! # Ok::<(), hotmesh::landscape::LandscapeError>(())
+//! ```
 
 pub mod barrier;
 pub mod limits;

@@ -2,6 +2,16 @@
 //!
 //! The connectivity is data, not derived from positions: once a vertex moves, triangles may be
 //! inverted or overlap, and every energy is still defined ([SPEC §1](crate::docs::spec)).
+//!
+//! ```
+//! use hotmesh::mesh::{LabeledMesh, VertexId};
+//! // Two triangles sharing the edge 1–2; the connectivity is data, the labels move freely.
+//! let mesh = LabeledMesh::from_arrays(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0]], None, &[[0, 1, 2], [1, 3, 2]])?;
+//! assert_eq!(mesh.topology.boundary_edges().count(), 4);
+//! let folded = mesh.with_moves(&[(VertexId::new(3), [0.2, 0.2], 0.0)]).expect("finite labels");
+//! assert!(folded.doubled_signed_area(hotmesh::mesh::TriangleId::new(1)) < 0.0); // inverted, still a mesh
+//! # Ok::<(), hotmesh::mesh::MeshError>(())
+//! ```
 
 mod hilbert;
 mod ids;

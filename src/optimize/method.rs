@@ -242,6 +242,21 @@ fn star0_descent(
 }
 
 /// Runs `o.method` on `mesh`; `observe` sees every log row as it is made.
+///
+/// ```
+/// use hotmesh::energy::{EnergySpec, Star};
+/// use hotmesh::generate::{generate, Domain};
+/// use hotmesh::optimize::{optimize, Method, MethodOptions};
+/// let mesh = generate(&Domain::LShape.into(), 300, 0.3, 1)?;
+/// let mut options = MethodOptions::new(Method::Lloyd, EnergySpec::formula(Star::Star1));
+/// options.iters = 10;
+/// let mut rows = 0;
+/// let result = optimize(&mesh, &options, &mut |_row| rows += 1)?;
+/// // The smoothers keep the boundary and the vertex count.
+/// assert_eq!(result.mesh.n_vertices(), mesh.n_vertices());
+/// assert!(rows > 0);
+/// # Ok::<(), hotmesh::Error>(())
+/// ```
 pub fn optimize(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut dyn FnMut(&IterRow)) -> Result<MethodResult, OptimizeError> {
     optimize_until(mesh, o, &mut |row| {
         observe(row);

@@ -6,6 +6,13 @@
 //! build for fuzzing or for a headless library user skips plotters and its image encoders.
 //!
 //! Text uses an embedded font, so no picture depends on system font libraries.
+//!
+//! ```
+//! use hotmesh::plot::{plot_mesh_svg, MeshPlotOptions};
+//! let svg = plot_mesh_svg(&hotmesh::testmeshes::fig51(), &MeshPlotOptions::default())?;
+//! assert!(svg.starts_with("<svg") || svg.contains("<svg"));
+//! # Ok::<(), hotmesh::plot::PlotError>(())
+//! ```
 
 pub mod options;
 

@@ -101,6 +101,19 @@ impl MoveReport {
 }
 
 /// A constrained regular triangulation kept between moves (module docs).
+///
+/// ```
+/// use hotmesh::regular::{Handle, RepairPath, VertexMove};
+/// let mesh = hotmesh::testmeshes::random_delaunay(5, 200, 0.0)?;
+/// let mut handle = Handle::from_mesh(&mesh)?;
+/// let v = (0..mesh.n_vertices()).find(|&v| !mesh.topology.boundary_vertex_mask()[v]).unwrap();
+/// let p = mesh.labels.points[v];
+/// let report = handle.move_vertices(&[VertexMove { vertex: v, point: [p[0] + 0.01, p[1]], weight: 0.0 }])?;
+/// assert_eq!(report.moved, 1);
+/// assert!(hotmesh::regular::check(handle.mesh()).regular);
+/// println!("{} flips, by {:?}", report.flips, report.path);
+/// # Ok::<(), hotmesh::Error>(())
+/// ```
 #[derive(Clone)]
 pub struct Handle {
     tds: Tds,

@@ -241,6 +241,17 @@ pub(crate) fn mesh_from_tds(tds: &Tds, points: &[[f64; 2]], weights: &[f64]) -> 
 
 /// The regular triangulation of weighted points (see the module docs for the tie-break
 /// rules). Non-finite input is a typed error; every finite input succeeds.
+///
+/// ```
+/// use hotmesh::regular::{build, check};
+/// // Five points; the centre's weight is so negative that its power cell is empty: it is hidden.
+/// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
+/// let rt = build(&points, &[0.0, 0.0, 0.0, 0.0, -1.0])?;
+/// assert_eq!(rt.hidden, vec![4]);
+/// assert_eq!(rt.mesh.n_triangles(), 2);
+/// assert!(check(&rt.mesh).regular);
+/// # Ok::<(), hotmesh::regular::RegularError>(())
+/// ```
 pub fn build(points: &[[f64; 2]], weights: &[f64]) -> Result<RegularTriangulation, RegularError> {
     match construct(points, weights)? {
         Constructed::Triangulated(tds) => mesh_from_tds(&tds, points, weights),
