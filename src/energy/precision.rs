@@ -87,9 +87,12 @@ pub struct Evaluated {
     /// The precision actually used (for `auto`, the rung it stopped at).
     pub precision: String,
     /// A bound on `|value − E|`, `E` the exact energy of the input as read, plus the final
-    /// rounding to f64: at `f64`, the static filter's bound ([proofs/static_filter.md](crate::docs::proofs::static_filter)), with the
-    /// running bound of [`Bounded`] on the triangles the filter does not take; at MPFR and at
-    /// `auto`'s rungs, the running bound throughout. Infinite where the evaluation could not bound
+    /// rounding to f64: at `f64`, the tighter of the static filter's bound
+    /// ([proofs/static_filter.md](crate::docs::proofs::static_filter), with the running bound of
+    /// [`Bounded`] on the triangles the filter does not take) and the running bound, the latter
+    /// computed on meshes of up to 16,384 triangles and where the static bound is above 1e-11
+    /// relative (from 20,000 triangles up the two were measured within 1.3× of each other); at
+    /// MPFR and at `auto`'s rungs, the running bound throughout. Infinite where the evaluation could not bound
     /// its error (overflow, a divisor or sign it cannot resolve).
     pub error_bound: f64,
     /// `error_bound / |value|` (0 when the bound is 0; infinite when only the value is 0).
@@ -97,8 +100,11 @@ pub struct Evaluated {
     /// The same as `relative_error_bound` (the name older scripts read).
     pub relative_error_estimate: f64,
     /// The f64 running bound, relative, in units of ε: how many digits f64 loses on this input
-    /// at most (infinite where f64 cannot vouch for any). An `f64` run reports its own, static
-    /// bound here, which is looser (an upper estimate of the same).
+    /// at most (infinite where f64 cannot vouch for any). An `f64` run reports its own bound here
+    /// (the static one where it kept that, at most 1.3× the running one where measured). Being a
+    /// worst case over every rounding, it is far above the error f64 actually makes: 34–400×
+    /// on ordinary meshes of 200 to 10⁶ triangles (`examples/bound_tightness.rs`), since the
+    /// real per-operation errors partly cancel.
     pub condition: f64,
     /// The triangle whose contribution carries the largest error bound at the precision used.
     pub worst_triangle: Option<usize>,
@@ -439,8 +445,8 @@ pub enum Parts {
 /// ([`Evaluated::error_bound`]): [`evaluate_with`] and [`Parts::PerTriangle`].
 ///
 /// `auto` climbs f64 → MPFR-256 → exact, with running bounds, until the relative bound is within
-/// [`AUTO_TARGET`]; the other precisions report their bound (`f64` the static filter's, the
-/// cheaper and a few times looser), and [`Evaluated::vouch`] says whether it is tight enough to
+/// [`AUTO_TARGET`]; the other precisions report their bound (`f64` the tighter of the static
+/// filter's and the running one, see [`Evaluated::error_bound`]), and [`Evaluated::vouch`] says whether it is tight enough to
 /// print.
 ///
 /// ```
@@ -520,15 +526,22 @@ impl Evaluated {
 }
 
 /// Above this relative bound, an `f64` run also computes the running bound and reports the
-/// tighter of the two (the values are the same bits): the static filter's bound is a few times
-/// the running one on ordinary meshes, but on ill-conditioned ones it can cost a vouching.
+/// tighter of the two (the values are the same bits): on an ill-conditioned mesh the static
+/// filter's bound can cost a vouching.
 const TIGHTEN_ABOVE: f64 = 1e-11;
 
-/// The `f64` run: the static filter's bound, or the running bound where that is tighter on a
-/// mesh where the static one is loose ([`TIGHTEN_ABOVE`]).
+/// Up to this many triangles an `f64` run computes the running bound as well, whatever the static
+/// one says: it costs a few milliseconds there, and on small meshes the static filter is loosest
+/// (measured by `examples/bound_tightness.rs`: 36× the running bound on \[M\]'s Figure 5.1,
+/// 6–160× at 160–2,000 triangles, 1.0–1.3× from 20,000 up).
+const ALWAYS_TIGHTEN_UP_TO: usize = 4 * super::assemble::CHUNK;
+
+/// The `f64` run: the static filter's bound, or the running bound where that is tighter, on a
+/// small mesh ([`ALWAYS_TIGHTEN_UP_TO`]) or where the static one is loose ([`TIGHTEN_ABOVE`]).
 fn f64_run(mesh: &LabeledMesh, spec: &EnergySpec, parts: Parts) -> Result<Evaluated, EnergyError> {
     let fast = bounded_at(mesh, spec, Precision::F64, Bound::Fast, parts)?;
-    if fast.relative_error_bound <= TIGHTEN_ABOVE || fast.value.is_nan() {
+    let small = mesh.n_triangles() <= ALWAYS_TIGHTEN_UP_TO;
+    if (!small && fast.relative_error_bound <= TIGHTEN_ABOVE) || fast.value.is_nan() {
         return Ok(fast);
     }
     let tight = bounded_at(mesh, spec, Precision::F64, Bound::Tight, parts)?;

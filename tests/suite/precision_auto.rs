@@ -69,3 +69,22 @@ fn precision_names_parse() {
     assert!("mpfr:99999".parse::<Precision>().is_err());
     assert!("double".parse::<Precision>().is_err());
 }
+
+/// On small meshes, where the static filter's bound is loosest, an `f64` evaluation reports the
+/// tighter of it and the running bound (issue 28: Figure 5.1's static bound is 36× the running
+/// one), and the value is still within the bound of the exact energy.
+#[test]
+fn f64_reports_the_tighter_bound_on_small_meshes() {
+    use hotmesh::energy::{Bounded, Rounding};
+    let spec = EnergySpec::formula(Star::Star1);
+    for m in [hotmesh::testmeshes::fig51(), hotmesh::testmeshes::random_delaunay(183, 100, 1e-4).unwrap()] {
+        let reported = evaluate(&m, &spec, Precision::F64).unwrap();
+        let running: Bounded<f64> = energy(&m, &spec).unwrap();
+        let fast = <f64 as Rounding>::bounded_parts(&m, &spec, false).unwrap();
+        let tighter = running.f64_error_bound().min(fast.total.f64_error_bound());
+        assert_eq!(reported.error_bound, tighter);
+        assert_eq!(reported.condition, reported.relative_error_bound / f64::EPSILON);
+        let exact: Exact = energy(&m, &spec).unwrap();
+        assert!((reported.value - exact.to_f64()).abs() <= reported.error_bound);
+    }
+}
