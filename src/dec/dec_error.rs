@@ -88,14 +88,14 @@ impl ErrorNorm {
 }
 
 impl std::str::FromStr for ErrorNorm {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
+    type Err = crate::Failure;
+    fn from_str(s: &str) -> Result<Self, crate::Failure> {
         match s {
             "l2" => Ok(ErrorNorm::L2),
             "l2-field" => Ok(ErrorNorm::Field),
             _ => match s.strip_prefix('p').and_then(|p| p.parse::<u32>().ok()) {
                 Some(p) if (2..=64).contains(&p) => Ok(ErrorNorm::Power(p)),
-                _ => Err(format!("unknown error norm {s:?}: expected l2, l2-field or pN with 2 ≤ N ≤ 64 (e.g. p16)")),
+                _ => Err(crate::Failure(format!("unknown error norm {s:?}: expected l2, l2-field or pN with 2 ≤ N ≤ 64 (e.g. p16)"))),
             },
         }
     }

@@ -181,12 +181,12 @@ impl Parser<'_> {
 }
 
 impl std::str::FromStr for Expr {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Expr, String> {
+    type Err = crate::Failure;
+    fn from_str(s: &str) -> Result<Expr, crate::Failure> {
         let mut p = Parser { s: s.as_bytes(), at: 0 };
         let root = p.expr().map_err(|e| format!("{s:?}: {e}"))?;
         if p.peek().is_some() {
-            return Err(format!("{s:?}: column {}: unexpected {:?} after the expression", p.at + 1, p.s[p.at] as char));
+            return Err(crate::Failure(format!("{s:?}: column {}: unexpected {:?} after the expression", p.at + 1, p.s[p.at] as char)));
         }
         Ok(Expr { source: s.to_string(), root })
     }
@@ -294,7 +294,7 @@ mod tests {
             ("1..2", "\"1..2\" is not a number"),
         ] {
             let e = s.parse::<Expr>().unwrap_err();
-            assert!(e.contains(says), "{s}: {e}");
+            assert!(e.0.contains(says), "{s}: {e}");
         }
     }
 }

@@ -78,7 +78,7 @@ pub use crate::generate::Domain;
 pub fn refined_mesh(
     cdt: &spade::ConstrainedDelaunayTriangulation<spade::Point2<f64>>,
     refinement: &spade::RefinementResult,
-) -> Result<LabeledMesh, String> {
+) -> Result<LabeledMesh, crate::mesh::MeshError> {
     use spade::Triangulation;
     let excluded: std::collections::HashSet<_> = refinement.excluded_faces.iter().copied().collect();
     let mut id = vec![usize::MAX; cdt.num_vertices()];
@@ -97,8 +97,8 @@ pub fn refined_mesh(
             id[k]
         }));
     }
-    let mut m = LabeledMesh::from_arrays(&pts, None, &tris).map_err(|e| e.to_string())?;
-    m.normalize_orientation().map_err(|e| e.to_string())?;
+    let mut m = LabeledMesh::from_arrays(&pts, None, &tris)?;
+    m.normalize_orientation()?;
     Ok(m)
 }
 

@@ -32,8 +32,8 @@ pub enum Precision {
 pub const AUTO_TARGET: f64 = 1e-12;
 
 impl FromStr for Precision {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
+    type Err = crate::Failure;
+    fn from_str(s: &str) -> Result<Self, crate::Failure> {
         match s {
             "f64" => Ok(Precision::F64),
             "exact" => Ok(Precision::Exact),
@@ -49,13 +49,13 @@ impl FromStr for Precision {
                 if bits < min {
                     // Never silently wider than asked: below 64 bits MPFR would be no better
                     // than f64's 53, so the request is a mistake, not a precision.
-                    return Err(format!("mpfr:{bits}: at least {min} bits (use f64 for 53)"));
+                    return Err(crate::Failure(format!("mpfr:{bits}: at least {min} bits (use f64 for 53)")));
                 }
                 MPFR_BITS
                     .iter()
                     .find(|&&b| b >= bits)
                     .map(|&b| Precision::Mpfr(b))
-                    .ok_or_else(|| format!("mpfr:{bits}: at most {max} bits are supported"))
+                    .ok_or_else(|| crate::Failure(format!("mpfr:{bits}: at most {max} bits are supported")))
             }
         }
     }

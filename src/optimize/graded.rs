@@ -131,7 +131,7 @@ fn darted(domain: Domain, h0: f64, ratio: f64, seed: u64) -> Result<LabeledMesh,
         cdt.insert(Point2::new(p[0], p[1])).map_err(|e| format!("{e:?}"))?;
     }
     let res = cdt.refine(RefinementParameters::<f64>::new().exclude_outer_faces(true).with_max_additional_vertices(0));
-    crate::dec::meshes::refined_mesh(&cdt, &res)
+    crate::dec::meshes::refined_mesh(&cdt, &res).map_err(|e| e.to_string())
 }
 
 /// A mesh of `domain` with about `n` vertices whose spacing grows `ratio`-fold from the origin

@@ -157,7 +157,7 @@ fn sizing_of(arg: &str, mesh: &hotmesh::mesh::LabeledMesh) -> Result<Sizing> {
         expr => {
             let e: hotmesh::dec::expr::Expr = expr
                 .parse()
-                .map_err(|m: String| anyhow::anyhow!("--sizing: not input, uniform or a file, and not an expression: {m}"))?;
+                .map_err(|m: hotmesh::Failure| anyhow::anyhow!("--sizing: not input, uniform or a file, and not an expression: {m}"))?;
             let v: Vec<f64> = mesh.labels.points.iter().map(|p| e.at(p[0], p[1])).collect();
             if let Some(k) = v.iter().position(|x| !(x.is_finite() && *x > 0.0)) {
                 let p = mesh.labels.points[k];

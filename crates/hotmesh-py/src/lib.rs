@@ -217,7 +217,7 @@ impl Mesh {
     #[allow(clippy::too_many_arguments)]
     fn energy(&self, py: Python<'_>, star: u8, family: &str, boundary: Option<&str>, normalize: Option<&str>, precision: &str, per_triangle: bool) -> PyResult<Energy> {
         let spec = spec_of(star, family, boundary, normalize)?;
-        let precision: Precision = precision.parse().map_err(PyValueError::new_err)?;
+        let precision: Precision = precision.parse().map_err(|e: hotmesh::Failure| PyValueError::new_err(e.0))?;
         let parts = if per_triangle { Parts::PerTriangle } else { Parts::Total };
         let mesh = &self.inner;
         let e = guarded(py, || -> Result<Evaluated, String> {
