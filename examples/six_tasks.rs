@@ -79,7 +79,7 @@ fn main() -> Result<(), Error> {
     let mut handle = Handle::from_mesh(&built.mesh)?;
     let interior = (0..points.len()).find(|&v| !built.mesh.topology.boundary_vertex_mask()[v]).expect("an interior vertex");
     let moved = [points[interior][0] + 0.04, points[interior][1] - 0.03];
-    let report = handle.move_vertices(&[VertexMove { vertex: interior, point: moved, weight: weights[interior] }])?;
+    let report = handle.move_vertices(&[VertexMove { vertex: hotmesh::mesh::VertexId::new(interior), point: moved, weight: weights[interior] }])?;
     let mut fresh_points = points.clone();
     fresh_points[interior] = moved;
     let fresh = Handle::from_points(&fresh_points, &weights, &built.mesh.topology.boundary_vertex_pairs())?;

@@ -44,7 +44,7 @@ use super::failure::RepairFailure;
 use super::import::{import, spatially_sorted};
 use super::tds::{FaceHandle, Insertion, Tds, VertexHandle, INF, NIL};
 use super::{topology_from_tds, RegularTriangulation};
-use crate::mesh::{LabeledMesh, Labels};
+use crate::mesh::{LabeledMesh, Labels, VertexId};
 use crate::predicates::{orient2d, WPoint};
 use std::cmp::Ordering;
 use std::sync::Arc;
@@ -53,7 +53,7 @@ use std::sync::Arc;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct VertexMove {
     /// The vertex moved.
-    pub vertex: usize,
+    pub vertex: VertexId,
     /// Its new position.
     pub point: [f64; 2],
     /// Its new weight.
@@ -103,12 +103,13 @@ impl MoveReport {
 /// A constrained regular triangulation kept between moves (module docs).
 ///
 /// ```
-/// use hotmesh::regular::{Handle, RepairPath, VertexMove};
+/// use hotmesh::mesh::VertexId;
+/// use hotmesh::regular::{Handle, VertexMove};
 /// let mesh = hotmesh::testmeshes::random_delaunay(5, 200, 0.0)?;
 /// let mut handle = Handle::from_mesh(&mesh)?;
 /// let v = (0..mesh.n_vertices()).find(|&v| !mesh.topology.boundary_vertex_mask()[v]).unwrap();
 /// let p = mesh.labels.points[v];
-/// let report = handle.move_vertices(&[VertexMove { vertex: v, point: [p[0] + 0.01, p[1]], weight: 0.0 }])?;
+/// let report = handle.move_vertices(&[VertexMove { vertex: VertexId::new(v), point: [p[0] + 0.01, p[1]], weight: 0.0 }])?;
 /// assert_eq!(report.moved, 1);
 /// assert!(hotmesh::regular::check(handle.mesh()).regular);
 /// println!("{} flips, by {:?}", report.flips, report.path);
@@ -190,7 +191,7 @@ impl Handle {
         let cur = &self.mesh.labels;
         let moves: Vec<VertexMove> = (0..n)
             .filter(|&v| labels.points[v] != cur.points[v] || labels.weights[v].to_bits() != cur.weights[v].to_bits())
-            .map(|v| VertexMove { vertex: v, point: labels.points[v], weight: labels.weights[v] })
+            .map(|v| VertexMove { vertex: VertexId::new(v), point: labels.points[v], weight: labels.weights[v] })
             .collect();
         self.move_vertices(&moves)
     }
@@ -199,16 +200,16 @@ impl Handle {
     pub fn move_vertices(&mut self, moves: &[VertexMove]) -> Result<MoveReport, RepairFailure> {
         let n = self.n_vertices();
         for m in moves {
-            if m.vertex >= n {
-                return Err(RepairFailure::NoSuchVertex { vertex: m.vertex, n });
+            if m.vertex.index() >= n {
+                return Err(RepairFailure::NoSuchVertex { vertex: m.vertex.index(), n });
             }
             for value in m.point {
                 if !value.is_finite() {
-                    return Err(RepairFailure::NotFinite { vertex: m.vertex, what: "a coordinate", value });
+                    return Err(RepairFailure::NotFinite { vertex: m.vertex.index(), what: "a coordinate", value });
                 }
             }
             if !m.weight.is_finite() {
-                return Err(RepairFailure::NotFinite { vertex: m.vertex, what: "the weight", value: m.weight });
+                return Err(RepairFailure::NotFinite { vertex: m.vertex.index(), what: "the weight", value: m.weight });
             }
         }
         if moves.is_empty() {
@@ -216,12 +217,12 @@ impl Handle {
         }
         let old: Vec<VertexMove> = moves
             .iter()
-            .map(|m| VertexMove { vertex: m.vertex, point: self.mesh.labels.points[m.vertex], weight: self.mesh.labels.weights[m.vertex] })
+            .map(|m| VertexMove { vertex: m.vertex, point: self.mesh.labels.points[m.vertex.index()], weight: self.mesh.labels.weights[m.vertex.index()] })
             .collect();
         for m in moves {
-            self.mesh.labels.points[m.vertex] = m.point;
-            self.mesh.labels.weights[m.vertex] = m.weight;
-            self.tds.pts[m.vertex] = WPoint::new(m.point, m.weight);
+            self.mesh.labels.points[m.vertex.index()] = m.point;
+            self.mesh.labels.weights[m.vertex.index()] = m.weight;
+            self.tds.pts[m.vertex.index()] = WPoint::new(m.point, m.weight);
         }
         match self.repair(moves, &old) {
             Ok(report) => {
@@ -244,8 +245,8 @@ impl Handle {
                     }
                     Err(e) => {
                         for m in &old {
-                            self.mesh.labels.points[m.vertex] = m.point;
-                            self.mesh.labels.weights[m.vertex] = m.weight;
+                            self.mesh.labels.points[m.vertex.index()] = m.point;
+                            self.mesh.labels.weights[m.vertex.index()] = m.weight;
                         }
                         let labels = &self.mesh.labels;
                         let mut back = Self::from_points(&labels.points, &labels.weights, &self.constraints)?;
@@ -261,8 +262,8 @@ impl Handle {
     fn repair(&mut self, moves: &[VertexMove], old: &[VertexMove]) -> Result<MoveReport, RepairFailure> {
         let n = self.n_vertices();
         for m in moves {
-            if self.ring[m.vertex].is_some() {
-                self.check_boundary_move(VertexHandle::new(m.vertex))?;
+            if self.ring[m.vertex.index()].is_some() {
+                self.check_boundary_move(VertexHandle::new(m.vertex.index()))?;
             }
         }
         let sweep = moves.len() * SWEEP_FRACTION > n;
@@ -276,8 +277,8 @@ impl Handle {
             }
         } else {
             for m in moves {
-                let v = VertexHandle::new(m.vertex);
-                if self.tds.vt[m.vertex] == NIL {
+                let v = VertexHandle::new(m.vertex.index());
+                if self.tds.vt[m.vertex.index()] == NIL {
                     continue;
                 }
                 let start = seeds.len();
@@ -290,7 +291,7 @@ impl Handle {
         // A fold among interior vertices: nothing was flipped yet, so the triangulation is still
         // the regular one of the old labels, from which each moved vertex is taken out and put
         // back (untangling, the alternative, can fail on folds that a valid move makes).
-        if any_bad && moves.iter().all(|m| self.ring[m.vertex].is_none()) {
+        if any_bad && moves.iter().all(|m| self.ring[m.vertex.index()].is_none()) {
             return self.reinsert(moves, old);
         }
         let (mut untangle_flips, mut pending) = (0, Vec::new());
@@ -333,7 +334,7 @@ impl Handle {
     /// set and the moved vertices inserted, in spatial order.
     fn reinsert(&mut self, moves: &[VertexMove], old: &[VertexMove]) -> Result<MoveReport, RepairFailure> {
         for m in old {
-            self.tds.pts[m.vertex] = WPoint::new(m.point, m.weight);
+            self.tds.pts[m.vertex.index()] = WPoint::new(m.point, m.weight);
         }
         self.tds.bad.iter_mut().for_each(|b| *b = false);
         let mut flips = 0;
@@ -342,7 +343,7 @@ impl Handle {
         // (below) inserts them where they now are, if they show.
         let mut visible = Vec::new();
         for m in old {
-            let v = VertexHandle::new(m.vertex);
+            let v = VertexHandle::new(m.vertex.index());
             star.clear();
             self.tds.star(v, &mut star);
             if star.is_empty() {
@@ -360,15 +361,15 @@ impl Handle {
                     }
                 }
             }
-            self.tds.pts[m.vertex] = WPoint::new(m.point, -(2.0 * top + 1.0) * 2.0);
+            self.tds.pts[m.vertex.index()] = WPoint::new(m.point, -(2.0 * top + 1.0) * 2.0);
             let (f, _) = self.tds.flip_with(Some(&star), false)?;
             flips += f;
-            if self.tds.vt[m.vertex] != NIL {
+            if self.tds.vt[m.vertex.index()] != NIL {
                 return Err(RepairFailure::untangle([v; 3]));
             }
         }
         for m in moves {
-            self.tds.pts[m.vertex] = WPoint::new(m.point, m.weight);
+            self.tds.pts[m.vertex.index()] = WPoint::new(m.point, m.weight);
         }
         for v in spatially_sorted(&self.tds, &visible) {
             self.insert_or_fail(v)?;

@@ -38,7 +38,7 @@ fn the_move_the_flips_refused_is_repaired() {
     let n = 20_000;
     let (points, weights) = random_points(n, 42);
     let mut h = Handle::from_mesh(&build(&points, &weights).unwrap().mesh).unwrap();
-    let mv = VertexMove { vertex: 10159, point: [0.3282757967541819, 0.11913102877990363], weight: weights[10159] };
+    let mv = VertexMove { vertex: hotmesh::mesh::VertexId::new(10159), point: [0.3282757967541819, 0.11913102877990363], weight: weights[10159] };
     let report = h.move_vertices(&[mv]).expect("a valid move is repaired");
     println!("the issue's move: {report:?}");
     equals_a_fresh_build(&mut h, "the issue's move");
@@ -64,7 +64,7 @@ fn random_moves_up_to_a_spacing_are_never_refused() {
                 let a = rng.random_range(0.0..std::f64::consts::TAU);
                 // Kept inside the unit square's hull (the domain), a margin of a spacing.
                 let q = [(p[0] + r * a.cos()).clamp(spacing, 1.0 - spacing), (p[1] + r * a.sin()).clamp(spacing, 1.0 - spacing)];
-                VertexMove { vertex: v, point: q, weight: labels.weights[v] }
+                VertexMove { vertex: hotmesh::mesh::VertexId::new(v), point: q, weight: labels.weights[v] }
             })
             .collect();
         let report = h.move_vertices(&moves).unwrap_or_else(|e| panic!("round {round}: a valid move of {} vertices was refused: {e}", moves.len()));

@@ -131,7 +131,7 @@ fn handle_after_random_moves_equals_a_fresh_build() {
                     let r = if big { 0.6 } else { 0.05 } * spacing;
                     let p = old_labels.points[v];
                     VertexMove {
-                        vertex: v,
+                        vertex: hotmesh::mesh::VertexId::new(v),
                         point: [p[0] + rng.random_range(-r..r), p[1] + rng.random_range(-r..r)],
                         weight: old_labels.weights[v] * rng.random_range(0.5..1.5),
                     }
@@ -167,15 +167,15 @@ fn moves_out_of_the_domain_are_typed_errors_and_change_nothing() {
     let before = tri_set(h.triangles());
     let v = (0..h.n_vertices()).find(|&v| !h.is_boundary(v)).unwrap();
     // Into the missing quadrant of the L.
-    let e = h.move_vertices(&[VertexMove { vertex: v, point: [0.5, -0.5], weight: 0.0 }]).unwrap_err();
+    let e = h.move_vertices(&[VertexMove { vertex: hotmesh::mesh::VertexId::new(v), point: [0.5, -0.5], weight: 0.0 }]).unwrap_err();
     assert!(matches!(e, RepairFailure::OutsideDomain { .. } | RepairFailure::Untangle(_) | RepairFailure::Unflippable(_)), "{e:?}");
     assert_eq!(tri_set(h.triangles()), before);
-    let e = h.move_vertices(&[VertexMove { vertex: v, point: [f64::NAN, 0.0], weight: 0.0 }]).unwrap_err();
+    let e = h.move_vertices(&[VertexMove { vertex: hotmesh::mesh::VertexId::new(v), point: [f64::NAN, 0.0], weight: 0.0 }]).unwrap_err();
     assert!(matches!(e, RepairFailure::NotFinite { .. }));
-    let e = h.move_vertices(&[VertexMove { vertex: 10_000, point: [0.0, 0.0], weight: 0.0 }]).unwrap_err();
+    let e = h.move_vertices(&[VertexMove { vertex: hotmesh::mesh::VertexId::new(10_000), point: [0.0, 0.0], weight: 0.0 }]).unwrap_err();
     assert!(matches!(e, RepairFailure::NoSuchVertex { .. }));
     // Far outside everything.
-    let e = h.move_vertices(&[VertexMove { vertex: v, point: [5.0, 5.0], weight: 0.0 }]).unwrap_err();
+    let e = h.move_vertices(&[VertexMove { vertex: hotmesh::mesh::VertexId::new(v), point: [5.0, 5.0], weight: 0.0 }]).unwrap_err();
     assert!(!matches!(e, RepairFailure::NotFinite { .. }), "{e:?}");
     assert_eq!(tri_set(h.triangles()), before);
 }
