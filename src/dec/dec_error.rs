@@ -30,6 +30,16 @@
 //!
 //! Per-triangle derivatives are computed in parallel and summed into the vertices in triangle
 //! order: the same bits on any thread count.
+//!
+//! ```
+//! use hotmesh::dec::{dec_error, dec_error_gradient, DecErrorGoal, ErrorNorm, Manufactured};
+//! let mesh = hotmesh::dec::unit_square_mesh(8, 0.2, 1);
+//! let goal = DecErrorGoal { problem: Manufactured::SinSin, norm: ErrorNorm::L2 };
+//! let j = dec_error(&mesh, &goal)?;
+//! let g = dec_error_gradient(&mesh, &goal, Some(&mesh.topology.boundary_vertex_mask()))?;
+//! assert_eq!(g.value, j); // the same J, with its adjoint gradient
+//! # Ok::<(), hotmesh::dec::DecError>(())
+//! ```
 
 use super::norms::{field_derivatives, field_l2_squared, Manufactured};
 use super::poisson::{dirichlet_system, RESIDUAL_TOL};

@@ -1,6 +1,15 @@
 //! Meshes for DEC problems and benches: renumberings (shuffled, spatially sorted) of a mesh,
 //! and seeded meshes of the square, the L-shape and the square with a hole (spade's
 //! constrained Delaunay refinement) until `generate` provides them.
+//!
+//! ```
+//! use hotmesh::dec::{refined_domain, shuffled, spatially_sorted};
+//! use hotmesh::generate::Domain;
+//! let holed = refined_domain(Domain::Holed, 400, 1);
+//! // Renumberings change the order of the vertices, not the mesh.
+//! let (a, b) = (shuffled(&holed, 2), spatially_sorted(&holed));
+//! assert_eq!((a.n_vertices(), a.n_triangles()), (b.n_vertices(), b.n_triangles()));
+//! ```
 
 use crate::mesh::LabeledMesh;
 use rand::rngs::ChaCha8Rng;

@@ -1,4 +1,14 @@
 //! Known solutions, error norms and convergence orders ([SPEC §7](crate::docs::spec), "judging a mesh").
+//!
+//! ```
+//! use hotmesh::dec::{manufactured_error, Manufactured};
+//! // The quadratic is reproduced exactly by the unweighted DEC Laplacian on any mesh.
+//! let mesh = hotmesh::dec::unit_square_mesh(6, 0.3, 2);
+//! let e = manufactured_error(&mesh, Manufactured::Quadratic)?;
+//! assert!(e.max < 1e-10);
+//! assert_eq!(Manufactured::LShapeCorner.expected_l2_order(), 4.0 / 3.0);
+//! # Ok::<(), hotmesh::dec::DecError>(())
+//! ```
 
 use super::poisson::solve_manufactured;
 use super::stars::{hodge_stars, HodgeStars};

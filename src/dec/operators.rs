@@ -1,4 +1,16 @@
 //! The incidence matrix `d0` and the weighted (cotan) Laplacian `L = d0ᵀ ⋆1 d0`, in f64.
+//!
+//! ```
+//! use hotmesh::dec::{apply_laplacian, finite_hodge_stars, laplacian};
+//! let mesh = hotmesh::dec::unit_square_mesh(4, 0.0, 1);
+//! let stars = finite_hodge_stars(&mesh)?;
+//! // Constants are in the Laplacian's kernel: L·1 = 0.
+//! let ones = vec![1.0; mesh.n_vertices()];
+//! assert!(apply_laplacian(&mesh.topology, &stars.star1, &ones).iter().all(|x| x.abs() < 1e-12));
+//! let l = laplacian(&mesh.topology, &stars.star1);
+//! assert_eq!(l.nrows(), mesh.n_vertices());
+//! # Ok::<(), hotmesh::dec::DecError>(())
+//! ```
 
 use crate::mesh::{Topology, VertexId};
 use nalgebra_sparse::{CooMatrix, CscMatrix};

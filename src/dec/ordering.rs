@@ -17,6 +17,19 @@
 //! [`factor_nnz`] counts the entries of `L` (diagonal included) for a given elimination order by
 //! the elimination-tree walk: the solver's own buffer can hold more (faer's supernodes are
 //! padded), and the entry count is what other solvers report.
+//!
+//! ```
+//! use hotmesh::dec::ordering::{factor_nnz, nested_dissection, Graph};
+//! // The path 0 – 1 – 2 – 3 – 4 as a lower-triangular pattern (diagonal and one entry below it).
+//! let (col_ptr, row_idx) = (vec![0, 2, 4, 6, 8, 9], vec![0, 1, 1, 2, 2, 3, 3, 4, 4]);
+//! let graph = Graph::from_lower(5, &col_ptr, &row_idx);
+//! let points: Vec<[f64; 2]> = (0..5).map(|i| [i as f64, 0.0]).collect();
+//! let order = nested_dissection(&points, &graph);
+//! let mut sorted = order.clone();
+//! sorted.sort();
+//! assert_eq!(sorted, vec![0, 1, 2, 3, 4]); // a permutation
+//! assert!(factor_nnz(&graph, &order) >= 9); // no order has fewer entries than the matrix
+//! ```
 
 use std::sync::atomic::{AtomicU32, AtomicU64, Ordering::Relaxed};
 

@@ -11,6 +11,17 @@
 //! assembled matrix, is below [`RESIDUAL_TOL`]; otherwise a typed error
 //! ([`DecError::NotPositiveDefinite`] or [`DecError::Residual`]). Every answer carries its
 //! residual.
+//!
+//! ```
+//! use hotmesh::dec::{finite_hodge_stars, solve_dirichlet};
+//! // -Δu = 0 with u = x on the boundary: DEC reproduces the linear function.
+//! let mesh = hotmesh::dec::unit_square_mesh(6, 0.2, 3);
+//! let stars = finite_hodge_stars(&mesh)?;
+//! let g: Vec<f64> = mesh.labels.points.iter().map(|p| p[0]).collect();
+//! let sol = solve_dirichlet(&mesh, &stars, &vec![0.0; mesh.n_vertices()], &g)?;
+//! assert!(sol.u.iter().zip(&g).all(|(u, x)| (u - x).abs() < 1e-10));
+//! # Ok::<(), hotmesh::dec::DecError>(())
+//! ```
 
 use super::norms::Solution;
 use super::stars::HodgeStars;

@@ -20,6 +20,15 @@
 //! every solve by the caller ([`super::poisson`]) and a solution is only returned with it.
 //! A solve reports the exact entry count of its factor ([`super::ordering::factor_nnz`]) and
 //! the time of each stage ([`Stage`]).
+//!
+//! ```
+//! use hotmesh::dec::SpdMatrix;
+//! // [[4, 1], [1, 3]] from its lower triangle; solve A x = (1, 2).
+//! let a = SpdMatrix::from_lower_triplets(2, &[(0, 0, 4.0), (1, 0, 1.0), (1, 1, 3.0)]);
+//! let x = a.factor()?.solve(&[1.0, 2.0])?;
+//! assert!((4.0 * x[0] + x[1] - 1.0).abs() < 1e-14 && (x[0] + 3.0 * x[1] - 2.0).abs() < 1e-14);
+//! # Ok::<(), hotmesh::dec::solver::BackendError>(())
+//! ```
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::sparse::linalg::cholesky::{factorize_symbolic_cholesky, LltRef, SymbolicCholesky, SymmetricOrdering};

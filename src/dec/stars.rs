@@ -18,6 +18,18 @@
 //! boundary, with the boundary edges' single `h` (tested exactly in `tests/suite/dec.rs`). The
 //! individual ⋆0 may be negative (weighted cells, obtuse hull triangles); on an inverted mesh
 //! the sum is the sum of *unsigned* areas, not the covered area.
+//!
+//! ```
+//! use hotmesh::dec::hodge_stars;
+//! use hotmesh::scalar::{Exact, Scalar};
+//! // In exact arithmetic the (signed) dual cells tile the mesh: Σ ⋆0 is its area.
+//! let mesh = hotmesh::testmeshes::random_delaunay(1, 30, 1e-3)?;
+//! let stars = hodge_stars::<Exact>(&mesh)?;
+//! let total = stars.star0.iter().fold(Exact::zero(), |s, a| s + a.clone()).to_f64();
+//! let area: f64 = mesh.topology.triangle_ids().map(|t| mesh.doubled_signed_area(t) / 2.0).sum();
+//! assert!((total - area).abs() <= 1e-12 * area);
+//! # Ok::<(), hotmesh::Error>(())
+//! ```
 
 use crate::geometry::{triangle_geometry, ZeroArea};
 use crate::mesh::{EdgeId, LabeledMesh, TriangleId, VertexId};

@@ -10,6 +10,15 @@
 //! weighs vertices by more area than the domain has: `sqrt(Σ|⋆0| e²) ≤ sqrt(Σ|⋆0|) · max|e|`,
 //! which is larger than `sqrt(area) · max|e|` — how the `|⋆0|`-weighted L2 error can exceed the
 //! max error on a unit-area domain.
+//!
+//! ```
+//! use hotmesh::dec::{finite_hodge_stars, StarSummary};
+//! let mesh = hotmesh::testmeshes::random_delaunay(4, 200, 0.0)?;
+//! let summary = StarSummary::new(&mesh, &finite_hodge_stars(&mesh)?);
+//! // Σ⋆0 equals the area up to its rigorous bounds.
+//! assert!((summary.star0_sum - summary.mesh_area).abs() <= summary.star0_sum_bound + summary.mesh_area_bound);
+//! # Ok::<(), hotmesh::Error>(())
+//! ```
 
 use super::stars::{hodge_stars, HodgeStars};
 use crate::energy::{Bounded, Vouching};

@@ -1,6 +1,15 @@
 //! A uniform grid of buckets over axis-aligned boxes: "which items may touch this box" in time
 //! proportional to the box's size, not to the number of items. The sizing field looks up the
 //! background triangle of a point with it, and the smoothers the boundary edges near a cell.
+//!
+//! ```
+//! use hotmesh::geometry::grid::BoxGrid;
+//! // Two unit boxes far apart; a point finds only the box it is in.
+//! let boxes = [([0.0, 0.0], [1.0, 1.0]), ([5.0, 5.0], [6.0, 6.0])];
+//! let grid = BoxGrid::new(&boxes, 8);
+//! assert_eq!(grid.at([0.5, 0.5]), &[0]);
+//! assert!(grid.at([5.5, 5.5]).contains(&1));
+//! ```
 
 /// Items bucketed by the grid cells their bounding boxes touch.
 #[derive(Clone, Debug)]

@@ -8,6 +8,17 @@
 //! exact reference is computed once. On a large mesh it is the slowest part by far (about a
 //! millisecond a triangle), so [`Reference::auto`] samples it there: the local errors of every
 //! method are then measured on the sampled triangles, and no global error is claimed.
+//!
+//! ```
+//! use hotmesh::energy::{EnergySpec, Star};
+//! use hotmesh::grad::compare::{compare, Options};
+//! use hotmesh::grad::GradientMethod;
+//! let mesh = hotmesh::testmeshes::random_delaunay(2, 60, 1e-3)?;
+//! let opts = Options { methods: vec![GradientMethod::Analytic, GradientMethod::Reverse], repeats: 1, ..Options::default() };
+//! let table = compare(&mesh, &EnergySpec::formula(Star::Star1), &opts, &mut |_, _, _| {})?;
+//! println!("{}", table.to_text());
+//! # Ok::<(), hotmesh::Error>(())
+//! ```
 
 use super::{assemble, local, local_results_at, GradientMethod, Wrt};
 use rayon::prelude::*;

@@ -6,6 +6,21 @@
 //! path they select); a batch whose lanes disagree on a sign the code reads (an orientation, a
 //! zero area) is redone one triangle at a time. On x86-64 with AVX2 (detected at run time) the
 //! lanes run four wide.
+//!
+//! ```
+//! use hotmesh::energy::{EnergySpec, Star};
+//! use hotmesh::grad::lanes::{analytic, LANES};
+//! use hotmesh::grad::local::{self, pack};
+//! // Four triangles through the adjoint at once: the same values and gradients as one at a time.
+//! let spec = EnergySpec::formula(Star::Star1);
+//! let tris: Vec<_> = (0..LANES).map(|k| pack(&[[0.0, 0.0], [1.0, 0.1 * k as f64], [0.3, 1.0]], &[0.0, 0.01, 0.0])).collect();
+//! let lanes = analytic(&std::array::from_fn(|k| &tris[k]), &spec, [1, 1, 1]).expect("no lane diverged");
+//! for (k, (value, gradient)) in lanes.iter().enumerate() {
+//!     let (v1, g1) = local::analytic(&tris[k], &spec, [1, 1, 1])?;
+//!     assert!((value - v1).abs() <= 1e-14 * v1.abs() && gradient.iter().zip(&g1).all(|(a, b)| (a - b).abs() <= 1e-12 * (1.0 + b.abs())));
+//! }
+//! # Ok::<(), hotmesh::geometry::ZeroArea>(())
+//! ```
 
 use super::adjoint::adjoint;
 use super::local::Inputs;

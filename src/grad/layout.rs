@@ -8,6 +8,16 @@
 //! generator's hash order, a shuffled file) renumbers with [`renumber_if_scrambled`] and reports
 //! the [`Renumbering`] it returns. Renumbering is a relabelling: every energy and gradient is the
 //! same up to the order of the sums.
+//!
+//! ```
+//! use hotmesh::grad::layout::{index_spread, renumber_if_scrambled};
+//! // A mesh numbered at random is renumbered along a Hilbert curve; the spread of a triangle's
+//! // indices drops, and so does the kernels' cache traffic.
+//! let mesh = hotmesh::dec::shuffled(&hotmesh::dec::unit_square_mesh(40, 0.2, 1), 7);
+//! let (renumbered, how) = renumber_if_scrambled(&mesh)?;
+//! assert!(how.applied && index_spread(&renumbered) < index_spread(&mesh));
+//! # Ok::<(), hotmesh::mesh::MeshError>(())
+//! ```
 
 use crate::mesh::{LabeledMesh, Labels, MeshError, Topology};
 use serde::Serialize;

@@ -4,6 +4,19 @@
 //! A triangle's contribution is `N · Σ_k f_k E_p(σ_k, Δ)` where the sign factors `f_k` come from
 //! the assembly (they are locally constant: the theory family's `sgn(h_k + h_l)` only changes
 //! where the edge term vanishes, so the total is continuous there, with a kink).
+//!
+//! ```
+//! use hotmesh::energy::{EnergySpec, Star};
+//! use hotmesh::grad::local::{analytic, pack, reverse};
+//! // One triangle's 9 inputs (x0, y0, x1, y1, x2, y2, w0, w1, w2) and two of the local kernels.
+//! let v = pack(&[[0.0, 0.0], [1.0, 0.0], [0.2, 0.9]], &[0.01, 0.0, -0.02]);
+//! let spec = EnergySpec::formula(Star::Star2);
+//! let (e, g) = analytic(&v, &spec, [1, 1, 1])?;
+//! let (e_rev, g_rev) = reverse(&v, &spec, [1, 1, 1])?;
+//! assert!((e - e_rev).abs() <= 1e-14 * e.abs());
+//! assert!(g.iter().zip(&g_rev).all(|(a, b)| (a - b).abs() <= 1e-12 * (1.0 + a.abs())));
+//! # Ok::<(), hotmesh::geometry::ZeroArea>(())
+//! ```
 
 use crate::avx2::with_avx2;
 use crate::energy::{apply_sign, EnergySpec, LocalTerms};

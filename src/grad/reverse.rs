@@ -10,6 +10,18 @@
 //! batch, on any thread.
 //!
 //! The traces are kept per thread across calls, at most `MAX_TRACES` of them.
+//!
+//! ```
+//! use hotmesh::energy::{EnergySpec, Star};
+//! use hotmesh::grad::local::pack;
+//! use hotmesh::grad::reverse::reverse_batch;
+//! // A batch of triangles sharing one sign pattern replays one recorded trace.
+//! let spec = EnergySpec::formula(Star::Star1);
+//! let batch: Vec<_> = (1..=10).map(|k| ([1i8, 1, 1], pack(&[[0.0, 0.0], [1.0, 0.0], [0.5, k as f64 / 10.0]], &[0.0; 3]))).collect();
+//! let results = reverse_batch(&batch, &spec);
+//! assert_eq!(results.len(), 10);
+//! assert!(results.iter().all(|r| r.is_ok()));
+//! ```
 
 use super::local::{self, Inputs};
 use crate::energy::EnergySpec;

@@ -9,6 +9,18 @@
 //! (f64 would cancel: the circumcenter of a collapsing triangle is a difference of O(1)
 //! quantities divided by the vanishing height). The measured verdict (finite limit, ±∞ with the
 //! log-log rate) is reported for every requested energy, next to what Thm 6.2 predicts.
+//!
+//! ```
+//! use hotmesh::energy::{EnergySpec, Star};
+//! use hotmesh::landscape::{barrier_analysis, BarrierOptions};
+//! use hotmesh::testmeshes::{fig51, FIG51_FREE};
+//! // [M] Thm 6.1: f_{1,2} has no barrier on Figure 5.1's kernel; the probes measure the limits.
+//! let opts = BarrierOptions { steps: 12, ..BarrierOptions::default() };
+//! let report = barrier_analysis(&fig51(), FIG51_FREE, &[EnergySpec::formula(Star::Star1)], &opts)?;
+//! assert_eq!(report.kernel_exact.len(), 4); // the kernel is a quadrilateral
+//! assert!(!report.probes.is_empty());
+//! # Ok::<(), hotmesh::landscape::LandscapeError>(())
+//! ```
 
 use super::sweep::{approach_sweep, ApproachSpec, ApproachSweep, SweepOptions};
 use super::limits::{classify_approach, Limit};

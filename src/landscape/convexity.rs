@@ -6,6 +6,17 @@
 //! points of a second difference are *exactly* equally spaced. The f64 search is then checked by
 //! evaluating the same three points as exact rationals: the reported sign is a proof, not a
 //! rounding artefact.
+//!
+//! ```
+//! use hotmesh::energy::{EnergySpec, Star};
+//! use hotmesh::landscape::{convexity_probe, ConvexityOptions};
+//! use hotmesh::testmeshes::{fig51, FIG51_FREE};
+//! // [M] Thm 5.1: the energy is not convex in the free vertex; the probe looks for a negative
+//! // second difference along lines through a centre and confirms it exactly.
+//! let report = convexity_probe(&fig51(), FIG51_FREE, [6.0, 0.0], &EnergySpec::formula(Star::Star1), &ConvexityOptions::default())?;
+//! println!("{} negative candidates; witness: {:?}", report.negative_candidates, report.witness.is_some());
+//! # Ok::<(), hotmesh::landscape::LandscapeError>(())
+//! ```
 
 use super::{moved_energies, Connectivity, LandscapeError, Provenance};
 use crate::energy::EnergySpec;

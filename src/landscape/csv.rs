@@ -3,6 +3,17 @@
 //! `error_bound_i`, a rigorous bound on its distance from the exact energy there. An undefined
 //! value (a triangle of exactly zero area) is written as two empty fields, never as NaN; a
 //! value the precision could not compute as an empty value with bound `inf`.
+//!
+//! ```
+//! use hotmesh::energy::{EnergySpec, Star};
+//! use hotmesh::landscape::{csv::line_csv, line_sweep, SweepOptions};
+//! use hotmesh::testmeshes::{fig51, FIG51_FREE};
+//! let sweep = line_sweep::<hotmesh::energy::Bounded<f64>>(&fig51(), FIG51_FREE, [5.5, 0.0], [6.5, 0.0], 3, &[EnergySpec::formula(Star::Star1)], &SweepOptions::default())?;
+//! let csv = line_csv(&sweep);
+//! assert!(csv.starts_with('#')); // the provenance first, as comments
+//! assert_eq!(csv.lines().filter(|l| !l.starts_with('#')).count(), 1 + 3); // a header and 3 rows
+//! # Ok::<(), hotmesh::landscape::LandscapeError>(())
+//! ```
 
 use super::sweep::{ApproachSweep, GridSweep, LineSweep};
 use std::fmt::Write as _;

@@ -1,5 +1,14 @@
 //! What an approach sequence `E(δ_n)`, `δ_n → 0`, tends to: a finite limit, `±∞` with its
 //! log-log rate, or unclear, from the measurements alone.
+//!
+//! ```
+//! use hotmesh::landscape::classify_approach;
+//! // E(δ) = 1/δ: a blow-up to +∞ at rate 1.
+//! let deltas: Vec<f64> = (0..20).map(|n| 0.5f64.powi(n)).collect();
+//! let values: Vec<Option<f64>> = deltas.iter().map(|d| Some(1.0 / d)).collect();
+//! let verdict = classify_approach(&deltas, &values, None);
+//! assert!(verdict.limit.is_plus_infinity(), "{}", verdict.short());
+//! ```
 
 use serde::{Deserialize, Serialize};
 

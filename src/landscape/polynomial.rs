@@ -10,6 +10,14 @@
 //! has **rational** coefficients (`L²` is rational), so its roots are exact when the
 //! discriminant is a rational square and MPFR-accurate otherwise. With equal weights the roots
 //! are `τ = 0, 1`: the edge's endpoints.
+//!
+//! ```
+//! use hotmesh::landscape::barrier_polynomial;
+//! use hotmesh::testmeshes::{fig51, FIG51_FREE};
+//! // One polynomial p_ij per link edge of the free vertex.
+//! let polys = barrier_polynomial(&fig51(), FIG51_FREE);
+//! assert_eq!(polys.len(), 4);
+//! ```
 
 use crate::mesh::{LabeledMesh, VertexId};
 use crate::scalar::{Exact, Mpfr256, Real, Scalar};

@@ -4,6 +4,17 @@
 //! Grid and line coordinates are computed as `a + i (b - a) / (n - 1)`, never by accumulating a
 //! step (the reference program's loops accumulated, so its "0" came out as 7.5e-16, [SPEC §9](crate::docs::spec)).
 //! Parallel sweeps collect in grid order, so the output does not depend on the thread count.
+//!
+//! ```
+//! use hotmesh::energy::{EnergySpec, Star};
+//! use hotmesh::landscape::{sweep_grid, GridSpec, SweepOptions};
+//! use hotmesh::testmeshes::{fig51, FIG51_FREE};
+//! // Figure 5.1's free vertex over a grid covering its kernel, 5 points across.
+//! let grid = GridSpec::over_kernel(&fig51(), FIG51_FREE, 5)?;
+//! let sweep = sweep_grid::<hotmesh::energy::Bounded<f64>>(&fig51(), FIG51_FREE, &grid, &[EnergySpec::formula(Star::Star1)], &SweepOptions::default())?;
+//! assert_eq!(sweep.values[0].len(), grid.nx * grid.ny);
+//! # Ok::<(), hotmesh::landscape::LandscapeError>(())
+//! ```
 
 use super::{moved_energies_weighted, Connectivity, LandscapeError, Provenance};
 use crate::energy::{EnergyError, EnergySpec, Vouching};

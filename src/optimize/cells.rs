@@ -12,6 +12,17 @@
 //!   the convex cell as the clipper), so non-convex domains and holes need nothing special.
 //! - **ODT** (Chen–Xu's optimal Delaunay triangulation): the area-weighted mean of the
 //!   circumcenters of the vertex's triangles, `x_v = Σ_T |T| c_T / Σ_T |T|`.
+//!
+//! ```
+//! use hotmesh::optimize::cells::{lloyd_target, odt_target, DomainBoundary, Stars};
+//! let mesh = hotmesh::dec::unit_square_mesh(8, 0.3, 1);
+//! let stars = Stars::new(&mesh, None);
+//! let boundary = DomainBoundary::of(&mesh);
+//! let v = (0..mesh.n_vertices()).find(|&v| !mesh.topology.boundary_vertex_mask()[v]).unwrap();
+//! // Where Lloyd (the cell's centroid) and ODT (the area-weighted circumcentres) would move v.
+//! let (to_lloyd, to_odt) = (lloyd_target(&mesh, &stars, &boundary, v, None), odt_target(&mesh, &stars, v));
+//! assert!(to_lloyd.is_some() && to_odt.is_some());
+//! ```
 
 use super::sizing::SizingField;
 use crate::geometry::grid::{bounding_box, BoxGrid};

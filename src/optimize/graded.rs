@@ -11,6 +11,17 @@
 //!    the darts made is the one kept), which turns the darts' random spacing into a quality mesh.
 //!
 //! `h₀` is calibrated (three passes) so that the mesh has about `n` vertices.
+//!
+//! ```
+//! use hotmesh::generate::Domain;
+//! use hotmesh::optimize::graded::graded_domain;
+//! // An L-shape whose spacing grows 6-fold from the re-entrant corner to distance 1.
+//! let mesh = graded_domain(Domain::LShape, 1500, 6.0, 1)?;
+//! let near = mesh.labels.points.iter().filter(|p| p[0].hypot(p[1]) < 0.1).count() as f64;
+//! let far = mesh.labels.points.iter().filter(|p| (p[0] + 0.7).hypot(p[1] - 0.7) < 0.1).count() as f64;
+//! assert!(near > 4.0 * far.max(1.0));
+//! # Ok::<(), hotmesh::Failure>(())
+//! ```
 
 use super::sizing::Sizing;
 use super::smooth::{smooth, SmoothOptions, Smoother};

@@ -22,6 +22,15 @@
 //! (Nocedal–Wright Alg. 3.1: `α ← ρ α` from the first trial until sufficient decrease, with
 //! `ρ = 1/2` and at most `max_backtracks` halvings). Sufficient decrease, the condition every
 //! accepted step satisfies, needs no derivative, so it is meaningful across kinks.
+//!
+//! ```
+//! use hotmesh::optimize::line_search::{strong_wolfe, WolfeParams};
+//! // φ(α) = (α − 2)², from φ(0) = 4 with φ'(0) = −4: a strong Wolfe step near the minimum.
+//! let params = WolfeParams { alpha_max: 10.0, ..WolfeParams::default() };
+//! let found = strong_wolfe(4.0, -4.0, 1.0, &params, |a| Some(((a - 2.0) * (a - 2.0), 2.0 * (a - 2.0), ())));
+//! let point = found.point.expect("a step");
+//! assert!(found.strong_wolfe && point.value < 4.0);
+//! ```
 
 use serde::Serialize;
 

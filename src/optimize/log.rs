@@ -1,5 +1,14 @@
 //! The per-iteration log every method writes: one [`IterRow`] per iteration, as CSV and JSON,
 //! mesh-quality columns, and the energy-against-iteration picture.
+//!
+//! ```
+//! use hotmesh::optimize::log::{angles, to_csv, CSV_HEADER};
+//! let mesh = hotmesh::dec::unit_square_mesh(4, 0.0, 1);
+//! let (min_deg, max_deg, inverted) = angles(&mesh);
+//! assert_eq!(inverted, 0);
+//! assert!((min_deg - 45.0).abs() < 1e-9 && (max_deg - 90.0).abs() < 1e-9); // right isosceles triangles
+//! assert!(to_csv(&[]).starts_with(CSV_HEADER));
+//! ```
 
 use crate::mesh::LabeledMesh;
 use crate::predicates::orient2d;

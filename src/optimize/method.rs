@@ -13,6 +13,20 @@
 //!   objective). Descent from there only lowers the objective, so `nsh` ends at or below the
 //!   smoothers' energy by construction; `--nsh-start input` gives the cold start.
 //! - `lloyd`, `odt`, `laplacian`: the classical smoothers ([`super::smooth`]).
+//!
+//! ```
+//! use hotmesh::energy::{EnergySpec, Star};
+//! use hotmesh::optimize::{optimize, Method, MethodOptions};
+//! // Every method behind one call; the log rows arrive as they are made.
+//! let mesh = hotmesh::dec::unit_square_mesh(8, 0.3, 1);
+//! for method in [Method::Laplacian, Method::Odt] {
+//!     let mut o = MethodOptions::new(method, EnergySpec::formula(Star::Star1));
+//!     o.iters = 5;
+//!     let r = optimize(&mesh, &o, &mut |_| {})?;
+//!     assert_eq!(r.mesh.n_vertices(), mesh.n_vertices());
+//! }
+//! # Ok::<(), hotmesh::optimize::OptimizeError>(())
+//! ```
 
 use super::log::IterRow;
 use super::moves::MoveOptions;

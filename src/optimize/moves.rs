@@ -21,6 +21,19 @@
 //! triangulation after the move is below the energy before it by more than the rounding bound
 //! of the change (evaluated exactly where the move acted: [`apply_moves`]). Every attempt is
 //! recorded ([`MoveAttempt`]) so that tests can check this.
+//!
+//! ```
+//! use hotmesh::energy::{EnergySpec, Star};
+//! use hotmesh::optimize::moves::{apply_moves, MoveOptions};
+//! use hotmesh::optimize::Retriangulator;
+//! // Connectivity moves (collapses, removals, insertions) are kept only where they lower the energy.
+//! let mesh = hotmesh::dec::unit_square_mesh(8, 0.4, 2);
+//! let fixed = mesh.topology.boundary_vertex_mask();
+//! let (after, report) = apply_moves(&mesh, &fixed, &EnergySpec::formula(Star::Star1), Retriangulator::Domain, &MoveOptions::default())?;
+//! assert!(report.energy_after <= report.energy_before);
+//! assert!(after.n_triangles() > 0);
+//! # Ok::<(), hotmesh::optimize::OptimizeError>(())
+//! ```
 
 use super::retri::Retriangulator;
 use super::tri::FlipMesh;

@@ -10,6 +10,18 @@
 //!   convex hull (hidden vertices allowed, folds untangled). This is \[H\]'s loop as it was.
 //!
 //! The persistent constrained handle of `regular` replaces `Domain` behind this enum.
+//!
+//! ```
+//! use hotmesh::optimize::Retriangulator;
+//! // Move one vertex across an edge; the domain re-triangulation flips back to a regular mesh.
+//! let mesh = hotmesh::dec::unit_square_mesh(6, 0.0, 1);
+//! let mut labels = mesh.labels.clone();
+//! let v = (0..mesh.n_vertices()).find(|&v| !mesh.topology.boundary_vertex_mask()[v]).unwrap();
+//! labels.points[v][0] += 0.08;
+//! let (regular, what) = Retriangulator::Domain.apply(&mesh, &labels)?;
+//! assert!(what.changed && hotmesh::regular::check(&regular).regular);
+//! # Ok::<(), hotmesh::optimize::retri::Rejected>(())
+//! ```
 
 use super::tri::{FlipMesh, Stuck};
 use crate::mesh::{LabeledMesh, Labels};

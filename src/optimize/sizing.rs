@@ -30,6 +30,15 @@
 //! spacing is noisy, and `h⁻⁴` would amplify the noise fourfold), interpolated linearly in the
 //! input's triangles. It is fixed once, from the input: an optimizer never undoes the grading it
 //! was given, and never drifts towards its own.
+//!
+//! ```
+//! use hotmesh::optimize::sizing::SizingField;
+//! // The spacing a mesh already has, as a field: about 1/8 on an 8×8 grid of the square.
+//! let mesh = hotmesh::dec::unit_square_mesh(8, 0.0, 1);
+//! let field = SizingField::input_spacing(&mesh);
+//! let h = field.h([0.5, 0.5]);
+//! assert!(h > 0.08 && h < 0.2, "{h}");
+//! ```
 
 use crate::geometry::grid::{bounding_box, BoxGrid};
 use crate::mesh::LabeledMesh;

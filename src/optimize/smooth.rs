@@ -9,6 +9,19 @@
 //! move halved, up to 30 times, and is left in place if that does not help: the smoothers
 //! never produce an inverted mesh. They stop when the largest move is below `tol` mean edge
 //! lengths, or after `iters` iterations.
+//!
+//! ```
+//! use hotmesh::energy::{EnergySpec, Star};
+//! use hotmesh::optimize::smooth::{smooth, SmoothOptions, Smoother};
+//! let mesh = hotmesh::dec::unit_square_mesh(10, 0.4, 3);
+//! let fixed = mesh.topology.boundary_vertex_mask();
+//! let opts = SmoothOptions { iters: 10, ..SmoothOptions::default() };
+//! let (smoothed, rows) = smooth(&mesh, Smoother::Lloyd, &fixed, &EnergySpec::formula(Star::Star1), &opts, &mut |_| std::ops::ControlFlow::Continue(()))?;
+//! assert!(!rows.is_empty());
+//! // The boundary stays where it was.
+//! assert!((0..mesh.n_vertices()).filter(|&v| fixed[v]).all(|v| smoothed.labels.points[v] == mesh.labels.points[v]));
+//! # Ok::<(), hotmesh::optimize::OptimizeError>(())
+//! ```
 
 use super::cells::{laplacian_target, lloyd_target, odt_target, DomainBoundary, Sample, Stars};
 use super::log::{angles, IterRow};

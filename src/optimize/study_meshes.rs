@@ -7,6 +7,15 @@
 //! interior ones, so every boundary segment is a Delaunay edge (its diametral circle is
 //! empty), and the generator checks that the result covers exactly the L (area ¾, every
 //! triangle inside).
+//!
+//! ```
+//! use hotmesh::optimize::study_meshes::{study_mesh, StudyMesh};
+//! for kind in StudyMesh::ALL {
+//!     let mesh = study_mesh(kind, 300, 1)?;
+//!     assert_eq!(mesh, study_mesh(kind, 300, 1)?, "{}: a seed names the mesh", kind.name());
+//! }
+//! # Ok::<(), hotmesh::Failure>(())
+//! ```
 
 use crate::mesh::LabeledMesh;
 use crate::regular::build_delaunay;

@@ -9,6 +9,19 @@
 //!
 //! Every predicate is exact ([`crate::predicates`]). A flip is done only when its quadrilateral
 //! is strictly convex, so no operation creates an inverted triangle from a valid one.
+//!
+//! ```
+//! use hotmesh::optimize::tri::FlipMesh;
+//! // A mesh whose labels moved: flips make it regular again, in place.
+//! let mesh = hotmesh::dec::unit_square_mesh(6, 0.0, 1);
+//! let mut labels = mesh.labels.clone();
+//! let v = (0..mesh.n_vertices()).find(|&v| !mesh.topology.boundary_vertex_mask()[v]).unwrap();
+//! labels.points[v][1] += 0.08;
+//! let mut flips = FlipMesh::from_topology(&mesh.topology);
+//! let made = flips.make_regular(&labels, None).expect("no fold");
+//! let regular = flips.to_mesh(&labels);
+//! assert!(made > 0 && hotmesh::regular::check(&regular).regular);
+//! ```
 
 use crate::mesh::{LabeledMesh, Labels, Topology, VertexId};
 use crate::predicates::{orient2d, power_test, WPoint};

@@ -1,5 +1,14 @@
 //! What a picture shows, apart from how it is drawn: plain data, built with or without the
 //! `plot` feature, so studies and the command line can describe their figures either way.
+//!
+//! ```
+//! use hotmesh::plot::{plot_mesh_svg, MeshPlotOptions};
+//! // A small picture without the power dual.
+//! let options = MeshPlotOptions { width: 200, height: 200, dual: false, ..MeshPlotOptions::default() };
+//! let svg = plot_mesh_svg(&hotmesh::testmeshes::fig51(), &options)?;
+//! assert!(svg.contains("width=\"200\""));
+//! # Ok::<(), hotmesh::plot::PlotError>(())
+//! ```
 
 use crate::landscape::Provenance;
 use crate::mesh::{LabeledMesh, VertexId};

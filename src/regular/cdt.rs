@@ -1,6 +1,18 @@
 //! spade's constrained Delaunay triangulation of points and boundary edges, restricted to the
 //! domain the boundary encloses. It is the starting point of every constrained build and the
 //! zero-weight reference that the constrained regular triangulation must agree with.
+//!
+//! ```
+//! use hotmesh::regular::constrained_delaunay;
+//! // An L-shaped hexagon, its boundary the constraints: the triangles fill the L and leave
+//! // the notch, which is inside the convex hull, empty.
+//! let points = [[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [1.0, 1.0], [1.0, 2.0], [0.0, 2.0]];
+//! let boundary: Vec<[usize; 2]> = (0..6).map(|i| [i, (i + 1) % 6]).collect();
+//! let triangles = constrained_delaunay(&points, &boundary)?;
+//! assert_eq!(triangles.len(), 4);
+//! assert!(!triangles.iter().any(|t| t.contains(&2) && t.contains(&4)));
+//! # Ok::<(), hotmesh::regular::cdt::CdtError>(())
+//! ```
 
 use crate::predicates::orient2d;
 use spade::handles::FixedFaceHandle;

@@ -23,6 +23,18 @@
 //!
 //! Weights are drawn non-negative without loss of generality: the energies depend on weight
 //! differences only (`d_ij = (L² + w_i − w_j) / 2L`), and the solved weight may be negative.
+//!
+//! ```
+//! use hotmesh::energy::Star;
+//! use hotmesh::mesh::VertexId;
+//! use hotmesh::study::barrier_search::{hexagon_fan, search};
+//! // A few random weightings of the hexagon fan, probed toward its kernel's boundary (C13 runs
+//! // thousands).
+//! let fan = hexagon_fan();
+//! let report = search(&fan, VertexId::new(0), Star::Star2, 2, 2, 0.05, 1);
+//! assert_eq!(report.drawn, 2);
+//! println!("{} approaches, {} counterexamples", report.approaches, report.counterexamples());
+//! ```
 
 use crate::energy::{Bounded, EnergySpec, MovedVertex, Normalization, Star};
 use crate::mesh::kernel_polygon;

@@ -17,6 +17,14 @@
 //! counts distinct final energies (relative difference > `distinct_tol`).
 //!
 //! The study is a measurement: nothing here asserts what it finds.
+//!
+//! ```no_run
+//! use hotmesh::study::{run_c14_study, C14StudyOptions};
+//! // Five seeds instead of thirty, no Question 3 (a few seconds in release).
+//! let o = C14StudyOptions { seeds: (1..=5).collect(), q3_seeds: 0, ..C14StudyOptions::default() };
+//! let report = run_c14_study(&o);
+//! println!("{}", report.to_markdown());
+//! ```
 
 use crate::optimize::{hot_loop, IterationRecord, HotLoopOptions, StopReason};
 use crate::energy::{EnergySpec, Normalization, Star};

@@ -1,6 +1,13 @@
 //! Why a study (`paper`, an experiment) stopped: the library's own error types, each step
 //! optionally named by a [`Context`] line, so the CLI can print the chain
 //! ("writing c6_witness.json: No space left on device") without the library depending on anyhow.
+//!
+//! ```
+//! use hotmesh::study::{load_experiment, StudyError};
+//! // An experiment that is neither bundled nor a file is a typed error naming what was asked.
+//! let err: StudyError = load_experiment("no-such-experiment").unwrap_err();
+//! assert!(err.to_string().contains("no-such-experiment"));
+//! ```
 
 use std::error::Error;
 

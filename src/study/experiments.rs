@@ -3,6 +3,16 @@
 //!
 //! Each run writes `OUT/summary.md` (what was computed, the spec, and what differs from the
 //! original program), CSVs with provenance headers, and pictures.
+//!
+//! ```
+//! use hotmesh::study::{list_experiments, load_experiment};
+//! let bundled = list_experiments();
+//! assert!(!bundled.is_empty());
+//! let (name, _title) = &bundled[0];
+//! let spec = load_experiment(name)?;
+//! assert_eq!(&spec.name, name);
+//! # Ok::<(), hotmesh::study::StudyError>(())
+//! ```
 
 use super::claims::fig31::edge_grid;
 use crate::energy::{energies, EnergySpec};

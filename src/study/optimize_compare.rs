@@ -7,6 +7,15 @@
 //! equal vertex count: the moves keep it.
 //!
 //! The goal checks of the report are computed from the rows, never typed in.
+//!
+//! ```no_run
+//! use hotmesh::optimize::study_meshes::StudyMesh;
+//! use hotmesh::study::optimize_compare::{run_compare, CompareOptions};
+//! let o = CompareOptions { meshes: vec![StudyMesh::JitteredGrid], vertices: 500, iters: 20, smooth_iters: 20, ..CompareOptions::default() };
+//! let report = run_compare(&o, &mut |mesh, method| eprintln!("{mesh}: {method}"))?;
+//! println!("{}", report.to_markdown());
+//! # Ok::<(), hotmesh::Failure>(())
+//! ```
 
 use crate::optimize::log::angles;
 use crate::optimize::method::{optimize, Method, MethodOptions, NshStart};

@@ -4,6 +4,14 @@
 //!
 //! The claims and their verdicts are those of the registry [`super::claims::all`] (the tests judge
 //! with the same verdicts); this module only loops over it and draws each claim's files.
+//!
+//! ```no_run
+//! use hotmesh::study::{run_paper, PaperOptions};
+//! // `hotmesh paper --quick --out out/paper`, as a library call.
+//! let report = run_paper(std::path::Path::new("out/paper"), &PaperOptions::quick())?;
+//! assert!(report.all_pass(), "{}", report.to_markdown());
+//! # Ok::<(), hotmesh::study::StudyError>(())
+//! ```
 
 use super::claims::{self, c10, c11, c13, c14, c6, c7, c9, fig31, fig52, Judged, F1, T1};
 use crate::energy::{EnergySpec, Star};

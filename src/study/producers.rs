@@ -3,6 +3,17 @@
 //! output is checked before it is judged: it must cover the same area as its input (a
 //! re-triangulation that filled in a re-entrant corner would change the problem), so such a
 //! mesh is refused, not judged.
+//!
+//! ```
+//! use hotmesh::study::producers::{producer, METHODS};
+//! assert!(METHODS.contains(&"lloyd"));
+//! let lloyd = producer("lloyd", 3)?;
+//! let mesh = hotmesh::dec::unit_square_mesh(6, 0.3, 1);
+//! let produced = (lloyd.run)(&mesh)?;
+//! assert_eq!(produced.n_vertices(), mesh.n_vertices());
+//! assert!(producer("no-such-method", 3).is_err());
+//! # Ok::<(), hotmesh::Error>(())
+//! ```
 
 use super::refinement::Producer;
 use crate::energy::{EnergySpec, Star};

@@ -3,6 +3,16 @@
 //! each weight use (the mesh's weights, or zero weights on the same triangulation), a
 //! refinement study ([`super::refinement`]); the report compares every method with the input at
 //! the same level and states what the numbers say, whichever way they point.
+//!
+//! ```
+//! use hotmesh::generate::Domain;
+//! use hotmesh::study::q4::{run_q4_refinement, Q4RefinementOptions};
+//! use hotmesh::study::{Producer, WeightUse};
+//! // The generated input against itself: every ratio is 1.
+//! let opts = Q4RefinementOptions { domains: vec![Domain::Square], producers: vec![Producer::input()], weights: vec![WeightUse::Weighted], levels: vec![100, 200], seed: 1 };
+//! let report = run_q4_refinement(&opts, &mut |_, _, _| {});
+//! assert!(report.comparisons.iter().all(|c| (c.l2_ratio - 1.0).abs() < 1e-12));
+//! ```
 
 use crate::dec::meshes::Domain;
 use crate::dec::norms::Manufactured;

@@ -9,6 +9,12 @@
 //!
 //! and the report gives both error norms next to both energies of each mesh. Nothing here
 //! decides which mesh wins: the table is the answer.
+//!
+//! ```no_run
+//! use hotmesh::study::{run_q4_study, Q4Mesh, Q4Options};
+//! let o = Q4Options { meshes: vec![Q4Mesh::JitteredGrid { n: 8, jitter: 0.25, seed: 1 }], max_iters: 10, ..Q4Options::default() };
+//! println!("{}", run_q4_study(&o).to_markdown());
+//! ```
 
 use crate::dec::norms::{error_norms, unit_square_mesh, ErrorNorms, Manufactured};
 use crate::dec::poisson::{solve_manufactured, SolverMethod};

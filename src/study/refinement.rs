@@ -8,6 +8,17 @@
 //!
 //! `h = sqrt(area / V)` (`V` the vertices a triangle uses): at equal vertex count an optimized
 //! mesh has the same `h` as its input, so methods compare at equal cost.
+//!
+//! ```
+//! use hotmesh::dec::Manufactured;
+//! use hotmesh::generate::Domain;
+//! use hotmesh::study::{refinement_study, Producer, RefinementOptions, WeightUse};
+//! // sin(πx) sin(πy) on generated meshes of the square: second order in h.
+//! let opts = RefinementOptions { domain: Domain::Square, problem: Manufactured::SinSin, levels: vec![200, 800, 3200], seed: 1, weights: vec![WeightUse::Weighted] };
+//! let reports = refinement_study(&opts, &Producer::input(), &mut |_, _| {});
+//! let order = reports[0].order_l2.expect("three levels solved");
+//! assert!((order - 2.0).abs() < 0.3, "order {order}");
+//! ```
 
 use crate::dec::meshes::{refined_domain, Domain};
 use crate::dec::norms::{error_norms, loglog_slope, ErrorNorms, Manufactured};

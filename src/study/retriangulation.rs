@@ -17,6 +17,15 @@
 //!
 //! Every final mesh is judged by `optimize_compare::judge`, the same function as the
 //! `optimize-study` table.
+//!
+//! ```no_run
+//! use hotmesh::optimize::{study_meshes::StudyMesh, Method};
+//! use hotmesh::study::retriangulation::{run_retriangulation_study, RetriangulationOptions};
+//! let o = RetriangulationOptions { meshes: vec![StudyMesh::JitteredGrid], sizes: vec![1000], methods: vec![Method::Nsh, Method::Lloyd], ..RetriangulationOptions::default() };
+//! let report = run_retriangulation_study(&o)?;
+//! println!("{} runs in {:.1} s", report.runs.len(), report.wall_s);
+//! # Ok::<(), hotmesh::Failure>(())
+//! ```
 
 use super::optimize_compare::{judge, CompareRow};
 use crate::dec::Manufactured;

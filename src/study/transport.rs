@@ -4,6 +4,14 @@
 //! `*σ` is the dual edge: the segment between the weighted circumcenters of the two triangles on
 //! σ (from `w(σ)` to the one circumcenter on a boundary edge). Both circumcenters project onto
 //! the same point `w(σ)` of σ's line (C2), so `*σ ⊥ σ` and `|*σ| = |h_k + h_l|`.
+//!
+//! ```
+//! use hotmesh::study::transport::w2_squared_discrete;
+//! // Two point sets, one shifted by (1, 0): the optimal assignment moves every point by 1.
+//! let a = [[0.0, 0.0], [0.0, 1.0], [2.0, 0.5]];
+//! let b = a.map(|p| [p[0] + 1.0, p[1]]);
+//! assert!((w2_squared_discrete(&a, &b) - 1.0).abs() < 1e-9);
+//! ```
 
 use crate::geometry::triangle_geometry;
 use crate::mesh::{EdgeId, LabeledMesh};

@@ -1,6 +1,14 @@
 //! C10 (\[M\] Thm 6.2) with unequal weights: `t_{1,2}(M(c, y))` has a finite limit as `y → 0` iff
 //! `p_ij(c) = 0`; and the corner search that refutes the statement as written at kernel corners
 //! and confirms the corrected one ([proofs/C10.md](crate::docs::proofs::c10)).
+//!
+//! ```
+//! use hotmesh::study::claims::{c10, Claim, Options};
+//! // Recompute the claim at `paper --quick`'s sizes and judge it.
+//! let judged = c10::CLAIM.judge(&Options::quick());
+//! assert_eq!(judged.id, "C10");
+//! assert!(judged.verdict.pass, "{:?}", judged.verdict.reasons);
+//! ```
 
 use super::{locally_regular, rates, target, Entry, Options, Verdict, F1, T1};
 use crate::landscape::barrier::{corner_search, CornerCase};

@@ -1,6 +1,14 @@
 //! C11 (\[M\] §7): with equal weights HOT-bar ★1 and ★2 blow up everywhere on the kernel boundary;
 //! ★0-bar goes to −∞ inside the kernel edges, and (the correction, [proofs/C11.md](crate::docs::proofs::c11)) not at every
 //! convex corner.
+//!
+//! ```
+//! use hotmesh::study::claims::{c11, Claim, Options};
+//! // Recompute the claim at `paper --quick`'s sizes and judge it.
+//! let judged = c11::CLAIM.judge(&Options::quick());
+//! assert_eq!(judged.id, "C11");
+//! assert!(judged.verdict.pass, "{:?}", judged.verdict.reasons);
+//! ```
 
 use super::{hot_bar, rates, Entry, Options, Verdict};
 use crate::energy::Star;

@@ -1,4 +1,12 @@
 //! C12: HOT-bar is invariant under `x → s x`, `w → s² w`; HOT scales by `s⁴`, exactly.
+//!
+//! ```
+//! use hotmesh::study::claims::{c12, Claim, Options};
+//! // Recompute the claim at `paper --quick`'s sizes and judge it.
+//! let judged = c12::CLAIM.judge(&Options::quick());
+//! assert_eq!(judged.id, "C12");
+//! assert!(judged.verdict.pass, "{:?}", judged.verdict.reasons);
+//! ```
 
 use super::{Entry, Options, Verdict};
 use crate::energy::{EnergySpec, Normalization, Star, VertexLabels};

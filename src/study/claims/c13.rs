@@ -1,6 +1,14 @@
 //! C13 (\[M\] §7's conjecture): formula-based HOT-bar ★1 and ★2 keep a barrier with unequal
 //! weights. The adversarial searches of `barrier_search`: refuted for ★1, and for ★2 (proved,
 //! [proofs/C13.md](crate::docs::proofs::c13)) no counterexample, including exactly at the roots of `p_ij`.
+//!
+//! ```
+//! use hotmesh::study::claims::{c13, Claim, Options};
+//! // Recompute the claim at `paper --quick`'s sizes and judge it.
+//! let judged = c13::CLAIM.judge(&Options::quick());
+//! assert_eq!(judged.id, "C13");
+//! assert!(judged.verdict.pass, "{:?}", judged.verdict.reasons);
+//! ```
 
 use super::{Entry, Options, Verdict};
 use crate::study::barrier_search::{self, convex_fan, hexagon_fan, search, search_p_roots, SearchReport};

@@ -1,5 +1,13 @@
 //! C14 (\[M\] §4, Fig. 4.1 example 1): re-triangulation vs the extrapolated energy on the four-point
 //! configuration ([SPEC §9](crate::docs::spec) "DT vs non-DT").
+//!
+//! ```
+//! use hotmesh::study::claims::{c14, Claim, Options};
+//! // Recompute the claim at `paper --quick`'s sizes and judge it.
+//! let judged = c14::CLAIM.judge(&Options::quick());
+//! assert_eq!(judged.id, "C14");
+//! assert!(judged.verdict.pass, "{:?}", judged.verdict.reasons);
+//! ```
 
 use super::{Entry, Options, Verdict};
 use crate::energy::{energy, EnergySpec, Star};

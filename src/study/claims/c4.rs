@@ -1,4 +1,12 @@
 //! C4: `t_{1,2} ≥ 0` on every labeled abstract triangulation (the proof is in [proofs/](crate::docs::proofs)).
+//!
+//! ```
+//! use hotmesh::study::claims::{c4, Claim, Options};
+//! // Recompute the claim at `paper --quick`'s sizes and judge it.
+//! let judged = c4::CLAIM.judge(&Options::quick());
+//! assert_eq!(judged.id, "C4");
+//! assert!(judged.verdict.pass, "{:?}", judged.verdict.reasons);
+//! ```
 
 use super::{Entry, Options, Verdict, T1};
 use crate::energy::energy;

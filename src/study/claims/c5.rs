@@ -1,5 +1,13 @@
 //! C5: on a regular triangulation `f_{1,2}` and `t_{1,2}` agree edge by edge on interior edges,
 //! and on a boundary edge iff its `h ≥ 0`; the Figure 5.1 mesh's exact values.
+//!
+//! ```
+//! use hotmesh::study::claims::{c5, Claim, Options};
+//! // Recompute the claim at `paper --quick`'s sizes and judge it.
+//! let judged = c5::CLAIM.judge(&Options::quick());
+//! assert_eq!(judged.id, "C5");
+//! assert!(judged.verdict.pass, "{:?}", judged.verdict.reasons);
+//! ```
 
 use super::{Entry, Options, Verdict, F1, T1};
 use crate::energy::{breakdown, energy, HeightCache};

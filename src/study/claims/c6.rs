@@ -1,5 +1,13 @@
 //! C6: `f_{1,2}` is negative on some non-regular labeled triangulations (\[M\] Fig. 3.1); the
 //! witness is found by search and confirmed exactly.
+//!
+//! ```
+//! use hotmesh::study::claims::{c6, Claim, Options};
+//! // Recompute the claim at `paper --quick`'s sizes and judge it.
+//! let judged = c6::CLAIM.judge(&Options::quick());
+//! assert_eq!(judged.id, "C6");
+//! assert!(judged.verdict.pass, "{:?}", judged.verdict.reasons);
+//! ```
 
 use super::{locally_regular, Entry, Options, Verdict, F1};
 use crate::energy::energy;

@@ -1,5 +1,13 @@
 //! C7 (\[M\] Thm 5.1): `h ↦ ★1-HOT(M_D(h, 0))` on `h ∈ (4, 8)` is not convex, and neither is
 //! `f_{1,2}(M(x, y))` inside the kernel; witnesses found by search and confirmed exactly.
+//!
+//! ```
+//! use hotmesh::study::claims::{c7, Claim, Options};
+//! // Recompute the claim at `paper --quick`'s sizes and judge it.
+//! let judged = c7::CLAIM.judge(&Options::quick());
+//! assert_eq!(judged.id, "C7");
+//! assert!(judged.verdict.pass, "{:?}", judged.verdict.reasons);
+//! ```
 
 use super::{Entry, Options, Verdict, F1};
 use crate::landscape::{convexity_probe, Connectivity, ConvexityOptions, ConvexityReport, ConvexityWitness, Lines};

@@ -1,4 +1,12 @@
 //! C8: the kernel of (6,0) in the Figure 5.1 mesh, exactly.
+//!
+//! ```
+//! use hotmesh::study::claims::{c8, Claim, Options};
+//! // Recompute the claim at `paper --quick`'s sizes and judge it.
+//! let judged = c8::CLAIM.judge(&Options::quick());
+//! assert_eq!(judged.id, "C8");
+//! assert!(judged.verdict.pass, "{:?}", judged.verdict.reasons);
+//! ```
 
 use super::{Entry, Options, Verdict};
 use crate::landscape::kernel_report;

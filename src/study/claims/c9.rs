@@ -1,5 +1,13 @@
 //! C9 (\[M\] Thm 6.1): `f_{1,2}` has no barrier on the Figure 5.1 mesh: finite limits toward
 //! (4,0) and (8,0), +∞ toward every other probed point of the kernel boundary.
+//!
+//! ```
+//! use hotmesh::study::claims::{c9, Claim, Options};
+//! // Recompute the claim at `paper --quick`'s sizes and judge it.
+//! let judged = c9::CLAIM.judge(&Options::quick());
+//! assert_eq!(judged.id, "C9");
+//! assert!(judged.verdict.pass, "{:?}", judged.verdict.reasons);
+//! ```
 
 use super::{hot_bar, rates, target, Entry, Options, Verdict, F1, T1};
 use crate::energy::Star;

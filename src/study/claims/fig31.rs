@@ -1,5 +1,13 @@
 //! Figure 3.1 of \[M\] (a picture, judged here on its curve): the edge term `f_{1,2}(σ)` of the
 //! formula family tends to −∞ as the free vertex moves onto σ, the theory term `t_{1,2}(σ)` to +∞.
+//!
+//! ```
+//! use hotmesh::study::claims::{fig31, Claim, Options};
+//! // Recompute the claim at `paper --quick`'s sizes and judge it.
+//! let judged = fig31::CLAIM.judge(&Options::quick());
+//! assert_eq!(judged.id, "Fig 3.1");
+//! assert!(judged.verdict.pass, "{:?}", judged.verdict.reasons);
+//! ```
 
 use super::{Entry, Options, Verdict, F1, T1};
 use crate::energy::{breakdown_with, Bounded, EnergySpec, MovedVertex, Vouching};

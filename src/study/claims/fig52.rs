@@ -2,6 +2,14 @@
 //! triangle over (-1,0)–(1,0) the energy blows up as the apex goes down onto the base's midpoint
 //! (the circumcenter leaves to infinity) and does not grow over an endpoint (the circumcenter
 //! tends to the base's midpoint and the energy to 0).
+//!
+//! ```
+//! use hotmesh::study::claims::{fig52, Claim, Options};
+//! // Recompute the claim at `paper --quick`'s sizes and judge it.
+//! let judged = fig52::CLAIM.judge(&Options::quick());
+//! assert_eq!(judged.id, "Fig 5.2");
+//! assert!(judged.verdict.pass, "{:?}", judged.verdict.reasons);
+//! ```
 
 use super::{Entry, Options, Verdict};
 use crate::energy::{energy, EnergySpec, Star};

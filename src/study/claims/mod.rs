@@ -5,6 +5,17 @@
 //! when it fails) and `markdown(&evidence, opts)` (what was computed, for the report). The
 //! `paper` command loops over [`all`]; the claim tests (`tests/claims_*.rs`) call the same
 //! `verdict` on the same evidence and add their own, stricter checks. One judgement, two users.
+//!
+//! ```
+//! use hotmesh::study::claims::all;
+//! // The registry: every claim once, in the report's order.
+//! let ids: Vec<&str> = all().iter().map(|c| c.id()).collect();
+//! assert!(ids.contains(&"C4") && ids.contains(&"C14"));
+//! let mut unique = ids.clone();
+//! unique.sort();
+//! unique.dedup();
+//! assert_eq!(unique.len(), ids.len());
+//! ```
 
 pub mod c10;
 pub mod c11;
