@@ -33,7 +33,7 @@ use super::moves::MoveOptions;
 use super::retri::Retriangulator;
 use super::sizing::{SharedSizing, SizingField};
 use super::smooth::{smooth, SmoothOptions, Smoother};
-use super::{hot_loop_until, FixedVertices, Goal, Objective, OptimizeError, HotLoopOptions, StopReason};
+use super::{hot_loop_until, Direction, FixedVertices, Goal, Objective, OptimizeError, HotLoopOptions, StopReason};
 use crate::energy::{energy, EnergySpec};
 use crate::mesh::LabeledMesh;
 use serde::Serialize;
@@ -120,6 +120,8 @@ pub struct MethodOptions {
     pub keep_connectivity: bool,
     /// What `dec-error` minimizes (the other methods ignore it).
     pub goal: Goal,
+    /// How `hot`, `nsh` and `dec-error` choose each step's direction (L-BFGS by default).
+    pub direction: Direction,
 }
 
 impl MethodOptions {
@@ -138,6 +140,7 @@ impl MethodOptions {
             moves: MoveOptions::default(),
             keep_connectivity: false,
             goal: Goal::Energy,
+            direction: HotLoopOptions::new(spec).direction,
         }
     }
 
@@ -149,6 +152,7 @@ impl MethodOptions {
         o.fixed = FixedVertices::Boundary;
         o.fix_boundary_weights = true;
         o.retriangulate = !self.keep_connectivity;
+        o.direction = self.direction;
         o.retriangulator = Retriangulator::Domain;
         // The domain re-triangulation rejects folds exactly; the hull test is not the domain.
         o.allow_inversion = false;

@@ -110,6 +110,15 @@ pub enum Direction {
         /// The number of curvature pairs kept.
         memory: usize,
     },
+    /// Truncated Newton: the step solves `H d = −g` by conjugate gradients, at most `max_cg`
+    /// Hessian-vector products, stopped early where the residual is a tenth of `|g|` or the
+    /// curvature is not positive (then the last iterate, or `−g` at the first). The products are
+    /// exact (`grad::hvp`, forward duals over the adjoint) for the plain energy, central
+    /// differences of two gradients for a sizing-weighted or DEC-error objective.
+    NewtonCg {
+        /// The most Hessian-vector products per step.
+        max_cg: usize,
+    },
 }
 
 /// Which vertices keep their positions.
@@ -249,6 +258,8 @@ pub enum StepDirection {
     SteepestDescent,
     /// L-BFGS.
     Lbfgs,
+    /// Truncated Newton (conjugate gradients on `H d = −g`).
+    NewtonCg,
     /// No step: the block is stationary (`gtol`) or no step with sufficient decrease exists.
     None,
 }
@@ -516,6 +527,64 @@ impl Ctx<'_> {
     fn objective(&self, mesh: &LabeledMesh) -> Result<f64, OptimizeError> {
         objective_value(self.opts, mesh)
     }
+    /// `H p` of the objective over `block` at `mesh`: exact for the plain energy, else a central
+    /// difference of two gradients (a sizing-weighted energy or the DEC error has no HVP
+    /// kernel), with the step `√u` of the block's scale along `p`.
+    fn hessian_times(&self, mesh: &LabeledMesh, block: Block, p: &[f64]) -> Result<Vec<f64>, OptimizeError> {
+        let mask = match block {
+            Block::Positions => Some(self.fixed.as_slice()),
+            Block::Weights => self.weight_fixed.as_deref(),
+        };
+        if self.opts.goal == Goal::Energy && self.opts.sizing.is_none() {
+            return Ok(crate::grad::hvp(mesh, &self.opts.spec, p, Self::wrt(block), mask)?.hv);
+        }
+        let pmax = Self::max_change(block, p);
+        if !(pmax > 0.0) {
+            return Ok(vec![0.0; p.len()]);
+        }
+        let eps = f64::EPSILON.sqrt() * self.scale(block) / pmax;
+        let x = Self::values(mesh, block);
+        let at = |sign: f64| {
+            let moved: Vec<f64> = x.iter().zip(p).map(|(xi, pi)| xi + sign * eps * pi).collect();
+            self.grad(&Self::with_values(mesh, block, &moved), block).map(|(_, g)| g)
+        };
+        let (plus, minus) = (at(1.0)?, at(-1.0)?);
+        Ok(plus.iter().zip(&minus).map(|(a, b)| (a - b) / (2.0 * eps)).collect())
+    }
+
+    /// The truncated Newton direction of [`Direction::NewtonCg`]: conjugate gradients on
+    /// `H d = −g`, from `d = 0`.
+    fn newton_direction(&self, mesh: &LabeledMesh, block: Block, g: &[f64], max_cg: usize) -> Result<Vec<f64>, OptimizeError> {
+        let mut d = vec![0.0; g.len()];
+        let mut r: Vec<f64> = g.iter().map(|x| -x).collect();
+        let mut p = r.clone();
+        let mut rr = dot(&r, &r);
+        let stop = 1e-2 * rr; // |r| ≤ |g| / 10
+        for k in 0..max_cg.max(1) {
+            let hp = self.hessian_times(mesh, block, &p)?;
+            let curvature = dot(&p, &hp);
+            if !(curvature > 0.0) || !curvature.is_finite() {
+                // Negative curvature: the model has no minimum along p. Keep what CG has (a
+                // descent direction), or steepest descent before the first step.
+                return Ok(if k == 0 { r } else { d });
+            }
+            let alpha = rr / curvature;
+            for i in 0..d.len() {
+                d[i] += alpha * p[i];
+                r[i] -= alpha * hp[i];
+            }
+            let rr_next = dot(&r, &r);
+            if rr_next <= stop {
+                break;
+            }
+            let beta = rr_next / rr;
+            for i in 0..p.len() {
+                p[i] = r[i] + beta * p[i];
+            }
+            rr = rr_next;
+        }
+        Ok(d)
+    }
     fn hot(&self, mesh: &LabeledMesh) -> f64 {
         energy::<f64>(mesh, &self.opts.yardstick).unwrap_or(f64::NAN)
     }
@@ -643,17 +712,15 @@ fn step(ctx: &Ctx, mesh: &LabeledMesh, block: Block, mem: &mut Memories) -> Resu
     let mut tries = 0;
     while found.is_none() && tries < 2 {
         tries += 1;
+        // A direction whose line search failed is retried once as steepest descent.
+        let direction = if tries > 1 { Direction::SteepestDescent } else { opts.direction };
         let memory = mem.get(block);
-        let mut d = match opts.direction {
-            Direction::Lbfgs { .. } => memory.direction(&g0),
-            Direction::SteepestDescent => g0.iter().map(|x| -x).collect(),
+        let (mut d, mut kind) = match direction {
+            Direction::Lbfgs { .. } if !memory.is_empty() => (memory.direction(&g0), StepDirection::Lbfgs),
+            Direction::NewtonCg { max_cg } => (ctx.newton_direction(mesh, block, &g0, max_cg)?, StepDirection::NewtonCg),
+            _ => (g0.iter().map(|x| -x).collect(), StepDirection::SteepestDescent),
         };
         let mut dphi0 = dot(&g0, &d);
-        let mut kind = if memory.is_empty() || opts.direction == Direction::SteepestDescent {
-            StepDirection::SteepestDescent
-        } else {
-            StepDirection::Lbfgs
-        };
         if !(dphi0 < 0.0) || !dphi0.is_finite() {
             memory.clear();
             d = g0.iter().map(|x| -x).collect();
@@ -666,7 +733,7 @@ fn step(ctx: &Ctx, mesh: &LabeledMesh, block: Block, mem: &mut Memories) -> Resu
         }
         let alpha_max = opts.max_displacement * ctx.scale(block) / dmax;
         let alpha_init = match kind {
-            StepDirection::Lbfgs => 1.0,
+            StepDirection::Lbfgs | StepDirection::NewtonCg => 1.0,
             _ => 0.1 * ctx.scale(block) / dmax,
         }
         .min(alpha_max);
@@ -696,7 +763,6 @@ fn step(ctx: &Ctx, mesh: &LabeledMesh, block: Block, mem: &mut Memories) -> Resu
                 found = Some((trial, s_labels(&x0, &d, p.alpha)));
             }
             None => {
-                // An L-BFGS direction that fails is retried once as steepest descent.
                 memory.clear();
                 if kind == StepDirection::SteepestDescent {
                     break;
@@ -834,7 +900,7 @@ pub fn hot_loop_until(mesh: &LabeledMesh, opts: &HotLoopOptions, observe: &mut O
     };
     let memory = match opts.direction {
         Direction::Lbfgs { memory } => memory,
-        Direction::SteepestDescent => 0,
+        Direction::SteepestDescent | Direction::NewtonCg { .. } => 0,
     };
     let mut mem = Memories { x: Lbfgs::new(memory), w: Lbfgs::new(memory) };
     let initial_energy = ctx.objective(&current)?;

@@ -271,3 +271,43 @@ fn an_observer_can_stop_every_method_between_iterations() {
         assert!(check(&r.mesh).constrained_regular || method == Method::Hot, "{method:?}: {:?}", check(&r.mesh));
     }
 }
+
+/// `--direction newton-cg` (issue 31): on a cold-started `hot` loop with the plain energy (exact
+/// Hessian-vector products), truncated Newton reaches in 12 iterations an energy at least as
+/// low as L-BFGS's after 40, its steps are Newton steps, and the result is a valid constrained
+/// regular mesh. (One mesh: the energy is not convex, and over 27 generated meshes of 300 to
+/// 20,000 vertices Newton ended lower than L-BFGS on 25; on two 300-vertex meshes it found a
+/// minimum up to 0.3% higher.)
+#[test]
+fn newton_cg_converges_in_fewer_iterations_than_lbfgs() {
+    use hotmesh::optimize::Direction;
+    let mesh = hotmesh::generate::generate(&hotmesh::generate::Domain::Disk.into(), 300, 0.3, 2).unwrap();
+    let run = |direction: Direction, iters: usize| {
+        let mut o = MethodOptions::new(Method::Hot, EnergySpec::formula(Star::Star1));
+        o.iters = iters;
+        o.direction = direction;
+        hot_loop(&mesh, &o.loop_options()).unwrap()
+    };
+    let lbfgs = run(Direction::Lbfgs { memory: 7 }, 40);
+    let newton = run(Direction::NewtonCg { max_cg: 20 }, 12);
+    assert!(newton.final_energy <= lbfgs.final_energy, "newton {} > lbfgs {}", newton.final_energy, lbfgs.final_energy);
+    assert!(constrained_regular(&newton.mesh));
+    let kinds: Vec<StepDirection> = newton.history.iter().flat_map(|it| it.steps.iter().map(|s| s.direction)).collect();
+    assert!(kinds.iter().filter(|&&k| k == StepDirection::NewtonCg).count() * 2 >= kinds.len(), "{kinds:?}");
+}
+
+/// With a sizing field the products are differences of gradients; the descent still descends,
+/// keeps the vertex count and the boundary.
+#[test]
+fn newton_cg_with_a_sizing_field_descends() {
+    use hotmesh::optimize::Direction;
+    let mesh = study_mesh(StudyMesh::JitteredGrid, 200, 4).unwrap();
+    let mut o = small(Method::Nsh);
+    o.nsh_start = NshStart::Input;
+    o.direction = Direction::NewtonCg { max_cg: 10 };
+    let r = optimize(&mesh, &o, &mut |_| {}).unwrap();
+    assert!(r.final_energy < r.initial_energy);
+    assert_eq!(r.mesh.n_vertices(), mesh.n_vertices());
+    let fixed = mesh.topology.boundary_vertex_mask();
+    assert!((0..mesh.n_vertices()).filter(|&v| fixed[v]).all(|v| r.mesh.labels.points[v] == mesh.labels.points[v]));
+}

@@ -18,6 +18,14 @@ use serde_json::json;
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
+/// `optimize --direction`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DirectionArg {
+    Lbfgs,
+    NewtonCg,
+    SteepestDescent,
+}
+
 #[derive(Args, Debug, Clone)]
 #[command(after_long_help = "\
 Methods (boundary vertices and weights fixed, the input's boundary edges constrained, vertex \
@@ -89,6 +97,15 @@ pub struct OptimizeArgs {
     /// Let nsh's moves remove a vertex without re-inserting it, when that lowers the energy.
     #[arg(long)]
     pub allow_count_change: bool,
+    /// hot, nsh and dec-error: each step's direction: L-BFGS (memory 7), truncated Newton
+    /// (conjugate gradients on H d = -g, at most --max-cg Hessian-vector products a step; exact
+    /// products for the plain energy, gradient differences with a sizing field or dec-error),
+    /// or steepest descent.
+    #[arg(long, value_enum, default_value = "lbfgs")]
+    pub direction: DirectionArg,
+    /// --direction newton-cg: the most Hessian-vector products per step.
+    #[arg(long, default_value_t = 20, value_name = "K")]
+    pub max_cg: usize,
     /// The per-iteration log as CSV.
     #[arg(long)]
     pub log: Option<PathBuf>,
@@ -216,6 +233,11 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
     }
     o.moves.allow_count_change = a.allow_count_change;
     o.keep_connectivity = a.keep_connectivity;
+    o.direction = match a.direction {
+        DirectionArg::Lbfgs => o.direction,
+        DirectionArg::NewtonCg => hotmesh::optimize::Direction::NewtonCg { max_cg: a.max_cg },
+        DirectionArg::SteepestDescent => hotmesh::optimize::Direction::SteepestDescent,
+    };
     match (a.method, a.problem) {
         (Method::DecError, None) => bail!("--method dec-error needs --problem: the problem whose DEC error is minimized"),
         (Method::DecError, Some(problem)) => o.goal = Goal::DecError(DecErrorGoal { problem, norm: a.error_norm }),
