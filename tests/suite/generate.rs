@@ -108,3 +108,27 @@ fn bad_requests_are_errors() {
     assert!(matches!(generate(&DomainSpec::Named(Domain::Square), 100, 1.5, 0), Err(GenerateError::Jitter(_))));
     assert!(matches!(generate(&DomainSpec::Named(Domain::Square), 100, f64::NAN, 0), Err(GenerateError::Jitter(_))));
 }
+
+/// One domain type (issue 28): a named domain is the same shape for `generate` and for the
+/// refinement studies: the same rings (the disk's as fine as each asks: generate's spacing rule
+/// against the studies' 64-gon floor, every corner on the unit circle), and an area that is
+/// the polygon's.
+#[test]
+fn a_named_domain_is_one_shape_everywhere() {
+    for d in Domain::ALL {
+        for h in [0.05, 0.3] {
+            let generated: Vec<Vec<[f64; 2]>> = d.polygon(h).rings().cloned().collect();
+            let studied = d.study_rings(h);
+            if d == Domain::Disk {
+                for ring in generated.iter().chain(&studied) {
+                    assert!(ring.iter().all(|p| (p[0].hypot(p[1]) - 1.0).abs() < 1e-15));
+                }
+                assert!(studied[0].len() >= 64 && studied[0].len() >= generated[0].len());
+            } else {
+                assert_eq!(generated, studied, "{d}");
+                let polygon_area = d.polygon(h).area();
+                assert!((polygon_area - d.area()).abs() < 1e-12, "{d}: {polygon_area} against {}", d.area());
+            }
+        }
+    }
+}
