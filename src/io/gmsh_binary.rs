@@ -7,9 +7,9 @@
 //! included, is skipped to its `$End` line. Messages name the line of the section they are in
 //! (a binary file has lines only between its sections).
 
-use super::gmsh::{push_element, wrap_up, WeightView};
+use super::gmsh::{push_element, wrap_up, TagIndex, WeightView};
 use super::{IoError, Loc, ParseError, ParseErrorKind, RawMesh};
-use std::collections::{BTreeMap, HashMap};
+use std::collections::BTreeMap;
 use std::path::Path;
 
 struct Cursor<'a> {
@@ -143,7 +143,7 @@ pub(crate) fn read(path: &Path, bytes: &[u8], v41: bool, size_t: usize) -> Resul
         }
     }
     c.end("MeshFormat")?;
-    let mut tag_index: HashMap<i64, usize> = HashMap::new();
+    let mut tag_index = TagIndex::default();
     let mut ignored = BTreeMap::new();
     let mut second_order = None;
     let mut weight_data: Option<WeightView> = None;
@@ -185,8 +185,8 @@ pub(crate) fn read(path: &Path, bytes: &[u8], v41: bool, size_t: usize) -> Resul
     wrap_up(raw, path, &tag_index, second_order, ignored, weight_data)
 }
 
-fn add_node(c: &Cursor, raw: &mut RawMesh, tag_index: &mut HashMap<i64, usize>, tag: i64, p: [f64; 3], line: usize) -> Result<(), IoError> {
-    if tag_index.insert(tag, raw.points.len()).is_some() {
+fn add_node(c: &Cursor, raw: &mut RawMesh, tag_index: &mut TagIndex, tag: i64, p: [f64; 3], line: usize) -> Result<(), IoError> {
+    if !tag_index.insert(tag, raw.points.len()) {
         return Err(c.err(ParseErrorKind::Malformed { expected: "a new node tag".into(), found: format!("tag {tag} again") }));
     }
     raw.note_z(p[2], line);
@@ -195,7 +195,7 @@ fn add_node(c: &Cursor, raw: &mut RawMesh, tag_index: &mut HashMap<i64, usize>, 
     Ok(())
 }
 
-fn read_nodes(c: &mut Cursor, raw: &mut RawMesh, tag_index: &mut HashMap<i64, usize>, v41: bool) -> Result<(), IoError> {
+fn read_nodes(c: &mut Cursor, raw: &mut RawMesh, tag_index: &mut TagIndex, v41: bool) -> Result<(), IoError> {
     let line = c.line();
     let xyz = |c: &mut Cursor| -> Result<[f64; 3], IoError> {
         Ok([c.f64("the x coordinate")?, c.f64("the y coordinate")?, c.f64("the z coordinate")?])
@@ -238,7 +238,7 @@ fn read_nodes(c: &mut Cursor, raw: &mut RawMesh, tag_index: &mut HashMap<i64, us
 fn read_elements(
     c: &mut Cursor,
     raw: &mut RawMesh,
-    tag_index: &HashMap<i64, usize>,
+    tag_index: &TagIndex,
     ignored: &mut BTreeMap<i64, (usize, usize)>,
     second_order: &mut Option<(usize, usize)>,
     v41: bool,
