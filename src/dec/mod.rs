@@ -40,6 +40,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 #[cfg(feature = "solver")]
+pub mod certify;
 pub mod dec_error;
 #[cfg(feature = "solver")]
 pub mod expr;
@@ -68,7 +69,7 @@ pub use dec_error::{dec_error, dec_error_gradient, DecErrorGoal, DecErrorGradien
 pub use operators::{apply_laplacian, d0, interior_vertices, laplacian};
 #[cfg(feature = "solver")]
 pub use poisson::{
-    dirichlet_system, solve_dirichlet, solve_manufactured, solve_system, DirichletSystem, PoissonSolution,
+    dirichlet_system, solve_dirichlet, solve_manufactured, solve_system, solve_system_keeping_factor, DirichletSystem, PoissonSolution,
     SolverMethod,
 };
 #[cfg(feature = "solver")]
@@ -133,6 +134,15 @@ pub enum DecError {
         problem: String,
         /// A triangle where it fails.
         triangle: usize,
+        /// Why.
+        why: String,
+    },
+    /// A number that cannot be vouched for: the solve's rigorous bound failed at a vertex
+    /// ([`certify`]).
+    #[error("cannot vouch for the solution at vertex {vertex}: {why}")]
+    Unvouched {
+        /// The vertex where the certificate failed.
+        vertex: usize,
         /// Why.
         why: String,
     },

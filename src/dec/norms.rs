@@ -14,6 +14,7 @@ use super::poisson::solve_manufactured;
 use super::stars::{hodge_stars, HodgeStars};
 use super::DecError;
 use crate::mesh::LabeledMesh;
+use crate::scalar::Scalar;
 use rand::rngs::ChaCha8Rng;
 use rand::{RngExt, SeedableRng};
 use serde::Serialize;
@@ -286,6 +287,33 @@ pub struct ErrorNorms {
 /// The error `e_v = u_h(v) − u(v)` of the DEC solution `u_h` against `problem`'s `u`, in the
 /// norms of [`ErrorNorms`].
 pub fn error_norms(mesh: &LabeledMesh, stars: &HodgeStars<f64>, u_h: &[f64], problem: impl Solution) -> ErrorNorms {
+    let mut max = 0.0f64;
+    let sums = norm_sums(mesh, &stars.star0, u_h, &problem, |e: &f64| max = max.max(e.abs()));
+    ErrorNorms {
+        l2: (sums.nonpositive_star0_interior == 0 && sums.weighted >= 0.0).then(|| sums.weighted.sqrt()),
+        l2_abs: sums.abs_weighted.sqrt(),
+        max,
+        l2_field: sums.field.sqrt(),
+        nonpositive_star0_interior: sums.nonpositive_star0_interior,
+    }
+}
+
+/// The sums whose square roots are the [`ErrorNorms`], in any scalar: `f64` for the norms,
+/// [`Bounded`](crate::energy::Bounded) for their rigorous bounds ([`super::certify`]), by the
+/// same operations in the same order (so the same values).
+pub(crate) struct NormSums<S> {
+    /// `Σ_v ⋆0(v) e_v²`.
+    pub weighted: S,
+    /// `Σ_v |⋆0(v)| e_v²`.
+    pub abs_weighted: S,
+    /// `∫_Ω (Π u_h − u)²` by [`field_l2_squared`]'s rule.
+    pub field: S,
+    /// Interior vertices whose `⋆0 > 0` is not certain.
+    pub nonpositive_star0_interior: usize,
+}
+
+/// [`NormSums`] of `u_h` (one value per vertex), calling `each_error` with every `e_v`.
+pub(crate) fn norm_sums<S: Scalar>(mesh: &LabeledMesh, star0: &[S], u_h: &[S], problem: &impl Solution, mut each_error: impl FnMut(&S)) -> NormSums<S> {
     let boundary = mesh.topology.boundary_vertex_mask();
     let mut referenced = vec![false; mesh.n_vertices()];
     for tri in mesh.topology.triangles() {
@@ -293,27 +321,21 @@ pub fn error_norms(mesh: &LabeledMesh, stars: &HodgeStars<f64>, u_h: &[f64], pro
             referenced[v.index()] = true;
         }
     }
-    let (mut s, mut s_abs, mut max, mut bad) = (0.0, 0.0, 0.0f64, 0usize);
+    let (mut weighted, mut abs_weighted, mut bad) = (S::zero(), S::zero(), 0usize);
     for (v, p) in mesh.labels.points.iter().enumerate() {
         if !referenced[v] {
             continue; // a hidden vertex carries no value
         }
-        let e = u_h[v] - problem.u(*p);
-        let a = stars.star0[v];
-        if !boundary[v] && !(a > 0.0) {
+        let e = u_h[v].clone() - S::from_f64(problem.u(*p));
+        let a = &star0[v];
+        if !boundary[v] && !(a.sign() == std::cmp::Ordering::Greater && a.sign_is_certain()) {
             bad += 1;
         }
-        s += a * e * e;
-        s_abs += a.abs() * e * e;
-        max = max.max(e.abs());
+        weighted = weighted + a.clone() * e.clone() * e.clone();
+        abs_weighted = abs_weighted + a.abs_value() * e.clone() * e.clone();
+        each_error(&e);
     }
-    ErrorNorms {
-        l2: (bad == 0 && s >= 0.0).then(|| s.sqrt()),
-        l2_abs: s_abs.sqrt(),
-        max,
-        l2_field: field_l2_squared(mesh, u_h, problem).sqrt(),
-        nonpositive_star0_interior: bad,
-    }
+    NormSums { weighted, abs_weighted, field: field_sum(mesh, u_h, problem), nonpositive_star0_interior: bad }
 }
 
 /// Radon's 7-point rule, exact for degree 5 on a triangle: barycentric coordinates and weights
@@ -367,12 +389,29 @@ fn field_triangle(p: [[f64; 2]; 3], u: [f64; 3], problem: &impl Solution, bounda
 }
 
 /// `∫_Ω (Π u_h − u)²`: the squared L2 norm of the piecewise-linear interpolant's error, Radon's
-/// degree-5 rule in each triangle, summed in triangle order.
+/// degree-5 rule in each triangle (its f64 nodes and weights, `u` evaluated in f64 at the f64
+/// quadrature points), summed in triangle order.
 pub fn field_l2_squared(mesh: &LabeledMesh, u_nodal: &[f64], problem: impl Solution) -> f64 {
-    mesh.topology.triangles().iter().map(|t| {
+    field_sum(mesh, u_nodal, &problem)
+}
+
+/// [`field_l2_squared`] in any scalar (the nodal values in it; the quadrature points and `u`
+/// there are f64 data). The same operations as [`field_triangle`]'s value.
+fn field_sum<S: Scalar>(mesh: &LabeledMesh, u_nodal: &[S], problem: &impl Solution) -> S {
+    let rule = radon7();
+    mesh.topology.triangles().iter().fold(S::zero(), |sum, t| {
         let p = t.map(|v| mesh.labels.points[v.index()]);
-        field_triangle(p, t.map(|v| u_nodal[v.index()]), &problem, [false; 3]).0
-    }).sum()
+        let c = |k: usize, axis: usize| S::from_f64(p[k][axis]);
+        let a2 = (c(1, 0) - c(0, 0)) * (c(2, 1) - c(0, 1)) - (c(1, 1) - c(0, 1)) * (c(2, 0) - c(0, 0));
+        let area = S::from_f64(0.5) * a2.abs_value();
+        let u = t.map(|v| &u_nodal[v.index()]);
+        let e = rule.iter().fold(S::zero(), |e, (l, w)| {
+            let y = [0, 1].map(|c| l[0] * p[0][c] + l[1] * p[1][c] + l[2] * p[2][c]);
+            let r = S::from_f64(l[0]) * u[0].clone() + S::from_f64(l[1]) * u[1].clone() + S::from_f64(l[2]) * u[2].clone() - S::from_f64(problem.u(y));
+            e + S::from_f64(*w) * r.clone() * r
+        });
+        sum + area * e
+    })
 }
 
 /// The derivatives of [`field_l2_squared`] by every nodal value and (explicitly) every

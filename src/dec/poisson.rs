@@ -27,7 +27,7 @@ use super::norms::Solution;
 use super::stars::HodgeStars;
 use super::DecError;
 use crate::mesh::LabeledMesh;
-use super::solver::{Backend, BackendError, FillOrdering, SpdMatrix, Stage};
+use super::solver::{Backend, BackendError, Factor, FillOrdering, SpdMatrix, Stage};
 use serde::Serialize;
 
 /// The largest relative residual a returned solution may have.
@@ -160,10 +160,17 @@ pub fn dirichlet_system(mesh: &LabeledMesh, stars: &HodgeStars<f64>, f: &[f64], 
 /// Solves an assembled system: `backend` first (faer's Cholesky in [`solve_dirichlet`]); a
 /// Cholesky that finds the matrix indefinite hands over to Jacobi CG. The residual is checked.
 pub fn solve_system(sys: &DirichletSystem, backend: Backend) -> Result<PoissonSolution, DecError> {
-    let (raw, method) = match sys.matrix.solve(&sys.rhs, backend) {
-        Ok(raw) => (raw, backend),
+    Ok(solve_system_keeping_factor(sys, backend)?.0)
+}
+
+/// [`solve_system`], and the Cholesky factor when there is one (for [`super::certify`]'s
+/// right-hand sides).
+pub fn solve_system_keeping_factor(sys: &DirichletSystem, backend: Backend) -> Result<(PoissonSolution, Option<Factor>), DecError> {
+    let (raw, factor, method) = match sys.matrix.solve_keeping_factor(&sys.rhs, backend) {
+        Ok((raw, factor)) => (raw, factor, backend),
         Err(BackendError::NotPositiveDefinite) => (
             sys.matrix.solve(&sys.rhs, Backend::JacobiCg).expect("CG always returns an iterate"),
+            None,
             Backend::JacobiCg,
         ),
         Err(BackendError::Other(msg)) => return Err(DecError::Solver(msg)),
@@ -183,7 +190,7 @@ pub fn solve_system(sys: &DirichletSystem, backend: Backend) -> Result<PoissonSo
     for (k, &v) in sys.interior.iter().enumerate() {
         u[v] = raw.x[k];
     }
-    Ok(PoissonSolution {
+    let solution = PoissonSolution {
         u,
         method: match method {
             Backend::JacobiCg => SolverMethod::ConjugateGradient,
@@ -197,7 +204,8 @@ pub fn solve_system(sys: &DirichletSystem, backend: Backend) -> Result<PoissonSo
         nonpositive_star1: sys.nonpositive_star1,
         n_interior: sys.interior.len(),
         stages,
-    })
+    };
+    Ok((solution, factor))
 }
 
 /// Solves the Dirichlet problem with per-vertex `f` and `g` (only `g` on boundary vertices

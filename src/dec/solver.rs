@@ -232,6 +232,11 @@ impl SpdMatrix {
         Graph::from_lower(self.n(), self.lower.col_ptr(), self.lower.row_idx())
     }
 
+    /// The unknowns' points, when the matrix has them (for nested dissection).
+    pub fn points(&self) -> Option<&[[f64; 2]]> {
+        self.points.as_deref()
+    }
+
     /// The order of the matrix.
     pub fn n(&self) -> usize {
         self.lower.nrows()
@@ -315,34 +320,44 @@ impl SpdMatrix {
 
     /// Solves `A x = b` with `backend`. The residual is not checked here.
     pub fn solve(&self, b: &[f64], backend: Backend) -> Result<RawSolve, BackendError> {
+        Ok(self.solve_keeping_factor(b, backend)?.0)
+    }
+
+    /// [`SpdMatrix::solve`], and faer's factorization when `backend` made one, so that more
+    /// right-hand sides (a rigorous bound's, an adjoint's) cost two triangular solves each.
+    pub fn solve_keeping_factor(&self, b: &[f64], backend: Backend) -> Result<(RawSolve, Option<Factor>), BackendError> {
         assert_eq!(b.len(), self.n());
-        match backend {
-            Backend::FaerLlt => self.solve_faer(b),
+        let raw = match backend {
+            Backend::FaerLlt => {
+                let (raw, factor) = self.solve_faer(b)?;
+                return Ok((raw, Some(factor)));
+            }
             Backend::NalgebraCholesky => {
                 let chol = nalgebra_sparse::factorization::CscCholesky::factor(&self.to_nalgebra())
                     .map_err(|_| BackendError::NotPositiveDefinite)?;
                 let factor_nnz = chol.l().nnz();
                 let x = chol.solve(&nalgebra::DVector::from_column_slice(b));
-                Ok(RawSolve {
+                RawSolve {
                     x: x.column(0).iter().copied().collect(),
                     iterations: None,
                     factor_nnz: Some(factor_nnz),
                     ordering: None,
                     stages: Vec::new(),
-                })
+                }
             }
             Backend::JacobiCg => {
                 let mut stages = Vec::new();
                 let (x, it) = Stage::timed(&mut stages, "conjugate gradients", || self.jacobi_cg(b, 20 * self.n() + 100));
-                Ok(RawSolve {
+                RawSolve {
                     x,
                     iterations: Some(it),
                     factor_nnz: None,
                     ordering: None,
                     stages,
-                })
+                }
             }
-        }
+        };
+        Ok((raw, None))
     }
 
     /// The symbolic factorization (the fill pattern) under `ordering`, with the exact entry
@@ -408,19 +423,20 @@ impl SpdMatrix {
         Ok(Factor { symbolic, values, ordering, factor_nnz, stages })
     }
 
-    fn solve_faer(&self, b: &[f64]) -> Result<RawSolve, BackendError> {
-        let factor = self.factor()?;
+    fn solve_faer(&self, b: &[f64]) -> Result<(RawSolve, Factor), BackendError> {
+        let mut factor = self.factor()?;
         let solve_start = Instant::now();
         let x = factor.solve(b)?;
-        let Factor { ordering, factor_nnz, mut stages, .. } = factor;
+        let mut stages = std::mem::take(&mut factor.stages);
         stages.push(Stage { name: "triangular solves", seconds: solve_start.elapsed().as_secs_f64() });
-        Ok(RawSolve {
+        let raw = RawSolve {
             x,
             iterations: None,
-            factor_nnz: Some(factor_nnz),
-            ordering: Some(ordering),
+            factor_nnz: Some(factor.factor_nnz),
+            ordering: Some(factor.ordering),
             stages,
-        })
+        };
+        Ok((raw, factor))
     }
 
     /// Jacobi-preconditioned CG from zero. Stops at relative residual [`CG_TARGET`], after

@@ -2,7 +2,7 @@
 
 use super::commands::{Session, provenance};
 use hotmesh::dec::expr::Expr;
-use hotmesh::dec::{dirichlet_system, finite_hodge_stars, solve_system, Backend, Domain, Manufactured, Problem, Solution, Stage, StarSummary};
+use hotmesh::dec::{certify, dirichlet_system, finite_hodge_stars, solve_system_keeping_factor, Backend, Domain, Manufactured, Problem, Solution, Stage, StarSummary};
 use hotmesh::study::{producers, refinement_study, RefinementOptions, RefinementReport, WeightUse};
 use hotmesh::io::{Field, FieldLocation};
 use hotmesh::mesh::LabeledMesh;
@@ -101,23 +101,45 @@ pub fn cmd_poisson(session: &Session, a: &PoissonArgs) -> Result<()> {
     problem.check_fits(m).with_context(|| format!("{}: {}", path.display(), if a.exact.is_some() { "--exact" } else { "--problem" }))?;
     let stars = Stage::timed(&mut stages, "Hodge stars", || finite_hodge_stars(m)).with_context(|| format!("{}: Hodge stars", path.display()))?;
     let points = &m.labels.points;
+    let f: Vec<f64> = points.iter().map(|p| problem.f(*p)).collect();
     let sys = Stage::timed(&mut stages, "assembly", || {
-        let f: Vec<f64> = points.iter().map(|p| problem.f(*p)).collect();
         let g: Vec<f64> = points.iter().map(|p| problem.u(*p)).collect();
         dirichlet_system(m, &stars, &f, &g)
     })
     .with_context(|| format!("{}: Poisson assembly", path.display()))?;
-    let sol = solve_system(&sys, Backend::FaerLlt).with_context(|| format!("{}: Poisson solve", path.display()))?;
+    let (sol, factor) = solve_system_keeping_factor(&sys, Backend::FaerLlt).with_context(|| format!("{}: Poisson solve", path.display()))?;
     stages.extend(sol.stages.iter().cloned());
     let err = Stage::timed(&mut stages, "error norms", || hotmesh::dec::error_norms(m, &stars, &sol.u, &problem));
+    // Every printed norm is vouched for by a rigorous bound, or the command refuses (exit 3).
+    let bounded = Stage::timed(&mut stages, "bounded stars", || certify::bounded_stars(m)).with_context(|| format!("{}: Hodge stars", path.display()))?;
+    let solve_bound = Stage::timed(&mut stages, "solve bound", || certify::bound_solution(m, &bounded, &sys, &f, &sol.u, factor.as_ref()))
+        .with_context(|| format!("{}: {}", path.display(), problem.describe()))?;
+    let bounds = Stage::timed(&mut stages, "norm bounds", || certify::vouched_norms(m, &bounded, &sol.u, &solve_bound, &problem, &err));
+    // l2 is printed only where its definition (every interior ⋆0 > 0) is certain.
+    let l2 = err.l2.filter(|_| bounds.l2.is_finite());
+    for (name, b) in [("|⋆0|-L2", bounds.l2_abs), ("max", bounds.max), ("field L2", bounds.l2_field)] {
+        if !b.is_finite() {
+            return Err(anyhow::Error::new(hotmesh::dec::DecError::Unvouched { vertex: 0, why: format!("the {name} error's bound is not finite") }))
+                .with_context(|| path.display().to_string());
+        }
+    }
     let summary = StarSummary::new(m, &stars);
     if a.json {
         let obj = json!({
             "problem": problem.describe(),
-            "l2": err.l2,
+            "l2": l2,
             "l2_abs": err.l2_abs,
             "l2_field": err.l2_field,
             "max": err.max,
+            "bounds": {
+                "l2": l2.map(|_| bounds.l2),
+                "l2_abs": bounds.l2_abs,
+                "l2_field": bounds.l2_field,
+                "max": bounds.max,
+                "solution_max": solve_bound.max,
+                "by": solve_bound.by,
+                "what": "rigorous bounds on |printed − exact|: exact = the DEC solution of the f64 mesh in exact arithmetic, with f, g and u as evaluated in f64 at the vertices (and at the quadrature points for l2_field)",
+            },
             "solver": format!("{:?}", sol.method),
             "backend": sol.backend,
             "ordering": sol.ordering,
@@ -134,24 +156,38 @@ pub fn cmd_poisson(session: &Session, a: &PoissonArgs) -> Result<()> {
         });
         println!("{}", serde_json::to_string_pretty(&obj)?);
     } else {
-        let l2 = err.l2.map_or("undefined (some interior ⋆0 ≤ 0)".to_string(), |v| format!("{v:.3e}"));
+        let l2 = match (err.l2, l2) {
+            (_, Some(v)) => vouched(v, bounds.l2),
+            (Some(_), None) => "undecided (the sign of some interior ⋆0 is not certain)".to_string(),
+            (None, None) => "undefined (some interior ⋆0 ≤ 0)".to_string(),
+        };
         println!(
-            "{} on {} ({} interior vertices): L2 error {l2}, |⋆0|-L2 {:.3e}, max {:.3e}, field L2 (interpolant, over the domain) {:.3e}",
-            problem.describe(), loaded.source, sol.n_interior, err.l2_abs, err.max, err.l2_field
+            "{} on {} ({} interior vertices): L2 error {l2}, |⋆0|-L2 {}, max {}, field L2 (interpolant, 7-point rule) {}",
+            problem.describe(), loaded.source, sol.n_interior, vouched(err.l2_abs, bounds.l2_abs), vouched(err.max, bounds.max), vouched(err.l2_field, bounds.l2_field)
         );
         let fill = match (sol.factor_nnz, sol.ordering) {
             (Some(nnz), Some(o)) => format!(", nnz(L) {nnz} ({o:?} order)"),
             _ => String::new(),
         };
         println!(
-            "  solver {:?} ({:?}){fill}, residual {:.1e} (checked), {} edges with ⋆1 ≤ 0",
-            sol.method, sol.backend, sol.residual, sol.nonpositive_star1
+            "  solver {:?} ({:?}){fill}, residual {:.1e} (checked), {} edges with ⋆1 ≤ 0; the solution is within {} of the exact DEC solution at every vertex (an H-matrix certificate)",
+            sol.method, sol.backend, sol.residual, sol.nonpositive_star1, hotmesh::energy::rounded_up(solve_bound.max, 1)
         );
         for n in summary.notes.iter().skip(1) {
             println!("  note: {n}");
         }
     }
     Ok(())
+}
+
+/// `value` with its rigorous bound, `3.993e-4 (±2.1e-17)`; a bound that reaches the value's
+/// size says only what is certain: `≤ 1.3e-13`.
+fn vouched(value: f64, bound: f64) -> String {
+    if bound < 0.5 * value.abs() {
+        format!("{value:.3e} (±{})", hotmesh::energy::rounded_up(bound, 1))
+    } else {
+        format!("≤ {}", hotmesh::energy::rounded_up(value.abs() + bound, 1))
+    }
 }
 
 /// The vertex count of each refinement level, `base · factor^k`, refused (exit 2) when the

@@ -53,9 +53,17 @@ pub const EXIT_UNVOUCHED: u8 = 3;
 /// Exit code of bad input, usage and write errors.
 pub const EXIT_ERROR: u8 = 2;
 
+/// Whether an error is a refused number: an energy the precision cannot vouch for, or a DEC
+/// solve whose rigorous bound failed.
+pub fn is_refusal(e: &anyhow::Error) -> bool {
+    e.chain().any(|c| {
+        c.is::<hotmesh::energy::Unvouched>() || matches!(c.downcast_ref::<hotmesh::dec::DecError>(), Some(hotmesh::dec::DecError::Unvouched { .. }))
+    })
+}
+
 /// The exit code for a command's error.
 pub fn exit_code(e: &anyhow::Error) -> u8 {
-    if e.chain().any(|c| c.is::<hotmesh::energy::Unvouched>()) {
+    if is_refusal(e) {
         EXIT_UNVOUCHED
     } else {
         EXIT_ERROR
@@ -151,7 +159,7 @@ pub fn write_atomic<T>(path: &Path, write: impl FnOnce(&Path) -> Result<T>) -> R
 /// the path the user named (the temporary files are gone by then). A refused number keeps its
 /// type, for its exit code.
 fn naming_the_target(e: anyhow::Error, temps: &[PathBuf], targets: &[PathBuf]) -> anyhow::Error {
-    if e.chain().any(|c| c.is::<hotmesh::energy::Unvouched>()) {
+    if is_refusal(&e) {
         return e;
     }
     let mut message = format!("{e:#}");

@@ -852,3 +852,67 @@ fn grad_compare_computes_the_exact_reference_once_in_full_sampled_or_not_at_all(
         assert!(r.stderr.contains("expected auto, full, none or sample:N"), "{bad}: {}", r.stderr);
     }
 }
+
+/// The 6×6-cell grid of the unit square (each cell cut along its diagonal) with weights
+/// `scale · h² · sin(7 v)` at vertex `v`: ⋆1 turns negative on more interior edges as `scale`
+/// grows.
+fn weighted_grid_json(scale: f64) -> String {
+    let n = 6;
+    let h = 1.0 / n as f64;
+    let mut points = Vec::new();
+    let mut weights = Vec::new();
+    for j in 0..=n {
+        for i in 0..=n {
+            let v = points.len();
+            points.push(format!("[{:?}, {:?}]", i as f64 * h, j as f64 * h));
+            weights.push(format!("{:?}", scale * h * h * (7.0 * v as f64).sin()));
+        }
+    }
+    let id = |i: usize, j: usize| j * (n + 1) + i;
+    let mut triangles = Vec::new();
+    for j in 0..n {
+        for i in 0..n {
+            triangles.push(format!("[{}, {}, {}]", id(i, j), id(i + 1, j), id(i + 1, j + 1)));
+            triangles.push(format!("[{}, {}, {}]", id(i, j), id(i + 1, j + 1), id(i, j + 1)));
+        }
+    }
+    format!(r#"{{"points": [{}], "weights": [{}], "triangles": [{}]}}"#, points.join(", "), weights.join(", "), triangles.join(", "))
+}
+
+/// Issue 27: `poisson` printed its error norms without a bound. Each norm now carries a
+/// rigorous bound (an H-matrix certificate of the solve, the norms in bounded arithmetic); where
+/// the certificate fails, it refuses with exit 3 naming the vertex.
+#[test]
+fn poisson_vouches_for_its_norms_or_refuses() {
+    let dir = tempfile::tempdir().unwrap();
+    let plain = write(dir.path(), "plain.json", &weighted_grid_json(0.0));
+    let v = json(&run(&["poisson", p(&plain), "--json"]));
+    for key in ["l2", "l2_abs", "max", "l2_field"] {
+        let (value, bound) = (v[key].as_f64().unwrap(), v["bounds"][key].as_f64().unwrap());
+        assert!(bound > 0.0 && bound < 1e-10 * value, "{key}: {value:e} ± {bound:e}");
+    }
+    let text = run(&["poisson", p(&plain)]);
+    assert!(text.stdout.contains("(±"), "{}", text.stdout);
+    // Growing weights: vouched, until the certificate fails and the command refuses.
+    let mut refused_at = None;
+    for k in 0..24 {
+        let scale = 0.25 * 1.5f64.powi(k);
+        let mesh = write(dir.path(), &format!("w{k}.json"), &weighted_grid_json(scale));
+        let r = run(&["poisson", p(&mesh), "--json"]);
+        no_panic(&r);
+        match r.code {
+            Some(0) => {
+                let v: Value = serde_json::from_str(&r.stdout).unwrap();
+                assert!(v["bounds"]["max"].as_f64().unwrap().is_finite());
+            }
+            Some(3) => {
+                assert!(r.stderr.contains("cannot vouch for the solution at vertex"), "{}", r.stderr);
+                assert!(r.stdout.is_empty(), "a refused run printed: {}", r.stdout);
+                refused_at = Some(scale);
+                break;
+            }
+            other => panic!("scale {scale}: exit {other:?}: {}", r.stderr),
+        }
+    }
+    assert!(refused_at.is_some(), "no weight scale made the certificate fail");
+}
