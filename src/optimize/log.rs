@@ -63,6 +63,42 @@ pub struct IterRow {
     pub vertices: usize,
     /// Seconds since the method started.
     pub wall_s: f64,
+    /// A rigorous bound on `|after − E*(M'')|`, `E*` the exact energy of the iteration's mesh
+    /// ([`energy_bound`]); `None` where the objective has no bounded evaluation (a sizing-weighted
+    /// energy, the DEC error). `energy` is the previous row's `after`, so it has that row's bound.
+    pub after_bound: Option<f64>,
+}
+
+/// A rigorous bound on `|value − E*(mesh)|`: `value` is what the optimizer computed (its
+/// gradient pass's sum), `E*` the exact objective: the energy `spec`, or with `density` the
+/// sizing-weighted `Σ_Δ ρ(c_Δ) E_Δ`, `ρ` taken as the f64 data it is at the f64 centroid
+/// `c_Δ`. The objective is summed again in [`Bounded`](crate::energy::Bounded) arithmetic from
+/// the f64 bounded evaluation's per-triangle values and bounds; the bound is that sum's bound
+/// plus the distance between the two f64 values. `None` when the evaluation fails or bounds
+/// nothing.
+pub fn energy_bound(mesh: &LabeledMesh, spec: &crate::energy::EnergySpec, density: Option<&dyn Fn([f64; 2]) -> f64>, value: f64) -> Option<f64> {
+    use crate::energy::Bounded;
+    use crate::scalar::Scalar;
+    let evaluated = crate::energy::evaluate(mesh, spec, crate::energy::Precision::F64).ok()?;
+    let (computed, bound) = match density {
+        None => (evaluated.value, evaluated.error_bound),
+        Some(rho) => {
+            if evaluated.per_triangle.len() != mesh.topology.n_triangles() {
+                return None;
+            }
+            let sum = mesh.topology.triangle_ids().zip(evaluated.per_triangle.iter().zip(&evaluated.per_triangle_bound)).fold(
+                Bounded::<f64>::zero(),
+                |sum, (t, (&value, &bound))| {
+                    let p = mesh.topology.triangle(t).map(|v| mesh.point(v));
+                    let centroid = [0, 1].map(|c| (p[0][c] + p[1][c] + p[2][c]) / 3.0);
+                    sum + Bounded::from_f64(rho(centroid)) * Bounded { value, bound }
+                },
+            );
+            (sum.value, sum.f64_error_bound())
+        }
+    };
+    let bound = (bound + (value - computed).abs()).next_up();
+    bound.is_finite().then_some(bound)
 }
 
 /// Smallest and largest interior angle in degrees, and the number of clockwise or flat
@@ -115,7 +151,7 @@ pub fn angles(mesh: &LabeledMesh) -> (f64, f64, usize) {
 }
 
 /// The columns of [`to_csv`].
-pub const CSV_HEADER: &str = "stage,iter,energy,trial,after,flips,collapses,removals,insertions,step_x,step_w,search,grad_norm,max_move,min_angle_deg,max_angle_deg,inverted,hidden,vertices,wall_s";
+pub const CSV_HEADER: &str = "stage,iter,energy,trial,after,flips,collapses,removals,insertions,step_x,step_w,search,grad_norm,max_move,min_angle_deg,max_angle_deg,inverted,hidden,vertices,wall_s,after_bound";
 
 /// The rows as CSV with [`CSV_HEADER`], numbers in full precision.
 pub fn to_csv(rows: &[IterRow]) -> String {
@@ -124,7 +160,7 @@ pub fn to_csv(rows: &[IterRow]) -> String {
     for r in rows {
         let _ = writeln!(
             s,
-            "{},{},{:e},{:e},{:e},{},{},{},{},{:e},{:e},{},{:e},{:e},{},{},{},{},{},{}",
+            "{},{},{:e},{:e},{:e},{},{},{},{},{:e},{:e},{},{:e},{:e},{},{},{},{},{},{},{}",
             r.stage,
             r.iter,
             r.energy,
@@ -144,7 +180,8 @@ pub fn to_csv(rows: &[IterRow]) -> String {
             r.inverted,
             r.hidden,
             r.vertices,
-            r.wall_s
+            r.wall_s,
+            r.after_bound.map_or(String::new(), |b| format!("{b:e}"))
         );
     }
     s

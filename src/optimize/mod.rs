@@ -936,7 +936,13 @@ pub fn hot_loop_until(mesh: &LabeledMesh, opts: &HotLoopOptions, observe: &mut O
         };
         let stationary = steps.iter().all(|s| s.direction == StepDirection::None && s.evals == 0);
         let stuck = steps.iter().all(|s| s.direction == StepDirection::None);
-        let row = iteration_row(iter, &steps, move_report.as_ref(), &current, energy_start, energy_end, ctx.ell, start);
+        let mut row = iteration_row(iter, &steps, move_report.as_ref(), &current, energy_start, energy_end, ctx.ell, start);
+        // The energy, plain or sizing-weighted, has a bounded evaluation; the DEC error has
+        // none, so its rows carry no bound.
+        if opts.goal == Goal::Energy {
+            let density = opts.sizing.as_ref().map(|field| move |p: [f64; 2]| field.0.relative_density_and_gradient(p).0);
+            row.after_bound = log::energy_bound(&current, &opts.spec, density.as_ref().map(|d| d as &dyn Fn([f64; 2]) -> f64), energy_end);
+        }
         let interrupted = observe(&row).is_break();
         let moved_something = move_report.as_ref().is_some_and(|r| r.accepted() > 0);
         history.push(IterationRecord { iter, steps, energy_start, energy_end, moves: move_report, row });
@@ -1014,5 +1020,6 @@ fn iteration_row(
         hidden: mesh.topology.unreferenced_vertices().len(),
         vertices: mesh.n_vertices(),
         wall_s: start.elapsed().as_secs_f64(),
+        after_bound: None,
     }
 }

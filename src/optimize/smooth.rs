@@ -205,6 +205,7 @@ pub fn smooth(
             hidden: current.topology.unreferenced_vertices().len(),
             vertices: current.n_vertices(),
             wall_s: start.elapsed().as_secs_f64(),
+            after_bound: super::log::energy_bound(&current, spec, None, after),
             ..Default::default()
         };
         let stop = observe(&row).is_break();

@@ -21,8 +21,10 @@
 //! ```
 
 use crate::dec::meshes::{refined_domain, Domain};
-use crate::dec::norms::{error_norms, loglog_slope, ErrorNorms, Manufactured};
-use crate::dec::poisson::{solve_manufactured, SolverMethod};
+use crate::dec::certify::{solve_vouched, NormBounds};
+use crate::dec::norms::{loglog_slope, ErrorNorms, Manufactured};
+use crate::dec::poisson::SolverMethod;
+use crate::fit::loglog_slope_bound;
 use crate::dec::stars::hodge_stars;
 use crate::dec::summary::StarSummary;
 use crate::mesh::LabeledMesh;
@@ -99,8 +101,11 @@ pub struct LevelRow {
     pub vertices: usize,
     /// `sqrt(area / vertices)`.
     pub h: f64,
-    /// The error norms (`None` when the level did not solve).
+    /// The error norms (`None` when the level did not solve, or its solve could not be vouched
+    /// for).
     pub norms: Option<ErrorNorms>,
+    /// Rigorous bounds on the norms ([`crate::dec::certify`]).
+    pub bounds: Option<NormBounds>,
     /// The solver that solved it.
     pub solver: Option<SolverMethod>,
     /// The solve's relative residual.
@@ -133,6 +138,9 @@ pub struct RefinementReport {
     pub order_l2: Option<f64>,
     /// The same slope of the max error.
     pub order_max: Option<f64>,
+    /// Rigorous bounds on the two orders ([`crate::fit::loglog_slope_bound`]: the norms' bounds
+    /// carried through the fit, at the rows' `h` as printed).
+    pub order_bounds: Option<[f64; 2]>,
     /// What the theory predicts for the L2 order on quasi-uniform meshes.
     pub expected_l2_order: f64,
 }
@@ -146,6 +154,7 @@ pub fn judge(mesh: &LabeledMesh, problem: Manufactured, level: usize, target: us
         vertices: used,
         h: f64::NAN,
         norms: None,
+        bounds: None,
         solver: None,
         residual: None,
         nonpositive_star1: 0,
@@ -163,11 +172,13 @@ pub fn judge(mesh: &LabeledMesh, problem: Manufactured, level: usize, target: us
     row.h = (summary.mesh_area / used.max(1) as f64).sqrt();
     row.star0_abs_over_area = summary.star0_abs_sum / summary.mesh_area;
     row.nonpositive_star1 = summary.nonpositive_star1.len();
-    match solve_manufactured(mesh, &stars, problem) {
-        Ok(sol) => {
-            row.norms = Some(error_norms(mesh, &stars, &sol.u, problem));
-            row.solver = Some(sol.method);
-            row.residual = Some(sol.residual);
+    // The norms come with their rigorous bounds, or not at all.
+    match solve_vouched(mesh, &problem) {
+        Ok(v) => {
+            row.norms = Some(v.norms);
+            row.bounds = Some(v.bounds);
+            row.solver = Some(v.solution.method);
+            row.residual = Some(v.solution.residual);
         }
         Err(e) => row.error = Some(e.to_string()),
     }
@@ -224,6 +235,7 @@ pub fn refinement_study(opts: &RefinementOptions, producer: &Producer, progress:
         .zip(rows)
         .map(|(&w, rows)| {
             let (order_l2, order_max) = fit_orders(&rows);
+            let order_bounds = order_bounds(&rows);
             RefinementReport {
                 domain: opts.domain,
                 problem: opts.problem,
@@ -233,6 +245,7 @@ pub fn refinement_study(opts: &RefinementOptions, producer: &Producer, progress:
                 rows,
                 order_l2,
                 order_max,
+                order_bounds,
                 expected_l2_order: opts.problem.expected_l2_order(),
             }
         })
@@ -251,11 +264,26 @@ pub fn fit_orders(rows: &[LevelRow]) -> (Option<f64>, Option<f64>) {
     (Some(loglog_slope(&h, &l2)), Some(loglog_slope(&h, &mx)))
 }
 
+/// Rigorous bounds on [`fit_orders`]'s two orders, from the rows' norm bounds.
+pub fn order_bounds(rows: &[LevelRow]) -> Option<[f64; 2]> {
+    let ok: Vec<(&LevelRow, &ErrorNorms, &NormBounds)> = rows.iter().filter_map(|r| Some((r, r.norms.as_ref()?, r.bounds.as_ref()?))).collect();
+    if ok.len() < 2 {
+        return None;
+    }
+    let h: Vec<f64> = ok.iter().map(|(r, _, _)| r.h).collect();
+    let bound = |value: fn(&ErrorNorms) -> f64, bound: fn(&NormBounds) -> f64| {
+        let y: Vec<f64> = ok.iter().map(|(_, n, _)| value(n)).collect();
+        let b: Vec<f64> = ok.iter().map(|(_, _, b)| bound(b)).collect();
+        loglog_slope_bound(&h, &y, &b)
+    };
+    Some([bound(|n| n.l2_abs, |b| b.l2_abs), bound(|n| n.max, |b| b.max)])
+}
+
 impl RefinementReport {
     /// One CSV row per level (header included).
     pub fn to_csv(&self) -> String {
         let mut s = String::from(
-            "domain,problem,method,weights,seed,level,target_vertices,vertices,h,l2,l2_abs,max,nonpositive_star0_interior,nonpositive_star1,star0_abs_over_area,solver,residual,error\n",
+            "domain,problem,method,weights,seed,level,target_vertices,vertices,h,l2,l2_abs,max,nonpositive_star0_interior,nonpositive_star1,star0_abs_over_area,solver,residual,error,l2_abs_bound,max_bound\n",
         );
         for r in &self.rows {
             s += &self.csv_row(r);
@@ -267,7 +295,7 @@ impl RefinementReport {
     pub fn csv_row(&self, r: &LevelRow) -> String {
         let opt = |v: Option<f64>| v.map_or(String::new(), |v| format!("{v:e}"));
         format!(
-            "{:?},{:?},{},{:?},{},{},{},{},{:e},{},{},{},{},{},{:e},{},{},{}\n",
+            "{:?},{:?},{},{:?},{},{},{},{},{:e},{},{},{},{},{},{:e},{},{},{},{},{}\n",
             self.domain,
             self.problem,
             self.method,
@@ -286,6 +314,8 @@ impl RefinementReport {
             r.solver.map_or(String::new(), |m| format!("{m:?}")),
             opt(r.residual),
             r.error.as_deref().unwrap_or("").replace([',', '\n'], ";"),
+            opt(r.bounds.map(|b| b.l2_abs)),
+            opt(r.bounds.map(|b| b.max)),
         )
     }
 }
@@ -298,7 +328,10 @@ pub fn reports_markdown(title: &str, reports: &[RefinementReport], command: &str
     s += "| domain | problem | method | weights | V | h | l2 | max | ⋆1≤0 | Σ\\|⋆0\\|/area | solver | note |\n|---|---|---|---|---:|---:|---:|---:|---:|---:|---|---|\n";
     for r in reports {
         for row in &r.rows {
-            let (l2, mx) = row.norms.map_or(("—".into(), "—".into()), |n| (format!("{:.3e}", n.l2_abs), format!("{:.3e}", n.max)));
+            let (l2, mx) = match (row.norms, row.bounds) {
+                (Some(n), Some(b)) => (with_bound(n.l2_abs, b.l2_abs), with_bound(n.max, b.max)),
+                _ => ("—".into(), "—".into()),
+            };
             let _ = writeln!(
                 s,
                 "| {:?} | {:?} | {} | {:?} | {} | {:.4} | {} | {} | {} | {:.4} | {} | {} |",
@@ -318,14 +351,28 @@ pub fn reports_markdown(title: &str, reports: &[RefinementReport], command: &str
         }
     }
     s += "\n| domain | problem | method | weights | order l2 | order max | theory l2 |\n|---|---|---|---|---:|---:|---:|\n";
-    let f = |o: Option<f64>| o.map_or("—".to_string(), |v| format!("{v:.3}"));
     for r in reports {
-        let _ = writeln!(
-            s,
-            "| {:?} | {:?} | {} | {:?} | {} | {} | {:.3} |",
-            r.domain, r.problem, r.method, r.weights, f(r.order_l2), f(r.order_max), r.expected_l2_order
-        );
+        let [l2, mx] = r.order_strings();
+        let _ = writeln!(s, "| {:?} | {:?} | {} | {:?} | {l2} | {mx} | {:.3} |", r.domain, r.problem, r.method, r.weights, r.expected_l2_order);
     }
     s
+}
+
+/// A norm with its bound, `3.993e-4 ±2e-13`.
+fn with_bound(value: f64, bound: f64) -> String {
+    format!("{value:.3e} ±{}", crate::energy::rounded_up(bound, 0))
+}
+
+impl RefinementReport {
+    /// The two orders as printed, each with its rigorous bound (`1.983 ±3e-12`); "—" where no
+    /// order was fitted, "not vouched" where it has no finite bound.
+    pub fn order_strings(&self) -> [String; 2] {
+        let bounds = self.order_bounds.unwrap_or([f64::INFINITY; 2]);
+        [(self.order_l2, bounds[0]), (self.order_max, bounds[1])].map(|(order, bound)| match order {
+            None => "—".to_string(),
+            Some(v) if bound.is_finite() => format!("{v:.3} ±{}", crate::energy::rounded_up(bound, 0)),
+            Some(v) => format!("{v:.3} (not vouched)"),
+        })
+    }
 }
 

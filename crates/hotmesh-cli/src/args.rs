@@ -206,7 +206,9 @@ pub enum Command {
     /// Solve the Poisson problem -Δu = f with DEC (weighted diagonal Hodge stars, L = d0ᵀ⋆1 d0)
     /// for a manufactured solution, with its Dirichlet data on the boundary, and report the
     /// error in the ⋆0-weighted L2 norm and the max norm at vertices. Solver: sparse Cholesky
-    /// with AMD ordering (faer), CG when the matrix is indefinite; the residual is checked.
+    /// with nested-dissection ordering (faer), CG when the matrix is indefinite; the residual is
+    /// checked. Every norm is printed with a rigorous bound (an H-matrix certificate of the
+    /// solve, the norms in bounded arithmetic); where the certificate fails, exit 3.
     Poisson(super::dec::PoissonArgs),
     /// The weighted Hodge stars of a mesh: where ⋆0, ⋆1 or ⋆2 is ≤ 0, Σ⋆0 against the area,
     /// and what hull slivers do to the dual cells; --stars -o FILE writes them (.csv/.json/.vtu).

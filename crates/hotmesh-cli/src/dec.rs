@@ -157,13 +157,13 @@ pub fn cmd_poisson(session: &Session, a: &PoissonArgs) -> Result<()> {
         println!("{}", serde_json::to_string_pretty(&obj)?);
     } else {
         let l2 = match (err.l2, l2) {
-            (_, Some(v)) => vouched(v, bounds.l2),
+            (_, Some(v)) => super::output::vouched(v, bounds.l2),
             (Some(_), None) => "undecided (the sign of some interior ⋆0 is not certain)".to_string(),
             (None, None) => "undefined (some interior ⋆0 ≤ 0)".to_string(),
         };
         println!(
             "{} on {} ({} interior vertices): L2 error {l2}, |⋆0|-L2 {}, max {}, field L2 (interpolant, 7-point rule) {}",
-            problem.describe(), loaded.source, sol.n_interior, vouched(err.l2_abs, bounds.l2_abs), vouched(err.max, bounds.max), vouched(err.l2_field, bounds.l2_field)
+            problem.describe(), loaded.source, sol.n_interior, super::output::vouched(err.l2_abs, bounds.l2_abs), super::output::vouched(err.max, bounds.max), super::output::vouched(err.l2_field, bounds.l2_field)
         );
         let fill = match (sol.factor_nnz, sol.ordering) {
             (Some(nnz), Some(o)) => format!(", nnz(L) {nnz} ({o:?} order)"),
@@ -178,16 +178,6 @@ pub fn cmd_poisson(session: &Session, a: &PoissonArgs) -> Result<()> {
         }
     }
     Ok(())
-}
-
-/// `value` with its rigorous bound, `3.993e-4 (±2.1e-17)`; a bound that reaches the value's
-/// size says only what is certain: `≤ 1.3e-13`.
-fn vouched(value: f64, bound: f64) -> String {
-    if bound < 0.5 * value.abs() {
-        format!("{value:.3e} (±{})", hotmesh::energy::rounded_up(bound, 1))
-    } else {
-        format!("≤ {}", hotmesh::energy::rounded_up(value.abs() + bound, 1))
-    }
 }
 
 /// The vertex count of each refinement level, `base · factor^k`, refused (exit 2) when the
@@ -378,16 +368,8 @@ pub fn cmd_convergence(a: &ConvergenceArgs) -> Result<()> {
         println!("{}", serde_json::to_string_pretty(&json!({"reports": reports, "command": command}))?);
     } else {
         for r in &reports {
-            println!(
-                "{:?} {:?} {} {:?}: order l2 {}, max {} (theory l2 {:.3})",
-                r.domain,
-                r.problem,
-                r.method,
-                r.weights,
-                r.order_l2.map_or("—".into(), |v| format!("{v:.3}")),
-                r.order_max.map_or("—".into(), |v| format!("{v:.3}")),
-                r.expected_l2_order
-            );
+            let [l2, max] = r.order_strings();
+            println!("{:?} {:?} {} {:?}: order l2 {l2}, max {max} (theory l2 {:.3})", r.domain, r.problem, r.method, r.weights, r.expected_l2_order);
         }
         eprintln!("wrote {}/convergence.csv, report.md, convergence.png", a.out.display());
     }

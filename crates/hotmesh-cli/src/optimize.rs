@@ -8,7 +8,7 @@ use hotmesh::study::optimize_compare::{run_compare, CompareOptions};
 use hotmesh::optimize::log::to_csv;
 use hotmesh::plot::energy_history;
 use hotmesh::optimize::study_meshes::StudyMesh;
-use hotmesh::dec::{manufactured_error, DecErrorGoal, ErrorNorm, Manufactured};
+use hotmesh::dec::{DecErrorGoal, ErrorNorm, Manufactured};
 use hotmesh::optimize::sizing::Sizing;
 use hotmesh::optimize::{optimize, Goal, IterRow, Method, MethodOptions, NshStart};
 use anyhow::{bail, Context, Result};
@@ -272,9 +272,10 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
     let (lo, hi, inverted) = hotmesh::optimize::log::angles(&r.mesh);
     // The problem's DEC error before and after (f64 solves whose residual is checked).
     let dec_errors = match a.problem {
+        // Each with its rigorous bounds, or refused (exit 3) where the solve cannot be bounded.
         Some(problem) => Some((
-            manufactured_error(&loaded.mesh, problem).with_context(|| format!("{}: the DEC error of the input", a.mesh.display()))?,
-            manufactured_error(&r.mesh, problem).context("the DEC error of the optimized mesh")?,
+            hotmesh::dec::certify::solve_vouched(&loaded.mesh, &problem).with_context(|| format!("{}: the DEC error of the input", a.mesh.display()))?,
+            hotmesh::dec::certify::solve_vouched(&r.mesh, &problem).context("the DEC error of the optimized mesh")?,
         )),
         None => None,
     };
@@ -295,7 +296,11 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
             "reason": r.reason,
             "iterations": r.rows.len(),
             "hidden": r.hidden,
-            "dec_error": dec_errors.map(|(i, f)| json!({ "problem": a.problem, "initial": i, "final": f })),
+            "dec_error": dec_errors.as_ref().map(|(i, f)| json!({
+                "problem": a.problem,
+                "initial": i.norms, "final": f.norms,
+                "initial_bounds": i.bounds, "final_bounds": f.bounds,
+            })),
             "inverted": inverted,
             "min_angle_deg": lo,
             "max_angle_deg": hi,
@@ -321,17 +326,21 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
         if r.reason == Some(hotmesh::optimize::StopReason::MaxIterations) {
             eprintln!("note: stopped at the iteration cap, not converged (raise --iters / --smooth-iters)");
         }
-        if let (Some((i, f)), Some(problem)) = (dec_errors, a.problem) {
-            let l2 = |e: &hotmesh::dec::ErrorNorms| e.l2.map_or(format!("{:.6e} (|⋆0|-weighted: some ⋆0 ≤ 0)", e.l2_abs), |x| format!("{x:.6e}"));
+        if let (Some((i, f)), Some(problem)) = (&dec_errors, a.problem) {
+            use super::output::vouched;
+            let l2 = |v: &hotmesh::dec::certify::VouchedSolve| match v.norms.l2.filter(|_| v.bounds.l2.is_finite()) {
+                Some(x) => vouched(x, v.bounds.l2),
+                None => format!("{} (|⋆0|-weighted: some ⋆0 ≤ 0 or not certainly > 0)", vouched(v.norms.l2_abs, v.bounds.l2_abs)),
+            };
             println!(
-                "DEC error of {}: L2 {} -> {}, max {:.6e} -> {:.6e}, field L2 {:.6e} -> {:.6e} (f64 solves, residuals checked)",
+                "DEC error of {}: L2 {} -> {}, max {} -> {}, field L2 {} -> {} (rigorous bounds on the f64 solves)",
                 serde_json::to_value(problem)?.as_str().unwrap_or("?"),
-                l2(&i),
-                l2(&f),
-                i.max,
-                f.max,
-                i.l2_field,
-                f.l2_field
+                l2(i),
+                l2(f),
+                vouched(i.norms.max, i.bounds.max),
+                vouched(f.norms.max, f.bounds.max),
+                vouched(i.norms.l2_field, i.bounds.l2_field),
+                vouched(f.norms.l2_field, f.bounds.l2_field)
             );
         }
         eprintln!("wrote {}", a.output.display());

@@ -224,3 +224,13 @@ mod tests {
         assert_eq!(std::fs::read_dir(target.parent().unwrap()).unwrap().count(), 2);
     }
 }
+
+/// `value` with its rigorous bound, `3.993e-4 (±2.1e-17)`; a bound that reaches the value's
+/// size says only what is certain: `≤ 1.3e-13`.
+pub fn vouched(value: f64, bound: f64) -> String {
+    if bound < 0.5 * value.abs() {
+        format!("{value:.3e} (±{})", hotmesh::energy::rounded_up(bound, 1))
+    } else {
+        format!("≤ {}", hotmesh::energy::rounded_up(value.abs() + bound, 1))
+    }
+}

@@ -79,6 +79,14 @@ fn convergence_writes_csv_report_and_picture() {
     .unwrap();
     let r = &v["reports"][0];
     assert!(r["order_l2"].as_f64().unwrap() > 1.7, "{r}");
+    // Issue 27: every level's norms and both orders carry rigorous bounds.
+    for b in r["order_bounds"].as_array().unwrap() {
+        assert!(b.as_f64().unwrap() > 0.0 && b.as_f64().unwrap() < 1e-6, "{r}");
+    }
+    for row in r["rows"].as_array().unwrap() {
+        let bound = row["bounds"]["max"].as_f64().unwrap();
+        assert!(bound > 0.0 && bound < 1e-9 * row["norms"]["max"].as_f64().unwrap().max(1e-3), "{row}");
+    }
     let csv = std::fs::read_to_string(out.join("convergence.csv")).unwrap();
     assert_eq!(csv.lines().count(), 4);
     assert!(std::fs::read_to_string(out.join("report.md")).unwrap().contains("order l2"));
@@ -101,6 +109,11 @@ fn dec_error_method_lowers_the_error_it_minimizes() {
     // The default norm is the field L2 (interpolant over the domain).
     let (before, after) = (e["initial"]["l2_field"].as_f64().unwrap(), e["final"]["l2_field"].as_f64().unwrap());
     assert!(after < 0.8 * before, "L2 {before} -> {after}");
+    // Issue 27: both errors carry rigorous bounds.
+    for (which, value) in [("initial_bounds", before), ("final_bounds", after)] {
+        let bound = e[which]["l2_field"].as_f64().unwrap();
+        assert!(bound > 0.0 && bound < 1e-9 * value, "{which}: {bound:e} for {value:e}");
+    }
     assert_eq!(v["inverted"], 0);
     // The descent starts from the candidate with the lowest error and only goes down.
     let starts: Vec<f64> = v["start_energies"].as_array().unwrap().iter().map(|p| p[1].as_f64().unwrap()).collect();

@@ -916,3 +916,39 @@ fn poisson_vouches_for_its_norms_or_refuses() {
     }
     assert!(refused_at.is_some(), "no weight scale made the certificate fail");
 }
+
+/// Issue 27: the optimizer's per-iteration log printed energies without bounds. Each row now
+/// carries `after_bound`, a rigorous bound on its `after` against the exact energy of that
+/// iteration's mesh; the last row's mesh is the output, so its bound must cover the output's
+/// exact ★1-HOT.
+#[test]
+fn optimizer_log_rows_carry_rigorous_bounds() {
+    use ::hotmesh::scalar::{Exact, Scalar};
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("in.json");
+    let gen = run(&["generate", "square", "--vertices", "120", "--jitter", "0.5", "--seed", "4", "-o", p(&input)]);
+    assert_eq!(gen.code, Some(0), "{}", gen.stderr);
+    // (method, sizing, whether `after` is the plain ★1-HOT the exact check computes): hot's
+    // default objective is sizing-weighted, the smoothers log the plain energy.
+    for (method, sizing, plain) in [("lloyd", "input", true), ("hot", "uniform", true), ("hot", "input", false), ("nsh", "input", false)] {
+        let (out, log) = (dir.path().join(format!("{method}-{sizing}.json")), dir.path().join(format!("{method}-{sizing}.log.json")));
+        let r = run(&["optimize", p(&input), "-o", p(&out), "--method", method, "--sizing", sizing, "--iters", "4", "--smooth-iters", "4", "--log-json", p(&log)]);
+        assert_eq!(r.code, Some(0), "{method}: {}", r.stderr);
+        let text = std::fs::read_to_string(&log).unwrap();
+        let v: Value = serde_json::from_str(&text).unwrap();
+        let rows = v.as_array().or_else(|| v["rows"].as_array()).expect("rows");
+        assert!(!rows.is_empty());
+        for row in rows {
+            let b = row["after_bound"].as_f64().unwrap_or_else(|| panic!("{method}: a row without a bound: {row}"));
+            assert!(b > 0.0 && b < 1e-9 * row["after"].as_f64().unwrap(), "{method}: {row}");
+        }
+        if !plain {
+            continue;
+        }
+        let last = rows.last().unwrap();
+        let (after, bound) = (last["after"].as_f64().unwrap(), last["after_bound"].as_f64().unwrap());
+        let exact = library_exact(&out);
+        let err = (Exact::from_f64(after) - exact).abs_value().to_f64();
+        assert!(err <= bound, "{method}: |after − exact| = {err:e} > {bound:e}");
+    }
+}
