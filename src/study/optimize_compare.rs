@@ -86,6 +86,8 @@ pub struct CompareRow {
     pub l2_abs: f64,
     /// The max error over vertices.
     pub max_err: f64,
+    /// Rigorous bounds on the three errors ([`crate::dec::certify`]).
+    pub error_bounds: Option<crate::dec::certify::NormBounds>,
     /// Wall time of the method, in seconds.
     pub time_s: f64,
     /// Iterations the method ran.
@@ -134,14 +136,17 @@ pub struct CompareReport {
 
 /// Judges one final mesh: ★1/★2-HOT (the `auto` ladder), angles, regularity, the Poisson error.
 pub(crate) fn judge(mesh_name: &str, method: &str, m: &LabeledMesh, time_s: f64, iterations: usize, start: Option<String>, problem: Manufactured) -> CompareRow {
-    let eval = |star| evaluate(m, &EnergySpec::formula(star), Precision::Auto).map_or((f64::NAN, f64::NAN), |e| (e.value, e.relative_error_estimate));
+    // The rigorous bound (the ladder climbs until it is within 1e-12), not the estimate.
+    let eval = |star| evaluate(m, &EnergySpec::formula(star), Precision::Auto).map_or((f64::NAN, f64::NAN), |e| (e.value, e.relative_error_bound));
     let (hot1, hot1_rel_err) = eval(Star::Star1);
     let (hot2, hot2_rel_err) = eval(Star::Star2);
     let (lo, hi, inverted) = angles(m);
     let rep = crate::regular::check(m);
-    let (l2, l2_abs, max_err) = match crate::dec::norms::manufactured_error(m, problem) {
-        Ok(e) => (e.l2, e.l2_abs, e.max),
-        Err(_) => (None, f64::NAN, f64::NAN),
+    // The norms with their rigorous bounds, or none (a solve that cannot be bounded is a
+    // failed one here).
+    let (l2, l2_abs, max_err, error_bounds) = match crate::dec::certify::solve_vouched(m, &problem) {
+        Ok(v) => (v.norms.l2.filter(|_| v.bounds.l2.is_finite()), v.norms.l2_abs, v.norms.max, Some(v.bounds)),
+        Err(_) => (None, f64::NAN, f64::NAN, None),
     };
     CompareRow {
         mesh: mesh_name.into(),
@@ -159,6 +164,7 @@ pub(crate) fn judge(mesh_name: &str, method: &str, m: &LabeledMesh, time_s: f64,
         l2,
         l2_abs,
         max_err,
+        error_bounds,
         time_s,
         iterations,
         start,

@@ -16,9 +16,9 @@
 //! println!("{}", run_q4_study(&o).to_markdown());
 //! ```
 
-use crate::dec::norms::{error_norms, unit_square_mesh, ErrorNorms, Manufactured};
-use crate::dec::poisson::{solve_manufactured, SolverMethod};
-use crate::dec::stars::hodge_stars;
+use crate::dec::certify::{solve_vouched, NormBounds};
+use crate::dec::norms::{unit_square_mesh, ErrorNorms, Manufactured};
+use crate::dec::poisson::SolverMethod;
 use crate::energy::{energy, EnergySpec, Normalization, Star};
 use crate::mesh::LabeledMesh;
 use crate::optimize::{hot_loop, HotLoopOptions};
@@ -147,8 +147,12 @@ pub struct Q4Row {
     pub hot1: f64,
     /// HOT-bar ★1 (`f_{1,2}/a²`) of this mesh.
     pub hotbar1: f64,
+    /// Rigorous bounds on `hot1` and `hotbar1` (the f64 bounded evaluation's).
+    pub hot_bounds: [f64; 2],
     /// The DEC solution's error norms against the known solution.
     pub norms: ErrorNorms,
+    /// Their rigorous bounds ([`crate::dec::certify`]).
+    pub bounds: Option<NormBounds>,
     /// The solver that solved it.
     pub solver: SolverMethod,
     /// The solve's relative residual.
@@ -184,6 +188,10 @@ fn row(mesh_id: Q4Mesh, variant: Q4Variant, mesh: &LabeledMesh, problem: Manufac
     let hot = EnergySpec::formula(Star::Star1);
     let bar = hot.normalized(Normalization::Area2);
     let e = |s: &EnergySpec| energy::<f64>(mesh, s).unwrap_or(f64::NAN);
+    // |printed − exact| ≤ the bounded evaluation's bound plus the gap between the two f64 values.
+    let bound = |s: &EnergySpec, printed: f64| {
+        crate::energy::evaluate(mesh, s, crate::energy::Precision::F64).map_or(f64::INFINITY, |v| (v.error_bound + (printed - v.value).abs()).next_up())
+    };
     let w = &mesh.labels.weights;
     let mut r = Q4Row {
         mesh: mesh_id,
@@ -193,7 +201,9 @@ fn row(mesh_id: Q4Mesh, variant: Q4Variant, mesh: &LabeledMesh, problem: Manufac
         hidden: mesh.topology.unreferenced_vertices().len(),
         hot1: e(&hot),
         hotbar1: e(&bar),
+        hot_bounds: [f64::INFINITY; 2],
         norms: ErrorNorms { l2: None, l2_abs: f64::NAN, max: f64::NAN, l2_field: f64::NAN, nonpositive_star0_interior: 0 },
+        bounds: None,
         solver: SolverMethod::Cholesky,
         residual: f64::NAN,
         nonpositive_star1: 0,
@@ -203,12 +213,14 @@ fn row(mesh_id: Q4Mesh, variant: Q4Variant, mesh: &LabeledMesh, problem: Manufac
         converged: it.map(|x| x.1),
         error: None,
     };
-    match hodge_stars::<f64>(mesh).and_then(|s| solve_manufactured(mesh, &s, problem).map(|sol| (s, sol))) {
-        Ok((s, sol)) => {
-            r.norms = error_norms(mesh, &s, &sol.u, problem);
-            r.solver = sol.method;
-            r.residual = sol.residual;
-            r.nonpositive_star1 = sol.nonpositive_star1;
+    r.hot_bounds = [bound(&hot, r.hot1), bound(&bar, r.hotbar1)];
+    match solve_vouched(mesh, &problem) {
+        Ok(v) => {
+            r.norms = v.norms;
+            r.bounds = Some(v.bounds);
+            r.solver = v.solution.method;
+            r.residual = v.solution.residual;
+            r.nonpositive_star1 = v.solution.nonpositive_star1;
         }
         Err(err) => r.error = Some(err.to_string()),
     }
