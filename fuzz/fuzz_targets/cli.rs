@@ -94,6 +94,27 @@ fn check_energy(ran: &Ran, mesh: &LabeledMesh, spec: &EnergySpec) {
 }
 
 /// The last data row of a sweep's CSV against the exact energy at its point.
+/// `poisson --json` at exit 0: the printed max error is within its bound of the exact DEC
+/// solution's (exact rational elimination, on meshes small enough for it).
+fn check_poisson(ran: &Ran, mesh: &LabeledMesh) {
+    use hotmesh::dec::{certify::exact_dec_solution, Manufactured};
+    let obj: serde_json::Value = serde_json::from_str(&ran.stdout).expect("poisson --json prints JSON");
+    let (printed, bound) = (obj["max"].as_f64().expect("max"), obj["bounds"]["max"].as_f64().expect("a printed max has a finite bound"));
+    if mesh.n_vertices() > 40 {
+        return;
+    }
+    let problem = Manufactured::Harmonic;
+    let f: Vec<f64> = mesh.labels.points.iter().map(|p| problem.f(*p)).collect();
+    let g: Vec<f64> = mesh.labels.points.iter().map(|p| problem.u(*p)).collect();
+    let Ok(exact) = exact_dec_solution(mesh, &f, &g) else { panic!("exit 0, yet the exact system is singular: {mesh:?}") };
+    let used: Vec<bool> = (0..mesh.n_vertices()).map(|v| mesh.topology.triangles().iter().any(|t| t.iter().any(|x| x.index() == v))).collect();
+    let exact_max = (0..mesh.n_vertices())
+        .filter(|&v| used[v])
+        .map(|v| (exact[v].clone() - Exact::from_f64(g[v])).abs_value())
+        .fold(Exact::zero(), |a, b| if b > a { b } else { a });
+    assert!(within(printed, bound, &exact_max), "poisson: max {printed:e} ± {bound:e}, exact {:e}: {mesh:?}", exact_max.to_f64());
+}
+
 fn check_sweep_row(csv: &Path, mesh: &LabeledMesh, vertex: usize, point_of: impl Fn(&[f64]) -> [Exact; 2]) {
     let text = std::fs::read_to_string(csv).expect("a sweep that exits 0 writes its CSV");
     let Some(row) = text.lines().filter(|l| !l.starts_with('#')).skip(1).last() else { return };
@@ -176,6 +197,12 @@ fuzz_target!(|data: &[u8]| {
         4 => drop(run(&[a("info"), m.clone()])),
         5 => drop(run(&[a("check"), m.clone(), a("--json")])),
         6 => drop(run(&[a(if params[3] & 1 == 0 { "kernel" } else { "barrier" }), m.clone(), a("--vertex"), vertex.to_string()])),
+        7 if params[3] & 1 == 1 => {
+            let ran = run(&[a("poisson"), m.clone(), a("--json"), a("--problem"), a("harmonic")]);
+            if ran.code == 0 {
+                check_poisson(&ran, &loaded.mesh);
+            }
+        }
         _ => drop(run(&[a("dec"), m.clone()])),
     }
 });

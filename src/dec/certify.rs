@@ -44,7 +44,7 @@ use super::stars::{finite_hodge_stars, hodge_stars, HodgeStars};
 use super::DecError;
 use crate::energy::Bounded;
 use crate::mesh::LabeledMesh;
-use crate::scalar::Scalar;
+use crate::scalar::{Exact, Scalar};
 use serde::Serialize;
 
 /// How the inverse of the exact system was bounded.
@@ -330,60 +330,77 @@ impl NormBounds {
     }
 }
 
+/// The exact DEC solution of the Dirichlet problem with per-vertex `f` and `g` (only `g` on
+/// boundary vertices is read): the stars in exact rationals and Gauss–Jordan elimination in
+/// exact rationals, `O(m³)` in the `m` unknowns. The ground truth that [`bound_solution`]'s
+/// bounds are tested against (unit tests, the command-level fuzz target); for small meshes only.
+pub fn exact_dec_solution(mesh: &LabeledMesh, f: &[f64], g: &[f64]) -> Result<Vec<Exact>, DecError> {
+    for len in [f.len(), g.len()] {
+        if len != mesh.n_vertices() {
+            return Err(DecError::Length { got: len, expected: mesh.n_vertices() });
+        }
+    }
+    let stars = hodge_stars::<Exact>(mesh)?;
+    let boundary = mesh.topology.boundary_vertex_mask();
+    // The unknowns of `dirichlet_system`: interior vertices some triangle uses.
+    let mut referenced = vec![false; mesh.n_vertices()];
+    for tri in mesh.topology.triangles() {
+        for v in tri {
+            referenced[v.index()] = true;
+        }
+    }
+    let interior: Vec<usize> = (0..mesh.n_vertices()).filter(|&v| !boundary[v] && referenced[v]).collect();
+    let mut index = vec![usize::MAX; mesh.n_vertices()];
+    for (k, &v) in interior.iter().enumerate() {
+        index[v] = k;
+    }
+    let m = interior.len();
+    let mut a = vec![vec![Exact::zero(); m + 1]; m];
+    for (k, &v) in interior.iter().enumerate() {
+        a[k][m] = stars.star0[v].clone() * Exact::from_f64(f[v]);
+    }
+    for (e, [i, j]) in mesh.topology.edges().iter().enumerate() {
+        let (i, j) = (i.index(), j.index());
+        let s = stars.star1[e].clone();
+        for (p, q) in [(i, j), (j, i)] {
+            if index[p] == usize::MAX {
+                continue;
+            }
+            let k = index[p];
+            a[k][k] = a[k][k].clone() + s.clone();
+            if index[q] == usize::MAX {
+                a[k][m] = a[k][m].clone() + s.clone() * Exact::from_f64(g[q]);
+            } else {
+                a[k][index[q]] = a[k][index[q]].clone() - s.clone();
+            }
+        }
+    }
+    for c in 0..m {
+        // A zero column below the diagonal: the exact system is singular.
+        let Some(p) = (c..m).find(|&r| !a[r][c].is_zero()) else {
+            return Err(DecError::Solver(format!("the exact DEC system is singular (column {c})")));
+        };
+        a.swap(c, p);
+        for r in 0..m {
+            if r != c && !a[r][c].is_zero() {
+                let factor = a[r][c].clone() / a[c][c].clone();
+                for k in c..=m {
+                    a[r][k] = a[r][k].clone() - factor.clone() * a[c][k].clone();
+                }
+            }
+        }
+    }
+    let mut u: Vec<Exact> = g.iter().map(|&x| Exact::from_f64(x)).collect();
+    for (k, &v) in interior.iter().enumerate() {
+        u[v] = a[k][m].clone() / a[k][k].clone();
+    }
+    Ok(u)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::dec::{unit_square_mesh, Manufactured};
-    use crate::scalar::Exact;
-
-    /// The exact DEC solution by exact rational Gaussian elimination on a small mesh.
-    fn exact_solution(mesh: &LabeledMesh, f: &[f64], g: &[f64]) -> Vec<Exact> {
-        let stars = hodge_stars::<Exact>(mesh).unwrap();
-        let boundary = mesh.topology.boundary_vertex_mask();
-        let interior: Vec<usize> = (0..mesh.n_vertices()).filter(|&v| !boundary[v]).collect();
-        let mut index = vec![usize::MAX; mesh.n_vertices()];
-        for (k, &v) in interior.iter().enumerate() {
-            index[v] = k;
-        }
-        let m = interior.len();
-        let mut a = vec![vec![Exact::zero(); m + 1]; m];
-        for (k, &v) in interior.iter().enumerate() {
-            a[k][m] = stars.star0[v].clone() * Exact::from_f64(f[v]);
-        }
-        for (e, [i, j]) in mesh.topology.edges().iter().enumerate() {
-            let (i, j) = (i.index(), j.index());
-            let s = stars.star1[e].clone();
-            for (p, q) in [(i, j), (j, i)] {
-                if index[p] == usize::MAX {
-                    continue;
-                }
-                let k = index[p];
-                a[k][k] = a[k][k].clone() + s.clone();
-                if index[q] == usize::MAX {
-                    a[k][m] = a[k][m].clone() + s.clone() * Exact::from_f64(g[q]);
-                } else {
-                    a[k][index[q]] = a[k][index[q]].clone() - s.clone();
-                }
-            }
-        }
-        for c in 0..m {
-            let p = (c..m).find(|&r| !a[r][c].is_zero()).unwrap();
-            a.swap(c, p);
-            for r in 0..m {
-                if r != c && !a[r][c].is_zero() {
-                    let factor = a[r][c].clone() / a[c][c].clone();
-                    for k in c..=m {
-                        a[r][k] = a[r][k].clone() - factor.clone() * a[c][k].clone();
-                    }
-                }
-            }
-        }
-        let mut u: Vec<Exact> = g.iter().map(|&x| Exact::from_f64(x)).collect();
-        for (k, &v) in interior.iter().enumerate() {
-            u[v] = a[k][m].clone() / a[k][k].clone();
-        }
-        u
-    }
 
     #[test]
     fn the_bound_covers_the_exact_dec_solution() {
@@ -392,7 +409,7 @@ mod tests {
             let vouched = solve_vouched(&mesh, &problem).unwrap();
             let f: Vec<f64> = mesh.labels.points.iter().map(|p| problem.f(*p)).collect();
             let g: Vec<f64> = mesh.labels.points.iter().map(|p| problem.u(*p)).collect();
-            let exact = exact_solution(&mesh, &f, &g);
+            let exact = exact_dec_solution(&mesh, &f, &g).unwrap();
             for v in 0..mesh.n_vertices() {
                 let err = (Exact::from_f64(vouched.solution.u[v]) - exact[v].clone()).abs_value().to_f64();
                 assert!(err <= vouched.solve_bound.per_vertex[v], "vertex {v}: error {err:e} > bound {:e}", vouched.solve_bound.per_vertex[v]);
@@ -433,7 +450,7 @@ mod tests {
             match solve_vouched(&mesh, &problem) {
                 Ok(vouched) => {
                     seen[vouched.solve_bound.by as usize] = true;
-                    let exact = exact_solution(&mesh, &f, &g);
+                    let exact = exact_dec_solution(&mesh, &f, &g).unwrap();
                     for v in 0..mesh.n_vertices() {
                         let err = (Exact::from_f64(vouched.solution.u[v]) - exact[v].clone()).abs_value().to_f64();
                         assert!(err <= vouched.solve_bound.per_vertex[v], "scale {scale}, vertex {v}: error {err:e} > bound {:e}", vouched.solve_bound.per_vertex[v]);

@@ -41,6 +41,7 @@
 
 #[cfg(feature = "solver")]
 pub mod certify;
+#[cfg(feature = "solver")]
 pub mod dec_error;
 #[cfg(feature = "solver")]
 pub mod expr;

@@ -358,8 +358,9 @@ impl Block {
             let local: LocalTerms<Bounded<f64>> = super::assemble::Generic.terms(topo, labels, TriangleId::new(t))?;
             let (mut part, mut bound) = (BoundedSum::new(), 0.0);
             for (k, term) in local.edge_values(spec).into_iter().enumerate() {
-                // The running bound's values are the f64 kernel's bits.
-                debug_assert!(i >= summed || self.values[k][i].to_bits() == term.value.to_bits());
+                // The running bound's values are the f64 kernel's bits (an overflow's NaN may
+                // differ in its sign or payload: any NaN bounds nothing either way).
+                debug_assert!(i >= summed || self.values[k][i].to_bits() == term.value.to_bits() || (self.values[k][i].is_nan() && term.value.is_nan()));
                 if i >= summed {
                     chunk.add_value(term.value);
                 }

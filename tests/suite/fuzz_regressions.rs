@@ -35,3 +35,23 @@ fn f64_rounds_a_thin_triangle_to_zero_area_and_says_so() {
     assert!(local::analytic(&v, &spec, [1, 1, 1]).is_err());
     assert!(local::dual(&v, &spec, [1, 1, 1]).is_err());
 }
+
+/// fuzz/cli, smoke run: coordinates near 1e153 and weights near 1e304, with two triangles
+/// inverted. The f64 terms overflow to NaN, and the fast kernel's NaN and the running bound's
+/// NaN differed in their bits, which a debug assertion (comparing bits) took for a wrong value:
+/// a panic in debug builds. The evaluation must return (its bound infinite: it vouches for
+/// nothing, and `energy` refuses with exit 3).
+#[test]
+fn an_overflowing_term_is_unbounded_not_a_panic() {
+    let points = [
+        [4.713682475370444e152, 1.3748240553163796e153],
+        [1.545040366926979e153, 1.3224498055900413e153],
+        [1.5188532420638098e153, 1.3224498055900413e153],
+        [1.5319468044953944e153, 1.4402918674743024e153],
+        [0.0, 0.0],
+    ];
+    let weights = [9.429275743239152e303, 9.772158497538758e303, 8.572068857490139e303, 8.572068857490139e303, 9.600717120388955e303];
+    let m = LabeledMesh::from_arrays(&points, Some(&weights), &[[4, 3, 1], [1, 2, 0], [0, 1, 4]]).unwrap();
+    let b = evaluate(&m, &EnergySpec::formula(Star::Star1), Precision::F64).unwrap();
+    assert!(!(b.error_bound <= 1e-6 * b.value.abs()), "an overflow must not be vouched for: {} ± {:e}", b.value, b.error_bound);
+}
