@@ -304,7 +304,10 @@ impl Mesh {
     /// `u = g` on the boundary vertices; `f` and `g` one value per vertex. Returns `(u, info)`,
     /// `u` (n,) and `info` a dict with the solver `method`, the relative `residual` (recomputed
     /// after the solve), `factor_nnz` and `nonpositive_star1` (edges where ⋆1 ≤ 0: CG is used
-    /// when the matrix is not positive definite).
+    /// when the matrix is not positive definite), and `bound`: a rigorous bound on
+    /// `max_v |u_v − u*_v|`, `u*` the exact DEC solution of the same f64 mesh and data (an
+    /// H-matrix certificate, `hotmesh::dec::certify`), or `None` with the reason in `unvouched`
+    /// where the certificate fails.
     fn poisson<'py>(&self, py: Python<'py>, f: PyReadonlyArray1<'_, f64>, g: PyReadonlyArray1<'_, f64>) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyAny>)> {
         let n = self.inner.n_vertices();
         let (f, g) = (f.as_array().to_vec(), g.as_array().to_vec());
@@ -312,8 +315,17 @@ impl Mesh {
             return Err(PyValueError::new_err(format!("f and g need one value per vertex ({n}), got {} and {}", f.len(), g.len())));
         }
         let mesh = &self.inner;
-        let s = guarded(py, || hotmesh::dec::finite_hodge_stars(mesh).and_then(|stars| hotmesh::dec::solve_dirichlet(mesh, &stars, &f, &g)))?;
+        let (s, bound) = guarded(py, || {
+            use hotmesh::dec::certify;
+            let stars = hotmesh::dec::finite_hodge_stars(mesh)?;
+            let sys = hotmesh::dec::dirichlet_system(mesh, &stars, &f, &g)?;
+            let (solution, factor) = hotmesh::dec::solve_system_keeping_factor(&sys, hotmesh::dec::Backend::FaerLlt)?;
+            let bound = certify::bounded_stars(mesh).and_then(|b| certify::bound_solution(mesh, &b, &sys, &f, &solution.u, factor.as_ref()));
+            Ok::<_, hotmesh::dec::DecError>((solution, bound))
+        })?;
         let info = serde_json::json!({
+            "bound": bound.as_ref().ok().map(|b| b.max),
+            "unvouched": bound.as_ref().err().map(|e| e.to_string()),
             "method": s.method,
             "residual": s.residual,
             "factor_nnz": s.factor_nnz,

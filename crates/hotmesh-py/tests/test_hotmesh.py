@@ -276,5 +276,9 @@ def test_poisson_recovers_a_linear_solution_exactly_up_to_rounding():
     u, info = m.poisson(np.zeros(m.n_vertices), exact)
     assert info["residual"] < 1e-10 and isinstance(info["nonpositive_star1"], int)
     assert np.max(np.abs(u - exact)) < 1e-10
+    # The rigorous bound on the distance to the exact DEC solution (here x + 2y itself, up to
+    # the rounding of `exact`) covers the computed error.
+    assert info["bound"] is not None and info["unvouched"] is None
+    assert np.max(np.abs(u - exact)) <= info["bound"] + 4e-16 * np.max(np.abs(exact))
     with pytest.raises(ValueError, match="one value per vertex"):
         m.poisson(np.zeros(3), exact)
