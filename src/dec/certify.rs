@@ -443,12 +443,14 @@ mod tests {
         // cover the exact solution; the walk must reach every outcome.
         let problem = Manufactured::SinSin;
         let mut seen = [false; 3];
+        let mut refused_by_certificate = false;
         for (i, scale) in [0.05, 0.2, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0].into_iter().enumerate() {
             let mesh = weighted(6, scale, 10 + i as u64);
             let f: Vec<f64> = mesh.labels.points.iter().map(|p| problem.f(*p)).collect();
             let g: Vec<f64> = mesh.labels.points.iter().map(|p| problem.u(*p)).collect();
             match solve_vouched(&mesh, &problem) {
                 Ok(vouched) => {
+                    assert_eq!(crate::study::refinement::judge(&mesh, problem, 0, 0).unvouched_at, None);
                     seen[vouched.solve_bound.by as usize] = true;
                     let exact = exact_dec_solution(&mesh, &f, &g).unwrap();
                     for v in 0..mesh.n_vertices() {
@@ -456,13 +458,31 @@ mod tests {
                         assert!(err <= vouched.solve_bound.per_vertex[v], "scale {scale}, vertex {v}: error {err:e} > bound {:e}", vouched.solve_bound.per_vertex[v]);
                     }
                 }
-                Err(DecError::Unvouched { .. }) => seen[2] = true,
+                Err(DecError::Unvouched { vertex, .. }) => {
+                    seen[2] = true;
+                    refused_by_certificate = true;
+                    // A refinement level on this mesh records the refusal as one, so that
+                    // `convergence` can exit 3 when every level was refused.
+                    assert_eq!(crate::study::refinement::judge(&mesh, problem, 0, 0).unvouched_at, Some(vertex));
+                }
                 // A system Cholesky and CG cannot solve is refused before any bound.
                 Err(DecError::NotPositiveDefinite { .. } | DecError::Residual { .. }) => seen[2] = true,
                 Err(e) => panic!("scale {scale}: {e}"),
             }
         }
         assert_eq!(seen, [true; 3], "[solve factor, comparison factor, refused] reached: {seen:?}");
+        // Between "solved and bounded" and "not positive definite" lies "solved, not bounded":
+        // found by a finer walk (×1.1) where the coarse one jumped over it.
+        let mut scale = 0.5;
+        while !refused_by_certificate && scale < 64.0 {
+            let mesh = weighted(6, scale, 10);
+            if let Err(DecError::Unvouched { vertex, .. }) = solve_vouched(&mesh, &problem) {
+                refused_by_certificate = true;
+                assert_eq!(crate::study::refinement::judge(&mesh, problem, 0, 0).unvouched_at, Some(vertex));
+            }
+            scale *= 1.1;
+        }
+        assert!(refused_by_certificate, "no mesh was solved but refused by the certificate");
     }
 
     #[test]

@@ -313,6 +313,13 @@ pub struct StepRecord {
     pub topology_changed: bool,
     /// Hidden vertices of M''.
     pub hidden: usize,
+    /// A rigorous bound on `energy_trial` against the exact value of what it evaluates
+    /// ([`log::energy_bound`]), where M' is not the mesh the step returns (else the loop takes
+    /// the iteration's `after` bound, see `trial_on_result`); `None` for the DEC error.
+    pub trial_bound: Option<f64>,
+    /// Whether M' is the mesh the step returns, so that `energy_trial` is `energy_after` of the
+    /// same mesh.
+    pub trial_on_result: bool,
 }
 
 /// One iteration of the loop: a position step, then (optionally) a weight step.
@@ -487,6 +494,15 @@ struct Ctx<'a> {
 }
 
 impl Ctx<'_> {
+    /// [`log::energy_bound`] of the loop's objective: the energy, plain or sizing-weighted, has
+    /// a bounded evaluation; the DEC error has none (`None`).
+    fn objective_bound(&self, mesh: &LabeledMesh, value: f64) -> Option<f64> {
+        if self.opts.goal != Goal::Energy {
+            return None;
+        }
+        let density = self.opts.sizing.as_ref().map(|field| move |p: [f64; 2]| field.0.relative_density_and_gradient(p).0);
+        log::energy_bound(mesh, &self.opts.spec, density.as_ref().map(|d| d as &dyn Fn([f64; 2]) -> f64), value)
+    }
     fn wrt(block: Block) -> Wrt {
         match block {
             Block::Positions => Wrt::Positions,
@@ -703,6 +719,8 @@ fn step(ctx: &Ctx, mesh: &LabeledMesh, block: Block, mem: &mut Memories) -> Resu
         repair: None,
         topology_changed: false,
         hidden: mesh.topology.unreferenced_vertices().len(),
+        trial_bound: None,
+        trial_on_result: true,
     };
     if ginf * ctx.scale(block) <= opts.gtol * phi0.abs().max(f64::MIN_POSITIVE) || ginf == 0.0 {
         return Ok((rec, mesh.clone()));
@@ -779,7 +797,12 @@ fn step(ctx: &Ctx, mesh: &LabeledMesh, block: Block, mem: &mut Memories) -> Resu
         let moved = Ctx::with_values(mesh, block, &x);
         rec.energy_after = rec.energy_trial;
         // A log entry only (f(M'), [M] §8 Q1): the value alone, not a gradient pass.
-        rec.energy_trial = energy::<f64>(&moved, &opts.spec).unwrap_or(f64::NAN);
+        // With its bound from the same (bounded) pass; the bare pass where that fails.
+        match log::bounded_energy(&moved, &opts.spec) {
+            Some((value, bound)) => (rec.energy_trial, rec.trial_bound) = (value, Some(bound)),
+            None => rec.energy_trial = energy::<f64>(&moved, &opts.spec).unwrap_or(f64::NAN),
+        }
+        rec.trial_on_result = false;
         rec.hot_trial = ctx.hot(&moved);
         rec.hot_after = ctx.hot(&trial.mesh);
         rec.inverted_trial = count_inverted(&moved);
@@ -809,6 +832,10 @@ fn step(ctx: &Ctx, mesh: &LabeledMesh, block: Block, mem: &mut Memories) -> Resu
         }
     };
     rec.topology_changed = info.changed;
+    if info.changed {
+        rec.trial_bound = ctx.objective_bound(&trial, rec.energy_trial);
+        rec.trial_on_result = false;
+    }
     rec.hidden = next.topology.unreferenced_vertices().len();
     rec.flips = info.flips;
     rec.repair = info.repair;
@@ -937,14 +964,14 @@ pub fn hot_loop_until(mesh: &LabeledMesh, opts: &HotLoopOptions, observe: &mut O
         let stationary = steps.iter().all(|s| s.direction == StepDirection::None && s.evals == 0);
         let stuck = steps.iter().all(|s| s.direction == StepDirection::None);
         let mut row = iteration_row(iter, &steps, move_report.as_ref(), &current, energy_start, energy_end, ctx.ell, start);
-        // The energy, plain or sizing-weighted, has a bounded evaluation; the DEC error has
-        // none, so its rows carry no bound.
-        if opts.goal == Goal::Energy {
-            let density = opts.sizing.as_ref().map(|field| move |p: [f64; 2]| field.0.relative_density_and_gradient(p).0);
-            row.after_bound = log::energy_bound(&current, &opts.spec, density.as_ref().map(|d| d as &dyn Fn([f64; 2]) -> f64), energy_end);
+        row.after_bound = ctx.objective_bound(&current, energy_end);
+        // M' of the last step is the iteration's mesh when the step kept its connectivity and
+        // no move followed: its bound is the one just computed.
+        let moved_something = move_report.as_ref().is_some_and(|r| r.accepted() > 0);
+        if steps.last().is_some_and(|s| s.trial_on_result) && !moved_something {
+            row.trial_bound = row.after_bound;
         }
         let interrupted = observe(&row).is_break();
-        let moved_something = move_report.as_ref().is_some_and(|r| r.accepted() > 0);
         history.push(IterationRecord { iter, steps, energy_start, energy_end, moves: move_report, row });
         if interrupted {
             reason = StopReason::Interrupted;
@@ -996,7 +1023,6 @@ fn iteration_row(
     ell: f64,
     start: Instant,
 ) -> IterRow {
-    let (lo, hi, inverted) = log::angles(mesh);
     let by = |b: Block| steps.iter().find(|s| s.block == b);
     let rule = by(Block::Positions).or(steps.first()).map_or(SearchRule::None, |s| s.rule);
     IterRow {
@@ -1014,12 +1040,11 @@ fn iteration_row(
         search: rule.name().into(),
         grad_norm: steps.iter().map(|s| s.grad_norm * s.grad_norm).sum::<f64>().sqrt(),
         max_move: by(Block::Positions).map_or(0.0, |s| s.max_change) / ell,
-        min_angle_deg: lo,
-        max_angle_deg: hi,
-        inverted,
         hidden: mesh.topology.unreferenced_vertices().len(),
         vertices: mesh.n_vertices(),
         wall_s: start.elapsed().as_secs_f64(),
-        after_bound: None,
+        trial_bound: steps.last().and_then(|s| s.trial_bound),
+        ..Default::default()
     }
+    .with_angles(log::angles(mesh))
 }

@@ -181,15 +181,19 @@ pub fn smooth(
             .sqrt()
             / ell;
         let trial_mesh = LabeledMesh { topology: current.topology.clone(), labels: labels.clone() };
-        let trial = energy_par::<f64>(&trial_mesh, spec).unwrap_or(f64::NAN);
+        // Each energy with its bound from one bounded pass (the bare pass where that fails).
+        let bounded = |m: &LabeledMesh| match super::log::bounded_energy(m, spec) {
+            Some((value, bound)) => Ok((value, Some(bound))),
+            None => energy_par::<f64>(m, spec).map(|value| (value, None)),
+        };
+        let (trial, trial_bound) = bounded(&trial_mesh).unwrap_or((f64::NAN, None));
         let (next, info) = Retriangulator::Domain
             .apply(&current, &labels)
             .map_err(|e| OptimizeError::Smoother(format!("{} smoothing, iteration {iter}: {e}", kind.name())))?;
         current = next;
         // Without a flip the re-triangulated mesh is the trial mesh: its energy is the trial's.
-        let after = if info.flips == 0 && trial.is_finite() { trial } else { energy_par::<f64>(&current, spec)? };
+        let (after, after_bound) = if info.flips == 0 && trial.is_finite() { (trial, trial_bound) } else { bounded(&current)? };
         e_next = after;
-        let (lo, hi, inv) = angles(&current);
         let row = IterRow {
             stage: kind.name().into(),
             iter,
@@ -199,15 +203,14 @@ pub fn smooth(
             flips: info.flips,
             search: "smoother".into(),
             max_move,
-            min_angle_deg: lo,
-            max_angle_deg: hi,
-            inverted: inv,
             hidden: current.topology.unreferenced_vertices().len(),
             vertices: current.n_vertices(),
             wall_s: start.elapsed().as_secs_f64(),
-            after_bound: super::log::energy_bound(&current, spec, None, after),
+            after_bound,
+            trial_bound,
             ..Default::default()
-        };
+        }
+        .with_angles(angles(&current));
         let stop = observe(&row).is_break();
         rows.push(row);
         if stop || max_move < opts.tol {

@@ -17,7 +17,7 @@
 //! # Ok::<(), hotmesh::Failure>(())
 //! ```
 
-use crate::optimize::log::angles;
+use crate::optimize::log::{angles, degrees_text};
 use crate::optimize::method::{optimize, Method, MethodOptions, NshStart};
 use crate::optimize::study_meshes::{study_mesh, StudyMesh};
 use crate::dec::Manufactured;
@@ -74,6 +74,10 @@ pub struct CompareRow {
     pub min_angle_deg: f64,
     /// The largest angle, in degrees.
     pub max_angle_deg: f64,
+    /// Rigorous bounds on the two angles ([`crate::optimize::log::Angles`]).
+    pub min_angle_bound: f64,
+    /// See `min_angle_bound`.
+    pub max_angle_bound: f64,
     /// Inverted triangles.
     pub inverted: usize,
     /// Vertices hidden (in no triangle).
@@ -140,7 +144,7 @@ pub(crate) fn judge(mesh_name: &str, method: &str, m: &LabeledMesh, time_s: f64,
     let eval = |star| evaluate(m, &EnergySpec::formula(star), Precision::Auto).map_or((f64::NAN, f64::NAN), |e| (e.value, e.relative_error_bound));
     let (hot1, hot1_rel_err) = eval(Star::Star1);
     let (hot2, hot2_rel_err) = eval(Star::Star2);
-    let (lo, hi, inverted) = angles(m);
+    let a = angles(m);
     let rep = crate::regular::check(m);
     // The norms with their rigorous bounds, or none (a solve that cannot be bounded is a
     // failed one here).
@@ -156,9 +160,11 @@ pub(crate) fn judge(mesh_name: &str, method: &str, m: &LabeledMesh, time_s: f64,
         hot1_rel_err,
         hot2,
         hot2_rel_err,
-        min_angle_deg: lo,
-        max_angle_deg: hi,
-        inverted,
+        min_angle_deg: a.min_deg,
+        max_angle_deg: a.max_deg,
+        min_angle_bound: a.min_bound,
+        max_angle_bound: a.max_bound,
+        inverted: a.inverted,
         hidden: m.topology.unreferenced_vertices().len(),
         regular: rep.non_regular_edges.is_empty() && rep.inverted_triangles.is_empty(),
         l2,
@@ -256,14 +262,14 @@ impl CompareReport {
         for r in &self.rows {
             let _ = writeln!(
                 s,
-                "| {} | {} | {} | {:.4e} | {:.4e} | {:.2}° | {:.2}° | {} | {} | {} | {} | {:.4e} | {:.1} | {} |",
+                "| {} | {} | {} | {:.4e} | {:.4e} | {} | {} | {} | {} | {} | {} | {:.4e} | {:.1} | {} |",
                 r.mesh,
                 r.method,
                 r.vertices,
                 r.hot1,
                 r.hot2,
-                r.min_angle_deg,
-                r.max_angle_deg,
+                degrees_text(r.min_angle_deg, r.min_angle_bound),
+                degrees_text(r.max_angle_deg, r.max_angle_bound),
                 r.inverted,
                 r.hidden,
                 if r.regular { "yes" } else { "NO" },

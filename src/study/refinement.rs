@@ -116,6 +116,9 @@ pub struct LevelRow {
     pub star0_abs_over_area: f64,
     /// Why this level has no errors (producer or solver failure), if it has none.
     pub error: Option<String>,
+    /// The vertex where the solve's certificate failed, when that is why the level has no
+    /// errors: a refusal to vouch ([`crate::dec::DecError::Unvouched`]), not a failure.
+    pub unvouched_at: Option<usize>,
 }
 
 /// One refinement study: every level's row and the fitted orders, for one producer and one weight use.
@@ -160,6 +163,7 @@ pub fn judge(mesh: &LabeledMesh, problem: Manufactured, level: usize, target: us
         nonpositive_star1: 0,
         star0_abs_over_area: f64::NAN,
         error: None,
+        unvouched_at: None,
     };
     let stars = match hodge_stars::<f64>(mesh) {
         Ok(s) => s,
@@ -180,7 +184,12 @@ pub fn judge(mesh: &LabeledMesh, problem: Manufactured, level: usize, target: us
             row.solver = Some(v.solution.method);
             row.residual = Some(v.solution.residual);
         }
-        Err(e) => row.error = Some(e.to_string()),
+        Err(e) => {
+            if let crate::dec::DecError::Unvouched { vertex, .. } = &e {
+                row.unvouched_at = Some(*vertex);
+            }
+            row.error = Some(e.to_string());
+        }
     }
     row
 }

@@ -70,7 +70,8 @@ fn nsh_cold_start_on_a_graded_l_ends_below_its_input_with_sound_triangles() {
         o.nsh_start = hotmesh::optimize::NshStart::Input;
         o.smooth.sizing = sizing.clone();
         let r = optimize(&input, &o, &mut |_| {}).unwrap();
-        let (lo, _, inverted) = hotmesh::optimize::log::angles(&r.mesh);
+        let a = hotmesh::optimize::log::angles(&r.mesh);
+        let (lo, inverted) = (a.min_deg - a.min_bound, a.inverted);
         assert!(r.final_energy > 0.0 && r.final_energy < r.initial_energy, "{sizing:?}: {} -> {}", r.initial_energy, r.final_energy);
         assert!(lo > 5.0 && inverted == 0, "{sizing:?}: min angle {lo}°, {inverted} inverted");
     }

@@ -362,7 +362,14 @@ pub fn cmd_convergence(a: &ConvergenceArgs) -> Result<()> {
             .flat_map(|r| r.rows.iter().map(move |row| (r, row)))
             .find_map(|(r, row)| row.error.as_ref().map(|e| format!("{} level {}: {e}", r.method, row.level)))
             .unwrap_or_else(|| "no level produced a solution".into());
-        bail!("every level failed ({why}); {} says why for each", a.out.join("report.md").display());
+        let message = format!("every level failed ({why}); {} says why for each", a.out.join("report.md").display());
+        // Every level solved but none could be vouched for: a refusal (exit 3), not a failure.
+        let rows = || reports.iter().flat_map(|r| &r.rows);
+        if let Some(vertex) = rows().find_map(|row| row.unvouched_at).filter(|_| rows().all(|row| row.unvouched_at.is_some())) {
+            let refusal = hotmesh::dec::DecError::Unvouched { vertex, why: "at every level".into() };
+            return Err(anyhow::Error::new(refusal).context(message));
+        }
+        bail!(message);
     }
     if a.json {
         println!("{}", serde_json::to_string_pretty(&json!({"reports": reports, "command": command}))?);

@@ -269,7 +269,7 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
     // normalization.
     let yard = hotmesh::energy::EnergySpec::formula(spec.star).normalized(spec.normalization);
     let (hot0, hot1) = (evaluate(&loaded.mesh, &yard, Precision::Auto)?, evaluate(&r.mesh, &yard, Precision::Auto)?);
-    let (lo, hi, inverted) = hotmesh::optimize::log::angles(&r.mesh);
+    let angles = hotmesh::optimize::log::angles(&r.mesh);
     // The problem's DEC error before and after (f64 solves whose residual is checked).
     let dec_errors = match a.problem {
         // Each with its rigorous bounds, or refused (exit 3) where the solve cannot be bounded.
@@ -301,9 +301,10 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
                 "initial": i.norms, "final": f.norms,
                 "initial_bounds": i.bounds, "final_bounds": f.bounds,
             })),
-            "inverted": inverted,
-            "min_angle_deg": lo,
-            "max_angle_deg": hi,
+            "inverted": angles.inverted,
+            "min_angle_deg": angles.min_deg,
+            "max_angle_deg": angles.max_deg,
+            "angle_bounds": { "min": angles.min_bound, "max": angles.max_bound },
             "wall_s": r.wall_s,
             "rows": r.rows,
             "output": a.output.display().to_string(),
@@ -322,7 +323,15 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
             r.rows.len(),
             r.start.as_ref().map_or(String::new(), |s| format!(", started from {s}"))
         );
-        println!("angles {lo:.2}° to {hi:.2}°, {inverted} inverted, {} hidden, {:.1} s", r.hidden, r.wall_s);
+        use hotmesh::optimize::log::degrees_text;
+        println!(
+            "angles {} to {}, {} inverted, {} hidden, {:.1} s",
+            degrees_text(angles.min_deg, angles.min_bound),
+            degrees_text(angles.max_deg, angles.max_bound),
+            angles.inverted,
+            r.hidden,
+            r.wall_s
+        );
         if r.reason == Some(hotmesh::optimize::StopReason::MaxIterations) {
             eprintln!("note: stopped at the iteration cap, not converged (raise --iters / --smooth-iters)");
         }

@@ -919,8 +919,9 @@ fn poisson_vouches_for_its_norms_or_refuses() {
 
 /// Issue 27: the optimizer's per-iteration log printed energies without bounds. Each row now
 /// carries `after_bound`, a rigorous bound on its `after` against the exact energy of that
-/// iteration's mesh; the last row's mesh is the output, so its bound must cover the output's
-/// exact ★1-HOT.
+/// iteration's mesh (the last row's mesh is the output, so its bound must cover the output's
+/// exact ★1-HOT), `trial_bound` on its `f(M')`, and bounds on its angles
+/// (`optimize::log::tests` checks those against exact rational cotangents).
 #[test]
 fn optimizer_log_rows_carry_rigorous_bounds() {
     use ::hotmesh::scalar::{Exact, Scalar};
@@ -941,6 +942,13 @@ fn optimizer_log_rows_carry_rigorous_bounds() {
         for row in rows {
             let b = row["after_bound"].as_f64().unwrap_or_else(|| panic!("{method}: a row without a bound: {row}"));
             assert!(b > 0.0 && b < 1e-9 * row["after"].as_f64().unwrap(), "{method}: {row}");
+            // The trial f(M') and the angles are claims about a mesh too: bounded, tightly.
+            let t = row["trial_bound"].as_f64().unwrap_or_else(|| panic!("{method}: a row without a trial bound: {row}"));
+            assert!(t > 0.0 && t < 1e-9 * row["trial"].as_f64().unwrap().abs(), "{method}: {row}");
+            for key in ["min_angle_bound", "max_angle_bound"] {
+                let a = row[key].as_f64().unwrap();
+                assert!(a > 0.0 && a < 1e-9, "{method}: {key} {row}");
+            }
         }
         if !plain {
             continue;
@@ -951,4 +959,15 @@ fn optimizer_log_rows_carry_rigorous_bounds() {
         let err = (Exact::from_f64(after) - exact).abs_value().to_f64();
         assert!(err <= bound, "{method}: |after − exact| = {err:e} > {bound:e}");
     }
+    // The summary's angles carry the same bounds, and the text prints them as vouched for.
+    let out = dir.path().join("summary.json");
+    let r = run(&["optimize", p(&input), "-o", p(&out), "--method", "lloyd", "--smooth-iters", "3", "--json"]);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    for key in ["min", "max"] {
+        let b = v["angle_bounds"][key].as_f64().unwrap_or_else(|| panic!("no angle bound {key}: {}", v["angle_bounds"]));
+        assert!(b > 0.0 && b < 1e-9, "{key}: {b}");
+    }
+    let last = v["rows"].as_array().unwrap().last().unwrap().clone();
+    assert_eq!(last["min_angle_deg"], v["min_angle_deg"], "the last row's mesh is the output");
 }
