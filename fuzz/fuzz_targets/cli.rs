@@ -1,12 +1,13 @@
 //! The command line as a user drives it: a small mesh (scaled by a power of two anywhere in
 //! f64's range) written to a file, and one of `energy`, `sweep` (approach or segment), `info`,
-//! `check`, `kernel`, `barrier` or `dec` run on it by the real binary with fuzzed arguments.
+//! `check`, `kernel`, `barrier`, `optimize` (lloyd) or `dec` run on it by the real binary with fuzzed arguments.
 //!
 //! Asserts, for every run: the exit status is 0, 2 or 3 (never a panic, a signal or another
 //! code), nothing says "panicked", and the run ends within its time budget. For every exit 0 of
 //! `energy` and `sweep`, the numbers printed are checked against the library's exact value:
 //! `energy`'s value within its `error_bound` (or `null` only for an exact value beyond f64), a
-//! sweep's last point within its `error_bound_0` column.
+//! sweep's last point within its `error_bound_0` column; `poisson`'s max error and `optimize`'s
+//! angles within their bounds of the exact ones.
 //!
 //! The binary is `$HOTMESH_BIN`, else `../target/debug/hotmesh` (what `cargo test` builds);
 //! `scripts/fuzz.sh` builds it when missing. Input layout: byte 0 the command, bytes 1..=8 its
@@ -73,6 +74,19 @@ fn run(args: &[String]) -> Ran {
 /// A lattice number from a byte: quarters in [-32, 32).
 fn quarter(b: u8) -> f64 {
     (b as i8) as f64 / 4.0
+}
+
+/// `optimize --json`'s angles within their `angle_bounds` of the output mesh's exact extreme
+/// angles (exact rational cotangents, 200-bit atan2).
+fn check_angles(ran: &Ran, out: &Path) {
+    let v: serde_json::Value = serde_json::from_str(&ran.stdout).unwrap_or_else(|e| panic!("optimize --json printed no JSON ({e}):\n{}", ran.stdout));
+    let Ok(loaded) = hotmesh::io::load(out, &Default::default()) else { panic!("optimize wrote {} but it does not load", out.display()) };
+    let Some(exact) = hotmesh::optimize::log::exact_extreme_angles(&loaded.mesh) else { return };
+    for (k, (value, bound)) in [("min_angle_deg", "min"), ("max_angle_deg", "max")].into_iter().enumerate() {
+        let (printed, b) = (v[value].as_f64().expect("an angle"), v["angle_bounds"][bound].as_f64().expect("its bound"));
+        let gap = hotmesh::rug::Float::with_val(200, &exact[k] - printed).abs();
+        assert!(gap <= b, "{value} {printed} ± {b} is {gap} from the exact {}", exact[k]);
+    }
 }
 
 /// `|printed − exact| ≤ bound`, exactly.
@@ -192,6 +206,13 @@ fuzz_target!(|data: &[u8]| {
             if ran.code == 0 {
                 // Columns t, x, y: the point is printed in full (17 digits read back exactly).
                 check_sweep_row(Path::new(&csv), &loaded.mesh, vertex, |row| [Exact::from_f64(row[1]), Exact::from_f64(row[2])]);
+            }
+        }
+        4 if params[3] & 1 == 1 => {
+            let out = dir.join("o.json");
+            let ran = run(&[a("optimize"), m.clone(), a("-o"), out.to_str().unwrap().into(), a("--method"), a("lloyd"), a("--smooth-iters"), a("2"), a("--json")]);
+            if ran.code == 0 {
+                check_angles(&ran, &out);
             }
         }
         4 => drop(run(&[a("info"), m.clone()])),

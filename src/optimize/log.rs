@@ -304,20 +304,44 @@ fn scaled_edges(u: [f64; 2], v: [f64; 2]) -> Option<([f64; 2], [f64; 2])> {
     (safe(u) && safe(v)).then_some((u, v))
 }
 
-/// The exact cotangent of the counter-clockwise corner `a` of `(a, b, c)`, in rationals from the
-/// f64 points, rounded outward to f64: the rare corners outside the f64 argument of [`angles`].
-fn exact_cot_interval(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> [f64; 2] {
+/// The exact cotangent of the corner `a` of `(a, b, c)`, in rationals from the f64 points;
+/// `None` where the corner is clockwise or flat (exactly).
+fn exact_cot(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> Option<rug::Rational> {
     use rug::Rational;
     let q = |x: f64| Rational::from_f64(x).unwrap_or_default(); // finite: the mesh's labels are
     let (u, v) = ([q(b[0]) - q(a[0]), q(b[1]) - q(a[1])], [q(c[0]) - q(a[0]), q(c[1]) - q(a[1])]);
     let cross = Rational::from(&u[0] * &v[1]) - Rational::from(&u[1] * &v[0]);
     let dot = Rational::from(&u[0] * &v[0]) + Rational::from(&u[1] * &v[1]);
-    if cross <= 0 {
-        return [f64::NEG_INFINITY, f64::INFINITY]; // not reached: the triangle is counter-clockwise
-    }
-    let cot = dot / cross;
+    (cross > 0).then(|| dot / cross)
+}
+
+/// [`exact_cot`] rounded outward to f64: the rare corners outside the f64 argument of [`angles`].
+fn exact_cot_interval(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> [f64; 2] {
+    // `None` is not reached: the triangle passed the exact orientation test.
+    let Some(cot) = exact_cot(a, b, c) else { return [f64::NEG_INFINITY, f64::INFINITY] };
     let round = |r: Round| Float::with_val_round(64, &cot, r).0.to_f64_round(r);
     [round(Round::Down), round(Round::Up)]
+}
+
+/// The exact smallest and largest angle of the counter-clockwise triangles, in degrees to 200
+/// bits (`None` when there are none): every corner's cotangent in exact rationals, the extremes
+/// through MPFR's `atan2`. Slow; the ground truth that the tests and the command-level fuzz
+/// target check [`angles`] against.
+pub fn exact_extreme_angles(mesh: &LabeledMesh) -> Option<[Float; 2]> {
+    let cots: Vec<rug::Rational> = mesh
+        .topology
+        .triangles()
+        .iter()
+        .flat_map(|tri| {
+            let p = tri.map(|v| mesh.point(v));
+            (0..3).filter_map(move |k| exact_cot(p[k], p[(k + 1) % 3], p[(k + 2) % 3]))
+        })
+        .collect();
+    let deg = |c: &rug::Rational| {
+        let rad = Float::with_val(200, 1).atan2(&Float::with_val(200, c));
+        rad * 180u32 / Float::with_val(200, rug::float::Constant::Pi)
+    };
+    Some([deg(cots.iter().max()?), deg(cots.iter().min()?)])
 }
 
 /// `atan2(1, cot)` in degrees (the angle of cotangent `cot`, in `[0°, 180°]`), rounded in the
@@ -394,33 +418,7 @@ mod tests {
     use super::*;
     use rand::rngs::ChaCha8Rng;
     use rand::{RngExt, SeedableRng};
-    use rug::{Float, Rational};
-
-    /// The exact extreme angles in degrees (to 200 bits): each corner's cotangent in exact
-    /// rationals from the f64 coordinates, the largest and smallest through MPFR's atan2.
-    fn exact_extremes(mesh: &LabeledMesh) -> Option<(Float, Float)> {
-        let mut cots: Vec<Rational> = Vec::new();
-        for tri in mesh.topology.triangles() {
-            let p = tri.map(|v| mesh.point(v).map(|c| Rational::from_f64(c).expect("finite")));
-            for k in 0..3 {
-                let (a, b, c) = (&p[k], &p[(k + 1) % 3], &p[(k + 2) % 3]);
-                let u = [Rational::from(&b[0] - &a[0]), Rational::from(&b[1] - &a[1])];
-                let v = [Rational::from(&c[0] - &a[0]), Rational::from(&c[1] - &a[1])];
-                let cross = Rational::from(&u[0] * &v[1]) - Rational::from(&u[1] * &v[0]);
-                if cross <= 0 {
-                    break; // clockwise or flat: left out, as `angles` does
-                }
-                let dot = Rational::from(&u[0] * &v[0]) + Rational::from(&u[1] * &v[1]);
-                cots.push(dot / cross);
-            }
-        }
-        let deg = |c: &Rational| {
-            let rad = Float::with_val(200, 1).atan2(&Float::with_val(200, c));
-            rad * 180u32 / Float::with_val(200, rug::float::Constant::Pi)
-        };
-        let (max, min) = (cots.iter().max()?, cots.iter().min()?);
-        Some((deg(max), deg(min)))
-    }
+    use rug::Float;
 
     fn covers(value: f64, bound: f64, exact: &Float) -> bool {
         if bound == f64::INFINITY {
@@ -453,7 +451,7 @@ mod tests {
             }
             let mesh = LabeledMesh::from_arrays(&points, None, &triangles).expect("mesh");
             let got = angles(&mesh);
-            let Some((min, max)) = exact_extremes(&mesh) else { continue };
+            let Some([min, max]) = exact_extreme_angles(&mesh) else { continue };
             assert!(covers(got.min_deg, got.min_bound, &min), "case {case}: min {} ± {} against {min}", got.min_deg, got.min_bound);
             assert!(covers(got.max_deg, got.max_bound, &max), "case {case}: max {} ± {} against {max}", got.max_deg, got.max_bound);
             if got.min_bound < 1e-9 && got.max_bound < 1e-9 {
