@@ -2,17 +2,19 @@
 //! `hotmesh poisson`, `convergence` and the studies vouch for their numbers as `energy` does.
 //!
 //! **What is bounded.** The exact DEC problem is `A* u* = b*`, with the stars `⋆0*`, `⋆1*` of
-//! the mesh's f64 coordinates and weights in exact arithmetic, and the data `f`, `g` (and the
-//! `u` the error is measured against) as evaluated in f64 at the vertices: the discrete problem
-//! is defined by those values. The computed `û` differs from `u*` by the solver's rounding,
-//! amplified by the conditioning; [`bound_solution`] bounds `|u*_v − û_v|` at every vertex, and
-//! [`vouched_norms`] carries those bounds, and the rounding of the norms' own arithmetic, to
-//! each printed norm.
+//! the mesh's f64 coordinates and weights in exact arithmetic, and the exact data `f*`, `g*` of
+//! the problem as written (exact `π`, exact sines: [`super::elementary`]) at those coordinates.
+//! The computed `û` differs from `u*` by libm's rounding of the data and by the solver's,
+//! amplified by the conditioning; [`bound_solution`] bounds `|u*_v − û_v|` at every vertex
+//! from the data's bounds ([`BoundedData`]), and [`vouched_norms`] carries those bounds, the
+//! bounds on the exact `u` the error is measured against (at the vertices and the quadrature
+//! points), and the rounding of the norms' own arithmetic, to each printed norm.
 //!
 //! **How.** With the stars in [`Bounded`] arithmetic (the same operations as the f64 ones, each
 //! with a running bound on its rounding):
 //!
-//! 1. the residual `r* = b* − A* û` is computed with a bound, `|r*_v| ≤ R_v`;
+//! 1. the residual `r* = b* − A* û` is computed with a bound, `|r*_v| ≤ R_v`, the data's
+//!    bounds included (`f` at the unknowns, `g` at their boundary neighbours);
 //! 2. `M̃` is a Z-matrix below the comparison matrix `⟨A*⟩` entry by entry: its diagonal a lower
 //!    bound of `a*_vv = Σ ⋆1*`, its off-diagonal entries `−(upper bound of |⋆1*_e|)`;
 //! 3. `z ≈ M̃⁻¹ R·(1 + θ)` comes from the solve's own Cholesky factor (`A ≈ M̃` when every
@@ -57,10 +59,67 @@ pub enum BoundedBy {
     ComparisonFactor,
 }
 
+/// The data of a Dirichlet problem at every vertex, each value the f64 one the solve uses with a
+/// rigorous bound on its distance from the exact one.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BoundedData {
+    /// `f` (read at the unknowns).
+    pub f: Vec<Bounded<f64>>,
+    /// `g` (read on the boundary).
+    pub g: Vec<Bounded<f64>>,
+}
+
+impl BoundedData {
+    /// Data known exactly as f64 numbers (the user's arrays).
+    pub fn exact(f: &[f64], g: &[f64]) -> BoundedData {
+        let exact = |x: &[f64]| x.iter().map(|&v| Bounded::exact(v)).collect();
+        BoundedData { f: exact(f), g: exact(g) }
+    }
+
+    /// A known solution's `f = −Δu` and `g = u` at every vertex: the f64 values
+    /// ([`Solution::f`], [`Solution::u`]) with bounds from [`Solution::f_bounded`] and
+    /// [`Solution::u_bounded`] (`f` only where a triangle uses the vertex, `g` only on the
+    /// boundary; elsewhere exactly the f64 value, which nothing reads).
+    pub fn of(mesh: &LabeledMesh, problem: &impl Solution) -> BoundedData {
+        use rayon::prelude::*;
+        let boundary = mesh.topology.boundary_vertex_mask();
+        let mut used = vec![false; mesh.n_vertices()];
+        for t in mesh.topology.triangles() {
+            for v in t {
+                used[v.index()] = true;
+            }
+        }
+        let per_vertex: Vec<(Bounded<f64>, Bounded<f64>)> = mesh
+            .labels
+            .points
+            .par_iter()
+            .enumerate()
+            .map(|(v, &p)| {
+                let f = if used[v] && !boundary[v] { problem.f_bounded(p) } else { Bounded::exact(problem.f(p)) };
+                let g = if boundary[v] { problem.u_bounded(p) } else { Bounded::exact(problem.u(p)) };
+                (f, g)
+            })
+            .collect();
+        let (f, g) = per_vertex.into_iter().unzip();
+        BoundedData { f, g }
+    }
+
+    /// The f64 values of `f`.
+    pub fn f_values(&self) -> Vec<f64> {
+        self.f.iter().map(|b| b.value).collect()
+    }
+
+    /// The f64 values of `g`.
+    pub fn g_values(&self) -> Vec<f64> {
+        self.g.iter().map(|b| b.value).collect()
+    }
+}
+
 /// A rigorous bound on `|u*_v − û_v|` at every vertex ([`bound_solution`]).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct SolveBound {
-    /// One bound per vertex: 0 on the boundary (the data) and at vertices no triangle uses.
+    /// One bound per vertex: on the boundary the data's (`|g* − ĝ|`), 0 at vertices no
+    /// triangle uses.
     pub per_vertex: Vec<f64>,
     /// The largest.
     pub max: f64,
@@ -102,12 +161,11 @@ pub struct VouchedSolve {
 pub fn solve_vouched(mesh: &LabeledMesh, problem: &impl Solution) -> Result<VouchedSolve, DecError> {
     problem.check_fits(mesh)?;
     let stars = finite_hodge_stars(mesh)?;
-    let f: Vec<f64> = mesh.labels.points.iter().map(|p| problem.f(*p)).collect();
-    let g: Vec<f64> = mesh.labels.points.iter().map(|p| problem.u(*p)).collect();
-    let sys = dirichlet_system(mesh, &stars, &f, &g)?;
+    let data = BoundedData::of(mesh, problem);
+    let sys = dirichlet_system(mesh, &stars, &data.f_values(), &data.g_values())?;
     let (solution, factor) = solve_system_keeping_factor(&sys, Backend::FaerLlt)?;
     let bounded = bounded_stars(mesh)?;
-    let solve_bound = bound_solution(mesh, &bounded, &sys, &f, &solution.u, factor.as_ref())?;
+    let solve_bound = bound_solution(mesh, &bounded, &sys, &data, &solution.u, factor.as_ref())?;
     let norms = error_norms(mesh, &stars, &solution.u, problem);
     let bounds = vouched_norms(mesh, &bounded, &solution.u, &solve_bound, problem, &norms);
     Ok(VouchedSolve { stars, solution, solve_bound, norms, bounds })
@@ -151,13 +209,14 @@ fn lower(b: &Bounded<f64>) -> f64 {
 const HEADROOM: [f64; 3] = [1.0 / 16.0, 1.0, 16.0];
 
 /// A rigorous bound on `|u*_v − u_v|` at every vertex, where `u` is the computed solution of
-/// `sys` (with `g` on the boundary) and `u*` the exact DEC solution of the same data; `factor`
-/// is the solve's Cholesky factor when it has one. The module's front page says how.
+/// `sys` (with `data.g`'s values on the boundary) and `u*` the exact DEC solution of the exact
+/// data `data` bounds; `factor` is the solve's Cholesky factor when it has one. The module's
+/// front page says how.
 pub fn bound_solution(
     mesh: &LabeledMesh,
     stars: &HodgeStars<Bounded<f64>>,
     sys: &DirichletSystem,
-    f: &[f64],
+    data: &BoundedData,
     u: &[f64],
     factor: Option<&Factor>,
 ) -> Result<SolveBound, DecError> {
@@ -168,9 +227,23 @@ pub fn bound_solution(
         index[v] = k;
     }
     let edges = mesh.topology.edges();
-    let exact = |x: f64| Bounded::<f64>::exact(x);
+    for len in [data.f.len(), data.g.len(), u.len()] {
+        if len != n {
+            return Err(DecError::Length { got: len, expected: n });
+        }
+    }
+    // û at a vertex: exact at an unknown (the number the solve returned); on the boundary the
+    // exact solution is g*, within g's bound (and the gap to g's value) of û.
+    let known = |v: usize| -> Bounded<f64> {
+        if index[v] != usize::MAX {
+            Bounded::exact(u[v])
+        } else {
+            let g = &data.g[v];
+            Bounded { value: u[v], bound: up(up(g.bound + up((u[v] - g.value).abs()))) }
+        }
+    };
     // 1. The residual r* = ⋆0 f − Σ_e ⋆1_e (u_v − u_w), with its bound.
-    let mut residual: Vec<Bounded<f64>> = sys.interior.iter().map(|&v| stars.star0[v].clone() * exact(f[v])).collect();
+    let mut residual: Vec<Bounded<f64>> = sys.interior.iter().map(|&v| stars.star0[v].clone() * data.f[v].clone()).collect();
     // 2. The comparison matrix's diagonal (a lower bound of Σ ⋆1*) and off-diagonal magnitudes.
     let mut diagonal: Vec<Bounded<f64>> = vec![Bounded::zero(); m];
     let mut couplings: Vec<(usize, usize, f64)> = Vec::new();
@@ -181,7 +254,7 @@ pub fn bound_solution(
             continue;
         }
         let star = &stars.star1[e];
-        let flux = star.clone() * (exact(u[i]) - exact(u[j]));
+        let flux = star.clone() * (known(i) - known(j));
         // The flux ⋆1 (u_i − u_j) leaves i and enters j.
         for (k, leaves) in [(ki, true), (kj, false)] {
             if k != usize::MAX {
@@ -194,6 +267,8 @@ pub fn bound_solution(
         }
     }
     let r_bound: Vec<f64> = residual.iter().map(magnitude_upper).collect();
+    let boundary = mesh.topology.boundary_vertex_mask();
+    let boundary_bounds: Vec<f64> = (0..n).map(|v| if boundary[v] && index[v] == usize::MAX { known(v).bound } else { 0.0 }).collect();
     if let Some(k) = r_bound.iter().position(|r| !r.is_finite()) {
         return Err(unvouched(sys, k, "the residual there has no finite bound (the stars' rounding is unbounded)"));
     }
@@ -203,14 +278,14 @@ pub fn bound_solution(
     let mut first_failure = None;
     if let Some(factor) = factor {
         match comparison.certify(&r_bound, |b| factor.solve(b).ok()) {
-            Ok(z) => return Ok(spread(sys, n, z, BoundedBy::SolveFactor)),
+            Ok(z) => return Ok(spread(sys, n, z, &boundary_bounds, BoundedBy::SolveFactor)),
             Err(k) => first_failure = Some(k),
         }
     }
     let own = comparison.matrix(sys).factor();
     match own {
         Ok(own) => match comparison.certify(&r_bound, |b| own.solve(b).ok()) {
-            Ok(z) => Ok(spread(sys, n, z, BoundedBy::ComparisonFactor)),
+            Ok(z) => Ok(spread(sys, n, z, &boundary_bounds, BoundedBy::ComparisonFactor)),
             Err(k) => Err(unvouched(sys, first_failure.unwrap_or(k), "the comparison matrix of the Laplacian is not certainly an M-matrix (⋆1 ≤ 0 on edges there outweighs the positive ones)")),
         },
         Err(_) => Err(unvouched(sys, first_failure.unwrap_or(0), "the comparison matrix of the Laplacian is not positive definite (too many ⋆1 ≤ 0)")),
@@ -221,13 +296,14 @@ fn unvouched(sys: &DirichletSystem, k: usize, why: &str) -> DecError {
     DecError::Unvouched { vertex: sys.interior.get(k).copied().unwrap_or(0), why: why.to_string() }
 }
 
-/// The bound per unknown, put back at its vertex.
-fn spread(sys: &DirichletSystem, n: usize, z: Vec<f64>, by: BoundedBy) -> SolveBound {
-    let mut per_vertex = vec![0.0; n];
+/// The bound per unknown, put back at its vertex; the boundary's from the data.
+fn spread(sys: &DirichletSystem, n: usize, z: Vec<f64>, boundary: &[f64], by: BoundedBy) -> SolveBound {
+    let mut per_vertex = boundary.to_vec();
+    debug_assert_eq!(per_vertex.len(), n);
     for (k, &v) in sys.interior.iter().enumerate() {
         per_vertex[v] = z[k];
     }
-    let max = z.iter().fold(0.0f64, |a, &b| a.max(b));
+    let max = per_vertex.iter().fold(0.0f64, |a, &b| a.max(b));
     SolveBound { per_vertex, max, by }
 }
 
@@ -485,6 +561,90 @@ mod tests {
         assert!(refused_by_certificate, "no mesh was solved but refused by the certificate");
     }
 
+    /// The exact data of each built-in problem at a point, in MPFR at 256 bits (`f` and `u` in
+    /// closed form, as SPEC §7 derives them; the truth's own error, about 2⁻²⁴⁰, is far below
+    /// every bound tested).
+    fn mpfr_truth(problem: Manufactured, p: [f64; 2]) -> (rug::Float, rug::Float) {
+        use rug::float::Constant;
+        use rug::Float;
+        let w = |v: f64| Float::with_val(256, v);
+        let pi = Float::with_val(256, Constant::Pi);
+        let (x, y) = (w(p[0]), w(p[1]));
+        let r2 = Float::with_val(256, &x * &x) + Float::with_val(256, &y * &y);
+        let zero = w(0.0);
+        match problem {
+            Manufactured::Quadratic => (w(-4.0), r2),
+            Manufactured::SinSin => {
+                let u = Float::with_val(256, &pi * &x).sin() * Float::with_val(256, &pi * &y).sin();
+                (Float::with_val(256, &pi * &pi) * 2u32 * &u, u)
+            }
+            Manufactured::Harmonic => {
+                let u = Float::with_val(256, &pi * &x).sin() * Float::with_val(256, &pi * &y).sinh() / pi.clone().sinh();
+                (zero, u)
+            }
+            Manufactured::LShapeCorner => {
+                let mut theta = y.clone().atan2(&x);
+                if theta < 0 {
+                    theta += Float::with_val(256, &pi * 2u32);
+                }
+                let u = r2.clone().cbrt() * (theta * 2u32 / 3u32).sin();
+                (zero, u)
+            }
+            Manufactured::LogRadius => (zero, r2.ln() / 2u32),
+        }
+    }
+
+    #[test]
+    fn the_data_bounds_cover_the_exact_data() {
+        use crate::dec::{refined_domain, Domain};
+        for (problem, mesh) in [
+            (Manufactured::Quadratic, unit_square_mesh(9, 0.3, 1)),
+            (Manufactured::SinSin, unit_square_mesh(9, 0.3, 2)),
+            (Manufactured::Harmonic, unit_square_mesh(9, 0.3, 3)),
+            (Manufactured::LShapeCorner, refined_domain(Domain::LShape, 2, 4)),
+            (Manufactured::LogRadius, refined_domain(Domain::Holed, 2, 5)),
+        ] {
+            let data = BoundedData::of(&mesh, &problem);
+            let boundary = mesh.topology.boundary_vertex_mask();
+            let (mut widest, mut inexact) = (0.0f64, 0usize);
+            for (v, &p) in mesh.labels.points.iter().enumerate() {
+                let (f, u) = mpfr_truth(problem, p);
+                let checks = [(&data.f[v], f, !boundary[v], "f"), (&data.g[v], u, boundary[v], "g")];
+                for (b, truth, read, name) in checks {
+                    if !read {
+                        continue;
+                    }
+                    assert_eq!(b.value, if name == "f" { problem.f(p) } else { problem.u(p) }, "the bounded value is the solve's");
+                    let gap = (rug::Float::with_val(256, b.value) - &truth).abs().to_f64();
+                    assert!(gap <= b.bound, "{problem:?} {name} at {p:?}: |{:e} − exact| = {gap:e} > bound {:e}", b.value, b.bound);
+                    widest = widest.max(b.bound / b.value.abs().max(1.0));
+                    inexact += (gap > 0.0) as usize;
+                }
+            }
+            // Tight, and needed: some values are not the exact data.
+            assert!(widest < 1e-12, "{problem:?}: relative bound {widest:e}");
+            assert!(inexact > 0, "{problem:?}: every f64 value was exact");
+        }
+    }
+
+    #[test]
+    fn expressions_are_bounded_as_written() {
+        use crate::dec::expr::Expr;
+        // 0.1 is not an f64: the bound covers the expression with the exact tenth.
+        let e: Expr = "sin(0.1 * x) * 3^y + pow(x, 0.25) - abs(y - 2.5E+0) / pi".parse().unwrap();
+        for p in [[0.3, 0.7], [1.7, -0.2], [25.0, 3.0]] {
+            let b = e.u_bounded(p);
+            use rug::Float;
+            let w = |v: f64| Float::with_val(256, v);
+            let tenth = Float::with_val(256, 1) / 10u32;
+            let truth = Float::with_val(256, tenth * w(p[0])).sin() * Float::with_val(256, rug::ops::Pow::pow(w(3.0), w(p[1])))
+                + w(p[0]).sqrt().sqrt()
+                - (w(p[1]) - w(2.5)).abs() / Float::with_val(256, rug::float::Constant::Pi);
+            let gap = (w(b.value) - truth).abs().to_f64();
+            assert!(gap <= b.bound && b.bound < 1e-13 * b.value.abs().max(1.0), "{p:?}: gap {gap:e}, bound {:e}", b.bound);
+        }
+    }
+
     #[test]
     fn a_perturbed_solution_is_bounded_not_vouched_as_exact() {
         // A solution moved by 1e-6 at one vertex: its bound must cover the move.
@@ -497,7 +657,7 @@ mod tests {
         let (mut sol, factor) = solve_system_keeping_factor(&sys, Backend::FaerLlt).unwrap();
         let v = sys.interior[3];
         sol.u[v] += 1e-6;
-        let bound = bound_solution(&mesh, &bounded_stars(&mesh).unwrap(), &sys, &f, &sol.u, factor.as_ref()).unwrap();
+        let bound = bound_solution(&mesh, &bounded_stars(&mesh).unwrap(), &sys, &BoundedData::exact(&f, &g), &sol.u, factor.as_ref()).unwrap();
         assert!(bound.per_vertex[v] >= 1e-6 * (1.0 - 1e-9), "bound {:e} misses the 1e-6 move", bound.per_vertex[v]);
         assert!(bound.max < 1e-3);
     }

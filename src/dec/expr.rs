@@ -1,6 +1,8 @@
 //! A small expression language for exact solutions `u(x, y)` (`poisson --exact "EXPR"`),
-//! evaluated in any dual number over f64, so that `f = −Δu` comes from second-order duals and
-//! never from a hand derivation ([`super::norms::Solution`]).
+//! evaluated in any [`Elementary`] type, so that `f = −Δu` comes from second-order jets and
+//! never from a hand derivation ([`super::norms::Solution`]), and so that its values can be
+//! bounded rigorously. A decimal literal that is not exactly an f64 (`0.1`), `pi` and `e` are
+//! constants within one ulp of their f64 roundings: the bounds are on the expression as written.
 //!
 //! Grammar (usual precedence; `^` binds tighter than unary minus and is right-associative):
 //!
@@ -16,12 +18,13 @@
 //! `theta` the polar angle in `[0, 2π)` ([`super::norms::polar_angle`]). `a^b` with a constant
 //! integer `b` is an integer power (defined for negative `a`); otherwise `exp(b·log a)`.
 
-use num_dual::DualNum;
+use super::elementary::Elementary;
 use std::f64::consts::PI;
 
 #[derive(Clone, Debug, PartialEq)]
 enum Node {
-    Num(f64),
+    /// A constant: its f64 value and whether that is exactly the number written.
+    Num(f64, bool),
     X,
     Y,
     R,
@@ -131,7 +134,7 @@ impl Parser<'_> {
                 }
                 let text = std::str::from_utf8(&self.s[start..self.at]).unwrap_or("");
                 match text.parse::<f64>() {
-                    Ok(v) => Ok(Node::Num(v)),
+                    Ok(v) => Ok(Node::Num(v, decimal_is_exactly(text, v))),
                     Err(_) => {
                         self.at = start;
                         self.error(&format!("{text:?} is not a number"))
@@ -149,8 +152,8 @@ impl Parser<'_> {
                     "y" => return Ok(Node::Y),
                     "r" => return Ok(Node::R),
                     "theta" => return Ok(Node::Theta),
-                    "pi" => return Ok(Node::Num(PI)),
-                    "e" => return Ok(Node::Num(std::f64::consts::E)),
+                    "pi" => return Ok(Node::Num(PI, false)),
+                    "e" => return Ok(Node::Num(std::f64::consts::E, false)),
                     _ => {}
                 }
                 let Some(&(f, arity)) = FUNCTIONS.iter().find(|(f, _)| *f == name) else {
@@ -198,18 +201,33 @@ impl std::fmt::Display for Expr {
     }
 }
 
-fn eval<D: DualNum<Primitive = f64> + Copy>(n: &Node, x: D, y: D) -> D {
+/// Whether the decimal `text` (digits, an optional point, an optional exponent) is exactly `v`.
+fn decimal_is_exactly(text: &str, v: f64) -> bool {
+    use rug::{Integer, Rational};
+    let lower = text.to_ascii_lowercase();
+    let (mantissa, exponent) = lower.split_once('e').unwrap_or((&lower, "0"));
+    let Ok(exponent) = exponent.parse::<i32>() else { return false };
+    let (whole, fraction) = mantissa.split_once('.').unwrap_or((mantissa, ""));
+    let Ok(digits) = format!("{whole}{fraction}").parse::<Integer>() else { return false };
+    let Some(shift) = exponent.checked_sub(fraction.len() as i32).filter(|s| s.abs() <= 400) else { return false };
+    let ten = Rational::from(rug::ops::Pow::pow(Integer::from(10), shift.unsigned_abs()));
+    let value = if shift >= 0 { Rational::from(digits) * ten } else { Rational::from(digits) / ten };
+    Rational::from_f64(v).is_some_and(|f| f == value)
+}
+
+fn eval<D: Elementary>(n: &Node, x: D, y: D) -> D {
     match n {
-        Node::Num(v) => D::from(*v),
+        Node::Num(v, true) => D::constant(*v),
+        Node::Num(v, false) => D::approx_constant(*v),
         Node::X => x,
         Node::Y => y,
-        Node::R => (x * x + y * y).sqrt(),
+        Node::R => D::radius(x, y),
         Node::Theta => super::norms::polar_angle(x, y),
         Node::Neg(a) => -eval(a, x, y),
         Node::Bin(op, a, b) => {
-            let u = eval(a, x, y);
+            let u = eval(a, x.clone(), y.clone());
             match (op, &**b) {
-                ('^', Node::Num(k)) if k.fract() == 0.0 && k.abs() <= 64.0 => u.powi(*k as i32),
+                ('^', Node::Num(k, true)) if k.fract() == 0.0 && k.abs() <= 64.0 => u.powi(*k as i32),
                 ('^', b) => (eval(b, x, y) * u.ln()).exp(),
                 (op, b) => {
                     let v = eval(b, x, y);
@@ -223,7 +241,7 @@ fn eval<D: DualNum<Primitive = f64> + Copy>(n: &Node, x: D, y: D) -> D {
             }
         }
         Node::Call(f, args) => {
-            let a = eval(&args[0], x, y);
+            let a = eval(&args[0], x.clone(), y.clone());
             match *f {
                 "sin" => a.sin(),
                 "cos" => a.cos(),
@@ -235,16 +253,10 @@ fn eval<D: DualNum<Primitive = f64> + Copy>(n: &Node, x: D, y: D) -> D {
                 "cosh" => a.cosh(),
                 "tanh" => a.tanh(),
                 "atan" => a.atan(),
-                "abs" => {
-                    if a.re() < 0.0 {
-                        -a
-                    } else {
-                        a
-                    }
-                }
+                "abs" => a.abs(),
                 // pow: an integer power where the exponent is a constant integer, as for `^`.
                 _ => match &args[1] {
-                    Node::Num(k) if k.fract() == 0.0 && k.abs() <= 64.0 => a.powi(*k as i32),
+                    Node::Num(k, true) if k.fract() == 0.0 && k.abs() <= 64.0 => a.powi(*k as i32),
                     b => (eval(b, x, y) * a.ln()).exp(),
                 },
             }
@@ -253,8 +265,8 @@ fn eval<D: DualNum<Primitive = f64> + Copy>(n: &Node, x: D, y: D) -> D {
 }
 
 impl Expr {
-    /// The expression at `(x, y)` in any dual number over f64.
-    pub fn at<D: DualNum<Primitive = f64> + Copy>(&self, x: D, y: D) -> D {
+    /// The expression at `(x, y)` in any [`Elementary`] type.
+    pub fn at<D: Elementary>(&self, x: D, y: D) -> D {
         eval(&self.root, x, y)
     }
 }
@@ -281,6 +293,14 @@ mod tests {
         assert!((at("theta", 1.0, -1e-9) - 2.0 * PI).abs() < 1e-8 && (at("theta", -1.0, 0.0) - PI).abs() < 1e-15);
         assert_eq!(at("1.5e-3 * 2E+2", 0.0, 0.0), 0.3);
         assert_eq!(at("abs(x - 5)", 2.0, 0.0), 3.0);
+    }
+
+    #[test]
+    fn literals_know_whether_they_are_exact() {
+        for (text, exact) in [("3", true), ("0.25", true), ("2.5E+4", true), ("1e-3", false), ("0.1", false), ("1.5e-3", false), ("0.5e1", true), ("123456789012345678901", false)] {
+            let v: f64 = text.parse().unwrap();
+            assert_eq!(decimal_is_exactly(text, v), exact, "{text}");
+        }
     }
 
     #[test]

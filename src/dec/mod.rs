@@ -44,6 +44,7 @@ pub mod certify;
 #[cfg(feature = "solver")]
 pub mod dec_error;
 #[cfg(feature = "solver")]
+pub mod elementary;
 pub mod expr;
 pub mod meshes;
 #[cfg(feature = "solver")]

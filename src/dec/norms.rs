@@ -18,7 +18,9 @@ use crate::scalar::Scalar;
 use rand::rngs::ChaCha8Rng;
 use rand::{RngExt, SeedableRng};
 use serde::Serialize;
-use num_dual::{Dual2, Dual64, DualNum};
+use super::elementary::Elementary;
+use crate::energy::Bounded;
+use num_dual::Dual64;
 use std::f64::consts::PI;
 
 /// Known solutions of `-Δu = f`; the Dirichlet data is `u` itself, so any domain works, and
@@ -47,22 +49,24 @@ pub enum Manufactured {
 }
 
 impl Manufactured {
-    /// `u(x, y)`, in any dual number over f64 (f64 itself included): the one definition every
-    /// derivative below comes from.
-    pub fn u_at<D: DualNum<Primitive = f64> + Copy>(self, x: D, y: D) -> D {
+    /// `u(x, y)`, in any [`Elementary`] type (f64 and every dual number over it, and
+    /// `Bounded<f64>` for rigorous bounds): the one definition every derivative below comes from.
+    /// `π`, `1/3` and `2/3` enter as constants within one ulp of their f64 roundings, so the
+    /// bounds are on the problem as written.
+    pub fn u_at<D: Elementary>(self, x: D, y: D) -> D {
+        let pi = || D::approx_constant(PI);
+        let r2 = || x.clone() * x.clone() + y.clone() * y.clone();
         match self {
-            Manufactured::Quadratic => x * x + y * y,
-            Manufactured::SinSin => (x * PI).sin() * (y * PI).sin(),
-            Manufactured::Harmonic => (x * PI).sin() * (y * PI).sinh() / PI.sinh(),
-            Manufactured::LShapeCorner => {
-                (x * x + y * y).powf(1.0 / 3.0) * (polar_angle(x, y) * (2.0 / 3.0)).sin()
-            }
-            Manufactured::LogRadius => (x * x + y * y).ln() * 0.5,
+            Manufactured::Quadratic => r2(),
+            Manufactured::SinSin => (x * pi()).sin() * (y * pi()).sin(),
+            Manufactured::Harmonic => (x * pi()).sin() * (y * pi()).sinh() / pi().sinh(),
+            Manufactured::LShapeCorner => D::radius_squared_powf(x.clone(), y.clone(), 1.0 / 3.0) * (polar_angle(x, y) * D::approx_constant(2.0 / 3.0)).sin(),
+            Manufactured::LogRadius => r2().ln() * D::constant(0.5),
         }
     }
 
-    /// `f = −Δu`, from [`Manufactured::u_at`] in second-order dual numbers ([`Solution::f_at`]).
-    pub fn f_at<D: DualNum<Primitive = f64> + Copy>(self, x: D, y: D) -> D {
+    /// `f = −Δu`, from [`Manufactured::u_at`] in second-order jets ([`Solution::f_at`]).
+    pub fn f_at<D: Elementary>(self, x: D, y: D) -> D {
         Solution::f_at(&self, x, y)
     }
 
@@ -129,20 +133,21 @@ impl Manufactured {
     }
 }
 
-/// The polar angle of `(x, y)` in `[0, 2π)`, in any dual number. num-dual's `atan2` divides by
-/// `x` in its derivatives (NaN on the axis `x = 0`); here the point is first rotated by its own
-/// real part, `(x', y') = (x₀x + y₀y, x₀y − y₀x)`, so that `x' = r₀² > 0` and
-/// `θ = θ₀ + atan(y'/x')` with every derivative finite away from the origin.
-pub fn polar_angle<D: DualNum<Primitive = f64> + Copy>(x: D, y: D) -> D {
+/// The polar angle of `(x, y)` in `[0, 2π)`, in any [`Elementary`] type. num-dual's `atan2`
+/// divides by `x` in its derivatives (NaN on the axis `x = 0`); here the point is first rotated
+/// by its own real part, `(x', y') = (x₀x + y₀y, x₀y − y₀x)`, so that `x' = r₀² > 0` and
+/// `θ = θ₀ + atan(y'/x')` with every derivative finite away from the origin (`θ₀` the exact
+/// angle of `(x₀, y₀)` in the rigorous type, libm's in f64).
+pub fn polar_angle<D: Elementary>(x: D, y: D) -> D {
     let (x0, y0) = (x.re(), y.re());
-    let t0 = y0.atan2(x0);
-    let t0 = if t0 < 0.0 { t0 + 2.0 * PI } else { t0 };
+    let t0 = D::polar_angle_of(x0, y0);
     if x0 == 0.0 && y0 == 0.0 {
         // The angle is undefined at the origin; its value is taken as 0 (u's factor r^{2/3}
         // vanishes there anyway) and its derivatives are left to the caller's factors.
-        return D::from(t0);
+        return t0;
     }
-    let (xr, yr) = (x * x0 + y * y0, y * x0 - x * y0);
+    let (cx, cy) = (D::constant(x0), D::constant(y0));
+    let (xr, yr) = (x.clone() * cx.clone() + y.clone() * cy.clone(), y * cx - x * cy);
     (yr / xr).atan() + t0
 }
 
@@ -150,16 +155,15 @@ pub fn polar_angle<D: DualNum<Primitive = f64> + Copy>(x: D, y: D) -> D {
 /// ([`Solution::u_at`]); `f` and the gradients come from it by dual numbers. The built-in
 /// problems ([`Manufactured`]) and the user's expressions ([`super::expr::Expr`]) are both.
 pub trait Solution: Sync {
-    /// `u(x, y)` in any dual number over f64 (so its derivatives come for free).
-    fn u_at<D: DualNum<Primitive = f64> + Copy>(&self, x: D, y: D) -> D;
+    /// `u(x, y)` in any [`Elementary`] type (so its derivatives and its rigorous bounds come
+    /// for free).
+    fn u_at<D: Elementary>(&self, x: D, y: D) -> D;
     /// A name for messages.
     fn describe(&self) -> String;
-    /// `f = −Δu = −(u_xx + u_yy)` in second-order dual numbers (never typed in by hand).
-    fn f_at<D: DualNum<Primitive = f64> + Copy>(&self, x: D, y: D) -> D {
-        let (c, one) = (D::zero(), D::one());
-        let uxx = self.u_at(Dual2::new(x, one, c), Dual2::from_re(y)).v2;
-        let uyy = self.u_at(Dual2::from_re(x), Dual2::new(y, one, c)).v2;
-        // Dual2's v2 is the second derivative itself (not half of it).
+    /// `f = −Δu = −(u_xx + u_yy)` in second-order jets (never typed in by hand).
+    fn f_at<D: Elementary>(&self, x: D, y: D) -> D {
+        let uxx = D::second_derivative(&self.u_at(D::jet2(x.clone(), 1.0), D::jet2(y.clone(), 0.0)));
+        let uyy = D::second_derivative(&self.u_at(D::jet2(x, 0.0), D::jet2(y, 1.0)));
         -(uxx + uyy)
     }
     /// `u` at `p`, in f64.
@@ -169,6 +173,14 @@ pub trait Solution: Sync {
     /// `f = −Δu` at `p`, in f64.
     fn f(&self, p: [f64; 2]) -> f64 {
         self.f_at(p[0], p[1])
+    }
+    /// [`Solution::u`]'s f64 value with a rigorous bound on its distance from the exact `u(p)`.
+    fn u_bounded(&self, p: [f64; 2]) -> Bounded<f64> {
+        vouch(self.u(p), self.u_at(Bounded::exact(p[0]), Bounded::exact(p[1])))
+    }
+    /// [`Solution::f`]'s f64 value with a rigorous bound on its distance from the exact `−Δu(p)`.
+    fn f_bounded(&self, p: [f64; 2]) -> Bounded<f64> {
+        vouch(self.f(p), self.f_at(Bounded::exact(p[0]), Bounded::exact(p[1])))
     }
     /// `∇u` (forward dual numbers).
     fn grad_u(&self, p: [f64; 2]) -> [f64; 2] {
@@ -197,8 +209,15 @@ pub trait Solution: Sync {
     }
 }
 
+/// `printed` with a bound reaching every value `rigorous` admits.
+fn vouch(printed: f64, rigorous: Bounded<f64>) -> Bounded<f64> {
+    let gap = (printed - rigorous.value).abs();
+    let bound = (gap + rigorous.bound) * (1.0 + 4.0 * f64::EPSILON);
+    Bounded { value: printed, bound: if bound.is_finite() && printed.is_finite() { bound.next_up() } else { f64::INFINITY } }
+}
+
 impl<T: Solution> Solution for &T {
-    fn u_at<D: DualNum<Primitive = f64> + Copy>(&self, x: D, y: D) -> D {
+    fn u_at<D: Elementary>(&self, x: D, y: D) -> D {
         (**self).u_at(x, y)
     }
     fn describe(&self) -> String {
@@ -210,7 +229,7 @@ impl<T: Solution> Solution for &T {
 }
 
 impl Solution for Manufactured {
-    fn u_at<D: DualNum<Primitive = f64> + Copy>(&self, x: D, y: D) -> D {
+    fn u_at<D: Elementary>(&self, x: D, y: D) -> D {
         Manufactured::u_at(*self, x, y)
     }
     fn describe(&self) -> String {
@@ -222,7 +241,7 @@ impl Solution for Manufactured {
 }
 
 impl Solution for super::expr::Expr {
-    fn u_at<D: DualNum<Primitive = f64> + Copy>(&self, x: D, y: D) -> D {
+    fn u_at<D: Elementary>(&self, x: D, y: D) -> D {
         self.at(x, y)
     }
     fn describe(&self) -> String {
@@ -240,7 +259,7 @@ pub enum Problem {
 }
 
 impl Solution for Problem {
-    fn u_at<D: DualNum<Primitive = f64> + Copy>(&self, x: D, y: D) -> D {
+    fn u_at<D: Elementary>(&self, x: D, y: D) -> D {
         match self {
             Problem::Builtin(m) => m.u_at(x, y),
             Problem::Expr(e) => e.at(x, y),
@@ -312,8 +331,27 @@ pub(crate) struct NormSums<S> {
     pub nonpositive_star0_interior: usize,
 }
 
+/// A scalar the error norms are summed in, with the known solution's value in it: `f64` as the
+/// f64 path evaluates `u`, [`Bounded`] with a rigorous bound on the distance to the exact `u`.
+pub(crate) trait NormScalar: Scalar + Send + Sync {
+    /// `u(p)`.
+    fn solution_at(problem: &impl Solution, p: [f64; 2]) -> Self;
+}
+
+impl NormScalar for f64 {
+    fn solution_at(problem: &impl Solution, p: [f64; 2]) -> f64 {
+        problem.u(p)
+    }
+}
+
+impl NormScalar for Bounded<f64> {
+    fn solution_at(problem: &impl Solution, p: [f64; 2]) -> Bounded<f64> {
+        problem.u_bounded(p)
+    }
+}
+
 /// [`NormSums`] of `u_h` (one value per vertex), calling `each_error` with every `e_v`.
-pub(crate) fn norm_sums<S: Scalar>(mesh: &LabeledMesh, star0: &[S], u_h: &[S], problem: &impl Solution, mut each_error: impl FnMut(&S)) -> NormSums<S> {
+pub(crate) fn norm_sums<S: NormScalar>(mesh: &LabeledMesh, star0: &[S], u_h: &[S], problem: &impl Solution, mut each_error: impl FnMut(&S)) -> NormSums<S> {
     let boundary = mesh.topology.boundary_vertex_mask();
     let mut referenced = vec![false; mesh.n_vertices()];
     for tri in mesh.topology.triangles() {
@@ -321,12 +359,17 @@ pub(crate) fn norm_sums<S: Scalar>(mesh: &LabeledMesh, star0: &[S], u_h: &[S], p
             referenced[v.index()] = true;
         }
     }
+    use rayon::prelude::*;
+    // The exact solution at the vertices in parallel (in the rigorous type it is the costly
+    // part); the sums below stay sequential, in vertex order, so the bits do not depend on the
+    // thread count.
+    let reference: Vec<Option<S>> = mesh.labels.points.par_iter().enumerate().map(|(v, p)| referenced[v].then(|| S::solution_at(problem, *p))).collect();
     let (mut weighted, mut abs_weighted, mut bad) = (S::zero(), S::zero(), 0usize);
-    for (v, p) in mesh.labels.points.iter().enumerate() {
-        if !referenced[v] {
+    for (v, u) in reference.into_iter().enumerate() {
+        let Some(u) = u else {
             continue; // a hidden vertex carries no value
-        }
-        let e = u_h[v].clone() - S::from_f64(problem.u(*p));
+        };
+        let e = u_h[v].clone() - u;
         let a = &star0[v];
         if !boundary[v] && !(a.sign() == std::cmp::Ordering::Greater && a.sign_is_certain()) {
             bad += 1;
@@ -389,17 +432,19 @@ fn field_triangle(p: [[f64; 2]; 3], u: [f64; 3], problem: &impl Solution, bounda
 }
 
 /// `∫_Ω (Π u_h − u)²`: the squared L2 norm of the piecewise-linear interpolant's error, Radon's
-/// degree-5 rule in each triangle (its f64 nodes and weights, `u` evaluated in f64 at the f64
-/// quadrature points), summed in triangle order.
+/// degree-5 rule in each triangle (its f64 nodes and weights, `u` at the f64 quadrature
+/// points), summed in triangle order.
 pub fn field_l2_squared(mesh: &LabeledMesh, u_nodal: &[f64], problem: impl Solution) -> f64 {
     field_sum(mesh, u_nodal, &problem)
 }
 
-/// [`field_l2_squared`] in any scalar (the nodal values in it; the quadrature points and `u`
-/// there are f64 data). The same operations as [`field_triangle`]'s value.
-fn field_sum<S: Scalar>(mesh: &LabeledMesh, u_nodal: &[S], problem: &impl Solution) -> S {
+/// [`field_l2_squared`] in any [`NormScalar`] (the nodal values and `u` in it; the quadrature
+/// points are f64 data). The same operations as [`field_triangle`]'s value.
+fn field_sum<S: NormScalar>(mesh: &LabeledMesh, u_nodal: &[S], problem: &impl Solution) -> S {
+    use rayon::prelude::*;
     let rule = radon7();
-    mesh.topology.triangles().iter().fold(S::zero(), |sum, t| {
+    // Each triangle's part in parallel, summed in triangle order: the same bits on any thread count.
+    let parts: Vec<S> = mesh.topology.triangles().par_iter().map(|t| {
         let p = t.map(|v| mesh.labels.points[v.index()]);
         let c = |k: usize, axis: usize| S::from_f64(p[k][axis]);
         let a2 = (c(1, 0) - c(0, 0)) * (c(2, 1) - c(0, 1)) - (c(1, 1) - c(0, 1)) * (c(2, 0) - c(0, 0));
@@ -407,11 +452,12 @@ fn field_sum<S: Scalar>(mesh: &LabeledMesh, u_nodal: &[S], problem: &impl Soluti
         let u = t.map(|v| &u_nodal[v.index()]);
         let e = rule.iter().fold(S::zero(), |e, (l, w)| {
             let y = [0, 1].map(|c| l[0] * p[0][c] + l[1] * p[1][c] + l[2] * p[2][c]);
-            let r = S::from_f64(l[0]) * u[0].clone() + S::from_f64(l[1]) * u[1].clone() + S::from_f64(l[2]) * u[2].clone() - S::from_f64(problem.u(y));
+            let r = S::from_f64(l[0]) * u[0].clone() + S::from_f64(l[1]) * u[1].clone() + S::from_f64(l[2]) * u[2].clone() - S::solution_at(problem, y);
             e + S::from_f64(*w) * r.clone() * r
         });
-        sum + area * e
-    })
+        area * e
+    }).collect();
+    parts.into_iter().fold(S::zero(), |sum, part| sum + part)
 }
 
 /// The derivatives of [`field_l2_squared`] by every nodal value and (explicitly) every

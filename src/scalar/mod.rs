@@ -60,6 +60,7 @@
 mod complex;
 mod exact;
 mod fwd;
+mod interval;
 mod lanes;
 mod mpfr;
 mod rev;
@@ -68,6 +69,7 @@ mod tape;
 pub use complex::Complex;
 pub use exact::Exact;
 pub use fwd::Fwd;
+pub use interval::Interval;
 pub use lanes::Lanes;
 pub use mpfr::{Mpfr, Mpfr256};
 pub use rev::Rev;

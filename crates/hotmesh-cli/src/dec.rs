@@ -100,19 +100,16 @@ pub fn cmd_poisson(session: &Session, a: &PoissonArgs) -> Result<()> {
     };
     problem.check_fits(m).with_context(|| format!("{}: {}", path.display(), if a.exact.is_some() { "--exact" } else { "--problem" }))?;
     let stars = Stage::timed(&mut stages, "Hodge stars", || finite_hodge_stars(m)).with_context(|| format!("{}: Hodge stars", path.display()))?;
-    let points = &m.labels.points;
-    let f: Vec<f64> = points.iter().map(|p| problem.f(*p)).collect();
-    let sys = Stage::timed(&mut stages, "assembly", || {
-        let g: Vec<f64> = points.iter().map(|p| problem.u(*p)).collect();
-        dirichlet_system(m, &stars, &f, &g)
-    })
+    // f and g at the vertices: libm's values, with rigorous bounds on the exact ones.
+    let data = Stage::timed(&mut stages, "data", || certify::BoundedData::of(m, &problem));
+    let sys = Stage::timed(&mut stages, "assembly", || dirichlet_system(m, &stars, &data.f_values(), &data.g_values()))
     .with_context(|| format!("{}: Poisson assembly", path.display()))?;
     let (sol, factor) = solve_system_keeping_factor(&sys, Backend::FaerLlt).with_context(|| format!("{}: Poisson solve", path.display()))?;
     stages.extend(sol.stages.iter().cloned());
     let err = Stage::timed(&mut stages, "error norms", || hotmesh::dec::error_norms(m, &stars, &sol.u, &problem));
     // Every printed norm is vouched for by a rigorous bound, or the command refuses (exit 3).
     let bounded = Stage::timed(&mut stages, "bounded stars", || certify::bounded_stars(m)).with_context(|| format!("{}: Hodge stars", path.display()))?;
-    let solve_bound = Stage::timed(&mut stages, "solve bound", || certify::bound_solution(m, &bounded, &sys, &f, &sol.u, factor.as_ref()))
+    let solve_bound = Stage::timed(&mut stages, "solve bound", || certify::bound_solution(m, &bounded, &sys, &data, &sol.u, factor.as_ref()))
         .with_context(|| format!("{}: {}", path.display(), problem.describe()))?;
     let bounds = Stage::timed(&mut stages, "norm bounds", || certify::vouched_norms(m, &bounded, &sol.u, &solve_bound, &problem, &err));
     // l2 is printed only where its definition (every interior ⋆0 > 0) is certain.
@@ -138,7 +135,7 @@ pub fn cmd_poisson(session: &Session, a: &PoissonArgs) -> Result<()> {
                 "max": bounds.max,
                 "solution_max": solve_bound.max,
                 "by": solve_bound.by,
-                "what": "rigorous bounds on |printed − exact|: exact = the DEC solution of the f64 mesh in exact arithmetic, with f, g and u as evaluated in f64 at the vertices (and at the quadrature points for l2_field)",
+                "what": "rigorous bounds on |printed − exact|: exact = the DEC solution of the f64 mesh in exact arithmetic, with the exact f, g and u of the problem as written (exact π, exact elementary functions) at the vertices (and at the quadrature points for l2_field)",
             },
             "solver": format!("{:?}", sol.method),
             "backend": sol.backend,

@@ -320,7 +320,7 @@ impl Mesh {
             let stars = hotmesh::dec::finite_hodge_stars(mesh)?;
             let sys = hotmesh::dec::dirichlet_system(mesh, &stars, &f, &g)?;
             let (solution, factor) = hotmesh::dec::solve_system_keeping_factor(&sys, hotmesh::dec::Backend::FaerLlt)?;
-            let bound = certify::bounded_stars(mesh).and_then(|b| certify::bound_solution(mesh, &b, &sys, &f, &solution.u, factor.as_ref()));
+            let bound = certify::bounded_stars(mesh).and_then(|b| certify::bound_solution(mesh, &b, &sys, &certify::BoundedData::exact(&f, &g), &solution.u, factor.as_ref()));
             Ok::<_, hotmesh::dec::DecError>((solution, bound))
         })?;
         let info = serde_json::json!({
