@@ -91,6 +91,24 @@ pub fn f64_polar_angle(x: f64, y: f64) -> f64 {
     }
 }
 
+/// The elementary functions of a num-dual type: num-dual's own.
+macro_rules! forward_to_dual_num {
+    ($($name:ident)*) => {$(
+        fn $name(self) -> Self {
+            DualNum::$name(&self)
+        }
+    )*};
+}
+
+/// The elementary functions of `Bounded<f64>`: libm's value, bounded by the interval function.
+macro_rules! libm_value_with_interval_bound {
+    ($($name:ident)*) => {$(
+        fn $name(self) -> Self {
+            ball(self.value.$name(), interval(&self).$name())
+        }
+    )*};
+}
+
 impl<D: DualNum<Primitive = f64> + Copy> Elementary for D {
     type Jet2 = Dual2<D>;
     fn constant(v: f64) -> Self {
@@ -105,36 +123,7 @@ impl<D: DualNum<Primitive = f64> + Copy> Elementary for D {
     fn is_certainly_nonzero(&self) -> bool {
         Elementary::re(self) != 0.0
     }
-    fn sin(self) -> Self {
-        DualNum::sin(&self)
-    }
-    fn cos(self) -> Self {
-        DualNum::cos(&self)
-    }
-    fn tan(self) -> Self {
-        DualNum::tan(&self)
-    }
-    fn exp(self) -> Self {
-        DualNum::exp(&self)
-    }
-    fn ln(self) -> Self {
-        DualNum::ln(&self)
-    }
-    fn sqrt(self) -> Self {
-        DualNum::sqrt(&self)
-    }
-    fn sinh(self) -> Self {
-        DualNum::sinh(&self)
-    }
-    fn cosh(self) -> Self {
-        DualNum::cosh(&self)
-    }
-    fn tanh(self) -> Self {
-        DualNum::tanh(&self)
-    }
-    fn atan(self) -> Self {
-        DualNum::atan(&self)
-    }
+    forward_to_dual_num!(sin cos tan exp ln sqrt sinh cosh tanh atan);
     fn abs(self) -> Self {
         if Elementary::re(&self) < 0.0 {
             -self
@@ -192,36 +181,7 @@ impl Elementary for Bounded<f64> {
     fn is_certainly_nonzero(&self) -> bool {
         self.value.abs() > self.bound
     }
-    fn sin(self) -> Self {
-        ball(self.value.sin(), interval(&self).sin())
-    }
-    fn cos(self) -> Self {
-        ball(self.value.cos(), interval(&self).cos())
-    }
-    fn tan(self) -> Self {
-        ball(self.value.tan(), interval(&self).tan())
-    }
-    fn exp(self) -> Self {
-        ball(self.value.exp(), interval(&self).exp())
-    }
-    fn ln(self) -> Self {
-        ball(self.value.ln(), interval(&self).ln())
-    }
-    fn sqrt(self) -> Self {
-        ball(self.value.sqrt(), interval(&self).sqrt())
-    }
-    fn sinh(self) -> Self {
-        ball(self.value.sinh(), interval(&self).sinh())
-    }
-    fn cosh(self) -> Self {
-        ball(self.value.cosh(), interval(&self).cosh())
-    }
-    fn tanh(self) -> Self {
-        ball(self.value.tanh(), interval(&self).tanh())
-    }
-    fn atan(self) -> Self {
-        ball(self.value.atan(), interval(&self).atan())
-    }
+    libm_value_with_interval_bound!(sin cos tan exp ln sqrt sinh cosh tanh atan);
     fn abs(self) -> Self {
         // ||a| − |b|| ≤ |a − b|: the bound carries over.
         Bounded { value: self.value.abs(), bound: self.bound }
