@@ -162,10 +162,17 @@ impl Interval {
 
     /// `xⁿ` by repeated squaring.
     pub fn powi(self, n: i32) -> Interval {
+        let power = self.power(n.unsigned_abs());
         if n < 0 {
-            return Interval::point(1.0) / self.powi(n.unsigned_abs() as i32);
+            Interval::point(1.0) / power
+        } else {
+            power
         }
-        let (mut result, mut base, mut e) = (Interval::point(1.0), self, n as u32);
+    }
+
+    /// `xⁿ` for `n ≥ 0`.
+    fn power(self, n: u32) -> Interval {
+        let (mut result, mut base, mut e) = (Interval::point(1.0), self, n);
         let mut first = true;
         while e > 0 {
             if e & 1 == 1 {
@@ -851,6 +858,9 @@ mod tests {
         let big = Interval::point(1e300) * Interval::point(1e300);
         assert_eq!(big.hi, f64::INFINITY);
         assert!(big.lo >= 1e300);
+        // The most negative exponent terminates and keeps 2^(−2³¹) > 0 inside.
+        let tiny = Interval::point(2.0).powi(i32::MIN);
+        assert!(tiny.lo <= 0.0 && tiny.hi > 0.0);
         // An underflowing product keeps the exact (negative) value inside.
         assert!((Interval::point(1e-300) * Interval::point(-1e-300)).lo < 0.0);
         assert!(Interval::point(1e20).sin() == Interval::new(-1.0, 1.0) || Interval::point(1e20).sin().hi - Interval::point(1e20).sin().lo < 1e-10);
