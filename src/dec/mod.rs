@@ -43,8 +43,8 @@
 pub mod certify;
 #[cfg(feature = "solver")]
 pub mod dec_error;
-#[cfg(feature = "solver")]
 pub mod elementary;
+#[cfg(feature = "solver")]
 pub mod expr;
 pub mod meshes;
 #[cfg(feature = "solver")]
