@@ -26,7 +26,8 @@
 //! MPFR with directed rounding, once per process; nothing numeric is typed in.
 //!
 //! An interval of width `w` around a point gives a result about `w |f'| + 30 ulp` wide: about
-//! 1e-15 relative at a point, against about 1.6 µs per MPFR call for the same functions.
+//! 1e-15 relative at a point. A sine costs about 0.2 of MPFR's correctly rounded 53-bit sine
+//! (about 200 ns against 930 ns; `cargo bench -p hotmesh-bench --bench rigorous_data`).
 //!
 //! ```
 //! use hotmesh::rug::Float;
