@@ -232,6 +232,13 @@ pub fn bound_solution(
             return Err(DecError::Length { got: len, expected: n });
         }
     }
+    // Data without a bound (a kink of |·| at a vertex, a point outside a function's domain)
+    // bounds nothing downstream: say so, rather than blame the residual.
+    for (k, &v) in sys.interior.iter().enumerate() {
+        if !data.f[v].bound.is_finite() {
+            return Err(unvouched(sys, k, "the exact −Δu there cannot be bounded (the problem is not smooth there, e.g. a kink of abs(), or its data is undefined)"));
+        }
+    }
     // û at a vertex: exact at an unknown (the number the solve returned); on the boundary the
     // exact solution is g*, within g's bound (and the gap to g's value) of û.
     let known = |v: usize| -> Bounded<f64> {
@@ -264,6 +271,12 @@ pub fn bound_solution(
         }
         if ki != usize::MAX && kj != usize::MAX {
             couplings.push((ki, kj, magnitude_upper(star)));
+        }
+        // A boundary neighbour whose data has no bound.
+        for (k, other) in [(ki, j), (kj, i)] {
+            if k != usize::MAX && index[other] == usize::MAX && !data.g[other].bound.is_finite() {
+                return Err(unvouched(sys, k, &format!("the exact boundary value u at its neighbour {other} cannot be bounded")));
+            }
         }
     }
     let r_bound: Vec<f64> = residual.iter().map(magnitude_upper).collect();
@@ -625,6 +638,24 @@ mod tests {
             assert!(widest < 1e-12, "{problem:?}: relative bound {widest:e}");
             assert!(inexact > 0, "{problem:?}: every f64 value was exact");
         }
+    }
+
+    #[test]
+    fn a_kink_at_a_vertex_is_refused_naming_the_data() {
+        // |x − 1/2| has a kink on the grid line x = 1/2: f = −Δu is not a function there, though
+        // f64's second-order duals say 0. Nothing is vouched for, and the refusal says why.
+        let mesh = unit_square_mesh(4, 0.0, 1);
+        let problem: crate::dec::expr::Expr = "abs(x - 0.5) + y".parse().unwrap();
+        match solve_vouched(&mesh, &problem) {
+            Err(DecError::Unvouched { vertex, why }) => {
+                assert_eq!(mesh.labels.points[vertex][0], 0.5, "{why}");
+                assert!(why.contains("−Δu"), "{why}");
+            }
+            other => panic!("a kink was vouched for: {:?}", other.map(|v| v.bounds)),
+        }
+        // Away from the kink the same expression is vouched for.
+        let smooth: crate::dec::expr::Expr = "abs(x + 0.5) + y".parse().unwrap();
+        assert!(solve_vouched(&mesh, &smooth).unwrap().bounds.all_finite());
     }
 
     #[test]
