@@ -51,14 +51,10 @@ pub struct Interval {
 }
 
 /// The float before `x` (−∞ for NaN): below the exact result of a rounded-to-nearest operation
-/// whose result is `x`.
+/// whose result is `x`. The mirror of [`up`] (`next_down(x) = −next_up(−x)`).
 #[inline(always)]
 fn down(x: f64) -> f64 {
-    if x.is_nan() {
-        f64::NEG_INFINITY
-    } else {
-        x.next_down()
-    }
+    -up(-x)
 }
 
 /// The float after `x` (+∞ for NaN).
