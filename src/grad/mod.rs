@@ -57,7 +57,8 @@ pub enum GradientMethod {
     /// Reverse mode through the generic energy code: recorded once per sign pattern, replayed
     /// over lanes of triangles ([`reverse`]; per triangle, [`local::reverse`]).
     Reverse,
-    /// Complex step, `Im f(x + ih)/h` with h = 1e-200, 9 evaluations ([`local::complex_step`]).
+    /// Complex step, `Im f(x + ih)/h` with `h` 2^-300 of the input's scale, 9 directions in lanes
+    /// of four ([`local::complex_step`]).
     Complex,
     /// Central differences with the step of [`local::fd_step`].
     Fd,

@@ -1,17 +1,23 @@
 //! Complex numbers over `f64`, for the complex-step derivative
 //! `f'(x) ≈ Im f(x + i h) / h` ([`crate::grad::GradientMethod::Complex`]).
 //!
-//! With `h = 1e-200` the step is far below any rounding of the real part, and no difference is
-//! taken, so there is no subtractive cancellation: on a smooth branch the derivative is as
-//! accurate as the f64 evaluation of the function itself. The energy's branches are decided on
+//! With `h` far below the input's own scale ([`Complex::step`]: `2^-300` of it) the step is far
+//! below any rounding of the real part, and no difference is taken, so there is no subtractive
+//! cancellation: on a smooth branch the derivative is as accurate as the f64 evaluation of the
+//! function itself. The energy's branches are decided on
 //! the real part only ([`Scalar::sign`]): `|A|`, the signs in `sgn(A)·cross(...)` and the
 //! theory family's factors are analytic continuations of the branch the real point is on, so
 //! the complex step differentiates that branch. Where the real point sits on a branch boundary
 //! (a zero of `A`, of `H_k`, of `H_k + H_l`) there is no derivative and the step gives the one
 //! of the branch f64 rounding picked.
 //!
-//! `Im` stays about `h |f'|`: a derivative below ~1e-108 in size underflows to subnormal or zero
-//! and loses digits, a documented limit of the fixed step.
+//! Why the step scales with the input, and not smaller: `Im` stays about `h |f'|`, and a product
+//! of two imaginary parts about `h²` times the product of the real parts. The fixed step
+//! `h = 1e-200` this code used before put those products near `1e-400`, in underflow, where x86
+//! cores take a microcode assist on every such operation: one complex evaluation of a triangle's
+//! ★1-HOT took 232 ns with a moved input against 66 ns with `h = 1e-150` and 62 ns with none
+//! (`examples/complex_step_cost.rs`). It also lost the digits of every derivative below about
+//! `1e-108`; with the relative step a derivative keeps them down to about `1e-218 / scale`.
 
 use super::{Real, Scalar};
 use std::cmp::Ordering;
@@ -27,8 +33,22 @@ pub struct Complex {
 }
 
 impl Complex {
-    /// The complex step used by [`crate::grad::GradientMethod::Complex`].
+    /// The fixed step [`Complex::step`] falls back to where the input's scale is zero or not a
+    /// normal number (a degenerate triangle, which the energy refuses anyway).
     pub const STEP: f64 = 1e-200;
+
+    /// The complex step for an input whose natural scale is `scale` (a length for a coordinate,
+    /// a length² for a weight): the power of two at or below `scale · 2^-300`. The truncation
+    /// error, relative `(h/scale)² ≈ 2^-600`, is far below rounding; products of two imaginary
+    /// parts stay normal numbers (module documentation); `Im / h` divides by a power of two,
+    /// exactly.
+    #[inline(always)]
+    pub fn step(scale: f64) -> f64 {
+        // 2^⌊log2 scale⌋: the exponent bits alone.
+        let power_of_two = f64::from_bits(scale.abs().to_bits() & (0x7ff << 52));
+        let h = power_of_two * f64::from_bits((1023 - 300) << 52);
+        if h.is_normal() { h } else { Self::STEP }
+    }
 
     /// `re + i im`.
     pub const fn new(re: f64, im: f64) -> Self {
@@ -57,21 +77,38 @@ impl Mul for Complex {
         Complex::new(self.re * r.re - self.im * r.im, self.re * r.im + self.im * r.re)
     }
 }
+impl Complex {
+    /// `self / r` for `|r.im| ≤ |r.re|`: the textbook quotient scaled by the larger part.
+    #[inline(always)]
+    fn div_by_real_dominant(self, r: Self) -> Self {
+        let t = r.im / r.re;
+        let d = r.re + r.im * t;
+        Complex::new((self.re + self.im * t) / d, (self.im - self.re * t) / d)
+    }
+    /// `self / r` for `|r.im| > |r.re|`.
+    #[inline(always)]
+    fn div_by_imag_dominant(self, r: Self) -> Self {
+        let t = r.re / r.im;
+        let d = r.re * t + r.im;
+        Complex::new((self.re * t + self.im) / d, (self.im * t - self.re) / d)
+    }
+    /// Which of the two quotients applies.
+    #[inline(always)]
+    fn real_dominant(self) -> bool {
+        self.im.abs() <= self.re.abs()
+    }
+}
+
 impl Div for Complex {
     type Output = Self;
     // Smith's algorithm would guard against overflow of |r|²; here `r.im` is a step-sized
     // perturbation, so the textbook formula with the larger-part scaling is enough.
-    #[allow(clippy::suspicious_arithmetic_impl)]
     #[inline(always)]
     fn div(self, r: Self) -> Self {
-        if r.im.abs() <= r.re.abs() {
-            let t = r.im / r.re;
-            let d = r.re + r.im * t;
-            Complex::new((self.re + self.im * t) / d, (self.im - self.re * t) / d)
+        if r.real_dominant() {
+            self.div_by_real_dominant(r)
         } else {
-            let t = r.re / r.im;
-            let d = r.re * t + r.im;
-            Complex::new((self.re * t + self.im) / d, (self.im * t - self.re) / d)
+            self.div_by_imag_dominant(r)
         }
     }
 }
@@ -120,14 +157,125 @@ impl Real for Complex {
     }
 }
 
+/// `L` complex numbers, one per lane, that run through the generic code together: the
+/// complex step's 9 input directions in one evaluation ([`crate::grad::local::complex_step`]).
+///
+/// Every operation is [`Complex`]'s own, lane by lane, so each lane has exactly the bits the
+/// scalar [`Complex`] gives. Branches are shared: [`Scalar::sign`] answers for lane 0 and marks
+/// the run diverged ([`super::Lanes::watch`]) where another lane's real part has another sign;
+/// the complex step's lanes share their real parts, so they never diverge there.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ComplexLanes<const L: usize> {
+    /// The real parts.
+    pub re: [f64; L],
+    /// The imaginary parts.
+    pub im: [f64; L],
+}
+
+impl<const L: usize> ComplexLanes<L> {
+    /// Lane `l`.
+    #[inline(always)]
+    fn lane(&self, l: usize) -> Complex {
+        Complex::new(self.re[l], self.im[l])
+    }
+    /// `op` lane by lane.
+    #[inline(always)]
+    fn zip(self, r: Self, op: impl Fn(Complex, Complex) -> Complex) -> Self {
+        let mut out = self;
+        for l in 0..L {
+            let z = op(self.lane(l), r.lane(l));
+            out.re[l] = z.re;
+            out.im[l] = z.im;
+        }
+        out
+    }
+}
+
+impl<const L: usize> Add for ComplexLanes<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, r: Self) -> Self {
+        self.zip(r, Complex::add)
+    }
+}
+impl<const L: usize> Sub for ComplexLanes<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn sub(self, r: Self) -> Self {
+        self.zip(r, Complex::sub)
+    }
+}
+impl<const L: usize> Mul for ComplexLanes<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, r: Self) -> Self {
+        self.zip(r, Complex::mul)
+    }
+}
+impl<const L: usize> Div for ComplexLanes<L> {
+    type Output = Self;
+    /// [`Complex`]'s quotient in every lane, both of its cases computed and one selected, so
+    /// that the lanes stay one vector operation (the case not taken may divide by zero; it is
+    /// discarded).
+    #[inline(always)]
+    fn div(self, r: Self) -> Self {
+        self.zip(r, |a, b| {
+            let (real, imag) = (a.div_by_real_dominant(b), a.div_by_imag_dominant(b));
+            if b.real_dominant() { real } else { imag }
+        })
+    }
+}
+impl<const L: usize> Neg for ComplexLanes<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        ComplexLanes { re: self.re.map(|x| -x), im: self.im.map(|x| -x) }
+    }
+}
+
+impl<const L: usize> Scalar for ComplexLanes<L> {
+    #[inline(always)]
+    fn from_f64(x: f64) -> Self {
+        ComplexLanes { re: [x; L], im: [0.0; L] }
+    }
+    /// Lane 0's real part; marks the run diverged (code may branch on what it read).
+    fn to_f64(&self) -> f64 {
+        super::lanes::diverge();
+        self.re[0]
+    }
+    /// Lane 0's real part's sign; marks the run diverged where another lane's differs.
+    #[inline(always)]
+    fn sign(&self) -> Ordering {
+        let first = self.lane(0).sign();
+        if (1..L).any(|l| self.lane(l).sign() != first) {
+            super::lanes::diverge();
+        }
+        first
+    }
+    fn precision_name() -> String {
+        format!("complex x{L}")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
+    fn the_step_is_a_power_of_two_far_below_the_scale() {
+        for scale in [1.0, 3.0, 1e-3, 7.5e12, 1e-5, 1e-7] {
+            let h = Complex::step(scale);
+            assert_eq!(h.to_bits() & ((1u64 << 52) - 1), 0, "a power of two");
+            assert!(h <= scale * 2f64.powi(-300) && h > scale * 2f64.powi(-301), "scale {scale}: {h:e}");
+        }
+        assert_eq!(Complex::step(0.0), Complex::STEP);
+        assert_eq!(Complex::step(1e-300), Complex::STEP, "below the normal range the fixed step");
+    }
+
+    #[test]
     fn complex_step_derivative_of_a_rational_function() {
         // f(x) = x³ / (1 + x), f'(2) = 28/9, with no cancellation.
-        let h = Complex::STEP;
+        let h = Complex::step(2.0);
         let x = Complex::new(2.0, h);
         let f = x.cube() / (Complex::one() + x);
         assert_eq!(f.re, 8.0 / 3.0);

@@ -64,7 +64,8 @@ impl Watch {
     }
 }
 
-fn diverge() {
+/// Marks the current run as diverged (for lane types other than [`Lanes`] that share the mark).
+pub(super) fn diverge() {
     DIVERGED.with(|d| d.set(true));
 }
 

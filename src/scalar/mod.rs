@@ -66,7 +66,7 @@ mod mpfr;
 mod rev;
 mod tape;
 
-pub use complex::Complex;
+pub use complex::{Complex, ComplexLanes};
 pub use exact::Exact;
 pub use fwd::Fwd;
 pub use interval::Interval;
