@@ -2,7 +2,7 @@
 //! `load` and `save` all dispatch through [`FORMATS`], so a new format is one entry here plus
 //! its module (ARCHITECTURE.md, "Add a file format").
 
-use super::{check_fields, gmsh, json, obj, off, read_bytes, max_input_bytes, reference, triangle, vtu, Field, IoError, LoadOptions, RawMesh};
+use super::{check_fields, gmsh, json, obj, off, read_input, max_input_bytes, reference, triangle, vtu, Field, IoError, LoadOptions, RawMesh};
 use crate::mesh::LabeledMesh;
 use std::path::Path;
 
@@ -54,7 +54,7 @@ impl Format {
 #[derive(Clone, Copy)]
 pub(crate) enum Reader {
     /// From the bytes of one file (so also from any reader: [`super::load_from`]).
-    Bytes(fn(&Path, Vec<u8>) -> Result<RawMesh, IoError>),
+    Bytes(fn(&Path, &[u8]) -> Result<RawMesh, IoError>),
     /// From several files found beside the path (`.node` + `.ele`, the reference triplet);
     /// `points_only` accepts a file without triangles.
     Files(fn(&Path, &LoadOptions, bool) -> Result<RawMesh, IoError>),
@@ -106,7 +106,7 @@ pub(crate) fn read_raw(path: &Path, options: &LoadOptions, points_only: bool) ->
         })?,
     };
     let raw = match format.info().reader {
-        Reader::Bytes(parse) => parse(path, read_bytes(path, max_input_bytes())?)?,
+        Reader::Bytes(parse) => parse(path, &read_input(path, max_input_bytes())?)?,
         Reader::Files(read) => read(path, options, points_only)?,
         Reader::None => {
             return Err(IoError::Unsupported {

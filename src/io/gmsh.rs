@@ -92,7 +92,7 @@ fn format_line(bytes: &[u8]) -> Option<(String, i64, usize)> {
 }
 
 /// Parses the bytes of one `.msh` file, ASCII or binary (`path` names it in messages).
-pub(crate) fn parse(path: &Path, bytes: Vec<u8>) -> Result<RawMesh, IoError> {
+pub(crate) fn parse(path: &Path, bytes: &[u8]) -> Result<RawMesh, IoError> {
     if let Some((version, 1, size)) = format_line(&bytes[..bytes.len().min(1 << 10)]) {
         let v41 = match version.as_str() {
             "4.1" => true,
@@ -112,7 +112,7 @@ pub(crate) fn parse(path: &Path, bytes: Vec<u8>) -> Result<RawMesh, IoError> {
                 kind: ParseErrorKind::Unsupported(format!("binary .msh data size {size}: only 4 or 8 bytes are read")),
             }));
         }
-        return super::gmsh_binary::read(path, &bytes, v41, size);
+        return super::gmsh_binary::read(path, bytes, v41, size);
     }
     let text = super::decode_text(path, bytes)?;
     let mut r = Reader {

@@ -164,7 +164,7 @@ pub fn load_from(mut reader: impl std::io::Read, format: Format, name: &str, opt
     if bytes.len() as u64 > limit {
         return Err(IoError::TooLarge { path: path.to_path_buf(), limit });
     }
-    parse(path, bytes)?.finish(format, options)
+    parse(path, &bytes)?.finish(format, options)
 }
 
 /// [`load_from`] a string.
@@ -278,38 +278,74 @@ pub fn max_input_bytes() -> u64 {
         .unwrap_or(DEFAULT_MAX_INPUT_BYTES)
 }
 
+/// An input file's bytes: mapped from the page cache where the file is large, read otherwise.
+pub(crate) enum Input {
+    /// A large regular file, mapped read-only: no copy of its bytes and no fresh memory for
+    /// them (on a 57 MB mesh, the copy and the page faults of its buffer were a third of
+    /// `hotmesh info`'s time).
+    Mapped(memmap2::Mmap),
+    /// A small file, or one that cannot be mapped (a pipe, a special file), read whole.
+    Read(Vec<u8>),
+}
+
+impl std::ops::Deref for Input {
+    type Target = [u8];
+    fn deref(&self) -> &[u8] {
+        match self {
+            Input::Mapped(m) => m,
+            Input::Read(v) => v,
+        }
+    }
+}
+
+/// Files from this size on are mapped ([`Input::Mapped`]).
+const MAP_FROM_BYTES: u64 = 1 << 20;
+
 /// Reads at most `limit` bytes (a larger input is [`IoError::TooLarge`]).
-pub(crate) fn read_bytes(path: &Path, limit: u64) -> Result<Vec<u8>, IoError> {
+pub(crate) fn read_input(path: &Path, limit: u64) -> Result<Input, IoError> {
     use std::io::Read;
     let file = std::fs::File::open(path).map_err(|e| IoError::read(path, e))?;
-    if file.metadata().is_ok_and(|m| m.is_dir()) {
+    let metadata = file.metadata().map_err(|e| IoError::read(path, e))?;
+    if metadata.is_dir() {
         return Err(IoError::read(path, std::io::Error::other("is a directory")));
     }
-    let mut bytes = Vec::new();
+    if metadata.is_file() && metadata.len() > limit {
+        return Err(IoError::TooLarge { path: path.to_path_buf(), limit });
+    }
+    if metadata.is_file() && metadata.len() >= MAP_FROM_BYTES {
+        // SAFETY: the map is read-only and private to this process; what it cannot guard
+        // against is another process truncating the file while it is read (then the read
+        // faults), the accepted risk of every tool that maps its inputs.
+        if let Ok(map) = unsafe { memmap2::Mmap::map(&file) } {
+            return Ok(Input::Mapped(map));
+        }
+    }
+    // The file's size up front: read into one block, not a vector grown by doubling (each
+    // growth a copy of everything read so far).
+    let size = metadata.len().min(limit);
+    let mut bytes = Vec::with_capacity(usize::try_from(size).unwrap_or(0).saturating_add(1));
     file.take(limit.saturating_add(1))
         .read_to_end(&mut bytes)
         .map_err(|e| IoError::read(path, e))?;
     if bytes.len() as u64 > limit {
         return Err(IoError::TooLarge { path: path.to_path_buf(), limit });
     }
-    Ok(bytes)
+    Ok(Input::Read(bytes))
 }
 
 /// Reads a whole file as text, mapping the error to [`IoError::Io`]. A UTF-8 byte-order mark
 /// is dropped (Windows editors write one; left in, it would glue itself to the first token).
 pub(crate) fn read_file(path: &Path) -> Result<String, IoError> {
-    decode_text(path, read_bytes(path, max_input_bytes())?)
+    decode_text(path, &read_input(path, max_input_bytes())?).map(str::to_owned)
 }
 
 /// The bytes of an input (named `path` in messages) as text: a UTF-8 byte-order mark dropped,
 /// invalid UTF-8 an error naming its line.
-pub(crate) fn decode_text(path: &Path, mut bytes: Vec<u8>) -> Result<String, IoError> {
-    if bytes.starts_with(b"\xEF\xBB\xBF") {
-        bytes.drain(..3);
-    }
-    String::from_utf8(bytes).map_err(|e| {
+pub(crate) fn decode_text<'a>(path: &Path, bytes: &'a [u8]) -> Result<&'a str, IoError> {
+    let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
+    std::str::from_utf8(bytes).map_err(|e| {
         // Name the line of the first invalid byte.
-        let good = &e.as_bytes()[..e.utf8_error().valid_up_to()];
+        let good = &bytes[..e.valid_up_to()];
         let line = 1 + good.iter().filter(|&&b| b == b'\n').count();
         IoError::Parse(ParseError {
             path: path.to_path_buf(),
@@ -333,6 +369,26 @@ mod tests {
         for x in [0.1, 1e300, -2.5e-310, 3.0, 1.0 / 3.0] {
             assert_eq!(fmt_f64(x).parse::<f64>().unwrap().to_bits(), x.to_bits());
         }
+    }
+
+    #[test]
+    fn a_mapped_file_reads_as_the_same_bytes_read_whole() {
+        // Large enough to be mapped: the mesh is the one a stream of the same bytes gives.
+        let mesh = crate::testmeshes::jittered_grid(5, 120, 120, 0.25, 0.01);
+        let path = std::env::temp_dir().join(format!("hotmesh-mapped-{}.json", std::process::id()));
+        save(&path, &mesh, &[]).unwrap();
+        let bytes = std::fs::read(&path).unwrap();
+        assert!(bytes.len() as u64 >= MAP_FROM_BYTES, "{} bytes: too small to be mapped", bytes.len());
+        let input = read_input(&path, max_input_bytes()).unwrap();
+        assert!(matches!(input, Input::Mapped(_)));
+        assert_eq!(&*input, &bytes[..]);
+        let mapped = load(&path, &LoadOptions::default()).unwrap().mesh;
+        let streamed = load_from(&bytes[..], Format::Json, "stream.json", &LoadOptions::default()).unwrap().mesh;
+        assert_eq!(mapped.labels.points, streamed.labels.points);
+        assert_eq!(mapped.topology.triangles(), streamed.topology.triangles());
+        // Over the limit, refused before anything is read or mapped.
+        assert!(matches!(read_input(&path, 10), Err(IoError::TooLarge { limit: 10, .. })));
+        std::fs::remove_file(&path).ok();
     }
 
     #[test]

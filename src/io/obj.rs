@@ -9,7 +9,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 /// Parses the bytes of one file (`path` names it in messages).
-pub(crate) fn parse(path: &Path, bytes: Vec<u8>) -> Result<RawMesh, IoError> {
+pub(crate) fn parse(path: &Path, bytes: &[u8]) -> Result<RawMesh, IoError> {
     let text = decode_text(path, bytes)?;
     let mut raw = RawMesh::new(vec![path.to_path_buf()], Indices::Resolved);
     raw.source = format!("OBJ: {}", path.display());
