@@ -447,12 +447,21 @@ pub fn hvp(
         .map(six)
         .collect()
     })?;
-    let grad: Vec<[f64; 3]> = sums.iter().map(|s| [s[0], s[1], s[2]]).collect();
-    let hv: Vec<[f64; 3]> = sums.iter().map(|s| [s[3], s[4], s[5]]).collect();
-    Ok(HessianVectorProduct {
-        gradient: assemble::into_gradient(value, &grad, wrt),
-        hv: assemble::into_gradient(0.0, &hv, wrt).flat(),
-    })
+    // Straight from the sums into the outputs: every intermediate array of this size is fresh
+    // memory, and its page faults cost as much as the kernel itself at 100k triangles.
+    let gradient = GradientOf {
+        value,
+        grad_x: if wrt.positions() { sums.iter().map(|s| [s[0], s[1]]).collect() } else { Vec::new() },
+        grad_w: if wrt.weights() { sums.iter().map(|s| s[2]).collect() } else { Vec::new() },
+    };
+    let mut hv = Vec::with_capacity(direction.len());
+    if wrt.positions() {
+        hv.extend(sums.iter().flat_map(|s| [s[3], s[4]]));
+    }
+    if wrt.weights() {
+        hv.extend(sums.iter().map(|s| s[5]));
+    }
+    Ok(HessianVectorProduct { gradient, hv })
 }
 
 /// The global Hessian over all inputs, ordered `[x_0, y_0, …, x_{n-1}, y_{n-1}, w_0, …, w_{n-1}]`,

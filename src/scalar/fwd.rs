@@ -44,12 +44,16 @@ impl<S: Scalar, const N: usize> Fwd<S, N> {
     }
 }
 
-/// `a[i] = f(a[i], b[i])` for every tangent, in place: a plain loop over the lanes.
-#[inline(always)]
-fn zip_in_place<S: Clone, const N: usize>(a: &mut [S; N], b: &[S; N], f: impl Fn(&S, &S) -> S) {
-    for (x, y) in a.iter_mut().zip(b) {
-        *x = f(x, y);
-    }
+/// `a[i] = f(a[i], b[i])` for every tangent, in place: a plain loop over the lanes. A macro,
+/// not a function taking a closure: a closure is compiled on its own, for the baseline CPU, and
+/// inside an AVX2 caller (`crate::avx2`) LLVM left the product rule's closure out of line, one
+/// call per tangent (7.8% of a Hessian-vector product, perf).
+macro_rules! zip_in_place {
+    ($a:expr, $b:expr, |$x:ident, $y:ident| $f:expr) => {
+        for ($x, $y) in $a.iter_mut().zip($b) {
+            *$x = $f;
+        }
+    };
 }
 
 impl<S: Scalar, const N: usize> Add for Fwd<S, N> {
@@ -57,7 +61,7 @@ impl<S: Scalar, const N: usize> Add for Fwd<S, N> {
     #[inline(always)]
     fn add(self, r: Self) -> Self {
         let Fwd { re, mut eps } = self;
-        zip_in_place(&mut eps, &r.eps, |a, b| a.clone() + b.clone());
+        zip_in_place!(eps, &r.eps, |a, b| a.clone() + b.clone());
         Fwd { re: re + r.re, eps }
     }
 }
@@ -66,7 +70,7 @@ impl<S: Scalar, const N: usize> Sub for Fwd<S, N> {
     #[inline(always)]
     fn sub(self, r: Self) -> Self {
         let Fwd { re, mut eps } = self;
-        zip_in_place(&mut eps, &r.eps, |a, b| a.clone() - b.clone());
+        zip_in_place!(eps, &r.eps, |a, b| a.clone() - b.clone());
         Fwd { re: re - r.re, eps }
     }
 }
@@ -78,7 +82,7 @@ impl<S: Scalar, const N: usize> Mul for Fwd<S, N> {
     fn mul(self, r: Self) -> Self {
         // (a + a'ε)(b + b'ε) = ab + (a'b + ab')ε
         let Fwd { re, mut eps } = self;
-        zip_in_place(&mut eps, &r.eps, |a, b| a.clone() * r.re.clone() + re.clone() * b.clone());
+        zip_in_place!(eps, &r.eps, |a, b| a.clone() * r.re.clone() + re.clone() * b.clone());
         Fwd { re: re * r.re, eps }
     }
 }
@@ -93,7 +97,7 @@ impl<S: Scalar, const N: usize> Div for Fwd<S, N> {
         let q = self.re / r.re.clone();
         let inv = S::one() / r.re;
         let mut eps = self.eps;
-        zip_in_place(&mut eps, &r.eps, |a, b| (a.clone() - q.clone() * b.clone()) * inv.clone());
+        zip_in_place!(eps, &r.eps, |a, b| (a.clone() - q.clone() * b.clone()) * inv.clone());
         Fwd { re: q, eps }
     }
 }
