@@ -476,22 +476,29 @@ pub fn hessian(
     // The local Hessians, in lanes of triangles, in parallel chunks (in triangle order).
     let (factors, inputs) = prepare(mesh, spec)?;
     let problems: Vec<([i8; 3], local::Inputs)> = factors.into_iter().zip(inputs).collect();
-    let locals: Vec<_> = problems
+    // Kept per chunk, where they were computed: one array of them all (728 bytes a triangle)
+    // was grown by doubling and then copied again to drop the `Result`s, and the copies and
+    // their page faults cost more than the kernel.
+    let chunks: Vec<Vec<lanes::LocalHessian>> = problems
         .par_chunks(assemble::BATCH)
-        .flat_map_iter(|chunk| {
-            lanes::batched(chunk, |p| p.0, |l, f| lanes::hessian(&l.map(|p| &p.1), spec, f), |p| local::hessian(&p.1, spec, p.0))
-        })
-        .collect();
-    let locals: Vec<_> = locals
-        .into_iter()
         .enumerate()
-        .map(|(t, r)| r.map_err(|_| EnergyError::ZeroArea { triangle: t }))
+        .map(|(c, chunk)| {
+            lanes::batched(chunk, |p| p.0, |l, f| lanes::hessian(&l.map(|p| &p.1), spec, f), |p| local::hessian(&p.1, spec, p.0))
+                .into_iter()
+                .enumerate()
+                .map(|(k, r)| r.map_err(|_| EnergyError::ZeroArea { triangle: c * assemble::BATCH + k }))
+                .collect::<Result<Vec<_>, _>>()
+        })
+        .collect::<Vec<_>>()
+        .into_iter()
+        // In chunk order: the failure named is the first triangle's, on any thread count.
         .collect::<Result<_, _>>()?;
+    let local = |t: usize| &chunks[t / assemble::BATCH][t % assemble::BATCH];
     let mut h = CsrMatrix::vertex_pattern(mesh.n_vertices(), mesh.topology.triangles());
-    h.add_triangle_blocks(mesh.topology.triangles(), |t| &locals[t].2);
+    h.add_triangle_blocks(mesh.topology.triangles(), |t| &local(t).2);
     // The gradient, summed as `gradient` sums it.
     let (value, sums) = assemble::assemble(mesh, None, assemble::per_triangle(|t| {
-        let (value, g, _) = &locals[t.index()];
+        let (value, g, _) = local(t.index());
         Ok((*value, assemble::slots(g)))
     }))?;
     Ok((assemble::into_gradient(value, &sums, Wrt::All), h))
