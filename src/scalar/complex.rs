@@ -191,27 +191,20 @@ impl<const L: usize> ComplexLanes<L> {
     }
 }
 
-impl<const L: usize> Add for ComplexLanes<L> {
-    type Output = Self;
-    #[inline(always)]
-    fn add(self, r: Self) -> Self {
-        self.zip(r, Complex::add)
-    }
+/// `impl Op for ComplexLanes<L>` as [`Complex`]'s `Op` in every lane.
+macro_rules! lanewise {
+    ($($tr:ident $f:ident),*) => {$(
+        impl<const L: usize> $tr for ComplexLanes<L> {
+            type Output = Self;
+            #[inline(always)]
+            fn $f(self, r: Self) -> Self {
+                self.zip(r, Complex::$f)
+            }
+        }
+    )*};
 }
-impl<const L: usize> Sub for ComplexLanes<L> {
-    type Output = Self;
-    #[inline(always)]
-    fn sub(self, r: Self) -> Self {
-        self.zip(r, Complex::sub)
-    }
-}
-impl<const L: usize> Mul for ComplexLanes<L> {
-    type Output = Self;
-    #[inline(always)]
-    fn mul(self, r: Self) -> Self {
-        self.zip(r, Complex::mul)
-    }
-}
+lanewise!(Add add, Sub sub, Mul mul);
+
 impl<const L: usize> Div for ComplexLanes<L> {
     type Output = Self;
     /// [`Complex`]'s quotient in every lane, both of its cases computed and one selected, so
