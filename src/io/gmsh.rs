@@ -116,7 +116,7 @@ pub(crate) fn parse(path: &Path, bytes: &[u8]) -> Result<RawMesh, IoError> {
     }
     let text = super::decode_text(path, bytes)?;
     let mut r = Reader {
-        lines: Lines::new(path, &text, None),
+        lines: Lines::new(path, text, None),
         path,
     };
     let mut raw = RawMesh::new(vec![path.to_path_buf()], Indices::Resolved);

@@ -24,12 +24,12 @@ pub(crate) fn parse(path: &Path, bytes: &[u8]) -> Result<RawMesh, IoError> {
     let text = decode_text(path, bytes)?;
     let mut raw = RawMesh::new(vec![path.to_path_buf()], Indices::Base(IndexBase::Zero));
     raw.source = format!("JSON: {}", path.display());
-    match super::json_scan::scan(&text) {
+    match super::json_scan::scan(text) {
         // A weight count that does not match is the serde path's to report (it names the line).
         Some(scanned) if scanned.weights.as_ref().is_none_or(|w| w.len() == scanned.points.len()) => {
             Ok(from_scanned(raw, scanned))
         }
-        _ => parse_with_serde(raw, path, &text),
+        _ => parse_with_serde(raw, path, text),
     }
 }
 

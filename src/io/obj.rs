@@ -16,7 +16,7 @@ pub(crate) fn parse(path: &Path, bytes: &[u8]) -> Result<RawMesh, IoError> {
     let mut fanned = 0usize;
     let mut first_fan = 0usize;
     let mut ignored: BTreeMap<String, (usize, usize)> = BTreeMap::new();
-    for line in Lines::new(path, &text, Some('#')) {
+    for line in Lines::new(path, text, Some('#')) {
         let at = At {
             path,
             line: line.no,

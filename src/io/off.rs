@@ -10,7 +10,7 @@ use std::path::Path;
 /// Parses the bytes of one file (`path` names it in messages).
 pub(crate) fn parse(path: &Path, bytes: &[u8]) -> Result<RawMesh, IoError> {
     let text = decode_text(path, bytes)?;
-    let mut lines = Lines::new(path, &text, Some('#'));
+    let mut lines = Lines::new(path, text, Some('#'));
     let mut raw = RawMesh::new(vec![path.to_path_buf()], Indices::Base(IndexBase::Zero));
     raw.source = format!("OFF: {}", path.display());
     let first = lines.next_or("the OFF header")?;
