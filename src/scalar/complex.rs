@@ -56,27 +56,9 @@ impl Complex {
     }
 }
 
-impl Add for Complex {
-    type Output = Self;
-    #[inline(always)]
-    fn add(self, r: Self) -> Self {
-        Complex::new(self.re + r.re, self.im + r.im)
-    }
-}
-impl Sub for Complex {
-    type Output = Self;
-    #[inline(always)]
-    fn sub(self, r: Self) -> Self {
-        Complex::new(self.re - r.re, self.im - r.im)
-    }
-}
-impl Mul for Complex {
-    type Output = Self;
-    #[inline(always)]
-    fn mul(self, r: Self) -> Self {
-        Complex::new(self.re * r.re - self.im * r.im, self.re * r.im + self.im * r.re)
-    }
-}
+operator!(Complex, Add, add, |a, b| Complex::new(a.re + b.re, a.im + b.im));
+operator!(Complex, Sub, sub, |a, b| Complex::new(a.re - b.re, a.im - b.im));
+operator!(Complex, Mul, mul, |a, b| Complex::new(a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re));
 impl Complex {
     /// `self / r` for `|r.im| ≤ |r.re|`: the textbook quotient scaled by the larger part.
     #[inline(always)]

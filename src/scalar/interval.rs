@@ -38,7 +38,7 @@
 //! assert!(s.hi - s.lo < 2e-15);
 //! ```
 
-use std::ops::{Add, Div, Mul, Neg, Sub};
+use std::ops::{Div, Mul, Neg};
 use std::sync::OnceLock;
 
 /// A closed interval `[lo, hi]` of reals with f64 ends (possibly infinite).
@@ -332,21 +332,8 @@ impl Interval {
     }
 }
 
-impl Add for Interval {
-    type Output = Interval;
-    #[inline(always)]
-    fn add(self, b: Interval) -> Interval {
-        Interval::outward(self.lo + b.lo, self.hi + b.hi)
-    }
-}
-
-impl Sub for Interval {
-    type Output = Interval;
-    #[inline(always)]
-    fn sub(self, b: Interval) -> Interval {
-        Interval::outward(self.lo - b.hi, self.hi - b.lo)
-    }
-}
+operator!(Interval, Add, add, |a, b| Interval::outward(a.lo + b.lo, a.hi + b.hi));
+operator!(Interval, Sub, sub, |a, b| Interval::outward(a.lo - b.hi, a.hi - b.lo));
 
 impl Neg for Interval {
     type Output = Interval;

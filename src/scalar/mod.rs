@@ -57,6 +57,22 @@
 //! assert!((dual.eps - by_hand).abs() <= 1e-12);
 //! ```
 
+/// `impl Op for Type` from the formula alone: `operator!(Complex, Add, add, |a, b| ...)`. The
+/// value types here (`Complex`, `Interval`) differ in their formulas, not in the trait
+/// scaffolding around them, so that is written once. Before the modules, which use it.
+macro_rules! operator {
+    ($ty:ty, $tr:ident, $f:ident, |$a:ident, $b:ident| $body:expr) => {
+        impl std::ops::$tr for $ty {
+            type Output = Self;
+            #[inline(always)]
+            fn $f(self, $b: Self) -> Self {
+                let $a = self;
+                $body
+            }
+        }
+    };
+}
+
 mod complex;
 mod exact;
 mod fwd;
