@@ -45,34 +45,69 @@ pub(super) fn batched<P, R>(
     kernel: impl Fn(&[&P; LANES], [i8; 3]) -> Option<[R; LANES]>,
     one: impl Fn(&P) -> Result<R, ZeroArea>,
 ) -> Vec<Result<R, ZeroArea>> {
-    let mut groups: Vec<([i8; 3], Vec<usize>)> = Vec::new();
-    for (i, p) in problems.iter().enumerate() {
-        let k = key(p);
-        match groups.iter_mut().find(|(g, _)| *g == k) {
-            Some((_, members)) => members.push(i),
-            None => groups.push((k, vec![i])),
-        }
-    }
-    let mut results: Vec<Option<Result<R, ZeroArea>>> = problems.iter().map(|_| None).collect();
-    for (k, members) in &groups {
-        for batch in members.chunks(LANES) {
-            // Short batches repeat their first triangle in the spare lanes.
-            let lanes: [&P; LANES] = std::array::from_fn(|l| &problems[batch.get(l).copied().unwrap_or(batch[0])]);
-            match kernel(&lanes, *k) {
-                Some(out) => {
-                    for (&i, r) in batch.iter().zip(out) {
-                        results[i] = Some(Ok(r));
+    let mut out = Vec::with_capacity(problems.len());
+    batched_into(
+        problems.len(),
+        |i| key(&problems[i]),
+        |lanes, f| kernel(&lanes.map(|i| &problems[i]), f),
+        |i| one(&problems[i]),
+        |r| r,
+        &mut out,
+    );
+    out
+}
+
+/// [`batched`] over problems `0..n` named by their index: `kernel` gets the indices of a batch's
+/// lanes and gathers their inputs from wherever the caller keeps them (no array of problems,
+/// whose 150-byte entries were each copied by a call to memcpy). Each result is passed through
+/// `finish` and written once, into its place at the end of `out`, in problem order.
+pub(super) fn batched_into<R, T>(
+    n: usize,
+    key: impl Fn(usize) -> [i8; 3],
+    kernel: impl Fn([usize; LANES], [i8; 3]) -> Option<[R; LANES]>,
+    one: impl Fn(usize) -> Result<R, ZeroArea>,
+    finish: impl Fn(R) -> T,
+    out: &mut Vec<Result<T, ZeroArea>>,
+) {
+    // Each problem's group: the index of its key among those met so far.
+    let mut keys: Vec<[i8; 3]> = Vec::with_capacity(8);
+    let group: Vec<u32> = (0..n)
+        .map(|i| {
+            let k = key(i);
+            let g = keys.iter().position(|g| *g == k).unwrap_or_else(|| {
+                keys.push(k);
+                keys.len() - 1
+            });
+            g as u32
+        })
+        .collect();
+    let base = out.len();
+    // Every slot is written below; the placeholder is only the cheapest value to start from.
+    out.resize_with(base + n, || Err(ZeroArea));
+    for (g, k) in keys.iter().enumerate() {
+        let mut members = (0..n).filter(|&i| group[i] as usize == g).peekable();
+        while let Some(&first) = members.peek() {
+            // Short batches repeat their first problem in the spare lanes.
+            let mut batch = [first; LANES];
+            let mut len = 0;
+            for i in members.by_ref().take(LANES) {
+                batch[len] = i;
+                len += 1;
+            }
+            match kernel(batch, *k) {
+                Some(results) => {
+                    for (&i, r) in batch[..len].iter().zip(results) {
+                        out[base + i] = Ok(finish(r));
                     }
                 }
                 None => {
-                    for &i in batch {
-                        results[i] = Some(one(&problems[i]));
+                    for &i in &batch[..len] {
+                        out[base + i] = one(i).map(&finish);
                     }
                 }
             }
         }
     }
-    results.into_iter().map(|r| r.expect("every problem has a result")).collect()
 }
 
 /// Input `i` of every lane, as a lane value.
@@ -102,13 +137,10 @@ with_avx2! {
 }
 
 with_avx2! {
-    /// Value, gradient and `H d` of [`LANES`] triangles (`(inputs, direction)` each): forward
+    /// Value, gradient and `H d` of [`LANES`] triangles (their inputs and directions): forward
     /// duals over the adjoint, in lanes.
-    pub fn hvp(lanes: &[&(Inputs, Inputs); LANES], spec: &EnergySpec, factors: [i8; 3]) -> Option<[(f64, Inputs, Inputs); LANES]> {
-        let x: [Fwd<L, 1>; 9] = std::array::from_fn(|i| Fwd {
-            re: Lanes(std::array::from_fn(|l| lanes[l].0[i])),
-            eps: [Lanes(std::array::from_fn(|l| lanes[l].1[i]))],
-        });
+    pub fn hvp(inputs: &[&Inputs; LANES], directions: &[&Inputs; LANES], spec: &EnergySpec, factors: [i8; 3]) -> Option<[(f64, Inputs, Inputs); LANES]> {
+        let x: [Fwd<L, 1>; 9] = std::array::from_fn(|i| Fwd { re: gather(inputs, i), eps: [gather(directions, i)] });
         let (value, g) = adjoint_in_lanes(&x, spec, factors)?;
         Some(std::array::from_fn(|l| (value.re.0[l], g.map(|gi| gi.re.0[l]), g.map(|gi| gi.eps[0].0[l]))))
     }
@@ -151,7 +183,7 @@ mod tests {
             let with_directions: Vec<([i8; 3], (Inputs, Inputs))> =
                 problems.iter().enumerate().map(|(k, p)| (p.0, (p.1, std::array::from_fn(|i| ((k + i) % 5) as f64 - 2.0)))).collect();
             let hvp_one = |p: &([i8; 3], (Inputs, Inputs))| local::hvp(&p.1 .0, &p.1 .1, &spec, p.0);
-            let hv = batched(&with_directions, |p| p.0, |l, f| hvp(&l.map(|p| &p.1), &spec, f), hvp_one);
+            let hv = batched(&with_directions, |p| p.0, |l, f| hvp(&l.map(|p| &p.1 .0), &l.map(|p| &p.1 .1), &spec, f), hvp_one);
             let hs = batched(&problems, |p| p.0, |l, f| hessian(&l.map(|p| &p.1), &spec, f), |p| local::hessian(&p.1, &spec, p.0));
             let mut errors = 0;
             for (k, p) in problems.iter().enumerate() {

@@ -292,25 +292,21 @@ pub fn gradient(
     Ok(assemble::into_gradient(value, &sums, wrt))
 }
 
-/// [`pass`] for kernels that take a batch of triangles at once: `batch` gets each triangle's
-/// number, sign factors and inputs, and returns the results in the same order.
+/// [`pass`] for kernels that take a batch of triangles at once: `batch` gets the first
+/// triangle's number and each triangle's sign factors and inputs, and appends their results to
+/// its output, in the same order.
 fn batched_pass<const K: usize>(
     mesh: &LabeledMesh,
     spec: &EnergySpec,
     fixed: Option<&[bool]>,
-    batch: impl Fn(&[(TriangleId, [i8; 3], local::Inputs)]) -> Vec<assemble::LocalResult<f64, K>> + Sync,
+    batch: impl Fn(usize, &[([i8; 3], local::Inputs)], &mut Vec<assemble::LocalResult<f64, K>>) + Sync,
 ) -> Result<(f64, Vec<[f64; K]>), EnergyError> {
     check_fixed(mesh, fixed)?;
     let heights = heights_for::<f64>(mesh, spec)?;
     assemble::assemble(mesh, fixed, |range, out| {
-        let problems: Vec<_> = range
-            .map(|t| {
-                let t = TriangleId::new(t);
-                let (f, v) = local_problem(mesh, spec, heights.as_ref(), t);
-                (t, f, v)
-            })
-            .collect();
-        out.extend(batch(&problems));
+        let start = range.start;
+        let problems: Vec<_> = range.map(|t| local_problem(mesh, spec, heights.as_ref(), TriangleId::new(t))).collect();
+        batch(start, &problems, out);
     })
 }
 
@@ -322,21 +318,17 @@ fn batched_gradient(
     method: GradientMethod,
     fixed: Option<&[bool]>,
 ) -> Result<(f64, Vec<[f64; 3]>), EnergyError> {
-    let slots = |r: Result<(f64, local::Inputs), crate::geometry::ZeroArea>| r.map(|(value, g)| (value, assemble::slots(&g)));
-    batched_pass(mesh, spec, fixed, |problems| match method {
-        GradientMethod::Reverse => {
-            let problems: Vec<_> = problems.iter().map(|&(_, f, v)| (f, v)).collect();
-            reverse::reverse_batch(&problems, spec).into_iter().map(slots).collect()
-        }
-        _ => lanes::batched(
-            problems,
-            |p| p.1,
-            |l, f| lanes::analytic(&l.map(|p| &p.2), spec, f),
-            |p| local::analytic(&p.2, spec, p.1),
-        )
-        .into_iter()
-        .map(slots)
-        .collect(),
+    let slots = |(value, g): (f64, local::Inputs)| (value, assemble::slots(&g));
+    batched_pass(mesh, spec, fixed, |_, problems, out| match method {
+        GradientMethod::Reverse => out.extend(reverse::reverse_batch(problems, spec).into_iter().map(|r| r.map(slots))),
+        _ => lanes::batched_into(
+            problems.len(),
+            |i| problems[i].0,
+            |l, f| lanes::analytic(&l.map(|i| &problems[i].1), spec, f),
+            |i| local::analytic(&problems[i].1, spec, problems[i].0),
+            slots,
+            out,
+        ),
     })
 }
 
@@ -428,24 +420,22 @@ pub fn hvp(
     let n = mesh.n_vertices();
     let expected = if wrt.positions() { 2 * n } else { 0 } + if wrt.weights() { n } else { 0 };
     assert_eq!(direction.len(), expected, "hvp: the direction has the wrong length for {wrt:?}");
-    let six = |r: Result<(f64, local::Inputs, local::Inputs), crate::geometry::ZeroArea>| {
-        r.map(|(value, g, hv)| {
-            let (g, hv) = (assemble::slots(&g), assemble::slots(&hv));
-            (value, std::array::from_fn(|s| [g[s][0], g[s][1], g[s][2], hv[s][0], hv[s][1], hv[s][2]]))
-        })
+    let six = |(value, g, hv): (f64, local::Inputs, local::Inputs)| {
+        let (g, hv) = (assemble::slots(&g), assemble::slots(&hv));
+        (value, std::array::from_fn(|s| [g[s][0], g[s][1], g[s][2], hv[s][0], hv[s][1], hv[s][2]]))
     };
-    let (value, sums) = batched_pass::<6>(mesh, spec, fixed, |problems| {
-        let problems: Vec<([i8; 3], (local::Inputs, local::Inputs))> =
-            problems.iter().map(|&(t, f, v)| (f, (v, gather_direction(mesh, wrt, direction, t)))).collect();
-        lanes::batched(
-            &problems,
-            |p| p.0,
-            |l, f| lanes::hvp(&l.map(|p| &p.1), spec, f),
-            |p| local::hvp(&p.1 .0, &p.1 .1, spec, p.0),
+    let (value, sums) = batched_pass::<6>(mesh, spec, fixed, |start, problems, out| {
+        // Beside the problems, not in them: see `lanes::batched_into`.
+        let directions: Vec<local::Inputs> =
+            (start..start + problems.len()).map(|t| gather_direction(mesh, wrt, direction, TriangleId::new(t))).collect();
+        lanes::batched_into(
+            problems.len(),
+            |i| problems[i].0,
+            |l, f| lanes::hvp(&l.map(|i| &problems[i].1), &l.map(|i| &directions[i]), spec, f),
+            |i| local::hvp(&problems[i].1, &directions[i], spec, problems[i].0),
+            six,
+            out,
         )
-        .into_iter()
-        .map(six)
-        .collect()
     })?;
     // Straight from the sums into the outputs: every intermediate array of this size is fresh
     // memory, and its page faults cost as much as the kernel itself at 100k triangles.
