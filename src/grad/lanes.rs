@@ -38,15 +38,17 @@ type L = Lanes<LANES>;
 pub type LocalHessian = (f64, Inputs, [[f64; 9]; 9]);
 
 /// `kernel` over the problems, [`LANES`] at a time among those with equal sign factors (`key`),
-/// `one` for the lanes of a batch that `kernel` gives up on (`None`). Results in order.
+/// `one` for the lanes of a batch that `kernel` gives up on (`None`). Results in order. (The
+/// passes use [`batched_into`]; this form is the tests'.)
+#[cfg(test)]
 pub(super) fn batched<P, R>(
     problems: &[P],
     key: impl Fn(&P) -> [i8; 3],
     kernel: impl Fn(&[&P; LANES], [i8; 3]) -> Option<[R; LANES]>,
     one: impl Fn(&P) -> Result<R, ZeroArea>,
 ) -> Vec<Result<R, ZeroArea>> {
-    let mut out = Vec::with_capacity(problems.len());
-    batched_into(
+    let mut out = Vec::new();
+    batched_append(
         problems.len(),
         |i| key(&problems[i]),
         |lanes, f| kernel(&lanes.map(|i| &problems[i]), f),
@@ -57,11 +59,8 @@ pub(super) fn batched<P, R>(
     out
 }
 
-/// [`batched`] over problems `0..n` named by their index: `kernel` gets the indices of a batch's
-/// lanes and gathers their inputs from wherever the caller keeps them (no array of problems,
-/// whose 150-byte entries were each copied by a call to memcpy). Each result is passed through
-/// `finish` and written once, into its place at the end of `out`, in problem order.
-pub(super) fn batched_into<R, T>(
+/// [`batched_into`] appending to `out`.
+pub(super) fn batched_append<R, T>(
     n: usize,
     key: impl Fn(usize) -> [i8; 3],
     kernel: impl Fn([usize; LANES], [i8; 3]) -> Option<[R; LANES]>,
@@ -69,6 +68,24 @@ pub(super) fn batched_into<R, T>(
     finish: impl Fn(R) -> T,
     out: &mut Vec<Result<T, ZeroArea>>,
 ) {
+    let base = out.len();
+    // Every slot is overwritten; the placeholder is only the cheapest value to start from.
+    out.resize_with(base + n, || Err(ZeroArea));
+    batched_into(key, kernel, one, finish, &mut out[base..]);
+}
+
+/// [`batched`] over problems `0..out.len()` named by their index: `kernel` gets the indices of
+/// a batch's lanes and gathers their inputs from wherever the caller keeps them (no array of
+/// problems, whose 150-byte entries were each copied by a call to memcpy). Each result is passed
+/// through `finish` and written once, into its slot of `out`.
+pub(super) fn batched_into<R, T>(
+    key: impl Fn(usize) -> [i8; 3],
+    kernel: impl Fn([usize; LANES], [i8; 3]) -> Option<[R; LANES]>,
+    one: impl Fn(usize) -> Result<R, ZeroArea>,
+    finish: impl Fn(R) -> T,
+    out: &mut [Result<T, ZeroArea>],
+) {
+    let n = out.len();
     // Each problem's group: the index of its key among those met so far.
     let mut keys: Vec<[i8; 3]> = Vec::with_capacity(8);
     let group: Vec<u32> = (0..n)
@@ -81,9 +98,6 @@ pub(super) fn batched_into<R, T>(
             g as u32
         })
         .collect();
-    let base = out.len();
-    // Every slot is written below; the placeholder is only the cheapest value to start from.
-    out.resize_with(base + n, || Err(ZeroArea));
     for (g, k) in keys.iter().enumerate() {
         let mut members = (0..n).filter(|&i| group[i] as usize == g).peekable();
         while let Some(&first) = members.peek() {
@@ -97,12 +111,12 @@ pub(super) fn batched_into<R, T>(
             match kernel(batch, *k) {
                 Some(results) => {
                     for (&i, r) in batch[..len].iter().zip(results) {
-                        out[base + i] = Ok(finish(r));
+                        out[i] = Ok(finish(r));
                     }
                 }
                 None => {
                     for &i in &batch[..len] {
-                        out[base + i] = one(i).map(&finish);
+                        out[i] = one(i).map(&finish);
                     }
                 }
             }

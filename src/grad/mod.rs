@@ -321,7 +321,7 @@ fn batched_gradient(
     let slots = |(value, g): (f64, local::Inputs)| (value, assemble::slots(&g));
     batched_pass(mesh, spec, fixed, |_, problems, out| match method {
         GradientMethod::Reverse => out.extend(reverse::reverse_batch(problems, spec).into_iter().map(|r| r.map(slots))),
-        _ => lanes::batched_into(
+        _ => lanes::batched_append(
             problems.len(),
             |i| problems[i].0,
             |l, f| lanes::analytic(&l.map(|i| &problems[i].1), spec, f),
@@ -428,7 +428,7 @@ pub fn hvp(
         // Beside the problems, not in them: see `lanes::batched_into`.
         let directions: Vec<local::Inputs> =
             (start..start + problems.len()).map(|t| gather_direction(mesh, wrt, direction, TriangleId::new(t))).collect();
-        lanes::batched_into(
+        lanes::batched_append(
             problems.len(),
             |i| problems[i].0,
             |l, f| lanes::hvp(&l.map(|i| &problems[i].1), &l.map(|i| &directions[i]), spec, f),
@@ -457,41 +457,105 @@ pub fn hvp(
 /// The global Hessian over all inputs, ordered `[x_0, y_0, …, x_{n-1}, y_{n-1}, w_0, …, w_{n-1}]`,
 /// assembled from the 9×9 local Hessians of forward duals over the analytic adjoint, into the
 /// sparsity pattern of the vertex adjacency (no triplet sort), in parallel over vertices
-/// ([`CsrMatrix::add_triangle_blocks`]). Entries are summed in triangle order: the same bits on
-/// any number of threads.
+/// ([`CsrMatrix::from_triangle_blocks`]). Entries are summed in triangle order: the same bits on
+/// any number of threads. [`hessian_with`] does the same with buffers kept between calls.
 pub fn hessian(
     mesh: &LabeledMesh,
     spec: &EnergySpec,
 ) -> Result<(Gradient, CsrMatrix), EnergyError> {
+    let mut workspace = HessianWorkspace::default();
+    let gradient = hessian_with(&mut workspace, mesh, spec)?;
+    let matrix = workspace.matrix.take().map(|(_, m)| m).expect("hessian_with leaves its matrix");
+    Ok((gradient, matrix))
+}
+
+/// What [`hessian_with`] keeps between calls: the local Hessians' buffer (728 bytes a triangle)
+/// and the matrix with its sparsity pattern, kept while the triangles stay the same. A Newton
+/// iteration assembles a Hessian of one connectivity at every step; with these kept, a step
+/// costs the local Hessians and the values, not a fresh pattern and about 125 MB of fresh memory
+/// at 100k triangles, whose page faults cost as much as the rest.
+#[derive(Default)]
+pub struct HessianWorkspace {
+    /// The local Hessians, per chunk of [`assemble::BATCH`] triangles.
+    locals: Vec<Vec<Result<lanes::LocalHessian, crate::geometry::ZeroArea>>>,
+    /// The triangles (and vertex count) the pattern was built for, and the matrix.
+    matrix: Option<((usize, Vec<[crate::mesh::VertexId; 3]>), CsrMatrix)>,
+}
+
+impl HessianWorkspace {
+    /// The Hessian of the last successful [`hessian_with`] call.
+    pub fn matrix(&self) -> Option<&CsrMatrix> {
+        self.matrix.as_ref().map(|(_, m)| m)
+    }
+}
+
+/// [`hessian`], with the Hessian left in `workspace` ([`HessianWorkspace::matrix`]) and the
+/// gradient returned: the same bits as [`hessian`], reusing the workspace's buffers, and its
+/// sparsity pattern when the mesh has the triangles of the previous call.
+///
+/// ```
+/// use hotmesh::energy::{EnergySpec, Star};
+/// use hotmesh::grad::{hessian, hessian_with, HessianWorkspace};
+/// let mesh = hotmesh::testmeshes::random_delaunay(3, 40, 1e-3)?;
+/// let spec = EnergySpec::formula(Star::Star1);
+/// let mut workspace = HessianWorkspace::default();
+/// let moved = mesh.with_vertex_moved(hotmesh::mesh::VertexId(7), {
+///     let [x, y] = mesh.point(hotmesh::mesh::VertexId(7));
+///     [x + 1e-3, y]
+/// });
+/// for m in [&mesh, &moved] {
+///     let g = hessian_with(&mut workspace, m, &spec)?;
+///     let (g1, h1) = hessian(m, &spec)?;
+///     assert_eq!((g, workspace.matrix()), (g1, Some(&h1)));
+/// }
+/// # Ok::<(), hotmesh::Error>(())
+/// ```
+pub fn hessian_with(workspace: &mut HessianWorkspace, mesh: &LabeledMesh, spec: &EnergySpec) -> Result<Gradient, EnergyError> {
     // The local Hessians, in lanes of triangles, in parallel chunks (in triangle order).
     let (factors, inputs) = prepare(mesh, spec)?;
-    let problems: Vec<([i8; 3], local::Inputs)> = factors.into_iter().zip(inputs).collect();
-    // Kept per chunk, where they were computed: one array of them all (728 bytes a triangle)
-    // was grown by doubling and then copied again to drop the `Result`s, and the copies and
-    // their page faults cost more than the kernel.
-    let chunks: Vec<Vec<lanes::LocalHessian>> = problems
-        .par_chunks(assemble::BATCH)
-        .enumerate()
-        .map(|(c, chunk)| {
-            lanes::batched(chunk, |p| p.0, |l, f| lanes::hessian(&l.map(|p| &p.1), spec, f), |p| local::hessian(&p.1, spec, p.0))
-                .into_iter()
-                .enumerate()
-                .map(|(k, r)| r.map_err(|_| EnergyError::ZeroArea { triangle: c * assemble::BATCH + k }))
-                .collect::<Result<Vec<_>, _>>()
-        })
-        .collect::<Vec<_>>()
-        .into_iter()
-        // In chunk order: the failure named is the first triangle's, on any thread count.
-        .collect::<Result<_, _>>()?;
-    let local = |t: usize| &chunks[t / assemble::BATCH][t % assemble::BATCH];
-    let mut h = CsrMatrix::vertex_pattern(mesh.n_vertices(), mesh.topology.triangles());
-    h.add_triangle_blocks(mesh.topology.triangles(), |t| &local(t).2);
+    // Kept per chunk, where they were computed, each written once. One array of them all
+    // (74 MB at 100k triangles) is fresh memory on every call, and its first touch (a page fault
+    // per 4 KiB) took longer than the kernel; chunks of 188 KB are recycled by the allocator.
+    let chunks = &mut workspace.locals;
+    chunks.resize_with(factors.len().div_ceil(assemble::BATCH), Vec::new);
+    chunks.par_iter_mut().enumerate().for_each(|(c, out)| {
+        let range = c * assemble::BATCH..((c + 1) * assemble::BATCH).min(factors.len());
+        let (factors, inputs) = (&factors[range.clone()], &inputs[range]);
+        out.clear();
+        lanes::batched_append(
+            factors.len(),
+            |i| factors[i],
+            |l, f| lanes::hessian(&l.map(|i| &inputs[i]), spec, f),
+            |i| local::hessian(&inputs[i], spec, factors[i]),
+            |r| r,
+            out,
+        );
+    });
+    // In triangle order: the failure named is the first triangle's, on any thread count.
+    if let Some(t) = chunks.iter().flatten().position(|r| r.is_err()) {
+        return Err(EnergyError::ZeroArea { triangle: t });
+    }
+    let chunks = &workspace.locals;
+    let local = |t: usize| match &chunks[t / assemble::BATCH][t % assemble::BATCH] {
+        Ok(h) => h,
+        Err(_) => unreachable!("no triangle failed (checked above)"),
+    };
+    let triangles = mesh.topology.triangles();
+    match &mut workspace.matrix {
+        Some(((n, tris), h)) if *n == mesh.n_vertices() && tris.as_slice() == triangles => {
+            h.set_triangle_blocks(triangles, |t| &local(t).2);
+        }
+        kept => {
+            let h = CsrMatrix::from_triangle_blocks(mesh.n_vertices(), triangles, |t| &local(t).2);
+            *kept = Some(((mesh.n_vertices(), triangles.to_vec()), h));
+        }
+    }
     // The gradient, summed as `gradient` sums it.
     let (value, sums) = assemble::assemble(mesh, None, assemble::per_triangle(|t| {
         let (value, g, _) = local(t.index());
         Ok((*value, assemble::slots(g)))
     }))?;
-    Ok((assemble::into_gradient(value, &sums, Wrt::All), h))
+    Ok(assemble::into_gradient(value, &sums, Wrt::All))
 }
 
 /// The reference program's approach, as a baseline: perturb each input of each vertex and

@@ -47,41 +47,88 @@ impl CsrMatrix {
     /// of a function that is a sum over `triangles`: entry `(r, c)` is structural when the
     /// vertices of `r` and `c` share a triangle. Columns are sorted in each row.
     pub fn vertex_pattern(n_vertices: usize, triangles: &[[crate::mesh::VertexId; 3]]) -> Self {
-        let mut neighbours: Vec<Vec<usize>> = vec![Vec::new(); n_vertices];
-        for tri in triangles {
-            for a in tri {
-                neighbours[a.index()].extend(tri.iter().map(|b| b.index()));
-            }
-        }
+        Self::assemble_blocks(n_vertices, triangles, None)
+    }
+
+    /// The sum of each triangle's local 9×9 block (inputs `[x0, y0, x1, y1, x2, y2, w0, w1,
+    /// w2]`, as [`super::local::hessian`] orders them) in [`CsrMatrix::vertex_pattern`]'s layout:
+    /// the pattern and the values built together, in parallel over vertices. Each vertex's three
+    /// rows are its own, and every entry is summed over the triangles in triangle order, as
+    /// adding the triangles one after another would, so the bits do not depend on the thread
+    /// count.
+    pub fn from_triangle_blocks<'a>(
+        n_vertices: usize,
+        triangles: &[[crate::mesh::VertexId; 3]],
+        block: impl Fn(usize) -> &'a [[f64; 9]; 9] + Sync,
+    ) -> Self {
+        Self::assemble_blocks(n_vertices, triangles, Some(&block))
+    }
+
+    /// [`CsrMatrix::from_triangle_blocks`], or the pattern alone (`block` `None`). Two parallel
+    /// passes over the vertices: the first counts each vertex's neighbours (its rows' length),
+    /// the second writes its rows. Before, the pattern was built sequentially from a vector per
+    /// vertex and cost as much as assembling the values.
+    fn assemble_blocks<'a>(
+        n_vertices: usize,
+        triangles: &[[crate::mesh::VertexId; 3]],
+        block: Option<&(dyn Fn(usize) -> &'a [[f64; 9]; 9] + Sync)>,
+    ) -> Self {
+        use rayon::prelude::*;
+        let incidence = Incidence::new(n_vertices, triangles);
+        let degree: Vec<usize> = (0..n_vertices)
+            .into_par_iter()
+            .map_init(Vec::new, |nb, v| {
+                incidence.neighbours(triangles, v, nb);
+                nb.len()
+            })
+            .collect();
+        // Rows x_v, y_v for every vertex, then w_v: each of the three lists x_u, y_u for every
+        // neighbour u, then w_u.
         let n = 3 * n_vertices;
         let mut row_start = Vec::with_capacity(n + 1);
         row_start.push(0);
-        let mut cols = Vec::new();
-        let mut rows_of_vertex: Vec<Vec<usize>> = Vec::with_capacity(n_vertices);
-        for nb in neighbours.iter_mut() {
-            nb.sort_unstable();
-            nb.dedup();
-            let row: Vec<usize> = nb
-                .iter()
-                .flat_map(|&u| [2 * u, 2 * u + 1])
-                .chain(nb.iter().map(|&u| 2 * n_vertices + u))
-                .collect();
-            rows_of_vertex.push(row);
+        for len in degree.iter().flat_map(|&d| [3 * d, 3 * d]).chain(degree.iter().map(|&d| 3 * d)) {
+            row_start.push(row_start.last().copied().unwrap_or(0) + len);
         }
-        // Rows x_v, y_v for every vertex, then w_v: the same columns for the three rows of v.
-        let order = (0..n_vertices).flat_map(|v| [v, v]).chain(0..n_vertices);
-        for v in order {
-            cols.extend_from_slice(&rows_of_vertex[v]);
-            row_start.push(cols.len());
-        }
-        let values = vec![0.0; cols.len()];
-        CsrMatrix {
-            n,
-            row_start,
-            cols,
-            values,
-        }
+        let nnz = row_start[n];
+        let mut cols = vec![0usize; nnz];
+        let mut values = vec![0.0; nnz];
+        // Each vertex's rows as its own slices: x and y (adjacent rows), and w.
+        let split = |entries: usize| -> (Vec<usize>, Vec<usize>) {
+            let xy = (0..n_vertices).map(|v| row_start[2 * v + 2] - row_start[2 * v]).collect();
+            let w = (0..n_vertices).map(|v| row_start[2 * n_vertices + v + 1] - row_start[2 * n_vertices + v]).collect();
+            debug_assert_eq!(entries, nnz);
+            (xy, w)
+        };
+        let (xy_len, w_len) = split(nnz);
+        let rows = split_rows(&mut cols, &xy_len, &w_len).into_par_iter().zip(split_rows(&mut values, &xy_len, &w_len));
+        rows.enumerate().for_each_init(Vec::new, |nb, (a, ((xy_cols, w_cols), (xy, w)))| {
+            incidence.neighbours(triangles, a, nb);
+            let d = nb.len();
+            let row = nb.iter().flat_map(|&u| [2 * u as usize, 2 * u as usize + 1]).chain(nb.iter().map(|&u| 2 * n_vertices + u as usize));
+            for (k, c) in row.enumerate() {
+                xy_cols[k] = c;
+                xy_cols[3 * d + k] = c;
+                w_cols[k] = c;
+            }
+            let Some(block) = block else { return };
+            // Written before they are read: the fresh zeroed pages of `values` would otherwise
+            // be mapped to the shared zero page by the first read and copied at the first
+            // write, and each such copy flushes the other threads' TLBs.
+            xy.fill(0.0);
+            w.fill(0.0);
+            for &(t, sa) in incidence.of(a) {
+                let (t, sa) = (t as usize, sa as usize);
+                let local = block(t);
+                for (sb, b) in triangles[t].iter().enumerate() {
+                    let p = nb.binary_search(&(b.index() as u32)).expect("a neighbour");
+                    add_block_rows(local, sa, sb, [2 * p, 2 * p + 1, 2 * d + p], 3 * d, xy, w);
+                }
+            }
+        });
+        CsrMatrix { n, row_start, cols, values }
     }
+
     /// Adds each triangle's local 9×9 block (inputs `[x0, y0, x1, y1, x2, y2, w0, w1, w2]`, as
     /// [`super::local::hessian`] orders them) into a matrix with [`CsrMatrix::vertex_pattern`]'s
     /// layout, in parallel over vertices: each vertex's three rows are its own, and every entry
@@ -93,58 +140,46 @@ impl CsrMatrix {
         triangles: &[[crate::mesh::VertexId; 3]],
         block: impl Fn(usize) -> &'a [[f64; 9]; 9] + Sync,
     ) {
+        self.sum_triangle_blocks(triangles, &block, false);
+    }
+
+    /// [`CsrMatrix::add_triangle_blocks`] into zeros: the values become the blocks' sum, with
+    /// [`CsrMatrix::from_triangle_blocks`]'s bits, in the pattern the matrix has.
+    pub fn set_triangle_blocks<'a>(
+        &mut self,
+        triangles: &[[crate::mesh::VertexId; 3]],
+        block: impl Fn(usize) -> &'a [[f64; 9]; 9] + Sync,
+    ) {
+        self.sum_triangle_blocks(triangles, &block, true);
+    }
+
+    fn sum_triangle_blocks<'a>(
+        &mut self,
+        triangles: &[[crate::mesh::VertexId; 3]],
+        block: &(dyn Fn(usize) -> &'a [[f64; 9]; 9] + Sync),
+        from_zero: bool,
+    ) {
         let n_vertices = self.n / 3;
-        // (triangle, slot) of each vertex, in triangle order: a counting sort.
-        let mut start = vec![0usize; n_vertices + 1];
-        for tri in triangles {
-            for v in tri {
-                start[v.index() + 1] += 1;
-            }
-        }
-        for v in 0..n_vertices {
-            start[v + 1] += start[v];
-        }
-        let mut incident = vec![(0usize, 0usize); start[n_vertices]];
-        let mut next = start.clone();
-        for (t, tri) in triangles.iter().enumerate() {
-            for (slot, v) in tri.iter().enumerate() {
-                incident[next[v.index()]] = (t, slot);
-                next[v.index()] += 1;
-            }
-        }
-        // Each vertex's rows as its own slices: x and y (adjacent rows), and w.
-        let (xy, w) = self.values.split_at_mut(self.row_start[2 * n_vertices]);
-        let mut xy_rows = Vec::with_capacity(n_vertices);
-        let mut rest = xy;
-        for v in 0..n_vertices {
-            let (mine, more) = rest.split_at_mut(self.row_start[2 * v + 2] - self.row_start[2 * v]);
-            xy_rows.push(mine);
-            rest = more;
-        }
-        let mut w_rows = Vec::with_capacity(n_vertices);
-        let mut rest = w;
-        for v in 0..n_vertices {
-            let (mine, more) = rest.split_at_mut(self.row_start[2 * n_vertices + v + 1] - self.row_start[2 * n_vertices + v]);
-            w_rows.push(mine);
-            rest = more;
-        }
+        let incidence = Incidence::new(n_vertices, triangles);
+        let xy_len: Vec<usize> = (0..n_vertices).map(|v| self.row_start[2 * v + 2] - self.row_start[2 * v]).collect();
+        let w_len: Vec<usize> = (0..n_vertices).map(|v| self.row_start[2 * n_vertices + v + 1] - self.row_start[2 * n_vertices + v]).collect();
         let (row_start, cols) = (&self.row_start, &self.cols);
         use rayon::prelude::*;
-        xy_rows.into_par_iter().zip(w_rows).enumerate().for_each(|(a, (xy, w))| {
+        split_rows(&mut self.values, &xy_len, &w_len).into_par_iter().enumerate().for_each(|(a, (xy, w))| {
+            if from_zero {
+                xy.fill(0.0);
+                w.fill(0.0);
+            }
             // The row of x_a lists x_u, y_u for each neighbour u in order, then w_u.
             let row_cols = &cols[row_start[2 * a]..row_start[2 * a + 1]];
             let len = row_cols.len();
             let n_nb = len / 3;
-            for &(t, sa) in &incident[start[a]..start[a + 1]] {
+            for &(t, sa) in incidence.of(a) {
+                let (t, sa) = (t as usize, sa as usize);
                 let local = block(t);
                 for (sb, b) in triangles[t].iter().enumerate() {
                     let p = row_cols[..2 * n_nb].binary_search(&(2 * b.index())).expect("entry in the sparsity pattern") / 2;
-                    let columns = [(2 * sb, 2 * p), (2 * sb + 1, 2 * p + 1), (6 + sb, 2 * n_nb + p)];
-                    for (j, c) in columns {
-                        xy[c] += local[2 * sa][j];
-                        xy[len + c] += local[2 * sa + 1][j];
-                        w[c] += local[6 + sa][j];
-                    }
+                    add_block_rows(local, sa, sb, [2 * p, 2 * p + 1, 2 * n_nb + p], len, xy, w);
                 }
             }
         });
@@ -184,6 +219,74 @@ impl CsrMatrix {
     }
 }
 
+/// Adds the rows of local vertex `sa` (its x, y and w rows) of a triangle's block, at the
+/// columns of local vertex `sb` (its x, y and w), into the vertex's rows: `xy` holds its x row
+/// then its y row (`row_len` entries each), `w` its w row, and `at` the three columns' places in a
+/// row.
+#[inline(always)]
+fn add_block_rows(local: &[[f64; 9]; 9], sa: usize, sb: usize, at: [usize; 3], row_len: usize, xy: &mut [f64], w: &mut [f64]) {
+    for (j, c) in [2 * sb, 2 * sb + 1, 6 + sb].into_iter().zip(at) {
+        xy[c] += local[2 * sa][j];
+        xy[row_len + c] += local[2 * sa + 1][j];
+        w[c] += local[6 + sa][j];
+    }
+}
+
+/// `entries` (a vertex-pattern matrix's columns or values) cut into each vertex's rows: its x
+/// and y rows together (`xy_len[v]` entries) and its w row (`w_len[v]`).
+fn split_rows<'s, T>(entries: &'s mut [T], xy_len: &[usize], w_len: &[usize]) -> Vec<(&'s mut [T], &'s mut [T])> {
+    let (mut xy, mut w) = entries.split_at_mut(xy_len.iter().sum());
+    xy_len
+        .iter()
+        .zip(w_len)
+        .map(|(&a, &b)| {
+            let (mine_xy, more_xy) = std::mem::take(&mut xy).split_at_mut(a);
+            let (mine_w, more_w) = std::mem::take(&mut w).split_at_mut(b);
+            (xy, w) = (more_xy, more_w);
+            (mine_xy, mine_w)
+        })
+        .collect()
+}
+
+/// Each vertex's `(triangle, slot)` pairs, in triangle order: a counting sort.
+struct Incidence {
+    start: Vec<usize>,
+    pairs: Vec<(u32, u8)>,
+}
+
+impl Incidence {
+    fn new(n_vertices: usize, triangles: &[[crate::mesh::VertexId; 3]]) -> Self {
+        let mut start = vec![0usize; n_vertices + 1];
+        for v in triangles.iter().flatten() {
+            start[v.index() + 1] += 1;
+        }
+        for v in 0..n_vertices {
+            start[v + 1] += start[v];
+        }
+        let mut pairs = vec![(0u32, 0u8); start[n_vertices]];
+        let mut next = start.clone();
+        for (t, tri) in triangles.iter().enumerate() {
+            for (slot, v) in tri.iter().enumerate() {
+                pairs[next[v.index()]] = (t as u32, slot as u8);
+                next[v.index()] += 1;
+            }
+        }
+        Incidence { start, pairs }
+    }
+
+    fn of(&self, v: usize) -> &[(u32, u8)] {
+        &self.pairs[self.start[v]..self.start[v + 1]]
+    }
+
+    /// The vertices that share a triangle with `v` (`v` among them), sorted, into `out`.
+    fn neighbours(&self, triangles: &[[crate::mesh::VertexId; 3]], v: usize, out: &mut Vec<u32>) {
+        out.clear();
+        out.extend(self.of(v).iter().flat_map(|&(t, _)| triangles[t as usize].map(|u| u.0)));
+        out.sort_unstable();
+        out.dedup();
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -209,7 +312,21 @@ mod tests {
         }
         let mut parallel = CsrMatrix::vertex_pattern(n, tris);
         parallel.add_triangle_blocks(tris, |t| &blocks[t]);
-        assert_eq!(parallel.values.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), one_by_one.values.iter().map(|v| v.to_bits()).collect::<Vec<_>>());
+        let bits = |m: &CsrMatrix| m.values.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&parallel), bits(&one_by_one));
         assert!(parallel.values.iter().filter(|v| **v != 0.0).count() > parallel.nnz() / 2);
+        // Pattern and values built together: the same matrix.
+        assert_eq!(CsrMatrix::from_triangle_blocks(n, tris, |t| &blocks[t]), parallel);
+        // Set into a matrix of the same pattern holding other values: the same again.
+        let mut reused = parallel.clone();
+        reused.values.iter_mut().for_each(|v| *v = 7.0);
+        reused.set_triangle_blocks(tris, |t| &blocks[t]);
+        assert_eq!(bits(&reused), bits(&parallel));
+        // The pattern is exactly the pairs of inputs whose vertices share a triangle, each row
+        // sorted.
+        let expected: std::collections::BTreeSet<(usize, usize)> =
+            tris.iter().flat_map(|tri| (0..9).flat_map(move |i| (0..9).map(move |j| (global(tri, i), global(tri, j))))).collect();
+        let stored: Vec<(usize, usize)> = (0..parallel.n).flat_map(|r| parallel.cols[parallel.row_start[r]..parallel.row_start[r + 1]].iter().map(move |&c| (r, c))).collect();
+        assert_eq!(stored, expected.into_iter().collect::<Vec<_>>());
     }
 }

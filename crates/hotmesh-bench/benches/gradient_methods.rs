@@ -1,5 +1,6 @@
 //! Every gradient method, value plus full gradient, against energy-only in the same run, at
-//! ~1k, ~100k and ~1M triangles; Hessian-vector products and Hessian assembly; the reference
+//! ~1k, ~100k and ~1M triangles; Hessian-vector products and Hessian assembly (fresh, and with its
+//! workspace reused as a Newton iteration would); the reference
 //! program's "global finite differences" baseline; sliver meshes (every triangle flattened by
 //! δ = 1e-3, 1e-5, 1e-7); and a scrambled 1M mesh before and after Hilbert renumbering.
 //!
@@ -12,7 +13,7 @@
 use criterion::{criterion_group, BenchmarkId, Criterion, Throughput};
 use hotmesh::energy::{energy_par, EnergySpec, Star};
 use hotmesh::grad::layout::{hilbert_order, renumber};
-use hotmesh::grad::{compare, global_finite_difference, gradient, hessian, hvp, GradientMethod, Wrt};
+use hotmesh::grad::{compare, global_finite_difference, gradient, hessian, hessian_with, hvp, GradientMethod, HessianWorkspace, Wrt};
 use hotmesh::mesh::LabeledMesh;
 use hotmesh::scalar::Complex;
 use hotmesh::testmeshes::jittered_grid;
@@ -74,6 +75,9 @@ fn bench_mesh(g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::Wall
     g.bench_with_input(id("hvp"), mesh, |b, m| b.iter(|| hvp(m, black_box(&spec), &direction, Wrt::All, None).unwrap()));
     if n <= 200_000 {
         g.bench_with_input(id("hessian"), mesh, |b, m| b.iter(|| hessian(m, black_box(&spec)).unwrap()));
+        // As a Newton iteration calls it: the pattern and buffers kept from the last call.
+        let mut workspace = HessianWorkspace::default();
+        g.bench_with_input(id("hessian_reused"), mesh, |b, m| b.iter(|| hessian_with(&mut workspace, m, black_box(&spec)).unwrap()));
         g.bench_with_input(id("global_fd_baseline"), mesh, |b, m| b.iter(|| global_finite_difference(m, black_box(&spec)).unwrap()));
     }
 }
