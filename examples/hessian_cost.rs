@@ -7,17 +7,10 @@
 
 use hotmesh::energy::{energy_par, EnergySpec, Star};
 use hotmesh::grad::{hessian, hessian_with, CsrMatrix, HessianWorkspace};
-use std::time::Instant;
 
-fn min_time(reps: usize, mut f: impl FnMut()) -> f64 {
-    (0..reps)
-        .map(|_| {
-            let t = Instant::now();
-            f();
-            t.elapsed().as_secs_f64()
-        })
-        .fold(f64::INFINITY, f64::min)
-}
+#[path = "../crates/hotmesh-bench/benches/support/best_of.rs"]
+mod best_of;
+use best_of::best_of as min_time;
 
 fn main() {
     let side: usize = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(224);
@@ -26,7 +19,9 @@ fn main() {
     let tris = mesh.topology.triangles();
     let blocks: Vec<[[f64; 9]; 9]> = (0..tris.len()).map(|t| std::array::from_fn(|i| std::array::from_fn(|j| (t + i + j) as f64))).collect();
     let reps = 15;
-    let energy = min_time(reps, || drop(energy_par::<f64>(&mesh, &spec).unwrap()));
+    let energy = min_time(reps, || {
+        std::hint::black_box(energy_par::<f64>(&mesh, &spec).unwrap());
+    });
     let whole = min_time(reps, || drop(hessian(&mesh, &spec).unwrap()));
     let mut workspace = HessianWorkspace::default();
     let reused = min_time(reps, || drop(hessian_with(&mut workspace, &mesh, &spec).unwrap()));

@@ -13,17 +13,11 @@
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use hotmesh::dec::{dec_error, dec_error_gradient, manufactured_error, refined_domain, DecErrorGoal, Domain, ErrorNorm, Manufactured};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
-fn best_of(reps: usize, mut f: impl FnMut()) -> f64 {
-    (0..reps)
-        .map(|_| {
-            let t = Instant::now();
-            f();
-            t.elapsed().as_secs_f64()
-        })
-        .fold(f64::INFINITY, f64::min)
-}
+#[path = "support/best_of.rs"]
+mod best_of;
+use best_of::best_of;
 
 fn bench(c: &mut Criterion) {
     let max: usize = std::env::var("HOTMESH_DEC_ERROR_BENCH_MAX").ok().and_then(|s| s.parse().ok()).unwrap_or(100_000);
