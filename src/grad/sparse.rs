@@ -74,7 +74,7 @@ impl CsrMatrix {
         block: Option<&(dyn Fn(usize) -> &'a [[f64; 9]; 9] + Sync)>,
     ) -> Self {
         use rayon::prelude::*;
-        let incidence = Incidence::new(n_vertices, triangles);
+        let incidence = crate::mesh::Corners::new(n_vertices, triangles);
         let degree: Vec<usize> = (0..n_vertices)
             .into_par_iter()
             .map_init(Vec::new, |nb, v| {
@@ -117,8 +117,7 @@ impl CsrMatrix {
             // write, and each such copy flushes the other threads' TLBs.
             xy.fill(0.0);
             w.fill(0.0);
-            for &(t, sa) in incidence.of(a) {
-                let (t, sa) = (t as usize, sa as usize);
+            for (t, sa) in incidence.of(a) {
                 let local = block(t);
                 for (sb, b) in triangles[t].iter().enumerate() {
                     let p = nb.binary_search(&(b.index() as u32)).expect("a neighbour");
@@ -160,7 +159,7 @@ impl CsrMatrix {
         from_zero: bool,
     ) {
         let n_vertices = self.n / 3;
-        let incidence = Incidence::new(n_vertices, triangles);
+        let incidence = crate::mesh::Corners::new(n_vertices, triangles);
         let xy_len: Vec<usize> = (0..n_vertices).map(|v| self.row_start[2 * v + 2] - self.row_start[2 * v]).collect();
         let w_len: Vec<usize> = (0..n_vertices).map(|v| self.row_start[2 * n_vertices + v + 1] - self.row_start[2 * n_vertices + v]).collect();
         let (row_start, cols) = (&self.row_start, &self.cols);
@@ -174,8 +173,7 @@ impl CsrMatrix {
             let row_cols = &cols[row_start[2 * a]..row_start[2 * a + 1]];
             let len = row_cols.len();
             let n_nb = len / 3;
-            for &(t, sa) in incidence.of(a) {
-                let (t, sa) = (t as usize, sa as usize);
+            for (t, sa) in incidence.of(a) {
                 let local = block(t);
                 for (sb, b) in triangles[t].iter().enumerate() {
                     let p = row_cols[..2 * n_nb].binary_search(&(2 * b.index())).expect("entry in the sparsity pattern") / 2;
@@ -246,45 +244,6 @@ fn split_rows<'s, T>(entries: &'s mut [T], xy_len: &[usize], w_len: &[usize]) ->
             (mine_xy, mine_w)
         })
         .collect()
-}
-
-/// Each vertex's `(triangle, slot)` pairs, in triangle order: a counting sort.
-struct Incidence {
-    start: Vec<usize>,
-    pairs: Vec<(u32, u8)>,
-}
-
-impl Incidence {
-    fn new(n_vertices: usize, triangles: &[[crate::mesh::VertexId; 3]]) -> Self {
-        let mut start = vec![0usize; n_vertices + 1];
-        for v in triangles.iter().flatten() {
-            start[v.index() + 1] += 1;
-        }
-        for v in 0..n_vertices {
-            start[v + 1] += start[v];
-        }
-        let mut pairs = vec![(0u32, 0u8); start[n_vertices]];
-        let mut next = start.clone();
-        for (t, tri) in triangles.iter().enumerate() {
-            for (slot, v) in tri.iter().enumerate() {
-                pairs[next[v.index()]] = (t as u32, slot as u8);
-                next[v.index()] += 1;
-            }
-        }
-        Incidence { start, pairs }
-    }
-
-    fn of(&self, v: usize) -> &[(u32, u8)] {
-        &self.pairs[self.start[v]..self.start[v + 1]]
-    }
-
-    /// The vertices that share a triangle with `v` (`v` among them), sorted, into `out`.
-    fn neighbours(&self, triangles: &[[crate::mesh::VertexId; 3]], v: usize, out: &mut Vec<u32>) {
-        out.clear();
-        out.extend(self.of(v).iter().flat_map(|&(t, _)| triangles[t as usize].map(|u| u.0)));
-        out.sort_unstable();
-        out.dedup();
-    }
 }
 
 #[cfg(test)]

@@ -266,8 +266,18 @@ pub(crate) fn parse(path: &Path, bytes: &[u8]) -> Result<RawMesh, IoError> {
                                    at: At,
                                    line: usize|
                  -> Result<(), IoError> {
-                    let tags = nodes.iter().map(|t| at.int(Some(t), "a node tag")).collect::<Result<Vec<i64>, _>>()?;
-                    push_element(raw, &tag_index, &mut ignored, &mut second_order, ty, &tags, line)
+                    // On the stack: a vector per element was a million allocations.
+                    let (mut short, mut long) = ([0i64; MAX_ELEMENT_NODES], Vec::new());
+                    let tags: &mut [i64] = if nodes.len() <= MAX_ELEMENT_NODES {
+                        &mut short[..nodes.len()]
+                    } else {
+                        long.resize(nodes.len(), 0);
+                        &mut long
+                    };
+                    for (tag, t) in tags.iter_mut().zip(nodes) {
+                        *tag = at.int(Some(t), "a node tag")?;
+                    }
+                    push_element(raw, &tag_index, &mut ignored, &mut second_order, ty, tags, line)
                         .map_err(|kind| at.err(kind))
                 };
                 match version {
@@ -405,26 +415,38 @@ pub(crate) fn parse(path: &Path, bytes: &[u8]) -> Result<RawMesh, IoError> {
     if !seen_elements {
         return Err(r.lines.eof("an $Elements section"));
     }
-    wrap_up(raw, path, &tag_index, second_order, ignored, weight_data)
+    wrap_up(raw, path, tag_index, second_order, ignored, weight_data)
 }
 
 /// Node tag → vertex index, for both readers. Gmsh and meshio number nodes 1, 2, 3, … in the
-/// order they write them, so those tags live in a vector (a hashed map of 500k tags was 20% of
-/// loading a 1M-triangle binary file); any tag out of that sequence goes to a hash map.
+/// order they write them, so those tags cost nothing (an identity prefix) or live in a vector
+/// (a hashed map of 500k tags was 20% of loading a 1M-triangle binary file); any tag out of
+/// that sequence goes to a hash map.
 #[derive(Debug, Default)]
-pub(super) struct TagIndex {
-    /// `in_sequence[t - 1]`: the vertex of tag `t`, for the tags `1..=in_sequence.len()`.
+pub(crate) struct TagIndex {
+    /// Tags `1..=identity` are vertices `0..identity`.
+    identity: usize,
+    /// `in_sequence[k]`: the vertex of tag `identity + 1 + k`, for the tags that follow.
     in_sequence: Vec<usize>,
     /// Every other tag.
     others: HashMap<i64, usize>,
 }
 
 impl TagIndex {
+    /// The tags in sequence, `1..=identity + in_sequence.len()`.
+    fn sequence_len(&self) -> usize {
+        self.identity + self.in_sequence.len()
+    }
+
     /// Records that `tag` is vertex `index`; `false` (and nothing recorded) if `tag` was seen.
     pub(super) fn insert(&mut self, tag: i64, index: usize) -> bool {
-        let next = self.in_sequence.len() as i64 + 1;
+        let next = self.sequence_len() as i64 + 1;
         if tag == next && (self.others.is_empty() || !self.others.contains_key(&tag)) {
-            self.in_sequence.push(index);
+            if self.in_sequence.is_empty() && index == self.identity {
+                self.identity += 1;
+            } else {
+                self.in_sequence.push(index);
+            }
             return true;
         }
         if (1..next).contains(&tag) {
@@ -435,13 +457,27 @@ impl TagIndex {
 
     /// The vertex of `tag`.
     pub(super) fn get(&self, tag: i64) -> Option<usize> {
-        if tag >= 1 && tag <= self.in_sequence.len() as i64 {
-            Some(self.in_sequence[(tag - 1) as usize])
+        if tag >= 1 && tag <= self.identity as i64 {
+            Some(tag as usize - 1)
+        } else if tag >= 1 && tag <= self.sequence_len() as i64 {
+            Some(self.in_sequence[tag as usize - self.identity - 1])
         } else {
             self.others.get(&tag).copied()
         }
     }
+
+    /// The tag of vertex `v`, for messages (a search, outside the identity prefix).
+    pub(crate) fn tag_of(&self, v: usize) -> i64 {
+        if v < self.identity {
+            return v as i64 + 1;
+        }
+        let in_sequence = self.in_sequence.iter().position(|&u| u == v).map(|k| (self.identity + 1 + k) as i64);
+        in_sequence.or_else(|| self.others.iter().find(|&(_, &u)| u == v).map(|(&tag, _)| tag)).unwrap_or(v as i64 + 1)
+    }
 }
+
+/// The most nodes an element of the types read has (a 27-node hexahedron).
+pub(super) const MAX_ELEMENT_NODES: usize = 27;
 
 /// One element: a triangle (type 2) or a 6-node triangle (type 9, read by its corners, the
 /// first three nodes) becomes a triangle; other types are counted for one notice each.
@@ -469,16 +505,15 @@ pub(super) fn push_element(
     if ty == 9 {
         second_order.get_or_insert((0, line)).0 += 1;
     }
-    let mut written = [0i64; 3];
     let mut res = [0i64; 3];
     for k in 0..3 {
-        written[k] = tags[k];
         res[k] = match tag_index.get(tags[k]) {
             Some(i) => i as i64,
             None => return Err(ParseErrorKind::UnknownNodeTag { tag: tags[k] }),
         };
     }
-    raw.push_triangle(res, written, Loc { file: 0, line });
+    // As written, a triangle is its node tags: `finish` gives them back from the tag index.
+    raw.push_triangle(res, Loc { file: 0, line });
     Ok(())
 }
 
@@ -489,7 +524,7 @@ pub(super) type WeightView = (usize, Vec<(i64, f64, Loc)>);
 pub(super) fn wrap_up(
     mut raw: RawMesh,
     path: &Path,
-    tag_index: &TagIndex,
+    tag_index: TagIndex,
     second_order: Option<(usize, usize)>,
     ignored: BTreeMap<i64, (usize, usize)>,
     weight_data: Option<WeightView>,
@@ -535,6 +570,7 @@ pub(super) fn wrap_up(
         }
         raw.weights = Some(w);
     }
+    raw.written = super::raw::Written::Tags(tag_index);
     Ok(raw)
 }
 
@@ -598,12 +634,16 @@ mod tag_index_tests {
     #[test]
     fn every_tag_finds_its_vertex_and_repeats_are_refused() {
         let mut t = TagIndex::default();
+        // Vertices 0, 1 by tags 1, 2 (the identity), then tags out of order and vertices
+        // listed out of order.
         let tags = [1, 2, 5, 3, 4, 6, -7, 0, 100];
-        for (i, &tag) in tags.iter().enumerate() {
-            assert!(t.insert(tag, i), "tag {tag}");
+        let vertices = [0, 1, 2, 4, 3, 5, 6, 7, 8];
+        for (&v, &tag) in vertices.iter().zip(&tags) {
+            assert!(t.insert(tag, v), "tag {tag}");
         }
-        for (i, &tag) in tags.iter().enumerate() {
-            assert_eq!(t.get(tag), Some(i), "tag {tag}");
+        for (&v, &tag) in vertices.iter().zip(&tags) {
+            assert_eq!(t.get(tag), Some(v), "tag {tag}");
+            assert_eq!(t.tag_of(v), tag, "vertex {v}");
         }
         for &tag in &tags {
             assert!(!t.insert(tag, 99), "tag {tag} twice");

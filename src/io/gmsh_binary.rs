@@ -7,7 +7,7 @@
 //! included, is skipped to its `$End` line. Messages name the line of the section they are in
 //! (a binary file has lines only between its sections).
 
-use super::gmsh::{push_element, wrap_up, TagIndex, WeightView};
+use super::gmsh::{push_element, wrap_up, TagIndex, WeightView, MAX_ELEMENT_NODES};
 use super::{IoError, Loc, ParseError, ParseErrorKind, RawMesh};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -54,12 +54,21 @@ impl<'a> Cursor<'a> {
     }
     fn int(&mut self, n: usize, what: &str) -> Result<u64, IoError> {
         let b = self.take(n, what)?;
-        let mut v = 0u64;
-        for k in 0..n {
-            let byte = if self.little { b[n - 1 - k] } else { b[k] };
-            v = (v << 8) | u64::from(byte);
+        Ok(self.decode(b))
+    }
+    /// An unsigned integer of `b.len()` bytes in the file's endianness; the common sizes by
+    /// one load each (this is most of reading a binary file).
+    fn decode(&self, b: &[u8]) -> u64 {
+        match (b.len(), self.little) {
+            (8, true) => <[u8; 8]>::try_from(b).map_or(0, u64::from_le_bytes),
+            (8, false) => <[u8; 8]>::try_from(b).map_or(0, u64::from_be_bytes),
+            (4, true) => <[u8; 4]>::try_from(b).map_or(0, |a| u64::from(u32::from_le_bytes(a))),
+            (4, false) => <[u8; 4]>::try_from(b).map_or(0, |a| u64::from(u32::from_be_bytes(a))),
+            _ => {
+                let n = b.len();
+                (0..n).fold(0u64, |v, k| (v << 8) | u64::from(if self.little { b[n - 1 - k] } else { b[k] }))
+            }
         }
-        Ok(v)
     }
     fn i32(&mut self, what: &str) -> Result<i64, IoError> {
         Ok(i64::from(self.int(4, what)? as u32 as i32))
@@ -182,7 +191,7 @@ pub(crate) fn read(path: &Path, bytes: &[u8], v41: bool, size_t: usize) -> Resul
     if !seen_nodes || !seen_elements {
         return Err(c.eof(if seen_nodes { "an $Elements section" } else { "a $Nodes section" }));
     }
-    wrap_up(raw, path, &tag_index, second_order, ignored, weight_data)
+    wrap_up(raw, path, tag_index, second_order, ignored, weight_data)
 }
 
 fn add_node(c: &Cursor, raw: &mut RawMesh, tag_index: &mut TagIndex, tag: i64, p: [f64; 3], line: usize) -> Result<(), IoError> {
@@ -219,8 +228,10 @@ fn read_nodes(c: &mut Cursor, raw: &mut RawMesh, tag_index: &mut TagIndex, v41: 
         c.i32("the entity tag")?;
         let parametric = c.i32("the parametric flag")?;
         let k = c.size("the number of nodes in the block")?;
-        let tags = (0..k).map(|_| c.tag("a node tag")).collect::<Result<Vec<_>, _>>()?;
-        for tag in tags {
+        // The block's tags come first, then its coordinates: the tags are read where they lie.
+        let tags = c.take(k.checked_mul(c.size_t).ok_or_else(|| c.eof("the node tags"))?, "the node tags")?;
+        for tag in tags.chunks_exact(c.size_t) {
+            let tag = c.decode(tag) as i64;
             let p = xyz(c)?;
             if parametric == 1 {
                 c.take(8 * dim.clamp(0, 3) as usize, "the parametric coordinates")?;
@@ -256,8 +267,11 @@ fn read_elements(
             for _ in 0..count {
                 c.i32("the element number")?;
                 c.take(4 * n_tags, "the element's tags")?;
-                let tags = (0..nodes).map(|_| c.i32("a node tag")).collect::<Result<Vec<_>, _>>()?;
-                push_element(raw, tag_index, ignored, second_order, ty, &tags, line).map_err(|k| c.err(k))?;
+                let mut tags = [0i64; MAX_ELEMENT_NODES];
+                for tag in &mut tags[..nodes] {
+                    *tag = c.i32("a node tag")?;
+                }
+                push_element(raw, tag_index, ignored, second_order, ty, &tags[..nodes], line).map_err(|k| c.err(k))?;
             }
             done += count.max(1);
         }
@@ -276,8 +290,11 @@ fn read_elements(
         let nodes = nodes_per_element(ty).ok_or_else(|| unknown(c, ty))?;
         for _ in 0..k {
             c.tag("the element tag")?;
-            let tags = (0..nodes).map(|_| c.tag("a node tag")).collect::<Result<Vec<_>, _>>()?;
-            push_element(raw, tag_index, ignored, second_order, ty, &tags, line).map_err(|k| c.err(k))?;
+            let mut tags = [0i64; MAX_ELEMENT_NODES];
+            for tag in &mut tags[..nodes] {
+                *tag = c.tag("a node tag")?;
+            }
+            push_element(raw, tag_index, ignored, second_order, ty, &tags[..nodes], line).map_err(|k| c.err(k))?;
         }
         total += k;
     }
@@ -375,7 +392,7 @@ mod tests {
         for little in [true, false] {
             let raw = read(Path::new("sq.msh"), &square_41(little), true, 8).unwrap();
             assert_eq!(raw.points, vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]);
-            assert_eq!(raw.triangles, vec![[0, 1, 2], [0, 2, 3]]);
+            assert_eq!(raw.triangles.indices, vec![[0, 1, 2], [0, 2, 3]]);
         }
     }
 

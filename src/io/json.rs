@@ -91,7 +91,7 @@ fn parse_with_serde(mut raw: RawMesh, path: &Path, text: &str) -> Result<RawMesh
         raw.weights = Some(w);
     }
     for (i, t) in parsed.triangles.iter().enumerate() {
-        raw.push_triangle(*t, *t, at_line(line_of(&tri_lines, i)));
+        raw.push_triangle(*t, at_line(line_of(&tri_lines, i)));
     }
     Ok(raw)
 }
@@ -99,12 +99,11 @@ fn parse_with_serde(mut raw: RawMesh, path: &Path, text: &str) -> Result<RawMesh
 /// The fast scan's arrays as a [`RawMesh`] (the scan already gave up on everything the serde
 /// path would refuse or report, see `json_scan`).
 fn from_scanned(mut raw: RawMesh, s: super::json_scan::Scanned) -> RawMesh {
-    let loc = |line: usize| Loc { file: 0, line };
-    raw.point_locs = s.point_lines.into_iter().map(loc).collect();
+    raw.point_locs = s.point_lines;
     raw.points = s.points;
     raw.weights = s.weights;
-    raw.tri_locs = s.triangle_lines.into_iter().map(loc).collect();
-    // `written` stays empty: the triangles are as written.
+    raw.tri_locs = s.triangle_lines;
+    // `written` stays `Stored`: the triangles are as written.
     raw.triangles = s.triangles;
     raw
 }

@@ -10,15 +10,18 @@
 //! overflows — makes the scan give up ([`None`]), and the serde path then reads the file again
 //! and says what is wrong, so every message is the one it always was.
 
+use super::locations::{Loc, LocRuns};
+use super::raw::RawTriangles;
+
 /// What the scan read: the three arrays and the line where each point and triangle starts.
 #[derive(Debug, Default, PartialEq)]
 pub(super) struct Scanned {
     pub points: Vec<[f64; 2]>,
-    pub point_lines: Vec<usize>,
+    pub point_lines: LocRuns,
     /// `None` when the key is absent or `null`.
     pub weights: Option<Vec<f64>>,
-    pub triangles: Vec<[i64; 3]>,
-    pub triangle_lines: Vec<usize>,
+    pub triangles: RawTriangles,
+    pub triangle_lines: LocRuns,
 }
 
 /// Scans `text`; `None` when it is not a plain mesh object (the caller falls back to serde).
@@ -239,7 +242,7 @@ impl<'a> Scanner<'a> {
             }
             s.expect(b']')?;
             out.points.push([x, y]);
-            out.point_lines.push(line);
+            out.point_lines.push(Loc { file: 0, line });
             Some(())
         })
     }
@@ -262,7 +265,7 @@ impl<'a> Scanner<'a> {
             let triangle = s.items(Self::index)?;
             s.expect(b']')?;
             out.triangles.push(triangle);
-            out.triangle_lines.push(line);
+            out.triangle_lines.push(Loc { file: 0, line });
             Some(())
         })
     }
@@ -331,10 +334,11 @@ mod tests {
         let t = "{\"name\": \"a\\\"b\", \"points\": [\n [0, 1.5],\n [2e0, -3, 7]],\n\"point_fields\": {\"x\": [1, null, true]},\n\"triangles\": [[0,1,2],\n[1,2,3]]}\n";
         let s = scan(t).unwrap();
         assert_eq!(s.points, vec![[0.0, 1.5], [2.0, -3.0]]);
-        assert_eq!(s.point_lines, vec![2, 3]);
+        let lines = |runs: &LocRuns| (0..runs.len()).map(|i| runs.at(i).line).collect::<Vec<_>>();
+        assert_eq!(lines(&s.point_lines), vec![2, 3]);
         assert_eq!(s.weights, None);
-        assert_eq!(s.triangles, vec![[0, 1, 2], [1, 2, 3]]);
-        assert_eq!(s.triangle_lines, vec![5, 6]);
+        assert_eq!(s.triangles.indices, vec![[0, 1, 2], [1, 2, 3]]);
+        assert_eq!(lines(&s.triangle_lines), vec![5, 6]);
     }
 
     /// The number `token` as the scan reads it inside a point, and as serde_json reads it.

@@ -43,6 +43,7 @@ mod gmsh;
 mod gmsh_binary;
 mod json;
 mod json_scan;
+mod locations;
 mod obj;
 mod off;
 mod raw;
@@ -53,7 +54,7 @@ mod triangle;
 mod vtu;
 
 use crate::mesh::{LabeledMesh, OrientationReport};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 pub use error::{IndexBase, IoError, ParseError, ParseErrorKind};
 pub use summary::{InputProvenance, MeshInfo, OrientationCounts, WeightRange};
@@ -64,7 +65,9 @@ pub use gmsh::write_msh41;
 pub use json::write_json;
 pub use triangle::write_node_ele;
 pub use off::write_off;
-pub(crate) use raw::{Indices, Loc, RawMesh};
+pub use locations::Locations;
+pub(crate) use locations::Loc;
+pub(crate) use raw::{Indices, RawMesh};
 pub use vtu::{write_vtu, write_vtu_with_edges};
 
 /// How to read a mesh.
@@ -105,29 +108,6 @@ pub struct Loaded {
     pub format: Format,
     /// Where each triangle and vertex was read, for messages about them after loading.
     pub locations: Locations,
-}
-
-/// The file and line of every triangle and vertex of a [`Loaded`] mesh.
-#[derive(Clone, Debug, Default)]
-pub struct Locations {
-    files: Vec<PathBuf>,
-    triangles: Vec<Loc>,
-    vertices: Vec<Loc>,
-}
-
-impl Locations {
-    fn at(&self, loc: Option<&Loc>) -> Option<String> {
-        let l = loc?;
-        Some(format!("{}:{}", self.files.get(l.file)?.display(), l.line))
-    }
-    /// `path:line` of triangle `t` (0-based, in load order).
-    pub fn triangle(&self, t: usize) -> Option<String> {
-        self.at(self.triangles.get(t))
-    }
-    /// `path:line` of vertex `v`.
-    pub fn vertex(&self, v: usize) -> Option<String> {
-        self.at(self.vertices.get(v))
-    }
 }
 
 /// Reads a mesh, detecting its format.

@@ -79,7 +79,7 @@ pub(crate) fn parse(path: &Path, bytes: &[u8]) -> Result<RawMesh, IoError> {
                     fanned += 1;
                 }
                 for k in 1..resolved.len() - 1 {
-                    raw.push_triangle(
+                    raw.push_resolved_triangle(
                         [resolved[0], resolved[k], resolved[k + 1]],
                         [written[0], written[k], written[k + 1]],
                         Loc {

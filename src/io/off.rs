@@ -100,7 +100,6 @@ pub(crate) fn parse(path: &Path, bytes: &[u8]) -> Result<RawMesh, IoError> {
             let t = [idx[0], idx[j], idx[j + 1]];
             raw.push_triangle(
                 t,
-                t,
                 Loc {
                     file: 0,
                     line: l.no,

@@ -110,7 +110,6 @@ pub(crate) fn read(path: &Path) -> Result<RawMesh, IoError> {
         at.no_more(&line.tokens, 3, "three vertex indices \"i j k\"")?;
         raw.push_triangle(
             t,
-            t,
             Loc {
                 file: 2,
                 line: line.no,

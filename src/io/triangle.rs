@@ -206,7 +206,6 @@ pub(crate) fn read(path: &Path, options: &LoadOptions, points_only: bool) -> Res
         )?;
         raw.push_triangle(
             t,
-            t,
             Loc {
                 file: 1,
                 line: line.no,

@@ -13,19 +13,21 @@
 //! # Ok::<(), hotmesh::mesh::MeshError>(())
 //! ```
 
+mod corners;
 mod hilbert;
 mod ids;
 mod kernel;
 mod orientation;
 mod patch;
-mod topology;
+pub(crate) mod topology;
 
 pub use hilbert::{hilbert_keys, hilbert_order};
 pub use ids::{EdgeId, TriangleId, VertexId};
 pub use kernel::{kernel_polygon, KernelPolygon};
 pub use orientation::OrientationReport;
 pub use patch::Patch;
-pub use topology::{edge_endpoints, EdgeSide, Topology};
+pub(crate) use corners::Corners;
+pub use topology::{edge_endpoints, EdgeSide, Topology, MAX_TRIANGLES};
 
 /// Triangles in a canonical form: each from its smallest vertex (the orientation kept), the
 /// list sorted. Two triangulations of the same labels are the same iff their canonical forms
@@ -117,6 +119,14 @@ pub enum MeshError {
     ZeroArea {
         /// The triangle.
         triangle: usize,
+    },
+    /// More triangles than a topology holds ([`MAX_TRIANGLES`]).
+    #[error("{count} triangles: more than the {limit} a mesh can hold")]
+    TooManyTriangles {
+        /// The number given.
+        count: usize,
+        /// [`MAX_TRIANGLES`].
+        limit: usize,
     },
     /// No orientation of the triangles agrees across every edge.
     #[error("the triangles cannot be oriented consistently (a Möbius-like strip around triangle {triangle})")]

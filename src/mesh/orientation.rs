@@ -115,8 +115,18 @@ pub(super) fn normalize(mesh: &mut LabeledMesh) -> Result<OrientationReport, Mes
 /// more than the rest of loading.
 fn already_normalized(mesh: &LabeledMesh) -> Option<OrientationReport> {
     let topo = &mesh.topology;
-    if !topo.triangle_ids().all(|t| mesh.doubled_signed_area(t) > 0.0) {
-        return None;
+    // One pass over the triangles for both signs (the f64 one the search sums, and the exact
+    // one the report lists), so that each triangle's points are read once.
+    let mut report = OrientationReport::default();
+    for t in topo.triangle_ids() {
+        if mesh.doubled_signed_area(t) <= 0.0 {
+            return None;
+        }
+        match exact_orientation(mesh, t) {
+            Ordering::Less => report.inverted.push(t),
+            Ordering::Equal => report.degenerate.push(t),
+            Ordering::Greater => {}
+        }
     }
     let mut parent: Vec<u32> = (0..topo.n_triangles() as u32).collect();
     fn root(parent: &mut [u32], mut a: u32) -> u32 {
@@ -144,14 +154,7 @@ fn already_normalized(mesh: &LabeledMesh) -> Option<OrientationReport> {
             components -= 1;
         }
     }
-    let mut report = OrientationReport { components, ..Default::default() };
-    for t in topo.triangle_ids() {
-        match exact_orientation(mesh, t) {
-            Ordering::Less => report.inverted.push(t),
-            Ordering::Equal => report.degenerate.push(t),
-            Ordering::Greater => {}
-        }
-    }
+    report.components = components;
     Some(report)
 }
 

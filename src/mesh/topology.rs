@@ -26,8 +26,9 @@ pub struct Topology {
     edges: Vec<[VertexId; 2]>,
     /// `triangle_edges[t][k]`: the edge opposite local vertex `k`.
     triangle_edges: Vec<[EdgeId; 3]>,
-    /// The one or two sides of each edge; the second is `None` on the boundary.
-    edge_sides: Vec<[Option<EdgeSide>; 2]>,
+    /// The one or two sides of each edge as half-edges; the second is [`NO_HALF_EDGE`] on the
+    /// boundary. Packed, 8 bytes an edge instead of 16 for two `Option<EdgeSide>`.
+    edge_sides: Vec<[HalfEdge; 2]>,
 }
 
 /// The local vertex pair `(i, j)` of the edge opposite local vertex `k`, in the triangle's
@@ -37,15 +38,50 @@ pub const fn edge_endpoints(k: usize) -> (usize, usize) {
     ((k + 1) % 3, (k + 2) % 3)
 }
 
-/// Each triangle's neighbour across each of its edges (the triangle and its local vertex
-/// opposite the shared edge), found without hashing: the half-edges are bucketed by their
-/// smaller vertex (a counting sort), and within a bucket, a handful of entries, those with the
-/// same larger vertex pair up. `None` when the triangles are not a valid topology (an index out
-/// of range, a repeated vertex, a triangle listed twice, an edge of three or more triangles):
-/// the hashing construction then finds the first fault and names it.
-fn adjacency_by_buckets(n_vertices: usize, triangles: &[[VertexId; 3]]) -> Option<Vec<[Option<(u32, u8)>; 3]>> {
-    // Half-edge h = 3 t + k must fit a u32, and so must every vertex.
-    if triangles.len() >= (u32::MAX / 3) as usize || n_vertices >= u32::MAX as usize {
+/// A half-edge, edge `k` of triangle `t`, packed as `4 t + k`: unpacked by a shift, not a
+/// division. Triangles are numbered below [`MAX_TRIANGLES`] so that it fits a `u32`.
+pub(crate) type HalfEdge = u32;
+
+/// "No half-edge": the other side of a boundary edge.
+pub(crate) const NO_HALF_EDGE: HalfEdge = u32::MAX;
+
+/// The most triangles a topology holds (2³⁰, about a billion: a mesh that size needs far more
+/// memory than the machines it runs on, and the packed [`HalfEdge`] needs the bits).
+pub const MAX_TRIANGLES: usize = 1 << 30;
+
+/// Edge `k` of triangle `t` as a [`HalfEdge`].
+#[inline(always)]
+pub(crate) fn half_edge(t: usize, k: usize) -> HalfEdge {
+    ((t as u32) << 2) | k as u32
+}
+
+/// The [`EdgeSide`] of a half-edge.
+#[inline(always)]
+fn side_of(h: HalfEdge) -> EdgeSide {
+    EdgeSide { triangle: TriangleId(h >> 2), opposite: (h & 3) as u8 }
+}
+
+/// The vertex pair `(smaller, larger)` of half-edge `h`.
+#[inline(always)]
+fn half_edge_key(triangles: &[[VertexId; 3]], h: HalfEdge) -> (u32, u32) {
+    let tri = triangles[(h >> 2) as usize];
+    let (i, j) = edge_endpoints((h & 3) as usize);
+    (tri[i].0.min(tri[j].0), tri[i].0.max(tri[j].0))
+}
+
+/// Each half-edge's twin (the same edge in the neighbouring triangle, or [`NO_HALF_EDGE`] on
+/// the boundary), found without hashing: the half-edges are bucketed by their smaller vertex
+/// (a counting sort), and within a bucket, a handful of entries, those with the same larger
+/// vertex pair up. `None` when the triangles are not a valid topology (an index out of range, a
+/// repeated vertex, a triangle listed twice, an edge of three or more triangles): the hashing
+/// construction then finds the first fault and names it.
+///
+/// A bucket holds half-edge numbers only (4 bytes each, not 8 with the larger vertex beside
+/// them): at a million triangles fresh memory costs a page fault per 4 KiB, about as much as
+/// the work done in it, and the larger vertex is read back from the triangle, which a
+/// Hilbert-ordered mesh keeps near.
+fn adjacency_by_buckets(n_vertices: usize, triangles: &[[VertexId; 3]]) -> Option<Vec<[HalfEdge; 3]>> {
+    if triangles.len() >= MAX_TRIANGLES || n_vertices >= u32::MAX as usize {
         return None;
     }
     for tri in triangles {
@@ -54,47 +90,50 @@ fn adjacency_by_buckets(n_vertices: usize, triangles: &[[VertexId; 3]]) -> Optio
             return None;
         }
     }
-    let n_half = 3 * triangles.len();
-    let mut start = vec![0u32; n_vertices + 1];
+    // Counting sort, filled from each bucket's end: `end[v]` ends up at the start of v's
+    // bucket, so one array serves as both.
+    let mut end = vec![0u32; n_vertices + 1];
     for tri in triangles {
         for k in 0..3 {
             let (i, j) = edge_endpoints(k);
-            start[tri[i].min(tri[j]).index() + 1] += 1;
+            end[tri[i].min(tri[j]).index()] += 1;
         }
     }
-    for v in 0..n_vertices {
-        start[v + 1] += start[v];
+    let mut total = 0;
+    for slot in end.iter_mut() {
+        total += *slot;
+        *slot = total;
     }
-    // (larger vertex, half-edge), bucketed by the smaller vertex, each bucket in half-edge
-    // order.
-    let mut next = start.clone();
-    let mut bucketed = vec![(0u32, 0u32); n_half];
+    let mut bucketed = vec![0 as HalfEdge; total as usize];
     for (t, tri) in triangles.iter().enumerate() {
         for k in 0..3 {
             let (i, j) = edge_endpoints(k);
-            let slot = &mut next[tri[i].min(tri[j]).index()];
-            bucketed[*slot as usize] = (tri[i].max(tri[j]).0, (3 * t + k) as u32);
-            *slot += 1;
+            let slot = &mut end[tri[i].min(tri[j]).index()];
+            *slot -= 1;
+            bucketed[*slot as usize] = half_edge(t, k);
         }
     }
-    let mut neighbors = vec![[None; 3]; triangles.len()];
-    let opposite = |h: u32| triangles[h as usize / 3][h as usize % 3];
-    let mut pair = |h0: u32, h1: u32| {
+    let mut twins = vec![[NO_HALF_EDGE; 3]; triangles.len()];
+    let opposite = |h: HalfEdge| triangles[(h >> 2) as usize][(h & 3) as usize];
+    let mut pair = |h0: HalfEdge, h1: HalfEdge| {
         // Two triangles on one edge with the same third vertex are one triangle listed twice.
         if opposite(h0) == opposite(h1) {
             return false;
         }
-        neighbors[h0 as usize / 3][h0 as usize % 3] = Some((h1 / 3, (h1 % 3) as u8));
-        neighbors[h1 as usize / 3][h1 as usize % 3] = Some((h0 / 3, (h0 % 3) as u8));
+        twins[(h0 >> 2) as usize][(h0 & 3) as usize] = h1;
+        twins[(h1 >> 2) as usize][(h1 & 3) as usize] = h0;
         true
     };
+    let mut large: Vec<(u32, HalfEdge)> = Vec::new();
     for v in 0..n_vertices {
-        let bucket = &mut bucketed[start[v] as usize..start[v + 1] as usize];
+        let bucket = &bucketed[end[v] as usize..end[v + 1] as usize];
         // A bucket holds about six entries: pairing them by comparison beats sorting them.
         // A large one (a vertex of high degree) is sorted, so the work stays n log n.
         if bucket.len() > 16 {
-            bucket.sort_unstable();
-            for run in bucket.chunk_by(|a, b| a.0 == b.0) {
+            large.clear();
+            large.extend(bucket.iter().map(|&h| (half_edge_key(triangles, h).1, h)));
+            large.sort_unstable();
+            for run in large.chunk_by(|a, b| a.0 == b.0) {
                 match run {
                     [_] => {}
                     [a, b] if pair(a.1, b.1) => {}
@@ -103,18 +142,23 @@ fn adjacency_by_buckets(n_vertices: usize, triangles: &[[VertexId; 3]]) -> Optio
             }
             continue;
         }
+        let mut larger = [0u32; 16];
+        for (w, &h) in larger.iter_mut().zip(bucket) {
+            *w = half_edge_key(triangles, h).1;
+        }
+        let larger = &larger[..bucket.len()];
         for i in 0..bucket.len() {
-            let (w, h) = bucket[i];
-            let mut partners = bucket[i + 1..].iter().filter(|e| e.0 == w);
+            let w = larger[i];
+            let mut partners = (i + 1..bucket.len()).filter(|&j| larger[j] == w);
             match (partners.next(), partners.next()) {
                 (None, _) => {}
                 // The partner, when it is not the second of a pair met already: an edge's
                 // first entry sees every other entry of its edge.
-                (Some(&(_, h1)), None) => {
-                    if bucket[..i].iter().any(|e| e.0 == w) {
+                (Some(j), None) => {
+                    if larger[..i].contains(&w) {
                         continue;
                     }
-                    if !pair(h, h1) {
+                    if !pair(bucket[i], bucket[j]) {
                         return None;
                     }
                 }
@@ -122,7 +166,7 @@ fn adjacency_by_buckets(n_vertices: usize, triangles: &[[VertexId; 3]]) -> Optio
             }
         }
     }
-    Some(neighbors)
+    Some(twins)
 }
 
 /// Whether the link edges of a vertex (at most 32) form one chain: grown from the first edge
@@ -146,9 +190,18 @@ impl Topology {
     /// triangle is listed twice (in either orientation: it would close a two-triangle "surface"
     /// and count its energy twice), and no edge has more than two triangles.
     pub fn new(n_vertices: usize, triangles: Vec<[VertexId; 3]>) -> Result<Self, MeshError> {
+        Self::new_or_return(n_vertices, triangles).map_err(|(e, _)| e)
+    }
+
+    /// [`Topology::new`], giving the triangles back with the error, for callers that name the
+    /// fault in their own terms (a file's lines) and keep no second copy of the triangles.
+    pub(crate) fn new_or_return(n_vertices: usize, triangles: Vec<[VertexId; 3]>) -> Result<Self, (MeshError, Vec<[VertexId; 3]>)> {
         match adjacency_by_buckets(n_vertices, &triangles) {
-            Some(neighbors) => Ok(Self::from_adjacency_unchecked(n_vertices, triangles, &neighbors)),
-            None => Self::new_by_hashing(n_vertices, triangles),
+            Some(twins) => Ok(Self::from_adjacency_unchecked(n_vertices, triangles, &twins)),
+            None => match Self::new_by_hashing(n_vertices, &triangles) {
+                Ok((edges, triangle_edges, edge_sides)) => Ok(Topology { n_vertices, triangles, edges, triangle_edges, edge_sides }),
+                Err(e) => Err((e, triangles)),
+            },
         }
     }
 
@@ -156,10 +209,14 @@ impl Topology {
     /// half-edge, in triangle order, so that the first fault met is the one named. The bucketed
     /// construction gives the same topology on every valid input and defers to this one on the
     /// rest (`topology_construction_agrees` checks both claims).
-    fn new_by_hashing(n_vertices: usize, triangles: Vec<[VertexId; 3]>) -> Result<Self, MeshError> {
+    #[allow(clippy::type_complexity)]
+    fn new_by_hashing(n_vertices: usize, triangles: &[[VertexId; 3]]) -> Result<(Vec<[VertexId; 2]>, Vec<[EdgeId; 3]>, Vec<[HalfEdge; 2]>), MeshError> {
+        if triangles.len() >= MAX_TRIANGLES {
+            return Err(MeshError::TooManyTriangles { count: triangles.len(), limit: MAX_TRIANGLES });
+        }
         let mut seen: HashMap<[VertexId; 3], usize> = HashMap::with_capacity(triangles.len());
         let mut edges = Vec::new();
-        let mut edge_sides: Vec<[Option<EdgeSide>; 2]> = Vec::new();
+        let mut edge_sides: Vec<[HalfEdge; 2]> = Vec::new();
         let mut triangle_edges = Vec::with_capacity(triangles.len());
         let mut index: HashMap<(VertexId, VertexId), EdgeId> =
             HashMap::with_capacity(triangles.len() * 2);
@@ -190,41 +247,28 @@ impl Topology {
             for (k, slot) in te.iter_mut().enumerate() {
                 let (i, j) = edge_endpoints(k);
                 let key = (tri[i].min(tri[j]), tri[i].max(tri[j]));
-                let side = EdgeSide {
-                    triangle: TriangleId::new(t),
-                    opposite: k as u8,
-                };
+                let side = half_edge(t, k);
                 let e = *index.entry(key).or_insert_with(|| {
                     edges.push([key.0, key.1]);
-                    edge_sides.push([None, None]);
+                    edge_sides.push([NO_HALF_EDGE, NO_HALF_EDGE]);
                     EdgeId::new(edges.len() - 1)
                 });
                 let sides = &mut edge_sides[e.index()];
-                if sides[0].is_none() {
-                    sides[0] = Some(side);
-                } else if sides[1].is_none() {
-                    sides[1] = Some(side);
+                if sides[0] == NO_HALF_EDGE {
+                    sides[0] = side;
+                } else if sides[1] == NO_HALF_EDGE {
+                    sides[1] = side;
                 } else {
                     return Err(MeshError::NonManifoldEdge {
                         edge: [key.0.index(), key.1.index()],
-                        triangles: [
-                            sides[0].map_or(0, |s| s.triangle.index()),
-                            sides[1].map_or(0, |s| s.triangle.index()),
-                            t,
-                        ],
+                        triangles: [(sides[0] >> 2) as usize, (sides[1] >> 2) as usize, t],
                     });
                 }
                 *slot = e;
             }
             triangle_edges.push(te);
         }
-        Ok(Topology {
-            n_vertices,
-            triangles,
-            edges,
-            triangle_edges,
-            edge_sides,
-        })
+        Ok((edges, triangle_edges, edge_sides))
     }
 
     /// A vertex whose triangles form two or more fans that share only the vertex (a "bow-tie":
@@ -244,29 +288,17 @@ impl Topology {
     /// no walk through the mesh, whose jumps cost a cache miss a step at a million triangles.
     /// When this says no, [`Topology::bowtie_by_union_find`] finds the two fans to name.
     fn every_vertex_has_one_fan(&self) -> bool {
-        let n = self.n_vertices;
-        let mut start = vec![0u32; n + 1];
-        for tri in &self.triangles {
-            for v in tri {
-                start[v.index() + 1] += 1;
-            }
-        }
-        for v in 0..n {
-            start[v + 1] += start[v];
-        }
-        let mut next = start.clone();
-        let mut links = vec![[0u32; 2]; 3 * self.triangles.len()];
-        for tri in &self.triangles {
-            for c in 0..3 {
-                let slot = &mut next[tri[c].index()];
-                links[*slot as usize] = [tri[(c + 1) % 3].0, tri[(c + 2) % 3].0];
-                *slot += 1;
-            }
-        }
+        let corners = super::corners::Corners::new(self.n_vertices, &self.triangles);
+        let mut link: Vec<[u32; 2]> = Vec::new();
         let mut ends: Vec<(u32, u32)> = Vec::new();
         let mut parent: Vec<u32> = Vec::new();
-        (0..n).all(|v| {
-            let link = &links[start[v] as usize..start[v + 1] as usize];
+        (0..self.n_vertices).all(|v| {
+            link.clear();
+            link.extend(corners.of(v).map(|(t, c)| {
+                let tri = self.triangles[t];
+                [tri[(c + 1) % 3].0, tri[(c + 2) % 3].0]
+            }));
+            let link = &link[..];
             if link.len() <= 1 {
                 return true;
             }
@@ -385,22 +417,18 @@ impl Topology {
     }
     /// Edge `e`'s one or two sides (the second `None` on the boundary).
     pub fn edge_sides(&self, e: EdgeId) -> [Option<EdgeSide>; 2] {
-        self.edge_sides[e.index()]
+        self.edge_sides[e.index()].map(|h| (h != NO_HALF_EDGE).then(|| side_of(h)))
     }
     /// Whether edge `e` has one triangle only.
     pub fn is_boundary_edge(&self, e: EdgeId) -> bool {
-        self.edge_sides[e.index()][1].is_none()
+        self.edge_sides[e.index()][1] == NO_HALF_EDGE
     }
     /// The other side of edge `k` of triangle `t`, if the edge is interior.
     pub fn twin(&self, t: TriangleId, k: usize) -> Option<EdgeSide> {
         let e = self.triangle_edges[t.index()][k];
         let [a, b] = self.edge_sides[e.index()];
-        let a = a?;
-        if a.triangle == t && a.opposite as usize == k {
-            b
-        } else {
-            Some(a)
-        }
+        let other = if a == half_edge(t.index(), k) { b } else { a };
+        (other != NO_HALF_EDGE).then(|| side_of(other))
     }
     /// Every triangle's id, in order.
     pub fn triangle_ids(&self) -> impl Iterator<Item = TriangleId> + '_ {
@@ -467,18 +495,18 @@ impl Topology {
             .collect()
     }
     /// Builds from triangles whose adjacency is already known, without hashing: the fast path
-    /// for triangulation code that maintains neighbours itself. `neighbors[t][k]` is the
-    /// triangle across edge `k` of `t` with the local index of its vertex opposite that edge,
-    /// or `None` on the boundary. The caller guarantees validity and symmetry. Edge numbering
-    /// and sides come out exactly as [`Topology::new`] would produce them.
-    pub(crate) fn from_adjacency_unchecked(
-        n_vertices: usize,
-        triangles: Vec<[VertexId; 3]>,
-        neighbors: &[[Option<(u32, u8)>; 3]],
-    ) -> Self {
+    /// for triangulation code that maintains neighbours itself. `twins[t][k]` is the half-edge
+    /// ([`half_edge`]) across edge `k` of `t`, or [`NO_HALF_EDGE`] on the boundary. The caller
+    /// guarantees validity and symmetry. Edge numbering and sides come out exactly as
+    /// [`Topology::new`] would produce them.
+    pub(crate) fn from_adjacency_unchecked(n_vertices: usize, triangles: Vec<[VertexId; 3]>, twins: &[[HalfEdge; 3]]) -> Self {
         let nt = triangles.len();
-        let mut edges = Vec::with_capacity(nt * 3 / 2 + 2);
-        let mut edge_sides = Vec::with_capacity(nt * 3 / 2 + 2);
+        // The exact count, so that no array grows (and is copied) on the way: every interior
+        // edge has two half-edges, every boundary edge one.
+        let boundary = twins.iter().flatten().filter(|&&h| h == NO_HALF_EDGE).count();
+        let n_edges = (3 * nt + boundary) / 2;
+        let mut edges = Vec::with_capacity(n_edges);
+        let mut edge_sides = Vec::with_capacity(n_edges);
         let mut triangle_edges = vec![[EdgeId(u32::MAX); 3]; nt];
         for t in 0..nt {
             for k in 0..3 {
@@ -489,12 +517,11 @@ impl Topology {
                 let (a, b) = (triangles[t][i], triangles[t][j]);
                 let e = EdgeId::new(edges.len());
                 edges.push([a.min(b), a.max(b)]);
-                let first = EdgeSide { triangle: TriangleId::new(t), opposite: k as u8 };
-                let second = neighbors[t][k].map(|(nt, nk)| {
-                    triangle_edges[nt as usize][nk as usize] = e;
-                    EdgeSide { triangle: TriangleId(nt), opposite: nk }
-                });
-                edge_sides.push([Some(first), second]);
+                let twin = twins[t][k];
+                if twin != NO_HALF_EDGE {
+                    triangle_edges[(twin >> 2) as usize][(twin & 3) as usize] = e;
+                }
+                edge_sides.push([half_edge(t, k), twin]);
                 triangle_edges[t][k] = e;
             }
         }
@@ -539,7 +566,8 @@ mod tests {
     fn both(n: usize, tris: &[[usize; 3]]) -> (Option<Topology>, Result<Topology, MeshError>) {
         let tris: Vec<[VertexId; 3]> = tris.iter().map(|t| t.map(VertexId::new)).collect();
         let bucketed = adjacency_by_buckets(n, &tris).map(|nb| Topology::from_adjacency_unchecked(n, tris.clone(), &nb));
-        (bucketed, Topology::new_by_hashing(n, tris))
+        let hashed = Topology::new_by_hashing(n, &tris).map(|(edges, triangle_edges, edge_sides)| Topology { n_vertices: n, triangles: tris, edges, triangle_edges, edge_sides });
+        (bucketed, hashed)
     }
 
     /// A k × k grid of squares, each cut by a diagonal whose direction and the vertex order

@@ -142,19 +142,23 @@ impl FlipMesh {
             newid[t as usize] = live.len() as u32;
             live.push(t);
         }
-        let neighbors: Vec<[Option<(u32, u8)>; 3]> = live
+        let twins: Vec<[crate::mesh::topology::HalfEdge; 3]> = live
             .par_iter()
             .with_min_len(4096)
             .map(|&t| {
                 std::array::from_fn(|k| {
                     let u = self.nb[t as usize][k];
-                    (u != NONE).then(|| (newid[u as usize], self.slot_of_nb(u, t) as u8))
+                    if u == NONE {
+                        crate::mesh::topology::NO_HALF_EDGE
+                    } else {
+                        crate::mesh::topology::half_edge(newid[u as usize] as usize, self.slot_of_nb(u, t))
+                    }
                 })
             })
             .collect();
         let triangles = live.iter().map(|&t| self.tri[t as usize].map(VertexId)).collect();
         // The structure is a valid manifold triangulation by construction.
-        Topology::from_adjacency_unchecked(self.n_vertices, triangles, &neighbors)
+        Topology::from_adjacency_unchecked(self.n_vertices, triangles, &twins)
     }
 
     /// The live triangles and `labels` as a mesh.

@@ -214,21 +214,21 @@ pub(crate) fn topology_from_tds(tds: &Tds, n_vertices: usize) -> Topology {
         newid[t.ix()] = Some(tris.len() as u32);
         tris.push((t, v));
     }
-    let neighbors: Vec<[Option<(u32, u8)>; 3]> = tris
+    let twins: Vec<[crate::mesh::topology::HalfEdge; 3]> = tris
         .iter()
         .map(|&(t, v)| {
             std::array::from_fn(|k| {
                 let n = tds.tn[t.ix()][k];
-                newid[n.ix()].map(|m| {
+                newid[n.ix()].map_or(crate::mesh::topology::NO_HALF_EDGE, |m| {
                     let (a, b) = (v[tds::nx(k)], v[tds::pv(k)]);
-                    (m, tds.slot_not_in(n, a, b) as u8)
+                    crate::mesh::topology::half_edge(m as usize, tds.slot_not_in(n, a, b))
                 })
             })
         })
         .collect();
     let triangles: Vec<[crate::mesh::VertexId; 3]> =
         tris.iter().map(|(_, v)| v.map(|x| crate::mesh::VertexId(prio[x.ix()]))).collect();
-    Topology::from_adjacency_unchecked(n_vertices, triangles, &neighbors)
+    Topology::from_adjacency_unchecked(n_vertices, triangles, &twins)
 }
 
 /// The labeled mesh of a triangulation, in input numbering.
