@@ -613,16 +613,22 @@ pub fn write_msh41(path: &Path, mesh: &LabeledMesh, fields: &[Field]) -> Result<
         );
     }
     s += "$EndElements\n";
-    data_block(&mut s, "NodeData", "weight", &mesh.labels.weights);
+    for_each_view(mesh, fields, |kind, name, values| data_block(&mut s, kind, name, values));
+    write_file(path, &s)
+}
+
+/// The data views a `.msh` file carries, for both writers: the weights as `$NodeData`
+/// `"weight"`, then each field as `$NodeData` or `$ElementData` (kind, name, values).
+pub(super) fn for_each_view(mesh: &LabeledMesh, fields: &[Field], mut view: impl FnMut(&str, &str, &[f64])) {
+    view("NodeData", "weight", &mesh.labels.weights);
     for f in fields {
         match f.location {
             // The weights are already there; a second "weight" view would shadow them.
             FieldLocation::Point if f.name == "weight" => {}
-            FieldLocation::Point => data_block(&mut s, "NodeData", f.name, f.values),
-            FieldLocation::Cell => data_block(&mut s, "ElementData", f.name, f.values),
+            FieldLocation::Point => view("NodeData", f.name, f.values),
+            FieldLocation::Cell => view("ElementData", f.name, f.values),
         }
     }
-    write_file(path, &s)
 }
 
 #[cfg(test)]

@@ -62,6 +62,7 @@ use format::read_raw;
 pub use format::{save, Format, FormatInfo, Writer, FORMATS};
 pub(crate) use format::Reader;
 pub use gmsh::write_msh41;
+pub use gmsh_binary::write_msh41_binary;
 pub use json::write_json;
 pub use triangle::write_node_ele;
 pub use off::write_off;

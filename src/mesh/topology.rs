@@ -197,7 +197,7 @@ impl Topology {
     /// fault in their own terms (a file's lines) and keep no second copy of the triangles.
     pub(crate) fn new_or_return(n_vertices: usize, triangles: Vec<[VertexId; 3]>) -> Result<Self, (MeshError, Vec<[VertexId; 3]>)> {
         match adjacency_by_buckets(n_vertices, &triangles) {
-            Some(twins) => Ok(Self::from_adjacency_unchecked(n_vertices, triangles, &twins)),
+            Some(twins) => Ok(Self::from_adjacency_unchecked(n_vertices, triangles, twins)),
             None => match Self::new_by_hashing(n_vertices, &triangles) {
                 Ok((edges, triangle_edges, edge_sides)) => Ok(Topology { n_vertices, triangles, edges, triangle_edges, edge_sides }),
                 Err(e) => Err((e, triangles)),
@@ -499,7 +499,7 @@ impl Topology {
     /// ([`half_edge`]) across edge `k` of `t`, or [`NO_HALF_EDGE`] on the boundary. The caller
     /// guarantees validity and symmetry. Edge numbering and sides come out exactly as
     /// [`Topology::new`] would produce them.
-    pub(crate) fn from_adjacency_unchecked(n_vertices: usize, triangles: Vec<[VertexId; 3]>, twins: &[[HalfEdge; 3]]) -> Self {
+    pub(crate) fn from_adjacency_unchecked(n_vertices: usize, triangles: Vec<[VertexId; 3]>, mut twins: Vec<[HalfEdge; 3]>) -> Self {
         let nt = triangles.len();
         // The exact count, so that no array grows (and is copied) on the way: every interior
         // edge has two half-edges, every boundary edge one.
@@ -507,24 +507,24 @@ impl Topology {
         let n_edges = (3 * nt + boundary) / 2;
         let mut edges = Vec::with_capacity(n_edges);
         let mut edge_sides = Vec::with_capacity(n_edges);
-        let mut triangle_edges = vec![[EdgeId(u32::MAX); 3]; nt];
+        // Edges are numbered at their first half-edge in (triangle, slot) order. `twins`
+        // turns into the triangles' edges in place (no second 12-byte-a-triangle array): a
+        // half-edge whose twin comes first takes the edge already written at the twin.
         for t in 0..nt {
             for k in 0..3 {
-                if triangle_edges[t][k].0 != u32::MAX {
-                    continue;
-                }
-                let (i, j) = edge_endpoints(k);
-                let (a, b) = (triangles[t][i], triangles[t][j]);
-                let e = EdgeId::new(edges.len());
-                edges.push([a.min(b), a.max(b)]);
-                let twin = twins[t][k];
-                if twin != NO_HALF_EDGE {
-                    triangle_edges[(twin >> 2) as usize][(twin & 3) as usize] = e;
-                }
-                edge_sides.push([half_edge(t, k), twin]);
-                triangle_edges[t][k] = e;
+                let (h, twin) = (half_edge(t, k), twins[t][k]);
+                twins[t][k] = if twin < h {
+                    twins[(twin >> 2) as usize][(twin & 3) as usize]
+                } else {
+                    let (i, j) = edge_endpoints(k);
+                    let (a, b) = (triangles[t][i], triangles[t][j]);
+                    edges.push([a.min(b), a.max(b)]);
+                    edge_sides.push([h, twin]);
+                    (edges.len() - 1) as u32
+                };
             }
         }
+        let triangle_edges = twins.into_iter().map(|te| te.map(EdgeId)).collect();
         Topology { n_vertices, triangles, edges, triangle_edges, edge_sides }
     }
     /// The same topology with vertex `v` renamed `new_of_old[v]` (a permutation): triangles,
@@ -565,7 +565,7 @@ mod tests {
     /// the hashing one.
     fn both(n: usize, tris: &[[usize; 3]]) -> (Option<Topology>, Result<Topology, MeshError>) {
         let tris: Vec<[VertexId; 3]> = tris.iter().map(|t| t.map(VertexId::new)).collect();
-        let bucketed = adjacency_by_buckets(n, &tris).map(|nb| Topology::from_adjacency_unchecked(n, tris.clone(), &nb));
+        let bucketed = adjacency_by_buckets(n, &tris).map(|nb| Topology::from_adjacency_unchecked(n, tris.clone(), nb));
         let hashed = Topology::new_by_hashing(n, &tris).map(|(edges, triangle_edges, edge_sides)| Topology { n_vertices: n, triangles: tris, edges, triangle_edges, edge_sides });
         (bucketed, hashed)
     }

@@ -158,7 +158,7 @@ impl FlipMesh {
             .collect();
         let triangles = live.iter().map(|&t| self.tri[t as usize].map(VertexId)).collect();
         // The structure is a valid manifold triangulation by construction.
-        Topology::from_adjacency_unchecked(self.n_vertices, triangles, &twins)
+        Topology::from_adjacency_unchecked(self.n_vertices, triangles, twins)
     }
 
     /// The live triangles and `labels` as a mesh.

@@ -228,7 +228,7 @@ pub(crate) fn topology_from_tds(tds: &Tds, n_vertices: usize) -> Topology {
         .collect();
     let triangles: Vec<[crate::mesh::VertexId; 3]> =
         tris.iter().map(|(_, v)| v.map(|x| crate::mesh::VertexId(prio[x.ix()]))).collect();
-    Topology::from_adjacency_unchecked(n_vertices, triangles, &twins)
+    Topology::from_adjacency_unchecked(n_vertices, triangles, twins)
 }
 
 /// The labeled mesh of a triangulation, in input numbering.

@@ -91,6 +91,10 @@ pub enum Command {
         /// default: a conversion computes nothing it does not write.
         #[arg(long)]
         energies: bool,
+        /// Write a .msh output as Gmsh 4.1 binary (what `gmsh -bin` and meshio write): smaller,
+        /// and read several times faster than ASCII.
+        #[arg(long)]
+        binary: bool,
     },
     /// Draw the mesh with its power dual overlaid (inverted triangles in red) to SVG or PNG.
     Plot {

@@ -49,7 +49,7 @@ pub fn run(cli: Cli) -> Result<()> {
             ..
         } => super::grad::cmd_grad(session, &mesh, &energy, wrt, method, json),
         Command::Info { mesh, json } => super::info::cmd_info(session, &mesh, json),
-        Command::Convert { input, output, energies } => super::convert::cmd_convert(session, &input, &output, energies),
+        Command::Convert { input, output, energies, binary } => super::convert::cmd_convert(session, &input, &output, energies, binary),
         Command::Plot {
             mesh,
             output,

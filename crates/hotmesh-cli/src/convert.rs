@@ -3,11 +3,15 @@
 use super::commands::Session;
 use anyhow::Result;
 use hotmesh::energy::{evaluate, EnergySpec, Precision, Star};
-use hotmesh::io::{save, Field};
+use hotmesh::io::{save, write_msh41_binary, Field};
 use std::path::Path;
 
-pub(super) fn cmd_convert(session: &Session, input: &Path, output: &Path, energies: bool) -> Result<()> {
+pub(super) fn cmd_convert(session: &Session, input: &Path, output: &Path, energies: bool, binary: bool) -> Result<()> {
     super::output::distinct_outputs(input, &[("the output", Some(output))])?;
+    let is_msh = output.extension().is_some_and(|e| e.eq_ignore_ascii_case("msh"));
+    if binary && !is_msh {
+        anyhow::bail!("--binary writes Gmsh .msh files only, not {}", output.display());
+    }
     let loaded = session.load_mesh(input)?;
     let m = &loaded.mesh;
     // Per-triangle energies only when asked (at 1M triangles the `auto` ladder takes minutes),
@@ -28,7 +32,13 @@ pub(super) fn cmd_convert(session: &Session, input: &Path, output: &Path, energi
         .zip(&per_triangle)
         .map(|(n, v)| Field::cell(n, v))
         .collect();
-    super::output::write_atomic(output, |tmp| Ok(save(tmp, m, &fields)?))?;
+    super::output::write_atomic(output, |tmp| {
+        if binary {
+            Ok(write_msh41_binary(tmp, m, &fields)?)
+        } else {
+            Ok(save(tmp, m, &fields)?)
+        }
+    })?;
     eprintln!(
         "wrote {} ({} vertices, {} triangles)",
         output.display(),
