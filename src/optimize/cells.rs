@@ -180,20 +180,36 @@ impl Stars {
             if out.is_empty() {
                 return;
             }
-            let (mut t, mut k) = (crate::mesh::TriangleId::new(first[v].0 as usize), first[v].1 as usize);
-            let start = t;
-            for _ in 0..out.len() {
-                match topo.twin(t, (k + 2) % 3) {
-                    Some(s) if s.triangle != start => (t, k) = (s.triangle, (s.opposite as usize + 2) % 3),
-                    _ => break,
+            let (first_t, first_k) = (crate::mesh::TriangleId::new(first[v].0 as usize), first[v].1 as usize);
+            // Counter-clockwise from any triangle of the star: an interior star is then done
+            // in one turn. Only a star that meets the boundary before it is full is walked
+            // again, from its clockwise end.
+            // How many slots were filled when the walk met the boundary; `None` if it never did
+            // (an interior star).
+            let counter_clockwise = |out: &mut [u32], (mut t, mut k): (crate::mesh::TriangleId, usize)| {
+                for (i, slot) in out.iter_mut().enumerate() {
+                    *slot = t.index() as u32;
+                    match topo.twin(t, (k + 1) % 3) {
+                        Some(s) => (t, k) = (s.triangle, (s.opposite as usize + 1) % 3),
+                        None => return Some(i + 1),
+                    }
                 }
-            }
-            for slot in out.iter_mut() {
-                *slot = t.index() as u32;
-                match topo.twin(t, (k + 1) % 3) {
-                    Some(s) => (t, k) = (s.triangle, (s.opposite as usize + 1) % 3),
-                    None => break,
+                None
+            };
+            let filled = counter_clockwise(out, (first_t, first_k));
+            if filled.is_some_and(|n| n < out.len()) {
+                let (mut t, mut k) = (first_t, first_k);
+                for _ in 0..out.len() {
+                    match topo.twin(t, (k + 2) % 3) {
+                        Some(s) => (t, k) = (s.triangle, (s.opposite as usize + 2) % 3),
+                        None => break,
+                    }
                 }
+                counter_clockwise(out, (t, k));
+            } else if filled.is_none() {
+                // The order the stars had before (from the next triangle on): sums over a star
+                // keep their bits.
+                out.rotate_left(1);
             }
         });
         let circumcenters: Vec<P> = (0..tris.len()).into_par_iter().with_min_len(1024).map(|t| circumcenter(mesh, t)).collect();

@@ -187,46 +187,42 @@ pub fn angles(mesh: &LabeledMesh) -> Angles {
         exceptional: usize,
         inverted: usize,
     }
-    let order = |x: &Corner, y: &Corner| x.cot.total_cmp(&y.cot).then(x.cross.total_cmp(&y.cross)).then(x.dot.total_cmp(&y.dot));
-    let sharper = |x: Corner, y: Corner| if order(&x, &y).is_ge() { x } else { y };
-    let blunter = |x: Corner, y: Corner| if order(&x, &y).is_le() { x } else { y };
-    let pick = |f: &dyn Fn(Corner, Corner) -> Corner, x: Option<Corner>, y: Option<Corner>| match (x, y) {
-        (Some(x), Some(y)) => Some(f(x, y)),
-        (x, None) => x,
-        (None, y) => y,
-    };
     let none = Extremes { sharpest: None, bluntest: None, max_cot: [f64::NEG_INFINITY; 2], min_cot: [f64::INFINITY; 2], exceptional: 0, inverted: 0 };
     let merge = |x: Extremes, y: Extremes| Extremes {
-        sharpest: pick(&sharper, x.sharpest, y.sharpest),
-        bluntest: pick(&blunter, x.bluntest, y.bluntest),
+        sharpest: keep(x.sharpest, y.sharpest, Ordering::Greater),
+        bluntest: keep(x.bluntest, y.bluntest, Ordering::Less),
         max_cot: [x.max_cot[0].max(y.max_cot[0]), x.max_cot[1].max(y.max_cot[1])],
         min_cot: [x.min_cot[0].min(y.min_cot[0]), x.min_cot[1].min(y.min_cot[1])],
         exceptional: x.exceptional + y.exceptional,
         inverted: x.inverted + y.inverted,
     };
-    let one = |tri: &[crate::mesh::VertexId; 3]| {
+    // Each thread folds its triangles into one running `Extremes` (merging a whole record
+    // per triangle cost as much as the corners themselves).
+    let add = |mut e: Extremes, tri: &[crate::mesh::VertexId; 3]| {
         let p = tri.map(|v| mesh.point(v));
         if orient2d(p[0], p[1], p[2]) != Ordering::Greater {
-            return Extremes { inverted: 1, ..none };
+            e.inverted += 1;
+            return e;
         }
-        let mut e = none;
         for k in 0..3 {
             let (a, b, c) = (p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
             if let Some((u, v)) = scaled_edges([b[0] - a[0], b[1] - a[1]], [c[0] - a[0], c[1] - a[1]]) {
                 let (cross, dot) = (u[0] * v[1] - u[1] * v[0], u[0] * v[0] + u[1] * v[1]);
                 if cross > 0.0 {
                     let c = Some(Corner { cot: dot / cross, cross, dot });
-                    e.sharpest = pick(&sharper, e.sharpest, c);
-                    e.bluntest = pick(&blunter, e.bluntest, c);
+                    e.sharpest = keep(e.sharpest, c, Ordering::Greater);
+                    e.bluntest = keep(e.bluntest, c, Ordering::Less);
                     continue;
                 }
             }
             let [lo, hi] = exact_cot_interval(a, b, c);
-            e = merge(e, Extremes { max_cot: [lo, hi], min_cot: [lo, hi], exceptional: 1, ..none });
+            e.max_cot = [e.max_cot[0].max(lo), e.max_cot[1].max(hi)];
+            e.min_cot = [e.min_cot[0].min(lo), e.min_cot[1].min(hi)];
+            e.exceptional += 1;
         }
         e
     };
-    let all = mesh.topology.triangles().par_iter().with_min_len(4096).map(one).reduce(|| none, merge);
+    let all = mesh.topology.triangles().par_iter().with_min_len(4096).fold(|| none, add).reduce(|| none, merge);
     // The smallest angle: from the sharpest f64 corner's interval and, read backwards (the
     // angle decreases in the cotangent), the exceptional corners' largest cotangent.
     let others = |cot: [f64; 2]| (all.exceptional > 0).then(|| [angle_of_cot_deg(cot[1], Round::Down), angle_of_cot_deg(cot[0], Round::Up)]);
@@ -259,6 +255,29 @@ struct Corner {
     cross: f64,
     /// Their f64 dot product.
     dot: f64,
+}
+
+/// Of two corners, `x` unless `y` is strictly further in direction `wins` of [`Corner::order`]
+/// (`Greater`: the sharper corner, `Less`: the blunter), so ties keep the first and the winner
+/// does not depend on how the corners were split between threads.
+#[inline(always)]
+fn keep(x: Option<Corner>, y: Option<Corner>, wins: Ordering) -> Option<Corner> {
+    match (x, y) {
+        (Some(a), Some(b)) => {
+            // Distinct cotangents decide with one comparison; the full order only on a tie.
+            let beats = if a.cot != b.cot { b.cot.partial_cmp(&a.cot) == Some(wins) } else { b.order(&a) == wins };
+            Some(if beats { b } else { a })
+        }
+        (x, None) => x,
+        (None, y) => y,
+    }
+}
+
+impl Corner {
+    /// The total order the extremes are taken in: by cotangent, then by the f64 pair itself.
+    fn order(&self, other: &Corner) -> Ordering {
+        self.cot.total_cmp(&other.cot).then(self.cross.total_cmp(&other.cross)).then(self.dot.total_cmp(&other.dot))
+    }
 }
 
 /// One extreme angle in degrees and its bound: the f64 winner's interval `[θ̃ − 6ε, θ̃ + 5ε]`

@@ -25,7 +25,8 @@
 
 use super::cells::{laplacian_target, lloyd_target, odt_target, DomainBoundary, Sample, Stars};
 use super::log::{angles, IterRow};
-use super::retri::Retriangulator;
+use super::retri::{Rejected, Retriangulator};
+use super::tri::FlipMesh;
 use super::sizing::{Sizing, SizingField};
 use super::OptimizeError;
 use crate::energy::{energy_par, EnergySpec};
@@ -107,6 +108,10 @@ pub fn smooth(
         .apply(mesh, &mesh.labels)
         .map_err(|e| OptimizeError::Smoother(format!("{}: the input cannot be made regular in its domain: {e}", kind.name())))?;
     let boundary = DomainBoundary::of(&current);
+    // One flip structure for the whole run: the smoothers only flip (no slot dies), so its
+    // slots stay the triangles of `current` and it need not be rebuilt from the topology
+    // every iteration.
+    let mut flip_mesh = FlipMesh::from_topology(&current.topology);
     // The density is fixed from the smoother's input, once: the grading it was given.
     let field = SizingField::of(mesh, &opts.sizing).map_err(|e| OptimizeError::Options(format!("{}: {e}", kind.name())))?;
     let density = field.as_ref();
@@ -142,7 +147,7 @@ pub fn smooth(
                 }
             })
             .collect();
-        let old = current.labels.clone();
+        let old = &current.labels;
         let mut labels = old.clone();
         let mut scale = vec![1.0f64; free.len()];
         let place = |labels: &mut Labels, scale: &[f64]| {
@@ -180,19 +185,20 @@ pub fn smooth(
             .fold(0.0, f64::max)
             .sqrt()
             / ell;
-        let trial_mesh = LabeledMesh { topology: current.topology.clone(), labels: labels.clone() };
+        let trial_mesh = LabeledMesh { topology: current.topology.clone(), labels };
         // Each energy with its bound from one bounded pass (the bare pass where that fails).
         let bounded = |m: &LabeledMesh| match super::log::bounded_energy(m, spec) {
             Some((value, bound)) => Ok((value, Some(bound))),
             None => energy_par::<f64>(m, spec).map(|value| (value, None)),
         };
         let (trial, trial_bound) = bounded(&trial_mesh).unwrap_or((f64::NAN, None));
-        let (next, info) = Retriangulator::Domain
-            .apply(&current, &labels)
-            .map_err(|e| OptimizeError::Smoother(format!("{} smoothing, iteration {iter}: {e}", kind.name())))?;
-        current = next;
+        let flips = flip_mesh
+            .make_regular(&trial_mesh.labels, None)
+            .map_err(|e| OptimizeError::Smoother(format!("{} smoothing, iteration {iter}: {}", kind.name(), Rejected::Stuck(e))))?;
         // Without a flip the re-triangulated mesh is the trial mesh: its energy is the trial's.
-        let (after, after_bound) = if info.flips == 0 && trial.is_finite() { (trial, trial_bound) } else { bounded(&current)? };
+        let unflipped = flips == 0;
+        current = if unflipped { trial_mesh } else { flip_mesh.to_mesh_of(trial_mesh.labels) };
+        let (after, after_bound) = if unflipped && trial.is_finite() { (trial, trial_bound) } else { bounded(&current)? };
         e_next = after;
         let row = IterRow {
             stage: kind.name().into(),
@@ -200,7 +206,7 @@ pub fn smooth(
             energy: e0,
             trial,
             after,
-            flips: info.flips,
+            flips,
             search: "smoother".into(),
             max_move,
             hidden: current.topology.unreferenced_vertices().len(),

@@ -136,34 +136,50 @@ impl FlipMesh {
     /// vertices the hashed `Topology::from_indices` was most of a line-search trial's cost).
     /// Edge numbering is exactly what `from_indices` gives for the same triangle list.
     pub fn topology(&self) -> Topology {
-        let mut newid = vec![NONE; self.tri.len()];
-        let mut live = Vec::with_capacity(self.tri.len());
-        for t in self.live() {
-            newid[t as usize] = live.len() as u32;
-            live.push(t);
-        }
-        let twins: Vec<[crate::mesh::topology::HalfEdge; 3]> = live
-            .par_iter()
+        // Live slots are renumbered in order; with none dead (flips only) that is the identity
+        // and no renumbering table is made.
+        let compact = self.dead.iter().any(|&d| d);
+        let (live, newid): (Vec<u32>, Vec<u32>) = if compact {
+            let mut newid = vec![NONE; self.tri.len()];
+            let live: Vec<u32> = self.live().collect();
+            for (i, &t) in live.iter().enumerate() {
+                newid[t as usize] = i as u32;
+            }
+            (live, newid)
+        } else {
+            (Vec::new(), Vec::new())
+        };
+        let slot_of = |i: usize| if compact { live[i] } else { i as u32 };
+        let new_of = |t: u32| if compact { newid[t as usize] } else { t };
+        let n_live = if compact { live.len() } else { self.tri.len() };
+        let twins: Vec<[crate::mesh::topology::HalfEdge; 3]> = (0..n_live)
+            .into_par_iter()
             .with_min_len(4096)
-            .map(|&t| {
+            .map(|i| {
+                let t = slot_of(i);
                 std::array::from_fn(|k| {
                     let u = self.nb[t as usize][k];
                     if u == NONE {
                         crate::mesh::topology::NO_HALF_EDGE
                     } else {
-                        crate::mesh::topology::half_edge(newid[u as usize] as usize, self.slot_of_nb(u, t))
+                        crate::mesh::topology::half_edge(new_of(u) as usize, self.slot_of_nb(u, t))
                     }
                 })
             })
             .collect();
-        let triangles = live.iter().map(|&t| self.tri[t as usize].map(VertexId)).collect();
+        let triangles = (0..n_live).map(|i| self.tri[slot_of(i) as usize].map(VertexId)).collect();
         // The structure is a valid manifold triangulation by construction.
         Topology::from_adjacency_unchecked(self.n_vertices, triangles, twins)
     }
 
     /// The live triangles and `labels` as a mesh.
     pub fn to_mesh(&self, labels: &Labels) -> LabeledMesh {
-        LabeledMesh { topology: std::sync::Arc::new(self.topology()), labels: labels.clone() }
+        self.to_mesh_of(labels.clone())
+    }
+
+    /// [`FlipMesh::to_mesh`], taking the labels it is given.
+    pub fn to_mesh_of(&self, labels: Labels) -> LabeledMesh {
+        LabeledMesh { topology: std::sync::Arc::new(self.topology()), labels }
     }
 
     fn slot(&self, t: u32, v: u32) -> usize {
