@@ -59,11 +59,12 @@ fn moments(poly: &[P]) -> (f64, f64, f64) {
 }
 
 /// The density of a polygon's moments: a sizing field's `ρ = h⁻⁴`, looked up at the corners
-/// or given there (as `h`).
+/// or given there (as `h`). The number is a background triangle at or near the polygon, where
+/// the field's lookups start ([`SizingField::h_near`]).
 #[derive(Clone, Copy)]
 enum Density<'a> {
-    Field(&'a SizingField),
-    Corners(&'a SizingField, &'a [f64]),
+    Field(&'a SizingField, usize),
+    Corners(&'a SizingField, &'a [f64], usize),
 }
 
 /// Mass and first moments `(∫ρ, ∫ρx, ∫ρy)` of a closed polygon under the density `ρ`: the
@@ -79,11 +80,11 @@ fn density_moments(poly: &[P], density: Option<Density<'_>>) -> (f64, f64, f64) 
     }
     let k = poly.len() as f64;
     let m = poly.iter().fold([0.0, 0.0], |a, p| [a[0] + p[0] / k, a[1] + p[1] / k]);
-    let (field, rho): (_, Vec<f64>) = match density {
-        Density::Field(f) => (f, poly.iter().map(|&p| f.density(p)).collect()),
-        Density::Corners(f, h) => (f, h.iter().map(|h| h.powi(-4)).collect()),
+    let (field, rho, near): (_, Vec<f64>, _) = match density {
+        Density::Field(f, near) => (f, poly.iter().map(|&p| f.h_near(p, near).powi(-4)).collect(), near),
+        Density::Corners(f, h, near) => (f, h.iter().map(|h| h.powi(-4)).collect(), near),
     };
-    let rho_m = field.density(m);
+    let rho_m = field.h_near(m, near).powi(-4);
     let (mut a, mut mx, mut my) = (0.0, 0.0, 0.0);
     for i in 0..poly.len() {
         let j = (i + 1) % poly.len();
@@ -219,8 +220,8 @@ impl Stars {
                 .into_par_iter()
                 .with_min_len(1024)
                 .map(|t| match sample {
-                    Sample::Circumcenter => f.h(circumcenters[t]),
-                    Sample::Centroid => f.h(centroid(tris[t].map(|x| mesh.point(x)))),
+                    Sample::Circumcenter => f.h_near(circumcenters[t], t),
+                    Sample::Centroid => f.h_near(centroid(tris[t].map(|x| mesh.point(x))), t),
                 })
                 .collect(),
         };
@@ -310,7 +311,7 @@ fn clipped_moments(mesh: &LabeledMesh, stars: &Stars, v: usize, poly: &[P], dens
         if piece.len() < 3 {
             continue;
         }
-        let m = density_moments(&piece, density.map(Density::Field));
+        let m = density_moments(&piece, density.map(|f| Density::Field(f, t.index())));
         sum = (sum.0 + m.0, sum.1 + m.1, sum.2 + m.2);
         for k in 0..3 {
             if let Some(s) = topo.twin(t, k) {
@@ -332,7 +333,8 @@ pub fn lloyd_target(mesh: &LabeledMesh, stars: &Stars, boundary: &DomainBoundary
     let poly = cell(stars, v);
     let (a, mx, my) = if inside_convex(mesh.labels.points[v], &poly) && !boundary.meets(&poly) {
         let corner_h: Option<Vec<f64>> = density.map(|_| stars.star(v).iter().map(|&t| stars.h[t as usize]).collect());
-        density_moments(&poly, density.zip(corner_h.as_deref()).map(|(f, h)| Density::Corners(f, h)))
+        let near = stars.star(v).first().map_or(0, |&t| t as usize);
+        density_moments(&poly, density.zip(corner_h.as_deref()).map(|(f, h)| Density::Corners(f, h, near)))
     } else {
         clipped_moments(mesh, stars, v, &poly, density)
     };

@@ -70,7 +70,12 @@ pub struct SizingField {
     /// The mean of `h`.
     h_ref: f64,
     grid: BoxGrid,
+    /// `across[t][k]`: the triangle across the edge opposite local vertex `k`, or `u32::MAX`.
+    across: Vec<[u32; 3]>,
 }
+
+/// How many triangles [`SizingField::h_near`] walks through before it asks the grid.
+const WALK_STEPS: usize = 8;
 
 impl SizingField {
     /// The field of `sizing` for `mesh` (`None` for uniform). Values that are not one positive
@@ -127,7 +132,11 @@ impl SizingField {
         // About one triangle per cell.
         let grid = BoxGrid::new(&boxes, (triangles.len() as f64).sqrt().ceil() as usize);
         let h_ref = h.iter().sum::<f64>() / h.len().max(1) as f64;
-        SizingField { points, triangles, h, h_ref, grid }
+        let topo = &mesh.topology;
+        let across = (0..triangles.len())
+            .map(|t| std::array::from_fn(|k| topo.twin(crate::mesh::TriangleId::new(t), k).map_or(u32::MAX, |s| s.triangle.0)))
+            .collect();
+        SizingField { points, triangles, h, h_ref, grid, across }
     }
 
     /// `h(p)`: linear in the background triangle that contains `p`; outside every triangle
@@ -150,27 +159,10 @@ impl SizingField {
         };
         let mut best = (f64::NEG_INFINITY, f64::NAN, [0.0; 2]);
         for &t in candidates {
-            let tri = self.triangles[t as usize];
-            let [a, b, c] = tri.map(|v| self.points[v]);
-            let d = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-            let l1 = ((b[0] - p[0]) * (c[1] - p[1]) - (b[1] - p[1]) * (c[0] - p[0])) / d;
-            let l2 = ((c[0] - p[0]) * (a[1] - p[1]) - (c[1] - p[1]) * (a[0] - p[0])) / d;
-            let l = [l1, l2, 1.0 - l1 - l2];
+            let l = self.barycentric(t as usize, p);
             let inside = l.iter().cloned().fold(f64::INFINITY, f64::min);
             if inside > best.0 {
-                let clamped = l.map(|x| x.max(0.0));
-                let s: f64 = clamped.iter().sum();
-                let value = (0..3).map(|k| clamped[k] * self.h[tri[k]]).sum::<f64>() / s;
-                // ∇λ_k = perp(edge opposite k) / d, so ∇h = Σ h_k ∇λ_k.
-                let grad = if inside >= 0.0 {
-                    let [ha, hb, hc] = tri.map(|v| self.h[v]);
-                    [
-                        (ha * (b[1] - c[1]) + hb * (c[1] - a[1]) + hc * (a[1] - b[1])) / d,
-                        (ha * (c[0] - b[0]) + hb * (a[0] - c[0]) + hc * (b[0] - a[0])) / d,
-                    ]
-                } else {
-                    [0.0; 2]
-                };
+                let (value, grad) = self.value_in(t as usize, l, inside >= 0.0);
                 best = (inside, value, grad);
                 if inside >= 0.0 {
                     break;
@@ -178,6 +170,64 @@ impl SizingField {
             }
         }
         (best.1, best.2)
+    }
+
+    /// `h(p)` for a point that is likely in or near background triangle `hint` (a
+    /// circumcenter or centroid of the triangle with that number, on a mesh that moved a
+    /// little since this field's background): a short walk from `hint` towards `p` finds its
+    /// triangle in a few steps, and only a point the walk does not reach asks the grid
+    /// ([`SizingField::h`]; the grid's buckets cost a few cache misses a lookup). A point
+    /// inside one background triangle gets the same value either way; on a shared edge or
+    /// corner the walk may take the other triangle, whose value differs only by rounding.
+    pub fn h_near(&self, p: [f64; 2], hint: usize) -> f64 {
+        let mut t = hint;
+        for _ in 0..WALK_STEPS {
+            let Some(&across) = self.across.get(t) else { break };
+            let l = self.barycentric(t, p);
+            // Towards `p`: across the edge it is furthest beyond.
+            let k = (0..3).fold(0, |k, j| if l[j] < l[k] { j } else { k });
+            if l[k] >= 0.0 {
+                return self.value_in(t, l, true).0;
+            }
+            if across[k] == u32::MAX {
+                break;
+            }
+            t = across[k] as usize;
+        }
+        self.h(p)
+    }
+
+    /// The barycentric coordinates of `p` in background triangle `t`.
+    #[inline]
+    fn barycentric(&self, t: usize, p: [f64; 2]) -> [f64; 3] {
+        let [a, b, c] = self.triangles[t].map(|v| self.points[v]);
+        let d = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+        let l1 = ((b[0] - p[0]) * (c[1] - p[1]) - (b[1] - p[1]) * (c[0] - p[0])) / d;
+        let l2 = ((c[0] - p[0]) * (a[1] - p[1]) - (c[1] - p[1]) * (a[0] - p[0])) / d;
+        [l1, l2, 1.0 - l1 - l2]
+    }
+
+    /// `h` in triangle `t` at barycentric coordinates `l` (clamped to the triangle), and its
+    /// gradient there when `p` is `inside` (zero outside, where the value is clamped).
+    #[inline]
+    fn value_in(&self, t: usize, l: [f64; 3], inside: bool) -> (f64, [f64; 2]) {
+        let tri = self.triangles[t];
+        let clamped = l.map(|x| x.max(0.0));
+        let s: f64 = clamped.iter().sum();
+        let value = (0..3).map(|k| clamped[k] * self.h[tri[k]]).sum::<f64>() / s;
+        // ∇λ_k = perp(edge opposite k) / d, so ∇h = Σ h_k ∇λ_k.
+        let grad = if inside {
+            let [a, b, c] = tri.map(|v| self.points[v]);
+            let d = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+            let [ha, hb, hc] = tri.map(|v| self.h[v]);
+            [
+                (ha * (b[1] - c[1]) + hb * (c[1] - a[1]) + hc * (a[1] - b[1])) / d,
+                (ha * (c[0] - b[0]) + hb * (a[0] - c[0]) + hc * (b[0] - a[0])) / d,
+            ]
+        } else {
+            [0.0; 2]
+        };
+        (value, grad)
     }
 
     /// `ρ(p) = h(p)⁻⁴`.
@@ -241,5 +291,36 @@ mod tests {
         // Edges of length 0.1 and diagonals 0.141: the mean at an interior vertex is between.
         let h = f.h([0.5, 0.5]);
         assert!(h > 0.1 && h < 0.1415, "{h}");
+    }
+
+    /// The walk from a hint finds the value the grid finds, from any starting triangle, for
+    /// points inside, on the boundary and outside the background (where both clamp).
+    #[test]
+    fn a_lookup_from_any_hint_is_the_grids_lookup() {
+        let mesh = crate::dec::unit_square_mesh(12, 0.35, 4);
+        let h: Vec<f64> = mesh.labels.points.iter().map(|p| 0.05 + p[0] * p[0] + 0.3 * p[1]).collect();
+        let f = SizingField::from_values(&mesh, h);
+        let nt = mesh.n_triangles();
+        let (mut same_bits, mut total) = (0, 0);
+        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..2000 {
+            // A sixth of the points lie outside the unit square.
+            let p = [1.2 * next() - 0.1, 1.2 * next() - 0.1];
+            let hint = (next() * nt as f64) as usize;
+            let (near, grid) = (f.h_near(p, hint), f.h(p));
+            assert!((near - grid).abs() <= 1e-14 * grid, "{p:?} from {hint}: {near} against {grid}");
+            same_bits += usize::from(near == grid);
+            total += 1;
+        }
+        // Ties (a point on a shared edge) are rare: nearly all lookups agree to the bit.
+        assert!(same_bits * 100 >= total * 99, "{same_bits} of {total}");
+        // A hint past the background's triangles is no hint.
+        assert_eq!(f.h_near([0.5, 0.5], nt + 7), f.h([0.5, 0.5]));
     }
 }
