@@ -527,6 +527,70 @@ impl Topology {
         let triangle_edges = twins.into_iter().map(|te| te.map(EdgeId)).collect();
         Topology { n_vertices, triangles, edges, triangle_edges, edge_sides }
     }
+    /// The topology after flips in place: the triangles in `slots` (sorted, distinct) become
+    /// `triangle(t)`, and the other side of each of their edges is `across(t, k)` (triangle and
+    /// local index, `None` on the boundary), consistent with every triangle not in `slots`.
+    /// Flips keep the vertex, triangle and edge counts, so every array is updated in place in
+    /// time proportional to `slots`, not rebuilt.
+    ///
+    /// An edge that survives keeps its number; the numbers of the edges that disappeared (the
+    /// flipped diagonals) go to the new ones in the order of `slots`. So edges are numbered by
+    /// history, not in the order [`Topology::new`] would give them: a loop that flips every
+    /// iteration uses this, and makes the canonical topology once at the end.
+    pub(crate) fn reconnect(
+        &mut self,
+        slots: &[usize],
+        triangle: impl Fn(usize) -> [VertexId; 3],
+        across: impl Fn(usize, usize) -> Option<(usize, usize)>,
+    ) {
+        let mut gone: Vec<EdgeId> = slots.iter().flat_map(|&t| self.triangle_edges[t]).collect();
+        gone.sort_unstable();
+        gone.dedup();
+        // The old edges of the slots by their endpoints: each new edge with the same endpoints
+        // is that edge.
+        let mut by_ends: HashMap<[VertexId; 2], EdgeId> = gone.iter().map(|&e| (self.edges[e.index()], e)).collect();
+        for &t in slots {
+            self.triangles[t] = triangle(t);
+        }
+        let touched = |t: usize| slots.binary_search(&t).is_ok();
+        let mut fresh = Vec::new();
+        for &t in slots {
+            for k in 0..3 {
+                let (h, other) = (half_edge(t, k), across(t, k));
+                let twin = other.map_or(NO_HALF_EDGE, |(u, j)| half_edge(u, j));
+                // Each edge once, from its first side among the slots.
+                if other.is_some_and(|(u, _)| touched(u)) && twin < h {
+                    continue;
+                }
+                let (i, j) = edge_endpoints(k);
+                let (a, b) = (self.triangles[t][i], self.triangles[t][j]);
+                let ends = [a.min(b), a.max(b)];
+                // Sides in increasing order, as `Topology::new` writes them.
+                let sides = if twin == NO_HALF_EDGE || h < twin { [h, twin] } else { [twin, h] };
+                match by_ends.remove(&ends) {
+                    Some(e) => self.attach(e, sides, (t, k), other),
+                    None => fresh.push((ends, sides, (t, k), other)),
+                }
+            }
+        }
+        let mut freed: Vec<EdgeId> = by_ends.into_values().collect();
+        freed.sort_unstable();
+        assert_eq!(freed.len(), fresh.len(), "flips keep the number of edges");
+        for (e, (ends, sides, side, other)) in freed.into_iter().zip(fresh) {
+            self.edges[e.index()] = ends;
+            self.attach(e, sides, side, other);
+        }
+    }
+
+    /// Makes `e` the edge of `side` and of `other` (its twin, if any), with `sides` as its sides.
+    fn attach(&mut self, e: EdgeId, sides: [HalfEdge; 2], side: (usize, usize), other: Option<(usize, usize)>) {
+        self.edge_sides[e.index()] = sides;
+        self.triangle_edges[side.0][side.1] = e;
+        if let Some((u, j)) = other {
+            self.triangle_edges[u][j] = e;
+        }
+    }
+
     /// The same topology with vertex `v` renamed `new_of_old[v]` (a permutation): triangles,
     /// edges and their sides keep their numbers, so nothing is validated or searched again.
     pub(crate) fn relabeled(&self, new_of_old: &[usize]) -> Self {

@@ -112,6 +112,7 @@ pub fn smooth(
     // slots stay the triangles of `current` and it need not be rebuilt from the topology
     // every iteration.
     let mut flip_mesh = FlipMesh::from_topology(&current.topology);
+    let mut flipped_since_start = false;
     // The density is fixed from the smoother's input, once: the grading it was given.
     let field = SizingField::of(mesh, &opts.sizing).map_err(|e| OptimizeError::Options(format!("{}: {e}", kind.name())))?;
     let density = field.as_ref();
@@ -185,7 +186,7 @@ pub fn smooth(
             .fold(0.0, f64::max)
             .sqrt()
             / ell;
-        let trial_mesh = LabeledMesh { topology: current.topology.clone(), labels };
+        let trial_mesh = LabeledMesh { topology: current.topology, labels };
         // Each energy with its bound from one bounded pass (the bare pass where that fails).
         let bounded = |m: &LabeledMesh| match super::log::bounded_energy(m, spec) {
             Some((value, bound)) => Ok((value, Some(bound))),
@@ -196,8 +197,16 @@ pub fn smooth(
             .make_regular(&trial_mesh.labels, None)
             .map_err(|e| OptimizeError::Smoother(format!("{} smoothing, iteration {iter}: {}", kind.name(), Rejected::Stuck(e))))?;
         // Without a flip the re-triangulated mesh is the trial mesh: its energy is the trial's.
+        // With flips, the trial's topology is patched where they changed it (edges numbered by
+        // history until the end of the run; energies sum over triangles, which keep their
+        // numbers, so no value depends on it).
         let unflipped = flips == 0;
-        current = if unflipped { trial_mesh } else { flip_mesh.to_mesh_of(trial_mesh.labels) };
+        let touched: Vec<usize> = flip_mesh.take_touched().into_iter().map(|t| t as usize).collect();
+        current = trial_mesh;
+        if !unflipped {
+            std::sync::Arc::make_mut(&mut current.topology).reconnect(&touched, |t| flip_mesh.slot_triangle(t), |t, k| flip_mesh.across(t, k));
+            flipped_since_start = true;
+        }
         let (after, after_bound) = if unflipped && trial.is_finite() { (trial, trial_bound) } else { bounded(&current)? };
         e_next = after;
         let row = IterRow {
@@ -222,6 +231,10 @@ pub fn smooth(
         if stop || max_move < opts.tol {
             break;
         }
+    }
+    // The canonical edge numbering (as if the mesh were read from a file).
+    if flipped_since_start {
+        current = flip_mesh.to_mesh_of(current.labels);
     }
     Ok((current, rows))
 }

@@ -182,6 +182,18 @@ impl FlipMesh {
         LabeledMesh { topology: std::sync::Arc::new(self.topology()), labels }
     }
 
+    /// The other side of the edge opposite `k` in slot `t`: the neighbouring slot and the
+    /// edge's local index there (`None` on the boundary).
+    pub fn across(&self, t: usize, k: usize) -> Option<(usize, usize)> {
+        let u = self.nb[t][k];
+        (u != NONE).then(|| (u as usize, self.slot_of_nb(u, t as u32)))
+    }
+
+    /// Slot `t`'s triangle (live or not).
+    pub fn slot_triangle(&self, t: usize) -> [VertexId; 3] {
+        self.tri[t].map(VertexId)
+    }
+
     fn slot(&self, t: u32, v: u32) -> usize {
         self.tri[t as usize].iter().position(|&x| x == v).expect("vertex in triangle")
     }
@@ -477,6 +489,60 @@ mod tests {
         assert!(flips >= 1);
         let out = fm.to_mesh(&mesh.labels);
         assert!(crate::regular::check(&out).regular);
+    }
+
+    /// Patching a topology where flips changed it gives the topology of the flipped
+    /// triangles: the same triangles, the same neighbours across every edge, the same edges
+    /// (numbered differently), sides in increasing order; over several rounds of moves.
+    #[test]
+    fn a_topology_patched_after_flips_is_the_flipped_topology() {
+        let mesh = crate::dec::unit_square_mesh(14, 0.3, 9);
+        let mut fm = FlipMesh::from_topology(&mesh.topology);
+        let mut patched = (*mesh.topology).clone();
+        let mut labels = mesh.labels.clone();
+        let fixed = mesh.topology.boundary_vertex_mask();
+        let mut total = 0;
+        for round in 0..4 {
+            // Move interior vertices a little (a fraction of the spacing), so that flips are needed
+            // and no triangle folds.
+            for v in 0..labels.points.len() {
+                if !fixed[v] {
+                    let s = 0.012 * (((v * 7 + round * 13) % 11) as f64 / 10.0 - 0.5);
+                    labels.points[v][(v + round) % 2] += s;
+                }
+            }
+            let flips = fm.make_regular(&labels, None).unwrap();
+            total += flips;
+            let touched: Vec<usize> = fm.take_touched().into_iter().map(|t| t as usize).collect();
+            patched.reconnect(&touched, |t| fm.slot_triangle(t), |t, k| fm.across(t, k));
+            let fresh = fm.topology();
+            assert_eq!(patched.triangles(), fresh.triangles());
+            assert_eq!(patched.n_edges(), fresh.n_edges());
+            let mut a: Vec<_> = patched.edges().to_vec();
+            let mut b: Vec<_> = fresh.edges().to_vec();
+            a.sort();
+            b.sort();
+            assert_eq!(a, b, "round {round}: the same edges");
+            for t in patched.triangle_ids() {
+                let te = patched.triangle_edges(t);
+                for k in 0..3 {
+                    assert_eq!(patched.twin(t, k), fresh.twin(t, k), "round {round}: across edge {k} of {t:?}");
+                    let (i, j) = crate::mesh::topology::edge_endpoints(k);
+                    let tri = patched.triangle(t);
+                    let [x, y] = patched.edges()[te[k].index()];
+                    assert_eq!([x, y], [tri[i].min(tri[j]), tri[i].max(tri[j])], "round {round}: edge {k} of {t:?}");
+                }
+            }
+            for e in patched.edge_ids() {
+                let key = |s: crate::mesh::EdgeSide| (s.triangle, s.opposite);
+                match patched.edge_sides(e) {
+                    [Some(a), Some(b)] => assert!(key(a) < key(b), "{e:?}: sides in order"),
+                    [Some(_), None] => {}
+                    sides => panic!("{e:?}: sides {sides:?}"),
+                }
+            }
+        }
+        assert!(total >= 10, "the moves needed flips: {total}");
     }
 
     #[test]
