@@ -32,9 +32,9 @@ use super::log::IterRow;
 use super::moves::MoveOptions;
 use super::retri::Retriangulator;
 use super::sizing::{SharedSizing, SizingField};
-use super::smooth::{smooth, SmoothOptions, Smoother};
+use super::smooth::{smooth_in_field, SmoothOptions, Smoother};
 use super::{hot_loop_until, Direction, FixedVertices, Goal, Objective, OptimizeError, HotLoopOptions, StopReason};
-use crate::energy::{energy, EnergySpec};
+use crate::energy::{energy_par, EnergySpec};
 use crate::mesh::LabeledMesh;
 use serde::Serialize;
 use std::time::Instant;
@@ -299,7 +299,8 @@ pub fn optimize_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut super
         return Err(OptimizeError::Options(format!("{} re-triangulates by definition; only hot can keep the connectivity", o.method.name())));
     }
     let fixed = boundary_mask(mesh);
-    let initial_energy = energy::<f64>(mesh, &o.spec)?;
+    // On rayon's pool: the same bits as `energy` (the smoothers' whole run costs a few passes).
+    let initial_energy = energy_par::<f64>(mesh, &o.spec)?;
     // The sizing field comes from this input, once, for every stage (warm starts and descent).
     let field = SizingField::of(mesh, &o.smooth.sizing).map_err(|e| OptimizeError::Options(e.0))?.map(|f| SharedSizing(std::sync::Arc::new(f)));
     let loop_options = {
@@ -312,7 +313,7 @@ pub fn optimize_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut super
         }
         lo
     };
-    let smoother = |kind: Smoother, observe: &mut super::Observer<'_>| smooth(mesh, kind, &fixed, &o.spec, &o.smooth, observe);
+    let smoother = |kind: Smoother, observe: &mut super::Observer<'_>| smooth_in_field(mesh, kind, &fixed, &o.spec, &o.smooth, field.as_ref().map(|f| &*f.0), observe);
     let finish = |method: Method,
                   out: LabeledMesh,
                   rows: Vec<IterRow>,
@@ -325,7 +326,7 @@ pub fn optimize_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut super
         Ok(MethodResult {
             final_objective,
             method,
-            final_energy: energy::<f64>(&out, &o.spec)?,
+            final_energy: energy_par::<f64>(&out, &o.spec)?,
             hidden: out.topology.unreferenced_vertices().len(),
             mesh: out,
             rows,

@@ -25,7 +25,7 @@
 
 use super::cells::{laplacian_target, lloyd_target, odt_target, DomainBoundary, Sample, Stars};
 use super::log::{angles, IterRow};
-use super::retri::{Rejected, Retriangulator};
+use super::retri::Rejected;
 use super::tri::FlipMesh;
 use super::sizing::{Sizing, SizingField};
 use super::OptimizeError;
@@ -103,19 +103,34 @@ pub fn smooth(
     opts: &SmoothOptions,
     observe: &mut super::Observer<'_>,
 ) -> Result<(LabeledMesh, Vec<IterRow>), OptimizeError> {
+    // The density is fixed from the smoother's input, once: the grading it was given.
+    let field = SizingField::of(mesh, &opts.sizing).map_err(|e| OptimizeError::Options(format!("{}: {e}", kind.name())))?;
+    smooth_in_field(mesh, kind, fixed, spec, opts, field.as_ref(), observe)
+}
+
+/// [`smooth`] with the sizing field already made from `opts.sizing` (`None`: uniform), so
+/// that a caller running several stages on one input makes it once.
+pub fn smooth_in_field(
+    mesh: &LabeledMesh,
+    kind: Smoother,
+    fixed: &[bool],
+    spec: &EnergySpec,
+    opts: &SmoothOptions,
+    density: Option<&SizingField>,
+    observe: &mut super::Observer<'_>,
+) -> Result<(LabeledMesh, Vec<IterRow>), OptimizeError> {
     let start = Instant::now();
-    let (mut current, _) = Retriangulator::Domain
-        .apply(mesh, &mesh.labels)
-        .map_err(|e| OptimizeError::Smoother(format!("{}: the input cannot be made regular in its domain: {e}", kind.name())))?;
-    let boundary = DomainBoundary::of(&current);
     // One flip structure for the whole run: the smoothers only flip (no slot dies), so its
     // slots stay the triangles of `current` and it need not be rebuilt from the topology
     // every iteration.
-    let mut flip_mesh = FlipMesh::from_topology(&current.topology);
+    let mut flip_mesh = FlipMesh::from_topology(&mesh.topology);
+    let initial_flips = flip_mesh
+        .make_regular(&mesh.labels, None)
+        .map_err(|e| OptimizeError::Smoother(format!("{}: the input cannot be made regular in its domain: {}", kind.name(), Rejected::Stuck(e))))?;
+    let _ = flip_mesh.take_touched();
+    let mut current = if initial_flips == 0 { mesh.clone() } else { flip_mesh.to_mesh(&mesh.labels) };
+    let boundary = DomainBoundary::of(&current);
     let mut flipped_since_start = false;
-    // The density is fixed from the smoother's input, once: the grading it was given.
-    let field = SizingField::of(mesh, &opts.sizing).map_err(|e| OptimizeError::Options(format!("{}: {e}", kind.name())))?;
-    let density = field.as_ref();
     let ell = super::mean_edge_length(&current);
     let mut rows = Vec::new();
     let free: Vec<usize> = (0..current.n_vertices()).filter(|&v| !fixed[v]).collect();
