@@ -265,25 +265,45 @@ impl FlipMesh {
         };
         // The whole-mesh scans run in parallel: their results (a flag, and edges collected in
         // order) do not depend on the thread count.
-        let folded = match seeds {
-            Some(s) => s.iter().any(|&t| !self.dead[t as usize] && inverted(t)),
-            None => (0..self.tri.len() as u32).into_par_iter().with_min_len(4096).any(|t| !self.dead[t as usize] && inverted(t)),
-        };
-        if folded {
-            return Err(Stuck::Inverted);
-        }
-        let mut stack: Vec<(u32, usize)> = match seeds {
-            Some(s) => s.iter().flat_map(|&t| (0..3).map(move |k| (t, k))).collect(),
-            // Every interior edge once (from its lower-numbered side), and only those that fail
-            // the test: a whole-mesh sweep on a nearly regular mesh pushes almost nothing.
+        let (folded, mut stack): (bool, Vec<(u32, usize)>) = match seeds {
+            Some(s) => (s.iter().any(|&t| !self.dead[t as usize] && inverted(t)), s.iter().flat_map(|&t| (0..3).map(move |k| (t, k))).collect()),
+            // One sweep over the triangles finds a fold and every interior edge that fails the
+            // test (once, from its lower-numbered side; a nearly regular mesh pushes almost
+            // nothing). Each triangle's three labels are read once for its orientation and its
+            // edges' tests. Edges come out in (triangle, edge) order on any thread count.
             None => (0..self.tri.len() as u32)
                 .into_par_iter()
                 .with_min_len(4096)
                 .filter(|&t| !self.dead[t as usize])
-                .flat_map_iter(|t| (0..3).map(move |k| (t, k)))
-                .filter(|&(t, k)| self.nb[t as usize][k] > t && self.nb[t as usize][k] != NONE && self.non_regular(l, t, k))
-                .collect(),
+                .fold(
+                    || (false, Vec::new()),
+                    |(mut folded, mut edges), t| {
+                        let [a, b, c] = self.tri[t as usize];
+                        folded |= orient(l, a, b, c) != Ordering::Greater;
+                        let (pa, pb, pc) = (wp(l, a), wp(l, b), wp(l, c));
+                        for (k, &u) in self.nb[t as usize].iter().enumerate() {
+                            // `NONE` is above every slot: the boundary is skipped here too.
+                            if u > t && u != NONE {
+                                let d = self.tri[u as usize][self.slot_of_nb(u, t)];
+                                if power_test(pa, pb, pc, wp(l, d)) == Ordering::Greater {
+                                    edges.push((t, k));
+                                }
+                            }
+                        }
+                        (folded, edges)
+                    },
+                )
+                .reduce(
+                    || (false, Vec::new()),
+                    |(f, mut x), (g, y)| {
+                        x.extend(y);
+                        (f | g, x)
+                    },
+                ),
         };
+        if folded {
+            return Err(Stuck::Inverted);
+        }
         let mut flips = 0usize;
         // Flips lower the lifted surface, so the loop ends; the bound is a guard against a bug.
         let budget = 64 * self.tri.len() + 1024;
