@@ -64,8 +64,10 @@ const SMOOTHING_PASSES: usize = 8;
 /// A spacing field on a background mesh: values at its vertices, linear in its triangles.
 #[derive(Clone, Debug)]
 pub struct SizingField {
-    points: Vec<[f64; 2]>,
-    triangles: Vec<[usize; 3]>,
+    /// Each background triangle's corners as `[x, y, h]`, together: a lookup that visits a
+    /// triangle reads one or two cache lines, not three points and three values scattered
+    /// over the vertex arrays.
+    corners: Vec<[[f64; 3]; 3]>,
     h: Vec<f64>,
     /// The mean of `h`.
     h_ref: f64,
@@ -126,9 +128,10 @@ impl SizingField {
 
     /// A field with the given spacing at each vertex of `mesh`.
     pub fn from_values(mesh: &LabeledMesh, h: Vec<f64>) -> SizingField {
-        let points = mesh.labels.points.clone();
-        let triangles: Vec<[usize; 3]> = mesh.topology.triangles().iter().map(|t| t.map(|v| v.index())).collect();
-        let boxes: Vec<_> = triangles.iter().map(|t| bounding_box(&t.map(|v| points[v]))).collect();
+        let points = &mesh.labels.points;
+        let triangles = mesh.topology.triangles();
+        let boxes: Vec<_> = triangles.iter().map(|t| bounding_box(&t.map(|v| points[v.index()]))).collect();
+        let corners = triangles.iter().map(|t| t.map(|v| [points[v.index()][0], points[v.index()][1], h[v.index()]])).collect();
         // About one triangle per cell.
         let grid = BoxGrid::new(&boxes, (triangles.len() as f64).sqrt().ceil() as usize);
         let h_ref = h.iter().sum::<f64>() / h.len().max(1) as f64;
@@ -136,7 +139,7 @@ impl SizingField {
         let across = (0..triangles.len())
             .map(|t| std::array::from_fn(|k| topo.twin(crate::mesh::TriangleId::new(t), k).map_or(u32::MAX, |s| s.triangle.0)))
             .collect();
-        SizingField { points, triangles, h, h_ref, grid, across }
+        SizingField { corners, h, h_ref, grid, across }
     }
 
     /// `h(p)`: linear in the background triangle that contains `p`; outside every triangle
@@ -152,7 +155,7 @@ impl SizingField {
         let bucket = self.grid.at(p);
         let all: Vec<u32>;
         let candidates = if bucket.is_empty() {
-            all = (0..self.triangles.len() as u32).collect();
+            all = (0..self.corners.len() as u32).collect();
             &all
         } else {
             bucket
@@ -200,7 +203,7 @@ impl SizingField {
     /// The barycentric coordinates of `p` in background triangle `t`.
     #[inline]
     fn barycentric(&self, t: usize, p: [f64; 2]) -> [f64; 3] {
-        let [a, b, c] = self.triangles[t].map(|v| self.points[v]);
+        let [a, b, c] = self.corners[t];
         let d = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
         let l1 = ((b[0] - p[0]) * (c[1] - p[1]) - (b[1] - p[1]) * (c[0] - p[0])) / d;
         let l2 = ((c[0] - p[0]) * (a[1] - p[1]) - (c[1] - p[1]) * (a[0] - p[0])) / d;
@@ -211,15 +214,15 @@ impl SizingField {
     /// gradient there when `p` is `inside` (zero outside, where the value is clamped).
     #[inline]
     fn value_in(&self, t: usize, l: [f64; 3], inside: bool) -> (f64, [f64; 2]) {
-        let tri = self.triangles[t];
+        let corners = self.corners[t];
         let clamped = l.map(|x| x.max(0.0));
         let s: f64 = clamped.iter().sum();
-        let value = (0..3).map(|k| clamped[k] * self.h[tri[k]]).sum::<f64>() / s;
+        let value = (0..3).map(|k| clamped[k] * corners[k][2]).sum::<f64>() / s;
         // ∇λ_k = perp(edge opposite k) / d, so ∇h = Σ h_k ∇λ_k.
         let grad = if inside {
-            let [a, b, c] = tri.map(|v| self.points[v]);
+            let [a, b, c] = corners;
             let d = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-            let [ha, hb, hc] = tri.map(|v| self.h[v]);
+            let [ha, hb, hc] = corners.map(|c| c[2]);
             [
                 (ha * (b[1] - c[1]) + hb * (c[1] - a[1]) + hc * (a[1] - b[1])) / d,
                 (ha * (c[0] - b[0]) + hb * (a[0] - c[0]) + hc * (b[0] - a[0])) / d,
