@@ -147,6 +147,12 @@ fn every_method_keeps_the_domain_and_the_boundary_and_never_folds() {
                 }
             }
             assert!(r.rows.iter().all(|row| row.inverted == 0));
+            // The result's topology is the one its arrays give when read back (the smoothers
+            // number edges by history inside the run and restore this numbering at the end),
+            // so ⋆1 and every per-edge array come out in the order of a reloaded mesh.
+            let triangles: Vec<[usize; 3]> = m.topology.triangles().iter().map(|t| t.map(|v| v.index())).collect();
+            let reread = LabeledMesh::from_arrays(&m.labels.points, Some(&m.labels.weights), &triangles).unwrap();
+            assert!(*reread.topology == *m.topology, "{kind:?} {method:?}: the topology is not the one its arrays give");
             println!("{kind:?} {method:?}: {e_in:.6e} -> {:.6e} ({} rows)", r.final_energy, r.rows.len());
             if matches!(method, Method::Hot | Method::Nsh) {
                 assert!(r.final_energy < e_in, "{kind:?} {method:?}");
