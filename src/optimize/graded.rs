@@ -158,9 +158,9 @@ pub fn graded_domain(domain: Domain, n: usize, ratio: f64, seed: u64) -> Result<
         mesh = darted(domain, h0, ratio, seed)?;
     }
     let fixed = mesh.topology.boundary_vertex_mask();
-    let opts = SmoothOptions { iters: 20, tol: 1e-4, sizing: Sizing::Input };
+    let opts = SmoothOptions { iters: 20, tol: 1e-4, sizing: Sizing::Input, log_every: 20 };
     let spec = EnergySpec::formula(crate::energy::Star::Star1);
-    let (out, _) = smooth(&mesh, Smoother::Lloyd, &fixed, &spec, &opts, &mut |_| std::ops::ControlFlow::Continue(()))
+    let (out, _) = smooth(&mesh, Smoother::Lloyd, &fixed, &spec, &opts, &mut |_: &crate::optimize::IterRow| std::ops::ControlFlow::Continue(()))
         .map_err(|e| e.to_string())?;
     Ok(out)
 }

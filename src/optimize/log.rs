@@ -127,6 +127,29 @@ pub fn energy_bound(mesh: &LabeledMesh, spec: &crate::energy::EnergySpec, densit
     bound.is_finite().then_some(bound)
 }
 
+/// How many iterations `rows` stand for ([`iterations_since`] summed).
+pub fn iterations_run(rows: &[IterRow]) -> usize {
+    let mut before: Option<(&str, usize)> = None;
+    rows.iter()
+        .map(|r| {
+            let since = iterations_since(before, r);
+            before = Some((&r.stage, r.iter));
+            since
+        })
+        .sum()
+}
+
+/// How many iterations `row` stands for, after the row `before` (its stage and iteration). A
+/// row says which iteration of its stage it is, and a smoother run with `log_every` above 1
+/// makes no row for the others: a row counts the iterations since its stage's row before it,
+/// or all of them up to it, from 0, where its stage starts (again).
+pub fn iterations_since(before: Option<(&str, usize)>, row: &IterRow) -> usize {
+    match before {
+        Some((stage, iter)) if stage == row.stage && row.iter > iter => row.iter - iter,
+        _ => row.iter + 1,
+    }
+}
+
 /// The extreme interior angles of a mesh, with rigorous bounds ([`angles`]).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Angles {

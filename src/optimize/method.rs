@@ -259,6 +259,30 @@ fn star0_descent(
     }))
 }
 
+/// An observer that remembers whether it asked to stop.
+struct Watched<'a, 'b> {
+    observe: &'a mut super::Observer<'b>,
+    interrupted: &'a std::cell::Cell<bool>,
+}
+
+impl Watched<'_, '_> {
+    fn watch(&self, flow: std::ops::ControlFlow<()>) -> std::ops::ControlFlow<()> {
+        self.interrupted.set(self.interrupted.get() | flow.is_break());
+        flow
+    }
+}
+
+impl super::Observe for Watched<'_, '_> {
+    fn row(&mut self, row: &IterRow) -> std::ops::ControlFlow<()> {
+        let flow = self.observe.row(row);
+        self.watch(flow)
+    }
+    fn unlogged(&mut self) -> std::ops::ControlFlow<()> {
+        let flow = self.observe.unlogged();
+        self.watch(flow)
+    }
+}
+
 /// Runs `o.method` on `mesh`; `observe` sees every log row as it is made.
 ///
 /// ```
@@ -276,7 +300,7 @@ fn star0_descent(
 /// # Ok::<(), hotmesh::Error>(())
 /// ```
 pub fn optimize(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut dyn FnMut(&IterRow)) -> Result<MethodResult, OptimizeError> {
-    optimize_until(mesh, o, &mut |row| {
+    optimize_until(mesh, o, &mut |row: &IterRow| {
         observe(row);
         std::ops::ControlFlow::Continue(())
     })
@@ -289,11 +313,7 @@ pub fn optimize_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut super
     let t0 = Instant::now();
     // Whether the observer asked to stop: a smoother's run does not say, so it is watched here.
     let interrupted = std::cell::Cell::new(false);
-    let mut watched = |row: &IterRow| {
-        let flow = observe(row);
-        interrupted.set(interrupted.get() | flow.is_break());
-        flow
-    };
+    let mut watched = Watched { observe, interrupted: &interrupted };
     let observe: &mut super::Observer<'_> = &mut watched;
     if o.keep_connectivity && o.method != Method::Hot {
         return Err(OptimizeError::Options(format!("{} re-triangulates by definition; only hot can keep the connectivity", o.method.name())));

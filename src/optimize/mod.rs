@@ -357,10 +357,28 @@ pub enum StopReason {
     Interrupted,
 }
 
-/// What a run calls with every iteration's log row as it is made: `Continue` goes on, `Break`
-/// stops the run after that iteration ([`StopReason::Interrupted`]), its result then being
-/// the mesh reached so far.
-pub type Observer<'a> = dyn FnMut(&IterRow) -> std::ops::ControlFlow<()> + 'a;
+/// What a run reports to as it goes. Each answer is `Continue` (go on) or `Break` (stop after
+/// this iteration, [`StopReason::Interrupted`], the result then being the mesh reached so far).
+/// A closure `FnMut(&IterRow) -> ControlFlow<()>` is one: it sees the rows and nothing else.
+pub trait Observe {
+    /// Every log row, as it is made.
+    fn row(&mut self, row: &IterRow) -> std::ops::ControlFlow<()>;
+    /// An iteration that makes no row (a smoother's, with `log_every` above 1): only the chance
+    /// to stop, so that a user's Ctrl-C is heard between any two iterations. Where it asks to
+    /// stop, the iteration is logged after all, and its row is the run's last.
+    fn unlogged(&mut self) -> std::ops::ControlFlow<()> {
+        std::ops::ControlFlow::Continue(())
+    }
+}
+
+impl<F: FnMut(&IterRow) -> std::ops::ControlFlow<()>> Observe for F {
+    fn row(&mut self, row: &IterRow) -> std::ops::ControlFlow<()> {
+        self(row)
+    }
+}
+
+/// The observer a run takes ([`Observe`]).
+pub type Observer<'a> = dyn Observe + 'a;
 
 impl StopReason {
     /// Whether the stop is a convergence (decrease or gradient test), not a cap or a failure.
@@ -884,7 +902,7 @@ pub fn hot_loop(mesh: &LabeledMesh, opts: &HotLoopOptions) -> Result<HotLoopResu
 /// [`hot_loop`], calling `observe` with every iteration's log row as it is made (the CLI
 /// draws its progress bar from it).
 pub fn hot_loop_observed(mesh: &LabeledMesh, opts: &HotLoopOptions, observe: &mut dyn FnMut(&IterRow)) -> Result<HotLoopResult, OptimizeError> {
-    hot_loop_until(mesh, opts, &mut |row| {
+    hot_loop_until(mesh, opts, &mut |row: &IterRow| {
         observe(row);
         std::ops::ControlFlow::Continue(())
     })
@@ -971,7 +989,7 @@ pub fn hot_loop_until(mesh: &LabeledMesh, opts: &HotLoopOptions, observe: &mut O
         if steps.last().is_some_and(|s| s.trial_on_result) && !moved_something {
             row.trial_bound = row.after_bound;
         }
-        let interrupted = observe(&row).is_break();
+        let interrupted = observe.row(&row).is_break();
         history.push(IterationRecord { iter, steps, energy_start, energy_end, moves: move_report, row });
         if interrupted {
             reason = StopReason::Interrupted;

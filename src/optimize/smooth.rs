@@ -69,11 +69,15 @@ pub struct SmoothOptions {
     pub tol: f64,
     /// The spacing Lloyd and ODT keep (default: the input's; Laplacian smoothing has none).
     pub sizing: Sizing,
+    /// Log (measure and observe) every `log_every`-th iteration and the last one; 0 counts as
+    /// 1. The update never reads the log, so the result does not depend on it, and skipping
+    /// the rows nobody reads saves their two energy passes and angle scan: about 40% of a step.
+    pub log_every: usize,
 }
 
 impl Default for SmoothOptions {
     fn default() -> Self {
-        SmoothOptions { iters: 300, tol: 1e-5, sizing: Sizing::Input }
+        SmoothOptions { iters: 300, tol: 1e-5, sizing: Sizing::Input, log_every: 1 }
     }
 }
 
@@ -94,7 +98,9 @@ fn folded(mesh: &LabeledMesh, labels: &Labels) -> Vec<usize> {
 
 /// Runs `kind` from `mesh` (made regular in its domain first, with its own weights). `spec` is only measured
 /// (logged), never used by the update. `observe` sees every row as it is made, and stops the run
-/// after that iteration by returning `Break`.
+/// after that iteration by returning `Break`. Rows are made at every `opts.log_every`-th
+/// iteration and the last one (whether the cap or the move tolerance ends the run); each says
+/// which iteration it is.
 pub fn smooth(
     mesh: &LabeledMesh,
     kind: Smoother,
@@ -139,10 +145,10 @@ pub fn smooth_in_field(
     for (i, &v) in free.iter().enumerate() {
         index_of[v] = i;
     }
-    // The energy at the start of an iteration is the last one's `after`.
-    let mut e_next = energy_par::<f64>(&current, spec)?;
+    // The energy at the start of an iteration is the last one's `after`, where that was measured.
+    let mut e_next = Some(energy_par::<f64>(&current, spec)?);
+    let log_every = opts.log_every.max(1);
     for iter in 0..opts.iters {
-        let e0 = e_next;
         let sample = match kind {
             Smoother::Lloyd => Some(Sample::Circumcenter),
             Smoother::Odt => Some(Sample::Centroid),
@@ -201,13 +207,27 @@ pub fn smooth_in_field(
             .fold(0.0, f64::max)
             .sqrt()
             / ell;
-        let trial_mesh = LabeledMesh { topology: current.topology, labels };
+        // Whether this iteration makes a row: known before the flips, so that an unlogged
+        // iteration skips every measurement.
+        let last = iter + 1 == opts.iters || max_move < opts.tol;
+        let scheduled = last || (iter + 1) % log_every == 0;
+        // Asked to stop at an iteration that makes no row: it makes one after all, the last.
+        let stop_asked = !scheduled && observe.unlogged().is_break();
+        let logged = scheduled || stop_asked;
         // Each energy with its bound from one bounded pass (the bare pass where that fails).
         let bounded = |m: &LabeledMesh| match super::log::bounded_energy(m, spec) {
             Some((value, bound)) => Ok((value, Some(bound))),
             None => energy_par::<f64>(m, spec).map(|value| (value, None)),
         };
-        let (trial, trial_bound) = bounded(&trial_mesh).unwrap_or((f64::NAN, None));
+        // Measured as the iteration before would have measured its `after`: the row is the
+        // same, bit for bit, whatever `log_every` is.
+        let e0 = match e_next.take() {
+            Some(e) if logged => e,
+            _ if logged => bounded(&current)?.0,
+            _ => f64::NAN,
+        };
+        let trial_mesh = LabeledMesh { topology: current.topology, labels };
+        let (trial, trial_bound) = if logged { bounded(&trial_mesh).unwrap_or((f64::NAN, None)) } else { (f64::NAN, None) };
         let flips = flip_mesh
             .make_regular(&trial_mesh.labels, None)
             .map_err(|e| OptimizeError::Smoother(format!("{} smoothing, iteration {iter}: {}", kind.name(), Rejected::Stuck(e))))?;
@@ -222,8 +242,11 @@ pub fn smooth_in_field(
             std::sync::Arc::make_mut(&mut current.topology).reconnect(&touched, |t| flip_mesh.slot_triangle(t), |t, k| flip_mesh.across(t, k));
             flipped_since_start = true;
         }
+        if !logged {
+            continue;
+        }
         let (after, after_bound) = if unflipped && trial.is_finite() { (trial, trial_bound) } else { bounded(&current)? };
-        e_next = after;
+        e_next = Some(after);
         let row = IterRow {
             stage: kind.name().into(),
             iter,
@@ -241,7 +264,7 @@ pub fn smooth_in_field(
             ..Default::default()
         }
         .with_angles(angles(&current));
-        let stop = observe(&row).is_break();
+        let stop = observe.row(&row).is_break() || stop_asked;
         rows.push(row);
         if stop || max_move < opts.tol {
             break;

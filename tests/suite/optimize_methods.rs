@@ -267,7 +267,7 @@ fn an_observer_can_stop_every_method_between_iterations() {
         o.nsh_start = NshStart::Lloyd;
         o.smooth.iters = 5;
         let mut seen = 0;
-        let r = optimize_until(&mesh, &o, &mut |_| {
+        let r = optimize_until(&mesh, &o, &mut |_: &hotmesh::optimize::IterRow| {
             seen += 1;
             if seen >= after { std::ops::ControlFlow::Break(()) } else { std::ops::ControlFlow::Continue(()) }
         })
@@ -276,6 +276,72 @@ fn an_observer_can_stop_every_method_between_iterations() {
         assert_eq!((seen, r.rows.len()), (after, after), "{method:?}: the run went on after Break");
         assert!(check(&r.mesh).constrained_regular || method == Method::Hot, "{method:?}: {:?}", check(&r.mesh));
     }
+}
+
+/// `log_every` changes only which rows a smoother makes: for Lloyd and ODT, uniform and input
+/// sizing, the mesh is the same bits, and the rows are those of `log_every = 1` at every 4th
+/// iteration and the last, field for field (the wall time aside, `E(M)` included, measured
+/// afresh where the row before was not made). `iterations_run` counts all 11 iterations.
+#[test]
+fn logging_every_kth_iteration_changes_only_the_rows() {
+    use hotmesh::optimize::log::iterations_run;
+    use hotmesh::optimize::sizing::Sizing;
+    let mesh = study_mesh(StudyMesh::RandomSquare, 300, 5).unwrap();
+    let fields = |r: &hotmesh::optimize::IterRow| {
+        let mut v = serde_json::to_value(r).unwrap();
+        v.as_object_mut().unwrap().remove("wall_s");
+        v
+    };
+    for method in [Method::Lloyd, Method::Odt] {
+        for sizing in [Sizing::Uniform, Sizing::Input] {
+            let mut o = small(method);
+            (o.smooth.iters, o.smooth.tol, o.smooth.sizing) = (11, 0.0, sizing.clone());
+            let every = optimize(&mesh, &o, &mut |_| {}).unwrap();
+            o.smooth.log_every = 4;
+            let sparse = optimize(&mesh, &o, &mut |_| {}).unwrap();
+            let what = format!("{method:?}, {sizing:?}");
+            assert!(every.rows.iter().any(|r| r.flips > 0), "{what}: no flips, so the patched topology went untested");
+            assert_eq!(sparse.mesh.labels, every.mesh.labels, "{what}");
+            assert_eq!(sparse.mesh.topology.triangles(), every.mesh.topology.triangles(), "{what}");
+            assert_eq!(sparse.rows.iter().map(|r| r.iter).collect::<Vec<_>>(), [3, 7, 10], "{what}");
+            for r in &sparse.rows {
+                assert_eq!(fields(r), fields(&every.rows[r.iter]), "{what}, iteration {}", r.iter);
+            }
+            assert_eq!((iterations_run(&sparse.rows), iterations_run(&every.rows), every.rows.len()), (11, 11, 11), "{what}");
+        }
+    }
+}
+
+/// An observer can stop a smoother at an iteration that makes no row (`log_every` above 1:
+/// the Python package's Ctrl-C without a callback). That iteration is then logged after all,
+/// as the run's last row, and the run says it was interrupted.
+#[test]
+fn an_observer_can_stop_a_smoother_between_logged_rows() {
+    use std::ops::ControlFlow;
+    struct StopAtSecondUnlogged {
+        unlogged: usize,
+        rows: usize,
+    }
+    impl hotmesh::optimize::Observe for StopAtSecondUnlogged {
+        fn row(&mut self, _: &hotmesh::optimize::IterRow) -> ControlFlow<()> {
+            self.rows += 1;
+            ControlFlow::Continue(())
+        }
+        fn unlogged(&mut self) -> ControlFlow<()> {
+            self.unlogged += 1;
+            if self.unlogged == 2 { ControlFlow::Break(()) } else { ControlFlow::Continue(()) }
+        }
+    }
+    let mesh = study_mesh(StudyMesh::RandomSquare, 150, 3).unwrap();
+    let mut o = small(Method::Lloyd);
+    (o.smooth.iters, o.smooth.tol, o.smooth.log_every) = (50, 0.0, 100);
+    let mut observer = StopAtSecondUnlogged { unlogged: 0, rows: 0 };
+    let r = optimize_until(&mesh, &o, &mut observer).unwrap();
+    assert_eq!(r.reason, Some(StopReason::Interrupted));
+    assert_eq!((observer.unlogged, observer.rows), (2, 1));
+    assert_eq!(r.rows.iter().map(|row| row.iter).collect::<Vec<_>>(), [1]);
+    assert!(r.rows[0].after.is_finite() && r.rows[0].energy.is_finite());
+    assert!(check(&r.mesh).constrained_regular, "{:?}", check(&r.mesh));
 }
 
 /// `--direction newton-cg` (issue 31): on a cold-started `hot` loop with the plain energy (exact

@@ -64,6 +64,11 @@ pub struct OptimizeArgs {
     /// Most iterations of Lloyd/ODT (also for nsh's warm start).
     #[arg(long, default_value_t = 300)]
     pub smooth_iters: usize,
+    /// Lloyd/ODT/Laplacian (and nsh's warm starts): log every N-th iteration and the last one.
+    /// The update never reads the log, so the mesh is the same bits for every N; the rows left
+    /// out save their two energy passes and angle scan (about 40% of a smoother's step).
+    #[arg(long, default_value_t = 1, value_name = "N", value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..))]
+    pub log_every: usize,
     /// The spacing every method keeps (Lloyd, ODT, hot, nsh, and the warm starts): input (the
     /// input's own local spacing, smoothed; a graded mesh stays graded), uniform (the classical
     /// methods), a FILE with one spacing per input vertex (one number a line, in vertex order),
@@ -226,6 +231,7 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
     let mut o = MethodOptions::new(a.method, spec);
     o.iters = a.iters;
     o.smooth.iters = a.smooth_iters;
+    o.smooth.log_every = a.log_every;
     o.nsh_start = a.nsh_start;
     o.smooth.sizing = sizing_of(&a.sizing, &loaded.mesh)?;
     if let Some(w) = a.weights {
@@ -244,8 +250,11 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
         _ => {}
     }
     let pb = bar((a.iters + 2 * a.smooth_iters) as u64, a.method.name());
+    // A row stands for the iterations since its stage's row before it (`--log-every`).
+    let mut before: Option<(String, usize)> = None;
     let mut observe = |r: &IterRow| {
-        pb.inc(1);
+        pb.inc(hotmesh::optimize::log::iterations_since(before.as_ref().map(|(s, i)| (s.as_str(), *i)), r) as u64);
+        before = Some((r.stage.clone(), r.iter));
         pb.set_message(format!("{} iter {} E = {:.6e}", r.stage, r.iter, r.after));
     };
     let r = optimize(&loaded.mesh, &o, &mut observe).with_context(|| format!("{}: optimizing with {}", a.mesh.display(), a.method.name()))?;
@@ -294,7 +303,7 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
             "final_objective": r.final_objective,
             "failed_starts": r.failed_starts,
             "reason": r.reason,
-            "iterations": r.rows.len(),
+            "iterations": hotmesh::optimize::log::iterations_run(&r.rows),
             "hidden": r.hidden,
             "dec_error": dec_errors.as_ref().map(|(i, f)| json!({
                 "problem": a.problem,
@@ -320,7 +329,7 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
             hotmesh::energy::rounded_up(initial.relative_error_bound, 1),
             hotmesh::energy::rounded_up(fin.relative_error_bound, 1),
             fin.precision,
-            r.rows.len(),
+            hotmesh::optimize::log::iterations_run(&r.rows),
             r.start.as_ref().map_or(String::new(), |s| format!(", started from {s}"))
         );
         use hotmesh::optimize::log::degrees_text;

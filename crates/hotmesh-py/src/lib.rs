@@ -363,9 +363,12 @@ impl Mesh {
     /// iterations and raises KeyboardInterrupt. `sizing` is the spacing the methods keep:
     /// "input" (the default: the input mesh's own, smoothed), "uniform" (the classical,
     /// unweighted methods, as optimesh runs them), or one positive spacing per vertex (float64
-    /// array). Returns `(mesh, summary)`, the summary a dict with `initial_energy`,
-    /// `final_energy`, `reason`, `iterations`, `start`, `wall_s`.
-    #[pyo3(signature = (method="nsh", iters=200, star=1, family="formula", boundary=None, normalize=None, weights=None, callback=None, smooth_iters=None, sizing=None))]
+    /// array). `log_every` (the smoothers and nsh's warm starts): the callback sees every
+    /// `log_every`-th iteration's row and the last one (default 1; without a callback no row
+    /// is kept, so only the last is measured). The mesh does not depend on it. Returns
+    /// `(mesh, summary)`, the summary a dict with `initial_energy`, `final_energy`, `reason`,
+    /// `iterations`, `start`, `wall_s`.
+    #[pyo3(signature = (method="nsh", iters=200, star=1, family="formula", boundary=None, normalize=None, weights=None, callback=None, smooth_iters=None, sizing=None, log_every=None))]
     #[allow(clippy::too_many_arguments)]
     fn optimize<'py>(
         &self,
@@ -380,6 +383,7 @@ impl Mesh {
         callback: Option<Bound<'py, PyAny>>,
         smooth_iters: Option<usize>,
         sizing: Option<Bound<'py, PyAny>>,
+        log_every: Option<usize>,
     ) -> PyResult<(Mesh, Bound<'py, PyAny>)> {
         let spec = spec_of(star, family, boundary, normalize)?;
         let sizing = match sizing {
@@ -404,34 +408,23 @@ impl Mesh {
         if let Some(w) = weights {
             o.optimize_weights = w;
         }
-        let callback = callback.map(|c| c.unbind());
+        // No row reaches Python without a callback, so then only the last iteration is
+        // measured (the summary's stop reason reads it); the mesh is the same bits either way.
+        o.smooth.log_every = match (log_every, &callback) {
+            (Some(0), _) => return Err(PyValueError::new_err("log_every must be at least 1")),
+            (Some(k), _) => k,
+            (None, Some(_)) => 1,
+            (None, None) => usize::MAX,
+        };
         // The first Python error the observer met (a callback's exception, or Ctrl-C): raised
         // after the run, which stops at the iteration where it happened.
-        let mut raised: Option<PyErr> = None;
+        let mut observer = PythonObserver { callback: callback.map(|c| c.unbind()), raised: None };
         let mesh = &self.inner;
         let result = {
-            let raised = &mut raised;
-            guarded(py, move || {
-                hotmesh::optimize::optimize_until(mesh, &o, &mut |row| {
-                    Python::with_gil(|py| {
-                        let outcome = py.check_signals().and_then(|()| match &callback {
-                            Some(c) => {
-                                let row = serde_json::to_value(row).map_err(|e| PyValueError::new_err(e.to_string()))?;
-                                c.call1(py, (json_to_python(py, &row)?,)).map(|_| ())
-                            }
-                            None => Ok(()),
-                        });
-                        match outcome {
-                            Ok(()) => std::ops::ControlFlow::Continue(()),
-                            Err(e) => {
-                                raised.get_or_insert(e);
-                                std::ops::ControlFlow::Break(())
-                            }
-                        }
-                    })
-                })
-            })
+            let observer = &mut observer;
+            guarded(py, move || hotmesh::optimize::optimize_until(mesh, &o, observer))
         };
+        let raised = observer.raised;
         if let Some(e) = raised {
             return Err(e);
         }
@@ -441,7 +434,7 @@ impl Mesh {
             "initial_energy": r.initial_energy,
             "final_energy": r.final_energy,
             "reason": r.reason,
-            "iterations": r.rows.len(),
+            "iterations": hotmesh::optimize::log::iterations_run(&r.rows),
             "start": r.start,
             "failed_starts": r.failed_starts,
             "hidden": r.hidden,
@@ -455,6 +448,46 @@ impl Mesh {
     fn save(&self, py: Python<'_>, path: std::path::PathBuf) -> PyResult<()> {
         let mesh = &self.inner;
         guarded(py, || hotmesh::io::save(&path, mesh, &[]))
+    }
+}
+
+/// `Mesh.optimize`'s observer: Ctrl-C is checked at every iteration, the callback (if any)
+/// called with every row; the first Python error it meets stops the run and is kept to be
+/// raised after it.
+struct PythonObserver {
+    callback: Option<Py<PyAny>>,
+    raised: Option<PyErr>,
+}
+
+impl PythonObserver {
+    fn outcome(&mut self, outcome: PyResult<()>) -> std::ops::ControlFlow<()> {
+        match outcome {
+            Ok(()) => std::ops::ControlFlow::Continue(()),
+            Err(e) => {
+                self.raised.get_or_insert(e);
+                std::ops::ControlFlow::Break(())
+            }
+        }
+    }
+}
+
+impl hotmesh::optimize::Observe for PythonObserver {
+    fn row(&mut self, row: &hotmesh::optimize::IterRow) -> std::ops::ControlFlow<()> {
+        let outcome = Python::with_gil(|py| {
+            py.check_signals()?;
+            match &self.callback {
+                Some(c) => {
+                    let row = serde_json::to_value(row).map_err(|e| PyValueError::new_err(e.to_string()))?;
+                    c.call1(py, (json_to_python(py, &row)?,)).map(|_| ())
+                }
+                None => Ok(()),
+            }
+        });
+        self.outcome(outcome)
+    }
+    fn unlogged(&mut self) -> std::ops::ControlFlow<()> {
+        let outcome = Python::with_gil(|py| py.check_signals());
+        self.outcome(outcome)
     }
 }
 

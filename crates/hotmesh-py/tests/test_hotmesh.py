@@ -148,6 +148,22 @@ def test_optimize_keeps_the_sizing_it_is_given():
         m.optimize(method="lloyd", iters=2, sizing="coarse")
 
 
+def test_log_every_changes_only_the_rows_the_callback_sees():
+    m = hotmesh.generate("square", 300, seed=8, jitter=0.3)
+    quiet, s_quiet = m.optimize(method="lloyd", iters=10, sizing="uniform")
+    every, sparse = [], []
+    _, s_every = m.optimize(method="lloyd", iters=10, sizing="uniform", callback=every.append)
+    out, s_sparse = m.optimize(method="lloyd", iters=10, sizing="uniform", callback=sparse.append, log_every=4)
+    # The mesh is the same bits however often the run is measured.
+    assert np.array_equal(out.points, quiet.points) and np.array_equal(out.triangles, quiet.triangles)
+    assert [r["iter"] for r in sparse] == [3, 7, 9]
+    drop = lambda r: {k: v for k, v in r.items() if k != "wall_s"}  # noqa: E731
+    assert [drop(r) for r in sparse] == [drop(every[i]) for i in (3, 7, 9)]
+    assert s_quiet["iterations"] == s_every["iterations"] == s_sparse["iterations"] == len(every) == 10
+    with pytest.raises(ValueError, match="log_every"):
+        m.optimize(method="lloyd", iters=2, log_every=0)
+
+
 def test_a_callback_exception_stops_the_run_and_propagates():
     m = hotmesh.generate("square", 300, seed=8, jitter=0.3)
     seen = []

@@ -269,6 +269,30 @@ fn optimize_lowers_the_energy_and_poisson_reports_errors() {
     assert!(p["stage_seconds"].as_array().unwrap().iter().all(|s| s["seconds"].as_f64().unwrap() >= 0.0));
 }
 
+/// `--log-every`: a smoother's log keeps every N-th iteration and the last, the JSON still
+/// counts every iteration, the mesh is the same file, and 0 is refused by the parser.
+#[test]
+fn optimize_log_every_keeps_every_nth_row_and_the_same_mesh() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |every: &str| {
+        let (out, log) = (dir.path().join(format!("o{every}.json")), dir.path().join(format!("l{every}.csv")));
+        let args = ["optimize", "examples/hot_fig1/HOT_fig1", "--method", "lloyd", "--smooth-iters", "9", "--log-every", every];
+        let v = json_of(&[&args[..], &["-o", out.to_str().unwrap(), "--log", log.to_str().unwrap(), "--json"]].concat());
+        let iters: Vec<String> = std::fs::read_to_string(&log).unwrap().lines().skip(1).map(|l| l.split(',').nth(1).unwrap().to_string()).collect();
+        (v, iters, std::fs::read(&out).unwrap())
+    };
+    let (every, all_rows, mesh) = run("1");
+    let (sparse, rows, same_mesh) = run("4");
+    assert_eq!(every["reason"], "max-iterations");
+    assert_eq!(rows, ["3", "7", "8"]);
+    assert_eq!(all_rows.len(), 9);
+    assert_eq!(sparse["iterations"], every["iterations"]);
+    assert_eq!(sparse["iterations"].as_u64().unwrap() as usize, all_rows.len());
+    assert_eq!(same_mesh, mesh);
+    let zero = hotmesh().args(["optimize", "examples/hot_fig1/HOT_fig1", "--method", "lloyd", "--log-every", "0", "-o", "/dev/null"]).output().unwrap();
+    assert_eq!(zero.status.code(), Some(2), "{}", String::from_utf8_lossy(&zero.stderr));
+}
+
 /// The README's main job, in its quick form: every claim of SPEC §4 is recomputed and passes,
 /// and report.md / report.json say so.
 #[test]
