@@ -359,7 +359,9 @@ pub enum StopReason {
 
 /// What a run reports to as it goes. Each answer is `Continue` (go on) or `Break` (stop after
 /// this iteration, [`StopReason::Interrupted`], the result then being the mesh reached so far).
-/// A closure `FnMut(&IterRow) -> ControlFlow<()>` is one: it sees the rows and nothing else.
+/// A closure `FnMut(&IterRow) -> ControlFlow<()>` is one: it sees the rows and nothing else
+/// (name the argument's type, `|row: &IterRow| ...`: passed as a trait object, a closure's
+/// argument lifetime is not inferred).
 pub trait Observe {
     /// Every log row, as it is made.
     fn row(&mut self, row: &IterRow) -> std::ops::ControlFlow<()>;

@@ -15,9 +15,11 @@
 //! use hotmesh::optimize::smooth::{smooth, SmoothOptions, Smoother};
 //! let mesh = hotmesh::dec::unit_square_mesh(10, 0.4, 3);
 //! let fixed = mesh.topology.boundary_vertex_mask();
-//! let opts = SmoothOptions { iters: 10, ..SmoothOptions::default() };
-//! let (smoothed, rows) = smooth(&mesh, Smoother::Lloyd, &fixed, &EnergySpec::formula(Star::Star1), &opts, &mut |_| std::ops::ControlFlow::Continue(()))?;
-//! assert!(!rows.is_empty());
+//! // A row at every 5th iteration (and the last): the mesh is the same for every `log_every`.
+//! let opts = SmoothOptions { iters: 10, tol: 0.0, log_every: 5, ..SmoothOptions::default() };
+//! let observe = &mut |_: &hotmesh::optimize::IterRow| std::ops::ControlFlow::Continue(());
+//! let (smoothed, rows) = smooth(&mesh, Smoother::Lloyd, &fixed, &EnergySpec::formula(Star::Star1), &opts, observe)?;
+//! assert_eq!(rows.iter().map(|r| r.iter).collect::<Vec<_>>(), [4, 9]);
 //! // The boundary stays where it was.
 //! assert!((0..mesh.n_vertices()).filter(|&v| fixed[v]).all(|v| smoothed.labels.points[v] == mesh.labels.points[v]));
 //! # Ok::<(), hotmesh::optimize::OptimizeError>(())
