@@ -125,16 +125,25 @@ fn clip(subject: &[P], clip: &[P]) -> Vec<P> {
 
 /// The mesh's view for the smoothers: each vertex's star in counter-clockwise order, each
 /// triangle's weighted circumcenter, and the spacing at each triangle's sample point. The
-/// connectivity changes between iterations, so this is rebuilt each time (linear, parallel).
+/// points move every iteration, so the circumcenters and spacings are made afresh each time;
+/// the stars are patched where flips changed them ([`Stars::update`]), in the same order a
+/// fresh build gives.
 pub struct Stars {
-    /// Vertex `v`'s triangles are `items[offsets[v]..offsets[v + 1]]`.
+    /// Vertex `v`'s triangles are `items[offsets[v]..][..len[v]]`; its room runs to
+    /// `offsets[v + 1]`, [`STAR_SLACK`] more than it needed when built, so that flips can grow
+    /// it in place.
     offsets: Vec<usize>,
+    len: Vec<u32>,
     items: Vec<u32>,
     /// The weighted circumcenter of each triangle (NaN at zero area).
     pub circumcenters: Vec<P>,
     /// With a sizing field, `h` at each triangle's sample point ([`Sample`]); else empty.
     pub h: Vec<f64>,
 }
+
+/// The room a star has beyond its size when built: a flip adds one triangle to two stars, and
+/// a star that outgrows its room makes [`Stars::update`] build them all again.
+const STAR_SLACK: usize = 3;
 
 /// Where a smoother samples the sizing field once per triangle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -145,15 +154,53 @@ pub enum Sample {
     Centroid,
 }
 
+/// Writes into `out` the star of the vertex at corner `k` of triangle `t`, counter-clockwise,
+/// in its one canonical order, and returns its size; `None` if it does not fit in `out`. A
+/// boundary vertex's star starts at the triangle with no clockwise neighbour; an interior
+/// star ends at its highest-numbered triangle, so the order (and every sum over a star) does
+/// not depend on which triangle the walk starts from.
+fn walk_star(topo: &crate::mesh::Topology, t: usize, k: usize, out: &mut [u32]) -> Option<usize> {
+    use crate::mesh::TriangleId;
+    // In a counter-clockwise triangle `(v, a, b)` the next triangle counter-clockwise about
+    // `v` is across the edge `v b`, opposite `a`; clockwise, across `v a`.
+    let counter_clockwise = |out: &mut [u32], (mut t, mut k): (TriangleId, usize)| -> Result<(usize, bool), ()> {
+        let start = t;
+        for i in 0..out.len() {
+            out[i] = t.index() as u32;
+            match topo.twin(t, (k + 1) % 3) {
+                Some(s) if s.triangle == start => return Ok((i + 1, true)),
+                Some(s) => (t, k) = (s.triangle, (s.opposite as usize + 1) % 3),
+                None => return Ok((i + 1, false)),
+            }
+        }
+        Err(())
+    };
+    let from = (TriangleId::new(t), k);
+    let (size, closed) = counter_clockwise(out, from).ok()?;
+    if closed {
+        let last = (0..size).max_by_key(|&i| out[i]).expect("a star has a triangle");
+        out[..size].rotate_left(last + 1);
+        return Some(size);
+    }
+    // Met the boundary: walk clockwise to the star's other end and fill from there.
+    let (mut t, mut k) = from;
+    for _ in 0..out.len() {
+        match topo.twin(t, (k + 2) % 3) {
+            Some(s) => (t, k) = (s.triangle, (s.opposite as usize + 2) % 3),
+            None => return counter_clockwise(out, (t, k)).ok().map(|(size, _)| size),
+        }
+    }
+    None
+}
+
 impl Stars {
     /// The view of `mesh`, with the spacing sampled once per triangle where a field is given.
     pub fn new(mesh: &LabeledMesh, field: Option<(&SizingField, Sample)>) -> Self {
         let n = mesh.n_vertices();
-        let topo = &mesh.topology;
-        let tris = topo.triangles();
+        let tris = mesh.topology.triangles();
         // One triangle of each vertex, its local index there, and the star's size.
         let mut first = vec![(u32::MAX, 0u8); n];
-        let mut count = vec![0usize; n];
+        let mut count = vec![0u32; n];
         for (t, tri) in tris.iter().enumerate() {
             for (k, v) in tri.iter().enumerate() {
                 first[v.index()] = (t as u32, k as u8);
@@ -162,59 +209,68 @@ impl Stars {
         }
         let mut offsets = Vec::with_capacity(n + 1);
         offsets.push(0);
-        for c in &count {
-            offsets.push(offsets.last().unwrap() + c);
+        for &c in &count {
+            let room = if c == 0 { 0 } else { c as usize + STAR_SLACK };
+            offsets.push(offsets.last().unwrap() + room);
         }
         let mut items = vec![0u32; offsets[n]];
-        // The star in cyclic order by rotation through the neighbours (no angles, no sort):
-        // in a counter-clockwise triangle `(v, a, b)` the next triangle counter-clockwise
-        // about `v` is across the edge `v b`, opposite `a`; clockwise, across `v a`. A boundary
-        // vertex's star starts at the triangle with no clockwise neighbour.
-        let mut slices: Vec<&mut [u32]> = Vec::with_capacity(n);
+        let mut rooms: Vec<&mut [u32]> = Vec::with_capacity(n);
         let mut rest = items.as_mut_slice();
-        for c in &count {
-            let (head, tail) = rest.split_at_mut(*c);
-            slices.push(head);
+        for v in 0..n {
+            let (head, tail) = rest.split_at_mut(offsets[v + 1] - offsets[v]);
+            rooms.push(head);
             rest = tail;
         }
-        slices.into_par_iter().with_min_len(256).enumerate().for_each(|(v, out)| {
-            if out.is_empty() {
-                return;
-            }
-            let (first_t, first_k) = (crate::mesh::TriangleId::new(first[v].0 as usize), first[v].1 as usize);
-            // Counter-clockwise from any triangle of the star: an interior star is then done
-            // in one turn. Only a star that meets the boundary before it is full is walked
-            // again, from its clockwise end.
-            // How many slots were filled when the walk met the boundary; `None` if it never did
-            // (an interior star).
-            let counter_clockwise = |out: &mut [u32], (mut t, mut k): (crate::mesh::TriangleId, usize)| {
-                for (i, slot) in out.iter_mut().enumerate() {
-                    *slot = t.index() as u32;
-                    match topo.twin(t, (k + 1) % 3) {
-                        Some(s) => (t, k) = (s.triangle, (s.opposite as usize + 1) % 3),
-                        None => return Some(i + 1),
-                    }
+        let topo = &mesh.topology;
+        // The walked size is the count for a vertex whose triangles make one fan (every vertex
+        // of a valid mesh).
+        let len = rooms
+            .into_par_iter()
+            .with_min_len(256)
+            .zip(&first)
+            .map(|(room, &(t, k))| if room.is_empty() { 0 } else { walk_star(topo, t as usize, k as usize, room).map_or(0, |size| size as u32) })
+            .collect();
+        let mut stars = Stars { offsets, len, items, circumcenters: Vec::new(), h: Vec::new() };
+        stars.sample(mesh, field);
+        stars
+    }
+
+    /// The view of `mesh` after flips changed the triangles `changed` of the mesh `self` was
+    /// made for (same vertices and triangle count): the stars of their vertices walked again in
+    /// place (all of them built again if one outgrew its room), the circumcenters and spacings
+    /// made afresh. The same view, bit for bit, as [`Stars::new`] of `mesh`.
+    pub fn update(self, mesh: &LabeledMesh, changed: &[usize], field: Option<(&SizingField, Sample)>) -> Self {
+        let tris = mesh.topology.triangles();
+        let mut stars = self;
+        // Each vertex once, from one of its changed triangles.
+        let mut from = vec![(u32::MAX, 0u8); stars.len.len()];
+        let mut vertices = Vec::new();
+        for &t in changed {
+            for (k, v) in tris[t].iter().enumerate() {
+                if from[v.index()].0 == u32::MAX {
+                    vertices.push(v.index());
                 }
-                None
-            };
-            let filled = counter_clockwise(out, (first_t, first_k));
-            if filled.is_some_and(|n| n < out.len()) {
-                let (mut t, mut k) = (first_t, first_k);
-                for _ in 0..out.len() {
-                    match topo.twin(t, (k + 2) % 3) {
-                        Some(s) => (t, k) = (s.triangle, (s.opposite as usize + 2) % 3),
-                        None => break,
-                    }
-                }
-                counter_clockwise(out, (t, k));
-            } else if filled.is_none() {
-                // The order the stars had before (from the next triangle on): sums over a star
-                // keep their bits.
-                out.rotate_left(1);
+                from[v.index()] = (t as u32, k as u8);
             }
-        });
-        let circumcenters: Vec<P> = (0..tris.len()).into_par_iter().with_min_len(1024).map(|t| circumcenter(mesh, t)).collect();
-        let h = match field {
+        }
+        for v in vertices {
+            let (t, k) = from[v];
+            let room = &mut stars.items[stars.offsets[v]..stars.offsets[v + 1]];
+            match walk_star(&mesh.topology, t as usize, k as usize, room) {
+                Some(size) => stars.len[v] = size as u32,
+                None => return Stars::new(mesh, field),
+            }
+        }
+        stars.sample(mesh, field);
+        stars
+    }
+
+    /// The circumcenters, and the spacing at each triangle's sample point.
+    fn sample(&mut self, mesh: &LabeledMesh, field: Option<(&SizingField, Sample)>) {
+        let tris = mesh.topology.triangles();
+        self.circumcenters = (0..tris.len()).into_par_iter().with_min_len(1024).map(|t| circumcenter(mesh, t)).collect();
+        let circumcenters = &self.circumcenters;
+        self.h = match field {
             None => Vec::new(),
             Some((f, sample)) => (0..tris.len())
                 .into_par_iter()
@@ -225,12 +281,11 @@ impl Stars {
                 })
                 .collect(),
         };
-        Stars { offsets, items, circumcenters, h }
     }
 
     /// Vertex `v`'s triangles, counter-clockwise.
     pub fn star(&self, v: usize) -> &[u32] {
-        &self.items[self.offsets[v]..self.offsets[v + 1]]
+        &self.items[self.offsets[v]..][..self.len[v] as usize]
     }
 }
 
@@ -393,6 +448,38 @@ mod tests {
     /// The star of every vertex, found by rotation, is its triangles in counter-clockwise fan
     /// order: each next triangle shares the edge from the vertex to the last corner of the one
     /// before. On a jittered square and on an L-shape (a re-entrant corner).
+    /// Stars patched after flips ([`Stars::update`]) are those a fresh build gives, in the same
+    /// order (so sums over a star keep their bits), with the same circumcenters, round after
+    /// round of moves and flips on one view.
+    #[test]
+    fn stars_updated_after_flips_are_the_fresh_stars() {
+        use crate::optimize::tri::FlipMesh;
+        let mut current = crate::dec::unit_square_mesh(14, 0.3, 9);
+        let fixed = current.topology.boundary_vertex_mask();
+        let mut fm = FlipMesh::from_topology(&current.topology);
+        let mut stars = Stars::new(&current, None);
+        let mut total = 0;
+        for round in 0..6 {
+            for v in 0..current.n_vertices() {
+                if !fixed[v] {
+                    let s = 0.012 * (((v * 7 + round * 13) % 11) as f64 / 10.0 - 0.5);
+                    current.labels.points[v][(v + round) % 2] += s;
+                }
+            }
+            total += fm.make_regular(&current.labels, None).unwrap();
+            let changed: Vec<usize> = fm.take_touched().into_iter().map(|t| t as usize).collect();
+            std::sync::Arc::make_mut(&mut current.topology).reconnect(&changed, |t| fm.slot_triangle(t), |t, k| fm.across(t, k));
+            stars = stars.update(&current, &changed, None);
+            let fresh = Stars::new(&current, None);
+            for v in 0..current.n_vertices() {
+                assert_eq!(stars.star(v), fresh.star(v), "round {round}, vertex {v}");
+            }
+            let bits = |s: &Stars| s.circumcenters.iter().map(|c| c.map(f64::to_bits)).collect::<Vec<_>>();
+            assert_eq!(bits(&stars), bits(&fresh), "round {round}");
+        }
+        assert!(total >= 10, "only {total} flips: the patch went untested");
+    }
+
     #[test]
     fn stars_are_counter_clockwise_fans() {
         let lshape = crate::generate::generate(&crate::generate::Domain::LShape.into(), 400, 0.3, 2).unwrap();

@@ -150,13 +150,19 @@ pub fn smooth_in_field(
     // The energy at the start of an iteration is the last one's `after`, where that was measured.
     let mut e_next = Some(energy_par::<f64>(&current, spec)?);
     let log_every = opts.log_every.max(1);
+    // The view of the last iteration's mesh, and the triangles its flips changed since.
+    let (mut stars_before, mut changed): (Option<Stars>, Vec<usize>) = (None, Vec::new());
     for iter in 0..opts.iters {
         let sample = match kind {
             Smoother::Lloyd => Some(Sample::Circumcenter),
             Smoother::Odt => Some(Sample::Centroid),
             Smoother::Laplacian => None,
         };
-        let stars = Stars::new(&current, density.zip(sample));
+        // The stars patched where the last iteration's flips changed them.
+        let stars = match stars_before.take() {
+            Some(s) => s.update(&current, &changed, density.zip(sample)),
+            None => Stars::new(&current, density.zip(sample)),
+        };
         let targets: Vec<Option<[f64; 2]>> = free
             .par_iter()
             .with_min_len(256)
@@ -171,6 +177,7 @@ pub fn smooth_in_field(
                 }
             })
             .collect();
+        stars_before = Some(stars);
         let old = &current.labels;
         let mut labels = old.clone();
         let mut scale = vec![1.0f64; free.len()];
@@ -183,9 +190,12 @@ pub fn smooth_in_field(
             }
         };
         place(&mut labels, &scale);
+        // Whether the last fold test passed: the re-triangulation need not test again.
+        let mut unfolded = false;
         for round in 0..=30 {
             let bad = folded(&current, &labels);
             if bad.is_empty() {
+                unfolded = true;
                 break;
             }
             for t in bad {
@@ -230,18 +240,17 @@ pub fn smooth_in_field(
         };
         let trial_mesh = LabeledMesh { topology: current.topology, labels };
         let (trial, trial_bound) = if logged { bounded(&trial_mesh).unwrap_or((f64::NAN, None)) } else { (f64::NAN, None) };
-        let flips = flip_mesh
-            .make_regular(&trial_mesh.labels, None)
+        let flips = if unfolded { flip_mesh.make_regular_unfolded(&trial_mesh.labels) } else { flip_mesh.make_regular(&trial_mesh.labels, None) }
             .map_err(|e| OptimizeError::Smoother(format!("{} smoothing, iteration {iter}: {}", kind.name(), Rejected::Stuck(e))))?;
         // Without a flip the re-triangulated mesh is the trial mesh: its energy is the trial's.
         // With flips, the trial's topology is patched where they changed it (edges numbered by
         // history until the end of the run; energies sum over triangles, which keep their
         // numbers, so no value depends on it).
         let unflipped = flips == 0;
-        let touched: Vec<usize> = flip_mesh.take_touched().into_iter().map(|t| t as usize).collect();
+        changed = flip_mesh.take_touched().into_iter().map(|t| t as usize).collect();
         current = trial_mesh;
         if !unflipped {
-            std::sync::Arc::make_mut(&mut current.topology).reconnect(&touched, |t| flip_mesh.slot_triangle(t), |t, k| flip_mesh.across(t, k));
+            std::sync::Arc::make_mut(&mut current.topology).reconnect(&changed, |t| flip_mesh.slot_triangle(t), |t, k| flip_mesh.across(t, k));
             flipped_since_start = true;
         }
         if !logged {

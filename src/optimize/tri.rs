@@ -76,6 +76,14 @@ fn wp(l: &Labels, v: u32) -> WPoint {
     WPoint::new(l.points[v as usize], l.weights[v as usize])
 }
 
+/// The vertex of the neighbour `across` (vertices) across the edge opposite corner `k` of
+/// `tri`: the one not on that edge. The neighbour holds the edge's two ends and it, so the
+/// exclusive or of all five is it (no search, no branch).
+#[inline]
+fn opposite_across(across: [u32; 3], tri: [u32; 3], k: usize) -> u32 {
+    across[0] ^ across[1] ^ across[2] ^ tri[(k + 1) % 3] ^ tri[(k + 2) % 3]
+}
+
 fn orient(l: &Labels, a: u32, b: u32, c: u32) -> Ordering {
     orient2d(l.points[a as usize], l.points[b as usize], l.points[c as usize])
 }
@@ -219,9 +227,9 @@ impl FlipMesh {
         if u == NONE {
             return false;
         }
-        let [a, b, c] = self.tri[t as usize];
-        let ku = self.slot_of_nb(u, t);
-        let d = self.tri[u as usize][ku];
+        let tv = self.tri[t as usize];
+        let [a, b, c] = tv;
+        let d = opposite_across(self.tri[u as usize], tv, k);
         power_test(wp(l, a), wp(l, b), wp(l, c), wp(l, d)) == Ordering::Greater
     }
 
@@ -259,6 +267,19 @@ impl FlipMesh {
     /// `seeds`: the triangles whose edges may be non-regular and which alone may be inverted
     /// (all live triangles when `None`): a local operation passes the region it changed.
     pub fn make_regular(&mut self, l: &Labels, seeds: Option<&[u32]>) -> Result<usize, Stuck> {
+        self.lawson(l, seeds, true)
+    }
+
+    /// [`FlipMesh::make_regular`] of the whole mesh, for a caller that has just tested every
+    /// live triangle strictly counter-clockwise under `l` with the exact predicate (a
+    /// smoother's fold test): the sweep then skips that test, a third of its predicates.
+    pub fn make_regular_unfolded(&mut self, l: &Labels) -> Result<usize, Stuck> {
+        self.lawson(l, None, false)
+    }
+
+    /// Lawson's flips from the seeds' edges (every edge when `None`); `test_folds`: refuse an
+    /// inverted seed first.
+    fn lawson(&mut self, l: &Labels, seeds: Option<&[u32]>, test_folds: bool) -> Result<usize, Stuck> {
         let inverted = |t: u32| {
             let [a, b, c] = self.tri[t as usize];
             orient(l, a, b, c) != Ordering::Greater
@@ -266,7 +287,7 @@ impl FlipMesh {
         // The whole-mesh scans run in parallel: their results (a flag, and edges collected in
         // order) do not depend on the thread count.
         let (folded, mut stack): (bool, Vec<(u32, usize)>) = match seeds {
-            Some(s) => (s.iter().any(|&t| !self.dead[t as usize] && inverted(t)), s.iter().flat_map(|&t| (0..3).map(move |k| (t, k))).collect()),
+            Some(s) => (test_folds && s.iter().any(|&t| !self.dead[t as usize] && inverted(t)), s.iter().flat_map(|&t| (0..3).map(move |k| (t, k))).collect()),
             // One sweep over the triangles finds a fold and every interior edge that fails the
             // test (once, from its lower-numbered side; a nearly regular mesh pushes almost
             // nothing). Each triangle's three labels are read once for its orientation and its
@@ -278,13 +299,14 @@ impl FlipMesh {
                 .fold(
                     || (false, Vec::new()),
                     |(mut folded, mut edges), t| {
-                        let [a, b, c] = self.tri[t as usize];
-                        folded |= orient(l, a, b, c) != Ordering::Greater;
+                        let tv = self.tri[t as usize];
+                        let [a, b, c] = tv;
+                        folded |= test_folds && orient(l, a, b, c) != Ordering::Greater;
                         let (pa, pb, pc) = (wp(l, a), wp(l, b), wp(l, c));
                         for (k, &u) in self.nb[t as usize].iter().enumerate() {
                             // `NONE` is above every slot: the boundary is skipped here too.
                             if u > t && u != NONE {
-                                let d = self.tri[u as usize][self.slot_of_nb(u, t)];
+                                let d = opposite_across(self.tri[u as usize], tv, k);
                                 if power_test(pa, pb, pc, wp(l, d)) == Ordering::Greater {
                                     edges.push((t, k));
                                 }
