@@ -22,7 +22,9 @@ from bench_timing import best  # noqa: E402
 
 
 def quality(points, triangles):
-    """Min angle (degrees) and ★1-HOT, measured by hotmesh on the result (zero weights)."""
+    """Min angle (degrees), the 1st percentile of the triangles' smallest angles (the worst
+    single angle of a smoothed mesh is chaotic; the tail is not), and ★1-HOT, measured by
+    hotmesh on the result (zero weights)."""
     m = hotmesh.Mesh(np.ascontiguousarray(points[:, :2]), np.ascontiguousarray(triangles))
     p = m.points[m.triangles]
     angles = []
@@ -31,7 +33,8 @@ def quality(points, triangles):
         u, v = b - a, c - a
         cos = (u * v).sum(1) / np.linalg.norm(u, axis=1) / np.linalg.norm(v, axis=1)
         angles.append(np.degrees(np.arccos(np.clip(cos, -1, 1))))
-    return float(np.min(angles)), m.energy(star=1, precision="auto").value
+    smallest = np.min(angles, axis=0)
+    return float(np.min(smallest)), float(np.percentile(smallest, 1)), m.energy(star=1, precision="auto").value
 
 
 def main(sizes, reps=3):
@@ -64,7 +67,7 @@ def main(sizes, reps=3):
                 t_h, (out, _) = best(lambda: m.optimize(method=ours, iters=steps, sizing=sizing, callback=callback), reps=reps)
                 qh = quality(out.points, out.triangles)
                 logged = ", rows every step" if callback else ""
-                rows.append((n, f"{name}, {steps} steps, sizing {sizing}{logged}", t_h, t_p, f"min angle {qh[0]:.2f}° vs {qp[0]:.2f}°, ★1-HOT {qh[1]:.6e} vs {qp[1]:.6e}"))
+                rows.append((n, f"{name}, {steps} steps, sizing {sizing}{logged}", t_h, t_p, f"min angle {qh[0]:.2f}° vs {qp[0]:.2f}°, 1% angle {qh[1]:.2f}° vs {qp[1]:.2f}°, ★1-HOT {qh[2]:.6e} vs {qp[2]:.6e}"))
         # The Python call overhead: the same energy and gradient calls timed inside Rust.
         from hotmesh import _hotmesh
 
