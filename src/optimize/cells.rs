@@ -41,6 +41,15 @@ fn circumcenter(mesh: &LabeledMesh, t: usize) -> P {
     crate::geometry::triangle_geometry::<f64>(&x, &w).map_or([f64::NAN; 2], |g| g.circumcenter)
 }
 
+/// The radius of triangle `t`'s incircle, `2 area / perimeter` (negative when clockwise).
+pub fn inradius(mesh: &LabeledMesh, t: usize) -> f64 {
+    let [a, b, c] = mesh.topology.triangles()[t].map(|v| mesh.point(v));
+    // No hypot: its overflow guard costs, and squared lengths overflow only past 1e154, far
+    // beyond the scales whose energies are finite in f64 (which the optimizer needs).
+    let d = |p: P, q: P| ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2)).sqrt();
+    2.0 * area(a, b, c) / (d(a, b) + d(b, c) + d(c, a))
+}
+
 fn area(a: P, b: P, c: P) -> f64 {
     0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]))
 }

@@ -23,7 +23,6 @@
 //! # Ok::<(), hotmesh::Failure>(())
 //! ```
 
-use super::sizing::Sizing;
 use super::smooth::{smooth, SmoothOptions, Smoother};
 use crate::dec::Domain;
 use crate::energy::EnergySpec;
@@ -158,7 +157,7 @@ pub fn graded_domain(domain: Domain, n: usize, ratio: f64, seed: u64) -> Result<
         mesh = darted(domain, h0, ratio, seed)?;
     }
     let fixed = mesh.topology.boundary_vertex_mask();
-    let opts = SmoothOptions { iters: 20, tol: 1e-4, sizing: Sizing::Input, log_every: 20 };
+    let opts = SmoothOptions { iters: 20, tol: 1e-4, log_every: 20, ..SmoothOptions::default() };
     let spec = EnergySpec::formula(crate::energy::Star::Star1);
     let (out, _) = smooth(&mesh, Smoother::Lloyd, &fixed, &spec, &opts, &mut |_: &crate::optimize::IterRow| std::ops::ControlFlow::Continue(()))
         .map_err(|e| e.to_string())?;

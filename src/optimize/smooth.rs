@@ -25,7 +25,7 @@
 //! # Ok::<(), hotmesh::optimize::OptimizeError>(())
 //! ```
 
-use super::cells::{laplacian_target, lloyd_target, odt_target, DomainBoundary, Sample, Stars};
+use super::cells::{inradius, laplacian_target, lloyd_target, odt_target, DomainBoundary, Sample, Stars};
 use super::log::{angles, IterRow};
 use super::retri::Rejected;
 use super::tri::FlipMesh;
@@ -62,6 +62,19 @@ impl Smoother {
     }
 }
 
+/// How far a smoother may move a vertex in one step (folds halve the step either way).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
+pub enum StepLimit {
+    /// The whole way to the target.
+    #[default]
+    None,
+    /// At most half the smallest inradius of the vertex's triangles (optimesh's safeguard, so
+    /// that its runs can be reproduced step for step): slower, more cautious progress.
+    HalfInradius,
+}
+
 /// How long a smoother runs and what spacing it keeps.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct SmoothOptions {
@@ -75,11 +88,13 @@ pub struct SmoothOptions {
     /// 1. The update never reads the log, so the result does not depend on it, and skipping
     /// the rows nobody reads saves their two energy passes and angle scan: about 40% of a step.
     pub log_every: usize,
+    /// How far one step may move a vertex.
+    pub step_limit: StepLimit,
 }
 
 impl Default for SmoothOptions {
     fn default() -> Self {
-        SmoothOptions { iters: 300, tol: 1e-5, sizing: Sizing::Input, log_every: 1 }
+        SmoothOptions { iters: 300, tol: 1e-5, sizing: Sizing::Input, log_every: 1, step_limit: StepLimit::None }
     }
 }
 
@@ -177,10 +192,26 @@ pub fn smooth_in_field(
                 }
             })
             .collect();
-        stars_before = Some(stars);
         let old = &current.labels;
+        // The fraction of the way to its target each vertex moves (the fold test halves it).
+        let mut scale: Vec<f64> = match opts.step_limit {
+            StepLimit::None => vec![1.0; free.len()],
+            StepLimit::HalfInradius => {
+                let radii: Vec<f64> = (0..current.topology.n_triangles()).into_par_iter().with_min_len(1024).map(|t| inradius(&current, t)).collect();
+                free.par_iter()
+                    .zip(&targets)
+                    .with_min_len(256)
+                    .map(|(&v, target)| {
+                        let (p, t) = (old.points[v], target.unwrap_or(old.points[v]));
+                        let cap = 0.5 * stars.star(v).iter().map(|&t| radii[t as usize]).fold(f64::INFINITY, f64::min);
+                        let step = ((t[0] - p[0]).powi(2) + (t[1] - p[1]).powi(2)).sqrt();
+                        if step > cap { cap / step } else { 1.0 }
+                    })
+                    .collect()
+            }
+        };
+        stars_before = Some(stars);
         let mut labels = old.clone();
-        let mut scale = vec![1.0f64; free.len()];
         let place = |labels: &mut Labels, scale: &[f64]| {
             for (i, &v) in free.iter().enumerate() {
                 if let Some(t) = targets[i] {

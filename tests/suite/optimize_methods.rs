@@ -312,6 +312,41 @@ fn logging_every_kth_iteration_changes_only_the_rows() {
     }
 }
 
+/// `StepLimit::HalfInradius` (optimesh's safeguard): in one step of Lloyd and ODT no vertex
+/// moves further than half the smallest inradius of its triangles, some vertex is held back
+/// by it (the unlimited step moves further), and the result is a valid regular mesh.
+#[test]
+fn a_half_inradius_step_limit_caps_every_move() {
+    use hotmesh::optimize::cells::inradius;
+    use hotmesh::optimize::smooth::StepLimit;
+    let mesh = study_mesh(StudyMesh::RandomSquare, 400, 7).unwrap();
+    let cap: Vec<f64> = {
+        let mut cap = vec![f64::INFINITY; mesh.n_vertices()];
+        for (t, tri) in mesh.topology.triangles().iter().enumerate() {
+            for v in tri {
+                cap[v.index()] = cap[v.index()].min(0.5 * inradius(&mesh, t));
+            }
+        }
+        cap
+    };
+    let moves = |m: &LabeledMesh| -> Vec<f64> {
+        (0..m.n_vertices()).map(|v| (m.labels.points[v][0] - mesh.labels.points[v][0]).hypot(m.labels.points[v][1] - mesh.labels.points[v][1])).collect()
+    };
+    for method in [Method::Lloyd, Method::Odt] {
+        let mut o = small(method);
+        (o.smooth.iters, o.smooth.tol) = (1, 0.0);
+        let free = optimize(&mesh, &o, &mut |_| {}).unwrap();
+        o.smooth.step_limit = StepLimit::HalfInradius;
+        let limited = optimize(&mesh, &o, &mut |_| {}).unwrap();
+        let (free_moves, limited_moves) = (moves(&free.mesh), moves(&limited.mesh));
+        for v in 0..mesh.n_vertices() {
+            assert!(limited_moves[v] <= cap[v] * (1.0 + 1e-12), "{method:?}: vertex {v} moved {:e} > cap {:e}", limited_moves[v], cap[v]);
+        }
+        assert!((0..mesh.n_vertices()).any(|v| free_moves[v] > cap[v] * 1.01), "{method:?}: no step reached the cap, so it went untested");
+        assert!(constrained_regular(&limited.mesh), "{method:?}");
+    }
+}
+
 /// An observer can stop a smoother at an iteration that makes no row (`log_every` above 1:
 /// the Python package's Ctrl-C without a callback). That iteration is then logged after all,
 /// as the run's last row, and the run says it was interrupted.

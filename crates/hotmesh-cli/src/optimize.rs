@@ -69,6 +69,11 @@ pub struct OptimizeArgs {
     /// out save their two energy passes and angle scan (about 40% of a smoother's step).
     #[arg(long, default_value_t = 1, value_name = "N", value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..))]
     pub log_every: usize,
+    /// Lloyd/ODT/Laplacian (and nsh's warm starts): how far one step may move a vertex: none
+    /// (the whole way to its target), or half-inradius (at most half the smallest inradius of
+    /// its triangles, optimesh's safeguard: runs comparable step for step with optimesh's).
+    #[arg(long, value_enum, default_value = "none")]
+    pub step_limit: hotmesh::optimize::smooth::StepLimit,
     /// The spacing every method keeps (Lloyd, ODT, hot, nsh, and the warm starts): input (the
     /// input's own local spacing, smoothed; a graded mesh stays graded), uniform (the classical
     /// methods), a FILE with one spacing per input vertex (one number a line, in vertex order),
@@ -232,6 +237,7 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
     o.iters = a.iters;
     o.smooth.iters = a.smooth_iters;
     o.smooth.log_every = a.log_every;
+    o.smooth.step_limit = a.step_limit;
     o.nsh_start = a.nsh_start;
     o.smooth.sizing = sizing_of(&a.sizing, &loaded.mesh)?;
     if let Some(w) = a.weights {

@@ -55,19 +55,26 @@ def main(sizes, reps=3):
         t_p, (cv, _) = best(mp)
         s0 = m.stars()[0]
         rows.append((n, "Hodge stars", t_h, t_p, f"max |⋆0 − control volume| {np.max(np.abs(np.sort(s0) - np.sort(cv))):.1e}"))
-        # optimesh's smoothers are the classical, unweighted ones: hotmesh's with uniform sizing
-        # run the same algorithm (the like-for-like row); its default keeps the input's spacing.
+        # optimesh's smoothers are the classical, unweighted ones, each step capped at half the
+        # smallest inradius of the vertex's triangles: hotmesh's with uniform sizing and
+        # step_limit="half-inradius" run the same algorithm (the like-for-like row); without the
+        # cap each step goes the whole way; the default sizing keeps the input's spacing.
         # Without a callback hotmesh keeps no per-step rows and measures only the last step, as
         # optimesh measures none; "rows every step" passes a callback, so every step is
         # measured (two bounded energy passes and the angle scan) as the CLI's log is.
+        variants = [
+            ("uniform, step limit half-inradius (like for like)", dict(sizing="uniform", step_limit="half-inradius")),
+            ("uniform", dict(sizing="uniform")),
+            ("uniform, rows every step", dict(sizing="uniform", callback=lambda row: None)),
+            ("input", dict(sizing="input")),
+        ]
         for name, ours, theirs, steps in [("Lloyd", "lloyd", "lloyd", 20), ("ODT", "odt", "odt-fixed-point", 20)]:
             t_p, (Xp, Cp) = best(lambda: optimesh.optimize_points_cells(X.copy(), C.copy(), theirs, 0.0, steps), reps=reps)
             qp = quality(Xp, Cp)
-            for sizing, callback in [("uniform", None), ("uniform", lambda row: None), ("input", None)]:
-                t_h, (out, _) = best(lambda: m.optimize(method=ours, iters=steps, sizing=sizing, callback=callback), reps=reps)
+            for label, options in variants:
+                t_h, (out, _) = best(lambda: m.optimize(method=ours, iters=steps, **options), reps=reps)
                 qh = quality(out.points, out.triangles)
-                logged = ", rows every step" if callback else ""
-                rows.append((n, f"{name}, {steps} steps, sizing {sizing}{logged}", t_h, t_p, f"min angle {qh[0]:.2f}° vs {qp[0]:.2f}°, 1% angle {qh[1]:.2f}° vs {qp[1]:.2f}°, ★1-HOT {qh[2]:.6e} vs {qp[2]:.6e}"))
+                rows.append((n, f"{name}, {steps} steps, sizing {label}", t_h, t_p, f"min angle {qh[0]:.2f}° vs {qp[0]:.2f}°, 1% angle {qh[1]:.2f}° vs {qp[1]:.2f}°, ★1-HOT {qh[2]:.6e} vs {qp[2]:.6e}"))
         # The Python call overhead: the same energy and gradient calls timed inside Rust.
         from hotmesh import _hotmesh
 

@@ -365,10 +365,12 @@ impl Mesh {
     /// unweighted methods, as optimesh runs them), or one positive spacing per vertex (float64
     /// array). `log_every` (the smoothers and nsh's warm starts): the callback sees every
     /// `log_every`-th iteration's row and the last one (default 1; without a callback no row
-    /// is kept, so only the last is measured). The mesh does not depend on it. Returns
+    /// is kept, so only the last is measured). The mesh does not depend on it. `step_limit`:
+    /// "none" (each step the whole way to the target) or "half-inradius" (at most half the
+    /// smallest inradius of the vertex's triangles, optimesh's safeguard). Returns
     /// `(mesh, summary)`, the summary a dict with `initial_energy`, `final_energy`, `reason`,
     /// `iterations`, `start`, `wall_s`.
-    #[pyo3(signature = (method="nsh", iters=200, star=1, family="formula", boundary=None, normalize=None, weights=None, callback=None, smooth_iters=None, sizing=None, log_every=None))]
+    #[pyo3(signature = (method="nsh", iters=200, star=1, family="formula", boundary=None, normalize=None, weights=None, callback=None, smooth_iters=None, sizing=None, log_every=None, step_limit="none"))]
     #[allow(clippy::too_many_arguments)]
     fn optimize<'py>(
         &self,
@@ -384,6 +386,7 @@ impl Mesh {
         smooth_iters: Option<usize>,
         sizing: Option<Bound<'py, PyAny>>,
         log_every: Option<usize>,
+        step_limit: &str,
     ) -> PyResult<(Mesh, Bound<'py, PyAny>)> {
         let spec = spec_of(star, family, boundary, normalize)?;
         let sizing = match sizing {
@@ -405,6 +408,7 @@ impl Mesh {
             o.smooth.iters = k;
         }
         o.smooth.sizing = sizing;
+        o.smooth.step_limit = parse("step limit", step_limit)?;
         if let Some(w) = weights {
             o.optimize_weights = w;
         }

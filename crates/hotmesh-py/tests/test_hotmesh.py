@@ -164,6 +164,16 @@ def test_log_every_changes_only_the_rows_the_callback_sees():
         m.optimize(method="lloyd", iters=2, log_every=0)
 
 
+def test_a_step_limit_holds_the_smoother_back():
+    m = hotmesh.generate("square", 300, seed=8, jitter=0.3)
+    free, _ = m.optimize(method="lloyd", iters=1, sizing="uniform")
+    held, _ = m.optimize(method="lloyd", iters=1, sizing="uniform", step_limit="half-inradius")
+    step = lambda out: np.linalg.norm(out.points - m.points, axis=1)  # noqa: E731
+    assert step(held).max() < step(free).max() and np.all(step(held) <= step(free) * (1 + 1e-12))
+    with pytest.raises(ValueError, match="unknown step limit"):
+        m.optimize(method="lloyd", iters=1, step_limit="tiny")
+
+
 def test_a_callback_exception_stops_the_run_and_propagates():
     m = hotmesh.generate("square", 300, seed=8, jitter=0.3)
     seen = []
