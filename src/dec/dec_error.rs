@@ -26,22 +26,22 @@
 //! f64 stars), plus the pointwise terms of the problem's data: `−⋆0_v φ'(e_v) ∇u(x_v) +
 //! λ_v ⋆0_v ∇f(x_v)` at an interior vertex and `Σ_{e=(i,v)} ⋆1_e λ_i ∇u(x_v)` at a boundary
 //! vertex (its Dirichlet value moves with it). `∇u` and `∇f` come from the problem's one
-//! generic definition ([`Manufactured::u_at`]) in dual numbers.
+//! generic definition ([`Solution::u_at`]) in dual numbers.
 //!
 //! Per-triangle derivatives are computed in parallel and summed into the vertices in triangle
 //! order: the same bits on any thread count.
 //!
 //! ```
-//! use hotmesh::dec::{dec_error, dec_error_gradient, DecErrorGoal, ErrorNorm, Manufactured};
+//! use hotmesh::dec::{dec_error, dec_error_gradient, DecErrorGoal, ErrorNorm, Manufactured, Problem};
 //! let mesh = hotmesh::dec::unit_square_mesh(8, 0.2, 1);
-//! let goal = DecErrorGoal { problem: Manufactured::SinSin, norm: ErrorNorm::L2 };
+//! let goal = DecErrorGoal { problem: Problem::Builtin(Manufactured::SinSin), norm: ErrorNorm::L2 };
 //! let j = dec_error(&mesh, &goal)?;
 //! let g = dec_error_gradient(&mesh, &goal, Some(&mesh.topology.boundary_vertex_mask()))?;
 //! assert_eq!(g.value, j); // the same J, with its adjoint gradient
 //! # Ok::<(), hotmesh::dec::DecError>(())
 //! ```
 
-use super::norms::{field_derivatives, field_l2_squared, Manufactured};
+use super::norms::{field_derivatives, field_l2_squared, Problem, Solution};
 use super::poisson::{dirichlet_system, RESIDUAL_TOL};
 use super::solver::BackendError;
 use super::stars::{finite_hodge_stars, triangle_stars};
@@ -112,10 +112,11 @@ impl std::str::FromStr for ErrorNorm {
 }
 
 /// The DEC error of one problem in one norm: what `dec-error` minimizes.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct DecErrorGoal {
-    /// The problem with a known solution.
-    pub problem: Manufactured,
+    /// The problem with a known solution: a built-in one or the user's expression for `u`
+    /// (`optimize --method dec-error --exact EXPR`).
+    pub problem: Problem,
     /// The norm of its error.
     pub norm: ErrorNorm,
 }
@@ -171,7 +172,7 @@ fn solved(
         errors.push(e);
     }
     if goal.norm == ErrorNorm::Field {
-        value = field_l2_squared(mesh, &u_full, goal.problem);
+        value = field_l2_squared(mesh, &u_full, &goal.problem);
     }
     Ok((Solved { u_full, errors, value, residual }, sys, stars, factor))
 }
@@ -199,7 +200,7 @@ pub fn dec_error_gradient(mesh: &LabeledMesh, goal: &DecErrorGoal, fixed: Option
     let points = &mesh.labels.points;
     // The field norm's explicit derivatives, per triangle: by the nodal values and by the
     // positions (the quadrature points and the area move with the vertices).
-    let field = (goal.norm == ErrorNorm::Field).then(|| field_derivatives(mesh, &s.u_full, goal.problem, &mesh.topology.boundary_vertex_mask()));
+    let field = (goal.norm == ErrorNorm::Field).then(|| field_derivatives(mesh, &s.u_full, &goal.problem, &mesh.topology.boundary_vertex_mask()));
     // The adjoint: A λ = ∂J/∂u_I (⋆0 φ'(e) for the nodal norms).
     let rhs: Vec<f64> = match &field {
         None => sys.interior.iter().zip(&s.errors).map(|(&v, &e)| stars.star0[v] * goal.norm.phi(e).1).collect(),

@@ -258,6 +258,14 @@ pub enum Problem {
     Expr(super::expr::Expr),
 }
 
+/// A built-in problem by its name (`"sin-sin"`), an expression as `"u = EXPR"`: the strings
+/// the CLI prints, so a JSON report says which problem it measured.
+impl Serialize for Problem {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.serialize_str(&self.describe())
+    }
+}
+
 impl Solution for Problem {
     fn u_at<D: Elementary>(&self, x: D, y: D) -> D {
         match self {

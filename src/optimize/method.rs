@@ -122,6 +122,9 @@ pub struct MethodOptions {
     pub goal: Goal,
     /// How `hot`, `nsh` and `dec-error` choose each step's direction (L-BFGS by default).
     pub direction: Direction,
+    /// `nsh` and `dec-error`: the descent's quality floor in degrees
+    /// ([`HotLoopOptions::angle_floor_deg`]); the other methods refuse one.
+    pub angle_floor_deg: Option<f64>,
 }
 
 impl MethodOptions {
@@ -141,6 +144,7 @@ impl MethodOptions {
             keep_connectivity: false,
             goal: Goal::Energy,
             direction: HotLoopOptions::new(spec).direction,
+            angle_floor_deg: None,
         }
     }
 
@@ -161,10 +165,12 @@ impl MethodOptions {
             Method::Nsh => {
                 o.objective = Objective::Regular;
                 o.moves = Some(self.moves);
+                o.angle_floor_deg = self.angle_floor_deg;
             }
             Method::DecError => {
                 o.objective = Objective::Regular;
-                o.goal = self.goal;
+                o.goal = self.goal.clone();
+                o.angle_floor_deg = self.angle_floor_deg;
             }
             _ => {}
         }
@@ -358,6 +364,12 @@ pub fn optimize_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut super
             wall_s: t0.elapsed().as_secs_f64(),
         })
     };
+    if o.angle_floor_deg.is_some() && !matches!(o.method, Method::Nsh | Method::DecError) {
+        return Err(OptimizeError::Options(format!(
+            "an angle floor applies to nsh and dec-error (their descents evaluate every trial mesh), not to {}",
+            o.method.name()
+        )));
+    }
     match o.method {
         Method::Lloyd | Method::Odt | Method::Laplacian => {
             let kind = o.method.smoother().expect("a smoother method");
@@ -430,10 +442,28 @@ pub fn optimize_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut super
             // The lowest positive objective; ties go to the earlier (input first). A negative
             // ★-HOT comes from signed boundary terms of near-flat triangles, not from a better
             // mesh, so such a start is never chosen over the input.
-            let ok = |e: f64| e > 0.0;
-            let best = (0..starts.len()).fold(0, |b, i| {
+            //
+            // With an angle floor, only the starts whose smallest angle is certainly at least
+            // `min(floor, the input's)` are candidates (the input always is; a start asked
+            // for by name is used if it is the only one): so the result's smallest angle is
+            // at least `min(floor, the input's)`.
+            let eligible: Vec<bool> = match o.angle_floor_deg {
+                None => vec![true; starts.len()],
+                Some(floor) => {
+                    let lower = |m: &LabeledMesh| {
+                        let a = super::log::angles(m);
+                        if a.inverted == 0 { a.min_deg - a.min_bound } else { f64::NEG_INFINITY }
+                    };
+                    let need = floor.min(lower(mesh));
+                    let fits: Vec<bool> = starts.iter().map(|(_, m)| lower(m) >= need).collect();
+                    if fits.contains(&true) { fits } else { vec![true; starts.len()] }
+                }
+            };
+            let ok = |i: usize| eligible[i] && start_energies[i].1 > 0.0;
+            let first = (0..starts.len()).find(|&i| eligible[i]).unwrap_or(0);
+            let best = (0..starts.len()).fold(first, |b, i| {
                 let (ei, eb) = (start_energies[i].1, start_energies[b].1);
-                if ok(ei) && (!ok(eb) || ei < eb) { i } else { b }
+                if ok(i) && (!ok(b) || ei < eb) { i } else { b }
             });
             let (name, start) = starts.swap_remove(best);
             let r = hot_loop_until(&start, &loop_options, &mut *observe)?;

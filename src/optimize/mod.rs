@@ -167,6 +167,13 @@ pub struct HotLoopOptions {
     pub allow_inversion: bool,
     /// Whether a free interior vertex may leave the initial convex hull.
     pub confine_to_hull: bool,
+    /// A quality floor in degrees (E_RT objective only): a trial point whose smallest angle is
+    /// not certainly at least the floor (the angle's lower bound, [`log::angles`]) is undefined
+    /// to the line search, and connectivity moves that would break it are not taken. A start
+    /// below the floor keeps its own smallest angle as the floor, so the run never makes the
+    /// worst triangle worse than its start or the floor. `None`: no floor (the DEC-error
+    /// objective then accepts slivers where they lower the error).
+    pub angle_floor_deg: Option<f64>,
     /// What the line search evaluates: the extrapolation on M' (\[H\]) or E_RT (\[N\]).
     pub objective: Objective,
     /// How M'' is made from moved labels.
@@ -181,7 +188,7 @@ pub struct HotLoopOptions {
 }
 
 /// The function the loop minimizes.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Goal {
     /// The energy of [`HotLoopOptions::spec`].
@@ -225,6 +232,7 @@ impl HotLoopOptions {
             max_displacement: 1.0,
             allow_inversion: true,
             confine_to_hull: true,
+            angle_floor_deg: None,
             objective: Objective::Extrapolated,
             retriangulator: Retriangulator::ConvexHull,
             moves: None,
@@ -511,6 +519,8 @@ struct Ctx<'a> {
     confined: Vec<bool>,
     hull: Vec<[f64; 2]>,
     ell: f64,
+    /// [`HotLoopOptions::angle_floor_deg`], lowered to the start's smallest angle.
+    angle_floor: Option<f64>,
 }
 
 impl Ctx<'_> {
@@ -534,7 +544,7 @@ impl Ctx<'_> {
             Block::Positions => Some(self.fixed.as_slice()),
             Block::Weights => self.weight_fixed.as_deref(),
         };
-        let (value, grad_x, grad_w) = match self.opts.goal {
+        let (value, grad_x, grad_w) = match &self.opts.goal {
             Goal::Energy => {
                 let g: Gradient = match &self.opts.sizing {
                     None => gradient(mesh, &self.opts.spec, GradientMethod::Analytic, Self::wrt(block), mask)?,
@@ -653,6 +663,14 @@ impl Ctx<'_> {
             Block::Weights => self.ell * self.ell,
         }
     }
+    /// No triangle of `mesh` is inverted, and its smallest angle is certainly at or above
+    /// the floor (true without a floor).
+    fn meets_angle_floor(&self, mesh: &LabeledMesh) -> bool {
+        self.angle_floor.is_none_or(|floor| {
+            let a = log::angles(mesh);
+            a.inverted == 0 && a.min_deg - a.min_bound >= floor
+        })
+    }
     /// Is the trial mesh admissible (else its energy is +∞)?
     fn admissible(&self, mesh: &LabeledMesh, block: Block) -> bool {
         if block == Block::Positions && self.opts.confine_to_hull {
@@ -701,6 +719,9 @@ impl Ctx<'_> {
             }
             Objective::Regular => {
                 let (m, info) = self.opts.retriangulator.apply(mesh, &moved.labels).ok()?;
+                if !self.meets_angle_floor(&m) {
+                    return None;
+                }
                 (m, Some(info))
             }
         };
@@ -922,6 +943,16 @@ pub fn hot_loop_until(mesh: &LabeledMesh, opts: &HotLoopOptions, observe: &mut O
     if opts.objective == Objective::Regular && !opts.retriangulate {
         return Err(OptimizeError::Options("the E_RT objective re-triangulates every trial point; it cannot keep the connectivity".into()));
     }
+    if let Some(floor) = opts.angle_floor_deg {
+        if opts.objective != Objective::Regular {
+            // With the extrapolated objective the accepted mesh is re-triangulated after the
+            // search, which the floor would not see.
+            return Err(OptimizeError::Options("an angle floor needs the E_RT objective (nsh, dec-error)".into()));
+        }
+        if !(floor > 0.0 && floor < 60.0) {
+            return Err(OptimizeError::Options(format!("the angle floor must lie strictly between 0 and 60 degrees, got {floor}")));
+        }
+    }
     let (mut current, initial_repair) = if opts.retriangulate {
         match opts.retriangulator {
             Retriangulator::ConvexHull => {
@@ -937,6 +968,10 @@ pub fn hot_loop_until(mesh: &LabeledMesh, opts: &HotLoopOptions, observe: &mut O
     let n = mesh.n_vertices();
     let hull = convex_hull(&current.labels.points);
     let confined = (0..n).map(|v| !fixed[v] && strictly_inside(&hull, current.labels.points[v])).collect();
+    let angle_floor = opts.angle_floor_deg.map(|floor| {
+        let a = log::angles(&current);
+        floor.min(a.min_deg - a.min_bound)
+    });
     let ctx = Ctx {
         opts,
         weight_fixed: opts.fix_boundary_weights.then(|| fixed.clone()),
@@ -944,6 +979,7 @@ pub fn hot_loop_until(mesh: &LabeledMesh, opts: &HotLoopOptions, observe: &mut O
         confined,
         hull,
         ell: mean_edge_length(&current),
+        angle_floor,
     };
     let memory = match opts.direction {
         Direction::Lbfgs { memory } => memory,
@@ -969,7 +1005,11 @@ pub fn hot_loop_until(mesh: &LabeledMesh, opts: &HotLoopOptions, observe: &mut O
         let mut energy_end = steps[steps.len() - 1].energy_after;
         let move_report = match &opts.moves {
             Some(mo) => {
-                let (next, rep) = moves::apply_moves(&current, &ctx.fixed, &opts.spec, opts.retriangulator, mo)?;
+                let (next, mut rep) = moves::apply_moves(&current, &ctx.fixed, &opts.spec, opts.retriangulator, mo)?;
+                if rep.accepted() > 0 && !ctx.meets_angle_floor(&next) {
+                    // The moves together break the floor: none is taken.
+                    rep.reject_all();
+                }
                 if rep.accepted() > 0 {
                     current = next;
                     energy_end = rep.energy_after;

@@ -114,6 +114,14 @@ impl MoveReport {
     pub fn accepted(&self) -> usize {
         self.collapses + self.removals
     }
+
+    /// Takes back every move (a quality floor the moves together would break,
+    /// [`super::HotLoopOptions::angle_floor_deg`]): the attempts stay in the log, none accepted.
+    pub fn reject_all(&mut self) {
+        (self.collapses, self.removals, self.insertions) = (0, 0, 0);
+        self.energy_after = self.energy_before;
+        self.attempts.iter_mut().for_each(|a| a.accepted = false);
+    }
 }
 
 fn candidates(mesh: &LabeledMesh, fixed: &[bool], o: &MoveOptions) -> Vec<(f64, usize, Why)> {

@@ -2,11 +2,12 @@
 //! the whole pipeline (stars, dense assembly, Gaussian elimination, the error sum) run in
 //! forward dual numbers along a direction, on small meshes, for positions (boundary vertices
 //! included: their Dirichlet data moves with them) and weights; and against central
-//! differences on a 2k-vertex mesh.
+//! differences on a 2k-vertex mesh. The problems include a user's expression
+//! (`optimize --exact`), whose `∇u` and `∇f` come from the expression's own dual numbers.
 
 use hotmesh::dec::{
     dec_error, dec_error_gradient, refined_domain, triangle_stars, unit_square_mesh, DecErrorGoal, Domain, ErrorNorm,
-    Manufactured,
+    Manufactured, Problem, Solution,
 };
 use hotmesh::mesh::LabeledMesh;
 use num_dual::{Dual64, DualNum};
@@ -137,12 +138,17 @@ fn adjoint_gradient_equals_the_dual_number_derivative_of_a_dense_solve() {
         ("jittered square", unit_square_mesh(5, 0.3, 3)),
         ("weighted square", with_weights(&unit_square_mesh(5, 0.3, 4), 0.02 * h * h, 9)),
     ];
-    let problems = [Manufactured::SinSin, Manufactured::Harmonic, Manufactured::Quadratic];
+    let problems = [
+        Problem::Builtin(Manufactured::SinSin),
+        Problem::Builtin(Manufactured::Harmonic),
+        Problem::Builtin(Manufactured::Quadratic),
+        Problem::Expr("exp(x)*cos(2*y) + x*y^2".parse().unwrap()),
+    ];
     for (name, mesh) in &meshes {
         let n = mesh.n_vertices();
-        for problem in problems {
+        for problem in &problems {
             for norm in [ErrorNorm::L2, ErrorNorm::Power(4), ErrorNorm::Field] {
-                let goal = DecErrorGoal { problem, norm };
+                let goal = DecErrorGoal { problem: problem.clone(), norm };
                 let g = dec_error_gradient(mesh, &goal, None).unwrap();
                 let scale = g.grad_x.iter().flatten().chain(&g.grad_w).fold(0.0f64, |a, b| a.max(b.abs()));
                 // Every component: the unit directions, positions then weights.
@@ -182,7 +188,7 @@ fn adjoint_gradient_agrees_with_central_differences_on_a_2k_mesh() {
     assert!(mesh.n_vertices() > 1500, "{}", mesh.n_vertices());
     for norm in [ErrorNorm::L2, ErrorNorm::Field] {
         let goal = DecErrorGoal {
-            problem: Manufactured::LShapeCorner,
+            problem: Problem::Builtin(Manufactured::LShapeCorner),
             norm,
         };
         let fixed = mesh.topology.boundary_vertex_mask();

@@ -418,3 +418,32 @@ fn newton_cg_with_a_sizing_field_descends() {
     let fixed = mesh.topology.boundary_vertex_mask();
     assert!((0..mesh.n_vertices()).filter(|&v| fixed[v]).all(|v| r.mesh.labels.points[v] == mesh.labels.points[v]));
 }
+
+/// `dec-error` with an angle floor (`optimize --min-angle`): without one, the DEC error
+/// accepts slivers; with a floor between the input's smallest angle and that run's, the descent
+/// still lowers the error and every angle of its result is certainly at or above the floor.
+/// Methods whose descent does not evaluate every trial mesh refuse a floor.
+#[test]
+fn dec_error_with_an_angle_floor_lowers_the_error_and_keeps_every_angle_above_the_floor() {
+    use hotmesh::dec::{dec_error, unit_square_mesh, DecErrorGoal, ErrorNorm, Manufactured, Problem};
+    use hotmesh::optimize::{log::angles, Goal, OptimizeError};
+    let mesh = unit_square_mesh(12, 0.25, 2);
+    let goal = DecErrorGoal { problem: Problem::Builtin(Manufactured::SinSin), norm: ErrorNorm::Field };
+    let mut o = small(Method::DecError);
+    o.iters = common::scaled(40) as usize;
+    o.goal = Goal::DecError(goal.clone());
+    o.nsh_start = NshStart::Input;
+    let free = optimize(&mesh, &o, &mut |_| {}).unwrap();
+    let (input_min, free_min) = (angles(&mesh).min_deg, angles(&free.mesh).min_deg);
+    assert!(free_min < input_min - 2.0, "the floor would not bind: input {input_min}°, free run {free_min}°");
+    let floor = 0.5 * (input_min + free_min);
+    o.angle_floor_deg = Some(floor);
+    let floored = optimize(&mesh, &o, &mut |_| {}).unwrap();
+    let a = angles(&floored.mesh);
+    assert!(a.inverted == 0 && a.min_deg - a.min_bound >= floor, "{}° ±{} below the floor {floor}°", a.min_deg, a.min_bound);
+    let (j0, j) = (dec_error(&mesh, &goal).unwrap(), dec_error(&floored.mesh, &goal).unwrap());
+    assert!(j < 0.9 * j0, "J {j0:e} -> {j:e}");
+    let mut hot = small(Method::Hot);
+    hot.angle_floor_deg = Some(20.0);
+    assert!(matches!(optimize(&mesh, &hot, &mut |_| {}), Err(OptimizeError::Options(m)) if m.contains("nsh and dec-error")));
+}

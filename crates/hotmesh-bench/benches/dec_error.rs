@@ -12,7 +12,7 @@
 //! line with the ratios of the same run (best of 5).
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use hotmesh::dec::{dec_error, dec_error_gradient, manufactured_error, refined_domain, DecErrorGoal, Domain, ErrorNorm, Manufactured};
+use hotmesh::dec::{dec_error, dec_error_gradient, manufactured_error, refined_domain, DecErrorGoal, Domain, ErrorNorm, Manufactured, Problem};
 use std::time::Duration;
 
 #[path = "support/best_of.rs"]
@@ -21,14 +21,14 @@ use best_of::best_of;
 
 fn bench(c: &mut Criterion) {
     let max: usize = std::env::var("HOTMESH_DEC_ERROR_BENCH_MAX").ok().and_then(|s| s.parse().ok()).unwrap_or(100_000);
-    let goal = DecErrorGoal { problem: Manufactured::SinSin, norm: ErrorNorm::Field };
+    let goal = DecErrorGoal { problem: Problem::Builtin(Manufactured::SinSin), norm: ErrorNorm::Field };
     let mut g = c.benchmark_group("dec_error");
     g.sample_size(10).measurement_time(Duration::from_secs(10));
     for n in [10_000usize, 100_000].into_iter().filter(|&n| n <= max) {
         let m = refined_domain(Domain::Square, n, 1);
         let fixed = m.topology.boundary_vertex_mask();
         let solve = || {
-            manufactured_error(&m, goal.problem).unwrap();
+            manufactured_error(&m, &goal.problem).unwrap();
         };
         let value = || {
             dec_error(&m, &goal).unwrap();

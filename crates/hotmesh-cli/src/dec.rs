@@ -88,16 +88,22 @@ fn default_problem(d: Domain) -> Manufactured {
     }
 }
 
+/// The problem `--exact EXPR` or `--problem NAME` names (`--exact` first; clap makes them
+/// exclusive): what `poisson` solves and `optimize` measures or minimizes.
+pub fn problem_arg(exact: Option<&str>, builtin: Option<Manufactured>) -> Result<Option<Problem>> {
+    Ok(match exact {
+        Some(e) => Some(Problem::Expr(e.parse::<Expr>().map_err(anyhow::Error::msg).context("--exact")?)),
+        None => builtin.map(Problem::Builtin),
+    })
+}
+
 pub fn cmd_poisson(session: &Session, a: &PoissonArgs) -> Result<()> {
     let path = &a.mesh;
     // The stages before the solver's own: loading, the stars, the assembly.
     let mut stages = Vec::new();
     let loaded = Stage::timed(&mut stages, "load", || session.load_mesh(path))?;
     let m = &loaded.mesh;
-    let problem = match &a.exact {
-        Some(e) => Problem::Expr(e.parse::<Expr>().map_err(anyhow::Error::msg).context("--exact")?),
-        None => Problem::Builtin(a.problem),
-    };
+    let problem = problem_arg(a.exact.as_deref(), Some(a.problem))?.expect("--problem has a default");
     problem.check_fits(m).with_context(|| format!("{}: {}", path.display(), if a.exact.is_some() { "--exact" } else { "--problem" }))?;
     let stars = Stage::timed(&mut stages, "Hodge stars", || finite_hodge_stars(m)).with_context(|| format!("{}: Hodge stars", path.display()))?;
     // f and g at the vertices: libm's values, with rigorous bounds on the exact ones.

@@ -8,7 +8,7 @@ use hotmesh::study::optimize_compare::{run_compare, CompareOptions};
 use hotmesh::optimize::log::to_csv;
 use hotmesh::plot::energy_history;
 use hotmesh::optimize::study_meshes::StudyMesh;
-use hotmesh::dec::{DecErrorGoal, ErrorNorm, Manufactured};
+use hotmesh::dec::{DecErrorGoal, ErrorNorm, Manufactured, Solution};
 use hotmesh::optimize::sizing::Sizing;
 use hotmesh::optimize::{optimize, Goal, IterRow, Method, MethodOptions, NshStart};
 use anyhow::{bail, Context, Result};
@@ -96,6 +96,11 @@ pub struct OptimizeArgs {
     /// method: the problem whose error is reported before and after).
     #[arg(long, value_enum)]
     pub problem: Option<Manufactured>,
+    /// Your own exact solution u(x, y) instead of --problem (the language of poisson --exact,
+    /// e.g. "exp(x)*sin(y)"): dec-error minimizes its DEC error, every method reports it
+    /// before and after. f = −Δu and the gradients of u and f come from dual numbers.
+    #[arg(long, value_name = "EXPR", conflicts_with = "problem")]
+    pub exact: Option<String>,
     /// dec-error: the norm of the error minimized: l2-field (∫ (Π u_h − u)² over the domain,
     /// Π u_h the piecewise-linear interpolant: interpolation error included), l2 (the
     /// ⋆0-weighted nodal error) or pN (Σ ⋆0 |e|^N). The nodal norms have one value per vertex
@@ -116,6 +121,12 @@ pub struct OptimizeArgs {
     /// --direction newton-cg: the most Hessian-vector products per step.
     #[arg(long, default_value_t = 20, value_name = "K")]
     pub max_cg: usize,
+    /// nsh and dec-error: a quality floor. The descent never accepts a mesh whose smallest
+    /// angle is not certainly at least DEG degrees, and starts only from a candidate that meets
+    /// it: the result's smallest angle is at least the smaller of DEG and the input's. dec-error without a floor accepts slivers where they lower the
+    /// error; with one it answers "how good can a mesh of this quality be for the problem".
+    #[arg(long, value_name = "DEG")]
+    pub min_angle: Option<f64>,
     /// The per-iteration log as CSV.
     #[arg(long)]
     pub log: Option<PathBuf>,
@@ -245,14 +256,16 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
     }
     o.moves.allow_count_change = a.allow_count_change;
     o.keep_connectivity = a.keep_connectivity;
+    o.angle_floor_deg = a.min_angle;
     o.direction = match a.direction {
         DirectionArg::Lbfgs => o.direction,
         DirectionArg::NewtonCg => hotmesh::optimize::Direction::NewtonCg { max_cg: a.max_cg },
         DirectionArg::SteepestDescent => hotmesh::optimize::Direction::SteepestDescent,
     };
-    match (a.method, a.problem) {
-        (Method::DecError, None) => bail!("--method dec-error needs --problem: the problem whose DEC error is minimized"),
-        (Method::DecError, Some(problem)) => o.goal = Goal::DecError(DecErrorGoal { problem, norm: a.error_norm }),
+    let problem = super::dec::problem_arg(a.exact.as_deref(), a.problem)?;
+    match (a.method, &problem) {
+        (Method::DecError, None) => bail!("--method dec-error needs --problem or --exact: the problem whose DEC error is minimized"),
+        (Method::DecError, Some(problem)) => o.goal = Goal::DecError(DecErrorGoal { problem: problem.clone(), norm: a.error_norm }),
         _ => {}
     }
     let pb = bar((a.iters + 2 * a.smooth_iters) as u64, a.method.name());
@@ -286,7 +299,7 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
     let (hot0, hot1) = (evaluate(&loaded.mesh, &yard, Precision::Auto)?, evaluate(&r.mesh, &yard, Precision::Auto)?);
     let angles = hotmesh::optimize::log::angles(&r.mesh);
     // The problem's DEC error before and after (f64 solves whose residual is checked).
-    let dec_errors = match a.problem {
+    let dec_errors = match &problem {
         // Each with its rigorous bounds, or refused (exit 3) where the solve cannot be bounded.
         Some(problem) => Some((
             hotmesh::dec::certify::solve_vouched(&loaded.mesh, &problem).with_context(|| format!("{}: the DEC error of the input", a.mesh.display()))?,
@@ -312,7 +325,7 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
             "iterations": hotmesh::optimize::log::iterations_run(&r.rows),
             "hidden": r.hidden,
             "dec_error": dec_errors.as_ref().map(|(i, f)| json!({
-                "problem": a.problem,
+                "problem": problem,
                 "initial": i.norms, "final": f.norms,
                 "initial_bounds": i.bounds, "final_bounds": f.bounds,
             })),
@@ -350,7 +363,7 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
         if r.reason == Some(hotmesh::optimize::StopReason::MaxIterations) {
             eprintln!("note: stopped at the iteration cap, not converged (raise --iters / --smooth-iters)");
         }
-        if let (Some((i, f)), Some(problem)) = (&dec_errors, a.problem) {
+        if let (Some((i, f)), Some(problem)) = (&dec_errors, &problem) {
             use super::output::vouched;
             let l2 = |v: &hotmesh::dec::certify::VouchedSolve| match v.norms.l2.filter(|_| v.bounds.l2.is_finite()) {
                 Some(x) => vouched(x, v.bounds.l2),
@@ -358,7 +371,7 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
             };
             println!(
                 "DEC error of {}: L2 {} -> {}, max {} -> {}, field L2 {} -> {} (rigorous bounds on the f64 solves)",
-                serde_json::to_value(problem)?.as_str().unwrap_or("?"),
+                problem.describe(),
                 l2(i),
                 l2(f),
                 vouched(i.norms.max, i.bounds.max),

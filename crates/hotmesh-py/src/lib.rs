@@ -367,10 +367,12 @@ impl Mesh {
     /// `log_every`-th iteration's row and the last one (default 1; without a callback no row
     /// is kept, so only the last is measured). The mesh does not depend on it. `step_limit`:
     /// "none" (each step the whole way to the target) or "half-inradius" (at most half the
-    /// smallest inradius of the vertex's triangles, optimesh's safeguard). Returns
+    /// smallest inradius of the vertex's triangles, optimesh's safeguard). `min_angle` (nsh):
+    /// a quality floor in degrees: the result's smallest angle is at least the smaller of
+    /// `min_angle` and the input's. Returns
     /// `(mesh, summary)`, the summary a dict with `initial_energy`, `final_energy`, `reason`,
     /// `iterations`, `start`, `wall_s`.
-    #[pyo3(signature = (method="nsh", iters=200, star=1, family="formula", boundary=None, normalize=None, weights=None, callback=None, smooth_iters=None, sizing=None, log_every=None, step_limit="none"))]
+    #[pyo3(signature = (method="nsh", iters=200, star=1, family="formula", boundary=None, normalize=None, weights=None, callback=None, smooth_iters=None, sizing=None, log_every=None, step_limit="none", min_angle=None))]
     #[allow(clippy::too_many_arguments)]
     fn optimize<'py>(
         &self,
@@ -387,6 +389,7 @@ impl Mesh {
         sizing: Option<Bound<'py, PyAny>>,
         log_every: Option<usize>,
         step_limit: &str,
+        min_angle: Option<f64>,
     ) -> PyResult<(Mesh, Bound<'py, PyAny>)> {
         let spec = spec_of(star, family, boundary, normalize)?;
         let sizing = match sizing {
@@ -409,6 +412,7 @@ impl Mesh {
         }
         o.smooth.sizing = sizing;
         o.smooth.step_limit = parse("step limit", step_limit)?;
+        o.angle_floor_deg = min_angle;
         if let Some(w) = weights {
             o.optimize_weights = w;
         }

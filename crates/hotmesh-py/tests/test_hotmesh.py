@@ -308,3 +308,25 @@ def test_poisson_recovers_a_linear_solution_exactly_up_to_rounding():
     assert np.max(np.abs(u - exact)) <= info["bound"] + 4e-16 * np.max(np.abs(exact))
     with pytest.raises(ValueError, match="one value per vertex"):
         m.poisson(np.zeros(3), exact)
+
+
+def _smallest_angle_deg(m):
+    p = m.points[m.triangles]
+    smallest = 180.0
+    for k in range(3):
+        a, b, c = p[:, k], p[:, (k + 1) % 3], p[:, (k + 2) % 3]
+        u, v = b - a, c - a
+        cos = (u * v).sum(1) / np.linalg.norm(u, axis=1) / np.linalg.norm(v, axis=1)
+        smallest = min(smallest, np.degrees(np.arccos(np.clip(cos, -1, 1))).min())
+    return smallest
+
+
+def test_optimize_min_angle_is_a_floor_nsh_never_goes_below():
+    m = hotmesh.generate("disk", 150, seed=5)
+    # The result's smallest angle is at least min(floor, the input's): here the input's.
+    floor = _smallest_angle_deg(m)
+    out, _ = m.optimize(method="nsh", iters=10, smooth_iters=20, min_angle=floor)
+    # numpy's angles are not the library's rigorous ones: a rounding's worth of slack.
+    assert _smallest_angle_deg(out) >= floor - 1e-9
+    with pytest.raises(ValueError, match="nsh and dec-error"):
+        m.optimize(method="hot", iters=2, min_angle=20.0)

@@ -118,7 +118,34 @@ fn dec_error_method_lowers_the_error_it_minimizes() {
     // The descent starts from the candidate with the lowest error and only goes down.
     let starts: Vec<f64> = v["start_energies"].as_array().unwrap().iter().map(|p| p[1].as_f64().unwrap()).collect();
     assert!(after * after <= starts.iter().cloned().fold(f64::INFINITY, f64::min) * (1.0 + 1e-12));
-    fails_with(&["optimize", m, "-o", o, "--method", "dec-error"], "needs --problem");
+    fails_with(&["optimize", m, "-o", o, "--method", "dec-error"], "needs --problem or --exact");
+}
+
+/// `optimize --method dec-error --exact EXPR`: the user's own solution is minimized like a
+/// built-in one. The error it starts from is `poisson --exact`'s on the same mesh; the run
+/// lowers it, and the JSON names the expression. An expression whose −Δu is not finite at a
+/// vertex (the corner function at the L's corner) is refused with the vertex.
+#[test]
+fn dec_error_method_minimizes_a_users_exact_solution() {
+    let dir = tempfile::tempdir().unwrap();
+    let (mesh, out) = (dir.path().join("l.json"), dir.path().join("out.json"));
+    ok(&["generate", "lshape", "--vertices", "300", "--seed", "2", "-o", mesh.to_str().unwrap()]);
+    let (m, o) = (mesh.to_str().unwrap(), out.to_str().unwrap());
+    let expr = "exp(x) * cos(3*y) + x*y^2";
+    let v: Value = serde_json::from_str(&ok(&[
+        "optimize", m, "-o", o, "--method", "dec-error", "--exact", expr, "--iters", "10", "--smooth-iters", "10", "--json",
+    ]))
+    .unwrap();
+    let e = &v["dec_error"];
+    assert_eq!(e["problem"], format!("u = {expr}"));
+    let (before, after) = (e["initial"]["l2_field"].as_f64().unwrap(), e["final"]["l2_field"].as_f64().unwrap());
+    let poisson: Value = serde_json::from_str(&ok(&["poisson", m, "--exact", expr, "--json"])).unwrap();
+    assert_eq!(before, poisson["l2_field"].as_f64().unwrap());
+    assert!(after < 0.9 * before, "L2 {before} -> {after}");
+    assert_eq!(v["inverted"], 0);
+    fails_with(&["optimize", m, "-o", o, "--method", "dec-error", "--exact", "sin(x"], "column 6");
+    let corner = ["optimize", m, "-o", o, "--method", "dec-error", "--exact", "r^(2/3) * sin(2*theta/3)"];
+    fails_with(&corner, "is not finite at its vertex (0, 0)");
 }
 
 /// `poisson` refuses, with exit 2 and the reason, a problem whose solution is not smooth on the
