@@ -95,6 +95,34 @@ def judge(run, path, problems):
     return info
 
 
+SMOOTHERS = ["lloyd", "odt", "hot", "optimesh lloyd", "optimesh cvt-full", "optimesh odt"]
+
+
+def goal_lines(rows):
+    """Issue 25's goals, per mesh, from the study's own rows."""
+    out = []
+    for name in dict.fromkeys(r["mesh"] for r in rows):
+        rs = {r["method"]: r for r in rows if r["mesh"] == name and "error" not in r}
+        base, nsh = rs.get("input"), rs.get("nsh")
+        if not (base and nsh):
+            continue
+        worse = [f"{k} on P{i + 1}" for i in (0, 1) for k in ("l2", "max", "field") if (nsh.get(f"{k}_{i}") or 0) > (base.get(f"{k}_{i}") or float("inf"))]
+        out.append(f"- {name}: the default (nsh) {'is worse than its input in ' + ', '.join(worse) if worse else 'is never worse than its input'}; "
+                   f"it closes {nsh.get('gap_closed', float('nan')):.2f} of the gap (goal 0.5).")
+        smooth = [(rs[m]["field_0"], m) for m in SMOOTHERS if m in rs and rs[m].get("field_0")]
+        peers = [(rs[m]["hot1"], m) for m in SMOOTHERS if m.startswith("optimesh") and m in rs and rs[m].get("hot1")]
+        cold = rs.get("nsh cold")
+        if cold and peers:
+            hot, who = min(peers)
+            out.append(f"  - ★1-HOT from a cold start: nsh cold {cold['hot1']:.4e} against the best peer ({who}) {hot:.4e}: "
+                       f"{'beats it' if cold['hot1'] < hot else 'does not beat it'}.")
+        for which in ("dec-error", "dec-error ≥20°"):
+            if which in rs and smooth and rs[which].get("field_0"):
+                best, who = min(smooth)
+                out.append(f"  - {which}: field L2 {rs[which]['field_0']:.3e}, {100 * (1 - rs[which]['field_0'] / best):.1f}% below the best smoother ({who}, {best:.3e}); goal 30%.")
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--vertices", type=int, default=2000)
@@ -129,6 +157,8 @@ def main():
             ("nsh-w", ["--weights", "true"]),
             ("lloyd uniform", ["--method", "lloyd", "--sizing", "uniform"]),
             ("dec-error", ["--method", "dec-error", "--problem", p0]),
+            # The quality-constrained limit: how good a mesh with no angle below 20° can be.
+            ("dec-error ≥20°", ["--method", "dec-error", "--problem", p0, "--min-angle", "20"]),
             ("dec-error nodal", ["--method", "dec-error", "--problem", p0, "--error-norm", "l2"]),
         ]
         results = []
@@ -150,11 +180,12 @@ def main():
             except Exception as err:  # noqa: BLE001 - a peer that cannot run is reported, not faked
                 results.append({"mesh": name, "method": label, "error": f"{type(err).__name__}: {err}"})
         base = next(r for r in results if r["method"] == "input")
-        limit = next((r for r in results if r["method"] == "dec-error" and r.get("field_0")), None)
-        for r in results:
-            r["problems"] = [p0, p1]
-            if limit and r.get("field_0") is not None and base["field_0"] != limit["field_0"]:
-                r["gap_closed"] = (base["field_0"] - r["field_0"]) / (base["field_0"] - limit["field_0"])
+        for key, which in [("gap_closed", "dec-error"), ("gap_closed_20", "dec-error ≥20°")]:
+            limit = next((r for r in results if r["method"] == which and r.get("field_0")), None)
+            for r in results:
+                r["problems"] = [p0, p1]
+                if limit and r.get("field_0") is not None and base["field_0"] != limit["field_0"]:
+                    r[key] = (base["field_0"] - r["field_0"]) / (base["field_0"] - limit["field_0"])
         rows += results
         print(f"{name}: done", file=sys.stderr)
     report = {"vertices": a.vertices, "seed": a.seed, "iters": a.iters, "peer_steps": a.peer_steps, "hotmesh": version, "rows": rows}
@@ -165,10 +196,10 @@ def main():
         "",
         "P1 is the problem dec-error is optimized for, P2 the second. L2 and max are nodal (⋆0-weighted); field L2 is the",
         "interpolated solution's error over the domain (what dec-error minimizes by default). Gap closed: the fraction of",
-        "the input-to-dec-error field-L2 gap on P1 that a method closes.",
+        "the input-to-dec-error field-L2 gap on P1 that a method closes (≥20°: to the limit with no angle below 20°).",
         "",
-        "| mesh | method | ★1-HOT | min angle | L2 (P1) | max (P1) | field L2 (P1) | L2 (P2) | max (P2) | field L2 (P2) | gap closed | time (s) |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| mesh | method | ★1-HOT | min angle | L2 (P1) | max (P1) | field L2 (P1) | L2 (P2) | max (P2) | field L2 (P2) | gap closed | gap ≥20° | time (s) |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         if "error" in r:
@@ -176,8 +207,10 @@ def main():
             continue
         lines.append(
             f"| {r['mesh']} ({r['problems'][0]}; {r['problems'][1]}) | {r['method']} | {fmt(r['hot1'])} | {r['min_angle_deg']:.1f}° | {fmt(r['l2_0'])} | {fmt(r['max_0'])} | "
-            f"{fmt(r['field_0'])} | {fmt(r['l2_1'])} | {fmt(r['max_1'])} | {fmt(r['field_1'])} | {fmt(r.get('gap_closed'), '{:.2f}')} | {r['time_s']:.1f} |"
+            f"{fmt(r['field_0'])} | {fmt(r['l2_1'])} | {fmt(r['max_1'])} | {fmt(r['field_1'])} | {fmt(r.get('gap_closed'), '{:.2f}')} | "
+            f"{fmt(r.get('gap_closed_20'), '{:.2f}')} | {r['time_s']:.1f} |"
         )
+    lines += ["", "## The goals, computed from the rows above", ""] + goal_lines(rows)
     (out / "report.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
     try:
@@ -193,9 +226,10 @@ def main():
             labels = [r["method"] for r in rs]
             ax.scatter(range(len(rs)), [r["field_0"] for r in rs], color="k", label=f"{rs[0]['problems'][0]} (optimized for)")
             ax.scatter(range(len(rs)), [r["field_1"] for r in rs], color="tab:blue", marker="x", label=f"{rs[0]['problems'][1]} (not)")
-            lim = [r for r in rs if r["method"] == "dec-error"]
-            if lim:
-                ax.axhline(lim[0]["field_0"], color="tab:red", ls="--", label="DEC-optimal (dec-error)")
+            for which, style in [("dec-error", "--"), ("dec-error ≥20°", "-.")]:
+                lim = [r for r in rs if r["method"] == which]
+                if lim:
+                    ax.axhline(lim[0]["field_0"], color="tab:red", ls=style, label=f"DEC-optimal ({which})")
             ax.axhline(rs[0]["field_0"], color="tab:gray", ls=":", label="input")
             ax.set_yscale("log")
             ax.set_xticks(range(len(rs)), labels, rotation=70, fontsize=7)

@@ -62,7 +62,7 @@ pub mod summary;
 
 #[cfg(feature = "solver")]
 pub use norms::{
-    convergence, error_norms, manufactured_error, unit_square_mesh, Problem, Solution, ConvergenceReport, ConvergenceRow, ErrorNorms,
+    convergence, error_norms, hessian_graded_spacing, manufactured_error, unit_square_mesh, Problem, Solution, ConvergenceReport, ConvergenceRow, ErrorNorms,
     Manufactured,
 };
 #[cfg(feature = "solver")]

@@ -190,6 +190,14 @@ pub trait Solution: Sync {
     fn grad_f(&self, p: [f64; 2]) -> [f64; 2] {
         gradient_of(|x, y| self.f_at(x, y), p)
     }
+    /// The Frobenius norm of `u`'s Hessian at `p`, from second-order jets along `x`, `y` and
+    /// `x + y` (`u_xy` is half of the last less the first two).
+    fn hessian_norm(&self, p: [f64; 2]) -> f64 {
+        let along = |a: f64, b: f64| f64::second_derivative(&self.u_at(f64::jet2(p[0], a), f64::jet2(p[1], b)));
+        let (uxx, uyy) = (along(1.0, 0.0), along(0.0, 1.0));
+        let uxy = 0.5 * (along(1.0, 1.0) - uxx - uyy);
+        (uxx * uxx + 2.0 * uxy * uxy + uyy * uyy).sqrt()
+    }
     /// Whether the solution is smooth where the mesh needs it: by default, `u` finite at every
     /// vertex and `f` at every vertex a triangle uses ([`DecError::ProblemDoesNotFit`]).
     fn check_fits(&self, mesh: &LabeledMesh) -> Result<(), DecError> {
@@ -285,6 +293,30 @@ impl Solution for Problem {
             Problem::Expr(e) => Solution::check_fits(e, mesh),
         }
     }
+}
+
+/// The spacing `h ∝ |∇²u|^{−γ}` at each vertex. `γ = 1/3` equidistributes the
+/// piecewise-linear interpolation error of `u` in L2: a triangle of size `h` where the Hessian
+/// is `H` contributes about `|H|² h⁶` to `∫ (Πu − u)²`, and minimizing `∫ |H|² h⁴` at a
+/// fixed vertex count `∫ h⁻² ∝ N` gives `h ∝ |H|^{−1/3}` (Lagrange: `4|H|²h³ = 2λh⁻³`; the
+/// isotropic a-priori spacing of mesh adaptation). Clamped to a factor 4 either side of the
+/// median, so that a vanishing Hessian (a saddle of `sin x sin y`) or a singular one (the
+/// L's corner) does not empty or crowd a region; a non-finite Hessian counts as the largest.
+/// The spacing is relative: its scale does not matter to a density-weighted smoother.
+pub fn hessian_graded_spacing(mesh: &LabeledMesh, problem: &impl Solution, gamma: f64) -> Vec<f64> {
+    let raw: Vec<f64> = mesh
+        .labels
+        .points
+        .iter()
+        .map(|&p| {
+            let h = problem.hessian_norm(p);
+            if h.is_finite() { h.powf(-gamma) } else { 0.0 }
+        })
+        .collect();
+    let mut sorted: Vec<f64> = raw.iter().copied().filter(|h| h.is_finite()).collect();
+    sorted.sort_by(f64::total_cmp);
+    let median = sorted.get(sorted.len() / 2).copied().filter(|m| *m > 0.0).unwrap_or(1.0);
+    raw.iter().map(|&h| if h.is_finite() { h.clamp(median / 4.0, 4.0 * median) } else { 4.0 * median }).collect()
 }
 
 /// `∇g(p)` of a function written once for every dual number, by two forward passes.

@@ -33,7 +33,7 @@ use super::moves::MoveOptions;
 use super::retri::Retriangulator;
 use super::sizing::{SharedSizing, SizingField};
 use super::smooth::{smooth_in_field, SmoothOptions, Smoother};
-use super::{hot_loop_until, Direction, FixedVertices, Goal, Objective, OptimizeError, HotLoopOptions, StopReason};
+use super::{hot_loop_until, Direction, FixedVertices, Goal, Objective, OptimizeError, HotLoopOptions, HotLoopResult, StopReason};
 use crate::energy::{energy_par, EnergySpec};
 use crate::mesh::LabeledMesh;
 use serde::Serialize;
@@ -265,6 +265,11 @@ fn star0_descent(
     }))
 }
 
+/// dec-error's Hessian-graded Lloyd starts: their names and `γ` in `h ∝ |∇²u|^{-γ}`
+/// ([`crate::dec::hessian_graded_spacing`]).
+#[cfg(feature = "solver")]
+const HESSIAN_GRADINGS: [(&str, f64); 3] = [("lloyd graded |u''|^-1/3", 1.0 / 3.0), ("lloyd graded |u''|^-1/2", 0.5), ("lloyd graded |u''|^-2/3", 2.0 / 3.0)];
+
 /// An observer that remembers whether it asked to stop.
 struct Watched<'a, 'b> {
     observe: &'a mut super::Observer<'b>,
@@ -339,7 +344,8 @@ pub fn optimize_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut super
         }
         lo
     };
-    let smoother = |kind: Smoother, observe: &mut super::Observer<'_>| smooth_in_field(mesh, kind, &fixed, &o.spec, &o.smooth, field.as_ref().map(|f| &*f.0), observe);
+    let smoother_in = |kind: Smoother, field: Option<&SizingField>, observe: &mut super::Observer<'_>| smooth_in_field(mesh, kind, &fixed, &o.spec, &o.smooth, field, observe);
+    let smoother = |kind: Smoother, observe: &mut super::Observer<'_>| smoother_in(kind, field.as_ref().map(|f| &*f.0), observe);
     let finish = |method: Method,
                   out: LabeledMesh,
                   rows: Vec<IterRow>,
@@ -435,6 +441,31 @@ pub fn optimize_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut super
                     }
                 }
             }
+            // dec-error knows the solution, so more candidates are Lloyd with spacings graded by
+            // u's Hessian, `h ∝ |∇²u|^{-γ}`: a local descent of the DEC error barely regrades a
+            // mesh (each flip is a jump of the field error), so the limit it reports is only as
+            // low as its best start. `γ = 1/3` equidistributes u's interpolation error; the DEC
+            // error's best grading can be stronger (holed square, 2k vertices, field L2:
+            // 6.12e-4 from the input-graded Lloyd, 5.07e-4 from γ = 1/3, 4.82e-4 from h ∝ r).
+            #[cfg(feature = "solver")]
+            if let (Goal::DecError(goal), NshStart::Best) = (&o.goal, o.nsh_start) {
+                for (name, gamma) in HESSIAN_GRADINGS {
+                    let spacing = crate::dec::hessian_graded_spacing(mesh, &goal.problem, gamma);
+                    let graded = SizingField::of(mesh, &super::sizing::Sizing::Values(spacing))
+                        .map_err(|e| OptimizeError::Smoother(e.0))
+                        .and_then(|f| smoother_in(Smoother::Lloyd, f.as_ref(), &mut *observe));
+                    match graded {
+                        Ok((m, r)) => {
+                            rows.extend(r.into_iter().map(|row| IterRow { stage: name.into(), ..row }));
+                            if interrupted.get() {
+                                return finish(o.method, m, rows, Some(name.into()), Vec::new(), failed_starts, Some(StopReason::Interrupted), None);
+                            }
+                            starts.push((name.into(), m));
+                        }
+                        Err(e) => failed_starts.push((name.into(), e.to_string())),
+                    }
+                }
+            }
             let mut start_energies = Vec::new();
             for (name, m) in &starts {
                 start_energies.push((name.clone(), rank(m)?));
@@ -465,10 +496,31 @@ pub fn optimize_until(mesh: &LabeledMesh, o: &MethodOptions, observe: &mut super
                 let (ei, eb) = (start_energies[i].1, start_energies[b].1);
                 if ok(i) && (!ok(b) || ei < eb) { i } else { b }
             });
-            let (name, start) = starts.swap_remove(best);
-            let r = hot_loop_until(&start, &loop_options, &mut *observe)?;
-            refuse_runaway(&loop_options, r.initial_energy, r.final_energy)?;
-            rows.extend(r.history.iter().map(|h| h.row.clone()));
+            // nsh descends from the best start. dec-error, a reference rather than a mesher,
+            // descends from every candidate and keeps the lowest end: its descent stalls at the
+            // first flip that would raise the error, so the lowest start is not the lowest end
+            // (holed square, 2k: the γ = 1/3 start is lower, the γ = 1/2 start ends lower).
+            let order: Vec<usize> = if o.method == Method::DecError {
+                std::iter::once(best).chain((0..starts.len()).filter(|&i| i != best && ok(i))).collect()
+            } else {
+                vec![best]
+            };
+            let mut kept: Option<(usize, HotLoopResult)> = None;
+            for i in order {
+                let r = hot_loop_until(&starts[i].1, &loop_options, &mut *observe)?;
+                refuse_runaway(&loop_options, r.initial_energy, r.final_energy)?;
+                let stage = (o.method == Method::DecError).then(|| format!("dec-error from {}", starts[i].0));
+                rows.extend(r.history.iter().map(|h| IterRow { stage: stage.clone().unwrap_or_else(|| h.row.stage.clone()), ..h.row.clone() }));
+                let stop = r.reason == StopReason::Interrupted;
+                if kept.as_ref().is_none_or(|(_, k)| r.final_energy < k.final_energy) {
+                    kept = Some((i, r));
+                }
+                if stop {
+                    break;
+                }
+            }
+            let (i, r) = kept.expect("the best start is always descended from");
+            let name = starts.swap_remove(i).0;
             finish(o.method, r.mesh, rows, Some(name), start_energies, failed_starts, Some(r.reason), Some(r.final_energy))
         }
     }

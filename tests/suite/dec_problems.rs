@@ -241,3 +241,41 @@ fn builtin_problems_written_as_expressions_agree() {
         }
     }
 }
+
+/// `Solution::hessian_norm` from second-order jets against Hessians derived by hand (ln r:
+/// `|∇²u|_F = √2/r²`; `x²y`: `√(4y² + 8x²)`), and `hessian_graded_spacing` grading as
+/// `|∇²u|^{-γ}` between its clamps: for ln r around the holed square's hole, `h ∝ r^{2γ}`.
+#[test]
+fn hessian_norms_and_the_graded_spacing_follow_the_solution() {
+    use hotmesh::dec::{hessian_graded_spacing, Problem, Solution};
+    let polynomial = Problem::Expr("x^2*y".parse().unwrap());
+    for p in [[0.3, 0.4], [-0.7, 0.2], [0.5, -0.9], [1.1, 0.05]] {
+        let r2 = p[0] * p[0] + p[1] * p[1];
+        let ln_r = Manufactured::LogRadius.hessian_norm(p);
+        assert!((ln_r - 2f64.sqrt() / r2).abs() <= 1e-12 * ln_r, "{p:?}: {ln_r}");
+        let want = (4.0 * p[1] * p[1] + 8.0 * p[0] * p[0]).sqrt();
+        assert!((polynomial.hessian_norm(p) - want).abs() <= 1e-12 * want, "{p:?}");
+    }
+    let mesh = hotmesh::dec::refined_domain(Domain::Holed, 600, 2);
+    let r: Vec<f64> = mesh.labels.points.iter().map(|p| p[0].hypot(p[1])).collect();
+    let (a, b) = (r.iter().cloned().fold(f64::INFINITY, f64::min), r.iter().cloned().fold(0.0, f64::max));
+    assert!(b / a > 4.0, "the mesh spans radii {a} to {b}");
+    for gamma in [1.0 / 3.0, 0.5] {
+        let h = hessian_graded_spacing(&mesh, &Manufactured::LogRadius, gamma);
+        let expected = |v: usize| (2f64.sqrt() / (r[v] * r[v])).powf(-gamma);
+        let mut order: Vec<usize> = (0..h.len()).collect();
+        order.sort_by(|&i, &j| h[i].total_cmp(&h[j]));
+        // The median vertex is inside the clamps by construction: it fixes the scale.
+        let k = order[h.len() / 2];
+        let (median, scale) = (h[k], h[k] / expected(k));
+        let mut graded = 0;
+        for v in 0..h.len() {
+            assert!(h[v] >= median / 4.0 && h[v] <= 4.0 * median);
+            if h[v] > median / 4.0 && h[v] < 4.0 * median {
+                assert!((h[v] - scale * expected(v)).abs() <= 1e-9 * h[v], "γ {gamma}, vertex {v}: {} against {}", h[v], scale * expected(v));
+                graded += 1;
+            }
+        }
+        assert!(graded > h.len() / 2, "only {graded} of {} vertices inside the clamps", h.len());
+    }
+}

@@ -118,6 +118,21 @@ fn dec_error_method_lowers_the_error_it_minimizes() {
     // The descent starts from the candidate with the lowest error and only goes down.
     let starts: Vec<f64> = v["start_energies"].as_array().unwrap().iter().map(|p| p[1].as_f64().unwrap()).collect();
     assert!(after * after <= starts.iter().cloned().fold(f64::INFINITY, f64::min) * (1.0 + 1e-12));
+    // It descends from every candidate (the Hessian-graded Lloyd starts among them) and keeps
+    // the lowest end: the last row of each descent, the kept one the smallest.
+    let names: Vec<&str> = v["start_energies"].as_array().unwrap().iter().map(|p| p[0].as_str().unwrap()).collect();
+    assert!(names.iter().any(|n| n.starts_with("lloyd graded |u''|")), "{names:?}");
+    let mut ends: std::collections::BTreeMap<String, f64> = Default::default();
+    for row in v["rows"].as_array().unwrap() {
+        let stage = row["stage"].as_str().unwrap();
+        if stage.starts_with("dec-error from ") {
+            ends.insert(stage.to_string(), row["after"].as_f64().unwrap());
+        }
+    }
+    assert!(ends.len() >= 2, "{ends:?}");
+    let lowest = ends.values().cloned().fold(f64::INFINITY, f64::min);
+    assert_eq!(v["final_objective"].as_f64().unwrap(), lowest, "{ends:?}");
+    assert_eq!(ends[&format!("dec-error from {}", v["start"].as_str().unwrap())], lowest);
     fails_with(&["optimize", m, "-o", o, "--method", "dec-error"], "needs --problem or --exact");
 }
 
