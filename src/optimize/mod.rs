@@ -557,7 +557,7 @@ impl Ctx<'_> {
             }
             #[cfg(feature = "solver")]
             Goal::DecError(goal) => {
-                let mut g = crate::dec::dec_error_gradient(mesh, &goal, Some(&self.fixed))?;
+                let mut g = crate::dec::dec_error_gradient(mesh, goal, Some(&self.fixed))?;
                 if let Some(m) = &self.weight_fixed {
                     g.grad_w.iter_mut().zip(m).filter(|(_, f)| **f).for_each(|(d, _)| *d = 0.0);
                 }

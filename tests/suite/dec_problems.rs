@@ -269,10 +269,10 @@ fn hessian_norms_and_the_graded_spacing_follow_the_solution() {
         let k = order[h.len() / 2];
         let (median, scale) = (h[k], h[k] / expected(k));
         let mut graded = 0;
-        for v in 0..h.len() {
-            assert!(h[v] >= median / 4.0 && h[v] <= 4.0 * median);
-            if h[v] > median / 4.0 && h[v] < 4.0 * median {
-                assert!((h[v] - scale * expected(v)).abs() <= 1e-9 * h[v], "γ {gamma}, vertex {v}: {} against {}", h[v], scale * expected(v));
+        for (v, &hv) in h.iter().enumerate() {
+            assert!(hv >= median / 4.0 && hv <= 4.0 * median);
+            if hv > median / 4.0 && hv < 4.0 * median {
+                assert!((hv - scale * expected(v)).abs() <= 1e-9 * hv, "γ {gamma}, vertex {v}: {hv} against {}", scale * expected(v));
                 graded += 1;
             }
         }
