@@ -132,11 +132,13 @@ def main():
     ap.add_argument("--out", default="out/dec-limit-study")
     ap.add_argument("--hotmesh", default=str(ROOT / "target" / "release" / "hotmesh"))
     ap.add_argument("--domains", default=",".join(d[0] for d in DOMAINS))
+    ap.add_argument("--peers", default="lloyd,cvt-full,odt-fixed-point", help="optimesh methods to run (comma-separated; empty for none)")
+    ap.add_argument("--skip", default="", help="hotmesh rows to leave out (comma-separated labels, e.g. 'dec-error nodal')")
     a = ap.parse_args()
     out = Path(a.out)
     (out / "meshes").mkdir(parents=True, exist_ok=True)
     log = out / "runs.log"
-    log.write_text(f"# dec_limit_study.py --vertices {a.vertices} --seed {a.seed} --iters {a.iters}\n")
+    log.write_text(f"# dec_limit_study.py --vertices {a.vertices} --seed {a.seed} --iters {a.iters} --peers {a.peers!r} --skip {a.skip!r}\n")
     run = Runner(a.hotmesh, log)
     version = run("--version", json_out=False)[0].strip()
     (out / "holed.poly").write_text(HOLED)
@@ -161,6 +163,8 @@ def main():
             ("dec-error ≥20°", ["--method", "dec-error", "--problem", p0, "--min-angle", "20"]),
             ("dec-error nodal", ["--method", "dec-error", "--problem", p0, "--error-norm", "l2"]),
         ]
+        skip = set(filter(None, a.skip.split(",")))
+        methods = [m for m in methods if m[0] not in skip]
         results = []
         for label, extra in methods:
             path = inp if extra is None else out / "meshes" / f"{slug}-{label.replace(' ', '-')}.json"
@@ -172,7 +176,8 @@ def main():
                     results.append({"mesh": name, "method": label, "error": str(err)})
                     continue
             results.append({"mesh": name, "method": label, "time_s": dt, **judge(run, path, (p0, p1))})
-        for label, method in [("optimesh lloyd", "lloyd"), ("optimesh cvt-full", "cvt-full"), ("optimesh odt", "odt-fixed-point")]:
+        peers = [p for p in [("optimesh lloyd", "lloyd"), ("optimesh cvt-full", "cvt-full"), ("optimesh odt", "odt-fixed-point")] if p[1] in a.peers.split(",")]
+        for label, method in peers:
             path = out / "meshes" / f"{slug}-{label.replace(' ', '-')}.json"
             try:
                 dt = peer_run(method, inp, path, a.peer_steps)
@@ -188,7 +193,7 @@ def main():
                     r[key] = (base["field_0"] - r["field_0"]) / (base["field_0"] - limit["field_0"])
         rows += results
         print(f"{name}: done", file=sys.stderr)
-    report = {"vertices": a.vertices, "seed": a.seed, "iters": a.iters, "peer_steps": a.peer_steps, "hotmesh": version, "rows": rows}
+    report = {"vertices": a.vertices, "seed": a.seed, "iters": a.iters, "peer_steps": a.peer_steps, "peers": a.peers, "skip": a.skip, "hotmesh": version, "rows": rows}
     (out / "report.json").write_text(json.dumps(report, indent=1))
     fmt = lambda x, f="{:.3e}": "—" if x is None else f.format(x)  # noqa: E731
     lines = [
