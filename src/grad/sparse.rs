@@ -8,8 +8,11 @@ pub struct CsrMatrix {
     pub n: usize,
     /// Row `r`'s entries are `row_start[r]..row_start[r + 1]`.
     pub row_start: Vec<usize>,
-    /// Each entry's column, increasing within a row.
-    pub cols: Vec<usize>,
+    /// Each entry's column, increasing within a row. `u32`, half of `usize`: at 100k triangles
+    /// the columns are 12.5 MB instead of 25 of fresh memory, whose first touch is a good part
+    /// of a one-shot Hessian's time; `n` is at most `u32::MAX` (checked where a matrix is
+    /// made).
+    pub cols: Vec<u32>,
     /// Each entry's value.
     pub values: Vec<f64>,
 }
@@ -17,7 +20,11 @@ pub struct CsrMatrix {
 impl CsrMatrix {
     /// Sums duplicate entries. Deterministic: entries are sorted by (row, col) with a stable sort,
     /// so duplicates are added in the order they were given.
+    ///
+    /// # Panics
+    /// If `n` exceeds `u32::MAX` (see [`CsrMatrix::cols`]).
     pub fn from_triplets(n: usize, mut t: Vec<(usize, usize, f64)>) -> Self {
+        assert!(u32::try_from(n).is_ok(), "{n} rows: the columns are u32");
         t.sort_by_key(|&(r, c, _)| (r, c));
         let mut row_start = vec![0; n + 1];
         let mut cols = Vec::new();
@@ -27,7 +34,7 @@ impl CsrMatrix {
             if last == Some((r, c)) {
                 *values.last_mut().expect("an entry exists") += v;
             } else {
-                cols.push(c);
+                cols.push(c as u32);
                 values.push(v);
                 row_start[r + 1] += 1;
                 last = Some((r, c));
@@ -85,13 +92,14 @@ impl CsrMatrix {
         // Rows x_v, y_v for every vertex, then w_v: each of the three lists x_u, y_u for every
         // neighbour u, then w_u.
         let n = 3 * n_vertices;
+        assert!(u32::try_from(n).is_ok(), "{n_vertices} vertices: the columns are u32");
         let mut row_start = Vec::with_capacity(n + 1);
         row_start.push(0);
         for len in degree.iter().flat_map(|&d| [3 * d, 3 * d]).chain(degree.iter().map(|&d| 3 * d)) {
             row_start.push(row_start.last().copied().unwrap_or(0) + len);
         }
         let nnz = row_start[n];
-        let mut cols = vec![0usize; nnz];
+        let mut cols = vec![0u32; nnz];
         let mut values = vec![0.0; nnz];
         // Each vertex's rows as its own slices: x and y (adjacent rows), and w.
         let split = |entries: usize| -> (Vec<usize>, Vec<usize>) {
@@ -105,7 +113,8 @@ impl CsrMatrix {
         rows.enumerate().for_each_init(Vec::new, |nb, (a, ((xy_cols, w_cols), (xy, w)))| {
             incidence.neighbours(triangles, a, nb);
             let d = nb.len();
-            let row = nb.iter().flat_map(|&u| [2 * u as usize, 2 * u as usize + 1]).chain(nb.iter().map(|&u| 2 * n_vertices + u as usize));
+            let w0 = 2 * n_vertices as u32;
+            let row = nb.iter().flat_map(|&u| [2 * u, 2 * u + 1]).chain(nb.iter().map(|&u| w0 + u));
             for (k, c) in row.enumerate() {
                 xy_cols[k] = c;
                 xy_cols[3 * d + k] = c;
@@ -176,7 +185,7 @@ impl CsrMatrix {
             for (t, sa) in incidence.of(a) {
                 let local = block(t);
                 for (sb, b) in triangles[t].iter().enumerate() {
-                    let p = row_cols[..2 * n_nb].binary_search(&(2 * b.index())).expect("entry in the sparsity pattern") / 2;
+                    let p = row_cols[..2 * n_nb].binary_search(&(2 * b.0)).expect("entry in the sparsity pattern") / 2;
                     add_block_rows(local, sa, sb, [2 * p, 2 * p + 1, 2 * n_nb + p], len, xy, w);
                 }
             }
@@ -189,16 +198,18 @@ impl CsrMatrix {
     /// triangles).
     pub fn add(&mut self, r: usize, c: usize, v: f64) {
         let row = self.row_start[r]..self.row_start[r + 1];
-        let i = self.cols[row.clone()]
-            .binary_search(&c)
+        let i = u32::try_from(c)
+            .ok()
+            .and_then(|c| self.cols[row.clone()].binary_search(&c).ok())
             .expect("entry in the sparsity pattern");
         self.values[row.start + i] += v;
     }
     /// Entry `(r, c)` (0 where none is stored).
     pub fn get(&self, r: usize, c: usize) -> f64 {
         let row = self.row_start[r]..self.row_start[r + 1];
-        self.cols[row.clone()]
-            .binary_search(&c)
+        u32::try_from(c)
+            .ok()
+            .and_then(|c| self.cols[row.clone()].binary_search(&c).ok())
             .map_or(0.0, |i| self.values[row.start + i])
     }
     /// `A x`.
@@ -206,7 +217,7 @@ impl CsrMatrix {
         (0..self.n)
             .map(|r| {
                 (self.row_start[r]..self.row_start[r + 1])
-                    .map(|i| self.values[i] * x[self.cols[i]])
+                    .map(|i| self.values[i] * x[self.cols[i] as usize])
                     .sum()
             })
             .collect()
@@ -285,7 +296,7 @@ mod tests {
         // sorted.
         let expected: std::collections::BTreeSet<(usize, usize)> =
             tris.iter().flat_map(|tri| (0..9).flat_map(move |i| (0..9).map(move |j| (global(tri, i), global(tri, j))))).collect();
-        let stored: Vec<(usize, usize)> = (0..parallel.n).flat_map(|r| parallel.cols[parallel.row_start[r]..parallel.row_start[r + 1]].iter().map(move |&c| (r, c))).collect();
+        let stored: Vec<(usize, usize)> = (0..parallel.n).flat_map(|r| parallel.cols[parallel.row_start[r]..parallel.row_start[r + 1]].iter().map(move |&c| (r, c as usize))).collect();
         assert_eq!(stored, expected.into_iter().collect::<Vec<_>>());
     }
 }
