@@ -134,8 +134,16 @@ def main():
     ap.add_argument("--domains", default=",".join(d[0] for d in DOMAINS))
     ap.add_argument("--peers", default="lloyd,cvt-full,odt-fixed-point", help="optimesh methods to run (comma-separated; empty for none)")
     ap.add_argument("--skip", default="", help="hotmesh rows to leave out (comma-separated labels, e.g. 'dec-error nodal')")
+    ap.add_argument("--report-only", action="store_true", help="rewrite report.md and the picture from OUT/report.json, running nothing")
     a = ap.parse_args()
     out = Path(a.out)
+    if a.report_only:
+        saved = json.loads((out / "report.json").read_text())
+        for k in ("vertices", "seed", "iters", "peer_steps"):
+            setattr(a, k, saved[k])
+        a.peers, a.skip = saved.get("peers", a.peers), saved.get("skip", a.skip)
+        write_report(a, out, saved["rows"], saved["hotmesh"], list(dict.fromkeys(r["mesh"] for r in saved["rows"])))
+        return
     (out / "meshes").mkdir(parents=True, exist_ok=True)
     log = out / "runs.log"
     log.write_text(f"# dec_limit_study.py --vertices {a.vertices} --seed {a.seed} --iters {a.iters} --peers {a.peers!r} --skip {a.skip!r}\n")
@@ -193,6 +201,11 @@ def main():
                     r[key] = (base["field_0"] - r["field_0"]) / (base["field_0"] - limit["field_0"])
         rows += results
         print(f"{name}: done", file=sys.stderr)
+    write_report(a, out, rows, version, wanted)
+
+
+def write_report(a, out, rows, version, wanted):
+    """report.json, report.md (the table and the goals) and dec_limit.png from the rows."""
     report = {"vertices": a.vertices, "seed": a.seed, "iters": a.iters, "peer_steps": a.peer_steps, "peers": a.peers, "skip": a.skip, "hotmesh": version, "rows": rows}
     (out / "report.json").write_text(json.dumps(report, indent=1))
     fmt = lambda x, f="{:.3e}": "—" if x is None else f.format(x)  # noqa: E731
