@@ -111,11 +111,12 @@ def goal_lines(rows):
                    f"it closes {nsh.get('gap_closed', float('nan')):.2f} of the gap (goal 0.5).")
         smooth = [(rs[m]["field_0"], m) for m in SMOOTHERS if m in rs and rs[m].get("field_0")]
         peers = [(rs[m]["hot1"], m) for m in SMOOTHERS if m.startswith("optimesh") and m in rs and rs[m].get("hot1")]
-        cold = rs.get("nsh cold")
-        if cold and peers:
-            hot, who = min(peers)
-            out.append(f"  - ★1-HOT from a cold start: nsh cold {cold['hot1']:.4e} against the best peer ({who}) {hot:.4e}: "
-                       f"{'beats it' if cold['hot1'] < hot else 'does not beat it'}.")
+        for label in ("nsh cold", "nsh cold uniform"):
+            cold = rs.get(label)
+            if cold and peers:
+                hot, who = min(peers)
+                out.append(f"  - ★1-HOT from a cold start: {label} {cold['hot1']:.4e} against the best peer ({who}) {hot:.4e}: "
+                           f"{'beats it' if cold['hot1'] < hot else 'does not beat it'}.")
         for which in ("dec-error", "dec-error ≥20°"):
             if which in rs and smooth and rs[which].get("field_0"):
                 best, who = min(smooth)
@@ -164,6 +165,9 @@ def main():
             ("hot", ["--method", "hot"]),
             ("nsh", []),
             ("nsh cold", ["--nsh-start", "input"]),
+            # The classical, unweighted objective from the input, as the peers run: the
+            # like-for-like ★1-HOT comparison on a graded mesh (whose grading it gives up).
+            ("nsh cold uniform", ["--nsh-start", "input", "--sizing", "uniform"]),
             ("nsh-w", ["--weights", "true"]),
             ("lloyd uniform", ["--method", "lloyd", "--sizing", "uniform"]),
             ("dec-error", ["--method", "dec-error", "--problem", p0]),
