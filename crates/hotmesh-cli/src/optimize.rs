@@ -268,7 +268,13 @@ pub fn cmd_optimize(session: &Session, a: &OptimizeArgs) -> Result<()> {
         (Method::DecError, Some(problem)) => o.goal = Goal::DecError(DecErrorGoal { problem: problem.clone(), norm: a.error_norm }),
         _ => {}
     }
-    let pb = bar((a.iters + 2 * a.smooth_iters) as u64, a.method.name());
+    // dec-error runs five smoothers (Lloyd, ODT, three Hessian-graded Lloyds) and descends from
+    // every start (those and the input); a descent that converges early leaves the bar short.
+    let total = match a.method {
+        Method::DecError => 6 * a.iters + 5 * a.smooth_iters,
+        _ => a.iters + 2 * a.smooth_iters,
+    };
+    let pb = bar(total as u64, a.method.name());
     // A row stands for the iterations since its stage's row before it (`--log-every`).
     let mut before: Option<(String, usize)> = None;
     let mut observe = |r: &IterRow| {
