@@ -73,8 +73,14 @@ def peer_run(method, mesh_path, out_path, steps):
 
 
 def judge(run, path, problems):
-    e, _ = run("energy", path, "--json")
-    info = {"hot1": e.get("value"), "hot1_rel_err": e.get("relative_error_bound")}
+    # The precision ladder: a limit mesh may hold a boundary triangle so flat that f64 cannot
+    # vouch for its signed ★1 term (10k disk: -4.7e21 with a bound of 3e38), and a row that
+    # cannot be judged is reported, not the end of the study.
+    try:
+        e, _ = run("energy", path, "--precision", "auto", "--json")
+        info = {"hot1": e.get("value"), "hot1_rel_err": e.get("relative_error_bound")}
+    except RuntimeError as err:
+        info = {"hot1": None, "hot1_rel_err": None, "error_hot1": str(err)}
     m = json.load(open(path))
     P, T = m["points"], m["triangles"]
     lo = 180.0
@@ -113,7 +119,7 @@ def goal_lines(rows):
         peers = [(rs[m]["hot1"], m) for m in SMOOTHERS if m.startswith("optimesh") and m in rs and rs[m].get("hot1")]
         for label in ("nsh cold", "nsh cold uniform"):
             cold = rs.get(label)
-            if cold and peers:
+            if cold and peers and cold.get("hot1") is not None:
                 hot, who = min(peers)
                 out.append(f"  - ★1-HOT from a cold start: {label} {cold['hot1']:.4e} against the best peer ({who}) {hot:.4e}: "
                            f"{'beats it' if cold['hot1'] < hot else 'does not beat it'}.")
@@ -205,6 +211,8 @@ def main():
                     r[key] = (base["field_0"] - r["field_0"]) / (base["field_0"] - limit["field_0"])
         rows += results
         print(f"{name}: done", file=sys.stderr)
+        # After every mesh, so that a study stopped later keeps what it measured.
+        write_report(a, out, rows, version, [d[0] for d in DOMAINS if d[0] in wanted and any(r["mesh"] == d[0] for r in rows)])
     write_report(a, out, rows, version, wanted)
 
 
