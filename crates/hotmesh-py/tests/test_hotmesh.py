@@ -281,15 +281,22 @@ def test_the_gil_is_released_during_a_long_optimization():
             ticks.append(1)
             done.wait(0.01)
 
+    import time
+
     t = threading.Thread(target=count)
     t.start()
     try:
-        m.optimize(method="lloyd", iters=40)
+        start = time.perf_counter()
+        m.optimize(method="lloyd", iters=200)
+        elapsed = time.perf_counter() - start
     finally:
         done.set()
         t.join()
-    # The counter ran while the optimization held no GIL (about 100 ticks a second).
-    assert len(ticks) >= 5, len(ticks)
+    # The counter ran while the optimization held no GIL (about 100 ticks a second). With the
+    # GIL held it would tick about once, before the call and after it; the bound is relative
+    # to the call's own time, which a faster machine or a faster Lloyd shrinks (40 iterations
+    # once took 40 ms, 4 ticks, and failed a fixed threshold of 5).
+    assert len(ticks) >= max(3, 0.3 * elapsed / 0.01), (len(ticks), elapsed)
 
 
 def test_poisson_recovers_a_linear_solution_exactly_up_to_rounding():
