@@ -93,14 +93,22 @@ fn convergence_writes_csv_report_and_picture() {
     assert!(std::fs::metadata(out.join("convergence.png")).unwrap().len() > 1000);
 }
 
+/// A generated 300-vertex L-shape (seed 2) in a fresh directory, and an output path beside it:
+/// the input of the dec-error tests. The directory lives as long as its handle.
+fn small_lshape() -> (tempfile::TempDir, String, String) {
+    let dir = tempfile::tempdir().unwrap();
+    let path = |n: &str| dir.path().join(n).to_str().unwrap().to_string();
+    let (mesh, out) = (path("l.json"), path("out.json"));
+    ok(&["generate", "lshape", "--vertices", "300", "--seed", "2", "-o", &mesh]);
+    (dir, mesh, out)
+}
+
 /// `optimize --method dec-error` lowers the DEC error it minimizes and reports it before and
 /// after; without `--problem` it refuses with exit 2 and says what is missing.
 #[test]
 fn dec_error_method_lowers_the_error_it_minimizes() {
-    let dir = tempfile::tempdir().unwrap();
-    let (mesh, out) = (dir.path().join("l.json"), dir.path().join("out.json"));
-    ok(&["generate", "lshape", "--vertices", "300", "--seed", "2", "-o", mesh.to_str().unwrap()]);
-    let (m, o) = (mesh.to_str().unwrap(), out.to_str().unwrap());
+    let (_dir, mesh, out) = small_lshape();
+    let (m, o) = (mesh.as_str(), out.as_str());
     let v: Value = serde_json::from_str(&ok(&[
         "optimize", m, "-o", o, "--method", "dec-error", "--problem", "lshape-corner", "--iters", "15", "--smooth-iters", "20", "--json",
     ]))
@@ -142,10 +150,8 @@ fn dec_error_method_lowers_the_error_it_minimizes() {
 /// vertex (the corner function at the L's corner) is refused with the vertex.
 #[test]
 fn dec_error_method_minimizes_a_users_exact_solution() {
-    let dir = tempfile::tempdir().unwrap();
-    let (mesh, out) = (dir.path().join("l.json"), dir.path().join("out.json"));
-    ok(&["generate", "lshape", "--vertices", "300", "--seed", "2", "-o", mesh.to_str().unwrap()]);
-    let (m, o) = (mesh.to_str().unwrap(), out.to_str().unwrap());
+    let (_dir, mesh, out) = small_lshape();
+    let (m, o) = (mesh.as_str(), out.as_str());
     let expr = "exp(x) * cos(3*y) + x*y^2";
     let v: Value = serde_json::from_str(&ok(&[
         "optimize", m, "-o", o, "--method", "dec-error", "--exact", expr, "--iters", "10", "--smooth-iters", "10", "--json",
